@@ -1,0 +1,17 @@
+# Reproduction pipeline for "Modeling What Changes" (see README.md).
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/data.smk"
+
+
+rule all:
+    input:
+        rules.all_data.input,
+    default_target: True

@@ -1,0 +1,60 @@
+# The study of "Modeling What Changes" (../shared/reference/paper.tex), every value in one
+# place. Section marks point to ../shared/SPEC.md. Validated against
+# workflow/schemas/config.schema.yaml before any job runs.
+
+objects: [3, 5, 8]          # box counts N (§1)
+seeds: [0, 1, 2]            # one seed drives data, split and initialisation (§6)
+
+env:                        # §1: MuJoCo tabletop
+  timestep: 0.005
+  integrator: implicitfast
+  gravity: -9.81
+  substeps: 10              # physics steps per action (control period 0.05 s)
+  geom: {condim: 4, friction: [0.8, 0.05, 0.01], solref: [0.01, 1]}
+  joint: {damping: 1.0, armature: 0.01}   # defaults; boxes use <freejoint/>, which ignores them
+  actuator_kp: 300
+  table:
+    half_size: [0.34, 0.34, 0.04]
+    z: 0.04
+    wall_half_thickness: 0.01
+    wall_half_height: 0.05
+  box: {half_size: 0.025, mass: 0.08, friction: [0.12, 0.01, 0.002], z: 0.105}
+  pusher:
+    radius: 0.02
+    mass: 0.2
+    friction: [0.2, 0.02, 0.01]
+    z: 0.105
+    range: 0.26             # slide-joint range and actuator ctrlrange, ±
+    start: [0.0, -0.22]
+  action_scale: 0.04        # target = pusher + 0.04·clip(a)
+  goal: [0.18, 0.18]
+  goal_z: 0.081
+  success_radius: 0.05      # box 0 within 5 cm of the goal
+  layout:
+    max_tries: 2000         # rejection-sampling budget per box
+    clearance: 0.1          # from the pusher start and from the goal
+    by_count:               # bound b (xy uniform in [-b, b]²) and separation per N
+      - {n: 3, bound: 0.18, separation: 0.12}
+      - {n: 5, bound: 0.18, separation: 0.12}
+      - {n: 8, bound: 0.22, separation: 0.09}
+
+policies:                   # §2
+  scripted: {behind: 0.08, switch: 0.028, lead: 0.015, gain: 6.0}
+
+labels:                     # §3
+  eps_xy: 1.0e-3            # changed: |Δxy| > eps_xy or |Δyaw| > eps_yaw
+  eps_yaw: 1.0e-2
+  hard_min_xy: 0.02         # hard subset: max_i |Δxy_i| >= 0.02 and some object changed
+
+data:                       # §3
+  prediction: {episodes: 250, max_steps: 100}          # scripted, per (N, seed)
+  heldout: {episodes: 250, max_steps: 100, seed: 100}  # scripted, per N; seed unused by training
+  planning:                 # N = 3, both streams in one data set
+    n: 3
+    scripted: {episodes: 200, max_steps: 80, seed: 200}
+    random: {episodes: 350, max_steps: 60, seed: 201}
+    split_seed: 0
+
+split:                      # §4
+  fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
+  fingerprint_decimals: 4      # initial box poses rounded to 1e-4 before hashing

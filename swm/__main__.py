@@ -1,0 +1,5 @@
+import sys
+
+from swm.cli import main
+
+sys.exit(main())

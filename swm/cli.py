@@ -1,0 +1,57 @@
+"""`python -m swm VERB ...`: one verb per rule kind.
+
+Verb modules are imported only when their verb runs, so a job's code is the import graph
+of its own verb and nothing else (the workflow hashes exactly those files).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+
+from swm.errors import PipelineError
+
+VERBS = {
+    "generate": ("swm.data.generate", "simulate episodes and write transitions"),
+    "split": ("swm.data.split", "episode-level train/val/test split with the leakage guard"),
+    "guard": ("swm.data.guard", "check written split files for shared episodes or fingerprints"),
+}
+
+
+def top_parser() -> argparse.ArgumentParser:
+    lines = "\n".join(f"  {name:<12}{text}" for name, (_, text) in VERBS.items())
+    return argparse.ArgumentParser(
+        prog="python -m swm",
+        description=f"Sparse world models pipeline.\n\nverbs:\n{lines}\n\n`python -m swm VERB --help` for a verb.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] not in VERBS:
+        parser = top_parser()
+        if argv and argv[0] not in ("-h", "--help"):
+            parser.error(f"unknown verb '{argv[0]}'; choose one of {', '.join(VERBS)}")
+        parser.print_help()
+        return 0 if argv else 2
+    verb, rest = argv[0], argv[1:]
+    module_name, text = VERBS[verb]
+    module = importlib.import_module(module_name)
+    parser = argparse.ArgumentParser(prog=f"python -m swm {verb}", description=text)
+    module.add_arguments(parser)
+    args = parser.parse_args(rest)
+    cfg = {}
+    if getattr(args, "config", None) is not None:
+        try:
+            cfg = json.loads(args.config)
+        except json.JSONDecodeError as err:
+            parser.error(f"--config is not valid JSON: {err}")
+    try:
+        module.main(args, cfg)
+    except PipelineError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    return 0

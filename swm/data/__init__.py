@@ -1,0 +1,1 @@
+"""Transition data: labels, generation, leakage-guarded splits."""

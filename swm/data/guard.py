@@ -1,0 +1,17 @@
+"""Audit verb: run the split guard on split files already written."""
+
+from __future__ import annotations
+
+from swm.data.split import SPLITS, guard
+
+
+def add_arguments(parser) -> None:
+    for name in SPLITS:
+        parser.add_argument(name, help=f"{name} split Parquet file")
+
+
+def main(args, cfg: dict) -> None:
+    counts = guard({name: getattr(args, name) for name in SPLITS})
+    for name, c in counts.items():
+        print(f"{name}: {c['episodes']} episodes, {c['fingerprints']} fingerprints")
+    print("guard passed: no episode or fingerprint in two splits")

@@ -1,0 +1,110 @@
+"""Episode-level train/val/test splits with a leakage guard (SPEC §4).
+
+Episodes are shuffled and cut 80/10/10 *before* the hard filter; the hard subset is a
+flag inside each split. The guard reads the written files back and fails if any episode
+id or configuration fingerprint appears in two splits.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+
+from swm.data import transitions
+from swm.errors import PipelineError
+from swm.io import atomic_path, column, dumps, write_parquet, write_text
+from swm.provenance import provenance
+from swm.seeding import rng
+
+SPLITS = ("train", "val", "test")
+
+
+class LeakageError(PipelineError):
+    """Two splits share an episode or an initial configuration."""
+
+
+def assign_episodes(episodes: np.ndarray, fractions: list[float], seed: int, n: int) -> dict[str, np.ndarray]:
+    """Shuffle the distinct episode ids with a seeded stream and cut them by ``fractions``."""
+    ids = np.unique(episodes)
+    order = rng(seed, n, "split").permutation(ids)
+    n_train = int(round(fractions[0] * len(ids)))
+    n_val = int(round(fractions[1] * len(ids)))
+    cuts = {"train": order[:n_train], "val": order[n_train : n_train + n_val], "test": order[n_train + n_val :]}
+    empty = [name for name, part in cuts.items() if len(part) == 0]
+    if empty:
+        raise PipelineError(f"split.fractions {fractions} leave {', '.join(empty)} empty with {len(ids)} episodes")
+    return {name: np.sort(part) for name, part in cuts.items()}
+
+
+def split_table(table: pa.Table, assignment: dict[str, np.ndarray]) -> dict[str, pa.Table]:
+    parts = {}
+    for name, ids in assignment.items():
+        part = table.filter(pc.is_in(table.column("episode"), value_set=pa.array(ids, type=pa.int32())))
+        parts[name] = part.append_column("split", pa.array([name] * part.num_rows, type=pa.string()))
+    return parts
+
+
+def guard(paths: dict[str, str | Path]) -> dict[str, dict]:
+    """Read split files back; raise LeakageError on any shared episode or fingerprint."""
+    seen: dict[str, dict[str, set]] = {}
+    for name, path in paths.items():
+        table = transitions.read(path, with_split=True)
+        episodes, prints = column(table, "episode"), column(table, "fingerprint")
+        per_episode = {}
+        for e, f in zip(episodes.tolist(), prints.tolist()):
+            if per_episode.setdefault(e, f) != f:
+                raise LeakageError(f"{path}: episode {e} carries two fingerprints")
+        seen[name] = {"episode": set(per_episode), "fingerprint": set(per_episode.values())}
+    names = list(seen)
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            for key in ("episode", "fingerprint"):
+                shared = seen[a][key] & seen[b][key]
+                if shared:
+                    sample = ", ".join(map(str, sorted(shared)[:5]))
+                    raise LeakageError(
+                        f"leak between {paths[a]} and {paths[b]}: {len(shared)} shared {key}(s), e.g. {sample}"
+                    )
+    return {name: {"episodes": len(s["episode"]), "fingerprints": len(s["fingerprint"])} for name, s in seen.items()}
+
+
+def split_counts(part: pa.Table) -> dict:
+    hard = column(part, "hard")
+    return {
+        "episodes": len(np.unique(column(part, "episode"))),
+        "transitions": part.num_rows,
+        "hard_transitions": int(hard.sum()),
+        "hard_fraction": round(float(hard.mean()) if part.num_rows else 0.0, 4),
+    }
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("episodes", help="transitions Parquet file from `generate`")
+    parser.add_argument("--seed", type=int, required=True, help="split seed")
+    parser.add_argument("--config", required=True, help="JSON config slice: fractions")
+    for name in SPLITS:
+        parser.add_argument(f"--{name}", required=True, help=f"{name} split Parquet file to write")
+    parser.add_argument("--meta", required=True, help="split metadata JSON to write")
+
+
+def main(args, cfg: dict) -> None:
+    table = transitions.read(args.episodes)
+    n = transitions.n_objects(table, args.episodes)
+    assignment = assign_episodes(column(table, "episode"), cfg["fractions"], args.seed, n)
+    parts = split_table(table, assignment)
+    outputs = {name: getattr(args, name) for name in SPLITS}
+    prov = provenance("split", {"seed": args.seed, **outputs, "meta": args.meta}, cfg, inputs=[args.episodes])
+    # Write to temporaries, let the guard read those back, and only then put them in place.
+    with atomic_path(outputs["train"]) as t, atomic_path(outputs["val"]) as v, atomic_path(outputs["test"]) as s:
+        temps = {"train": t, "val": v, "test": s}
+        for name, part in parts.items():
+            write_parquet(temps[name], part, transitions.KIND, prov)
+        checked = guard(temps)
+    counts = {name: {**split_counts(part), **checked[name]} for name, part in parts.items()}
+    write_text(args.meta, dumps({"provenance": prov, "n": n, "guard": "passed", "splits": counts}))
+    for name, c in counts.items():
+        print(f"{name}: {c['episodes']} episodes, {c['transitions']} transitions, {c['hard_transitions']} hard")
+    print("guard passed: no episode or fingerprint in two splits")

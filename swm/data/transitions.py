@@ -1,0 +1,84 @@
+"""The transitions table: its typed schema, and reading it back with checks."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+
+from swm.io import ArtifactError, check_schema, column, read_parquet
+from swm.sim.env import state_dim
+
+KIND = "transitions"
+
+
+def schema(n: int, with_split: bool = False) -> pa.Schema:
+    d = state_dim(n)
+    fields = [
+        ("episode", pa.int32()),
+        ("step", pa.int32()),
+        ("fingerprint", pa.string()),
+        ("policy", pa.string()),
+        ("state", pa.list_(pa.float64(), d)),
+        ("action", pa.list_(pa.float64(), 2)),
+        ("next_state", pa.list_(pa.float64(), d)),
+        ("delta", pa.list_(pa.float64(), 3 * n)),
+        ("changed", pa.list_(pa.bool_(), n)),
+        ("hard", pa.bool_()),
+        ("reward", pa.float64()),
+        ("success", pa.bool_()),
+        ("done", pa.bool_()),
+    ]
+    if with_split:
+        fields.append(("split", pa.string()))
+    return pa.schema(fields)
+
+
+def n_objects(table: pa.Table, path: str | Path) -> int:
+    field = table.schema.field("changed") if "changed" in table.schema.names else None
+    if field is None or not pa.types.is_fixed_size_list(field.type):
+        raise ArtifactError(f"{path}: missing fixed-size column 'changed'")
+    return field.type.list_size
+
+
+def read(path: str | Path, with_split: bool = False) -> pa.Table:
+    """Read a transitions file, checking kind and the full schema for its object count."""
+    table = read_parquet(path, KIND)
+    return check_schema(path, table, schema(n_objects(table, path), with_split))
+
+
+@dataclass
+class Arrays:
+    """A transitions table as float32/bool numpy arrays, ready for training or evaluation."""
+
+    n: int
+    episode: np.ndarray
+    state: np.ndarray  # [T, D]
+    action: np.ndarray  # [T, 2]
+    next_poses: np.ndarray  # [T, N, 3]
+    delta: np.ndarray  # [T, N, 3]
+    changed: np.ndarray  # [T, N] bool
+
+    @classmethod
+    def from_table(cls, table: pa.Table, n: int) -> "Arrays":
+        state = column(table, "state")
+        next_state = column(table, "next_state")
+        return cls(
+            n=n,
+            episode=column(table, "episode"),
+            state=state.astype(np.float32),
+            action=column(table, "action").astype(np.float32),
+            next_poses=next_state[:, 2 : 2 + 3 * n].reshape(-1, n, 3).astype(np.float32),
+            delta=column(table, "delta").reshape(-1, n, 3).astype(np.float32),
+            changed=column(table, "changed").astype(bool),
+        )
+
+
+def load(path: str | Path, hard_only: bool) -> Arrays:
+    """Read a split file; optionally keep only its hard transitions."""
+    table = read(path, with_split=True)
+    if hard_only:
+        table = table.filter(table.column("hard"))
+    return Arrays.from_table(table, n_objects(table, path))

@@ -1,0 +1,1 @@
+"""The MuJoCo tabletop: scene construction, the environment and its policies."""

@@ -1,0 +1,155 @@
+"""Tabletop pushing environment on MuJoCo (SPEC §1, state layout of SPEC §3)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from swm.errors import PipelineError
+from swm.sim.scene import scene_xml
+
+SNAPSHOT_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION  # full physics, controls and warm start
+
+
+class LayoutError(PipelineError):
+    """Box placement by rejection sampling ran out of tries."""
+
+
+def state_dim(n: int) -> int:
+    return 4 + 9 * n
+
+
+def yaw_from_quat(quat: np.ndarray) -> np.ndarray:
+    """Yaw of quaternions (w, x, y, z) along the last axis."""
+    w, x, y, z = np.moveaxis(quat, -1, 0)
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
+    """Rotate vectors by unit quaternions (w, x, y, z), broadcasting over leading axes."""
+    w, u = quat[..., :1], quat[..., 1:]
+    t = 2.0 * np.cross(u, vec)
+    return vec + w * t + np.cross(u, t)
+
+
+@dataclass
+class Snapshot:
+    physics: np.ndarray
+    steps: int
+
+
+class Tabletop:
+    """N boxes on a walled table and a position-controlled pusher sphere.
+
+    Object poses and velocities are read from the free joints' ``qpos``/``qvel``, which
+    are current after ``mj_step`` (body frames such as ``xpos`` lag one step behind).
+    """
+
+    def __init__(self, n: int, env: dict, layout: dict):
+        self.n, self.cfg, self.layout = n, env, layout
+        self.model = mujoco.MjModel.from_xml_string(scene_xml(n, env))
+        self.data = mujoco.MjData(self.model)
+        joints = [self.model.joint(f"box{i}") for i in range(n)]
+        self._qadr = np.array([j.qposadr[0] for j in joints])
+        self._vadr = np.array([j.dofadr[0] for j in joints])
+        self._pusher_q = np.array([self.model.joint(f"pusher_{a}").qposadr[0] for a in "xy"])
+        self.goal = np.asarray(env["goal"], dtype=float)
+        self.limit = env["pusher"]["range"]
+        self.steps = 0
+
+    # --- reset and step -------------------------------------------------------------
+    def reset(self, rng: np.random.Generator) -> None:
+        """Pusher at its start, boxes placed one by one by rejection sampling."""
+        mujoco.mj_resetData(self.model, self.data)
+        start = np.asarray(self.cfg["pusher"]["start"], dtype=float)
+        self.data.qpos[self._pusher_q] = start
+        self.data.ctrl[:] = start
+        for i, (x, y, yaw) in enumerate(self.sample_layout(rng, start)):
+            adr = self._qadr[i]
+            self.data.qpos[adr : adr + 7] = [x, y, self.cfg["box"]["z"], math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]
+        mujoco.mj_forward(self.model, self.data)
+        self.steps = 0
+
+    def sample_layout(self, rng: np.random.Generator, pusher_start: np.ndarray) -> list[tuple[float, float, float]]:
+        bound, separation = self.layout["bound"], self.layout["separation"]
+        clearance, tries = self.layout["clearance"], self.layout["max_tries"]
+        placed: list[tuple[float, float, float]] = []
+        for i in range(self.n):
+            for _ in range(tries):
+                x, y = rng.uniform(-bound, bound, size=2)
+                yaw = rng.uniform(-math.pi, math.pi)
+                near_start = math.hypot(x - pusher_start[0], y - pusher_start[1]) < clearance
+                near_goal = math.hypot(x - self.goal[0], y - self.goal[1]) < clearance
+                crowded = any(math.hypot(x - px, y - py) <= separation for px, py, _ in placed)
+                if not (near_start or near_goal or crowded):
+                    placed.append((float(x), float(y), float(yaw)))
+                    break
+            else:
+                raise LayoutError(
+                    f"could not place box {i} of {self.n} in {tries} tries "
+                    f"(bound {bound}, separation {separation}, clearance {clearance}): "
+                    f"loosen env.layouts for n={self.n}"
+                )
+        return placed
+
+    def step(self, action) -> bool:
+        """Apply one action (clipped to [-1, 1]^2) for ``substeps`` physics steps; return success."""
+        scale, limit, q = self.cfg["action_scale"], self.limit, self.data.qpos
+        for k in range(2):
+            a = min(max(float(action[k]), -1.0), 1.0)
+            self.data.ctrl[k] = min(max(q[self._pusher_q[k]] + scale * a, -limit), limit)
+        mujoco.mj_step(self.model, self.data, nstep=self.cfg["substeps"])
+        self.steps += 1
+        return self.success()
+
+    # --- observations -----------------------------------------------------------------
+    def pusher_xy(self) -> np.ndarray:
+        return self.data.qpos[self._pusher_q].copy()
+
+    def box_xy(self, i: int) -> np.ndarray:
+        adr = self._qadr[i]
+        return self.data.qpos[adr : adr + 2].copy()
+
+    def success(self) -> bool:
+        adr = self._qadr[0]
+        q = self.data.qpos
+        return math.hypot(q[adr] - self.goal[0], q[adr + 1] - self.goal[1]) < self.cfg["success_radius"]
+
+    def raw(self) -> tuple[np.ndarray, np.ndarray]:
+        """Copies of (qpos, qvel): cheap to record every step, turned into states later."""
+        return self.data.qpos.copy(), self.data.qvel.copy()
+
+    def states(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+        """State vectors [..., 4+9N] from recorded qpos/qvel [..., nq] / [..., nv]."""
+        pos = qpos[..., self._qadr[:, None] + np.arange(7)]  # [..., N, 7]
+        vel = qvel[..., self._vadr[:, None] + np.arange(6)]  # [..., N, 6]: lin world, ang local
+        quat = pos[..., 3:7]
+        pose = np.concatenate([pos[..., :2], yaw_from_quat(quat)[..., None]], axis=-1)
+        body_vel = np.concatenate([rotate(quat, vel[..., 3:6]), vel[..., :3]], axis=-1)  # rot, lin
+        lead = qpos.shape[:-1]
+        return np.concatenate(
+            [
+                qpos[..., self._pusher_q],
+                pose.reshape(*lead, 3 * self.n),
+                body_vel.reshape(*lead, 6 * self.n),
+                np.broadcast_to(self.goal, (*lead, 2)),
+            ],
+            axis=-1,
+        )
+
+    def state(self) -> np.ndarray:
+        return self.states(self.data.qpos, self.data.qvel)
+
+    # --- snapshot / restore ----------------------------------------------------------
+    def snapshot(self) -> Snapshot:
+        buf = np.empty(mujoco.mj_stateSize(self.model, SNAPSHOT_SPEC))
+        mujoco.mj_getState(self.model, self.data, buf, SNAPSHOT_SPEC)
+        return Snapshot(buf, self.steps)
+
+    def restore(self, snap: Snapshot) -> None:
+        mujoco.mj_setState(self.model, self.data, snap.physics, SNAPSHOT_SPEC)
+        mujoco.mj_forward(self.model, self.data)
+        self.steps = snap.steps

@@ -1,0 +1,113 @@
+# Shared helpers: config validation, wildcard constraints, config slices and code inputs.
+import ast
+import functools
+import json
+import os
+from pathlib import Path
+
+from snakemake.utils import validate
+
+
+validate(config, "../schemas/config.schema.yaml")
+
+
+def _check_layouts():
+    known = {entry["n"] for entry in config["env"]["layout"]["by_count"]}
+    wanted = set(config["objects"]) | {config["data"]["planning"]["n"]}
+    missing = sorted(wanted - known)
+    if missing:
+        raise ValueError(f"config key env.layout.by_count has no entry for n = {missing}")
+
+
+_check_layouts()
+
+
+wildcard_constraints:
+    n=r"\d+",
+    seed=r"\d+",
+
+
+ROOT = Path(workflow.basedir)
+
+
+# --- code as input ---------------------------------------------------------------------
+# Snakemake cannot see what a `python -m swm VERB` imports, so each rule lists the swm
+# source files reachable from its verb's module through the static import graph.
+def _module_path(name):
+    base = ROOT.joinpath(*name.split("."))
+    for candidate in (base / "__init__.py", base.with_suffix(".py")):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+@functools.lru_cache(maxsize=None)
+def _imported(name):
+    path = _module_path(name)
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = package.rsplit(".", node.level - 1)[0] if node.level else ""
+            target = ".".join(p for p in (base, node.module) if p)
+            found.add(target)
+            found.update(f"{target}.{alias.name}" for alias in node.names)
+    return frozenset(m for m in found if m.split(".")[0] == "swm" and _module_path(m))
+
+
+def code(*modules):
+    """Source files of ``modules``, everything they import from swm, and their packages."""
+    seen, todo = set(), list(modules)
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        parts = name.split(".")
+        todo.extend(".".join(parts[:i]) for i in range(1, len(parts)))
+        todo.extend(_imported(name))
+    paths = {_module_path(name) for name in seen}
+    return sorted(os.path.relpath(p) for p in paths)
+
+
+def verb_code(verb_module):
+    return code("swm.__main__", "swm.cli", verb_module)
+
+
+# --- config slices ---------------------------------------------------------------------
+def as_json(obj):
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"))
+
+
+def env_slice(n):
+    env = {k: v for k, v in config["env"].items() if k != "layout"}
+    layout = {k: v for k, v in config["env"]["layout"].items() if k != "by_count"}
+    by_count = next(e for e in config["env"]["layout"]["by_count"] if e["n"] == n)
+    env["layout"] = {**layout, "bound": by_count["bound"], "separation": by_count["separation"]}
+    return env
+
+
+def generation_slice(n, streams):
+    return as_json(
+        {
+            "env": env_slice(n),
+            "policies": config["policies"],
+            "labels": config["labels"],
+            "fingerprint_decimals": config["split"]["fingerprint_decimals"],
+            "streams": streams,
+        }
+    )
+
+
+def split_slice():
+    return as_json({"fractions": config["split"]["fractions"]})
+
+
+def log_path(stage, name):
+    return f"logs/{stage}/{name}.log"
+
+
+def bench_path(stage, name):
+    return f"logs/benchmark/{stage}/{name}.tsv"

@@ -1,0 +1,182 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  The study's configuration (config.yaml). Every object is closed
+  (additionalProperties false), so a misspelt key fails validation by name.
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  count: {type: integer, minimum: 1}
+  seed: {type: integer, minimum: 0}
+  friction:
+    type: array
+    items: {type: number, minimum: 0}
+    minItems: 3
+    maxItems: 3
+  xy:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 2
+  stream:
+    type: object
+    additionalProperties: false
+    required: [episodes, max_steps, seed]
+    properties:
+      episodes: {$ref: "#/$defs/count"}
+      max_steps: {$ref: "#/$defs/count"}
+      seed: {$ref: "#/$defs/seed"}
+
+type: object
+additionalProperties: false
+required: [objects, seeds, env, policies, labels, data, split]
+properties:
+  objects:
+    type: array
+    items: {type: integer, minimum: 1, maximum: 12}
+    minItems: 1
+    uniqueItems: true
+  seeds:
+    type: array
+    items: {$ref: "#/$defs/seed"}
+    minItems: 1
+    uniqueItems: true
+
+  env:
+    type: object
+    additionalProperties: false
+    required: [timestep, integrator, gravity, substeps, geom, joint, actuator_kp, table, box,
+               pusher, action_scale, goal, goal_z, success_radius, layout]
+    properties:
+      timestep: {$ref: "#/$defs/positive"}
+      integrator: {enum: [Euler, RK4, implicit, implicitfast]}
+      gravity: {type: number}
+      substeps: {$ref: "#/$defs/count"}
+      geom:
+        type: object
+        additionalProperties: false
+        required: [condim, friction, solref]
+        properties:
+          condim: {enum: [1, 3, 4, 6]}
+          friction: {$ref: "#/$defs/friction"}
+          solref: {$ref: "#/$defs/xy"}
+      joint:
+        type: object
+        additionalProperties: false
+        required: [damping, armature]
+        properties:
+          damping: {type: number, minimum: 0}
+          armature: {type: number, minimum: 0}
+      actuator_kp: {$ref: "#/$defs/positive"}
+      table:
+        type: object
+        additionalProperties: false
+        required: [half_size, z, wall_half_thickness, wall_half_height]
+        properties:
+          half_size:
+            type: array
+            items: {$ref: "#/$defs/positive"}
+            minItems: 3
+            maxItems: 3
+          z: {type: number}
+          wall_half_thickness: {$ref: "#/$defs/positive"}
+          wall_half_height: {$ref: "#/$defs/positive"}
+      box:
+        type: object
+        additionalProperties: false
+        required: [half_size, mass, friction, z]
+        properties:
+          half_size: {$ref: "#/$defs/positive"}
+          mass: {$ref: "#/$defs/positive"}
+          friction: {$ref: "#/$defs/friction"}
+          z: {type: number}
+      pusher:
+        type: object
+        additionalProperties: false
+        required: [radius, mass, friction, z, range, start]
+        properties:
+          radius: {$ref: "#/$defs/positive"}
+          mass: {$ref: "#/$defs/positive"}
+          friction: {$ref: "#/$defs/friction"}
+          z: {type: number}
+          range: {$ref: "#/$defs/positive"}
+          start: {$ref: "#/$defs/xy"}
+      action_scale: {$ref: "#/$defs/positive"}
+      goal: {$ref: "#/$defs/xy"}
+      goal_z: {type: number}
+      success_radius: {$ref: "#/$defs/positive"}
+      layout:
+        type: object
+        additionalProperties: false
+        required: [max_tries, clearance, by_count]
+        properties:
+          max_tries: {$ref: "#/$defs/count"}
+          clearance: {type: number, minimum: 0}
+          by_count:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [n, bound, separation]
+              properties:
+                n: {$ref: "#/$defs/count"}
+                bound: {$ref: "#/$defs/positive"}
+                separation: {type: number, minimum: 0}
+
+  policies:
+    type: object
+    additionalProperties: false
+    required: [scripted]
+    properties:
+      scripted:
+        type: object
+        additionalProperties: false
+        required: [behind, switch, lead, gain]
+        properties:
+          behind: {$ref: "#/$defs/positive"}
+          switch: {$ref: "#/$defs/positive"}
+          lead: {type: number}
+          gain: {$ref: "#/$defs/positive"}
+
+  labels:
+    type: object
+    additionalProperties: false
+    required: [eps_xy, eps_yaw, hard_min_xy]
+    properties:
+      eps_xy: {$ref: "#/$defs/positive"}
+      eps_yaw: {$ref: "#/$defs/positive"}
+      hard_min_xy: {type: number, minimum: 0}
+
+  data:
+    type: object
+    additionalProperties: false
+    required: [prediction, heldout, planning]
+    properties:
+      prediction:
+        type: object
+        additionalProperties: false
+        required: [episodes, max_steps]
+        properties:
+          episodes: {type: integer, minimum: 3}
+          max_steps: {$ref: "#/$defs/count"}
+      heldout: {$ref: "#/$defs/stream"}
+      planning:
+        type: object
+        additionalProperties: false
+        required: [n, scripted, random, split_seed]
+        properties:
+          n: {$ref: "#/$defs/count"}
+          scripted: {$ref: "#/$defs/stream"}
+          random: {$ref: "#/$defs/stream"}
+          split_seed: {$ref: "#/$defs/seed"}
+
+  split:
+    type: object
+    additionalProperties: false
+    required: [fractions, fingerprint_decimals]
+    properties:
+      fractions:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        minItems: 3
+        maxItems: 3
+      fingerprint_decimals: {type: integer, minimum: 0, maximum: 12}
