@@ -3,23 +3,20 @@ import ast
 import functools
 import json
 import os
+import sys
 from pathlib import Path
 
 from snakemake.utils import validate
+
+sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
+import swm.config as swm_config
 
 
 validate(config, "../schemas/config.schema.yaml")
 
 
-def _check_layouts():
-    known = {entry["n"] for entry in config["env"]["layout"]["by_count"]}
-    wanted = set(config["objects"]) | {config["data"]["planning"]["n"]}
-    missing = sorted(wanted - known)
-    if missing:
-        raise ValueError(f"config key env.layout.by_count has no entry for n = {missing}")
-
-
-_check_layouts()
+for _n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
+    swm_config.env_for(config, _n)  # fails naming env.layout.by_count if n has no layout
 
 
 wildcard_constraints:
@@ -81,24 +78,8 @@ def as_json(obj):
     return json.dumps(obj, sort_keys=True, separators=(",", ":"))
 
 
-def env_slice(n):
-    env = {k: v for k, v in config["env"].items() if k != "layout"}
-    layout = {k: v for k, v in config["env"]["layout"].items() if k != "by_count"}
-    by_count = next(e for e in config["env"]["layout"]["by_count"] if e["n"] == n)
-    env["layout"] = {**layout, "bound": by_count["bound"], "separation": by_count["separation"]}
-    return env
-
-
 def generation_slice(n, streams):
-    return as_json(
-        {
-            "env": env_slice(n),
-            "policies": config["policies"],
-            "labels": config["labels"],
-            "fingerprint_decimals": config["split"]["fingerprint_decimals"],
-            "streams": streams,
-        }
-    )
+    return as_json(swm_config.generation(config, n, streams))
 
 
 def split_slice():

@@ -1,0 +1,27 @@
+"""No-op baseline: every object stays where it is."""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+from swm.models.base import WorldModel, split_state
+
+
+class NoopModel(WorldModel):
+    """Predicts no change for any object count; has no parameters."""
+
+    kind = "noop"
+    trainable = False
+    transferable = True
+
+    def __init__(self, n: int) -> None:
+        super().__init__(n, {})
+
+    def predict(self, state: Tensor, action: Tensor) -> tuple[Tensor, Tensor]:
+        _, poses, _, _ = split_state(state, self.count(state))
+        return poses.clone(), torch.zeros(poses.shape[:2], dtype=torch.bool, device=poses.device)
+
+
+def build(n: int) -> NoopModel:
+    return NoopModel(n)

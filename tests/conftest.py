@@ -1,0 +1,64 @@
+"""Shared fixtures: the study config, small real data sets, and a scratch project copy."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from swm import config as swm_config
+
+ROOT = Path(__file__).resolve().parent.parent
+PROJECT_FILES = ("Snakefile", "config.yaml", "workflow", "swm")
+SMOKE = ["--profile", "workflow/profiles/smoke"]
+
+
+@pytest.fixture(scope="session")
+def study() -> dict:
+    return swm_config.load_study()
+
+
+def copy_project(dest: Path) -> Path:
+    for name in PROJECT_FILES:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+        else:
+            shutil.copy2(src, dest / name)
+    return dest
+
+
+def run_env() -> dict:
+    """Environment in which `python` is this interpreter (the rules call `python -m swm`)."""
+    env = dict(os.environ)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    return env
+
+
+def snakemake(project: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
+    done = subprocess.run(cmd, cwd=project, env=run_env(), capture_output=True, text=True)
+    if check and done.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")
+    return done
+
+
+def swm_cli(project: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    done = subprocess.run(
+        [sys.executable, "-m", "swm", *args], cwd=project, env=run_env(), capture_output=True, text=True
+    )
+    if check and done.returncode != 0:
+        raise AssertionError(f"swm {' '.join(args)} failed:\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+@pytest.fixture(scope="session")
+def smoke_project(tmp_path_factory) -> Path:
+    """A copy of the project in which the whole smoke DAG has been built once."""
+    project = copy_project(tmp_path_factory.mktemp("smoke"))
+    snakemake(project, *SMOKE)
+    return project
