@@ -12,6 +12,6 @@ include: "workflow/rules/data.smk"
 
 
 rule all:
+    default_target: True
     input:
         rules.all_data.input,
-    default_target: True

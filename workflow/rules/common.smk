@@ -11,12 +11,13 @@ from snakemake.utils import validate
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 
-
 validate(config, "../schemas/config.schema.yaml")
 
 
 for _n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
-    swm_config.env_for(config, _n)  # fails naming env.layout.by_count if n has no layout
+    swm_config.env_for(
+        config, _n
+    )  # fails naming env.layout.by_count if n has no layout
 
 
 wildcard_constraints:
@@ -25,6 +26,9 @@ wildcard_constraints:
 
 
 ROOT = Path(workflow.basedir)
+CONDA_ENV = (
+    "../envs/swm.yaml"  # for --sdm conda; install.sh sets up the same without conda
+)
 
 
 # --- code as input ---------------------------------------------------------------------
@@ -80,6 +84,27 @@ def as_json(obj):
 
 def generation_slice(n, streams):
     return as_json(swm_config.generation(config, n, streams))
+
+
+def prediction_streams(wildcards):
+    stream = {
+        "policy": "scripted",
+        "seed": int(wildcards.seed),
+        **config["data"]["prediction"],
+    }
+    return generation_slice(int(wildcards.n), [stream])
+
+
+def heldout_streams(wildcards):
+    return generation_slice(
+        int(wildcards.n), [{"policy": "scripted", **config["data"]["heldout"]}]
+    )
+
+
+def planning_streams(wildcards):
+    planning = config["data"]["planning"]
+    streams = [{"policy": name, **planning[name]} for name in ("scripted", "random")]
+    return generation_slice(planning["n"], streams)
 
 
 def split_slice():

@@ -2,36 +2,23 @@
 # one planning data set.
 
 
-def prediction_streams(wildcards):
-    stream = {"policy": "scripted", "seed": int(wildcards.seed), **config["data"]["prediction"]}
-    return generation_slice(int(wildcards.n), [stream])
-
-
-def heldout_streams(wildcards):
-    return generation_slice(int(wildcards.n), [{"policy": "scripted", **config["data"]["heldout"]}])
-
-
-def planning_streams(wildcards):
-    planning = config["data"]["planning"]
-    streams = [{"policy": name, **planning[name]} for name in ("scripted", "random")]
-    return generation_slice(planning["n"], streams)
-
-
 rule generate_prediction:
     input:
         code=verb_code("swm.data.generate"),
     output:
         "data/N{n}/seed{seed}/episodes.parquet",
-    params:
-        cfg=prediction_streams,
     log:
         log_path("generate", "N{n}_seed{seed}"),
     benchmark:
         bench_path("generate", "N{n}_seed{seed}")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=30,
+    params:
+        cfg=prediction_streams,
     shell:
         "python -m swm generate --n {wildcards.n} --config {params.cfg:q} --out {output} > {log} 2>&1"
 
@@ -41,16 +28,18 @@ rule generate_heldout:
         code=verb_code("swm.data.generate"),
     output:
         "data/heldout/N{n}/episodes.parquet",
-    params:
-        cfg=heldout_streams,
     log:
         log_path("generate", "heldout_N{n}"),
     benchmark:
         bench_path("generate", "heldout_N{n}")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=30,
+    params:
+        cfg=heldout_streams,
     shell:
         "python -m swm generate --n {wildcards.n} --config {params.cfg:q} --out {output} > {log} 2>&1"
 
@@ -60,17 +49,19 @@ rule generate_planning:
         code=verb_code("swm.data.generate"),
     output:
         "data/planning/episodes.parquet",
-    params:
-        n=config["data"]["planning"]["n"],
-        cfg=planning_streams,
     log:
         log_path("generate", "planning"),
     benchmark:
         bench_path("generate", "planning")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=30,
+    params:
+        n=config["data"]["planning"]["n"],
+        cfg=planning_streams,
     shell:
         "python -m swm generate --n {params.n} --config {params.cfg:q} --out {output} > {log} 2>&1"
 
@@ -84,16 +75,18 @@ rule split_prediction:
         val="data/N{n}/seed{seed}/val.parquet",
         test="data/N{n}/seed{seed}/test.parquet",
         meta="data/N{n}/seed{seed}/split.json",
-    params:
-        cfg=split_slice(),
     log:
         log_path("split", "N{n}_seed{seed}"),
     benchmark:
         bench_path("split", "N{n}_seed{seed}")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        cfg=split_slice(),
     shell:
         "python -m swm split {input.episodes} --seed {wildcards.seed} --config {params.cfg:q}"
         " --train {output.train} --val {output.val} --test {output.test} --meta {output.meta} > {log} 2>&1"
@@ -108,17 +101,19 @@ rule split_planning:
         val="data/planning/val.parquet",
         test="data/planning/test.parquet",
         meta="data/planning/split.json",
-    params:
-        seed=config["data"]["planning"]["split_seed"],
-        cfg=split_slice(),
     log:
         log_path("split", "planning"),
     benchmark:
         bench_path("split", "planning")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        seed=config["data"]["planning"]["split_seed"],
+        cfg=split_slice(),
     shell:
         "python -m swm split {input.episodes} --seed {params.seed} --config {params.cfg:q}"
         " --train {output.train} --val {output.val} --test {output.test} --meta {output.meta} > {log} 2>&1"
@@ -126,6 +121,10 @@ rule split_planning:
 
 rule all_data:
     input:
-        expand("data/N{n}/seed{seed}/split.json", n=config["objects"], seed=config["seeds"]),
+        expand(
+            "data/N{n}/seed{seed}/split.json",
+            n=config["objects"],
+            seed=config["seeds"],
+        ),
         expand("data/heldout/N{n}/episodes.parquet", n=config["objects"]),
         "data/planning/split.json",
