@@ -9,9 +9,13 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/data.smk"
+include: "workflow/rules/train.smk"
+include: "workflow/rules/evaluate.smk"
+include: "workflow/rules/render.smk"
 
 
 rule all:
     default_target: True
     input:
         rules.all_data.input,
+        rules.all_prediction.input,

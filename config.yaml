@@ -58,3 +58,28 @@ data:                       # §3
 split:                      # §4
   fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
   fingerprint_decimals: 4      # initial box poses rounded to 1e-4 before hashing
+
+models:                     # §5 architectures, §6 epochs; `match` sizes a model to another's parameters
+  noop: {kind: noop}
+  dense: {kind: dense, hidden: 256, residual: false, epochs: 25}
+  dense_matched: {kind: dense, match: sparse, residual: false, epochs: 25}
+  dense_residual: {kind: dense, hidden: 256, residual: true, epochs: 25}   # the rung the paper names as missing
+  oc_abs: {kind: oc, match: sparse, residual: false, epochs: 15}
+  oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
+  sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
+
+training:                   # §6: Adam, shuffled in-memory batches, best-validation checkpoint
+  lr: 1.0e-3
+  batch_size: 128
+  threads: 1
+
+ablation:                   # §7 sparsity sweep: the `model` retrained with each lambda_s
+  model: sparse
+  objects: [3]
+  lambda_s: [0.0, 0.05, 0.2, 0.5, 1.0]
+
+evaluation:                 # §7
+  split: test               # one-step metrics on this split's hard subset
+  latency: {warmup: 50, calls: 500, threads: 1}
+  deadband: {models: [dense], tau_min: 1.0e-3, tau_max: 1.0e-2, points: 10}
+  qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}

@@ -17,6 +17,14 @@ VERBS = {
     "generate": ("swm.data.generate", "simulate episodes and write transitions"),
     "split": ("swm.data.split", "episode-level train/val/test split with the leakage guard"),
     "guard": ("swm.data.guard", "check written split files for shared episodes or fingerprints"),
+    "train": ("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
+    "evaluate": ("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
+    "efficiency": ("swm.eval.efficiency", "parameters, forward FLOPs and batch-1 CPU latency of a checkpoint"),
+    "deadband": ("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
+    "qualitative": ("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
+    "table": ("swm.render.tables", "render a LaTeX table from metric files"),
+    "figure": ("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
+    "numbers": ("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
 }
 
 

@@ -33,3 +33,27 @@ def generation(config: dict, n: int, streams: list[dict]) -> dict:
         "fingerprint_decimals": config["split"]["fingerprint_decimals"],
         "streams": streams,
     }
+
+
+TRAINING_ONLY = ("epochs", "lambda_s", "temperature")  # change the training, not the architecture
+
+
+def architecture(spec: dict) -> dict:
+    """The keys of a model entry that fix its parameter count (what `match` sizes against)."""
+    return {k: v for k, v in spec.items() if k not in TRAINING_ONLY}
+
+
+def ablation_names(config: dict) -> dict[str, float]:
+    """Model names of the sparsity sweep, e.g. ``sparse_ls0.05``, with their lambda_s."""
+    base = config["ablation"]["model"]
+    return {f"{base}_ls{lam:g}": lam for lam in config["ablation"]["lambda_s"]}
+
+
+def model_spec(config: dict, name: str) -> dict:
+    """A model's config entry; sweep variants are the base entry with their lambda_s."""
+    if name in config["models"]:
+        return config["models"][name]
+    sweep = ablation_names(config)
+    if name in sweep:
+        return {**config["models"][config["ablation"]["model"]], "lambda_s": sweep[name]}
+    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep)")

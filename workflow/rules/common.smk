@@ -45,6 +45,8 @@ def _module_path(name):
 @functools.lru_cache(maxsize=None)
 def _imported(name):
     path = _module_path(name)
+    if path is None:
+        raise ValueError(f"code(): no module {name} under {ROOT}")
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found = set()
     for node in ast.walk(ast.parse(path.read_text(), str(path))):
@@ -74,7 +76,9 @@ def code(*modules):
 
 
 def verb_code(verb_module):
-    return code("swm.__main__", "swm.cli", verb_module)
+    # swm.cli only routes to the verb's module; registering a new verb there must not
+    # rerun the whole DAG, so the dispatcher is left out of the inputs.
+    return code(verb_module)
 
 
 # --- config slices ---------------------------------------------------------------------
@@ -117,3 +121,60 @@ def log_path(stage, name):
 
 def bench_path(stage, name):
     return f"logs/benchmark/{stage}/{name}.tsv"
+
+
+# --- models ----------------------------------------------------------------------------
+from swm.models import FAMILIES
+
+MODEL_NAMES = sorted(set(config["models"]) | set(swm_config.ablation_names(config)))
+
+
+wildcard_constraints:
+    model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
+
+
+def spec(name):
+    return swm_config.model_spec(config, name)
+
+
+def match_spec(name):
+    target = spec(name).get("match")
+    return swm_config.architecture(spec(target)) if target else None
+
+
+def family_modules(name):
+    """The family module of a model, and of the model it is sized against."""
+    kinds = [spec(name)["kind"]] + ([match_spec(name)["kind"]] if match_spec(name) else [])
+    return [f"swm.models.{FAMILIES[kind]}" for kind in kinds]
+
+
+def model_code(verb_module):
+    return lambda wildcards: code(verb_module, *family_modules(wildcards.model))
+
+
+def train_slice(wildcards):
+    return as_json(
+        {
+            "model": spec(wildcards.model),
+            "match": match_spec(wildcards.model),
+            "training": config["training"],
+            "labels": config["labels"],
+        }
+    )
+
+
+def checkpoint_path(model, n, seed):
+    return f"results/models/{model}/N{n}/seed{seed}/model.pt"
+
+
+def metric_path(kind, model, n, seed):
+    return f"results/metrics/{kind}/{model}/N{n}/seed{seed}.json"
+
+
+def metrics(kind, models, objects=None, seeds=None):
+    return expand(
+        metric_path(kind, "{model}", "{n}", "{seed}"),
+        model=models,
+        n=objects or config["objects"],
+        seed=seeds or config["seeds"],
+    )

@@ -16,6 +16,19 @@ $defs:
     items: {type: number}
     minItems: 2
     maxItems: 2
+  model:
+    type: object
+    additionalProperties: false
+    required: [kind]
+    properties:
+      kind: {enum: [noop, dense, oc, sparse]}
+      hidden: {type: integer, minimum: 1}
+      match: {type: string}
+      residual: {type: boolean}
+      mode: {enum: [global, invariant, contact]}
+      temperature: {$ref: "#/$defs/positive"}
+      lambda_s: {type: number, minimum: 0}
+      epochs: {$ref: "#/$defs/count"}
   stream:
     type: object
     additionalProperties: false
@@ -27,7 +40,7 @@ $defs:
 
 type: object
 additionalProperties: false
-required: [objects, seeds, env, policies, labels, data, split]
+required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, evaluation]
 properties:
   objects:
     type: array
@@ -180,3 +193,64 @@ properties:
         minItems: 3
         maxItems: 3
       fingerprint_decimals: {type: integer, minimum: 0, maximum: 12}
+
+  models:
+    type: object
+    required: [noop, dense, dense_matched, dense_residual, oc_abs, oc_res, sparse]
+    propertyNames: {pattern: "^[a-z][a-z_]*$"}
+    additionalProperties: {$ref: "#/$defs/model"}
+
+  training:
+    type: object
+    additionalProperties: false
+    required: [lr, batch_size]
+    properties:
+      lr: {$ref: "#/$defs/positive"}
+      batch_size: {$ref: "#/$defs/count"}
+      threads: {type: integer, minimum: 1, default: 1}
+
+  ablation:
+    type: object
+    additionalProperties: false
+    required: [model, objects, lambda_s]
+    properties:
+      model: {type: string}
+      objects:
+        type: array
+        items: {$ref: "#/$defs/count"}
+      lambda_s:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 1
+
+  evaluation:
+    type: object
+    additionalProperties: false
+    required: [split, latency, deadband, qualitative]
+    properties:
+      split: {enum: [train, val, test]}
+      latency:
+        type: object
+        additionalProperties: false
+        properties:
+          warmup: {type: integer, minimum: 0, default: 50}
+          calls: {type: integer, minimum: 1, default: 500}
+          threads: {type: integer, minimum: 1, default: 1}
+      deadband:
+        type: object
+        additionalProperties: false
+        required: [models, tau_min, tau_max, points]
+        properties:
+          models: {type: array, items: {type: string}}
+          tau_min: {$ref: "#/$defs/positive"}
+          tau_max: {$ref: "#/$defs/positive"}
+          points: {type: integer, minimum: 2}
+      qualitative:
+        type: object
+        additionalProperties: false
+        required: [n, seed, scenes, models]
+        properties:
+          n: {$ref: "#/$defs/count"}
+          seed: {$ref: "#/$defs/seed"}
+          scenes: {$ref: "#/$defs/count"}
+          models: {type: array, items: {type: string}, minItems: 1}

@@ -1,0 +1,1 @@
+"""Evaluations of trained checkpoints; each writes a small, self-describing metric JSON."""

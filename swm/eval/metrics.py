@@ -1,0 +1,35 @@
+"""One-step metrics (SPEC §7): pose error with wrapped yaw, L2 summaries, detection scores."""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+from swm.models.base import wrap_angle
+
+
+def pose_error(pred: Tensor, truth: Tensor) -> Tensor:
+    """‖p̂ − p*‖ over (x, y, yaw) per object slot, yaw difference wrapped: [B, N]."""
+    diff = pred - truth
+    diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1)
+    return torch.linalg.vector_norm(diff, dim=-1)
+
+
+def l2_summary(error: Tensor, changed: Tensor) -> dict[str, float | None]:
+    """Mean error over all slots, over changed slots and over unchanged slots."""
+
+    def mean(mask: Tensor) -> float | None:
+        return float(error[mask].double().mean()) if mask.any() else None
+
+    return {"overall": float(error.double().mean()), "changed": mean(changed), "unchanged": mean(~changed)}
+
+
+def detection(predicted: Tensor, changed: Tensor) -> dict[str, float | int]:
+    """Precision, recall and F1 of a predicted change mask, pooled over slots."""
+    tp = int((predicted & changed).sum())
+    fp = int((predicted & ~changed).sum())
+    fn = int((~predicted & changed).sum())
+    precision = tp / (tp + fp) if tp + fp else 0.0
+    recall = tp / (tp + fn) if tp + fn else 0.0
+    f1 = 2 * precision * recall / (precision + recall) if precision + recall else 0.0
+    return {"precision": precision, "recall": recall, "f1": f1, "tp": tp, "fp": fp, "fn": fn}

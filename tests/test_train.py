@@ -1,0 +1,72 @@
+import hashlib
+import json
+
+import pytest
+import torch
+
+from conftest import swm_cli
+from swm.config import generation, model_spec
+from swm.data.generate import generate
+from swm.data.split import assign_episodes, split_table
+from swm.data import transitions
+from swm.io import column, write_parquet
+from swm.models import checkpoint
+
+
+@pytest.fixture(scope="module")
+def splits(study, tmp_path_factory):
+    stream = {"policy": "scripted", "episodes": 30, "max_steps": 100, "seed": 11}
+    table = generate(3, generation(study, 3, [stream]))
+    parts = split_table(table, assign_episodes(column(table, "episode"), [0.8, 0.1, 0.1], 11, 3))
+    root = tmp_path_factory.mktemp("splits")
+    for name, part in parts.items():
+        write_parquet(root / f"{name}.parquet", part, transitions.KIND, {"verb": "test"})
+    return root
+
+
+def train(study, root, name, out_dir, seed=0):
+    spec = model_spec(study, name)
+    match = model_spec(study, spec["match"]) if "match" in spec else None
+    cfg = {"model": spec, "match": match, "training": study["training"], "labels": study["labels"]}
+    out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
+    swm_cli(root, "train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
+            "--train", "train.parquet", "--val", "val.parquet", "--out", str(out), "--curve", str(curve))
+    return out, json.loads(curve.read_text())
+
+
+def test_training_twice_gives_identical_checkpoint_bytes(study, splits):
+    digests = []
+    for _ in range(2):
+        out, _ = train(study, splits, "sparse", splits)
+        digests.append(hashlib.sha256(out.read_bytes()).hexdigest())
+    assert digests[0] == digests[1]
+    other, _ = train(study, splits, "sparse", splits, seed=1)
+    assert hashlib.sha256(other.read_bytes()).hexdigest() != digests[0]
+
+
+def test_checkpoint_keeps_the_best_validation_epoch(study, splits):
+    out, curve = train(study, splits, "dense", splits)
+    losses = [e["val_loss"] for e in curve["epochs"]]
+    assert len(losses) == study["models"]["dense"]["epochs"]
+    assert curve["best_epoch"] == 1 + losses.index(min(losses))
+    model, facts = checkpoint.load(out)
+    assert facts["best_epoch"] == curve["best_epoch"] and facts["name"] == "dense"
+    assert facts["model_config"]["hidden"] == 256
+    val = transitions.load(splits / "val.parquet", hard_only=True)
+    with torch.no_grad():
+        loss = model.loss(*(torch.from_numpy(a) for a in (val.state, val.action, val.next_poses, val.delta, val.changed)))
+    assert loss.item() == pytest.approx(min(losses), rel=1e-5)
+
+
+def test_noop_checkpoint_has_no_training(study, splits):
+    out, curve = train(study, splits, "noop", splits)
+    assert curve["epochs"] == [] and checkpoint.load(out)[0].trainable is False
+
+
+def test_corrupt_checkpoint_fails_naming_the_file(tmp_path):
+    bad = tmp_path / "model.pt"
+    bad.write_bytes(b"not a checkpoint")
+    from swm.io import ArtifactError
+
+    with pytest.raises(ArtifactError, match=f"{bad}: not a readable checkpoint"):
+        checkpoint.load(bad)

@@ -1,0 +1,104 @@
+# Tables, figures and text macros, formatted from metric files only.
+
+LADDER = ["dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop"]
+ABLATION = list(swm_config.ablation_names(config))
+
+TABLE_INPUTS = {
+    "headline": metrics("onestep", ["sparse", "dense"])
+    + metrics("efficiency", ["sparse", "dense"]),
+    "ladder": metrics("onestep", LADDER),
+    "efficiency": metrics("efficiency", ["sparse", "dense"]),
+    "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
+    "matched": metrics("onestep", ["sparse", "dense_matched"]),
+    "oraclegate": metrics("onestep", ["sparse", "noop"]),
+}
+
+FIGURE_INPUTS = {
+    "qualitative": [
+        "results/metrics/qualitative/N{n}/seed{seed}.json".format(**QUALITATIVE)
+    ],
+    "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
+    + metrics("onestep", ["sparse"]),
+}
+
+FIGURE_CONFIG = as_json(
+    {
+        "box_half_size": config["env"]["box"]["half_size"],
+        "table_half": config["env"]["table"]["half_size"][0],
+    }
+)
+
+
+rule table:
+    conda:
+        CONDA_ENV
+    input:
+        metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
+        code=verb_code("swm.render.tables"),
+    output:
+        "tables/{table}.tex",
+    wildcard_constraints:
+        table="|".join(TABLE_INPUTS),
+    log:
+        log_path("render", "table_{table}"),
+    benchmark:
+        bench_path("render", "table_{table}")
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "python -m swm table {wildcards.table} --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+
+
+rule figure:
+    conda:
+        CONDA_ENV
+    input:
+        metrics=lambda wildcards: FIGURE_INPUTS[wildcards.figure],
+        code=verb_code("swm.render.figures"),
+    output:
+        pdf="figures/{figure}.pdf",
+        png="figures/{figure}.png",
+    wildcard_constraints:
+        figure="|".join(FIGURE_INPUTS),
+    params:
+        cfg=FIGURE_CONFIG,
+    log:
+        log_path("render", "figure_{figure}"),
+    benchmark:
+        bench_path("render", "figure_{figure}")
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"
+        " {input.metrics} > {log} 2>&1"
+
+
+rule numbers:
+    conda:
+        CONDA_ENV
+    input:
+        metrics=sorted({path for paths in TABLE_INPUTS.values() for path in paths}),
+        code=verb_code("swm.render.numbers"),
+    output:
+        "tables/numbers.tex",
+    log:
+        log_path("render", "numbers"),
+    benchmark:
+        bench_path("render", "numbers")
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "python -m swm numbers --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+
+
+rule all_prediction:
+    input:
+        expand("tables/{table}.tex", table=TABLE_INPUTS),
+        expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
+        "tables/numbers.tex",

@@ -1,0 +1,27 @@
+# One training job per (model, N, seed).
+
+
+rule train:
+    conda:
+        CONDA_ENV
+    input:
+        train="data/N{n}/seed{seed}/train.parquet",
+        val="data/N{n}/seed{seed}/val.parquet",
+        code=model_code("swm.train"),
+    output:
+        model=checkpoint_path("{model}", "{n}", "{seed}"),
+        curve="results/models/{model}/N{n}/seed{seed}/curve.json",
+    params:
+        cfg=train_slice,
+    log:
+        log_path("train", "{model}_N{n}_seed{seed}"),
+    benchmark:
+        bench_path("train", "{model}_N{n}_seed{seed}")
+    threads: config["training"]["threads"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    shell:
+        "python -m swm train --n {wildcards.n} --seed {wildcards.seed} --name {wildcards.model}"
+        " --config {params.cfg:q} --train {input.train} --val {input.val}"
+        " --out {output.model} --curve {output.curve} > {log} 2>&1"
