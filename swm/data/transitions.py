@@ -55,6 +55,7 @@ class Arrays:
 
     n: int
     episode: np.ndarray
+    step: np.ndarray
     state: np.ndarray  # [T, D]
     action: np.ndarray  # [T, 2]
     next_poses: np.ndarray  # [T, N, 3]
@@ -68,6 +69,7 @@ class Arrays:
         return cls(
             n=n,
             episode=column(table, "episode"),
+            step=column(table, "step"),
             state=state.astype(np.float32),
             action=column(table, "action").astype(np.float32),
             next_poses=next_state[:, 2 : 2 + 3 * n].reshape(-1, n, 3).astype(np.float32),

@@ -1,7 +1,9 @@
-"""Parameters, forward FLOPs at batch 1 (PyTorch's flop counter) and batch-1, single-thread
-CPU latency of ``predict`` (feature construction included) (SPEC §7).
+"""Capacity and cost of a checkpoint (SPEC §7): parameters and forward FLOPs at batch 1
+(PyTorch's flop counter), and, as a separate verb, batch-1 single-thread CPU latency of
+``predict`` (feature construction included).
 
-Latency is a measurement of this machine: unlike every other metric it differs run to run.
+Latency is a measurement of this machine that differs run to run, so it has a file of
+its own: everything that reads only parameters and FLOPs stays byte-reproducible.
 """
 
 from __future__ import annotations
@@ -38,13 +40,16 @@ def add_arguments(parser) -> None:
 
 def main(args, cfg: dict) -> None:
     ev = load(args.checkpoint, args.data)
+    state, action = ev.data["state"][:1], ev.data["action"][:1]
+    metrics = {"params": sum(p.numel() for p in ev.model.parameters()), "flops": count_flops(ev.model, state, action)}
+    write("efficiency", args, cfg, ev, metrics)
+    print(f"{metrics['params']} parameters, {metrics['flops']} FLOPs at batch 1")
+
+
+def main_latency(args, cfg: dict) -> None:
+    ev = load(args.checkpoint, args.data)
     torch.set_num_threads(cfg["threads"])
     state, action = ev.data["state"][:1], ev.data["action"][:1]
-    metrics = {
-        "params": sum(p.numel() for p in ev.model.parameters()),
-        "flops": count_flops(ev.model, state, action),
-        "latency_ms": latency_ms(ev.model, state, action, cfg["warmup"], cfg["calls"]),
-        **cfg,
-    }
-    write("efficiency", args, cfg, ev, metrics)
-    print(f"{metrics['params']} parameters, {metrics['flops']} FLOPs, {metrics['latency_ms']['median']:.4f} ms median")
+    metrics = {"latency_ms": latency_ms(ev.model, state, action, cfg["warmup"], cfg["calls"]), **cfg}
+    write("latency", args, cfg, ev, metrics)
+    print(f"latency {metrics['latency_ms']['median']:.4f} ms median over {cfg['calls']} calls")

@@ -46,6 +46,7 @@ def main(args, cfg: dict) -> None:
     scenes = [
         {
             "episode": int(arrays.episode[r]),
+            "step": int(arrays.step[r]),
             "pusher": arrays.state[r, :2].tolist(),
             "goal": arrays.state[r, -2:].tolist(),
             "action": arrays.action[r].tolist(),

@@ -144,7 +144,9 @@ def match_spec(name):
 
 def family_modules(name):
     """The family module of a model, and of the model it is sized against."""
-    kinds = [spec(name)["kind"]] + ([match_spec(name)["kind"]] if match_spec(name) else [])
+    kinds = [spec(name)["kind"]] + (
+        [match_spec(name)["kind"]] if match_spec(name) else []
+    )
     return [f"swm.models.{FAMILIES[kind]}" for kind in kinds]
 
 

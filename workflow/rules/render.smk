@@ -7,7 +7,8 @@ TABLE_INPUTS = {
     "headline": metrics("onestep", ["sparse", "dense"])
     + metrics("efficiency", ["sparse", "dense"]),
     "ladder": metrics("onestep", LADDER),
-    "efficiency": metrics("efficiency", ["sparse", "dense"]),
+    "efficiency": metrics("efficiency", ["sparse", "dense"])
+    + metrics("latency", ["sparse", "dense"]),
     "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
     "matched": metrics("onestep", ["sparse", "dense_matched"]),
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
@@ -30,19 +31,19 @@ FIGURE_CONFIG = as_json(
 
 
 rule table:
-    conda:
-        CONDA_ENV
     input:
         metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
         code=verb_code("swm.render.tables"),
     output:
         "tables/{table}.tex",
-    wildcard_constraints:
-        table="|".join(TABLE_INPUTS),
     log:
         log_path("render", "table_{table}"),
     benchmark:
         bench_path("render", "table_{table}")
+    wildcard_constraints:
+        table="|".join(TABLE_INPUTS),
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
@@ -52,36 +53,41 @@ rule table:
 
 
 rule figure:
-    conda:
-        CONDA_ENV
     input:
         metrics=lambda wildcards: FIGURE_INPUTS[wildcards.figure],
         code=verb_code("swm.render.figures"),
     output:
         pdf="figures/{figure}.pdf",
         png="figures/{figure}.png",
-    wildcard_constraints:
-        figure="|".join(FIGURE_INPUTS),
-    params:
-        cfg=FIGURE_CONFIG,
     log:
         log_path("render", "figure_{figure}"),
     benchmark:
         bench_path("render", "figure_{figure}")
+    wildcard_constraints:
+        figure="|".join(FIGURE_INPUTS),
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        cfg=FIGURE_CONFIG,
     shell:
         "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
 
 
 rule numbers:
-    conda:
-        CONDA_ENV
     input:
-        metrics=sorted({path for paths in TABLE_INPUTS.values() for path in paths}),
+        metrics=sorted(
+            {
+                p
+                for paths in TABLE_INPUTS.values()
+                for p in paths
+                if "/latency/" not in p
+            }
+        ),
         code=verb_code("swm.render.numbers"),
     output:
         "tables/numbers.tex",
@@ -89,12 +95,16 @@ rule numbers:
         log_path("render", "numbers"),
     benchmark:
         bench_path("render", "numbers")
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        cfg=as_json({"objects": config["objects"]}),
     shell:
-        "python -m swm numbers --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+        "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
 rule all_prediction:

@@ -2,8 +2,6 @@
 
 
 rule train:
-    conda:
-        CONDA_ENV
     input:
         train="data/N{n}/seed{seed}/train.parquet",
         val="data/N{n}/seed{seed}/val.parquet",
@@ -11,16 +9,18 @@ rule train:
     output:
         model=checkpoint_path("{model}", "{n}", "{seed}"),
         curve="results/models/{model}/N{n}/seed{seed}/curve.json",
-    params:
-        cfg=train_slice,
     log:
         log_path("train", "{model}_N{n}_seed{seed}"),
     benchmark:
         bench_path("train", "{model}_N{n}_seed{seed}")
+    conda:
+        CONDA_ENV
     threads: config["training"]["threads"]
     resources:
         mem_mb=2000,
         runtime=30,
+    params:
+        cfg=train_slice,
     shell:
         "python -m swm train --n {wildcards.n} --seed {wildcards.seed} --name {wildcards.model}"
         " --config {params.cfg:q} --train {input.train} --val {input.val}"

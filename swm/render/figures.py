@@ -1,0 +1,255 @@
+"""Verb `figure`: a figure (PDF, and a PNG beside it) from metric JSON files.
+
+`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`
+- qualitative: scenes (rows) x ground truth / sparse / dense; config needs
+  `box_half_size` and `table_half` (metres), optional `arrow_floor` (default 1e-3 m, the
+  change threshold eps_p) and `yaw_floor` (1e-2 rad).
+- deadband: (a) dense precision/recall/F1 against the deadband tau, one colour per N;
+  (b) dense precision-recall curve over tau with sparse's operating point.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.patches import Polygon, Rectangle
+
+from swm.errors import ArtifactError, PipelineError
+from swm.provenance import provenance
+from swm.render import style
+from swm.render.latex import mean_std
+from swm.render.load import Metrics, Record, load
+
+# ---------------------------------------------------------------- qualitative
+
+PANELS = (("truth", "ground truth"), ("sparse", "sparse"), ("dense", "dense"))
+
+
+def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
+    return square @ np.array([[c, s], [-s, c]]) + np.array([x, y])
+
+
+def wrap(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+def scene_panel(ax, scene: dict, nxt: list, highlight: list[bool], colour: str, cfg: dict) -> None:
+    half, table = cfg["box_half_size"], cfg["table_half"]
+    ax.add_patch(
+        Rectangle(
+            (-table, -table),
+            2 * table,
+            2 * table,
+            facecolor=style.SCENE["table"],
+            edgecolor=style.SCENE["table_edge"],
+            linewidth=0.8,
+            zorder=0,
+        )
+    )
+    ax.plot(*scene["goal"], marker="*", markersize=8, color=style.SCENE["goal"], zorder=2, linestyle="none")
+    ax.plot(*scene["pusher"], marker="o", markersize=5, color=style.SCENE["pusher"], zorder=4, linestyle="none")
+    arrows = []
+    for cur, new, lit in zip(scene["current"], nxt, highlight):
+        ax.add_patch(
+            Polygon(
+                corners(*cur, half),
+                closed=True,
+                facecolor=style.SCENE["box"],
+                edgecolor=colour if lit else style.SCENE["box_edge"],
+                linewidth=1.6 if lit else 0.6,
+                zorder=1,
+            )
+        )
+        dx, dy = new[0] - cur[0], new[1] - cur[1]
+        if math.hypot(dx, dy) > cfg["arrow_floor"] or abs(wrap(new[2] - cur[2])) > cfg["yaw_floor"]:
+            ax.add_patch(
+                Polygon(
+                    corners(*new, half),
+                    closed=True,
+                    fill=False,
+                    edgecolor=colour,
+                    linewidth=0.6,
+                    linestyle=(0, (2, 1.5)),
+                    zorder=2,
+                )
+            )
+        if math.hypot(dx, dy) > cfg["arrow_floor"]:
+            arrows.append((cur[0], cur[1], dx, dy))
+    if arrows:
+        x, y, u, v = np.array(arrows).T
+        # True length in data units. A dot of fixed size at every arrow's tip keeps displacements
+        # far shorter than a box visible without lengthening them.
+        ax.quiver(
+            x,
+            y,
+            u,
+            v,
+            angles="xy",
+            scale_units="xy",
+            scale=1,
+            color=colour,
+            width=0.007,
+            headwidth=3,
+            headlength=3.5,
+            headaxislength=3,
+            zorder=3,
+        )
+        ax.plot(x + u, y + v, marker="o", markersize=2.2, color=colour, linestyle="none", zorder=3)
+    ax.set_xlim(-table * 1.04, table * 1.04)
+    ax.set_ylim(-table * 1.04, table * 1.04)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+
+
+def qualitative_cfg(cfg: dict) -> dict:
+    missing = [k for k in ("box_half_size", "table_half") if k not in cfg]
+    if missing:
+        raise PipelineError(f"figure qualitative: --config lacks {', '.join(missing)} (metres)")
+    return {"arrow_floor": 1e-3, "yaw_floor": 1e-2, **cfg}
+
+
+def qualitative(m: Metrics, cfg: dict):
+    cfg = qualitative_cfg(cfg)
+    scenes = [
+        (r, scene)
+        for n in m.required_ns("qualitative")
+        for r in m.take("qualitative", None, n)
+        for scene in r.data["scenes"]
+    ]
+    if not scenes:
+        raise PipelineError(f"{m.context}: no qualitative scenes among the inputs")
+    fig = style.figure(style.COLUMN_WIDTH * 1.3, 1.45 * len(scenes) + 0.45)
+    axes = fig.subplots(len(scenes), len(PANELS), squeeze=False)
+    for i, (record, scene) in enumerate(scenes):
+        for j, (model, title) in enumerate(PANELS):
+            nxt, highlight = panel_data(record, scene, model)
+            scene_panel(axes[i, j], scene, nxt, highlight, style.MODEL_COLOURS[model], cfg)
+            if i == 0:
+                axes[i, j].set_title(title)
+        axes[i, 0].set_ylabel(
+            f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, " f"step {scene['step']}",
+            fontsize=6,
+        )
+    fig.text(
+        0.5,
+        0.01,
+        "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
+        "thick outline: truly changed (ground truth), gate on (sparse)",
+        ha="center",
+        va="bottom",
+        fontsize=6,
+    )
+    fig.subplots_adjust(left=0.08, right=0.99, top=0.94, bottom=0.1, wspace=0.04, hspace=0.06)
+    return fig
+
+
+def panel_data(record: Record, scene: dict, model: str) -> tuple[list, list[bool]]:
+    """Next poses and highlighted objects of one panel: truth with its changed mask, sparse with its gate."""
+    count = len(scene["current"])
+    if model == "truth":
+        nxt, lit = scene.get("truth"), scene.get("changed")
+    else:
+        nxt = scene.get("predictions", {}).get(model)
+        lit = scene.get("gates", {}).get(model, [False] * count)
+    if nxt is None or lit is None:
+        raise ArtifactError(f"{record.path}: scene (episode {scene.get('episode')}) lacks {model} poses or mask")
+    if len(nxt) != count or len(lit) != count:
+        raise ArtifactError(
+            f"{record.path}: scene (episode {scene.get('episode')}) has {model} for "
+            f"{len(nxt)} objects, current for {count}"
+        )
+    return nxt, [bool(x) for x in lit]
+
+
+# ---------------------------------------------------------------- deadband
+
+CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
+
+
+def sweep(m: Metrics, n: int) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Taus (shared by every seed) and a [seeds, taus] array per curve of dense at N."""
+    records = m.take("deadband", "dense", n)
+    taus = records[0].data["taus"]
+    for r in records:
+        if r.data["taus"] != taus:
+            raise ArtifactError(f"{r.path}: taus differ from {records[0].path}")
+        for key, _, _ in CURVES:
+            if len(r.data[key]) != len(taus):
+                raise ArtifactError(f"{r.path}: {key} has {len(r.data[key])} values for {len(taus)} taus")
+    return np.asarray(taus, float), {key: np.array([r.data[key] for r in records], float) for key, _, _ in CURVES}
+
+
+def band(values: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    mean = values.mean(axis=0)
+    return mean, (values.std(axis=0, ddof=1) if len(values) > 1 else None)
+
+
+def deadband(m: Metrics, cfg: dict):
+    ns = m.required_ns("deadband", "dense")
+    fig = style.figure(style.TEXT_WIDTH * 0.75, 2.3)
+    ax_a, ax_b = fig.subplots(1, 2)
+    for i, n in enumerate(ns):
+        colour = style.n_colour(i)
+        taus, curves = sweep(m, n)
+        for key, _, dash in CURVES:
+            mean, std = band(curves[key])
+            ax_a.plot(taus * 1e3, mean, color=colour, linestyle=dash)
+            if std is not None:
+                ax_a.fill_between(taus * 1e3, mean - std, mean + std, color=colour, alpha=0.15, linewidth=0)
+        precision, recall = band(curves["precision"])[0], band(curves["recall"])[0]
+        ax_b.plot(recall, precision, color=colour, marker="o", markersize=2.5, label=f"dense, N={n}")
+        p, sp = mean_std(m.values("onestep", "sparse", n, "detection.precision"))
+        r, sr = mean_std(m.values("onestep", "sparse", n, "detection.recall"))
+        ax_b.errorbar(
+            r,
+            p,
+            xerr=sr,
+            yerr=sp,
+            color=colour,
+            marker="*",
+            markersize=9,
+            markeredgecolor="black",
+            markeredgewidth=0.5,
+            linestyle="none",
+            label=f"sparse, N={n}",
+        )
+    ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm)")
+    ax_a.set_ylabel("dense, pooled over slots")
+    ax_a.set_title("(a) dense deadband sweep", loc="left")
+    ax_a.set_ylim(-0.02, 1.02)
+    handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
+    handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]
+    ax_a.legend(handles=handles, loc="best", ncol=2)
+    ax_b.set_xlabel("recall")
+    ax_b.set_ylabel("precision")
+    ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
+    ax_b.set_xlim(-0.02, 1.02)
+    ax_b.set_ylim(-0.02, 1.02)
+    ax_b.legend(loc="lower left", ncol=1 if len(ns) < 3 else 2)
+    fig.tight_layout()
+    return fig
+
+
+FIGURES = {"qualitative": qualitative, "deadband": deadband}
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("name", choices=sorted(FIGURES), help="which figure")
+    parser.add_argument("metrics", nargs="+", help="metric JSON files")
+    parser.add_argument("--out", required=True, help="PDF to write; the PNG goes beside it")
+    parser.add_argument("--config", required=True, help="JSON config slice (qualitative: box_half_size, table_half)")
+
+
+def main(args, cfg: dict) -> None:
+    paths = sorted(args.metrics)
+    prov = provenance("figure", {"name": args.name, "out": args.out}, cfg, inputs=paths)
+    fig = FIGURES[args.name](load(paths, context=f"figure {args.name}"), cfg)
+    png = style.save(fig, args.out, args.name, prov)
+    print(f"figure {args.name}: {len(paths)} metric files -> {args.out}, {png}")

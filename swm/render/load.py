@@ -1,0 +1,166 @@
+"""Read metric JSON files once and index them by (kind, model, N, seed).
+
+Tables, figures and macros look records up here; `take` also remembers which records it
+handed out, so a caption can say how many seeds and which split the rendered numbers use.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from swm.errors import ArtifactError, PipelineError
+from swm.io import read_json
+
+# Fields each kind must carry besides "kind" (the brief of every evaluation verb).
+REQUIRED = {
+    "onestep": ("model", "n", "seed", "split", "subset", "l2", "detection"),
+    "efficiency": ("model", "n", "seed", "params", "flops"),
+    "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
+    "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
+    "qualitative": ("n", "seed", "split", "scenes"),
+}
+
+
+@dataclass(frozen=True)
+class Record:
+    path: str
+    data: dict
+
+    @property
+    def seed(self) -> int:
+        return self.data["seed"]
+
+    def get(self, dotted: str):
+        """A nested field such as ``l2.overall``; fail naming the file if it is absent."""
+        value = self.data
+        for part in dotted.split("."):
+            if not isinstance(value, dict) or part not in value:
+                raise ArtifactError(f"{self.path}: missing field '{dotted}'")
+            value = value[part]
+        return value
+
+
+@dataclass
+class Metrics:
+    records: dict[tuple, list[Record]]
+    context: str = ""
+    used: list[Record] = field(default_factory=list)
+
+    def ns(self, kind: str, model: str | None = None) -> list[int]:
+        return sorted({k[2] for k in self.records if k[0] == kind and (model is None or k[1] == model)})
+
+    def models(self, kind: str) -> list[str]:
+        return sorted({k[1] for k in self.records if k[0] == kind and k[1] is not None})
+
+    def required_ns(self, kind: str, model: str | None = None) -> list[int]:
+        """The Ns of (kind, model); fail naming what is missing if there are none."""
+        ns = self.ns(kind, model)
+        if not ns:
+            self._missing(kind, model, "at any N")
+        return ns
+
+    def take(self, kind: str, model: str | None, n: int) -> list[Record]:
+        """Every seed's record of (kind, model, N), sorted by seed; fail naming what is missing."""
+        found = self.records.get((kind, model, n))
+        if not found:
+            self._missing(kind, model, f"at N={n}")
+        self.used.extend(found)
+        return found
+
+    def _missing(self, kind: str, model: str | None, where: str):
+        have = ", ".join(f"{m} (N {', '.join(map(str, self.ns(kind, m)))})" for m in self.models(kind))
+        what = f"{kind} metrics" + (f" for model '{model}'" if model else "") + f" {where}"
+        raise PipelineError(f"{self.context}: no {what} among the inputs (have {kind}: {have or 'none'})")
+
+    def values(self, kind: str, model: str | None, n: int, dotted: str) -> list[float]:
+        return [float(r.get(dotted)) for r in self.take(kind, model, n)]
+
+    def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
+        return float(np.mean(self.values(kind, model, n, dotted)))
+
+
+def load(paths: list[str | Path], context: str) -> Metrics:
+    """Read every file; ``context`` (e.g. "table headline") prefixes lookup errors."""
+    records: dict[tuple, list[Record]] = {}
+    seen: dict[tuple, str] = {}
+    for path in paths:
+        data = read_json(path, required=("kind",))
+        kind = data["kind"]
+        if kind not in REQUIRED:
+            raise ArtifactError(f"{path}: unknown metric kind '{kind}'")
+        _check_fields(path, data, REQUIRED[kind])
+        key = (kind, data.get("model"), int(data["n"]))
+        ident = (*key, int(data["seed"]))
+        if ident in seen:
+            raise ArtifactError(f"{path}: same (kind, model, N, seed) as {seen[ident]}")
+        seen[ident] = str(path)
+        records.setdefault(key, []).append(Record(str(path), data))
+    for found in records.values():
+        found.sort(key=lambda r: r.seed)
+    return Metrics(records, context)
+
+
+def _check_fields(path, data: dict, required: tuple[str, ...]) -> None:
+    missing = [k for k in required if k not in data]
+    if missing:
+        raise ArtifactError(f"{path}: missing field(s) {', '.join(missing)} of a '{data['kind']}' file")
+
+
+ABLATION_PREFIX = "sparse_ls"
+
+
+def ablation_groups(m: Metrics) -> dict[tuple[int, float], str]:
+    """(N, lambda_s) -> model name of every sparse_ls* one-step model; lambda_s read from its config."""
+    models = [model for model in m.models("onestep") if model.startswith(ABLATION_PREFIX)]
+    if not models:
+        raise PipelineError(f"{m.context}: no onestep metrics of a {ABLATION_PREFIX}* model among the inputs")
+    groups: dict[tuple[int, float], str] = {}
+    for model in models:
+        for n in m.ns("onestep", model):
+            lams = {float(r.get("model_config.lambda_s")) for r in m.take("onestep", model, n)}
+            if len(lams) != 1:
+                raise PipelineError(f"{m.context}: model {model} at N={n} has several lambda_s {sorted(lams)}")
+            key = (n, lams.pop())
+            if key in groups:
+                raise PipelineError(f"{m.context}: {groups[key]} and {model} both have lambda_s={key[1]} at N={n}")
+            groups[key] = model
+    return dict(sorted(groups.items()))
+
+
+def seeds_phrase(records: list[Record], spread: bool = True) -> str:
+    """'mean $\\pm$ sample std over 3 seeds (0, 1, 2)' or '1 seed (0)', per cell when cells differ."""
+    per_cell: dict[tuple, set] = {}
+    for r in records:
+        per_cell.setdefault((r.data["kind"], r.data.get("model"), r.data["n"]), set()).add(r.seed)
+    listed = ", ".join(str(s) for s in sorted({r.seed for r in records}))
+    sets = {frozenset(s) for s in per_cell.values()}
+    lo, hi = min(map(len, sets)), max(map(len, sets))
+    how = "mean $\\pm$ sample std" if spread else "mean"
+    if len(sets) == 1:
+        return f"1 seed ({listed})" if hi == 1 else f"{how} over {hi} seeds ({listed})"
+    if hi == 1:
+        return f"1 seed per cell (seeds {listed})"
+    count = str(hi) if lo == hi else f"{lo}--{hi}"
+    note = "; a cell of one seed shows its value alone" if lo == 1 else ""
+    return f"{how} over {count} seeds per cell (seeds {listed}{note})"
+
+
+def split_phrase(records: list[Record]) -> str:
+    """'test split, hard subset' from the records that carry a split (efficiency has none)."""
+    splits = sorted({r.data["split"] for r in records if "split" in r.data})
+    subsets = sorted({r.data["subset"] for r in records if "subset" in r.data})
+    parts = []
+    if splits:
+        parts.append(f"{', '.join(splits)} split" + ("s" if len(splits) > 1 else ""))
+    if subsets:
+        parts.append(f"{', '.join(subsets)} subset" + ("s" if len(subsets) > 1 else ""))
+    return tex_escape(", ".join(parts))
+
+
+def tex_escape(text: str) -> str:
+    for char in "&%$#_{}":
+        text = text.replace(char, "\\" + char)
+    return text

@@ -1,0 +1,224 @@
+"""Verb `numbers`: a LaTeX macro for every prediction number the paper's text quotes.
+
+`python -m swm numbers --out tables/numbers.tex --config '{"objects": [3, 5, 8]}' METRIC_FILES...`
+
+Per-N macros end in the count spelled digit by digit (`\\SparseLtwoNThree`, N=12 ->
+`NOneTwo`). Ratios are named `\\<A><B><Metric>Ratio` = B / A, i.e. how many times A beats
+B (`\\SparseDenseLtwoRatioNThree` = dense L2 / sparse L2). A ranged quantity also gets
+`...Min`, `...Max` (bare numbers) and `...Range` (`2.5--4.6\\ensuremath{\\times}`), only
+when every expected N (config `objects`, else every N present) has a value. A macro whose
+inputs are absent is not written; a `% skipped` line names it and what is missing.
+All values are means over seeds (and ratios or differences of those means).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from swm.errors import PipelineError
+from swm.io import write_text
+from swm.provenance import provenance
+from swm.render.latex import fixed, integer, pm, provenance_header
+from swm.render.load import Metrics, ablation_groups, load
+
+DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
+
+
+def n_word(n: int) -> str:
+    return "N" + "".join(DIGITS[int(d)] for d in str(n))
+
+
+# format name -> (bare number, suffix of a single value or a range)
+FORMATS: dict[str, tuple[Callable[[float], str], str]] = {
+    "value": (lambda x: fixed(x, 3), ""),
+    "ms": (lambda x: fixed(x, 2), ""),
+    "count": (integer, ""),
+    "ratio": (lambda x: fixed(x, 1), "\\ensuremath{\\times}"),
+    "percent": (lambda x: fixed(x, 0), "\\%"),
+    "percent2": (lambda x: fixed(x, 2), "\\%"),
+}
+
+
+def formatted(fmt: str, value) -> str:
+    if fmt == "pm":
+        return f"\\ensuremath{{{pm(value)}}}"
+    bare, suffix = FORMATS[fmt]
+    return bare(value) + suffix
+
+
+@dataclass(frozen=True)
+class Quantity:
+    name: str
+    fmt: str
+    value: Callable[[Metrics, int], object]
+    ranged: bool = False
+
+
+def mean(model: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
+    return lambda m, n: m.mean(kind, model, n, field)
+
+
+def seeds(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
+    return lambda m, n: m.values("onestep", model, n, field)
+
+
+def over(num: str, den: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
+    return lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field)
+
+
+def gap_share(upper: str, lower: str) -> Callable[[Metrics, int], float]:
+    """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
+
+    def share(m: Metrics, n: int) -> float:
+        l2 = {k: m.mean("onestep", k, n, "l2.overall") for k in (upper, lower, "dense", "sparse")}
+        return 100 * (l2[upper] - l2[lower]) / (l2["dense"] - l2["sparse"])
+
+    return share
+
+
+def oc_param_mismatch(m: Metrics, n: int) -> float:
+    sparse = m.mean("efficiency", "sparse", n, "params")
+    return max(100 * abs(m.mean("efficiency", oc, n, "params") - sparse) / sparse for oc in ("oc_abs", "oc_res"))
+
+
+L2, CH, UNCH, F1 = "l2.overall", "l2.changed", "l2.unchanged", "detection.f1"
+NAMES = {
+    "sparse": "Sparse",
+    "dense": "Dense",
+    "dense_residual": "DenseResidual",
+    "dense_matched": "DenseMatched",
+    "oc_abs": "OcAbs",
+    "oc_res": "OcRes",
+    "noop": "Noop",
+}
+
+QUANTITIES = [
+    # headline and abstract
+    Quantity("SparseDenseLtwoRatio", "ratio", over("dense", "sparse", L2), ranged=True),
+    Quantity("SparseDenseParamsRatio", "ratio", over("dense", "sparse", "params", "efficiency"), ranged=True),
+    Quantity("SparseFone", "value", mean("sparse", F1), ranged=True),
+    Quantity("SparseFonePm", "pm", seeds("sparse", F1)),
+    Quantity("SparsePrecision", "value", mean("sparse", "detection.precision"), ranged=True),
+    Quantity("SparseRecall", "value", mean("sparse", "detection.recall"), ranged=True),
+    Quantity("DenseFone", "value", mean("dense", F1)),
+    Quantity("DensePrecision", "value", mean("dense", "detection.precision")),
+    Quantity("DenseRecall", "value", mean("dense", "detection.recall")),
+    # sparse vs no-op, overall and on the objects that move
+    *(Quantity(f"{NAMES[k]}Ltwo", "value", mean(k, L2)) for k in NAMES),
+    Quantity("SparseLtwoPm", "pm", seeds("sparse", L2)),
+    Quantity("DenseLtwoPm", "pm", seeds("dense", L2)),
+    Quantity("SparseLtwoChanged", "value", mean("sparse", CH)),
+    Quantity("NoopLtwoChanged", "value", mean("noop", CH)),
+    Quantity("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
+    # the ladder's unchanged-object column: 0.211 -> 0.111 -> 0.086 -> 0.001 at N=3
+    *(
+        Quantity(f"{NAMES[k]}LtwoUnchanged", "value", mean(k, UNCH))
+        for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
+    ),
+    Quantity("SparseOcResLtwoRatio", "ratio", over("oc_res", "sparse", L2), ranged=True),  # the gate step
+    Quantity("FeaturisationShare", "percent", gap_share("dense", "oc_abs"), ranged=True),
+    Quantity("ResidualShare", "percent", gap_share("oc_abs", "oc_res"), ranged=True),
+    Quantity("GateShare", "percent", gap_share("oc_res", "sparse"), ranged=True),
+    Quantity("OcParamMismatch", "percent2", oc_param_mismatch, ranged=True),
+    Quantity("DenseResidualDenseLtwoRatio", "ratio", over("dense", "dense_residual", L2), ranged=True),
+    # parameter-matched dense
+    Quantity("SparseDenseMatchedLtwoRatio", "ratio", over("dense_matched", "sparse", L2), ranged=True),
+    Quantity("DenseMatchedFone", "value", mean("dense_matched", F1)),
+    # efficiency
+    Quantity("SparseDenseFlopsRatio", "ratio", over("dense", "sparse", "flops", "efficiency"), ranged=True),
+    *(
+        Quantity(f"{NAMES[k]}{what}", "count", mean(k, field, "efficiency"))
+        for k in ("sparse", "dense")
+        for what, field in (("Params", "params"), ("Flops", "flops"))
+    ),
+]
+
+
+class Macros:
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+
+    def define(self, name: str, value: str) -> None:
+        self.lines.append(f"\\newcommand{{\\{name}}}{{{value}}}")
+
+    def skip(self, name: str, why: str) -> None:
+        self.lines.append(f"% skipped \\{name}: {why}")
+
+
+def per_n(out: Macros, m: Metrics, ns: list[int]) -> None:
+    for q in QUANTITIES:
+        found = {}
+        for n in ns:
+            try:
+                found[n] = q.value(m, n)
+            except (PipelineError, ZeroDivisionError) as err:
+                out.skip(q.name + n_word(n), str(err) or "division by zero")
+                continue
+            out.define(q.name + n_word(n), formatted(q.fmt, found[n]))
+        if q.ranged:
+            ranges(out, q, found, ns)
+
+
+def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> None:
+    names = [q.name + s for s in ("Min", "Max", "Range")]
+    absent = [n for n in ns if n not in found]
+    if absent or len(ns) < 2:
+        why = f"needs N {', '.join(map(str, absent))}" if absent else "needs at least two object counts"
+        for name in names:
+            out.skip(name, why)
+        return
+    bare, suffix = FORMATS[q.fmt]
+    lo, hi = min(found.values()), max(found.values())
+    for name, text in zip(names, (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}")):
+        out.define(name, text)
+
+
+ABLATION_FIELDS = {"Fone": F1, "Precision": "detection.precision", "Recall": "detection.recall"}
+
+
+def ablation(out: Macros, m: Metrics) -> None:
+    """F1, precision and recall at the smallest and largest lambda_s, per N of the sweep."""
+    try:
+        groups = ablation_groups(m)
+    except PipelineError as err:
+        out.skip("Ablation*", str(err))
+        return
+    for n in sorted({n for n, _ in groups}):
+        lams = sorted(lam for k, lam in groups if k == n)
+        for end, lam in (("LambdaMin", lams[0]), ("LambdaMax", lams[-1])):
+            out.define(f"Ablation{end}{n_word(n)}", f"{lam:g}")
+            for what, field in ABLATION_FIELDS.items():
+                value = m.mean("onestep", groups[(n, lam)], n, field)
+                out.define(f"Ablation{what}{end}{n_word(n)}", formatted("value", value))
+
+
+def render(paths: list[str], cfg: dict, prov: dict) -> str:
+    m = load(paths, context="numbers")
+    present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
+    ns = sorted(int(n) for n in cfg.get("objects", present))
+    out = Macros()
+    seeds_seen = sorted({r.seed for key, recs in m.records.items() if key[0] == "onestep" for r in recs})
+    if seeds_seen:
+        out.define("SeedCount", str(len(seeds_seen)))
+    else:
+        out.skip("SeedCount", "no onestep metrics among the inputs")
+    per_n(out, m, ns)
+    ablation(out, m)
+    return provenance_header(prov) + "\n".join(out.lines) + "\n"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("metrics", nargs="+", help="metric JSON files (onestep, efficiency)")
+    parser.add_argument("--out", required=True, help="LaTeX file of \\newcommand lines to write")
+    parser.add_argument("--config", required=True, help='JSON config slice: {"objects": [3, 5, 8]} (optional key)')
+
+
+def main(args, cfg: dict) -> None:
+    paths = sorted(args.metrics)
+    prov = provenance("numbers", {"out": args.out}, cfg, inputs=paths)
+    text = render(paths, cfg, prov)
+    write_text(args.out, text)
+    defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
+    skipped = sum(line.startswith("% skipped") for line in text.splitlines())
+    print(f"numbers: {defined} macros, {skipped} skipped -> {args.out}")

@@ -1,0 +1,82 @@
+"""The one figure style: Agg backend, DejaVu fonts, colours per model and per N, sizes, saving.
+
+Saving writes the PDF and a PNG beside it with the provenance in their metadata and no
+timestamps, so two renders from the same inputs give the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from swm.io import atomic_path  # noqa: E402
+
+RC = {
+    "font.family": "DejaVu Sans",
+    "mathtext.fontset": "dejavusans",
+    "font.size": 8,
+    "axes.titlesize": 8,
+    "axes.labelsize": 8,
+    "legend.fontsize": 7,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "axes.linewidth": 0.6,
+    "lines.linewidth": 1.2,
+    "lines.markersize": 4,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "savefig.dpi": 200,
+    "pdf.fonttype": 42,
+    "svg.hashsalt": "swm",
+}
+
+COLUMN_WIDTH = 3.5  # inches, one IEEE column
+TEXT_WIDTH = 7.16  # inches, both columns
+
+MODEL_COLOURS = {
+    "truth": "#333333",
+    "sparse": "#1f77b4",
+    "dense": "#d62728",
+    "dense_matched": "#ff7f0e",
+    "dense_residual": "#9467bd",
+    "oc_abs": "#8c564b",
+    "oc_res": "#e377c2",
+    "noop": "#7f7f7f",
+}
+N_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02")
+SCENE = {
+    "table": "#f4f1ea",
+    "table_edge": "#8a8170",
+    "box": "#d9d9d9",
+    "box_edge": "#555555",
+    "goal": "#2ca02c",
+    "pusher": "#444444",
+}
+
+
+def n_colour(index: int) -> str:
+    return N_COLOURS[index % len(N_COLOURS)]
+
+
+def figure(width: float, height: float):
+    plt.rcParams.update(RC)
+    return plt.figure(figsize=(width, height))
+
+
+def save(fig, pdf_path: str | Path, title: str, prov: dict) -> Path:
+    """Write ``pdf_path`` and its PNG sibling, provenance in the metadata, no dates."""
+    pdf_path = Path(pdf_path)
+    png_path = pdf_path.with_suffix(".png")
+    text = json.dumps(prov, sort_keys=True, separators=(",", ":"))
+    with atomic_path(pdf_path) as tmp:
+        fig.savefig(tmp, format="pdf", metadata={"Title": title, "Subject": text, "CreationDate": None})
+    with atomic_path(png_path) as tmp:
+        fig.savefig(tmp, format="png", metadata={"Title": title, "Description": text})
+    plt.close(fig)
+    return png_path

@@ -1,0 +1,253 @@
+"""Verb `table`: one LaTeX table (booktabs, `\\input`-able) from metric JSON files.
+
+`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME one of TABLES.
+Each builder lists its rows from a `Metrics` index; the caption's seed count and split
+come from the records the builder actually used. Cells are mean ± sample std over seeds
+(the mean alone for one seed); ratios are ratios of those means.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from swm.io import write_text
+from swm.provenance import provenance
+from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
+from swm.render.load import Metrics, ablation_groups, load, seeds_phrase, split_phrase
+
+Render = Callable[[Metrics, int], str]
+
+
+@dataclass(frozen=True)
+class Column:
+    head: str
+    render: Render
+    sub: str = ""  # second header line
+
+
+@dataclass(frozen=True)
+class Built:
+    caption: str
+    body: str
+    wide: bool = False  # table* across both columns
+    size: str = "\\footnotesize"
+    tabcolsep: str = "4pt"
+
+
+# ---------------------------------------------------------------- cells and rows
+
+
+def stat(model: str, field: str, bold: bool = False) -> Render:
+    return lambda m, n: cell(m.values("onestep", model, n, field), bold=bold)
+
+
+def count(model: str, field: str) -> Render:
+    return lambda m, n: integer_cell(m.values("efficiency", model, n, field))
+
+
+def ratio_of(num: str, den: str, field: str) -> Render:
+    return lambda m, n: f"${ratio(m.mean('efficiency', num, n, field) / m.mean('efficiency', den, n, field))}$"
+
+
+def blank(m: Metrics, n: int) -> str:
+    return "--"
+
+
+def latency(m: Metrics, n: int) -> str:
+    return " / ".join(fixed(m.mean("latency", model, n, "latency_ms.median"), 2) for model in ("sparse", "dense"))
+
+
+def header(lead: str, columns: list[Column]) -> list[str]:
+    rows = [row([lead, *(c.head for c in columns)])]
+    if any(c.sub for c in columns):
+        rows.append(row(["", *(c.sub for c in columns)]))
+    return rows
+
+
+def per_n_rows(m: Metrics, ns: list[int], columns: list[Column]) -> list[str]:
+    return [row([str(n), *(c.render(m, n) for c in columns)]) for n in ns]
+
+
+def per_n(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
+    """One row per N at which ``primary`` has ``kind`` metrics; every column must exist there."""
+    body = per_n_rows(m, m.required_ns(kind, primary), columns)
+    return tabular("@{}" + "c" * (len(columns) + 1) + "@{}", header("$N$", columns), body)
+
+
+def describe(m: Metrics, spread: bool = True) -> str:
+    where = split_phrase(m.used)
+    return seeds_phrase(m.used, spread) + (f", {where}" if where else "")
+
+
+# ---------------------------------------------------------------- the tables
+
+
+def headline(m: Metrics) -> Built:
+    columns = [
+        Column("sparse", stat("sparse", "detection.f1"), "F1"),
+        Column("sparse", stat("sparse", "l2.overall"), "$L_2$"),
+        Column("dense", stat("dense", "l2.overall"), "$L_2$"),
+        Column("params", ratio_of("dense", "sparse", "params"), "dense/sparse"),
+    ]
+    body = per_n(m, "onestep", "sparse", columns)
+    caption = (
+        "Prediction accuracy and efficiency: overall per-object pose $L_2$, change-detection F1 "
+        f"and the ratio of parameter counts ({describe(m)})."
+    )
+    return Built(caption, body, tabcolsep="3pt")
+
+
+RUNGS = [
+    ("dense", "dense"),
+    ("dense_residual", "dense-residual"),
+    ("oc_abs", "\\textsc{oc-abs}"),
+    ("oc_res", "\\textsc{oc-res}"),
+    ("sparse", "\\textbf{sparse}"),
+    ("noop", "no-op"),
+]
+LADDER_BLOCKS = [  # title, field, rungs shown (no-op has no change detection)
+    ("overall $L_2$", "l2.overall", [model for model, _ in RUNGS]),
+    ("unchanged-object $L_2$", "l2.unchanged", [model for model, _ in RUNGS]),
+    ("F1", "detection.f1", [model for model, _ in RUNGS if model != "noop"]),
+]
+
+
+def ladder(m: Metrics) -> Built:
+    ns = m.required_ns("onestep", "sparse")
+    body = []
+    for title, field, shown in LADDER_BLOCKS:
+        if body:
+            body.append("\\midrule")
+        body.append(row([f"\\multicolumn{{{len(RUNGS) + 1}}}{{@{{}}l}}{{{title}}}"]))
+        columns = [
+            Column(name, stat(model, field, bold=model == "sparse") if model in shown else blank)
+            for model, name in RUNGS
+        ]
+        body += per_n_rows(m, ns, columns)
+    head = header("$N$", [Column(name, blank) for _, name in RUNGS])
+    caption = (
+        "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
+        "predicting residuals; \\textsc{oc-abs}: shared per-object MLP, absolute poses; "
+        "\\textsc{oc-res}: always-applied residual; sparse: gated residual). Blocks: overall "
+        "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
+        f"thresholded at $\\epsilon_p$); {describe(m)}."
+    )
+    return Built(caption, tabular("@{}c" + "c" * len(RUNGS) + "@{}", head, body), wide=True)
+
+
+def efficiency(m: Metrics) -> Built:
+    columns = [
+        Column("sparse", count("sparse", "params"), "params"),
+        Column("dense", count("dense", "params"), "params"),
+        Column("param", ratio_of("dense", "sparse", "params"), "ratio"),
+        Column("sparse", count("sparse", "flops"), "FLOPs"),
+        Column("dense", count("dense", "flops"), "FLOPs"),
+        Column("lat.\\ (ms)", latency, "sparse/dense"),
+    ]
+    body = per_n(m, "efficiency", "sparse", columns)
+    caption = (
+        "Efficiency: parameters, forward FLOPs at batch 1, and median CPU latency per call at batch 1 "
+        f"({distinct(m, 'threads')} thread(s), {distinct(m, 'warmup')} warm-up and {distinct(m, 'calls')} "
+        f"timed calls); {describe(m, spread=False)}."
+    )
+    return Built(caption, body, tabcolsep="3.5pt")
+
+
+def distinct(m: Metrics, field: str) -> str:
+    """The values of a setting over the records used, e.g. '1', or '1/4' if they differ."""
+    return "/".join(str(v) for v in sorted({r.data[field] for r in m.used if r.data["kind"] == "latency"}))
+
+
+ABLATION_COLUMNS = [
+    ("F1", "", "detection.f1"),
+    ("precision", "", "detection.precision"),
+    ("recall", "", "detection.recall"),
+    ("changed-obj", "$L_2$", "l2.changed"),
+    ("overall", "$L_2$", "l2.overall"),
+]
+
+
+def ablation(m: Metrics) -> Built:
+    groups = ablation_groups(m)  # (N, lambda_s) -> model
+    ns = sorted({n for n, _ in groups})
+    several = len(ns) > 1  # an N column only when the sweep spans several counts
+    body = [
+        row(
+            [
+                *([str(n)] if several else []),
+                f"{lam:g}",
+                *(cell(m.values("onestep", model, n, field)) for _, _, field in ABLATION_COLUMNS),
+            ]
+        )
+        for (n, lam), model in groups.items()
+    ]
+    lead = ["$N$"] if several else []
+    head = [
+        row([*lead, "$\\lambda_s$", *(h for h, _, _ in ABLATION_COLUMNS)]),
+        row([*("" for _ in lead), "", *(s for _, s, _ in ABLATION_COLUMNS)]),
+    ]
+    spec = "@{}" + "c" * (len(lead) + 1 + len(ABLATION_COLUMNS)) + "@{}"
+    objects = " and ".join(f"$N{{=}}{n}$" for n in ns)
+    caption = f"Effect of the sparsity weight $\\lambda_s$ on the gate ({objects} objects); {describe(m)}."
+    return Built(caption, tabular(spec, head, body), wide=True)
+
+
+def matched(m: Metrics) -> Built:
+    columns = [
+        Column("sparse", stat("sparse", "l2.overall"), "$L_2$"),
+        Column("dense-matched", stat("dense_matched", "l2.overall"), "$L_2$"),
+        Column("sparse", stat("sparse", "detection.f1"), "F1"),
+        Column("dense-matched", stat("dense_matched", "detection.f1"), "F1"),
+    ]
+    body = per_n(m, "onestep", "sparse", columns)
+    caption = (
+        "Sparse vs.\\ a dense MLP shrunk to the sparse parameter budget: overall per-object "
+        f"pose $L_2$ and change-detection F1 ({describe(m)})."
+    )
+    return Built(caption, body, size="\\scriptsize", tabcolsep="3pt")
+
+
+def oraclegate(m: Metrics) -> Built:
+    columns = [
+        Column("predicted gate", stat("sparse", "l2.changed")),
+        Column("oracle gate", stat("sparse", "oracle_gate.l2_changed")),
+        Column("no-op", stat("noop", "l2.changed")),
+    ]
+    body = per_n(m, "onestep", "sparse", columns)
+    caption = (
+        "Changed-object $L_2$ of sparse with its predicted gate and with the ground-truth "
+        f"mask as gate, and of no-op ({describe(m)})."
+    )
+    return Built(caption, body)
+
+
+TABLES: dict[str, Callable[[Metrics], Built]] = {
+    "headline": headline,
+    "ladder": ladder,
+    "efficiency": efficiency,
+    "ablation": ablation,
+    "matched": matched,
+    "oraclegate": oraclegate,
+}
+
+
+def render(name: str, paths: list[str], prov: dict) -> str:
+    built = TABLES[name](load(paths, context=f"table {name}"))
+    return provenance_header(prov) + table(
+        built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
+    )
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("name", choices=sorted(TABLES), help="which table")
+    parser.add_argument("metrics", nargs="+", help="metric JSON files")
+    parser.add_argument("--out", required=True, help="LaTeX file to write")
+    parser.add_argument("--config", required=True, help="JSON config slice (unused by tables: '{}')")
+
+
+def main(args, cfg: dict) -> None:
+    paths = sorted(args.metrics)
+    prov = provenance("table", {"name": args.name, "out": args.out}, cfg, inputs=paths)
+    write_text(args.out, render(args.name, paths, prov))
+    print(f"table {args.name}: {len(paths)} metric files -> {args.out}")

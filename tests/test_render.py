@@ -1,0 +1,494 @@
+"""Render stage: tables, macros and figures formatted from hand-made metric files.
+
+The fixture writes one-step, efficiency, deadband and qualitative JSON files for N in
+{3, 5} and seeds {0, 1, 2} whose means and sample std are known (seed offsets -d, 0, +d
+give mean = base, std = d), plus a one-seed case.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from swm.errors import ArtifactError, PipelineError
+from swm.render import numbers, tables
+from swm.render.latex import cell, integer, pm
+
+ROOT = Path(__file__).resolve().parent.parent
+SEEDS = (0, 1, 2)
+NS = (3, 5)
+
+# (model, N) -> overall, changed, unchanged L2, F1, precision, recall (means over seeds)
+ONESTEP = {
+    ("noop", 3): (0.128, 0.348, 0.0, 0.0, 0.0, 0.0),
+    ("noop", 5): (0.107, 0.446, 0.0, 0.0, 0.0, 0.0),
+    ("dense", 3): (0.347, 0.512, 0.211, 0.538, 0.368, 1.0),
+    ("dense", 5): (0.319, 0.530, 0.240, 0.388, 0.241, 1.0),
+    ("dense_matched", 3): (0.363, 0.520, 0.230, 0.537, 0.367, 1.0),
+    ("dense_matched", 5): (0.404, 0.560, 0.300, 0.389, 0.242, 1.0),
+    ("dense_residual", 3): (0.250, 0.400, 0.150, 0.540, 0.370, 1.0),
+    ("dense_residual", 5): (0.210, 0.450, 0.120, 0.390, 0.243, 1.0),
+    ("oc_abs", 3): (0.239, 0.420, 0.111, 0.538, 0.368, 1.0),
+    ("oc_abs", 5): (0.194, 0.460, 0.110, 0.388, 0.241, 1.0),
+    ("oc_res", 3): (0.225, 0.410, 0.086, 0.538, 0.368, 1.0),
+    ("oc_res", 5): (0.171, 0.455, 0.080, 0.388, 0.241, 1.0),
+    ("sparse", 3): (0.136, 0.312, 0.001, 0.867, 0.941, 0.804),
+    ("sparse", 5): (0.101, 0.426, 0.002, 0.802, 0.920, 0.711),
+}
+FIELDS = ("l2.overall", "l2.changed", "l2.unchanged", "detection.f1", "detection.precision", "detection.recall")
+# spread d per (model, N, field); every other field has d = 0.004 (0 for noop)
+SPREAD = {("sparse", 3, "detection.f1"): 0.021, ("sparse", 3, "l2.overall"): 0.046}
+ORACLE = {3: 0.314, 5: 0.432}
+# lambda_s -> F1, precision, recall, changed, overall (N = 3)
+ABLATION = {
+    0.0: (0.873, 0.941, 0.814, 0.389, 0.146),
+    0.05: (0.865, 0.940, 0.801, 0.389, 0.146),
+    0.2: (0.849, 0.938, 0.776, 0.388, 0.145),
+    0.5: (0.845, 0.967, 0.750, 0.387, 0.144),
+    1.0: (0.815, 0.965, 0.705, 0.385, 0.143),
+}
+PARAMS = {
+    ("sparse", 3): 6916,
+    ("sparse", 5): 8452,
+    ("dense", 3): 76809,
+    ("dense", 5): 82959,
+    ("oc_abs", 3): 6918,
+    ("oc_abs", 5): 8455,
+    ("oc_res", 3): 6918,
+    ("oc_res", 5): 8455,
+}
+FLOPS = {
+    ("sparse", 3): 39936,
+    ("sparse", 5): 81920,
+    ("dense", 3): 152576,
+    ("dense", 5): 164864,
+    ("oc_abs", 3): 40000,
+    ("oc_abs", 5): 82000,
+    ("oc_res", 3): 40000,
+    ("oc_res", 5): 82000,
+}
+LATENCY = {
+    "sparse": (0.18, 0.19, 0.20),
+    "dense": (0.04, 0.04, 0.04),
+    "oc_abs": (0.1, 0.1, 0.1),
+    "oc_res": (0.1, 0.1, 0.1),
+}
+TAUS = [round(0.001 * k, 3) for k in range(1, 11)]
+
+
+def put(nested: dict, dotted: str, value) -> None:
+    head, _, tail = dotted.partition(".")
+    if tail:
+        put(nested.setdefault(head, {}), tail, value)
+    else:
+        nested[head] = value
+
+
+def write(root: Path, rel: str, obj: dict) -> Path:
+    path = root / rel
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({**obj, "provenance": {"verb": "hand-made"}}, indent=1))
+    return path
+
+
+def onestep(model: str, n: int, seed: int, values: tuple, lambda_s: float = 0.2, spread=None) -> dict:
+    rec = {
+        "kind": "onestep",
+        "model": model,
+        "model_config": {"lambda_s": lambda_s},
+        "n": n,
+        "seed": seed,
+        "split": "test",
+        "subset": "hard",
+        "transitions": 153,
+        "slots": 153 * n,
+        "changed_slots": 180,
+    }
+    for field, base in zip(FIELDS, values):
+        d = (spread or {}).get(field, 0.0 if model == "noop" else 0.004)
+        put(rec, field, base + d * (seed - 1))
+    put(rec, "detection.tp", 1)
+    if model.startswith("sparse"):
+        put(rec, "oracle_gate.l2_overall", 0.1)
+        put(rec, "oracle_gate.l2_changed", ORACLE.get(n, 0.3) + 0.004 * (seed - 1))
+    return rec
+
+
+def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
+    paths = []
+    for (model, n), values in ONESTEP.items():
+        if n not in ns:
+            continue
+        spread = {f: d for (m, k, f), d in SPREAD.items() if (m, k) == (model, n)}
+        for seed in seeds:
+            paths.append(
+                write(root, f"onestep/{model}/N{n}/seed{seed}.json", onestep(model, n, seed, values, spread=spread))
+            )
+    for lam, (f1, p, r, ch, overall) in ABLATION.items():
+        for seed in seeds:
+            rec = onestep(f"sparse_ls{lam:g}", 3, seed, (overall, ch, 0.001, f1, p, r), lambda_s=lam)
+            paths.append(write(root, f"onestep/sparse_ls{lam:g}/N3/seed{seed}.json", rec))
+    for (model, n), params in PARAMS.items():
+        if n not in ns:
+            continue
+        for i, seed in enumerate(seeds):
+            rec = {
+                "kind": "efficiency",
+                "model": model,
+                "n": n,
+                "seed": seed,
+                "params": params,
+                "flops": FLOPS[(model, n)],
+            }
+            paths.append(write(root, f"efficiency/{model}/N{n}/seed{seed}.json", rec))
+            timing = {
+                "kind": "latency",
+                "model": model,
+                "n": n,
+                "seed": seed,
+                "latency_ms": {"median": LATENCY[model][i], "mean": 1.0},
+                "threads": 1,
+                "warmup": 50,
+                "calls": 500,
+            }
+            paths.append(write(root, f"latency/{model}/N{n}/seed{seed}.json", timing))
+    for n in ns:
+        for seed in seeds:
+            rec = {
+                "kind": "deadband",
+                "model": "dense",
+                "n": n,
+                "seed": seed,
+                "split": "test",
+                "taus": TAUS,
+                "precision": [0.37 + 0.04 * k + 0.01 * seed - 0.02 * n for k in range(10)],
+                "recall": [1.0 - 0.09 * k - 0.01 * seed for k in range(10)],
+                "f1": [0.54 + 0.02 * k - 0.02 * n for k in range(10)],
+            }
+            paths.append(write(root, f"deadband/dense/N{n}/seed{seed}.json", rec))
+    paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
+    return paths
+
+
+def qualitative_record() -> dict:
+    current = [[0.05, 0.02, 0.3], [-0.15, 0.1, 1.0], [0.12, -0.12, -0.4]]
+
+    def moved(poses, shifts):
+        return [[x + dx, y + dy, yaw + dyaw] for (x, y, yaw), (dx, dy, dyaw) in zip(poses, shifts)]
+
+    scene = {
+        "episode": 12,
+        "step": 7,
+        "pusher": [0.0, -0.05],
+        "goal": [0.18, 0.18],
+        "action": [0.2, 1.0],
+        "current": current,
+        "truth": moved(current, [(0.01, 0.03, 0.1), (0, 0, 0), (0, 0, 0)]),
+        "changed": [True, False, False],
+        "predictions": {
+            "sparse": moved(current, [(0.008, 0.025, 0.05), (0, 0, 0), (0, 0, 0)]),
+            "dense": moved(current, [(0.02, 0.01, 0.2), (0.003, -0.002, 0.3), (-0.01, 0.0, 0.0)]),
+        },
+        "gates": {"sparse": [True, False, False]},
+    }
+    second = {
+        **scene,
+        "episode": 30,
+        "step": 2,
+        "changed": [False, True, False],
+        "gates": {"sparse": [False, True, True]},
+    }
+    return {"kind": "qualitative", "n": 3, "seed": 0, "split": "test", "scenes": [scene, second]}
+
+
+QUAL_CFG = '{"box_half_size": 0.025, "table_half": 0.34}'
+
+
+@pytest.fixture
+def metrics(tmp_path) -> list[Path]:
+    return make_metrics(tmp_path / "metrics")
+
+
+def render_table(name: str, paths: list[Path]) -> str:
+    return tables.render(name, sorted(map(str, paths)), {"verb": "table"})
+
+
+def body_rows(tex: str) -> list[str]:
+    r"""Data rows of a rendered tabular (between \midrule and \bottomrule, rules and block titles dropped)."""
+    inner = tex.split("\\midrule", 1)[1].split("\\bottomrule")[0]
+    return [line for line in inner.splitlines() if line.endswith("\\\\") and "multicolumn" not in line]
+
+
+def caption(tex: str) -> str:
+    return re.search(r"\\caption\{(.*)\}\n\\label", tex).group(1)
+
+
+def macros(text: str) -> dict[str, str]:
+    return dict(re.findall(r"^\\newcommand\{\\([A-Za-z]+)\}\{(.*)\}$", text, flags=re.M))
+
+
+def cli(cwd: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
+    done = subprocess.run([sys.executable, "-m", "swm", *map(str, args)], cwd=cwd, capture_output=True, text=True)
+    if check and done.returncode != 0:
+        raise AssertionError(f"swm {' '.join(map(str, args))} failed:\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+# ---------------------------------------------------------------- cells
+
+
+def test_cells_mean_sample_std_and_single_seed():
+    assert pm([0.846, 0.867, 0.888]) == "0.867 \\pm 0.021"  # sample std (ddof=1), not population
+    assert cell([0.5]) == "$0.500$"  # one seed: the value alone, no fake ±0
+    assert cell([0.1, 0.3], bold=True) == "$\\mathbf{0.200 \\pm 0.141}$"
+    assert integer(6916) == "6\\,916" and integer(152576) == "152\\,576" and integer(916) == "916"
+
+
+# ---------------------------------------------------------------- tables
+
+
+def test_headline_cells_caption_and_provenance(metrics):
+    tex = render_table("headline", metrics)
+    assert body_rows(tex) == [
+        "3 & $0.867 \\pm 0.021$ & $0.136 \\pm 0.046$ & $0.347 \\pm 0.004$ & $11.1\\times$ \\\\",
+        "5 & $0.802 \\pm 0.004$ & $0.101 \\pm 0.004$ & $0.319 \\pm 0.004$ & $9.8\\times$ \\\\",
+    ]
+    text = caption(tex)
+    assert "sample std over 3 seeds (0, 1, 2)" in text and "test split" in text and "hard subset" in text
+    assert "\\label{tab:headline}" in tex and "\\toprule" in tex and "\\bottomrule" in tex
+
+
+def test_provenance_header_is_the_json(metrics, tmp_path):
+    out = tmp_path / "tables" / "headline.tex"
+    cli(tmp_path, "table", "headline", "--out", out, "--config", "{}", *metrics)
+    lines = out.read_text().splitlines()
+    header = [line[2:] for line in lines if line.startswith("% ")]
+    assert lines[0] == "% {" and lines[len(header)] == "\\begin{table}[t]"
+    prov = json.loads("\n".join(header))
+    assert prov["verb"] == "table" and prov["args"]["name"] == "headline"
+    assert sorted(prov["inputs"]) == sorted(map(str, metrics)) and "swm/render/tables.py" in prov["code"]
+
+
+def test_single_seed_shows_mean_alone(tmp_path):
+    paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
+    tex = render_table("headline", paths)
+    assert body_rows(tex) == ["3 & $0.846$ & $0.090$ & $0.343$ & $11.1\\times$ \\\\"]
+    assert "1 seed (0)" in caption(tex) and "std" not in caption(tex)
+    assert "1 seed (0)" in caption(render_table("efficiency", paths))
+
+
+def test_caption_says_when_cells_have_different_seeds(metrics):
+    kept = [p for p in metrics if "onestep/dense/N5/seed2" not in p.as_posix()]
+    tex = render_table("headline", kept)
+    assert "over 2--3 seeds per cell (seeds 0, 1, 2)" in caption(tex)
+    assert body_rows(tex)[1].split(" & ")[3] == "$0.317 \\pm 0.003$"  # dense N=5 from seeds 0, 1 only
+
+
+def test_every_table_is_a_complete_labelled_float(metrics):
+    for name in tables.TABLES:
+        tex = render_table(name, metrics)
+        env = "table*" if name in ("ladder", "ablation") else "table"
+        body = tex[tex.index("\\begin{") :]
+        assert body.startswith(f"\\begin{{{env}}}") and body.rstrip().endswith(f"\\end{{{env}}}"), name
+        assert f"\\label{{tab:{name}}}" in tex and "\\midrule" in tex, name
+        assert "3 seeds (0, 1, 2)" in caption(tex), name
+
+
+def test_ladder_blocks_and_bold_sparse(metrics):
+    tex = render_table("ladder", metrics)
+    head = tex.split("\\toprule")[1].split("\\midrule")[0]
+    assert "\\textbf{sparse}" in head and head.index("dense-residual") < head.index("oc-abs")
+    rows = body_rows(tex)
+    assert len(rows) == 6  # overall, unchanged, F1 blocks x 2 N
+    unchanged_n3 = rows[2].split(" & ")
+    assert [c.split(" \\pm")[0].strip("$") for c in unchanged_n3[1:6]] == [
+        "0.211",
+        "0.150",
+        "0.111",
+        "0.086",
+        "\\mathbf{0.001",
+    ]
+    assert rows[4].endswith("& -- \\\\")  # no-op has no F1
+
+
+def test_efficiency_cells(metrics):
+    rows = body_rows(render_table("efficiency", metrics))
+    assert rows[0] == "3 & 6\\,916 & 76\\,809 & $11.1\\times$ & 39\\,936 & 152\\,576 & 0.19 / 0.04 \\\\"
+    assert rows[1].startswith("5 & 8\\,452 & 82\\,959 & $9.8\\times$ & 81\\,920 & 164\\,864")
+
+
+def test_ablation_reads_lambda_from_model_config(metrics):
+    for path in metrics:
+        if "sparse_ls0.5" in str(path):
+            rec = json.loads(path.read_text())
+            rec["model_config"]["lambda_s"] = 0.3
+            path.write_text(json.dumps(rec))
+    tex = render_table("ablation", metrics)
+    rows = body_rows(tex)
+    assert [r.split(" & ")[0] for r in rows] == ["0", "0.05", "0.2", "0.3", "1"]
+    assert rows[3] == (
+        "0.3 & $0.845 \\pm 0.004$ & $0.967 \\pm 0.004$ & $0.750 \\pm 0.004$ & "
+        "$0.387 \\pm 0.004$ & $0.144 \\pm 0.004$ \\\\"
+    )
+    assert "$N{=}3$" in caption(tex)
+
+
+def test_matched_and_oraclegate_cells(metrics):
+    assert body_rows(render_table("matched", metrics))[1] == (
+        "5 & $0.101 \\pm 0.004$ & $0.404 \\pm 0.004$ & $0.802 \\pm 0.004$ & $0.389 \\pm 0.004$ \\\\"
+    )
+    assert body_rows(render_table("oraclegate", metrics)) == [
+        "3 & $0.312 \\pm 0.004$ & $0.314 \\pm 0.004$ & $0.348 \\pm 0.000$ \\\\",
+        "5 & $0.426 \\pm 0.004$ & $0.432 \\pm 0.004$ & $0.446 \\pm 0.000$ \\\\",
+    ]
+
+
+def test_missing_model_fails_naming_table_model_and_n(metrics, tmp_path):
+    kept = [p for p in metrics if "onestep/dense/N5" not in p.as_posix()]
+    with pytest.raises(PipelineError, match=r"table headline: no onestep metrics for model 'dense' at N=5"):
+        render_table("headline", kept)
+    done = cli(tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", "{}", *kept, check=False)
+    assert done.returncode == 1 and not (tmp_path / "x.tex").exists()
+    assert done.stderr.startswith("error: table ladder: no onestep metrics for model 'dense' at N=5")
+    assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_missing_field_and_duplicate_name_the_file(metrics, tmp_path):
+    sparse = next(p for p in metrics if "onestep/sparse/N3/seed1" in p.as_posix())
+    rec = json.loads(sparse.read_text())
+    del rec["oracle_gate"]
+    sparse.write_text(json.dumps(rec))
+    with pytest.raises(ArtifactError, match=re.escape(f"{sparse}: missing field 'oracle_gate.l2_changed'")):
+        render_table("oraclegate", metrics)
+    copy = tmp_path / "copy.json"
+    shutil.copy(sparse, copy)
+    with pytest.raises(ArtifactError, match="same \\(kind, model, N, seed\\)"):
+        render_table("headline", [*metrics, copy])
+
+
+# ---------------------------------------------------------------- numbers
+
+
+def test_numbers_macros_have_expected_values(metrics):
+    found = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    times = "\\ensuremath{\\times}"
+    expected = {
+        "SeedCount": "3",
+        "SparseDenseLtwoRatioNThree": "2.6" + times,  # 0.347 / 0.136
+        "SparseDenseLtwoRatioRange": "2.6--3.2" + times,  # 0.319 / 0.101 = 3.16
+        "SparseDenseParamsRatioRange": "9.8--11.1" + times,
+        "SparseDenseParamsRatioMax": "11.1",
+        "SparseFoneRange": "0.802--0.867",
+        "SparsePrecisionRange": "0.920--0.941",
+        "SparseLtwoNFive": "0.101",
+        "NoopLtwoNFive": "0.107",
+        "SparseLtwoChangedNFive": "0.426",
+        "NoopLtwoChangedNFive": "0.446",
+        "SparseLtwoPmNThree": "\\ensuremath{0.136 \\pm 0.046}",
+        "DenseLtwoUnchangedNThree": "0.211",
+        "OcAbsLtwoUnchangedNThree": "0.111",
+        "OcResLtwoUnchangedNThree": "0.086",
+        "SparseLtwoUnchangedNThree": "0.001",
+        "SparseDenseFlopsRatioNThree": "3.8" + times,
+        "SparseDenseFlopsRatioNFive": "2.0" + times,
+        "SparseDenseMatchedLtwoRatioRange": "2.7--4.0" + times,  # 0.363/0.136, 0.404/0.101
+        "SparseOcResLtwoRatioRange": "1.7--1.7" + times,  # 0.225/0.136, 0.171/0.101
+        "FeaturisationShareNThree": "51\\%",
+        "FeaturisationShareRange": "51--57\\%",  # 0.108/0.211, 0.125/0.218
+        "ResidualShareNThree": "7\\%",
+        "ResidualShareNFive": "11\\%",  # 0.014/0.211, 0.023/0.218
+        "OcParamMismatchMax": "0.04",  # 3 / 8452
+        "AblationLambdaMinNThree": "0",
+        "AblationLambdaMaxNThree": "1",
+        "AblationPrecisionLambdaMinNThree": "0.941",
+        "AblationPrecisionLambdaMaxNThree": "0.965",
+        "AblationRecallLambdaMinNThree": "0.814",
+        "AblationRecallLambdaMaxNThree": "0.705",
+        "DenseResidualLtwoNThree": "0.250",
+        "DenseResidualDenseLtwoRatioNThree": "1.4" + times,
+    }
+    assert {k: found.get(k) for k in expected} == expected
+    assert all(re.fullmatch("[A-Za-z]+", name) for name in found)
+
+
+def test_numbers_skip_what_is_absent(tmp_path):
+    paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
+    text = numbers.render(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
+    found = macros(text)
+    assert found["SparseLtwoNThree"] == "0.090" and found["SparseLtwoPmNThree"] == "\\ensuremath{0.090}"
+    assert found["SeedCount"] == "1"
+    for name in ("SparseLtwoNFive", "SparseDenseLtwoRatioRange", "SparseDenseParamsRatioMin"):
+        assert name not in found
+        assert re.search(rf"^% skipped \\{name}: ", text, flags=re.M), name
+    assert "needs N 5" in text and "model 'sparse' at N=5" in text
+
+
+# ---------------------------------------------------------------- determinism and LaTeX
+
+
+def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
+    jobs = [("table", name, "--out", f"tables/{name}.tex") for name in tables.TABLES]
+    jobs.append(("numbers", "--out", "tables/numbers.tex"))
+    for job in jobs:
+        out = tmp_path / job[-1]
+        cli(tmp_path, *job, "--config", "{}", *metrics)
+        first = out.read_bytes()
+        cli(tmp_path, *job, "--config", "{}", *metrics)
+        assert out.read_bytes() == first, job
+
+
+@pytest.mark.parametrize("name,cfg", [("qualitative", QUAL_CFG), ("deadband", "{}")])
+def test_figures_pdf_and_png_with_provenance_byte_identical(metrics, tmp_path, name, cfg):
+    from PIL import Image
+
+    pdf, png = tmp_path / "figures" / f"{name}.pdf", tmp_path / "figures" / f"{name}.png"
+    cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
+    first = pdf.read_bytes(), png.read_bytes()
+    cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
+    assert (pdf.read_bytes(), png.read_bytes()) == first
+    assert first[0].startswith(b"%PDF") and first[1].startswith(b"\x89PNG")
+    assert b"/Subject" in first[0] and b'"verb":"figure"' in first[0] and b"CreationDate" not in first[0]
+    prov = json.loads(Image.open(png).info["Description"])
+    assert prov["args"]["name"] == name and sorted(prov["inputs"]) == sorted(map(str, metrics))
+
+
+def test_figure_errors_name_what_is_missing(metrics, tmp_path):
+    done = cli(tmp_path, "figure", "qualitative", "--out", tmp_path / "q.pdf", "--config", "{}", *metrics, check=False)
+    assert done.returncode == 1 and "box_half_size, table_half" in done.stderr
+    kept = [p for p in metrics if "onestep/sparse/N5" not in p.as_posix()]
+    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *kept, check=False)
+    assert done.returncode == 1 and "model 'sparse' at N=5" in done.stderr and not (tmp_path / "d.pdf").exists()
+
+
+def test_generated_latex_compiles(metrics, tmp_path):
+    pdflatex = shutil.which("pdflatex")
+    if pdflatex is None:
+        pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
+    for name in tables.TABLES:
+        cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", "{}", *metrics)
+    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", '{"objects": [3, 5]}', *metrics)
+    text = (
+        "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
+        "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
+        "mismatch within \\OcParamMismatchMax\\%; parameters \\SparseParamsNThree.\n"
+    )
+    inputs = "\n".join(f"\\input{{{name}.tex}}" for name in tables.TABLES)
+    doc = (
+        "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{amsmath}\n\\input{numbers.tex}\n"
+        f"\\begin{{document}}\n{text}{inputs}\n\\end{{document}}\n"
+    )
+    (tmp_path / "doc.tex").write_text(doc)
+    done = subprocess.run(
+        [pdflatex, "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stdout[-3000:]
+    assert (tmp_path / "doc.pdf").stat().st_size > 0
