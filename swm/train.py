@@ -8,6 +8,7 @@ deterministic algorithms on a fixed number of threads.
 from __future__ import annotations
 
 import copy
+import importlib
 import math
 import sys
 import time
@@ -31,11 +32,8 @@ def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None) -> 
     if spec["kind"] in UNGATED_KINDS:
         options.update(eps_xy=labels["eps_xy"], eps_yaw=labels["eps_yaw"])
     if match_spec is not None:
-        target_options = model_options(match_spec, labels, n, None)
-        if match_spec["kind"] == "sparse":
-            target_options.setdefault("lambda_s", 0.0)  # a loss weight: no bearing on the parameter count
-        target = build_model(match_spec["kind"], n, target_options)
-        options.update(match_params=sum(p.numel() for p in target.parameters()))
+        budget = importlib.import_module("swm.models.budget")  # only matched models depend on it
+        options.update(match_params=budget.parameter_budget(match_spec, n))
         options.pop("hidden", None)
     return options
 

@@ -55,3 +55,13 @@ def test_l2_summary_and_detection_on_hand_made_cases():
     assert d["precision"] == d["recall"] == d["f1"] == 0.5
     none = detection(torch.zeros_like(changed), changed)
     assert none["precision"] == none["f1"] == 0.0 and none["recall"] == 0.0
+
+
+@pytest.mark.parametrize("n", [3, 5, 8])
+def test_budget_is_the_sparse_models_own_parameter_count(study, n):
+    from swm.models.budget import parameter_budget
+
+    assert parameter_budget(model_spec(study, "sparse"), n) == PARAMS["sparse"][n]
+    assert parameter_budget(model_spec(study, "sparse"), n) == sum(
+        p.numel() for p in configured(study, "sparse", n).parameters()
+    )

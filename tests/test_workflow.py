@@ -3,6 +3,8 @@
 import hashlib
 import json
 import re
+import shutil
+import subprocess
 from contextlib import contextmanager
 
 import pyarrow.parquet as pq
@@ -19,6 +21,18 @@ DATA_OUTPUTS = [
     "data/planning/train.parquet",
     "data/planning/split.json",
 ]
+
+
+def planned(project, *targets) -> list[tuple[str, dict]]:
+    """(rule, wildcards) of every job a dry run would execute."""
+    out = snakemake(project, *SMOKE, "-n", *targets).stdout
+    jobs = []
+    for block in re.split(r"^(?:localrule|rule) ", out, flags=re.M)[1:]:
+        rule = block.split(":", 1)[0]
+        found = re.search(r"^\s+wildcards: (.*)$", block, re.M)
+        wildcards = dict(kv.split("=", 1) for kv in found[1].split(", ")) if found else {}
+        jobs.append((rule, wildcards))
+    return jobs
 
 
 def planned_jobs(project, *targets) -> dict[str, int]:
@@ -87,7 +101,75 @@ def test_editing_the_split_module_reruns_splits_only(smoke_project):
     assert not any(rule.startswith("generate") for rule in jobs), jobs
 
 
-def test_regenerating_and_resplitting_gives_identical_bytes(smoke_project):
-    before = digests(smoke_project, DATA_OUTPUTS)
-    snakemake(smoke_project, *SMOKE, "--forcerun", "generate_prediction", "generate_heldout", "generate_planning")
-    assert digests(smoke_project, DATA_OUTPUTS) == before
+def deterministic_outputs(project) -> list[str]:
+    """Every output but latency measurements and the table that shows them."""
+    roots = ("data", "results", "tables", "figures")
+    paths = [str(p.relative_to(project)) for root in roots for p in (project / root).rglob("*") if p.is_file()]
+    return sorted(p for p in paths if "/latency/" not in p and p != "tables/efficiency.tex")
+
+
+def test_rebuilding_everything_gives_identical_bytes(smoke_project):
+    paths = deterministic_outputs(smoke_project)
+    assert len(paths) > 40
+    before = digests(smoke_project, paths)
+    snakemake(smoke_project, *SMOKE, "--forceall")
+    assert digests(smoke_project, paths) == before
+
+
+TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate")
+
+
+def test_smoke_dag_builds_every_table_and_figure(smoke_project):
+    for name in TABLES:
+        text = (smoke_project / f"tables/{name}.tex").read_text()
+        assert text.startswith("% ") and "\\begin{tabular}" in text and "1 seed" in text, name
+    for name in ("qualitative", "deadband"):
+        for suffix in ("pdf", "png"):
+            assert (smoke_project / f"figures/{name}.{suffix}").stat().st_size > 1000
+    assert "\\newcommand" in (smoke_project / "tables/numbers.tex").read_text()
+    metric = json.loads((smoke_project / "results/metrics/onestep/sparse/N3/seed0.json").read_text())
+    assert metric["split"] == "test" and metric["subset"] == "hard" and "oracle_gate" in metric
+
+
+def test_generated_tables_compile_with_pdflatex(smoke_project, tmp_path):
+    if shutil.which("pdflatex") is None:
+        raise AssertionError("pdflatex not found: run ./install.sh")
+    inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in TABLES)
+    (tmp_path / "doc.tex").write_text(
+        "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{amsmath}\n"
+        f"\\input{{{smoke_project}/tables/numbers.tex}}\n"
+        f"\\begin{{document}}\n{inputs}\n\\end{{document}}\n"
+    )
+    done = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
+        cwd=tmp_path, capture_output=True, text=True,
+    )
+    assert done.returncode == 0, done.stdout[-3000:]
+    assert (tmp_path / "doc.pdf").stat().st_size > 0
+
+
+def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
+    with edited(smoke_project / "swm/models/sparse.py"):
+        jobs = planned(smoke_project)
+    trained = {w["model"] for rule, w in jobs if rule == "train"}
+    assert trained == {"sparse", *(f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1"))}
+    assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
+    evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
+    assert evaluated == trained
+    assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
+    assert {w.get("table") for rule, w in jobs if rule == "table"} == {"headline", "ladder", "efficiency",
+                                                                       "ablation", "matched", "oraclegate"}
+
+
+def test_changing_lambda_s_reruns_only_the_jobs_that_use_it(smoke_project):
+    path = smoke_project / "config.yaml"
+    original = path.read_text()
+    assert "lambda_s: 0.2, epochs: 15}" in original
+    path.write_text(original.replace("lambda_s: 0.2, epochs: 15}", "lambda_s: 0.3, epochs: 15}"))
+    try:
+        jobs = planned(smoke_project)
+    finally:
+        path.write_text(original)
+    assert {w["model"] for rule, w in jobs if rule == "train"} == {"sparse"}
+    assert {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w} == {"sparse"}
+    assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)

@@ -64,6 +64,19 @@ def mlp_param_count(inp: int, hidden: list[int], out: int) -> int:
     return sum(a * b + b for a, b in zip(widths[:-1], widths[1:]))
 
 
+GATE_OUT, DELTA_OUT = 1, 3
+
+
+def gated_heads(width: int, hidden: int) -> tuple[nn.Sequential, nn.Sequential]:
+    """The sparse model's gate head (-> 1 logit) and delta head (-> 3), one hidden layer each."""
+    return mlp(width, [hidden], GATE_OUT), mlp(width, [hidden], DELTA_OUT)
+
+
+def gated_param_count(width: int, hidden: int) -> int:
+    """Parameters of ``gated_heads(width, hidden)`` without building them."""
+    return mlp_param_count(width, [hidden], GATE_OUT) + mlp_param_count(width, [hidden], DELTA_OUT)
+
+
 def match_width(count: Callable[[int], int], target: int) -> int:
     """Integer width h >= 1 minimising |count(h) - target| (count increasing; ties -> smaller h)."""
     h = 1

@@ -10,7 +10,7 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor
 
-from swm.models.base import WorldModel, mlp, split_state
+from swm.models.base import WorldModel, gated_heads, split_state
 from swm.models.features import feature_width, object_features
 
 
@@ -54,8 +54,7 @@ class SparseModel(WorldModel):
         self.geometry = geometry if mode == "contact" else {}
         self.transferable = mode != "global"  # global features have width 15 + 3N
         width = feature_width(mode, n)
-        self.gate_head = mlp(width, [hidden], 1)
-        self.delta_head = mlp(width, [hidden], 3)
+        self.gate_head, self.delta_head = gated_heads(width, hidden)
         self.register_buffer("pos_fraction", torch.tensor(float("nan")))
 
     def set_class_balance(self, p: float) -> None:

@@ -143,11 +143,9 @@ def match_spec(name):
 
 
 def family_modules(name):
-    """The family module of a model, and of the model it is sized against."""
-    kinds = [spec(name)["kind"]] + (
-        [match_spec(name)["kind"]] if match_spec(name) else []
-    )
-    return [f"swm.models.{FAMILIES[kind]}" for kind in kinds]
+    """The family module of a model, and the budget module if it is sized against another."""
+    family = f"swm.models.{FAMILIES[spec(name)['kind']]}"
+    return [family, "swm.models.budget"] if match_spec(name) else [family]
 
 
 def model_code(verb_module):
