@@ -27,21 +27,20 @@ def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
     env.reset(rng(seed, env.n, "layout", episode))
     actions_rng = rng(seed, env.n, "random-policy", episode)
     scripted = cfg["policies"]["scripted"]
-    qpos, qvel = [env.data.qpos.copy()], [env.data.qvel.copy()]
-    actions, successes = [], []
+    recorded, actions, successes = [env.raw()], [], []
     for _ in range(stream["max_steps"]):
         if stream["policy"] == "scripted":
             action = scripted_action(env.pusher_xy(), env.box_xy(0), env.goal, scripted)
         else:
             action = random_action(actions_rng)
         success = env.step(action)
-        qpos.append(env.data.qpos.copy())
-        qvel.append(env.data.qvel.copy())
+        recorded.append(env.raw())
         actions.append(action)
         successes.append(success)
         if success:
             break
-    states = env.states(np.array(qpos), np.array(qvel))
+    qpos, qvel = (np.array(column) for column in zip(*recorded))
+    states = env.states(qpos, qvel)
     return episode_columns(env, episode, stream["policy"], states, np.array(actions), np.array(successes), cfg)
 
 
