@@ -35,7 +35,7 @@ rule table:
         metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
         code=verb_code("swm.render.tables"),
     output:
-        "tables/{table}.tex",
+        report("tables/{table}.tex", caption="../report/table.rst", category="Tables"),
     log:
         log_path("render", "table_{table}"),
     benchmark:
@@ -58,7 +58,9 @@ rule figure:
         code=verb_code("swm.render.figures"),
     output:
         pdf="figures/{figure}.pdf",
-        png="figures/{figure}.png",
+        png=report(
+            "figures/{figure}.png", caption="../report/figure.rst", category="Figures"
+        ),
     log:
         log_path("render", "figure_{figure}"),
     benchmark:
