@@ -14,6 +14,13 @@ TABLE_INPUTS = {
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
 }
 
+# Every deterministic metric the tables use, and the oc rungs' parameter counts (the text
+# quotes how closely they match sparse); latency stays out so the macros reproduce bytewise.
+NUMBERS_INPUTS = sorted(
+    {p for paths in TABLE_INPUTS.values() for p in paths if "/latency/" not in p}
+    | set(metrics("efficiency", ["oc_abs", "oc_res"]))
+)
+
 FIGURE_INPUTS = {
     "qualitative": [
         "results/metrics/qualitative/N{n}/seed{seed}.json".format(**QUALITATIVE)
@@ -82,14 +89,7 @@ rule figure:
 
 rule numbers:
     input:
-        metrics=sorted(
-            {
-                p
-                for paths in TABLE_INPUTS.values()
-                for p in paths
-                if "/latency/" not in p
-            }
-        ),
+        metrics=NUMBERS_INPUTS,
         code=verb_code("swm.render.numbers"),
     output:
         "tables/numbers.tex",
