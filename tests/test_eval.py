@@ -42,6 +42,9 @@ def test_pose_error_wraps_yaw():
     pred = torch.tensor([[[0.0, 0.0, math.pi - 0.01], [0.03, 0.04, 0.0]]])
     truth = torch.tensor([[[0.0, 0.0, -math.pi + 0.01], [0.0, 0.0, 0.0]]])
     assert torch.allclose(pose_error(pred, truth), torch.tensor([[0.02, 0.05]]), atol=1e-5)
+    unwrapped = pose_error(pred, truth, wrap=False)
+    assert unwrapped[0, 0].item() == pytest.approx(2 * math.pi - 0.02, abs=1e-5)
+    assert unwrapped[0, 1].item() == pytest.approx(0.05, abs=1e-6)
 
 
 def test_l2_summary_and_detection_on_hand_made_cases():

@@ -114,6 +114,8 @@ def onestep(model: str, n: int, seed: int, values: tuple, lambda_s: float = 0.2,
         d = (spread or {}).get(field, 0.0 if model == "noop" else 0.004)
         put(rec, field, base + d * (seed - 1))
     put(rec, "detection.tp", 1)
+    put(rec, "l2_unwrapped_yaw.overall", 0.5 + 0.01 * seed)
+    put(rec, "l2_unwrapped_yaw.changed", 0.7)
     if model.startswith("sparse"):
         put(rec, "oracle_gate.l2_overall", 0.1)
         put(rec, "oracle_gate.l2_changed", ORACLE.get(n, 0.3) + 0.004 * (seed - 1))
@@ -395,6 +397,8 @@ def test_numbers_macros_have_expected_values(metrics):
         "OcAbsLtwoUnchangedNThree": "0.111",
         "OcResLtwoUnchangedNThree": "0.086",
         "SparseLtwoUnchangedNThree": "0.001",
+        "NoopLtwoUnwrappedNThree": "0.510",  # mean of 0.50, 0.51, 0.52
+        "DenseLtwoChangedUnwrappedNFive": "0.700",
         "SparseDenseFlopsRatioNThree": "3.8" + times,
         "SparseDenseFlopsRatioNFive": "2.0" + times,
         "SparseDenseMatchedLtwoRatioRange": "2.7--4.0" + times,  # 0.363/0.136, 0.404/0.101

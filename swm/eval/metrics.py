@@ -8,10 +8,12 @@ from torch import Tensor
 from swm.models.base import wrap_angle
 
 
-def pose_error(pred: Tensor, truth: Tensor) -> Tensor:
-    """‖p̂ − p*‖ over (x, y, yaw) per object slot, yaw difference wrapped: [B, N]."""
+def pose_error(pred: Tensor, truth: Tensor, wrap: bool = True) -> Tensor:
+    """‖p̂ − p*‖ over (x, y, yaw) per object slot: [B, N]. The yaw difference is wrapped;
+    ``wrap=False`` is the released code's convention, kept only as a diagnostic."""
     diff = pred - truth
-    diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1)
+    if wrap:
+        diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1)
     return torch.linalg.vector_norm(diff, dim=-1)
 
 

@@ -19,6 +19,8 @@ def onestep(ev) -> dict:
             "changed_slots": int(changed.sum()),
             "l2": l2_summary(pose_error(pred, d["next_poses"]), changed),
             "detection": detection(mask, changed),
+            # the released code's convention (yaw difference not wrapped), to show what it changes
+            "l2_unwrapped_yaw": l2_summary(pose_error(pred, d["next_poses"], wrap=False), changed),
         }
         if hasattr(ev.model, "gate_logits"):
             oracle, _ = ev.model.predict(d["state"], d["action"], gate=changed)

@@ -111,6 +111,12 @@ QUANTITIES = [
     Quantity("SparseLtwoChanged", "value", mean("sparse", CH)),
     Quantity("NoopLtwoChanged", "value", mean("noop", CH)),
     Quantity("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
+    # the same errors with the yaw difference left unwrapped, as the released code computed them
+    *(
+        Quantity(f"{NAMES[k]}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
+        for k in ("sparse", "dense", "noop")
+        for what, field in (("", "overall"), ("Changed", "changed"))
+    ),
     # the ladder's unchanged-object column: 0.211 -> 0.111 -> 0.086 -> 0.001 at N=3
     *(
         Quantity(f"{NAMES[k]}LtwoUnchanged", "value", mean(k, UNCH))
