@@ -26,6 +26,7 @@ VERBS = {
     "table": ("swm.render.tables", "render a LaTeX table from metric files"),
     "figure": ("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": ("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
+    "compare": ("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
 }
 
 

@@ -496,3 +496,41 @@ def test_generated_latex_compiles(metrics, tmp_path):
     )
     assert done.returncode == 0, done.stdout[-3000:]
     assert (tmp_path / "doc.pdf").stat().st_size > 0
+
+
+# ---------------------------------------------------------------- paper comparison
+
+
+def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    paper = tmp_path / "paper.yaml"
+    paper.write_text(
+        "- table: Table I\n  seeds: all\n  rows:\n"
+        "    - {label: sparse L2, model: sparse, field: l2.overall, values: {5: 0.100, 8: 0.2}}\n"
+        "- table: Table II\n  seeds: [0]\n  note: seed 0 only\n  rows:\n"
+        "    - {label: sparse F1, model: sparse, field: detection.f1, values: {3: 0.9}}\n"
+    )
+    groups = compare.read_paper(str(paper))
+    rows = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, [0, 1, 2]))
+    assert [(r[0], r[3]) for r in rows] == [("Table I", 5), ("Table I", 8), ("Table II", 3)]
+    n5, n8, n3 = rows
+    assert n5[5] == pytest.approx([0.097, 0.101, 0.105]) and n5[6] == pytest.approx([0.50, 0.51, 0.52])
+    assert n8[5] is None  # not run at N=8: shown as "--", never filled
+    assert n3[5] == pytest.approx([0.846]) and n3[6] is None  # seed 0 only; F1 has no unwrapped variant
+    text = compare.latex(rows, {"verb": "compare"})
+    assert "sparse L2 & 5 & 0.100 & $0.101 \\pm 0.004$ & $0.510 \\pm 0.010$ & 0.001 \\\\" in text
+    assert "sparse F1 & 3 & 0.900 & $0.846$ & -- & -0.054 \\\\" in text
+    assert "sparse L2 & 8 & 0.200 & -- & -- & -- \\\\" in text
+    assert "seed 0, test split" in text and "; seed 0 only." in text
+
+
+def test_comparison_rejects_a_malformed_paper_file(tmp_path):
+    from swm.errors import ArtifactError
+    from swm.render import compare
+
+    bad = tmp_path / "paper.yaml"
+    bad.write_text("- {table: Table I, rows: []}\n")
+    with pytest.raises(ArtifactError, match=f"{bad}: entry 0 needs keys table, seeds, rows"):
+        compare.read_paper(str(bad))

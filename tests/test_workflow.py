@@ -127,6 +127,9 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
         for suffix in ("pdf", "png"):
             assert (smoke_project / f"figures/{name}.{suffix}").stat().st_size > 1000
     assert "\\newcommand" in (smoke_project / "tables/numbers.tex").read_text()
+    comparison = (smoke_project / "tables/comparison.tex").read_text()
+    assert "sparse F1 & 3 & 0.867 & $0." in comparison  # the paper beside our N=3 ...
+    assert "sparse F1 & 5 & 0.802 & -- & -- & --" in comparison  # ... and N=5, which smoke does not run
     metric = json.loads((smoke_project / "results/metrics/onestep/sparse/N3/seed0.json").read_text())
     assert metric["split"] == "test" and metric["subset"] == "hard" and "oracle_gate" in metric
 
@@ -134,7 +137,7 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
 def test_generated_tables_compile_with_pdflatex(smoke_project, tmp_path):
     if shutil.which("pdflatex") is None:
         raise AssertionError("pdflatex not found: run ./install.sh")
-    inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in TABLES)
+    inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in (*TABLES, "comparison"))
     (tmp_path / "doc.tex").write_text(
         "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{amsmath}\n"
         f"\\input{{{smoke_project}/tables/numbers.tex}}\n"

@@ -109,8 +109,43 @@ rule numbers:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
+COMPARED = ["sparse", "dense", "oc_abs", "oc_res", "noop", "dense_matched"]
+
+
+rule compare:
+    input:
+        paper="workflow/reference/paper.yaml",
+        metrics=metrics("onestep", COMPARED)
+        + metrics(
+            "onestep",
+            [m for m in ABLATION if m in ("sparse_ls0", "sparse_ls1")],
+            objects=config["ablation"]["objects"],
+        ),
+        code=verb_code("swm.render.compare"),
+    output:
+        report(
+            "tables/comparison.tex", caption="../report/table.rst", category="Tables"
+        ),
+    log:
+        log_path("render", "compare"),
+    benchmark:
+        bench_path("render", "compare")
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        cfg=as_json({"seeds": config["seeds"]}),
+    shell:
+        "python -m swm compare --paper {input.paper} --out {output} --config {params.cfg:q}"
+        " {input.metrics} > {log} 2>&1"
+
+
 rule all_prediction:
     input:
         expand("tables/{table}.tex", table=TABLE_INPUTS),
         expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
         "tables/numbers.tex",
+        "tables/comparison.tex",

@@ -1,0 +1,48 @@
+# Numbers the paper reports (../shared/reference/paper.tex), used only to build
+# tables/comparison.tex beside ours: results always come from runs, never from here.
+# Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
+# or a list), an optional note for the caption, and rows of (label, model, metric field,
+# value per N).
+
+- table: "Table I (headline)"
+  seeds: all
+  rows:
+    - {label: "sparse F1", model: sparse, field: detection.f1, values: {3: 0.867, 5: 0.802, 8: 0.829}}
+    - {label: "sparse $L_2$", model: sparse, field: l2.overall, values: {3: 0.136, 5: 0.101, 8: 0.071}}
+    - {label: "dense $L_2$", model: dense, field: l2.overall, values: {3: 0.347, 5: 0.319, 8: 0.329}}
+
+- table: "Table II (ladder)"
+  seeds: [0]
+  rows:
+    - {label: "dense $L_2$", model: dense, field: l2.overall, values: {3: 0.367, 5: 0.318, 8: 0.354}}
+    - {label: "oc-abs $L_2$", model: oc_abs, field: l2.overall, values: {3: 0.239, 5: 0.194, 8: 0.187}}
+    - {label: "oc-res $L_2$", model: oc_res, field: l2.overall, values: {3: 0.221, 5: 0.171, 8: 0.159}}
+    - {label: "sparse $L_2$", model: sparse, field: l2.overall, values: {3: 0.116, 5: 0.104, 8: 0.081}}
+    - {label: "no-op $L_2$", model: noop, field: l2.overall, values: {3: 0.128, 5: 0.107, 8: 0.081}}
+    - {label: "ungated F1", model: dense, field: detection.f1, values: {3: 0.538, 5: 0.388, 8: 0.294}}
+    - {label: "sparse F1", model: sparse, field: detection.f1, values: {3: 0.885, 5: 0.777, 8: 0.837}}
+
+- table: "Table VII (parameter-matched dense)"
+  seeds: [0]
+  rows:
+    - {label: "dense-matched $L_2$", model: dense_matched, field: l2.overall, values: {3: 0.363, 5: 0.363, 8: 0.415}}
+    - {label: "dense-matched F1", model: dense_matched, field: detection.f1, values: {3: 0.538, 5: 0.388, 8: 0.294}}
+
+- table: "Table VIII (oracle gate)"
+  seeds: [0]
+  rows:
+    - {label: "predicted gate $L_2^{ch}$", model: sparse, field: l2.changed, values: {3: 0.312, 5: 0.426, 8: 0.466}}
+    - {label: "oracle gate $L_2^{ch}$", model: sparse, field: oracle_gate.l2_changed, values: {3: 0.314, 5: 0.432, 8: 0.474}}
+    - {label: "no-op $L_2^{ch}$", model: noop, field: l2.changed, values: {3: 0.348, 5: 0.446, 8: 0.470}}
+
+- table: "Table VI (sparsity ablation, N=3)"
+  seeds: [0]
+  note: "the paper's sweep was scored on the validation split"
+  rows:
+    - {label: "$\\lambda_s{=}0$ F1", model: sparse_ls0, field: detection.f1, values: {3: 0.873}}
+    - {label: "$\\lambda_s{=}0$ precision", model: sparse_ls0, field: detection.precision, values: {3: 0.941}}
+    - {label: "$\\lambda_s{=}0$ recall", model: sparse_ls0, field: detection.recall, values: {3: 0.814}}
+    - {label: "$\\lambda_s{=}1$ F1", model: sparse_ls1, field: detection.f1, values: {3: 0.815}}
+    - {label: "$\\lambda_s{=}1$ precision", model: sparse_ls1, field: detection.precision, values: {3: 0.965}}
+    - {label: "$\\lambda_s{=}1$ recall", model: sparse_ls1, field: detection.recall, values: {3: 0.705}}
+    - {label: "$\\lambda_s{=}1$ overall $L_2$", model: sparse_ls1, field: l2.overall, values: {3: 0.143}}
