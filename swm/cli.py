@@ -18,7 +18,7 @@ VERBS = {
     "split": ("swm.data.split", "episode-level train/val/test split with the leakage guard"),
     "guard": ("swm.data.guard", "check written split files for shared episodes or fingerprints"),
     "train": ("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
-    "evaluate": ("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
+    "onestep": ("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
     "efficiency": ("swm.eval.efficiency", "parameters and forward FLOPs at batch 1 of a checkpoint"),
     "latency": ("swm.eval.latency", "batch-1, single-thread CPU latency of a checkpoint"),
     "deadband": ("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),

@@ -37,8 +37,9 @@ def add_io_arguments(parser) -> None:
     parser.add_argument("--out", required=True, help="metric JSON to write")
 
 
-def write(kind: str, args, cfg: dict, ev: Evaluation, metrics: dict, verb: str | None = None) -> None:
-    prov = provenance(verb or kind, {k: v for k, v in vars(args).items() if k != "config"}, cfg, [args.checkpoint, args.data])
+def write(kind: str, args, cfg: dict, ev: Evaluation, metrics: dict) -> None:
+    """The metric file of ``kind``; the verb that writes it has the same name."""
+    prov = provenance(kind, {k: v for k, v in vars(args).items() if k != "config"}, cfg, [args.checkpoint, args.data])
     header = {"kind": kind, "model": ev.facts["name"], "model_config": ev.facts["model_config"], "n": ev.model.n,
               "seed": args.seed}
     write_json(args.out, {**header, **metrics, "provenance": prov})

@@ -36,6 +36,6 @@ def add_arguments(parser) -> None:
 def main(args, cfg: dict) -> None:
     ev = load(args.checkpoint, args.data)
     metrics = onestep(ev)
-    write("onestep", args, cfg, ev, {"split": cfg["split"], "subset": "hard", **metrics}, verb="evaluate")
+    write("onestep", args, cfg, ev, {"split": cfg["split"], "subset": "hard", **metrics})
     l2, det = metrics["l2"], metrics["detection"]
     print(f"L2 overall {l2['overall']:.4f} changed {l2['changed']} unchanged {l2['unchanged']}; F1 {det['f1']:.3f}")

@@ -3,108 +3,53 @@
 EVAL_SPLIT = config["evaluation"]["split"]
 
 
-rule evaluate_onestep:
-    input:
-        model=checkpoint_path("{model}", "{n}", "{seed}"),
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=model_code("swm.eval.onestep"),
-    output:
-        metric_path("onestep", "{model}", "{n}", "{seed}"),
-    log:
-        log_path("onestep", "{model}_N{n}_seed{seed}"),
-    benchmark:
-        bench_path("onestep", "{model}_N{n}_seed{seed}")
-    conda:
-        CONDA_ENV
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=10,
-    params:
-        cfg=as_json({"split": EVAL_SPLIT}),
-    shell:
-        "python -m swm evaluate --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
-        " --config {params.cfg:q} --out {output} > {log} 2>&1"
-
-
-rule evaluate_efficiency:
-    input:
-        model=checkpoint_path("{model}", "{n}", "{seed}"),
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=model_code("swm.eval.efficiency"),
-    output:
-        metric_path("efficiency", "{model}", "{n}", "{seed}"),
-    log:
-        log_path("efficiency", "{model}_N{n}_seed{seed}"),
-    benchmark:
-        bench_path("efficiency", "{model}_N{n}_seed{seed}")
-    conda:
-        CONDA_ENV
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=10,
-    params:
-        cfg=as_json({}),
-    shell:
-        "python -m swm efficiency --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
-        " --config {params.cfg:q} --out {output} > {log} 2>&1"
-
-
-rule evaluate_latency:
-    input:
-        model=checkpoint_path("{model}", "{n}", "{seed}"),
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=model_code("swm.eval.latency"),
-    output:
-        metric_path("latency", "{model}", "{n}", "{seed}"),
-    log:
-        log_path("latency", "{model}_N{n}_seed{seed}"),
-    benchmark:
-        bench_path("latency", "{model}_N{n}_seed{seed}")
-    conda:
-        CONDA_ENV
-    threads: config["evaluation"]["latency"]["threads"]
-    resources:
-        mem_mb=2000,
-        runtime=10,
-    params:
-        cfg=as_json(config["evaluation"]["latency"]),
-    shell:
-        "python -m swm latency --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
-        " --config {params.cfg:q} --out {output} > {log} 2>&1"
-
-
-rule evaluate_deadband:
-    input:
-        model=checkpoint_path("{model}", "{n}", "{seed}"),
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=model_code("swm.eval.deadband"),
-    output:
-        metric_path("deadband", "{model}", "{n}", "{seed}"),
-    log:
-        log_path("deadband", "{model}_N{n}_seed{seed}"),
-    benchmark:
-        bench_path("deadband", "{model}_N{n}_seed{seed}")
-    conda:
-        CONDA_ENV
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=10,
-    params:
-        cfg=as_json(
-            {
+# metric kind -> (verb module, its config slice, threads); the verb is named like the kind
+EVALUATIONS = {
+    "onestep": ("swm.eval.onestep", {"split": EVAL_SPLIT}, 1),
+    "efficiency": ("swm.eval.efficiency", {}, 1),
+    "latency": (
+        "swm.eval.latency",
+        config["evaluation"]["latency"],
+        config["evaluation"]["latency"]["threads"],
+    ),
+    "deadband": (
+        "swm.eval.deadband",
+        {
+            **{
                 k: v
-                for k, v in {
-                    **config["evaluation"]["deadband"],
-                    "split": EVAL_SPLIT,
-                }.items()
+                for k, v in config["evaluation"]["deadband"].items()
                 if k != "models"
-            }
-        ),
+            },
+            "split": EVAL_SPLIT,
+        },
+        1,
+    ),
+}
+
+
+rule evaluate:
+    input:
+        model=checkpoint_path("{model}", "{n}", "{seed}"),
+        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
+        code=lambda w: code(EVALUATIONS[w.kind][0], *family_modules(w.model)),
+    output:
+        metric_path("{kind}", "{model}", "{n}", "{seed}"),
+    log:
+        log_path("{kind}", "{model}_N{n}_seed{seed}"),
+    benchmark:
+        bench_path("{kind}", "{model}_N{n}_seed{seed}")
+    wildcard_constraints:
+        kind="|".join(EVALUATIONS),
+    conda:
+        CONDA_ENV
+    threads: lambda w: EVALUATIONS[w.kind][2]
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    params:
+        cfg=lambda w: as_json(EVALUATIONS[w.kind][1]),
     shell:
-        "python -m swm deadband --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
+        "python -m swm {wildcards.kind} --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
         " --config {params.cfg:q} --out {output} > {log} 2>&1"
 
 
