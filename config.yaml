@@ -79,7 +79,8 @@ ablation:                   # §7 sparsity sweep: the `model` retrained with eac
   lambda_s: [0.0, 0.05, 0.2, 0.5, 1.0]
 
 evaluation:                 # §7
-  split: test               # one-step metrics on this split's hard subset
+  split: test               # evaluations use this split ...
+  subset: hard              # ... and these of its transitions (hard: the hard subset of §3)
   latency: {warmup: 50, calls: 500, threads: 1}
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: 1.0e-2, points: 10}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}

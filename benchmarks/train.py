@@ -15,42 +15,42 @@ import time
 
 import torch
 
+from swm.batch import Batch
 from swm.config import generation, load_study, model_spec
 from swm.data import transitions
 from swm.data.generate import generate
 from swm.models import build_model
-from swm.train import batch_loss, fit, model_options, tensors
+from swm.train import fit, model_options
 
 
-def real_data(study: dict, n: int, episodes: int) -> dict:
+def real_data(study: dict, n: int, episodes: int) -> Batch:
     stream = {"policy": "scripted", "episodes": episodes, "max_steps": 100, "seed": 0}
     table = generate(n, generation(study, n, [stream]))
     table = table.filter(table.column("hard"))
-    return tensors(transitions.Arrays.from_table(table, n))
+    return Batch.from_arrays(transitions.Arrays.from_table(table, n))
 
 
-def random_like(data: dict) -> dict:
+def random_like(data: Batch) -> Batch:
     g = torch.Generator().manual_seed(0)
-    out = {k: torch.randn(v.shape, generator=g) for k, v in data.items() if k != "changed"}
-    out["changed"] = torch.rand(data["changed"].shape, generator=g) < data["changed"].float().mean()
-    return out
+    noise = {k: torch.randn(getattr(data, k).shape, generator=g) for k in ("state", "action", "next_poses", "delta")}
+    changed = torch.rand(data.changed.shape, generator=g) < data.changed.float().mean()
+    return Batch(**noise, changed=changed, hard=data.hard)
 
 
-def new_model(study: dict, name: str, n: int, p: float):
+def new_model(study: dict, name: str, n: int, train: Batch):
     spec = model_spec(study, name)
     model = build_model(spec["kind"], n, model_options(spec, study["labels"], n, None))
-    if hasattr(model, "set_class_balance"):
-        model.set_class_balance(p)
+    model.prepare(train)
     return model, spec["epochs"]
 
 
-def bare_loop(model, data: dict, steps: int, cfg: dict) -> float:
+def bare_loop(model, data: Batch, steps: int, cfg: dict) -> float:
     optimiser = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
     noise = torch.Generator().manual_seed(1)
-    batch = slice(0, cfg["batch_size"])
+    batch = data[: cfg["batch_size"]]
     start = time.perf_counter()
     for _ in range(steps):
-        loss = batch_loss(model, data, batch, noise)
+        loss = model.loss(batch, noise)
         optimiser.zero_grad()
         loss.backward()
         optimiser.step()
@@ -68,15 +68,14 @@ def main() -> None:
     print(f"{'model':<8}{'N':>3}{'rows':>7}{'steps':>7}{'ours/s':>10}{'bare/s':>10}{'ratio':>7}")
     for n in study["objects"]:
         data = real_data(study, n, args.episodes)
-        rows = len(data["state"])
-        val = {k: v[: rows // 8] for k, v in data.items()}
+        rows = len(data)
+        val = data[: rows // 8]
         noise = random_like(data)
-        p = float(data["changed"].float().mean())
         for name in ("sparse", "dense"):
-            model, epochs = new_model(study, name, n, p)
+            model, epochs = new_model(study, name, n, data)
             steps = epochs * -(-rows // cfg["batch_size"])
             ours = min(_timed(fit, model, data, val, epochs, cfg, 0, n) for _ in range(args.repeats))
-            bare = min(bare_loop(new_model(study, name, n, p)[0], noise, steps, cfg) for _ in range(args.repeats))
+            bare = min(bare_loop(new_model(study, name, n, data)[0], noise, steps, cfg) for _ in range(args.repeats))
             samples = epochs * rows
             print(f"{name:<8}{n:>3}{rows:>7}{steps:>7}{samples / ours:>10.0f}{samples / bare:>10.0f}{bare / ours:>7.2f}")
 

@@ -1,7 +1,8 @@
 """`python -m swm VERB ...`: one verb per rule kind.
 
-Verb modules are imported only when their verb runs, so a job's code is the import graph
-of its own verb and nothing else (the workflow hashes exactly those files).
+``VERBS`` is the one map from a verb to its module: the CLI dispatches through it and the
+workflow derives each rule's code from it (``swm.codegraph``). Verb modules are imported
+only when their verb runs, so a job loads its own verb's import graph and nothing else.
 """
 
 from __future__ import annotations
@@ -10,28 +11,36 @@ import argparse
 import importlib
 import json
 import sys
+from typing import NamedTuple
 
 from swm.errors import PipelineError
+from swm.provenance import Job
+
+
+class Verb(NamedTuple):
+    module: str
+    help: str
+
 
 VERBS = {
-    "generate": ("swm.data.generate", "simulate episodes and write transitions"),
-    "split": ("swm.data.split", "episode-level train/val/test split with the leakage guard"),
-    "guard": ("swm.data.guard", "check written split files for shared episodes or fingerprints"),
-    "train": ("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
-    "onestep": ("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
-    "efficiency": ("swm.eval.efficiency", "parameters and forward FLOPs at batch 1 of a checkpoint"),
-    "latency": ("swm.eval.latency", "batch-1, single-thread CPU latency of a checkpoint"),
-    "deadband": ("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
-    "qualitative": ("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
-    "table": ("swm.render.tables", "render a LaTeX table from metric files"),
-    "figure": ("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
-    "numbers": ("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
-    "compare": ("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
+    "generate": Verb("swm.data.generate", "simulate episodes and write transitions"),
+    "split": Verb("swm.data.split", "episode-level train/val/test split with the leakage guard"),
+    "guard": Verb("swm.data.guard", "check written split files for shared episodes or fingerprints"),
+    "train": Verb("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
+    "onestep": Verb("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
+    "efficiency": Verb("swm.eval.efficiency", "parameters and forward FLOPs at batch 1 of a checkpoint"),
+    "latency": Verb("swm.eval.latency", "batch-1, single-thread CPU latency of a checkpoint"),
+    "deadband": Verb("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
+    "qualitative": Verb("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
+    "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),
+    "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
+    "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
+    "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
 }
 
 
 def top_parser() -> argparse.ArgumentParser:
-    lines = "\n".join(f"  {name:<12}{text}" for name, (_, text) in VERBS.items())
+    lines = "\n".join(f"  {name:<12}{verb.help}" for name, verb in VERBS.items())
     return argparse.ArgumentParser(
         prog="python -m swm",
         description=f"Sparse world models pipeline.\n\nverbs:\n{lines}\n\n`python -m swm VERB --help` for a verb.",
@@ -47,10 +56,10 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(f"unknown verb '{argv[0]}'; choose one of {', '.join(VERBS)}")
         parser.print_help()
         return 0 if argv else 2
-    verb, rest = argv[0], argv[1:]
-    module_name, text = VERBS[verb]
-    module = importlib.import_module(module_name)
-    parser = argparse.ArgumentParser(prog=f"python -m swm {verb}", description=text)
+    name, rest = argv[0], argv[1:]
+    verb = VERBS[name]
+    module = importlib.import_module(verb.module)
+    parser = argparse.ArgumentParser(prog=f"python -m swm {name}", description=verb.help)
     module.add_arguments(parser)
     args = parser.parse_args(rest)
     cfg = {}
@@ -60,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
         except json.JSONDecodeError as err:
             parser.error(f"--config is not valid JSON: {err}")
     try:
-        module.main(args, cfg)
+        module.main(Job(name, args, cfg))
     except PipelineError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

@@ -35,6 +35,33 @@ def generation(config: dict, n: int, streams: list[dict]) -> dict:
     }
 
 
+def datasets(config: dict) -> dict[str, dict]:
+    """Every data set of the study, keyed by its folder under ``data/``: its object count
+    ``n``, its policy ``streams`` and ``split_seed`` (None: kept as whole trajectories)."""
+    data, sets = config["data"], {}
+    for n in config["objects"]:
+        for seed in config["seeds"]:
+            stream = {"policy": "scripted", "seed": seed, **data["prediction"]}
+            sets[f"N{n}/seed{seed}"] = {"n": n, "streams": [stream], "split_seed": seed}
+    for n in config["objects"]:
+        sets[f"heldout/N{n}"] = {"n": n, "streams": [{"policy": "scripted", **data["heldout"]}], "split_seed": None}
+    planning = data["planning"]
+    streams = [{"policy": policy, **planning[policy]} for policy in ("scripted", "random")]
+    sets["planning"] = {"n": planning["n"], "streams": streams, "split_seed": planning["split_seed"]}
+    return sets
+
+
+def contact_geometry(config: dict) -> dict:
+    """What `contact` features take from the env: the action step, the pusher's range, and
+    the centre distance at which pusher and box touch."""
+    env = config["env"]
+    return {
+        "step": env["action_scale"],
+        "limit": env["pusher"]["range"],
+        "contact_offset": env["pusher"]["radius"] + env["box"]["half_size"],
+    }
+
+
 TRAINING_ONLY = ("epochs", "lambda_s", "temperature")  # change the training, not the architecture
 
 

@@ -1,18 +1,31 @@
-"""What made an artifact: verb, arguments, config slice, input and code hashes, commit, versions.
+"""What made an artifact, written by one writer and read back by one reader.
 
-Only facts a rerun reproduces go in: no times, hosts or durations.
+The record: the verb and its arguments, the config slice, sha256 of every input, the
+fingerprint of every swm module the job ran (``swm.codegraph``: the same set and the same
+fingerprints the workflow keys the job on), the git commit and whether ``swm/`` was dirty,
+and package versions. Only facts a rerun reproduces go in: no times, hosts or durations.
+
+Where it lives: Parquet schema metadata, a ``provenance`` field in JSON and checkpoints,
+the ``%`` comment header of LaTeX, the PDF Subject and PNG Description metadata.
 """
 
 from __future__ import annotations
 
+import argparse
 import hashlib
+import json
+import re
 import subprocess
 import sys
+from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+from swm import codegraph
+from swm.errors import ArtifactError
+
 PACKAGES = ("numpy", "mujoco", "torch", "pyarrow", "pandas", "matplotlib")
-_PACKAGE_DIR = Path(__file__).resolve().parent
+PARQUET_KEY = b"swm.provenance"
 
 
 def sha256(path: str | Path) -> str:
@@ -24,18 +37,13 @@ def sha256(path: str | Path) -> str:
 
 
 def code_files() -> dict[str, str]:
-    """sha256 of every swm module loaded in this process, keyed by path inside the package."""
-    files = {}
-    for name, module in sorted(sys.modules.items()):
-        path = getattr(module, "__file__", None)
-        if name.split(".")[0] == "swm" and path:
-            files[str(Path(path).resolve().relative_to(_PACKAGE_DIR.parent))] = sha256(path)
-    return files
+    """Fingerprints of the swm modules this process loaded and everything they import."""
+    return codegraph.fingerprints(codegraph.loaded(list(sys.modules)))
 
 
 def git_state() -> dict:
     def git(*args: str) -> str:
-        out = subprocess.run(["git", "-C", str(_PACKAGE_DIR.parent), *args], capture_output=True, text=True)
+        out = subprocess.run(["git", "-C", str(codegraph.ROOT), *args], capture_output=True, text=True)
         if out.returncode != 0:
             raise OSError(out.stderr)
         return out.stdout.strip()
@@ -56,13 +64,100 @@ def versions() -> dict[str, str]:
     return found
 
 
-def provenance(verb: str, args: dict, config: dict, inputs: list[str | Path]) -> dict:
-    return {
-        "verb": verb,
-        "args": args,
-        "config": config,
-        "inputs": {str(p): sha256(p) for p in inputs},
-        "code": code_files(),
-        "git": git_state(),
-        "versions": versions(),
+@dataclass(frozen=True)
+class Job:
+    """One verb run: its name, parsed arguments and config slice; it writes the provenance."""
+
+    verb: str
+    args: argparse.Namespace
+    config: dict
+
+    def provenance(self, inputs: list[str | Path]) -> dict:
+        return {
+            "verb": self.verb,
+            "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},
+            "config": self.config,
+            "inputs": {str(p): sha256(p) for p in inputs},
+            "code": code_files(),
+            "git": git_state(),
+            "versions": versions(),
+        }
+
+
+# ---------------------------------------------------------------- the reader
+
+
+def read(path: str | Path) -> dict:
+    """The provenance record of any swm artifact, by its file type."""
+    path = Path(path)
+    readers = {
+        ".parquet": _from_parquet,
+        ".json": _from_json,
+        ".pt": _from_checkpoint,
+        ".tex": _from_latex,
+        ".pdf": _from_pdf,
+        ".png": _from_png,
     }
+    if path.suffix not in readers:
+        raise ArtifactError(f"{path}: no provenance reader for '{path.suffix}' files (have {', '.join(readers)})")
+    if not path.is_file():
+        raise ArtifactError(f"{path}: file not found")
+    text = readers[path.suffix](path)
+    if text is None:
+        raise ArtifactError(f"{path}: carries no swm provenance")
+    try:
+        record = json.loads(text) if isinstance(text, str) else text
+    except json.JSONDecodeError as err:
+        raise ArtifactError(f"{path}: provenance is not valid JSON ({err})") from None
+    if not isinstance(record, dict) or "verb" not in record:
+        raise ArtifactError(f"{path}: provenance has no verb")
+    return record
+
+
+def _from_parquet(path: Path):
+    import pyarrow.parquet as pq
+
+    try:
+        meta = pq.read_schema(path).metadata or {}
+    except Exception as err:  # pyarrow raises several types for a foreign or truncated file
+        raise ArtifactError(f"{path}: not a readable Parquet file ({err})") from None
+    return meta[PARQUET_KEY].decode() if PARQUET_KEY in meta else None
+
+
+def _from_json(path: Path):
+    try:
+        return json.loads(path.read_text()).get("provenance")
+    except (json.JSONDecodeError, UnicodeDecodeError, AttributeError) as err:
+        raise ArtifactError(f"{path}: not a JSON object ({err})") from None
+
+
+def _from_checkpoint(path: Path):
+    import torch  # not through swm.models: every job runs this module, and its code must not grow by the models
+
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # torch raises several types for a corrupt or foreign file
+        raise ArtifactError(f"{path}: not a readable checkpoint ({type(err).__name__}: {err})") from None
+    return payload.get("provenance") if isinstance(payload, dict) else None
+
+
+def _from_latex(path: Path):
+    header = []
+    for line in path.read_text().splitlines():
+        if not line.startswith("% "):
+            break
+        header.append(line[2:])
+    return "\n".join(header) or None
+
+
+def _from_png(path: Path):
+    from PIL import Image
+
+    with Image.open(path) as image:
+        return image.text.get("Description")
+
+
+def _from_pdf(path: Path):
+    # matplotlib writes the info dictionary uncompressed, the Subject as a literal string
+    found = re.search(rb"/Subject \(((?:[^\\()]|\\.)*)\)", path.read_bytes(), re.S)
+    return re.sub(rb"\\(.)", rb"\1", found[1]).decode() if found else None

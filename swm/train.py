@@ -8,59 +8,44 @@ deterministic algorithms on a fixed number of threads.
 from __future__ import annotations
 
 import copy
-import importlib
 import math
 import sys
 import time
 
 import torch
 
-from swm.data import transitions
+from swm.batch import Batch
 from swm.io import write_json
-from swm.models import build_model
+from swm.models import BUDGET, build_model, load_module
 from swm.models.checkpoint import save
-from swm.provenance import provenance
 from swm.seeding import torch_seed
 
 UNGATED_KINDS = ("dense", "oc")
 NON_OPTIONS = ("kind", "epochs", "match")
+SUBSET = "hard"  # models train and validate on the hard subset of their splits
 
 
-def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None) -> dict:
-    """Constructor options of a model from its config entry (and the one it is matched to)."""
+def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None, geometry: dict | None = None) -> dict:
+    """Constructor options of a model from its config entry, the one it is matched to, and,
+    for contact features, the env geometry they need."""
     options = {k: v for k, v in spec.items() if k not in NON_OPTIONS}
     if spec["kind"] in UNGATED_KINDS:
         options.update(eps_xy=labels["eps_xy"], eps_yaw=labels["eps_yaw"])
+    if spec.get("mode") == "contact":
+        options.update(geometry)
     if match_spec is not None:
-        budget = importlib.import_module("swm.models.budget")  # only matched models depend on it
+        budget = load_module(BUDGET)  # only matched models depend on it
         options.update(match_params=budget.parameter_budget(match_spec, n))
         options.pop("hidden", None)
     return options
 
 
-def tensors(arrays: transitions.Arrays) -> dict[str, torch.Tensor]:
-    return {
-        "state": torch.from_numpy(arrays.state),
-        "action": torch.from_numpy(arrays.action),
-        "next_poses": torch.from_numpy(arrays.next_poses),
-        "delta": torch.from_numpy(arrays.delta),
-        "changed": torch.from_numpy(arrays.changed),
-    }
-
-
-def batch_loss(model, data: dict, idx, generator) -> torch.Tensor:
-    return model.loss(
-        data["state"][idx], data["action"][idx], data["next_poses"][idx], data["delta"][idx], data["changed"][idx],
-        generator,
-    )
-
-
-def fit(model, train: dict, val: dict, epochs: int, cfg: dict, seed: int, n: int) -> tuple[dict, list[dict], int]:
+def fit(model, train: Batch, val: Batch, epochs: int, cfg: dict, seed: int, n: int) -> tuple[dict, list[dict], int]:
     """Train; return the best-validation state_dict, the per-epoch curve and the best epoch."""
     optimiser = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
     order = torch.Generator().manual_seed(torch_seed(seed, n, "shuffle"))
     noise = torch.Generator().manual_seed(torch_seed(seed, n, "gate-noise"))
-    rows, size = len(train["state"]), cfg["batch_size"]
+    rows, size = len(train), cfg["batch_size"]
     best, best_state, best_epoch, curve = math.inf, None, 0, []
     for epoch in range(1, epochs + 1):
         start = time.perf_counter()
@@ -69,14 +54,14 @@ def fit(model, train: dict, val: dict, epochs: int, cfg: dict, seed: int, n: int
         perm = torch.randperm(rows, generator=order)
         for i in range(0, rows, size):
             idx = perm[i : i + size]
-            loss = batch_loss(model, train, idx, noise)
+            loss = model.loss(train[idx], noise)
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
             total += loss.item() * len(idx)
         model.eval()
         with torch.no_grad():
-            val_loss = batch_loss(model, val, slice(None), noise).item()
+            val_loss = model.loss(val, noise).item()
         curve.append({"epoch": epoch, "train_loss": total / rows, "val_loss": val_loss})
         if val_loss < best:
             best, best_state, best_epoch = val_loss, copy.deepcopy(model.state_dict()), epoch
@@ -92,32 +77,30 @@ def add_arguments(parser) -> None:
     parser.add_argument("--n", type=int, required=True)
     parser.add_argument("--seed", type=int, required=True, help="initialisation and shuffling seed")
     parser.add_argument("--name", required=True, help="model name in config (recorded in the outputs)")
-    parser.add_argument("--config", required=True, help="JSON: model, match (or null), training, labels")
+    parser.add_argument("--config", required=True, help="JSON: model, match (or null), training, labels[, geometry]")
     parser.add_argument("--train", required=True, help="train split Parquet")
     parser.add_argument("--val", required=True, help="validation split Parquet")
     parser.add_argument("--out", required=True, help="checkpoint to write")
     parser.add_argument("--curve", required=True, help="per-epoch loss curve JSON to write")
 
 
-def main(args, cfg: dict) -> None:
+def main(job) -> None:
+    args, cfg = job.args, job.config
     torch.set_num_threads(cfg["training"]["threads"])
     torch.use_deterministic_algorithms(True)
     spec = cfg["model"]
-    options = model_options(spec, cfg["labels"], args.n, cfg.get("match"))
+    options = model_options(spec, cfg["labels"], args.n, cfg.get("match"), cfg.get("geometry"))
     with torch.random.fork_rng():
         torch.manual_seed(torch_seed(args.seed, args.n, "init"))
         model = build_model(spec["kind"], args.n, options)
-    prov = provenance("train", {k: v for k, v in vars(args).items() if k != "config"}, cfg, [args.train, args.val])
+    prov = job.provenance(inputs=[args.train, args.val])
     curve, best_epoch = [], 0
     if model.trainable:
-        train = transitions.load(args.train, hard_only=True)
-        val = transitions.load(args.val, hard_only=True)
-        if hasattr(model, "set_class_balance"):
-            model.set_class_balance(float(train.changed.mean()))
-        print(f"{args.name} N={args.n} seed={args.seed}: {len(train.state)} train / {len(val.state)} val hard transitions, "
+        train, val = Batch.load(args.train, SUBSET), Batch.load(args.val, SUBSET)
+        model.prepare(train)
+        print(f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {SUBSET} transitions, "
               f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
-        best_state, curve, best_epoch = fit(model, tensors(train), tensors(val), spec["epochs"], cfg["training"],
-                                            args.seed, args.n)
+        best_state, curve, best_epoch = fit(model, train, val, spec["epochs"], cfg["training"], args.seed, args.n)
         model.load_state_dict(best_state)
     save(args.out, model, prov, name=args.name, best_epoch=best_epoch)
     write_json(args.curve, {"kind": "curve", "model": args.name, "n": args.n, "seed": args.seed,

@@ -1,3 +1,5 @@
+import re
+
 import yaml
 
 from conftest import copy_project, snakemake, swm_cli
@@ -37,8 +39,9 @@ def test_missing_layout_for_an_object_count_fails_naming_the_key(tmp_path):
 
 def test_full_paper_dag_dry_run(tmp_path):
     done = snakemake(copy_project(tmp_path), "-n", "--quiet", "rules")
-    for rule in ("generate_prediction", "split_prediction", "generate_heldout", "generate_planning"):
-        assert rule in done.stdout
+    counts = dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout, re.M))
+    # 3 N x 3 seeds of prediction data, 3 held-out sets, 1 planning set; all but held-out are split
+    assert counts["generate"] == "13" and counts["split"] == "10", done.stdout
 
 
 def test_cli_rejects_bad_arguments(tmp_path):
@@ -56,3 +59,13 @@ def test_every_verb_has_help(tmp_path):
     for verb in VERBS:
         done = swm_cli(tmp_path, verb, "--help")
         assert f"python -m swm {verb}" in done.stdout
+
+
+def test_a_contact_model_gets_its_geometry_from_the_env_config(tmp_path):
+    project = copy_project(tmp_path)
+    edit_config(project, lambda c: c["models"].update(
+        {"sparse_contact": {"kind": "sparse", "mode": "contact", "hidden": 128, "temperature": 1.0,
+                            "lambda_s": 0.05, "epochs": 25}}))
+    done = snakemake(project, "-n", "--printshellcmds", "results/models/sparse_contact/N3/seed0/model.pt")
+    geometry = '"geometry":{"contact_offset":0.045,"limit":0.26,"step":0.04}'
+    assert geometry in done.stdout.replace("\\", "")

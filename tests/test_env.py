@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from swm.config import env_for
-from swm.sim.env import LayoutError, Tabletop, state_dim, yaw_from_quat
+from swm.sim.env import LayoutError, Tabletop, yaw_from_quat
+from swm.state import Layout, poses_of, state_dim
 from swm.sim.policies import random_action, scripted_action
 
 
@@ -20,7 +21,7 @@ def test_layout_rules_hold_on_many_seeds(study, n):
     layout, start, goal = env.layout, np.array(env.cfg["pusher"]["start"]), env.goal
     for seed in range(150):
         env.reset(np.random.default_rng(seed))
-        poses = env.state()[2 : 2 + 3 * n].reshape(n, 3)
+        poses = poses_of(env.state())
         xy = poses[:, :2]
         assert np.all(np.abs(xy) <= layout["bound"] + 1e-12)
         assert np.all(np.linalg.norm(xy - start, axis=1) >= layout["clearance"])
@@ -75,12 +76,13 @@ def test_state_layout_and_yaw_on_hand_set_pose(study):
     mujoco.mj_forward(env.model, d)
     s = env.state()
     assert s.shape == (state_dim(n),) == (31,)
-    assert np.allclose(s[:2], [0.11, -0.13])
-    assert np.allclose(s[2 + 3 : 2 + 6], [0.05, -0.07, yaw])
-    assert np.allclose(s[-2:], study["env"]["goal"])
+    pusher, poses, velocities, goal = Layout(n).split(s)
+    assert np.allclose(pusher, [0.11, -0.13])
+    assert np.allclose(poses[1], [0.05, -0.07, yaw])
+    assert np.allclose(goal, study["env"]["goal"])
     expected = np.zeros(6)
     mujoco.mj_objectVelocity(env.model, d, mujoco.mjtObj.mjOBJ_BODY, env.model.body("box1").id, expected, 0)
-    assert np.allclose(s[2 + 3 * n + 6 : 2 + 3 * n + 12], expected)
+    assert np.allclose(velocities[1], expected)
 
 
 def test_yaw_formula_across_the_circle():

@@ -15,10 +15,12 @@ import torch
 from torch.utils.flop_counter import FlopCounterMode
 
 import swm.models
+from swm.batch import Batch
 from swm.models import build_model, model_from_config
-from swm.models.base import change_mask_from_delta, match_width, split_state, wrap_angle
+from swm.models.base import match_width
 from swm.models.features import feature_width, object_features
 from swm.models.sparse import straight_through_gate
+from swm.state import changed_mask, poses_of
 
 EPS = {"eps_xy": 1e-3, "eps_yaw": 1e-2}
 CONTACT = {"step": 0.04, "limit": 0.26, "contact_offset": 0.045}
@@ -51,26 +53,6 @@ ACTION = torch.tensor([[2.0, -0.5]])
 # ---------------------------------------------------------------- state helpers and masks
 
 
-def test_split_state_layout():
-    pusher, poses, vel, goal = split_state(STATE, 3)
-    torch.testing.assert_close(pusher, torch.tensor([[0.25, -0.2]]))
-    torch.testing.assert_close(poses, torch.tensor([POSES]))
-    torch.testing.assert_close(vel[0, 1], torch.tensor([0.01 * k for k in range(6, 12)]))
-    torch.testing.assert_close(goal, torch.tensor([[0.18, 0.18]]))
-    with pytest.raises(ValueError):
-        split_state(STATE, 5)
-
-
-def test_wrap_angle():
-    x = torch.tensor([math.pi, -math.pi, 1.5 * math.pi, -1.5 * math.pi, 0.5, 7.0])
-    expected = torch.tensor([-math.pi, -math.pi, -0.5 * math.pi, 0.5 * math.pi, 0.5, 7.0 - 2 * math.pi])
-    torch.testing.assert_close(wrap_angle(x), expected)
-    w = wrap_angle(torch.linspace(-50, 50, 10001))
-    assert bool((w >= -math.pi).all()) and bool((w < math.pi).all())
-    below = torch.nextafter(torch.tensor(-math.pi, dtype=torch.float64), torch.tensor(-4.0, dtype=torch.float64))
-    assert wrap_angle(below).item() == -math.pi  # the plain formula rounds this onto +pi
-
-
 def test_match_width_prefers_the_smaller_width_on_ties():
     assert match_width(lambda h: 10 * h, 15) == 1  # 10 and 20 are equally far
     assert match_width(lambda h: 10 * h, 16) == 2
@@ -90,7 +72,7 @@ def test_change_mask_from_delta_with_yaw_wrap():
             ]
         ]
     )
-    mask = change_mask_from_delta(delta, **EPS)
+    mask = changed_mask(delta, **EPS)
     assert mask.dtype == torch.bool
     assert mask.tolist() == [[True, False, False, False, True, True]]
 
@@ -133,7 +115,7 @@ def test_invariant_features_by_hand():
 def test_invariant_neighbour_block_matches_loop_reference():
     state, action = random_batch(6, 5, seed=3)
     phi = object_features(state, action, "invariant")
-    xy = split_state(state, 5)[1][..., :2]
+    xy = poses_of(state)[..., :2]
     for b in range(6):
         for i in range(5):
             rel = [xy[b, j] - xy[b, i] for j in range(5) if j != i]
@@ -260,7 +242,7 @@ def test_eval_gate_copies_ungated_objects_bit_exactly():
     fix_heads(model, gate_bias=-0.5, delta_bias=1e6)
     state = make_state([0.1, 0.1], [[1.0, 0.013, 0.7], [0.0, -0.117, -2.9], [2.0, 0.031, 0.3]], [0.18, 0.18])
     action = torch.tensor([[0.3, -0.2]])
-    poses = split_state(state, 3)[1]
+    poses = poses_of(state)
     with torch.no_grad():
         nxt, g = model.predict(state, action)
         logits, delta = model.heads(state, action)
@@ -297,12 +279,15 @@ def test_eval_gate_is_deterministic_without_noise():
 # ---------------------------------------------------------------- losses
 
 
+def batch(state, action, next_poses, delta, changed) -> Batch:
+    return Batch(state, action, next_poses, delta, changed, hard=torch.ones(len(state), dtype=torch.bool))
+
+
 def targets(state: torch.Tensor, seed: int = 1) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    n = (state.shape[1] - 4) // 9
-    poses = split_state(state, n)[1]
+    poses = poses_of(state)
     gen = torch.Generator().manual_seed(seed)
     delta = 0.01 * torch.randn(poses.shape, generator=gen) * (torch.rand(poses.shape[:2], generator=gen) < 0.3)[..., None]
-    return poses + delta, delta, change_mask_from_delta(delta, **EPS)
+    return poses + delta, delta, changed_mask(delta, **EPS)
 
 
 def test_sparse_loss_by_hand():
@@ -314,11 +299,11 @@ def test_sparse_loss_by_hand():
     state, action = random_batch(1, 3)
     delta = torch.tensor([[[0.3, 0.0, 0.0], [0.5, 0.5, 0.5], [0.0, 0.0, 0.0]]])
     changed = torch.tensor([[True, False, False]])
-    loss = model.loss(state, action, split_state(state, 3)[1] + delta, delta, changed, torch.Generator())
+    loss = model.loss(batch(state, action, poses_of(state) + delta, delta, changed), torch.Generator())
     expected = 5 * math.log(2) / 3 + 0.09 * 0.5 / (3 * 0.5) + 0.2 * 0.5
     assert loss.item() == pytest.approx(expected, rel=1e-6)
     # no changed slot: the delta term vanishes instead of dividing by zero
-    loss = model.loss(state, action, split_state(state, 3)[1], delta, torch.zeros_like(changed), torch.Generator())
+    loss = model.loss(batch(state, action, poses_of(state), delta, torch.zeros_like(changed)), torch.Generator())
     assert loss.item() == pytest.approx(math.log(2) + 0.1, rel=1e-6)
 
 
@@ -329,7 +314,7 @@ def test_sparse_loss_matches_formula_in_value_and_gradient():
     state, action = random_batch(64, 3, seed=4)
     nxt, delta, changed = targets(state, seed=5)
     assert 0 < changed.sum() < changed.numel()
-    loss = model.loss(state, action, nxt, delta, changed, torch.Generator())
+    loss = model.loss(batch(state, action, nxt, delta, changed), torch.Generator())
     got = torch.autograd.grad(loss, list(model.parameters()))
 
     logits, delta_hat = model.heads(state, action)
@@ -347,7 +332,7 @@ def test_sparse_loss_needs_class_balance():
     model = build_model("sparse", 3, {"lambda_s": 0.2})
     state, action = random_batch(4, 3)
     with pytest.raises(RuntimeError):
-        model.loss(state, action, *targets(state), torch.Generator())
+        model.loss(batch(state, action, *targets(state)), torch.Generator())
     with pytest.raises(ValueError):
         model.set_class_balance(0.0)
 
@@ -360,11 +345,11 @@ def test_ungated_losses_use_their_targets():
             model = build_model(kind, 3, {**EPS, **options, "residual": residual})
             raw = model.regress(state, action)
             expected = torch.nn.functional.mse_loss(raw, delta if residual else nxt)
-            torch.testing.assert_close(model.loss(state, action, nxt, delta, changed, None), expected)
+            torch.testing.assert_close(model.loss(batch(state, action, nxt, delta, changed), None), expected)
     noop = build_model("noop", 3, {})
     assert noop.trainable is False and n_params(noop) == 0
     with pytest.raises(NotImplementedError):
-        noop.loss(state, action, nxt, delta, changed, None)
+        noop.loss(batch(state, action, nxt, delta, changed), None)
 
 
 @pytest.mark.parametrize(
@@ -384,7 +369,7 @@ def test_loss_determinism(kind, options):
         model = build_model(kind, 3, options).train()
         if kind == "sparse":
             model.set_class_balance(0.3)
-        loss = model.loss(state, action, *targets(state), torch.Generator().manual_seed(7))
+        loss = model.loss(batch(state, action, *targets(state)), torch.Generator().manual_seed(7))
         loss.backward()
         losses.append((loss.detach(), [p.grad.clone() for p in model.parameters()]))
     assert torch.isfinite(losses[0][0])
@@ -397,7 +382,7 @@ def test_loss_determinism(kind, options):
 
 def test_ungated_masks_threshold_the_predicted_delta():
     state, action = random_batch(2, 3)
-    poses = split_state(state, 3)[1]
+    poses = poses_of(state)
     model = build_model("dense", 3, {**EPS, "residual": True})
     with torch.no_grad():
         model.net[-1].weight.zero_()
@@ -409,7 +394,7 @@ def test_ungated_masks_threshold_the_predicted_delta():
     absolute = build_model("dense", 3, EPS)
     with torch.no_grad():
         nxt, changed = absolute.predict(state, action)
-    assert torch.equal(changed, change_mask_from_delta(nxt - poses, **EPS))
+    assert torch.equal(changed, changed_mask(nxt - poses, **EPS))
 
     with torch.no_grad():
         nxt, changed = build_model("noop", 3, {}).predict(state, action)
@@ -481,4 +466,4 @@ def test_families_are_imported_lazily_and_independently():
         imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)}
         imported |= {a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}
         local = {m for m in imported if m and m.startswith("swm")}
-        assert local <= {"swm.models.base", "swm.models.features"}, (name, local)
+        assert local <= {"swm.models.base", "swm.models.features", "swm.state"}, (name, local)

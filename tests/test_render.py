@@ -252,6 +252,22 @@ def test_cells_mean_sample_std_and_single_seed():
     assert integer(6916) == "6\\,916" and integer(152576) == "152\\,576" and integer(916) == "916"
 
 
+# ---------------------------------------------------------------- model registry
+
+
+def test_registry_names_every_configured_model_and_imports_nothing_heavy():
+    import yaml
+
+    from swm.render.registry import LADDER, MODELS
+
+    assert set(MODELS) == set(yaml.safe_load((ROOT / "config.yaml").read_text())["models"])
+    assert LADDER == ("dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop")
+    # the workflow imports the registry while Snakemake parses the DAG
+    code = "import sys, swm.render.registry; print(sorted({'numpy', 'matplotlib', 'torch'} & set(sys.modules)))"
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"
+
+
 # ---------------------------------------------------------------- tables
 
 

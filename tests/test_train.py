@@ -5,7 +5,8 @@ import pytest
 import torch
 
 from conftest import swm_cli
-from swm.config import generation, model_spec
+from swm.batch import Batch
+from swm.config import contact_geometry, generation, model_spec
 from swm.data.generate import generate
 from swm.data.split import assign_episodes, split_table
 from swm.data import transitions
@@ -24,10 +25,12 @@ def splits(study, tmp_path_factory):
     return root
 
 
-def train(study, root, name, out_dir, seed=0):
-    spec = model_spec(study, name)
+def train(study, root, name, out_dir, seed=0, spec=None):
+    spec = spec or model_spec(study, name)
     match = model_spec(study, spec["match"]) if "match" in spec else None
     cfg = {"model": spec, "match": match, "training": study["training"], "labels": study["labels"]}
+    if spec.get("mode") == "contact":
+        cfg["geometry"] = contact_geometry(study)
     out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
     swm_cli(root, "train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
             "--train", "train.parquet", "--val", "val.parquet", "--out", str(out), "--curve", str(curve))
@@ -52,9 +55,9 @@ def test_checkpoint_keeps_the_best_validation_epoch(study, splits):
     model, facts = checkpoint.load(out)
     assert facts["best_epoch"] == curve["best_epoch"] and facts["name"] == "dense"
     assert facts["model_config"]["hidden"] == 256
-    val = transitions.load(splits / "val.parquet", hard_only=True)
+    val = Batch.load(splits / "val.parquet", "hard")
     with torch.no_grad():
-        loss = model.loss(*(torch.from_numpy(a) for a in (val.state, val.action, val.next_poses, val.delta, val.changed)))
+        loss = model.loss(val)
     assert loss.item() == pytest.approx(min(losses), rel=1e-5)
 
 
@@ -70,3 +73,13 @@ def test_corrupt_checkpoint_fails_naming_the_file(tmp_path):
 
     with pytest.raises(ArtifactError, match=f"{bad}: not a readable checkpoint"):
         checkpoint.load(bad)
+
+
+def test_a_contact_feature_model_trains_with_the_env_geometry(study, splits):
+    spec = {**model_spec(study, "sparse"), "mode": "contact", "lambda_s": 0.05, "epochs": 2}
+    out, curve = train(study, splits, "sparse_contact", splits, spec=spec)
+    model, facts = checkpoint.load(out)
+    assert facts["model_config"]["mode"] == "contact" and len(curve["epochs"]) == 2
+    assert {k: facts["model_config"][k] for k in ("step", "limit", "contact_offset")} == {
+        "step": 0.04, "limit": 0.26, "contact_offset": 0.045}
+    assert sum(p.numel() for p in model.parameters()) == 2 * (19 * 128 + 128) + (128 + 1) + (128 * 3 + 3)

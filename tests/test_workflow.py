@@ -43,9 +43,12 @@ def planned_jobs(project, *targets) -> dict[str, int]:
 
 
 @contextmanager
-def edited(path, suffix="\n# an edit\n"):
+def edited(path, old=None, new="\n_EDITED = True\n"):
+    """Replace ``old`` by ``new`` in the file (default: append a line of code), then restore it."""
     original = path.read_text()
-    path.write_text(original + suffix)
+    if old is not None:
+        assert original.count(old) == 1, f"{old!r} is not unique in {path}"
+    path.write_text(original + new if old is None else original.replace(old, new))
     try:
         yield
     finally:
@@ -65,9 +68,10 @@ def test_smoke_dag_builds_data_with_provenance(smoke_project):
     assert all(s["hard_transitions"] <= s["transitions"] for s in meta["splits"].values())
     prov = json.loads(pq.read_schema(smoke_project / "data/N3/seed0/train.parquet").metadata[b"swm.provenance"])
     assert prov["verb"] == "split" and "data/N3/seed0/episodes.parquet" in prov["inputs"]
-    assert "swm/data/split.py" in prov["code"] and "swm/sim/env.py" in prov["code"]
+    assert "swm/data/split.py" in prov["code"] and "swm/state.py" in prov["code"]
+    assert "swm/sim/env.py" not in prov["code"]  # splitting needs no simulator
     assert {"numpy", "mujoco", "pyarrow"} <= set(prov["versions"])
-    log = (smoke_project / "logs/generate/N3_seed0.log").read_text()
+    log = (smoke_project / "logs/generate/N3/seed0.log").read_text()
     assert "12/12" in log and "success rate" in log
 
 
@@ -84,8 +88,7 @@ def test_touching_a_source_file_reruns_nothing(smoke_project):
 def test_editing_the_scripted_policy_reruns_the_data_jobs(smoke_project):
     with edited(smoke_project / "swm/sim/policies.py"):
         jobs = planned_jobs(smoke_project)
-    for rule in ("generate_prediction", "generate_heldout", "generate_planning", "split_prediction"):
-        assert jobs.get(rule) == 1, jobs
+    assert jobs.get("generate") == 3 and jobs.get("split") == 2, jobs  # prediction, held-out, planning
     assert planned_jobs(smoke_project) == {}  # reverted: checksums match again
 
 
@@ -97,8 +100,8 @@ def test_editing_a_module_no_data_job_imports_reruns_nothing(smoke_project):
 def test_editing_the_split_module_reruns_splits_only(smoke_project):
     with edited(smoke_project / "swm/data/split.py"):
         jobs = planned_jobs(smoke_project, "all_data")
-    assert jobs.get("split_prediction") == 1 and jobs.get("split_planning") == 1
-    assert not any(rule.startswith("generate") for rule in jobs), jobs
+    assert jobs.get("split") == 2  # prediction and planning data
+    assert "generate" not in jobs, jobs
 
 
 def deterministic_outputs(project) -> list[str]:
@@ -176,3 +179,100 @@ def test_changing_lambda_s_reruns_only_the_jobs_that_use_it(smoke_project):
     assert {w["model"] for rule, w in jobs if rule == "train"} == {"sparse"}
     assert {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w} == {"sparse"}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
+
+
+ENV = "swm/sim/env.py"
+
+
+def test_comment_and_docstring_edits_plan_no_job(smoke_project):
+    with edited(smoke_project / ENV, "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0",
+                "        # boxes are placed; let MuJoCo compute the derived quantities\n"
+                "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0"):
+        assert planned_jobs(smoke_project) == {}
+    with edited(smoke_project / ENV, "N boxes on a walled table", "N cubes on a table with walls,"):
+        assert planned_jobs(smoke_project) == {}
+
+
+def job_set(jobs):
+    return sorted((rule, tuple(sorted(w.items()))) for rule, w in jobs)
+
+
+def test_a_one_token_code_edit_plans_what_the_module_feeds(smoke_project):
+    everything = job_set(planned(smoke_project, "--forceall"))
+    with edited(smoke_project / ENV, "math.cos(yaw / 2)", "math.cos(yaw / 2.0)"):
+        jobs = job_set(planned(smoke_project))
+    assert jobs == everything  # all data comes from the simulator, so every job depends on it
+
+
+def test_editing_a_module_loaded_by_name_reruns_the_jobs_that_load_it(smoke_project):
+    with edited(smoke_project / "swm/models/budget.py"):
+        jobs = planned(smoke_project)
+    trained = {w["model"] for rule, w in jobs if rule == "train"}
+    assert trained == {"dense_matched", "oc_abs", "oc_res"}  # the models sized with `match`
+    assert not any(rule in ("generate", "split") for rule, _ in jobs)
+    with edited(smoke_project / "swm/models/noop.py"):
+        jobs = planned(smoke_project)
+    assert {w["model"] for rule, w in jobs if rule in ("train", "evaluate")} == {"noop"}
+
+
+def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
+    """Provenance records the fingerprints of exactly the modules whose key the rule carries."""
+    from swm import codegraph, provenance
+    from swm.cli import VERBS
+    from swm.config import model_spec
+    from swm.models import family_module, training_modules
+
+    def family(name):
+        return family_module(model_spec(study, name)["kind"])
+
+    def trained(name):
+        return training_modules(model_spec(study, name))
+
+    expected = {
+        "data/N3/seed0/episodes.parquet": ("generate",),
+        "data/planning/test.parquet": ("split",),
+        "results/models/dense_matched/N3/seed0/model.pt": ("train", *trained("dense_matched")),
+        "results/models/sparse/N3/seed0/curve.json": ("train", *trained("sparse")),
+        "results/metrics/onestep/dense_matched/N3/seed0.json": ("onestep", family("dense_matched")),
+        "results/metrics/efficiency/oc_abs/N3/seed0.json": ("efficiency", family("oc_abs")),
+        "results/metrics/onestep/noop/N3/seed0.json": ("onestep", family("noop")),
+        "results/metrics/qualitative/N3/seed0.json": ("qualitative", family("sparse"), family("dense")),
+        "tables/headline.tex": ("table",),
+        "tables/numbers.tex": ("numbers",),
+        "figures/deadband.pdf": ("figure",),
+        "figures/qualitative.png": ("figure",),
+    }
+    for path, (verb, *loaded) in expected.items():
+        record = provenance.read(smoke_project / path)
+        assert record["verb"] == verb, path
+        assert codegraph.key(record["code"]) == codegraph.job_key(VERBS[verb].module, *loaded), path
+
+
+def test_one_reader_gives_the_record_of_every_artifact_format(smoke_project, tmp_path):
+    from swm import provenance
+    from swm.errors import ArtifactError
+
+    made_by = {
+        "data/N3/seed0/train.parquet": "split",
+        "data/N3/seed0/split.json": "split",
+        "results/models/sparse/N3/seed0/model.pt": "train",
+        "results/metrics/onestep/sparse/N3/seed0.json": "onestep",
+        "tables/ladder.tex": "table",
+        "figures/qualitative.pdf": "figure",
+        "figures/qualitative.png": "figure",
+    }
+    for path, verb in made_by.items():
+        record = provenance.read(smoke_project / path)
+        assert record["verb"] == verb, path
+        assert {"args", "config", "inputs", "code", "git", "versions"} <= set(record), path
+        assert all(len(digest) == 64 for digest in [*record["inputs"].values(), *record["code"].values()]), path
+    assert provenance.read(smoke_project / "tables/ladder.tex")["args"]["name"] == "ladder"
+    foreign = tmp_path / "notes.json"
+    foreign.write_text('{"a": 1}')
+    for bad in (foreign, tmp_path / "missing.parquet", smoke_project / "config.yaml"):
+        try:
+            provenance.read(bad)
+        except ArtifactError as err:
+            assert str(bad) in str(err)
+        else:
+            raise AssertionError(f"{bad}: read without error")

@@ -13,9 +13,9 @@ import numpy as np
 import pyarrow as pa
 from tqdm import tqdm
 
+from swm import state
 from swm.data import labels, transitions
 from swm.io import write_parquet
-from swm.provenance import provenance
 from swm.seeding import rng
 from swm.sim.env import Tabletop
 from swm.sim.policies import random_action, scripted_action
@@ -45,26 +45,25 @@ def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
 
 
 def episode_columns(env, episode, policy, states, actions, successes, cfg) -> dict:
-    n, lab = env.n, cfg["labels"]
-    state, next_state = states[:-1], states[1:]
-    delta = labels.pose_delta(state, next_state, n)
-    changed = labels.changed_mask(delta, lab["eps_xy"], lab["eps_yaw"])
+    lab = cfg["labels"]
+    before, after = states[:-1], states[1:]
+    delta = state.pose_delta(before, after)
+    changed = state.changed_mask(delta, lab["eps_xy"], lab["eps_yaw"])
     steps = len(actions)
-    box0 = labels.poses(next_state, n)[:, 0, :2]
     done = successes.copy()
     done[-1] = True
     return {
         "episode": np.full(steps, episode, dtype=np.int32),
         "step": np.arange(steps, dtype=np.int32),
-        "fingerprint": [labels.fingerprint(labels.poses(states[0], n), cfg["fingerprint_decimals"])] * steps,
+        "fingerprint": [labels.fingerprint(state.poses_of(states[0]), cfg["fingerprint_decimals"])] * steps,
         "policy": [policy] * steps,
-        "state": state,
+        "state": before,
         "action": actions,
-        "next_state": next_state,
-        "delta": delta.reshape(steps, 3 * n),
+        "next_state": after,
+        "delta": delta.reshape(steps, -1),
         "changed": changed,
         "hard": labels.hard_mask(delta, changed, lab["hard_min_xy"]),
-        "reward": -np.linalg.norm(box0 - env.goal, axis=-1),
+        "reward": state.reward(after),
         "success": successes,
         "done": done,
     }
@@ -112,8 +111,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", required=True, help="transitions Parquet file to write")
 
 
-def main(args, cfg: dict) -> None:
-    table = generate(args.n, cfg)
-    prov = provenance("generate", {"n": args.n, "out": args.out}, cfg, inputs=[])
-    write_parquet(args.out, table, transitions.KIND, prov)
+def main(job) -> None:
+    args = job.args
+    table = generate(args.n, job.config)
+    write_parquet(args.out, table, transitions.KIND, job.provenance(inputs=[]))
     print(f"wrote {args.out}: {summary(table)}")

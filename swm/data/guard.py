@@ -10,8 +10,8 @@ def add_arguments(parser) -> None:
         parser.add_argument(name, help=f"{name} split Parquet file")
 
 
-def main(args, cfg: dict) -> None:
-    counts = guard({name: getattr(args, name) for name in SPLITS})
+def main(job) -> None:
+    counts = guard({name: getattr(job.args, name) for name in SPLITS})
     for name, c in counts.items():
         print(f"{name}: {c['episodes']} episodes, {c['fingerprints']} fingerprints")
     print("guard passed: no episode or fingerprint in two splits")

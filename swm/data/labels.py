@@ -1,4 +1,5 @@
-"""Per-object deltas, change masks and the hard filter (SPEC §3)."""
+"""What the data records per transition besides the states (SPEC §3): the hard filter and
+the configuration fingerprint. Deltas and change masks are `swm.state`'s."""
 
 from __future__ import annotations
 
@@ -6,32 +7,12 @@ import hashlib
 
 import numpy as np
 
-
-def wrap_angle(x: np.ndarray) -> np.ndarray:
-    """Wrap to [-π, π)."""
-    return np.mod(np.asarray(x) + np.pi, 2 * np.pi) - np.pi
-
-
-def poses(state: np.ndarray, n: int) -> np.ndarray:
-    """Object poses [..., N, 3] (x, y, yaw) from state vectors [..., 4+9N]."""
-    return state[..., 2 : 2 + 3 * n].reshape(*state.shape[:-1], n, 3)
-
-
-def pose_delta(state: np.ndarray, next_state: np.ndarray, n: int) -> np.ndarray:
-    """next − current pose per object, yaw wrapped: [..., N, 3]."""
-    delta = poses(next_state, n) - poses(state, n)
-    delta[..., 2] = wrap_angle(delta[..., 2])
-    return delta
-
-
-def changed_mask(delta: np.ndarray, eps_xy: float, eps_yaw: float) -> np.ndarray:
-    """m* = |Δxy| > eps_xy or |Δyaw| > eps_yaw, per object: [..., N] bool."""
-    return (np.linalg.norm(delta[..., :2], axis=-1) > eps_xy) | (np.abs(wrap_angle(delta[..., 2])) > eps_yaw)
+from swm.state import XY, norm
 
 
 def hard_mask(delta: np.ndarray, changed: np.ndarray, min_xy: float) -> np.ndarray:
     """Keep a transition if some object moved at least ``min_xy`` and some object changed."""
-    return (np.linalg.norm(delta[..., :2], axis=-1).max(axis=-1) >= min_xy) & changed.any(axis=-1)
+    return (norm(delta[..., :XY]).max(axis=-1) >= min_xy) & changed.any(axis=-1)
 
 
 def fingerprint(initial_poses: np.ndarray, decimals: int) -> str:

@@ -16,7 +16,6 @@ import pyarrow.compute as pc
 from swm.data import transitions
 from swm.errors import PipelineError
 from swm.io import atomic_path, column, dumps, write_parquet, write_text
-from swm.provenance import provenance
 from swm.seeding import rng
 
 SPLITS = ("train", "val", "test")
@@ -90,13 +89,14 @@ def add_arguments(parser) -> None:
     parser.add_argument("--meta", required=True, help="split metadata JSON to write")
 
 
-def main(args, cfg: dict) -> None:
+def main(job) -> None:
+    args = job.args
     table = transitions.read(args.episodes)
     n = transitions.n_objects(table, args.episodes)
-    assignment = assign_episodes(column(table, "episode"), cfg["fractions"], args.seed, n)
+    assignment = assign_episodes(column(table, "episode"), job.config["fractions"], args.seed, n)
     parts = split_table(table, assignment)
     outputs = {name: getattr(args, name) for name in SPLITS}
-    prov = provenance("split", {"seed": args.seed, **outputs, "meta": args.meta}, cfg, inputs=[args.episodes])
+    prov = job.provenance(inputs=[args.episodes])
     # Write to temporaries, let the guard read those back, and only then put them in place.
     with atomic_path(outputs["train"]) as t, atomic_path(outputs["val"]) as v, atomic_path(outputs["test"]) as s:
         temps = {"train": t, "val": v, "test": s}

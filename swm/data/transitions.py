@@ -9,22 +9,23 @@ import numpy as np
 import pyarrow as pa
 
 from swm.io import ArtifactError, check_schema, column, read_parquet
-from swm.sim.env import state_dim
+from swm.state import ACTION, POSE, Layout, poses_of
 
 KIND = "transitions"
+SUBSETS = ("hard", "all")  # which transitions of a split a job uses
 
 
 def schema(n: int, with_split: bool = False) -> pa.Schema:
-    d = state_dim(n)
+    d = Layout(n).dim
     fields = [
         ("episode", pa.int32()),
         ("step", pa.int32()),
         ("fingerprint", pa.string()),
         ("policy", pa.string()),
         ("state", pa.list_(pa.float64(), d)),
-        ("action", pa.list_(pa.float64(), 2)),
+        ("action", pa.list_(pa.float64(), ACTION)),
         ("next_state", pa.list_(pa.float64(), d)),
-        ("delta", pa.list_(pa.float64(), 3 * n)),
+        ("delta", pa.list_(pa.float64(), POSE * n)),
         ("changed", pa.list_(pa.bool_(), n)),
         ("hard", pa.bool_()),
         ("reward", pa.float64()),
@@ -61,26 +62,28 @@ class Arrays:
     next_poses: np.ndarray  # [T, N, 3]
     delta: np.ndarray  # [T, N, 3]
     changed: np.ndarray  # [T, N] bool
+    hard: np.ndarray  # [T] bool
 
     @classmethod
     def from_table(cls, table: pa.Table, n: int) -> "Arrays":
-        state = column(table, "state")
-        next_state = column(table, "next_state")
         return cls(
             n=n,
             episode=column(table, "episode"),
             step=column(table, "step"),
-            state=state.astype(np.float32),
+            state=column(table, "state").astype(np.float32),
             action=column(table, "action").astype(np.float32),
-            next_poses=next_state[:, 2 : 2 + 3 * n].reshape(-1, n, 3).astype(np.float32),
-            delta=column(table, "delta").reshape(-1, n, 3).astype(np.float32),
+            next_poses=poses_of(column(table, "next_state")).astype(np.float32),
+            delta=column(table, "delta").reshape(-1, n, POSE).astype(np.float32),
             changed=column(table, "changed").astype(bool),
+            hard=column(table, "hard").astype(bool),
         )
 
 
-def load(path: str | Path, hard_only: bool) -> Arrays:
-    """Read a split file; optionally keep only its hard transitions."""
+def load(path: str | Path, subset: str) -> Arrays:
+    """Read a split file and keep ``subset`` of its transitions (one of SUBSETS)."""
+    if subset not in SUBSETS:
+        raise ValueError(f"unknown subset {subset!r}; expected one of {SUBSETS}")
     table = read(path, with_split=True)
-    if hard_only:
+    if subset == "hard":
         table = table.filter(table.column("hard"))
     return Arrays.from_table(table, n_objects(table, path))

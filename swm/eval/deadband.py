@@ -5,28 +5,28 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from swm.eval.common import add_io_arguments, load, write
+from swm.eval.common import add_arguments, run
 from swm.eval.metrics import detection
-from swm.models.base import split_state
+from swm.state import XY, norm
+
+__all__ = ["add_arguments", "main", "sweep"]
 
 
 def sweep(ev, taus: list[float]) -> dict[str, list[float]]:
     d = ev.data
     with torch.no_grad():
-        pred, _ = ev.model.predict(d["state"], d["action"])
-    _, poses, _, _ = split_state(d["state"], ev.model.n)
-    moved = torch.linalg.vector_norm((pred - poses)[..., :2], dim=-1)
-    scores = [detection(moved > tau, d["changed"]) for tau in taus]
+        pred, _ = ev.model.predict(d.state, d.action)
+    moved = norm((pred - ev.model.layout.split(d.state)[1])[..., :XY])
+    scores = [detection(moved > tau, d.changed) for tau in taus]
     return {key: [s[key] for s in scores] for key in ("precision", "recall", "f1")}
 
 
-def add_arguments(parser) -> None:
-    add_io_arguments(parser)
-
-
-def main(args, cfg: dict) -> None:
-    ev = load(args.checkpoint, args.data)
+def deadband(ev, cfg: dict) -> dict:
     taus = np.linspace(cfg["tau_min"], cfg["tau_max"], cfg["points"]).round(12).tolist()
-    curves = sweep(ev, taus)
-    write("deadband", args, cfg, ev, {"split": cfg["split"], "taus": taus, **curves})
-    print("tau " + " ".join(f"{t:.4f}" for t in taus) + "\nF1  " + " ".join(f"{f:.3f}" for f in curves["f1"]))
+    return {"split": cfg["split"], "taus": taus, **sweep(ev, taus)}
+
+
+def main(job) -> None:
+    metrics = run(job, deadband)
+    print("tau " + " ".join(f"{t:.4f}" for t in metrics["taus"]))
+    print("F1  " + " ".join(f"{f:.3f}" for f in metrics["f1"]))

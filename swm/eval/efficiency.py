@@ -8,7 +8,9 @@ from __future__ import annotations
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
-from swm.eval.common import add_io_arguments, load, write
+from swm.eval.common import add_arguments, run
+
+__all__ = ["add_arguments", "count_flops", "main"]
 
 
 def count_flops(model, state, action) -> int:
@@ -17,13 +19,12 @@ def count_flops(model, state, action) -> int:
     return int(counter.get_total_flops())
 
 
-def add_arguments(parser) -> None:
-    add_io_arguments(parser)
+def efficiency(ev, cfg: dict) -> dict:
+    first = ev.data[:1]
+    return {"params": sum(p.numel() for p in ev.model.parameters()),
+            "flops": count_flops(ev.model, first.state, first.action)}
 
 
-def main(args, cfg: dict) -> None:
-    ev = load(args.checkpoint, args.data)
-    state, action = ev.data["state"][:1], ev.data["action"][:1]
-    metrics = {"params": sum(p.numel() for p in ev.model.parameters()), "flops": count_flops(ev.model, state, action)}
-    write("efficiency", args, cfg, ev, metrics)
+def main(job) -> None:
+    metrics = run(job, efficiency)
     print(f"{metrics['params']} parameters, {metrics['flops']} FLOPs at batch 1")

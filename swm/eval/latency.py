@@ -8,7 +8,10 @@ import time
 
 import torch
 
-from swm.eval.common import add_io_arguments, load, write
+from swm.eval.common import add_arguments, run
+
+__all__ = ["add_arguments", "latency_ms", "main"]
+SETTINGS = ("warmup", "calls", "threads")
 
 
 def latency_ms(model, state, action, warmup: int, calls: int) -> dict[str, float]:
@@ -23,14 +26,13 @@ def latency_ms(model, state, action, warmup: int, calls: int) -> dict[str, float
     return {"median": times[len(times) // 2], "mean": sum(times) / len(times)}
 
 
-def add_arguments(parser) -> None:
-    add_io_arguments(parser)
-
-
-def main(args, cfg: dict) -> None:
-    ev = load(args.checkpoint, args.data)
+def latency(ev, cfg: dict) -> dict:
     torch.set_num_threads(cfg["threads"])
-    state, action = ev.data["state"][:1], ev.data["action"][:1]
-    metrics = {"latency_ms": latency_ms(ev.model, state, action, cfg["warmup"], cfg["calls"]), **cfg}
-    write("latency", args, cfg, ev, metrics)
-    print(f"latency {metrics['latency_ms']['median']:.4f} ms median over {cfg['calls']} calls")
+    first = ev.data[:1]
+    return {"latency_ms": latency_ms(ev.model, first.state, first.action, cfg["warmup"], cfg["calls"]),
+            **{k: cfg[k] for k in SETTINGS}}
+
+
+def main(job) -> None:
+    metrics = run(job, latency)
+    print(f"latency {metrics['latency_ms']['median']:.4f} ms median over {metrics['calls']} calls")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import torch
 from torch import Tensor
 
-from swm.models.base import wrap_angle
+from swm.state import XY, wrap_angle
 
 
 def pose_error(pred: Tensor, truth: Tensor, wrap: bool = True) -> Tensor:
@@ -13,7 +13,7 @@ def pose_error(pred: Tensor, truth: Tensor, wrap: bool = True) -> Tensor:
     ``wrap=False`` is the released code's convention, kept only as a diagnostic."""
     diff = pred - truth
     if wrap:
-        diff = torch.cat([diff[..., :2], wrap_angle(diff[..., 2:])], dim=-1)
+        diff = torch.cat([diff[..., :XY], wrap_angle(diff[..., XY:])], dim=-1)
     return torch.linalg.vector_norm(diff, dim=-1)
 
 

@@ -1,51 +1,21 @@
-"""Shared pieces of every world-model family: state layout, masks, MLPs, the interface.
+"""Shared pieces of every world-model family: MLPs, parameter counts, the interface.
 
-State layout (float32, metres/radians, no normalisation), D = 4 + 9N:
-``pusher_xy(2) | poses (x, y, yaw) x N | body velocity (6) x N | goal_xy(2)``.
+States follow `swm.state`'s layout (float32, metres/radians, no normalisation).
 """
 
 from __future__ import annotations
 
 import abc
-import math
 from collections.abc import Callable
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import torch
 from torch import Tensor, nn
 
+from swm.state import POSE, Layout, changed_mask, object_count
 
-def object_count(state: Tensor) -> int:
-    """Number of objects N encoded in a state of width D = 4 + 9N."""
-    d = state.shape[-1]
-    if d < 13 or (d - 4) % 9:
-        raise ValueError(f"state width {d} is not 4 + 9N for any N >= 1")
-    return (d - 4) // 9
-
-
-def split_state(state: Tensor, n: int) -> tuple[Tensor, Tensor, Tensor, Tensor]:
-    """Split [B, D] into pusher [B, 2], poses [B, N, 3], velocities [B, N, 6], goal [B, 2]."""
-    if state.shape[-1] != 4 + 9 * n:
-        raise ValueError(f"state width {state.shape[-1]} does not match N={n} (expected {4 + 9 * n})")
-    b = state.shape[0]
-    pusher = state[:, :2]
-    poses = state[:, 2 : 2 + 3 * n].reshape(b, n, 3)
-    vel = state[:, 2 + 3 * n : 2 + 9 * n].reshape(b, n, 6)
-    goal = state[:, -2:]
-    return pusher, poses, vel, goal
-
-
-def wrap_angle(x: Tensor) -> Tensor:
-    """Wrap angles to [-pi, pi): (x + pi) mod 2pi - pi (guarding float rounding onto +pi)."""
-    w = torch.remainder(x + math.pi, 2 * math.pi) - math.pi
-    return torch.where(w >= math.pi, w - 2 * math.pi, w)
-
-
-def change_mask_from_delta(delta: Tensor, eps_xy: float, eps_yaw: float) -> Tensor:
-    """Changed mask [B, N] from a pose delta [B, N, 3]: |dxy| > eps_xy or |wrap(dyaw)| > eps_yaw."""
-    moved = torch.linalg.vector_norm(delta[..., :2], dim=-1) > eps_xy
-    turned = wrap_angle(delta[..., 2]).abs() > eps_yaw
-    return moved | turned
+if TYPE_CHECKING:
+    from swm.batch import Batch
 
 
 def mlp(inp: int, hidden: list[int], out: int) -> nn.Sequential:
@@ -64,7 +34,7 @@ def mlp_param_count(inp: int, hidden: list[int], out: int) -> int:
     return sum(a * b + b for a, b in zip(widths[:-1], widths[1:]))
 
 
-GATE_OUT, DELTA_OUT = 1, 3
+GATE_OUT, DELTA_OUT = 1, POSE
 
 
 def gated_heads(width: int, hidden: int) -> tuple[nn.Sequential, nn.Sequential]:
@@ -92,21 +62,25 @@ class WorldModel(nn.Module, abc.ABC):
 
     ``config`` is a JSON-serialisable dict ``{"kind", "n", **options}`` that, with the
     ``state_dict``, rebuilds the model through ``swm.models.build_model``.
-    ``transferable`` says whether ``predict`` accepts states with another object count.
+    Capabilities are declared: ``trainable`` (has a loss), ``gated`` (predicts a change
+    gate, so ``predict`` takes an oracle ``gate``), ``transferable`` (``predict`` accepts
+    states with another object count).
     """
 
     kind: ClassVar[str]
     trainable: ClassVar[bool] = True
+    gated: ClassVar[bool] = False
     transferable: bool = False
 
     def __init__(self, n: int, options: dict[str, Any]) -> None:
         super().__init__()
         self.n = n
+        self.layout = Layout(n)
         self.config: dict[str, Any] = {"kind": self.kind, "n": n, **options}
 
     def count(self, state: Tensor) -> int:
         """Object count of ``state``; raises if this model cannot take that count."""
-        n = object_count(state)
+        n = object_count(state.shape[-1])
         if n != self.n and not self.transferable:
             raise ValueError(f"{self.kind} model built for N={self.n} cannot take a state with N={n}")
         return n
@@ -115,15 +89,10 @@ class WorldModel(nn.Module, abc.ABC):
     def predict(self, state: Tensor, action: Tensor) -> tuple[Tensor, Tensor]:
         """Deterministic evaluation: (next poses [B, N, 3], changed mask [B, N] bool)."""
 
-    def loss(
-        self,
-        state: Tensor,
-        action: Tensor,
-        next_poses: Tensor,
-        delta: Tensor,
-        changed: Tensor,
-        generator: torch.Generator | None = None,
-    ) -> Tensor:
+    def prepare(self, train: Batch) -> None:
+        """Fix what the model takes from its training data before the first step (default: nothing)."""
+
+    def loss(self, batch: Batch, generator: torch.Generator | None = None) -> Tensor:
         """Scalar training loss on a batch (targets: next poses, wrapped deltas, changed mask)."""
         raise NotImplementedError(f"{self.kind} model is not trainable")
 
@@ -146,10 +115,10 @@ class UngatedModel(WorldModel):
 
     def predict(self, state: Tensor, action: Tensor) -> tuple[Tensor, Tensor]:
         out = self.regress(state, action)  # validates the object count
-        _, poses, _, _ = split_state(state, self.n)
+        poses = self.layout.split(state)[1]
         nxt = poses + out if self.residual else out
-        return nxt, change_mask_from_delta(nxt - poses, self.eps_xy, self.eps_yaw)
+        return nxt, changed_mask(nxt - poses, self.eps_xy, self.eps_yaw)
 
-    def loss(self, state, action, next_poses, delta, changed, generator=None) -> Tensor:
-        target = delta if self.residual else next_poses
-        return nn.functional.mse_loss(self.regress(state, action), target)
+    def loss(self, batch: Batch, generator: torch.Generator | None = None) -> Tensor:
+        target = batch.delta if self.residual else batch.next_poses
+        return nn.functional.mse_loss(self.regress(batch.state, batch.action), target)

@@ -21,8 +21,8 @@ def save(path: str | Path, model: WorldModel, provenance: dict, **facts) -> None
         tmp.write_bytes(buffer.getvalue())
 
 
-def load(path: str | Path) -> tuple[WorldModel, dict]:
-    """The model in eval mode, and the checkpoint's other fields."""
+def load_payload(path: str | Path) -> dict:
+    """The checkpoint's dict, checked to be an swm checkpoint."""
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except FileNotFoundError:
@@ -31,6 +31,12 @@ def load(path: str | Path) -> tuple[WorldModel, dict]:
         raise ArtifactError(f"{path}: not a readable checkpoint ({type(err).__name__}: {err})") from None
     if not isinstance(payload, dict) or "model_config" not in payload or "state_dict" not in payload:
         raise ArtifactError(f"{path}: not an swm checkpoint (no model_config/state_dict)")
+    return payload
+
+
+def load(path: str | Path) -> tuple[WorldModel, dict]:
+    """The model in eval mode, and the checkpoint's other fields."""
+    payload = load_payload(path)
     model = model_from_config(payload["model_config"])
     model.load_state_dict(payload["state_dict"])
     model.eval()

@@ -6,11 +6,12 @@ import torch
 from torch import Tensor
 
 from swm.models.base import UngatedModel, match_width, mlp, mlp_param_count
+from swm.state import ACTION, POSE, state_dim
 
 
 def dense_param_count(n: int, hidden: int) -> int:
     """Parameters of Linear(D+2, h)-ReLU-Linear(h, h)-ReLU-Linear(h, 3N)."""
-    return mlp_param_count(4 + 9 * n + 2, [hidden, hidden], 3 * n)
+    return mlp_param_count(state_dim(n) + ACTION, [hidden, hidden], POSE * n)
 
 
 class DenseModel(UngatedModel):
@@ -34,11 +35,11 @@ class DenseModel(UngatedModel):
         if match_params is not None:
             hidden = match_width(lambda h: dense_param_count(n, h), match_params)
         self.width = hidden
-        self.net = mlp(4 + 9 * n + 2, [hidden, hidden], 3 * n)
+        self.net = mlp(state_dim(n) + ACTION, [hidden, hidden], POSE * n)
 
     def regress(self, state: Tensor, action: Tensor) -> Tensor:
         self.count(state)
-        return self.net(torch.cat([state, action], dim=-1)).reshape(-1, self.n, 3)
+        return self.net(torch.cat([state, action], dim=-1)).reshape(-1, self.n, POSE)
 
 
 def build(n: int, **options) -> DenseModel:

@@ -14,14 +14,17 @@ from __future__ import annotations
 import torch
 from torch import Tensor
 
-from swm.models.base import object_count, split_state
+from swm.state import ACTION, POSE, VELOCITY, XY, Layout, pusher_target
 
 MODES = ("global", "invariant", "contact")
+NEIGHBOURS = 2 * XY + 1  # mean relative xy, nearest relative xy, nearest distance
+OWN = POSE + VELOCITY + 2 * XY + ACTION  # pose, velocity, goal - xy_i, pusher - xy_i, action
+CONTACT = POSE + 2 * XY + ACTION + XY + 1 + XY  # ..., pusher_next - xy_i, contact distance, direction
 
 
 def feature_width(mode: str, n: int) -> int:
     """Width F of the features of ``mode`` at N objects."""
-    widths = {"global": 15 + 3 * n, "invariant": 20, "contact": 19}
+    widths = {"global": OWN + POSE * n, "invariant": OWN + NEIGHBOURS, "contact": CONTACT + NEIGHBOURS}
     if mode not in widths:
         raise ValueError(f"unknown feature mode {mode!r}; expected one of {MODES}")
     return widths[mode]
@@ -35,13 +38,13 @@ def neighbour_block(xy: Tensor) -> Tensor:
     """
     b, n, _ = xy.shape
     if n == 1:
-        return xy.new_zeros(b, 1, 5)
+        return xy.new_zeros(b, 1, NEIGHBOURS)
     rel = xy[:, None, :, :] - xy[:, :, None, :]  # rel[b, i, j] = xy_j - xy_i (zero on the diagonal)
     mean = rel.sum(dim=2) / (n - 1)
     dist = torch.linalg.vector_norm(rel, dim=-1)
     eye = torch.eye(n, dtype=torch.bool, device=xy.device)
     near_dist, j = dist.masked_fill(eye, float("inf")).min(dim=2)
-    near = rel.gather(2, j[:, :, None, None].expand(b, n, 1, 2)).squeeze(2)
+    near = rel.gather(2, j[:, :, None, None].expand(b, n, 1, XY)).squeeze(2)
     return torch.cat([mean, near, near_dist[..., None]], dim=-1)
 
 
@@ -56,23 +59,23 @@ def object_features(
 ) -> Tensor:
     """Features [B, N, F] of every object; ``step``/``limit``/``contact_offset`` for ``contact``."""
     feature_width(mode, 1)  # validates the mode
-    n = object_count(state)
-    pusher, poses, vel, goal = split_state(state, n)
-    b = state.shape[0]
-    xy = poses[..., :2]
+    layout = Layout.of(state)
+    pusher, poses, vel, goal = layout.split(state)
+    b, n = state.shape[0], layout.n
+    xy = poses[..., :XY]
     to_goal = goal[:, None, :] - xy
     to_pusher = pusher[:, None, :] - xy
     if mode == "global":
-        act = action[:, None, :].expand(b, n, 2)
-        all_poses = poses.reshape(b, 1, 3 * n).expand(b, n, 3 * n)
+        act = action[:, None, :].expand(b, n, ACTION)
+        all_poses = poses.reshape(b, 1, POSE * n).expand(b, n, POSE * n)
         return torch.cat([poses, vel, to_goal, to_pusher, act, all_poses], dim=-1)
     if mode == "invariant":
-        act = action[:, None, :].expand(b, n, 2)
+        act = action[:, None, :].expand(b, n, ACTION)
         return torch.cat([poses, vel, to_goal, to_pusher, act, neighbour_block(xy)], dim=-1)
     if step is None or limit is None or contact_offset is None:
         raise ValueError("contact features need step, limit and contact_offset")
     clipped = action.clamp(-1.0, 1.0)
-    pusher_next = (pusher + step * clipped).clamp(-limit, limit)
+    pusher_next = pusher_target(pusher, action, step, limit)
     rel_next = pusher_next[:, None, :] - xy  # pusher_next - xy_i
     dist = torch.linalg.vector_norm(rel_next, dim=-1, keepdim=True)
     direction = -rel_next / torch.where(dist > 0, dist, torch.ones_like(dist))  # zero if coincident
@@ -81,7 +84,7 @@ def object_features(
             poses,
             to_goal,
             to_pusher,
-            clipped[:, None, :].expand(b, n, 2),
+            clipped[:, None, :].expand(b, n, ACTION),
             rel_next,
             dist - contact_offset,
             direction,

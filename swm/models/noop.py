@@ -5,7 +5,8 @@ from __future__ import annotations
 import torch
 from torch import Tensor
 
-from swm.models.base import WorldModel, split_state
+from swm.models.base import WorldModel
+from swm.state import Layout
 
 
 class NoopModel(WorldModel):
@@ -19,7 +20,7 @@ class NoopModel(WorldModel):
         super().__init__(n, {})
 
     def predict(self, state: Tensor, action: Tensor) -> tuple[Tensor, Tensor]:
-        _, poses, _, _ = split_state(state, self.count(state))
+        poses = Layout(self.count(state)).split(state)[1]
         return poses.clone(), torch.zeros(poses.shape[:2], dtype=torch.bool, device=poses.device)
 
 

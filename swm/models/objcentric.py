@@ -6,11 +6,12 @@ from torch import Tensor
 
 from swm.models.base import UngatedModel, match_width, mlp, mlp_param_count
 from swm.models.features import feature_width, object_features
+from swm.state import POSE
 
 
 def oc_param_count(n: int, hidden: int) -> int:
     """Parameters of Linear(F, h)-ReLU-Linear(h, 3) on global features."""
-    return mlp_param_count(feature_width("global", n), [hidden], 3)
+    return mlp_param_count(feature_width("global", n), [hidden], POSE)
 
 
 class ObjectCentricModel(UngatedModel):
@@ -39,13 +40,13 @@ class ObjectCentricModel(UngatedModel):
         if match_params is not None:
             hidden = match_width(lambda h: oc_param_count(n, h), match_params)
         self.width = hidden
-        self.net = mlp(feature_width("global", n), [hidden], 3)
+        self.net = mlp(feature_width("global", n), [hidden], POSE)
 
     def regress(self, state: Tensor, action: Tensor) -> Tensor:
         self.count(state)
         phi = object_features(state, action, "global")
         b, n, f = phi.shape
-        return self.net(phi.reshape(b * n, f)).reshape(b, n, 3)
+        return self.net(phi.reshape(b * n, f)).reshape(b, n, POSE)
 
 
 def build(n: int, **options) -> ObjectCentricModel:

@@ -10,8 +10,9 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor
 
-from swm.models.base import WorldModel, gated_heads, split_state
+from swm.models.base import WorldModel, gated_heads
 from swm.models.features import feature_width, object_features
+from swm.state import POSE, Layout
 
 
 def straight_through_gate(logits: Tensor, generator: torch.Generator, temperature: float) -> Tensor:
@@ -26,9 +27,10 @@ def straight_through_gate(logits: Tensor, generator: torch.Generator, temperatur
 
 
 class SparseModel(WorldModel):
-    """Gated residual model; call ``set_class_balance(p)`` before training (p: positive slot fraction)."""
+    """Gated residual model; ``prepare(train)`` fixes the class balance of the gate loss before training."""
 
     kind = "sparse"
+    gated = True
 
     def __init__(
         self,
@@ -52,10 +54,13 @@ class SparseModel(WorldModel):
         self.mode = mode
         self.temperature = temperature
         self.geometry = geometry if mode == "contact" else {}
-        self.transferable = mode != "global"  # global features have width 15 + 3N
+        self.transferable = mode != "global"  # global features are as wide as N allows
         width = feature_width(mode, n)
         self.gate_head, self.delta_head = gated_heads(width, hidden)
         self.register_buffer("pos_fraction", torch.tensor(float("nan")))
+
+    def prepare(self, train) -> None:
+        self.set_class_balance(int(train.changed.sum()) / train.changed.numel())
 
     def set_class_balance(self, p: float) -> None:
         """Positive fraction of train object slots; BCE uses pos_weight = (1 - p) / p."""
@@ -72,7 +77,7 @@ class SparseModel(WorldModel):
         """Gate logits [B, N] and deltas [B, N, 3]."""
         flat = self._features(state, action)
         b = state.shape[0]
-        return self.gate_head(flat).reshape(b, -1), self.delta_head(flat).reshape(b, -1, 3)
+        return self.gate_head(flat).reshape(b, -1), self.delta_head(flat).reshape(b, -1, POSE)
 
     def gate_logits(self, state: Tensor, action: Tensor) -> Tensor:
         return self.gate_head(self._features(state, action)).reshape(state.shape[0], -1)
@@ -81,28 +86,28 @@ class SparseModel(WorldModel):
         """Training-mode prediction with the noisy straight-through gate: (next poses, gate)."""
         logits, delta = self.heads(state, action)
         g = straight_through_gate(logits, generator, self.temperature)
-        _, poses, _, _ = split_state(state, logits.shape[1])
+        poses = Layout.of(state).split(state)[1]
         return poses + g[..., None] * delta, g
 
     def predict(self, state: Tensor, action: Tensor, gate: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """Evaluation: g = sigmoid(logit) >= 0.5 (or the given oracle mask); ungated poses copied."""
         logits, delta = self.heads(state, action)
         g = torch.sigmoid(logits) >= 0.5 if gate is None else gate.to(torch.bool)
-        _, poses, _, _ = split_state(state, logits.shape[1])
+        poses = Layout.of(state).split(state)[1]
         return torch.where(g[..., None], poses + delta, poses), g
 
-    def loss(self, state, action, next_poses, delta, changed, generator=None) -> Tensor:
+    def loss(self, batch, generator=None) -> Tensor:
         """Class-balanced gate BCE + gate-weighted delta MSE on changed slots + lambda_s * mean gate."""
         p = self.pos_fraction
         if torch.isnan(p):
-            raise RuntimeError("call set_class_balance(p) before training the sparse model")
-        logits, delta_hat = self.heads(state, action)
-        m = changed.to(logits.dtype)
+            raise RuntimeError("call prepare(train) or set_class_balance(p) before training the sparse model")
+        logits, delta_hat = self.heads(batch.state, batch.action)
+        delta, m = batch.delta, batch.changed.to(logits.dtype)
         bce = F.binary_cross_entropy_with_logits(logits, m, pos_weight=(1 - p) / p)
         prob = torch.sigmoid(logits)
         w = m * prob
         err = (delta_hat - delta).square().sum(dim=-1)
-        reg = (err * w).sum() / (3 * w.sum()).clamp_min(1e-8)
+        reg = (err * w).sum() / (POSE * w.sum()).clamp_min(1e-8)
         return bce + reg + self.lambda_s * prob.mean()
 
 

@@ -14,8 +14,7 @@ from pathlib import Path
 import yaml
 
 from swm.errors import ArtifactError
-from swm.io import write_text
-from swm.provenance import provenance
+from swm.render import verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
 from swm.render.load import Metrics, load
 
@@ -85,16 +84,17 @@ def latex(rows: list[tuple], prov: dict) -> str:
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("metrics", nargs="+", help="one-step metric JSON files")
-    parser.add_argument("--paper", required=True, help="YAML of the paper's reported numbers")
-    parser.add_argument("--out", required=True, help="LaTeX file to write")
-    parser.add_argument("--config", required=True, help='JSON: {"seeds": [...]} the seeds "all" means')
+    verb.add_arguments(
+        parser,
+        metrics="one-step metric JSON files",
+        paper="YAML of the paper's reported numbers",
+        out="LaTeX file to write",
+        config='JSON: {"seeds": [...]} the seeds "all" means',
+    )
 
 
-def main(args, cfg: dict) -> None:
-    paths = sorted(args.metrics)
-    prov = provenance("compare", {"paper": args.paper, "out": args.out}, cfg, inputs=[args.paper, *paths])
-    rows = list(comparisons(load(paths, context="compare"), read_paper(args.paper), cfg["seeds"]))
-    write_text(args.out, latex(rows, prov))
+def main(job) -> None:
+    paths, prov = verb.inputs(job, job.args.paper)
+    rows = list(comparisons(load(paths, context="compare"), read_paper(job.args.paper), job.config["seeds"]))
     missing = sum(r[5] is None for r in rows)
-    print(f"compare: {len(rows)} cells, {missing} not run -> {args.out}")
+    verb.write(job, latex(rows, prov), f"{len(rows)} cells, {missing} not run")

@@ -17,10 +17,10 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle
 
 from swm.errors import ArtifactError, PipelineError
-from swm.provenance import provenance
-from swm.render import style
+from swm.render import style, verb
 from swm.render.latex import mean_std
 from swm.render.load import Metrics, Record, load
+from swm.state import wrap_angle
 
 # ---------------------------------------------------------------- qualitative
 
@@ -31,10 +31,6 @@ def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
     c, s = math.cos(yaw), math.sin(yaw)
     square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
     return square @ np.array([[c, s], [-s, c]]) + np.array([x, y])
-
-
-def wrap(angle: float) -> float:
-    return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
 def scene_panel(ax, scene: dict, nxt: list, highlight: list[bool], colour: str, cfg: dict) -> None:
@@ -65,7 +61,7 @@ def scene_panel(ax, scene: dict, nxt: list, highlight: list[bool], colour: str, 
             )
         )
         dx, dy = new[0] - cur[0], new[1] - cur[1]
-        if math.hypot(dx, dy) > cfg["arrow_floor"] or abs(wrap(new[2] - cur[2])) > cfg["yaw_floor"]:
+        if math.hypot(dx, dy) > cfg["arrow_floor"] or abs(wrap_angle(new[2] - cur[2])) > cfg["yaw_floor"]:
             ax.add_patch(
                 Polygon(
                     corners(*new, half),
@@ -130,7 +126,7 @@ def qualitative(m: Metrics, cfg: dict):
     for i, (record, scene) in enumerate(scenes):
         for j, (model, title) in enumerate(PANELS):
             nxt, highlight = panel_data(record, scene, model)
-            scene_panel(axes[i, j], scene, nxt, highlight, style.MODEL_COLOURS[model], cfg)
+            scene_panel(axes[i, j], scene, nxt, highlight, style.colour(model), cfg)
             if i == 0:
                 axes[i, j].set_title(title)
         axes[i, 0].set_ylabel(
@@ -241,15 +237,16 @@ FIGURES = {"qualitative": qualitative, "deadband": deadband}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("name", choices=sorted(FIGURES), help="which figure")
-    parser.add_argument("metrics", nargs="+", help="metric JSON files")
-    parser.add_argument("--out", required=True, help="PDF to write; the PNG goes beside it")
-    parser.add_argument("--config", required=True, help="JSON config slice (qualitative: box_half_size, table_half)")
+    verb.add_arguments(
+        parser,
+        name=("which figure", FIGURES),
+        out="PDF to write; the PNG goes beside it",
+        config="JSON config slice (qualitative: box_half_size, table_half)",
+    )
 
 
-def main(args, cfg: dict) -> None:
-    paths = sorted(args.metrics)
-    prov = provenance("figure", {"name": args.name, "out": args.out}, cfg, inputs=paths)
-    fig = FIGURES[args.name](load(paths, context=f"figure {args.name}"), cfg)
-    png = style.save(fig, args.out, args.name, prov)
-    print(f"figure {args.name}: {len(paths)} metric files -> {args.out}, {png}")
+def main(job) -> None:
+    paths, prov = verb.inputs(job)
+    fig = FIGURES[job.args.name](load(paths, context=f"figure {job.args.name}"), job.config)
+    png = style.save(fig, job.args.out, job.args.name, prov)
+    verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 from typing import Callable
 
 from swm.errors import PipelineError
-from swm.io import write_text
-from swm.provenance import provenance
+from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.load import Metrics, ablation_groups, load
+from swm.render.registry import macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -83,15 +83,8 @@ def oc_param_mismatch(m: Metrics, n: int) -> float:
 
 
 L2, CH, UNCH, F1 = "l2.overall", "l2.changed", "l2.unchanged", "detection.f1"
-NAMES = {
-    "sparse": "Sparse",
-    "dense": "Dense",
-    "dense_residual": "DenseResidual",
-    "dense_matched": "DenseMatched",
-    "oc_abs": "OcAbs",
-    "oc_res": "OcRes",
-    "noop": "Noop",
-}
+# every model's overall L2; not the registry's order, so numbers.tex keeps its macros' order
+LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "oc_res", "noop")
 
 QUANTITIES = [
     # headline and abstract
@@ -105,7 +98,7 @@ QUANTITIES = [
     Quantity("DensePrecision", "value", mean("dense", "detection.precision")),
     Quantity("DenseRecall", "value", mean("dense", "detection.recall")),
     # sparse vs no-op, overall and on the objects that move
-    *(Quantity(f"{NAMES[k]}Ltwo", "value", mean(k, L2)) for k in NAMES),
+    *(Quantity(f"{macro(k)}Ltwo", "value", mean(k, L2)) for k in LTWO_MODELS),
     Quantity("SparseLtwoPm", "pm", seeds("sparse", L2)),
     Quantity("DenseLtwoPm", "pm", seeds("dense", L2)),
     Quantity("SparseLtwoChanged", "value", mean("sparse", CH)),
@@ -113,13 +106,13 @@ QUANTITIES = [
     Quantity("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
     # the same errors with the yaw difference left unwrapped, as the released code computed them
     *(
-        Quantity(f"{NAMES[k]}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
+        Quantity(f"{macro(k)}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
         for k in ("sparse", "dense", "noop")
         for what, field in (("", "overall"), ("Changed", "changed"))
     ),
     # the ladder's unchanged-object column: 0.211 -> 0.111 -> 0.086 -> 0.001 at N=3
     *(
-        Quantity(f"{NAMES[k]}LtwoUnchanged", "value", mean(k, UNCH))
+        Quantity(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
         for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
     ),
     Quantity("SparseOcResLtwoRatio", "ratio", over("oc_res", "sparse", L2), ranged=True),  # the gate step
@@ -134,7 +127,7 @@ QUANTITIES = [
     # efficiency
     Quantity("SparseDenseFlopsRatio", "ratio", over("dense", "sparse", "flops", "efficiency"), ranged=True),
     *(
-        Quantity(f"{NAMES[k]}{what}", "count", mean(k, field, "efficiency"))
+        Quantity(f"{macro(k)}{what}", "count", mean(k, field, "efficiency"))
         for k in ("sparse", "dense")
         for what, field in (("Params", "params"), ("Flops", "flops"))
     ),
@@ -215,16 +208,17 @@ def render(paths: list[str], cfg: dict, prov: dict) -> str:
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("metrics", nargs="+", help="metric JSON files (onestep, efficiency)")
-    parser.add_argument("--out", required=True, help="LaTeX file of \\newcommand lines to write")
-    parser.add_argument("--config", required=True, help='JSON config slice: {"objects": [3, 5, 8]} (optional key)')
+    verb.add_arguments(
+        parser,
+        metrics="metric JSON files (onestep, efficiency)",
+        out="LaTeX file of \\newcommand lines to write",
+        config='JSON config slice: {"objects": [3, 5, 8]} (optional key)',
+    )
 
 
-def main(args, cfg: dict) -> None:
-    paths = sorted(args.metrics)
-    prov = provenance("numbers", {"out": args.out}, cfg, inputs=paths)
-    text = render(paths, cfg, prov)
-    write_text(args.out, text)
+def main(job) -> None:
+    paths, prov = verb.inputs(job)
+    text = render(paths, job.config, prov)
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())
-    print(f"numbers: {defined} macros, {skipped} skipped -> {args.out}")
+    verb.write(job, text, f"{defined} macros, {skipped} skipped")

@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from swm.io import atomic_path  # noqa: E402
+from swm.render.registry import MODELS  # noqa: E402
 
 RC = {
     "font.family": "DejaVu Sans",
@@ -39,16 +40,7 @@ RC = {
 COLUMN_WIDTH = 3.5  # inches, one IEEE column
 TEXT_WIDTH = 7.16  # inches, both columns
 
-MODEL_COLOURS = {
-    "truth": "#333333",
-    "sparse": "#1f77b4",
-    "dense": "#d62728",
-    "dense_matched": "#ff7f0e",
-    "dense_residual": "#9467bd",
-    "oc_abs": "#8c564b",
-    "oc_res": "#e377c2",
-    "noop": "#7f7f7f",
-}
+TRUTH_COLOUR = "#333333"  # the ground truth, drawn beside the models
 N_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02")
 SCENE = {
     "table": "#f4f1ea",
@@ -58,6 +50,11 @@ SCENE = {
     "goal": "#2ca02c",
     "pusher": "#444444",
 }
+
+
+def colour(name: str) -> str:
+    """The colour of a model (``registry.MODELS``) or of the ground truth ("truth")."""
+    return TRUTH_COLOUR if name == "truth" else MODELS[name].colour
 
 
 def n_colour(index: int) -> str:

@@ -11,10 +11,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from swm.io import write_text
-from swm.provenance import provenance
+from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
 from swm.render.load import Metrics, ablation_groups, load, seeds_phrase, split_phrase
+from swm.render.registry import LADDER, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -48,6 +48,11 @@ def count(model: str, field: str) -> Render:
 
 def ratio_of(num: str, den: str, field: str) -> Render:
     return lambda m, n: f"${ratio(m.mean('efficiency', num, n, field) / m.mean('efficiency', den, n, field))}$"
+
+
+def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
+    """A column of one model's ``field`` (``render`` is ``stat`` or ``count``), headed by its label."""
+    return Column(label(model), render(model, field), sub)
 
 
 def blank(m: Metrics, n: int) -> str:
@@ -85,9 +90,9 @@ def describe(m: Metrics, spread: bool = True) -> str:
 
 def headline(m: Metrics) -> Built:
     columns = [
-        Column("sparse", stat("sparse", "detection.f1"), "F1"),
-        Column("sparse", stat("sparse", "l2.overall"), "$L_2$"),
-        Column("dense", stat("dense", "l2.overall"), "$L_2$"),
+        model_column("sparse", stat, "detection.f1", "F1"),
+        model_column("sparse", stat, "l2.overall", "$L_2$"),
+        model_column("dense", stat, "l2.overall", "$L_2$"),
         Column("params", ratio_of("dense", "sparse", "params"), "dense/sparse"),
     ]
     body = per_n(m, "onestep", "sparse", columns)
@@ -98,19 +103,16 @@ def headline(m: Metrics) -> Built:
     return Built(caption, body, tabcolsep="3pt")
 
 
-RUNGS = [
-    ("dense", "dense"),
-    ("dense_residual", "dense-residual"),
-    ("oc_abs", "\\textsc{oc-abs}"),
-    ("oc_res", "\\textsc{oc-res}"),
-    ("sparse", "\\textbf{sparse}"),
-    ("noop", "no-op"),
-]
 LADDER_BLOCKS = [  # title, field, rungs shown (no-op has no change detection)
-    ("overall $L_2$", "l2.overall", [model for model, _ in RUNGS]),
-    ("unchanged-object $L_2$", "l2.unchanged", [model for model, _ in RUNGS]),
-    ("F1", "detection.f1", [model for model, _ in RUNGS if model != "noop"]),
+    ("overall $L_2$", "l2.overall", LADDER),
+    ("unchanged-object $L_2$", "l2.unchanged", LADDER),
+    ("F1", "detection.f1", [model for model in LADDER if model != "noop"]),
 ]
+
+
+def rung_label(model: str) -> str:
+    """The ladder sets sparse, the rung it argues for, in bold."""
+    return f"\\textbf{{{label(model)}}}" if model == "sparse" else label(model)
 
 
 def ladder(m: Metrics) -> Built:
@@ -119,13 +121,13 @@ def ladder(m: Metrics) -> Built:
     for title, field, shown in LADDER_BLOCKS:
         if body:
             body.append("\\midrule")
-        body.append(row([f"\\multicolumn{{{len(RUNGS) + 1}}}{{@{{}}l}}{{{title}}}"]))
+        body.append(row([f"\\multicolumn{{{len(LADDER) + 1}}}{{@{{}}l}}{{{title}}}"]))
         columns = [
-            Column(name, stat(model, field, bold=model == "sparse") if model in shown else blank)
-            for model, name in RUNGS
+            Column(rung_label(model), stat(model, field, bold=model == "sparse") if model in shown else blank)
+            for model in LADDER
         ]
         body += per_n_rows(m, ns, columns)
-    head = header("$N$", [Column(name, blank) for _, name in RUNGS])
+    head = header("$N$", [Column(rung_label(model), blank) for model in LADDER])
     caption = (
         "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
         "predicting residuals; \\textsc{oc-abs}: shared per-object MLP, absolute poses; "
@@ -133,16 +135,16 @@ def ladder(m: Metrics) -> Built:
         "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
         f"thresholded at $\\epsilon_p$); {describe(m)}."
     )
-    return Built(caption, tabular("@{}c" + "c" * len(RUNGS) + "@{}", head, body), wide=True)
+    return Built(caption, tabular("@{}c" + "c" * len(LADDER) + "@{}", head, body), wide=True)
 
 
 def efficiency(m: Metrics) -> Built:
     columns = [
-        Column("sparse", count("sparse", "params"), "params"),
-        Column("dense", count("dense", "params"), "params"),
+        model_column("sparse", count, "params", "params"),
+        model_column("dense", count, "params", "params"),
         Column("param", ratio_of("dense", "sparse", "params"), "ratio"),
-        Column("sparse", count("sparse", "flops"), "FLOPs"),
-        Column("dense", count("dense", "flops"), "FLOPs"),
+        model_column("sparse", count, "flops", "FLOPs"),
+        model_column("dense", count, "flops", "FLOPs"),
         Column("lat.\\ (ms)", latency, "sparse/dense"),
     ]
     body = per_n(m, "efficiency", "sparse", columns)
@@ -195,10 +197,10 @@ def ablation(m: Metrics) -> Built:
 
 def matched(m: Metrics) -> Built:
     columns = [
-        Column("sparse", stat("sparse", "l2.overall"), "$L_2$"),
-        Column("dense-matched", stat("dense_matched", "l2.overall"), "$L_2$"),
-        Column("sparse", stat("sparse", "detection.f1"), "F1"),
-        Column("dense-matched", stat("dense_matched", "detection.f1"), "F1"),
+        model_column("sparse", stat, "l2.overall", "$L_2$"),
+        model_column("dense_matched", stat, "l2.overall", "$L_2$"),
+        model_column("sparse", stat, "detection.f1", "F1"),
+        model_column("dense_matched", stat, "detection.f1", "F1"),
     ]
     body = per_n(m, "onestep", "sparse", columns)
     caption = (
@@ -212,7 +214,7 @@ def oraclegate(m: Metrics) -> Built:
     columns = [
         Column("predicted gate", stat("sparse", "l2.changed")),
         Column("oracle gate", stat("sparse", "oracle_gate.l2_changed")),
-        Column("no-op", stat("noop", "l2.changed")),
+        model_column("noop", stat, "l2.changed"),
     ]
     body = per_n(m, "onestep", "sparse", columns)
     caption = (
@@ -240,14 +242,14 @@ def render(name: str, paths: list[str], prov: dict) -> str:
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("name", choices=sorted(TABLES), help="which table")
-    parser.add_argument("metrics", nargs="+", help="metric JSON files")
-    parser.add_argument("--out", required=True, help="LaTeX file to write")
-    parser.add_argument("--config", required=True, help="JSON config slice (unused by tables: '{}')")
+    verb.add_arguments(
+        parser,
+        name=("which table", TABLES),
+        out="LaTeX file to write",
+        config="JSON config slice (unused by tables: '{}')",
+    )
 
 
-def main(args, cfg: dict) -> None:
-    paths = sorted(args.metrics)
-    prov = provenance("table", {"name": args.name, "out": args.out}, cfg, inputs=paths)
-    write_text(args.out, render(args.name, paths, prov))
-    print(f"table {args.name}: {len(paths)} metric files -> {args.out}")
+def main(job) -> None:
+    paths, prov = verb.inputs(job)
+    verb.write(job, render(job.args.name, paths, prov), f"{len(paths)} metric files")

@@ -10,16 +10,13 @@ import numpy as np
 
 from swm.errors import PipelineError
 from swm.sim.scene import scene_xml
+from swm.state import Layout, pusher_target
 
 SNAPSHOT_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION  # full physics, controls and warm start
 
 
 class LayoutError(PipelineError):
     """Box placement by rejection sampling ran out of tries."""
-
-
-def state_dim(n: int) -> int:
-    return 4 + 9 * n
 
 
 def yaw_from_quat(quat: np.ndarray) -> np.ndarray:
@@ -97,10 +94,8 @@ class Tabletop:
 
     def step(self, action) -> bool:
         """Apply one action (clipped to [-1, 1]^2) for ``substeps`` physics steps; return success."""
-        scale, limit, q = self.cfg["action_scale"], self.limit, self.data.qpos
-        for k in range(2):
-            a = min(max(float(action[k]), -1.0), 1.0)
-            self.data.ctrl[k] = min(max(q[self._pusher_q[k]] + scale * a, -limit), limit)
+        pusher, action = self.data.qpos[self._pusher_q], np.asarray(action, dtype=float)
+        self.data.ctrl[:] = pusher_target(pusher, action, self.cfg["action_scale"], self.limit)
         mujoco.mj_step(self.model, self.data, nstep=self.cfg["substeps"])
         self.steps += 1
         return self.success()
@@ -129,16 +124,8 @@ class Tabletop:
         quat = pos[..., 3:7]
         pose = np.concatenate([pos[..., :2], yaw_from_quat(quat)[..., None]], axis=-1)
         body_vel = np.concatenate([rotate(quat, vel[..., 3:6]), vel[..., :3]], axis=-1)  # rot, lin
-        lead = qpos.shape[:-1]
-        return np.concatenate(
-            [
-                qpos[..., self._pusher_q],
-                pose.reshape(*lead, 3 * self.n),
-                body_vel.reshape(*lead, 6 * self.n),
-                np.broadcast_to(self.goal, (*lead, 2)),
-            ],
-            axis=-1,
-        )
+        goal = np.broadcast_to(self.goal, (*qpos.shape[:-1], self.goal.size))
+        return Layout(self.n).join(qpos[..., self._pusher_q], pose, body_vel, goal)
 
     def state(self) -> np.ndarray:
         return self.states(self.data.qpos, self.data.qvel)

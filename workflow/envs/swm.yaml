@@ -1,4 +1,6 @@
 # The software of every rule, for `snakemake --sdm conda`; install.sh builds the same in .venv.
+# The last line installs this project itself (editable, from the tree this file is in), so a
+# job finds `python -m swm` wherever it runs, not only from the repository root.
 channels:
   - conda-forge
 dependencies:
@@ -13,3 +15,4 @@ dependencies:
       - matplotlib>=3.9
       - pyyaml>=6
       - tqdm>=4.66
+      - --editable ../..

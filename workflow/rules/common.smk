@@ -1,15 +1,16 @@
-# Shared helpers: config validation, wildcard constraints, config slices and code inputs.
-import ast
-import functools
+# Shared helpers: config validation, wildcard constraints, config slices and code keys.
 import json
-import os
+import re
 import sys
-from pathlib import Path
+from functools import lru_cache
 
 from snakemake.utils import validate
 
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
+from swm import codegraph
+from swm.cli import VERBS
+from swm.models import family_module, training_modules
 
 validate(config, "../schemas/config.schema.yaml")
 
@@ -20,65 +21,29 @@ for _n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
     )  # fails naming env.layout.by_count if n has no layout
 
 
+DATASETS = swm_config.datasets(config)
+SPLIT_DATASETS = [name for name, d in DATASETS.items() if d["split_seed"] is not None]
+
+
 wildcard_constraints:
     n=r"\d+",
     seed=r"\d+",
+    dataset="|".join(re.escape(name) for name in DATASETS),
 
 
-ROOT = Path(workflow.basedir)
 CONDA_ENV = (
     "../envs/swm.yaml"  # for --sdm conda; install.sh sets up the same without conda
 )
 
 
-# --- code as input ---------------------------------------------------------------------
-# Snakemake cannot see what a `python -m swm VERB` imports, so each rule lists the swm
-# source files reachable from its verb's module through the static import graph.
-def _module_path(name):
-    base = ROOT.joinpath(*name.split("."))
-    for candidate in (base / "__init__.py", base.with_suffix(".py")):
-        if candidate.is_file():
-            return candidate
-    return None
-
-
-@functools.lru_cache(maxsize=None)
-def _imported(name):
-    path = _module_path(name)
-    if path is None:
-        raise ValueError(f"code(): no module {name} under {ROOT}")
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-    found = set()
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
-        if isinstance(node, ast.Import):
-            found.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            base = package.rsplit(".", node.level - 1)[0] if node.level else ""
-            target = ".".join(p for p in (base, node.module) if p)
-            found.add(target)
-            found.update(f"{target}.{alias.name}" for alias in node.names)
-    return frozenset(m for m in found if m.split(".")[0] == "swm" and _module_path(m))
-
-
-def code(*modules):
-    """Source files of ``modules``, everything they import from swm, and their packages."""
-    seen, todo = set(), list(modules)
-    while todo:
-        name = todo.pop()
-        if name in seen:
-            continue
-        seen.add(name)
-        parts = name.split(".")
-        todo.extend(".".join(parts[:i]) for i in range(1, len(parts)))
-        todo.extend(_imported(name))
-    paths = {_module_path(name) for name in seen}
-    return sorted(os.path.relpath(p) for p in paths)
-
-
-def verb_code(verb_module):
-    # swm.cli only routes to the verb's module; registering a new verb there must not
-    # rerun the whole DAG, so the dispatcher is left out of the inputs.
-    return code(verb_module)
+# --- code as a param -------------------------------------------------------------------
+# Snakemake cannot see what `python -m swm VERB` imports. Each rule carries, as a param,
+# a key of the swm modules its job runs (the verb's import graph and any module it loads
+# by name), fingerprinted without comments, docstrings or layout: a comment edit reruns
+# nothing, a code edit reruns exactly the jobs that run that module.
+@lru_cache(maxsize=None)
+def code_key(verb, *loaded_by_name):
+    return codegraph.job_key(VERBS[verb].module, *loaded_by_name)
 
 
 # --- config slices ---------------------------------------------------------------------
@@ -86,29 +51,9 @@ def as_json(obj):
     return json.dumps(obj, sort_keys=True, separators=(",", ":"))
 
 
-def generation_slice(n, streams):
-    return as_json(swm_config.generation(config, n, streams))
-
-
-def prediction_streams(wildcards):
-    stream = {
-        "policy": "scripted",
-        "seed": int(wildcards.seed),
-        **config["data"]["prediction"],
-    }
-    return generation_slice(int(wildcards.n), [stream])
-
-
-def heldout_streams(wildcards):
-    return generation_slice(
-        int(wildcards.n), [{"policy": "scripted", **config["data"]["heldout"]}]
-    )
-
-
-def planning_streams(wildcards):
-    planning = config["data"]["planning"]
-    streams = [{"policy": name, **planning[name]} for name in ("scripted", "random")]
-    return generation_slice(planning["n"], streams)
+def generation_slice(wildcards):
+    d = DATASETS[wildcards.dataset]
+    return as_json(swm_config.generation(config, d["n"], d["streams"]))
 
 
 def split_slice():
@@ -124,8 +69,6 @@ def bench_path(stage, name):
 
 
 # --- models ----------------------------------------------------------------------------
-from swm.models import FAMILIES
-
 MODEL_NAMES = sorted(set(config["models"]) | set(swm_config.ablation_names(config)))
 
 
@@ -142,23 +85,25 @@ def match_spec(name):
     return swm_config.architecture(spec(target)) if target else None
 
 
-def family_modules(name):
-    """The family module of a model, and the budget module if it is sized against another."""
-    family = f"swm.models.{FAMILIES[spec(name)['kind']]}"
-    return [family, "swm.models.budget"] if match_spec(name) else [family]
-
-
-def model_code(verb_module):
-    return lambda wildcards: code(verb_module, *family_modules(wildcards.model))
+def family(name):
+    """The module of a model's family, which loading its checkpoint imports by name."""
+    return family_module(spec(name)["kind"])
 
 
 def train_slice(wildcards):
+    model = spec(wildcards.model)
+    geometry = (
+        {"geometry": swm_config.contact_geometry(config)}
+        if model.get("mode") == "contact"
+        else {}
+    )
     return as_json(
         {
-            "model": spec(wildcards.model),
+            "model": model,
             "match": match_spec(wildcards.model),
             "training": config["training"],
             "labels": config["labels"],
+            **geometry,
         }
     )
 

@@ -1,29 +1,19 @@
-# Evaluations of checkpoints on the configured split's hard subset.
+# Evaluations of checkpoints on the configured split and subset.
 
 EVAL_SPLIT = config["evaluation"]["split"]
+EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
+DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "models"}
 
 
-# metric kind -> (verb module, its config slice, threads); the verb is named like the kind
+# metric kind (and the verb that writes it) -> its config slice and threads
 EVALUATIONS = {
-    "onestep": ("swm.eval.onestep", {"split": EVAL_SPLIT}, 1),
-    "efficiency": ("swm.eval.efficiency", {}, 1),
-    "latency": (
-        "swm.eval.latency",
-        config["evaluation"]["latency"],
-        config["evaluation"]["latency"]["threads"],
-    ),
-    "deadband": (
-        "swm.eval.deadband",
-        {
-            **{
-                k: v
-                for k, v in config["evaluation"]["deadband"].items()
-                if k != "models"
-            },
-            "split": EVAL_SPLIT,
-        },
-        1,
-    ),
+    "onestep": {"config": EVAL_DATA, "threads": 1},
+    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "threads": 1},
+    "latency": {
+        "config": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
+        "threads": config["evaluation"]["latency"]["threads"],
+    },
+    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "threads": 1},
 }
 
 
@@ -31,7 +21,6 @@ rule evaluate:
     input:
         model=checkpoint_path("{model}", "{n}", "{seed}"),
         data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=lambda w: code(EVALUATIONS[w.kind][0], *family_modules(w.model)),
     output:
         metric_path("{kind}", "{model}", "{n}", "{seed}"),
     log:
@@ -42,12 +31,13 @@ rule evaluate:
         kind="|".join(EVALUATIONS),
     conda:
         CONDA_ENV
-    threads: lambda w: EVALUATIONS[w.kind][2]
+    threads: lambda wildcards: EVALUATIONS[wildcards.kind]["threads"]
     resources:
         mem_mb=2000,
         runtime=10,
     params:
-        cfg=lambda w: as_json(EVALUATIONS[w.kind][1]),
+        cfg=lambda wildcards: as_json(EVALUATIONS[wildcards.kind]["config"]),
+        code=lambda wildcards: code_key(wildcards.kind, family(wildcards.model)),
     shell:
         "python -m swm {wildcards.kind} --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
         " --config {params.cfg:q} --out {output} > {log} 2>&1"
@@ -60,10 +50,6 @@ rule evaluate_qualitative:
     input:
         models=[checkpoint_path(m, "{n}", "{seed}") for m in QUALITATIVE["models"]],
         data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
-        code=code(
-            "swm.eval.qualitative",
-            *[module for m in QUALITATIVE["models"] for module in family_modules(m)],
-        ),
     output:
         "results/metrics/qualitative/N{n}/seed{seed}.json",
     log:
@@ -77,9 +63,12 @@ rule evaluate_qualitative:
         mem_mb=2000,
         runtime=10,
     params:
-        cfg=as_json({"split": EVAL_SPLIT, "scenes": QUALITATIVE["scenes"]}),
+        cfg=as_json({**EVAL_DATA, "scenes": QUALITATIVE["scenes"]}),
         pairs=lambda wildcards, input: " ".join(
             f"{m}={path}" for m, path in zip(QUALITATIVE["models"], input.models)
+        ),
+        code=code_key(
+            "qualitative", *sorted({family(m) for m in QUALITATIVE["models"]})
         ),
     shell:
         "python -m swm qualitative --data {input.data} --seed {wildcards.seed} --config {params.cfg:q}"

@@ -1,6 +1,9 @@
 # Tables, figures and text macros, formatted from metric files only.
 
-LADDER = ["dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop"]
+import yaml
+
+from swm.render.registry import LADDER
+
 ABLATION = list(swm_config.ablation_names(config))
 
 TABLE_INPUTS = {
@@ -40,7 +43,6 @@ FIGURE_CONFIG = as_json(
 rule table:
     input:
         metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
-        code=verb_code("swm.render.tables"),
     output:
         report("tables/{table}.tex", caption="../report/table.rst", category="Tables"),
     log:
@@ -55,6 +57,8 @@ rule table:
     resources:
         mem_mb=1000,
         runtime=5,
+    params:
+        code=code_key("table"),
     shell:
         "python -m swm table {wildcards.table} --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
 
@@ -62,7 +66,6 @@ rule table:
 rule figure:
     input:
         metrics=lambda wildcards: FIGURE_INPUTS[wildcards.figure],
-        code=verb_code("swm.render.figures"),
     output:
         pdf="figures/{figure}.pdf",
         png=report(
@@ -82,6 +85,7 @@ rule figure:
         runtime=5,
     params:
         cfg=FIGURE_CONFIG,
+        code=code_key("figure"),
     shell:
         "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
@@ -90,7 +94,6 @@ rule figure:
 rule numbers:
     input:
         metrics=NUMBERS_INPUTS,
-        code=verb_code("swm.render.numbers"),
     output:
         "tables/numbers.tex",
     log:
@@ -105,23 +108,26 @@ rule numbers:
         runtime=5,
     params:
         cfg=as_json({"objects": config["objects"]}),
+        code=code_key("numbers"),
     shell:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
-COMPARED = ["sparse", "dense", "oc_abs", "oc_res", "noop", "dense_matched"]
+# the models the paper reports numbers for, as far as this config trains them
+PAPER = "workflow/reference/paper.yaml"
+with open(f"{workflow.basedir}/{PAPER}") as _paper:
+    PAPER_MODELS = {row["model"] for t in yaml.safe_load(_paper) for row in t["rows"]}
+COMPARED = metrics("onestep", sorted(PAPER_MODELS & set(config["models"]))) + metrics(
+    "onestep",
+    sorted(PAPER_MODELS & set(ABLATION)),
+    objects=config["ablation"]["objects"],
+)
 
 
 rule compare:
     input:
-        paper="workflow/reference/paper.yaml",
-        metrics=metrics("onestep", COMPARED)
-        + metrics(
-            "onestep",
-            [m for m in ABLATION if m in ("sparse_ls0", "sparse_ls1")],
-            objects=config["ablation"]["objects"],
-        ),
-        code=verb_code("swm.render.compare"),
+        paper=PAPER,
+        metrics=COMPARED,
     output:
         report(
             "tables/comparison.tex", caption="../report/table.rst", category="Tables"
@@ -138,6 +144,7 @@ rule compare:
         runtime=5,
     params:
         cfg=as_json({"seeds": config["seeds"]}),
+        code=code_key("compare"),
     shell:
         "python -m swm compare --paper {input.paper} --out {output} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"

@@ -5,7 +5,6 @@ rule train:
     input:
         train="data/N{n}/seed{seed}/train.parquet",
         val="data/N{n}/seed{seed}/val.parquet",
-        code=model_code("swm.train"),
     output:
         model=checkpoint_path("{model}", "{n}", "{seed}"),
         curve="results/models/{model}/N{n}/seed{seed}/curve.json",
@@ -21,6 +20,9 @@ rule train:
         runtime=30,
     params:
         cfg=train_slice,
+        code=lambda wildcards: code_key(
+            "train", *training_modules(spec(wildcards.model))
+        ),
     shell:
         "python -m swm train --n {wildcards.n} --seed {wildcards.seed} --name {wildcards.model}"
         " --config {params.cfg:q} --train {input.train} --val {input.val}"

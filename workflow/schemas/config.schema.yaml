@@ -226,9 +226,10 @@ properties:
   evaluation:
     type: object
     additionalProperties: false
-    required: [split, latency, deadband, qualitative]
+    required: [split, subset, latency, deadband, qualitative]
     properties:
       split: {enum: [train, val, test]}
+      subset: {enum: [hard, all]}
       latency:
         type: object
         additionalProperties: false

@@ -1,0 +1,133 @@
+"""Which swm source a job runs, and a key of that source that ignores what cannot change a result.
+
+Snakemake does not see the modules a `python -m swm VERB` command imports, so the workflow
+asks this module: the verb's module, every swm module reachable from it through static
+imports (function-level ones included), and their packages. Modules a verb loads by name
+at run time (a model family) are named by the caller, from the same function that loads
+them (``swm.models.family_module``).
+
+A module's fingerprint hashes its syntax tree without docstrings, comments or layout, so
+a touch, a fresh clone, a comment or a docstring edit leaves every key as it was, and a
+code edit changes the keys of exactly the jobs that import that module. Provenance
+records the same fingerprints.
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+import hashlib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent  # the tree that holds the swm package
+PACKAGE = "swm"
+ENTRY_POINTS = ("swm.cli", "swm.__main__")  # route to a verb; part of no job's code
+
+
+def module_path(name: str) -> Path | None:
+    base = ROOT.joinpath(*name.split("."))
+    for candidate in (base / "__init__.py", base.with_suffix(".py")):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _is_ours(name: str) -> bool:
+    return name.split(".")[0] == PACKAGE and module_path(name) is not None
+
+
+@functools.lru_cache(maxsize=None)
+def _parse(source: str, filename: str) -> ast.Module:
+    return ast.parse(source, filename)
+
+
+def _tree(path: Path) -> ast.Module:
+    return _parse(path.read_text(), str(path))  # cached by content: an edited file is parsed anew
+
+
+def imports(name: str) -> frozenset[str]:
+    """The swm modules ``name`` imports anywhere in its source (``from a import b`` may name a module b)."""
+    path = module_path(name)
+    if path is None:
+        raise ValueError(f"codegraph: no module {name} under {ROOT}")
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(_tree(path)):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = package.rsplit(".", node.level - 1)[0] if node.level else ""
+            target = ".".join(p for p in (base, node.module) if p)
+            found.add(target)
+            found.update(f"{target}.{alias.name}" for alias in node.names)
+    return frozenset(m for m in found if _is_ours(m))
+
+
+def closure(*modules: str) -> list[str]:
+    """``modules``, everything they import from swm, and the packages of all of them, sorted."""
+    seen: set[str] = set()
+    todo = list(modules)
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        if not _is_ours(name):
+            raise ValueError(f"codegraph: no module {name} under {ROOT}")
+        seen.add(name)
+        parts = name.split(".")
+        todo.extend(".".join(parts[:i]) for i in range(1, len(parts)))
+        todo.extend(imports(name))
+    return sorted(seen)
+
+
+def relative(name: str) -> str:
+    return module_path(name).relative_to(ROOT).as_posix()
+
+
+def _strip_docstrings(tree: ast.AST) -> ast.AST:
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                if isinstance(body[0].value.value, str):
+                    node.body = body[1:]
+    return tree
+
+
+def fingerprint(path: Path) -> str:
+    """sha256 of the module's syntax tree with docstrings dropped (comments and layout never reach it)."""
+    return _fingerprint(Path(path).read_text(), str(path))
+
+
+@functools.lru_cache(maxsize=None)
+def _fingerprint(source: str, filename: str) -> str:
+    tree = _strip_docstrings(ast.parse(source, filename))
+    return hashlib.sha256(ast.dump(tree, annotate_fields=False).encode()).hexdigest()
+
+
+def fingerprints(modules: list[str]) -> dict[str, str]:
+    """{path inside the tree: fingerprint} of the closure of ``modules``."""
+    return {relative(m): fingerprint(module_path(m)) for m in closure(*modules)}
+
+
+def key(code: dict[str, str]) -> str:
+    """One digest of a {path: fingerprint} map: what a rule carries as its code param."""
+    text = "".join(f"{path} {digest}\n" for path, digest in sorted(code.items()))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def job_modules(verb_module: str, *loaded_by_name: str) -> list[str]:
+    """Every swm module a `python -m swm VERB` job runs: what the CLI itself imports (the
+    provenance writer), the verb's module and the modules it loads by name, with all they
+    import; the entry points left out."""
+    return [m for m in closure(ENTRY_POINTS[0], verb_module, *loaded_by_name) if m not in ENTRY_POINTS]
+
+
+def job_key(verb_module: str, *loaded_by_name: str) -> str:
+    """The code key of a job: what its rule carries as a param and its provenance reproduces."""
+    return key(fingerprints(job_modules(verb_module, *loaded_by_name)))
+
+
+def loaded(module_names) -> list[str]:
+    """The swm modules among ``module_names`` (e.g. ``sys.modules``), entry points left out."""
+    return sorted(m for m in module_names if _is_ours(m) and m not in ENTRY_POINTS)

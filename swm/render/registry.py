@@ -1,0 +1,37 @@
+"""The models the render stage shows: each one's LaTeX label, colour and macro stem, in order.
+
+``MODELS`` is in display order: the ladder's rungs first, then the models off it. The
+workflow reads ``LADDER`` while Snakemake parses the DAG, so this module imports nothing.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+
+class Model(NamedTuple):
+    label: str  # LaTeX, as a table head prints it
+    colour: str  # in figures
+    macro: str  # stem of its macro names in numbers.tex, e.g. \OcAbsLtwoNThree
+    rung: bool = True  # a rung of the capacity-matched ladder
+
+
+MODELS = {
+    "dense": Model("dense", "#d62728", "Dense"),
+    "dense_residual": Model("dense-residual", "#9467bd", "DenseResidual"),
+    "oc_abs": Model("\\textsc{oc-abs}", "#8c564b", "OcAbs"),
+    "oc_res": Model("\\textsc{oc-res}", "#e377c2", "OcRes"),
+    "sparse": Model("sparse", "#1f77b4", "Sparse"),
+    "noop": Model("no-op", "#7f7f7f", "Noop"),
+    "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched", rung=False),
+}
+
+LADDER = tuple(name for name, model in MODELS.items() if model.rung)
+
+
+def label(name: str) -> str:
+    return MODELS[name].label
+
+
+def macro(name: str) -> str:
+    return MODELS[name].macro
