@@ -11,10 +11,14 @@ import argparse
 import importlib
 import json
 import sys
+import time
 from typing import NamedTuple
 
 from swm.errors import PipelineError
 from swm.provenance import Job
+
+
+WORK_MARK = "swm work:"
 
 
 class Verb(NamedTuple):
@@ -68,9 +72,12 @@ def main(argv: list[str] | None = None) -> int:
             cfg = json.loads(args.config)
         except json.JSONDecodeError as err:
             parser.error(f"--config is not valid JSON: {err}")
+    start = time.perf_counter()
     try:
         module.main(Job(name, args, cfg))
     except PipelineError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
+    # the job's own work, after start-up and imports: benchmarks/dag.py reads it from the log
+    print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
     return 0

@@ -1,0 +1,95 @@
+"""Where a Snakemake run's time went: each job's own work against start-up and imports.
+
+For every job of one run (a `.snakemake/log/*.snakemake.log`, by default the newest that
+finished), the job time is the `s` column of its benchmark file and the work time is the
+`swm work:` line its verb wrote to its log (the seconds spent after start-up and imports).
+Per rule it prints jobs, job time, work time and the overhead share (1 - work / job time);
+then the run's wall time against its summed work time divided by the cores it had.
+
+    python benchmarks/dag.py [--log .snakemake/log/....snakemake.log] [--dir PROJECT]
+
+Run it after a from-scratch build of the targets of interest: a rerun's log lists only
+the jobs that ran again.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from swm.cli import WORK_MARK  # noqa: E402
+
+JOB = re.compile(r"^(?:local)?rule (\w+):$")
+FIELD = re.compile(r"^\s+(log|benchmark): (.+)$")
+
+
+def newest_log(project: Path) -> Path:
+    logs = sorted((project / ".snakemake" / "log").glob("*.snakemake.log"))
+    finished = [p for p in logs if "Elapsed time:" in p.read_text()]
+    if not finished:
+        raise SystemExit(f"{project}/.snakemake/log: no finished Snakemake run; build something first")
+    return finished[-1]
+
+
+def jobs_of(log: Path) -> tuple[list[dict], float, int]:
+    """The run's jobs (rule, log, benchmark), its wall time in seconds and its cores."""
+    jobs, current = [], None
+    wall, cores = None, None
+    for line in log.read_text().splitlines():
+        if m := JOB.match(line):
+            current = {"rule": m[1]}
+            jobs.append(current)
+        elif current is not None and (m := FIELD.match(line)):
+            current[m[1]] = m[2].strip()
+        elif m := re.match(r"^Elapsed time: (\d+):(\d+):([\d.]+)", line):
+            wall = 3600 * int(m[1]) + 60 * int(m[2]) + float(m[3])
+        elif m := re.match(r"^Provided cores: (\d+)", line):
+            cores = int(m[1])
+    if wall is None:
+        raise SystemExit(f"{log}: the run did not finish (no 'Elapsed time')")
+    return [j for j in jobs if "benchmark" in j], wall, cores or 1
+
+
+def job_seconds(project: Path, job: dict) -> tuple[float, float]:
+    bench = project / job["benchmark"]
+    with open(bench) as f:
+        total = float(next(csv.DictReader(f, delimiter="\t"))["s"])
+    text = (project / job["log"]).read_text() if "log" in job else ""
+    found = re.findall(rf"^{re.escape(WORK_MARK)} ([\d.]+) s$", text, re.M)
+    if not found:
+        raise SystemExit(f"{project / job['log']}: no '{WORK_MARK}' line; was it written by this version?")
+    return total, sum(map(float, found))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dir", type=Path, default=Path("."), help="project directory (default: here)")
+    parser.add_argument("--log", type=Path, help="Snakemake log of the run (default: the newest finished)")
+    args = parser.parse_args()
+    log = args.log or newest_log(args.dir)
+    jobs, wall, cores = jobs_of(log)
+    per_rule: dict[str, list[float]] = defaultdict(lambda: [0, 0.0, 0.0])
+    for job in jobs:
+        total, work = job_seconds(args.dir, job)
+        row = per_rule[job["rule"]]
+        row[0] += 1
+        row[1] += total
+        row[2] += work
+    print(f"run {log.name}: {len(jobs)} jobs on {cores} core(s)")
+    print(f"{'rule':<22}{'jobs':>6}{'job s':>10}{'work s':>10}{'overhead':>10}")
+    for rule, (count, total, work) in sorted(per_rule.items(), key=lambda kv: -kv[1][1]):
+        print(f"{rule:<22}{count:>6}{total:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
+    total = sum(r[1] for r in per_rule.values())
+    work = sum(r[2] for r in per_rule.values())
+    print(f"{'all':<22}{len(jobs):>6}{total:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
+    print(f"wall {wall:.1f} s; work / cores {work / cores:.1f} s; wall / (work / cores) {wall / (work / cores):.2f}")
+    print(f"overhead {1 - work / total:.0%} of job time")
+
+
+if __name__ == "__main__":
+    main()
