@@ -14,11 +14,13 @@ import sys
 import time
 from typing import NamedTuple
 
+from swm import codegraph
 from swm.errors import PipelineError
 from swm.provenance import Job
 
 
 WORK_MARK = "swm work:"
+THEN = "::"  # separates invocations run one after another in one process
 
 
 class Verb(NamedTuple):
@@ -47,19 +49,14 @@ def top_parser() -> argparse.ArgumentParser:
     lines = "\n".join(f"  {name:<12}{verb.help}" for name, verb in VERBS.items())
     return argparse.ArgumentParser(
         prog="python -m swm",
-        description=f"Sparse world models pipeline.\n\nverbs:\n{lines}\n\n`python -m swm VERB --help` for a verb.",
+        description=f"Sparse world models pipeline.\n\nverbs:\n{lines}\n\n`python -m swm VERB --help` for a verb. "
+        f"`VERB ARGS {THEN} VERB ARGS ...` runs several in one process (what grouped rules do).",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
 
 
-def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if not argv or argv[0] not in VERBS:
-        parser = top_parser()
-        if argv and argv[0] not in ("-h", "--help"):
-            parser.error(f"unknown verb '{argv[0]}'; choose one of {', '.join(VERBS)}")
-        parser.print_help()
-        return 0 if argv else 2
+def parse(argv: list[str]) -> Job:
+    """One ``VERB ARGS...`` invocation, parsed (argparse exits on bad arguments)."""
     name, rest = argv[0], argv[1:]
     verb = VERBS[name]
     module = importlib.import_module(verb.module)
@@ -72,12 +69,44 @@ def main(argv: list[str] | None = None) -> int:
             cfg = json.loads(args.config)
         except json.JSONDecodeError as err:
             parser.error(f"--config is not valid JSON: {err}")
+    return Job(name, verb.module, args, cfg)
+
+
+def run(job: Job) -> None:
+    codegraph.LOADED_BY_NAME.clear()  # each run's provenance names what that run loaded by name
     start = time.perf_counter()
+    importlib.import_module(job.module).main(job)
+    # the job's own work, after start-up and imports: benchmarks/dag.py reads it from the log
+    print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
+
+
+def split_runs(argv: list[str]) -> list[list[str]]:
+    runs, current = [], []
+    for arg in argv:
+        if arg == THEN:
+            runs.append(current)
+            current = []
+        else:
+            current.append(arg)
+    return [*runs, current]
+
+
+def main(argv: list[str] | None = None) -> int:
+    runs = split_runs(sys.argv[1:] if argv is None else argv)
+    if not runs[0] or runs[0][0] not in VERBS:
+        parser = top_parser()
+        if runs[0] and runs[0][0] not in ("-h", "--help"):
+            parser.error(f"unknown verb '{runs[0][0]}'; choose one of {', '.join(VERBS)}")
+        parser.print_help()
+        return 0 if runs[0] else 2
+    unknown = [r[0] if r else "(nothing)" for r in runs if not r or r[0] not in VERBS]
+    if unknown:
+        top_parser().error(f"after '{THEN}' comes a verb, not {unknown[0]}; choose one of {', '.join(VERBS)}")
+    jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
     try:
-        module.main(Job(name, args, cfg))
+        for job in jobs:
+            run(job)
     except PipelineError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
-    # the job's own work, after start-up and imports: benchmarks/dag.py reads it from the log
-    print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
     return 0

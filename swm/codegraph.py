@@ -17,6 +17,7 @@ from __future__ import annotations
 import ast
 import functools
 import hashlib
+import importlib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent  # the tree that holds the swm package
@@ -128,6 +129,12 @@ def job_key(verb_module: str, *loaded_by_name: str) -> str:
     return key(fingerprints(job_modules(verb_module, *loaded_by_name)))
 
 
-def loaded(module_names) -> list[str]:
-    """The swm modules among ``module_names`` (e.g. ``sys.modules``), entry points left out."""
-    return sorted(m for m in module_names if _is_ours(m) and m not in ENTRY_POINTS)
+LOADED_BY_NAME: set[str] = set()  # what import_by_name was asked for since the CLI started this run
+
+
+def import_by_name(name: str):
+    """Import an swm module named at run time, and note it: provenance records it with the
+    static graph of the verb, as the workflow's key includes it."""
+    module = importlib.import_module(name)
+    LOADED_BY_NAME.add(name)
+    return module

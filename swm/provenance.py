@@ -36,11 +36,6 @@ def sha256(path: str | Path) -> str:
     return digest.hexdigest()
 
 
-def code_files() -> dict[str, str]:
-    """Fingerprints of the swm modules this process loaded and everything they import."""
-    return codegraph.fingerprints(codegraph.loaded(list(sys.modules)))
-
-
 def git_state() -> dict:
     def git(*args: str) -> str:
         out = subprocess.run(["git", "-C", str(codegraph.ROOT), *args], capture_output=True, text=True)
@@ -66,11 +61,17 @@ def versions() -> dict[str, str]:
 
 @dataclass(frozen=True)
 class Job:
-    """One verb run: its name, parsed arguments and config slice; it writes the provenance."""
+    """One verb run: its name and module, parsed arguments and config slice; it writes the provenance."""
 
     verb: str
+    module: str
     args: argparse.Namespace
     config: dict
+
+    def code(self) -> dict[str, str]:
+        """Fingerprints of the modules this run executes: its verb's import graph and what it
+        loaded by name (one process may run several verbs; each records only its own code)."""
+        return codegraph.fingerprints(codegraph.job_modules(self.module, *sorted(codegraph.LOADED_BY_NAME)))
 
     def provenance(self, inputs: list[str | Path]) -> dict:
         return {
@@ -78,7 +79,7 @@ class Job:
             "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},
             "config": self.config,
             "inputs": {str(p): sha256(p) for p in inputs},
-            "code": code_files(),
+            "code": self.code(),
             "git": git_state(),
             "versions": versions(),
         }

@@ -13,6 +13,7 @@ import sys
 import time
 
 import torch
+import torch._dynamo  # noqa: F401  torch.optim loads it with the first optimiser (~1 s): here it counts as start-up
 
 from swm.batch import Batch
 from swm.io import write_json
@@ -38,6 +39,14 @@ def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None, geo
         options.update(match_params=budget.parameter_budget(match_spec, n))
         options.pop("hidden", None)
     return options
+
+
+def deterministic(threads: int) -> None:
+    """A fixed thread count and deterministic kernels (DESIGN: determinism). The flag is set
+    directly: ``torch.use_deterministic_algorithms`` first imports ``torch._inductor`` to
+    copy it into the compiler's config, 1-2 s per job, and nothing here is compiled."""
+    torch.set_num_threads(threads)
+    torch._C._set_deterministic_algorithms(True)
 
 
 def fit(model, train: Batch, val: Batch, epochs: int, cfg: dict, seed: int, n: int) -> tuple[dict, list[dict], int]:
@@ -86,8 +95,7 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     args, cfg = job.args, job.config
-    torch.set_num_threads(cfg["training"]["threads"])
-    torch.use_deterministic_algorithms(True)
+    deterministic(cfg["training"]["threads"])
     spec = cfg["model"]
     options = model_options(spec, cfg["labels"], args.n, cfg.get("match"), cfg.get("geometry"))
     with torch.random.fork_rng():

@@ -467,3 +467,23 @@ def test_families_are_imported_lazily_and_independently():
         imported |= {a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}
         local = {m for m in imported if m and m.startswith("swm")}
         assert local <= {"swm.models.base", "swm.models.features", "swm.state"}, (name, local)
+
+
+@pytest.mark.parametrize("n", [3, 5, 8])
+@pytest.mark.parametrize("batch", [1, 7])
+def test_our_flop_count_is_pytorchs(n, batch):
+    """``swm.eval.efficiency`` counts linear layers itself (PyTorch's counter imports
+    torch._dynamo on first use); both must agree on every family and mode."""
+    from swm.eval.efficiency import count_flops
+
+    models = [
+        build_model("sparse", n, {"lambda_s": 0.2, "mode": mode, **CONTACT}) for mode in ("global", "invariant", "contact")
+    ]
+    models += [build_model("dense", n, {**EPS, "residual": r}) for r in (False, True)]
+    models += [build_model("oc", n, {**EPS, "hidden": 17, "residual": r}) for r in (False, True)]
+    models.append(build_model("noop", n, {}))
+    for model in models:
+        state, action = random_batch(batch, n)
+        with torch.no_grad(), FlopCounterMode(display=False) as counter:
+            model.predict(state, action)
+        assert count_flops(model.eval(), state, action) == counter.get_total_flops(), model.config

@@ -83,3 +83,30 @@ def test_a_contact_feature_model_trains_with_the_env_geometry(study, splits):
     assert {k: facts["model_config"][k] for k in ("step", "limit", "contact_offset")} == {
         "step": 0.04, "limit": 0.26, "contact_offset": 0.045}
     assert sum(p.numel() for p in model.parameters()) == 2 * (19 * 128 + 128) + (128 + 1) + (128 * 3 + 3)
+
+
+def test_invocations_in_one_process_write_what_each_writes_alone(study, splits, tmp_path):
+    """`python -m swm train ARGS :: train ARGS` (how a (model, N) job trains every seed)
+    gives each checkpoint the bytes of a process of its own."""
+    runs = []
+    for name, seed in (("sparse", 0), ("sparse", 1), ("dense", 0)):
+        spec = model_spec(study, name)
+        cfg = {"model": spec, "match": None, "training": study["training"], "labels": study["labels"]}
+        runs.append(["train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
+                     "--train", "train.parquet", "--val", "val.parquet",
+                     "--out", str(tmp_path / f"{name}{seed}.pt"), "--curve", str(tmp_path / f"{name}{seed}.json")])
+    swm_cli(splits, *[word for run in runs for word in (*run, "::")][:-1])
+    together = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    for run in runs:
+        swm_cli(splits, *run)
+    assert len(together) == 6 and together == {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+
+
+def test_a_bad_invocation_anywhere_stops_the_process_before_any_work(splits, tmp_path):
+    done = swm_cli(splits, "train", "--help", check=False)
+    assert done.returncode == 0
+    done = swm_cli(splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "frobnicate", check=False)
+    assert done.returncode == 2 and "after '::' comes a verb, not frobnicate" in done.stderr
+    done = swm_cli(splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "guard", "--bogus",
+                   check=False)
+    assert done.returncode == 2 and "guard passed" not in done.stdout  # arguments are checked before any run

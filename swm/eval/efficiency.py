@@ -1,12 +1,12 @@
-"""Capacity of a checkpoint (SPEC §7): parameters and forward FLOPs at batch 1, counted by
-PyTorch's flop counter on ``predict``. Latency, which differs run to run, is
-``swm.eval.latency`` with files of its own, so these counts stay byte-reproducible.
+"""Capacity of a checkpoint (SPEC §7): parameters and forward FLOPs at batch 1 of
+``predict``. Latency, which differs run to run, is ``swm.eval.latency`` with files of its
+own, so these counts stay byte-reproducible.
 """
 
 from __future__ import annotations
 
 import torch
-from torch.utils.flop_counter import FlopCounterMode
+from torch import nn
 
 from swm.eval.common import add_arguments, run
 
@@ -14,9 +14,24 @@ __all__ = ["add_arguments", "count_flops", "main"]
 
 
 def count_flops(model, state, action) -> int:
-    with torch.no_grad(), FlopCounterMode(display=False) as counter:
-        model.predict(state, action)
-    return int(counter.get_total_flops())
+    """Forward FLOPs of ``predict``: 2 x the multiply-accumulates of every linear layer it
+    runs (SPEC §7). Hooks on the layers count them; the tests check that the count equals
+    ``torch.utils.flop_counter``'s, which is not used here because its first use imports
+    torch._dynamo, 1-2 s a process."""
+    total = 0
+
+    def count(layer, inputs, output) -> None:
+        nonlocal total
+        total += 2 * inputs[0].numel() * layer.out_features  # rows x in x out, twice
+
+    hooks = [m.register_forward_hook(count) for m in model.modules() if isinstance(m, nn.Linear)]
+    try:
+        with torch.no_grad():
+            model.predict(state, action)
+    finally:
+        for hook in hooks:
+            hook.remove()
+    return total
 
 
 def efficiency(ev, cfg: dict) -> dict:

@@ -8,8 +8,9 @@ functions which modules a job loads (``swm.codegraph``).
 
 from __future__ import annotations
 
-import importlib
 from typing import Any
+
+from swm.codegraph import import_by_name
 
 FAMILIES: dict[str, str] = {"noop": "noop", "dense": "dense", "sparse": "sparse", "oc": "objcentric"}
 BUDGET = f"{__name__}.budget"  # sizes a model with `match` against another's parameter count
@@ -28,7 +29,7 @@ def training_modules(spec: dict[str, Any]) -> list[str]:
 
 def load_module(name: str):
     """Import one of the modules named by ``family_module`` or ``training_modules``."""
-    return importlib.import_module(name)
+    return import_by_name(name)
 
 
 def build_model(kind: str, n: int, options: dict[str, Any] | None = None):

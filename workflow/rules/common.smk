@@ -1,6 +1,7 @@
 # Shared helpers: config validation, wildcard constraints, config slices and code keys.
 import json
 import re
+import shlex
 import sys
 from functools import lru_cache
 
@@ -9,7 +10,7 @@ from snakemake.utils import validate
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 from swm import codegraph
-from swm.cli import VERBS
+from swm.cli import THEN, VERBS
 from swm.models import family_module, training_modules
 
 validate(config, "../schemas/config.schema.yaml")
@@ -42,8 +43,22 @@ CONDA_ENV = (
 # by name), fingerprinted without comments, docstrings or layout: a comment edit reruns
 # nothing, a code edit reruns exactly the jobs that run that module.
 @lru_cache(maxsize=None)
-def code_key(verb, *loaded_by_name):
-    return codegraph.job_key(VERBS[verb].module, *loaded_by_name)
+def code_key(verbs, *loaded_by_name):
+    """The key of the code a job runs: ``verbs`` (one name or a tuple) and what they load by name."""
+    verbs = (verbs,) if isinstance(verbs, str) else verbs
+    return codegraph.job_key(*(VERBS[v].module for v in verbs), *loaded_by_name)
+
+
+# --- several invocations in one job ---------------------------------------------------
+# Starting Python and importing torch costs more than the work of one checkpoint, so a job
+# covers every seed of a (model, N): `python -m swm VERB ARGS :: VERB ARGS ...` runs the
+# invocations one after another in one process, each exactly as it would run alone.
+def invocations(runs):
+    """``runs``: (verb, {option: value}) pairs -> the shell words after `python -m swm`."""
+    return f" {THEN} ".join(
+        verb + "".join(f" --{k} {shlex.quote(str(v))}" for k, v in options.items())
+        for verb, options in runs
+    )
 
 
 # --- config slices ---------------------------------------------------------------------
@@ -110,6 +125,11 @@ def train_slice(wildcards):
 
 def checkpoint_path(model, n, seed):
     return f"results/models/{model}/N{n}/seed{seed}/model.pt"
+
+
+def per_seed(pattern):
+    """``pattern`` (with {n} and {model} left as wildcards) for every seed of the study."""
+    return expand(pattern, seed=config["seeds"], allow_missing=True)
 
 
 def metric_path(kind, model, n, seed):

@@ -5,42 +5,54 @@ EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
 DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "models"}
 
 
-# metric kind (and the verb that writes it) -> its config slice and threads
+# metric kind (and the verb that writes it) -> its config slice; every checkpoint gets each
 EVALUATIONS = {
-    "onestep": {"config": EVAL_DATA, "threads": 1},
-    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "threads": 1},
-    "latency": {
-        "config": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
-        "threads": config["evaluation"]["latency"]["threads"],
-    },
-    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "threads": 1},
+    "onestep": EVAL_DATA,
+    "efficiency": {"subset": EVAL_DATA["subset"]},
+    "latency": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
+    "deadband": {**DEADBAND, **EVAL_DATA},
 }
 
 
+# One job per (model, N) evaluates every seed's checkpoint with every metric kind.
 rule evaluate:
     input:
-        model=checkpoint_path("{model}", "{n}", "{seed}"),
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
+        models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
+        data=per_seed(f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet"),
     output:
-        metric_path("{kind}", "{model}", "{n}", "{seed}"),
+        [
+            per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
+            for kind in EVALUATIONS
+        ],
     log:
-        log_path("{kind}", "{model}_N{n}_seed{seed}"),
+        log_path("evaluate", "{model}_N{n}"),
     benchmark:
-        bench_path("{kind}", "{model}_N{n}_seed{seed}")
-    wildcard_constraints:
-        kind="|".join(EVALUATIONS),
+        bench_path("evaluate", "{model}_N{n}")
     conda:
         CONDA_ENV
-    threads: lambda wildcards: EVALUATIONS[wildcards.kind]["threads"]
+    threads: config["evaluation"]["latency"]["threads"]
     resources:
         mem_mb=2000,
         runtime=10,
     params:
-        cfg=lambda wildcards: as_json(EVALUATIONS[wildcards.kind]["config"]),
-        code=lambda wildcards: code_key(wildcards.kind, family(wildcards.model)),
+        cfg=as_json(EVALUATIONS),  # compared for reruns (runs depends on input)
+        code=lambda wildcards: code_key(tuple(EVALUATIONS), family(wildcards.model)),
+        runs=lambda wildcards, input: invocations(
+            (
+                kind,
+                {
+                    "checkpoint": model,
+                    "data": data,
+                    "seed": seed,
+                    "config": as_json(cfg),
+                    "out": metric_path(kind, wildcards.model, wildcards.n, seed),
+                },
+            )
+            for kind, cfg in EVALUATIONS.items()
+            for seed, model, data in zip(config["seeds"], input.models, input.data)
+        ),
     shell:
-        "python -m swm {wildcards.kind} --checkpoint {input.model} --data {input.data} --seed {wildcards.seed}"
-        " --config {params.cfg:q} --out {output} > {log} 2>&1"
+        "python -m swm {params.runs} > {log} 2>&1"
 
 
 QUALITATIVE = config["evaluation"]["qualitative"]
