@@ -54,8 +54,9 @@ def build(study_edit: dict) -> dict:
 
 
 def with_objects(n: int, base: dict) -> dict:
-    layouts = [e for e in base["env"]["layout"]["by_count"] if e["n"] != n]
-    layout = {**base["env"]["layout"], "by_count": [*layouts, *([LAYOUT_12] if n == 12 else [])]}
+    layouts = base["env"]["layout"]["by_count"]
+    extra = [LAYOUT_12] if n == LAYOUT_12["n"] and all(e["n"] != n for e in layouts) else []
+    layout = {**base["env"]["layout"], "by_count": [*layouts, *extra]}
     evaluation = {**base["evaluation"], "qualitative": {**base["evaluation"]["qualitative"], "n": n}}
     return {"objects": [n], "ablation": {**base["ablation"], "objects": [n]}, "evaluation": evaluation,
             "env": {**base["env"], "layout": layout}}
