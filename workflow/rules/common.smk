@@ -56,7 +56,7 @@ def code_key(verbs, *loaded_by_name):
 def invocations(runs):
     """``runs``: (verb, {option: value}) pairs -> the shell words after `python -m swm`."""
     return f" {THEN} ".join(
-        verb + "".join(f" --{k} {shlex.quote(str(v))}" for k, v in options.items())
+        " ".join([verb, *(f"--{k} {shlex.quote(str(v))}" for k, v in options.items())])
         for verb, options in runs
     )
 
