@@ -39,9 +39,13 @@ def run_env() -> dict:
     return env
 
 
+UMASK = 0o022  # jobs run under the usual umask, so the tests can check artifact permissions
+
+
 def snakemake(project: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
-    done = subprocess.run(cmd, cwd=project, env=run_env(), capture_output=True, text=True)
+    done = subprocess.run(cmd, cwd=project, env=run_env(), capture_output=True, text=True,
+                          preexec_fn=lambda: os.umask(UMASK))
     if check and done.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")
     return done

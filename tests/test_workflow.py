@@ -306,3 +306,16 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     before = (smoke_project / out).read_bytes()
     swm_cli(smoke_project, *args)
     assert (smoke_project / out).read_bytes() == before, shlex.join(args)
+
+
+def test_every_artifact_is_readable_by_the_group(smoke_project):
+    """Under umask 022 (conftest runs Snakemake so) artifacts get 0644, not the 0600 of the
+    atomic writer's temporary file."""
+    import stat
+
+    paths = [p for root in ("data", "results", "tables", "figures") for p in (smoke_project / root).rglob("*")]
+    files = [p for p in paths if p.is_file()]
+    assert len(files) > 60
+    for path in files:
+        mode = stat.S_IMODE(path.stat().st_mode)
+        assert mode == 0o644, (path, oct(mode))
