@@ -82,5 +82,6 @@ evaluation:                 # §7
   split: test               # evaluations use this split ...
   subset: hard              # ... and these of its transitions (hard: the hard subset of §3)
   latency: {warmup: 50, calls: 500, threads: 1}
+  rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: 1.0e-2, points: 10}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}

@@ -34,7 +34,7 @@ def random_like(data: Batch) -> Batch:
     g = torch.Generator().manual_seed(0)
     noise = {k: torch.randn(getattr(data, k).shape, generator=g) for k in ("state", "action", "next_poses", "delta")}
     changed = torch.rand(data.changed.shape, generator=g) < data.changed.float().mean()
-    return Batch(**noise, changed=changed, hard=data.hard)
+    return Batch(**noise, changed=changed, hard=data.hard, episode=data.episode, step=data.step)
 
 
 def new_model(study: dict, name: str, n: int, train: Batch):

@@ -19,6 +19,8 @@ class Batch:
     delta: Tensor  # [B, N, 3], yaw wrapped
     changed: Tensor  # [B, N] bool, the change mask m*
     hard: Tensor  # [B] bool, in the hard subset
+    episode: Tensor  # [B] episode id
+    step: Tensor  # [B] step within the episode
 
     @classmethod
     def from_arrays(cls, arrays: transitions.Arrays) -> "Batch":

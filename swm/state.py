@@ -124,12 +124,16 @@ def wrap_angle(x):
     return np.where(w >= np.pi, w - 2 * np.pi, w)
 
 
-def pose_delta(state, next_state):
-    """next − current pose per object, yaw wrapped: [..., N, 3]."""
-    before, after = poses_of(state), poses_of(next_state)
+def pose_change(before, after):
+    """after − before per object pose [..., N, 3], yaw wrapped."""
     delta = after - before
     delta[..., 2] = wrap_angle(delta[..., 2])
     return delta
+
+
+def pose_delta(state, next_state):
+    """next − current pose per object of two states, yaw wrapped: [..., N, 3]."""
+    return pose_change(poses_of(state), poses_of(next_state))
 
 
 def changed_mask(delta, eps_xy: float, eps_yaw: float):
@@ -155,6 +159,13 @@ def reward(next_state):
 def pusher_target(pusher, action, step: float, limit: float):
     """Where the env step sends the pusher: pusher + step·clip(a, −1, 1), clipped to ±limit."""
     return (pusher + step * action.clip(-1.0, 1.0)).clip(-limit, limit)
+
+
+def with_poses(state, object_poses):
+    """``state`` with its object poses replaced by ``object_poses`` [..., N, 3]."""
+    layout = Layout.of(state)
+    pusher, _, velocities, goal = layout.split(state)
+    return layout.join(pusher, object_poses, velocities, goal)
 
 
 def advance(state, action, next_poses, *, step: float, limit: float):

@@ -280,7 +280,9 @@ def test_eval_gate_is_deterministic_without_noise():
 
 
 def batch(state, action, next_poses, delta, changed) -> Batch:
-    return Batch(state, action, next_poses, delta, changed, hard=torch.ones(len(state), dtype=torch.bool))
+    rows = len(state)
+    return Batch(state, action, next_poses, delta, changed, hard=torch.ones(rows, dtype=torch.bool),
+                 episode=torch.zeros(rows, dtype=torch.int32), step=torch.arange(rows, dtype=torch.int32))
 
 
 def targets(state: torch.Tensor, seed: int = 1) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:

@@ -8,6 +8,7 @@ import subprocess
 from contextlib import contextmanager
 
 import pyarrow.parquet as pq
+import pytest
 
 from conftest import SMOKE, snakemake
 
@@ -278,16 +279,17 @@ def test_one_reader_gives_the_record_of_every_artifact_format(smoke_project, tmp
             raise AssertionError(f"{bad}: read without error")
 
 
-def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(smoke_project):
+@pytest.mark.parametrize("verb", ["deadband", "rollout"])
+def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(smoke_project, verb):
     """One job per (model, N) runs every metric kind of every seed; an edit to one kind's
     verb reruns those jobs and no training."""
-    with edited(smoke_project / "swm/eval/deadband.py"):
+    with edited(smoke_project / f"swm/eval/{verb}.py"):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
     assert len(evaluated) == 12 and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
                                                        if rule == "train"}
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
-    for kind in ("onestep", "efficiency", "latency", "deadband"):
+    for kind in ("onestep", "efficiency", "latency", "deadband", "rollout"):
         assert (smoke_project / f"results/metrics/{kind}/oc_res/N3/seed0.json").is_file(), kind
 
 
@@ -297,7 +299,7 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     from conftest import swm_cli
 
     log = smoke_project / "logs/evaluate/dense_N3.log"
-    assert log.read_text().count("swm work:") == 4  # onestep, efficiency, latency, deadband in one process
+    assert log.read_text().count("swm work:") == 5  # onestep, efficiency, latency, deadband, rollout in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"
     config = json.dumps({**json.loads((smoke_project / out).read_text())["provenance"]["config"]},
                         sort_keys=True, separators=(",", ":"))

@@ -41,10 +41,11 @@ def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
             break
     qpos, qvel = (np.array(column) for column in zip(*recorded))
     states = env.states(qpos, qvel)
-    return episode_columns(env, episode, stream["policy"], states, np.array(actions), np.array(successes), cfg)
+    return episode_columns(episode, stream["policy"], states, np.array(actions), np.array(successes), cfg)
 
 
-def episode_columns(env, episode, policy, states, actions, successes, cfg) -> dict:
+def episode_columns(episode, policy, states, actions, successes, cfg) -> dict:
+    """The columns of one episode from its T+1 states, T actions and T success flags."""
     lab = cfg["labels"]
     before, after = states[:-1], states[1:]
     delta = state.pose_delta(before, after)

@@ -68,8 +68,8 @@ class Arrays:
     def from_table(cls, table: pa.Table, n: int) -> "Arrays":
         return cls(
             n=n,
-            episode=column(table, "episode"),
-            step=column(table, "step"),
+            episode=column(table, "episode").copy(),  # writable, as torch wants
+            step=column(table, "step").copy(),
             state=column(table, "state").astype(np.float32),
             action=column(table, "action").astype(np.float32),
             next_poses=poses_of(column(table, "next_state")).astype(np.float32),
@@ -80,10 +80,11 @@ class Arrays:
 
 
 def load(path: str | Path, subset: str) -> Arrays:
-    """Read a split file and keep ``subset`` of its transitions (one of SUBSETS)."""
+    """Read a transitions file (a split, or whole episodes) and keep ``subset`` of its rows
+    (one of SUBSETS)."""
     if subset not in SUBSETS:
         raise ValueError(f"unknown subset {subset!r}; expected one of {SUBSETS}")
-    table = read(path, with_split=True)
+    table = read(path)
     if subset == "hard":
         table = table.filter(table.column("hard"))
     return Arrays.from_table(table, n_objects(table, path))

@@ -19,6 +19,7 @@ class Evaluation:
     model: WorldModel
     facts: dict
     data: Batch
+    data_path: str
 
 
 def add_arguments(parser) -> None:
@@ -32,7 +33,7 @@ def add_arguments(parser) -> None:
 def load(checkpoint_path: str, data_path: str, subset: str) -> Evaluation:
     torch.set_num_threads(1)
     model, facts = checkpoint.load(checkpoint_path)
-    return Evaluation(model, facts, Batch.load(data_path, subset))
+    return Evaluation(model, facts, Batch.load(data_path, subset), data_path)
 
 
 def run(job, measure: Callable[[Evaluation, dict], dict]) -> dict:

@@ -20,6 +20,7 @@ REQUIRED = {
     "efficiency": ("model", "n", "seed", "params", "flops"),
     "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
     "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
+    "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
     "qualitative": ("n", "seed", "split", "scenes"),
 }
 

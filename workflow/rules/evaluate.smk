@@ -5,12 +5,24 @@ EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
 DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "models"}
 
 
-# metric kind (and the verb that writes it) -> its config slice; every checkpoint gets each
+THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
+SPLIT_DATA = f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet"
+HELDOUT_DATA = "data/heldout/N{n}/episodes.parquet"
+
+
+# metric kind (and the verb that writes it) -> its config slice and the data it reads
 EVALUATIONS = {
-    "onestep": EVAL_DATA,
-    "efficiency": {"subset": EVAL_DATA["subset"]},
-    "latency": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
-    "deadband": {**DEADBAND, **EVAL_DATA},
+    "onestep": {"config": EVAL_DATA, "data": SPLIT_DATA},
+    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "data": SPLIT_DATA},
+    "latency": {
+        "config": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
+        "data": SPLIT_DATA,
+    },
+    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "data": SPLIT_DATA},
+    "rollout": {  # whole held-out trajectories
+        "config": {**config["evaluation"]["rollout"], **THRESHOLDS, "subset": "all"},
+        "data": HELDOUT_DATA,
+    },
 }
 
 
@@ -18,7 +30,8 @@ EVALUATIONS = {
 rule evaluate:
     input:
         models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        data=per_seed(f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet"),
+        split=per_seed(SPLIT_DATA),
+        heldout=HELDOUT_DATA,
     output:
         [
             per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
@@ -35,21 +48,21 @@ rule evaluate:
         mem_mb=2000,
         runtime=10,
     params:
-        cfg=as_json(EVALUATIONS),  # compared for reruns (runs depends on input)
+        cfg=as_json({kind: e["config"] for kind, e in EVALUATIONS.items()}),  # compared for reruns
         code=lambda wildcards: code_key(tuple(EVALUATIONS), family(wildcards.model)),
-        runs=lambda wildcards, input: invocations(
+        runs=lambda wildcards: invocations(
             (
                 kind,
                 {
-                    "checkpoint": model,
-                    "data": data,
+                    "checkpoint": checkpoint_path(wildcards.model, wildcards.n, seed),
+                    "data": e["data"].format(n=wildcards.n, seed=seed),
                     "seed": seed,
-                    "config": as_json(cfg),
+                    "config": as_json(e["config"]),
                     "out": metric_path(kind, wildcards.model, wildcards.n, seed),
                 },
             )
-            for kind, cfg in EVALUATIONS.items()
-            for seed, model, data in zip(config["seeds"], input.models, input.data)
+            for kind, e in EVALUATIONS.items()
+            for seed in config["seeds"]
         ),
     shell:
         "python -m swm {params.runs} > {log} 2>&1"

@@ -226,7 +226,7 @@ properties:
   evaluation:
     type: object
     additionalProperties: false
-    required: [split, subset, latency, deadband, qualitative]
+    required: [split, subset, latency, rollout, deadband, qualitative]
     properties:
       split: {enum: [train, val, test]}
       subset: {enum: [hard, all]}
@@ -237,6 +237,12 @@ properties:
           warmup: {type: integer, minimum: 0, default: 50}
           calls: {type: integer, minimum: 1, default: 500}
           threads: {type: integer, minimum: 1, default: 1}
+      rollout:
+        type: object
+        additionalProperties: false
+        required: [horizon]
+        properties:
+          horizon: {$ref: "#/$defs/count"}
       deadband:
         type: object
         additionalProperties: false

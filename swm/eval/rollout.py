@@ -1,0 +1,81 @@
+"""Open-loop rollout on whole held-out trajectories (SPEC §7).
+
+From every start step of every episode, the model's predicted object poses are fed back
+for up to ``horizon`` steps while the pusher, velocities and goal come from the log. At
+each horizon h the per-object pose error (yaw wrapped) is pooled over the starts that
+reach h and their objects, overall and split two ways:
+- ``changed`` / ``unchanged``: by the change mask of the step into t+h, as in one-step
+  metrics (at h = 1 both evaluations see the same transitions and agree);
+- ``mover`` / ``static``: by whether the object's true pose at t+h differs from its pose
+  at the start t by more than the change thresholds (the mover-only error, which the
+  released code did not have).
+Every start advances at once: one batched prediction per horizon step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from swm.errors import ArtifactError
+from swm.eval.common import add_arguments, run
+from swm.eval.metrics import pose_error
+from swm.state import changed_mask, pose_change, poses_of, with_poses
+
+__all__ = ["add_arguments", "main", "rollout"]
+SUBSETS = ("overall", "changed", "unchanged", "mover", "static")
+
+
+def steps_left(episode: np.ndarray, step: np.ndarray, path: str) -> np.ndarray:
+    """Per row, how many rows of its episode start there (1 for the last): how far a
+    rollout from it can go. Rows must be whole episodes, each in step order."""
+    rows = len(step)
+    first = np.r_[True, episode[1:] != episode[:-1]]
+    block_start = np.maximum.accumulate(np.where(first, np.arange(rows), 0))
+    if len(np.unique(episode[first])) != first.sum() or not np.array_equal(step, np.arange(rows) - block_start):
+        raise ArtifactError(f"{path}: rows are not whole episodes, each in step order")
+    block_end = np.r_[np.flatnonzero(first)[1:], rows]
+    return block_end[np.cumsum(first) - 1] - np.arange(rows)
+
+
+def pooled(error: torch.Tensor, masks: dict[str, torch.Tensor]) -> dict[str, float | None]:
+    """Mean error over all slots and over each mask's slots (None where a mask is empty)."""
+    out = {"overall": float(error.double().mean())}
+    for name, mask in masks.items():
+        out[name] = float(error[mask].double().mean()) if mask.any() else None
+    return out
+
+
+def rollout(ev, cfg: dict) -> dict:
+    d = ev.data
+    reach = torch.from_numpy(steps_left(d.episode.numpy(), d.step.numpy(), ev.data_path))
+    starts = torch.arange(len(d))  # one rollout from every row
+    start_poses = poses_of(d.state)
+    predicted = start_poses.clone()
+    curves = {"horizon": [], "starts": [], "l2": {k: [] for k in SUBSETS},
+              "l2_unwrapped_yaw": {k: [] for k in SUBSETS}}
+    with torch.no_grad():
+        for k in range(cfg["horizon"]):
+            alive = reach[starts] > k
+            starts, predicted = starts[alive], predicted[alive]
+            if len(starts) == 0:
+                break
+            now = starts + k  # the logged step each rollout takes next
+            predicted, _ = ev.model.predict(with_poses(d.state[now], predicted), d.action[now])
+            truth = d.next_poses[now]
+            moved = changed_mask(pose_change(start_poses[starts], truth), cfg["eps_xy"], cfg["eps_yaw"])
+            masks = {"changed": d.changed[now], "unchanged": ~d.changed[now], "mover": moved, "static": ~moved}
+            curves["horizon"].append(k + 1)
+            curves["starts"].append(len(starts))
+            for key, errors in (("l2", pose_error(predicted, truth)),
+                                ("l2_unwrapped_yaw", pose_error(predicted, truth, wrap=False))):
+                for name, value in pooled(errors, masks).items():
+                    curves[key][name].append(value)
+    return {"data": "heldout", "subset": cfg["subset"], "transitions": len(d), **curves}
+
+
+def main(job) -> None:
+    metrics = run(job, rollout)
+    last = metrics["horizon"][-1]
+    l2 = {k: v[-1] for k, v in metrics["l2"].items()}
+    print(f"H{last}: L2 overall {l2['overall']:.4f}, mover {l2['mover']}, static {l2['static']}")
