@@ -80,6 +80,15 @@ LATENCY = {
     "oc_res": (0.1, 0.1, 0.1),
 }
 TAUS = [round(0.001 * k, 3) for k in range(1, 11)]
+# (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
+ROLLOUT = {
+    ("sparse", 3): (0.373, 0.61), ("sparse", 5): (0.293, 0.71),
+    ("dense", 3): (1.241, 1.30), ("dense", 5): (1.097, 1.20),
+    ("noop", 3): (0.277, 0.58), ("noop", 5): (0.180, 0.68),
+    ("dense_residual", 3): (0.500, 0.70), ("dense_residual", 5): (0.450, 0.75),
+    ("oc_res", 3): (0.800, 0.90), ("oc_res", 5): (0.700, 0.95),
+}
+HORIZONS = list(range(1, 21))
 
 
 def put(nested: dict, dotted: str, value) -> None:
@@ -174,6 +183,15 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
                 "f1": [0.54 + 0.02 * k - 0.02 * n for k in range(10)],
             }
             paths.append(write(root, f"deadband/dense/N{n}/seed{seed}.json", rec))
+    for (model, n), (overall, mover) in ROLLOUT.items():
+        if n not in ns:
+            continue
+        for seed in seeds:
+            d = 0.0 if model == "noop" else 0.01 * (seed - 1)
+            curve = {"overall": [overall * h / 20 + d for h in HORIZONS], "mover": [mover * h / 20 + d for h in HORIZONS]}
+            rec = {"kind": "rollout", "model": model, "n": n, "seed": seed, "data": "heldout", "subset": "all",
+                   "horizon": HORIZONS, "starts": [500 - 10 * h for h in HORIZONS], "l2": curve}
+            paths.append(write(root, f"rollout/{model}/N{n}/seed{seed}.json", rec))
     paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
     return paths
 
@@ -550,3 +568,21 @@ def test_comparison_rejects_a_malformed_paper_file(tmp_path):
     bad.write_text("- {table: Table I, rows: []}\n")
     with pytest.raises(ArtifactError, match=f"{bad}: entry 0 needs keys table, seeds, rows"):
         compare.read_paper(str(bad))
+
+
+def test_rollout_table_is_the_last_horizon_with_ratio_and_movers(metrics):
+    tex = render_table("rollout", [p for p in metrics if "/rollout/" in str(p)])
+    rows = body_rows(tex)
+    assert rows[0].startswith("3 & $0.373 \\pm 0.010$ & $1.241 \\pm 0.010$ & $0.277 \\pm 0.000$ & $0.500 \\pm 0.010$")
+    assert f"${1.241 / 0.373:.1f}\\times$" in rows[0] and rows[0].endswith("0.61 / 0.58 \\\\")
+    assert rows[1].startswith("5 & $0.293 \\pm 0.010$") and "0.71 / 0.68" in rows[1]
+    assert "horizon 20" in caption(tex) and "3 seeds" in caption(tex)
+
+
+def test_rollout_macros(metrics):
+    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    assert got["SparseDenseRolloutRatioNThree"] == f"{1.241 / 0.373:.1f}\\ensuremath{{\\times}}"
+    assert got["SparseDenseRolloutRatioRange"] == f"{1.241 / 0.373:.1f}--{1.097 / 0.293:.1f}\\ensuremath{{\\times}}"
+    assert got["SparseRolloutLtwoNFive"] == "0.293" and got["NoopRolloutLtwoNThree"] == "0.277"
+    assert got["SparseRolloutMoverNThree"] == "0.610" and got["NoopRolloutMoverNFive"] == "0.680"
+    assert got["SparseRolloutLtwoPmNThree"] == "\\ensuremath{0.373 \\pm 0.010}"

@@ -120,7 +120,7 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
     assert digests(smoke_project, paths) == before
 
 
-TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate")
+TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout")
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):
@@ -164,8 +164,7 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained
     assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
-    assert {w.get("table") for rule, w in jobs if rule == "table"} == {"headline", "ladder", "efficiency",
-                                                                       "ablation", "matched", "oraclegate"}
+    assert {w.get("table") for rule, w in jobs if rule == "table"} == set(TABLES)  # every table shows sparse
 
 
 def test_changing_lambda_s_reruns_only_the_jobs_that_use_it(smoke_project):

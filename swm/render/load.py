@@ -82,6 +82,23 @@ class Metrics:
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
         return float(np.mean(self.values(kind, model, n, dotted)))
 
+    def last_horizon(self) -> int:
+        """The horizon every rollout record reaches (their curves' last point); fail if they differ."""
+        ends = {r.data["horizon"][-1] for (kind, _, _), found in self.records.items() if kind == "rollout" for r in found}
+        if len(ends) != 1:
+            raise PipelineError(f"{self.context}: rollout curves end at horizons {sorted(ends) or 'none'}, not one")
+        return ends.pop()
+
+    def at_horizon(self, model: str, n: int, dotted: str, horizon: int) -> list[float]:
+        """Every seed's rollout value of ``dotted`` (a per-horizon list, e.g. ``l2.mover``) at ``horizon``."""
+        out = []
+        for r in self.take("rollout", model, n):
+            curve, horizons = r.get(dotted), r.get("horizon")
+            if horizon not in horizons or curve[horizons.index(horizon)] is None:
+                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizon}")
+            out.append(float(curve[horizons.index(horizon)]))
+        return out
+
 
 def load(paths: list[str | Path], context: str) -> Metrics:
     """Read every file; ``context`` (e.g. "table headline") prefixes lookup errors."""

@@ -16,6 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
+import numpy as np
+
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
@@ -65,6 +67,15 @@ def seeds(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
 
 def over(num: str, den: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
     return lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field)
+
+
+def at_end(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
+    """Every seed's rollout ``field`` at the horizon the curves end at."""
+    return lambda m, n: m.at_horizon(model, n, field, m.last_horizon())
+
+
+def mean_at_end(model: str, field: str) -> Callable[[Metrics, int], float]:
+    return lambda m, n: float(np.mean(at_end(model, field)(m, n)))
 
 
 def gap_share(upper: str, lower: str) -> Callable[[Metrics, int], float]:
@@ -131,6 +142,12 @@ QUANTITIES = [
         for k in ("sparse", "dense")
         for what, field in (("Params", "params"), ("Flops", "flops"))
     ),
+    # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
+    Quantity("SparseDenseRolloutRatio", "ratio",
+             lambda m, n: mean_at_end("dense", L2)(m, n) / mean_at_end("sparse", L2)(m, n), ranged=True),
+    *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
+    Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
+    *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
 ]
 
 

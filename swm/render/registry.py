@@ -27,6 +27,7 @@ MODELS = {
 }
 
 LADDER = tuple(name for name, model in MODELS.items() if model.rung)
+ROLLOUT = ("sparse", "dense", "noop", "dense_residual", "oc_res")  # the rollout table's columns, in order
 
 
 def label(name: str) -> str:

@@ -11,10 +11,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
+import numpy as np
+
 from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
 from swm.render.load import Metrics, ablation_groups, load, seeds_phrase, split_phrase
-from swm.render.registry import LADDER, label
+from swm.render.registry import LADDER, ROLLOUT, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -224,6 +226,31 @@ def oraclegate(m: Metrics) -> Built:
     return Built(caption, body)
 
 
+def rollout(m: Metrics) -> Built:
+    h = m.last_horizon()
+
+    def overall(model: str) -> Render:
+        return lambda m, n: cell(m.at_horizon(model, n, "l2.overall", h))
+
+    def movers(m: Metrics, n: int) -> str:
+        sparse, noop = (np.mean(m.at_horizon(model, n, "l2.mover", h)) for model in ("sparse", "noop"))
+        return f"{fixed(sparse, 2)} / {fixed(noop, 2)}"
+
+    def versus(m: Metrics, n: int) -> str:
+        dense, sparse = (np.mean(m.at_horizon(model, n, "l2.overall", h)) for model in ("dense", "sparse"))
+        return f"${ratio(dense / sparse)}$"
+
+    columns = [Column(label(model), overall(model)) for model in ROLLOUT]
+    columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
+    body = per_n(m, "rollout", "sparse", columns)
+    caption = (
+        f"Open-loop rollout on held-out trajectories from every start step: per-object pose $L_2$ at horizon {h} "
+        "(yaw wrapped), dense's mean over sparse's, and the mover-only $L_2$ (objects whose pose at the horizon "
+        f"differs from the start by more than the change thresholds), sparse / no-op; {seeds_phrase(m.used)}."
+    )
+    return Built(caption, body, size="\\scriptsize", tabcolsep="2.5pt")
+
+
 TABLES: dict[str, Callable[[Metrics], Built]] = {
     "headline": headline,
     "ladder": ladder,
@@ -231,6 +258,7 @@ TABLES: dict[str, Callable[[Metrics], Built]] = {
     "ablation": ablation,
     "matched": matched,
     "oraclegate": oraclegate,
+    "rollout": rollout,
 }
 
 

@@ -2,7 +2,7 @@
 
 import yaml
 
-from swm.render.registry import LADDER
+from swm.render.registry import LADDER, ROLLOUT
 
 ABLATION = list(swm_config.ablation_names(config))
 
@@ -15,6 +15,7 @@ TABLE_INPUTS = {
     "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
     "matched": metrics("onestep", ["sparse", "dense_matched"]),
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
+    "rollout": metrics("rollout", ROLLOUT),
 }
 
 # Every deterministic metric the tables use, and the oc rungs' parameter counts (the text
