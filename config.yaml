@@ -67,6 +67,7 @@ models:                     # §5 architectures, §6 epochs; `match` sizes a mod
   oc_abs: {kind: oc, match: sparse, residual: false, epochs: 15}
   oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
   sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
+  sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # §7 transfer
 
 training:                   # §6: Adam, shuffled in-memory batches, best-validation checkpoint
   lr: 1.0e-3

@@ -37,6 +37,7 @@ VERBS = {
     "efficiency": Verb("swm.eval.efficiency", "parameters and forward FLOPs at batch 1 of a checkpoint"),
     "latency": Verb("swm.eval.latency", "batch-1, single-thread CPU latency of a checkpoint"),
     "deadband": Verb("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
+    "transfer": Verb("swm.eval.transfer", "one-step metrics of a checkpoint on the test split of every object count"),
     "rollout": Verb("swm.eval.rollout", "open-loop rollout error by horizon of a checkpoint on whole trajectories"),
     "qualitative": Verb("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
     "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),

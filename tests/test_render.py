@@ -89,6 +89,8 @@ ROLLOUT = {
     ("oc_res", 3): (0.800, 0.90), ("oc_res", 5): (0.700, 0.95),
 }
 HORIZONS = list(range(1, 21))
+# (trained N, evaluated N) -> F1 of the count-invariant sparse model (means over seeds; spread 0.01)
+TRANSFER = {(3, 3): 0.85, (3, 5): 0.80, (5, 3): 0.82, (5, 5): 0.84}
 
 
 def put(nested: dict, dotted: str, value) -> None:
@@ -192,6 +194,19 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
             rec = {"kind": "rollout", "model": model, "n": n, "seed": seed, "data": "heldout", "subset": "all",
                    "horizon": HORIZONS, "starts": [500 - 10 * h for h in HORIZONS], "l2": curve}
             paths.append(write(root, f"rollout/{model}/N{n}/seed{seed}.json", rec))
+    for model in ("sparse_invariant", "dense"):
+        for n in ns:
+            for seed in seeds:
+                targets = []
+                for m in ns:
+                    if model == "dense" and m != n:
+                        targets.append({"n": m, "cannot_run": f"dense model built for N={n} takes only N={n} states"})
+                    else:
+                        f1 = TRANSFER[(n, m)] + 0.01 * (seed - 1) if model != "dense" else 0.5
+                        targets.append({"n": m, "detection": {"f1": f1}, "l2": {"overall": 0.1}})
+                rec = {"kind": "transfer", "model": model, "n": n, "seed": seed, "split": "test", "subset": "hard",
+                       "targets": targets}
+                paths.append(write(root, f"transfer/{model}/N{n}/seed{seed}.json", rec))
     paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
     return paths
 
@@ -586,3 +601,15 @@ def test_rollout_macros(metrics):
     assert got["SparseRolloutLtwoNFive"] == "0.293" and got["NoopRolloutLtwoNThree"] == "0.277"
     assert got["SparseRolloutMoverNThree"] == "0.610" and got["NoopRolloutMoverNFive"] == "0.680"
     assert got["SparseRolloutLtwoPmNThree"] == "\\ensuremath{0.373 \\pm 0.010}"
+
+
+def test_transfer_table_and_retention(metrics):
+    tex = render_table("transfer", [p for p in metrics if "/transfer/" in str(p)])
+    rows = body_rows(tex)
+    assert rows[0] == "sparse (invariant) & $N{=}3$ & $0.850 \\pm 0.010$ & $0.800 \\pm 0.010$ \\\\"
+    assert rows[2] == "dense & $N{=}3$ & $0.500 \\pm 0.000$ & cannot run \\\\"
+    retention = 100 * (0.80 / 0.84 + 0.82 / 0.85) / 2
+    assert f"{retention:.1f}\\%" in caption(tex)
+    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    assert got["TransferRetention"] == f"{retention:.2f}\\%"
+    assert got["TransferFoneDiagonal"] == "0.845" and got["TransferFoneOffDiagonal"] == "0.810"

@@ -120,7 +120,7 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
     assert digests(smoke_project, paths) == before
 
 
-TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout")
+TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout", "transfer")
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):
@@ -159,7 +159,7 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     with edited(smoke_project / "swm/models/sparse.py"):
         jobs = planned(smoke_project)
     trained = {w["model"] for rule, w in jobs if rule == "train"}
-    assert trained == {"sparse", *(f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1"))}
+    assert trained == {"sparse", "sparse_invariant", *(f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1"))}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained
@@ -285,10 +285,10 @@ def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(sm
     with edited(smoke_project / f"swm/eval/{verb}.py"):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
-    assert len(evaluated) == 12 and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
+    assert len(evaluated) == len(set(evaluated)) == 13 and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
                                                        if rule == "train"}
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
-    for kind in ("onestep", "efficiency", "latency", "deadband", "rollout"):
+    for kind in ("onestep", "efficiency", "latency", "deadband", "transfer", "rollout"):
         assert (smoke_project / f"results/metrics/{kind}/oc_res/N3/seed0.json").is_file(), kind
 
 
@@ -298,7 +298,7 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     from conftest import swm_cli
 
     log = smoke_project / "logs/evaluate/dense_N3.log"
-    assert log.read_text().count("swm work:") == 5  # onestep, efficiency, latency, deadband, rollout in one process
+    assert log.read_text().count("swm work:") == 6  # every metric kind, transfer and rollout too, in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"
     config = json.dumps({**json.loads((smoke_project / out).read_text())["provenance"]["config"]},
                         sort_keys=True, separators=(",", ":"))

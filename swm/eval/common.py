@@ -22,17 +22,26 @@ class Evaluation:
     data_path: str
 
 
-def add_arguments(parser) -> None:
+def add_arguments(parser, data_files: str | None = None) -> None:
+    """The arguments of every evaluation; ``data_files`` (a help text) makes --data take several."""
     parser.add_argument("--checkpoint", required=True, help="model checkpoint from `train`")
-    parser.add_argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)")
+    if data_files is None:
+        parser.add_argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)")
+    else:
+        parser.add_argument("--data", required=True, nargs="+", help=data_files)
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--config", required=True, help="JSON config slice of this evaluation, with `subset`")
     parser.add_argument("--out", required=True, help="metric JSON to write")
 
 
-def load(checkpoint_path: str, data_path: str, subset: str) -> Evaluation:
+def open_checkpoint(path: str) -> tuple[WorldModel, dict]:
+    """A checkpoint's model in eval mode and its facts, on the one thread evaluations use."""
     torch.set_num_threads(1)
-    model, facts = checkpoint.load(checkpoint_path)
+    return checkpoint.load(path)
+
+
+def load(checkpoint_path: str, data_path: str, subset: str) -> Evaluation:
+    model, facts = open_checkpoint(checkpoint_path)
     return Evaluation(model, facts, Batch.load(data_path, subset), data_path)
 
 
@@ -41,8 +50,13 @@ def run(job, measure: Callable[[Evaluation, dict], dict]) -> dict:
     args, cfg = job.args, job.config
     ev = load(args.checkpoint, args.data, cfg["subset"])
     metrics = measure(ev, cfg)
-    header = {"kind": job.verb, "model": ev.facts["name"], "model_config": ev.facts["model_config"],
-              "n": ev.model.n, "seed": args.seed}
-    write_json(args.out, {**header, **metrics, "provenance": job.provenance(inputs=[args.checkpoint, args.data])})
-    print(f"wrote {args.out}")
+    write(job, ev.model, ev.facts, metrics, inputs=[args.checkpoint, args.data])
     return metrics
+
+
+def write(job, model: WorldModel, facts: dict, metrics: dict, inputs: list[str]) -> None:
+    """The metric file of kind ``job.verb``: who was measured, the metrics, the provenance."""
+    header = {"kind": job.verb, "model": facts["name"], "model_config": facts["model_config"], "n": model.n,
+              "seed": job.args.seed}
+    write_json(job.args.out, {**header, **metrics, "provenance": job.provenance(inputs=inputs)})
+    print(f"wrote {job.args.out}")

@@ -11,8 +11,8 @@ import torch
 
 from swm.batch import Batch
 from swm.data import transitions
+from swm.eval.common import open_checkpoint
 from swm.io import write_json
-from swm.models import checkpoint
 from swm.state import XY, Layout, norm
 
 
@@ -38,7 +38,6 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     args, cfg = job.args, job.config
-    torch.set_num_threads(1)
     arrays = transitions.load(args.data, cfg["subset"])
     rows = choose_scenes(arrays, cfg["scenes"])
     chosen = Batch.from_arrays(arrays)[rows]
@@ -60,7 +59,7 @@ def main(job) -> None:
     ]
     paths = dict(item.split("=", 1) for item in args.checkpoints)
     for name, path in paths.items():
-        model, facts = checkpoint.load(path)
+        model, _ = open_checkpoint(path)
         with torch.no_grad():
             pred, mask = model.predict(chosen.state, chosen.action)
         for scene, p, m in zip(scenes, pred.tolist(), mask.tolist()):

@@ -21,6 +21,7 @@ REQUIRED = {
     "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
     "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
     "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
+    "transfer": ("model", "n", "seed", "split", "subset", "targets"),
     "qualitative": ("n", "seed", "split", "scenes"),
 }
 
@@ -81,6 +82,26 @@ class Metrics:
 
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
         return float(np.mean(self.values(kind, model, n, dotted)))
+
+    def transfer_f1(self, model: str, trained: int, evaluated: int) -> list[float] | None:
+        """Every seed's F1 of ``model`` trained at N=``trained`` on N=``evaluated``; None if it cannot run there."""
+        values = []
+        for r in self.take("transfer", model, trained):
+            found = [t for t in r.get("targets") if t["n"] == evaluated]
+            if not found:
+                raise ArtifactError(f"{r.path}: no transfer target N={evaluated}")
+            if "cannot_run" in found[0]:
+                return None
+            values.append(float(found[0]["detection"]["f1"]))
+        return values
+
+    def transfer_retention(self, model: str, ns: list[int]) -> float | None:
+        """Mean over off-diagonal cells of F1[i, j] / F1[j, j] of the seed-mean matrix (trained
+        i, evaluated j); None with fewer than two object counts."""
+        if len(ns) < 2:
+            return None
+        mean = {(i, j): float(np.mean(self.transfer_f1(model, i, j))) for i in ns for j in ns}
+        return float(np.mean([mean[i, j] / mean[j, j] for i in ns for j in ns if i != j]))
 
     def last_horizon(self) -> int:
         """The horizon every rollout record reaches (their curves' last point); fail if they differ."""

@@ -22,7 +22,7 @@ from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.registry import macro
+from swm.render.registry import TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -209,6 +209,26 @@ def ablation(out: Macros, m: Metrics) -> None:
                 out.define(f"Ablation{what}{end}{n_word(n)}", formatted("value", value))
 
 
+def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
+    """Retention and the mean diagonal and off-diagonal F1 of the count-invariant model."""
+    model = TRANSFER[0]
+    names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
+    try:
+        retention = m.transfer_retention(model, ns)
+        cells = {(i, j): float(np.mean(m.transfer_f1(model, i, j))) for i in ns for j in ns}
+    except PipelineError as err:
+        for name in names:
+            out.skip(name, str(err))
+        return
+    if retention is None:
+        for name in names:
+            out.skip(name, "needs at least two object counts")
+        return
+    out.define(names[0], formatted("percent2", 100 * retention))
+    out.define(names[1], formatted("value", np.mean([v for (i, j), v in cells.items() if i == j])))
+    out.define(names[2], formatted("value", np.mean([v for (i, j), v in cells.items() if i != j])))
+
+
 def render(paths: list[str], cfg: dict, prov: dict) -> str:
     m = load(paths, context="numbers")
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
@@ -221,6 +241,7 @@ def render(paths: list[str], cfg: dict, prov: dict) -> str:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)
     ablation(out, m)
+    transfer(out, m, ns)
     return provenance_header(prov) + "\n".join(out.lines) + "\n"
 
 

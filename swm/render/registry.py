@@ -24,10 +24,12 @@ MODELS = {
     "sparse": Model("sparse", "#1f77b4", "Sparse"),
     "noop": Model("no-op", "#7f7f7f", "Noop"),
     "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched", rung=False),
+    "sparse_invariant": Model("sparse (invariant)", "#17becf", "SparseInvariant", rung=False),
 }
 
 LADDER = tuple(name for name, model in MODELS.items() if model.rung)
 ROLLOUT = ("sparse", "dense", "noop", "dense_residual", "oc_res")  # the rollout table's columns, in order
+TRANSFER = ("sparse_invariant", "dense")  # the transfer table's models: count-invariant, and count-bound
 
 
 def label(name: str) -> str:

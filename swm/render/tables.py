@@ -16,7 +16,7 @@ import numpy as np
 from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
 from swm.render.load import Metrics, ablation_groups, load, seeds_phrase, split_phrase
-from swm.render.registry import LADDER, ROLLOUT, label
+from swm.render.registry import LADDER, ROLLOUT, TRANSFER, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -251,6 +251,26 @@ def rollout(m: Metrics) -> Built:
     return Built(caption, body, size="\\scriptsize", tabcolsep="2.5pt")
 
 
+def transfer(m: Metrics) -> Built:
+    ns = m.required_ns("transfer", TRANSFER[0])
+    body = []
+    for model in TRANSFER:
+        for trained in m.required_ns("transfer", model):
+            f1 = [m.transfer_f1(model, trained, evaluated) for evaluated in ns]
+            body.append(row([label(model), f"$N{{=}}{trained}$", *("cannot run" if v is None else cell(v) for v in f1)]))
+    head = [row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
+            row(["", "", *(f"$N{{=}}{n}$" for n in ns)])]
+    retention = m.transfer_retention(TRANSFER[0], ns)
+    held = "needs at least two object counts" if retention is None else f"{fixed(100 * retention, 1)}\\%"
+    caption = (
+        f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
+        f"(hard subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
+        f"count. Retention of {label(TRANSFER[0])} (mean over off-diagonal cells of F1 over the diagonal F1 of "
+        f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
+    )
+    return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))
+
+
 TABLES: dict[str, Callable[[Metrics], Built]] = {
     "headline": headline,
     "ladder": ladder,
@@ -259,6 +279,7 @@ TABLES: dict[str, Callable[[Metrics], Built]] = {
     "matched": matched,
     "oraclegate": oraclegate,
     "rollout": rollout,
+    "transfer": transfer,
 }
 
 

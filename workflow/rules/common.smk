@@ -54,9 +54,15 @@ def code_key(verbs, *loaded_by_name):
 # covers every seed of a (model, N): `python -m swm VERB ARGS :: VERB ARGS ...` runs the
 # invocations one after another in one process, each exactly as it would run alone.
 def invocations(runs):
-    """``runs``: (verb, {option: value}) pairs -> the shell words after `python -m swm`."""
+    """``runs``: (verb, {option: value or list of values}) pairs -> the shell words after
+    `python -m swm`."""
+
+    def words(value):
+        values = value if isinstance(value, list) else [value]
+        return " ".join(shlex.quote(str(v)) for v in values)
+
     return f" {THEN} ".join(
-        " ".join([verb, *(f"--{k} {shlex.quote(str(v))}" for k, v in options.items())])
+        " ".join([verb, *(f"--{k} {words(v)}" for k, v in options.items())])
         for verb, options in runs
     )
 

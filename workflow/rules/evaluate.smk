@@ -6,32 +6,53 @@ DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "m
 
 
 THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
-SPLIT_DATA = f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet"
-HELDOUT_DATA = "data/heldout/N{n}/episodes.parquet"
 
 
-# metric kind (and the verb that writes it) -> its config slice and the data it reads
+def split_data(n, seed):
+    return [f"data/N{n}/seed{seed}/{EVAL_SPLIT}.parquet"]
+
+
+def every_count(n, seed):
+    return [path for m in config["objects"] for path in split_data(m, seed)]
+
+
+def heldout_data(n, seed):
+    return [f"data/heldout/N{n}/episodes.parquet"]
+
+
+# metric kind (and the verb that writes it) -> its config slice and the data files it reads
 EVALUATIONS = {
-    "onestep": {"config": EVAL_DATA, "data": SPLIT_DATA},
-    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "data": SPLIT_DATA},
+    "onestep": {"config": EVAL_DATA, "data": split_data},
+    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "data": split_data},
     "latency": {
         "config": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
-        "data": SPLIT_DATA,
+        "data": split_data,
     },
-    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "data": SPLIT_DATA},
+    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "data": split_data},
+    "transfer": {"config": EVAL_DATA, "data": every_count},  # the test split of every N
     "rollout": {  # whole held-out trajectories
         "config": {**config["evaluation"]["rollout"], **THRESHOLDS, "subset": "all"},
-        "data": HELDOUT_DATA,
+        "data": heldout_data,
     },
 }
+
+
+def evaluation_data(wildcards):
+    return sorted(
+        {
+            path
+            for e in EVALUATIONS.values()
+            for seed in config["seeds"]
+            for path in e["data"](wildcards.n, seed)
+        }
+    )
 
 
 # One job per (model, N) evaluates every seed's checkpoint with every metric kind.
 rule evaluate:
     input:
         models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        split=per_seed(SPLIT_DATA),
-        heldout=HELDOUT_DATA,
+        data=evaluation_data,
     output:
         [
             per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
@@ -55,7 +76,7 @@ rule evaluate:
                 kind,
                 {
                     "checkpoint": checkpoint_path(wildcards.model, wildcards.n, seed),
-                    "data": e["data"].format(n=wildcards.n, seed=seed),
+                    "data": e["data"](wildcards.n, seed),
                     "seed": seed,
                     "config": as_json(e["config"]),
                     "out": metric_path(kind, wildcards.model, wildcards.n, seed),

@@ -2,7 +2,7 @@
 
 import yaml
 
-from swm.render.registry import LADDER, ROLLOUT
+from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
 ABLATION = list(swm_config.ablation_names(config))
 
@@ -16,6 +16,7 @@ TABLE_INPUTS = {
     "matched": metrics("onestep", ["sparse", "dense_matched"]),
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
     "rollout": metrics("rollout", ROLLOUT),
+    "transfer": metrics("transfer", TRANSFER),
 }
 
 # Every deterministic metric the tables use, and the oc rungs' parameter counts (the text

@@ -1,0 +1,33 @@
+"""Cross-count transfer (SPEC §7): one checkpoint's one-step metrics on the test split of
+every object count. A model that cannot take another count (dense: its input is as wide as
+the state) gets the reason recorded in place of numbers, never a crash."""
+
+from __future__ import annotations
+
+from swm.batch import Batch
+from swm.eval.common import Evaluation, open_checkpoint, write
+from swm.eval.common import add_arguments as eval_arguments
+from swm.eval.onestep import onestep
+
+
+def add_arguments(parser) -> None:
+    eval_arguments(parser, data_files="split Parquet files, one per object count to run on")
+
+
+def on(model, facts: dict, path: str, cfg: dict) -> dict:
+    """The metrics of ``model`` on one data file, or why it cannot run there."""
+    data = Batch.load(path, cfg["subset"])
+    if data.n != model.n and not model.transferable:
+        return {"n": data.n, "data": path,
+                "cannot_run": f"{model.kind} model built for N={model.n} takes only N={model.n} states"}
+    return {"n": data.n, "data": path, **onestep(Evaluation(model, facts, data, path), cfg)}
+
+
+def main(job) -> None:
+    args, cfg = job.args, job.config
+    model, facts = open_checkpoint(args.checkpoint)
+    targets = sorted((on(model, facts, path, cfg) for path in args.data), key=lambda t: t["n"])
+    metrics = {"split": cfg["split"], "subset": cfg["subset"], "targets": targets}
+    write(job, model, facts, metrics, inputs=[args.checkpoint, *args.data])
+    print("F1 by N: " + ", ".join(f"{t['n']}: {t['detection']['f1']:.3f}" if "detection" in t else f"{t['n']}: --"
+                                  for t in targets))
