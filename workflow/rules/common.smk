@@ -149,3 +149,28 @@ def metrics(kind, models, objects=None, seeds=None):
         n=objects or config["objects"],
         seed=seeds or config["seeds"],
     )
+
+
+# --- evaluation data -------------------------------------------------------------------
+def split_data(n, seed):
+    return [f"data/N{n}/seed{seed}/{config['evaluation']['split']}.parquet"]
+
+
+def every_count(n, seed):
+    return [path for m in config["objects"] for path in split_data(m, seed)]
+
+
+def heldout_data(n, seed):
+    return [f"data/heldout/N{n}/episodes.parquet"]
+
+
+def evaluation_data(evaluations):
+    """Input function: every data file the evaluations of a (model, N) job read."""
+    return lambda wildcards: sorted(
+        {
+            path
+            for e in evaluations.values()
+            for seed in config["seeds"]
+            for path in e["data"](wildcards.n, seed)
+        }
+    )

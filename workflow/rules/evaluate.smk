@@ -3,21 +3,7 @@
 EVAL_SPLIT = config["evaluation"]["split"]
 EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
 DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "models"}
-
-
 THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
-
-
-def split_data(n, seed):
-    return [f"data/N{n}/seed{seed}/{EVAL_SPLIT}.parquet"]
-
-
-def every_count(n, seed):
-    return [path for m in config["objects"] for path in split_data(m, seed)]
-
-
-def heldout_data(n, seed):
-    return [f"data/heldout/N{n}/episodes.parquet"]
 
 
 # metric kind (and the verb that writes it) -> its config slice and the data files it reads
@@ -37,22 +23,11 @@ EVALUATIONS = {
 }
 
 
-def evaluation_data(wildcards):
-    return sorted(
-        {
-            path
-            for e in EVALUATIONS.values()
-            for seed in config["seeds"]
-            for path in e["data"](wildcards.n, seed)
-        }
-    )
-
-
 # One job per (model, N) evaluates every seed's checkpoint with every metric kind.
 rule evaluate:
     input:
         models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        data=evaluation_data,
+        data=evaluation_data(EVALUATIONS),
     output:
         [
             per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
