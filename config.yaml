@@ -79,6 +79,10 @@ ablation:                   # §7 sparsity sweep: the `model` retrained with eac
   objects: [3]
   lambda_s: [0.0, 0.05, 0.2, 0.5, 1.0]
 
+sample_efficiency:          # §7: each model retrained on a seeded random share of its train episodes
+  models: [sparse, dense]
+  fractions: [0.1, 0.25, 0.5]   # nested; the 100% point is the model itself
+
 evaluation:                 # §7
   split: test               # evaluations use this split ...
   subset: hard              # ... and these of its transitions (hard: the hard subset of §3)

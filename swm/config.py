@@ -62,7 +62,7 @@ def contact_geometry(config: dict) -> dict:
     }
 
 
-TRAINING_ONLY = ("epochs", "lambda_s", "temperature")  # change the training, not the architecture
+TRAINING_ONLY = ("epochs", "lambda_s", "temperature", "fraction")  # change the training, not the architecture
 
 
 def architecture(spec: dict) -> dict:
@@ -76,11 +76,26 @@ def ablation_names(config: dict) -> dict[str, float]:
     return {f"{base}_ls{lam:g}": lam for lam in config["ablation"]["lambda_s"]}
 
 
+def fraction_names(config: dict) -> dict[str, tuple[str, float]]:
+    """Model names of the sample-efficiency series, e.g. ``dense_frac0.25``, with (base model, fraction)."""
+    se = config["sample_efficiency"]
+    return {f"{model}_frac{f:g}": (model, f) for model in se["models"] for f in se["fractions"]}
+
+
+def model_names(config: dict) -> list[str]:
+    """Every model the study can train: config's, the sparsity sweep's and the sample-efficiency series'."""
+    return sorted({*config["models"], *ablation_names(config), *fraction_names(config)})
+
+
 def model_spec(config: dict, name: str) -> dict:
-    """A model's config entry; sweep variants are the base entry with their lambda_s."""
+    """A model's config entry; sweep variants are the base entry with their lambda_s, the
+    sample-efficiency series the base entry with the fraction of train episodes it sees."""
     if name in config["models"]:
         return config["models"][name]
-    sweep = ablation_names(config)
+    sweep, fractions = ablation_names(config), fraction_names(config)
     if name in sweep:
         return {**config["models"][config["ablation"]["model"]], "lambda_s": sweep[name]}
-    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep)")
+    if name in fractions:
+        base, fraction = fractions[name]
+        return {**config["models"][base], "fraction": fraction}
+    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep or sample_efficiency)")

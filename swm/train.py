@@ -12,17 +12,20 @@ import math
 import sys
 import time
 
+import numpy as np
 import torch
 import torch._dynamo  # noqa: F401  torch.optim loads it with the first optimiser (~1 s): here it counts as start-up
 
 from swm.batch import Batch
+from swm.data import transitions
+from swm.errors import PipelineError
 from swm.io import write_json
 from swm.models import BUDGET, build_model, load_module
 from swm.models.checkpoint import save
-from swm.seeding import torch_seed
+from swm.seeding import rng, torch_seed
 
 UNGATED_KINDS = ("dense", "oc")
-NON_OPTIONS = ("kind", "epochs", "match")
+NON_OPTIONS = ("kind", "epochs", "match", "fraction")
 SUBSET = "hard"  # models train and validate on the hard subset of their splits
 
 
@@ -39,6 +42,14 @@ def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None, geo
         options.update(match_params=budget.parameter_budget(match_spec, n))
         options.pop("hidden", None)
     return options
+
+
+def train_episodes(path: str, fraction: float, seed: int, n: int) -> list[int]:
+    """A seeded random ``fraction`` of the episodes of a train split (at least one). Every
+    fraction takes the front of one permutation, so smaller subsets nest in larger ones."""
+    ids = np.unique(transitions.load(path, "all").episode)
+    order = rng(seed, n, "sample-efficiency").permutation(ids)
+    return sorted(int(e) for e in order[: max(1, math.ceil(fraction * len(ids)))])
 
 
 def deterministic(threads: int) -> None:
@@ -105,6 +116,12 @@ def main(job) -> None:
     curve, best_epoch = [], 0
     if model.trainable:
         train, val = Batch.load(args.train, SUBSET), Batch.load(args.val, SUBSET)
+        if "fraction" in spec:  # the sample-efficiency series: whole episodes, recorded in provenance
+            prov["train_episodes"] = train_episodes(args.train, spec["fraction"], args.seed, args.n)
+            train = train[torch.isin(train.episode, torch.tensor(prov["train_episodes"], dtype=train.episode.dtype))]
+            if len(train) == 0:
+                raise PipelineError(f"{args.train}: the {spec['fraction']:g} share of its episodes has no {SUBSET} "
+                                    "transition to train on; raise sample_efficiency.fractions or the episode count")
         model.prepare(train)
         print(f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {SUBSET} transitions, "
               f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)

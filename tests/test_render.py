@@ -613,3 +613,17 @@ def test_transfer_table_and_retention(metrics):
     got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
     assert got["TransferRetention"] == f"{retention:.2f}\\%"
     assert got["TransferFoneDiagonal"] == "0.845" and got["TransferFoneOffDiagonal"] == "0.810"
+
+
+def test_sample_efficiency_share_macros(metrics, tmp_path):
+    extra = []
+    for n in NS:
+        for seed in SEEDS:
+            base = ONESTEP[("sparse", n)]
+            values = (*base[:3], 0.9 * base[3], *base[4:])  # F1 at 90 % of the full-data model's
+            extra.append(write(tmp_path, f"onestep/sparse_frac0.25/N{n}/seed{seed}.json",
+                               onestep("sparse_frac0.25", n, seed, values)))
+    paths = sorted(map(str, [*metrics, *extra]))
+    got = macros(numbers.render(paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}},
+                                {"verb": "numbers"}))
+    assert got["SparseFoneSharePctTwoFiveNThree"] == "90\\%" and got["SparseFoneSharePctTwoFiveRange"] == "90--90\\%"

@@ -1,6 +1,8 @@
 import hashlib
 import json
+import math
 
+import numpy as np
 import pytest
 import torch
 
@@ -110,3 +112,31 @@ def test_a_bad_invocation_anywhere_stops_the_process_before_any_work(splits, tmp
     done = swm_cli(splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "guard", "--bogus",
                    check=False)
     assert done.returncode == 2 and "guard passed" not in done.stdout  # arguments are checked before any run
+
+
+def test_sample_efficiency_subsets_are_whole_seeded_nested_episodes(splits):
+    from swm.train import train_episodes
+
+    ids = set(column(transitions.read(splits / "train.parquet"), "episode").tolist())
+    ten, quarter, half = (train_episodes(str(splits / "train.parquet"), f, 0, 3) for f in (0.1, 0.25, 0.5))
+    assert set(ten) < set(quarter) < set(half) < ids  # nested, and never the whole split
+    assert (len(ten), len(quarter)) == (math.ceil(0.1 * len(ids)), math.ceil(0.25 * len(ids)))
+    assert train_episodes(str(splits / "train.parquet"), 0.25, 1, 3) != quarter  # another seed, another subset
+
+
+def test_a_sample_efficiency_model_trains_on_its_episodes_only(study, splits):
+    from swm import provenance
+    from swm.config import fraction_names
+    from swm.train import train_episodes
+
+    assert all(f < 1 for _, f in fraction_names(study).values())  # the 100% point is the model itself
+    spec = model_spec(study, "sparse_frac0.25")
+    cfg = {"model": spec, "match": None, "training": study["training"], "labels": study["labels"]}
+    done = swm_cli(splits, "train", "--n", "3", "--seed", "0", "--name", "sparse_frac0.25", "--config", json.dumps(cfg),
+                   "--train", "train.parquet", "--val", "val.parquet", "--out", "frac.pt", "--curve", "frac.json")
+    kept = train_episodes(str(splits / "train.parquet"), 0.25, 0, 3)
+    assert provenance.read(splits / "frac.pt")["train_episodes"] == kept
+    table = transitions.read(splits / "train.parquet")
+    hard = column(table, "hard") & np.isin(column(table, "episode"), kept)
+    assert f"sparse_frac0.25 N=3 seed=0: {int(hard.sum())} train / " in done.stderr
+    assert 0 < hard.sum() < column(table, "hard").sum()

@@ -159,7 +159,9 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     with edited(smoke_project / "swm/models/sparse.py"):
         jobs = planned(smoke_project)
     trained = {w["model"] for rule, w in jobs if rule == "train"}
-    assert trained == {"sparse", "sparse_invariant", *(f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1"))}
+    sweep = {f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1")}
+    fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
+    assert trained == {"sparse", "sparse_invariant", *sweep, *fractions}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained
@@ -176,8 +178,9 @@ def test_changing_lambda_s_reruns_only_the_jobs_that_use_it(smoke_project):
         jobs = planned(smoke_project)
     finally:
         path.write_text(original)
-    assert {w["model"] for rule, w in jobs if rule == "train"} == {"sparse"}
-    assert {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w} == {"sparse"}
+    uses_it = {"sparse", "sparse_frac0.1", "sparse_frac0.25", "sparse_frac0.5"}  # the series retrains sparse's entry
+    assert {w["model"] for rule, w in jobs if rule == "train"} == uses_it
+    assert {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w} == uses_it
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
 
 
@@ -285,7 +288,7 @@ def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(sm
     with edited(smoke_project / f"swm/eval/{verb}.py"):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
-    assert len(evaluated) == len(set(evaluated)) == 13 and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
+    assert len(evaluated) == len(set(evaluated)) and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
                                                        if rule == "train"}
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
     for kind in ("onestep", "efficiency", "latency", "deadband", "transfer", "rollout"):

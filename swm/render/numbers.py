@@ -1,4 +1,5 @@
-"""Verb `numbers`: a LaTeX macro for every prediction number the paper's text quotes.
+"""Verb `numbers`: a LaTeX macro for every number the paper's text quotes (prediction,
+rollout, transfer, sample efficiency).
 
 `python -m swm numbers --out tables/numbers.tex --config '{"objects": [3, 5, 8]}' METRIC_FILES...`
 
@@ -8,7 +9,8 @@ B (`\\SparseDenseLtwoRatioNThree` = dense L2 / sparse L2). A ranged quantity als
 `...Min`, `...Max` (bare numbers) and `...Range` (`2.5--4.6\\ensuremath{\\times}`), only
 when every expected N (config `objects`, else every N present) has a value. A macro whose
 inputs are absent is not written; a `% skipped` line names it and what is missing.
-All values are means over seeds (and ratios or differences of those means).
+All values are means over seeds (and ratios or differences of those means). Config
+`fractions` names the sample-efficiency models (name -> [base model, fraction]).
 """
 
 from __future__ import annotations
@@ -164,16 +166,21 @@ class Macros:
 
 def per_n(out: Macros, m: Metrics, ns: list[int]) -> None:
     for q in QUANTITIES:
-        found = {}
-        for n in ns:
-            try:
-                found[n] = q.value(m, n)
-            except (PipelineError, ZeroDivisionError) as err:
-                out.skip(q.name + n_word(n), str(err) or "division by zero")
-                continue
-            out.define(q.name + n_word(n), formatted(q.fmt, found[n]))
-        if q.ranged:
-            ranges(out, q, found, ns)
+        one(out, m, ns, q)
+
+
+def one(out: Macros, m: Metrics, ns: list[int], q: Quantity) -> None:
+    """A quantity's macro per N (and its range), or a skipped line naming what is missing."""
+    found = {}
+    for n in ns:
+        try:
+            found[n] = q.value(m, n)
+        except (PipelineError, ZeroDivisionError) as err:
+            out.skip(q.name + n_word(n), str(err) or "division by zero")
+            continue
+        out.define(q.name + n_word(n), formatted(q.fmt, found[n]))
+    if q.ranged:
+        ranges(out, q, found, ns)
 
 
 def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> None:
@@ -229,6 +236,16 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
     out.define(names[2], formatted("value", np.mean([v for (i, j), v in cells.items() if i != j])))
 
 
+def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
+    """Per model and fraction f of the train episodes: F1 with f as a percent of F1 with all
+    (\\SparseFoneSharePctTwoFiveNThree: 25 %, N=3), each a ratio of seed means."""
+    for name, (base, fraction) in sorted(fractions.items()):
+        digits = "".join(DIGITS[int(d)] for d in f"{round(100 * fraction)}")
+        q = Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", lambda m, n, name=name, base=base:
+                     100 * m.mean("onestep", name, n, F1) / m.mean("onestep", base, n, F1), ranged=True)
+        one(out, m, ns, q)
+
+
 def render(paths: list[str], cfg: dict, prov: dict) -> str:
     m = load(paths, context="numbers")
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
@@ -242,6 +259,7 @@ def render(paths: list[str], cfg: dict, prov: dict) -> str:
     per_n(out, m, ns)
     ablation(out, m)
     transfer(out, m, ns)
+    sample_efficiency(out, m, ns, cfg.get("fractions", {}))
     return provenance_header(prov) + "\n".join(out.lines) + "\n"
 
 
@@ -250,7 +268,8 @@ def add_arguments(parser) -> None:
         parser,
         metrics="metric JSON files (onestep, efficiency)",
         out="LaTeX file of \\newcommand lines to write",
-        config='JSON config slice: {"objects": [3, 5, 8]} (optional key)',
+        config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
+        "(both keys optional)",
     )
 
 

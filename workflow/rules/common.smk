@@ -90,7 +90,7 @@ def bench_path(stage, name):
 
 
 # --- models ----------------------------------------------------------------------------
-MODEL_NAMES = sorted(set(config["models"]) | set(swm_config.ablation_names(config)))
+MODEL_NAMES = swm_config.model_names(config)
 
 
 wildcard_constraints:

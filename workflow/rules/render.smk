@@ -21,9 +21,12 @@ TABLE_INPUTS = {
 
 # Every deterministic metric the tables use, and the oc rungs' parameter counts (the text
 # quotes how closely they match sparse); latency stays out so the macros reproduce bytewise.
+# the sample-efficiency series: base model and train-episode fraction of each model name
+FRACTIONS = swm_config.fraction_names(config)
 NUMBERS_INPUTS = sorted(
     {p for paths in TABLE_INPUTS.values() for p in paths if "/latency/" not in p}
     | set(metrics("efficiency", ["oc_abs", "oc_res"]))
+    | set(metrics("onestep", list(FRACTIONS)))
 )
 
 FIGURE_INPUTS = {
@@ -109,7 +112,7 @@ rule numbers:
         mem_mb=1000,
         runtime=5,
     params:
-        cfg=as_json({"objects": config["objects"]}),
+        cfg=as_json({"objects": config["objects"], "fractions": FRACTIONS}),
         code=code_key("numbers"),
     shell:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"

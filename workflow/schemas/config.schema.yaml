@@ -40,7 +40,7 @@ $defs:
 
 type: object
 additionalProperties: false
-required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, evaluation]
+required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, evaluation]
 properties:
   objects:
     type: array
@@ -222,6 +222,16 @@ properties:
         type: array
         items: {type: number, minimum: 0}
         minItems: 1
+
+  sample_efficiency:
+    type: object
+    additionalProperties: false
+    required: [models, fractions]
+    properties:
+      models: {type: array, items: {type: string}}
+      fractions:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
 
   evaluation:
     type: object
