@@ -627,3 +627,24 @@ def test_sample_efficiency_share_macros(metrics, tmp_path):
     got = macros(numbers.render(paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}},
                                 {"verb": "numbers"}))
     assert got["SparseFoneSharePctTwoFiveNThree"] == "90\\%" and got["SparseFoneSharePctTwoFiveRange"] == "90--90\\%"
+
+
+def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
+    from swm.render import figures
+    from swm.render.load import load
+
+    extra = [write(tmp_path, f"onestep/{model}_frac0.25/N{n}/seed{seed}.json",
+                   onestep(f"{model}_frac0.25", n, seed, ONESTEP[(model, n)]))
+             for model in ("sparse", "dense") for n in NS for seed in SEEDS]
+    fractions = {"sparse_frac0.25": ["sparse", 0.25], "dense_frac0.25": ["dense", 0.25]}
+    fig = figures.worldmodel(load(sorted(map(str, [*metrics, *extra])), "figure worldmodel"), {"fractions": fractions})
+    panels = [ax for ax in fig.axes if ax.get_title(loc="left")]
+    assert [ax.get_title(loc="left")[:3] for ax in panels] == ["(a)", "(b)", "(c)"]
+    rollout, transfer, efficiency = panels
+    assert len(rollout.lines) == 5 and all(list(line.get_xdata()) == HORIZONS for line in rollout.lines)
+    inset = [ax for ax in rollout.child_axes if ax.get_title() == "movers only"]
+    assert len(inset) == 1 and len(inset[0].lines) == 5
+    grid = transfer.images[0].get_array()
+    assert grid.shape == (4, 2) and grid[0, 1] == pytest.approx(0.80) and bool(grid.mask[2, 1])  # dense off-count
+    assert sum(t.get_text() == "cannot\nrun" for t in transfer.texts) == 2
+    assert len(efficiency.lines) == 4 and all(list(line.get_xdata()) == [25.0, 100.0] for line in efficiency.lines)

@@ -127,7 +127,7 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
     for name in TABLES:
         text = (smoke_project / f"tables/{name}.tex").read_text()
         assert text.startswith("% ") and "\\begin{tabular}" in text and "1 seed" in text, name
-    for name in ("qualitative", "deadband"):
+    for name in ("qualitative", "deadband", "worldmodel"):
         for suffix in ("pdf", "png"):
             assert (smoke_project / f"figures/{name}.{suffix}").stat().st_size > 1000
     assert "\\newcommand" in (smoke_project / "tables/numbers.tex").read_text()

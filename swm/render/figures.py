@@ -20,6 +20,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.render import style, verb
 from swm.render.latex import mean_std
 from swm.render.load import Metrics, Record, load
+from swm.render.registry import ROLLOUT, TRANSFER, text
 from swm.state import wrap_angle
 
 # ---------------------------------------------------------------- qualitative
@@ -233,7 +234,85 @@ def deadband(m: Metrics, cfg: dict):
     return fig
 
 
-FIGURES = {"qualitative": qualitative, "deadband": deadband}
+# ---------------------------------------------------------------- world model
+
+
+def seed_band(ax, x, rows: np.ndarray, colour: str, **line) -> None:
+    """Mean over seeds (rows) as a line, ± sample std as a band when there are several seeds."""
+    mean, std = band(rows)
+    ax.plot(x, mean, color=colour, **line)
+    if std is not None:
+        ax.fill_between(x, mean - std, mean + std, color=colour, alpha=0.15, linewidth=0)
+
+
+def rollout_panel(ax, m: Metrics, n: int) -> None:
+    inset = ax.inset_axes([0.1, 0.5, 0.38, 0.42])
+    for model in ROLLOUT:
+        records = m.take("rollout", model, n)
+        horizons = np.asarray(records[0].data["horizon"])
+        colour = style.colour(model)
+        seed_band(ax, horizons, np.array([r.get("l2.overall") for r in records], float), colour, label=text(model))
+        movers = np.array([[np.nan if v is None else v for v in r.get("l2.mover")] for r in records], float)
+        seed_band(inset, horizons, movers, colour)
+    ax.set_xlabel("horizon (steps)")
+    ax.set_ylabel("per-object $L_2$, all objects")
+    ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3, fontsize=6)
+    inset.set_title("movers only", fontsize=6)
+    inset.tick_params(labelsize=5)
+
+
+def transfer_panel(ax, m: Metrics) -> None:
+    ns = m.required_ns("transfer", TRANSFER[0])
+    rows = [(model, trained) for model in TRANSFER for trained in m.required_ns("transfer", model)]
+    grid = np.full((len(rows), len(ns)), np.nan)
+    for i, (model, trained) in enumerate(rows):
+        for j, evaluated in enumerate(ns):
+            f1 = m.transfer_f1(model, trained, evaluated)
+            if f1 is not None:
+                grid[i, j] = np.mean(f1)
+    ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
+    for i in range(len(rows)):
+        for j in range(len(ns)):
+            shown = "cannot\nrun" if np.isnan(grid[i, j]) else f"{grid[i, j]:.2f}"
+            ax.text(j, i, shown, ha="center", va="center", fontsize=6, color="white" if grid[i, j] < 0.6 else "black")
+    ax.set_xticks(range(len(ns)), [f"N={n}" for n in ns])
+    ax.set_yticks(range(len(rows)), [f"{text(model)}, N={trained}" for model, trained in rows], fontsize=6)
+    ax.set_xlabel("evaluated on")
+    ax.set_title("(b) transfer F1", loc="left")
+
+
+def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
+    series: dict[str, list[tuple[float, str]]] = {}
+    for name, (base, fraction) in fractions.items():
+        series.setdefault(base, []).append((fraction, name))
+    ns, dashes = m.required_ns("onestep", "sparse"), dict(zip(sorted(series), ("-", "--", ":")))
+    for i, n in enumerate(ns):
+        for base, dash in dashes.items():
+            points = sorted([*series[base], (1.0, base)])
+            rows = np.array([m.values("onestep", name, n, "detection.f1") for _, name in points], float).T
+            seed_band(ax, [100 * f for f, _ in points], rows, style.n_colour(i), linestyle=dash, marker="o",
+                      markersize=2.5)
+    ax.set_xlabel("train episodes (%)")
+    ax.set_ylabel("F1 (test, hard subset)")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title("(c) sample efficiency", loc="left")
+    handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
+    handles += [Line2D([], [], color="black", linestyle=dash, label=text(base)) for base, dash in dashes.items()]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=6)
+
+
+def worldmodel(m: Metrics, cfg: dict):
+    fig = style.figure(style.TEXT_WIDTH, 2.9)
+    ax_a, ax_b, ax_c = fig.subplots(1, 3)
+    rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")))
+    transfer_panel(ax_b, m)
+    efficiency_panel(ax_c, m, cfg.get("fractions", {}))
+    fig.tight_layout()
+    return fig
+
+
+FIGURES = {"qualitative": qualitative, "deadband": deadband, "worldmodel": worldmodel}
 
 
 def add_arguments(parser) -> None:

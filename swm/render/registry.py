@@ -14,13 +14,14 @@ class Model(NamedTuple):
     colour: str  # in figures
     macro: str  # stem of its macro names in numbers.tex, e.g. \OcAbsLtwoNThree
     rung: bool = True  # a rung of the capacity-matched ladder
+    text: str | None = None  # plain text for figures, where the label has LaTeX markup
 
 
 MODELS = {
     "dense": Model("dense", "#d62728", "Dense"),
     "dense_residual": Model("dense-residual", "#9467bd", "DenseResidual"),
-    "oc_abs": Model("\\textsc{oc-abs}", "#8c564b", "OcAbs"),
-    "oc_res": Model("\\textsc{oc-res}", "#e377c2", "OcRes"),
+    "oc_abs": Model("\\textsc{oc-abs}", "#8c564b", "OcAbs", text="oc-abs"),
+    "oc_res": Model("\\textsc{oc-res}", "#e377c2", "OcRes", text="oc-res"),
     "sparse": Model("sparse", "#1f77b4", "Sparse"),
     "noop": Model("no-op", "#7f7f7f", "Noop"),
     "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched", rung=False),
@@ -34,6 +35,11 @@ TRANSFER = ("sparse_invariant", "dense")  # the transfer table's models: count-i
 
 def label(name: str) -> str:
     return MODELS[name].label
+
+
+def text(name: str) -> str:
+    """The model's name as a figure prints it."""
+    return MODELS[name].text or MODELS[name].label
 
 
 def macro(name: str) -> str:

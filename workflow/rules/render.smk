@@ -35,12 +35,19 @@ FIGURE_INPUTS = {
     ],
     "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
     + metrics("onestep", ["sparse"]),
+    "worldmodel": metrics("rollout", ROLLOUT)
+    + metrics("transfer", TRANSFER)
+    + metrics(
+        "onestep",
+        sorted({*FRACTIONS, *(base for base, _ in FRACTIONS.values())}),
+    ),
 }
 
 FIGURE_CONFIG = as_json(
     {
         "box_half_size": config["env"]["box"]["half_size"],
         "table_half": config["env"]["table"]["half_size"][0],
+        "fractions": FRACTIONS,
     }
 )
 
