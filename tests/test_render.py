@@ -191,8 +191,10 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
         for seed in seeds:
             d = 0.0 if model == "noop" else 0.01 * (seed - 1)
             curve = {"overall": [overall * h / 20 + d for h in HORIZONS], "mover": [mover * h / 20 + d for h in HORIZONS]}
+            unwrapped = {k: [v + 0.1 for v in values] for k, values in curve.items()}
             rec = {"kind": "rollout", "model": model, "n": n, "seed": seed, "data": "heldout", "subset": "all",
-                   "horizon": HORIZONS, "starts": [500 - 10 * h for h in HORIZONS], "l2": curve}
+                   "horizon": HORIZONS, "starts": [500 - 10 * h for h in HORIZONS], "l2": curve,
+                   "l2_unwrapped_yaw": unwrapped}
             paths.append(write(root, f"rollout/{model}/N{n}/seed{seed}.json", rec))
     for model in ("sparse_invariant", "dense"):
         for n in ns:
@@ -648,3 +650,20 @@ def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
     assert grid.shape == (4, 2) and grid[0, 1] == pytest.approx(0.80) and bool(grid.mask[2, 1])  # dense off-count
     assert sum(t.get_text() == "cannot\nrun" for t in transfer.texts) == 2
     assert len(efficiency.lines) == 4 and all(list(line.get_xdata()) == [25.0, 100.0] for line in efficiency.lines)
+
+
+def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    paper = tmp_path / "paper.yaml"
+    paper.write_text(
+        "- table: Table III\n  seeds: all\n  kind: rollout\n  horizon: 20\n  rows:\n"
+        "    - {label: sparse L2, model: sparse, field: l2.overall, values: {3: 0.373}}\n"
+        "    - {label: sparse movers, model: sparse, field: l2.mover, values: {5: 0.71}}\n"
+    )
+    rows = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), compare.read_paper(str(paper)),
+                                    [0, 1, 2]))
+    assert rows[0][5] == pytest.approx([0.363, 0.373, 0.383]) and rows[1][5] == pytest.approx([0.70, 0.71, 0.72])
+    assert rows[0][6] == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
+    assert "held-out trajectories, horizon 20" in compare.latex(rows, {"verb": "compare"})

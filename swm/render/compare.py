@@ -18,7 +18,7 @@ from swm.render import verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
 from swm.render.load import Metrics, load
 
-UNWRAPPED = {"l2.overall": "l2_unwrapped_yaw.overall", "l2.changed": "l2_unwrapped_yaw.changed"}
+UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
 
 
 def read_paper(path: str) -> list[dict]:
@@ -32,24 +32,35 @@ def read_paper(path: str) -> list[dict]:
     return groups
 
 
-def ours(m: Metrics, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
-    """Our values over ``seeds``, or None when any of them was not run."""
-    records = {r.seed: r for r in m.records.get(("onestep", model, n), [])}
+def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
+    """Our values over ``seeds`` (of the group's metric kind, at its horizon for rollout), or
+    None when any of them was not run."""
+    records = {r.seed: r for r in m.records.get((group.get("kind", "onestep"), model, n), [])}
     if not all(s in records for s in seeds):
         return None
-    return [float(records[s].get(field)) for s in seeds]
+    if "horizon" not in group:
+        return [float(records[s].get(field)) for s in seeds]
+    values = [records[s].get(field)[records[s].get("horizon").index(group["horizon"])] for s in seeds]
+    return None if None in values else [float(v) for v in values]
+
+
+def data_phrase(group: dict) -> str:
+    if group.get("kind") == "rollout":
+        return f"held-out trajectories, horizon {group['horizon']}"
+    return "test split, hard subset"
 
 
 def comparisons(m: Metrics, groups: list[dict], all_seeds: list[int]):
-    """Rows of (table, seeds, label, N, paper value, our values, our unwrapped values, note)."""
+    """Rows of (table, seeds, label, N, paper value, our values, our unwrapped values, note, data)."""
     for group in groups:
         seeds = all_seeds if group["seeds"] == "all" else group["seeds"]
         for spec in group["rows"]:
             for n, paper in sorted(spec["values"].items()):
-                mine = ours(m, spec["model"], int(n), spec["field"], seeds)
+                mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
                 unwrapped = spec["field"] in UNWRAPPED and mine is not None
-                alt = ours(m, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds) if unwrapped else None
-                yield group["table"], seeds, spec["label"], int(n), float(paper), mine, alt, group.get("note")
+                alt = ours(m, group, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds) if unwrapped else None
+                yield (group["table"], seeds, spec["label"], int(n), float(paper), mine, alt, group.get("note"),
+                       data_phrase(group))
 
 
 def latex(rows: list[tuple], prov: dict) -> str:
@@ -57,7 +68,7 @@ def latex(rows: list[tuple], prov: dict) -> str:
     for r in rows:
         by_table.setdefault(r[0], []).append(r)
     for name, items in by_table.items():
-        seeds, note = items[0][1], items[0][7]
+        seeds, note, data = items[0][1], items[0][7], items[0][8]
         body = [
             row(
                 [
@@ -69,13 +80,13 @@ def latex(rows: list[tuple], prov: dict) -> str:
                     fixed(mean_std(mine)[0] - paper) if mine else "--",
                 ]
             )
-            for _, _, label, n, paper, mine, alt, _ in items
+            for _, _, label, n, paper, mine, alt, _, _ in items
         ]
         head = [row(["quantity", "$N$", "paper", "ours", "ours, yaw unwrapped", "ours $-$ paper"])]
         caption = (
             f"{name}: the paper's value beside ours ("
             + (f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}")
-            + ", test split, hard subset; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)"
+            + f", {data}; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)"
             + (f"; {note}." if note else ".")
         )
         label = "tab:compare-" + "".join(c for c in name.split(" (")[0].lower() if c.isalnum())

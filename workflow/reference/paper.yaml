@@ -1,8 +1,8 @@
 # Numbers the paper reports (../shared/reference/paper.tex), used only to build
 # tables/comparison.tex beside ours: results always come from runs, never from here.
 # Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
-# or a list), an optional note for the caption, and rows of (label, model, metric field,
-# value per N).
+# or a list), an optional note for the caption, the metric kind (default onestep; rollout
+# with its horizon), and rows of (label, model, metric field, value per N).
 
 - table: "Table I (headline)"
   seeds: all
@@ -46,3 +46,15 @@
     - {label: "$\\lambda_s{=}1$ precision", model: sparse_ls1, field: detection.precision, values: {3: 0.965}}
     - {label: "$\\lambda_s{=}1$ recall", model: sparse_ls1, field: detection.recall, values: {3: 0.705}}
     - {label: "$\\lambda_s{=}1$ overall $L_2$", model: sparse_ls1, field: l2.overall, values: {3: 0.143}}
+
+- table: "Table III (rollout)"
+  seeds: all
+  kind: rollout
+  horizon: 20
+  note: "movers: objects whose pose at the horizon differs from the start by more than the change thresholds (ours); the paper calls its column $L_2^{ch}$"
+  rows:
+    - {label: "sparse $L_2$", model: sparse, field: l2.overall, values: {3: 0.373, 5: 0.293, 8: 0.182}}
+    - {label: "dense $L_2$", model: dense, field: l2.overall, values: {3: 1.241, 5: 1.097, 8: 1.170}}
+    - {label: "no-op $L_2$", model: noop, field: l2.overall, values: {3: 0.277, 5: 0.180, 8: 0.108}}
+    - {label: "sparse movers $L_2$", model: sparse, field: l2.mover, values: {3: 0.61, 5: 0.71, 8: 0.74}}
+    - {label: "no-op movers $L_2$", model: noop, field: l2.mover, values: {3: 0.58, 5: 0.68, 8: 0.73}}

@@ -125,15 +125,24 @@ rule numbers:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
-# the models the paper reports numbers for, as far as this config trains them
+# the (metric kind, model) pairs the paper reports numbers for, as far as this config trains them
 PAPER = "workflow/reference/paper.yaml"
 with open(f"{workflow.basedir}/{PAPER}") as _paper:
-    PAPER_MODELS = {row["model"] for t in yaml.safe_load(_paper) for row in t["rows"]}
-COMPARED = metrics("onestep", sorted(PAPER_MODELS & set(config["models"]))) + metrics(
-    "onestep",
-    sorted(PAPER_MODELS & set(ABLATION)),
-    objects=config["ablation"]["objects"],
-)
+    PAPER_CELLS = {
+        (t.get("kind", "onestep"), row["model"])
+        for t in yaml.safe_load(_paper)
+        for row in t["rows"]
+    }
+COMPARED = [
+    path
+    for kind, model in sorted(PAPER_CELLS)
+    if model in MODEL_NAMES
+    for path in metrics(
+        kind,
+        [model],
+        objects=config["ablation"]["objects"] if model in ABLATION else None,
+    )
+]
 
 
 rule compare:
