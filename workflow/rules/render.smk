@@ -177,3 +177,10 @@ rule all_prediction:
         expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
         "tables/numbers.tex",
         "tables/comparison.tex",
+
+
+rule all_worldmodel:
+    input:
+        "tables/rollout.tex",
+        "tables/transfer.tex",
+        "figures/worldmodel.pdf",
