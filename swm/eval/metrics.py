@@ -17,13 +17,17 @@ def pose_error(pred: Tensor, truth: Tensor, wrap: bool = True) -> Tensor:
     return torch.linalg.vector_norm(diff, dim=-1)
 
 
+def pooled(error: Tensor, masks: dict[str, Tensor]) -> dict[str, float | None]:
+    """Mean error over all slots and over each mask's slots (None where a mask is empty)."""
+    out = {"overall": float(error.double().mean())}
+    for name, mask in masks.items():
+        out[name] = float(error[mask].double().mean()) if mask.any() else None
+    return out
+
+
 def l2_summary(error: Tensor, changed: Tensor) -> dict[str, float | None]:
     """Mean error over all slots, over changed slots and over unchanged slots."""
-
-    def mean(mask: Tensor) -> float | None:
-        return float(error[mask].double().mean()) if mask.any() else None
-
-    return {"overall": float(error.double().mean()), "changed": mean(changed), "unchanged": mean(~changed)}
+    return pooled(error, {"changed": changed, "unchanged": ~changed})
 
 
 def detection(predicted: Tensor, changed: Tensor) -> dict[str, float | int]:

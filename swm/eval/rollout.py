@@ -19,7 +19,7 @@ import torch
 
 from swm.errors import ArtifactError
 from swm.eval.common import add_arguments, run
-from swm.eval.metrics import pose_error
+from swm.eval.metrics import pooled, pose_error
 from swm.state import changed_mask, pose_change, poses_of, with_poses
 
 __all__ = ["add_arguments", "main", "rollout"]
@@ -36,14 +36,6 @@ def steps_left(episode: np.ndarray, step: np.ndarray, path: str) -> np.ndarray:
         raise ArtifactError(f"{path}: rows are not whole episodes, each in step order")
     block_end = np.r_[np.flatnonzero(first)[1:], rows]
     return block_end[np.cumsum(first) - 1] - np.arange(rows)
-
-
-def pooled(error: torch.Tensor, masks: dict[str, torch.Tensor]) -> dict[str, float | None]:
-    """Mean error over all slots and over each mask's slots (None where a mask is empty)."""
-    out = {"overall": float(error.double().mean())}
-    for name, mask in masks.items():
-        out[name] = float(error[mask].double().mean()) if mask.any() else None
-    return out
 
 
 def rollout(ev, cfg: dict) -> dict:

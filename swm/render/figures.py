@@ -265,12 +265,9 @@ def rollout_panel(ax, m: Metrics, n: int) -> None:
 def transfer_panel(ax, m: Metrics) -> None:
     ns = m.required_ns("transfer", TRANSFER[0])
     rows = [(model, trained) for model in TRANSFER for trained in m.required_ns("transfer", model)]
-    grid = np.full((len(rows), len(ns)), np.nan)
-    for i, (model, trained) in enumerate(rows):
-        for j, evaluated in enumerate(ns):
-            f1 = m.transfer_f1(model, trained, evaluated)
-            if f1 is not None:
-                grid[i, j] = np.mean(f1)
+    means = {model: m.transfer_means(model, ns) for model in TRANSFER}
+    grid = np.array([[np.nan if means[model][trained, j] is None else means[model][trained, j] for j in ns]
+                     for model, trained in rows])
     ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
     for i in range(len(rows)):
         for j in range(len(ns)):

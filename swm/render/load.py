@@ -100,8 +100,13 @@ class Metrics:
         i, evaluated j); None with fewer than two object counts."""
         if len(ns) < 2:
             return None
-        mean = {(i, j): float(np.mean(self.transfer_f1(model, i, j))) for i in ns for j in ns}
+        mean = self.transfer_means(model, ns)
         return float(np.mean([mean[i, j] / mean[j, j] for i in ns for j in ns if i != j]))
+
+    def transfer_means(self, model: str, ns: list[int]) -> dict[tuple[int, int], float | None]:
+        """(trained, evaluated) -> the seed-mean F1 of ``model``, None where it cannot run."""
+        cells = {(i, j): self.transfer_f1(model, i, j) for i in ns for j in ns}
+        return {key: None if f1 is None else float(np.mean(f1)) for key, f1 in cells.items()}
 
     def last_horizon(self) -> int:
         """The horizon every rollout record reaches (their curves' last point); fail if they differ."""

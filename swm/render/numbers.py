@@ -222,7 +222,7 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
     names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
     try:
         retention = m.transfer_retention(model, ns)
-        cells = {(i, j): float(np.mean(m.transfer_f1(model, i, j))) for i in ns for j in ns}
+        cells = m.transfer_means(model, ns)
     except PipelineError as err:
         for name in names:
             out.skip(name, str(err))
