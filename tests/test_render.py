@@ -564,13 +564,13 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
         "    - {label: sparse F1, model: sparse, field: detection.f1, values: {3: 0.9}}\n"
     )
     groups = compare.read_paper(str(paper))
-    rows = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, [0, 1, 2]))
-    assert [(r[0], r[3]) for r in rows] == [("Table I", 5), ("Table I", 8), ("Table II", 3)]
-    n5, n8, n3 = rows
-    assert n5[5] == pytest.approx([0.097, 0.101, 0.105]) and n5[6] == pytest.approx([0.50, 0.51, 0.52])
-    assert n8[5] is None  # not run at N=8: shown as "--", never filled
-    assert n3[5] == pytest.approx([0.846]) and n3[6] is None  # seed 0 only; F1 has no unwrapped variant
-    text = compare.latex(rows, {"verb": "compare"})
+    cells = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, {"seeds": [0, 1, 2]}))
+    assert [(c.table, c.n) for c in cells] == [("Table I", 5), ("Table I", 8), ("Table II", 3)]
+    n5, n8, n3 = cells
+    assert n5.ours == pytest.approx([0.097, 0.101, 0.105]) and n5.unwrapped == pytest.approx([0.50, 0.51, 0.52])
+    assert n8.ours is None  # not run at N=8: shown as "--", never filled
+    assert n3.ours == pytest.approx([0.846]) and n3.unwrapped is None  # seed 0 only; F1 has no unwrapped variant
+    text = compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"})
     assert "sparse L2 & 5 & 0.100 & $0.101 \\pm 0.004$ & $0.510 \\pm 0.010$ & 0.001 \\\\" in text
     assert "sparse F1 & 3 & 0.900 & $0.846$ & -- & -0.054 \\\\" in text
     assert "sparse L2 & 8 & 0.200 & -- & -- & -- \\\\" in text
@@ -662,8 +662,44 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
         "    - {label: sparse L2, model: sparse, field: l2.overall, values: {3: 0.373}}\n"
         "    - {label: sparse movers, model: sparse, field: l2.mover, values: {5: 0.71}}\n"
     )
-    rows = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), compare.read_paper(str(paper)),
-                                    [0, 1, 2]))
-    assert rows[0][5] == pytest.approx([0.363, 0.373, 0.383]) and rows[1][5] == pytest.approx([0.70, 0.71, 0.72])
-    assert rows[0][6] == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
-    assert "held-out trajectories, horizon 20" in compare.latex(rows, {"verb": "compare"})
+    groups = compare.read_paper(str(paper))
+    cells = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, {"seeds": [0, 1, 2]}))
+    assert cells[0].ours == pytest.approx([0.363, 0.373, 0.383]) and cells[1].ours == pytest.approx([0.70, 0.71, 0.72])
+    assert cells[0].unwrapped == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
+    assert "held-out trajectories, horizon 20" in compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"})
+
+
+def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    paper = tmp_path / "paper.yaml"
+    paper.write_text(
+        "- table: Rollout\n  seeds: all\n  kind: rollout\n  horizon: 20\n  rows:\n"
+        "    - {label: ratio, macro: SparseDenseRolloutRatio, values: {3: 3.4, 8: 6.4}}\n"
+        "- table: Seed 0\n  seeds: [0]\n  rows:\n"
+        "    - {label: sparse F1, macro: SparseFone, values: {3: 0.9}}\n"
+        "    - {label: retention, macro: TransferRetention, value: 99.4}\n"
+    )
+    m = load_metrics(sorted(map(str, metrics)), "test")
+    cfg = {"seeds": [0, 1, 2], "objects": [3, 5]}
+    groups = compare.read_paper(str(paper))
+    ratio3, ratio8, f1, retention = compare.comparisons(m, groups, cfg)
+    assert ratio3.ours == pytest.approx([1.241 / 0.373])  # a ratio of seed means
+    assert ratio8.ours is None  # no N=8 in these metrics
+    assert f1.ours == pytest.approx([0.846])  # seed 0's F1 alone, not the mean over seeds
+    assert retention.n is None and retention.ours == pytest.approx([100 * m.of_seeds([0]).transfer_retention(
+        "sparse_invariant", [3, 5])])
+    text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"})
+    assert f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text
+    assert "retention & all & 99.40 &" in text
+
+
+def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_path):
+    from swm.errors import ArtifactError
+    from swm.render import compare
+
+    bad = tmp_path / "paper.yaml"
+    bad.write_text("- table: T\n  seeds: all\n  rows:\n    - {label: x, values: {3: 1}}\n")
+    with pytest.raises(ArtifactError, match="a row of 'T' needs label, model, field, values or label, macro"):
+        compare.read_paper(str(bad))

@@ -1,20 +1,24 @@
 """Verb `compare`: the paper's reported numbers beside ours, cell by cell.
 
 `python -m swm compare --paper workflow/reference/paper.yaml --out tables/comparison.tex
---config '{"seeds": [...]}' METRIC_FILES...` writes one LaTeX table per paper table. Ours is the mean ± sample std over the seeds the paper used for that table
-("all": the config's seeds). For L2 fields a second column repeats ours under the released
-code's unwrapped-yaw convention, the likeliest source of the gap. Cells we did not run
-(e.g. in the smoke DAG) show "--": the comparison never fills a gap.
+--config '{"seeds": [...], ...}' METRIC_FILES...` writes one LaTeX table per paper table.
+A row names a metric field of a model (ours: mean ± sample std over the seeds the paper used
+for that table, "all" meaning the config's seeds) or a macro of numbers.tex (a derived number
+such as a ratio or the transfer retention, computed by numbers.tex's own code from those
+seeds only). For L2 fields a second column repeats ours under the released code's
+unwrapped-yaw convention, the likeliest source of the gap. Cells we did not run (e.g. in the
+smoke DAG) show "--": the comparison never fills a gap.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 
 from swm.errors import ArtifactError
-from swm.render import verb
+from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
 from swm.render.load import Metrics, load
 
@@ -29,7 +33,22 @@ def read_paper(path: str) -> list[dict]:
     for i, group in enumerate(groups if isinstance(groups, list) else [None]):
         if not isinstance(group, dict) or not {"table", "seeds", "rows"} <= set(group):
             raise ArtifactError(f"{path}: entry {i} needs keys table, seeds, rows")
+        for spec in group["rows"]:
+            if not ({"label", "model", "field", "values"} <= set(spec) or {"label", "macro"} <= set(spec)):
+                raise ArtifactError(f"{path}: a row of '{group['table']}' needs label, model, field, values "
+                                    f"or label, macro (with values per N or one value): {spec}")
     return groups
+
+
+@dataclass(frozen=True)
+class Cell:
+    table: str
+    label: str
+    n: int | None  # None: a number over all object counts
+    paper: float
+    ours: list[float] | None  # per seed; one derived value for a macro row; None: not run
+    unwrapped: list[float] | None = None
+    fmt: str | None = None  # a macro's format (numbers.FORMATS); None: mean +- std of a field
 
 
 def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
@@ -50,62 +69,83 @@ def data_phrase(group: dict) -> str:
     return "test split, hard subset"
 
 
-def comparisons(m: Metrics, groups: list[dict], all_seeds: list[int]):
-    """Rows of (table, seeds, label, N, paper value, our values, our unwrapped values, note, data)."""
+def seeds_of(group: dict, all_seeds: list[int]) -> list[int]:
+    return all_seeds if group["seeds"] == "all" else group["seeds"]
+
+
+def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
+    """A macro row: the number numbers.tex derives (from the group's seeds only), per N or once."""
+    found = numbers.compute(m.of_seeds(seeds_of(group, cfg["seeds"])), cfg).values
+    points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
+    for n, paper in points:
+        name = spec["macro"] + ("" if n is None else numbers.n_word(int(n)))
+        fmt, value = found.get(name, (None, None))
+        yield Cell(group["table"], spec["label"], None if n is None else int(n), float(paper),
+                   None if value is None else [value], fmt=fmt or "value")
+
+
+def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
+    seeds = seeds_of(group, cfg["seeds"])
+    for n, paper in sorted(spec["values"].items()):
+        mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
+        alt = None
+        if spec["field"] in UNWRAPPED and mine is not None:
+            alt = ours(m, group, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds)
+        yield Cell(group["table"], spec["label"], int(n), float(paper), mine, alt)
+
+
+def comparisons(m: Metrics, groups: list[dict], cfg: dict):
+    """Every paper number as a Cell; ``cfg`` is the verb's config (seeds, and for macro rows
+    the objects and fractions numbers.tex uses)."""
     for group in groups:
-        seeds = all_seeds if group["seeds"] == "all" else group["seeds"]
         for spec in group["rows"]:
-            for n, paper in sorted(spec["values"].items()):
-                mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
-                unwrapped = spec["field"] in UNWRAPPED and mine is not None
-                alt = ours(m, group, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds) if unwrapped else None
-                yield (group["table"], seeds, spec["label"], int(n), float(paper), mine, alt, group.get("note"),
-                       data_phrase(group))
+            yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg)
 
 
-def latex(rows: list[tuple], prov: dict) -> str:
-    out, by_table = [provenance_header(prov)], {}
-    for r in rows:
-        by_table.setdefault(r[0], []).append(r)
-    for name, items in by_table.items():
-        seeds, note, data = items[0][1], items[0][7], items[0][8]
-        body = [
-            row(
-                [
-                    label,
-                    str(n),
-                    fixed(paper),
-                    f"${pm(mine)}$" if mine else "--",
-                    f"${pm(alt)}$" if alt else "--",
-                    fixed(mean_std(mine)[0] - paper) if mine else "--",
-                ]
-            )
-            for _, _, label, n, paper, mine, alt, _, _ in items
-        ]
+def shown(cell: Cell) -> list[str]:
+    """The row's text: quantity, N, paper, ours, ours unwrapped, ours - paper."""
+    bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else fixed
+    if cell.ours is None:
+        mine = "--"
+    else:
+        mine = numbers.formatted(cell.fmt, cell.ours[0]) if cell.fmt else f"${pm(cell.ours)}$"
+    alt = f"${pm(cell.unwrapped)}$" if cell.unwrapped else "--"
+    diff = bare(mean_std(cell.ours)[0] - cell.paper) if cell.ours else "--"
+    return [cell.label, "all" if cell.n is None else str(cell.n), bare(cell.paper), mine, alt, diff]
+
+
+def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict) -> str:
+    out = [provenance_header(prov)]
+    for group in groups:
+        items = [c for c in cells if c.table == group["table"]]
+        seeds, note = seeds_of(group, all_seeds), group.get("note")
         head = [row(["quantity", "$N$", "paper", "ours", "ours, yaw unwrapped", "ours $-$ paper"])]
         caption = (
-            f"{name}: the paper's value beside ours ("
+            f"{group['table']}: the paper's value beside ours ("
             + (f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}")
-            + f", {data}; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)"
+            + f", {data_phrase(group)}; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)"
             + (f"; {note}." if note else ".")
         )
-        label = "tab:compare-" + "".join(c for c in name.split(" (")[0].lower() if c.isalnum())
-        out.append(table(tabular("@{}lccccc@{}", head, body), caption, label, size="\\scriptsize"))
+        label = "tab:compare-" + "".join(c for c in group["table"].split(" (")[0].lower() if c.isalnum())
+        out.append(table(tabular("@{}lccccc@{}", head, [row(shown(c)) for c in items]), caption, label,
+                         size="\\scriptsize"))
     return "\n".join(out)
 
 
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        metrics="one-step metric JSON files",
+        metrics="metric JSON files (those of the paper's cells and of numbers.tex)",
         paper="YAML of the paper's reported numbers",
         out="LaTeX file to write",
-        config='JSON: {"seeds": [...]} the seeds "all" means',
+        config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
+        "numbers.tex's slice for macro rows",
     )
 
 
 def main(job) -> None:
     paths, prov = verb.inputs(job, job.args.paper)
-    rows = list(comparisons(load(paths, context="compare"), read_paper(job.args.paper), job.config["seeds"]))
-    missing = sum(r[5] is None for r in rows)
-    verb.write(job, latex(rows, prov), f"{len(rows)} cells, {missing} not run")
+    groups = read_paper(job.args.paper)
+    cells = list(comparisons(load(paths, context="compare"), groups, job.config))
+    missing = sum(c.ours is None for c in cells)
+    verb.write(job, latex(cells, groups, job.config["seeds"], prov), f"{len(cells)} cells, {missing} not run")

@@ -51,6 +51,11 @@ class Metrics:
     context: str = ""
     used: list[Record] = field(default_factory=list)
 
+    def of_seeds(self, seeds: list[int]) -> Metrics:
+        """The same records, only those of ``seeds``."""
+        kept = {key: [r for r in found if r.seed in seeds] for key, found in self.records.items()}
+        return Metrics({key: found for key, found in kept.items() if found}, self.context)
+
     def ns(self, kind: str, model: str | None = None) -> list[int]:
         return sorted({k[2] for k in self.records if k[0] == kind and (model is None or k[1] == model)})
 

@@ -154,11 +154,20 @@ QUANTITIES = [
 
 
 class Macros:
+    """The macro lines in order, and each scalar macro's value with its format (what
+    `compare` sets beside the paper's)."""
+
     def __init__(self) -> None:
         self.lines: list[str] = []
+        self.values: dict[str, tuple[str, float]] = {}
 
-    def define(self, name: str, value: str) -> None:
-        self.lines.append(f"\\newcommand{{\\{name}}}{{{value}}}")
+    def define(self, name: str, text: str) -> None:
+        self.lines.append(f"\\newcommand{{\\{name}}}{{{text}}}")
+
+    def number(self, name: str, fmt: str, value) -> None:
+        self.define(name, formatted(fmt, value))
+        if fmt != "pm":
+            self.values[name] = (fmt, float(value))
 
     def skip(self, name: str, why: str) -> None:
         self.lines.append(f"% skipped \\{name}: {why}")
@@ -178,7 +187,7 @@ def one(out: Macros, m: Metrics, ns: list[int], q: Quantity) -> None:
         except (PipelineError, ZeroDivisionError) as err:
             out.skip(q.name + n_word(n), str(err) or "division by zero")
             continue
-        out.define(q.name + n_word(n), formatted(q.fmt, found[n]))
+        out.number(q.name + n_word(n), q.fmt, found[n])
     if q.ranged:
         ranges(out, q, found, ns)
 
@@ -213,7 +222,7 @@ def ablation(out: Macros, m: Metrics) -> None:
             out.define(f"Ablation{end}{n_word(n)}", f"{lam:g}")
             for what, field in ABLATION_FIELDS.items():
                 value = m.mean("onestep", groups[(n, lam)], n, field)
-                out.define(f"Ablation{what}{end}{n_word(n)}", formatted("value", value))
+                out.number(f"Ablation{what}{end}{n_word(n)}", "value", value)
 
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
@@ -231,9 +240,9 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
         for name in names:
             out.skip(name, "needs at least two object counts")
         return
-    out.define(names[0], formatted("percent2", 100 * retention))
-    out.define(names[1], formatted("value", np.mean([v for (i, j), v in cells.items() if i == j])))
-    out.define(names[2], formatted("value", np.mean([v for (i, j), v in cells.items() if i != j])))
+    out.number(names[0], "percent2", 100 * retention)
+    out.number(names[1], "value", np.mean([v for (i, j), v in cells.items() if i == j]))
+    out.number(names[2], "value", np.mean([v for (i, j), v in cells.items() if i != j]))
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
@@ -246,8 +255,8 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, q)
 
 
-def render(paths: list[str], cfg: dict, prov: dict) -> str:
-    m = load(paths, context="numbers")
+def compute(m: Metrics, cfg: dict) -> Macros:
+    """Every macro of the metrics in ``m``, for the config slice ``cfg`` (see the module doc)."""
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
     out = Macros()
@@ -260,7 +269,12 @@ def render(paths: list[str], cfg: dict, prov: dict) -> str:
     ablation(out, m)
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
-    return provenance_header(prov) + "\n".join(out.lines) + "\n"
+    return out
+
+
+def render(paths: list[str], cfg: dict, prov: dict) -> str:
+    macros = compute(load(paths, context="numbers"), cfg)
+    return provenance_header(prov) + "\n".join(macros.lines) + "\n"
 
 
 def add_arguments(parser) -> None:

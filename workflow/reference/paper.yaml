@@ -2,7 +2,8 @@
 # tables/comparison.tex beside ours: results always come from runs, never from here.
 # Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
 # or a list), an optional note for the caption, the metric kind (default onestep; rollout
-# with its horizon), and rows of (label, model, metric field, value per N).
+# with its horizon), and rows of (label, model, metric field, value per N) or of (label, macro
+# of tables/numbers.tex, value per N or one value) for numbers derived from several cells.
 
 - table: "Table I (headline)"
   seeds: all
@@ -58,3 +59,13 @@
     - {label: "no-op $L_2$", model: noop, field: l2.overall, values: {3: 0.277, 5: 0.180, 8: 0.108}}
     - {label: "sparse movers $L_2$", model: sparse, field: l2.mover, values: {3: 0.61, 5: 0.71, 8: 0.74}}
     - {label: "no-op movers $L_2$", model: noop, field: l2.mover, values: {3: 0.58, 5: 0.68, 8: 0.73}}
+    - {label: "sparse vs dense (dense / sparse)", macro: SparseDenseRolloutRatio, values: {3: 3.4, 5: 3.8, 8: 6.4}}
+
+- table: "Sec. 6 (transfer, sample efficiency)"
+  seeds: [0]
+  note: "transfer: count-invariant sparse, trained at each N and run on every N; sample efficiency: F1 trained on 25\\% of the train episodes as a share of F1 on all of them (the paper says about 90\\%)"
+  rows:
+    - {label: "transfer F1, diagonal", macro: TransferFoneDiagonal, value: 0.832}
+    - {label: "transfer F1, off-diagonal", macro: TransferFoneOffDiagonal, value: 0.827}
+    - {label: "transfer retention (\\%)", macro: TransferRetention, value: 99.4}
+    - {label: "sparse F1 share at 25\\% (\\%)", macro: SparseFoneSharePctTwoFive, values: {3: 90}}

@@ -125,24 +125,25 @@ rule numbers:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
-# the (metric kind, model) pairs the paper reports numbers for, as far as this config trains them
+# the (metric kind, model) pairs the paper reports numbers for, as far as this config trains
+# them; rows naming a macro of numbers.tex are derived from numbers.tex's inputs
 PAPER = "workflow/reference/paper.yaml"
 with open(f"{workflow.basedir}/{PAPER}") as _paper:
-    PAPER_CELLS = {
-        (t.get("kind", "onestep"), row["model"])
-        for t in yaml.safe_load(_paper)
-        for row in t["rows"]
+    _PAPER_ROWS = [(t.get("kind", "onestep"), row) for t in yaml.safe_load(_paper) for row in t["rows"]]
+PAPER_CELLS = {(kind, row["model"]) for kind, row in _PAPER_ROWS if "model" in row}
+COMPARED = sorted(
+    {
+        path
+        for kind, model in PAPER_CELLS
+        if model in MODEL_NAMES
+        for path in metrics(
+            kind,
+            [model],
+            objects=config["ablation"]["objects"] if model in ABLATION else None,
+        )
     }
-COMPARED = [
-    path
-    for kind, model in sorted(PAPER_CELLS)
-    if model in MODEL_NAMES
-    for path in metrics(
-        kind,
-        [model],
-        objects=config["ablation"]["objects"] if model in ABLATION else None,
-    )
-]
+    | (set(NUMBERS_INPUTS) if any("macro" in row for _, row in _PAPER_ROWS) else set())
+)
 
 
 rule compare:
@@ -164,7 +165,13 @@ rule compare:
         mem_mb=1000,
         runtime=5,
     params:
-        cfg=as_json({"seeds": config["seeds"]}),
+        cfg=as_json(
+            {
+                "seeds": config["seeds"],
+                "objects": config["objects"],
+                "fractions": FRACTIONS,
+            }
+        ),
         code=code_key("compare"),
     shell:
         "python -m swm compare --paper {input.paper} --out {output} --config {params.cfg:q}"
