@@ -129,7 +129,11 @@ rule numbers:
 # them; rows naming a macro of numbers.tex are derived from numbers.tex's inputs
 PAPER = "workflow/reference/paper.yaml"
 with open(f"{workflow.basedir}/{PAPER}") as _paper:
-    _PAPER_ROWS = [(t.get("kind", "onestep"), row) for t in yaml.safe_load(_paper) for row in t["rows"]]
+    _PAPER_ROWS = [
+        (t.get("kind", "onestep"), row)
+        for t in yaml.safe_load(_paper)
+        for row in t["rows"]
+    ]
 PAPER_CELLS = {(kind, row["model"]) for kind, row in _PAPER_ROWS if "model" in row}
 COMPARED = sorted(
     {
