@@ -47,13 +47,14 @@ labels:                     # §3
   hard_min_xy: 0.02         # hard subset: max_i |Δxy_i| >= 0.02 and some object changed
 
 data:                       # §3
-  prediction: {episodes: 250, max_steps: 100}          # scripted, per (N, seed)
+  prediction: {episodes: 250, max_steps: 100, subset: hard}   # scripted, per (N, seed); models train on the hard subset
   heldout: {episodes: 250, max_steps: 100, seed: 100}  # scripted, per N; seed unused by training
   planning:                 # N = 3, both streams in one data set
     n: 3
     scripted: {episodes: 200, max_steps: 80, seed: 200}
     random: {episodes: 350, max_steps: 60, seed: 201}
     split_seed: 0
+    subset: all             # no hard filter: the planning models train on every transition
 
 split:                      # §4
   fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
@@ -82,6 +83,26 @@ ablation:                   # §7 sparsity sweep: the `model` retrained with eac
 sample_efficiency:          # §7: each model retrained on a seeded random share of its train episodes
   models: [sparse, dense]
   fractions: [0.1, 0.25, 0.5]   # nested; the 100% point is the model itself
+
+planning:                   # §8: N = data.planning.n, box 0 to the goal
+  models:                   # trained on data/planning, one per training seed (config `seeds`)
+    sparse_contact: {kind: sparse, mode: contact, hidden: 128, temperature: 1.0, lambda_s: 0.05, epochs: 25}
+    dense_planning: {kind: dense, hidden: 256, residual: false, epochs: 25}
+  conditions:               # what chooses the actions; `model` conditions plan with CEM on a checkpoint
+    oracle: {planner: oracle}                       # CEM on the true simulator
+    scripted: {policy: scripted}                    # the data-collection controller (§2)
+    random: {policy: random}
+    sparse_contact: {model: sparse_contact, data: planning}
+    dense_planning: {model: dense_planning, data: planning}
+    sparse_round1: {model: sparse, data: N3}        # prediction-trained ("round 1")
+    dense_round1: {model: dense, data: N3}
+  episodes: 20              # per condition and training seed ...
+  layout_seed: 1000         # ... on layouts 1000 + i
+  episodes_per_job: 5       # a job plays this many of them
+  max_steps: 60
+  cem: {horizon: 15, samples: 256, iterations: 3, elite_fraction: 0.1, init_std: 0.6, min_std: 0.05}
+  cost: {terminal: 3.0, proximity: 0.3}   # mean_h d_h + terminal·d_H + proximity·mean_h |pusher_h - box0_h|
+  oracle_threads: 2         # MuJoCo rollout threads of the oracle (each candidate is independent: same result)
 
 evaluation:                 # §7
   split: test               # evaluations use this split ...

@@ -37,18 +37,29 @@ def generation(config: dict, n: int, streams: list[dict]) -> dict:
 
 def datasets(config: dict) -> dict[str, dict]:
     """Every data set of the study, keyed by its folder under ``data/``: its object count
-    ``n``, its policy ``streams`` and ``split_seed`` (None: kept as whole trajectories)."""
+    ``n``, its policy ``streams``, ``split_seed`` (None: kept as whole trajectories) and the
+    ``subset`` of its splits that models train on."""
     data, sets = config["data"], {}
+    prediction = {k: data["prediction"][k] for k in ("episodes", "max_steps")}
     for n in config["objects"]:
         for seed in config["seeds"]:
-            stream = {"policy": "scripted", "seed": seed, **data["prediction"]}
-            sets[f"N{n}/seed{seed}"] = {"n": n, "streams": [stream], "split_seed": seed}
+            stream = {"policy": "scripted", "seed": seed, **prediction}
+            sets[f"N{n}/seed{seed}"] = {"n": n, "streams": [stream], "split_seed": seed,
+                                        "subset": data["prediction"]["subset"]}
     for n in config["objects"]:
         sets[f"heldout/N{n}"] = {"n": n, "streams": [{"policy": "scripted", **data["heldout"]}], "split_seed": None}
     planning = data["planning"]
     streams = [{"policy": policy, **planning[policy]} for policy in ("scripted", "random")]
-    sets["planning"] = {"n": planning["n"], "streams": streams, "split_seed": planning["split_seed"]}
+    sets["planning"] = {"n": planning["n"], "streams": streams, "split_seed": planning["split_seed"],
+                        "subset": planning["subset"]}
     return sets
+
+
+def training_set(config: dict, data: str, seed: int) -> str:
+    """The folder under ``data/`` whose splits train a model of the `train` rule's ``data``
+    wildcard: ``N3`` (prediction data of that N and seed) or ``planning`` (one data set,
+    whatever the training seed)."""
+    return data if data == "planning" else f"{data}/seed{seed}"
 
 
 def contact_geometry(config: dict) -> dict:
@@ -83,8 +94,9 @@ def fraction_names(config: dict) -> dict[str, tuple[str, float]]:
 
 
 def model_names(config: dict) -> list[str]:
-    """Every model the study can train: config's, the sparsity sweep's and the sample-efficiency series'."""
-    return sorted({*config["models"], *ablation_names(config), *fraction_names(config)})
+    """Every model the study can train: config's, the sparsity sweep's, the sample-efficiency
+    series' and the planning models."""
+    return sorted({*config["models"], *ablation_names(config), *fraction_names(config), *config["planning"]["models"]})
 
 
 def model_spec(config: dict, name: str) -> dict:
@@ -92,10 +104,13 @@ def model_spec(config: dict, name: str) -> dict:
     sample-efficiency series the base entry with the fraction of train episodes it sees."""
     if name in config["models"]:
         return config["models"][name]
+    if name in config["planning"]["models"]:
+        return config["planning"]["models"][name]
     sweep, fractions = ablation_names(config), fraction_names(config)
     if name in sweep:
         return {**config["models"][config["ablation"]["model"]], "lambda_s": sweep[name]}
     if name in fractions:
         base, fraction = fractions[name]
         return {**config["models"][base], "fraction": fraction}
-    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep or sample_efficiency)")
+    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep, sample_efficiency "
+                   "or planning.models)")

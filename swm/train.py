@@ -26,7 +26,6 @@ from swm.seeding import rng, torch_seed
 
 UNGATED_KINDS = ("dense", "oc")
 NON_OPTIONS = ("kind", "epochs", "match", "fraction")
-SUBSET = "hard"  # models train and validate on the hard subset of their splits
 
 
 def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None, geometry: dict | None = None) -> dict:
@@ -97,7 +96,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--n", type=int, required=True)
     parser.add_argument("--seed", type=int, required=True, help="initialisation and shuffling seed")
     parser.add_argument("--name", required=True, help="model name in config (recorded in the outputs)")
-    parser.add_argument("--config", required=True, help="JSON: model, match (or null), training, labels[, geometry]")
+    parser.add_argument("--config", required=True, help="JSON: model, match (or null), training, subset, labels[, geometry]")
     parser.add_argument("--train", required=True, help="train split Parquet")
     parser.add_argument("--val", required=True, help="validation split Parquet")
     parser.add_argument("--out", required=True, help="checkpoint to write")
@@ -115,15 +114,16 @@ def main(job) -> None:
     prov = job.provenance(inputs=[args.train, args.val])
     curve, best_epoch = [], 0
     if model.trainable:
-        train, val = Batch.load(args.train, SUBSET), Batch.load(args.val, SUBSET)
+        subset = cfg["subset"]  # of both splits: hard for prediction data, all for the planning data
+        train, val = Batch.load(args.train, subset), Batch.load(args.val, subset)
         if "fraction" in spec:  # the sample-efficiency series: whole episodes, recorded in provenance
             prov["train_episodes"] = train_episodes(args.train, spec["fraction"], args.seed, args.n)
             train = train[torch.isin(train.episode, torch.tensor(prov["train_episodes"], dtype=train.episode.dtype))]
             if len(train) == 0:
-                raise PipelineError(f"{args.train}: the {spec['fraction']:g} share of its episodes has no {SUBSET} "
+                raise PipelineError(f"{args.train}: the {spec['fraction']:g} share of its episodes has no {subset} "
                                     "transition to train on; raise sample_efficiency.fractions or the episode count")
         model.prepare(train)
-        print(f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {SUBSET} transitions, "
+        print(f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {subset} transitions, "
               f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
         best_state, curve, best_epoch = fit(model, train, val, spec["epochs"], cfg["training"], args.seed, args.n)
         model.load_state_dict(best_state)

@@ -111,8 +111,17 @@ def family(name):
     return family_module(spec(name)["kind"])
 
 
+def training_count(data):
+    """The object count of the `train` rule's ``data`` wildcard (N3 or planning)."""
+    return DATASETS["planning"]["n"] if data == "planning" else int(data[1:])
+
+
 def train_slice(wildcards):
     model = spec(wildcards.model)
+    some_seed = config["seeds"][0]  # every seed's data set trains on the same subset
+    subset = DATASETS[swm_config.training_set(config, wildcards.data, some_seed)][
+        "subset"
+    ]
     geometry = (
         {"geometry": swm_config.contact_geometry(config)}
         if model.get("mode") == "contact"
@@ -123,6 +132,7 @@ def train_slice(wildcards):
             "model": model,
             "match": match_spec(wildcards.model),
             "training": config["training"],
+            "subset": subset,
             "labels": config["labels"],
             **geometry,
         }

@@ -1,17 +1,28 @@
-# One training job per (model, N): it trains every seed, one checkpoint each.
+# One training job per (model, data): it trains every seed, one checkpoint each. ``data`` is
+# N<n> (the prediction data of each seed) or planning (one data set, the seed varies only
+# the training).
+
+
+def training_files(split):
+    return lambda wildcards: [
+        f"data/{swm_config.training_set(config, wildcards.data, seed)}/{split}.parquet"
+        for seed in config["seeds"]
+    ]
 
 
 rule train:
     input:
-        train=per_seed("data/N{n}/seed{seed}/train.parquet"),
-        val=per_seed("data/N{n}/seed{seed}/val.parquet"),
+        train=training_files("train"),
+        val=training_files("val"),
     output:
-        models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        curves=per_seed("results/models/{model}/N{n}/seed{seed}/curve.json"),
+        models=per_seed("results/models/{model}/{data}/seed{seed}/model.pt"),
+        curves=per_seed("results/models/{model}/{data}/seed{seed}/curve.json"),
     log:
-        log_path("train", "{model}_N{n}"),
+        log_path("train", "{model}_{data}"),
     benchmark:
-        bench_path("train", "{model}_N{n}")
+        bench_path("train", "{model}_{data}")
+    wildcard_constraints:
+        data=r"N\d+|planning",
     conda:
         CONDA_ENV
     threads: config["training"]["threads"]
@@ -27,7 +38,7 @@ rule train:
             (
                 "train",
                 {
-                    "n": wildcards.n,
+                    "n": training_count(wildcards.data),
                     "seed": seed,
                     "name": wildcards.model,
                     "config": train_slice(wildcards),

@@ -37,10 +37,12 @@ $defs:
       episodes: {$ref: "#/$defs/count"}
       max_steps: {$ref: "#/$defs/count"}
       seed: {$ref: "#/$defs/seed"}
+  subset: {enum: [all, hard]}
 
 type: object
 additionalProperties: false
-required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, evaluation]
+required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, planning,
+  evaluation]
 properties:
   objects:
     type: array
@@ -167,20 +169,22 @@ properties:
       prediction:
         type: object
         additionalProperties: false
-        required: [episodes, max_steps]
+        required: [episodes, max_steps, subset]
         properties:
           episodes: {type: integer, minimum: 3}
           max_steps: {$ref: "#/$defs/count"}
+          subset: {$ref: "#/$defs/subset"}
       heldout: {$ref: "#/$defs/stream"}
       planning:
         type: object
         additionalProperties: false
-        required: [n, scripted, random, split_seed]
+        required: [n, scripted, random, split_seed, subset]
         properties:
           n: {$ref: "#/$defs/count"}
           scripted: {$ref: "#/$defs/stream"}
           random: {$ref: "#/$defs/stream"}
           split_seed: {$ref: "#/$defs/seed"}
+          subset: {$ref: "#/$defs/subset"}
 
   split:
     type: object
@@ -232,6 +236,50 @@ properties:
       fractions:
         type: array
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+
+  planning:
+    type: object
+    additionalProperties: false
+    required: [models, conditions, episodes, layout_seed, episodes_per_job, max_steps, cem, cost, oracle_threads]
+    properties:
+      models:
+        type: object
+        additionalProperties: {$ref: "#/$defs/model"}
+        propertyNames: {pattern: "^[a-z][a-z_]*$"}
+      conditions:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+        additionalProperties:
+          oneOf:
+            - {type: object, additionalProperties: false, required: [planner], properties: {planner: {const: oracle}}}
+            - {type: object, additionalProperties: false, required: [policy],
+               properties: {policy: {enum: [scripted, random]}}}
+            - {type: object, additionalProperties: false, required: [model, data],
+               properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"}}}
+      episodes: {$ref: "#/$defs/count"}
+      layout_seed: {$ref: "#/$defs/seed"}
+      episodes_per_job: {$ref: "#/$defs/count"}
+      max_steps: {$ref: "#/$defs/count"}
+      cem:
+        type: object
+        additionalProperties: false
+        required: [horizon, samples, iterations, elite_fraction, init_std, min_std]
+        properties:
+          horizon: {$ref: "#/$defs/count"}
+          samples: {type: integer, minimum: 2}
+          iterations: {$ref: "#/$defs/count"}
+          elite_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+          init_std: {$ref: "#/$defs/positive"}
+          min_std: {type: number, minimum: 0}
+      cost:
+        type: object
+        additionalProperties: false
+        required: [terminal, proximity]
+        properties:
+          terminal: {type: number, minimum: 0}
+          proximity: {type: number, minimum: 0}
+      oracle_threads: {$ref: "#/$defs/count"}
 
   evaluation:
     type: object
