@@ -40,6 +40,8 @@ VERBS = {
     "transfer": Verb("swm.eval.transfer", "one-step metrics of a checkpoint on the test split of every object count"),
     "rollout": Verb("swm.eval.rollout", "open-loop rollout error by horizon of a checkpoint on whole trajectories"),
     "qualitative": Verb("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
+    "plan": Verb("swm.plan.episodes", "play planning episodes of one condition (CEM on a model or the simulator)"),
+    "planstats": Verb("swm.plan.stats", "success rate, final distance and time per step of a condition's episodes"),
     "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),
     "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),

@@ -52,7 +52,7 @@ class Tabletop:
         joints = [self.model.joint(f"box{i}") for i in range(n)]
         self._qadr = np.array([j.qposadr[0] for j in joints])
         self._vadr = np.array([j.dofadr[0] for j in joints])
-        self._pusher_q = np.array([self.model.joint(f"pusher_{a}").qposadr[0] for a in "xy"])
+        self.pusher_qpos = np.array([self.model.joint(f"pusher_{a}").qposadr[0] for a in "xy"])
         self.goal = np.asarray(env["goal"], dtype=float)
         self.limit = env["pusher"]["range"]
         self.steps = 0
@@ -62,7 +62,7 @@ class Tabletop:
         """Pusher at its start, boxes placed one by one by rejection sampling."""
         mujoco.mj_resetData(self.model, self.data)
         start = np.asarray(self.cfg["pusher"]["start"], dtype=float)
-        self.data.qpos[self._pusher_q] = start
+        self.data.qpos[self.pusher_qpos] = start
         self.data.ctrl[:] = start
         for i, (x, y, yaw) in enumerate(self.sample_layout(rng, start)):
             adr = self._qadr[i]
@@ -94,7 +94,7 @@ class Tabletop:
 
     def step(self, action) -> bool:
         """Apply one action (clipped to [-1, 1]^2) for ``substeps`` physics steps; return success."""
-        pusher, action = self.data.qpos[self._pusher_q], np.asarray(action, dtype=float)
+        pusher, action = self.data.qpos[self.pusher_qpos], np.asarray(action, dtype=float)
         self.data.ctrl[:] = pusher_target(pusher, action, self.cfg["action_scale"], self.limit)
         mujoco.mj_step(self.model, self.data, nstep=self.cfg["substeps"])
         self.steps += 1
@@ -102,7 +102,7 @@ class Tabletop:
 
     # --- observations -----------------------------------------------------------------
     def pusher_xy(self) -> np.ndarray:
-        return self.data.qpos[self._pusher_q].copy()
+        return self.data.qpos[self.pusher_qpos].copy()
 
     def box_xy(self, i: int) -> np.ndarray:
         adr = self._qadr[i]
@@ -125,7 +125,7 @@ class Tabletop:
         pose = np.concatenate([pos[..., :2], yaw_from_quat(quat)[..., None]], axis=-1)
         body_vel = np.concatenate([rotate(quat, vel[..., 3:6]), vel[..., :3]], axis=-1)  # rot, lin
         goal = np.broadcast_to(self.goal, (*qpos.shape[:-1], self.goal.size))
-        return Layout(self.n).join(qpos[..., self._pusher_q], pose, body_vel, goal)
+        return Layout(self.n).join(qpos[..., self.pusher_qpos], pose, body_vel, goal)
 
     def state(self) -> np.ndarray:
         return self.states(self.data.qpos, self.data.qvel)

@@ -1,0 +1,89 @@
+"""Verb `plan`: play planning episodes of one condition and write one row per episode.
+
+`python -m swm plan --condition NAME --seed S --episodes FIRST STOP --config JSON
+[--checkpoint MODEL.pt] --out EPISODES.parquet --timing TIMING.json`
+
+Episode i (FIRST <= i < STOP) is played on layout ``layout_seed + i`` for at most
+``max_steps`` env steps, ending on success (box 0 within the success radius of the goal).
+Its rows are reproducible; the wall time of choosing each action is not, so it goes to the
+timing file only (as latency metrics do).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pyarrow as pa
+
+from swm.codegraph import import_by_name
+from swm.io import write_json, write_parquet
+from swm.plan import controller_module
+from swm.seeding import rng
+from swm.sim.env import Tabletop
+
+KIND = "planning-episodes"
+
+
+def play(env: Tabletop, chooser, max_steps: int) -> tuple[bool, int, list[float]]:
+    """(success, env steps taken, seconds per chosen action) from the env's current state."""
+    seconds: list[float] = []
+    success = env.success()
+    while not success and len(seconds) < max_steps:
+        start = time.perf_counter()
+        action = chooser.act()
+        seconds.append(time.perf_counter() - start)
+        success = env.step(action)
+    return success, len(seconds), seconds
+
+
+def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
+    """The episode columns and each episode's action times."""
+    condition, planning, n = cfg["condition"], cfg["planning"], cfg["n"]
+    module = import_by_name(controller_module(condition))
+    env = Tabletop(n, cfg["env"], cfg["env"]["layout"])
+    rows = {"condition": [], "seed": [], "episode": [], "layout_seed": [], "success": [], "steps": [],
+            "final_distance": []}
+    times = []
+    for i in range(*args.episodes):
+        layout = planning["layout_seed"] + i
+        env.reset(rng(layout, n, "planning-layout"))
+        chooser = module.controller(env, condition, cfg, rng(layout, n, "planning-actions", args.seed), args.checkpoint)
+        try:
+            success, steps, seconds = play(env, chooser, planning["max_steps"])
+        finally:
+            chooser.close()
+        distance = float(np.linalg.norm(env.box_xy(0) - env.goal))
+        for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance)):
+            rows[key].append(value)
+        times.append(seconds)
+        print(f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
+              f"after {steps} steps, final distance {distance:.3f} m")
+    return rows, times
+
+
+SCHEMA = pa.schema([("condition", pa.string()), ("seed", pa.int32()), ("episode", pa.int32()),
+                    ("layout_seed", pa.int32()), ("success", pa.bool_()), ("steps", pa.int32()),
+                    ("final_distance", pa.float64())])
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--condition", required=True, help="condition name (config planning.conditions)")
+    parser.add_argument("--seed", type=int, required=True, help="training seed of the model (0 for the others)")
+    parser.add_argument("--episodes", type=int, nargs=2, required=True, metavar=("FIRST", "STOP"),
+                        help="play episodes FIRST <= i < STOP")
+    parser.add_argument("--checkpoint", help="the model of a model condition")
+    parser.add_argument("--config", required=True, help="JSON: n, env, policies, planning, condition")
+    parser.add_argument("--out", required=True, help="episode Parquet to write")
+    parser.add_argument("--timing", required=True, help="JSON of each episode's seconds per action to write")
+
+
+def main(job) -> None:
+    args = job.args
+    rows, times = episodes(args, job.config)
+    inputs = [args.checkpoint] if args.checkpoint else []
+    prov = job.provenance(inputs=inputs)
+    write_parquet(args.out, pa.table(rows, schema=SCHEMA), KIND, prov)
+    write_json(args.timing, {"kind": "planning-timing", "condition": args.condition, "seed": args.seed,
+                             "episodes": list(range(*args.episodes)), "seconds": times, "provenance": prov})
+    print(f"wrote {args.out} and {args.timing}: {sum(rows['success'])}/{len(rows['success'])} successes")

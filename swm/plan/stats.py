@@ -1,0 +1,74 @@
+"""Verb `planstats`: one condition and seed's planning metrics from its episode files.
+
+`python -m swm planstats --episodes A.parquet B.parquet ... --timing A.json B.json ...
+--n 3 --seed S --condition NAME --config JSON --out METRICS.json --out-timing TIMING.json`
+
+The metric file (kind ``planning``) holds the success rate, the mean final distance and
+steps over the episodes, the mean steps of the successful ones, and every episode's row.
+The timing file (kind ``plantime``, not reproducible) holds the mean wall time of choosing
+an action over every step of every episode.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyarrow as pa
+
+from swm.errors import ArtifactError
+from swm.io import read_json, read_parquet, write_json
+from swm.plan.episodes import KIND, SCHEMA
+
+
+def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
+    tables = [read_parquet(path, KIND) for path in paths]
+    for path, table in zip(paths, tables):
+        if set(table.column("condition").to_pylist()) - {condition} or set(table.column("seed").to_pylist()) - {seed}:
+            raise ArtifactError(f"{path}: episodes of another condition or seed than {condition} seed {seed}")
+    table = pa.concat_tables([t.cast(SCHEMA) for t in tables]).sort_by("episode")
+    if len(set(table.column("episode").to_pylist())) != table.num_rows:
+        raise ArtifactError(f"{', '.join(paths)}: an episode appears twice")
+    return table
+
+
+def summary(table: pa.Table) -> dict:
+    success = np.asarray(table.column("success").to_pylist(), dtype=bool)
+    steps = np.asarray(table.column("steps").to_pylist())
+    distance = np.asarray(table.column("final_distance").to_pylist())
+    return {
+        "episodes": table.num_rows,
+        "layout_seeds": table.column("layout_seed").to_pylist(),
+        "success": float(success.mean()),
+        "final_distance": float(distance.mean()),
+        "steps": float(steps.mean()),
+        "steps_success": float(steps[success].mean()) if success.any() else None,
+        "per_episode": {"success": success.tolist(), "steps": steps.tolist(), "final_distance": distance.tolist()},
+    }
+
+
+def seconds_per_step(paths: list[str]) -> tuple[float, int]:
+    seconds = [s for path in paths for episode in read_json(path, ("seconds",))["seconds"] for s in episode]
+    return (float(np.mean(seconds)) if seconds else 0.0), len(seconds)
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--episodes", nargs="+", required=True, help="episode Parquet files from `plan`")
+    parser.add_argument("--timing", nargs="+", required=True, help="their timing JSON files")
+    parser.add_argument("--condition", required=True)
+    parser.add_argument("--n", type=int, required=True)
+    parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--config", required=True, help="JSON: the condition's config entry and threads")
+    parser.add_argument("--out", required=True, help="planning metric JSON to write")
+    parser.add_argument("--out-timing", required=True, help="planning time metric JSON to write")
+
+
+def main(job) -> None:
+    args, cfg = job.args, job.config
+    header = {"model": args.condition, "n": args.n, "seed": args.seed, "condition": cfg["condition"]}
+    metrics = summary(read_episodes(args.episodes, args.condition, args.seed))
+    write_json(args.out, {"kind": "planning", **header, **metrics,
+                          "provenance": job.provenance(inputs=args.episodes)})
+    mean, steps = seconds_per_step(args.timing)
+    write_json(args.out_timing, {"kind": "plantime", **header, "seconds_per_step": mean, "threads": cfg["threads"],
+                                 "steps": steps, "provenance": job.provenance(inputs=args.timing)})
+    print(f"{args.condition} seed {args.seed}: success {metrics['success']:.2f}, final distance "
+          f"{metrics['final_distance']:.3f} m over {metrics['episodes']} episodes; {mean:.3f} s per step")
