@@ -23,3 +23,4 @@ rule all:
     input:
         rules.all_data.input,
         rules.all_prediction.input,
+        rules.all_planning_runs.input,
