@@ -161,10 +161,11 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     trained = {w["model"] for rule, w in jobs if rule == "train"}
     sweep = {f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1")}
     fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
-    assert trained == {"sparse", "sparse_invariant", *sweep, *fractions}
+    assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
+    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1"}
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
-    assert evaluated == trained
+    assert evaluated == trained - {"sparse_contact"}  # planning models are judged by planning only
     assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
     assert {w.get("table") for rule, w in jobs if rule == "table"} == set(TABLES)  # every table shows sparse
 
@@ -218,6 +219,22 @@ def test_editing_a_module_loaded_by_name_reruns_the_jobs_that_load_it(smoke_proj
     assert {w["model"] for rule, w in jobs if rule in ("train", "evaluate")} == {"noop"}
 
 
+def conditions_planned(jobs, rule="plan"):
+    return {w["condition"] for r, w in jobs if r == rule}
+
+
+def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_project):
+    with edited(smoke_project / "swm/plan/oracle.py"):
+        jobs = planned(smoke_project)
+    assert conditions_planned(jobs) == conditions_planned(jobs, "planstats") == {"oracle"}
+    assert not any(rule in ("generate", "split", "train", "evaluate") for rule, _ in jobs)
+    with edited(smoke_project / "swm/plan/cem.py"):
+        planners = conditions_planned(planned(smoke_project))
+    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1"}
+    with edited(smoke_project / "swm/plan/baseline.py"):
+        assert conditions_planned(planned(smoke_project)) == {"scripted", "random"}
+
+
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     """Provenance records the fingerprints of exactly the modules whose key the rule carries."""
     from swm import codegraph, provenance
@@ -244,6 +261,11 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "tables/numbers.tex": ("numbers",),
         "figures/deadband.pdf": ("figure",),
         "figures/qualitative.png": ("figure",),
+        "results/planning/oracle/seed0/episodes0-1.parquet": ("plan", "swm.plan.oracle"),
+        "results/planning/scripted/seed0/episodes1-2.timing.json": ("plan", "swm.plan.baseline"),
+        "results/planning/sparse_contact/seed0/episodes0-1.parquet": ("plan", "swm.plan.learned",
+                                                                      family("sparse_contact")),
+        "results/metrics/planning/dense_round1/N3/seed0.json": ("planstats",),
     }
     for path, (verb, *loaded) in expected.items():
         record = provenance.read(smoke_project / path)
