@@ -91,6 +91,24 @@ ROLLOUT = {
 HORIZONS = list(range(1, 21))
 # (trained N, evaluated N) -> F1 of the count-invariant sparse model (means over seeds; spread 0.01)
 TRANSFER = {(3, 3): 0.85, (3, 5): 0.80, (5, 3): 0.82, (5, 5): 0.84}
+# planning condition -> success rate and final distance per seed (App. G's sparse values); the
+# first three run once (seed 0), the model conditions once per training seed
+PLANNING = {
+    "oracle": ((1.00,), (0.001,)),
+    "scripted": ((0.95,), (0.045,)),
+    "random": ((0.15,), (0.281,)),
+    "sparse_contact": ((0.25, 0.15, 0.30), (0.188, 0.231, 0.193)),
+    "dense_planning": ((0.0, 0.0, 0.0), (0.300, 0.318, 0.336)),
+    "sparse_round1": ((0.0, 0.05, 0.0), (0.400, 0.410, 0.420)),
+    "dense_round1": ((0.0, 0.0, 0.0), (0.350, 0.360, 0.370)),
+}
+PLANTIME = {"oracle": (0.05,), "sparse_contact": (0.21, 0.22, 0.23), "dense_planning": (0.30, 0.31, 0.32)}
+EPISODES, LAYOUT = 20, 1000
+PLAN_CFG = {"planning": {"success_radius": 0.05}}  # what the table rule passes per table
+
+
+def table_cfg(name: str) -> str:
+    return json.dumps(PLAN_CFG.get(name, {}))
 
 
 def put(nested: dict, dotted: str, value) -> None:
@@ -210,6 +228,38 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
                        "targets": targets}
                 paths.append(write(root, f"transfer/{model}/N{n}/seed{seed}.json", rec))
     paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
+    return paths + make_planning(root, seeds)
+
+
+def planning_record(condition: str, seed: int, success: float, final: float) -> dict:
+    """One (condition, seed) of 20 episodes whose success rate and mean final distance are the given ones."""
+    wins = round(success * EPISODES)
+    won = [i < wins for i in range(EPISODES)]
+    steps = [11 if w else 60 for w in won]
+    spec = {"oracle": {"planner": "oracle"}, "scripted": {"policy": "scripted"}, "random": {"policy": "random"}}
+    data = "N3" if condition.endswith("round1") else "planning"
+    return {
+        "kind": "planning", "model": condition, "n": 3, "seed": seed,
+        "condition": spec.get(condition, {"model": condition.replace("_round1", ""), "data": data}),
+        "episodes": EPISODES, "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
+        "success": success, "final_distance": final, "steps": sum(steps) / EPISODES,
+        "steps_success": 11.0 if wins else None,
+        "per_episode": {"success": won, "steps": steps, "final_distance": [final] * EPISODES},
+    }
+
+
+def make_planning(root: Path, seeds=SEEDS) -> list[Path]:
+    """Planning and plan-time records: seed 0 alone for oracle, scripted and random, else ``seeds``."""
+    paths = []
+    for condition, (success, final) in PLANNING.items():
+        for i, seed in enumerate(seeds if len(success) > 1 else (0,)):
+            rec = planning_record(condition, seed, success[i], final[i])
+            paths.append(write(root, f"planning/{condition}/N3/seed{seed}.json", rec))
+    for condition, seconds in PLANTIME.items():
+        for i, seed in enumerate(seeds if len(seconds) > 1 else (0,)):
+            rec = {"kind": "plantime", "model": condition, "n": 3, "seed": seed, "seconds_per_step": seconds[i],
+                   "threads": 1, "steps": 812}
+            paths.append(write(root, f"plantime/{condition}/N3/seed{seed}.json", rec))
     return paths
 
 
@@ -253,7 +303,7 @@ def metrics(tmp_path) -> list[Path]:
 
 
 def render_table(name: str, paths: list[Path]) -> str:
-    return tables.render(name, sorted(map(str, paths)), {"verb": "table"})
+    return tables.render(name, sorted(map(str, paths)), {"verb": "table"}, PLAN_CFG.get(name))
 
 
 def body_rows(tex: str) -> list[str]:
@@ -350,7 +400,8 @@ def test_every_table_is_a_complete_labelled_float(metrics):
         body = tex[tex.index("\\begin{") :]
         assert body.startswith(f"\\begin{{{env}}}") and body.rstrip().endswith(f"\\end{{{env}}}"), name
         assert f"\\label{{tab:{name}}}" in tex and "\\midrule" in tex, name
-        assert "3 seeds (0, 1, 2)" in caption(tex), name
+        if name not in ("planning", "planseed"):  # their seeds differ per condition or are columns
+            assert "3 seeds (0, 1, 2)" in caption(tex), name
 
 
 def test_ladder_blocks_and_bold_sparse(metrics):
@@ -488,13 +539,13 @@ def test_numbers_skip_what_is_absent(tmp_path):
 
 
 def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
-    jobs = [("table", name, "--out", f"tables/{name}.tex") for name in tables.TABLES]
-    jobs.append(("numbers", "--out", "tables/numbers.tex"))
+    jobs = [("table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name)) for name in tables.TABLES]
+    jobs.append(("numbers", "--out", "tables/numbers.tex", "--config", "{}"))
     for job in jobs:
-        out = tmp_path / job[-1]
-        cli(tmp_path, *job, "--config", "{}", *metrics)
+        out = tmp_path / job[job.index("--out") + 1]
+        cli(tmp_path, *job, *metrics)
         first = out.read_bytes()
-        cli(tmp_path, *job, "--config", "{}", *metrics)
+        cli(tmp_path, *job, *metrics)
         assert out.read_bytes() == first, job
 
 
@@ -526,7 +577,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
     if pdflatex is None:
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in tables.TABLES:
-        cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", "{}", *metrics)
+        cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
     cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", '{"objects": [3, 5]}', *metrics)
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "

@@ -23,6 +23,10 @@ REQUIRED = {
     "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
     "transfer": ("model", "n", "seed", "split", "subset", "targets"),
     "qualitative": ("n", "seed", "split", "scenes"),
+    # "model" is the planning condition (oracle, scripted, random, or a model condition)
+    "planning": ("model", "n", "seed", "condition", "episodes", "layout_seeds", "success", "final_distance",
+                 "steps", "steps_success", "per_episode"),
+    "plantime": ("model", "n", "seed", "seconds_per_step", "threads", "steps"),
 }
 
 
@@ -87,6 +91,21 @@ class Metrics:
 
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
         return float(np.mean(self.values(kind, model, n, dotted)))
+
+    def learned(self, condition: str, n: int) -> bool:
+        """Whether a planning condition plans on a trained model (its records name one); not
+        counted as used."""
+        found = self.records.get(("planning", condition, n))
+        if not found:
+            self._missing("planning", condition, f"at N={n}")
+        return all("model" in r.get("condition") for r in found)
+
+    def only_n(self, kind: str) -> int:
+        """The one N of ``kind``'s records (planning runs at one object count); fail otherwise."""
+        ns = self.ns(kind)
+        if len(ns) != 1:
+            raise PipelineError(f"{self.context}: {kind} metrics at N {', '.join(map(str, ns)) or 'none'}, not one N")
+        return ns[0]
 
     def transfer_f1(self, model: str, trained: int, evaluated: int) -> list[float] | None:
         """Every seed's F1 of ``model`` trained at N=``trained`` on N=``evaluated``; None if it cannot run there."""
@@ -207,6 +226,19 @@ def split_phrase(records: list[Record]) -> str:
     if subsets:
         parts.append(f"{', '.join(subsets)} subset" + ("s" if len(subsets) > 1 else ""))
     return tex_escape(", ".join(parts))
+
+
+def episodes_phrase(records: list[Record]) -> str:
+    """'20 episodes per condition and seed (layout seeds 1000--1019)' from planning records."""
+    planning = [r for r in records if r.data["kind"] == "planning"]
+    counts = sorted({int(r.data["episodes"]) for r in planning})
+    layouts = {tuple(r.data["layout_seeds"]) for r in planning}
+    text = f"{'/'.join(map(str, counts))} episodes per condition and seed"
+    if len(layouts) == 1:
+        seeds = layouts.pop()
+        contiguous = len(seeds) > 1 and list(seeds) == list(range(seeds[0], seeds[0] + len(seeds)))
+        text += f" (layout seeds {seeds[0]}--{seeds[-1]})" if contiguous else f" (layout seeds {', '.join(map(str, seeds))})"
+    return text
 
 
 def tex_escape(text: str) -> str:

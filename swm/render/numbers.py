@@ -1,5 +1,5 @@
 """Verb `numbers`: a LaTeX macro for every number the paper's text quotes (prediction,
-rollout, transfer, sample efficiency).
+rollout, transfer, sample efficiency, planning).
 
 `python -m swm numbers --out tables/numbers.tex --config '{"objects": [3, 5, 8]}' METRIC_FILES...`
 
@@ -11,6 +11,19 @@ when every expected N (config `objects`, else every N present) has a value. A ma
 inputs are absent is not written; a `% skipped` line names it and what is missing.
 All values are means over seeds (and ratios or differences of those means). Config
 `fractions` names the sample-efficiency models (name -> [base model, fraction]).
+
+Each section runs only on its own metric kinds, so one verb writes two files: numbers.tex
+from the reproducible metrics (prediction kinds and `planning`), and timing.tex from the
+`plantime` files alone (wall time, which no rerun reproduces). Planning macros, per
+condition of the registry (stem e.g. `SparseContact`) at the planning N: `...Success`,
+`...FinalDist`, `...Steps` (mean over episodes, then seeds), `...StepsSuccess` (of the
+successful episodes, mean over the seeds that have any); for model conditions also
+`...SuccessPm`, `...FinalDistPm` (mean ± sample std over training seeds) and
+`...SuccessSeedMin`/`...SuccessSeedMax` (the weakest and strongest seed). `\\<A><B>SuccessGain`
+is A's success minus B's (`\\SparseContactSparseRoundOneSuccessGainNThree`: round 2 over
+round 1); `\\SparseContactSparseRoundOneFinalDistRatio` is round 1's final distance over
+round 2's (the text's "halves final distance"). Timing: `...SecondsPerStep` (mean wall time per replanning step over seeds) and
+`PlanTimeThreads`.
 """
 
 from __future__ import annotations
@@ -24,7 +37,7 @@ from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.registry import TRANSFER, macro
+from swm.render.registry import CONDITIONS, TRANSFER, condition_macro, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -36,6 +49,9 @@ def n_word(n: int) -> str:
 # format name -> (bare number, suffix of a single value or a range)
 FORMATS: dict[str, tuple[Callable[[float], str], str]] = {
     "value": (lambda x: fixed(x, 3), ""),
+    "rate": (lambda x: fixed(x, 2), ""),  # a success rate over 20 episodes: two digits are exact
+    "steps": (lambda x: fixed(x, 1), ""),
+    "seconds": (lambda x: fixed(x, 3), ""),
     "ms": (lambda x: fixed(x, 2), ""),
     "count": (integer, ""),
     "ratio": (lambda x: fixed(x, 1), "\\ensuremath{\\times}"),
@@ -44,9 +60,12 @@ FORMATS: dict[str, tuple[Callable[[float], str], str]] = {
 }
 
 
+PM_DIGITS = {"pm": 3, "ratepm": 2}  # mean ± std formats (their value is every seed's)
+
+
 def formatted(fmt: str, value) -> str:
-    if fmt == "pm":
-        return f"\\ensuremath{{{pm(value)}}}"
+    if fmt in PM_DIGITS:
+        return f"\\ensuremath{{{pm(value, PM_DIGITS[fmt])}}}"
     bare, suffix = FORMATS[fmt]
     return bare(value) + suffix
 
@@ -166,7 +185,7 @@ class Macros:
 
     def number(self, name: str, fmt: str, value) -> None:
         self.define(name, formatted(fmt, value))
-        if fmt != "pm":
+        if fmt not in PM_DIGITS:
             self.values[name] = (fmt, float(value))
 
     def skip(self, name: str, why: str) -> None:
@@ -255,11 +274,78 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, q)
 
 
+PLAN_FIELDS = (("Success", "success", "rate"), ("FinalDist", "final_distance", "value"), ("Steps", "steps", "steps"))
+GAINS = (("sparse_contact", "sparse_round1"), ("sparse_contact", "random"))  # round 2 over round 1; over random
+
+
+def planning(out: Macros, m: Metrics) -> None:
+    """Per condition at the planning N: success, final distance, steps; spread and per-seed
+    extremes of the model conditions; success gains (see the module doc)."""
+    for n in m.ns("planning"):
+        suffix = n_word(n)
+        episodes = sorted({r.data["episodes"] for (kind, _, k), found in m.records.items()
+                           if kind == "planning" and k == n for r in found})
+        out.define("PlanEpisodes" + suffix, "/".join(map(str, episodes)))
+        for name in CONDITIONS:
+            stem = condition_macro(name)
+            try:
+                learned = m.learned(name, n)
+            except PipelineError as err:
+                out.skip(f"{stem}*{suffix}", str(err))
+                continue
+            for what, field, fmt in PLAN_FIELDS:
+                values = m.values("planning", name, n, field)
+                out.number(stem + what + suffix, fmt, np.mean(values))
+                if learned and what != "Steps":
+                    out.number(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", values)
+            if learned:
+                success = m.values("planning", name, n, "success")
+                out.number(f"{stem}SuccessSeedMin{suffix}", "rate", min(success))
+                out.number(f"{stem}SuccessSeedMax{suffix}", "rate", max(success))
+            won = [float(v) for v in (r.get("steps_success") for r in m.take("planning", name, n)) if v is not None]
+            if won:
+                out.number(f"{stem}StepsSuccess{suffix}", "steps", np.mean(won))
+            else:
+                out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
+        for a, b in GAINS:
+            q = Quantity(f"{condition_macro(a)}{condition_macro(b)}SuccessGain", "rate",
+                         lambda m, n, a=a, b=b: m.mean("planning", a, n, "success") - m.mean("planning", b, n, "success"))
+            one(out, m, [n], q)
+        q = Quantity("SparseContactSparseRoundOneFinalDistRatio", "ratio",  # round 1's final distance over round 2's
+                     lambda m, n: m.mean("planning", "sparse_round1", n, "final_distance")
+                     / m.mean("planning", "sparse_contact", n, "final_distance"))
+        one(out, m, [n], q)
+
+
+def timing(out: Macros, m: Metrics) -> None:
+    """Mean wall time per replanning step of every condition with plantime records."""
+    for n in m.ns("plantime"):
+        suffix = n_word(n)
+        for name in (k for k in CONDITIONS if k in m.models("plantime")):
+            if n in m.ns("plantime", name):
+                out.number(f"{condition_macro(name)}SecondsPerStep{suffix}", "seconds",
+                           m.mean("plantime", name, n, "seconds_per_step"))
+        threads = sorted({r.data["threads"] for (kind, _, k), found in m.records.items()
+                          if kind == "plantime" and k == n for r in found})
+        out.define("PlanTimeThreads" + suffix, "/".join(map(str, threads)))
+
+
+PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
+
+
 def compute(m: Metrics, cfg: dict) -> Macros:
     """Every macro of the metrics in ``m``, for the config slice ``cfg`` (see the module doc)."""
+    out = Macros()
+    if any(kind in PREDICTION_KINDS for kind, _, _ in m.records):
+        prediction(out, m, cfg)
+    planning(out, m)
+    timing(out, m)
+    return out
+
+
+def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
-    out = Macros()
     seeds_seen = sorted({r.seed for key, recs in m.records.items() if key[0] == "onestep" for r in recs})
     if seeds_seen:
         out.define("SeedCount", str(len(seeds_seen)))
@@ -269,7 +355,6 @@ def compute(m: Metrics, cfg: dict) -> Macros:
     ablation(out, m)
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
-    return out
 
 
 def render(paths: list[str], cfg: dict, prov: dict) -> str:
@@ -280,7 +365,7 @@ def render(paths: list[str], cfg: dict, prov: dict) -> str:
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        metrics="metric JSON files (onestep, efficiency)",
+        metrics="metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)",
         out="LaTeX file of \\newcommand lines to write",
         config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
         "(both keys optional)",

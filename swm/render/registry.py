@@ -1,7 +1,10 @@
-"""The models the render stage shows: each one's LaTeX label, colour and macro stem, in order.
+"""The models and planning conditions the render stage shows: each one's LaTeX label,
+macro stem and plain text (and a model's colour), in order.
 
-``MODELS`` is in display order: the ladder's rungs first, then the models off it. The
-workflow reads ``LADDER`` while Snakemake parses the DAG, so this module imports nothing.
+``MODELS`` is in display order: the ladder's rungs first, then the models off it.
+``CONDITIONS`` is the planning study's (config ``planning.conditions``) in Table IV's order,
+round 1 (the prediction-trained models) last. The workflow reads ``LADDER`` while Snakemake
+parses the DAG, so this module imports nothing.
 """
 
 from __future__ import annotations
@@ -33,6 +36,24 @@ ROLLOUT = ("sparse", "dense", "noop", "dense_residual", "oc_res")  # the rollout
 TRANSFER = ("sparse_invariant", "dense")  # the transfer table's models: count-invariant, and count-bound
 
 
+class Condition(NamedTuple):
+    label: str  # LaTeX, as Table IV's rows print it
+    macro: str  # stem of its macro names in numbers.tex, e.g. \SparseContactSuccessNThree
+    round1: bool = False  # a prediction-trained model ("round 1"), shown below the others
+    text: str | None = None  # plain text, where the label has LaTeX markup
+
+
+CONDITIONS = {
+    "oracle": Condition("oracle (true simulator)", "Oracle"),
+    "scripted": Condition("scripted (hand controller)", "Scripted"),
+    "sparse_contact": Condition("sparse (contact features)", "SparseContact"),
+    "random": Condition("random", "Random"),
+    "dense_planning": Condition("dense (diverse data)", "DensePlanning"),
+    "sparse_round1": Condition("sparse (prediction-trained)", "SparseRoundOne", round1=True),
+    "dense_round1": Condition("dense (prediction-trained)", "DenseRoundOne", round1=True),
+}
+
+
 def label(name: str) -> str:
     return MODELS[name].label
 
@@ -44,3 +65,16 @@ def text(name: str) -> str:
 
 def macro(name: str) -> str:
     return MODELS[name].macro
+
+
+def condition_label(name: str) -> str:
+    return CONDITIONS[name].label
+
+
+def condition_text(name: str) -> str:
+    """The condition's name as plain text prints it."""
+    return CONDITIONS[name].text or CONDITIONS[name].label
+
+
+def condition_macro(name: str) -> str:
+    return CONDITIONS[name].macro

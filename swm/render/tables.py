@@ -3,7 +3,9 @@
 `python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME one of TABLES.
 Each builder lists its rows from a `Metrics` index; the caption's seed count and split
 come from the records the builder actually used. Cells are mean ± sample std over seeds
-(the mean alone for one seed); ratios are ratios of those means.
+(the mean alone for one seed); ratios are ratios of those means. A table that needs a
+setting the records do not carry names it in CONFIG (the planning table: the success
+radius, `--config '{"success_radius": 0.05}'`).
 """
 
 from __future__ import annotations
@@ -13,10 +15,11 @@ from typing import Callable
 
 import numpy as np
 
+from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
-from swm.render.load import Metrics, ablation_groups, load, seeds_phrase, split_phrase
-from swm.render.registry import LADDER, ROLLOUT, TRANSFER, label
+from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
+from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, condition_label, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -271,7 +274,57 @@ def transfer(m: Metrics) -> Built:
     return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))
 
 
-TABLES: dict[str, Callable[[Metrics], Built]] = {
+# ---------------------------------------------------------------- planning (Table IV, App. G)
+
+# metric field, row or column title, digits: success is a rate over 20 episodes, so two digits are exact
+PLAN_FIELDS = (("success", "success", 2), ("final_distance", "final dist.\\ (m)", 3))
+POPULATION_NOTE = "the paper's $\\pm$ is the population std"
+
+
+def planning(m: Metrics, success_radius: float) -> Built:
+    n = m.only_n("planning")
+    width = 2 + len(PLAN_FIELDS)
+    body = []
+    for round1 in (False, True):  # the prediction-trained models in a block of their own
+        if round1:
+            body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
+        for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
+            found = m.take("planning", name, n)
+            cells = [cell(m.values("planning", name, n, field), digits) for field, _, digits in PLAN_FIELDS]
+            body.append(row([condition_label(name), str(len(found)), *cells]))
+    head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
+    caption = (
+        f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
+        f"{100 * success_radius:g}\\,cm of the goal): success rate and final box--goal distance, "
+        f"{episodes_phrase(m.used)}; {seeds_phrase(m.used)} (seeds: how many a condition ran), where "
+        f"{POPULATION_NOTE}. Round 1: the models trained for prediction, under the same planner."
+    )
+    return Built(caption, tabular("@{}l" + "c" * (width - 1) + "@{}", head, body))
+
+
+def planseed(m: Metrics) -> Built:
+    n = m.only_n("planning")
+    learned = [name for name in CONDITIONS if m.learned(name, n)]
+    records = {name: {r.seed: r for r in m.take("planning", name, n)} for name in learned}
+    seeds = sorted({seed for found in records.values() for seed in found})
+    body = []
+    for field, title, digits in PLAN_FIELDS:
+        if body:
+            body.append("\\midrule")
+        body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))
+        for name in learned:
+            per_seed = [fixed(float(records[name][s].get(field)), digits) if s in records[name] else "--" for s in seeds]
+            body.append(row([condition_label(name), *per_seed, cell(m.values("planning", name, n, field), digits)]))
+    head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
+    caption = (
+        f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
+        f"learned model, {episodes_phrase(m.used)}; the last column is the mean $\\pm$ sample std over "
+        f"the seeds (the paper's App.~G uses the population std)."
+    )
+    return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))
+
+
+TABLES: dict[str, Callable[..., Built]] = {
     "headline": headline,
     "ladder": ladder,
     "efficiency": efficiency,
@@ -280,11 +333,19 @@ TABLES: dict[str, Callable[[Metrics], Built]] = {
     "oraclegate": oraclegate,
     "rollout": rollout,
     "transfer": transfer,
+    "planning": planning,
+    "planseed": planseed,
 }
+CONFIG = {"planning": ("success_radius",)}  # table -> the config keys its builder takes
 
 
-def render(name: str, paths: list[str], prov: dict) -> str:
-    built = TABLES[name](load(paths, context=f"table {name}"))
+def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
+    cfg = cfg or {}
+    missing = [key for key in CONFIG.get(name, ()) if key not in cfg]
+    if missing:
+        raise PipelineError(f"table {name}: --config needs {', '.join(missing)}")
+    settings = {key: cfg[key] for key in CONFIG.get(name, ())}
+    built = TABLES[name](load(paths, context=f"table {name}"), **settings)
     return provenance_header(prov) + table(
         built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
     )
@@ -295,10 +356,10 @@ def add_arguments(parser) -> None:
         parser,
         name=("which table", TABLES),
         out="LaTeX file to write",
-        config="JSON config slice (unused by tables: '{}')",
+        config="JSON config slice: '{}', or the keys a table names in CONFIG",
     )
 
 
 def main(job) -> None:
     paths, prov = verb.inputs(job)
-    verb.write(job, render(job.args.name, paths, prov), f"{len(paths)} metric files")
+    verb.write(job, render(job.args.name, paths, prov, job.config), f"{len(paths)} metric files")
