@@ -22,3 +22,4 @@ rule all:
     input:
         rules.all_data.input,
         rules.all_prediction.input,
+        rules.all_planning.input,

@@ -106,10 +106,11 @@ def test_editing_the_split_module_reruns_splits_only(smoke_project):
 
 
 def deterministic_outputs(project) -> list[str]:
-    """Every output but latency measurements and the table that shows them."""
+    """Every output but timings (latency, plan time) and the files that show them."""
     roots = ("data", "results", "tables", "figures")
     paths = [str(p.relative_to(project)) for root in roots for p in (project / root).rglob("*") if p.is_file()]
-    return sorted(p for p in paths if "/latency/" not in p and p != "tables/efficiency.tex")
+    timed = ("tables/efficiency.tex", "tables/timing.tex")
+    return sorted(p for p in paths if "/latency/" not in p and "/plantime/" not in p and p not in timed)
 
 
 def test_rebuilding_everything_gives_identical_bytes(smoke_project):

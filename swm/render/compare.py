@@ -3,11 +3,12 @@
 `python -m swm compare --paper workflow/reference/paper.yaml --out tables/comparison.tex
 --config '{"seeds": [...], ...}' METRIC_FILES...` writes one LaTeX table per paper table.
 A row names a metric field of a model (ours: mean ± sample std over the seeds the paper used
-for that table, "all" meaning the config's seeds) or a macro of numbers.tex (a derived number
-such as a ratio or the transfer retention, computed by numbers.tex's own code from those
-seeds only). For L2 fields a second column repeats ours under the released code's
-unwrapped-yaw convention, the likeliest source of the gap. Cells we did not run (e.g. in the
-smoke DAG) show "--": the comparison never fills a gap.
+for that table, "all" meaning the config's seeds; a row's own `seeds` override the group's,
+as for a per-seed value or a planning condition that runs once) or a macro of numbers.tex (a
+derived number such as a ratio or the transfer retention, computed by numbers.tex's own code
+from those seeds only). For L2 fields a second column repeats ours under the released code's
+unwrapped-yaw convention, the likeliest source of the gap (only in groups of kinds that have
+it). Cells we did not run (e.g. in the smoke DAG) show "--": the comparison never fills a gap.
 """
 
 from __future__ import annotations
@@ -20,9 +21,10 @@ import yaml
 from swm.errors import ArtifactError
 from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
-from swm.render.load import Metrics, load
+from swm.render.load import Metrics, episodes_phrase, load
 
 UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
+YAW_KINDS = ("onestep", "rollout")  # the kinds whose records carry the unwrapped-yaw variant
 
 
 def read_paper(path: str) -> list[dict]:
@@ -37,6 +39,9 @@ def read_paper(path: str) -> list[dict]:
             if not ({"label", "model", "field", "values"} <= set(spec) or {"label", "macro"} <= set(spec)):
                 raise ArtifactError(f"{path}: a row of '{group['table']}' needs label, model, field, values "
                                     f"or label, macro (with values per N or one value): {spec}")
+            seeds = spec.get("seeds", [])
+            if not (isinstance(seeds, list) and all(isinstance(s, int) for s in seeds)):
+                raise ArtifactError(f"{path}: a row's seeds in '{group['table']}' must be a list of seeds: {spec}")
     return groups
 
 
@@ -49,6 +54,7 @@ class Cell:
     ours: list[float] | None  # per seed; one derived value for a macro row; None: not run
     unwrapped: list[float] | None = None
     fmt: str | None = None  # a macro's format (numbers.FORMATS); None: mean +- std of a field
+    digits: int = 3  # of a field row's numbers (a row's `digits`, e.g. 2 for a success rate)
 
 
 def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
@@ -63,19 +69,25 @@ def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[in
     return None if None in values else [float(v) for v in values]
 
 
-def data_phrase(group: dict) -> str:
+def data_phrase(group: dict, m: Metrics | None = None) -> str:
     if group.get("kind") == "rollout":
         return f"held-out trajectories, horizon {group['horizon']}"
+    if group.get("kind") == "planning":
+        found = [r for (kind, _, _), records in (m.records.items() if m else ()) if kind == "planning" for r in records]
+        return episodes_phrase(found, "planning episodes") if found else "planning episodes"
     return "test split, hard subset"
 
 
-def seeds_of(group: dict, all_seeds: list[int]) -> list[int]:
+def seeds_of(group: dict, all_seeds: list[int], spec: dict | None = None) -> list[int]:
+    """The seeds of a group, or of one of its rows when the row names its own."""
+    if spec is not None and "seeds" in spec:
+        return spec["seeds"]
     return all_seeds if group["seeds"] == "all" else group["seeds"]
 
 
 def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
     """A macro row: the number numbers.tex derives (from the group's seeds only), per N or once."""
-    found = numbers.compute(m.of_seeds(seeds_of(group, cfg["seeds"])), cfg).values
+    found = numbers.compute(m.of_seeds(seeds_of(group, cfg["seeds"], spec)), cfg).values
     points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
     for n, paper in points:
         name = spec["macro"] + ("" if n is None else numbers.n_word(int(n)))
@@ -85,13 +97,13 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
 
 
 def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
-    seeds = seeds_of(group, cfg["seeds"])
+    seeds = seeds_of(group, cfg["seeds"], spec)
     for n, paper in sorted(spec["values"].items()):
         mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
         alt = None
         if spec["field"] in UNWRAPPED and mine is not None:
             alt = ours(m, group, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds)
-        yield Cell(group["table"], spec["label"], int(n), float(paper), mine, alt)
+        yield Cell(group["table"], spec["label"], int(n), float(paper), mine, alt, digits=spec.get("digits", 3))
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
@@ -104,30 +116,36 @@ def comparisons(m: Metrics, groups: list[dict], cfg: dict):
 
 def shown(cell: Cell) -> list[str]:
     """The row's text: quantity, N, paper, ours, ours unwrapped, ours - paper."""
-    bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else fixed
+    bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
     if cell.ours is None:
         mine = "--"
     else:
-        mine = numbers.formatted(cell.fmt, cell.ours[0]) if cell.fmt else f"${pm(cell.ours)}$"
+        mine = numbers.formatted(cell.fmt, cell.ours[0]) if cell.fmt else f"${pm(cell.ours, cell.digits)}$"
     alt = f"${pm(cell.unwrapped)}$" if cell.unwrapped else "--"
     diff = bare(mean_std(cell.ours)[0] - cell.paper) if cell.ours else "--"
     return [cell.label, "all" if cell.n is None else str(cell.n), bare(cell.paper), mine, alt, diff]
 
 
-def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict) -> str:
+def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics | None = None) -> str:
+    """The comparison tables; ``m`` (the metrics) lets a planning group's caption name its episodes."""
     out = [provenance_header(prov)]
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
         seeds, note = seeds_of(group, all_seeds), group.get("note")
-        head = [row(["quantity", "$N$", "paper", "ours", "ours, yaw unwrapped", "ours $-$ paper"])]
+        yaw = group.get("kind", "onestep") in YAW_KINDS
+        head = ["quantity", "$N$", "paper", "ours", *(["ours, yaw unwrapped"] if yaw else []), "ours $-$ paper"]
+        own = any("seeds" in spec for spec in group["rows"])
         caption = (
             f"{group['table']}: the paper's value beside ours ("
             + (f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}")
-            + f", {data_phrase(group)}; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)"
+            + (", or the seeds a row names" if own else "")
+            + f", {data_phrase(group, m)}"
+            + ("; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)" if yaw else ")")
             + (f"; {note}." if note else ".")
         )
         label = "tab:compare-" + "".join(c for c in group["table"].split(" (")[0].lower() if c.isalnum())
-        out.append(table(tabular("@{}lccccc@{}", head, [row(shown(c)) for c in items]), caption, label,
+        body = [row(shown(c) if yaw else shown(c)[:4] + shown(c)[5:]) for c in items]
+        out.append(table(tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label,
                          size="\\scriptsize"))
     return "\n".join(out)
 
@@ -146,6 +164,7 @@ def add_arguments(parser) -> None:
 def main(job) -> None:
     paths, prov = verb.inputs(job, job.args.paper)
     groups = read_paper(job.args.paper)
-    cells = list(comparisons(load(paths, context="compare"), groups, job.config))
+    m = load(paths, context="compare")
+    cells = list(comparisons(m, groups, job.config))
     missing = sum(c.ours is None for c in cells)
-    verb.write(job, latex(cells, groups, job.config["seeds"], prov), f"{len(cells)} cells, {missing} not run")
+    verb.write(job, latex(cells, groups, job.config["seeds"], prov, m), f"{len(cells)} cells, {missing} not run")

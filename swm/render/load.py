@@ -228,12 +228,12 @@ def split_phrase(records: list[Record]) -> str:
     return tex_escape(", ".join(parts))
 
 
-def episodes_phrase(records: list[Record]) -> str:
+def episodes_phrase(records: list[Record], noun: str = "episodes") -> str:
     """'20 episodes per condition and seed (layout seeds 1000--1019)' from planning records."""
     planning = [r for r in records if r.data["kind"] == "planning"]
     counts = sorted({int(r.data["episodes"]) for r in planning})
     layouts = {tuple(r.data["layout_seeds"]) for r in planning}
-    text = f"{'/'.join(map(str, counts))} episodes per condition and seed"
+    text = f"{'/'.join(map(str, counts))} {noun} per condition and seed"
     if len(layouts) == 1:
         seeds = layouts.pop()
         contiguous = len(seeds) > 1 and list(seeds) == list(range(seeds[0], seeds[0] + len(seeds)))

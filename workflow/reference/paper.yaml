@@ -2,8 +2,10 @@
 # tables/comparison.tex beside ours: results always come from runs, never from here.
 # Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
 # or a list), an optional note for the caption, the metric kind (default onestep; rollout
-# with its horizon), and rows of (label, model, metric field, value per N) or of (label, macro
-# of tables/numbers.tex, value per N or one value) for numbers derived from several cells.
+# with its horizon; planning, whose "model" is the planning condition), and rows of (label,
+# model, metric field, value per N) or of (label, macro of tables/numbers.tex, value per N or
+# one value) for numbers derived from several cells. A row may name its own seeds (a per-seed
+# value, or a condition that runs once) and digits (2 for success rates).
 
 - table: "Table I (headline)"
   seeds: all
@@ -69,3 +71,34 @@
     - {label: "transfer F1, off-diagonal", macro: TransferFoneOffDiagonal, value: 0.827}
     - {label: "transfer retention (\\%)", macro: TransferRetention, value: 99.4}
     - {label: "sparse F1 share at 25\\% (\\%)", macro: SparseFoneSharePctTwoFive, values: {3: 90}}
+
+- table: "Table IV and App. G (planning)"
+  seeds: all
+  kind: planning
+  note: "the paper's $\\pm$ (Table IV, App.~G) is the population std (ddof 0: 0.25/0.15/0.30 gives 0.06), ours the sample std (0.08 for the same values); the paper's oracle ran 10 episodes, ours the same 20 as every condition; oracle, scripted and random run once (seed 0); the text's \\emph{halves final distance} (round 1 to round 2) has no printed number behind it, taken as 2.0"
+  rows:
+    - {label: "oracle success", model: oracle, field: success, seeds: [0], digits: 2, values: {3: 1.00}}
+    - {label: "oracle final distance", model: oracle, field: final_distance, seeds: [0], values: {3: 0.001}}
+    - {label: "oracle steps (solved episodes, text: about 11)", model: oracle, field: steps_success, seeds: [0], digits: 1, values: {3: 11}}
+    - {label: "scripted success", model: scripted, field: success, seeds: [0], digits: 2, values: {3: 0.95}}
+    - {label: "scripted final distance", model: scripted, field: final_distance, seeds: [0], values: {3: 0.045}}
+    - {label: "random success", model: random, field: success, seeds: [0], digits: 2, values: {3: 0.15}}
+    - {label: "random final distance", model: random, field: final_distance, seeds: [0], values: {3: 0.281}}
+    - {label: "sparse (contact) success", model: sparse_contact, field: success, digits: 2, values: {3: 0.23}}
+    - {label: "sparse (contact) final distance", model: sparse_contact, field: final_distance, values: {3: 0.204}}
+    - {label: "dense (diverse data) success", model: dense_planning, field: success, digits: 2, values: {3: 0.00}}
+    - {label: "dense (diverse data) final distance", model: dense_planning, field: final_distance, values: {3: 0.318}}
+    - {label: "round 1: sparse success", model: sparse_round1, field: success, digits: 2, values: {3: 0.00}}
+    - {label: "round 1: dense success", model: dense_round1, field: success, digits: 2, values: {3: 0.00}}
+    - {label: "sparse (contact) success, seed 0", model: sparse_contact, field: success, seeds: [0], digits: 2, values: {3: 0.25}}
+    - {label: "sparse (contact) success, seed 1", model: sparse_contact, field: success, seeds: [1], digits: 2, values: {3: 0.15}}
+    - {label: "sparse (contact) success, seed 2", model: sparse_contact, field: success, seeds: [2], digits: 2, values: {3: 0.30}}
+    - {label: "sparse (contact) final distance, seed 0", model: sparse_contact, field: final_distance, seeds: [0], values: {3: 0.188}}
+    - {label: "sparse (contact) final distance, seed 1", model: sparse_contact, field: final_distance, seeds: [1], values: {3: 0.231}}
+    - {label: "sparse (contact) final distance, seed 2", model: sparse_contact, field: final_distance, seeds: [2], values: {3: 0.193}}
+    - {label: "dense (diverse data) success, seed 0", model: dense_planning, field: success, seeds: [0], digits: 2, values: {3: 0.00}}
+    - {label: "dense (diverse data) success, seed 1", model: dense_planning, field: success, seeds: [1], digits: 2, values: {3: 0.00}}
+    - {label: "dense (diverse data) success, seed 2", model: dense_planning, field: success, seeds: [2], digits: 2, values: {3: 0.00}}
+    - {label: "sparse weakest seed's success (text: exactly 0.15)", macro: SparseContactSuccessSeedMin, values: {3: 0.15}}
+    - {label: "sparse success, round 2 $-$ round 1 (0.00 to 0.23)", macro: SparseContactSparseRoundOneSuccessGain, values: {3: 0.23}}
+    - {label: "sparse final distance, round 1 / round 2 (text: halves)", macro: SparseContactSparseRoundOneFinalDistRatio, values: {3: 2.0}}

@@ -1,4 +1,5 @@
-# Tables, figures and text macros, formatted from metric files only.
+# Tables, figures and text macros, formatted from metric files only. The planning metric
+# lists (PLANNING_METRICS, PLANTIME_METRICS) come from plan.smk.
 
 import yaml
 
@@ -17,10 +18,18 @@ TABLE_INPUTS = {
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
     "rollout": metrics("rollout", ROLLOUT),
     "transfer": metrics("transfer", TRANSFER),
+    "planning": PLANNING_METRICS,
+    "planseed": PLANNING_METRICS,
+}
+PLANNING_TABLES = ("planning", "planseed")
+# what a table takes that its records do not carry (tables.CONFIG names the keys)
+TABLE_CONFIG = {
+    "planning": as_json({"success_radius": config["env"]["success_radius"]}),
 }
 
-# Every deterministic metric the tables use, and the oc rungs' parameter counts (the text
-# quotes how closely they match sparse); latency stays out so the macros reproduce bytewise.
+# Every deterministic metric the tables use (planning included), and the oc rungs' parameter
+# counts (the text quotes how closely they match sparse); latency and plan time stay out so
+# the macros reproduce bytewise (plan time goes to tables/timing.tex).
 # the sample-efficiency series: base model and train-episode fraction of each model name
 FRACTIONS = swm_config.fraction_names(config)
 NUMBERS_INPUTS = sorted(
@@ -70,9 +79,11 @@ rule table:
         mem_mb=1000,
         runtime=5,
     params:
+        cfg=lambda wildcards: TABLE_CONFIG.get(wildcards.table, "{}"),
         code=code_key("table"),
     shell:
-        "python -m swm table {wildcards.table} --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+        "python -m swm table {wildcards.table} --out {output} --config {params.cfg:q}"
+        " {input.metrics} > {log} 2>&1"
 
 
 rule figure:
@@ -125,8 +136,32 @@ rule numbers:
         "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
+# Wall time per replanning step: the numbers verb on the plan-time files alone, so that
+# numbers.tex never depends on a measurement no rerun reproduces.
+rule timing:
+    input:
+        metrics=PLANTIME_METRICS,
+    output:
+        "tables/timing.tex",
+    log:
+        log_path("render", "timing"),
+    benchmark:
+        bench_path("render", "timing")
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    params:
+        code=code_key("numbers"),
+    shell:
+        "python -m swm numbers --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+
+
 # the (metric kind, model) pairs the paper reports numbers for, as far as this config trains
-# them; rows naming a macro of numbers.tex are derived from numbers.tex's inputs
+# them (planning rows: the planning metrics); rows naming a macro of numbers.tex are derived
+# from numbers.tex's inputs
 PAPER = "workflow/reference/paper.yaml"
 with open(f"{workflow.basedir}/{PAPER}") as _paper:
     _PAPER_ROWS = [
@@ -139,13 +174,18 @@ COMPARED = sorted(
     {
         path
         for kind, model in PAPER_CELLS
-        if model in MODEL_NAMES
+        if model in MODEL_NAMES and kind != "planning"
         for path in metrics(
             kind,
             [model],
             objects=config["ablation"]["objects"] if model in ABLATION else None,
         )
     }
+    | (
+        set(PLANNING_METRICS)
+        if any(kind == "planning" for kind, _ in PAPER_CELLS)
+        else set()
+    )
     | (set(NUMBERS_INPUTS) if any("macro" in row for _, row in _PAPER_ROWS) else set())
 )
 
@@ -184,7 +224,10 @@ rule compare:
 
 rule all_prediction:
     input:
-        expand("tables/{table}.tex", table=TABLE_INPUTS),
+        expand(
+            "tables/{table}.tex",
+            table=[t for t in TABLE_INPUTS if t not in PLANNING_TABLES],
+        ),
         expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
         "tables/numbers.tex",
         "tables/comparison.tex",
@@ -195,3 +238,9 @@ rule all_worldmodel:
         "tables/rollout.tex",
         "tables/transfer.tex",
         "figures/worldmodel.pdf",
+
+
+rule all_planning:
+    input:
+        expand("tables/{table}.tex", table=PLANNING_TABLES),
+        "tables/timing.tex",
