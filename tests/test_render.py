@@ -582,7 +582,8 @@ def test_generated_latex_compiles(metrics, tmp_path):
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
-        "mismatch within \\OcParamMismatchMax\\%; parameters \\SparseParamsNThree.\n"
+        "mismatch within \\OcParamMismatchMax\\%; parameters \\SparseParamsNThree; planning "
+        "\\SparseContactSuccessPmNThree{} vs.\\ \\RandomSuccessNThree, weakest seed \\SparseContactSuccessSeedMinNThree.\n"
     )
     inputs = "\n".join(f"\\input{{{name}.tex}}" for name in tables.TABLES)
     doc = (
@@ -753,4 +754,186 @@ def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_pat
     bad = tmp_path / "paper.yaml"
     bad.write_text("- table: T\n  seeds: all\n  rows:\n    - {label: x, values: {3: 1}}\n")
     with pytest.raises(ArtifactError, match="a row of 'T' needs label, model, field, values or label, macro"):
+        compare.read_paper(str(bad))
+
+
+
+# ---------------------------------------------------------------- planning (Table IV, App. G)
+
+
+def planning_paths(paths: list[Path], kind: str = "planning") -> list[str]:
+    return sorted(str(p) for p in paths if f"/{kind}/" in p.as_posix())
+
+
+def test_conditions_registry_matches_the_planning_config():
+    import yaml
+
+    from swm.render.registry import CONDITIONS
+
+    conditions = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["conditions"]
+    assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
+    assert set(CONDITIONS) == set(conditions)
+    round1 = {name for name, c in conditions.items() if "model" in c and c["data"] != "planning"}
+    assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
+    assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
+
+
+def test_planning_table_cells_seed_counts_and_caption(metrics):
+    tex = render_table("planning", metrics)
+    assert body_rows(tex) == [
+        "oracle (true simulator) & 1 & $1.00$ & $0.001$ \\\\",
+        "scripted (hand controller) & 1 & $0.95$ & $0.045$ \\\\",
+        # App. G's 0.25/0.15/0.30: sample std 0.08 (the paper's population std prints 0.06)
+        "sparse (contact features) & 3 & $0.23 \\pm 0.08$ & $0.204 \\pm 0.024$ \\\\",
+        "random & 1 & $0.15$ & $0.281$ \\\\",
+        "dense (diverse data) & 3 & $0.00 \\pm 0.00$ & $0.318 \\pm 0.018$ \\\\",
+        "sparse (prediction-trained) & 3 & $0.02 \\pm 0.03$ & $0.410 \\pm 0.010$ \\\\",
+        "dense (prediction-trained) & 3 & $0.00 \\pm 0.00$ & $0.360 \\pm 0.010$ \\\\",
+    ]
+    assert "round 1: prediction-trained" in tex.split("dense (diverse data)")[1].split("sparse (prediction")[0]
+    text = caption(tex)
+    assert "within 5\\,cm of the goal" in text and "$N{=}3$" in text
+    assert "20 episodes per condition and seed (layout seeds 1000--1019)" in text
+    assert "sample std over 1--3 seeds per cell (seeds 0, 1, 2" in text and "population std" in text
+
+
+def test_planning_table_radius_comes_from_config_and_is_required(metrics):
+    paths = planning_paths(metrics)
+    assert "within 2.5\\,cm" in tables.render("planning", paths, {"verb": "table"}, {"success_radius": 0.025})
+    with pytest.raises(PipelineError, match="table planning: --config needs success_radius"):
+        tables.render("planning", paths, {"verb": "table"}, {})
+
+
+def test_planning_tables_fail_naming_a_missing_condition(metrics):
+    kept = [p for p in planning_paths(metrics) if "/sparse_round1/" not in p]
+    for name in ("planning", "planseed"):
+        with pytest.raises(PipelineError, match=f"table {name}: no planning metrics for model 'sparse_round1' at N=3"):
+            tables.render(name, kept, {"verb": "table"}, PLAN_CFG.get(name))
+
+
+def test_planseed_has_a_column_per_training_seed(metrics):
+    tex = render_table("planseed", metrics)
+    head = tex.split("\\toprule")[1].split("\\midrule")[0]
+    assert "model & seed 0 & seed 1 & seed 2 & mean $\\pm$ std \\\\" in head
+    rows = body_rows(tex)
+    assert rows[0] == "sparse (contact features) & 0.25 & 0.15 & 0.30 & $0.23 \\pm 0.08$ \\\\"
+    assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & 0.00 & $0.00 \\pm 0.00$ \\\\"
+    assert rows[4] == "sparse (contact features) & 0.188 & 0.231 & 0.193 & $0.204 \\pm 0.024$ \\\\"
+    assert len(rows) == 8  # success and final distance of the four learned conditions; no oracle, scripted, random
+    assert not any(r.startswith(("oracle", "scripted", "random")) for r in rows)
+    assert "per training seed" in caption(tex) and "population std" in caption(tex)
+
+
+def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path):
+    paths = make_planning(tmp_path, seeds=(4, 7, 9))
+    kept = [str(p) for p in paths if not p.as_posix().endswith("planning/dense_planning/N3/seed9.json")]
+    tex = tables.render("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
+    assert "seed 4 & seed 7 & seed 9" in tex
+    rows = body_rows(tex)
+    assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & -- & $0.00 \\pm 0.00$ \\\\"
+    assert rows[5] == "dense (diverse data) & 0.300 & 0.318 & -- & $0.309 \\pm 0.013$ \\\\"  # mean of the two it has
+
+
+def test_planning_single_seed_cells_have_no_spread(tmp_path):
+    paths = make_planning(tmp_path, seeds=(0,))
+    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    assert rows[2] == "sparse (contact features) & 1 & $0.25$ & $0.188$ \\\\"
+    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    assert got["SparseContactSuccessPmNThree"] == "\\ensuremath{0.25}"
+    assert got["SparseContactSuccessSeedMinNThree"] == got["SparseContactSuccessSeedMaxNThree"] == "0.25"
+
+
+def test_planning_macros(metrics):
+    text = numbers.render(planning_paths(metrics), {}, {"verb": "numbers"})
+    got = macros(text)
+    expected = {
+        "PlanEpisodesNThree": "20",
+        "OracleSuccessNThree": "1.00",
+        "OracleFinalDistNThree": "0.001",
+        "OracleStepsSuccessNThree": "11.0",
+        "ScriptedSuccessNThree": "0.95",
+        "RandomSuccessNThree": "0.15",
+        "RandomFinalDistNThree": "0.281",
+        "SparseContactSuccessNThree": "0.23",
+        "SparseContactSuccessPmNThree": "\\ensuremath{0.23 \\pm 0.08}",
+        "SparseContactFinalDistPmNThree": "\\ensuremath{0.204 \\pm 0.024}",
+        "SparseContactSuccessSeedMinNThree": "0.15",
+        "SparseContactSuccessSeedMaxNThree": "0.30",
+        "DensePlanningSuccessSeedMaxNThree": "0.00",
+        "DensePlanningFinalDistNThree": "0.318",
+        "SparseRoundOneSuccessNThree": "0.02",
+        "DenseRoundOneFinalDistPmNThree": "\\ensuremath{0.360 \\pm 0.010}",
+        "SparseContactSparseRoundOneSuccessGainNThree": "0.22",  # 0.233 - 0.017
+        "SparseContactRandomSuccessGainNThree": "0.08",  # 0.233 - 0.15
+        "SparseContactSparseRoundOneFinalDistRatioNThree": "2.0\\ensuremath{\\times}",  # 0.410 / 0.204
+    }
+    assert {k: got.get(k) for k in expected} == expected
+    assert "OracleSuccessPmNThree" not in got and "RandomSuccessSeedMinNThree" not in got  # single runs
+    assert re.search(r"^% skipped \\DensePlanningStepsSuccessNThree: no successful episode", text, flags=re.M)
+    assert not any("SecondsPerStep" in name for name in got)  # plan time is timing.tex's, never numbers.tex's
+    assert all(re.fullmatch("[A-Za-z]+", name) for name in got)
+
+
+def test_timing_macros_come_from_plantime_files_alone(metrics):
+    text = numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+    body = [line for line in text.splitlines() if not line.startswith("% ") or line.startswith("% skipped")]
+    assert body == [
+        "\\newcommand{\\OracleSecondsPerStepNThree}{0.050}",
+        "\\newcommand{\\SparseContactSecondsPerStepNThree}{0.220}",
+        "\\newcommand{\\DensePlanningSecondsPerStepNThree}{0.310}",
+        "\\newcommand{\\PlanTimeThreadsNThree}{1}",
+    ]  # no prediction or planning sections, and nothing skipped
+
+
+def test_planning_and_plantime_missing_fields_name_the_file(metrics):
+    path = next(p for p in metrics if p.as_posix().endswith("planning/sparse_contact/N3/seed1.json"))
+    rec = json.loads(path.read_text())
+    del rec["final_distance"], rec["layout_seeds"]
+    path.write_text(json.dumps(rec))
+    with pytest.raises(ArtifactError, match=re.escape(f"{path}: missing field(s) layout_seeds, final_distance of a "
+                                                      "'planning' file")):
+        render_table("planning", metrics)
+    timing = next(p for p in metrics if p.as_posix().endswith("plantime/oracle/N3/seed0.json"))
+    rec = json.loads(timing.read_text())
+    del rec["seconds_per_step"]
+    timing.write_text(json.dumps(rec))
+    with pytest.raises(ArtifactError, match=re.escape(f"{timing}: missing field(s) seconds_per_step")):
+        numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+
+
+def test_comparison_planning_rows_from_the_papers_file(metrics):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    groups = [g for g in compare.read_paper(str(ROOT / "workflow/reference/paper.yaml")) if g.get("kind") == "planning"]
+    assert len(groups) == 1
+    m = load_metrics(planning_paths(metrics), "compare")
+    cells = {c.label: c for c in compare.comparisons(m, groups, {"seeds": [0, 1, 2], "objects": [3]})}
+    assert cells["oracle success"].ours == [1.0]  # the row's seeds [0]: the group's "all" would find no seeds 1, 2
+    assert cells["sparse (contact) success"].ours == pytest.approx([0.25, 0.15, 0.30])
+    assert cells["sparse (contact) success, seed 1"].ours == pytest.approx([0.15])
+    assert cells["sparse (contact) final distance, seed 2"].ours == pytest.approx([0.193])
+    assert cells["sparse weakest seed's success (text: exactly 0.15)"].ours == pytest.approx([0.15])
+    text = compare.latex(list(cells.values()), groups, [0, 1, 2], {"verb": "compare"}, m)
+    assert "oracle success & 3 & 1.00 & $1.00$ & 0.00 \\\\" in text
+    assert "sparse (contact) success & 3 & 0.23 & $0.23 \\pm 0.08$ & 0.00 \\\\" in text
+    assert "dense (diverse data) final distance & 3 & 0.318 & $0.318 \\pm 0.018$ & 0.000 \\\\" in text
+    assert "20 planning episodes per condition and seed" in caption(text) and "population std" in caption(text)
+    assert "yaw" not in text.split("\\begin{table}")[1] and "or the seeds a row names" in caption(text)
+
+
+def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfilled(metrics, tmp_path):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    paper = tmp_path / "paper.yaml"
+    paper.write_text("- table: IV\n  seeds: all\n  kind: planning\n  rows:\n"
+                     "    - {label: oracle, model: oracle, field: success, values: {3: 1.0}}\n")
+    m = load_metrics(planning_paths(metrics), "compare")
+    (cell,) = compare.comparisons(m, compare.read_paper(str(paper)), {"seeds": [0, 1, 2]})
+    assert cell.ours is None  # oracle ran seed 0 only: "--", never a partial mean
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("- table: IV\n  seeds: all\n  rows:\n    - {label: x, model: oracle, field: success, seeds: 0, "
+                   "values: {3: 1}}\n")
+    with pytest.raises(ArtifactError, match="a row's seeds in 'IV' must be a list of seeds"):
         compare.read_paper(str(bad))
