@@ -937,3 +937,19 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
                    "values: {3: 1}}\n")
     with pytest.raises(ArtifactError, match="a row's seeds in 'IV' must be a list of seeds"):
         compare.read_paper(str(bad))
+
+
+def test_comparison_shows_a_field_without_a_value_as_not_run(metrics, tmp_path):
+    from swm.render import compare
+    from swm.render.load import load as load_metrics
+
+    paper = tmp_path / "paper.yaml"
+    paper.write_text(
+        "- table: Table IV\n  seeds: all\n  kind: planning\n  rows:\n"
+        "    - {label: solved steps, model: dense_planning, field: steps_success, values: {3: 11}}\n"
+        "    - {label: solved steps, model: oracle, field: steps_success, seeds: [0], values: {3: 11}}\n"
+    )
+    dense, oracle = compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"),
+                                        compare.read_paper(str(paper)), {"seeds": [0, 1, 2]})
+    assert dense.ours is None  # dense solved no episode: no mean of solved steps, shown as "--"
+    assert oracle.ours == pytest.approx([11.0])

@@ -121,7 +121,8 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
     assert digests(smoke_project, paths) == before
 
 
-TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout", "transfer")
+TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout", "transfer",
+          "planning", "planseed")
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):

@@ -59,13 +59,14 @@ class Cell:
 
 def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
     """Our values over ``seeds`` (of the group's metric kind, at its horizon for rollout), or
-    None when any of them was not run."""
+    None when any of them was not run or has no value (e.g. the steps of solved episodes
+    when none was solved)."""
     records = {r.seed: r for r in m.records.get((group.get("kind", "onestep"), model, n), [])}
     if not all(s in records for s in seeds):
         return None
-    if "horizon" not in group:
-        return [float(records[s].get(field)) for s in seeds]
-    values = [records[s].get(field)[records[s].get("horizon").index(group["horizon"])] for s in seeds]
+    values = [records[s].get(field) for s in seeds]
+    if "horizon" in group:
+        values = [v[records[s].get("horizon").index(group["horizon"])] for s, v in zip(seeds, values)]
     return None if None in values else [float(v) for v in values]
 
 
