@@ -36,6 +36,11 @@ CONDA_ENV = (
     "../envs/swm.yaml"  # for --sdm conda; install.sh sets up the same without conda
 )
 
+# Evaluation and render jobs take seconds, less than a cluster's scheduling of one job: on
+# a cluster they share submissions (the slurm profile's group-components). Local runs
+# ignore groups.
+SHORT_JOBS = "post"
+
 
 # --- code as a param -------------------------------------------------------------------
 # Snakemake cannot see what `python -m swm VERB` imports. Each rule carries, as a param,

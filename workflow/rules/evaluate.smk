@@ -37,6 +37,8 @@ rule evaluate:
         log_path("evaluate", "{model}_N{n}"),
     benchmark:
         bench_path("evaluate", "{model}_N{n}")
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: config["evaluation"]["latency"]["threads"]
@@ -77,6 +79,8 @@ rule evaluate_qualitative:
         log_path("qualitative", "N{n}_seed{seed}"),
     benchmark:
         bench_path("qualitative", "N{n}_seed{seed}")
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: 1

@@ -63,6 +63,8 @@ rule table:
         bench_path("render", "table_{table}")
     wildcard_constraints:
         table="|".join(TABLE_INPUTS),
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: 1
@@ -89,6 +91,8 @@ rule figure:
         bench_path("render", "figure_{figure}")
     wildcard_constraints:
         figure="|".join(FIGURE_INPUTS),
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: 1
@@ -112,6 +116,8 @@ rule numbers:
         log_path("render", "numbers"),
     benchmark:
         bench_path("render", "numbers")
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: 1
@@ -157,6 +163,8 @@ rule compare:
         log_path("render", "compare"),
     benchmark:
         bench_path("render", "compare")
+    group:
+        SHORT_JOBS
     conda:
         CONDA_ENV
     threads: 1

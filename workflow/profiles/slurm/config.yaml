@@ -1,0 +1,24 @@
+# Snakemake on a Slurm cluster: `snakemake --profile workflow/profiles/slurm TARGET`.
+# Needs the executor plugin: `pip install -e '.[slurm]'`. Each rule's threads become
+# --cpus-per-task and its mem_mb and runtime (minutes) --mem and --time.
+executor: slurm
+jobs: 100  # Slurm jobs queued or running at once
+latency-wait: 60  # seconds to wait for a job's outputs to appear on a shared filesystem
+printshellcmds: true
+rerun-incomplete: true
+show-failed-logs: true
+# The plugin's first status check comes 40 s after a submission by default, which a job of
+# a few seconds spends waiting; check after 2 s, then every 5 s.
+slurm-init-seconds-before-status-checks: 2
+seconds-between-status-checks: 5
+slurm-logdir: logs/slurm  # one log per Slurm job: logs/slurm/<rule>/<wildcards>/<job id>.log
+slurm-keep-successful-logs: true
+# Short jobs share one Slurm job (the rules' `group:`, common.smk): every evaluation and
+# render job of a run in one submission, which runs them in turn on the cores it asks for.
+group-components:
+  post: 1000
+# The one thing to set for a site: without these, jobs go to the cluster's default
+# partition (sinfo's `*`) and the account Slurm gives the user by default.
+# default-resources:
+#   slurm_partition: "'PARTITION'"
+#   slurm_account: "'ACCOUNT'"
