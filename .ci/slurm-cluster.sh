@@ -5,9 +5,10 @@
 #   .ci/slurm-cluster.sh up DIR     install what is missing, write configs, start the daemons
 #   .ci/slurm-cluster.sh down DIR   stop every daemon by its pid file, list any left running
 #
-# After `up`, `export SLURM_CONF=DIR/slurm.conf` points sbatch, squeue, sacct and Snakemake's
-# Slurm executor at this cluster. Needs root (apt-get, daemons run as root, munge and mysql).
-# Facts behind the settings: ../shared/notes/slurm-local.md.
+# The configs are linked from /etc/slurm, where every Slurm command looks (SLURM_CONF would
+# not do: the executor drops SLURM_* variables before it calls srun inside a job). Needs root
+# (apt-get; the daemons run as root, munge and mysql). Facts behind the settings:
+# ../shared/notes/slurm-local.md.
 set -euo pipefail
 
 PACKAGES=(slurmctld slurmd slurm-client munge slurmdbd mariadb-server)
@@ -18,7 +19,7 @@ usage() { echo "usage: $0 up|down DIR" >&2; exit 2; }
 [ $# -eq 2 ] || usage
 cmd=$1
 dir=$(mkdir -p "$2" && cd "$2" && pwd)
-export SLURM_CONF=$dir/slurm.conf
+CONFIGS=(slurm.conf slurmdbd.conf)  # in $dir, linked from /etc/slurm
 
 # pid files of the daemons, in the order they start (munged keeps the Debian package's paths)
 PIDFILES=(/run/munge/munged.pid "$dir/run/mariadb.pid" "$dir/run/slurmdbd.pid" "$dir/run/slurmctld.pid"
@@ -94,6 +95,13 @@ StoragePass=$DB_PASS
 StorageLoc=slurm_acct_db
 EOF
     chmod 600 "$dir/slurmdbd.conf"
+    for f in "${CONFIGS[@]}"; do
+        if [ -e "/etc/slurm/$f" ] && [ "$(readlink "/etc/slurm/$f")" != "$dir/$f" ]; then
+            echo "slurm-cluster: /etc/slurm/$f exists and is not this cluster's; not replacing it" >&2
+            return 1
+        fi
+        ln -sfn "$dir/$f" "/etc/slurm/$f"
+    done
 }
 
 start_munge() {
@@ -106,7 +114,8 @@ start_mariadb() {
     chown mysql:mysql "$dir/mysql" "$dir/run" "$dir/log"
     [ -d "$dir/mysql/mysql" ] || mariadb-install-db --no-defaults --user=mysql --datadir="$dir/mysql" \
         --auth-root-authentication-method=socket >"$dir/log/mariadb-install.log" 2>&1
-    mariadbd --no-defaults --user=mysql --datadir="$dir/mysql" --socket="$dir/run/mysqld.sock" \
+    # its own session, so no signal to the caller's process group reaches it
+    setsid mariadbd --no-defaults --user=mysql --datadir="$dir/mysql" --socket="$dir/run/mysqld.sock" \
         --pid-file="$dir/run/mariadb.pid" --log-error="$dir/log/mariadb.log" \
         --bind-address=127.0.0.1 --port=$DB_PORT </dev/null >/dev/null 2>&1 &
     wait_for 30 mariadb mariadb --socket="$dir/run/mysqld.sock" -u root -e "select 1"
@@ -137,7 +146,7 @@ up() {
     start_munge
     start_mariadb
     start_slurm
-    echo "slurm-cluster: up in $dir (export SLURM_CONF=$SLURM_CONF)"
+    echo "slurm-cluster: up in $dir"
 }
 
 alive() {  # a pid that runs and is no zombie (a killed daemon can linger as <defunct>)
@@ -156,6 +165,9 @@ down() {
         kill -TERM "$pid" 2>/dev/null || true
         for _ in $(seq 20); do alive "$pid" || break; sleep 0.5; done
         alive "$pid" && kill -KILL "$pid" 2>/dev/null || true
+    done
+    for f in "${CONFIGS[@]}"; do
+        [ "$(readlink "/etc/slurm/$f")" = "$dir/$f" ] && rm "/etc/slurm/$f"
     done
     sleep 0.5
     # what is left of these programs, the daemons and any job step's slurmstepd

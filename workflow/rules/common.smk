@@ -36,10 +36,9 @@ CONDA_ENV = (
     "../envs/swm.yaml"  # for --sdm conda; install.sh sets up the same without conda
 )
 
-# Evaluation and render jobs take seconds, less than a cluster's scheduling of one job: on
-# a cluster they share submissions (the slurm profile's group-components). Local runs
-# ignore groups.
-SHORT_JOBS = "post"
+# Evaluation and render jobs take seconds, not much more than a cluster spends on starting
+# one job: on a cluster they share submissions, bundled by group (`group: "evaluate"`,
+# `group: "render"`) as the slurm profile's group-components say. Local runs ignore groups.
 
 
 # --- code as a param -------------------------------------------------------------------
@@ -86,6 +85,12 @@ def split_slice():
     return as_json({"fractions": config["split"]["fractions"]})
 
 
+# Each rule's resources (mem_mb, runtime in minutes) are what `python benchmarks/resources.py`
+# derives from logs/benchmark/ of a from-scratch paper-config build (`snakemake -c2 all`):
+# twice the largest peak RSS, rounded up to 500 MB, and three times the longest job in
+# whole minutes, at least 5 (starting Python and torch from a cold shared filesystem can
+# take a minute). Measured on 2 shared cores: train and evaluate up to 47 s and 0.8 GB,
+# generate 30 s, the rest 1-11 s and 0.1-0.4 GB. Measure again when the study grows.
 def log_path(stage, name):
     return f"logs/{stage}/{name}.log"
 

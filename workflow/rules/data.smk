@@ -14,7 +14,7 @@ rule generate:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=30,
+        runtime=5,
     params:
         n=lambda wildcards: DATASETS[wildcards.dataset]["n"],
         cfg=generation_slice,
@@ -42,7 +42,7 @@ rule split:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=10,
+        runtime=5,
     params:
         seed=lambda wildcards: DATASETS[wildcards.dataset]["split_seed"],
         cfg=split_slice(),

@@ -38,13 +38,13 @@ rule evaluate:
     benchmark:
         bench_path("evaluate", "{model}_N{n}")
     group:
-        SHORT_JOBS
+        "evaluate"
     conda:
         CONDA_ENV
     threads: config["evaluation"]["latency"]["threads"]
     resources:
         mem_mb=2000,
-        runtime=10,
+        runtime=5,
     params:
         cfg=as_json({kind: e["config"] for kind, e in EVALUATIONS.items()}),  # compared for reruns
         code=lambda wildcards: code_key(tuple(EVALUATIONS), family(wildcards.model)),
@@ -80,13 +80,13 @@ rule evaluate_qualitative:
     benchmark:
         bench_path("qualitative", "N{n}_seed{seed}")
     group:
-        SHORT_JOBS
+        "evaluate"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=10,
+        mem_mb=1000,
+        runtime=5,
     params:
         cfg=as_json({**EVAL_DATA, "scenes": QUALITATIVE["scenes"]}),
         pairs=lambda wildcards, input: " ".join(

@@ -64,12 +64,12 @@ rule table:
     wildcard_constraints:
         table="|".join(TABLE_INPUTS),
     group:
-        SHORT_JOBS
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         code=code_key("table"),
@@ -92,12 +92,12 @@ rule figure:
     wildcard_constraints:
         figure="|".join(FIGURE_INPUTS),
     group:
-        SHORT_JOBS
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=FIGURE_CONFIG,
@@ -117,12 +117,12 @@ rule numbers:
     benchmark:
         bench_path("render", "numbers")
     group:
-        SHORT_JOBS
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=as_json({"objects": config["objects"], "fractions": FRACTIONS}),
@@ -164,12 +164,12 @@ rule compare:
     benchmark:
         bench_path("render", "compare")
     group:
-        SHORT_JOBS
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=as_json({"seeds": config["seeds"]}),

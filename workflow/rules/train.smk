@@ -16,8 +16,8 @@ rule train:
         CONDA_ENV
     threads: config["training"]["threads"]
     resources:
-        mem_mb=2000,
-        runtime=30,
+        mem_mb=1500,
+        runtime=5,
     params:
         cfg=train_slice,  # the params Snakemake compares for reruns: runs depends on input/output
         code=lambda wildcards: code_key(

@@ -13,10 +13,16 @@ slurm-init-seconds-before-status-checks: 2
 seconds-between-status-checks: 5
 slurm-logdir: logs/slurm  # one log per Slurm job: logs/slurm/<rule>/<wildcards>/<job id>.log
 slurm-keep-successful-logs: true
-# Short jobs share one Slurm job (the rules' `group:`, common.smk): every evaluation and
-# render job of a run in one submission, which runs them in turn on the cores it asks for.
+# Short jobs share Slurm jobs (the rules' `group:`): evaluation jobs (9-47 s each on the
+# paper config, ~1 s on the smoke config) eight to a submission, all render jobs in one.
+# A submission asks for at most `cores` cores and `resources` memory, runs its jobs side by
+# side as far as those go and in turn beyond (its time limit is the sum of theirs).
 group-components:
-  post: 1000
+  evaluate: 8
+  render: 100
+cores: 2
+resources:
+  mem_mb: 4000
 # The one thing to set for a site: without these, jobs go to the cluster's default
 # partition (sinfo's `*`) and the account Slurm gives the user by default.
 # default-resources:
