@@ -141,6 +141,10 @@ start_slurm() {
 }
 
 up() {
+    if [ -n "$(ls -A "$dir")" ]; then
+        echo "slurm-cluster: $dir is not empty; give a new directory" >&2
+        return 1
+    fi
     install_packages
     write_configs
     start_munge
@@ -163,8 +167,9 @@ down() {
         pid=$(cat "$pidfile")
         alive "$pid" || continue
         kill -TERM "$pid" 2>/dev/null || true
-        for _ in $(seq 20); do alive "$pid" || break; sleep 0.5; done
+        for _ in $(seq 60); do alive "$pid" || break; sleep 0.5; done  # MariaDB takes seconds
         alive "$pid" && kill -KILL "$pid" 2>/dev/null || true
+        for _ in $(seq 10); do alive "$pid" || break; sleep 0.5; done
     done
     for f in "${CONFIGS[@]}"; do
         [ "$(readlink "/etc/slurm/$f")" = "$dir/$f" ] && rm "/etc/slurm/$f"
@@ -172,7 +177,7 @@ down() {
     sleep 0.5
     # what is left of these programs, the daemons and any job step's slurmstepd
     while read -r pid state comm; do
-        [ "$state" = Z ] || left+=("$pid ($comm)")
+        [[ $state == Z* ]] || left+=("$pid ($comm)")  # a zombie is gone but not reaped
     done < <(ps -eo pid=,stat=,comm= | awk '$3 ~ /^(munged|mariadbd|slurmdbd|slurmctld|slurmd|slurmstepd)$/')
     if [ ${#left[@]} -eq 0 ]; then
         echo "slurm-cluster: down; daemons still running: none"
