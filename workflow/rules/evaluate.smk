@@ -37,12 +37,14 @@ rule evaluate:
         log_path("evaluate", "{model}_N{n}"),
     benchmark:
         bench_path("evaluate", "{model}_N{n}")
+    group:
+        "evaluate"
     conda:
         CONDA_ENV
     threads: config["evaluation"]["latency"]["threads"]
     resources:
         mem_mb=2000,
-        runtime=10,
+        runtime=5,
     params:
         cfg=as_json({kind: e["config"] for kind, e in EVALUATIONS.items()}),  # compared for reruns
         code=lambda wildcards: code_key(tuple(EVALUATIONS), family(wildcards.model)),
@@ -77,12 +79,14 @@ rule evaluate_qualitative:
         log_path("qualitative", "N{n}_seed{seed}"),
     benchmark:
         bench_path("qualitative", "N{n}_seed{seed}")
+    group:
+        "evaluate"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=10,
+        mem_mb=1000,
+        runtime=5,
     params:
         cfg=as_json({**EVAL_DATA, "scenes": QUALITATIVE["scenes"]}),
         pairs=lambda wildcards, input: " ".join(

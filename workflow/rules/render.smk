@@ -72,11 +72,13 @@ rule table:
         bench_path("render", "table_{table}")
     wildcard_constraints:
         table="|".join(TABLE_INPUTS),
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=lambda wildcards: TABLE_CONFIG.get(wildcards.table, "{}"),
@@ -100,11 +102,13 @@ rule figure:
         bench_path("render", "figure_{figure}")
     wildcard_constraints:
         figure="|".join(FIGURE_INPUTS),
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=FIGURE_CONFIG,
@@ -123,11 +127,13 @@ rule numbers:
         log_path("render", "numbers"),
     benchmark:
         bench_path("render", "numbers")
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=as_json({"objects": config["objects"], "fractions": FRACTIONS}),
@@ -202,11 +208,13 @@ rule compare:
         log_path("render", "compare"),
     benchmark:
         bench_path("render", "compare")
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        mem_mb=1000,
+        mem_mb=500,
         runtime=5,
     params:
         cfg=as_json(
