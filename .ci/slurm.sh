@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CI's Slurm stage, after the tests: the smoke DAG through workflow/profiles/slurm on a real
 # single-node cluster with accounting (.ci/slurm-cluster.sh), checked against a local run:
-#   - every artifact is byte-identical to the local run's (latency files and the table that
-#     shows them aside: the one measurement that differs run to run);
+#   - every artifact is byte-identical to the local run's (timed ones aside, swm.io.TIMED:
+#     latency and plan time, the measurements that differ run to run);
 #   - sacct lists every submission with its rule, resources and exit code, all COMPLETED;
 #   - a corrupted checkpoint makes its job fail, reported FAILED, and Snakemake exit non-zero;
 #     after the fix a rerun completes with the same bytes.
@@ -51,8 +51,9 @@ run() {  # run DIR LOG SNAKEMAKE-ARGS...: Snakemake in DIR under the hard limit,
     return $rc
 }
 
-artifacts() {  # every artifact of a run but latency measurements and the table of them
-    (cd "$1" && find data results tables figures -type f | grep -v /latency/ | grep -vx tables/efficiency.tex | sort)
+artifacts() {  # every artifact of a run but the timed ones (swm.io.TIMED: latency, plan time)
+    (cd "$1" && find data results tables figures -type f | sort |
+        python -c 'import sys; from swm.io import reproducible; [print(p) for p in sys.stdin.read().split() if reproducible(p)]')
 }
 
 same_bytes() {  # same_bytes LOCAL SLURM: the same artifacts with the same bytes

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import fnmatch
 import json
 import os
 import tempfile
@@ -17,6 +18,16 @@ from swm.errors import ArtifactError
 
 PROVENANCE_KEY = b"swm.provenance"
 KIND_KEY = b"swm.kind"
+
+# Artifacts that hold wall times (and the tables that show them): the only ones a rerun does
+# not reproduce byte for byte. Shell patterns on paths relative to the project.
+TIMED = ("results/metrics/latency/*", "results/metrics/plantime/*", "results/plantime/*",
+         "tables/efficiency.tex", "tables/timing.tex")
+
+
+def reproducible(path: str) -> bool:
+    """Whether a rerun writes the artifact at ``path`` (relative to the project) byte for byte."""
+    return not any(fnmatch.fnmatch(path, pattern) for pattern in TIMED)
 
 
 def ordinary_mode() -> int:

@@ -107,10 +107,11 @@ def test_editing_the_split_module_reruns_splits_only(smoke_project):
 
 def deterministic_outputs(project) -> list[str]:
     """Every output but timings (latency, plan time) and the files that show them."""
+    from swm.io import reproducible
+
     roots = ("data", "results", "tables", "figures")
     paths = [str(p.relative_to(project)) for root in roots for p in (project / root).rglob("*") if p.is_file()]
-    timed = ("tables/efficiency.tex", "tables/timing.tex")
-    return sorted(p for p in paths if "/latency/" not in p and "/plantime/" not in p and p not in timed)
+    return sorted(p for p in paths if reproducible(p))
 
 
 def test_rebuilding_everything_gives_identical_bytes(smoke_project):
@@ -264,7 +265,7 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "figures/deadband.pdf": ("figure",),
         "figures/qualitative.png": ("figure",),
         "results/planning/oracle/seed0/episodes0-1.parquet": ("plan", "swm.plan.oracle"),
-        "results/planning/scripted/seed0/episodes1-2.timing.json": ("plan", "swm.plan.baseline"),
+        "results/plantime/scripted/seed0/episodes1-2.json": ("plan", "swm.plan.baseline"),
         "results/planning/sparse_contact/seed0/episodes0-1.parquet": ("plan", "swm.plan.learned",
                                                                       family("sparse_contact")),
         "results/metrics/planning/dense_round1/N3/seed0.json": ("planstats",),

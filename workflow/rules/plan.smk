@@ -25,8 +25,13 @@ SLICES = [
 ]
 
 
-def episode_path(condition, seed, first, stop, suffix="parquet"):
-    return f"results/planning/{condition}/seed{seed}/episodes{first}-{stop}.{suffix}"
+def episode_path(condition, seed, first, stop):
+    return f"results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
+
+
+def episode_timing_path(condition, seed, first, stop):
+    """The wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)."""
+    return f"results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
 
 
 def plan_checkpoint(wildcards):
@@ -71,11 +76,13 @@ rule plan:
         plan_checkpoint,
     output:
         episodes=episode_path("{condition}", "{seed}", "{first}", "{stop}"),
-        timing=episode_path("{condition}", "{seed}", "{first}", "{stop}", "timing.json"),
+        timing=episode_timing_path("{condition}", "{seed}", "{first}", "{stop}"),
     log:
         log_path("plan", "{condition}_seed{seed}_{first}-{stop}"),
     benchmark:
         bench_path("plan", "{condition}_seed{seed}_{first}-{stop}")
+    group:
+        "plan"
     conda:
         CONDA_ENV
     threads: lambda wildcards: plan_threads(wildcards.condition)
@@ -101,9 +108,7 @@ def planning_metric(kind, condition, seed):
 rule planstats:
     input:
         episodes=[episode_path("{condition}", "{seed}", *s) for s in SLICES],
-        timing=[
-            episode_path("{condition}", "{seed}", *s, "timing.json") for s in SLICES
-        ],
+        timing=[episode_timing_path("{condition}", "{seed}", *s) for s in SLICES],
     output:
         metrics=planning_metric("planning", "{condition}", "{seed}"),
         timing=planning_metric("plantime", "{condition}", "{seed}"),
@@ -111,6 +116,8 @@ rule planstats:
         log_path("planstats", "{condition}_seed{seed}"),
     benchmark:
         bench_path("planstats", "{condition}_seed{seed}")
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1

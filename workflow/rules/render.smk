@@ -153,6 +153,8 @@ rule timing:
         log_path("render", "timing"),
     benchmark:
         bench_path("render", "timing")
+    group:
+        "render"
     conda:
         CONDA_ENV
     threads: 1

@@ -19,6 +19,7 @@ slurm-keep-successful-logs: true
 # side as far as those go and in turn beyond (its time limit is the sum of theirs).
 group-components:
   evaluate: 8
+  plan: 4  # planning episode slices (a learned condition's slice takes tens of seconds)
   render: 100
 cores: 2
 resources:
