@@ -30,7 +30,7 @@ def build(study_edit: dict) -> dict:
     """Build the smoke DAG with ``study_edit`` merged into the smoke study; its time split."""
     with tempfile.TemporaryDirectory(prefix="swm-scale-") as tmp:
         project = Path(tmp)
-        for name in ("Snakefile", "config.yaml", "workflow", "swm"):
+        for name in ("Snakefile", "config.yaml", "profiles", "workflow", "swm"):
             copy = shutil.copytree if (ROOT / name).is_dir() else shutil.copy2
             copy(ROOT / name, project / name)
         study_path = project / "workflow/profiles/smoke/study.yaml"

@@ -13,7 +13,7 @@ import pytest
 from swm import config as swm_config
 
 ROOT = Path(__file__).resolve().parent.parent
-PROJECT_FILES = ("Snakefile", "config.yaml", "workflow", "swm")
+PROJECT_FILES = ("Snakefile", "config.yaml", "profiles", "workflow", "swm")
 SMOKE = ["--profile", "workflow/profiles/smoke"]
 
 

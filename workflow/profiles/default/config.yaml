@@ -1,4 +1,0 @@
-# Used automatically when no --profile is given.
-printshellcmds: true
-rerun-incomplete: true
-show-failed-logs: true
