@@ -9,6 +9,16 @@ import torch
 from torch import Tensor
 
 from swm.data import transitions
+from swm.errors import ArtifactError
+
+
+def arrays(path: str | Path, subset: str) -> transitions.Arrays:
+    """``subset`` (one of ``transitions.SUBSETS``) of a split file; fail naming the file if
+    it is empty, as there is nothing to train or evaluate on."""
+    found = transitions.load(path, subset)
+    if len(found.episode) == 0:
+        raise ArtifactError(f"{path}: no transitions in subset '{subset}'; more episodes (data.*.episodes) give some")
+    return found
 
 
 @dataclass(frozen=True)
@@ -29,7 +39,7 @@ class Batch:
     @classmethod
     def load(cls, path: str | Path, subset: str) -> "Batch":
         """``subset`` (one of ``transitions.SUBSETS``) of a split file."""
-        return cls.from_arrays(transitions.load(path, subset))
+        return cls.from_arrays(arrays(path, subset))
 
     def __len__(self) -> int:
         return self.state.shape[0]

@@ -15,6 +15,7 @@ import time
 from typing import NamedTuple
 
 from swm import codegraph
+from swm.config import check_slice
 from swm.errors import PipelineError
 from swm.provenance import Job
 
@@ -71,6 +72,7 @@ def parse(argv: list[str]) -> Job:
             cfg = json.loads(args.config)
         except json.JSONDecodeError as err:
             parser.error(f"--config is not valid JSON: {err}")
+        check_slice(name, cfg)
     return Job(name, verb.module, args, cfg)
 
 
@@ -104,11 +106,11 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [r[0] if r else "(nothing)" for r in runs if not r or r[0] not in VERBS]
     if unknown:
         top_parser().error(f"after '{THEN}' comes a verb, not {unknown[0]}; choose one of {', '.join(VERBS)}")
-    jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
     try:
+        jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
         for job in jobs:
             run(job)
     except PipelineError as err:
-        print(f"error: {err}", file=sys.stderr)
+        print(f"error: {' '.join(str(err).split())}", file=sys.stderr)  # one line, whatever the message holds
         return 1
     return 0

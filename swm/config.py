@@ -1,12 +1,19 @@
-"""Slices of the study config that jobs receive (the Snakefile and the tests share these)."""
+"""Slices of the study config that jobs receive (the Snakefile and the tests share these),
+and the checks of the study config and of each verb's slice against the config schema."""
 
 from __future__ import annotations
 
+import math
+from functools import lru_cache
 from pathlib import Path
 
 import yaml
 
+from swm.errors import PipelineError
+
 ROOT = Path(__file__).resolve().parent.parent
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA_ID = "urn:swm:config-schema"
 
 
 def load_study(path: str | Path = ROOT / "config.yaml") -> dict:
@@ -20,7 +27,7 @@ def env_for(config: dict, n: int) -> dict:
     layout = {k: v for k, v in config["env"]["layout"].items() if k != "by_count"}
     chosen = [e for e in config["env"]["layout"]["by_count"] if e["n"] == n]
     if not chosen:
-        raise KeyError(f"config key env.layout.by_count has no entry for n = {n}")
+        raise PipelineError(f"config key env.layout.by_count has no entry for n = {n}")
     env["layout"] = {**layout, "bound": chosen[0]["bound"], "separation": chosen[0]["separation"]}
     return env
 
@@ -99,3 +106,63 @@ def model_spec(config: dict, name: str) -> dict:
         base, fraction = fractions[name]
         return {**config["models"][base], "fraction": fraction}
     raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep or sample_efficiency)")
+
+
+# ---------------------------------------------------------------- checks against the schema
+
+
+@lru_cache(maxsize=None)
+def _validator(pointer: str):
+    """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
+    from jsonschema import Draft202012Validator
+    from referencing import Registry, Resource
+
+    schema = yaml.safe_load(SCHEMA.read_text())
+    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema))
+    return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
+
+
+def validate(instance, pointer: str, what: str) -> None:
+    """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``.
+    A failing schema's ``message`` (this project's keyword) replaces the validator's wording."""
+    from jsonschema.exceptions import best_match
+
+    err = best_match(_validator(pointer).iter_errors(instance))
+    if err is None:
+        return
+    text = (err.schema.get("message") if isinstance(err.schema, dict) else None) or err.message
+    where = ".".join(map(str, err.absolute_path))
+    raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
+
+
+def check_slice(verb: str, cfg: dict) -> None:
+    """A verb's --config against ``$defs/slices/<verb>``: what its rule passes."""
+    validate(cfg, f"#/$defs/slices/{verb}", f"--config of {verb}")
+
+
+def check(config: dict) -> None:
+    """The whole study config: the schema, then what a schema cannot say (names that must
+    exist, fractions that must sum to 1, a layout for every object count)."""
+    validate(config, "#", "config")
+    models = config["models"]
+
+    def exists(key: str, name: str) -> None:
+        if name not in models:
+            raise PipelineError(f"config key {key}: no model '{name}' in models (have {', '.join(sorted(models))})")
+
+    for name, spec in models.items():
+        if "match" in spec:
+            exists(f"models.{name}.match", spec["match"])
+    exists("ablation.model", config["ablation"]["model"])
+    for key in ("sample_efficiency.models", "evaluation.deadband.models", "evaluation.qualitative.models"):
+        section, *rest = key.split(".")
+        names = config[section]
+        for part in rest:
+            names = names[part]
+        for name in names:
+            exists(key, name)
+    fractions = config["split"]["fractions"]
+    if not math.isclose(sum(fractions), 1.0, abs_tol=1e-9):
+        raise PipelineError(f"config key split.fractions: {fractions} sum to {sum(fractions):g}, not 1")
+    for n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
+        env_for(config, n)

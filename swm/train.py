@@ -18,7 +18,7 @@ import torch._dynamo  # noqa: F401  torch.optim loads it with the first optimise
 
 from swm.batch import Batch
 from swm.data import transitions
-from swm.errors import PipelineError
+from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
 from swm.models import BUDGET, build_model, load_module
 from swm.models.checkpoint import save
@@ -106,6 +106,10 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     args, cfg = job.args, job.config
+    train, val = Batch.load(args.train, SUBSET), Batch.load(args.val, SUBSET)  # checked for every model
+    for path, data in ((args.train, train), (args.val, val)):
+        if data.n != args.n:
+            raise ArtifactError(f"{path}: has N={data.n} objects, but --n is {args.n}; give it N={args.n} data")
     deterministic(cfg["training"]["threads"])
     spec = cfg["model"]
     options = model_options(spec, cfg["labels"], args.n, cfg.get("match"), cfg.get("geometry"))
@@ -115,7 +119,6 @@ def main(job) -> None:
     prov = job.provenance(inputs=[args.train, args.val])
     curve, best_epoch = [], 0
     if model.trainable:
-        train, val = Batch.load(args.train, SUBSET), Batch.load(args.val, SUBSET)
         if "fraction" in spec:  # the sample-efficiency series: whole episodes, recorded in provenance
             prov["train_episodes"] = train_episodes(args.train, spec["fraction"], args.seed, args.n)
             train = train[torch.isin(train.episode, torch.tensor(prov["train_episodes"], dtype=train.episode.dtype))]

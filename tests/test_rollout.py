@@ -41,7 +41,8 @@ def rollout(study, root, model, data="episodes.parquet"):
 
 @pytest.mark.parametrize("model", ["noop", "dense"])
 def test_horizon_one_is_the_one_step_evaluation_of_the_same_transitions(study, heldout, model):
-    onestep = evaluate(heldout, "onestep", model, "episodes.parquet", {"split": "heldout", "subset": "all"},
+    # `split` only labels the metric file and must be one of config's splits; the data is held-out episodes
+    onestep = evaluate(heldout, "onestep", model, "episodes.parquet", {"split": "test", "subset": "all"},
                        f"onestep_{model}.json")
     first = rollout(study, heldout, model)
     assert first["horizon"] == list(range(1, HORIZON + 1)) and first["starts"][0] == onestep["transitions"]

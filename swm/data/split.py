@@ -92,6 +92,8 @@ def add_arguments(parser) -> None:
 def main(job) -> None:
     args = job.args
     table = transitions.read(args.episodes)
+    if table.num_rows == 0:
+        raise PipelineError(f"{args.episodes}: no transitions to split; generate it with episodes > 0")
     n = transitions.n_objects(table, args.episodes)
     assignment = assign_episodes(column(table, "episode"), job.config["fractions"], args.seed, n)
     parts = split_table(table, assignment)

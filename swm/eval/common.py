@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import torch
 
 from swm.batch import Batch
+from swm.errors import ArtifactError
 from swm.io import write_json
 from swm.models import checkpoint
 from swm.models.base import WorldModel
@@ -41,8 +42,13 @@ def open_checkpoint(path: str) -> tuple[WorldModel, dict]:
 
 
 def load(checkpoint_path: str, data_path: str, subset: str) -> Evaluation:
+    """The checkpoint and ``subset`` of a data file it can run on (its object count)."""
     model, facts = open_checkpoint(checkpoint_path)
-    return Evaluation(model, facts, Batch.load(data_path, subset), data_path)
+    data = Batch.load(data_path, subset)
+    if not model.takes(data.n):
+        raise ArtifactError(f"{data_path}: has N={data.n} objects, but {checkpoint_path} is a {model.kind} model "
+                            f"for N={model.n} only; give it data of N={model.n}")
+    return Evaluation(model, facts, data, data_path)
 
 
 def run(job, measure: Callable[[Evaluation, dict], dict]) -> dict:

@@ -6,9 +6,12 @@ displacement, one per episode.
 
 from __future__ import annotations
 
+import argparse
+
 import numpy as np
 import torch
 
+from swm import batch
 from swm.batch import Batch
 from swm.data import transitions
 from swm.eval.common import open_checkpoint
@@ -33,12 +36,19 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--config", required=True, help="JSON: split, subset, scenes")
     parser.add_argument("--out", required=True, help="scene JSON to write")
-    parser.add_argument("checkpoints", nargs="+", metavar="NAME=PATH", help="model checkpoints to show")
+    parser.add_argument("checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show")
+
+
+def named_path(text: str) -> tuple[str, str]:
+    name, sep, path = text.partition("=")
+    if not (name and sep and path):
+        raise argparse.ArgumentTypeError(f"{text!r} is not NAME=PATH (e.g. sparse=results/models/sparse/N3/seed0/model.pt)")
+    return name, path
 
 
 def main(job) -> None:
     args, cfg = job.args, job.config
-    arrays = transitions.load(args.data, cfg["subset"])
+    arrays = batch.arrays(args.data, cfg["subset"])
     rows = choose_scenes(arrays, cfg["scenes"])
     chosen = Batch.from_arrays(arrays)[rows]
     pusher, current, _, goal = Layout(arrays.n).split(arrays.state[rows])
@@ -57,7 +67,7 @@ def main(job) -> None:
         }
         for i, r in enumerate(rows)
     ]
-    paths = dict(item.split("=", 1) for item in args.checkpoints)
+    paths = dict(args.checkpoints)
     for name, path in paths.items():
         model, _ = open_checkpoint(path)
         with torch.no_grad():

@@ -17,7 +17,7 @@ def add_arguments(parser) -> None:
 def on(model, facts: dict, path: str, cfg: dict) -> dict:
     """The metrics of ``model`` on one data file, or why it cannot run there."""
     data = Batch.load(path, cfg["subset"])
-    if data.n != model.n and not model.transferable:
+    if not model.takes(data.n):
         return {"n": data.n, "data": path,
                 "cannot_run": f"{model.kind} model built for N={model.n} takes only N={model.n} states"}
     return {"n": data.n, "data": path, **onestep(Evaluation(model, facts, data, path), cfg)}

@@ -78,10 +78,14 @@ class WorldModel(nn.Module, abc.ABC):
         self.layout = Layout(n)
         self.config: dict[str, Any] = {"kind": self.kind, "n": n, **options}
 
+    def takes(self, n: int) -> bool:
+        """Whether ``predict`` accepts states with ``n`` objects."""
+        return n == self.n or self.transferable
+
     def count(self, state: Tensor) -> int:
         """Object count of ``state``; raises if this model cannot take that count."""
         n = object_count(state.shape[-1])
-        if n != self.n and not self.transferable:
+        if not self.takes(n):
             raise ValueError(f"{self.kind} model built for N={self.n} cannot take a state with N={n}")
         return n
 

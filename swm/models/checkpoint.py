@@ -28,7 +28,9 @@ def load_payload(path: str | Path) -> dict:
     except FileNotFoundError:
         raise ArtifactError(f"{path}: file not found") from None
     except Exception as err:  # torch raises several types for a corrupt or foreign file
-        raise ArtifactError(f"{path}: not a readable checkpoint ({type(err).__name__}: {err})") from None
+        reason = str(err).strip().split(". ")[0].splitlines()[0] if str(err).strip() else ""
+        raise ArtifactError(f"{path}: not a readable checkpoint, truncated or another kind of file? "
+                            f"({type(err).__name__}: {reason})") from None
     if not isinstance(payload, dict) or "model_config" not in payload or "state_dict" not in payload:
         raise ArtifactError(f"{path}: not an swm checkpoint (no model_config/state_dict)")
     return payload
@@ -37,7 +39,13 @@ def load_payload(path: str | Path) -> dict:
 def load(path: str | Path) -> tuple[WorldModel, dict]:
     """The model in eval mode, and the checkpoint's other fields."""
     payload = load_payload(path)
-    model = model_from_config(payload["model_config"])
-    model.load_state_dict(payload["state_dict"])
+    config = payload["model_config"]
+    try:
+        model = model_from_config(config)
+        model.load_state_dict(payload["state_dict"])
+    except (KeyError, TypeError, ValueError, RuntimeError) as err:  # unknown kind or options; weights of another shape
+        reason = str(err).strip().splitlines()[0]
+        raise ArtifactError(f"{path}: its model ({config.get('kind')}, N={config.get('n')}) does not fit this code's "
+                            f"models and state layout; retrain it ({type(err).__name__}: {reason})") from None
     model.eval()
     return model, {k: v for k, v in payload.items() if k != "state_dict"}

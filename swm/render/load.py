@@ -74,8 +74,11 @@ class Metrics:
 
     def _missing(self, kind: str, model: str | None, where: str):
         have = ", ".join(f"{m} (N {', '.join(map(str, self.ns(kind, m)))})" for m in self.models(kind))
+        if not have:  # no file of this kind at all: say what the inputs are instead
+            given = {key[0]: found[0].path for key, found in sorted(self.records.items())}
+            have = "none; the inputs are " + ", ".join(f"{k} files (e.g. {p})" for k, p in given.items())
         what = f"{kind} metrics" + (f" for model '{model}'" if model else "") + f" {where}"
-        raise PipelineError(f"{self.context}: no {what} among the inputs (have {kind}: {have or 'none'})")
+        raise PipelineError(f"{self.context}: no {what} among the inputs (have {kind}: {have})")
 
     def values(self, kind: str, model: str | None, n: int, dotted: str) -> list[float]:
         return [float(r.get(dotted)) for r in self.take(kind, model, n)]

@@ -11,15 +11,15 @@ sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 from swm import codegraph
 from swm.cli import THEN, VERBS
+from swm.errors import PipelineError
 from swm.models import family_module, training_modules
 
-validate(config, "../schemas/config.schema.yaml")
-
-
-for _n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
-    swm_config.env_for(
-        config, _n
-    )  # fails naming env.layout.by_count if n has no layout
+# A bad config stops here, before any job, with one line naming the key.
+try:
+    swm_config.check(config)
+except PipelineError as err:
+    sys.exit(f"error: {err}")
+validate(config, "../schemas/config.schema.yaml")  # fills in the schema's defaults
 
 
 DATASETS = swm_config.datasets(config)

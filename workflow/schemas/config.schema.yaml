@@ -1,7 +1,8 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   The study's configuration (config.yaml). Every object is closed
-  (additionalProperties false), so a misspelt key fails validation by name.
+  (additionalProperties or unevaluatedProperties false), so a misspelt key fails
+  validation by name. `$defs/slices` describes what each verb's --config holds.
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
   count: {type: integer, minimum: 1}
@@ -16,9 +17,10 @@ $defs:
     items: {type: number}
     minItems: 2
     maxItems: 2
-  model:
+  # An entry of `models:`; `model_fields` leaves it open so that a training job's entry
+  # (with the `fraction` of the sample-efficiency series) can add to it.
+  model_fields:
     type: object
-    additionalProperties: false
     required: [kind]
     properties:
       kind: {enum: [noop, dense, oc, sparse]}
@@ -29,33 +31,50 @@ $defs:
       temperature: {$ref: "#/$defs/positive"}
       lambda_s: {type: number, minimum: 0}
       epochs: {$ref: "#/$defs/count"}
-  stream:
+    allOf:  # what each kind takes (its family's constructor options); `message` is what swm prints
+      - if: {properties: {kind: {enum: [dense, oc, sparse]}}}
+        then: {required: [epochs]}
+      - if: {properties: {kind: {const: noop}}}
+        then:
+          properties:
+            hidden: {not: {}, message: "a noop model has no layers to size"}
+            match: {not: {}, message: "a noop model has no parameters to match"}
+            residual: {not: {}, message: "a noop model has no residual option"}
+            epochs: {not: {}, message: "a noop model is not trained"}
+      - if: {properties: {kind: {enum: [noop, dense, oc]}}}
+        then:
+          properties:
+            mode: {not: {}, message: "only sparse models take a feature mode"}
+            temperature: {not: {}, message: "only sparse models have a gate temperature"}
+            lambda_s: {not: {}, message: "only sparse models have a sparsity weight"}
+      - if: {properties: {kind: {const: sparse}}}
+        then:
+          required: [lambda_s]
+          properties:
+            match: {not: {}, message: "a sparse model is sized by hidden, not matched"}
+            residual: {not: {}, message: "sparse models take no residual option"}
+      - if: {properties: {kind: {const: oc}}}
+        then:
+          oneOf: [{required: [hidden]}, {required: [match]}]
+          message: "an oc model takes exactly one of hidden and match"
+  model:
+    $ref: "#/$defs/model_fields"
+    unevaluatedProperties: false
+  stream_fields:
     type: object
-    additionalProperties: false
-    required: [episodes, max_steps, seed]
+    required: [episodes, max_steps]
     properties:
       episodes: {$ref: "#/$defs/count"}
       max_steps: {$ref: "#/$defs/count"}
       seed: {$ref: "#/$defs/seed"}
-
-type: object
-additionalProperties: false
-required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, evaluation]
-properties:
-  objects:
-    type: array
-    items: {type: integer, minimum: 1, maximum: 12}
-    minItems: 1
-    uniqueItems: true
-  seeds:
-    type: array
-    items: {$ref: "#/$defs/seed"}
-    minItems: 1
-    uniqueItems: true
-
-  env:
+  stream:
+    $ref: "#/$defs/stream_fields"
+    required: [seed]
+    unevaluatedProperties: false
+  # env and its layout without the layout's per-count entries: the config's env adds
+  # `by_count`, a generation job's env has the one entry of its count resolved.
+  env_fields:
     type: object
-    additionalProperties: false
     required: [timestep, integrator, gravity, substeps, geom, joint, actuator_kp, table, box,
                pusher, action_scale, goal, goal_z, success_radius, layout]
     properties:
@@ -116,24 +135,193 @@ properties:
       goal: {$ref: "#/$defs/xy"}
       goal_z: {type: number}
       success_radius: {$ref: "#/$defs/positive"}
+  layout_fields:
+    type: object
+    required: [max_tries, clearance]
+    properties:
+      max_tries: {$ref: "#/$defs/count"}
+      clearance: {type: number, minimum: 0}
+  layout_entry:
+    type: object
+    additionalProperties: false
+    required: [n, bound, separation]
+    properties:
+      n: {$ref: "#/$defs/count"}
+      bound: {$ref: "#/$defs/positive"}
+      separation: {type: number, minimum: 0}
+
+  # What each verb's --config holds: the slice of this config its rule passes, described by
+  # the parts of this schema it comes from. `python -m swm VERB` checks its --config against
+  # `slices.VERB` before it reads anything else.
+  fraction_names:  # sample-efficiency model name -> [base model, share of train episodes]
+    type: object
+    additionalProperties:
+      type: array
+      prefixItems: [{type: string}, {$ref: "#/properties/sample_efficiency/properties/fractions/items"}]
+      minItems: 2
+      maxItems: 2
+  slices:
+    generate:
+      type: object
+      additionalProperties: false
+      required: [env, policies, labels, fingerprint_decimals, streams]
+      properties:
+        env:
+          $ref: "#/$defs/env_fields"
+          unevaluatedProperties: false
+          properties:
+            layout:
+              $ref: "#/$defs/layout_fields"
+              required: [bound, separation]
+              unevaluatedProperties: false
+              properties:
+                bound: {$ref: "#/$defs/layout_entry/properties/bound"}
+                separation: {$ref: "#/$defs/layout_entry/properties/separation"}
+        policies: {$ref: "#/properties/policies"}
+        labels: {$ref: "#/properties/labels"}
+        fingerprint_decimals: {$ref: "#/properties/split/properties/fingerprint_decimals"}
+        streams:
+          type: array
+          minItems: 1
+          items:
+            $ref: "#/$defs/stream_fields"
+            required: [policy, seed]
+            unevaluatedProperties: false
+            properties:
+              policy: {enum: [scripted, random]}
+    split:
+      type: object
+      additionalProperties: false
+      required: [fractions]
+      properties:
+        fractions: {$ref: "#/properties/split/properties/fractions"}
+    train:
+      type: object
+      additionalProperties: false
+      required: [model, match, training, labels]
+      properties:
+        model:
+          $ref: "#/$defs/model_fields"
+          unevaluatedProperties: false
+          properties:
+            fraction: {$ref: "#/properties/sample_efficiency/properties/fractions/items"}
+        match:  # the architecture of the model it is sized against, or null
+          type: [object, "null"]
+          required: [kind]
+          properties:
+            kind: {$ref: "#/$defs/model_fields/properties/kind"}
+        training:
+          $ref: "#/properties/training"
+          required: [threads]
+        labels: {$ref: "#/properties/labels"}
+        geometry:
+          type: object
+          additionalProperties: false
+          required: [step, limit, contact_offset]
+          properties:
+            step: {$ref: "#/$defs/positive"}
+            limit: {$ref: "#/$defs/positive"}
+            contact_offset: {$ref: "#/$defs/positive"}
+      if: {properties: {model: {required: [mode], properties: {mode: {const: contact}}}}}
+      then: {required: [geometry]}
+    onestep:
+      type: object
+      additionalProperties: false
+      required: [split, subset]
+      properties:
+        split: {$ref: "#/properties/evaluation/properties/split"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+    transfer: {$ref: "#/$defs/slices/onestep"}
+    efficiency:
+      type: object
+      additionalProperties: false
+      required: [subset]
+      properties:
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+    latency:
+      $ref: "#/properties/evaluation/properties/latency"
+      required: [warmup, calls, threads, subset]
+      unevaluatedProperties: false
+      properties:
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+    deadband:
+      type: object
+      additionalProperties: false
+      required: [tau_min, tau_max, points, split, subset]
+      properties:
+        tau_min: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_min"}
+        tau_max: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_max"}
+        points: {$ref: "#/properties/evaluation/properties/deadband/properties/points"}
+        split: {$ref: "#/properties/evaluation/properties/split"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+    rollout:
+      type: object
+      additionalProperties: false
+      required: [horizon, eps_xy, eps_yaw, subset]
+      properties:
+        horizon: {$ref: "#/properties/evaluation/properties/rollout/properties/horizon"}
+        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
+        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+    qualitative:
+      type: object
+      additionalProperties: false
+      required: [split, subset, scenes]
+      properties:
+        split: {$ref: "#/properties/evaluation/properties/split"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+        scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
+    table: {type: object, additionalProperties: false}
+    figure:  # the qualitative figure needs box_half_size and table_half (the verb says so)
+      type: object
+      additionalProperties: false
+      properties:
+        box_half_size: {$ref: "#/$defs/env_fields/properties/box/properties/half_size"}
+        table_half: {$ref: "#/$defs/positive"}
+        fractions: {$ref: "#/$defs/fraction_names"}
+        arrow_floor: {$ref: "#/$defs/positive"}  # by hand only: the qualitative figure's arrow floors
+        yaw_floor: {$ref: "#/$defs/positive"}
+    numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
+      type: object
+      additionalProperties: false
+      properties:
+        objects: {$ref: "#/properties/objects"}
+        fractions: {$ref: "#/$defs/fraction_names"}
+    compare:
+      type: object
+      additionalProperties: false
+      required: [seeds]
+      properties:
+        seeds: {$ref: "#/properties/seeds"}
+
+type: object
+additionalProperties: false
+required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, evaluation]
+properties:
+  objects:
+    type: array
+    items: {type: integer, minimum: 1, maximum: 12}
+    minItems: 1
+    uniqueItems: true
+  seeds:
+    type: array
+    items: {$ref: "#/$defs/seed"}
+    minItems: 1
+    uniqueItems: true
+
+  env:
+    $ref: "#/$defs/env_fields"
+    unevaluatedProperties: false
+    properties:
       layout:
-        type: object
-        additionalProperties: false
-        required: [max_tries, clearance, by_count]
+        $ref: "#/$defs/layout_fields"
+        required: [by_count]
+        unevaluatedProperties: false
         properties:
-          max_tries: {$ref: "#/$defs/count"}
-          clearance: {type: number, minimum: 0}
           by_count:
             type: array
             minItems: 1
-            items:
-              type: object
-              additionalProperties: false
-              required: [n, bound, separation]
-              properties:
-                n: {$ref: "#/$defs/count"}
-                bound: {$ref: "#/$defs/positive"}
-                separation: {type: number, minimum: 0}
+            items: {$ref: "#/$defs/layout_entry"}
 
   policies:
     type: object
