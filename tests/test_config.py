@@ -1,5 +1,6 @@
 import re
 
+import pytest
 import yaml
 
 from conftest import copy_project, snakemake, swm_cli
@@ -12,29 +13,49 @@ def edit_config(project, edit):
     path.write_text(yaml.safe_dump(cfg))
 
 
-def test_misspelt_key_fails_before_any_job_naming_it(tmp_path):
+def put(path: str, value):
+    """An edit of config.yaml: set the dotted key ``path`` to ``value``."""
+    def edit(cfg):
+        *parents, last = path.split(".")
+        for key in parents:
+            cfg = cfg[key]
+        cfg[last] = value
+    return edit
+
+
+BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
+    "misspelt key": (put("labels.eps_xyy", 0.1), "config key labels: Additional properties are not allowed ('eps_xyy'"),
+    "out of range": (put("env.timestep", -0.01), "config key env.timestep: -0.01 is less than or equal to the minimum"),
+    "unknown model kind": (put("models.noop.kind", "nop"), "config key models.noop.kind: 'nop' is not one of"),
+    "match names no model": (put("models.oc_abs.match", "sprase"), "config key models.oc_abs.match: no model 'sprase'"),
+    "fractions not summing to 1": (put("split.fractions", [0.8, 0.1, 0.05]),
+                                   "config key split.fractions: [0.8, 0.1, 0.05] sum to 0.95, not 1"),
+    "an N with no layout": (put("objects", [3, 4]), "config key env.layout.by_count has no entry for n = 4"),
+    "deadband model not configured": (put("evaluation.deadband.models", ["dens"]),
+                                      "config key evaluation.deadband.models: no model 'dens'"),
+    "qualitative model not configured": (put("evaluation.qualitative.models", ["sparse", "oc"]),
+                                         "config key evaluation.qualitative.models: no model 'oc'"),
+    "feature mode of a kind without modes": (put("models.dense.mode", "contact"),
+                                             "config key models.dense.mode: only sparse models take a feature mode"),
+    "no episodes": (put("data.heldout.episodes", 0), "config key data.heldout.episodes: 0 is less than the minimum of 1"),
+    "no epochs": (put("models.sparse.epochs", 0), "config key models.sparse.epochs: 0 is less than the minimum of 1"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_CONFIGS)
+def test_a_bad_config_fails_before_any_job_with_one_line_naming_the_key(tmp_path, case):
+    edit, needle = BAD_CONFIGS[case]
     project = copy_project(tmp_path)
-    edit_config(project, lambda c: c["labels"].update({"eps_xyy": 0.1}))
+    edit_config(project, edit)
     done = snakemake(project, "-n", check=False)
-    assert done.returncode != 0
-    assert "eps_xyy" in done.stdout + done.stderr
-    assert not (project / "data").exists()
-
-
-def test_out_of_range_value_fails_naming_it(tmp_path):
-    project = copy_project(tmp_path)
-    edit_config(project, lambda c: c["env"].update({"timestep": -0.01}))
-    done = snakemake(project, "-n", check=False)
-    assert done.returncode != 0
-    assert "timestep" in done.stdout + done.stderr
-
-
-def test_missing_layout_for_an_object_count_fails_naming_the_key(tmp_path):
-    project = copy_project(tmp_path)
-    edit_config(project, lambda c: c.update({"objects": [3, 4]}))
-    done = snakemake(project, "-n", check=False)
-    assert done.returncode != 0
-    assert "env.layout.by_count has no entry for n = 4" in done.stdout + done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 1, done.stdout + done.stderr
+    errors = [line for line in lines if line.startswith("error: ")]
+    assert len(errors) == 1 and errors[0].startswith(f"error: {needle}"), done.stderr
+    others = [line for line in lines if line not in errors]  # Snakemake's note that it read profiles/default
+    assert all(line.startswith("Using workflow specific profile") for line in others), done.stderr
+    assert "Traceback" not in done.stdout + done.stderr and 'File "' not in done.stdout + done.stderr
+    assert not (project / "data").exists() and not (project / "logs").exists()
 
 
 def test_full_paper_dag_dry_run(tmp_path):
