@@ -153,12 +153,14 @@ def check(config: dict) -> None:
     for name, spec in models.items():
         if "match" in spec:
             exists(f"models.{name}.match", spec["match"])
-    exists("ablation.model", config["ablation"]["model"])
-    for key in ("sample_efficiency.models", "evaluation.deadband.models", "evaluation.qualitative.models"):
-        section, *rest = key.split(".")
-        names = config[section]
-        for part in rest:
-            names = names[part]
+    evaluation = config["evaluation"]
+    named = {
+        "ablation.model": [config["ablation"]["model"]],
+        "sample_efficiency.models": config["sample_efficiency"]["models"],
+        "evaluation.deadband.models": evaluation["deadband"]["models"],
+        "evaluation.qualitative.models": evaluation["qualitative"]["models"],
+    }
+    for key, names in named.items():
         for name in names:
             exists(key, name)
     fractions = config["split"]["fractions"]

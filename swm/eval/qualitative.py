@@ -39,11 +39,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show")
 
 
-def named_path(text: str) -> tuple[str, str]:
+def named_path(text: str) -> str:
     name, sep, path = text.partition("=")
     if not (name and sep and path):
         raise argparse.ArgumentTypeError(f"{text!r} is not NAME=PATH (e.g. sparse=results/models/sparse/N3/seed0/model.pt)")
-    return name, path
+    return text
 
 
 def main(job) -> None:
@@ -67,7 +67,7 @@ def main(job) -> None:
         }
         for i, r in enumerate(rows)
     ]
-    paths = dict(args.checkpoints)
+    paths = dict(item.split("=", 1) for item in args.checkpoints)
     for name, path in paths.items():
         model, _ = open_checkpoint(path)
         with torch.no_grad():

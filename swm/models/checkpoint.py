@@ -21,6 +21,11 @@ def save(path: str | Path, model: WorldModel, provenance: dict, **facts) -> None
         tmp.write_bytes(buffer.getvalue())
 
 
+def reason(err: Exception) -> str:
+    """The error's type and first sentence: torch's messages run to paragraphs."""
+    return f"{type(err).__name__}: {str(err).strip().splitlines()[0].split('. ')[0] if str(err).strip() else ''}"
+
+
 def load_payload(path: str | Path) -> dict:
     """The checkpoint's dict, checked to be an swm checkpoint."""
     try:
@@ -28,9 +33,8 @@ def load_payload(path: str | Path) -> dict:
     except FileNotFoundError:
         raise ArtifactError(f"{path}: file not found") from None
     except Exception as err:  # torch raises several types for a corrupt or foreign file
-        reason = str(err).strip().split(". ")[0].splitlines()[0] if str(err).strip() else ""
         raise ArtifactError(f"{path}: not a readable checkpoint, truncated or another kind of file? "
-                            f"({type(err).__name__}: {reason})") from None
+                            f"({reason(err)})") from None
     if not isinstance(payload, dict) or "model_config" not in payload or "state_dict" not in payload:
         raise ArtifactError(f"{path}: not an swm checkpoint (no model_config/state_dict)")
     return payload
@@ -44,8 +48,7 @@ def load(path: str | Path) -> tuple[WorldModel, dict]:
         model = model_from_config(config)
         model.load_state_dict(payload["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as err:  # unknown kind or options; weights of another shape
-        reason = str(err).strip().splitlines()[0]
         raise ArtifactError(f"{path}: its model ({config.get('kind')}, N={config.get('n')}) does not fit this code's "
-                            f"models and state layout; retrain it ({type(err).__name__}: {reason})") from None
+                            f"models and state layout; retrain it ({reason(err)})") from None
     model.eval()
     return model, {k: v for k, v in payload.items() if k != "state_dict"}
