@@ -90,3 +90,25 @@ def test_a_contact_model_gets_its_geometry_from_the_env_config(tmp_path):
     done = snakemake(project, "-n", "--printshellcmds", "results/models/sparse_contact/N3/seed0/model.pt")
     geometry = '"geometry":{"contact_offset":0.045,"limit":0.26,"step":0.04}'
     assert geometry in done.stdout.replace("\\", "")
+
+
+def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
+    """The slice each rule builds fits $defs/slices/VERB, for every job of the full DAG."""
+    import json
+    import shlex
+
+    from swm.cli import split_runs
+    from swm.config import check_slice
+
+    out = snakemake(copy_project(tmp_path), "-n").stdout
+    commands = [line.split("Shell command: ", 1)[1] for line in out.splitlines() if "Shell command: python -m swm" in line]
+    checked = set()
+    for command in commands:
+        words = shlex.split(command.split(" > ")[0])[3:]  # after `python -m swm`, before the log redirection
+        for run in split_runs(words):
+            if "--config" in run:
+                check_slice(run[0], json.loads(run[run.index("--config") + 1]))
+                checked.add(run[0])
+    assert len(commands) > 100 and checked == {"generate", "split", "train", "onestep", "efficiency", "latency",
+                                               "deadband", "transfer", "rollout", "qualitative", "table", "figure",
+                                               "numbers", "compare"}, checked

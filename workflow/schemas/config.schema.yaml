@@ -239,10 +239,13 @@ $defs:
       properties:
         subset: {$ref: "#/properties/evaluation/properties/subset"}
     latency:
-      $ref: "#/properties/evaluation/properties/latency"
+      type: object
+      additionalProperties: false
       required: [warmup, calls, threads, subset]
-      unevaluatedProperties: false
       properties:
+        warmup: {$ref: "#/properties/evaluation/properties/latency/properties/warmup"}
+        calls: {$ref: "#/properties/evaluation/properties/latency/properties/calls"}
+        threads: {$ref: "#/properties/evaluation/properties/latency/properties/threads"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
     deadband:
       type: object
