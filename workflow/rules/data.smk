@@ -52,13 +52,17 @@ rule split:
         " --train {output.train} --val {output.val} --test {output.test} --meta {output.meta} > {log} 2>&1"
 
 
+# Every data file, so a run after deleting one (a split file, say) makes it again, and
+# then what was made from it; Snakemake would not remake an intermediate no target names.
 rule all_data:
     input:
         [
-            (
-                f"data/{name}/split.json"
-                if name in SPLIT_DATASETS
-                else f"data/{name}/episodes.parquet"
-            )
+            f"data/{name}/{file}"
             for name in DATASETS
+            for file in ["episodes.parquet"]
+            + (
+                ["train.parquet", "val.parquet", "test.parquet", "split.json"]
+                if name in SPLIT_DATASETS
+                else []
+            )
         ],

@@ -1,0 +1,154 @@
+"""Killed and repeated runs with real processes and signals: nothing a killed job leaves is
+taken as finished, the rerun gives the bytes of an uninterrupted run, a locked tree is
+refused, a finished tree does nothing, a deleted intermediate rebuilds its branch only.
+
+Local jobs run in Snakemake's process group (`bash -c` children of its threads), so "the
+job's process group" is Snakemake's: killing it kills Snakemake and every job at once."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import psutil
+
+from conftest import SMOKE, UMASK, copy_project, run_env, snakemake
+from test_workflow import deterministic_outputs, digests, planned
+
+MODEL = "results/models/dense/N3/seed0/model.pt"  # generate, split, then a 25-epoch training job
+LOCKED = "Error: Directory cannot be locked."
+
+
+def start(project, *targets) -> subprocess.Popen:
+    """Snakemake on the smoke profile in the background, leading a process group of its own."""
+    log = open(project / "snakemake.out", "w")
+    return subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", *SMOKE, *targets], cwd=project,
+                            env=run_env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                            preexec_fn=lambda: os.umask(UMASK))
+
+
+def said(done: subprocess.CompletedProcess) -> str:
+    return done.stdout + done.stderr  # Snakemake logs to stderr, some errors to stdout
+
+
+def wait_for(condition, what, timeout=300.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        found = condition()
+        if found:
+            return found
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def verb_process(run: subprocess.Popen, verb: str) -> psutil.Process | None:
+    """The running `python -m swm VERB` under Snakemake, once it has started."""
+    for child in psutil.Process(run.pid).children(recursive=True):
+        try:
+            cmd = child.cmdline()
+        except psutil.NoSuchProcess:
+            continue
+        if cmd[1:4] == ["-m", "swm", verb]:
+            return child
+    return None
+
+
+def training(project, run) -> psutil.Process:
+    """The training job's verb once it is past its second epoch (mid-way through 25)."""
+    log = project / "logs/train/dense_N3.log"
+    wait_for(lambda: log.exists() and "epoch 2/" in log.read_text(), "the training job's second epoch")
+    return verb_process(run, "train")
+
+
+def gone(proc: psutil.Process) -> bool:
+    try:
+        return proc.status() == psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return True
+
+
+def same_bytes_as_uninterrupted(project, reference):
+    """Every artifact of the rerun tree, byte for byte as the session's uninterrupted smoke run."""
+    paths = deterministic_outputs(project)
+    assert paths and not [p for p in paths if p.rsplit("/", 1)[-1].startswith(".")], paths  # no temporaries left
+    assert digests(project, paths) == digests(reference, paths)
+
+
+def test_killing_the_job_process_group_mid_training_then_unlock_and_rerun(smoke_project, tmp_path):
+    project = copy_project(tmp_path)
+    run = start(project, MODEL)
+    verb = training(project, run)
+    assert os.getpgid(verb.pid) == run.pid
+    os.killpg(run.pid, signal.SIGSTOP)  # frozen mid-training, holding the lock
+    second = snakemake(project, *SMOKE, MODEL, check=False)
+    assert second.returncode == 1 and LOCKED in said(second)  # Snakemake's own refusal
+    os.killpg(run.pid, signal.SIGKILL)
+    run.wait()
+    wait_for(lambda: gone(verb), "the training verb to die")
+    assert not (project / MODEL).exists()
+    refused = snakemake(project, *SMOKE, MODEL, check=False)  # the killed run's lock is still there
+    assert refused.returncode == 1 and LOCKED in said(refused) and "--unlock" in said(refused)
+    snakemake(project, *SMOKE, "--unlock")
+    rerun = snakemake(project, *SMOKE, MODEL)
+    assert "rule train:" in said(rerun) and "rule generate:" not in said(rerun)  # data was done before the kill
+    same_bytes_as_uninterrupted(project, smoke_project)
+
+
+def test_killing_snakemake_mid_generation_leaves_its_job_marked_incomplete(smoke_project, tmp_path):
+    project = copy_project(tmp_path)
+    target = "data/N3/seed0/split.json"
+    run = start(project, target)
+    verb = wait_for(lambda: verb_process(run, "generate"), "the generation job")
+    os.kill(run.pid, signal.SIGKILL)  # Snakemake alone: its job runs on, orphaned, and writes its file
+    run.wait()
+    psutil.wait_procs([verb], timeout=120)
+    episodes = project / "data/N3/seed0/episodes.parquet"
+    assert episodes.is_file()
+    strict = snakemake(project, "--workflow-profile", "none", "-n", target, "--configfile", "config.yaml",
+                       "workflow/profiles/smoke/study.yaml", check=False)
+    assert strict.returncode == 1 and "IncompleteFilesException" in said(strict), said(strict)
+    assert "Incomplete files:\ndata/N3/seed0/episodes.parquet" in said(strict)
+    snakemake(project, *SMOKE, "--unlock")
+    rerun = snakemake(project, *SMOKE, target)  # profiles/default: --rerun-incomplete
+    assert "rule generate:" in said(rerun) and "rule split:" in said(rerun)
+    same_bytes_as_uninterrupted(project, smoke_project)
+
+
+def test_killing_a_jobs_shell_takes_its_verb_along(tmp_path):
+    """The verb dies with its parent (PR_SET_PDEATHSIG), so nothing writes the outputs of the
+    job after Snakemake has failed it and removed its incomplete marker."""
+    project = copy_project(tmp_path)
+    run = start(project, MODEL)
+    verb = training(project, run)
+    shell = verb.parent()
+    assert shell.cmdline()[0].endswith("bash") and shell.ppid() == run.pid
+    shell.kill()
+    wait_for(lambda: gone(verb), "the training verb to die with its shell", timeout=10)
+    assert run.wait(timeout=120) == 1
+    assert "Error in rule train:" in (project / "snakemake.out").read_text()
+    time.sleep(5)  # the whole training job took seconds; an orphan would have written by now
+    assert not (project / MODEL).exists()
+    assert {w.get("model") for rule, w in planned(project, MODEL) if rule == "train"} == {"dense"}
+
+
+def test_a_second_run_after_a_finished_one_does_nothing(smoke_project):
+    before = {p: os.stat(smoke_project / p).st_mtime_ns for p in deterministic_outputs(smoke_project)}
+    done = snakemake(smoke_project, *SMOKE)
+    assert "Nothing to be done" in said(done)
+    assert {p: os.stat(smoke_project / p).st_mtime_ns for p in before} == before
+
+
+def test_deleting_one_split_file_rebuilds_just_its_branch(smoke_project):
+    val = smoke_project / "data/N3/seed0/val.parquet"
+    branch = planned(smoke_project, "--forcerun", "data/N3/seed0/val.parquet")
+    aside = val.with_name("val.parquet.aside")
+    os.replace(val, aside)
+    try:
+        jobs = planned(smoke_project)
+    finally:
+        os.replace(aside, val)  # the same file, mtime and all
+    assert sorted(map(str, jobs)) == sorted(map(str, branch))
+    assert [w for rule, w in jobs if rule == "split"] == [{"dataset": "N3/seed0"}]
+    assert not any(rule == "generate" for rule, _ in jobs)  # the episodes it is split from are kept
+    assert ("train", {"model": "dense", "n": "3"}) in jobs
