@@ -123,11 +123,15 @@ def test_killing_a_jobs_shell_takes_its_verb_along(tmp_path):
     verb = training(project, run)
     shell = verb.parent()
     assert shell.cmdline()[0].endswith("bash") and shell.ppid() == run.pid
+    verb.suspend()  # SIGSTOP: an orphan would stay here, alive, however fast the machine
     shell.kill()
-    wait_for(lambda: gone(verb), "the training verb to die with its shell", timeout=10)
+    try:
+        wait_for(lambda: gone(verb), "the training verb to die with its shell", timeout=10)
+    finally:
+        if not gone(verb):
+            verb.kill()
     assert run.wait(timeout=120) == 1
     assert "Error in rule train:" in (project / "snakemake.out").read_text()
-    time.sleep(5)  # the whole training job took seconds; an orphan would have written by now
     assert not (project / MODEL).exists()
     assert {w.get("model") for rule, w in planned(project, MODEL) if rule == "train"} == {"dense"}
 
