@@ -29,10 +29,17 @@ PARQUET_KEY = b"swm.provenance"
 
 
 def sha256(path: str | Path) -> str:
+    """The digest of an input; a missing or unreadable one fails naming it (render verbs
+    hash their inputs before they read them)."""
     digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            digest.update(block)
+    try:
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 20), b""):
+                digest.update(block)
+    except FileNotFoundError:
+        raise ArtifactError(f"{path}: file not found") from None
+    except OSError as err:
+        raise ArtifactError(f"{path}: cannot be read ({err.strerror})") from None
     return digest.hexdigest()
 
 

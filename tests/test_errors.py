@@ -202,3 +202,12 @@ def test_every_verb_with_a_config_has_a_slice_in_the_schema():
         importlib.import_module(verb.module).add_arguments(parser)
         takes_config = any(a.dest == "config" for a in parser._actions)
         assert takes_config == (name in slices), name
+
+
+def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
+    out = tmp_path / "c.tex"
+    fails_naming(smoke_project, out, f"{tmp_path}/paper.yaml: file not found", "compare", "--paper",
+                 str(tmp_path / "paper.yaml"), "--out", str(out), "--config", '{"seeds": [0]}',
+                 "results/metrics/onestep/sparse/N3/seed0.json")
+    fails_naming(smoke_project, out, f"{tmp_path}/seed0.json: file not found",
+                 "table", "headline", "--out", str(out), "--config", "{}", str(tmp_path / "seed0.json"))
