@@ -35,7 +35,7 @@ teardown() {
 
 copy_project() {  # the files a run needs, as tests/conftest.py copies them
     mkdir -p "$1"
-    cp -r Snakefile config.yaml workflow swm "$1"/
+    cp -r Snakefile config.yaml profiles workflow swm "$1"/
     find "$1" -name __pycache__ -prune -exec rm -rf {} +
 }
 

@@ -8,19 +8,24 @@ only when their verb runs, so a job loads its own verb's import graph and nothin
 from __future__ import annotations
 
 import argparse
+import ctypes
 import importlib
 import json
+import os
+import signal
 import sys
 import time
 from typing import NamedTuple
 
 from swm import codegraph
+from swm.config import check_slice
 from swm.errors import PipelineError
 from swm.provenance import Job
 
 
 WORK_MARK = "swm work:"
 THEN = "::"  # separates invocations run one after another in one process
+PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
 class Verb(NamedTuple):
@@ -73,6 +78,7 @@ def parse(argv: list[str]) -> Job:
             cfg = json.loads(args.config)
         except json.JSONDecodeError as err:
             parser.error(f"--config is not valid JSON: {err}")
+        check_slice(name, cfg)
     return Job(name, verb.module, args, cfg)
 
 
@@ -95,6 +101,18 @@ def split_runs(argv: list[str]) -> list[list[str]]:
     return [*runs, current]
 
 
+def die_with_parent() -> None:
+    """On Linux, have the kernel SIGKILL this process when the one that started it dies. A
+    job's shell killed on its own then takes its verb along: otherwise the orphaned verb
+    would write its outputs after Snakemake has failed the job, cleaned up and dropped its
+    incomplete marker, and a later run would take them as finished."""
+    if not sys.platform.startswith("linux"):
+        return
+    parent = os.getppid()
+    if ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL) == 0 and os.getppid() != parent:
+        os.kill(os.getpid(), signal.SIGKILL)  # the parent died before the request took effect
+
+
 def main(argv: list[str] | None = None) -> int:
     runs = split_runs(sys.argv[1:] if argv is None else argv)
     if not runs[0] or runs[0][0] not in VERBS:
@@ -106,11 +124,11 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [r[0] if r else "(nothing)" for r in runs if not r or r[0] not in VERBS]
     if unknown:
         top_parser().error(f"after '{THEN}' comes a verb, not {unknown[0]}; choose one of {', '.join(VERBS)}")
-    jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
     try:
+        jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
         for job in jobs:
             run(job)
     except PipelineError as err:
-        print(f"error: {err}", file=sys.stderr)
+        print(f"error: {' '.join(str(err).split())}", file=sys.stderr)  # one line, whatever the message holds
         return 1
     return 0

@@ -30,7 +30,8 @@ def splits(study, tmp_path_factory):
 def train(study, root, name, out_dir, seed=0, spec=None):
     spec = spec or model_spec(study, name)
     match = model_spec(study, spec["match"]) if "match" in spec else None
-    cfg = {"model": spec, "match": match, "training": study["training"], "labels": study["labels"]}
+    cfg = {"model": spec, "match": match, "training": study["training"], "subset": "hard",
+           "labels": study["labels"]}
     if spec.get("mode") == "contact":
         cfg["geometry"] = contact_geometry(study)
     out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
@@ -93,7 +94,8 @@ def test_invocations_in_one_process_write_what_each_writes_alone(study, splits, 
     runs = []
     for name, seed in (("sparse", 0), ("sparse", 1), ("dense", 0)):
         spec = model_spec(study, name)
-        cfg = {"model": spec, "match": None, "training": study["training"], "labels": study["labels"]}
+        cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard",
+           "labels": study["labels"]}
         runs.append(["train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
                      "--train", "train.parquet", "--val", "val.parquet",
                      "--out", str(tmp_path / f"{name}{seed}.pt"), "--curve", str(tmp_path / f"{name}{seed}.json")])
@@ -131,7 +133,8 @@ def test_a_sample_efficiency_model_trains_on_its_episodes_only(study, splits):
 
     assert all(f < 1 for _, f in fraction_names(study).values())  # the 100% point is the model itself
     spec = model_spec(study, "sparse_frac0.25")
-    cfg = {"model": spec, "match": None, "training": study["training"], "labels": study["labels"]}
+    cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard",
+           "labels": study["labels"]}
     done = swm_cli(splits, "train", "--n", "3", "--seed", "0", "--name", "sparse_frac0.25", "--config", json.dumps(cfg),
                    "--train", "train.parquet", "--val", "val.parquet", "--out", "frac.pt", "--curve", "frac.json")
     kept = train_episodes(str(splits / "train.parquet"), 0.25, 0, 3)

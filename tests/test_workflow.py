@@ -313,8 +313,9 @@ def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(sm
     with edited(smoke_project / f"swm/eval/{verb}.py"):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
-    assert len(evaluated) == len(set(evaluated)) and set(evaluated) == {w["model"] for rule, w in planned(smoke_project, "--forceall")
-                                                       if rule == "train"}
+    prediction_models = {w["model"] for rule, w in planned(smoke_project, "--forceall")
+                         if rule == "train" and w["data"] != "planning"}  # planning models are judged by planning
+    assert len(evaluated) == len(set(evaluated)) and set(evaluated) == prediction_models
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
     for kind in ("onestep", "efficiency", "latency", "deadband", "transfer", "rollout"):
         assert (smoke_project / f"results/metrics/{kind}/oc_res/N3/seed0.json").is_file(), kind

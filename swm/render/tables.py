@@ -318,8 +318,8 @@ def planseed(m: Metrics) -> Built:
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
-        f"learned model, {episodes_phrase(m.used)}; the last column is the mean $\\pm$ sample std over "
-        f"the seeds (the paper's App.~G uses the population std)."
+        f"learned model, {episodes_phrase(m.used)}; the last column: {seeds_phrase(m.used)} "
+        f"(the paper's App.~G uses the population std)."
     )
     return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))
 
