@@ -13,6 +13,7 @@ import numpy as np
 
 from swm.errors import ArtifactError, PipelineError
 from swm.io import read_json
+from swm.render.lineage import Lineage
 
 # Fields each kind must carry besides "kind" (the brief of every evaluation verb).
 REQUIRED = {
@@ -34,19 +35,27 @@ REQUIRED = {
 class Record:
     path: str
     data: dict
+    lineage: Lineage | None = field(default=None, compare=False, repr=False)  # notes the fields handed out
 
     @property
     def seed(self) -> int:
         return self.data["seed"]
 
-    def get(self, dotted: str):
-        """A nested field such as ``l2.overall``; fail naming the file if it is absent."""
+    def get(self, dotted: str, note: bool = True):
+        """A nested field such as ``l2.overall``; fail naming the file if it is absent. The
+        lineage notes it unless the caller notes the part it uses (``note``)."""
         value = self.data
         for part in dotted.split("."):
             if not isinstance(value, dict) or part not in value:
                 raise ArtifactError(f"{self.path}: missing field '{dotted}'")
             value = value[part]
+        if note:
+            self.note(dotted, value)
         return value
+
+    def note(self, field: str, value) -> None:
+        if self.lineage is not None:
+            self.lineage.note(self.path, field, self.seed, value)
 
 
 @dataclass
@@ -54,11 +63,12 @@ class Metrics:
     records: dict[tuple, list[Record]]
     context: str = ""
     used: list[Record] = field(default_factory=list)
+    lineage: Lineage = field(default_factory=Lineage)  # what each rendered number read
 
     def of_seeds(self, seeds: list[int]) -> Metrics:
         """The same records, only those of ``seeds``."""
         kept = {key: [r for r in found if r.seed in seeds] for key, found in self.records.items()}
-        return Metrics({key: found for key, found in kept.items() if found}, self.context)
+        return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=self.lineage)
 
     def ns(self, kind: str, model: str | None = None) -> list[int]:
         return sorted({k[2] for k in self.records if k[0] == kind and (model is None or k[1] == model)})
@@ -111,12 +121,14 @@ class Metrics:
         """Every seed's F1 of ``model`` trained at N=``trained`` on N=``evaluated``; None if it cannot run there."""
         values = []
         for r in self.take("transfer", model, trained):
-            found = [t for t in r.get("targets") if t["n"] == evaluated]
+            found = [t for t in r.get("targets", note=False) if t["n"] == evaluated]
             if not found:
                 raise ArtifactError(f"{r.path}: no transfer target N={evaluated}")
             if "cannot_run" in found[0]:
+                r.note(f"targets[n={evaluated}].cannot_run", found[0]["cannot_run"])
                 return None
             values.append(float(found[0]["detection"]["f1"]))
+            r.note(f"targets[n={evaluated}].detection.f1", values[-1])
         return values
 
     def transfer_retention(self, model: str, ns: list[int]) -> float | None:
@@ -143,10 +155,11 @@ class Metrics:
         """Every seed's rollout value of ``dotted`` (a per-horizon list, e.g. ``l2.mover``) at ``horizon``."""
         out = []
         for r in self.take("rollout", model, n):
-            curve, horizons = r.get(dotted), r.get("horizon")
+            curve, horizons = r.get(dotted, note=False), r.get("horizon", note=False)
             if horizon not in horizons or curve[horizons.index(horizon)] is None:
                 raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizon}")
             out.append(float(curve[horizons.index(horizon)]))
+            r.note(f"{dotted}[horizon={horizon}]", out[-1])
         return out
 
 
@@ -154,6 +167,7 @@ def load(paths: list[str | Path], context: str) -> Metrics:
     """Read every file; ``context`` (e.g. "table headline") prefixes lookup errors."""
     records: dict[tuple, list[Record]] = {}
     seen: dict[tuple, str] = {}
+    lineage = Lineage()
     for path in paths:
         data = read_json(path, required=("kind",))
         kind = data["kind"]
@@ -165,10 +179,10 @@ def load(paths: list[str | Path], context: str) -> Metrics:
         if ident in seen:
             raise ArtifactError(f"{path}: same (kind, model, N, seed) as {seen[ident]}")
         seen[ident] = str(path)
-        records.setdefault(key, []).append(Record(str(path), data))
+        records.setdefault(key, []).append(Record(str(path), data, lineage))
     for found in records.values():
         found.sort(key=lambda r: r.seed)
-    return Metrics(records, context)
+    return Metrics(records, context, lineage=lineage)
 
 
 def _check_fields(path, data: dict, required: tuple[str, ...]) -> None:

@@ -36,6 +36,7 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
+from swm.render.lineage import Lineage, operation
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.registry import CONDITIONS, TRANSFER, condition_macro, macro
 
@@ -74,34 +75,38 @@ def formatted(fmt: str, value) -> str:
 class Quantity:
     name: str
     fmt: str
-    value: Callable[[Metrics, int], object]
+    value: Callable[[Metrics, int], object]  # carries its operation (``operation``)
     ranged: bool = False
 
 
+MEAN, MEAN_STD, RATIO = "mean over seeds", "mean ± sample std over seeds", "ratio of seed means"
+
+
 def mean(model: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
-    return lambda m, n: m.mean(kind, model, n, field)
+    return operation(MEAN)(lambda m, n: m.mean(kind, model, n, field))
 
 
 def seeds(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
-    return lambda m, n: m.values("onestep", model, n, field)
+    return operation(MEAN_STD)(lambda m, n: m.values("onestep", model, n, field))
 
 
 def over(num: str, den: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
-    return lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field)
+    return operation(f"{RATIO}, {num} / {den}")(lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field))
 
 
 def at_end(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
     """Every seed's rollout ``field`` at the horizon the curves end at."""
-    return lambda m, n: m.at_horizon(model, n, field, m.last_horizon())
+    return operation(f"{MEAN_STD} at the last horizon")(lambda m, n: m.at_horizon(model, n, field, m.last_horizon()))
 
 
 def mean_at_end(model: str, field: str) -> Callable[[Metrics, int], float]:
-    return lambda m, n: float(np.mean(at_end(model, field)(m, n)))
+    return operation(f"{MEAN} at the last horizon")(lambda m, n: float(np.mean(at_end(model, field)(m, n))))
 
 
 def gap_share(upper: str, lower: str) -> Callable[[Metrics, int], float]:
     """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
 
+    @operation(f"percent of the dense - sparse L2 gap closed by {upper} - {lower}, of seed means")
     def share(m: Metrics, n: int) -> float:
         l2 = {k: m.mean("onestep", k, n, "l2.overall") for k in (upper, lower, "dense", "sparse")}
         return 100 * (l2[upper] - l2[lower]) / (l2["dense"] - l2["sparse"])
@@ -109,6 +114,7 @@ def gap_share(upper: str, lower: str) -> Callable[[Metrics, int], float]:
     return share
 
 
+@operation("largest |oc - sparse| / sparse of seed-mean parameter counts, percent")
 def oc_param_mismatch(m: Metrics, n: int) -> float:
     sparse = m.mean("efficiency", "sparse", n, "params")
     return max(100 * abs(m.mean("efficiency", oc, n, "params") - sparse) / sparse for oc in ("oc_abs", "oc_res"))
@@ -164,8 +170,8 @@ QUANTITIES = [
         for what, field in (("Params", "params"), ("Flops", "flops"))
     ),
     # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
-    Quantity("SparseDenseRolloutRatio", "ratio",
-             lambda m, n: mean_at_end("dense", L2)(m, n) / mean_at_end("sparse", L2)(m, n), ranged=True),
+    Quantity("SparseDenseRolloutRatio", "ratio", operation(f"{RATIO} at the last horizon, dense / sparse")(
+             lambda m, n: mean_at_end("dense", L2)(m, n) / mean_at_end("sparse", L2)(m, n)), ranged=True),
     *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
@@ -176,9 +182,10 @@ class Macros:
     """The macro lines in order, and each scalar macro's value with its format (what
     `compare` sets beside the paper's)."""
 
-    def __init__(self) -> None:
+    def __init__(self, lineage: Lineage | None = None) -> None:
         self.lines: list[str] = []
         self.values: dict[str, tuple[str, float]] = {}
+        self.lineage = lineage or Lineage()
 
     def define(self, name: str, text: str) -> None:
         self.lines.append(f"\\newcommand{{\\{name}}}{{{text}}}")
@@ -187,6 +194,12 @@ class Macros:
         self.define(name, formatted(fmt, value))
         if fmt not in PM_DIGITS:
             self.values[name] = (fmt, float(value))
+
+    def compute(self, name: str, fmt: str, op: str, value: Callable[[], object]):
+        """Compute a macro's value with its lineage, and define it; returns the value."""
+        found = self.lineage.number(name, op, value, lambda v: formatted(fmt, v))
+        self.number(name, fmt, found)
+        return found
 
     def skip(self, name: str, why: str) -> None:
         self.lines.append(f"% skipped \\{name}: {why}")
@@ -202,11 +215,10 @@ def one(out: Macros, m: Metrics, ns: list[int], q: Quantity) -> None:
     found = {}
     for n in ns:
         try:
-            found[n] = q.value(m, n)
+            found[n] = out.compute(q.name + n_word(n), q.fmt, q.value.op, lambda n=n: q.value(m, n))
         except (PipelineError, ZeroDivisionError) as err:
             out.skip(q.name + n_word(n), str(err) or "division by zero")
             continue
-        out.number(q.name + n_word(n), q.fmt, found[n])
     if q.ranged:
         ranges(out, q, found, ns)
 
@@ -221,8 +233,11 @@ def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> 
         return
     bare, suffix = FORMATS[q.fmt]
     lo, hi = min(found.values()), max(found.values())
-    for name, text in zip(names, (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}")):
+    parts = [q.name + n_word(n) for n in ns]
+    for name, text, op in zip(names, (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}"),
+                              ("min over N", "max over N", "range (min--max) over N")):
         out.define(name, text)
+        out.lineage.derived(name, f"{op} of {q.name} ({q.value.op})", text, parts)
 
 
 ABLATION_FIELDS = {"Fone": F1, "Precision": "detection.precision", "Recall": "detection.recall"}
@@ -240,8 +255,8 @@ def ablation(out: Macros, m: Metrics) -> None:
         for end, lam in (("LambdaMin", lams[0]), ("LambdaMax", lams[-1])):
             out.define(f"Ablation{end}{n_word(n)}", f"{lam:g}")
             for what, field in ABLATION_FIELDS.items():
-                value = m.mean("onestep", groups[(n, lam)], n, field)
-                out.number(f"Ablation{what}{end}{n_word(n)}", "value", value)
+                out.compute(f"Ablation{what}{end}{n_word(n)}", "value", MEAN,
+                            lambda model=groups[(n, lam)], n=n, field=field: m.mean("onestep", model, n, field))
 
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
@@ -259,9 +274,12 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
         for name in names:
             out.skip(name, "needs at least two object counts")
         return
-    out.number(names[0], "percent2", 100 * retention)
-    out.number(names[1], "value", np.mean([v for (i, j), v in cells.items() if i == j]))
-    out.number(names[2], "value", np.mean([v for (i, j), v in cells.items() if i != j]))
+    out.compute(names[0], "percent2", "mean over off-diagonal cells of F1[i, j] / F1[j, j] of seed means, percent",
+                lambda: 100 * m.transfer_retention(model, ns))
+    for name, diagonal in zip(names[1:], (True, False)):
+        out.compute(name, "value", f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
+                    lambda diagonal=diagonal: np.mean([v for (i, j), v in m.transfer_means(model, ns).items()
+                                                       if (i == j) == diagonal]))
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
@@ -269,8 +287,9 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
     (\\SparseFoneSharePctTwoFiveNThree: 25 %, N=3), each a ratio of seed means."""
     for name, (base, fraction) in sorted(fractions.items()):
         digits = "".join(DIGITS[int(d)] for d in f"{round(100 * fraction)}")
-        q = Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", lambda m, n, name=name, base=base:
-                     100 * m.mean("onestep", name, n, F1) / m.mean("onestep", base, n, F1), ranged=True)
+        q = Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", operation(f"{RATIO}, {name} / {base}, percent")(
+                     lambda m, n, name=name, base=base:
+                     100 * m.mean("onestep", name, n, F1) / m.mean("onestep", base, n, F1)), ranged=True)
         one(out, m, ns, q)
 
 
@@ -294,26 +313,30 @@ def planning(out: Macros, m: Metrics) -> None:
                 out.skip(f"{stem}*{suffix}", str(err))
                 continue
             for what, field, fmt in PLAN_FIELDS:
-                values = m.values("planning", name, n, field)
-                out.number(stem + what + suffix, fmt, np.mean(values))
+                values = lambda name=name, field=field: m.values("planning", name, n, field)  # noqa: E731
+                out.compute(stem + what + suffix, fmt, MEAN, lambda values=values: np.mean(values()))
                 if learned and what != "Steps":
-                    out.number(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", values)
+                    out.compute(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", MEAN_STD, values)
             if learned:
-                success = m.values("planning", name, n, "success")
-                out.number(f"{stem}SuccessSeedMin{suffix}", "rate", min(success))
-                out.number(f"{stem}SuccessSeedMax{suffix}", "rate", max(success))
-            won = [float(v) for v in (r.get("steps_success") for r in m.take("planning", name, n)) if v is not None]
-            if won:
-                out.number(f"{stem}StepsSuccess{suffix}", "steps", np.mean(won))
+                for end, pick in (("Min", min), ("Max", max)):
+                    out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", f"{pick.__name__} over seeds",
+                                lambda name=name, pick=pick: pick(m.values("planning", name, n, "success")))
+            won = lambda name=name: [float(v) for v in (r.get("steps_success") for r in  # noqa: E731
+                                     m.take("planning", name, n)) if v is not None]
+            if won():
+                out.compute(f"{stem}StepsSuccess{suffix}", "steps", "mean over the seeds with a solved episode",
+                            lambda won=won: np.mean(won()))
             else:
                 out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
         for a, b in GAINS:
             q = Quantity(f"{condition_macro(a)}{condition_macro(b)}SuccessGain", "rate",
-                         lambda m, n, a=a, b=b: m.mean("planning", a, n, "success") - m.mean("planning", b, n, "success"))
+                         operation(f"difference of seed means, {a} - {b}")(lambda m, n, a=a, b=b:
+                         m.mean("planning", a, n, "success") - m.mean("planning", b, n, "success")))
             one(out, m, [n], q)
         q = Quantity("SparseContactSparseRoundOneFinalDistRatio", "ratio",  # round 1's final distance over round 2's
-                     lambda m, n: m.mean("planning", "sparse_round1", n, "final_distance")
-                     / m.mean("planning", "sparse_contact", n, "final_distance"))
+                     operation(f"{RATIO}, sparse_round1 / sparse_contact")(lambda m, n:
+                     m.mean("planning", "sparse_round1", n, "final_distance")
+                     / m.mean("planning", "sparse_contact", n, "final_distance")))
         one(out, m, [n], q)
 
 
@@ -323,8 +346,8 @@ def timing(out: Macros, m: Metrics) -> None:
         suffix = n_word(n)
         for name in (k for k in CONDITIONS if k in m.models("plantime")):
             if n in m.ns("plantime", name):
-                out.number(f"{condition_macro(name)}SecondsPerStep{suffix}", "seconds",
-                           m.mean("plantime", name, n, "seconds_per_step"))
+                out.compute(f"{condition_macro(name)}SecondsPerStep{suffix}", "seconds", MEAN,
+                            lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"))
         threads = sorted({r.data["threads"] for (kind, _, k), found in m.records.items()
                           if kind == "plantime" and k == n for r in found})
         out.define("PlanTimeThreads" + suffix, "/".join(map(str, threads)))
@@ -335,7 +358,7 @@ PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
 
 def compute(m: Metrics, cfg: dict) -> Macros:
     """Every macro of the metrics in ``m``, for the config slice ``cfg`` (see the module doc)."""
-    out = Macros()
+    out = Macros(m.lineage)
     if any(kind in PREDICTION_KINDS for kind, _, _ in m.records):
         prediction(out, m, cfg)
     planning(out, m)
@@ -358,8 +381,18 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
 
 
 def render(paths: list[str], cfg: dict, prov: dict) -> str:
+    return rendered(paths, cfg, prov)[0]
+
+
+def rendered(paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
+    """The macros' text and their lineage."""
     macros = compute(load(paths, context="numbers"), cfg)
-    return provenance_header(prov) + "\n".join(macros.lines) + "\n"
+    return provenance_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
+
+
+def rebuild(prov: dict) -> tuple[str, Lineage]:
+    """The macros an artifact's provenance describes, from its metric files as they are now."""
+    return rendered(sorted(prov["args"]["metrics"]), prov["config"], prov)
 
 
 def add_arguments(parser) -> None:
@@ -374,7 +407,7 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     paths, prov = verb.inputs(job)
-    text = render(paths, job.config, prov)
+    text, lineage = rendered(paths, job.config, prov)
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())
-    verb.write(job, text, f"{defined} macros, {skipped} skipped")
+    verb.write(job, text, f"{defined} macros, {skipped} skipped", lineage)

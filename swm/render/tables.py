@@ -18,6 +18,7 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
+from swm.render.lineage import Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
 from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, condition_label, label
 
@@ -29,6 +30,13 @@ class Column:
     head: str
     render: Render
     sub: str = ""  # second header line
+
+    def cell(self, m: Metrics, n: int) -> Num | str:
+        """The cell at N, to compute with its lineage (a column without an operation is text)."""
+        op = getattr(self.render, "op", None)
+        if op is None:
+            return self.render(m, n)
+        return Num(plain(f"{self.head} {self.sub}"), op, lambda: self.render(m, n))
 
 
 @dataclass(frozen=True)
@@ -43,16 +51,21 @@ class Built:
 # ---------------------------------------------------------------- cells and rows
 
 
+MEAN_STD = "mean ± sample std over seeds"
+
+
 def stat(model: str, field: str, bold: bool = False) -> Render:
-    return lambda m, n: cell(m.values("onestep", model, n, field), bold=bold)
+    return operation(MEAN_STD)(lambda m, n: cell(m.values("onestep", model, n, field), bold=bold))
 
 
 def count(model: str, field: str) -> Render:
-    return lambda m, n: integer_cell(m.values("efficiency", model, n, field))
+    return operation("integer, identical over seeds (else mean ± sample std)")(
+        lambda m, n: integer_cell(m.values("efficiency", model, n, field)))
 
 
 def ratio_of(num: str, den: str, field: str) -> Render:
-    return lambda m, n: f"${ratio(m.mean('efficiency', num, n, field) / m.mean('efficiency', den, n, field))}$"
+    return operation(f"ratio of seed means, {num} / {den}")(
+        lambda m, n: f"${ratio(m.mean('efficiency', num, n, field) / m.mean('efficiency', den, n, field))}$")
 
 
 def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
@@ -64,6 +77,7 @@ def blank(m: Metrics, n: int) -> str:
     return "--"
 
 
+@operation("seed means, sparse / dense")
 def latency(m: Metrics, n: int) -> str:
     return " / ".join(fixed(m.mean("latency", model, n, "latency_ms.median"), 2) for model in ("sparse", "dense"))
 
@@ -75,8 +89,10 @@ def header(lead: str, columns: list[Column]) -> list[str]:
     return rows
 
 
-def per_n_rows(m: Metrics, ns: list[int], columns: list[Column]) -> list[str]:
-    return [row([str(n), *(c.render(m, n) for c in columns)]) for n in ns]
+def per_n_rows(m: Metrics, ns: list[int], columns: list[Column], block: str = "") -> list[str]:
+    """One row per N, named 'N=3' (in a block of rows, 'TITLE: N=3')."""
+    prefix = f"{plain(block)}: " if block else ""
+    return [row(m.lineage.row(f"{prefix}N={n}", [str(n), *(c.cell(m, n) for c in columns)])) for n in ns]
 
 
 def per_n(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
@@ -131,7 +147,7 @@ def ladder(m: Metrics) -> Built:
             Column(rung_label(model), stat(model, field, bold=model == "sparse") if model in shown else blank)
             for model in LADDER
         ]
-        body += per_n_rows(m, ns, columns)
+        body += per_n_rows(m, ns, columns, block=title)
     head = header("$N$", [Column(rung_label(model), blank) for model in LADDER])
     caption = (
         "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
@@ -181,11 +197,15 @@ def ablation(m: Metrics) -> Built:
     several = len(ns) > 1  # an N column only when the sweep spans several counts
     body = [
         row(
-            [
-                *([str(n)] if several else []),
-                f"{lam:g}",
-                *(cell(m.values("onestep", model, n, field)) for _, _, field in ABLATION_COLUMNS),
-            ]
+            m.lineage.row(
+                f"N={n}, lambda_s={lam:g}",
+                [
+                    *([str(n)] if several else []),
+                    f"{lam:g}",
+                    *(Num(plain(f"{h} {sub}"), MEAN_STD, lambda model=model, n=n, field=field:
+                          cell(m.values("onestep", model, n, field))) for h, sub, field in ABLATION_COLUMNS),
+                ],
+            )
         )
         for (n, lam), model in groups.items()
     ]
@@ -233,12 +253,15 @@ def rollout(m: Metrics) -> Built:
     h = m.last_horizon()
 
     def overall(model: str) -> Render:
-        return lambda m, n: cell(m.at_horizon(model, n, "l2.overall", h))
+        return operation(f"mean ± sample std over seeds at horizon {h}")(
+            lambda m, n: cell(m.at_horizon(model, n, "l2.overall", h)))
 
+    @operation(f"seed means at horizon {h}, sparse / no-op")
     def movers(m: Metrics, n: int) -> str:
         sparse, noop = (np.mean(m.at_horizon(model, n, "l2.mover", h)) for model in ("sparse", "noop"))
         return f"{fixed(sparse, 2)} / {fixed(noop, 2)}"
 
+    @operation(f"ratio of seed means at horizon {h}, dense / sparse")
     def versus(m: Metrics, n: int) -> str:
         dense, sparse = (np.mean(m.at_horizon(model, n, "l2.overall", h)) for model in ("dense", "sparse"))
         return f"${ratio(dense / sparse)}$"
@@ -259,8 +282,13 @@ def transfer(m: Metrics) -> Built:
     body = []
     for model in TRANSFER:
         for trained in m.required_ns("transfer", model):
-            f1 = [m.transfer_f1(model, trained, evaluated) for evaluated in ns]
-            body.append(row([label(model), f"$N{{=}}{trained}$", *("cannot run" if v is None else cell(v) for v in f1)]))
+            cells = [
+                Num(f"N={evaluated}", MEAN_STD + " (or cannot run)", lambda model=model, trained=trained, j=evaluated:
+                    "cannot run" if (v := m.transfer_f1(model, trained, j)) is None else cell(v))
+                for evaluated in ns
+            ]
+            name = f"{plain(label(model))} trained on N={trained}"
+            body.append(row(m.lineage.row(name, [label(model), f"$N{{=}}{trained}$", *cells])))
     head = [row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
             row(["", "", *(f"$N{{=}}{n}$" for n in ns)])]
     retention = m.transfer_retention(TRANSFER[0], ns)
@@ -290,8 +318,9 @@ def planning(m: Metrics, success_radius: float) -> Built:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
         for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
             found = m.take("planning", name, n)
-            cells = [cell(m.values("planning", name, n, field), digits) for field, _, digits in PLAN_FIELDS]
-            body.append(row([condition_label(name), str(len(found)), *cells]))
+            cells = [Num(plain(title), MEAN_STD, lambda name=name, field=field, digits=digits:
+                         cell(m.values("planning", name, n, field), digits)) for field, title, digits in PLAN_FIELDS]
+            body.append(row(m.lineage.row(plain(condition_label(name)), [condition_label(name), str(len(found)), *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
@@ -313,8 +342,13 @@ def planseed(m: Metrics) -> Built:
             body.append("\\midrule")
         body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))
         for name in learned:
-            per_seed = [fixed(float(records[name][s].get(field)), digits) if s in records[name] else "--" for s in seeds]
-            body.append(row([condition_label(name), *per_seed, cell(m.values("planning", name, n, field), digits)]))
+            per_seed = [Num(f"seed {s}", "one seed's value", lambda name=name, field=field, digits=digits, s=s:
+                            fixed(float(records[name][s].get(field)), digits)) if s in records[name] else "--"
+                        for s in seeds]
+            spread = Num("mean ± std", MEAN_STD, lambda name=name, field=field, digits=digits:
+                         cell(m.values("planning", name, n, field), digits))
+            name_row = f"{plain(title)}: {plain(condition_label(name))}"
+            body.append(row(m.lineage.row(name_row, [condition_label(name), *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
@@ -340,15 +374,26 @@ CONFIG = {"planning": ("success_radius",)}  # table -> the config keys its build
 
 
 def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
+    return rendered(name, paths, prov, cfg)[0]
+
+
+def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:
+    """The table's text and the lineage of its cells."""
     cfg = cfg or {}
     missing = [key for key in CONFIG.get(name, ()) if key not in cfg]
     if missing:
         raise PipelineError(f"table {name}: --config needs {', '.join(missing)}")
     settings = {key: cfg[key] for key in CONFIG.get(name, ())}
-    built = TABLES[name](load(paths, context=f"table {name}"), **settings)
-    return provenance_header(prov) + table(
-        built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
-    )
+    m = load(paths, context=f"table {name}")
+    built = TABLES[name](m, **settings)
+    text = provenance_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size,
+                                           built.tabcolsep)
+    return text, m.lineage
+
+
+def rebuild(prov: dict) -> tuple[str, Lineage]:
+    """The table an artifact's provenance describes, from its metric files as they are now."""
+    return rendered(prov["args"]["name"], sorted(prov["args"]["metrics"]), prov, prov["config"])
 
 
 def add_arguments(parser) -> None:
@@ -362,4 +407,5 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     paths, prov = verb.inputs(job)
-    verb.write(job, render(job.args.name, paths, prov, job.config), f"{len(paths)} metric files")
+    text, lineage = rendered(job.args.name, paths, prov, job.config)
+    verb.write(job, text, f"{len(paths)} metric files", lineage)

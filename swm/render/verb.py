@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Iterable
 
 from swm.io import write_text
+from swm.render.lineage import Lineage
 from swm.provenance import Job
 
 
@@ -34,8 +35,11 @@ def inputs(job: Job, *first: str) -> tuple[list[str], dict]:
     return paths, job.provenance(inputs=[*first, *paths])
 
 
-def write(job: Job, text: str, summary: str) -> None:
+def write(job: Job, text: str, summary: str, lineage: Lineage | None = None) -> None:
+    """The artifact, and beside it the lineage of its numbers if it has one."""
     write_text(job.args.out, text)
+    if lineage is not None:
+        lineage.write(job.args.out, text)
     report(job, summary)
 
 

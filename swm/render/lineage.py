@@ -1,0 +1,125 @@
+"""What each rendered number was computed from, recorded by the code that computes it.
+
+A render verb computes every cell or macro inside ``Lineage.number``: while it runs, every
+field a metric record hands out (``Record.get``, through ``Metrics``) is noted with its file
+and seed, and the number is kept under its name with the operation that made it and the
+text it printed. The verb writes the result beside its artifact as ``ARTIFACT.lineage.json``
+(``sidecar``), which ``swm audit`` reads without re-running the render.
+
+Names: a table cell is (row, column) in plain text (``N=3``, ``sparse F1``), a macro its
+macro name. Table rows are recorded with their LaTeX line, so ``locate`` can place each
+cell at its line and column of the finished file, where the audit reads the printed text.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass
+from typing import Callable
+
+from swm.io import dumps, write_text
+from swm.render import latex
+
+SUFFIX = ".lineage.json"
+
+
+def sidecar(artifact: str) -> str:
+    return artifact + SUFFIX
+
+
+def plain(latex: str) -> str:
+    """A cell or head as plain text: '\\textbf{sparse}' -> 'sparse', '$L_2$' -> 'L2'."""
+    text = re.sub(r"\\[a-zA-Z]+\*?(\[[^]]*\])?", "", latex)
+    text = re.sub(r"[{}$~]|\\[,;!]|_", lambda m: " " if m[0] in ("~", "\\,") else "", text)
+    return " ".join(text.split())
+
+
+def operation(text: str):
+    """Attach the description of how a value is computed to the function computing it."""
+
+    def attach(fn):
+        fn.op = text
+        return fn
+
+    return attach
+
+
+@dataclass(frozen=True)
+class Num:
+    """A table cell to compute: its column name, operation, and the thunk that renders it."""
+
+    col: str
+    op: str
+    render: Callable[[], str]
+
+
+class Lineage:
+    def __init__(self) -> None:
+        self.numbers: dict[str, dict] = {}
+        self.rows: list[tuple[str, list[dict]]] = []  # (LaTeX row, its cells) in body order
+        self._reads: list[dict] | None = None
+
+    def note(self, path: str, field: str, seed, value) -> None:
+        """A field a record handed out; kept only while a number is being computed."""
+        if self._reads is not None:
+            read = {"file": path, "field": field, "seed": seed}
+            if isinstance(value, (int, float, str, bool)) or value is None:
+                read["value"] = value
+            if read not in self._reads:
+                self._reads.append(read)
+
+    def number(self, name: str, op: str, compute: Callable[[], object], fmt: Callable[[object], str] = str, **where):
+        """Run ``compute`` noting its reads, keep ``name`` with the text ``fmt`` gives its value.
+        A failure (a missing input) keeps nothing and propagates."""
+        outer, self._reads = self._reads, []
+        try:
+            value = compute()
+            reads = self._reads
+        finally:
+            self._reads = outer
+        text = fmt(value)
+        if outer is not None:  # a number computed inside another: its reads belong to both
+            outer.extend(r for r in reads if r not in outer)
+        self.numbers[name] = {**where, "op": op, "text": text, "reads": reads}
+        return value
+
+    def derived(self, name: str, op: str, text: str, parts: list[str]) -> None:
+        """A number made from numbers already kept (a range over N): their reads, in order."""
+        reads = []
+        for part in parts:
+            reads += [r for r in self.numbers[part]["reads"] if r not in reads]
+        self.numbers[name] = {"op": op, "text": text, "of": parts, "reads": reads}
+
+    def row(self, name: str, cells: list) -> list[str]:
+        """The cells of a table row: strings as they are, each ``Num`` computed and kept as
+        (row ``name``, its column); the row is placed in the finished file by ``locate``."""
+        out, kept = [], []
+        for i, c in enumerate(cells):
+            if isinstance(c, Num):
+                key = f"{name} | {c.col}"
+                out.append(self.number(key, c.op, c.render, row=name, col=c.col, column=i))
+                kept.append(self.numbers[key])
+            else:
+                out.append(c)
+        self.rows.append((latex.row(out), kept))
+        return out
+
+    def locate(self, text: str) -> None:
+        """Give each table cell the line of ``text`` its row is on (rows matched in order)."""
+        lines, at = text.splitlines(), 0
+        for line, cells in self.rows:
+            at = lines.index(line, at)
+            for c in cells:
+                c["line"] = at
+            at += 1
+
+    def write(self, artifact: str, text: str) -> None:
+        """The sidecar of ``artifact``, whose finished ``text`` it hashes."""
+        self.locate(text)
+        record = {
+            "artifact": artifact,
+            "sha256": hashlib.sha256(text.encode()).hexdigest(),
+            "numbers": dict(sorted(self.numbers.items())),
+        }
+        write_text(sidecar(artifact), dumps(record))
