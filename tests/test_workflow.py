@@ -109,7 +109,8 @@ def deterministic_outputs(project) -> list[str]:
     """Every output but timings (latency, plan time) and the files that show them."""
     roots = ("data", "results", "tables", "figures")
     paths = [str(p.relative_to(project)) for root in roots for p in (project / root).rglob("*") if p.is_file()]
-    timed = ("tables/efficiency.tex", "tables/timing.tex")
+    timed = ("tables/efficiency.tex", "tables/timing.tex", "tables/efficiency.tex.lineage.json",
+             "tables/timing.tex.lineage.json")
     return sorted(p for p in paths if "/latency/" not in p and "/plantime/" not in p and p not in timed)
 
 

@@ -3,6 +3,7 @@
 
 import yaml
 
+from swm.render.lineage import SUFFIX as LINEAGE
 from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
 ABLATION = list(swm_config.ablation_names(config))
@@ -65,7 +66,10 @@ rule table:
     input:
         metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
     output:
-        report("tables/{table}.tex", caption="../report/table.rst", category="Tables"),
+        tex=report(
+            "tables/{table}.tex", caption="../report/table.rst", category="Tables"
+        ),
+        lineage="tables/{table}.tex" + LINEAGE,
     log:
         log_path("render", "table_{table}"),
     benchmark:
@@ -82,7 +86,7 @@ rule table:
         cfg=lambda wildcards: TABLE_CONFIG.get(wildcards.table, "{}"),
         code=code_key("table"),
     shell:
-        "python -m swm table {wildcards.table} --out {output} --config {params.cfg:q}"
+        "python -m swm table {wildcards.table} --out {output.tex} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
 
 
@@ -118,7 +122,8 @@ rule numbers:
     input:
         metrics=NUMBERS_INPUTS,
     output:
-        "tables/numbers.tex",
+        tex="tables/numbers.tex",
+        lineage="tables/numbers.tex" + LINEAGE,
     log:
         log_path("render", "numbers"),
     benchmark:
@@ -133,7 +138,7 @@ rule numbers:
         cfg=as_json({"objects": config["objects"], "fractions": FRACTIONS}),
         code=code_key("numbers"),
     shell:
-        "python -m swm numbers --out {output} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+        "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
 # Wall time per replanning step: the numbers verb on the plan-time files alone, so that
@@ -142,7 +147,8 @@ rule timing:
     input:
         metrics=PLANTIME_METRICS,
     output:
-        "tables/timing.tex",
+        tex="tables/timing.tex",
+        lineage="tables/timing.tex" + LINEAGE,
     log:
         log_path("render", "timing"),
     benchmark:
@@ -156,7 +162,7 @@ rule timing:
     params:
         code=code_key("numbers"),
     shell:
-        "python -m swm numbers --out {output} --config '{{}}' {input.metrics} > {log} 2>&1"
+        "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
 
 
 # the (metric kind, model) pairs the paper reports numbers for, as far as this config trains
@@ -222,14 +228,16 @@ rule compare:
         " {input.metrics} > {log} 2>&1"
 
 
+# the lineage of each table's numbers is asked for by name, so a build made before tables
+# had one gets it
 rule all_prediction:
     input:
         expand(
-            "tables/{table}.tex",
-            table=[t for t in TABLE_INPUTS if t not in PLANNING_TABLES],
+            "tables/{table}.tex{side}",
+            table=[t for t in TABLE_INPUTS if t not in PLANNING_TABLES] + ["numbers"],
+            side=["", LINEAGE],
         ),
         expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
-        "tables/numbers.tex",
         "tables/comparison.tex",
 
 
@@ -242,5 +250,8 @@ rule all_worldmodel:
 
 rule all_planning:
     input:
-        expand("tables/{table}.tex", table=PLANNING_TABLES),
-        "tables/timing.tex",
+        expand(
+            "tables/{table}.tex{side}",
+            table=[*PLANNING_TABLES, "timing"],
+            side=["", LINEAGE],
+        ),

@@ -1,0 +1,110 @@
+"""The numbers of a rendered artifact: found by name in its lineage, read back from its text,
+and re-derived from the metric files through the verb that made them."""
+
+from __future__ import annotations
+
+import importlib
+import re
+from pathlib import Path
+
+from swm import provenance
+from swm.cli import VERBS
+from swm.errors import ArtifactError, PipelineError
+from swm.io import read_json
+from swm.render.lineage import SUFFIX, sidecar
+
+TABLES = Path("tables")
+
+
+def lineage_of(artifact: str) -> dict:
+    side = sidecar(artifact)
+    if not Path(side).is_file():
+        raise ArtifactError(f"{side}: not found; {artifact} has no lineage of its numbers")
+    return read_json(side, required=("numbers",))["numbers"]
+
+
+def find_macro(name: str) -> tuple[str, str]:
+    """(artifact, macro) of a macro name with or without its backslash (case ignored if
+    nothing matches exactly)."""
+    name = name.lstrip("\\")
+    sides = sorted(TABLES.glob(f"*{SUFFIX}"))
+    for exact in (True, False):
+        for side in sides:
+            artifact = str(side)[: -len(SUFFIX)]
+            for found in read_json(side).get("numbers", {}):
+                if found == name if exact else found.lower() == name.lower():
+                    return artifact, found
+    raise PipelineError(f"'{name}' is neither a file nor a macro of any lineage under {TABLES}/")
+
+
+def select(numbers: dict, row: str | None, col: str | None) -> list[str]:
+    """The cells of a row and/or column (plain text, spaces and case ignored)."""
+
+    def same(a: str | None, b: str | None) -> bool:
+        return b is None or (a is not None and "".join(a.split()).lower() == "".join(b.split()).lower())
+
+    chosen = [name for name, e in numbers.items() if "row" in e and same(e["row"], row) and same(e["col"], col)]
+    if not chosen:
+        cells = sorted({(e["row"], e["col"]) for e in numbers.values() if "row" in e})
+        listed = "; ".join(f"--row '{r}' --col '{c}'" for r, c in cells[:12])
+        raise PipelineError(f"no cell with row {row!r} and column {col!r}; cells: {listed or 'none'}"
+                            + (" ..." if len(cells) > 12 else ""))
+    return chosen
+
+
+def printed(artifact: str, name: str, entry: dict) -> str | None:
+    """The text the artifact shows for a number now: its cell at the recorded line and column,
+    or its macro's body."""
+    lines = Path(artifact).read_text().splitlines()
+    if "line" in entry:
+        if entry["line"] >= len(lines):
+            return None
+        cells = lines[entry["line"]].removesuffix(" \\\\").split(" & ")
+        return cells[entry["column"]] if entry["column"] < len(cells) else None
+    found = [ln for ln in lines if ln.startswith(f"\\newcommand{{\\{name}}}{{")]
+    if not found:
+        return None
+    return found[0][len(f"\\newcommand{{\\{name}}}{{"): -1]
+
+
+def recompute(artifact: str, names: list[str], numbers: dict) -> list[dict]:
+    """Each number as printed, as its lineage recorded it, and as the verb computes it from
+    the metric files now; ``ok`` when all three agree."""
+    record = provenance.read(artifact)
+    module = importlib.import_module(VERBS[record["verb"]].module)
+    if not hasattr(module, "rebuild"):
+        raise PipelineError(f"{artifact}: its verb '{record['verb']}' cannot recompute its numbers")
+    try:
+        fresh = module.rebuild(record)[1].numbers
+        why = None
+    except PipelineError as err:
+        fresh, why = {}, str(err)
+    out = []
+    for name in names:
+        shown = printed(artifact, name, numbers[name])
+        now = fresh.get(name, {}).get("text")
+        out.append({"name": name, "printed": shown, "recorded": numbers[name]["text"], "recomputed": now,
+                    "ok": shown == numbers[name]["text"] == now, **({"error": why} if why else {})})
+    return out
+
+
+def describe(artifact: str, check: dict) -> str:
+    """A failed recompute as a stale link."""
+    what = f"{artifact}: {label(check['name'])} prints {check['printed']!r}"
+    if check["recomputed"] is None:
+        return f"{what} but cannot be recomputed from its metric files ({check.get('error', 'not computed')})"
+    return f"{what} but its metric files give {check['recomputed']!r}"
+
+
+def label(name: str) -> str:
+    if " | " in name:
+        row, col = name.split(" | ", 1)
+        return f"cell --row '{row}' --col '{col}'"
+    return f"\\{name}"
+
+
+def reads_by_file(entry: dict) -> dict[str, list[dict]]:
+    out: dict[str, list[dict]] = {}
+    for r in entry["reads"]:
+        out.setdefault(r["file"], []).append(r)
+    return out

@@ -1,0 +1,144 @@
+"""`python -m swm audit` on the smoke build: a clean chain passes, each kind of tampering
+fails naming the file it touched. Tampering happens in a copy of the built project."""
+
+import json
+import shutil
+
+import pytest
+
+from conftest import swm_cli
+from test_render import make_metrics
+
+CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
+SPARSE = "results/metrics/onestep/sparse/N3/seed0.json"
+CHECKPOINT = "results/models/sparse/N3/seed0/model.pt"
+
+
+@pytest.fixture
+def project(smoke_project, tmp_path):
+    """A copy of the built smoke project to tamper with."""
+    return shutil.copytree(smoke_project, tmp_path / "project", symlinks=True)
+
+
+def audit(project, *args):
+    return swm_cli(project, "audit", *args, check=False)
+
+
+def stale(done) -> str:
+    assert done.returncode == 1, done.stdout + done.stderr
+    return done.stdout + done.stderr
+
+
+def test_all_is_clean_after_a_build(smoke_project):
+    done = audit(smoke_project, "--all", "--recompute")
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "clean" in done.stdout
+
+
+def test_a_cell_is_traced_to_metrics_checkpoint_split_and_episodes(smoke_project):
+    done = audit(smoke_project, *CELL, "--recompute")
+    assert done.returncode == 0, done.stdout + done.stderr
+    out = done.stdout
+    for path in (SPARSE, CHECKPOINT, "data/N3/seed0/train.parquet", "data/N3/seed0/val.parquet",
+                 "data/N3/seed0/test.parquet", "data/N3/seed0/split.json", "data/N3/seed0/episodes.parquet"):
+        assert path in out, path
+    assert "detection.f1" in out and "best epoch" in out and "swm/models/sparse.py" in out
+    assert "results/metrics/onestep/dense" not in out  # only what the cell reads
+
+
+def test_json_is_one_document_with_the_chain(smoke_project):
+    report = json.loads(audit(smoke_project, *CELL, "--json").stdout)
+    assert [n["name"] for n in report["numbers"]] == ["N=3 | sparse F1"]
+    assert CHECKPOINT in report["artifacts"] and report["stale"] == []
+    assert report["artifacts"][CHECKPOINT]["details"]["seed"] == 0
+
+
+def test_a_ratio_macro_names_every_metric_file_it_reads(smoke_project):
+    report = json.loads(audit(smoke_project, "\\SparseDenseLtwoRatioNThree", "--json").stdout)
+    files = {r["file"] for r in report["numbers"][0]["entry"]["reads"]}
+    assert files == {SPARSE, "results/metrics/onestep/dense/N3/seed0.json"}
+
+
+def test_a_range_macro_names_every_metric_file_of_every_n(tmp_path):
+    paths = sorted(str(p.relative_to(tmp_path)) for p in make_metrics(tmp_path / "metrics"))
+    swm_cli(tmp_path, "numbers", "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *paths)
+    report = json.loads(audit(tmp_path, "SparseDenseLtwoRatioRange", "--json").stdout)
+    files = {r["file"] for r in report["numbers"][0]["entry"]["reads"]}
+    expected = {p for p in paths if "/onestep/" in p and ("/sparse/" in p or "/dense/" in p)}
+    assert len(expected) == 12 and files == expected  # 2 models x 2 N x 3 seeds
+    assert report["numbers"][0]["entry"]["of"] == ["SparseDenseLtwoRatioNThree", "SparseDenseLtwoRatioNFive"]
+
+
+def test_a_hand_edited_metric_file_is_named(project):
+    path = project / SPARSE
+    record = json.loads(path.read_text())
+    record["detection"]["f1"] = 0.999
+    path.write_text(json.dumps(record, indent=1))
+    out = stale(audit(project, *CELL))
+    assert f"{SPARSE} changed since tables/headline.tex was built" in out
+    assert f"{SPARSE} changed since" in stale(audit(project, "--all"))
+
+
+def test_a_hand_edited_cell_fails_the_recompute(project):
+    tex = project / "tables/headline.tex"
+    side = project / "tables/headline.tex.lineage.json"
+    lineage = json.loads(side.read_text())
+    cell = lineage["numbers"]["N=3 | sparse F1"]
+    lines = tex.read_text().splitlines(keepends=True)
+    assert cell["text"] in lines[cell["line"]]
+    lines[cell["line"]] = lines[cell["line"]].replace(cell["text"], "$0.999$", 1)
+    tex.write_text("".join(lines))
+    # a careful forger also fixes the lineage's hash of the file: only the recompute sees it
+    lineage["sha256"] = __import__("hashlib").sha256(tex.read_bytes()).hexdigest()
+    side.write_text(json.dumps(lineage))
+    assert audit(project, *CELL).returncode == 0
+    out = stale(audit(project, *CELL, "--recompute"))
+    assert "tables/headline.tex: cell --row 'N=3' --col 'sparse F1' prints '$0.999$'" in out
+    assert "prints '$0.999$'" in stale(audit(project, "--all", "--recompute"))
+
+
+def test_an_edited_table_without_a_fixed_lineage_is_named(project):
+    tex = project / "tables/headline.tex"
+    tex.write_text(tex.read_text().replace("\\bottomrule", "\\midrule\n\\bottomrule"))
+    assert "tables/headline.tex changed since its lineage" in stale(audit(project, "--all"))
+
+
+def test_a_split_replaced_by_another_is_named(project):
+    split = project / "data/N3/seed0"
+    train, val = (split / "train.parquet").read_bytes(), (split / "val.parquet").read_bytes()
+    (split / "train.parquet").write_bytes(val)
+    (split / "val.parquet").write_bytes(train)
+    out = stale(audit(project, *CELL))
+    assert f"data/N3/seed0/train.parquet changed since {CHECKPOINT} was built" in out
+    assert "data/N3/seed0/val.parquet changed since" in out
+
+
+def test_a_model_module_edited_after_training_is_named(project):
+    module = project / "swm/models/sparse.py"
+    module.write_text(module.read_text() + "\n_EDITED = True\n")
+    out = stale(audit(project, *CELL))
+    assert f"swm/models/sparse.py differs from the version that trained {CHECKPOINT}" in out
+    comment_only = project / "swm/models/dense.py"
+    comment_only.write_text(comment_only.read_text() + "\n# a comment changes no fingerprint\n")
+    assert "swm/models/dense.py" not in stale(audit(project, "--all"))
+
+
+def test_a_removed_or_truncated_provenance_is_named(project):
+    numbers = project / "tables/numbers.tex"
+    numbers.write_text("".join(ln for ln in numbers.read_text().splitlines(True) if not ln.startswith("% ")))
+    headline = project / "tables/headline.tex"
+    lines = headline.read_text().splitlines(True)
+    headline.write_text("".join(lines[:5] + lines[[i for i, ln in enumerate(lines) if ln.startswith("% ")][-1] + 1:]))
+    checkpoint = project / CHECKPOINT
+    checkpoint.write_bytes(checkpoint.read_bytes()[:1000])
+    out = stale(audit(project, "--all"))
+    assert "tables/numbers.tex: carries no swm provenance" in out
+    assert "tables/headline.tex: provenance is not valid JSON" in out
+    assert f"{CHECKPOINT}: not a readable checkpoint" in out
+    assert "tables/numbers.tex: carries no swm provenance" in stale(audit(project, "\\SparseDenseLtwoRatioNThree"))
+
+
+def test_the_answer_does_not_depend_on_workflow_state(project):
+    before = audit(project, *CELL, "--json").stdout
+    shutil.rmtree(project / ".snakemake")
+    assert audit(project, *CELL, "--json").stdout == before
