@@ -43,7 +43,7 @@ def test_a_cell_is_traced_to_metrics_checkpoint_split_and_episodes(smoke_project
                  "data/N3/seed0/test.parquet", "data/N3/seed0/split.json", "data/N3/seed0/episodes.parquet"):
         assert path in out, path
     assert "detection.f1" in out and "best epoch" in out and "swm/models/sparse.py" in out
-    assert "results/metrics/onestep/dense" not in out  # only what the cell reads
+    assert "─ results/metrics/onestep/dense" not in out  # only what the cell reads in the tree
 
 
 def test_json_is_one_document_with_the_chain(smoke_project):

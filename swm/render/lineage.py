@@ -31,7 +31,7 @@ def sidecar(artifact: str) -> str:
 def plain(latex: str) -> str:
     """A cell or head as plain text: '\\textbf{sparse}' -> 'sparse', '$L_2$' -> 'L2'."""
     text = re.sub(r"\\[a-zA-Z]+\*?(\[[^]]*\])?", "", latex)
-    text = re.sub(r"[{}$~]|\\[,;!]|_", lambda m: " " if m[0] in ("~", "\\,") else "", text)
+    text = re.sub(r"[{}$~]|\\[,;! ]|_", lambda m: " " if m[0] in ("~", "\\,", "\\ ") else "", text)
     return " ".join(text.split())
 
 
