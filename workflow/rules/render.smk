@@ -69,7 +69,7 @@ rule table:
         tex=report(
             "tables/{table}.tex", caption="../report/table.rst", category="Tables"
         ),
-        lineage="tables/{table}.tex" + LINEAGE,
+        lineage=f"tables/{{table}}.tex{LINEAGE}",
     log:
         log_path("render", "table_{table}"),
     benchmark:
@@ -123,7 +123,7 @@ rule numbers:
         metrics=NUMBERS_INPUTS,
     output:
         tex="tables/numbers.tex",
-        lineage="tables/numbers.tex" + LINEAGE,
+        lineage=f"tables/numbers.tex{LINEAGE}",
     log:
         log_path("render", "numbers"),
     benchmark:
@@ -148,7 +148,7 @@ rule timing:
         metrics=PLANTIME_METRICS,
     output:
         tex="tables/timing.tex",
-        lineage="tables/timing.tex" + LINEAGE,
+        lineage=f"tables/timing.tex{LINEAGE}",
     log:
         log_path("render", "timing"),
     benchmark:
