@@ -155,4 +155,4 @@ def test_deleting_one_split_file_rebuilds_just_its_branch(smoke_project):
     assert sorted(map(str, jobs)) == sorted(map(str, branch))
     assert [w for rule, w in jobs if rule == "split"] == [{"dataset": "N3/seed0"}]
     assert not any(rule == "generate" for rule, _ in jobs)  # the episodes it is split from are kept
-    assert ("train", {"model": "dense", "n": "3"}) in jobs
+    assert ("train", {"model": "dense", "data": "N3"}) in jobs

@@ -28,7 +28,7 @@ def planned(project, *targets) -> list[tuple[str, dict]]:
     """(rule, wildcards) of every job a dry run would execute."""
     out = snakemake(project, *SMOKE, "-n", *targets).stdout
     jobs = []
-    for block in re.split(r"^(?:localrule|rule) ", out, flags=re.M)[1:]:
+    for block in re.split(r"^\s*(?:localrule|rule) ", out, flags=re.M)[1:]:  # grouped jobs are indented
         rule = block.split(":", 1)[0]
         found = re.search(r"^\s+wildcards: (.*)$", block, re.M)
         wildcards = dict(kv.split("=", 1) for kv in found[1].split(", ")) if found else {}
