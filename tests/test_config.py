@@ -39,6 +39,12 @@ BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
                                              "config key models.dense.mode: only sparse models take a feature mode"),
     "no episodes": (put("data.heldout.episodes", 0), "config key data.heldout.episodes: 0 is less than the minimum of 1"),
     "no epochs": (put("models.sparse.epochs", 0), "config key models.sparse.epochs: 0 is less than the minimum of 1"),
+    "planning condition on a model that is not trained there": (
+        put("planning.conditions.sparse_contact", {"model": "sparse", "data": "planning"}),
+        "config key planning.conditions.sparse_contact.model: no model 'sparse' in planning.models"),
+    "planning condition on models of another N": (
+        put("planning.conditions.sparse_round1", {"model": "sparse", "data": "N5"}),
+        "config key planning.conditions.sparse_round1.data: 'N5' gives models of N=5, but planning scenes have N=3"),
 }
 
 
