@@ -4,6 +4,8 @@ object poses (sparse: p + g·Δ; dense: absolute poses). One batched call per im
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import torch
 
@@ -47,9 +49,15 @@ class LearnedPlanner:
         pass
 
 
+@functools.lru_cache(maxsize=None)
+def planning_model(checkpoint: str) -> WorldModel:
+    """The checkpoint's model, read once per job however many episodes it plays."""
+    return load_checkpoint(checkpoint)[0]
+
+
 def controller(env: Tabletop, condition: dict, cfg: dict, rng: np.random.Generator, checkpoint: str | None):
     torch.set_num_threads(1)
-    model, _ = load_checkpoint(checkpoint)
+    model = planning_model(checkpoint)
     if model.n != env.n:
         raise PipelineError(f"{checkpoint}: a model of N={model.n} cannot plan in a scene of N={env.n}")
     return LearnedPlanner(env, model, cfg, rng)

@@ -86,9 +86,13 @@ def seeds_of(group: dict, all_seeds: list[int], spec: dict | None = None) -> lis
     return all_seeds if group["seeds"] == "all" else group["seeds"]
 
 
-def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
-    """A macro row: the number numbers.tex derives (from the group's seeds only), per N or once."""
-    found = numbers.compute(m.of_seeds(seeds_of(group, cfg["seeds"], spec)), cfg).values
+def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
+    """A macro row: the number numbers.tex derives (from the row's seeds only), per N or once.
+    ``derived`` holds numbers.tex's values per seed set, computed once for all rows."""
+    seeds = tuple(seeds_of(group, cfg["seeds"], spec))
+    if seeds not in derived:
+        derived[seeds] = numbers.compute(m.of_seeds(list(seeds)), cfg).values
+    found = derived[seeds]
     points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
     for n, paper in points:
         name = spec["macro"] + ("" if n is None else numbers.n_word(int(n)))
@@ -97,7 +101,7 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
                    None if value is None else [value], fmt=fmt or "value")
 
 
-def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
+def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     seeds = seeds_of(group, cfg["seeds"], spec)
     for n, paper in sorted(spec["values"].items()):
         mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
@@ -110,9 +114,10 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict):
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
     """Every paper number as a Cell; ``cfg`` is the verb's config (seeds, and for macro rows
     the objects and fractions numbers.tex uses)."""
+    derived: dict[tuple, dict] = {}
     for group in groups:
         for spec in group["rows"]:
-            yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg)
+            yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg, derived)
 
 
 def shown(cell: Cell) -> list[str]:

@@ -38,7 +38,7 @@ from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.lineage import Lineage, operation
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.registry import CONDITIONS, TRANSFER, condition_macro, macro
+from swm.render.registry import CONDITIONS, TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -306,7 +306,7 @@ def planning(out: Macros, m: Metrics) -> None:
                            if kind == "planning" and k == n for r in found})
         out.define("PlanEpisodes" + suffix, "/".join(map(str, episodes)))
         for name in CONDITIONS:
-            stem = condition_macro(name)
+            stem = CONDITIONS[name].macro
             try:
                 learned = m.learned(name, n)
             except PipelineError as err:
@@ -329,7 +329,7 @@ def planning(out: Macros, m: Metrics) -> None:
             else:
                 out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
         for a, b in GAINS:
-            q = Quantity(f"{condition_macro(a)}{condition_macro(b)}SuccessGain", "rate",
+            q = Quantity(f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain", "rate",
                          operation(f"difference of seed means, {a} - {b}")(lambda m, n, a=a, b=b:
                          m.mean("planning", a, n, "success") - m.mean("planning", b, n, "success")))
             one(out, m, [n], q)
@@ -346,7 +346,7 @@ def timing(out: Macros, m: Metrics) -> None:
         suffix = n_word(n)
         for name in (k for k in CONDITIONS if k in m.models("plantime")):
             if n in m.ns("plantime", name):
-                out.compute(f"{condition_macro(name)}SecondsPerStep{suffix}", "seconds", MEAN,
+                out.compute(f"{CONDITIONS[name].macro}SecondsPerStep{suffix}", "seconds", MEAN,
                             lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"))
         threads = sorted({r.data["threads"] for (kind, _, k), found in m.records.items()
                           if kind == "plantime" and k == n for r in found})

@@ -1,5 +1,5 @@
 """The models and planning conditions the render stage shows: each one's LaTeX label,
-macro stem and plain text (and a model's colour), in order.
+macro stem (and a model's plain text and colour), in order.
 
 ``MODELS`` is in display order: the ladder's rungs first, then the models off it.
 ``CONDITIONS`` is the planning study's (config ``planning.conditions``) in Table IV's order,
@@ -40,7 +40,6 @@ class Condition(NamedTuple):
     label: str  # LaTeX, as Table IV's rows print it
     macro: str  # stem of its macro names in numbers.tex, e.g. \SparseContactSuccessNThree
     round1: bool = False  # a prediction-trained model ("round 1"), shown below the others
-    text: str | None = None  # plain text, where the label has LaTeX markup
 
 
 CONDITIONS = {
@@ -66,15 +65,3 @@ def text(name: str) -> str:
 def macro(name: str) -> str:
     return MODELS[name].macro
 
-
-def condition_label(name: str) -> str:
-    return CONDITIONS[name].label
-
-
-def condition_text(name: str) -> str:
-    """The condition's name as plain text prints it."""
-    return CONDITIONS[name].text or CONDITIONS[name].label
-
-
-def condition_macro(name: str) -> str:
-    return CONDITIONS[name].macro

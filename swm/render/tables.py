@@ -20,7 +20,7 @@ from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
 from swm.render.lineage import Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
-from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, condition_label, label
+from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -320,7 +320,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
             found = m.take("planning", name, n)
             cells = [Num(plain(title), MEAN_STD, lambda name=name, field=field, digits=digits:
                          cell(m.values("planning", name, n, field), digits)) for field, title, digits in PLAN_FIELDS]
-            body.append(row(m.lineage.row(plain(condition_label(name)), [condition_label(name), str(len(found)), *cells])))
+            body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, str(len(found)), *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
@@ -347,8 +347,8 @@ def planseed(m: Metrics) -> Built:
                         for s in seeds]
             spread = Num("mean ± std", MEAN_STD, lambda name=name, field=field, digits=digits:
                          cell(m.values("planning", name, n, field), digits))
-            name_row = f"{plain(title)}: {plain(condition_label(name))}"
-            body.append(row(m.lineage.row(name_row, [condition_label(name), *per_seed, spread])))
+            name_row = f"{plain(title)}: {plain(CONDITIONS[name].label)}"
+            body.append(row(m.lineage.row(name_row, [CONDITIONS[name].label, *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
