@@ -98,19 +98,11 @@ class Job:
 def read(path: str | Path) -> dict:
     """The provenance record of any swm artifact, by its file type."""
     path = Path(path)
-    readers = {
-        ".parquet": _from_parquet,
-        ".json": _from_json,
-        ".pt": _from_checkpoint,
-        ".tex": _from_latex,
-        ".pdf": _from_pdf,
-        ".png": _from_png,
-    }
-    if path.suffix not in readers:
-        raise ArtifactError(f"{path}: no provenance reader for '{path.suffix}' files (have {', '.join(readers)})")
+    if path.suffix not in READERS:
+        raise ArtifactError(f"{path}: no provenance reader for '{path.suffix}' files (have {', '.join(READERS)})")
     if not path.is_file():
         raise ArtifactError(f"{path}: file not found")
-    text = readers[path.suffix](path)
+    text = READERS[path.suffix](path)
     if text is None:
         raise ArtifactError(f"{path}: carries no swm provenance")
     try:
@@ -169,3 +161,13 @@ def _from_pdf(path: Path):
     # matplotlib writes the info dictionary uncompressed, the Subject as a literal string
     found = re.search(rb"/Subject \(((?:[^\\()]|\\.)*)\)", path.read_bytes(), re.S)
     return re.sub(rb"\\(.)", rb"\1", found[1]).decode() if found else None
+
+
+READERS = {  # by file suffix: the artifact types that carry provenance
+    ".parquet": _from_parquet,
+    ".json": _from_json,
+    ".pt": _from_checkpoint,
+    ".tex": _from_latex,
+    ".pdf": _from_pdf,
+    ".png": _from_png,
+}

@@ -10,6 +10,7 @@ from conftest import swm_cli
 from test_render import make_metrics
 
 CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
+COMPARED = ("tables/comparison.tex", "--row", "Table I: sparse F1, N=3", "--col", "ours")
 SPARSE = "results/metrics/onestep/sparse/N3/seed0.json"
 CHECKPOINT = "results/models/sparse/N3/seed0/model.pt"
 
@@ -79,21 +80,34 @@ def test_a_hand_edited_metric_file_is_named(project):
     assert f"{SPARSE} changed since" in stale(audit(project, "--all"))
 
 
-def test_a_hand_edited_cell_fails_the_recompute(project):
-    tex = project / "tables/headline.tex"
-    side = project / "tables/headline.tex.lineage.json"
+def test_a_comparison_cell_is_traced_to_the_metric_files_it_reads(smoke_project):
+    report = json.loads(audit(smoke_project, *COMPARED, "--json", "--recompute").stdout)
+    (number,) = report["numbers"]
+    assert number["recompute"]["ok"] and report["stale"] == []
+    assert {(r["file"], r["field"]) for r in number["entry"]["reads"]} == {(SPARSE, "detection.f1")}
+    assert CHECKPOINT in report["artifacts"]
+    ratio = json.loads(audit(smoke_project, "tables/comparison.tex", "--row", "Table III: sparse vs dense "
+                             "(dense / sparse), N=3", "--col", "ours", "--json").stdout)["numbers"][0]["entry"]
+    assert "SparseDenseRolloutRatio" in ratio["op"]
+    assert {r["file"] for r in ratio["reads"]} == {f"results/metrics/rollout/{m}/N3/seed0.json" for m in ("sparse", "dense")}
+
+
+@pytest.mark.parametrize("cell", [CELL, COMPARED], ids=["table", "comparison"])
+def test_a_hand_edited_cell_fails_the_recompute(project, cell):
+    artifact, _, row, _, col = cell
+    tex, side = project / artifact, project / f"{artifact}.lineage.json"
     lineage = json.loads(side.read_text())
-    cell = lineage["numbers"]["N=3 | sparse F1"]
+    entry = lineage["numbers"][f"{row} | {col}"]
     lines = tex.read_text().splitlines(keepends=True)
-    assert cell["text"] in lines[cell["line"]]
-    lines[cell["line"]] = lines[cell["line"]].replace(cell["text"], "$0.999$", 1)
+    assert entry["text"] in lines[entry["line"]]
+    lines[entry["line"]] = lines[entry["line"]].replace(entry["text"], "$0.999$", 1)
     tex.write_text("".join(lines))
     # a careful forger also fixes the lineage's hash of the file: only the recompute sees it
     lineage["sha256"] = __import__("hashlib").sha256(tex.read_bytes()).hexdigest()
     side.write_text(json.dumps(lineage))
-    assert audit(project, *CELL).returncode == 0
-    out = stale(audit(project, *CELL, "--recompute"))
-    assert "tables/headline.tex: cell --row 'N=3' --col 'sparse F1' prints '$0.999$'" in out
+    assert audit(project, *cell).returncode == 0
+    out = stale(audit(project, *cell, "--recompute"))
+    assert f"{artifact}: cell --row '{row}' --col '{col}' prints '$0.999$'" in out
     assert "prints '$0.999$'" in stale(audit(project, "--all", "--recompute"))
 
 

@@ -523,6 +523,19 @@ def test_numbers_macros_have_expected_values(metrics):
     assert all(re.fullmatch("[A-Za-z]+", name) for name in found)
 
 
+def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
+    paths = sorted(map(str, metrics))
+    text, lineage = numbers.rendered(paths, {"objects": [3, 5]}, {"verb": "numbers"})
+    found = macros(text)
+    assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
+    seeds = lineage.numbers["SeedCount"]["reads"]
+    assert {r["file"] for r in seeds} == {p for p in paths if "/onestep/" in p} and {r["field"] for r in seeds} == {"seed"}
+    lam = lineage.numbers["AblationLambdaMaxNThree"]["reads"]
+    assert {r["field"] for r in lam} == {"model_config.lambda_s"} and all("/sparse_ls1/N3/" in r["file"] for r in lam)
+    _, planning = numbers.rendered(planning_paths(metrics), {}, {"verb": "numbers"})
+    assert {r["field"] for r in planning.numbers["PlanEpisodesNThree"]["reads"]} == {"episodes"}
+
+
 def test_numbers_skip_what_is_absent(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
     text = numbers.render(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
@@ -616,17 +629,27 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
         "    - {label: sparse F1, model: sparse, field: detection.f1, values: {3: 0.9}}\n"
     )
     groups = compare.read_paper(str(paper))
-    cells = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, {"seeds": [0, 1, 2]}))
+    m = load_metrics(sorted(map(str, metrics)), "test")
+    cells = list(compare.comparisons(m, groups, {"seeds": [0, 1, 2]}))
     assert [(c.table, c.n) for c in cells] == [("Table I", 5), ("Table I", 8), ("Table II", 3)]
     n5, n8, n3 = cells
     assert n5.ours == pytest.approx([0.097, 0.101, 0.105]) and n5.unwrapped == pytest.approx([0.50, 0.51, 0.52])
     assert n8.ours is None  # not run at N=8: shown as "--", never filled
     assert n3.ours == pytest.approx([0.846]) and n3.unwrapped is None  # seed 0 only; F1 has no unwrapped variant
-    text = compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"})
+    text = compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"}, m)
     assert "sparse L2 & 5 & 0.100 & $0.101 \\pm 0.004$ & $0.510 \\pm 0.010$ & 0.001 \\\\" in text
     assert "sparse F1 & 3 & 0.900 & $0.846$ & -- & -0.054 \\\\" in text
     assert "sparse L2 & 8 & 0.200 & -- & -- & -- \\\\" in text
     assert "seed 0, test split" in text and "; seed 0 only." in text
+    # each computed cell's lineage: the text it printed and the files and fields it read
+    cells = m.lineage.numbers
+    ours, alt = cells["Table I: sparse L2, N=5 | ours"], cells["Table I: sparse L2, N=5 | ours, yaw unwrapped"]
+    n5_files = {str(p) for p in metrics if "/onestep/sparse/N5/" in str(p)}
+    assert ours["text"] == "$0.101 \\pm 0.004$" and ours["row"] == "Table I: sparse L2, N=5"
+    assert {(r["file"], r["field"]) for r in ours["reads"]} == {(f, "l2.overall") for f in n5_files}
+    assert {r["field"] for r in alt["reads"]} == {"l2_unwrapped_yaw.overall"} and alt["text"] == "$0.510 \\pm 0.010$"
+    assert [r["seed"] for r in cells["Table II: sparse F1, N=3 | ours"]["reads"]] == [0]
+    assert cells["Table I: sparse L2, N=8 | ours"] == {**cells["Table I: sparse L2, N=8 | ours"], "text": "--", "reads": []}
 
 
 def test_comparison_rejects_a_malformed_paper_file(tmp_path):
@@ -715,10 +738,11 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
         "    - {label: sparse movers, model: sparse, field: l2.mover, values: {5: 0.71}}\n"
     )
     groups = compare.read_paper(str(paper))
-    cells = list(compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"), groups, {"seeds": [0, 1, 2]}))
+    m = load_metrics(sorted(map(str, metrics)), "test")
+    cells = list(compare.comparisons(m, groups, {"seeds": [0, 1, 2]}))
     assert cells[0].ours == pytest.approx([0.363, 0.373, 0.383]) and cells[1].ours == pytest.approx([0.70, 0.71, 0.72])
     assert cells[0].unwrapped == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
-    assert "held-out trajectories, horizon 20" in compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"})
+    assert "held-out trajectories, horizon 20" in compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"}, m)
 
 
 def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
@@ -742,9 +766,15 @@ def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metr
     assert f1.ours == pytest.approx([0.846])  # seed 0's F1 alone, not the mean over seeds
     assert retention.n is None and retention.ours == pytest.approx([100 * m.of_seeds([0]).transfer_retention(
         "sparse_invariant", [3, 5])])
-    text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"})
+    text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"}, m)
     assert f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text
     assert "retention & all & 99.40 &" in text
+    # a macro row hands on the reads of numbers.tex's macro, from the group's seeds only
+    reads = m.lineage.numbers["Seed 0: retention, N=all | ours"]["reads"]
+    assert {r["seed"] for r in reads} == {0} and all("/transfer/" in r["file"] for r in reads)
+    reads = m.lineage.numbers["Rollout: ratio, N=3 | ours"]["reads"]
+    assert {r["file"] for r in reads} == {str(p) for p in metrics if "/rollout/" in str(p) and "/N3/" in str(p)
+                                          and ("/sparse/" in str(p) or "/dense/" in str(p))}
 
 
 def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_path):

@@ -17,10 +17,8 @@ from swm.errors import ArtifactError
 from swm.io import read_json
 from swm.render.lineage import SUFFIX, sidecar
 
-# the suffixes swm.provenance.read has a reader for (spelled here too: a change to that module
-# would change the code of every job, and so rerun every build)
-FORMATS = (".parquet", ".json", ".pt", ".tex", ".pdf", ".png")
-LINEAGE_VERBS = ("table", "numbers")  # the verbs that write a lineage beside their artifact
+FORMATS = tuple(provenance.READERS)  # the suffixes of files that carry provenance
+LINEAGE_VERBS = ("table", "numbers", "compare")  # the verbs that write a lineage beside their artifact
 PAST = {"train": "trained", "generate": "generated", "split": "split"}
 
 

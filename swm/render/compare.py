@@ -14,13 +14,16 @@ it). Cells we did not run (e.g. in the smoke DAG) show "--": the comparison neve
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
+from typing import Callable
 
 import yaml
 
 from swm.errors import ArtifactError
 from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
+from swm.render.lineage import MEAN_STD, Lineage, Num, plain
 from swm.render.load import Metrics, episodes_phrase, load
 
 UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
@@ -51,10 +54,19 @@ class Cell:
     label: str
     n: int | None  # None: a number over all object counts
     paper: float
-    ours: list[float] | None  # per seed; one derived value for a macro row; None: not run
-    unwrapped: list[float] | None = None
+    read: Callable[[], list[float] | None]  # ours per seed; one derived value for a macro row; None: not run
+    read_unwrapped: Callable[[], list[float] | None] | None = None
+    op: str = MEAN_STD
     fmt: str | None = None  # a macro's format (numbers.FORMATS); None: mean +- std of a field
     digits: int = 3  # of a field row's numbers (a row's `digits`, e.g. 2 for a success rate)
+
+    @property
+    def ours(self) -> list[float] | None:
+        return self.read()
+
+    @property
+    def unwrapped(self) -> list[float] | None:
+        return None if self.read_unwrapped is None else self.read_unwrapped()
 
 
 def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
@@ -70,11 +82,11 @@ def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[in
     return None if None in values else [float(v) for v in values]
 
 
-def data_phrase(group: dict, m: Metrics | None = None) -> str:
+def data_phrase(group: dict, m: Metrics) -> str:
     if group.get("kind") == "rollout":
         return f"held-out trajectories, horizon {group['horizon']}"
     if group.get("kind") == "planning":
-        found = [r for (kind, _, _), records in (m.records.items() if m else ()) if kind == "planning" for r in records]
+        found = [r for (kind, _, _), records in m.records.items() if kind == "planning" for r in records]
         return episodes_phrase(found, "planning episodes") if found else "planning episodes"
     return "test split, hard subset"
 
@@ -86,54 +98,86 @@ def seeds_of(group: dict, all_seeds: list[int], spec: dict | None = None) -> lis
     return all_seeds if group["seeds"] == "all" else group["seeds"]
 
 
+def over(seeds: list[int]) -> str:
+    return f"{MEAN_STD} {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"the value of seed {seeds[0]}"
+
+
 def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     """A macro row: the number numbers.tex derives (from the row's seeds only), per N or once.
-    ``derived`` holds numbers.tex's values per seed set, computed once for all rows."""
+    ``derived`` holds numbers.tex's macros per seed set, computed once for all rows under a
+    lineage of their own; a cell hands on the reads of its macro."""
     seeds = tuple(seeds_of(group, cfg["seeds"], spec))
     if seeds not in derived:
-        derived[seeds] = numbers.compute(m.of_seeds(list(seeds)), cfg).values
-    found = derived[seeds]
+        derived[seeds] = numbers.compute(m.of_seeds(list(seeds), Lineage()), cfg)
+    macros = derived[seeds]
     points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
     for n, paper in points:
         name = spec["macro"] + ("" if n is None else numbers.n_word(int(n)))
-        fmt, value = found.get(name, (None, None))
-        yield Cell(group["table"], spec["label"], None if n is None else int(n), float(paper),
-                   None if value is None else [value], fmt=fmt or "value")
+        fmt, value = macros.values.get(name, (None, None))
+
+        def read(name=name, value=value) -> list[float] | None:
+            if value is None:
+                return None
+            m.lineage.replay(macros.lineage.numbers[name]["reads"])
+            return [value]
+
+        op = f"numbers.tex's \\{name} over seeds {', '.join(map(str, seeds))}"
+        if name in macros.lineage.numbers:
+            op += f": {macros.lineage.numbers[name]['op']}"
+        yield Cell(group["table"], spec["label"], None if n is None else int(n), float(paper), read, op=op,
+                   fmt=fmt or "value")
 
 
 def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
-    seeds = seeds_of(group, cfg["seeds"], spec)
+    seeds, field = seeds_of(group, cfg["seeds"], spec), spec["field"]
     for n, paper in sorted(spec["values"].items()):
-        mine = ours(m, group, spec["model"], int(n), spec["field"], seeds)
-        alt = None
-        if spec["field"] in UNWRAPPED and mine is not None:
-            alt = ours(m, group, spec["model"], int(n), UNWRAPPED[spec["field"]], seeds)
-        yield Cell(group["table"], spec["label"], int(n), float(paper), mine, alt, digits=spec.get("digits", 3))
+        read = partial(ours, m, group, spec["model"], int(n), field, seeds)
+        alt = partial(ours, m, group, spec["model"], int(n), UNWRAPPED[field], seeds) if field in UNWRAPPED else None
+        yield Cell(group["table"], spec["label"], int(n), float(paper), read, alt, op=f"{field}: {over(seeds)}",
+                   digits=spec.get("digits", 3))
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
     """Every paper number as a Cell; ``cfg`` is the verb's config (seeds, and for macro rows
     the objects and fractions numbers.tex uses)."""
-    derived: dict[tuple, dict] = {}
+    derived: dict[tuple, numbers.Macros] = {}
     for group in groups:
         for spec in group["rows"]:
             yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg, derived)
 
 
-def shown(cell: Cell) -> list[str]:
-    """The row's text: quantity, N, paper, ours, ours unwrapped, ours - paper."""
+def short(table: str) -> str:
+    """'Table I (headline)' -> 'Table I'"""
+    return table.split(" (")[0]
+
+
+def shown(cell: Cell, yaw: bool) -> list:
+    """The row: quantity, N, paper, then ours, ours unwrapped (groups with yaw) and ours -
+    paper, each computed with its lineage."""
     bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
-    if cell.ours is None:
-        mine = "--"
-    else:
-        mine = numbers.formatted(cell.fmt, cell.ours[0]) if cell.fmt else f"${pm(cell.ours, cell.digits)}$"
-    alt = f"${pm(cell.unwrapped)}$" if cell.unwrapped else "--"
-    diff = bare(mean_std(cell.ours)[0] - cell.paper) if cell.ours else "--"
-    return [cell.label, "all" if cell.n is None else str(cell.n), bare(cell.paper), mine, alt, diff]
+
+    def mine() -> str:
+        found = cell.ours
+        if found is None:
+            return "--"
+        return numbers.formatted(cell.fmt, found[0]) if cell.fmt else f"${pm(found, cell.digits)}$"
+
+    def alt() -> str:
+        found = cell.unwrapped
+        return f"${pm(found)}$" if found else "--"
+
+    def diff() -> str:
+        found = cell.ours
+        return bare(mean_std(found)[0] - cell.paper) if found else "--"
+
+    return [cell.label, "all" if cell.n is None else str(cell.n), bare(cell.paper), Num("ours", cell.op, mine),
+            *([Num("ours, yaw unwrapped", f"{cell.op}, yaw unwrapped", alt)] if yaw else []),
+            Num("ours - paper", "the mean of ours minus the paper's value", diff)]
 
 
-def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics | None = None) -> str:
-    """The comparison tables; ``m`` (the metrics) lets a planning group's caption name its episodes."""
+def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
+    """The comparison tables; every computed cell goes into ``m``'s lineage under the row
+    'TABLE: QUANTITY, N=n' (``Table I: sparse F1, N=3``)."""
     out = [provenance_header(prov)]
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
@@ -149,11 +193,26 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
             + ("; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)" if yaw else ")")
             + (f"; {note}." if note else ".")
         )
-        label = "tab:compare-" + "".join(c for c in group["table"].split(" (")[0].lower() if c.isalnum())
-        body = [row(shown(c) if yaw else shown(c)[:4] + shown(c)[5:]) for c in items]
+        label = "tab:compare-" + "".join(c for c in short(group["table"]).lower() if c.isalnum())
+        body = [row(m.lineage.row(f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}",
+                                  shown(c, yaw))) for c in items]
         out.append(table(tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label,
                          size="\\scriptsize"))
     return "\n".join(out)
+
+
+def rendered(paper: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, int]:
+    """The comparison's text, the lineage of its cells, and how many cells were not run."""
+    groups = read_paper(paper)
+    m = load(paths, context="compare")
+    cells = list(comparisons(m, groups, cfg))
+    text = latex(cells, groups, cfg["seeds"], prov, m)
+    return text, m.lineage, sum(c.ours is None for c in cells)
+
+
+def rebuild(prov: dict) -> tuple[str, Lineage]:
+    """The comparison an artifact's provenance describes, from its files as they are now."""
+    return rendered(prov["args"]["paper"], sorted(prov["args"]["metrics"]), prov["config"], prov)[:2]
 
 
 def add_arguments(parser) -> None:
@@ -169,8 +228,6 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     paths, prov = verb.inputs(job, job.args.paper)
-    groups = read_paper(job.args.paper)
-    m = load(paths, context="compare")
-    cells = list(comparisons(m, groups, job.config))
-    missing = sum(c.ours is None for c in cells)
-    verb.write(job, latex(cells, groups, job.config["seeds"], prov, m), f"{len(cells)} cells, {missing} not run")
+    text, lineage, missing = rendered(job.args.paper, paths, job.config, prov)
+    cells = sum(name.endswith(" | ours") for name in lineage.numbers)
+    verb.write(job, text, f"{cells} cells, {missing} not run", lineage)

@@ -22,16 +22,24 @@ from swm.io import dumps, write_text
 from swm.render import latex
 
 SUFFIX = ".lineage.json"
+MEAN_STD = "mean ± sample std over seeds"
 
 
 def sidecar(artifact: str) -> str:
     return artifact + SUFFIX
 
 
+GREEK = r"\\(alpha|beta|gamma|delta|Delta|epsilon|lambda|mu|sigma|tau)(?![a-zA-Z])"
+
+
 def plain(latex: str) -> str:
-    """A cell or head as plain text: '\\textbf{sparse}' -> 'sparse', '$L_2$' -> 'L2'."""
-    text = re.sub(r"\\[a-zA-Z]+\*?(\[[^]]*\])?", "", latex)
-    text = re.sub(r"[{}$~]|\\[,;! ]|_", lambda m: " " if m[0] in ("~", "\\,", "\\ ") else "", text)
+    """A cell or head as plain text: '\\textbf{sparse}' -> 'sparse', '$L_2$' -> 'L2',
+    '$\\lambda_s{=}0$' -> 'lambda_s=0'."""
+    text = re.sub(GREEK, r"\1", latex)
+    text = re.sub(r"\\[a-zA-Z]+\*?(\[[^]]*\])?", "", text)
+    text = re.sub(r"\\([%&#])", r"\1", text)
+    text = re.sub(r"_(?=\{?\d)", "", text)  # a numeric subscript joins its symbol; lambda_s keeps its _
+    text = re.sub(r"[{}$~]|\\[,;! ]", lambda m: " " if m[0] in ("~", "\\,", "\\ ") else "", text)
     return " ".join(text.split())
 
 
@@ -68,6 +76,12 @@ class Lineage:
                 read["value"] = value
             if read not in self._reads:
                 self._reads.append(read)
+
+    def replay(self, reads: list[dict]) -> None:
+        """Reads noted under another lineage (a number computed once for several cells), noted
+        here for the number being computed."""
+        if self._reads is not None:
+            self._reads.extend(r for r in reads if r not in self._reads)
 
     def number(self, name: str, op: str, compute: Callable[[], object], fmt: Callable[[object], str] = str, **where):
         """Run ``compute`` noting its reads, keep ``name`` with the text ``fmt`` gives its value.

@@ -6,7 +6,7 @@ handed out, so a caption can say how many seeds and which split the rendered num
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -65,10 +65,11 @@ class Metrics:
     used: list[Record] = field(default_factory=list)
     lineage: Lineage = field(default_factory=Lineage)  # what each rendered number read
 
-    def of_seeds(self, seeds: list[int]) -> Metrics:
-        """The same records, only those of ``seeds``."""
-        kept = {key: [r for r in found if r.seed in seeds] for key, found in self.records.items()}
-        return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=self.lineage)
+    def of_seeds(self, seeds: list[int], lineage: Lineage | None = None) -> Metrics:
+        """The same records, only those of ``seeds``; noting their reads in ``lineage`` if given."""
+        lineage = lineage or self.lineage
+        kept = {key: [replace(r, lineage=lineage) for r in found if r.seed in seeds] for key, found in self.records.items()}
+        return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=lineage)
 
     def ns(self, kind: str, model: str | None = None) -> list[int]:
         return sorted({k[2] for k in self.records if k[0] == kind and (model is None or k[1] == model)})

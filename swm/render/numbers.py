@@ -36,7 +36,7 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
-from swm.render.lineage import Lineage, operation
+from swm.render.lineage import MEAN_STD, Lineage, operation
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.registry import CONDITIONS, TRANSFER, macro
 
@@ -79,7 +79,7 @@ class Quantity:
     ranged: bool = False
 
 
-MEAN, MEAN_STD, RATIO = "mean over seeds", "mean ± sample std over seeds", "ratio of seed means"
+MEAN, RATIO = "mean over seeds", "ratio of seed means"
 
 
 def mean(model: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
@@ -201,6 +201,10 @@ class Macros:
         self.number(name, fmt, found)
         return found
 
+    def text(self, name: str, op: str, compute: Callable[[], str]) -> None:
+        """A macro of plain text (a count, a list of values) with its lineage."""
+        self.define(name, self.lineage.number(name, op, compute))
+
     def skip(self, name: str, why: str) -> None:
         self.lines.append(f"% skipped \\{name}: {why}")
 
@@ -253,7 +257,8 @@ def ablation(out: Macros, m: Metrics) -> None:
     for n in sorted({n for n, _ in groups}):
         lams = sorted(lam for k, lam in groups if k == n)
         for end, lam in (("LambdaMin", lams[0]), ("LambdaMax", lams[-1])):
-            out.define(f"Ablation{end}{n_word(n)}", f"{lam:g}")
+            out.text(f"Ablation{end}{n_word(n)}", "lambda_s of the model config (one value over seeds)",
+                     lambda model=groups[(n, lam)], n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}")
             for what, field in ABLATION_FIELDS.items():
                 out.compute(f"Ablation{what}{end}{n_word(n)}", "value", MEAN,
                             lambda model=groups[(n, lam)], n=n, field=field: m.mean("onestep", model, n, field))
@@ -302,9 +307,8 @@ def planning(out: Macros, m: Metrics) -> None:
     extremes of the model conditions; success gains (see the module doc)."""
     for n in m.ns("planning"):
         suffix = n_word(n)
-        episodes = sorted({r.data["episodes"] for (kind, _, k), found in m.records.items()
-                           if kind == "planning" and k == n for r in found})
-        out.define("PlanEpisodes" + suffix, "/".join(map(str, episodes)))
+        out.text("PlanEpisodes" + suffix, "the distinct episode counts of the planning records",
+                 lambda n=n: distinct(m, "planning", n, "episodes"))
         for name in CONDITIONS:
             stem = CONDITIONS[name].macro
             try:
@@ -340,6 +344,12 @@ def planning(out: Macros, m: Metrics) -> None:
         one(out, m, [n], q)
 
 
+def distinct(m: Metrics, kind: str, n: int, field: str) -> str:
+    """'20' or '5/20': the values of ``field`` over every record of ``kind`` at N."""
+    found = {r.get(field) for (k, _, at), records in m.records.items() if k == kind and at == n for r in records}
+    return "/".join(map(str, sorted(found)))
+
+
 def timing(out: Macros, m: Metrics) -> None:
     """Mean wall time per replanning step of every condition with plantime records."""
     for n in m.ns("plantime"):
@@ -348,9 +358,8 @@ def timing(out: Macros, m: Metrics) -> None:
             if n in m.ns("plantime", name):
                 out.compute(f"{CONDITIONS[name].macro}SecondsPerStep{suffix}", "seconds", MEAN,
                             lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"))
-        threads = sorted({r.data["threads"] for (kind, _, k), found in m.records.items()
-                          if kind == "plantime" and k == n for r in found})
-        out.define("PlanTimeThreads" + suffix, "/".join(map(str, threads)))
+        out.text("PlanTimeThreads" + suffix, "the distinct thread counts of the plan-time records",
+                 lambda n=n: distinct(m, "plantime", n, "threads"))
 
 
 PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
@@ -369,9 +378,10 @@ def compute(m: Metrics, cfg: dict) -> Macros:
 def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
-    seeds_seen = sorted({r.seed for key, recs in m.records.items() if key[0] == "onestep" for r in recs})
-    if seeds_seen:
-        out.define("SeedCount", str(len(seeds_seen)))
+    if m.ns("onestep"):
+        out.text("SeedCount", "the number of distinct seeds of the onestep records",
+                 lambda: str(len({r.get("seed") for key, found in m.records.items() if key[0] == "onestep"
+                                  for r in found})))
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)

@@ -18,7 +18,7 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
-from swm.render.lineage import Lineage, Num, operation, plain
+from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
 from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
 
@@ -49,9 +49,6 @@ class Built:
 
 
 # ---------------------------------------------------------------- cells and rows
-
-
-MEAN_STD = "mean ± sample std over seeds"
 
 
 def stat(model: str, field: str, bold: bool = False) -> Render:

@@ -209,9 +209,10 @@ rule compare:
         paper=PAPER,
         metrics=COMPARED,
     output:
-        report(
+        tex=report(
             "tables/comparison.tex", caption="../report/table.rst", category="Tables"
         ),
+        lineage=f"tables/comparison.tex{LINEAGE}",
     log:
         log_path("render", "compare"),
     benchmark:
@@ -234,7 +235,7 @@ rule compare:
         ),
         code=code_key("compare"),
     shell:
-        "python -m swm compare --paper {input.paper} --out {output} --config {params.cfg:q}"
+        "python -m swm compare --paper {input.paper} --out {output.tex} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
 
 
@@ -248,7 +249,7 @@ rule all_prediction:
             side=["", LINEAGE],
         ),
         expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
-        "tables/comparison.tex",
+        expand("tables/comparison.tex{side}", side=["", LINEAGE]),
 
 
 rule all_worldmodel:
