@@ -31,6 +31,7 @@ PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 class Verb(NamedTuple):
     module: str
     help: str
+    job: bool = True  # run by a rule: its log gets the work line benchmarks/dag.py reads
 
 
 VERBS = {
@@ -51,7 +52,8 @@ VERBS = {
     "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
-    "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link"),
+    "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link",
+                  job=False),
 }
 
 
@@ -87,8 +89,8 @@ def run(job: Job) -> None:
     codegraph.LOADED_BY_NAME.clear()  # each run's provenance names what that run loaded by name
     start = time.perf_counter()
     importlib.import_module(job.module).main(job)
-    # the job's own work, after start-up and imports: benchmarks/dag.py reads it from the log
-    print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
+    if VERBS[job.verb].job:  # the job's own work, after start-up and imports
+        print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
 
 
 def split_runs(argv: list[str]) -> list[list[str]]:
