@@ -1,14 +1,17 @@
 """What each rendered number was computed from, recorded by the code that computes it.
 
-A render verb computes every cell or macro inside ``Lineage.number``: while it runs, every
-field a metric record hands out (``Record.get``, through ``Metrics``) is noted with its file
-and seed, and the number is kept under its name with the operation that made it and the
-text it printed. The verb writes the result beside its artifact as ``ARTIFACT.lineage.json``
-(``sidecar``), which ``swm audit`` reads without re-running the render.
+A render verb computes every cell, macro or plotted series inside ``Lineage.number``: while
+it runs, every field a metric record hands out (``Record.get``, through ``Metrics``) is noted
+with its file and seed, and the number is kept under its name with the operation that made
+it and the text it printed (for a series, a line of the values it plotted). The verb writes
+the result beside its artifact as ``ARTIFACT.lineage.json`` (``sidecar``), with the sha256
+of the artifact's bytes, which ``swm audit`` reads without re-running the render.
 
-Names: a table cell is (row, column) in plain text (``N=3``, ``sparse F1``), a macro its
-macro name. Table rows are recorded with their LaTeX line, so ``locate`` can place each
-cell at its line and column of the finished file, where the audit reads the printed text.
+Names: a table cell is (row, column) in plain text (``N=3``, ``sparse F1``), a figure's
+series (panel, series) the same way (``(a) rollout N=3``, ``sparse``; ``Lineage.series``),
+a macro its macro name. Table rows are recorded with their LaTeX line, so ``locate`` can
+place each cell at its line and column of the finished file, where the audit reads the
+printed text; a series has no place in its PDF, whose hash stands for what it plots.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from __future__ import annotations
 import hashlib
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable
 
 from swm.io import dumps, write_text
@@ -26,6 +30,11 @@ SUFFIX = ".lineage.json"
 
 def sidecar(artifact: str) -> str:
     return artifact + SUFFIX
+
+
+def key(row: str, col: str) -> str:
+    """The name a table cell or a figure's series is kept under."""
+    return f"{row} | {col}"
 
 
 def plain(latex: str) -> str:
@@ -97,13 +106,16 @@ class Lineage:
         out, kept = [], []
         for i, c in enumerate(cells):
             if isinstance(c, Num):
-                key = f"{name} | {c.col}"
-                out.append(self.number(key, c.op, c.render, row=name, col=c.col, column=i))
-                kept.append(self.numbers[key])
+                out.append(self.number(key(name, c.col), c.op, c.render, row=name, col=c.col, column=i))
+                kept.append(self.numbers[key(name, c.col)])
             else:
                 out.append(c)
         self.rows.append((latex.row(out), kept))
         return out
+
+    def series(self, panel: str, name: str, op: str, compute: Callable[[], object], fmt: Callable[[object], str]):
+        """A plotted series, kept as (``panel``, ``name``) with ``fmt``'s line of what it plots."""
+        return self.number(key(panel, name), op, compute, fmt, row=panel, col=name)
 
     def locate(self, text: str) -> None:
         """Give each table cell the line of ``text`` its row is on (rows matched in order)."""
@@ -114,12 +126,15 @@ class Lineage:
                 c["line"] = at
             at += 1
 
-    def write(self, artifact: str, text: str) -> None:
-        """The sidecar of ``artifact``, whose finished ``text`` it hashes."""
-        self.locate(text)
+    def write(self, artifact: str) -> None:
+        """The sidecar of ``artifact`` as saved: the hash of its bytes and, for a table, the
+        line of each cell."""
+        data = Path(artifact).read_bytes()
+        if self.rows:
+            self.locate(data.decode())
         record = {
             "artifact": artifact,
-            "sha256": hashlib.sha256(text.encode()).hexdigest(),
+            "sha256": hashlib.sha256(data).hexdigest(),
             "numbers": dict(sorted(self.numbers.items())),
         }
         write_text(sidecar(artifact), dumps(record))

@@ -39,7 +39,7 @@ def write(job: Job, text: str, summary: str, lineage: Lineage | None = None) -> 
     """The artifact, and beside it the lineage of its numbers if it has one."""
     write_text(job.args.out, text)
     if lineage is not None:
-        lineage.write(job.args.out, text)
+        lineage.write(job.args.out)
     report(job, summary)
 
 
