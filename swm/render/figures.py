@@ -6,11 +6,21 @@
   change threshold eps_p) and `yaw_floor` (1e-2 rad).
 - deadband: (a) dense precision/recall/F1 against the deadband tau, one colour per N;
   (b) dense precision-recall curve over tau with sparse's operating point.
+- worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
+  per trained and evaluated N, (c) F1 against the train-episode fraction.
+
+Every plotted series is computed inside ``Lineage.series``, named by its panel and series
+(``(a) rollout N=3``, ``sparse``), and recorded as a line of the values it plots
+(``Plotted``); the verb writes that lineage beside the PDF, and ``rebuild`` re-derives it
+for ``swm audit --recompute``.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from functools import partial
+from typing import Callable
 
 import numpy as np
 from matplotlib.lines import Line2D
@@ -19,9 +29,52 @@ from matplotlib.patches import Polygon, Rectangle
 from swm.errors import ArtifactError, PipelineError
 from swm.render import style, verb
 from swm.render.latex import mean_std
+from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record, load
 from swm.render.registry import ROLLOUT, TRANSFER, text
 from swm.state import wrap_angle
+
+
+def numbers(values) -> str:
+    """Values as plotted, at 6 significant digits; '--' where there is none."""
+    return " ".join("--" if v is None or v != v else f"{float(v):.6g}" for v in values)
+
+
+class Plotted:
+    """A series as plotted. Its text, which the lineage records, is one 'FIELD v1 v2 ...' per
+    field (nested lists flattened, a field that is None left out): 'x 0 1 2; mean 0.1 0.2 0.3'."""
+
+    def text(self) -> str:
+        fields = [(name, np.ravel(v)) for name, v in vars(self).items() if v is not None]
+        return "; ".join(f"{name} {numbers(values)}" for name, values in fields)
+
+
+def series(m: Metrics, panel: str, name: str, op: str, compute: Callable[[], Plotted]):
+    """A plotted series, computed with its lineage."""
+    return m.lineage.series(panel, name, op, compute, Plotted.text)
+
+
+@dataclass(frozen=True)
+class Band(Plotted):
+    """A curve as plotted: x, the mean over seeds at each x, ± the sample std (None for one seed)."""
+
+    x: np.ndarray
+    mean: np.ndarray
+    std: np.ndarray | None = None
+
+    @classmethod
+    def of(cls, x, rows) -> Band:
+        """The band of ``rows`` ([seeds, x], None for a missing value) over ``x``."""
+        values = np.array([[np.nan if v is None else v for v in row] for row in rows], float)
+        return cls(np.asarray(x), values.mean(axis=0), values.std(axis=0, ddof=1) if len(values) > 1 else None)
+
+    def draw(self, ax, colour: str, **line) -> None:
+        """The mean as a line, ± the std as a shaded band when there are several seeds."""
+        ax.plot(self.x, self.mean, color=colour, **line)
+        if self.std is not None:
+            ax.fill_between(self.x, self.mean - self.std, self.mean + self.std, color=colour, alpha=0.15,
+                            linewidth=0)
+
 
 # ---------------------------------------------------------------- qualitative
 
@@ -34,7 +87,19 @@ def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
     return square @ np.array([[c, s], [-s, c]]) + np.array([x, y])
 
 
-def scene_panel(ax, scene: dict, nxt: list, highlight: list[bool], colour: str, cfg: dict) -> None:
+@dataclass(frozen=True)
+class Scene(Plotted):
+    """One panel of a scene as plotted: the objects' current and next poses, which objects are
+    outlined, the goal and the pusher."""
+
+    current: list
+    next: list
+    outlined: list[bool]
+    goal: list
+    pusher: list
+
+
+def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
     half, table = cfg["box_half_size"], cfg["table_half"]
     ax.add_patch(
         Rectangle(
@@ -47,10 +112,10 @@ def scene_panel(ax, scene: dict, nxt: list, highlight: list[bool], colour: str, 
             zorder=0,
         )
     )
-    ax.plot(*scene["goal"], marker="*", markersize=8, color=style.SCENE["goal"], zorder=2, linestyle="none")
-    ax.plot(*scene["pusher"], marker="o", markersize=5, color=style.SCENE["pusher"], zorder=4, linestyle="none")
+    ax.plot(*scene.goal, marker="*", markersize=8, color=style.SCENE["goal"], zorder=2, linestyle="none")
+    ax.plot(*scene.pusher, marker="o", markersize=5, color=style.SCENE["pusher"], zorder=4, linestyle="none")
     arrows = []
-    for cur, new, lit in zip(scene["current"], nxt, highlight):
+    for cur, new, lit in zip(scene.current, scene.next, scene.outlined):
         ax.add_patch(
             Polygon(
                 corners(*cur, half),
@@ -115,19 +180,20 @@ def qualitative_cfg(cfg: dict) -> dict:
 def qualitative(m: Metrics, cfg: dict):
     cfg = qualitative_cfg(cfg)
     scenes = [
-        (r, scene)
+        (r, i, scene)
         for n in m.required_ns("qualitative")
         for r in m.take("qualitative", None, n)
-        for scene in r.data["scenes"]
+        for i, scene in enumerate(r.get("scenes", note=False))
     ]
     if not scenes:
         raise PipelineError(f"{m.context}: no qualitative scenes among the inputs")
     fig = style.figure(style.COLUMN_WIDTH * 1.3, 1.45 * len(scenes) + 0.45)
     axes = fig.subplots(len(scenes), len(PANELS), squeeze=False)
-    for i, (record, scene) in enumerate(scenes):
+    for i, (record, index, scene) in enumerate(scenes):
+        where = f"N={record.data['n']} seed {record.seed} episode {scene['episode']} step {scene['step']}"
         for j, (model, title) in enumerate(PANELS):
-            nxt, highlight = panel_data(record, scene, model)
-            scene_panel(axes[i, j], scene, nxt, highlight, style.colour(model), cfg)
+            shown = series(m, where, title, "as stored (one scene)", partial(panel_data, record, index, model))
+            scene_panel(axes[i, j], shown, style.colour(model), cfg)
             if i == 0:
                 axes[i, j].set_title(title)
         axes[i, 0].set_ylabel(
@@ -147,22 +213,22 @@ def qualitative(m: Metrics, cfg: dict):
     return fig
 
 
-def panel_data(record: Record, scene: dict, model: str) -> tuple[list, list[bool]]:
-    """Next poses and highlighted objects of one panel: truth with its changed mask, sparse with its gate."""
-    count = len(scene["current"])
+def panel_data(record: Record, index: int, model: str) -> Scene:
+    """Panel ``model`` of scene ``index``: the truth with its changed mask, a model with its
+    gate (a model without one outlines nothing)."""
+    at = f"scenes.{index}"
+    current = record.get(f"{at}.current")
     if model == "truth":
-        nxt, lit = scene.get("truth"), scene.get("changed")
+        nxt, lit = record.get(f"{at}.truth"), record.get(f"{at}.changed")
     else:
-        nxt = scene.get("predictions", {}).get(model)
-        lit = scene.get("gates", {}).get(model, [False] * count)
-    if nxt is None or lit is None:
-        raise ArtifactError(f"{record.path}: scene (episode {scene.get('episode')}) lacks {model} poses or mask")
-    if len(nxt) != count or len(lit) != count:
+        nxt = record.get(f"{at}.predictions.{model}")
+        gated = model in record.get(at, note=False).get("gates", {})
+        lit = record.get(f"{at}.gates.{model}") if gated else [False] * len(current)
+    if len(nxt) != len(current) or len(lit) != len(current):
         raise ArtifactError(
-            f"{record.path}: scene (episode {scene.get('episode')}) has {model} for "
-            f"{len(nxt)} objects, current for {count}"
+            f"{record.path}: scene {index} has {model} for {len(nxt)} objects, current for {len(current)}"
         )
-    return nxt, [bool(x) for x in lit]
+    return Scene(current, nxt, [bool(x) for x in lit], record.get(f"{at}.goal"), record.get(f"{at}.pusher"))
 
 
 # ---------------------------------------------------------------- deadband
@@ -170,22 +236,43 @@ def panel_data(record: Record, scene: dict, model: str) -> tuple[list, list[bool
 CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
 
 
-def sweep(m: Metrics, n: int) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """Taus (shared by every seed) and a [seeds, taus] array per curve of dense at N."""
+def sweep(m: Metrics, n: int, key: str, scale: float = 1.0) -> Band:
+    """Dense's ``key`` (a curve over the taus every seed shares) at N, over the taus times ``scale``."""
     records = m.take("deadband", "dense", n)
-    taus = records[0].data["taus"]
+    taus = records[0].get("taus")
     for r in records:
-        if r.data["taus"] != taus:
+        if r.get("taus") != taus:
             raise ArtifactError(f"{r.path}: taus differ from {records[0].path}")
-        for key, _, _ in CURVES:
-            if len(r.data[key]) != len(taus):
-                raise ArtifactError(f"{r.path}: {key} has {len(r.data[key])} values for {len(taus)} taus")
-    return np.asarray(taus, float), {key: np.array([r.data[key] for r in records], float) for key, _, _ in CURVES}
+        if len(r.get(key, note=False)) != len(taus):
+            raise ArtifactError(f"{r.path}: {key} has {len(r.get(key, note=False))} values for {len(taus)} taus")
+    return Band.of(np.asarray(taus, float) * scale, [r.get(key) for r in records])
 
 
-def band(values: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
-    mean = values.mean(axis=0)
-    return mean, (values.std(axis=0, ddof=1) if len(values) > 1 else None)
+@dataclass(frozen=True)
+class Curve(Plotted):
+    """Dense's precision against its recall, one point per tau (seed means)."""
+
+    recall: np.ndarray
+    precision: np.ndarray
+
+
+@dataclass(frozen=True)
+class Point(Plotted):
+    """Sparse's operating point: mean recall and precision over seeds, ± their sample std."""
+
+    recall: float
+    precision: float
+    recall_std: float | None
+    precision_std: float | None
+
+
+def pr_curve(m: Metrics, n: int) -> Curve:
+    return Curve(sweep(m, n, "recall").mean, sweep(m, n, "precision").mean)
+
+
+def operating_point(m: Metrics, n: int) -> Point:
+    (r, sr), (p, sp) = (mean_std(m.values("onestep", "sparse", n, f"detection.{key}")) for key in ("recall", "precision"))
+    return Point(r, p, sr, sp)
 
 
 def deadband(m: Metrics, cfg: dict):
@@ -194,21 +281,20 @@ def deadband(m: Metrics, cfg: dict):
     ax_a, ax_b = fig.subplots(1, 2)
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
-        taus, curves = sweep(m, n)
         for key, _, dash in CURVES:
-            mean, std = band(curves[key])
-            ax_a.plot(taus * 1e3, mean, color=colour, linestyle=dash)
-            if std is not None:
-                ax_a.fill_between(taus * 1e3, mean - std, mean + std, color=colour, alpha=0.15, linewidth=0)
-        precision, recall = band(curves["precision"])[0], band(curves["recall"])[0]
-        ax_b.plot(recall, precision, color=colour, marker="o", markersize=2.5, label=f"dense, N={n}")
-        p, sp = mean_std(m.values("onestep", "sparse", n, "detection.precision"))
-        r, sr = mean_std(m.values("onestep", "sparse", n, "detection.recall"))
+            curve = series(m, f"(a) deadband N={n}", key, "dense, mean ± sample std over seeds at each tau (mm)",
+                           partial(sweep, m, n, key, 1e3))
+            curve.draw(ax_a, colour, linestyle=dash)
+        pr = series(m, f"(b) precision-recall N={n}", "dense", "dense, mean recall and precision over seeds at each tau",
+                    partial(pr_curve, m, n))
+        ax_b.plot(pr.recall, pr.precision, color=colour, marker="o", markersize=2.5, label=f"dense, N={n}")
+        point = series(m, f"(b) precision-recall N={n}", "sparse", "sparse, mean ± sample std over seeds",
+                       partial(operating_point, m, n))
         ax_b.errorbar(
-            r,
-            p,
-            xerr=sr,
-            yerr=sp,
+            point.recall,
+            point.precision,
+            xerr=point.recall_std,
+            yerr=point.precision_std,
             color=colour,
             marker="*",
             markersize=9,
@@ -237,23 +323,22 @@ def deadband(m: Metrics, cfg: dict):
 # ---------------------------------------------------------------- world model
 
 
-def seed_band(ax, x, rows: np.ndarray, colour: str, **line) -> None:
-    """Mean over seeds (rows) as a line, ± sample std as a band when there are several seeds."""
-    mean, std = band(rows)
-    ax.plot(x, mean, color=colour, **line)
-    if std is not None:
-        ax.fill_between(x, mean - std, mean + std, color=colour, alpha=0.15, linewidth=0)
+def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
+    """``model``'s rollout ``field`` (a value per horizon) at N over the horizons."""
+    records = m.take("rollout", model, n)
+    return Band.of(records[0].get("horizon"), [r.get(field) for r in records])
 
 
 def rollout_panel(ax, m: Metrics, n: int) -> None:
     inset = ax.inset_axes([0.1, 0.5, 0.38, 0.42])
+    op = "mean ± sample std over seeds at each horizon"
     for model in ROLLOUT:
-        records = m.take("rollout", model, n)
-        horizons = np.asarray(records[0].data["horizon"])
         colour = style.colour(model)
-        seed_band(ax, horizons, np.array([r.get("l2.overall") for r in records], float), colour, label=text(model))
-        movers = np.array([[np.nan if v is None else v for v in r.get("l2.mover")] for r in records], float)
-        seed_band(inset, horizons, movers, colour)
+        overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
+        overall.draw(ax, colour, label=text(model))
+        movers = series(m, f"(a) rollout movers N={n}", text(model), f"{op}, movers only (-- where none moved)",
+                        partial(rollout_band, m, model, n, "l2.mover"))
+        movers.draw(inset, colour)
     ax.set_xlabel("horizon (steps)")
     ax.set_ylabel("per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
@@ -262,12 +347,17 @@ def rollout_panel(ax, m: Metrics, n: int) -> None:
     inset.tick_params(labelsize=5)
 
 
+def transfer_row(m: Metrics, model: str, trained: int, ns: list[int]) -> Band:
+    """``model`` trained at N=``trained``: its seed-mean F1 on each evaluated N."""
+    return Band.of(ns, [[m.transfer_mean(model, trained, j) for j in ns]])
+
+
 def transfer_panel(ax, m: Metrics) -> None:
     ns = m.required_ns("transfer", TRANSFER[0])
     rows = [(model, trained) for model in TRANSFER for trained in m.required_ns("transfer", model)]
-    means = {model: m.transfer_means(model, ns) for model in TRANSFER}
-    grid = np.array([[np.nan if means[model][trained, j] is None else means[model][trained, j] for j in ns]
-                     for model, trained in rows])
+    op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
+    grid = np.array([series(m, f"(b) transfer trained N={trained}", text(model), op,
+                            partial(transfer_row, m, model, trained, ns)).mean for model, trained in rows])
     ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
     for i in range(len(rows)):
         for j in range(len(ns)):
@@ -279,17 +369,23 @@ def transfer_panel(ax, m: Metrics) -> None:
     ax.set_title("(b) transfer F1", loc="left")
 
 
+def efficiency_band(m: Metrics, points: list[tuple[float, str]], n: int) -> Band:
+    """F1 at N of the models of ``points`` (train-episode fraction, model) over the fractions in %."""
+    per_model = [m.values("onestep", name, n, "detection.f1") for _, name in points]
+    return Band.of([100 * f for f, _ in points], np.array(per_model, float).T)
+
+
 def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
-    series: dict[str, list[tuple[float, str]]] = {}
+    by_base: dict[str, list[tuple[float, str]]] = {}
     for name, (base, fraction) in fractions.items():
-        series.setdefault(base, []).append((fraction, name))
-    ns, dashes = m.required_ns("onestep", "sparse"), dict(zip(sorted(series), ("-", "--", ":")))
+        by_base.setdefault(base, []).append((fraction, name))
+    ns, dashes = m.required_ns("onestep", "sparse"), dict(zip(sorted(by_base), ("-", "--", ":")))
+    op = "mean ± sample std of F1 over seeds at each train-episode fraction (%)"
     for i, n in enumerate(ns):
         for base, dash in dashes.items():
-            points = sorted([*series[base], (1.0, base)])
-            rows = np.array([m.values("onestep", name, n, "detection.f1") for _, name in points], float).T
-            seed_band(ax, [100 * f for f, _ in points], rows, style.n_colour(i), linestyle=dash, marker="o",
-                      markersize=2.5)
+            points = sorted([*by_base[base], (1.0, base)])
+            band = series(m, f"(c) efficiency N={n}", text(base), op, partial(efficiency_band, m, points, n))
+            band.draw(ax, style.n_colour(i), linestyle=dash, marker="o", markersize=2.5)
     ax.set_xlabel("train episodes (%)")
     ax.set_ylabel("F1 (test, hard subset)")
     ax.set_ylim(-0.02, 1.02)
@@ -321,8 +417,23 @@ def add_arguments(parser) -> None:
     )
 
 
+def drawn(name: str, paths: list[str], cfg: dict):
+    """The figure, unsaved, and the metrics it was drawn from (with the lineage of its series)."""
+    m = load(paths, context=f"figure {name}")
+    return FIGURES[name](m, cfg), m
+
+
+def rebuild(prov: dict) -> tuple[None, Lineage]:
+    """The series of the figure an artifact's provenance describes, from its metric files as
+    they are now; nothing is saved (a figure prints no text of its numbers)."""
+    fig, m = drawn(prov["args"]["name"], sorted(prov["args"]["metrics"]), prov["config"])
+    style.close(fig)
+    return None, m.lineage
+
+
 def main(job) -> None:
     paths, prov = verb.inputs(job)
-    fig = FIGURES[job.args.name](load(paths, context=f"figure {job.args.name}"), job.config)
+    fig, m = drawn(job.args.name, paths, job.config)
     png = style.save(fig, job.args.out, job.args.name, prov)
+    m.lineage.write(job.args.out)
     verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")

@@ -42,13 +42,17 @@ class Record:
         return self.data["seed"]
 
     def get(self, dotted: str, note: bool = True):
-        """A nested field such as ``l2.overall``; fail naming the file if it is absent. The
-        lineage notes it unless the caller notes the part it uses (``note``)."""
+        """A nested field such as ``l2.overall`` (a list's item by its index: ``scenes.0.truth``);
+        fail naming the file if it is absent. The lineage notes it unless the caller notes the
+        part it uses (``note``)."""
         value = self.data
         for part in dotted.split("."):
-            if not isinstance(value, dict) or part not in value:
+            if isinstance(value, list) and part.isdigit() and int(part) < len(value):
+                value = value[int(part)]
+            elif isinstance(value, dict) and part in value:
+                value = value[part]
+            else:
                 raise ArtifactError(f"{self.path}: missing field '{dotted}'")
-            value = value[part]
         if note:
             self.note(dotted, value)
         return value
@@ -144,8 +148,11 @@ class Metrics:
 
     def transfer_means(self, model: str, ns: list[int]) -> dict[tuple[int, int], float | None]:
         """(trained, evaluated) -> the seed-mean F1 of ``model``, None where it cannot run."""
-        cells = {(i, j): self.transfer_f1(model, i, j) for i in ns for j in ns}
-        return {key: None if f1 is None else float(np.mean(f1)) for key, f1 in cells.items()}
+        return {(i, j): self.transfer_mean(model, i, j) for i in ns for j in ns}
+
+    def transfer_mean(self, model: str, trained: int, evaluated: int) -> float | None:
+        f1 = self.transfer_f1(model, trained, evaluated)
+        return None if f1 is None else float(np.mean(f1))
 
     def last_horizon(self) -> int:
         """The horizon every rollout record reaches (their curves' last point); fail if they differ."""

@@ -75,5 +75,9 @@ def save(fig, pdf_path: str | Path, title: str, prov: dict) -> Path:
         fig.savefig(tmp, format="pdf", metadata={"Title": title, "Subject": text, "CreationDate": None})
     with atomic_path(png_path) as tmp:
         fig.savefig(tmp, format="png", metadata={"Title": title, "Description": text})
-    plt.close(fig)
+    close(fig)
     return png_path
+
+
+def close(fig) -> None:
+    plt.close(fig)
