@@ -2,14 +2,16 @@
 
 `python -m swm audit TARGET [--row R --col C] [--json] [--recompute]` or `audit --all`.
 TARGET is an artifact path (every input back to the episodes), a table and one of its
-cells (`tables/headline.tex --row 'N=3' --col 'sparse F1'`), or a macro (`'\\SparseFoneNThree'`,
-backslash optional). A number's chain starts at the metric files and fields its lineage
-recorded (``swm.render.lineage``) and goes through each checkpoint, split and episodes file
-(``chain``). Every recorded input hash and code fingerprint is compared with the file now;
-each difference is a stale link, printed by name, and the exit status is 1. `--recompute`
-re-derives the numbers from the metric files and compares them with the printed text.
-`--all` checks every artifact under data/, results/, tables/ and figures/ (each file hashed
-once), and with `--recompute` every number of every table.
+cells (`tables/headline.tex --row 'N=3' --col 'sparse F1'`), a figure and one of its plotted
+series (`figures/worldmodel.pdf --row '(a) rollout N=3' --col 'sparse'`), or a macro
+(`'\\SparseFoneNThree'`, backslash optional). A number's chain starts at the metric files and
+fields its lineage recorded (``swm.render.lineage``) and goes through each checkpoint, split
+and episodes file (``chain``). Every recorded input hash and code fingerprint is compared
+with the file now; each difference is a stale link, printed by name, and the exit status is
+1. `--recompute` re-derives the numbers from the metric files and compares them with the
+printed text (a series: with the values its lineage recorded). `--all` checks every
+artifact under data/, results/, tables/ and figures/ (each file hashed once), and with
+`--recompute` every number of every table and every series of every figure.
 """
 
 from __future__ import annotations
@@ -24,8 +26,8 @@ from swm.errors import PipelineError
 
 def add_arguments(parser) -> None:
     parser.add_argument("target", nargs="?", help="artifact path, or a macro name of tables/numbers.tex")
-    parser.add_argument("--row", help="a table row, e.g. 'N=3'")
-    parser.add_argument("--col", help="a table column, e.g. 'sparse F1'")
+    parser.add_argument("--row", help="a table row or a figure's panel, e.g. 'N=3', '(a) rollout N=3'")
+    parser.add_argument("--col", help="a table column or a figure's series, e.g. 'sparse F1', 'sparse'")
     parser.add_argument("--json", action="store_true", help="the audit as one JSON document")
     parser.add_argument("--recompute", action="store_true", help="re-derive the numbers and compare the printed text")
     parser.add_argument("--all", action="store_true", help="check every artifact of the tree")
@@ -40,7 +42,7 @@ def resolve(args) -> tuple[str, list[str] | None]:
             return args.target, None
         return args.target, cells.select(cells.lineage_of(args.target), args.row, args.col)
     if args.row is not None or args.col is not None:
-        raise PipelineError(f"{args.target}: file not found (--row and --col select a cell of a table file)")
+        raise PipelineError(f"{args.target}: file not found (--row and --col select a cell of a table or a series of a figure)")
     artifact, name = cells.find_macro(args.target)
     return artifact, [name]
 
@@ -52,7 +54,7 @@ def audit_numbers(chain: Chain, artifact: str, names: list[str], recompute: bool
         for item, check in zip(found, cells.recompute(artifact, names, numbers)):
             item["recompute"] = check
             if not check["ok"]:
-                chain.flag(cells.describe(artifact, check))
+                chain.flag(cells.describe(artifact, check, item["entry"]))
     return found
 
 

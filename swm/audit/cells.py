@@ -1,5 +1,10 @@
 """The numbers of a rendered artifact: found by name in its lineage, read back from its text,
-and re-derived from the metric files through the verb that made them."""
+and re-derived from the metric files through the verb that made them.
+
+A number is a table's cell, a figure's series or a macro (``kind``). A figure prints no text
+of its series: what it plots is what its lineage recorded, as long as the PDF is the one the
+lineage hashed (``Chain.lineage`` checks that), so its recompute compares recorded and
+recomputed."""
 
 from __future__ import annotations
 
@@ -52,11 +57,20 @@ def select(numbers: dict, row: str | None, col: str | None) -> list[str]:
     return chosen
 
 
+def kind(entry: dict) -> str:
+    """'cell' of a table (it has a column in its row), 'series' of a figure, or 'macro'."""
+    if "row" not in entry:
+        return "macro"
+    return "cell" if "column" in entry else "series"
+
+
 def printed(artifact: str, name: str, entry: dict) -> str | None:
     """The text the artifact shows for a number now: its cell at the recorded line and column,
-    or its macro's body."""
+    its macro's body, or a series' recorded text."""
+    if kind(entry) == "series":
+        return entry["text"]
     lines = Path(artifact).read_text().splitlines()
-    if "line" in entry:
+    if kind(entry) == "cell":
         if entry["line"] >= len(lines):
             return None
         cells = lines[entry["line"]].removesuffix(" \\\\").split(" & ")
@@ -88,19 +102,23 @@ def recompute(artifact: str, names: list[str], numbers: dict) -> list[dict]:
     return out
 
 
-def describe(artifact: str, check: dict) -> str:
+def describe(artifact: str, check: dict, entry: dict) -> str:
     """A failed recompute as a stale link."""
-    what = f"{artifact}: {label(check['name'])} prints {check['printed']!r}"
+    what = f"{artifact}: {label(check['name'], entry)} {shows(entry)} {check['printed']!r}"
     if check["recomputed"] is None:
         return f"{what} but cannot be recomputed from its metric files ({check.get('error', 'not computed')})"
     return f"{what} but its metric files give {check['recomputed']!r}"
 
 
-def label(name: str) -> str:
-    if " | " in name:
-        row, col = name.split(" | ", 1)
-        return f"cell --row '{row}' --col '{col}'"
-    return f"\\{name}"
+def label(name: str, entry: dict) -> str:
+    """``cell --row 'N=3' --col 'sparse F1'``, ``series --row ... --col ...`` or ``\\Macro``."""
+    if kind(entry) == "macro":
+        return f"\\{name}"
+    return f"{kind(entry)} --row '{entry['row']}' --col '{entry['col']}'"
+
+
+def shows(entry: dict) -> str:
+    return "plots" if kind(entry) == "series" else "prints"
 
 
 def reads_by_file(entry: dict) -> dict[str, list[dict]]:

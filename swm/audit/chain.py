@@ -4,7 +4,8 @@ Each artifact's record names its inputs with their sha256 and the fingerprints o
 that made it. ``Chain`` reads the records (through ``swm.provenance.read``, the one reader),
 hashes each file at most once per run, and compares: an input whose bytes differ from the
 recorded hash, a module whose fingerprint differs from the recorded one, a record that is
-missing or unreadable, or a table whose lineage no longer matches it is a named stale link.
+missing or unreadable, or a table or figure whose lineage no longer matches it is a named
+stale link.
 Nothing but the artifacts is read: no workflow state (``.snakemake/``), no logs.
 """
 
@@ -20,7 +21,7 @@ from swm.render.lineage import SUFFIX, sidecar
 # the suffixes swm.provenance.read has a reader for (spelled here too: a change to that module
 # would change the code of every job, and so rerun every build)
 FORMATS = (".parquet", ".json", ".pt", ".tex", ".pdf", ".png")
-LINEAGE_VERBS = ("table", "numbers")  # the verbs that write a lineage beside their artifact
+LINEAGE_VERBS = ("table", "numbers", "figure")  # the verbs that write a lineage beside their --out
 PAST = {"train": "trained", "generate": "generated", "split": "split"}
 
 
@@ -64,7 +65,7 @@ class Chain:
         node["inputs"] = self.inputs(path, record, only)
         node["outputs"] = siblings(path, record)
         node["details"] = details(record)
-        if record["verb"] in LINEAGE_VERBS:
+        if has_lineage(path, record):
             self.lineage(path)
         for item in node["inputs"]:
             if item["now"] is not None and Path(item["path"]).suffix in FORMATS:
@@ -108,6 +109,13 @@ class Chain:
         if self.sha256(path) != found["sha256"]:
             self.flag(f"{path} changed since its lineage {side} was written")
         return found
+
+
+def has_lineage(path: str, record: dict) -> bool:
+    """Whether the job wrote a lineage beside ``path``: its --out of a lineage verb (a figure's
+    PNG, written beside the PDF, has none)."""
+    out = (record.get("args") or {}).get("out")
+    return record["verb"] in LINEAGE_VERBS and out is not None and Path(out).resolve() == Path(path).resolve()
 
 
 def siblings(path: str, record: dict) -> list[str]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from swm.audit.cells import label, reads_by_file
+from swm.audit.cells import kind, label, reads_by_file
 
 BRANCH, LAST, PIPE, GAP = "├─ ", "└─ ", "│  ", "   "
 
@@ -14,12 +14,13 @@ def compact(obj) -> str:
 
 
 def number_lines(name: str, entry: dict, check: dict | None) -> list[str]:
-    out = [f"{label(name)} = {entry['text']}", f"  operation: {entry['op']}"]
+    out = [f"{label(name, entry)} = {entry['text']}", f"  operation: {entry['op']}"]
     if "of" in entry:
         out.append(f"  of: {', '.join(entry['of'])}")
     if check is not None:
         verdict = "matches" if check["ok"] else "DIFFERS"
-        out.append(f"  recompute: printed {check['printed']!r}, recomputed {check['recomputed']!r}: {verdict}")
+        shown = "recorded" if kind(entry) == "series" else "printed"
+        out.append(f"  recompute: {shown} {check['printed']!r}, recomputed {check['recomputed']!r}: {verdict}")
     for file, reads in reads_by_file(entry).items():
         fields = ", ".join(f"{r['field']}" + (f"={r['value']}" if "value" in r else "") for r in reads)
         out.append(f"  reads {file} (seed {reads[0]['seed']}): {fields}")
