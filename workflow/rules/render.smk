@@ -100,6 +100,7 @@ rule figure:
         png=report(
             "figures/{figure}.png", caption="../report/figure.rst", category="Figures"
         ),
+        lineage=f"figures/{{figure}}.pdf{LINEAGE}",
     log:
         log_path("render", "figure_{figure}"),
     benchmark:
@@ -238,8 +239,8 @@ rule compare:
         " {input.metrics} > {log} 2>&1"
 
 
-# the lineage of each table's numbers is asked for by name, so a build made before tables
-# had one gets it
+# the lineage of each table's numbers and each figure's series is asked for by name, so a
+# build made before they had one gets it
 rule all_prediction:
     input:
         expand(
@@ -247,7 +248,7 @@ rule all_prediction:
             table=[t for t in TABLE_INPUTS if t not in PLANNING_TABLES] + ["numbers"],
             side=["", LINEAGE],
         ),
-        expand("figures/{figure}.pdf", figure=FIGURE_INPUTS),
+        expand("figures/{figure}.pdf{side}", figure=FIGURE_INPUTS, side=["", LINEAGE]),
         "tables/comparison.tex",
 
 
