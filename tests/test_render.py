@@ -7,6 +7,7 @@ give mean = base, std = d), plus a one-seed case.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 import shutil
@@ -554,11 +555,13 @@ def test_figures_pdf_and_png_with_provenance_byte_identical(metrics, tmp_path, n
     from PIL import Image
 
     pdf, png = tmp_path / "figures" / f"{name}.pdf", tmp_path / "figures" / f"{name}.png"
+    side = tmp_path / "figures" / f"{name}.pdf.lineage.json"
     cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
-    first = pdf.read_bytes(), png.read_bytes()
+    first = pdf.read_bytes(), png.read_bytes(), side.read_bytes()
     cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
-    assert (pdf.read_bytes(), png.read_bytes()) == first
+    assert (pdf.read_bytes(), png.read_bytes(), side.read_bytes()) == first
     assert first[0].startswith(b"%PDF") and first[1].startswith(b"\x89PNG")
+    assert json.loads(first[2])["sha256"] == hashlib.sha256(first[0]).hexdigest()
     assert b"/Subject" in first[0] and b'"verb":"figure"' in first[0] and b"CreationDate" not in first[0]
     prov = json.loads(Image.open(png).info["Description"])
     assert prov["args"]["name"] == name and sorted(prov["inputs"]) == sorted(map(str, metrics))
@@ -683,7 +686,9 @@ def test_sample_efficiency_share_macros(metrics, tmp_path):
     assert got["SparseFoneSharePctTwoFiveNThree"] == "90\\%" and got["SparseFoneSharePctTwoFiveRange"] == "90--90\\%"
 
 
-def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
+def worldmodel_figure(metrics, tmp_path):
+    """The world-model figure of the hand-made metrics (with 25% fractions of sparse and dense), and
+    the metrics it was drawn from."""
     from swm.render import figures
     from swm.render.load import load
 
@@ -691,7 +696,12 @@ def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
                    onestep(f"{model}_frac0.25", n, seed, ONESTEP[(model, n)]))
              for model in ("sparse", "dense") for n in NS for seed in SEEDS]
     fractions = {"sparse_frac0.25": ["sparse", 0.25], "dense_frac0.25": ["dense", 0.25]}
-    fig = figures.worldmodel(load(sorted(map(str, [*metrics, *extra])), "figure worldmodel"), {"fractions": fractions})
+    m = load(sorted(map(str, [*metrics, *extra])), "figure worldmodel")
+    return figures.worldmodel(m, {"fractions": fractions}), m
+
+
+def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
+    fig, _ = worldmodel_figure(metrics, tmp_path)
     panels = [ax for ax in fig.axes if ax.get_title(loc="left")]
     assert [ax.get_title(loc="left")[:3] for ax in panels] == ["(a)", "(b)", "(c)"]
     rollout, transfer, efficiency = panels
@@ -702,6 +712,50 @@ def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
     assert grid.shape == (4, 2) and grid[0, 1] == pytest.approx(0.80) and bool(grid.mask[2, 1])  # dense off-count
     assert sum(t.get_text() == "cannot\nrun" for t in transfer.texts) == 2
     assert len(efficiency.lines) == 4 and all(list(line.get_xdata()) == [25.0, 100.0] for line in efficiency.lines)
+
+
+def test_worldmodel_figure_records_every_series_with_the_files_of_every_seed(metrics, tmp_path):
+    _, m = worldmodel_figure(metrics, tmp_path)
+    found = m.lineage.numbers
+    rollout = [f"(a) rollout{movers} N=3 | {model}" for movers in ("", " movers")
+               for model in ("sparse", "dense", "no-op", "dense-residual", "oc-res")]
+    transfer = [f"(b) transfer trained N={n} | {model}" for n in NS for model in ("sparse (invariant)", "dense")]
+    efficiency = [f"(c) efficiency N={n} | {model}" for n in NS for model in ("sparse", "dense")]
+    assert sorted(found) == sorted(rollout + transfer + efficiency)
+    sparse = found["(a) rollout N=3 | sparse"]
+    overall = ROLLOUT[("sparse", 3)][0]
+    assert sparse["row"] == "(a) rollout N=3" and sparse["col"] == "sparse" and "horizon" in sparse["op"]
+    assert sparse["text"] == (f"x {' '.join(map(str, HORIZONS))}; mean {' '.join(f'{overall * h / 20:.6g}' for h in HORIZONS)}"
+                              f"; std {' '.join(['0.01'] * len(HORIZONS))}")  # seeds at -0.01, 0, +0.01
+    reads = {(r["file"].split("metrics/")[1], r["field"]) for r in sparse["reads"]}
+    assert reads == {("rollout/sparse/N3/seed0.json", "horizon")} | {
+        (f"rollout/sparse/N3/seed{seed}.json", "l2.overall") for seed in SEEDS}
+    assert found["(b) transfer trained N=3 | dense"]["text"] == "x 3 5; mean 0.5 --"  # cannot run at N=5
+    assert found["(c) efficiency N=5 | sparse"]["text"].startswith("x 25 100; mean ")
+
+
+def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
+    from swm.render import figures
+    from swm.render.load import load
+
+    m = load(sorted(map(str, metrics)), "figure deadband")
+    figures.deadband(m, {})
+    point = m.lineage.numbers["(b) precision-recall N=3 | sparse"]
+    assert {(r["file"].split("metrics/")[1], r["field"]) for r in point["reads"]} == {
+        (f"onestep/sparse/N3/seed{seed}.json", f"detection.{key}") for seed in SEEDS for key in ("precision", "recall")}
+    assert point["text"].startswith("recall ") and "; precision_std " in point["text"]
+    f1 = m.lineage.numbers["(a) deadband N=5 | f1"]
+    assert f1["text"].startswith("x 1 2 3 ") and {r["field"] for r in f1["reads"]} == {"taus", "f1"}
+    assert "(b) precision-recall N=5 | dense" in m.lineage.numbers
+
+    m = load(sorted(map(str, metrics)), "figure qualitative")
+    figures.qualitative(m, json.loads(QUAL_CFG))
+    truth = m.lineage.numbers["N=3 seed 0 episode 12 step 7 | ground truth"]
+    assert {r["field"] for r in truth["reads"]} == {f"scenes.0.{f}" for f in ("current", "truth", "changed", "goal",
+                                                                             "pusher")}
+    assert "; outlined 1 0 0; goal 0.18 0.18; pusher 0 -0.05" in truth["text"]
+    dense = m.lineage.numbers["N=3 seed 0 episode 30 step 2 | dense"]  # no gate: nothing outlined, none read
+    assert "scenes.1.predictions.dense" in {r["field"] for r in dense["reads"]} and "outlined 0 0 0" in dense["text"]
 
 
 def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):
