@@ -12,6 +12,9 @@ from test_render import make_metrics
 CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
 SPARSE = "results/metrics/onestep/sparse/N3/seed0.json"
 CHECKPOINT = "results/models/sparse/N3/seed0/model.pt"
+FIGURE = "figures/worldmodel.pdf"
+SERIES = (FIGURE, "--row", "(a) rollout N=3", "--col", "sparse")
+ROLLOUT = "results/metrics/rollout/sparse/N3/seed0.json"
 
 
 @pytest.fixture
@@ -44,6 +47,50 @@ def test_a_cell_is_traced_to_metrics_checkpoint_split_and_episodes(smoke_project
         assert path in out, path
     assert "detection.f1" in out and "best epoch" in out and "swm/models/sparse.py" in out
     assert "─ results/metrics/onestep/dense" not in out  # only what the cell reads in the tree
+
+
+def test_a_figure_series_is_traced_to_the_metric_files_it_plots(smoke_project):
+    report = json.loads(audit(smoke_project, *SERIES, "--json").stdout)
+    inputs = report["artifacts"][FIGURE]["inputs"]
+    every_seed = {i["path"] for i in inputs if i["path"].startswith("results/metrics/rollout/sparse/N3/")}
+    [entry] = [n["entry"] for n in report["numbers"]]
+    assert every_seed and {r["file"] for r in entry["reads"]} == every_seed == {ROLLOUT}  # the smoke DAG: one seed
+    assert {r["field"] for r in entry["reads"]} == {"horizon", "l2.overall"} and entry["text"].startswith("x 1 2 3 ")
+    out = audit(smoke_project, *SERIES).stdout
+    assert out.startswith("series --row '(a) rollout N=3' --col 'sparse' = x 1 2 3 ")
+    assert CHECKPOINT in out and "─ results/metrics/rollout/dense" not in out  # only what the series reads in the tree
+
+
+def test_recompute_on_each_figure_is_clean_after_a_build(smoke_project):
+    for name in ("worldmodel", "deadband", "qualitative"):
+        done = audit(smoke_project, f"figures/{name}.pdf", "--recompute")
+        assert done.returncode == 0, done.stdout + done.stderr
+        series = json.loads((smoke_project / f"figures/{name}.pdf.lineage.json").read_text())["numbers"]
+        assert len(series) >= 3 and done.stdout.count(": matches") == len(series), name
+        assert "DIFFERS" not in done.stdout
+
+
+def test_a_hand_edited_metric_file_a_figure_plots_is_named(project):
+    path = project / ROLLOUT
+    record = json.loads(path.read_text())
+    record["l2"]["overall"][0] += 0.5
+    path.write_text(json.dumps(record, indent=1))
+    out = stale(audit(project, FIGURE))
+    assert f"{ROLLOUT} changed since {FIGURE} was built" in out
+    out = stale(audit(project, FIGURE, "--recompute"))
+    flagged = [line for line in out.splitlines() if line.startswith("  STALE") and " plots " in line]
+    assert len(flagged) == 1, flagged  # only the series that plots the edited field, not its movers
+    assert flagged[0].startswith(f"  STALE {FIGURE}: series --row '(a) rollout N=3' --col 'sparse' plots 'x 1 2 3")
+    assert "but its metric files give 'x 1 2 3" in flagged[0]
+
+
+def test_a_pdf_changed_after_its_lineage_is_named(project):
+    pdf = project / FIGURE
+    pdf.write_bytes(pdf.read_bytes() + b"\n")
+    message = f"{FIGURE} changed since its lineage {FIGURE}.lineage.json was written"
+    assert message in stale(audit(project, FIGURE))
+    assert message in stale(audit(project, "--all"))
+    assert "worldmodel.png.lineage" not in stale(audit(project, "--all"))  # the PNG beside it has none of its own
 
 
 def test_json_is_one_document_with_the_chain(smoke_project):
