@@ -106,8 +106,9 @@ class Lineage:
         out, kept = [], []
         for i, c in enumerate(cells):
             if isinstance(c, Num):
-                out.append(self.number(key(name, c.col), c.op, c.render, row=name, col=c.col, column=i))
-                kept.append(self.numbers[key(name, c.col)])
+                cell = key(name, c.col)
+                out.append(self.number(cell, c.op, c.render, row=name, col=c.col, column=i))
+                kept.append(self.numbers[cell])
             else:
                 out.append(c)
         self.rows.append((latex.row(out), kept))
