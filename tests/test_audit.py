@@ -99,6 +99,8 @@ def test_json_is_one_document_with_the_chain(smoke_project):
     assert [n["name"] for n in report["numbers"]] == ["N=3 | sparse F1"]
     assert CHECKPOINT in report["artifacts"] and report["stale"] == []
     assert report["artifacts"][CHECKPOINT]["details"]["seed"] == 0
+    generation = report["artifacts"]["data/N3/seed0/episodes.parquet"]["details"]["generation"]
+    assert generation == "12 scripted episodes of up to 100 steps, seed 0"  # the smoke profile's stream
 
 
 def test_a_ratio_macro_names_every_metric_file_it_reads(smoke_project):

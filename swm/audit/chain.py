@@ -125,7 +125,8 @@ def siblings(path: str, record: dict) -> list[str]:
 
 def details(record: dict) -> dict:
     """What the tree shows first about a step: for a checkpoint its model, training slice,
-    seed and best epoch (from the curve the job wrote beside it)."""
+    seed and best epoch (from the curve the job wrote beside it); for episodes the streams
+    they were generated from, with their seeds."""
     args, cfg = record.get("args") or {}, record.get("config") or {}
     if record["verb"] == "train":
         out = {"model": args.get("name"), "n": args.get("n"), "seed": args.get("seed"),
@@ -139,7 +140,11 @@ def details(record: dict) -> dict:
         if "train_episodes" in record:
             out["train episodes"] = len(record["train_episodes"])
         return out
-    if record["verb"] in ("generate", "split"):
+    if record["verb"] == "generate":
+        streams = "; ".join(f"{s.get('episodes')} {s.get('policy')} episodes of up to {s.get('max_steps')} steps, "
+                            f"seed {s.get('seed')}" for s in cfg.get("streams", []))
+        return {"n": args.get("n"), "generation": streams}
+    if record["verb"] == "split":
         return {k: args[k] for k in ("n", "seed") if k in args}
     return {}
 
