@@ -2,11 +2,14 @@
 fails naming the file it touched. Tampering happens in a copy of the built project."""
 
 import json
+import shlex
 import shutil
+import subprocess
+import sys
 
 import pytest
 
-from conftest import swm_cli
+from conftest import run_env, swm_cli
 from test_render import make_metrics
 
 CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
@@ -205,3 +208,21 @@ def test_the_answer_does_not_depend_on_workflow_state(project):
     before = audit(project, *CELL, "--json").stdout
     shutil.rmtree(project / ".snakemake")
     assert audit(project, *CELL, "--json").stdout == before
+
+
+def test_a_cell_that_is_not_there_names_the_nearest_rows_or_the_columns(smoke_project):
+    done = audit(smoke_project, "tables/comparison.tex", "--row", "Table I: sparse F1, N=4", "--col", "ours")
+    assert done.returncode == 1
+    assert "tables/comparison.tex: no row 'Table I: sparse F1, N=4'" in done.stderr
+    assert "--row 'Table I: sparse F1, N=3'" in done.stderr
+    done = audit(smoke_project, *CELL[:3], "--col", "sparse F2")
+    assert done.returncode == 1 and "no column 'sparse F2' in row 'N=3'; columns: " in done.stderr
+    assert "--col 'sparse F1'" in done.stderr and "--col 'dense L2'" in done.stderr
+
+
+def test_a_reader_that_stops_early_is_no_error(smoke_project):
+    # the whole tree as JSON is far more than a pipe holds, so the writer meets the closed pipe
+    done = subprocess.run(f"{shlex.quote(sys.executable)} -m swm audit --all --json | head -1", shell=True,
+                          cwd=smoke_project, env=run_env(), capture_output=True, text=True)
+    assert done.stdout == "{\n"
+    assert done.stderr == ""  # no BrokenPipeError traceback

@@ -8,6 +8,7 @@ recomputed."""
 
 from __future__ import annotations
 
+import difflib
 import importlib
 import re
 from pathlib import Path
@@ -42,19 +43,30 @@ def find_macro(name: str) -> tuple[str, str]:
     raise PipelineError(f"'{name}' is neither a file nor a macro of any lineage under {TABLES}/")
 
 
-def select(numbers: dict, row: str | None, col: str | None) -> list[str]:
-    """The cells of a row and/or column (plain text, spaces and case ignored)."""
+def select(artifact: str, numbers: dict, row: str | None, col: str | None) -> list[str]:
+    """The cells of a row and/or column (plain text, spaces and case ignored); a name that
+    matches nothing fails listing the nearest rows, or the columns there are."""
+
+    def squash(text: str) -> str:
+        return "".join(text.split()).lower()
 
     def same(a: str | None, b: str | None) -> bool:
-        return b is None or (a is not None and "".join(a.split()).lower() == "".join(b.split()).lower())
+        return b is None or (a is not None and squash(a) == squash(b))
 
-    chosen = [name for name, e in numbers.items() if "row" in e and same(e["row"], row) and same(e["col"], col)]
-    if not chosen:
-        cells = sorted({(e["row"], e["col"]) for e in numbers.values() if "row" in e})
-        listed = "; ".join(f"--row '{r}' --col '{c}'" for r, c in cells[:12])
-        raise PipelineError(f"no cell with row {row!r} and column {col!r}; cells: {listed or 'none'}"
-                            + (" ..." if len(cells) > 12 else ""))
-    return chosen
+    placed = [(name, e) for name, e in numbers.items() if "row" in e]
+    chosen = [name for name, e in placed if same(e["row"], row) and same(e["col"], col)]
+    if chosen:
+        return chosen
+    rows = list(dict.fromkeys(e["row"] for _, e in placed))
+    if not placed:
+        raise PipelineError(f"{artifact} has no cells or series (a macro is named on its own: audit '\\Name')")
+    if row is not None and not any(same(r, row) for r in rows):
+        near = difflib.get_close_matches(row, rows, n=5, cutoff=0) if rows else []
+        raise PipelineError(f"{artifact}: no row {row!r} among {len(rows)} rows; the nearest: "
+                            + ", ".join(f"--row '{r}'" for r in near))
+    cols = list(dict.fromkeys(e["col"] for _, e in placed if same(e["row"], row)))
+    raise PipelineError(f"{artifact}: no column {col!r}" + (f" in row {row!r}" if row else "") + "; columns: "
+                        + ", ".join(f"--col '{c}'" for c in cols))
 
 
 def kind(entry: dict) -> str:
