@@ -646,6 +646,8 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
     assert "seed 0, test split" in text and "; seed 0 only." in text
     # each computed cell's lineage: the text it printed and the files and fields it read
     cells = m.lineage.numbers
+    assert cells["Table I: sparse L2, N=5 | paper"] == {**cells["Table I: sparse L2, N=5 | paper"], "text": "0.100",
+                                                        "reads": []}  # the paper's value reads no metric file
     ours, alt = cells["Table I: sparse L2, N=5 | ours"], cells["Table I: sparse L2, N=5 | ours, yaw unwrapped"]
     n5_files = {str(p) for p in metrics if "/onestep/sparse/N5/" in str(p)}
     assert ours["text"] == "$0.101 \\pm 0.004$" and ours["row"] == "Table I: sparse L2, N=5"
@@ -879,6 +881,9 @@ def test_planning_table_cells_seed_counts_and_caption(metrics):
     assert "within 5\\,cm of the goal" in text and "$N{=}3$" in text
     assert "20 episodes per condition and seed (layout seeds 1000--1019)" in text
     assert "sample std over 1--3 seeds per cell (seeds 0, 1, 2" in text and "population std" in text
+    _, lineage = tables.rendered("planning", sorted(map(str, metrics)), {"verb": "table"}, PLAN_CFG["planning"])
+    seeds = lineage.numbers["sparse (contact features) | seeds"]
+    assert seeds["text"] == "3" and [r["seed"] for r in seeds["reads"]] == [0, 1, 2]  # the seed count has a lineage too
 
 
 def test_planning_table_radius_comes_from_config_and_is_required(metrics):

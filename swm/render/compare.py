@@ -152,8 +152,8 @@ def short(table: str) -> str:
 
 
 def shown(cell: Cell, yaw: bool) -> list:
-    """The row: quantity, N, paper, then ours, ours unwrapped (groups with yaw) and ours -
-    paper, each computed with its lineage."""
+    """The row: quantity, N, then paper, ours, ours unwrapped (groups with yaw) and ours -
+    paper, each kept with its lineage (the paper's value reads no metric file)."""
     bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
 
     def mine() -> str:
@@ -170,7 +170,8 @@ def shown(cell: Cell, yaw: bool) -> list:
         found = cell.ours
         return bare(mean_std(found)[0] - cell.paper) if found else "--"
 
-    return [cell.label, "all" if cell.n is None else str(cell.n), bare(cell.paper), Num("ours", cell.op, mine),
+    paper = Num("paper", "the paper's reported value, from the --paper file", lambda: bare(cell.paper))
+    return [cell.label, "all" if cell.n is None else str(cell.n), paper, Num("ours", cell.op, mine),
             *([Num("ours, yaw unwrapped", f"{cell.op}, yaw unwrapped", alt)] if yaw else []),
             Num("ours - paper", "the mean of ours minus the paper's value", diff)]
 

@@ -314,10 +314,11 @@ def planning(m: Metrics, success_radius: float) -> Built:
         if round1:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
         for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
-            found = m.take("planning", name, n)
+            seeds = Num("seeds", "the number of seeds with records",
+                        lambda name=name: str(len({r.get("seed") for r in m.take("planning", name, n)})))
             cells = [Num(plain(title), MEAN_STD, lambda name=name, field=field, digits=digits:
                          cell(m.values("planning", name, n, field), digits)) for field, title, digits in PLAN_FIELDS]
-            body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, str(len(found)), *cells])))
+            body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, seeds, *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
