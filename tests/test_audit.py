@@ -179,6 +179,18 @@ def test_a_split_replaced_by_another_is_named(project):
     assert "data/N3/seed0/val.parquet changed since" in out
 
 
+def test_a_split_replaced_by_another_seeds_is_named(project, tmp_path):
+    other = tmp_path / "seed1"  # the same episodes split under seed 1, as a seed-1 build would have it
+    swm_cli(project, "split", "data/N3/seed0/episodes.parquet", "--seed", "1", "--config", '{"fractions": [0.8, 0.1, 0.1]}',
+            *(arg for name in ("train", "val", "test") for arg in (f"--{name}", str(other / f"{name}.parquet"))),
+            "--meta", str(other / "split.json"))
+    test = project / "data/N3/seed0/test.parquet"
+    assert test.read_bytes() != (other / "test.parquet").read_bytes()
+    test.write_bytes((other / "test.parquet").read_bytes())
+    out = stale(audit(project, *CELL))
+    assert f"data/N3/seed0/test.parquet changed since {SPARSE} was built" in out
+
+
 def test_a_model_module_edited_after_training_is_named(project):
     module = project / "swm/models/sparse.py"
     module.write_text(module.read_text() + "\n_EDITED = True\n")
