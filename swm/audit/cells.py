@@ -57,11 +57,11 @@ def select(artifact: str, numbers: dict, row: str | None, col: str | None) -> li
     chosen = [name for name, e in placed if same(e["row"], row) and same(e["col"], col)]
     if chosen:
         return chosen
-    rows = list(dict.fromkeys(e["row"] for _, e in placed))
     if not placed:
         raise PipelineError(f"{artifact} has no cells or series (a macro is named on its own: audit '\\Name')")
+    rows = list(dict.fromkeys(e["row"] for _, e in placed))
     if row is not None and not any(same(r, row) for r in rows):
-        near = difflib.get_close_matches(row, rows, n=5, cutoff=0) if rows else []
+        near = difflib.get_close_matches(row, rows, n=5, cutoff=0)
         raise PipelineError(f"{artifact}: no row {row!r} among {len(rows)} rows; the nearest: "
                             + ", ".join(f"--row '{r}'" for r in near))
     cols = list(dict.fromkeys(e["col"] for _, e in placed if same(e["row"], row)))

@@ -202,18 +202,16 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
     return "\n".join(out)
 
 
-def rendered(paper: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, int]:
-    """The comparison's text, the lineage of its cells, and how many cells were not run."""
+def rendered(paper: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
+    """The comparison's text and the lineage of its cells."""
     groups = read_paper(paper)
     m = load(paths, context="compare")
-    cells = list(comparisons(m, groups, cfg))
-    text = latex(cells, groups, cfg["seeds"], prov, m)
-    return text, m.lineage, sum(c.ours is None for c in cells)
+    return latex(list(comparisons(m, groups, cfg)), groups, cfg["seeds"], prov, m), m.lineage
 
 
 def rebuild(prov: dict) -> tuple[str, Lineage]:
     """The comparison an artifact's provenance describes, from its files as they are now."""
-    return rendered(prov["args"]["paper"], sorted(prov["args"]["metrics"]), prov["config"], prov)[:2]
+    return rendered(prov["args"]["paper"], sorted(prov["args"]["metrics"]), prov["config"], prov)
 
 
 def add_arguments(parser) -> None:
@@ -229,6 +227,6 @@ def add_arguments(parser) -> None:
 
 def main(job) -> None:
     paths, prov = verb.inputs(job, job.args.paper)
-    text, lineage, missing = rendered(job.args.paper, paths, job.config, prov)
-    cells = sum(name.endswith(" | ours") for name in lineage.numbers)
-    verb.write(job, text, f"{cells} cells, {missing} not run", lineage)
+    text, lineage = rendered(job.args.paper, paths, job.config, prov)
+    ours = [e["text"] for e in lineage.numbers.values() if e.get("col") == "ours"]
+    verb.write(job, text, f"{len(ours)} cells, {ours.count('--')} not run", lineage)

@@ -308,7 +308,7 @@ def planning(out: Macros, m: Metrics) -> None:
     for n in m.ns("planning"):
         suffix = n_word(n)
         out.text("PlanEpisodes" + suffix, "the distinct episode counts of the planning records",
-                 lambda n=n: distinct(m, "planning", n, "episodes"))
+                 lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))))
         for name in CONDITIONS:
             stem = CONDITIONS[name].macro
             try:
@@ -344,10 +344,10 @@ def planning(out: Macros, m: Metrics) -> None:
         one(out, m, [n], q)
 
 
-def distinct(m: Metrics, kind: str, n: int, field: str) -> str:
-    """'20' or '5/20': the values of ``field`` over every record of ``kind`` at N."""
-    found = {r.get(field) for (k, _, at), records in m.records.items() if k == kind and at == n for r in records}
-    return "/".join(map(str, sorted(found)))
+def distinct(m: Metrics, kind: str, field: str, n: int | None = None) -> list:
+    """The distinct values of ``field`` over every record of ``kind`` (at N, if given), sorted."""
+    return sorted({r.get(field) for (k, _, at), records in m.records.items()
+                   if k == kind and n in (None, at) for r in records})
 
 
 def timing(out: Macros, m: Metrics) -> None:
@@ -359,7 +359,7 @@ def timing(out: Macros, m: Metrics) -> None:
                 out.compute(f"{CONDITIONS[name].macro}SecondsPerStep{suffix}", "seconds", MEAN,
                             lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"))
         out.text("PlanTimeThreads" + suffix, "the distinct thread counts of the plan-time records",
-                 lambda n=n: distinct(m, "plantime", n, "threads"))
+                 lambda n=n: "/".join(map(str, distinct(m, "plantime", "threads", n))))
 
 
 PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
@@ -380,8 +380,7 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     ns = sorted(int(n) for n in cfg.get("objects", present))
     if m.ns("onestep"):
         out.text("SeedCount", "the number of distinct seeds of the onestep records",
-                 lambda: str(len({r.get("seed") for key, found in m.records.items() if key[0] == "onestep"
-                                  for r in found})))
+                 lambda: str(len(distinct(m, "onestep", "seed"))))
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)
