@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import psutil
 
@@ -38,7 +39,7 @@ def wait_for(condition, what, timeout=300.0):
         found = condition()
         if found:
             return found
-        time.sleep(0.05)
+        time.sleep(0.01)
     raise AssertionError(f"timed out waiting for {what}")
 
 
@@ -54,11 +55,23 @@ def verb_process(run: subprocess.Popen, verb: str) -> psutil.Process | None:
     return None
 
 
-def training(project, run) -> psutil.Process:
-    """The training job's verb once it is past its second epoch (mid-way through 25)."""
-    log = project / "logs/train/dense_N3.log"
-    wait_for(lambda: log.exists() and "epoch 2/" in log.read_text(), "the training job's second epoch")
-    return verb_process(run, "train")
+def has_loaded(proc: psutil.Process, library: str) -> bool:
+    try:
+        return library in Path(f"/proc/{proc.pid}/maps").read_text()
+    except OSError:  # not started yet, or gone
+        return False
+
+
+def frozen_training(project, run) -> psutil.Process:
+    """The training job's verb, stopped (SIGSTOP) once it has loaded torch. By then it has asked
+    to die with its parent (swm/__main__.py), and it is seconds from saving: importing the rest
+    of torch and the data takes that long, where the smoke training itself takes a tenth of a
+    second, so waiting for an epoch line instead raced the save. The test checks it won."""
+    verb = wait_for(lambda: verb_process(run, "train"), "the training job's verb")
+    wait_for(lambda: has_loaded(verb, "libtorch"), "the training verb to load torch")
+    verb.suspend()
+    assert not (project / MODEL).exists() and "wrote" not in (project / "logs/train/dense_N3.log").read_text()
+    return verb
 
 
 def gone(proc: psutil.Process) -> bool:
@@ -78,9 +91,9 @@ def same_bytes_as_uninterrupted(project, reference):
 def test_killing_the_job_process_group_mid_training_then_unlock_and_rerun(smoke_project, tmp_path):
     project = copy_project(tmp_path)
     run = start(project, MODEL)
-    verb = training(project, run)
+    verb = frozen_training(project, run)
     assert os.getpgid(verb.pid) == run.pid
-    os.killpg(run.pid, signal.SIGSTOP)  # frozen mid-training, holding the lock
+    os.killpg(run.pid, signal.SIGSTOP)  # the whole run frozen inside the training job, holding the lock
     second = snakemake(project, *SMOKE, MODEL, check=False)
     assert second.returncode == 1 and LOCKED in said(second)  # Snakemake's own refusal
     os.killpg(run.pid, signal.SIGKILL)
@@ -120,11 +133,10 @@ def test_killing_a_jobs_shell_takes_its_verb_along(tmp_path):
     job after Snakemake has failed it and removed its incomplete marker."""
     project = copy_project(tmp_path)
     run = start(project, MODEL)
-    verb = training(project, run)
+    verb = frozen_training(project, run)
     shell = verb.parent()
     assert shell.cmdline()[0].endswith("bash") and shell.ppid() == run.pid
-    verb.suspend()  # SIGSTOP: an orphan would stay here, alive, however fast the machine
-    shell.kill()
+    shell.kill()  # the stopped verb cannot finish on its own: only its death signal ends it
     try:
         wait_for(lambda: gone(verb), "the training verb to die with its shell", timeout=10)
     finally:
