@@ -8,11 +8,9 @@ only when their verb runs, so a job loads its own verb's import graph and nothin
 from __future__ import annotations
 
 import argparse
-import ctypes
 import importlib
 import json
 import os
-import signal
 import sys
 import time
 from typing import NamedTuple
@@ -25,7 +23,6 @@ from swm.provenance import Job
 
 WORK_MARK = "swm work:"
 THEN = "::"  # separates invocations run one after another in one process
-PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
 class Verb(NamedTuple):
@@ -102,18 +99,6 @@ def split_runs(argv: list[str]) -> list[list[str]]:
         else:
             current.append(arg)
     return [*runs, current]
-
-
-def die_with_parent() -> None:
-    """On Linux, have the kernel SIGKILL this process when the one that started it dies. A
-    job's shell killed on its own then takes its verb along: otherwise the orphaned verb
-    would write its outputs after Snakemake has failed the job, cleaned up and dropped its
-    incomplete marker, and a later run would take them as finished."""
-    if not sys.platform.startswith("linux"):
-        return
-    parent = os.getppid()
-    if ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL) == 0 and os.getppid() != parent:
-        os.kill(os.getpid(), signal.SIGKILL)  # the parent died before the request took effect
 
 
 def main(argv: list[str] | None = None) -> int:
