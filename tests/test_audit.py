@@ -196,6 +196,9 @@ def test_a_model_module_edited_after_training_is_named(project):
     module.write_text(module.read_text() + "\n_EDITED = True\n")
     out = stale(audit(project, *CELL))
     assert f"swm/models/sparse.py differs from the version that trained {CHECKPOINT}" in out
+    brief = stale(audit(project, *CELL, "--brief"))  # the code files listed only where they differ
+    assert [ln for ln in brief.splitlines() if "swm/models/sparse.py" in ln and "DIFFERS (now" in ln]
+    assert "swm/models/base.py" in out and "swm/models/base.py" not in brief
     comment_only = project / "swm/models/dense.py"
     comment_only.write_text(comment_only.read_text() + "\n# a comment changes no fingerprint\n")
     assert "swm/models/dense.py" not in stale(audit(project, "--all"))

@@ -1,6 +1,6 @@
 """Verb `audit`: where a number comes from, and whether its chain still holds.
 
-`python -m swm audit TARGET [--row R --col C] [--json] [--recompute]` or `audit --all`.
+`python -m swm audit TARGET [--row R --col C] [--json] [--recompute] [--brief]` or `audit --all`.
 TARGET is an artifact path (every input back to the episodes), a table and one of its
 cells (`tables/headline.tex --row 'N=3' --col 'sparse F1'`), a figure and one of its plotted
 series (`figures/worldmodel.pdf --row '(a) rollout N=3' --col 'sparse'`), or a macro
@@ -31,6 +31,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--json", action="store_true", help="the audit as one JSON document")
     parser.add_argument("--recompute", action="store_true", help="re-derive the numbers and compare the printed text")
     parser.add_argument("--all", action="store_true", help="check every artifact of the tree")
+    parser.add_argument("--brief", action="store_true", help="list a step's code files only where they differ")
 
 
 def resolve(args) -> tuple[str, list[str] | None]:
@@ -91,6 +92,6 @@ def main(job) -> None:
     elif args.all:
         print(show.summary(report))
     else:
-        print(show.tree(report))
+        print(show.tree(report, args.brief))
     if report["stale"]:
         raise PipelineError(f"audit: {len(report['stale'])} stale link(s), first: {report['stale'][0]}")

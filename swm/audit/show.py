@@ -33,8 +33,9 @@ def state(item: dict) -> str:
     return "ok" if item["now"] == item["sha256"] else "CHANGED"
 
 
-def node_lines(node: dict, nodes: dict, shown: set[str], prefix: str) -> list[str]:
-    """The lines under an artifact's own line, each starting with ``prefix``."""
+def node_lines(node: dict, nodes: dict, shown: set[str], prefix: str, brief: bool) -> list[str]:
+    """The lines under an artifact's own line, each starting with ``prefix``; ``brief`` lists
+    only the code files that differ from their recorded version."""
     if node["path"] in shown:
         return [f"{prefix}(shown above)"]
     shown.add(node["path"])
@@ -57,25 +58,26 @@ def node_lines(node: dict, nodes: dict, shown: set[str], prefix: str) -> list[st
     differ = [f for f, c in code.items() if c["now"] != c["recorded"]]
     out.append(f"{prefix}code: {len(code)} files, " + (f"{len(differ)} differ" if differ else "all as recorded"))
     for file, c in code.items():
-        mark = "" if c["now"] == c["recorded"] else f"  DIFFERS (now {str(c['now'])[:12]})"
-        out.append(f"{prefix}  {file} {c['recorded'][:12]}{mark}")
+        if not (brief and file not in differ):
+            mark = f"  DIFFERS (now {str(c['now'])[:12]})" if file in differ else ""
+            out.append(f"{prefix}  {file} {c['recorded'][:12]}{mark}")
     if node["outputs"]:
         out.append(f"{prefix}also wrote: {', '.join(node['outputs'])}")
     for i, item in enumerate(node["inputs"]):
         last = i == len(node["inputs"]) - 1
         out.append(f"{prefix}{LAST if last else BRANCH}{item['path']}  sha256 {item['sha256'][:12]} {state(item)}")
         if item["path"] in nodes:
-            out += node_lines(nodes[item["path"]], nodes, shown, prefix + (GAP if last else PIPE))
+            out += node_lines(nodes[item["path"]], nodes, shown, prefix + (GAP if last else PIPE), brief)
     return out
 
 
-def tree(report: dict) -> str:
+def tree(report: dict, brief: bool = False) -> str:
     out = []
     for check in report["numbers"]:
         out += number_lines(check["name"], check["entry"], check.get("recompute"))
     for root in report["roots"]:
         out.append(root)
-        out += node_lines(report["artifacts"][root], report["artifacts"], set(), "  ")
+        out += node_lines(report["artifacts"][root], report["artifacts"], set(), "  ", brief)
     out.append(summary(report))
     return "\n".join(out)
 
