@@ -4,8 +4,9 @@
 #   - every artifact is byte-identical to the local run's (timed ones aside, swm.io.TIMED:
 #     latency and plan time, the measurements that differ run to run);
 #   - sacct lists every submission with its rule, resources and exit code, all COMPLETED;
-#   - a corrupted checkpoint makes its job fail, reported FAILED, and Snakemake exit non-zero;
-#     after the fix a rerun completes with the same bytes.
+#   - `swm audit --all --recompute` finds the Slurm-built tree's provenance and numbers clean;
+#   - a corrupted checkpoint is named by the audit, makes its job fail, reported FAILED, and
+#     Snakemake exit non-zero; after the fix a rerun completes with the same bytes, clean.
 # The daemons are stopped by their pids whatever happens (EXIT trap); each run is guarded by
 # a hard timeout. Needs root and Debian (apt-get). Usage: .ci/slurm.sh
 set -euo pipefail
@@ -66,6 +67,10 @@ same_bytes() {  # same_bytes LOCAL SLURM: the same artifacts with the same bytes
     say "$n artifacts byte-identical to the local run's"
 }
 
+audit_all() {  # audit_all DIR: every artifact and number of DIR's tree checked (swm audit)
+    (cd "$1" && python -m swm audit --all --recompute 2>&1)
+}
+
 slurm_ids() { grep -o 'submitted with SLURM jobid [0-9]*' "$1" | awk '{print $NF}' | paste -sd, -; }
 
 # --- bring-up ------------------------------------------------------------------------
@@ -90,6 +95,9 @@ jobs=$(sed -n '/^Job stats:/,/^$/p' "$scratch/slurm.log" | awk '$1 == "total" {p
 ids=$(slurm_ids "$scratch/slurm.log")
 say "Slurm submissions: $(tr , '\n' <<<"$ids" | wc -l) for $((jobs - 1)) rule jobs (and the local target rule)"
 same_bytes "$scratch/local" "$scratch/slurm"
+t=$(now)
+said=$(audit_all "$scratch/slurm") || fail "audit of the Slurm-built tree: $said"
+say "audit --all --recompute of the Slurm-built tree: $said ($(since "$t") s)"
 
 SACCT=(sacct -X -n -P -j "$ids" -o JobID,Comment,ReqCPUS,ReqMem,Timelimit,State,ExitCode)
 for _ in $(seq 30); do  # slurmctld hands finished jobs to slurmdbd within seconds
@@ -107,6 +115,9 @@ done
 # --- a job made to fail, then fixed ------------------------------------------------------
 checkpoint=results/models/noop/N3/seed0/model.pt
 echo "not a checkpoint" >"$scratch/slurm/$checkpoint"
+said=$(audit_all "$scratch/slurm") && fail "audit --all finds the tree clean with a corrupted $checkpoint"
+grep -q "STALE $checkpoint: not a readable checkpoint" <<<"$said" || fail "audit does not name $checkpoint: $said"
+say "audit names the corrupted checkpoint, among $(grep -c '^  STALE' <<<"$said") stale links: $checkpoint: not a readable checkpoint"
 t=$(now)
 if run "$scratch/slurm" "$scratch/fail.log" --profile workflow/profiles/slurm "${SMOKE_CONFIG[@]}"; then
     fail "Snakemake exited 0 on a corrupted $checkpoint (log: $scratch/fail.log)"
@@ -127,3 +138,5 @@ run "$scratch/slurm" "$scratch/rerun.log" --profile workflow/profiles/slurm "${S
     fail "rerun after the fix (log: $scratch/rerun.log)"
 same_bytes "$scratch/local" "$scratch/slurm"
 say "rerun after the fix completed: $(since "$t") s"
+said=$(audit_all "$scratch/slurm") || fail "audit after the fix: $said"
+say "audit after the fix: $said"
