@@ -57,10 +57,9 @@ def node_lines(node: dict, nodes: dict, shown: set[str], prefix: str, brief: boo
     code = node["code"]
     differ = [f for f, c in code.items() if c["now"] != c["recorded"]]
     out.append(f"{prefix}code: {len(code)} files, " + (f"{len(differ)} differ" if differ else "all as recorded"))
-    for file, c in code.items():
-        if not (brief and file not in differ):
-            mark = f"  DIFFERS (now {str(c['now'])[:12]})" if file in differ else ""
-            out.append(f"{prefix}  {file} {c['recorded'][:12]}{mark}")
+    for file in differ if brief else code:
+        mark = f"  DIFFERS (now {str(code[file]['now'])[:12]})" if file in differ else ""
+        out.append(f"{prefix}  {file} {code[file]['recorded'][:12]}{mark}")
     if node["outputs"]:
         out.append(f"{prefix}also wrote: {', '.join(node['outputs'])}")
     for i, item in enumerate(node["inputs"]):

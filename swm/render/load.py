@@ -71,7 +71,7 @@ class Metrics:
 
     def of_seeds(self, seeds: list[int], lineage: Lineage | None = None) -> Metrics:
         """The same records, only those of ``seeds``; noting their reads in ``lineage`` if given."""
-        lineage = lineage or self.lineage
+        lineage = self.lineage if lineage is None else lineage
         kept = {key: [replace(r, lineage=lineage) for r in found if r.seed in seeds] for key, found in self.records.items()}
         return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=lineage)
 
