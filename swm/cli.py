@@ -49,6 +49,7 @@ VERBS = {
     "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
+    "claims": Verb("swm.render.claims", "the paper's claims, each with a verdict computed from our metrics"),
     "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link",
                   job=False),
 }

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 from swm.errors import ArtifactError, PipelineError
-from swm.render import numbers, tables
+from swm.render import numbers, quantities, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -820,7 +820,7 @@ def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metr
     assert ratio3.ours == pytest.approx([1.241 / 0.373])  # a ratio of seed means
     assert ratio8.ours is None  # no N=8 in these metrics
     assert f1.ours == pytest.approx([0.846])  # seed 0's F1 alone, not the mean over seeds
-    assert retention.n is None and retention.ours == pytest.approx([100 * m.of_seeds([0]).transfer_retention(
+    assert retention.n is None and retention.ours == pytest.approx([100 * quantities.retention(m.of_seeds([0]),
         "sparse_invariant", [3, 5])])
     text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"}, m)
     assert f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text

@@ -19,7 +19,7 @@ from swm.io import read_json
 from swm.render.lineage import SUFFIX, sidecar
 
 FORMATS = tuple(provenance.READERS)  # the suffixes of files that carry provenance
-LINEAGE_VERBS = ("table", "numbers", "compare", "figure")  # the verbs that write a lineage beside their --out
+LINEAGE_VERBS = ("table", "numbers", "compare", "claims", "figure")  # the verbs that write a lineage beside their --out
 PAST = {"train": "trained", "generate": "generated", "split": "split"}
 
 

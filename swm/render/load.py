@@ -139,14 +139,6 @@ class Metrics:
             r.note(f"targets[n={evaluated}].detection.f1", values[-1])
         return values
 
-    def transfer_retention(self, model: str, ns: list[int]) -> float | None:
-        """Mean over off-diagonal cells of F1[i, j] / F1[j, j] of the seed-mean matrix (trained
-        i, evaluated j); None with fewer than two object counts."""
-        if len(ns) < 2:
-            return None
-        mean = self.transfer_means(model, ns)
-        return float(np.mean([mean[i, j] / mean[j, j] for i in ns for j in ns if i != j]))
-
     def transfer_means(self, model: str, ns: list[int]) -> dict[tuple[int, int], float | None]:
         """(trained, evaluated) -> the seed-mean F1 of ``model``, None where it cannot run."""
         return {(i, j): self.transfer_mean(model, i, j) for i in ns for j in ns}

@@ -38,6 +38,9 @@ from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.lineage import MEAN_STD, Lineage, operation
 from swm.render.load import Metrics, ablation_groups, load
+from swm.render.quantities import (CH, F1, L2, MEAN, RATIO, RETENTION, UNCH, at_end, difference, extreme, gap_share,
+                                   mean, mean_at_end, oc_param_mismatch, percent_of, ratio, ratio_at_end,
+                                   retention, transfer_f1, values)
 from swm.render.registry import CONDITIONS, TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
@@ -79,57 +82,15 @@ class Quantity:
     ranged: bool = False
 
 
-MEAN, RATIO = "mean over seeds", "ratio of seed means"
-
-
-def mean(model: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
-    return operation(MEAN)(lambda m, n: m.mean(kind, model, n, field))
-
-
-def seeds(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
-    return operation(MEAN_STD)(lambda m, n: m.values("onestep", model, n, field))
-
-
-def over(num: str, den: str, field: str, kind: str = "onestep") -> Callable[[Metrics, int], float]:
-    return operation(f"{RATIO}, {num} / {den}")(lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field))
-
-
-def at_end(model: str, field: str) -> Callable[[Metrics, int], list[float]]:
-    """Every seed's rollout ``field`` at the horizon the curves end at."""
-    return operation(f"{MEAN_STD} at the last horizon")(lambda m, n: m.at_horizon(model, n, field, m.last_horizon()))
-
-
-def mean_at_end(model: str, field: str) -> Callable[[Metrics, int], float]:
-    return operation(f"{MEAN} at the last horizon")(lambda m, n: float(np.mean(at_end(model, field)(m, n))))
-
-
-def gap_share(upper: str, lower: str) -> Callable[[Metrics, int], float]:
-    """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
-
-    @operation(f"percent of the dense - sparse L2 gap closed by {upper} - {lower}, of seed means")
-    def share(m: Metrics, n: int) -> float:
-        l2 = {k: m.mean("onestep", k, n, "l2.overall") for k in (upper, lower, "dense", "sparse")}
-        return 100 * (l2[upper] - l2[lower]) / (l2["dense"] - l2["sparse"])
-
-    return share
-
-
-@operation("largest |oc - sparse| / sparse of seed-mean parameter counts, percent")
-def oc_param_mismatch(m: Metrics, n: int) -> float:
-    sparse = m.mean("efficiency", "sparse", n, "params")
-    return max(100 * abs(m.mean("efficiency", oc, n, "params") - sparse) / sparse for oc in ("oc_abs", "oc_res"))
-
-
-L2, CH, UNCH, F1 = "l2.overall", "l2.changed", "l2.unchanged", "detection.f1"
 # every model's overall L2; not the registry's order, so numbers.tex keeps its macros' order
 LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "oc_res", "noop")
 
 QUANTITIES = [
     # headline and abstract
-    Quantity("SparseDenseLtwoRatio", "ratio", over("dense", "sparse", L2), ranged=True),
-    Quantity("SparseDenseParamsRatio", "ratio", over("dense", "sparse", "params", "efficiency"), ranged=True),
+    Quantity("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
+    Quantity("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
     Quantity("SparseFone", "value", mean("sparse", F1), ranged=True),
-    Quantity("SparseFonePm", "pm", seeds("sparse", F1)),
+    Quantity("SparseFonePm", "pm", values("sparse", F1)),
     Quantity("SparsePrecision", "value", mean("sparse", "detection.precision"), ranged=True),
     Quantity("SparseRecall", "value", mean("sparse", "detection.recall"), ranged=True),
     Quantity("DenseFone", "value", mean("dense", F1)),
@@ -137,8 +98,8 @@ QUANTITIES = [
     Quantity("DenseRecall", "value", mean("dense", "detection.recall")),
     # sparse vs no-op, overall and on the objects that move
     *(Quantity(f"{macro(k)}Ltwo", "value", mean(k, L2)) for k in LTWO_MODELS),
-    Quantity("SparseLtwoPm", "pm", seeds("sparse", L2)),
-    Quantity("DenseLtwoPm", "pm", seeds("dense", L2)),
+    Quantity("SparseLtwoPm", "pm", values("sparse", L2)),
+    Quantity("DenseLtwoPm", "pm", values("dense", L2)),
     Quantity("SparseLtwoChanged", "value", mean("sparse", CH)),
     Quantity("NoopLtwoChanged", "value", mean("noop", CH)),
     Quantity("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
@@ -153,25 +114,24 @@ QUANTITIES = [
         Quantity(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
         for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
     ),
-    Quantity("SparseOcResLtwoRatio", "ratio", over("oc_res", "sparse", L2), ranged=True),  # the gate step
+    Quantity("SparseOcResLtwoRatio", "ratio", ratio("oc_res", "sparse", L2), ranged=True),  # the gate step
     Quantity("FeaturisationShare", "percent", gap_share("dense", "oc_abs"), ranged=True),
     Quantity("ResidualShare", "percent", gap_share("oc_abs", "oc_res"), ranged=True),
     Quantity("GateShare", "percent", gap_share("oc_res", "sparse"), ranged=True),
     Quantity("OcParamMismatch", "percent2", oc_param_mismatch, ranged=True),
-    Quantity("DenseResidualDenseLtwoRatio", "ratio", over("dense", "dense_residual", L2), ranged=True),
+    Quantity("DenseResidualDenseLtwoRatio", "ratio", ratio("dense", "dense_residual", L2), ranged=True),
     # parameter-matched dense
-    Quantity("SparseDenseMatchedLtwoRatio", "ratio", over("dense_matched", "sparse", L2), ranged=True),
+    Quantity("SparseDenseMatchedLtwoRatio", "ratio", ratio("dense_matched", "sparse", L2), ranged=True),
     Quantity("DenseMatchedFone", "value", mean("dense_matched", F1)),
     # efficiency
-    Quantity("SparseDenseFlopsRatio", "ratio", over("dense", "sparse", "flops", "efficiency"), ranged=True),
+    Quantity("SparseDenseFlopsRatio", "ratio", ratio("dense", "sparse", "flops", "efficiency"), ranged=True),
     *(
         Quantity(f"{macro(k)}{what}", "count", mean(k, field, "efficiency"))
         for k in ("sparse", "dense")
         for what, field in (("Params", "params"), ("Flops", "flops"))
     ),
     # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
-    Quantity("SparseDenseRolloutRatio", "ratio", operation(f"{RATIO} at the last horizon, dense / sparse")(
-             lambda m, n: mean_at_end("dense", L2)(m, n) / mean_at_end("sparse", L2)(m, n)), ranged=True),
+    Quantity("SparseDenseRolloutRatio", "ratio", ratio_at_end("dense", "sparse"), ranged=True),
     *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
@@ -261,7 +221,7 @@ def ablation(out: Macros, m: Metrics) -> None:
                      lambda model=groups[(n, lam)], n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}")
             for what, field in ABLATION_FIELDS.items():
                 out.compute(f"Ablation{what}{end}{n_word(n)}", "value", MEAN,
-                            lambda model=groups[(n, lam)], n=n, field=field: m.mean("onestep", model, n, field))
+                            lambda model=groups[(n, lam)], n=n, field=field: mean(model, field)(m, n))
 
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
@@ -269,22 +229,19 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
     model = TRANSFER[0]
     names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
     try:
-        retention = m.transfer_retention(model, ns)
-        cells = m.transfer_means(model, ns)
+        held = retention(m, model, ns)
     except PipelineError as err:
         for name in names:
             out.skip(name, str(err))
         return
-    if retention is None:
+    if held is None:
         for name in names:
             out.skip(name, "needs at least two object counts")
         return
-    out.compute(names[0], "percent2", "mean over off-diagonal cells of F1[i, j] / F1[j, j] of seed means, percent",
-                lambda: 100 * m.transfer_retention(model, ns))
+    out.compute(names[0], "percent2", f"{RETENTION}, percent", lambda: 100 * retention(m, model, ns))
     for name, diagonal in zip(names[1:], (True, False)):
         out.compute(name, "value", f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
-                    lambda diagonal=diagonal: np.mean([v for (i, j), v in m.transfer_means(model, ns).items()
-                                                       if (i == j) == diagonal]))
+                    lambda diagonal=diagonal: transfer_f1(m, model, ns, diagonal))
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
@@ -292,10 +249,7 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
     (\\SparseFoneSharePctTwoFiveNThree: 25 %, N=3), each a ratio of seed means."""
     for name, (base, fraction) in sorted(fractions.items()):
         digits = "".join(DIGITS[int(d)] for d in f"{round(100 * fraction)}")
-        q = Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", operation(f"{RATIO}, {name} / {base}, percent")(
-                     lambda m, n, name=name, base=base:
-                     100 * m.mean("onestep", name, n, F1) / m.mean("onestep", base, n, F1)), ranged=True)
-        one(out, m, ns, q)
+        one(out, m, ns, Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
 
 
 PLAN_FIELDS = (("Success", "success", "rate"), ("FinalDist", "final_distance", "value"), ("Steps", "steps", "steps"))
@@ -317,14 +271,14 @@ def planning(out: Macros, m: Metrics) -> None:
                 out.skip(f"{stem}*{suffix}", str(err))
                 continue
             for what, field, fmt in PLAN_FIELDS:
-                values = lambda name=name, field=field: m.values("planning", name, n, field)  # noqa: E731
-                out.compute(stem + what + suffix, fmt, MEAN, lambda values=values: np.mean(values()))
+                out.compute(stem + what + suffix, fmt, MEAN, lambda field=field: mean(name, field, "planning")(m, n))
                 if learned and what != "Steps":
-                    out.compute(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", MEAN_STD, values)
+                    out.compute(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", MEAN_STD,
+                                lambda field=field: values(name, field, "planning")(m, n))
             if learned:
                 for end, pick in (("Min", min), ("Max", max)):
-                    out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", f"{pick.__name__} over seeds",
-                                lambda name=name, pick=pick: pick(m.values("planning", name, n, "success")))
+                    q = extreme(name, "success", pick, "planning")
+                    out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q: q(m, n))
             won = lambda name=name: [float(v) for v in (r.get("steps_success") for r in  # noqa: E731
                                      m.take("planning", name, n)) if v is not None]
             if won():
@@ -333,15 +287,10 @@ def planning(out: Macros, m: Metrics) -> None:
             else:
                 out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
         for a, b in GAINS:
-            q = Quantity(f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain", "rate",
-                         operation(f"difference of seed means, {a} - {b}")(lambda m, n, a=a, b=b:
-                         m.mean("planning", a, n, "success") - m.mean("planning", b, n, "success")))
-            one(out, m, [n], q)
-        q = Quantity("SparseContactSparseRoundOneFinalDistRatio", "ratio",  # round 1's final distance over round 2's
-                     operation(f"{RATIO}, sparse_round1 / sparse_contact")(lambda m, n:
-                     m.mean("planning", "sparse_round1", n, "final_distance")
-                     / m.mean("planning", "sparse_contact", n, "final_distance")))
-        one(out, m, [n], q)
+            one(out, m, [n], Quantity(f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain", "rate",
+                                      difference(a, b, "success", "planning")))
+        one(out, m, [n], Quantity("SparseContactSparseRoundOneFinalDistRatio", "ratio",  # round 1's over round 2's
+                                  ratio("sparse_round1", "sparse_contact", "final_distance", "planning")))
 
 
 def distinct(m: Metrics, kind: str, field: str, n: int | None = None) -> list:

@@ -17,9 +17,11 @@ import numpy as np
 
 from swm.errors import PipelineError
 from swm.render import verb
-from swm.render.latex import cell, fixed, integer_cell, provenance_header, ratio, row, table, tabular
+from swm.render.latex import cell, fixed, integer_cell, provenance_header, row, table, tabular
+from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
+from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
 from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
 
 Render = Callable[[Metrics, int], str]
@@ -51,18 +53,23 @@ class Built:
 # ---------------------------------------------------------------- cells and rows
 
 
+def formatted(quantity: Quantity, fmt: Callable[[object], str]) -> Render:
+    """A quantity's value at N as a cell text, keeping the quantity's operation."""
+    return operation(quantity.op)(lambda m, n: fmt(quantity(m, n)))
+
+
 def stat(model: str, field: str, bold: bool = False) -> Render:
-    return operation(MEAN_STD)(lambda m, n: cell(m.values("onestep", model, n, field), bold=bold))
+    return formatted(values(model, field), lambda v: cell(v, bold=bold))
 
 
 def count(model: str, field: str) -> Render:
     return operation("integer, identical over seeds (else mean ± sample std)")(
-        lambda m, n: integer_cell(m.values("efficiency", model, n, field)))
+        lambda m, n: integer_cell(values(model, field, "efficiency")(m, n)))
 
 
-def ratio_of(num: str, den: str, field: str) -> Render:
-    return operation(f"ratio of seed means, {num} / {den}")(
-        lambda m, n: f"${ratio(m.mean('efficiency', num, n, field) / m.mean('efficiency', den, n, field))}$")
+def times(quantity: Quantity) -> Render:
+    """A ratio quantity as '$1.1\\times$'."""
+    return formatted(quantity, lambda x: f"${ratio_text(x)}$")
 
 
 def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
@@ -76,7 +83,7 @@ def blank(m: Metrics, n: int) -> str:
 
 @operation("seed means, sparse / dense")
 def latency(m: Metrics, n: int) -> str:
-    return " / ".join(fixed(m.mean("latency", model, n, "latency_ms.median"), 2) for model in ("sparse", "dense"))
+    return " / ".join(fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in ("sparse", "dense"))
 
 
 def header(lead: str, columns: list[Column]) -> list[str]:
@@ -111,7 +118,7 @@ def headline(m: Metrics) -> Built:
         model_column("sparse", stat, "detection.f1", "F1"),
         model_column("sparse", stat, "l2.overall", "$L_2$"),
         model_column("dense", stat, "l2.overall", "$L_2$"),
-        Column("params", ratio_of("dense", "sparse", "params"), "dense/sparse"),
+        Column("params", times(ratio("dense", "sparse", "params", "efficiency")), "dense/sparse"),
     ]
     body = per_n(m, "onestep", "sparse", columns)
     caption = (
@@ -160,7 +167,7 @@ def efficiency(m: Metrics) -> Built:
     columns = [
         model_column("sparse", count, "params", "params"),
         model_column("dense", count, "params", "params"),
-        Column("param", ratio_of("dense", "sparse", "params"), "ratio"),
+        Column("param", times(ratio("dense", "sparse", "params", "efficiency")), "ratio"),
         model_column("sparse", count, "flops", "FLOPs"),
         model_column("dense", count, "flops", "FLOPs"),
         Column("lat.\\ (ms)", latency, "sparse/dense"),
@@ -200,7 +207,7 @@ def ablation(m: Metrics) -> Built:
                     *([str(n)] if several else []),
                     f"{lam:g}",
                     *(Num(plain(f"{h} {sub}"), MEAN_STD, lambda model=model, n=n, field=field:
-                          cell(m.values("onestep", model, n, field))) for h, sub, field in ABLATION_COLUMNS),
+                          cell(values(model, field)(m, n))) for h, sub, field in ABLATION_COLUMNS),
                 ],
             )
         )
@@ -249,20 +256,14 @@ def oraclegate(m: Metrics) -> Built:
 def rollout(m: Metrics) -> Built:
     h = m.last_horizon()
 
-    def overall(model: str) -> Render:
-        return operation(f"mean ± sample std over seeds at horizon {h}")(
-            lambda m, n: cell(m.at_horizon(model, n, "l2.overall", h)))
-
     @operation(f"seed means at horizon {h}, sparse / no-op")
     def movers(m: Metrics, n: int) -> str:
-        sparse, noop = (np.mean(m.at_horizon(model, n, "l2.mover", h)) for model in ("sparse", "noop"))
-        return f"{fixed(sparse, 2)} / {fixed(noop, 2)}"
+        return " / ".join(fixed(mean_at_end(model, "l2.mover")(m, n), 2) for model in ("sparse", "noop"))
 
-    @operation(f"ratio of seed means at horizon {h}, dense / sparse")
-    def versus(m: Metrics, n: int) -> str:
-        dense, sparse = (np.mean(m.at_horizon(model, n, "l2.overall", h)) for model in ("dense", "sparse"))
-        return f"${ratio(dense / sparse)}$"
+    def overall(model: str) -> Render:
+        return formatted(at_end(model, L2), cell)
 
+    versus = times(ratio_at_end("dense", "sparse"))
     columns = [Column(label(model), overall(model)) for model in ROLLOUT]
     columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
     body = per_n(m, "rollout", "sparse", columns)
@@ -288,8 +289,8 @@ def transfer(m: Metrics) -> Built:
             body.append(row(m.lineage.row(name, [label(model), f"$N{{=}}{trained}$", *cells])))
     head = [row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
             row(["", "", *(f"$N{{=}}{n}$" for n in ns)])]
-    retention = m.transfer_retention(TRANSFER[0], ns)
-    held = "needs at least two object counts" if retention is None else f"{fixed(100 * retention, 1)}\\%"
+    held = retention(m, TRANSFER[0], ns)
+    held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     caption = (
         f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
         f"(hard subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
@@ -317,7 +318,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
             seeds = Num("seeds", "the number of seeds with records",
                         lambda name=name: str(len({r.get("seed") for r in m.take("planning", name, n)})))
             cells = [Num(plain(title), MEAN_STD, lambda name=name, field=field, digits=digits:
-                         cell(m.values("planning", name, n, field), digits)) for field, title, digits in PLAN_FIELDS]
+                         cell(values(name, field, "planning")(m, n), digits)) for field, title, digits in PLAN_FIELDS]
             body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, seeds, *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
@@ -344,7 +345,7 @@ def planseed(m: Metrics) -> Built:
                             fixed(float(records[name][s].get(field)), digits)) if s in records[name] else "--"
                         for s in seeds]
             spread = Num("mean ± std", MEAN_STD, lambda name=name, field=field, digits=digits:
-                         cell(m.values("planning", name, n, field), digits))
+                         cell(values(name, field, "planning")(m, n), digits))
             name_row = f"{plain(title)}: {plain(CONDITIONS[name].label)}"
             body.append(row(m.lineage.row(name_row, [CONDITIONS[name].label, *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]

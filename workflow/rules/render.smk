@@ -240,6 +240,54 @@ rule compare:
         " {input.metrics} > {log} 2>&1"
 
 
+# The claims ledger: every claim checked on the metrics it reads (the kinds its checks name;
+# latency and plan time, which no rerun reproduces, stay out).
+CLAIMS = "workflow/reference/claims.yaml"
+CLAIMS_INPUTS = sorted(
+    set(NUMBERS_INPUTS)
+    | set(PLANNING_METRICS)
+    | set(FIGURE_INPUTS["deadband"])
+    | set(FIGURE_INPUTS["worldmodel"])
+    | set(metrics("efficiency", ["sparse_invariant"]))
+)
+
+
+rule claims:
+    input:
+        ledger=CLAIMS,
+        metrics=CLAIMS_INPUTS,
+    output:
+        tex=report(
+            "tables/claims.tex", caption="../report/claims.rst", category="Claims"
+        ),
+        lineage=f"tables/claims.tex{LINEAGE}",
+        json="results/claims.json",
+    log:
+        log_path("render", "claims"),
+    benchmark:
+        bench_path("render", "claims")
+    group:
+        "render"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        cfg=as_json(
+            {
+                "seeds": config["seeds"],
+                "objects": config["objects"],
+                "fractions": FRACTIONS,
+            }
+        ),
+        code=code_key("claims"),
+    shell:
+        "python -m swm claims --ledger {input.ledger} --json {output.json} --out {output.tex}"
+        " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+
+
 # the lineage of each table's numbers and each figure's series is asked for by name, so a
 # build made before they had one gets it
 rule all_prediction:

@@ -304,6 +304,14 @@ $defs:
         seeds: {$ref: "#/properties/seeds"}
         objects: {$ref: "#/properties/objects"}
         fractions: {$ref: "#/$defs/fraction_names"}
+    claims:  # the seeds and objects a claim is checked over; fractions: the sample-efficiency sweep
+      type: object
+      additionalProperties: false
+      required: [seeds]
+      properties:
+        seeds: {$ref: "#/properties/seeds"}
+        objects: {$ref: "#/properties/objects"}
+        fractions: {$ref: "#/$defs/fraction_names"}
     plan:
       type: object
       additionalProperties: false

@@ -1,0 +1,230 @@
+"""Verb `claims`: every claim of the paper with a verdict computed from our metrics.
+
+`python -m swm claims --ledger workflow/reference/claims.yaml --out tables/claims.tex
+--json results/claims.json --config '{"seeds": [...], "objects": [...], "fractions": {...}}'
+METRIC_FILES...`
+
+The ledger lists each claim: its id, section, our paraphrase, the paper's numbers (text),
+optional tags (``qualified``: the paper itself hedges it; ``retracted``: the paper takes it
+back; ``no table``: the paper prints no number behind it), the object counts it is about
+(``at``: a list, or ``planning`` for the planning study's N; default the config's objects),
+a check (``swm.render.checks``) and a cause. A claim whose metrics are absent is "not run".
+A claim that does not hold (or holds in direction only) shows its cause, "not yet
+diagnosed" if the ledger has none; a cause states its numbers as macros of numbers.tex
+(``\\SparseLtwoNThree``), replaced here by their values from the same metric files, so no
+number in it is typed. The table is a longtable of (id, claim, paper, ours, verdict) with
+the cause on a line below; every cell has lineage (`swm audit tables/claims.tex --row C12
+--col ours`), and `rebuild` re-derives the verdicts for `--recompute`.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import yaml
+
+from swm.errors import ArtifactError, PipelineError
+from swm.io import write_json
+from swm.render import checks, numbers, verb
+from swm.render.latex import provenance_header, row
+from swm.render.lineage import Lineage, Num
+from swm.render.load import Metrics, load, tex_escape
+from swm.render.quantities import EVERY
+
+TAGS = ("qualified", "retracted", "no table")
+KEYS = {"id", "section", "claim", "paper", "check"}
+OPTIONAL = {"tags", "at", "seeds", "cause"}
+UNDIAGNOSED = "not yet diagnosed"
+MACRO = re.compile(r"\\([A-Za-z]+)")
+COLUMNS = "@{}p{0.045\\linewidth}p{0.37\\linewidth}p{0.14\\linewidth}p{0.27\\linewidth}p{0.09\\linewidth}@{}"
+
+
+def read_ledger(path: str) -> list[dict]:
+    """The ledger's claims, each checked for its keys; fails naming the file and the claim."""
+    try:
+        claims = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ArtifactError(f"{path}: not a readable claims ledger ({err})") from None
+    if not isinstance(claims, list) or not claims:
+        raise ArtifactError(f"{path}: a claims ledger is a list of claims")
+    seen = set()
+    for i, claim in enumerate(claims):
+        where = f"{path}: claim {claim.get('id', i) if isinstance(claim, dict) else i}"
+        if not isinstance(claim, dict) or not KEYS <= set(claim) or set(claim) - KEYS - OPTIONAL:
+            raise ArtifactError(f"{where} needs keys {', '.join(sorted(KEYS))} (optional {', '.join(sorted(OPTIONAL))})")
+        if claim["id"] in seen:
+            raise ArtifactError(f"{where}: id used twice")
+        seen.add(claim["id"])
+        bad = [t for t in claim.get("tags", []) if t not in TAGS]
+        if bad:
+            raise ArtifactError(f"{where}: unknown tag(s) {', '.join(bad)}; tags are {', '.join(TAGS)}")
+        try:
+            checks.validate(claim["check"], where)
+        except PipelineError as err:
+            raise ArtifactError(str(err)) from None
+        typed = re.findall(r"\d", MACRO.sub("", claim.get("cause", "")))
+        if typed:
+            raise ArtifactError(f"{where}: its cause types a number; state numbers as macros of numbers.tex")
+    return claims
+
+
+def object_counts(m: Metrics, claim: dict, cfg: dict) -> list[int]:
+    """``at``: a list of counts, ``planning`` (the planning records' N), ``all`` (one value
+    over every count); by default the config's objects."""
+    at = claim.get("at", cfg.get("objects"))
+    if at == "planning":
+        return m.ns("planning")
+    if at == "all":
+        return [EVERY]
+    return [int(n) for n in (at or m.ns("onestep"))]
+
+
+def judge(m: Metrics, claim: dict, cfg: dict) -> checks.Outcome:
+    """The claim's outcome on its seeds (``seeds``, default all), or "not run" when its metrics
+    (or its object counts) are absent."""
+    ns = object_counts(m, claim, cfg)
+    if not ns:
+        return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
+    if "seeds" in claim:
+        m = m.of_seeds(claim["seeds"], m.lineage)
+    try:
+        return checks.run(m, claim["check"], ns, cfg)
+    except PipelineError as err:  # absent metrics (the ledger was checked when read)
+        return checks.Outcome(checks.NOT_RUN, "--", {"why": " ".join(str(err).split())})
+
+
+class Causes:
+    """Cause sentences with their macros replaced by the values numbers.tex computes from the
+    same metric files (computed once, under a lineage of its own)."""
+
+    def __init__(self, m: Metrics, cfg: dict) -> None:
+        self.m, self.cfg, self._macros = m, cfg, None
+
+    def macros(self) -> numbers.Macros:
+        if self._macros is None:
+            self._macros = numbers.compute(self.m.of_seeds(self.cfg.get("seeds") or self.seeds(), Lineage()),
+                                           {k: self.cfg[k] for k in ("objects", "fractions") if k in self.cfg})
+        return self._macros
+
+    def seeds(self) -> list[int]:
+        return sorted({r.seed for found in self.m.records.values() for r in found})
+
+    def text(self, cause: str) -> str:
+        """The cause as LaTeX, each macro replaced by its value ('--' where numbers.tex skipped it)."""
+        if not MACRO.search(cause):
+            return cause
+        found = self.macros().lineage.numbers
+
+        def value(match: re.Match) -> str:
+            name = match[1]
+            if name not in found:
+                return "--" if name[0].isupper() else match[0]  # a LaTeX command (\emph) stays
+            self.m.lineage.replay(found[name]["reads"])
+            return found[name]["text"]
+
+        return MACRO.sub(value, cause)
+
+
+def plain_tex(text: str) -> str:
+    """The ledger's plain text for LaTeX (its own math, in $...$, kept)."""
+    parts = re.split(r"(\$[^$]*\$)", text)
+    return "".join(p if p.startswith("$") else tex_escape(p).replace("\u00d7", "$\\times$") for p in parts)
+
+
+def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], list[dict]]:
+    """The table's body (a row per claim, a cause line where it needs one) and the JSON rows."""
+    causes = Causes(m, cfg)
+    body, rows, section = [], [], None
+    for claim in claims:
+        if claim["section"] != section:
+            section = claim["section"]
+            body += (["\\midrule"] if body else []) + [row([f"\\multicolumn{{5}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])]
+        found: dict = {}
+
+        def ours(claim=claim, found=found) -> str:
+            found["outcome"] = outcome = judge(m, claim, cfg)
+            return plain_tex(outcome.ours)
+
+        def verdict(found=found) -> str:
+            return found["outcome"].verdict
+
+        tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
+        check = claim["check"]
+        op = f"check '{check['kind']}' of the claims ledger"
+        cells = [claim["id"], plain_tex(claim["claim"]) + tags, plain_tex(str(claim["paper"])),
+                 Num("ours", op, ours), Num("verdict", f"verdict of {op}", verdict)]
+        body.append(row(m.lineage.row(claim["id"], cells)))
+        outcome = found["outcome"]
+        cause = None
+        if outcome.verdict in (checks.FAILS, checks.DIRECTION):
+            cause = claim.get("cause") or UNDIAGNOSED
+            body.append(below(m, claim["id"], "cause", lambda cause=cause: causes.text(cause)))
+            cause = causes.text(cause)
+        elif outcome.verdict == checks.NOT_RUN:
+            body.append(below(m, claim["id"], "not run", lambda why=outcome.detail["why"]: plain_tex(why)))
+        rows.append({"id": claim["id"], "section": claim["section"], "tags": claim.get("tags", []),
+                     "claim": claim["claim"], "paper": str(claim["paper"]), "check": check["kind"],
+                     "ours": outcome.ours, "verdict": outcome.verdict, "cause": cause, "detail": outcome.detail})
+    return body, rows
+
+
+def below(m: Metrics, claim: str, what: str, text) -> str:
+    """The line under a claim's row: its cause, or why it was not run."""
+    op = ("the ledger's cause, its macros computed by numbers.tex" if what == "cause"
+          else "the absent metrics, as the check found them")
+    return row(m.lineage.row(claim, ["", Num(what, op, lambda: f"\\multicolumn{{4}}{{p{{0.93\\linewidth}}}}"
+                                                               f"{{\\emph{{{what}:}} {text()}}}")]))
+
+
+def counts(rows: list[dict]) -> dict[str, int]:
+    return {v: sum(r["verdict"] == v for r in rows) for v in checks.VERDICTS}
+
+
+def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
+    summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
+    head = row(["id", "claim", "paper", "ours", "verdict"])
+    lines = [
+        f"\\begin{{longtable}}{{{COLUMNS}}}",
+        f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
+        "or holds in direction only, gives its cause below it.}\\label{tab:claims}\\\\",
+        "\\toprule", head, "\\midrule", "\\endfirsthead",
+        "\\toprule", head, "\\midrule", "\\endhead",
+        "\\bottomrule", "\\endfoot",
+        *body,
+        "\\end{longtable}",
+    ]
+    return provenance_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+
+
+def rendered(ledger: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
+    """The claims table, its lineage, and the JSON document of every claim."""
+    claims = read_ledger(ledger)
+    m = load(paths, context="claims")
+    body, rows = render_rows(m, claims, cfg)
+    tally = counts(rows)
+    text = latex(body, tally, prov)
+    return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": prov}
+
+
+def rebuild(prov: dict) -> tuple[str, Lineage]:
+    return rendered(prov["args"]["ledger"], sorted(prov["args"]["metrics"]), prov["config"], prov)[:2]
+
+
+def add_arguments(parser) -> None:
+    verb.add_arguments(
+        parser,
+        metrics="metric JSON files (every kind a claim reads)",
+        ledger="YAML claims ledger",
+        json="JSON file of every claim, its verdict and detail",
+        out="LaTeX file (a longtable) to write",
+        config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}',
+    )
+
+
+def main(job) -> None:
+    paths, prov = verb.inputs(job, job.args.ledger)
+    text, lineage, document = rendered(job.args.ledger, paths, job.config, prov)
+    write_json(job.args.json, document)
+    tally = ", ".join(f"{k} {v}" for v, k in document["counts"].items())
+    verb.write(job, text, f"{len(document['claims'])} claims ({tally})", lineage)

@@ -1,0 +1,187 @@
+"""Each paper quantity defined once: a seed mean, a ratio of seed means, a difference of
+seed means, a share of a gap, the transfer retention, a value at the last rollout horizon.
+
+A quantity is a function ``(Metrics, N) -> value`` carrying its operation (``.op``, the
+sentence the lineage records). Tables format it as a cell, numbers.tex as a macro, the
+comparison beside the paper's value and the claims ledger checks it; none of them
+re-derives it. Every read goes through ``Metrics``, so the lineage notes the files and
+fields each value came from. ``parse`` builds a quantity from its description in the claims
+ledger (``{of: ratio, num: dense, den: sparse, field: l2.overall}``).
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from swm.errors import PipelineError
+from swm.render.lineage import MEAN_STD, operation
+from swm.render.load import Metrics
+
+Quantity = Callable[[Metrics, int], object]  # with .op
+
+MEAN, RATIO = "mean over seeds", "ratio of seed means"
+L2, CH, UNCH, F1 = "l2.overall", "l2.changed", "l2.unchanged", "detection.f1"
+
+
+def values(model: str, field: str, kind: str = "onestep") -> Quantity:
+    """Every seed's ``field`` of (kind, model) at N, by seed."""
+    return operation(MEAN_STD)(lambda m, n: m.values(kind, model, n, field))
+
+
+def mean(model: str, field: str, kind: str = "onestep") -> Quantity:
+    return operation(MEAN)(lambda m, n: m.mean(kind, model, n, field))
+
+
+def ratio(num: str, den: str, field: str, kind: str = "onestep") -> Quantity:
+    """How many times ``den``'s mean ``num``'s is: mean(num) / mean(den)."""
+    return operation(f"{RATIO}, {num} / {den}")(lambda m, n: m.mean(kind, num, n, field) / m.mean(kind, den, n, field))
+
+
+def difference(a: str, b: str, field: str, kind: str = "onestep") -> Quantity:
+    return operation(f"difference of seed means, {a} - {b}")(
+        lambda m, n: m.mean(kind, a, n, field) - m.mean(kind, b, n, field))
+
+
+def extreme(model: str, field: str, pick: Callable = min, kind: str = "onestep") -> Quantity:
+    """The weakest (``min``) or strongest (``max``) seed's value."""
+    return operation(f"{pick.__name__} over seeds")(lambda m, n: pick(m.values(kind, model, n, field)))
+
+
+def percent_of(name: str, base: str, field: str = F1) -> Quantity:
+    """``name``'s seed mean as a percent of ``base``'s (a train-episode fraction's F1 of all episodes')."""
+    return operation(f"{RATIO}, {name} / {base}, percent")(
+        lambda m, n: 100 * m.mean("onestep", name, n, field) / m.mean("onestep", base, n, field))
+
+
+def at_end(model: str, field: str) -> Quantity:
+    """Every seed's rollout ``field`` (a per-horizon curve) at the horizon the curves end at."""
+    return operation(f"{MEAN_STD} at the last horizon")(lambda m, n: m.at_horizon(model, n, field, m.last_horizon()))
+
+
+def mean_at_end(model: str, field: str) -> Quantity:
+    return operation(f"{MEAN} at the last horizon")(lambda m, n: float(np.mean(at_end(model, field)(m, n))))
+
+
+def ratio_at_end(num: str, den: str, field: str = L2) -> Quantity:
+    return operation(f"{RATIO} at the last horizon, {num} / {den}")(
+        lambda m, n: mean_at_end(num, field)(m, n) / mean_at_end(den, field)(m, n))
+
+
+def gap_share(upper: str, lower: str) -> Quantity:
+    """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
+
+    @operation(f"percent of the dense - sparse L2 gap closed by {upper} - {lower}, of seed means")
+    def share(m: Metrics, n: int) -> float:
+        l2 = {k: m.mean("onestep", k, n, L2) for k in (upper, lower, "dense", "sparse")}
+        return 100 * (l2[upper] - l2[lower]) / (l2["dense"] - l2["sparse"])
+
+    return share
+
+
+@operation("largest |oc - sparse| / sparse of seed-mean parameter counts, percent")
+def oc_param_mismatch(m: Metrics, n: int) -> float:
+    sparse = m.mean("efficiency", "sparse", n, "params")
+    return max(100 * abs(m.mean("efficiency", oc, n, "params") - sparse) / sparse for oc in ("oc_abs", "oc_res"))
+
+
+# ---------------------------------------------------------------- over every object count
+
+RETENTION = "mean over off-diagonal cells of F1[i, j] / F1[j, j] of seed means"
+
+
+def retention(m: Metrics, model: str, ns: list[int]) -> float | None:
+    """Mean over off-diagonal cells of F1[i, j] / F1[j, j] of the seed-mean matrix (trained
+    i, evaluated j); None with fewer than two object counts."""
+    if len(ns) < 2:
+        return None
+    cells = m.transfer_means(model, ns)
+    return float(np.mean([cells[i, j] / cells[j, j] for i in ns for j in ns if i != j]))
+
+
+def transfer_f1(m: Metrics, model: str, ns: list[int], diagonal: bool) -> float:
+    """Mean over the (off-)diagonal cells of the seed-mean transfer F1 matrix."""
+    return float(np.mean([v for (i, j), v in m.transfer_means(model, ns).items() if (i == j) == diagonal]))
+
+
+EVERY = 0  # the "object count" a quantity over every count is evaluated at
+
+
+def over_counts(compute: Callable[[Metrics, list[int]], float | None], kind: str, model: str, op: str) -> Quantity:
+    """A quantity of every object count ``model`` has ``kind`` metrics at, evaluated at ``EVERY``;
+    fails (as absent metrics) with fewer than two counts."""
+
+    @operation(op)
+    def over(m: Metrics, n: int) -> float:
+        ns = m.required_ns(kind, model)
+        found = compute(m, ns)
+        if found is None:
+            raise PipelineError(f"{m.context}: {kind} metrics of '{model}' at N {', '.join(map(str, ns))}, "
+                                "not at two object counts")
+        return found
+
+    return over
+
+
+def transfer_retention(model: str) -> Quantity:
+    return over_counts(lambda m, ns: None if (r := retention(m, model, ns)) is None else 100 * r,
+                       "transfer", model, f"{RETENTION}, percent")
+
+
+def transfer_mean(model: str, diagonal: bool) -> Quantity:
+    return over_counts(lambda m, ns: transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None, "transfer", model,
+                       f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1")
+
+
+def transfer_runs(model: str) -> Quantity:
+    """The share of off-diagonal cells (trained at one count, run at another) where ``model`` runs."""
+    return over_counts(lambda m, ns: None if len(ns) < 2 else float(np.mean(
+        [m.transfer_f1(model, i, j) is not None for i in ns for j in ns if i != j])), "transfer", model,
+        "share of off-diagonal transfer cells the model can run")
+
+
+def best_deadband(model: str, field: str = F1) -> Quantity:
+    """The best seed-mean ``field`` over a model's deadband sweep."""
+    return operation(f"max over the deadband taus of the {MEAN}")(lambda m, n: float(np.max(np.mean(
+        [r.get(field) for r in m.take("deadband", model, n)], axis=0))))
+
+
+# ---------------------------------------------------------------- from the claims ledger
+
+# "of" -> (the quantity's constructor, its required keys, its optional keys)
+KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]]] = {
+    "values": (values, ("model", "field"), ("kind",)),
+    "mean": (mean, ("model", "field"), ("kind",)),
+    "ratio": (ratio, ("num", "den", "field"), ("kind",)),
+    "difference": (difference, ("a", "b", "field"), ("kind",)),
+    "percent_of": (percent_of, ("name", "base"), ("field",)),
+    "at_end": (at_end, ("model", "field"), ()),
+    "mean_at_end": (mean_at_end, ("model", "field"), ()),
+    "ratio_at_end": (ratio_at_end, ("num", "den"), ("field",)),
+    "gap_share": (gap_share, ("upper", "lower"), ()),
+    "seed_min": (lambda model, field, kind="onestep": extreme(model, field, min, kind), ("model", "field"), ("kind",)),
+    "seed_max": (lambda model, field, kind="onestep": extreme(model, field, max, kind), ("model", "field"), ("kind",)),
+    "oc_param_mismatch": (lambda: oc_param_mismatch, (), ()),
+    "retention": (transfer_retention, ("model",), ()),
+    "transfer_mean": (transfer_mean, ("model", "diagonal"), ()),
+    "transfer_runs": (transfer_runs, ("model",), ()),
+    "best_deadband": (best_deadband, ("model",), ("field",)),
+}
+
+
+def parse(spec: dict, where: str) -> Quantity:
+    """The quantity a ledger entry describes, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
+    a bad description fails naming ``where`` and the keys it takes."""
+    if not isinstance(spec, dict) or spec.get("of") not in KINDS:
+        raise PipelineError(f"{where}: a quantity needs 'of', one of {', '.join(KINDS)} (got {spec!r})")
+    build, required, optional = KINDS[spec["of"]]
+    args = {k: v for k, v in spec.items() if k != "of"}
+    missing = [k for k in required if k not in args]
+    unknown = [k for k in args if k not in (*required, *optional)]
+    if missing or unknown:
+        raise PipelineError(f"{where}: quantity '{spec['of']}' takes {', '.join(required)}"
+                            + (f" (optional {', '.join(optional)})" if optional else "")
+                            + (f"; missing {', '.join(missing)}" if missing else "")
+                            + (f"; unknown {', '.join(unknown)}" if unknown else ""))
+    return build(**args)
