@@ -84,11 +84,19 @@ def test_ratio_in_direction_only_when_every_ratio_is_on_the_bounds_side_of_one()
     assert run({**spec, "bounds": [0.1, 0.5]}).verdict == FAILS  # a factor below 1 claimed
 
 
+def test_a_ratio_over_an_exact_zero_is_infinite_and_holds_in_direction_only():
+    m = metrics(onestep("dense", 3, 0, 0.2), record("onestep", "sparse", 3, 0, l2={"overall": 0.0}))
+    found = run({"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse"), "bounds": [100, 1000]}, m, [3])
+    assert found.verdict == DIRECTION and found.ours == "inf×"
+
+
 def test_close_and_constant():
     assert run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "tolerance": 0}).verdict == HOLDS
     assert run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.1}).verdict == FAILS
     assert run({"kind": "constant", "quantity": mean_of("sparse")}).verdict == FAILS
     assert run({"kind": "constant", "quantity": mean_of("sparse"), "tolerance": 0.3}).verdict == HOLDS
+    with pytest.raises(PipelineError, match="two object counts"):  # one N says nothing of growth with N
+        run({"kind": "constant", "quantity": mean_of("sparse")}, ns=[3])
 
 
 def test_ordering_every_seed_every_n_or_only_on_the_mean():

@@ -141,12 +141,28 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
     assert metric["split"] == "test" and metric["subset"] == "hard" and "oracle_gate" in metric
 
 
+def test_smoke_dag_checks_every_claim_of_the_ledger(smoke_project):
+    from swm.render import checks, claims
+
+    ledger = claims.read_ledger(str(smoke_project / "workflow/reference/claims.yaml"))
+    document = json.loads((smoke_project / "results/claims.json").read_text())
+    assert [c["id"] for c in document["claims"]] == [c["id"] for c in ledger]
+    assert all(c["verdict"] in checks.VERDICTS for c in document["claims"])
+    assert sum(document["counts"].values()) == len(ledger)
+    ran = [c for c in document["claims"] if c["verdict"] != checks.NOT_RUN]
+    assert len(ran) >= 30, document["counts"]  # one N and one seed still check most claims
+    absent = {c["id"]: c["detail"]["why"] for c in document["claims"] if c["verdict"] == checks.NOT_RUN}
+    assert "C03" in absent and "N=5" in absent["C03"]  # smoke has no N=5
+    tex = (smoke_project / "tables/claims.tex").read_text()
+    assert all(f"{c['id']} & " in tex for c in ledger)
+
+
 def test_generated_tables_compile_with_pdflatex(smoke_project, tmp_path):
     if shutil.which("pdflatex") is None:
         raise AssertionError("pdflatex not found: run ./install.sh")
-    inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in (*TABLES, "comparison"))
+    inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in (*TABLES, "comparison", "claims"))
     (tmp_path / "doc.tex").write_text(
-        "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{amsmath}\n"
+        "\\documentclass{article}\n\\usepackage{booktabs,longtable}\n\\usepackage{amsmath}\n"
         f"\\input{{{smoke_project}/tables/numbers.tex}}\n"
         f"\\begin{{document}}\n{inputs}\n\\end{{document}}\n"
     )

@@ -54,7 +54,9 @@ class Outcome:
 
 
 def number(x: float) -> str:
-    """A value at three significant digits (0.0812, 3.41, 99.4)."""
+    """A value at three significant digits (0.0812, 3.41, 99.4); a count whole (6,916)."""
+    if abs(x) >= 1000 or (abs(x) >= 10 and float(x).is_integer()):
+        return f"{x:,.0f}"
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"
 
 
@@ -98,6 +100,15 @@ def value(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return Outcome(FAILS, per_n(ns, ours), detail)
 
 
+def divided(a: float, b: float) -> float:
+    """a / b, infinite for a positive a over zero (sparse's unchanged-object error can be exactly 0)."""
+    if b == 0:
+        if a == 0:
+            raise PipelineError("a ratio of zero over zero")
+        return float("inf") if a > 0 else float("-inf")
+    return a / b
+
+
 def in_bounds(xs: list[float], bounds: list[float], tolerance: float) -> bool:
     lo, hi = bounds
     return all(lo - tolerance <= x <= hi + tolerance for x in xs)
@@ -131,7 +142,7 @@ def ratio(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """num / den within ``bounds`` at every N; in direction only when every ratio is on the
     bounds' side of 1 (a factor above 1 claimed, any factor above 1 found)."""
     num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
-    xs = [scalar(num(m, n)) / scalar(den(m, n)) for n in ns]
+    xs = [divided(scalar(num(m, n)), scalar(den(m, n))) for n in ns]
     lo, hi = spec["bounds"]
     reference = {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None
     return bounded(xs, ns, spec, reference, "\u00d7")
@@ -152,6 +163,8 @@ def close(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 def constant(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """The same value at every N, within ``tolerance`` as a fraction of the smallest (a count
     that does not grow with N)."""
+    if len(ns) < 2:
+        raise PipelineError(f"a constant check needs at least two object counts, not N {', '.join(map(str, ns))}")
     q = parse(spec["quantity"], "constant check")
     xs = [scalar(q(m, n)) for n in ns]
     lo, hi = min(xs), max(xs)

@@ -19,6 +19,7 @@ the cause on a line below; every cell has lineage (`swm audit tables/claims.tex 
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -92,6 +93,8 @@ def judge(m: Metrics, claim: dict, cfg: dict) -> checks.Outcome:
         return checks.run(m, claim["check"], ns, cfg)
     except PipelineError as err:  # absent metrics (the ledger was checked when read)
         return checks.Outcome(checks.NOT_RUN, "--", {"why": " ".join(str(err).split())})
+    except ZeroDivisionError:  # a quantity's own ratio over a zero mean
+        return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
 
 
 class Causes:
@@ -165,8 +168,19 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
             body.append(below(m, claim["id"], "not run", lambda why=outcome.detail["why"]: plain_tex(why)))
         rows.append({"id": claim["id"], "section": claim["section"], "tags": claim.get("tags", []),
                      "claim": claim["claim"], "paper": str(claim["paper"]), "check": check["kind"],
-                     "ours": outcome.ours, "verdict": outcome.verdict, "cause": cause, "detail": outcome.detail})
+                     "ours": outcome.ours, "verdict": outcome.verdict, "cause": cause, "detail": json_safe(outcome.detail)})
     return body, rows
+
+
+def json_safe(value):
+    """The detail with an infinite ratio (a zero denominator) spelled as text, which JSON can hold."""
+    if isinstance(value, dict):
+        return {str(k): json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    return value
 
 
 def below(m: Metrics, claim: str, what: str, text) -> str:

@@ -105,7 +105,13 @@ class Metrics:
         raise PipelineError(f"{self.context}: no {what} among the inputs (have {kind}: {have})")
 
     def values(self, kind: str, model: str | None, n: int, dotted: str) -> list[float]:
-        return [float(r.get(dotted)) for r in self.take(kind, model, n)]
+        """Every seed's ``dotted`` field; a null one (the steps of solved episodes when none was
+        solved) fails as absent, naming its file."""
+        found = [(r, r.get(dotted)) for r in self.take(kind, model, n)]
+        empty = [r.path for r, v in found if v is None]
+        if empty:
+            raise PipelineError(f"{self.context}: {empty[0]} has no value of '{dotted}'")
+        return [float(v) for _, v in found]
 
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
         return float(np.mean(self.values(kind, model, n, dotted)))

@@ -141,7 +141,7 @@ def transfer_runs(model: str) -> Quantity:
         "share of off-diagonal transfer cells the model can run")
 
 
-def best_deadband(model: str, field: str = F1) -> Quantity:
+def best_deadband(model: str, field: str = "f1") -> Quantity:
     """The best seed-mean ``field`` over a model's deadband sweep."""
     return operation(f"max over the deadband taus of the {MEAN}")(lambda m, n: float(np.max(np.mean(
         [r.get(field) for r in m.take("deadband", model, n)], axis=0))))
