@@ -94,6 +94,10 @@ planning:                   # §8: N = data.planning.n, box 0 to the goal
     random: {policy: random}
     sparse_contact: {model: sparse_contact, data: planning}
     dense_planning: {model: dense_planning, data: planning}
+    # beside ours, the released code's layouts 1000 + i and action streams (swm.plan.authors)
+    random_authors: {policy: random, streams: authors}
+    scripted_authors: {policy: scripted, streams: authors}
+    sparse_contact_authors: {model: sparse_contact, data: planning, streams: authors}
     sparse_round1: {model: sparse, data: N3}        # prediction-trained ("round 1")
     dense_round1: {model: dense, data: N3}
   episodes: 20              # per condition and training seed ...

@@ -233,9 +233,10 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
     assert not any(rule in ("generate", "split", "train", "evaluate") for rule, _ in jobs)
     with edited(smoke_project / "swm/plan/cem.py"):
         planners = conditions_planned(planned(smoke_project))
-    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1"}
+    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1",
+                        "sparse_contact_authors"}
     with edited(smoke_project / "swm/plan/baseline.py"):
-        assert conditions_planned(planned(smoke_project)) == {"scripted", "random"}
+        assert conditions_planned(planned(smoke_project)) == {"scripted", "random", "scripted_authors", "random_authors"}
 
 
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):

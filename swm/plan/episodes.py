@@ -5,6 +5,9 @@
 
 Episode i (FIRST <= i < STOP) is played on layout ``layout_seed + i`` for at most
 ``max_steps`` env steps, ending on success (box 0 within the success radius of the goal).
+A condition's ``streams`` (default ``ours``) says how that layout and the episode's action
+stream are drawn: ours from (seed, N, role), or the released code's (``swm.plan.authors``).
+Each row also records box 0's distance to the goal at the start, the layout's difficulty.
 Its rows are reproducible; the wall time of choosing each action is not, so it goes to the
 timing file only (as latency metrics do).
 """
@@ -18,7 +21,7 @@ import pyarrow as pa
 
 from swm.codegraph import import_by_name
 from swm.io import write_json, write_parquet
-from swm.plan import controller_module
+from swm.plan import authors, controller_module
 from swm.seeding import rng
 from swm.sim.env import Tabletop
 
@@ -37,24 +40,35 @@ def play(env: Tabletop, chooser, max_steps: int) -> tuple[bool, int, list[float]
     return success, len(seconds), seconds
 
 
+def streams(condition: dict, n: int, seed: int):
+    """(the table, episode i -> (layout seed, its layout stream, its action stream))."""
+    kind = condition.get("streams", "ours")
+    if kind == "authors":
+        return authors.AuthorsTabletop, lambda layout, i: (authors.layout_rng(layout), authors.action_rng(i))
+    return Tabletop, lambda layout, i: (rng(layout, n, "planning-layout"), rng(layout, n, "planning-actions", seed))
+
+
 def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
     """The episode columns and each episode's action times."""
     condition, planning, n = cfg["condition"], cfg["planning"], cfg["n"]
     module = import_by_name(controller_module(condition))
-    env = Tabletop(n, cfg["env"], cfg["env"]["layout"])
+    table, draws = streams(condition, n, args.seed)
+    env = table(n, cfg["env"], cfg["env"]["layout"])
     rows = {"condition": [], "seed": [], "episode": [], "layout_seed": [], "success": [], "steps": [],
-            "final_distance": []}
+            "final_distance": [], "initial_distance": []}
     times = []
     for i in range(*args.episodes):
         layout = planning["layout_seed"] + i
-        env.reset(rng(layout, n, "planning-layout"))
-        chooser = module.controller(env, condition, cfg, rng(layout, n, "planning-actions", args.seed), args.checkpoint)
+        layout_stream, action_stream = draws(layout, i)
+        env.reset(layout_stream)
+        initial = float(np.linalg.norm(env.box_xy(0) - env.goal))
+        chooser = module.controller(env, condition, cfg, action_stream, args.checkpoint)
         try:
             success, steps, seconds = play(env, chooser, planning["max_steps"])
         finally:
             chooser.close()
         distance = float(np.linalg.norm(env.box_xy(0) - env.goal))
-        for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance)):
+        for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance, initial)):
             rows[key].append(value)
         times.append(seconds)
         print(f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
@@ -64,7 +78,7 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
 
 SCHEMA = pa.schema([("condition", pa.string()), ("seed", pa.int32()), ("episode", pa.int32()),
                     ("layout_seed", pa.int32()), ("success", pa.bool_()), ("steps", pa.int32()),
-                    ("final_distance", pa.float64())])
+                    ("final_distance", pa.float64()), ("initial_distance", pa.float64())])
 
 
 def add_arguments(parser) -> None:

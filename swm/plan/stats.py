@@ -3,8 +3,10 @@
 `python -m swm planstats --episodes A.parquet B.parquet ... --timing A.json B.json ...
 --n 3 --seed S --condition NAME --config JSON --out METRICS.json --out-timing TIMING.json`
 
-The metric file (kind ``planning``) holds the success rate, the mean final distance and
-steps over the episodes, the mean steps of the successful ones, and every episode's row.
+The metric file (kind ``planning``) holds the success rate (and the count of successes),
+the mean final distance and steps over the episodes, the mean steps of the successful ones,
+the mean initial distance of box 0 to the goal (how hard the layouts are), and every
+episode's row.
 The timing file (kind ``plantime``, not reproducible) holds the mean wall time of choosing
 an action over every step of every episode.
 """
@@ -22,6 +24,9 @@ from swm.plan.episodes import KIND, SCHEMA
 def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
     tables = [read_parquet(path, KIND) for path in paths]
     for path, table in zip(paths, tables):
+        missing = sorted(set(SCHEMA.names) - set(table.column_names))
+        if missing:
+            raise ArtifactError(f"{path}: no column {', '.join(missing)} (an episode file of an older `plan`: rerun it)")
         if set(table.column("condition").to_pylist()) - {condition} or set(table.column("seed").to_pylist()) - {seed}:
             raise ArtifactError(f"{path}: episodes of another condition or seed than {condition} seed {seed}")
     table = pa.concat_tables([t.cast(SCHEMA) for t in tables]).sort_by("episode")
@@ -34,14 +39,18 @@ def summary(table: pa.Table) -> dict:
     success = np.asarray(table.column("success").to_pylist(), dtype=bool)
     steps = np.asarray(table.column("steps").to_pylist())
     distance = np.asarray(table.column("final_distance").to_pylist())
+    initial = np.asarray(table.column("initial_distance").to_pylist())
     return {
         "episodes": table.num_rows,
         "layout_seeds": table.column("layout_seed").to_pylist(),
         "success": float(success.mean()),
+        "successes": int(success.sum()),
         "final_distance": float(distance.mean()),
+        "initial_distance": float(initial.mean()),
         "steps": float(steps.mean()),
         "steps_success": float(steps[success].mean()) if success.any() else None,
-        "per_episode": {"success": success.tolist(), "steps": steps.tolist(), "final_distance": distance.tolist()},
+        "per_episode": {"success": success.tolist(), "steps": steps.tolist(), "final_distance": distance.tolist(),
+                        "initial_distance": initial.tolist()},
     }
 
 

@@ -7,6 +7,7 @@ $defs:
   positive: {type: number, exclusiveMinimum: 0}
   count: {type: integer, minimum: 1}
   seed: {type: integer, minimum: 0}
+  streams: {enum: [ours, authors]}  # a planning condition's layout and action streams: ours, or the released code's
   friction:
     type: array
     items: {type: number, minimum: 0}
@@ -475,12 +476,14 @@ properties:
         minProperties: 1
         propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
         additionalProperties:
-          oneOf:
-            - {type: object, additionalProperties: false, required: [planner], properties: {planner: {const: oracle}}}
+          oneOf:  # streams: how layouts and action streams are drawn (swm.plan.authors), ours by default
+            - {type: object, additionalProperties: false, required: [planner],
+               properties: {planner: {const: oracle}, streams: {$ref: "#/$defs/streams"}}}
             - {type: object, additionalProperties: false, required: [policy],
-               properties: {policy: {enum: [scripted, random]}}}
+               properties: {policy: {enum: [scripted, random]}, streams: {$ref: "#/$defs/streams"}}}
             - {type: object, additionalProperties: false, required: [model, data],
-               properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"}}}
+               properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"},
+                            streams: {$ref: "#/$defs/streams"}}}
       episodes: {$ref: "#/$defs/count"}
       layout_seed: {$ref: "#/$defs/seed"}
       episodes_per_job: {$ref: "#/$defs/count"}
