@@ -94,12 +94,12 @@ planning:                   # §8: N = data.planning.n, box 0 to the goal
     random: {policy: random}
     sparse_contact: {model: sparse_contact, data: planning}
     dense_planning: {model: dense_planning, data: planning}
-    # beside ours, the released code's layouts 1000 + i and action streams (swm.plan.authors)
-    random_authors: {policy: random, streams: authors}
-    scripted_authors: {policy: scripted, streams: authors}
-    sparse_contact_authors: {model: sparse_contact, data: planning, streams: authors}
     sparse_round1: {model: sparse, data: N3}        # prediction-trained ("round 1")
     dense_round1: {model: dense, data: N3}
+  beside:                   # conditions beside Table IV's, in no table: the released code's layouts
+    random_authors: {policy: random, streams: authors}           # 1000 + i and action streams
+    scripted_authors: {policy: scripted, streams: authors}       # (swm.plan.authors)
+    sparse_contact_authors: {model: sparse_contact, data: planning, streams: authors}
   episodes: 20              # per condition and training seed ...
   layout_seed: 1000         # ... on layouts 1000 + i
   episodes_per_job: 5       # a job plays this many of them

@@ -185,10 +185,15 @@ def check(config: dict) -> None:
     for n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
         env_for(config, n)
     planning_n = config["data"]["planning"]["n"]
-    for name, condition in config["planning"]["conditions"].items():
+    played = [(f"planning.{group}.{name}", condition) for group in ("conditions", "beside")
+              for name, condition in config["planning"].get(group, {}).items()]
+    twice = sorted(set(config["planning"]["conditions"]) & set(config["planning"].get("beside", {})))
+    if twice:
+        raise PipelineError(f"config key planning.beside: {', '.join(twice)} also in planning.conditions")
+    for key, condition in played:
         if "model" not in condition:
             continue
-        key, model, data = f"planning.conditions.{name}", condition["model"], condition["data"]
+        model, data = condition["model"], condition["data"]
         trained_on = config["planning"]["models"] if data == "planning" else models
         if model not in trained_on:
             where = "planning.models" if data == "planning" else "models"

@@ -48,10 +48,6 @@ CONDITIONS = {
     "sparse_contact": Condition("sparse (contact features)", "SparseContact"),
     "random": Condition("random", "Random"),
     "dense_planning": Condition("dense (diverse data)", "DensePlanning"),
-    # the released code's layout and action streams (swm.plan.authors), beside ours
-    "random_authors": Condition("random (authors' streams)", "RandomAuthors"),
-    "scripted_authors": Condition("scripted (authors' layouts)", "ScriptedAuthors"),
-    "sparse_contact_authors": Condition("sparse (contact, authors' layouts)", "SparseContactAuthors"),
     "sparse_round1": Condition("sparse (prediction-trained)", "SparseRoundOne", round1=True),
     "dense_round1": Condition("dense (prediction-trained)", "DenseRoundOne", round1=True),
 }

@@ -4,7 +4,7 @@
 from swm.plan import controller_module
 
 PLANNING = config["planning"]
-CONDITIONS = PLANNING["conditions"]
+CONDITIONS = PLANNING["conditions"] | PLANNING.get("beside", {})  # Table IV's, then those beside them
 PLANNING_N = DATASETS["planning"]["n"]
 
 
@@ -140,10 +140,21 @@ rule planstats:
 
 
 PLANNING_METRICS = [
-    planning_metric("planning", c, s) for c in CONDITIONS for s in planning_seeds(c)
+    planning_metric("planning", c, s)
+    for c in PLANNING["conditions"]
+    for s in planning_seeds(c)
 ]
 PLANTIME_METRICS = [
-    planning_metric("plantime", c, s) for c in CONDITIONS for s in planning_seeds(c)
+    planning_metric("plantime", c, s)
+    for c in PLANNING["conditions"]
+    for s in planning_seeds(c)
+]
+# the conditions beside Table IV's (config planning.beside): metric files no table reads yet
+BESIDE_METRICS = [
+    planning_metric(kind, c, s)
+    for kind in ("planning", "plantime")
+    for c in PLANNING.get("beside", {})
+    for s in planning_seeds(c)
 ]
 
 
@@ -151,3 +162,4 @@ rule all_planning_runs:
     input:
         PLANNING_METRICS,
         PLANTIME_METRICS,
+        BESIDE_METRICS,

@@ -484,6 +484,10 @@ properties:
             - {type: object, additionalProperties: false, required: [model, data],
                properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"},
                             streams: {$ref: "#/$defs/streams"}}}
+      beside:  # more conditions, played like the others but shown in no table
+        type: object
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+        additionalProperties: {$ref: "#/properties/planning/properties/conditions/additionalProperties"}
       episodes: {$ref: "#/$defs/count"}
       layout_seed: {$ref: "#/$defs/seed"}
       episodes_per_job: {$ref: "#/$defs/count"}
