@@ -100,6 +100,7 @@ planning:                   # §8: N = data.planning.n, box 0 to the goal
     random_authors: {policy: random, streams: authors}           # 1000 + i and action streams
     scripted_authors: {policy: scripted, streams: authors}       # (swm.plan.authors)
     sparse_contact_authors: {model: sparse_contact, data: planning, streams: authors}
+    sparse_contact_warm_best: {model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
   episodes: 20              # per condition and training seed ...
   layout_seed: 1000         # ... on layouts 1000 + i
   episodes_per_job: 5       # a job plays this many of them

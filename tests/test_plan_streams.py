@@ -81,3 +81,23 @@ def test_planstats_names_an_episode_file_without_a_column(tmp_path, study):
     write_parquet(path, old, KIND, {"verb": "plan"})
     with pytest.raises(ArtifactError, match="episodes0-1.parquet: no column initial_distance"):
         read_episodes([path], "random", 0)
+
+
+def test_the_released_codes_warm_start_is_the_best_sequence_shifted():
+    from swm.errors import PipelineError
+    from swm.plan.cem import CEM, RecedingHorizon, shifted
+
+    cem = CEM(horizon=3, samples=64, iterations=2, elite_fraction=0.1, init_std=0.6, min_std=0.05)
+    target = np.array([0.3, -0.5])
+
+    def cost(seqs):
+        return ((seqs - target) ** 2).sum(axis=(1, 2))
+
+    best, mean = cem.plan(lambda a: a, cost, np.zeros((3, 2)), np.random.default_rng(5))
+    assert not np.allclose(best, mean)
+    for warm_start, solution in (("best", best), ("mean", mean)):
+        planner = RecedingHorizon(cem, cost, np.random.default_rng(5), warm_start)
+        np.testing.assert_array_equal(planner.act(lambda a: a), best[0])
+        np.testing.assert_array_equal(planner.warm, shifted(solution))
+    with pytest.raises(PipelineError, match="planning warm_start is one of mean, best, not 'elite'"):
+        RecedingHorizon(cem, cost, np.random.default_rng(5), "elite")

@@ -234,7 +234,7 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
     with edited(smoke_project / "swm/plan/cem.py"):
         planners = conditions_planned(planned(smoke_project))
     assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1",
-                        "sparse_contact_authors"}
+                        "sparse_contact_authors", "sparse_contact_warm_best"}
     with edited(smoke_project / "swm/plan/baseline.py"):
         assert conditions_planned(planned(smoke_project)) == {"scripted", "random", "scripted_authors", "random_authors"}
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swm.errors import PipelineError
 from swm.state import ACTION, XY, Layout, norm
 
 Imagine = Callable[[np.ndarray], np.ndarray]
@@ -72,20 +73,27 @@ def shifted(solution: np.ndarray) -> np.ndarray:
     return np.concatenate([solution[1:], np.zeros_like(solution[:1])])
 
 
+WARM_STARTS = ("mean", "best")  # ours; the released code's
+
+
 class RecedingHorizon:
     """Replan at every env step: plan from the warm start, execute the first action of the
-    best sequence seen, warm-start the next step from the refitted mean shifted by one."""
+    best sequence seen, warm-start the next step from the refitted mean shifted by one
+    (``warm_start="best"``: from the best sequence shifted by one, as the released code did)."""
 
-    def __init__(self, cem: CEM, cost: Cost, rng: np.random.Generator):
-        self.cem, self.cost, self.rng = cem, cost, rng
+    def __init__(self, cem: CEM, cost: Cost, rng: np.random.Generator, warm_start: str = "mean"):
+        if warm_start not in WARM_STARTS:
+            raise PipelineError(f"planning warm_start is one of {', '.join(WARM_STARTS)}, not {warm_start!r}")
+        self.cem, self.cost, self.rng, self.warm_start = cem, cost, rng, warm_start
         self.warm = np.zeros((cem.horizon, ACTION))
 
     def act(self, imagine: Imagine) -> np.ndarray:
         best, mean = self.cem.plan(imagine, self.cost, self.warm, self.rng)
-        self.warm = shifted(mean)
+        self.warm = shifted(best if self.warm_start == "best" else mean)
         return best[0]
 
 
 def receding(cfg: dict, rng: np.random.Generator) -> RecedingHorizon:
-    """The planner of the `plan` verb's config slice (keys ``cem`` and ``cost``)."""
-    return RecedingHorizon(CEM(**cfg["cem"]), Cost(**cfg["cost"]), rng)
+    """The planner of the `plan` verb's config slice (keys ``cem``, ``cost`` and, for a
+    condition that names one, ``warm_start``)."""
+    return RecedingHorizon(CEM(**cfg["cem"]), Cost(**cfg["cost"]), rng, cfg.get("warm_start", "mean"))

@@ -48,6 +48,7 @@ def plan_slice(name):
     planning = {k: PLANNING[k] for k in ("max_steps", "layout_seed")}
     if "policy" not in cond:
         planning |= {"cem": PLANNING["cem"], "cost": PLANNING["cost"]}
+        planning |= {"warm_start": cond["warm_start"]} if "warm_start" in cond else {}
     if "planner" in cond:
         planning["oracle_threads"] = PLANNING["oracle_threads"]
     return {

@@ -7,6 +7,7 @@ $defs:
   positive: {type: number, exclusiveMinimum: 0}
   count: {type: integer, minimum: 1}
   seed: {type: integer, minimum: 0}
+  warm_start: {enum: [mean, best]}  # CEM's next mean: the refitted mean shifted (ours) or the best sequence (theirs)
   streams: {enum: [ours, authors]}  # a planning condition's layout and action streams: ours, or the released code's
   friction:
     type: array
@@ -323,6 +324,7 @@ $defs:
             layout_seed: {$ref: "#/properties/planning/properties/layout_seed"}
             cem: {$ref: "#/properties/planning/properties/cem"}
             cost: {$ref: "#/properties/planning/properties/cost"}
+            warm_start: {$ref: "#/$defs/warm_start"}
             oracle_threads: {$ref: "#/properties/planning/properties/oracle_threads"}
     planstats:
       type: object
@@ -478,12 +480,13 @@ properties:
         additionalProperties:
           oneOf:  # streams: how layouts and action streams are drawn (swm.plan.authors), ours by default
             - {type: object, additionalProperties: false, required: [planner],
-               properties: {planner: {const: oracle}, streams: {$ref: "#/$defs/streams"}}}
+               properties: {planner: {const: oracle}, streams: {$ref: "#/$defs/streams"},
+                            warm_start: {$ref: "#/$defs/warm_start"}}}
             - {type: object, additionalProperties: false, required: [policy],
                properties: {policy: {enum: [scripted, random]}, streams: {$ref: "#/$defs/streams"}}}
             - {type: object, additionalProperties: false, required: [model, data],
                properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"},
-                            streams: {$ref: "#/$defs/streams"}}}
+                            streams: {$ref: "#/$defs/streams"}, warm_start: {$ref: "#/$defs/warm_start"}}}
       beside:  # more conditions, played like the others but shown in no table
         type: object
         propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
