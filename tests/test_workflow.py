@@ -166,7 +166,8 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
     assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
-    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1"}
+    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1",
+                                                                      "sparse_contact_authors", "sparse_contact_warm_best"}
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained - {"sparse_contact"}  # planning models are judged by planning only
     assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
