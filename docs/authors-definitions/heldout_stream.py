@@ -2,11 +2,14 @@
 episodes, layouts drawn in its order, cap 100 steps, ending on success) replayed in our
 environment, and the no-op's error at H20 on it (overall; movers as ours; boxes changed in
 the step into t+H).  Usage: python heldout_stream.py 3 5 8"""
-import sys, numpy as np
+import os, sys
+
+import numpy as np
 from swm import config as C
 from swm.plan import authors
 from swm.sim.policies import scripted_action
 H = 20
+SEED = int(os.environ.get("HELDOUT_SEED", 100))  # the released held-out seed; 0-2 are its training data seeds
 def wrap(a): return (a + np.pi) % (2 * np.pi) - np.pi
 study = C.load_study()
 def noop(episodes, n):
@@ -25,7 +28,7 @@ def noop(episodes, n):
 for n in map(int, sys.argv[1:]):
     env_cfg = C.env_for(study, n)
     env = authors.AuthorsTabletop(n, env_cfg, env_cfg["layout"])
-    stream = np.random.default_rng(100)
+    stream = np.random.default_rng(SEED)
     eps, succ, lengths = [], 0, []
     for e in range(250):
         env.reset(stream)
