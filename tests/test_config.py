@@ -45,6 +45,12 @@ BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
     "planning condition on models of another N": (
         put("planning.conditions.sparse_round1", {"model": "sparse", "data": "N5"}),
         "config key planning.conditions.sparse_round1.data: 'N5' gives models of N=5, but planning scenes have N=3"),
+    "a condition beside Table IV's with a name of Table IV's": (
+        put("planning.beside.random", {"policy": "random", "streams": "authors"}),
+        "config key planning.beside: random also in planning.conditions"),
+    "a condition beside Table IV's on an untrained model": (
+        put("planning.beside.sparse_contact_authors", {"model": "sparse", "data": "planning", "streams": "authors"}),
+        "config key planning.beside.sparse_contact_authors.model: no model 'sparse' in planning.models"),
 }
 
 
