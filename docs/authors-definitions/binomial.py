@@ -1,8 +1,8 @@
 """The binomial and Fisher numbers docs/authors-definitions.md quotes, from the planning metric
 files of a built tree (needs scipy).  Usage: python binomial.py BUILD_DIR [PAPER_BUILD_DIR]
 
-BUILD_DIR holds the conditions beside Table IV (planning.beside); PAPER_BUILD_DIR (default
-BUILD_DIR) holds ours. The paper's counts are App. G's 0.25 / 0.15 / 0.30 of 20 (14/60) and
+BUILD_DIR holds this branch's planning records (the conditions of planning.beside, and random
+with its initial distances); PAPER_BUILD_DIR (default BUILD_DIR) holds sparse_contact. The paper's counts are App. G's 0.25 / 0.15 / 0.30 of 20 (14/60) and
 the released code's regenerated run on layouts 5000 + i (0.30 / 0.15 / 0.30: 15/60).
 """
 
@@ -25,7 +25,7 @@ PAPER, RERUN = 14, 15  # of 60
 ours, n, _ = wins(ours_build, "sparse_contact", (0, 1, 2))
 theirs_layouts, _, _ = wins(build, "sparse_contact_authors", (0, 1, 2))
 warm, _, _ = wins(build, "sparse_contact_warm_best", (0, 1, 2))
-random_ours, _, rec_ours = wins(ours_build, "random", (0,))
+random_ours, _, rec_ours = wins(build, "random", (0,))
 random_theirs, _, rec_theirs = wins(build, "random_authors", (0,))
 
 
