@@ -4,7 +4,8 @@
 from swm.plan import controller_module
 
 PLANNING = config["planning"]
-CONDITIONS = PLANNING["conditions"] | PLANNING.get("beside", {})  # Table IV's, then those beside them
+# Table IV's conditions, then those beside them (config planning.beside)
+CONDITIONS = PLANNING["conditions"] | PLANNING.get("beside", {})
 PLANNING_N = DATASETS["planning"]["n"]
 
 
