@@ -27,7 +27,8 @@ def play(study, name: str, condition: dict, first: int = 0, stop: int = 20) -> d
 def test_the_authors_layouts_draw_a_box_yaw_once_after_its_spot_is_free(study):
     env = env_for(study, 3)
     table = authors.AuthorsTabletop(3, env, env["layout"])
-    placed = table.sample_layout(authors.layout_rng(1000), np.asarray(env["pusher"]["start"]))
+    start = np.asarray(env["pusher"]["start"])
+    placed = table.sample_layout(authors.layout_rng(1000), start)
     # by hand: per box, x and y until free, then one yaw draw
     draws, expected = np.random.default_rng(1000), []
     for _ in range(3):
@@ -39,7 +40,7 @@ def test_the_authors_layouts_draw_a_box_yaw_once_after_its_spot_is_free(study):
                 break
         expected.append((x, y, draws.uniform(-np.pi, np.pi)))
     np.testing.assert_allclose(placed, expected, rtol=0, atol=0)
-    ours = Tabletop(3, env, env["layout"]).sample_layout(np.random.default_rng(1000), np.asarray(env["pusher"]["start"]))
+    ours = Tabletop(3, env, env["layout"]).sample_layout(np.random.default_rng(1000), start)
     assert not np.allclose(ours, placed)  # ours draws a yaw on every try: another layout from the same seed
 
 

@@ -35,7 +35,8 @@ def fisher(a, b, n_a=60, n_b=60):
 
 print(f"random: ours {random_ours}/20, authors' streams {random_theirs}/20")
 for p in (0.15, 0.0125, 0.0187):
-    print(f"  p={p}: P(0/20) = {stats.binom.pmf(0, 20, p):.4f}, P(>=3/20) = {stats.binom.sf(2, 20, p):.4f}")
+    zero, three = stats.binom.pmf(0, 20, p), stats.binom.sf(2, 20, p)
+    print(f"  p={p}: P(0/20) = {zero:.4f}, P(>=3/20) = {three:.4f}")
 print(f"sparse-contact: ours {ours}/{n}, on the authors' layouts {theirs_layouts}/60, warm start best {warm}/60")
 print(f"  Fisher: ours vs paper {fisher(ours, PAPER):.3f}; authors' layouts vs paper {fisher(theirs_layouts, PAPER):.3f}; "
       f"ours vs authors' layouts {fisher(ours, theirs_layouts):.3f}; ours vs warm best {fisher(ours, warm):.3f}; "

@@ -26,7 +26,7 @@ def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
     for path, table in zip(paths, tables):
         missing = sorted(set(SCHEMA.names) - set(table.column_names))
         if missing:
-            raise ArtifactError(f"{path}: no column {', '.join(missing)} (an episode file of an older `plan`: rerun it)")
+            raise ArtifactError(f"{path}: no column {', '.join(missing)} (written by an older `plan`: rerun it)")
         if set(table.column("condition").to_pylist()) - {condition} or set(table.column("seed").to_pylist()) - {seed}:
             raise ArtifactError(f"{path}: episodes of another condition or seed than {condition} seed {seed}")
     table = pa.concat_tables([t.cast(SCHEMA) for t in tables]).sort_by("episode")
