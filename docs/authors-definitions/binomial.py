@@ -2,8 +2,9 @@
 files of a built tree (needs scipy).  Usage: python binomial.py BUILD_DIR [PAPER_BUILD_DIR]
 
 BUILD_DIR holds this branch's planning records (the conditions of planning.beside, and random
-with its initial distances); PAPER_BUILD_DIR (default BUILD_DIR) holds sparse_contact. The paper's counts are App. G's 0.25 / 0.15 / 0.30 of 20 (14/60) and
-the released code's regenerated run on layouts 5000 + i (0.30 / 0.15 / 0.30: 15/60).
+with its initial distances); PAPER_BUILD_DIR (default BUILD_DIR) holds sparse_contact. The
+paper's counts are App. G's 0.25 / 0.15 / 0.30 of 20 (14/60) and the released code's
+regenerated run on layouts 5000 + i (0.30 / 0.15 / 0.30: 15/60).
 """
 
 import json
@@ -38,7 +39,8 @@ for p in (0.15, 0.0125, 0.0187):
     zero, three = stats.binom.pmf(0, 20, p), stats.binom.sf(2, 20, p)
     print(f"  p={p}: P(0/20) = {zero:.4f}, P(>=3/20) = {three:.4f}")
 print(f"sparse-contact: ours {ours}/{n}, on the authors' layouts {theirs_layouts}/60, warm start best {warm}/60")
-print(f"  Fisher: ours vs paper {fisher(ours, PAPER):.3f}; authors' layouts vs paper {fisher(theirs_layouts, PAPER):.3f}; "
+print(f"  Fisher: ours vs paper {fisher(ours, PAPER):.3f}; "
+      f"authors' layouts vs paper {fisher(theirs_layouts, PAPER):.3f}; "
       f"ours vs authors' layouts {fisher(ours, theirs_layouts):.3f}; ours vs warm best {fisher(ours, warm):.3f}; "
       f"ours vs every authors' run {fisher(ours, PAPER + RERUN, 60, 120):.3f}")
 print(f"  binomial sd of one seed's 20 episodes at p={ours / n:.2f}: {np.sqrt(ours / n * (1 - ours / n) / 20):.3f}")
