@@ -24,4 +24,5 @@ rule all:
         rules.all_data.input,
         rules.all_prediction.input,
         rules.all_planning.input,
+        BESIDE_METRICS,
         rules.claims.output,

@@ -862,6 +862,10 @@ def test_conditions_registry_matches_the_planning_config():
     round1 = {name for name, c in conditions.items() if "model" in c and c["data"] != "planning"}
     assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
+    from swm.render.registry import BESIDE
+
+    beside = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["beside"]
+    assert set(BESIDE) == set(beside) and not set(BESIDE) & set(CONDITIONS)
 
 
 def test_planning_table_cells_seed_counts_and_caption(metrics):

@@ -182,7 +182,8 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
     assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
-    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1"}
+    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1",
+                                                                      "sparse_contact_authors", "sparse_contact_warm_best"}
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained - {"sparse_contact"}  # planning models are judged by planning only
     assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
@@ -249,9 +250,10 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
     assert not any(rule in ("generate", "split", "train", "evaluate") for rule, _ in jobs)
     with edited(smoke_project / "swm/plan/cem.py"):
         planners = conditions_planned(planned(smoke_project))
-    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1"}
+    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1",
+                        "sparse_contact_authors", "sparse_contact_warm_best"}
     with edited(smoke_project / "swm/plan/baseline.py"):
-        assert conditions_planned(planned(smoke_project)) == {"scripted", "random"}
+        assert conditions_planned(planned(smoke_project)) == {"scripted", "random", "scripted_authors", "random_authors"}
 
 
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):

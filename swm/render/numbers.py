@@ -41,7 +41,7 @@ from swm.render.load import Metrics, ablation_groups, load
 from swm.render.quantities import (CH, F1, L2, MEAN, RETENTION, UNCH, at_end, difference, extreme, gap_share,
                                    mean, mean_at_end, oc_param_mismatch, percent_of, ratio, ratio_at_end,
                                    retention, transfer_f1, values)
-from swm.render.registry import CONDITIONS, TRANSFER, macro
+from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -263,8 +263,8 @@ def planning(out: Macros, m: Metrics) -> None:
         suffix = n_word(n)
         out.text("PlanEpisodes" + suffix, "the distinct episode counts of the planning records",
                  lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))))
-        for name in CONDITIONS:
-            stem = CONDITIONS[name].macro
+        for name, condition in {**CONDITIONS, **BESIDE}.items():
+            stem = condition.macro
             try:
                 learned = m.learned(name, n)
             except PipelineError as err:

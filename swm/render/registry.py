@@ -53,6 +53,16 @@ CONDITIONS = {
 }
 
 
+# the conditions beside Table IV's (config ``planning.beside``): the released code's layout and
+# action streams, and its CEM warm start; in numbers.tex (and so the claims' causes), in no table
+BESIDE = {
+    "random_authors": Condition("random (released code's streams)", "RandomAuthors"),
+    "scripted_authors": Condition("scripted (released code's layouts)", "ScriptedAuthors"),
+    "sparse_contact_authors": Condition("sparse (contact), released code's layouts", "SparseContactAuthors"),
+    "sparse_contact_warm_best": Condition("sparse (contact), released code's warm start", "SparseContactWarmBest"),
+}
+
+
 def label(name: str) -> str:
     return MODELS[name].label
 

@@ -4,7 +4,8 @@
 from swm.plan import controller_module
 
 PLANNING = config["planning"]
-CONDITIONS = PLANNING["conditions"]
+# Table IV's conditions, then those beside them (config planning.beside)
+CONDITIONS = PLANNING["conditions"] | PLANNING.get("beside", {})
 PLANNING_N = DATASETS["planning"]["n"]
 
 
@@ -48,6 +49,7 @@ def plan_slice(name):
     planning = {k: PLANNING[k] for k in ("max_steps", "layout_seed")}
     if "policy" not in cond:
         planning |= {"cem": PLANNING["cem"], "cost": PLANNING["cost"]}
+        planning |= {"warm_start": cond["warm_start"]} if "warm_start" in cond else {}
     if "planner" in cond:
         planning["oracle_threads"] = PLANNING["oracle_threads"]
     return {
@@ -140,10 +142,21 @@ rule planstats:
 
 
 PLANNING_METRICS = [
-    planning_metric("planning", c, s) for c in CONDITIONS for s in planning_seeds(c)
+    planning_metric("planning", c, s)
+    for c in PLANNING["conditions"]
+    for s in planning_seeds(c)
 ]
 PLANTIME_METRICS = [
-    planning_metric("plantime", c, s) for c in CONDITIONS for s in planning_seeds(c)
+    planning_metric("plantime", c, s)
+    for c in PLANNING["conditions"]
+    for s in planning_seeds(c)
+]
+# the conditions beside Table IV's (config planning.beside): metric files no table reads yet
+BESIDE_METRICS = [
+    planning_metric(kind, c, s)
+    for kind in ("planning", "plantime")
+    for c in PLANNING.get("beside", {})
+    for s in planning_seeds(c)
 ]
 
 
@@ -151,3 +164,4 @@ rule all_planning_runs:
     input:
         PLANNING_METRICS,
         PLANTIME_METRICS,
+        BESIDE_METRICS,

@@ -28,7 +28,8 @@ TABLE_CONFIG = {
     "planning": as_json({"success_radius": config["env"]["success_radius"]}),
 }
 
-# Every deterministic metric the tables use (planning included), and the oc rungs' parameter
+# Every deterministic metric the tables use (planning included, and the conditions beside
+# Table IV's), and the oc rungs' parameter
 # counts (the text quotes how closely they match sparse); latency and plan time stay out so
 # the macros reproduce bytewise (plan time goes to tables/timing.tex).
 # the sample-efficiency series: base model and train-episode fraction of each model name
@@ -37,6 +38,7 @@ NUMBERS_INPUTS = sorted(
     {p for paths in TABLE_INPUTS.values() for p in paths if "/latency/" not in p}
     | set(metrics("efficiency", ["oc_abs", "oc_res"]))
     | set(metrics("onestep", list(FRACTIONS)))
+    | {p for p in BESIDE_METRICS if "/plantime/" not in p}
 )
 
 FIGURE_INPUTS = {
