@@ -194,8 +194,10 @@ def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
 def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     m = metrics(*(onestep("sparse", 3, s, 0.1 + 0.01 * s) for s in range(3)))
     causes = claims.Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
-    assert causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\NoSuchMacro") == \
-        "its error is 0.110, \\emph{not} --"
+    assert causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree") == \
+        "its error is 0.110, \\emph{not} --"  # skipped by numbers.tex: no dense records
+    with pytest.raises(ArtifactError, match="NoSuchMacro"):  # a typo in the ledger
+        causes.text("\\NoSuchMacro")
 
 
 def write_metrics(folder: Path) -> list[str]:

@@ -43,6 +43,7 @@ from swm.render.load import Metrics, ablation_groups
 from swm.render.quantities import parse
 
 HOLDS, DIRECTION, FAILS, NOT_RUN = "holds", "holds in direction only", "does not hold", "not run"
+SLACK = 1e-9  # a value exactly at its tolerance holds, whatever the float arithmetic
 VERDICTS = (HOLDS, DIRECTION, FAILS, NOT_RUN)
 
 
@@ -92,7 +93,7 @@ def value(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     papers = [float(paper[n] if isinstance(paper, dict) else paper) for n in ns]
     tol = [spec["tolerance"] * (abs(p) if spec.get("relative") else 1) for p in papers]
     detail = {"ours": dict(zip(ns, ours)), "paper": dict(zip(ns, papers)), "tolerance": spec["tolerance"]}
-    if all(abs(o - p) <= t for o, p, t in zip(ours, papers, tol)):
+    if all(abs(o - p) <= t + SLACK for o, p, t in zip(ours, papers, tol)):
         return Outcome(HOLDS, per_n(ns, ours), detail)
     reference = spec.get("direction")
     if reference and all(side_of(o, reference) and side_of(p, reference) for o, p in zip(ours, papers)):
@@ -111,7 +112,7 @@ def divided(a: float, b: float) -> float:
 
 def in_bounds(xs: list[float], bounds: list[float], tolerance: float) -> bool:
     lo, hi = bounds
-    return all(lo - tolerance <= x <= hi + tolerance for x in xs)
+    return all(lo - tolerance - SLACK <= x <= hi + tolerance + SLACK for x in xs)
 
 
 def spread(ns: list[int], xs: list[float], suffix: str = "") -> str:
@@ -156,7 +157,7 @@ def close(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
                      for n, (x, y) in zip(ns, pairs))
     detail = {"a": dict(zip(ns, [x for x, _ in pairs])), "b": dict(zip(ns, [y for _, y in pairs])),
               "tolerance": spec["tolerance"]}
-    ok = all(abs(x - y) <= spec["tolerance"] for x, y in pairs)
+    ok = all(abs(x - y) <= spec["tolerance"] + SLACK for x, y in pairs)
     return Outcome(HOLDS if ok else FAILS, text, detail)
 
 
@@ -168,7 +169,7 @@ def constant(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     q = parse(spec["quantity"], "constant check")
     xs = [scalar(q(m, n)) for n in ns]
     lo, hi = min(xs), max(xs)
-    ok = hi - lo <= spec.get("tolerance", 0.0) * abs(lo)
+    ok = hi - lo <= spec.get("tolerance", 0.0) * abs(lo) + SLACK
     return Outcome(HOLDS if ok else FAILS, spread(ns, xs), {"ours": dict(zip(ns, xs))})
 
 

@@ -19,6 +19,7 @@ the cause on a line below; every cell has lineage (`swm audit tables/claims.tex 
 
 from __future__ import annotations
 
+import fnmatch
 import math
 import re
 from pathlib import Path
@@ -64,7 +65,7 @@ def read_ledger(path: str) -> list[dict]:
             checks.validate(claim["check"], where)
         except PipelineError as err:
             raise ArtifactError(str(err)) from None
-        typed = re.findall(r"\d", MACRO.sub("", claim.get("cause", "")))
+        typed = re.findall(r"(?<![A-Za-z])\d", MACRO.sub("", claim.get("cause", "")))  # F1, L2 are names
         if typed:
             raise ArtifactError(f"{where}: its cause types a number; state numbers as macros of numbers.tex")
     return claims
@@ -119,12 +120,19 @@ class Causes:
             return cause
         found = self.macros().lineage.numbers
 
+        skipped = [line.split()[2].lstrip("\\").rstrip(":") for line in self.macros().lines
+                   if line.startswith("% skipped")]
+
         def value(match: re.Match) -> str:
             name = match[1]
-            if name not in found:
-                return "--" if name[0].isupper() else match[0]  # a LaTeX command (\emph) stays
-            self.m.lineage.replay(found[name]["reads"])
-            return found[name]["text"]
+            if name in found:
+                self.m.lineage.replay(found[name]["reads"])
+                return found[name]["text"]
+            if name[0].islower():  # a LaTeX command (\emph) stays
+                return match[0]
+            if any(fnmatch.fnmatchcase(name, pattern) for pattern in skipped):
+                return "--"  # numbers.tex skips it on these metrics
+            raise ArtifactError(f"claims: a cause names \\{name}, which numbers.tex neither defines nor skips")
 
         return MACRO.sub(value, cause)
 

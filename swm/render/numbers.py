@@ -88,6 +88,7 @@ LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "
 QUANTITIES = [
     # headline and abstract
     Quantity("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
+    Quantity("SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True),
     Quantity("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
     Quantity("SparseFone", "value", mean("sparse", F1), ranged=True),
     Quantity("SparseFonePm", "pm", values("sparse", F1)),
@@ -252,7 +253,9 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
 
 
-PLAN_FIELDS = (("Success", "success", "rate"), ("FinalDist", "final_distance", "value"), ("Steps", "steps", "steps"))
+PLAN_FIELDS = (("Success", "success", "rate"), ("FinalDist", "final_distance", "value"), ("Steps", "steps", "steps"),
+               ("InitialDist", "initial_distance", "value"))  # box 0's start: how hard the layouts are
+SPREAD = ("Success", "FinalDist")  # the fields whose spread over training seeds gets a macro
 GAINS = (("sparse_contact", "sparse_round1"), ("sparse_contact", "random"))  # round 2 over round 1; over random
 
 
@@ -272,7 +275,7 @@ def planning(out: Macros, m: Metrics) -> None:
                 continue
             for what, field, fmt in PLAN_FIELDS:
                 out.compute(stem + what + suffix, fmt, MEAN, lambda field=field: mean(name, field, "planning")(m, n))
-                if learned and what != "Steps":
+                if learned and what in SPREAD:
                     out.compute(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", MEAN_STD,
                                 lambda field=field: values(name, field, "planning")(m, n))
             if learned:

@@ -22,6 +22,7 @@
   section: Abstract
   claim: Sparse's overall one-step L2 is 2.5-4.6x lower than dense's.
   paper: 2.5--4.6×
+  cause: 'Dense matches the paper''s error but our sparse error is lower: the paper scored yaw unwrapped, as its released code does; with yaw unwrapped sparse''s error is \SparseLtwoUnwrappedNThree / \SparseLtwoUnwrappedNFive / \SparseLtwoUnwrappedNEight and the factor \SparseDenseLtwoUnwrappedRatioRange, inside the paper''s range (the released-code claim below).'
   check: {kind: range, quantity: {of: ratio, num: dense, den: sparse, field: l2.overall}, bounds: [2.5, 4.6],
           tolerance: 0.05, direction: {above: 1.0}, suffix: "×"}
 - id: C02
@@ -34,6 +35,7 @@
   section: Abstract
   claim: At N=5 and N=8 sparse's overall L2 is no better than no-op's (0.104 vs 0.107; 0.081 vs 0.081).
   paper: 0.104/0.107; 0.081/0.081
+  cause: 'Wrapped, our sparse error is clearly below no-op''s; with yaw unwrapped as the paper scored it, sparse is \SparseLtwoUnwrappedNFive against no-op''s \NoopLtwoUnwrappedNFive and \SparseLtwoUnwrappedNEight against \NoopLtwoUnwrappedNEight (means over seeds), the paper''s near-equality.'
   at: [5, 8]
   seeds: [0]
   check: {kind: close, a: {of: mean, model: sparse, field: l2.overall}, b: {of: mean, model: noop, field: l2.overall},
@@ -42,6 +44,7 @@
   section: Abstract
   claim: On changed objects sparse is at or barely above the no-op floor at N=5 and N=8.
   paper: 0.426/0.446; 0.466/0.470
+  cause: 'Wrapped, sparse''s changed-object error is below no-op''s by more than the tolerance; with yaw unwrapped it is \SparseLtwoChangedUnwrappedNFive against \NoopLtwoChangedUnwrappedNFive and \SparseLtwoChangedUnwrappedNEight against \NoopLtwoChangedUnwrappedNEight (means over seeds), at the no-op floor as the paper says.'
   at: [5, 8]
   seeds: [0]
   check: {kind: close, a: {of: mean, model: sparse, field: l2.changed}, b: {of: mean, model: noop, field: l2.changed},
@@ -50,11 +53,13 @@
   section: Abstract
   claim: Sparse's change-detection F1 is 0.80-0.87.
   paper: 0.80--0.87
+  cause: 'At the largest count our F1 (\SparseFoneNEight) is below the paper''s range, the gate missing more movers there (recall \SparseRecallNEight); not yet diagnosed beyond the spread over seeds.'
   check: {kind: range, quantity: {of: mean, model: sparse, field: detection.f1}, bounds: [0.80, 0.87], tolerance: 0.005}
 - id: C06
   section: Abstract
   claim: Sparse's change-detection precision is 0.92-0.97.
   paper: 0.92--0.97
+  cause: 'Our precision (\SparsePrecisionRange) dips just below the paper''s range at the larger counts, a figure the paper prints no table for; not yet diagnosed.'
   tags: [no table]
   check: {kind: range, quantity: {of: mean, model: sparse, field: detection.precision}, bounds: [0.92, 0.97],
           tolerance: 0.005}
@@ -85,6 +90,7 @@
   section: Abstract
   claim: Planning with sparse (contact features) succeeds 0.23 ± 0.06.
   paper: 0.23 ± 0.06
+  cause: 'The twenty shared layouts decide much of the rate: on our layouts sparse solves \SparseContactSuccessNThree, on the released code''s layouts our own checkpoints solve \SparseContactAuthorsSuccessPmNThree, the paper''s figure; the released code''s CEM warm start on our layouts gives \SparseContactWarmBestSuccessNThree, so the planner is not the cause.'
   at: planning
   check: {kind: value, quantity: {of: mean, model: sparse_contact, field: success, kind: planning}, paper: 0.23,
           tolerance: 0.06, direction: {above: 0.0}}
@@ -92,12 +98,14 @@
   section: Abstract
   claim: Random actions succeed 0.15.
   paper: "0.15"
+  cause: 'Random actions rarely solve a layout; under the released code''s layout and action streams our environment replays the paper''s episodes and random solves \RandomAuthorsSuccessNThree (final distance \RandomAuthorsFinalDistNThree), so the paper''s rate is a lucky draw of its stream and ours an ordinary one.'
   at: planning
   check: {kind: value, quantity: {of: mean, model: random, field: success, kind: planning}, paper: 0.15, tolerance: 0.05}
 - id: C13
   section: Abstract
   claim: Sparse's weakest training seed plans exactly as well as random, 0.15.
   paper: "0.15"
+  cause: 'On our layouts every seed solves more than the paper''s weakest; on the released code''s layouts our weakest seed solves \SparseContactAuthorsSuccessSeedMinNThree.'
   at: planning
   check: {kind: value, quantity: {of: seed_min, model: sparse_contact, field: success, kind: planning}, paper: 0.15,
           tolerance: 0.05}
@@ -105,6 +113,7 @@
   section: Abstract
   claim: Sparse's planning success is not significantly better than random's.
   paper: 0.23 vs 0.15, n.s.
+  cause: 'Our random solves nothing on our layouts (see the random claim), so sparse is significantly better; on the released code''s layout and action streams the paper''s verdict returns (the released-code claim below).'
   at: planning
   check: {kind: significance, test: fisher, expect: not significant, alternative: greater,
           a: {of: episodes, model: sparse_contact, field: success}, b: {of: episodes, model: random, field: success}}
@@ -121,6 +130,7 @@
   section: Sec. I (introduction)
   claim: The sparse model's parameters do not depend on the object count.
   paper: independent of count
+  cause: 'The headline''s global features include every object''s pose, so the input layer grows with each object; only the count-invariant features keep the count fixed (the next claim).'
   tags: [qualified]
   check: {kind: constant, quantity: {of: mean, model: sparse, field: params, kind: efficiency}}
 - id: C17
@@ -163,6 +173,7 @@
   section: Sec. VI (why it wins)
   claim: At matched parameters, sparse's overall L2 is 3-5x lower than dense's.
   paper: 3--5×
+  cause: 'As for the headline factor, our wrapped-yaw sparse error is lower than the paper''s, so sparse beats the matched dense by more (\SparseDenseMatchedLtwoRatioRange over seeds).'
   seeds: [0]
   check: {kind: ratio, num: {of: mean, model: dense_matched, field: l2.overall}, den: {of: mean, model: sparse, field: l2.overall},
           bounds: [3.0, 5.0], tolerance: 0.15}
@@ -177,12 +188,14 @@
   section: Sec. VI (why it wins)
   claim: The oc rungs match sparse's parameter count within 0.04 %.
   paper: "< 0.04 %"
+  cause: 'Our oc rungs take the integer hidden width whose parameter count is closest to sparse''s; at five objects none comes closer than \OcParamMismatchNFive.'
   seeds: [0]
   check: {kind: range, quantity: {of: oc_param_mismatch}, bounds: [0.0, 0.04], suffix: " %"}
 - id: C25
   section: Sec. VI (why it wins)
   claim: Featurisation (dense to oc-abs) earns 35-47 % of the dense-sparse L2 gap.
   paper: 35--47 %
+  cause: 'On the ladder''s seed our oc-abs rung closes more of the gap than the paper''s; over all seeds featurisation closes \FeaturisationShareRange. Not yet diagnosed.'
   seeds: [0]
   check: {kind: range, quantity: {of: gap_share, upper: dense, lower: oc_abs}, bounds: [35, 47], tolerance: 1.0,
           direction: {above: 0.0}, suffix: " %"}
@@ -190,6 +203,7 @@
   section: Sec. VI (why it wins)
   claim: The residual step (oc-abs to oc-res) earns a little more of the gap than featurisation.
   paper: residual > featurisation
+  cause: 'The featurisation step closes more of the gap than the residual step on the ladder''s seed; the paper''s own ladder table gives the same order, so the sentence disagrees with its table.'
   tags: [qualified]
   seeds: [0]
   check: {kind: ordering, lower: {of: gap_share, upper: dense, lower: oc_abs}, higher: {of: gap_share, upper: oc_abs, lower: oc_res}}
@@ -197,6 +211,7 @@
   section: Sec. VI (why it wins)
   claim: The gate is the largest single step of the ladder, oc-res / sparse L2 1.7-2.0x.
   paper: 1.7--2.0×
+  cause: 'At the smallest count our oc-res rung is far closer to sparse (\OcResLtwoNThree against \SparseLtwoNThree, means over seeds) than the paper''s; not yet diagnosed.'
   seeds: [0]
   check: {kind: ratio, num: {of: mean, model: oc_res, field: l2.overall}, den: {of: mean, model: sparse, field: l2.overall},
           bounds: [1.7, 2.0], tolerance: 0.05}
@@ -204,6 +219,7 @@
   section: Sec. VI (why it wins)
   claim: In absolute L2, the gate step (oc-res to sparse) is larger than the featurisation step.
   paper: gate largest
+  cause: 'In absolute error the featurisation step is the largest at every count, as in the paper''s own table; the gate is the largest step only as a ratio of errors (the ratio claim above).'
   tags: [qualified]
   seeds: [0]
   check: {kind: ordering, lower: {of: gap_share, upper: dense, lower: oc_abs}, higher: {of: gap_share, upper: oc_res, lower: sparse}}
@@ -237,6 +253,7 @@
   section: Sec. VI (why it wins)
   claim: Over the deadband, dense's precision rises (modestly) before its recall collapses.
   paper: rises modestly
+  cause: 'Over the paper''s range of taus dense''s predicted steps are nearly all larger than the largest tau, so precision stays flat; the extended sweep of the deadband figure shows where it rises.'
   tags: [no table]
   check: {kind: monotone, sweep: {of: deadband, model: dense, field: precision}, direction: increasing, tolerance: 0.005}
 - id: C34
@@ -264,12 +281,14 @@
   section: Sec. VII (world model)
   claim: At horizon 20 sparse is 3.4-6.4x better than dense (ratio of means).
   paper: 3.4--6.4×
+  cause: 'Sparse''s rollout runs away at the smallest count (\SparseRolloutLtwoPmNThree, one seed far off), which shrinks the factor there; see the rollout diagnosis.'
   check: {kind: ratio, num: {of: mean_at_end, model: dense, field: l2.overall}, den: {of: mean_at_end, model: sparse, field: l2.overall},
           bounds: [3.4, 6.4], tolerance: 0.05}
 - id: C38
   section: Sec. VII (world model)
   claim: At horizon 20 sparse hugs the no-op floor.
   paper: 0.373 vs 0.277 ...
+  cause: 'As the paper itself says, sparse is worse than no-op in closed loop (\SparseRolloutLtwoNThree against \NoopRolloutLtwoNThree).'
   tags: [retracted]
   check: {kind: close, a: {of: mean_at_end, model: sparse, field: l2.overall}, b: {of: mean_at_end, model: noop, field: l2.overall},
           tolerance: 0.02}
@@ -277,12 +296,14 @@
   section: Sec. VII (world model)
   claim: On movers at horizon 20 sparse is at roughly no-op quality.
   paper: 0.61/0.58; 0.71/0.68; 0.74/0.73
+  cause: 'Sparse''s movers run away in closed loop (\SparseRolloutMoverNThree against no-op''s \NoopRolloutMoverNThree); see the rollout diagnosis.'
   check: {kind: close, a: {of: mean_at_end, model: sparse, field: l2.mover}, b: {of: mean_at_end, model: noop, field: l2.mover},
           tolerance: 0.05}
 - id: C40
   section: Sec. VII (world model)
   claim: In rollout, sparse's error on objects that never moved is near zero.
   paper: near 0
+  cause: 'Not yet diagnosed; see the rollout diagnosis.'
   tags: [qualified]
   check: {kind: value, quantity: {of: mean_at_end, model: sparse, field: l2.static}, paper: 0.0, tolerance: 0.02}
 - id: C41
@@ -352,6 +373,7 @@
   section: Sec. VIII (planning)
   claim: Round 1, the prediction-trained sparse model solves nothing.
   paper: "0.00"
+  cause: 'On our layouts, which start the target box closer to the goal (\SparseRoundOneInitialDistNThree against \RandomAuthorsInitialDistNThree on the released code''s), a round-one seed solves an episode now and then (\SparseRoundOneSuccessNThree on average).'
   at: planning
   check: {kind: value, quantity: {of: seed_max, model: sparse_round1, field: success, kind: planning}, paper: 0.0, tolerance: 0.0}
 - id: C51
@@ -364,6 +386,7 @@
   section: Sec. VIII (planning)
   claim: Round 1's learned models plan worse than random.
   paper: 0.00 vs 0.15
+  cause: 'Our random solves nothing on our layouts (see the random claim), so nothing can plan worse than it.'
   at: planning
   check: {kind: ordering, lower: {of: mean, model: sparse_round1, field: success, kind: planning},
           higher: {of: mean, model: random, field: success, kind: planning}}
@@ -371,6 +394,7 @@
   section: Sec. VIII (planning)
   claim: Contact features and diverse data take sparse from 0.00 to 0.23 success.
   paper: +0.23
+  cause: 'The gain is larger because sparse (contact) solves more on our layouts than the paper''s did (see the success claim).'
   at: planning
   check: {kind: value, quantity: {of: difference, a: sparse_contact, b: sparse_round1, field: success, kind: planning},
           paper: 0.23, tolerance: 0.06, direction: {above: 0.0}}
@@ -378,6 +402,7 @@
   section: Sec. VIII (planning)
   claim: Round 2 halves sparse's final distance.
   paper: halves
+  cause: 'Round two more than halves the final distance (\SparseContactSparseRoundOneFinalDistRatioNThree) because it succeeds more often on our layouts.'
   tags: [no table]
   at: planning
   check: {kind: ratio, num: {of: mean, model: sparse_round1, field: final_distance, kind: planning},
@@ -386,12 +411,14 @@
   section: Sec. VIII (planning)
   claim: Dense trained on diverse data still solves nothing, at every seed.
   paper: 0.00 at every seed
+  cause: 'One dense seed solves a single episode (\DensePlanningSuccessSeedMaxNThree); dense otherwise leaves the target box near where it starts.'
   at: planning
   check: {kind: value, quantity: {of: seed_max, model: dense_planning, field: success, kind: planning}, paper: 0.0, tolerance: 0.0}
 - id: C56
   section: Sec. VIII (planning)
   claim: Sparse (contact) ends 0.204 ± 0.019 m from the goal.
   paper: 0.204 ± 0.019
+  cause: 'Sparse (contact) succeeds more often on our layouts, and the target box starts closer to the goal on them (\SparseContactInitialDistNThree against \SparseContactAuthorsInitialDistNThree on the released code''s).'
   at: planning
   check: {kind: value, quantity: {of: mean, model: sparse_contact, field: final_distance, kind: planning}, paper: 0.204,
           tolerance: 0.02}
@@ -406,6 +433,7 @@
   section: Sec. VIII (planning)
   claim: Dense (diverse data) ends 0.318 ± 0.021 m from the goal.
   paper: 0.318 ± 0.021
+  cause: 'Dense leaves the target box about where it starts: its final distance is the layouts'' mean initial distance (\DensePlanningInitialDistNThree), which is shorter on our layouts than on the released code''s (\SparseContactAuthorsInitialDistNThree).'
   at: planning
   check: {kind: value, quantity: {of: mean, model: dense_planning, field: final_distance, kind: planning}, paper: 0.318,
           tolerance: 0.021}
@@ -476,6 +504,7 @@
   section: App. F (oracle gate)
   claim: The oracle gate does not lower changed-object L2 below the predicted gate's.
   paper: 0.314 vs 0.312 ...
+  cause: 'At the smallest count the oracle gate is better by a negligible margin (\SparseOracleLtwoChangedNThree against \SparseLtwoChangedNThree, means over seeds).'
   seeds: [0]
   check: {kind: ordering, lower: {of: mean, model: sparse, field: l2.changed},
           higher: {of: mean, model: sparse, field: oracle_gate.l2_changed}}
@@ -486,3 +515,19 @@
   at: planning
   check: {kind: ordering, lower: {of: mean, model: random, field: success, kind: planning},
           higher: {of: mean, model: sparse_contact, field: success, kind: planning}}
+
+# ---------------------------------------------------------------- under the released code's definitions
+- id: C70
+  section: Abstract
+  claim: "Under the released code's layout and action streams: sparse's planning success is not significantly better than random's."
+  paper: 0.23 vs 0.15, n.s.
+  at: planning
+  check: {kind: significance, test: fisher, expect: not significant, alternative: greater,
+          a: {of: episodes, model: sparse_contact_authors, field: success},
+          b: {of: episodes, model: random_authors, field: success}}
+- id: C71
+  section: Abstract
+  claim: "Under the released code's one-step metric (yaw unwrapped): sparse's overall L2 is 2.5-4.6x lower than dense's."
+  paper: 2.5--4.6×
+  check: {kind: range, quantity: {of: ratio, num: dense, den: sparse, field: l2_unwrapped_yaw.overall}, bounds: [2.5, 4.6],
+          tolerance: 0.05, direction: {above: 1.0}, suffix: "×"}
