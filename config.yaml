@@ -14,7 +14,7 @@ env:                        # §1: MuJoCo tabletop
   joint: {damping: 1.0, armature: 0.01}   # defaults; boxes use <freejoint/>, which ignores them
   actuator_kp: 300
   table:
-    half_size: [0.34, 0.34, 0.04]
+    half_size: [&table_half 0.34, 0.34, 0.04]   # the deadband sweep ends at table_half
     z: 0.04
     wall_half_thickness: 0.01
     wall_half_height: 0.05
@@ -109,5 +109,12 @@ evaluation:                 # §7
   subset: hard              # ... and these of its transitions (hard: the hard subset of §3)
   latency: {warmup: 50, calls: 500, threads: 1}
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
-  deadband: {models: [dense], tau_min: 1.0e-3, tau_max: 1.0e-2, points: 10}
+  # Dense's deadband sweep (App. A): the paper swept tau 1-10 mm (paper_range, marked on the
+  # figure), where our dense precision is flat: dense regresses absolute poses, so its
+  # predicted |Δxy| is ~0.1 m on every object. Measured on the paper build (N=3, 3 seeds),
+  # its precision stays within 0.01 of its recall-1 value up to ~0.1 m and rises only past
+  # ~0.2 m (recall < 0.1), so the sweep runs log-spaced to the table's half-size, past which
+  # no object can move: per_decade taus a decade from tau_min (1, 10, 100 mm on the grid),
+  # then tau_max itself.
+  deadband: {models: [dense], tau_min: 1.0e-3, tau_max: *table_half, per_decade: 10, paper_range: [1.0e-3, 1.0e-2]}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}

@@ -19,6 +19,7 @@ import pytest
 
 from swm.errors import ArtifactError, PipelineError
 from swm.render import numbers, tables
+from swm.eval.deadband import taus
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -80,7 +81,8 @@ LATENCY = {
     "oc_abs": (0.1, 0.1, 0.1),
     "oc_res": (0.1, 0.1, 0.1),
 }
-TAUS = [round(0.001 * k, 3) for k in range(1, 11)]
+TAUS = taus(1e-3, 0.34, 3)  # 1, 2.15, 4.64, 10, ..., 215 mm, then 340 mm
+DEADBAND_CFG = '{"paper_range": [0.001, 0.01]}'
 # (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
 ROLLOUT = {
     ("sparse", 3): (0.373, 0.61), ("sparse", 5): (0.293, 0.71),
@@ -199,9 +201,9 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
                 "seed": seed,
                 "split": "test",
                 "taus": TAUS,
-                "precision": [0.37 + 0.04 * k + 0.01 * seed - 0.02 * n for k in range(10)],
-                "recall": [1.0 - 0.09 * k - 0.01 * seed for k in range(10)],
-                "f1": [0.54 + 0.02 * k - 0.02 * n for k in range(10)],
+                "precision": [0.37 + 0.04 * k + 0.01 * seed - 0.02 * n for k in range(len(TAUS))],
+                "recall": [1.0 - 0.09 * k - 0.01 * seed for k in range(len(TAUS))],
+                "f1": [0.54 + 0.02 * k - 0.02 * n for k in range(len(TAUS))],
             }
             paths.append(write(root, f"deadband/dense/N{n}/seed{seed}.json", rec))
     for (model, n), (overall, mover) in ROLLOUT.items():
@@ -563,7 +565,7 @@ def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
         assert out.read_bytes() == first, job
 
 
-@pytest.mark.parametrize("name,cfg", [("qualitative", QUAL_CFG), ("deadband", "{}")])
+@pytest.mark.parametrize("name,cfg", [("qualitative", QUAL_CFG), ("deadband", DEADBAND_CFG)])
 def test_figures_pdf_and_png_with_provenance_byte_identical(metrics, tmp_path, name, cfg):
     from PIL import Image
 
@@ -584,8 +586,11 @@ def test_figure_errors_name_what_is_missing(metrics, tmp_path):
     done = cli(tmp_path, "figure", "qualitative", "--out", tmp_path / "q.pdf", "--config", "{}", *metrics, check=False)
     assert done.returncode == 1 and "box_half_size, table_half" in done.stderr
     kept = [p for p in metrics if "onestep/sparse/N5" not in p.as_posix()]
-    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *kept, check=False)
+    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", DEADBAND_CFG, *kept,
+               check=False)
     assert done.returncode == 1 and "model 'sparse' at N=5" in done.stderr and not (tmp_path / "d.pdf").exists()
+    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *metrics, check=False)
+    assert done.returncode == 1 and "lacks paper_range" in done.stderr and not (tmp_path / "d.pdf").exists()
 
 
 def test_generated_latex_compiles(metrics, tmp_path):
@@ -764,14 +769,15 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     from swm.render.load import load
 
     m = load(sorted(map(str, metrics)), "figure deadband")
-    figures.deadband(m, {})
+    figures.deadband(m, json.loads(DEADBAND_CFG))
     point = m.lineage.numbers["(b) precision-recall N=3 | sparse"]
     assert {(r["file"].split("metrics/")[1], r["field"]) for r in point["reads"]} == {
         (f"onestep/sparse/N3/seed{seed}.json", f"detection.{key}") for seed in SEEDS for key in ("precision", "recall")}
     assert point["text"].startswith("recall ") and "; precision_std " in point["text"]
     f1 = m.lineage.numbers["(a) deadband N=5 | f1"]
-    assert f1["text"].startswith("x 1 2 3 ") and {r["field"] for r in f1["reads"]} == {"taus", "f1"}
-    assert "(b) precision-recall N=5 | dense" in m.lineage.numbers
+    assert f1["text"].startswith("x 1 2.15443 4.64159 10 ") and {r["field"] for r in f1["reads"]} == {"taus", "f1"}
+    pr = m.lineage.numbers["(b) precision-recall N=5 | dense"]
+    assert pr["text"].endswith("; tau 1 2.15443 4.64159 10 21.5443 46.4159 100 215.443 340")
 
     m = load(sorted(map(str, metrics)), "figure qualitative")
     figures.qualitative(m, json.loads(QUAL_CFG))
@@ -781,6 +787,26 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     assert "; outlined 1 0 0; goal 0.18 0.18; pusher 0 -0.05" in truth["text"]
     dense = m.lineage.numbers["N=3 seed 0 episode 30 step 2 | dense"]  # no gate: nothing outlined, none read
     assert "scenes.1.predictions.dense" in {r["field"] for r in dense["reads"]} and "outlined 0 0 0" in dense["text"]
+
+
+def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics):
+    from matplotlib.patches import Rectangle
+
+    from swm.render import figures, style
+    from swm.render.load import load
+
+    fig = figures.deadband(load(sorted(map(str, metrics)), "figure deadband"), {"paper_range": [0.002, 0.02]})
+    ax_a, ax_b = fig.axes[:2]
+    assert ax_a.get_xscale() == "log" and ax_b.get_xscale() == "linear"
+    [band] = [p for p in ax_a.patches if p.get_label() == "paper's range"]
+    assert isinstance(band, Rectangle)
+    assert (band.get_x(), band.get_x() + band.get_width()) == pytest.approx((2.0, 20.0))  # mm, as the axis
+    assert [t.get_text() for t in ax_a.texts] == ["paper's range"]
+    lo, hi = ax_a.get_xlim()
+    assert lo <= 1.0 and hi >= 340.0  # the whole sweep, 1 mm to the table's half-size, is shown
+    filled = [line for line in ax_b.lines if line.get_linestyle() == "None" and line.get_marker() == "o"]
+    assert [list(line.get_xdata()) for line in filled] == [[pytest.approx(0.99 - 0.09 * k) for k in (1, 2, 3)]] * 2
+    style.close(fig)
 
 
 def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):

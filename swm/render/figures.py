@@ -4,8 +4,10 @@
 - qualitative: scenes (rows) x ground truth / sparse / dense; config needs
   `box_half_size` and `table_half` (metres), optional `arrow_floor` (default 1e-3 m, the
   change threshold eps_p) and `yaw_floor` (1e-2 rad).
-- deadband: (a) dense precision/recall/F1 against the deadband tau, one colour per N;
-  (b) dense precision-recall curve over tau with sparse's operating point.
+- deadband: (a) dense precision/recall/F1 against the deadband tau (log axis), one colour
+  per N, the paper's swept span shaded; (b) dense precision-recall curve over tau (filled
+  where tau is in the paper's span) with sparse's operating point; config needs
+  `paper_range` (metres).
 - worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
   per trained and evaluated N, (c) F1 against the train-episode fraction.
 
@@ -234,6 +236,8 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
 # ---------------------------------------------------------------- deadband
 
 CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
+MM = 1e3  # the sweep is drawn in millimetres
+PAPER_RANGE = "paper's range"
 
 
 def sweep(m: Metrics, n: int, key: str, scale: float = 1.0) -> Band:
@@ -250,10 +254,11 @@ def sweep(m: Metrics, n: int, key: str, scale: float = 1.0) -> Band:
 
 @dataclass(frozen=True)
 class Curve(Plotted):
-    """Dense's precision against its recall, one point per tau (seed means)."""
+    """Dense's precision against its recall, one point per tau (seed means), and its tau (mm)."""
 
     recall: np.ndarray
     precision: np.ndarray
+    tau: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -267,7 +272,8 @@ class Point(Plotted):
 
 
 def pr_curve(m: Metrics, n: int) -> Curve:
-    return Curve(sweep(m, n, "recall").mean, sweep(m, n, "precision").mean)
+    recall = sweep(m, n, "recall", MM)
+    return Curve(recall.mean, sweep(m, n, "precision").mean, recall.x)
 
 
 def operating_point(m: Metrics, n: int) -> Point:
@@ -275,19 +281,38 @@ def operating_point(m: Metrics, n: int) -> Point:
     return Point(r, p, sr, sp)
 
 
+def paper_range(cfg: dict) -> tuple[float, float]:
+    """The paper's swept tau span in mm, from --config ``paper_range`` (metres)."""
+    if "paper_range" not in cfg:
+        raise PipelineError("figure deadband: --config lacks paper_range (the paper's tau span, metres)")
+    low, high = cfg["paper_range"]
+    if not 0 < low < high:
+        raise PipelineError(f"figure deadband: --config paper_range {cfg['paper_range']} is not 0 < low < high")
+    return low * MM, high * MM
+
+
 def deadband(m: Metrics, cfg: dict):
+    low, high = paper_range(cfg)
     ns = m.required_ns("deadband", "dense")
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.3)
     ax_a, ax_b = fig.subplots(1, 2)
+    ax_a.axvspan(low, high, facecolor=style.SCENE["table"], edgecolor=style.SCENE["table_edge"], linewidth=0.5,
+                 zorder=0, label=PAPER_RANGE)
+    ax_a.text(math.sqrt(low * high), 0.5, PAPER_RANGE, ha="center", va="center", rotation=90, fontsize=6,
+              color=style.SCENE["table_edge"])
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
         for key, _, dash in CURVES:
             curve = series(m, f"(a) deadband N={n}", key, "dense, mean ± sample std over seeds at each tau (mm)",
-                           partial(sweep, m, n, key, 1e3))
+                           partial(sweep, m, n, key, MM))
             curve.draw(ax_a, colour, linestyle=dash)
-        pr = series(m, f"(b) precision-recall N={n}", "dense", "dense, mean recall and precision over seeds at each tau",
-                    partial(pr_curve, m, n))
-        ax_b.plot(pr.recall, pr.precision, color=colour, marker="o", markersize=2.5, label=f"dense, N={n}")
+        pr = series(m, f"(b) precision-recall N={n}", "dense",
+                    "dense, mean recall and precision over seeds at each tau (mm)", partial(pr_curve, m, n))
+        inside = (pr.tau >= low * (1 - 1e-9)) & (pr.tau <= high * (1 + 1e-9))
+        ax_b.plot(pr.recall, pr.precision, color=colour, marker="o", markersize=2.5, markerfacecolor="white",
+                  markeredgewidth=0.6, label=f"dense, N={n}")
+        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5,
+                  linestyle="none")
         point = series(m, f"(b) precision-recall N={n}", "sparse", "sparse, mean ± sample std over seeds",
                        partial(operating_point, m, n))
         ax_b.errorbar(
@@ -303,16 +328,17 @@ def deadband(m: Metrics, cfg: dict):
             linestyle="none",
             label=f"sparse, N={n}",
         )
-    ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm)")
+    ax_a.set_xscale("log")
+    ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
     ax_a.set_ylabel("dense, pooled over slots")
     ax_a.set_title("(a) dense deadband sweep", loc="left")
     ax_a.set_ylim(-0.02, 1.02)
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]
-    ax_a.legend(handles=handles, loc="best", ncol=2)
+    ax_a.legend(handles=handles, loc="lower left", ncol=2)
     ax_b.set_xlabel("recall")
     ax_b.set_ylabel("precision")
-    ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
+    ax_b.set_title(r"(b) precision-recall over $\tau$ (filled: paper's range)", loc="left")
     ax_b.set_xlim(-0.02, 1.02)
     ax_b.set_ylim(-0.02, 1.02)
     ax_b.legend(loc="lower left", ncol=1 if len(ns) < 3 else 2)
@@ -413,7 +439,7 @@ def add_arguments(parser) -> None:
         parser,
         name=("which figure", FIGURES),
         out="PDF to write; the PNG goes beside it",
-        config="JSON config slice (qualitative: box_half_size, table_half)",
+        config="JSON config slice (qualitative: box_half_size, table_half; deadband: paper_range)",
     )
 
 

@@ -2,7 +2,9 @@
 
 EVAL_SPLIT = config["evaluation"]["split"]
 EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
-DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "models"}
+DEADBAND = {
+    k: config["evaluation"]["deadband"][k] for k in ("tau_min", "tau_max", "per_decade")
+}
 THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
 
 

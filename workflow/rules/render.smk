@@ -53,13 +53,19 @@ FIGURE_INPUTS = {
     ),
 }
 
-FIGURE_CONFIG = as_json(
-    {
-        "box_half_size": config["env"]["box"]["half_size"],
-        "table_half": config["env"]["table"]["half_size"][0],
-        "fractions": FRACTIONS,
-    }
-)
+# what each figure takes that its records do not carry (figures.py names the keys)
+FIGURE_CONFIG = {
+    "qualitative": as_json(
+        {
+            "box_half_size": config["env"]["box"]["half_size"],
+            "table_half": config["env"]["table"]["half_size"][0],
+        }
+    ),
+    "deadband": as_json(
+        {"paper_range": config["evaluation"]["deadband"]["paper_range"]}
+    ),
+    "worldmodel": as_json({"fractions": FRACTIONS}),
+}
 
 
 rule table:
@@ -116,7 +122,7 @@ rule figure:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=FIGURE_CONFIG,
+        cfg=lambda wildcards: FIGURE_CONFIG[wildcards.figure],
         code=code_key("figure"),
     shell:
         "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"

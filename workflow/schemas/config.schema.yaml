@@ -12,6 +12,11 @@ $defs:
     items: {type: number, minimum: 0}
     minItems: 3
     maxItems: 3
+  span:  # [low, high]
+    type: array
+    items: {$ref: "#/$defs/positive"}
+    minItems: 2
+    maxItems: 2
   xy:
     type: array
     items: {type: number}
@@ -252,11 +257,11 @@ $defs:
     deadband:
       type: object
       additionalProperties: false
-      required: [tau_min, tau_max, points, split, subset]
+      required: [tau_min, tau_max, per_decade, split, subset]
       properties:
         tau_min: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_min"}
         tau_max: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_max"}
-        points: {$ref: "#/properties/evaluation/properties/deadband/properties/points"}
+        per_decade: {$ref: "#/properties/evaluation/properties/deadband/properties/per_decade"}
         split: {$ref: "#/properties/evaluation/properties/split"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
     rollout:
@@ -281,13 +286,14 @@ $defs:
       additionalProperties: false
       properties:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
-    figure:  # the qualitative figure needs box_half_size and table_half (the verb says so)
+    figure:  # qualitative needs box_half_size and table_half, deadband paper_range (the verb says so)
       type: object
       additionalProperties: false
       properties:
         box_half_size: {$ref: "#/$defs/env_fields/properties/box/properties/half_size"}
         table_half: {$ref: "#/$defs/positive"}
         fractions: {$ref: "#/$defs/fraction_names"}
+        paper_range: {$ref: "#/$defs/span"}  # the deadband figure marks the paper's tau span
         arrow_floor: {$ref: "#/$defs/positive"}  # by hand only: the qualitative figure's arrow floors
         yaw_floor: {$ref: "#/$defs/positive"}
     numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
@@ -528,12 +534,16 @@ properties:
       deadband:
         type: object
         additionalProperties: false
-        required: [models, tau_min, tau_max, points]
+        required: [models, tau_min, tau_max, per_decade, paper_range]
         properties:
           models: {type: array, items: {type: string}}
+          # log-spaced taus: per_decade a decade from tau_min, then tau_max (above tau_min,
+          # the verb checks); dense's precision is flat over the paper's 1-10 mm, so the sweep
+          # runs on to the table's half-size (config.yaml says what was measured)
           tau_min: {$ref: "#/$defs/positive"}
           tau_max: {$ref: "#/$defs/positive"}
-          points: {type: integer, minimum: 2}
+          per_decade: {type: integer, minimum: 1}
+          paper_range: {$ref: "#/$defs/span"}  # the paper's swept span (m), marked on the figure
       qualitative:
         type: object
         additionalProperties: false
