@@ -294,11 +294,11 @@ def paper_range(cfg: dict) -> tuple[float, float]:
 def deadband(m: Metrics, cfg: dict):
     low, high = paper_range(cfg)
     ns = m.required_ns("deadband", "dense")
-    fig = style.figure(style.TEXT_WIDTH * 0.75, 2.3)
+    fig = style.figure(style.TEXT_WIDTH * 0.75, 2.7)
     ax_a, ax_b = fig.subplots(1, 2)
-    ax_a.axvspan(low, high, facecolor=style.SCENE["table"], edgecolor=style.SCENE["table_edge"], linewidth=0.5,
-                 zorder=0, label=PAPER_RANGE)
-    ax_a.text(math.sqrt(low * high), 0.5, PAPER_RANGE, ha="center", va="center", rotation=90, fontsize=6,
+    band = ax_a.axvspan(low, high, facecolor=style.SCENE["table"], edgecolor=style.SCENE["table_edge"],
+                        linewidth=0.5, zorder=0, label=PAPER_RANGE)
+    ax_a.text(math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6,
               color=style.SCENE["table_edge"])
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
@@ -335,13 +335,16 @@ def deadband(m: Metrics, cfg: dict):
     ax_a.set_ylim(-0.02, 1.02)
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]
-    ax_a.legend(handles=handles, loc="lower left", ncol=2)
+    ax_a.legend(handles=[*handles, band], loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=6)
     ax_b.set_xlabel("recall")
     ax_b.set_ylabel("precision")
-    ax_b.set_title(r"(b) precision-recall over $\tau$ (filled: paper's range)", loc="left")
+    ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
     ax_b.set_xlim(-0.02, 1.02)
     ax_b.set_ylim(-0.02, 1.02)
-    ax_b.legend(loc="lower left", ncol=1 if len(ns) < 3 else 2)
+    marks = [Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face,
+                    label=label) for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))]
+    ax_b.legend(handles=[*ax_b.get_legend_handles_labels()[0], *marks], loc="upper center",
+                bbox_to_anchor=(0.5, -0.3), ncol=2, fontsize=6)
     fig.tight_layout()
     return fig
 
