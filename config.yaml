@@ -109,12 +109,13 @@ evaluation:                 # §7
   subset: hard              # ... and these of its transitions (hard: the hard subset of §3)
   latency: {warmup: 50, calls: 500, threads: 1}
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
-  # Dense's deadband sweep (App. A): the paper swept tau 1-10 mm (paper_range, marked on the
-  # figure), where our dense precision is flat: dense regresses absolute poses, so its
-  # predicted |Δxy| is ~0.1 m on every object. Measured on the paper build (N=3, 3 seeds),
-  # its precision stays within 0.01 of its recall-1 value up to ~0.1 m and rises only past
-  # ~0.2 m (recall < 0.1), so the sweep runs log-spaced to the table's half-size, past which
-  # no object can move: per_decade taus a decade from tau_min (1, 10, 100 mm on the grid),
-  # then tau_max itself.
+  # Dense's deadband sweep (App. A). The paper swept tau over 1-10 mm (paper_range, shaded on
+  # the figure), where our dense precision is flat: dense regresses absolute poses, and its
+  # predicted |Δxy| has a median of 0.11-0.18 m on unchanged objects. Measured on the paper
+  # build (3 seeds per N, taus 0.1 mm-0.34 m), its mean precision stays within 0.01 of its
+  # 1 mm value (N=3/5/8: 0.370/0.241/0.184) up to 30-70 mm, then falls, and rises above it
+  # only at 0.27 m (N=3) or 0.34 m (N=5, 8), where recall is at most 0.06. So the sweep runs
+  # to the table's half-size, log-spaced: per_decade taus a decade from tau_min (1, 10,
+  # 100 mm on the grid), then tau_max itself.
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: *table_half, per_decade: 10, paper_range: [1.0e-3, 1.0e-2]}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}
