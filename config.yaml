@@ -114,7 +114,7 @@ evaluation:                 # §7
   # predicted |Δxy| has a median of 0.11-0.18 m on unchanged objects. Measured on the paper
   # build (3 seeds per N, taus 0.1 mm-0.34 m), its mean precision stays within 0.01 of its
   # 1 mm value (N=3/5/8: 0.370/0.241/0.184) up to 30-70 mm, then falls, and rises above it
-  # only at 0.27 m (N=3) or 0.34 m (N=5, 8), where recall is at most 0.06. So the sweep runs
+  # only past 0.21 m (N=3) or 0.3 m (N=5, 8), where recall is below 0.1. So the sweep runs
   # to the table's half-size, log-spaced: per_decade taus a decade from tau_min (1, 10,
   # 100 mm on the grid), then tau_max itself.
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: *table_half, per_decade: 10, paper_range: [1.0e-3, 1.0e-2]}

@@ -294,7 +294,7 @@ def paper_range(cfg: dict) -> tuple[float, float]:
 def deadband(m: Metrics, cfg: dict):
     low, high = paper_range(cfg)
     ns = m.required_ns("deadband", "dense")
-    fig = style.figure(style.TEXT_WIDTH * 0.75, 2.7)
+    fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
     band = ax_a.axvspan(low, high, facecolor=style.SCENE["table"], edgecolor=style.SCENE["table_edge"],
                         linewidth=0.5, zorder=0, label=PAPER_RANGE)
@@ -345,7 +345,7 @@ def deadband(m: Metrics, cfg: dict):
                     label=label) for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))]
     ax_b.legend(handles=[*ax_b.get_legend_handles_labels()[0], *marks], loc="upper center",
                 bbox_to_anchor=(0.5, -0.3), ncol=2, fontsize=6)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.09, right=0.98, top=0.91, bottom=0.38, wspace=0.3)  # room for the legends below
     return fig
 
 
