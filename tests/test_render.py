@@ -246,8 +246,9 @@ def planning_record(condition: str, seed: int, success: float, final: float) -> 
         "condition": spec.get(condition, {"model": condition.replace("_round1", ""), "data": data}),
         "episodes": EPISODES, "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
         "success": success, "final_distance": final, "steps": sum(steps) / EPISODES,
-        "steps_success": 11.0 if wins else None,
-        "per_episode": {"success": won, "steps": steps, "final_distance": [final] * EPISODES},
+        "steps_success": 11.0 if wins else None, "initial_distance": 0.26,
+        "per_episode": {"success": won, "steps": steps, "final_distance": [final] * EPISODES,
+                        "initial_distance": [0.26] * EPISODES},
     }
 
 
