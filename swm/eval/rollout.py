@@ -9,21 +9,28 @@ reach h and their objects, overall and split two ways:
 - ``mover`` / ``static``: by whether the object's true pose at t+h differs from its pose
   at the start t by more than the change thresholds (the mover-only error, which the
   released code did not have).
-Every start advances at once: one batched prediction per horizon step.
+Every start advances at once: one batched prediction per horizon step (``closed_loop``,
+which the diagnostics of ``swm.eval.diagnosis`` walk too, with a predictor of their own).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from typing import NamedTuple
+
 import numpy as np
 import torch
+from torch import Tensor
 
 from swm.errors import ArtifactError
 from swm.eval.common import add_arguments, run
 from swm.eval.metrics import pooled, pose_error
 from swm.state import changed_mask, pose_change, poses_of, with_poses
 
-__all__ = ["add_arguments", "main", "rollout"]
+__all__ = ["add_arguments", "closed_loop", "main", "rollout"]
 SUBSETS = ("overall", "changed", "unchanged", "mover", "static")
+# (state, action, logged rows) -> (next poses, gate); the default is the model's own predict
+Predictor = Callable[[Tensor, Tensor, Tensor], tuple[Tensor, Tensor]]
 
 
 def steps_left(episode: np.ndarray, step: np.ndarray, path: str) -> np.ndarray:
@@ -38,29 +45,53 @@ def steps_left(episode: np.ndarray, step: np.ndarray, path: str) -> np.ndarray:
     return block_end[np.cumsum(first) - 1] - np.arange(rows)
 
 
-def rollout(ev, cfg: dict) -> dict:
+class Step(NamedTuple):
+    """One horizon step of every rollout still running."""
+
+    horizon: int  # h = 1, 2, ...
+    starts: Tensor  # [R] start row of each running rollout
+    now: Tensor  # [R] the logged row each takes: start + h - 1
+    inputs: Tensor  # [R, D] the state fed to the model: the log's, with the fed-back poses
+    predicted: Tensor  # [R, N, 3] the poses predicted for t + h
+    gate: Tensor  # [R, N] bool, the change mask the prediction came with
+
+
+def closed_loop(ev, horizon: int, predict: Predictor | None = None) -> Iterator[Step]:
+    """Roll every row of ``ev.data`` out for up to ``horizon`` steps, feeding the predicted
+    poses back; ``predict`` replaces the model's own prediction (e.g. an oracle gate)."""
     d = ev.data
+    if predict is None:
+        def predict(state: Tensor, action: Tensor, now: Tensor) -> tuple[Tensor, Tensor]:
+            return ev.model.predict(state, action)
     reach = torch.from_numpy(steps_left(d.episode.numpy(), d.step.numpy(), ev.data_path))
     starts = torch.arange(len(d))  # one rollout from every row
+    predicted = poses_of(d.state).clone()
+    for k in range(horizon):
+        alive = reach[starts] > k
+        starts, predicted = starts[alive], predicted[alive]
+        if len(starts) == 0:
+            return
+        now = starts + k  # the logged step each rollout takes next
+        inputs = with_poses(d.state[now], predicted)
+        predicted, gate = predict(inputs, d.action[now], now)
+        yield Step(k + 1, starts, now, inputs, predicted, gate)
+
+
+def rollout(ev, cfg: dict) -> dict:
+    d = ev.data
     start_poses = poses_of(d.state)
-    predicted = start_poses.clone()
     curves = {"horizon": [], "starts": [], "l2": {k: [] for k in SUBSETS},
               "l2_unwrapped_yaw": {k: [] for k in SUBSETS}}
     with torch.no_grad():
-        for k in range(cfg["horizon"]):
-            alive = reach[starts] > k
-            starts, predicted = starts[alive], predicted[alive]
-            if len(starts) == 0:
-                break
-            now = starts + k  # the logged step each rollout takes next
-            predicted, _ = ev.model.predict(with_poses(d.state[now], predicted), d.action[now])
-            truth = d.next_poses[now]
-            moved = changed_mask(pose_change(start_poses[starts], truth), cfg["eps_xy"], cfg["eps_yaw"])
-            masks = {"changed": d.changed[now], "unchanged": ~d.changed[now], "mover": moved, "static": ~moved}
-            curves["horizon"].append(k + 1)
-            curves["starts"].append(len(starts))
-            for key, errors in (("l2", pose_error(predicted, truth)),
-                                ("l2_unwrapped_yaw", pose_error(predicted, truth, wrap=False))):
+        for step in closed_loop(ev, cfg["horizon"]):
+            truth = d.next_poses[step.now]
+            moved = changed_mask(pose_change(start_poses[step.starts], truth), cfg["eps_xy"], cfg["eps_yaw"])
+            masks = {"changed": d.changed[step.now], "unchanged": ~d.changed[step.now], "mover": moved,
+                     "static": ~moved}
+            curves["horizon"].append(step.horizon)
+            curves["starts"].append(len(step.starts))
+            for key, errors in (("l2", pose_error(step.predicted, truth)),
+                                ("l2_unwrapped_yaw", pose_error(step.predicted, truth, wrap=False))):
                 for name, value in pooled(errors, masks).items():
                     curves[key][name].append(value)
     return {"data": "heldout", "subset": cfg["subset"], "transitions": len(d), **curves}

@@ -22,6 +22,8 @@ REQUIRED = {
     "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
     "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
     "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
+    "diagnosis": ("model", "n", "seed", "data", "split", "subset", "horizon", "onestep", "closed_loop", "oracle_gate",
+                  "first_off"),
     "transfer": ("model", "n", "seed", "split", "subset", "targets"),
     "qualitative": ("n", "seed", "split", "scenes"),
     # "model" is the planning condition (oracle, scripted, random, or a model condition)

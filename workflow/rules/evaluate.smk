@@ -6,6 +6,15 @@ DEADBAND = {k: v for k, v in config["evaluation"]["deadband"].items() if k != "m
 THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
 
 
+def diagnosis_data(n, seed):
+    """The evaluation split, the train split (its input range) and the held-out episodes."""
+    return [
+        *split_data(n, seed),
+        f"data/N{n}/seed{seed}/train.parquet",
+        *heldout_data(n, seed),
+    ]
+
+
 # metric kind (and the verb that writes it) -> its config slice and the data files it reads
 EVALUATIONS = {
     "onestep": {"config": EVAL_DATA, "data": split_data},
@@ -19,6 +28,16 @@ EVALUATIONS = {
     "rollout": {  # whole held-out trajectories
         "config": {**config["evaluation"]["rollout"], **THRESHOLDS, "subset": "all"},
         "data": heldout_data,
+    },
+    "diagnosis": {  # what the rollout error is made of (issue 18)
+        "config": {
+            **config["evaluation"]["rollout"],
+            **THRESHOLDS,
+            **EVAL_DATA,
+            "table_half": config["env"]["table"]["half_size"][0],
+            "train_subset": config["data"]["prediction"]["subset"],
+        },
+        "data": diagnosis_data,
     },
 }
 

@@ -268,6 +268,18 @@ $defs:
         eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
         eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
+    diagnosis:
+      type: object
+      additionalProperties: false
+      required: [horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset]
+      properties:
+        horizon: {$ref: "#/properties/evaluation/properties/rollout/properties/horizon"}
+        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
+        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
+        table_half: {$ref: "#/$defs/positive"}
+        split: {$ref: "#/properties/evaluation/properties/split"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+        train_subset: {$ref: "#/$defs/subset"}
     qualitative:
       type: object
       additionalProperties: false
