@@ -69,6 +69,10 @@ models:                     # §5 architectures, §6 epochs; `match` sizes a mod
   oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
   sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
   sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # §7 transfer
+  # not the paper's: variants of sparse that test a cause of the rollout's deviation (issue 18), trained only
+  # where evaluation.diagnosis asks for them (N=3): to convergence, and on every transition (not the hard subset)
+  sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300}
+  sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all}
 
 training:                   # §6: Adam, shuffled in-memory batches, best-validation checkpoint
   lr: 1.0e-3
@@ -111,3 +115,4 @@ evaluation:                 # §7
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: 1.0e-2, points: 10}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}
+  diagnosis: {variants: [sparse_converged, sparse_all], objects: [3]}   # tables/rollout_diagnosis.tex: sparse, and these at these N

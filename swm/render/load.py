@@ -107,7 +107,11 @@ class Metrics:
         raise PipelineError(f"{self.context}: no {what} among the inputs (have {kind}: {have})")
 
     def values(self, kind: str, model: str | None, n: int, dotted: str) -> list[float]:
-        return [float(r.get(dotted)) for r in self.take(kind, model, n)]
+        found = [(r, r.get(dotted)) for r in self.take(kind, model, n)]
+        for r, value in found:
+            if value is None:  # a measure with nothing to measure (no slot in its subset)
+                raise ArtifactError(f"{r.path}: '{dotted}' is null")
+        return [float(value) for _, value in found]
 
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
         return float(np.mean(self.values(kind, model, n, dotted)))
@@ -173,6 +177,17 @@ class Metrics:
                 raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizon}")
             out.append(float(curve[horizons.index(horizon)]))
             r.note(f"{dotted}[horizon={horizon}]", out[-1])
+        return out
+
+    def last_of(self, kind: str, model: str, n: int, dotted: str) -> list[float]:
+        """Every seed's value of the per-horizon curve ``dotted`` at the record's last horizon."""
+        out = []
+        for r in self.take(kind, model, n):
+            curve, horizons = r.get(dotted, note=False), r.get("horizon", note=False)
+            if not isinstance(curve, list) or len(curve) != len(horizons) or curve[-1] is None:
+                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizons[-1] if horizons else '?'}")
+            out.append(float(curve[-1]))
+            r.note(f"{dotted}[horizon={horizons[-1]}]", out[-1])
         return out
 
 

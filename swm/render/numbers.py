@@ -175,6 +175,59 @@ QUANTITIES = [
     *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
+    # ---- issue 18: what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py), helper C1 ----
+    # closed loop at the last horizon, mean over seeds: the error's parts, the off-table share (percent), with
+    # the model's gate and the oracle gate; for sparse and the variants that test a cause
+    *(
+        Quantity(f"{macro(k)}{name}", fmt, operation(f"{MEAN} at the last horizon" + (", percent" if pct else ""))(
+            lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * float(
+                np.mean(m.last_of("diagnosis", k, n, field)))))
+        for k in ("sparse", "sparse_converged", "sparse_all")
+        for name, fmt, field, pct in (
+            *((("RolloutLtwo", "value", "closed_loop.l2.overall", False),) if k != "sparse" else ()),  # sparse's: above
+            ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
+            ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
+            ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
+            ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
+            ("OffTableShare", "percent", "closed_loop.off_table", True),
+            ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
+            ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
+            ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
+            ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
+            ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
+            ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
+            ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
+            ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
+        )
+    ),
+    # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
+    # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
+    *(
+        Quantity(f"{macro(k)}{name}", fmt, operation(MEAN + (", percent" if pct else ""))(
+            lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * m.mean("diagnosis", k, n, field)))
+        for k in ("sparse", "sparse_converged", "sparse_all")
+        for name, fmt, field, pct in (
+            ("OnestepMoverTranslation", "value", "onestep.translation.model", False),
+            ("OnestepMoverYaw", "value", "onestep.yaw.model", False),
+            ("StepRatio", "ratio", "onestep.step_ratio", False),
+            ("StepRatioHeldoutHard", "ratio", "heldout_onestep.hard.step_ratio", False),
+            ("StepRatioHeldoutOther", "ratio", "heldout_onestep.other.step_ratio", False),
+            ("HeldoutOtherTranslation", "value", "heldout_onestep.other.translation.model", False),
+            ("FirstOffOutside", "percent", "first_off.outside_any", True),
+            ("FirstOffOutsideX", "percent", "first_off.outside_events.0", True),
+            ("FirstOffHorizon", "steps", "first_off.horizon_median", False),
+        )
+    ),
+    *(Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
+      for what in ("Translation", "Yaw")),
+    Quantity("NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop",
+                                                          "diagnosis")),
+    Quantity("HeldoutOtherChangedShare", "percent", operation(f"{MEAN}: changed held-out slots outside the hard "
+                                                              "subset over all changed slots, percent")(
+        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "heldout_onestep.other.changed_slots") / (
+            m.mean("diagnosis", "sparse", n, "heldout_onestep.other.changed_slots")
+            + m.mean("diagnosis", "sparse", n, "heldout_onestep.hard.changed_slots")))),
+    # ---- end of issue 18 block ----
 ]
 
 

@@ -29,6 +29,9 @@ MODELS = {
     "noop": Model("no-op", "#7f7f7f", "Noop"),
     "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched", rung=False),
     "sparse_invariant": Model("sparse (invariant)", "#17becf", "SparseInvariant", rung=False),
+    # variants that test a cause of the rollout's deviation (issue 18), not the paper's models
+    "sparse_converged": Model("sparse (converged)", "#2ca02c", "SparseConverged", rung=False),
+    "sparse_all": Model("sparse (every transition)", "#bcbd22", "SparseAll", rung=False),
 }
 
 LADDER = tuple(name for name, model in MODELS.items() if model.rung)

@@ -407,3 +407,87 @@ def main(job) -> None:
     paths, prov = verb.inputs(job)
     text, lineage = rendered(job.args.name, paths, prov, job.config)
     verb.write(job, text, f"{len(paths)} metric files", lineage)
+
+
+# ---------------------------------------------------------------- rollout diagnosis (issue 18)
+
+DIAGNOSED = ("sparse", "sparse_converged", "sparse_all")  # in order; a model without records is left out
+
+
+def diagnosis_columns(h: int) -> list[tuple[str, str, Callable]]:
+    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``."""
+    at = f".{h}"
+
+    def pair(a: str, b: str, scale: float = 1.0, digits: int = 2) -> Callable:
+        return lambda r: f"{fixed(scale * float(r.get(a)), digits)} / {fixed(scale * float(r.get(b)), digits)}"
+
+    def one(a: str, scale: float = 1.0, digits: int = 3) -> Callable:
+        return lambda r: fixed(scale * float(r.get(a)), digits)
+
+    def most_outside(r) -> str:
+        shares = r.get("first_off.outside_events")
+        if shares is None:
+            return "--"
+        names = r.get("first_off.features")
+        i = int(np.argmax(shares))
+        return f"{plain(names[i])} {fixed(100 * shares[i], 0)}"
+
+    return [
+        ("$L_2$", "", one("closed_loop.l2.overall" + at)),
+        ("transl.", "(m)", one("closed_loop.translation.overall" + at)),
+        ("yaw", "(rad)", one("closed_loop.yaw.overall" + at)),
+        ("oracle-gate", "$L_2$", one("oracle_gate.l2.overall" + at)),
+        ("off table \\%", "gate / oracle", pair("closed_loop.off_table" + at, "oracle_gate.off_table" + at, 100, 1)),
+        ("gate, changed", "1-step / closed", pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at)),
+        ("gate, unch.", "1-step / closed", pair("closed_loop.onestep_gate.unchanged" + at,
+                                                 "closed_loop.gate.unchanged" + at)),
+        ("gated--pusher", "1-step / closed (cm)", pair("closed_loop.gated_pusher_distance.onestep" + at,
+                                                        "closed_loop.gated_pusher_distance.closed" + at, 100, 1)),
+        ("movers, 1-step", "transl.\\ / no-op (cm)", pair("onestep.translation.model", "onestep.translation.noop",
+                                                          100, 2)),
+        ("step ratio", "hard / other", pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1)),
+        ("first off", "OOD \\% (most)", lambda r: f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} "
+                                                 f"({most_outside(r)})" if r.get("first_off.events") else "--"),
+    ]
+
+
+def rollout_diagnosis(m: Metrics) -> Built:
+    ends = {r.get("horizon", note=False)[-1] for model in DIAGNOSED for n in m.ns("diagnosis", model)
+            for r in m.take("diagnosis", model, n)}
+    if len(ends) != 1:
+        raise PipelineError(f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
+                            "not one (is there a diagnosis file of sparse among the inputs?)")
+    horizon = ends.pop()
+    columns = diagnosis_columns(horizon - 1)
+    body = []
+    for model in (name for name in DIAGNOSED if m.ns("diagnosis", name)):
+        if body:
+            body.append("\\midrule")
+        for n in m.ns("diagnosis", model):
+            for r in m.take("diagnosis", model, n):
+                cells = [Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
+                         for head, sub, render in columns]
+                name = f"{plain(label(model))}, N={n}, seed {r.seed}"
+                body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
+    head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
+    half = {r.data["table_half"] for r in m.used}
+    caption = (
+        f"What the open-loop rollout error is made of, per seed, at horizon {horizon} on the held-out trajectories "
+        "unless said: pose $L_2$ and its translation and wrapped-yaw parts (mean over objects and starts); $L_2$ with "
+        "the step's true change mask as the gate; the share of predicted objects off the table "
+        f"($|x|$ or $|y| > {'/'.join(fixed(v, 2) for v in sorted(half))}$\\,m) with the model's gate and the oracle "
+        "gate; the gate's firing rate on changed and unchanged objects teacher-forced on the same logged steps and "
+        "in closed loop; the median distance of a gated object to the pusher (teacher-forced: the logged pose; "
+        "closed loop: the fed-back one); on the changed objects of the "
+        f"{split_phrase(m.used)}, the one-step translation error against no-op's; the median ratio of predicted to "
+        "true step on gated changed objects of the held-out transitions in the hard subset and of the others; "
+        "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
+        "training inputs' range, and the feature most often outside (its share). Sparse (converged) and sparse "
+        "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
+        "transition instead of the hard subset."
+    )
+    return Built(caption, tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body), wide=True,
+                 size="\\scriptsize", tabcolsep="2pt")
+
+
+TABLES["rollout_diagnosis"] = rollout_diagnosis

@@ -127,11 +127,12 @@ def training_count(data):
 
 
 def train_slice(wildcards):
-    model = spec(wildcards.model)
+    model = dict(spec(wildcards.model))
     some_seed = config["seeds"][0]  # every seed's data set trains on the same subset
-    subset = DATASETS[swm_config.training_set(config, wildcards.data, some_seed)][
-        "subset"
-    ]
+    subset = model.pop(  # a model entry's own `subset` overrides its data set's
+        "subset",
+        DATASETS[swm_config.training_set(config, wildcards.data, some_seed)]["subset"],
+    )
     geometry = (
         {"geometry": swm_config.contact_geometry(config)}
         if model.get("mode") == "contact"

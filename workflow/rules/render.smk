@@ -21,6 +21,13 @@ TABLE_INPUTS = {
     "transfer": metrics("transfer", TRANSFER),
     "planning": PLANNING_METRICS,
     "planseed": PLANNING_METRICS,
+    # issue 18: sparse at every N, and the variants that test a cause where they are trained
+    "rollout_diagnosis": metrics("diagnosis", ["sparse"])
+    + metrics(
+        "diagnosis",
+        config["evaluation"]["diagnosis"]["variants"],
+        objects=config["evaluation"]["diagnosis"]["objects"],
+    ),
 }
 PLANNING_TABLES = ("planning", "planseed")
 # what a table takes that its records do not carry (tables.CONFIG names the keys)

@@ -31,6 +31,7 @@ $defs:
       temperature: {$ref: "#/$defs/positive"}
       lambda_s: {type: number, minimum: 0}
       epochs: {$ref: "#/$defs/count"}
+      subset: {$ref: "#/$defs/subset"}  # the transitions it trains on, if not its data set's
     allOf:  # what each kind takes (its family's constructor options); `message` is what swm prints
       - if: {properties: {kind: {enum: [dense, oc, sparse]}}}
         then: {required: [epochs]}
@@ -520,8 +521,15 @@ properties:
   evaluation:
     type: object
     additionalProperties: false
-    required: [split, subset, latency, rollout, deadband, qualitative]
+    required: [split, subset, latency, rollout, deadband, qualitative, diagnosis]
     properties:
+      diagnosis:
+        type: object
+        additionalProperties: false
+        required: [variants, objects]
+        properties:
+          variants: {type: array, items: {type: string}}
+          objects: {type: array, items: {$ref: "#/$defs/count"}, minItems: 1}
       split: {enum: [train, val, test]}
       subset: {enum: [hard, all]}
       latency:
