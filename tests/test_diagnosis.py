@@ -139,6 +139,17 @@ def test_the_table_and_the_macros_read_the_diagnosis(study, project):
                                                    f"oracle_gate.off_table.{HORIZON - 1}"}
 
 
+def test_the_figure_plots_the_diagnosis_curves(study, project):
+    got = diagnose(study, project, "push")
+    swm_cli(project, "figure", "rollout_diagnosis", "--out", "diag.pdf", "--config", "{}", "diagnosis_push.json")
+    lineage = json.loads((project / "diag.pdf.lineage.json").read_text())
+    off = lineage["numbers"]["(a) diagnosis N=3 | sparse"]
+    assert off["text"].startswith("x 1 2 3 4 5 6; mean ")
+    assert [float(v) for v in off["text"].split("mean ")[1].split()] == pytest.approx(
+        [100 * v for v in got["closed_loop"]["off_table"]], rel=1e-5)
+    assert (project / "diag.png").stat().st_size > 0
+
+
 def test_a_null_measure_is_named_not_crashed_on(study, project):
     diagnose(study, project, "noop")
     m = load([project / "diagnosis_noop.json"], context="test")

@@ -437,3 +437,53 @@ def main(job) -> None:
     png = style.save(fig, job.args.out, job.args.name, prov)
     m.lineage.write(job.args.out)
     verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")
+
+
+# ---------------------------------------------------------------- rollout diagnosis (issue 18)
+
+DIAGNOSED = ("sparse", "sparse_converged", "sparse_all")  # as the table; a model without records is left out
+
+
+def diagnosis_band(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
+    """``model``'s diagnosis curve ``field`` (a value per horizon) at N, times ``scale``."""
+    records = m.take("diagnosis", model, n)
+    return Band.of(records[0].get("horizon"),
+                   [[None if v is None else scale * v for v in r.get(field)] for r in records])
+
+
+def rollout_diagnosis(m: Metrics, cfg: dict):
+    n = min(m.required_ns("diagnosis", "sparse"))
+    models = [model for model in DIAGNOSED if n in m.ns("diagnosis", model)]
+    op = "mean ± sample std over seeds at each horizon"
+    fig = style.figure(style.TEXT_WIDTH, 2.9)
+    axes = fig.subplots(1, 4)
+    panels = (
+        ("(a) off the table (%)", [(model, "closed_loop.off_table", "-", text(model)) for model in models]
+         + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")], 100),
+        ("(b) translation error (m)", [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
+         + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")], 1),
+        ("(c) sparse's gate firing rate", [
+            ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
+            ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
+            ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
+            ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced")], 1),
+        ("(d) gated object to pusher (m)", [
+            ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
+            ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)")], 1),
+    )
+    for ax, (title, lines, scale) in zip(axes, panels):
+        for model, field, dash, name in lines:
+            band = series(m, f"{title.split(' ', 1)[0]} diagnosis N={n}", name, op,
+                          partial(diagnosis_band, m, model, n, field, scale))
+            band.draw(ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black",
+                      linestyle=dash, label=name)
+        ax.set_title(title, loc="left", fontsize=7)
+        ax.set_xlabel("horizon (steps)", fontsize=6)
+        ax.tick_params(labelsize=6)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1, fontsize=5)
+    fig.suptitle(f"Rollout diagnosis, N={n}, held-out trajectories", fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+FIGURES["rollout_diagnosis"] = rollout_diagnosis

@@ -52,6 +52,7 @@ FIGURE_INPUTS = {
     ],
     "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
     + metrics("onestep", ["sparse"]),
+    "rollout_diagnosis": TABLE_INPUTS["rollout_diagnosis"],
     "worldmodel": metrics("rollout", ROLLOUT)
     + metrics("transfer", TRANSFER)
     + metrics(
