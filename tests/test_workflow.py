@@ -123,14 +123,14 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
 
 
 TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout", "transfer",
-          "planning", "planseed")
+          "planning", "planseed", "rollout_diagnosis")
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):
     for name in TABLES:
         text = (smoke_project / f"tables/{name}.tex").read_text()
         assert text.startswith("% ") and "\\begin{tabular}" in text and "1 seed" in text, name
-    for name in ("qualitative", "deadband", "worldmodel"):
+    for name in ("qualitative", "deadband", "worldmodel", "rollout_diagnosis"):
         for suffix in ("pdf", "png"):
             assert (smoke_project / f"figures/{name}.{suffix}").stat().st_size > 1000
     assert "\\newcommand" in (smoke_project / "tables/numbers.tex").read_text()
@@ -164,7 +164,8 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     trained = {w["model"] for rule, w in jobs if rule == "train"}
     sweep = {f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1")}
     fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
-    assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions}
+    variants = {"sparse_converged", "sparse_all"}  # the rollout diagnosis's (issue 18)
+    assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions, *variants}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
     assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1"}
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}

@@ -16,8 +16,9 @@ held-out episodes (closed loop, every transition, as ``swm.eval.rollout``).
   percentile), the gate's firing rate on changed / unchanged slots in closed loop and,
   teacher-forced, on the same logged transitions (``onestep_gate``), the median distance of
   a gated object's fed-back pose to the pusher (closed loop and teacher-forced), the median
-  predicted and true step, the movers' median ratio of predicted to true displacement from
-  the start, and the share of predicted objects outside the table (|x| or |y| > ``table_half``).
+  predicted step (and its 99th percentile) and the true step, the share of fed-back yaws
+  outside [-π, π) (predictions are fed back unwrapped, as the released code did), the
+  movers' median ratio of predicted to true displacement from the start, and the share of predicted objects outside the table (|x| or |y| > ``table_half``).
 - ``oracle_gate``: the same rollout with the step's true change mask as the gate (an ungated
   model's prediction applied only where the mask is set): gate errors against delta errors.
 - ``first_off``: each (start, object) whose predicted pose first leaves the table, and the
@@ -27,6 +28,8 @@ held-out episodes (closed loop, every transition, as ``swm.eval.rollout``).
 """
 
 from __future__ import annotations
+
+import math
 
 import torch
 from torch import Tensor
@@ -176,9 +179,11 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         curves.add("gated_pusher_distance.onestep", quantile(teacher_to_pusher, 0.5, teacher_gate[now]))
         pred_step, true_step = translation(step.predicted, fed), translation(truth, start_poses[now])
         curves.add("step.predicted_gated", quantile(pred_step, 0.5, step.gate))
+        curves.add("step.predicted_gated_p99", quantile(pred_step, 0.99, step.gate))
         curves.add("step.true_changed", quantile(true_step, 0.5, ch))
         curves.add("displacement_ratio", ratio_median(translation(step.predicted, start_poses[step.starts]),
                                                       translation(truth, start_poses[step.starts]), moved))
+        curves.add("fed_yaw_outside", mean(((fed[..., XY] >= math.pi) | (fed[..., XY] < -math.pi)).double()))
         off = off_table(step.predicted, half)
         curves.add("off_table", mean(off.double()))
         first = off & ~gone[step.starts]

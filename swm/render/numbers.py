@@ -198,6 +198,8 @@ QUANTITIES = [
             ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
             ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
             ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
+            ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
+            ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
         )
     ),
     # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the

@@ -471,8 +471,10 @@ def rollout_diagnosis(m: Metrics) -> Built:
                 body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
     head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
     half = {r.data["table_half"] for r in m.used}
+    seeds = sorted({r.seed for r in m.used})
     caption = (
-        f"What the open-loop rollout error is made of, per seed, at horizon {horizon} on the held-out trajectories "
+        f"What the open-loop rollout error is made of, one row per seed ({len(seeds)} seed{'s' * (len(seeds) > 1)}: "
+        f"{', '.join(map(str, seeds))}), at horizon {horizon} on the held-out trajectories "
         "unless said: pose $L_2$ and its translation and wrapped-yaw parts (mean over objects and starts); $L_2$ with "
         "the step's true change mask as the gate; the share of predicted objects off the table "
         f"($|x|$ or $|y| > {'/'.join(fixed(v, 2) for v in sorted(half))}$\\,m) with the model's gate and the oracle "
