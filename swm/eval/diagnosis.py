@@ -8,6 +8,9 @@ held-out episodes (closed loop, every transition, as ``swm.eval.rollout``).
   (rad) error of the model against no-op's, the median ratio of the predicted to the true
   step on slots the gate lets through, and that of the raw delta (the oracle gate);
   the gate's firing rate on changed and unchanged slots.
+- ``train_squares``: on the train split's changed slots, the mean squares of the true step's
+  xy (m²) and yaw (rad²) parts and of the model's errors there: how much of the
+  squared-error delta loss each part carries.
 - ``heldout_onestep``: the same, teacher-forced on the held-out transitions, apart for those
   in the hard subset (what the models train on) and the others (small or no motion), which
   the rollout feeds the model too.
@@ -124,6 +127,18 @@ def onestep(model, d: Batch) -> dict:
     }
 
 
+def squared_parts(model, d: Batch) -> dict:
+    """On the changed slots of ``d``: the mean squares of the target step, xy (m²) and yaw
+    (rad²), and of the error of the model's step there (its raw delta, the oracle gate): what
+    the squared-error delta loss weighs, part by part."""
+    pred = oracle(model, d.changed)(d.state, d.action, torch.arange(len(d)))[0]
+    ch, true = d.changed, d.delta
+    err_xy = (pred[..., :XY] - d.next_poses[..., :XY]).square().sum(dim=-1)
+    err_yaw = wrap_angle(pred[..., XY] - d.next_poses[..., XY]).square()
+    return {"target_xy": mean(true[..., :XY].square().sum(dim=-1), ch), "target_yaw": mean(true[..., XY].square(), ch),
+            "error_xy": mean(err_xy, ch), "error_yaw": mean(err_yaw, ch)}
+
+
 class Curves:
     """Per-horizon lists under dotted names, appended step by step."""
 
@@ -208,6 +223,7 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         "transitions": len(d),
         "horizon": list(range(1, len(run["off_table"]) + 1)),
         "onestep": onestep(model, split),
+        "train_squares": squared_parts(model, train),
         "heldout_onestep": {"hard": onestep(model, d[d.hard]), "other": onestep(model, d[~d.hard])},
         "closed_loop": run,
         "oracle_gate": oracle_curves.data,

@@ -220,6 +220,17 @@ QUANTITIES = [
             ("FirstOffHorizon", "steps", "first_off.horizon_median", False),
         )
     ),
+    # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
+    # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
+    Quantity("DeltaTargetYawShare", "percent2", operation(f"{MEAN}: yaw mean square over the step's, percent")(
+        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "train_squares.target_yaw") / (
+            m.mean("diagnosis", "sparse", n, "train_squares.target_yaw")
+            + m.mean("diagnosis", "sparse", n, "train_squares.target_xy")))),
+    *(Quantity(f"{macro(k)}TrainXYErrorOverZero", "ratio", over_field)
+      for k in ("sparse", "sparse_converged", "sparse_all")
+      for over_field in [operation(f"{RATIO}, xy error mean square / xy step mean square (train, changed)")(
+          lambda m, n, k=k: m.mean("diagnosis", k, n, "train_squares.error_xy")
+          / m.mean("diagnosis", k, n, "train_squares.target_xy"))]),
     *(Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
       for what in ("Translation", "Yaw")),
     Quantity("NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop",
