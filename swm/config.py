@@ -175,7 +175,6 @@ def check(config: dict) -> None:
         "sample_efficiency.models": config["sample_efficiency"]["models"],
         "evaluation.deadband.models": evaluation["deadband"]["models"],
         "evaluation.qualitative.models": evaluation["qualitative"]["models"],
-        "evaluation.diagnosis.variants": evaluation["diagnosis"]["variants"],
     }
     for key, names in named.items():
         for name in names:

@@ -7,6 +7,13 @@ from swm.render.lineage import SUFFIX as LINEAGE
 from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
 ABLATION = list(swm_config.ablation_names(config))
+DIAGNOSIS = config["evaluation"]["diagnosis"]  # the variants the rollout diagnosis shows, and where
+for _name in DIAGNOSIS["variants"]:
+    if _name not in config["models"]:
+        sys.exit(
+            f"error: config key evaluation.diagnosis.variants: no model '{_name}' in models"
+            f" (have {', '.join(sorted(config['models']))})"
+        )
 
 TABLE_INPUTS = {
     "headline": metrics("onestep", ["sparse", "dense"])
@@ -23,11 +30,7 @@ TABLE_INPUTS = {
     "planseed": PLANNING_METRICS,
     # issue 18: sparse at every N, and the variants that test a cause where they are trained
     "rollout_diagnosis": metrics("diagnosis", ["sparse"])
-    + metrics(
-        "diagnosis",
-        config["evaluation"]["diagnosis"]["variants"],
-        objects=config["evaluation"]["diagnosis"]["objects"],
-    ),
+    + metrics("diagnosis", DIAGNOSIS["variants"], objects=DIAGNOSIS["objects"]),
 }
 PLANNING_TABLES = ("planning", "planseed")
 # what a table takes that its records do not carry (tables.CONFIG names the keys)
