@@ -150,6 +150,22 @@ def test_the_figure_plots_the_diagnosis_curves(study, project):
     assert (project / "diag.png").stat().st_size > 0
 
 
+def test_the_macros_read_the_last_horizon(study, project):
+    got = diagnose(study, project, "push")
+    swm_cli(project, "onestep", "--checkpoint", "push.pt", "--data", DATA, "--seed", "0", "--config",
+            json.dumps({"split": "test", "subset": "all"}), "--out", "onestep_push.json")
+    swm_cli(project, "numbers", "--out", "numbers.tex", "--config", json.dumps({"objects": [3]}),
+            "diagnosis_push.json", "onestep_push.json")
+    text = (project / "numbers.tex").read_text()
+    assert f"\\newcommand{{\\SparseOffTableShareNThree}}{{{100 * got['closed_loop']['off_table'][-1]:.0f}\\%}}" in text
+    assert f"\\newcommand{{\\SparseStepPredictedGatedNThree}}{{{got['closed_loop']['step']['predicted_gated'][-1]:.3f}}}" \
+        in text
+    assert "% skipped \\SparseConvergedRolloutLtwoNThree: numbers: no diagnosis metrics for model 'sparse_converged'" in text
+    lineage = json.loads((project / "numbers.tex.lineage.json").read_text())
+    reads = lineage["numbers"]["SparseOffTableShareNThree"]["reads"]
+    assert [r["field"] for r in reads] == [f"closed_loop.off_table[horizon={HORIZON}]"]
+
+
 def test_a_null_measure_is_named_not_crashed_on(study, project):
     diagnose(study, project, "noop")
     m = load([project / "diagnosis_noop.json"], context="test")

@@ -10,7 +10,8 @@ held-out episodes (closed loop, every transition, as ``swm.eval.rollout``).
   the gate's firing rate on changed and unchanged slots.
 - ``train_squares``: on the train split's changed slots, the mean squares of the true step's
   xy (m²) and yaw (rad²) parts and of the model's errors there: how much of the
-  squared-error delta loss each part carries.
+  squared-error delta loss each part carries; and how much of the yaw part the largest 5 %
+  of the yaw steps carry.
 - ``heldout_onestep``: the same, teacher-forced on the held-out transitions, apart for those
   in the hard subset (what the models train on) and the others (small or no motion), which
   the rollout feeds the model too.
@@ -127,16 +128,23 @@ def onestep(model, d: Batch) -> dict:
     }
 
 
+TAIL = 0.05  # the largest yaw steps whose share of the yaw target's mean square is reported
+
+
 def squared_parts(model, d: Batch) -> dict:
     """On the changed slots of ``d``: the mean squares of the target step, xy (m²) and yaw
     (rad²), and of the error of the model's step there (its raw delta, the oracle gate): what
-    the squared-error delta loss weighs, part by part."""
+    the squared-error delta loss weighs, part by part; and the share of the yaw part carried
+    by the largest ``TAIL`` of the yaw steps."""
     pred = oracle(model, d.changed)(d.state, d.action, torch.arange(len(d)))[0]
     ch, true = d.changed, d.delta
     err_xy = (pred[..., :XY] - d.next_poses[..., :XY]).square().sum(dim=-1)
     err_yaw = wrap_angle(pred[..., XY] - d.next_poses[..., XY]).square()
+    yaw2 = true[..., XY][ch].double().square().sort(descending=True).values
+    tail = yaw2[: math.ceil(TAIL * len(yaw2))].sum() / yaw2.sum() if len(yaw2) else None
     return {"target_xy": mean(true[..., :XY].square().sum(dim=-1), ch), "target_yaw": mean(true[..., XY].square(), ch),
-            "error_xy": mean(err_xy, ch), "error_yaw": mean(err_yaw, ch)}
+            "error_xy": mean(err_xy, ch), "error_yaw": mean(err_yaw, ch),
+            "target_yaw_tail_share": None if tail is None else float(tail)}
 
 
 class Curves:

@@ -226,6 +226,8 @@ QUANTITIES = [
         lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "train_squares.target_yaw") / (
             m.mean("diagnosis", "sparse", n, "train_squares.target_yaw")
             + m.mean("diagnosis", "sparse", n, "train_squares.target_xy")))),
+    Quantity("DeltaTargetYawTailShare", "percent", operation(f"{MEAN}, percent")(
+        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "train_squares.target_yaw_tail_share"))),
     *(Quantity(f"{macro(k)}TrainXYErrorOverZero", "ratio", over_field)
       for k in ("sparse", "sparse_converged", "sparse_all")
       for over_field in [operation(f"{RATIO}, xy error mean square / xy step mean square (train, changed)")(
