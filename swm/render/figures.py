@@ -441,7 +441,7 @@ def main(job) -> None:
 
 # ---------------------------------------------------------------- rollout diagnosis (issue 18)
 
-DIAGNOSED = ("sparse", "sparse_converged", "sparse_all")  # as the table; a model without records is left out
+DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # as the table; one without records is left out
 
 
 def diagnosis_band(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:

@@ -182,9 +182,11 @@ QUANTITIES = [
         Quantity(f"{macro(k)}{name}", fmt, operation(f"{MEAN} at the last horizon" + (", percent" if pct else ""))(
             lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * float(
                 np.mean(m.last_of("diagnosis", k, n, field)))))
-        for k in ("sparse", "sparse_converged", "sparse_all")
+        for k in ("sparse", "sparse_converged", "sparse_all", "noop")
         for name, fmt, field, pct in (
-            *((("RolloutLtwo", "value", "closed_loop.l2.overall", False),) if k != "sparse" else ()),  # sparse's: above
+            *((("RolloutLtwo", "value", "closed_loop.l2.overall", False),) if k not in ("sparse", "noop") else ()),
+            ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
+            ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
             ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
             ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
             ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),

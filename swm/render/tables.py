@@ -411,18 +411,23 @@ def main(job) -> None:
 
 # ---------------------------------------------------------------- rollout diagnosis (issue 18)
 
-DIAGNOSED = ("sparse", "sparse_converged", "sparse_all")  # in order; a model without records is left out
+DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
 
 
 def diagnosis_columns(h: int) -> list[tuple[str, str, Callable]]:
-    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``."""
+    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``; '--' for a
+    measure with nothing to measure (no-op gates nothing)."""
     at = f".{h}"
 
+    def number(r, field: str, scale: float, digits: int) -> str:
+        value = r.get(field)
+        return "--" if value is None else fixed(scale * float(value), digits)
+
     def pair(a: str, b: str, scale: float = 1.0, digits: int = 2) -> Callable:
-        return lambda r: f"{fixed(scale * float(r.get(a)), digits)} / {fixed(scale * float(r.get(b)), digits)}"
+        return lambda r: f"{number(r, a, scale, digits)} / {number(r, b, scale, digits)}"
 
     def one(a: str, scale: float = 1.0, digits: int = 3) -> Callable:
-        return lambda r: fixed(scale * float(r.get(a)), digits)
+        return lambda r: number(r, a, scale, digits)
 
     def most_outside(r) -> str:
         shares = r.get("first_off.outside_events")
@@ -486,7 +491,7 @@ def rollout_diagnosis(m: Metrics) -> Built:
         "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
         "range of the train split's inputs (its hard subset), and the feature most often outside (its share). Sparse (converged) and sparse "
         "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
-        "transition instead of the hard subset."
+        "transition instead of the hard subset; no-op for reference."
     )
     return Built(caption, tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body), wide=True,
                  size="\\scriptsize", tabcolsep="2pt")

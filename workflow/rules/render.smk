@@ -29,7 +29,7 @@ TABLE_INPUTS = {
     "planning": PLANNING_METRICS,
     "planseed": PLANNING_METRICS,
     # issue 18: sparse at every N, and the variants that test a cause where they are trained
-    "rollout_diagnosis": metrics("diagnosis", ["sparse"])
+    "rollout_diagnosis": metrics("diagnosis", ["sparse", "noop"])
     + metrics("diagnosis", DIAGNOSIS["variants"], objects=DIAGNOSIS["objects"]),
 }
 PLANNING_TABLES = ("planning", "planseed")
