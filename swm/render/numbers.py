@@ -176,33 +176,40 @@ QUANTITIES = [
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
     # ---- issue 18: what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py), helper C1 ----
-    # closed loop at the last horizon, mean over seeds: the error's parts, the off-table share (percent), with
-    # the model's gate and the oracle gate; for sparse and the variants that test a cause
+    # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
+    # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
+    # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
+    # to the pusher, the predicted step (median, 99th percentile) and the share of fed-back yaws outside [-pi, pi)
     *(
         Quantity(f"{macro(k)}{name}", fmt, operation(f"{MEAN} at the last horizon" + (", percent" if pct else ""))(
             lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * float(
                 np.mean(m.last_of("diagnosis", k, n, field)))))
-        for k in ("sparse", "sparse_converged", "sparse_all", "noop")
-        for name, fmt, field, pct in (
-            *((("RolloutLtwo", "value", "closed_loop.l2.overall", False),) if k not in ("sparse", "noop") else ()),
-            ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
-            ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
-            ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
-            ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
-            ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
-            ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
-            ("OffTableShare", "percent", "closed_loop.off_table", True),
-            ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
-            ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
-            ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
-            ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
-            ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
-            ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
-            ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
-            ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
-            ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
-            ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
+        for models, fields in (
+            (("sparse", "sparse_converged", "sparse_all", "noop"), (
+                ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
+                ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
+                ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
+                ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
+            )),
+            (("sparse_converged", "sparse_all"), (("RolloutLtwo", "value", "closed_loop.l2.overall", False),)),
+            (("sparse", "sparse_converged", "sparse_all"), (
+                ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
+                ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
+                ("OffTableShare", "percent", "closed_loop.off_table", True),
+                ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
+                ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
+                ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
+                ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
+                ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
+                ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
+                ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
+                ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
+                ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
+                ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
+            )),
         )
+        for k in models
+        for name, fmt, field, pct in fields
     ),
     # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
     # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
