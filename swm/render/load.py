@@ -22,6 +22,8 @@ REQUIRED = {
     "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
     "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
     "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
+    "diagnosis": ("model", "n", "seed", "data", "split", "subset", "horizon", "onestep", "closed_loop", "oracle_gate",
+                  "first_off"),
     "transfer": ("model", "n", "seed", "split", "subset", "targets"),
     "qualitative": ("n", "seed", "split", "scenes"),
     # "model" is the planning condition (oracle, scripted, random, or a model condition)
@@ -106,7 +108,7 @@ class Metrics:
 
     def values(self, kind: str, model: str | None, n: int, dotted: str) -> list[float]:
         """Every seed's ``dotted`` field; a null one (the steps of solved episodes when none was
-        solved) fails as absent, naming its file."""
+        solved, a measure with no slot in its subset) fails as absent, naming its file."""
         found = [(r, r.get(dotted)) for r in self.take(kind, model, n)]
         empty = [r.path for r, v in found if v is None]
         if empty:
@@ -169,6 +171,17 @@ class Metrics:
                 raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizon}")
             out.append(float(curve[horizons.index(horizon)]))
             r.note(f"{dotted}[horizon={horizon}]", out[-1])
+        return out
+
+    def last_of(self, kind: str, model: str, n: int, dotted: str) -> list[float]:
+        """Every seed's value of the per-horizon curve ``dotted`` at the record's last horizon."""
+        out = []
+        for r in self.take(kind, model, n):
+            curve, horizons = r.get(dotted, note=False), r.get("horizon", note=False)
+            if not isinstance(curve, list) or len(curve) != len(horizons) or curve[-1] is None:
+                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizons[-1] if horizons else '?'}")
+            out.append(float(curve[-1]))
+            r.note(f"{dotted}[horizon={horizons[-1]}]", out[-1])
         return out
 
 

@@ -38,6 +38,7 @@ $defs:
       temperature: {$ref: "#/$defs/positive"}
       lambda_s: {type: number, minimum: 0}
       epochs: {$ref: "#/$defs/count"}
+      subset: {$ref: "#/$defs/subset"}  # the transitions it trains on, if not its data set's
     allOf:  # what each kind takes (its family's constructor options); `message` is what swm prints
       - if: {properties: {kind: {enum: [dense, oc, sparse]}}}
         then: {required: [epochs]}
@@ -275,6 +276,18 @@ $defs:
         eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
         eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
+    diagnosis:
+      type: object
+      additionalProperties: false
+      required: [horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset]
+      properties:
+        horizon: {$ref: "#/properties/evaluation/properties/rollout/properties/horizon"}
+        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
+        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
+        table_half: {$ref: "#/$defs/positive"}
+        split: {$ref: "#/properties/evaluation/properties/split"}
+        subset: {$ref: "#/properties/evaluation/properties/subset"}
+        train_subset: {$ref: "#/$defs/subset"}
     qualitative:
       type: object
       additionalProperties: false
@@ -532,8 +545,15 @@ properties:
   evaluation:
     type: object
     additionalProperties: false
-    required: [split, subset, latency, rollout, deadband, qualitative]
+    required: [split, subset, latency, rollout, deadband, qualitative, diagnosis]
     properties:
+      diagnosis:
+        type: object
+        additionalProperties: false
+        required: [variants, objects]
+        properties:
+          variants: {type: array, items: {type: string}}
+          objects: {type: array, items: {$ref: "#/$defs/count"}, minItems: 1}
       split: {enum: [train, val, test]}
       subset: {enum: [hard, all]}
       latency:
