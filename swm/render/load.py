@@ -112,7 +112,7 @@ class Metrics:
         found = [(r, r.get(dotted)) for r in self.take(kind, model, n)]
         empty = [r.path for r, v in found if v is None]
         if empty:
-            raise PipelineError(f"{self.context}: {empty[0]} has no value of '{dotted}'")
+            raise ArtifactError(f"{empty[0]}: '{dotted}' is null")
         return [float(v) for _, v in found]
 
     def mean(self, kind: str, model: str | None, n: int, dotted: str) -> float:
