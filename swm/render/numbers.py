@@ -36,9 +36,9 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
-from swm.render.lineage import MEAN_STD, Lineage
+from swm.render.lineage import MEAN_STD, Lineage, operation
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.quantities import (CH, F1, L2, MEAN, RETENTION, UNCH, at_end, difference, extreme, gap_share,
+from swm.render.quantities import (CH, F1, L2, MEAN, RATIO, RETENTION, UNCH, at_end, difference, extreme, gap_share,
                                    mean, mean_at_end, oc_param_mismatch, percent_of, ratio, ratio_at_end,
                                    retention, transfer_f1, values)
 from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
