@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import difflib
 import importlib
-import re
 from pathlib import Path
 
 from swm import provenance

@@ -282,7 +282,7 @@
   section: Sec. VII (world model)
   claim: At horizon 20 sparse is 3.4-6.4x better than dense (ratio of means).
   paper: 3.4--6.4×
-  cause: 'Sparse''s rollout runs away at the smallest count (\SparseRolloutLtwoPmNThree, one seed far off), which shrinks the factor there; see the rollout diagnosis.'
+  cause: 'Sparse''s rollout runs away: its delta head overshoots the true step (\SparseStepRatioHeldoutHardNThree on held-out hard steps, \SparseStepRatioHeldoutOtherNThree on the other steps, which it never trains on) and \SparseOffTableShareNThree of its predicted boxes are off the table at the last horizon; trained on every transition, the variant sparse_all leaves \SparseAllOffTableShareNThree off the table (rollout diagnosis).'
   check: {kind: ratio, num: {of: mean_at_end, model: dense, field: l2.overall}, den: {of: mean_at_end, model: sparse, field: l2.overall},
           bounds: [3.4, 6.4], tolerance: 0.05}
 - id: C38
@@ -297,14 +297,14 @@
   section: Sec. VII (world model)
   claim: On movers at horizon 20 sparse is at roughly no-op quality.
   paper: 0.61/0.58; 0.71/0.68; 0.74/0.73
-  cause: 'Sparse''s movers run away in closed loop (\SparseRolloutMoverNThree against no-op''s \NoopRolloutMoverNThree); see the rollout diagnosis.'
+  cause: 'Sparse''s movers run away in translation (\SparseRolloutMoverTranslationNThree against no-op''s \NoopRolloutMoverTranslationNThree) and err more in yaw (\SparseRolloutMoverYawNThree against \NoopRolloutMoverYawNThree): the delta head is undertrained in xy, yaw carrying \DeltaTargetYawShareNThree of its squared-error target, and it never sees the non-hard steps that hold \HeldoutOtherChangedShareNThree of the changed slots the rollout meets; trained on every transition the translation falls to \SparseAllRolloutMoverTranslationNThree while the yaw error stays (\SparseAllRolloutMoverYawNThree).'
   check: {kind: close, a: {of: mean_at_end, model: sparse, field: l2.mover}, b: {of: mean_at_end, model: noop, field: l2.mover},
           tolerance: 0.05}
 - id: C40
   section: Sec. VII (world model)
   claim: In rollout, sparse's error on objects that never moved is near zero.
   paper: near 0
-  cause: 'Not yet diagnosed; see the rollout diagnosis.'
+  cause: 'Objects that never move still drift in closed loop: the gate fires on \SparseGateUnchangedClosedNThree of unchanged objects (\SparseGateUnchangedOnestepNThree teacher-forced, so not a gate defect) and each firing adds the overshooting delta; the runaway tail (rollout diagnosis) does the rest.'
   tags: [qualified]
   check: {kind: value, quantity: {of: mean_at_end, model: sparse, field: l2.static}, paper: 0.0, tolerance: 0.02}
 - id: C41
@@ -532,3 +532,11 @@
   paper: 2.5--4.6×
   check: {kind: range, quantity: {of: ratio, num: dense, den: sparse, field: l2_unwrapped_yaw.overall}, bounds: [2.5, 4.6],
           tolerance: 0.05, direction: {above: 1.0}, suffix: "×"}
+- id: C72
+  section: Abstract
+  claim: "Sparse's delta regression is at roughly no-op quality on the objects that move (one-step translation)."
+  paper: roughly no-op quality
+  tags: [no table]
+  cause: 'Sparse moves a changed box \SparseOnestepMoverTranslationNThree from where it lands against no-op''s \NoopOnestepMoverTranslationNThree: its delta head is undertrained in xy (on the train split its xy error is \SparseTrainXYErrorOverZeroNThree that of predicting no motion) because yaw carries \DeltaTargetYawShareNThree of the squared-error target; trained to convergence (sparse_converged) it reaches \SparseConvergedOnestepMoverTranslationNThree.'
+  check: {kind: close, a: {of: mean, model: sparse, field: onestep.translation.model, kind: diagnosis},
+          b: {of: mean, model: sparse, field: onestep.translation.noop, kind: diagnosis}, tolerance: 0.005}
