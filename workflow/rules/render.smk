@@ -66,7 +66,7 @@ FIGURE_INPUTS = {
     ),
 }
 
-# what each figure takes that its records do not carry (figures.py names the keys)
+# what a figure takes that its records do not carry (figures.py names the keys; the others take {})
 FIGURE_CONFIG = {
     "qualitative": as_json(
         {
@@ -135,7 +135,7 @@ rule figure:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=lambda wildcards: FIGURE_CONFIG[wildcards.figure],
+        cfg=lambda wildcards: FIGURE_CONFIG.get(wildcards.figure, "{}"),
         code=code_key("figure"),
     shell:
         "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"
