@@ -23,6 +23,9 @@ from swm.render import numbers, quantities, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
+# the tables this file's records feed; the rollout diagnosis reads diagnosis records, which
+# tests/test_diagnosis.py makes from real models (and the smoke DAG compiles it)
+FIXTURE_TABLES = [name for name in tables.TABLES if name != "rollout_diagnosis"]
 SEEDS = (0, 1, 2)
 NS = (3, 5)
 
@@ -398,7 +401,7 @@ def test_caption_says_when_cells_have_different_seeds(metrics):
 
 
 def test_every_table_is_a_complete_labelled_float(metrics):
-    for name in tables.TABLES:
+    for name in FIXTURE_TABLES:
         tex = render_table(name, metrics)
         env = "table*" if name in ("ladder", "ablation") else "table"
         body = tex[tex.index("\\begin{") :]
@@ -556,7 +559,7 @@ def test_numbers_skip_what_is_absent(tmp_path):
 
 
 def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
-    jobs = [("table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name)) for name in tables.TABLES]
+    jobs = [("table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name)) for name in FIXTURE_TABLES]
     jobs.append(("numbers", "--out", "tables/numbers.tex", "--config", "{}"))
     for job in jobs:
         out = tmp_path / job[job.index("--out") + 1]
@@ -598,7 +601,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
     pdflatex = shutil.which("pdflatex")
     if pdflatex is None:
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
-    for name in tables.TABLES:
+    for name in FIXTURE_TABLES:
         cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
     cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", '{"objects": [3, 5]}', *metrics)
     text = (
@@ -607,7 +610,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
         "mismatch within \\OcParamMismatchMax\\%; parameters \\SparseParamsNThree; planning "
         "\\SparseContactSuccessPmNThree{} vs.\\ \\RandomSuccessNThree, weakest seed \\SparseContactSuccessSeedMinNThree.\n"
     )
-    inputs = "\n".join(f"\\input{{{name}.tex}}" for name in tables.TABLES)
+    inputs = "\n".join(f"\\input{{{name}.tex}}" for name in FIXTURE_TABLES)
     doc = (
         "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage{amsmath}\n\\input{numbers.tex}\n"
         f"\\begin{{document}}\n{text}{inputs}\n\\end{{document}}\n"
