@@ -24,3 +24,4 @@ rule all:
         rules.all_data.input,
         rules.all_prediction.input,
         rules.all_planning.input,
+        rules.all_reports.input,

@@ -49,6 +49,8 @@ VERBS = {
     "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
+    "reproduction": Verb("swm.render.reproduction", "the reproduction PDF (every table, figure and claim; pdflatex) "
+                         "and the claims as HTML"),
     "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link",
                   job=False),
 }

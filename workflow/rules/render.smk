@@ -267,3 +267,61 @@ rule all_planning:
             table=[*PLANNING_TABLES, "timing"],
             side=["", LINEAGE],
         ),
+
+
+# The reproduction document: every table of TABLE_INPUTS and every figure of FIGURE_INPUTS
+# in their order (a table or figure added there appears in it with no edit here), the
+# comparison and the claims behind a front page, compiled with pdflatex; and the claims
+# table as HTML, which the report's landing page shows (workflow/report/workflow.rst). The
+# job gets the whole study config: its front page states the config's hash, seeds and N.
+# The report's menu lists categories sorted by name (Snakemake 9.27's menu.js sorts them with
+# localeCompare), so this one comes before "Figures" and "Tables".
+REPORT_CATEGORY = "Claims and reproduction"
+REPRODUCTION_DOCUMENTS = [f"tables/{t}.tex" for t in TABLE_INPUTS] + [
+    f"figures/{f}.pdf" for f in FIGURE_INPUTS
+]
+
+
+rule reproduction:
+    input:
+        documents=REPRODUCTION_DOCUMENTS,
+        comparison="tables/comparison.tex",
+        claims="results/claims.json",
+        claims_table="tables/claims.tex",
+        macros=["tables/numbers.tex", "tables/timing.tex"],
+    output:
+        pdf=report(
+            "reports/reproduction.pdf",
+            caption="../report/reproduction.rst",
+            category=REPORT_CATEGORY,
+        ),
+        tex="reports/reproduction.tex",
+        html=report(
+            "reports/claims.html", caption="../report/claims.rst", category=REPORT_CATEGORY
+        ),
+    log:
+        verb=log_path("render", "reproduction"),
+        latex=log_path("render", "reproduction_pdflatex"),
+    benchmark:
+        bench_path("render", "reproduction")
+    group:
+        "render"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        cfg=as_json({"study": config}),
+        code=code_key("reproduction"),
+    shell:
+        "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
+        " --claims {input.claims} --claims-table {input.claims_table} --comparison {input.comparison}"
+        " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"
+        " {input.documents} > {log.verb} 2>&1"
+
+
+rule all_reports:
+    input:
+        rules.reproduction.output,

@@ -330,6 +330,12 @@ $defs:
       properties:
         condition: {$ref: "#/properties/planning/properties/conditions/additionalProperties"}
         threads: {$ref: "#/$defs/count"}
+    reproduction:  # the whole study config: the front page states its hash, seeds and object counts
+      type: object
+      additionalProperties: false
+      required: [study]
+      properties:
+        study: {$ref: "#"}
 
 type: object
 additionalProperties: false

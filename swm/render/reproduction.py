@@ -1,0 +1,337 @@
+"""Verb `reproduction`: one PDF of the whole reproduction, compiled with pdflatex, and the
+paper's claims as HTML for the Snakemake report.
+
+`python -m swm reproduction --out reports/reproduction.pdf --tex reports/reproduction.tex
+--html reports/claims.html --claims results/claims.json --claims-table tables/claims.tex
+--comparison tables/comparison.tex --macros tables/numbers.tex tables/timing.tex
+--latex-log LOG --config '{"study": CONFIG}' TABLES... FIGURES...`
+
+The rule passes every table of ``TABLE_INPUTS`` and every figure of ``FIGURE_INPUTS``
+(`workflow/rules/render.smk`) in their order, so a table or figure added there appears here
+with no edit. The document (``--tex``, generated prose only) has:
+- a front page: the git commit (this job's provenance), the config hash, the seeds and the
+  object counts of the study config, and the number of claims per verdict; each of them a
+  ``\\newcommand`` of the preamble. The config hash is the sha-256 of the study config this
+  job's --config carries (config.yaml with any profile's overrides and the schema's defaults
+  filled in, as Snakemake parsed it), as JSON with sorted keys and no spaces;
+- the claims table, every table where it is input (tables are redefined not to float, so
+  each stands in the order given), the comparison with the paper, every figure.
+The macro files (numbers.tex, timing.tex) are input in the preamble, so the claims table and
+any table may use their macros.
+
+pdflatex runs in a scratch directory, twice and again while LaTeX asks for a rerun, with no
+dates, no trailer ID and no pdfTeX file names in the PDF (``\\pdfinfoomitdate``,
+``\\pdftrailerid{}``, ``\\pdfsuppressptexinfo``, and SOURCE_DATE_EPOCH with
+FORCE_SOURCE_DATE for anything that reads the date): the same inputs give the same bytes.
+The provenance is the PDF's Subject, as the figures carry it. A LaTeX error ends in one line
+naming the file and line where it happened and the LaTeX log, which --latex-log keeps.
+
+The HTML (``--html``) is the claims table of results/claims.json as one ``<table>``, for the
+report's landing page and the caption of its result (`workflow/report/`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import html
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+from swm.errors import ArtifactError, PipelineError
+from swm.io import atomic_path, read_json, write_text
+from swm.provenance import Job
+from swm.render import verb
+from swm.render.latex import provenance_header
+from swm.render.load import tex_escape
+
+# The verdicts of `python -m swm claims`, in the order the front page counts them.
+VERDICTS = ("holds", "holds in direction only", "does not hold", "not run")
+CLAIM_FIELDS = ("id", "section", "claim", "paper", "ours", "verdict", "cause")  # the HTML table's columns
+TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
+MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
+SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("documents", nargs="+", help="the tables (.tex) and figures (.pdf) to set, in order")
+    for option, text in {
+        "--claims": "results/claims.json (the verdict counts of the front page, the HTML's rows)",
+        "--claims-table": "tables/claims.tex (the longtable of the claims)",
+        "--comparison": "tables/comparison.tex (the paper's numbers beside ours)",
+        "--out": "the PDF to write",
+        "--tex": "the generated LaTeX document to write",
+        "--html": "the claims table as HTML to write",
+        "--latex-log": "where to keep pdflatex's log",
+        "--config": 'JSON {"study": the whole study config}',
+    }.items():
+        parser.add_argument(option, required=True, help=text)
+    parser.add_argument("--macros", nargs="+", required=True, help="macro files to input in the preamble")
+
+
+# ---------------------------------------------------------------- inputs
+
+
+def read_claims(path: str) -> tuple[dict[str, int], list[dict]]:
+    """The verdict counts (in VERDICTS order) and the claims of a claims file, checked to agree."""
+    record = read_json(path, required=("kind", "counts", "claims"))
+    if record["kind"] != "claims":
+        raise ArtifactError(f"{path}: expected an swm 'claims' file, found kind '{record['kind']}'")
+    counts = record["counts"]
+    if not isinstance(counts, dict) or set(counts) != set(VERDICTS):
+        raise ArtifactError(f"{path}: counts must have exactly the verdicts {', '.join(VERDICTS)}")
+    claims = record["claims"]
+    for i, claim in enumerate(claims):
+        missing = [k for k in ("id", "claim", "verdict") if k not in claim]
+        if missing:
+            raise ArtifactError(f"{path}: claim {i} has no {', '.join(missing)}")
+        if claim["verdict"] not in VERDICTS:
+            raise ArtifactError(f"{path}: claim {claim['id']} has verdict '{claim['verdict']}', "
+                                f"not one of {', '.join(VERDICTS)}")
+    for v in VERDICTS:
+        tally = sum(c["verdict"] == v for c in claims)
+        if counts[v] != tally:
+            raise ArtifactError(f"{path}: counts say {counts[v]} claims '{v}', the claims have {tally}")
+    return {v: counts[v] for v in VERDICTS}, claims
+
+
+def config_hash(study: dict) -> str:
+    """sha-256 of the study config as JSON with sorted keys and no spaces."""
+    return hashlib.sha256(json.dumps(study, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def check_documents(paths: list[str]) -> tuple[list[str], list[str]]:
+    """The tables (.tex) and figures (.pdf) of the positional arguments, in their order."""
+    other = [p for p in paths if Path(p).suffix not in (".tex", ".pdf")]
+    if other:
+        raise PipelineError(f"{other[0]}: neither a table (.tex) nor a figure (.pdf)")
+    return [p for p in paths if p.endswith(".tex")], [p for p in paths if p.endswith(".pdf")]
+
+
+# ---------------------------------------------------------------- the document
+
+
+def verdict_macro(verdict: str) -> str:
+    """'holds in direction only' -> 'ReproClaimsHoldsInDirectionOnly'."""
+    return "ReproClaims" + "".join(word.capitalize() for word in verdict.split())
+
+
+def front_macros(prov: dict, study: dict, counts: dict[str, int], tables: list[str], figures: list[str]) -> dict:
+    """Every number and identifier the front page states, by macro name."""
+    commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
+    return {
+        "ReproCommit": commit or "none (not a git checkout)",
+        "ReproDirty": {True: "uncommitted changes", False: "as committed", None: "unknown"}[dirty],
+        "ReproConfigHash": config_hash(study),
+        "ReproSeeds": ", ".join(map(str, study["seeds"])),
+        "ReproSeedCount": str(len(study["seeds"])),
+        "ReproObjects": ", ".join(map(str, study["objects"])),
+        **{verdict_macro(v): str(counts[v]) for v in VERDICTS},
+        "ReproClaims": str(sum(counts.values())),
+        "ReproTables": str(len(tables)),
+        "ReproFigures": str(len(figures)),
+    }
+
+
+def pdf_string(text: str) -> str:
+    r"""``text`` as the body of a PDF literal string, hex-encoded for pdfTeX's \pdfunescapehex
+    (so no character of it is read as TeX)."""
+    escaped = text.replace("\\", "\\\\").replace("(", "\\(").replace(")", "\\)")
+    return f"\\pdfunescapehex{{{escaped.encode().hex()}}}"
+
+
+# Tables set where they are input, not floated: each `table`/`table*` of the generated files
+# becomes a minipage the width of the text, its caption numbered as a table; the first one of
+# a file carries the file's entry in the contents.
+PREAMBLE = r"""\pdfinfoomitdate=1
+\pdftrailerid{}
+\pdfsuppressptexinfo=-1
+\documentclass[10pt,a4paper]{article}
+\usepackage[margin=18mm]{geometry}
+\usepackage{amsmath,amssymb,booktabs,longtable,array,graphicx}
+\makeatletter
+\newcommand{\swmsource}{}
+\newenvironment{swmset}[1]{\par\bigskip\noindent\begin{minipage}{\linewidth}\def\@captype{#1}%
+  \ifx\swmsource\@empty\else\addcontentsline{toc}{subsection}{\texttt{\swmsource}}\global\let\swmsource\@empty\fi
+  \centering}{\end{minipage}\par\bigskip}
+\renewenvironment{table}[1][]{\begin{swmset}{table}}{\end{swmset}}
+\renewenvironment{table*}[1][]{\begin{swmset}{table}}{\end{swmset}}
+\makeatother
+"""
+
+
+def newcommand(name: str, value: str) -> str:
+    return f"\\newcommand{{\\{name}}}{{{tex_escape(value)}}}"
+
+
+def front_page(macros: dict) -> str:
+    counts = "\n".join(f"\\quad {v} & \\{verdict_macro(v)} \\\\" for v in VERDICTS)
+    return rf"""\begin{{center}}
+{{\LARGE Reproduction report}}\\[6pt]
+{{\large ``{TITLE}''}}
+\end{{center}}
+\bigskip
+\noindent This document was generated by \texttt{{python -m swm reproduction}} from the artifacts of
+one build of the pipeline: the paper's claims, each with the verdict our metrics give it; every
+generated table, in the paper's layout; the paper's reported numbers beside ours; and every figure.
+Each number and identifier on this page is a macro of the document's preamble, read from this
+job's provenance, its config and \texttt{{results/claims.json}}; the numbers of the tables and
+figures are those of their own files, whose lineage is beside each.
+\begin{{center}}
+\begin{{tabular}}{{@{{}}lp{{0.74\linewidth}}@{{}}}}
+\toprule
+git commit & \texttt{{\ReproCommit}} \\
+\texttt{{swm/}} at the build & \ReproDirty \\
+config hash & \texttt{{\ReproConfigHash}} \\
+ & {{\footnotesize sha-256 of the study config this job was given (its \texttt{{--config}}:
+ config.yaml with any profile's overrides and the schema's defaults filled in, as Snakemake
+ parsed it), as JSON with sorted keys and no spaces}} \\
+seeds & \ReproSeeds{{}} (\ReproSeedCount{{}} in all) \\
+object counts $N$ & \ReproObjects \\
+\midrule
+claims & \ReproClaims \\
+{counts}
+\midrule
+tables & \ReproTables \\
+figures & \ReproFigures \\
+\bottomrule
+\end{{tabular}}
+\end{{center}}
+\tableofcontents
+\clearpage
+"""
+
+
+def document(prov: dict, macros: dict, args, tables: list[str], figures: list[str]) -> str:
+    def set_table(path: str) -> str:
+        return f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\input{{{path}}}\n"
+
+    def set_figure(path: str) -> str:
+        name = tex_escape(Path(path).stem)
+        return (f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\begin{{swmset}}{{figure}}\n"
+                f"\\includegraphics[width=\\linewidth,height=0.4\\textheight,keepaspectratio]{{{path}}}\n"
+                f"\\caption{{The figure \\texttt{{{name}}} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n")
+
+    info = f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(_compact(prov))})}}"
+    parts = [
+        provenance_header(prov),
+        PREAMBLE,
+        *(f"\\input{{{path}}}\n" for path in args.macros),
+        *(newcommand(name, value) + "\n" for name, value in macros.items()),
+        info + "\n",
+        "\\begin{document}\n",
+        front_page(macros),
+        "\\section{The paper's claims}\n",
+        f"\\input{{{args.claims_table}}}\n\\clearpage\n",
+        "\\section{Tables}\n",
+        *map(set_table, tables),
+        "\\clearpage\n\\section{The paper's numbers beside ours}\n",
+        set_table(args.comparison),
+        "\\clearpage\n\\section{Figures}\n",
+        *map(set_figure, figures),
+        "\\end{document}\n",
+    ]
+    return "".join(parts)
+
+
+def _compact(prov: dict) -> str:
+    return json.dumps(prov, sort_keys=True, separators=(",", ":"))
+
+
+# ---------------------------------------------------------------- compiling
+
+
+def latex_error(log: str, latex_log: str) -> str:
+    """The first error of a pdflatex log (``-file-line-error``) as one line: file, line, message,
+    the offending input, and where the whole log is."""
+    found = re.search(r"^(?:\./)?(?P<file>[^\s:][^:\n]*):(?P<line>\d+): (?P<msg>.*)$", log, re.M)
+    if found is None:
+        found = re.search(r"^! (?P<msg>.*)$", log, re.M)
+        where = "LaTeX"
+    else:
+        where = f"{found['file']}:{found['line']}"
+    if found is None:
+        return f"pdflatex failed (see its log {latex_log})"
+    context = re.search(r"^l\.\d+ (.*)$", log[found.end():], re.M)
+    at = f" at '{context[1].strip()}'" if context else ""
+    return f"{where}: {found['msg'].strip()}{at} (LaTeX log: {latex_log})"
+
+
+def compile_pdf(tex: str, out: str, latex_log: str) -> int:
+    """Compile ``tex`` (inputs relative to the working directory) into ``out``; the passes it took."""
+    pdflatex = shutil.which("pdflatex")
+    if pdflatex is None:
+        raise PipelineError("pdflatex not found: install TeX Live (./install.sh does, as root on Debian)")
+    env = {**os.environ, **SOURCE_DATE, "max_print_line": "100000"}  # one log line per message
+    with tempfile.TemporaryDirectory(prefix="swm-reproduction.") as scratch:
+        log_path = Path(scratch) / "reproduction.log"
+        for passes in range(1, MAX_PASSES + 1):
+            done = subprocess.run(
+                [pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+                 f"-output-directory={scratch}", "-jobname=reproduction", tex],
+                env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace",
+            )
+            log = log_path.read_text(errors="replace") if log_path.exists() else done.stdout
+            write_text(latex_log, log)
+            if done.returncode != 0:
+                raise PipelineError(latex_error(log, latex_log))
+            if passes >= 2 and not re.search(r"Rerun|rerun", log):
+                break
+        with atomic_path(out) as tmp:
+            shutil.copyfile(Path(scratch) / "reproduction.pdf", tmp)
+    return passes
+
+
+# ---------------------------------------------------------------- the claims as HTML
+
+HTML_MARK = "<!-- swm.provenance"  # the HTML's first line: this mark, the provenance JSON, "-->"
+
+
+def html_comment(prov: dict) -> str:
+    """The provenance as the HTML's leading comment (JSON's escape keeps "--" out of it)."""
+    text = json.dumps(prov, indent=1, sort_keys=True).replace("--", "-\\u002d")
+    return f"{HTML_MARK}\n{text}\n-->\n"
+
+
+def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
+    """One table of the claims (a row per claim, the verdict as a class of its row), ASCII only."""
+
+    def cell(value) -> str:
+        return html.escape("" if value is None else str(value))
+
+    tally = ", ".join(f"{counts[v]} {cell(v)}" for v in VERDICTS)
+    head = "".join(f"<th>{f}</th>" for f in CLAIM_FIELDS)
+    rows = "\n".join(
+        f'<tr class="verdict-{c["verdict"].replace(" ", "-")}">'
+        + "".join(f'<td class="{f}">{cell(c.get(f))}</td>' for f in CLAIM_FIELDS)
+        + "</tr>"
+        for c in claims
+    )
+    text = (
+        f"{html_comment(prov)}"
+        f'<div class="swm-claims">\n<p>The paper\'s claims, each with the verdict our metrics give it '
+        f"({len(claims)} claims: {tally}).</p>\n"
+        f'<table class="swm-claims">\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows}\n</tbody>\n</table>\n</div>\n'
+    )
+    return text.encode("ascii", "xmlcharrefreplace").decode()
+
+
+# ---------------------------------------------------------------- the verb
+
+
+def main(job: Job) -> None:
+    args = job.args
+    tables, figures = check_documents(list(args.documents))
+    prov = job.provenance(inputs=[args.claims, args.claims_table, args.comparison, *args.macros, *tables, *figures])
+    counts, claims = read_claims(args.claims)
+    study = job.config["study"]
+    macros = front_macros(prov, study, counts, tables, figures)
+    write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
+    passes = compile_pdf(args.tex, args.out, args.latex_log)
+    write_text(args.html, claims_html(job.provenance(inputs=[args.claims]), counts, claims))  # made from it alone
+    verb.report(job, f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, "
+                     f"{passes} pdflatex passes", written=f"{args.out}, {args.tex}, {args.html}")
