@@ -1,14 +1,28 @@
 #!/usr/bin/env bash
 # Set up everything the pipeline and its tests need: a virtualenv with the pinned
-# packages in .venv, and a LaTeX engine (the tests compile the generated tables).
+# packages in .venv; a LaTeX engine (the reproduction PDF, and the tests compile the
+# generated tables); poppler's pdftotext/pdftoppm (the tests read the PDF's pages); and
+# Chromium (a test renders the Snakemake report headless, as a reader's browser does).
 set -euo pipefail
 cd "$(dirname "$0")"
-if ! command -v pdflatex >/dev/null 2>&1; then
+# command -> the Debian packages that provide it
+declare -A PACKAGES=(
+    [pdflatex]="texlive-latex-base texlive-latex-recommended"
+    [pdftotext]="poppler-utils"
+    [chromium]="chromium"
+)
+missing=()
+for cmd in pdflatex pdftotext chromium; do
+    command -v "$cmd" >/dev/null 2>&1 || missing+=("$cmd")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    packages=$(for cmd in "${missing[@]}"; do echo "${PACKAGES[$cmd]}"; done | xargs)
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        apt-get update -qq && apt-get install -y -qq --no-install-recommends \
-            texlive-latex-base texlive-latex-recommended >/dev/null
+        # shellcheck disable=SC2086  # one word per package
+        apt-get update -qq && apt-get install -y -qq --no-install-recommends $packages >/dev/null
     else
-        echo "install.sh: pdflatex not found; install TeX Live (texlive-latex-recommended)" >&2
+        echo "install.sh: ${missing[*]} not found; install the Debian packages $packages" \
+            "(as root: apt-get install $packages)" >&2
         exit 1
     fi
 fi

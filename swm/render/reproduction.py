@@ -99,9 +99,12 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict]]:
     return {v: counts[v] for v in VERDICTS}, claims
 
 
+HASH = hashlib.sha256  # of the config, named on the front page
+
+
 def config_hash(study: dict) -> str:
-    """sha-256 of the study config as JSON with sorted keys and no spaces."""
-    return hashlib.sha256(json.dumps(study, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+    """The digest of the study config as JSON with sorted keys and no spaces."""
+    return HASH(json.dumps(study, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
 def check_documents(paths: list[str]) -> tuple[list[str], list[str]]:
@@ -127,6 +130,7 @@ def front_macros(prov: dict, study: dict, counts: dict[str, int], tables: list[s
         "ReproCommit": commit or "none (not a git checkout)",
         "ReproDirty": {True: "uncommitted changes", False: "as committed", None: "unknown"}[dirty],
         "ReproConfigHash": config_hash(study),
+        "ReproHashFunction": HASH().name,
         "ReproSeeds": ", ".join(map(str, study["seeds"])),
         "ReproSeedCount": str(len(study["seeds"])),
         "ReproObjects": ", ".join(map(str, study["objects"])),
@@ -168,9 +172,10 @@ def newcommand(name: str, value: str) -> str:
     return f"\\newcommand{{\\{name}}}{{{tex_escape(value)}}}"
 
 
-def front_page(macros: dict) -> str:
+def front_page() -> str:
     counts = "\n".join(f"\\quad {v} & \\{verdict_macro(v)} \\\\" for v in VERDICTS)
-    return rf"""\begin{{center}}
+    return rf"""\thispagestyle{{empty}}
+\begin{{center}}
 {{\LARGE Reproduction report}}\\[6pt]
 {{\large ``{TITLE}''}}
 \end{{center}}
@@ -187,7 +192,7 @@ figures are those of their own files, whose lineage is beside each.
 git commit & \texttt{{\ReproCommit}} \\
 \texttt{{swm/}} at the build & \ReproDirty \\
 config hash & \texttt{{\ReproConfigHash}} \\
- & {{\footnotesize sha-256 of the study config this job was given (its \texttt{{--config}}:
+ & {{\footnotesize \ReproHashFunction{{}} of the study config this job was given (its \texttt{{--config}}:
  config.yaml with any profile's overrides and the schema's defaults filled in, as Snakemake
  parsed it), as JSON with sorted keys and no spaces}} \\
 seeds & \ReproSeeds{{}} (\ReproSeedCount{{}} in all) \\
@@ -201,6 +206,7 @@ figures & \ReproFigures \\
 \bottomrule
 \end{{tabular}}
 \end{{center}}
+\clearpage
 \tableofcontents
 \clearpage
 """
@@ -224,7 +230,7 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         *(newcommand(name, value) + "\n" for name, value in macros.items()),
         info + "\n",
         "\\begin{document}\n",
-        front_page(macros),
+        front_page(),
         "\\section{The paper's claims}\n",
         f"\\input{{{args.claims_table}}}\n\\clearpage\n",
         "\\section{Tables}\n",
@@ -288,6 +294,18 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
 
 # ---------------------------------------------------------------- the claims as HTML
 
+# The report's landing page sets its description in a narrow column (Tailwind's max-w-lg):
+# the column holding the claims is widened, and each verdict has a colour.
+HTML_STYLE = """<style>
+.prose:has(table.swm-claims) { max-width: 64rem; }
+table.swm-claims td.verdict { font-weight: 600; white-space: nowrap; }
+table.swm-claims tr.verdict-holds td.verdict { color: #15803d; }
+table.swm-claims tr.verdict-holds-in-direction-only td.verdict { color: #a16207; }
+table.swm-claims tr.verdict-does-not-hold td.verdict { color: #b91c1c; }
+table.swm-claims tr.verdict-not-run td.verdict { color: #6b7280; }
+</style>
+"""
+
 HTML_MARK = "<!-- swm.provenance"  # the HTML's first line: this mark, the provenance JSON, "-->"
 
 
@@ -312,7 +330,7 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
         for c in claims
     )
     text = (
-        f"{html_comment(prov)}"
+        f"{html_comment(prov)}{HTML_STYLE}"
         f'<div class="swm-claims">\n<p>The paper\'s claims, each with the verdict our metrics give it '
         f"({len(claims)} claims: {tally}).</p>\n"
         f'<table class="swm-claims">\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows}\n</tbody>\n</table>\n</div>\n'

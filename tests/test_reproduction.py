@@ -1,0 +1,345 @@
+"""The reproduction PDF and the claims HTML (`python -m swm reproduction`), and the Snakemake
+report as a reader's browser shows it.
+
+The verb runs on real tables, macros, comparison and figures rendered by their own verbs from
+test_render's hand-made metric files, with a hand-made results/claims.json and
+tables/claims.tex (one claim of each verdict, one cause with a numbers.tex macro). The
+workflow tests read the reproduction rule's inputs from a dry run, and on the smoke DAG
+compile the PDF and render report.html in headless Chromium.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import ROOT, SMOKE, copy_project, snakemake
+from test_render import QUAL_CFG, make_metrics, table_cfg
+from test_workflow import planned
+
+from swm import provenance
+from swm.render import reproduction, tables
+
+CLAIMS = [
+    {"id": "C01", "section": "Abstract", "tags": [], "claim": "Sparse beats dense by 2.5-4.6x in one-step L2",
+     "paper": "2.5-4.6x", "ours": "2.6-3.2x", "verdict": "holds", "cause": None},
+    {"id": "C02", "section": "Introduction", "tags": [], "claim": "Sparse needs about ten times fewer parameters",
+     "paper": "11.1x", "ours": "9.8-11.1x", "verdict": "holds", "cause": None},
+    {"id": "C03", "section": "Ladder", "tags": [], "claim": "The gate is the largest step <of the ladder> & more",
+     "paper": "0.05", "ours": "0.02", "verdict": "holds in direction only", "cause": "the step is smaller"},
+    {"id": "C04", "section": "Planning", "tags": ["qualified"], "claim": "Sparse is not better than random",
+     "paper": "p=0.3", "ours": "p=0.01", "verdict": "does not hold", "cause": "not yet diagnosed"},
+    {"id": "C05", "section": "Appendix G", "tags": [], "claim": "Success at N=8 \u00b1 std",
+     "paper": "0.2", "ours": "--", "verdict": "not run", "cause": None},
+]
+COUNTS = {"holds": 2, "holds in direction only": 1, "does not hold": 1, "not run": 1}
+CLAIMS_TEX = r"""% {"verb": "hand-made"}
+\begin{longtable}{@{}lp{0.42\linewidth}p{0.12\linewidth}p{0.16\linewidth}l@{}}
+\caption{The paper's claims and their verdicts.}\label{tab:claims}\\
+\toprule
+id & claim & paper & ours & verdict \\
+\midrule
+\endfirsthead
+\toprule
+id & claim & paper & ours & verdict \\
+\midrule
+\endhead
+\bottomrule
+\endfoot
+C01 & Sparse beats dense by 2.5--4.6$\times$ in one-step $L_2$ & 2.5--4.6$\times$ & \SparseDenseLtwoRatioRange & holds \\
+C02 & Sparse needs about ten times fewer parameters & 11.1$\times$ & \SparseDenseParamsRatioRange & holds \\
+C03 & The gate is the largest step & 0.05 & 0.02 & holds in direction only \\
+C04 & Sparse is not better than random & $p=0.3$ & $p=0.01$ & does not hold \\
+C05 & Success at $N=8$ & 0.2 & -- & not run \\
+\end{longtable}
+"""
+TABLES = [f"tables/{name}.tex" for name in tables.TABLES]
+FIGURES = ["figures/qualitative.pdf", "figures/deadband.pdf"]
+STUDY = yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def run(cwd: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
+    done = subprocess.run([sys.executable, "-m", "swm", *map(str, args)], cwd=cwd, capture_output=True, text=True)
+    if check and done.returncode != 0:
+        raise AssertionError(f"swm {' '.join(map(str, args[:2]))} failed:\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims") -> None:
+    (root / "results").mkdir(parents=True, exist_ok=True)
+    (root / "tables").mkdir(parents=True, exist_ok=True)
+    record = {"kind": "claims", "provenance": {"verb": "hand-made"}, "counts": counts, "claims": claims}
+    (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
+    (root / f"tables/{name}.tex").write_text(CLAIMS_TEX)
+
+
+def reproduce(root: Path, stem: str = "reproduction", documents=(*TABLES, *FIGURES), claims="results/claims.json",
+              check: bool = True) -> subprocess.CompletedProcess:
+    """The verb as the rule runs it, writing reports/STEM.{pdf,tex} and reports/STEM.html."""
+    return run(root, "reproduction", "--out", f"reports/{stem}.pdf", "--tex", f"reports/{stem}.tex",
+               "--html", f"reports/{stem}.html", "--claims", claims, "--claims-table", "tables/claims.tex",
+               "--comparison", "tables/comparison.tex", "--macros", "tables/numbers.tex", "tables/timing.tex",
+               "--latex-log", f"logs/{stem}.latex.log", "--config", json.dumps({"study": STUDY}), *documents,
+               check=check)
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory) -> Path:
+    """Every table, the macros, the comparison and two figures, each rendered by its verb (all in
+    one process), the hand-made claims, and the reproduction built from them."""
+    root = tmp_path_factory.mktemp("reproduction")
+    metrics = [str(p) for p in make_metrics(root / "metrics")]
+    plantime = [p for p in metrics if "/plantime/" in p]
+    steady = [p for p in metrics if "/plantime/" not in p and "/latency/" not in p]
+    runs = [["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics]
+            for name in tables.TABLES]
+    runs += [
+        ["numbers", "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
+        ["numbers", "--out", "tables/timing.tex", "--config", "{}", *plantime],
+        ["compare", "--paper", ROOT / "workflow/reference/paper.yaml", "--out", "tables/comparison.tex",
+         "--config", json.dumps({"seeds": [0, 1, 2], "objects": [3, 5], "fractions": {}}), *metrics],
+        ["figure", "qualitative", "--out", FIGURES[0], "--config", QUAL_CFG, *metrics],
+        ["figure", "deadband", "--out", FIGURES[1], "--config", "{}", *metrics],
+    ]
+    run(root, *[word for r in runs for word in (*r, "::")][:-1])
+    write_claims(root)
+    reproduce(root)
+    return root
+
+
+def pdftotext(pdf: Path, *pages: int) -> str:
+    exe = shutil.which("pdftotext")
+    if exe is None:
+        pytest.fail("pdftotext not found: run ./install.sh (it installs poppler-utils)")
+    span = ["-f", str(pages[0]), "-l", str(pages[-1])] if pages else []
+    return subprocess.run([exe, "-layout", *span, str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+
+
+def git_commit() -> str:
+    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+
+
+# ---------------------------------------------------------------- the document
+
+
+def test_front_page_states_commit_config_hash_seeds_objects_and_verdict_counts(project):
+    page = pdftotext(project / "reports/reproduction.pdf", 1)
+    study_json = json.dumps(STUDY, sort_keys=True, separators=(",", ":"))
+    assert hashlib.sha256(study_json.encode()).hexdigest() in page
+    assert git_commit() in page
+    assert re.search(r"seeds\s+0, 1, 2 \(3 in all\)", page) and re.search(r"object counts N\s+3, 5, 8", page)
+    assert re.search(r"^\s*claims\s+5$", page, re.M)
+    for verdict, count in COUNTS.items():  # "holds" alone on its line, not the "holds" of the next one
+        assert re.search(rf"^\s*{verdict}\s+{count}$", page, re.M), verdict
+    assert re.search(r"tables\s+10$", page, re.M) and re.search(r"figures\s+2$", page, re.M)
+
+
+def test_every_number_of_the_front_page_is_a_macro(project):
+    tex = (project / "reports/reproduction.tex").read_text()
+    preamble, body = tex.split("\\begin{document}")
+    defined = dict(re.findall(r"^\\newcommand\{\\(Repro\w+)\}\{(.*)\}$", preamble, re.M))
+    assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims"} <= set(defined)
+    assert {reproduction.verdict_macro(v) for v in COUNTS} <= set(defined)
+    front = body.split("\\tableofcontents")[0]
+    used = set(re.findall(r"\\(Repro\w+)", front))
+    assert used == set(defined)  # each macro defined is stated, and each stated is defined
+    layout = re.sub(r"\d*\.?\d+(pt|\\linewidth)", "", front)  # lengths are layout, not numbers stated
+    assert re.findall(r"[^\s]*\d[^\s]*", layout) == []  # no number typed into the page's text
+
+
+def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
+    tex = (project / "reports/reproduction.tex").read_text()
+    preamble, body = tex.split("\\begin{document}")
+    assert re.findall(r"^\\input\{(.+)\}$", preamble, re.M) == ["tables/numbers.tex", "tables/timing.tex"]
+    assert re.findall(r"^\\input\{(.+)\}$", body, re.M) == ["tables/claims.tex", *TABLES, "tables/comparison.tex"]
+    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == FIGURES
+    text = pdftotext(project / "reports/reproduction.pdf")
+    assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
+    contents = pdftotext(project / "reports/reproduction.pdf", 2)
+    assert [line.split()[0] for line in contents.splitlines() if line.strip().startswith(("tables/", "figures/"))] \
+        == [*TABLES, "tables/comparison.tex", *FIGURES]
+
+
+def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
+    pdf = project / "reports/reproduction.pdf"
+    first = pdf.read_bytes()
+    reproduce(project)
+    assert pdf.read_bytes() == first
+    assert b"/CreationDate" not in first and b"/ModDate" not in first and b"/ID" not in first
+    assert b"PTEX.FileName" not in first  # no path of the scratch directory either
+    prov = provenance.read(pdf)
+    assert prov == provenance.read(project / "reports/reproduction.tex") and prov["verb"] == "reproduction"
+    given = {"results/claims.json", "tables/claims.tex", "tables/comparison.tex", "tables/numbers.tex",
+             "tables/timing.tex", *TABLES, *FIGURES}
+    assert set(prov["inputs"]) == given
+    assert prov["inputs"]["tables/headline.tex"] == hashlib.sha256((project / TABLES[0]).read_bytes()).hexdigest()
+    assert prov["config"] == {"study": STUDY}
+
+
+def test_latex_error_is_one_line_naming_the_file_line_and_log(project):
+    broken = project / "tables/broken.tex"
+    broken.write_text((project / "tables/ladder.tex").read_text().replace("\\midrule", "\\midrule \\NoSuchMacro", 1))
+    done = reproduce(project, "broken", documents=("tables/headline.tex", "tables/broken.tex"), check=False)
+    line = broken.read_text().splitlines().index("\\midrule \\NoSuchMacro") + 1
+    assert done.returncode == 1 and len(done.stderr.strip().splitlines()) == 1, done.stderr
+    assert done.stderr.startswith(f"error: tables/broken.tex:{line}: Undefined control sequence. "
+                                  f"at '\\midrule \\NoSuchMacro' (LaTeX log: logs/broken.latex.log)"), done.stderr
+    assert not (project / "reports/broken.pdf").exists() and not (project / "reports/broken.html").exists()
+    assert "Undefined control sequence" in (project / "logs/broken.latex.log").read_text()
+
+
+def test_a_bad_claims_file_fails_naming_it_and_writes_nothing(project):
+    write_claims(project, counts={**COUNTS, "holds": 3}, name="miscounted")
+    done = reproduce(project, "miscounted", claims="results/miscounted.json", check=False)
+    assert done.returncode == 1
+    assert done.stderr.strip() == "error: results/miscounted.json: counts say 3 claims 'holds', the claims have 2"
+    write_claims(project, claims=[{**CLAIMS[0], "verdict": "mostly"}], name="unknown")
+    done = reproduce(project, "unknown", claims="results/unknown.json", check=False)
+    assert done.returncode == 1 and "claim C01 has verdict 'mostly'" in done.stderr
+    written = [p.name for p in (project / "reports").iterdir()]
+    assert not [n for n in written if n.startswith(("miscounted", "unknown"))]
+
+
+def test_claims_html_has_a_row_per_claim_with_its_verdict_and_its_provenance(project):
+    page = (project / "reports/reproduction.html").read_text()
+    assert page.isascii() and "&lt;of the ladder&gt; &amp; more" in page and "&#177; std" in page
+    rows = re.findall(r'<tr class="verdict-([a-z-]+)"><td class="id">(C\d+)</td>', page)
+    assert rows == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
+    assert '<td class="cause">not yet diagnosed</td>' in page
+    assert "(5 claims: 2 holds, 1 holds in direction only, 1 does not hold, 1 not run)" in page
+    found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
+    prov = json.loads(found[1])  # the HTML is made from the claims file alone
+    assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json"]
+
+
+# ---------------------------------------------------------------- the workflow
+
+
+def reproduction_args(dry_run: str) -> argparse.Namespace:
+    """The reproduction job's arguments, parsed by the verb's own parser from a dry run's command."""
+    command = next(line for line in dry_run.splitlines() if line.startswith("python -m swm reproduction "))
+    parser = argparse.ArgumentParser()
+    reproduction.add_arguments(parser)
+    return parser.parse_args(shlex.split(command.split(" > ")[0])[4:])
+
+
+def test_the_rule_sets_every_table_and_figure_of_the_rules_dicts(tmp_path):
+    """A table and a figure added to the rules' dicts are set in the PDF with no other edit."""
+    project = copy_project(tmp_path)
+    write_claims(project)  # where no rule makes them, the claims are inputs like any other file
+    rules = project / "workflow/rules/render.smk"
+    text = rules.read_text()
+    for anchor, line in [("PLANNING_TABLES = ", 'TABLE_INPUTS["extra"] = TABLE_INPUTS["headline"]\n'),
+                         ("FIGURE_CONFIG = ", 'FIGURE_INPUTS["extra"] = FIGURE_INPUTS["deadband"]\n')]:
+        assert text.count(anchor) == 1, anchor
+        text = text.replace(anchor, line + anchor)
+    rules.write_text(text)
+    out = snakemake(project, *SMOKE, "-n", "reports/reproduction.pdf").stdout
+    args = reproduction_args(out)
+    jobs = planned(project, "reports/reproduction.pdf")
+    made = {rule: [w.get(rule) for r, w in jobs if r == rule] for rule in ("table", "figure")}
+    shown = [Path(p) for p in args.documents]
+    assert {p.stem for p in shown if p.suffix == ".tex"} == set(made["table"]) and "extra" in made["table"]
+    assert {p.stem for p in shown if p.suffix == ".pdf"} == set(made["figure"]) and "extra" in made["figure"]
+    suffixes = [p.suffix for p in shown]
+    assert suffixes == sorted(suffixes, reverse=True)  # the tables, then the figures
+    assert [p.stem for p in shown if p.suffix == ".tex"][-1] == "extra" == shown[-1].stem  # each in its dict's order
+    assert args.comparison == "tables/comparison.tex" and args.macros == ["tables/numbers.tex", "tables/timing.tex"]
+    assert json.loads(args.config)["study"]["seeds"] == [0]  # the smoke profile's config, as the job gets it
+
+
+def chromium(url: str, *args: str) -> subprocess.CompletedProcess:
+    exe = shutil.which("chromium")
+    if exe is None:
+        pytest.fail("chromium not found: run ./install.sh as root (it installs Debian's chromium)")
+    with tempfile.TemporaryDirectory(prefix="swm-chromium.") as profile:
+        return subprocess.run(
+            [exe, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+             f"--user-data-dir={profile}", "--virtual-time-budget=10000", *args, url],
+            capture_output=True, text=True, timeout=180,
+        )
+
+
+class Rendered(HTMLParser):
+    """What a rendered DOM shows: the claims rows (cells of each <tr> of a table.swm-claims) and
+    its text, outside every <script> (whose text holds the report's data whether or not the
+    page rendered it) and <style>."""
+
+    def __init__(self):
+        super().__init__()
+        self.rows, self.text, self._script, self._claims, self._row = [], [], 0, 0, None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag in ("script", "style"):
+            self._script += 1
+        elif tag == "table" and "swm-claims" in (attrs.get("class") or "").split():
+            self._claims += 1
+        elif tag == "tr" and self._claims:
+            self._row = []
+        elif tag == "td" and self._row is not None:
+            self._row.append("")
+
+    def handle_endtag(self, tag):
+        if tag in ("script", "style"):
+            self._script -= 1
+        elif tag == "table" and self._claims:
+            self._claims -= 1
+        elif tag == "tr" and self._row is not None:
+            if self._row:
+                self.rows.append(self._row)
+            self._row = None
+
+    def handle_data(self, data):
+        if self._script:
+            return
+        if data.strip():
+            self.text.append(data.strip())
+        if self._row:
+            self._row[-1] += data
+
+
+def rendered(dom: str) -> Rendered:
+    parser = Rendered()
+    parser.feed(dom)
+    return parser
+
+
+def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_project, tmp_path):
+    record = json.loads((smoke_project / "results/claims.json").read_text())
+    page = pdftotext(smoke_project / "reports/reproduction.pdf", 1)
+    for verdict, count in record["counts"].items():
+        assert re.search(rf"^\s*{verdict}\s+{count}$", page, re.M), verdict
+    assert re.search(r"seeds\s+0 \(1 in all\)", page) and re.search(r"object counts N\s+3$", page, re.M)
+
+    report = smoke_project / "report.html"
+    done = snakemake(smoke_project, *SMOKE, "--report", str(report))
+    said = done.stdout + done.stderr
+    assert "(WARNING/" not in said and "(ERROR/" not in said, said[-3000:]  # docutils' messages on captions
+    assert "system-message" not in report.read_text()  # ... and as they land in the page
+
+    shown = chromium(report.as_uri(), "--dump-dom")
+    assert shown.returncode == 0, shown.stderr[-2000:]
+    dom = rendered(shown.stdout)
+    ids = [(c["id"], c["verdict"]) for c in record["claims"]]
+    assert [(row[0], row[5]) for row in dom.rows] == ids and ids  # the landing page's claims table
+    assert {v for _, v in ids} <= set(record["counts"])
+    menu = dom.text[dom.text.index("Results") + 1:]
+    categories = [t for t in menu if t in ("Claims and reproduction", "Figures", "Tables")]
+    assert categories[0] == "Claims and reproduction", menu[:20]
+
+    png = tmp_path / "report.png"
+    shot = chromium(report.as_uri(), f"--screenshot={png}", "--window-size=1400,1000")
+    assert shot.returncode == 0 and png.read_bytes().startswith(b"\x89PNG") and png.stat().st_size > 20_000
