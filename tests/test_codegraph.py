@@ -85,5 +85,5 @@ def test_jobs_that_split_train_or_evaluate_never_import_mujoco():
 
 
 def test_render_jobs_import_neither_mujoco_nor_torch():
-    found = top_packages_imported_by(["table", "figure", "numbers", "compare"])
+    found = top_packages_imported_by(["table", "figure", "numbers", "compare", "reproduction"])
     assert "matplotlib" in found and not found & {"mujoco", "torch"}

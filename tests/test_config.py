@@ -117,4 +117,4 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
                 checked.add(run[0])
     assert len(commands) > 100 and checked == {"generate", "split", "train", "onestep", "efficiency", "latency",
                                                "deadband", "transfer", "rollout", "qualitative", "table", "figure",
-                                               "numbers", "compare", "plan", "planstats"}, checked
+                                               "numbers", "compare", "reproduction", "plan", "planstats"}, checked

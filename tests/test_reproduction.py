@@ -229,7 +229,8 @@ def test_claims_html_has_a_row_per_claim_with_its_verdict_and_its_provenance(pro
 
 def reproduction_args(dry_run: str) -> argparse.Namespace:
     """The reproduction job's arguments, parsed by the verb's own parser from a dry run's command."""
-    command = next(line for line in dry_run.splitlines() if line.startswith("python -m swm reproduction "))
+    command = next(line.split(": ", 1)[1] for line in dry_run.splitlines()
+                   if line.startswith("Shell command: python -m swm reproduction "))
     parser = argparse.ArgumentParser()
     reproduction.add_arguments(parser)
     return parser.parse_args(shlex.split(command.split(" > ")[0])[4:])

@@ -285,7 +285,7 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
             write_text(latex_log, log)
             if done.returncode != 0:
                 raise PipelineError(latex_error(log, latex_log))
-            if passes >= 2 and not re.search(r"Rerun|rerun", log):
+            if passes >= 2 and not re.search(r"\bRerun (LaTeX|to get)", log):
                 break
         with atomic_path(out) as tmp:
             shutil.copyfile(Path(scratch) / "reproduction.pdf", tmp)
