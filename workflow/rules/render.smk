@@ -297,7 +297,9 @@ rule reproduction:
         ),
         tex="reports/reproduction.tex",
         html=report(
-            "reports/claims.html", caption="../report/claims.rst", category=REPORT_CATEGORY
+            "reports/claims.html",
+            caption="../report/claims.rst",
+            category=REPORT_CATEGORY,
         ),
     log:
         verb=log_path("render", "reproduction"),
