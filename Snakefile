@@ -26,3 +26,4 @@ rule all:
         rules.all_planning.input,
         BESIDE_METRICS,
         rules.claims.output,
+        rules.all_reports.input,

@@ -51,6 +51,8 @@ VERBS = {
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
     "claims": Verb("swm.render.claims", "the paper's claims, each with a verdict computed from our metrics"),
+    "reproduction": Verb("swm.render.reproduction", "the reproduction PDF (every table, figure and claim; pdflatex) "
+                         "and the claims as HTML"),
     "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link",
                   job=False),
 }
