@@ -168,6 +168,7 @@ def test_a_claims_seeds_select_its_records():
     ({"tags": ["wrong"]}, "unknown tag"),
     ({"cause": "its error is 3 times no-op's"}, "types a number"),
     ({"extra": 1}, "needs keys"),
+    ({"cause": "the variant sparse_all"}, "escape _"),
 ])
 def test_a_malformed_claim_fails_naming_the_ledger_and_the_claim(tmp_path, change, message):
     claim = {"id": "C7", "section": "s", "claim": "c", "paper": "p",
@@ -196,6 +197,7 @@ def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     causes = claims.Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
     assert causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree") == \
         "its error is 0.110, \\emph{not} --"  # skipped by numbers.tex: no dense records
+    assert causes.text("at five objects \\SparseLtwoNFive") == "at five objects --"  # not a count studied here
     with pytest.raises(ArtifactError, match="NoSuchMacro"):  # a typo in the ledger
         causes.text("\\NoSuchMacro")
 
@@ -252,3 +254,9 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
     latex = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"], cwd=tmp_path,
                            capture_output=True, text=True)  # install.sh installs TeX Live
     assert latex.returncode == 0, latex.stdout[-2000:]
+
+
+def test_every_symbol_of_the_ledger_has_a_latex_spelling():
+    text = LEDGER.read_text()
+    assert {c for c in text if ord(c) > 127} <= set(claims.SYMBOLS)
+    assert claims.plain_tex("recall ≈ 1 → 0.2, 3× & $x$") == "recall $\\approx$ 1 $\\to$ 0.2, 3$\\times$ \\& $x$"

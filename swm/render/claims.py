@@ -68,6 +68,8 @@ def read_ledger(path: str) -> list[dict]:
         typed = re.findall(r"(?<![A-Za-z])\d", MACRO.sub("", claim.get("cause", "")))  # F1, L2 are names
         if typed:
             raise ArtifactError(f"{where}: its cause types a number; state numbers as macros of numbers.tex")
+        if re.search(r"(?<!\\)[_&%#]", claim.get("cause", "")):
+            raise ArtifactError(f"{where}: its cause is LaTeX; escape _ & % # with a backslash")
     return claims
 
 
@@ -114,6 +116,15 @@ class Causes:
     def seeds(self) -> list[int]:
         return sorted({r.seed for found in self.m.records.values() for r in found})
 
+    def other_count(self, name: str) -> bool:
+        """Whether a per-N macro name is of an object count outside the config's (\\...NFive
+        in a study of N=3 alone)."""
+        found = re.search(r"N((?:" + "|".join(numbers.DIGITS) + r")+)$", name)
+        if found is None:
+            return False
+        n = int("".join(str(numbers.DIGITS.index(d)) for d in re.findall("|".join(numbers.DIGITS), found[1])))
+        return n not in self.cfg.get("objects", [])
+
     def text(self, cause: str) -> str:
         """The cause as LaTeX, each macro replaced by its value ('--' where numbers.tex skipped it)."""
         if not MACRO.search(cause):
@@ -130,17 +141,22 @@ class Causes:
                 return found[name]["text"]
             if name[0].islower():  # a LaTeX command (\emph) stays
                 return match[0]
-            if any(fnmatch.fnmatchcase(name, pattern) for pattern in skipped):
-                return "--"  # numbers.tex skips it on these metrics
+            if any(fnmatch.fnmatchcase(name, pattern) for pattern in skipped) or self.other_count(name):
+                return "--"  # numbers.tex skips it on these metrics, or it is of a count not studied here
             raise ArtifactError(f"claims: a cause names \\{name}, which numbers.tex neither defines nor skips")
 
         return MACRO.sub(value, cause)
 
 
+SYMBOLS = {"\u00d7": "$\\times$", "\u2248": "$\\approx$", "\u2192": "$\\to$", "\u00b1": "$\\pm$",
+           "\u2264": "$\\leq$", "\u2265": "$\\geq$"}  # the ledger's and the checks' symbols, for pdflatex
+
+
 def plain_tex(text: str) -> str:
     """The ledger's plain text for LaTeX (its own math, in $...$, kept)."""
     parts = re.split(r"(\$[^$]*\$)", text)
-    return "".join(p if p.startswith("$") else tex_escape(p).replace("\u00d7", "$\\times$") for p in parts)
+    return "".join(p if p.startswith("$") else re.sub("|".join(SYMBOLS), lambda m: SYMBOLS[m[0]], tex_escape(p))
+                   for p in parts)
 
 
 def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], list[dict]]:

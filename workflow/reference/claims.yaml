@@ -282,7 +282,7 @@
   section: Sec. VII (world model)
   claim: At horizon 20 sparse is 3.4-6.4x better than dense (ratio of means).
   paper: 3.4--6.4×
-  cause: 'Sparse''s rollout runs away: its delta head overshoots the true step (\SparseStepRatioHeldoutHardNThree on held-out hard steps, \SparseStepRatioHeldoutOtherNThree on the other steps, which it never trains on) and \SparseOffTableShareNThree of its predicted boxes are off the table at the last horizon; trained on every transition, the variant sparse_all leaves \SparseAllOffTableShareNThree off the table (rollout diagnosis).'
+  cause: 'Sparse''s rollout runs away: its delta head overshoots the true step (\SparseStepRatioHeldoutHardNThree on held-out hard steps, \SparseStepRatioHeldoutOtherNThree on the other steps, which it never trains on) and \SparseOffTableShareNThree of its predicted boxes are off the table at the last horizon; trained on every transition, the variant sparse\_all leaves \SparseAllOffTableShareNThree off the table (rollout diagnosis).'
   check: {kind: ratio, num: {of: mean_at_end, model: dense, field: l2.overall}, den: {of: mean_at_end, model: sparse, field: l2.overall},
           bounds: [3.4, 6.4], tolerance: 0.05}
 - id: C38
@@ -537,6 +537,6 @@
   claim: "Sparse's delta regression is at roughly no-op quality on the objects that move (one-step translation)."
   paper: roughly no-op quality
   tags: [no table]
-  cause: 'Sparse moves a changed box \SparseOnestepMoverTranslationNThree from where it lands against no-op''s \NoopOnestepMoverTranslationNThree: its delta head is undertrained in xy (on the train split its xy error is \SparseTrainXYErrorOverZeroNThree that of predicting no motion) because yaw carries \DeltaTargetYawShareNThree of the squared-error target; trained to convergence (sparse_converged) it reaches \SparseConvergedOnestepMoverTranslationNThree.'
+  cause: 'Sparse moves a changed box \SparseOnestepMoverTranslationNThree from where it lands against no-op''s \NoopOnestepMoverTranslationNThree: its delta head is undertrained in xy (on the train split its xy error is \SparseTrainXYErrorOverZeroNThree that of predicting no motion) because yaw carries \DeltaTargetYawShareNThree of the squared-error target; trained to convergence (sparse\_converged) it reaches \SparseConvergedOnestepMoverTranslationNThree.'
   check: {kind: close, a: {of: mean, model: sparse, field: onestep.translation.model, kind: diagnosis},
           b: {of: mean, model: sparse, field: onestep.translation.noop, kind: diagnosis}, tolerance: 0.005}
