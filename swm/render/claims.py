@@ -39,7 +39,7 @@ KEYS = {"id", "section", "claim", "paper", "check"}
 OPTIONAL = {"tags", "at", "seeds", "cause"}
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
-COLUMNS = "@{}p{0.045\\linewidth}p{0.37\\linewidth}p{0.14\\linewidth}p{0.27\\linewidth}p{0.09\\linewidth}@{}"
+COLUMNS = "@{}p{0.045\\linewidth}p{0.35\\linewidth}p{0.14\\linewidth}p{0.27\\linewidth}p{0.11\\linewidth}@{}"
 
 
 def read_ledger(path: str) -> list[dict]:
@@ -189,7 +189,8 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
             body.append(below(m, claim["id"], "cause", lambda cause=cause: causes.text(cause)))
             cause = causes.text(cause)
         elif outcome.verdict == checks.NOT_RUN:
-            body.append(below(m, claim["id"], "not run", lambda why=outcome.detail["why"]: plain_tex(why)))
+            body.append(below(m, claim["id"], "not run",  # the table names what is absent; the JSON also what is there
+                              lambda why=outcome.detail["why"]: plain_tex(why.split(" (have ")[0].removeprefix("claims: "))))
         rows.append({"id": claim["id"], "section": claim["section"], "tags": claim.get("tags", []),
                      "claim": claim["claim"], "paper": str(claim["paper"]), "check": check["kind"],
                      "ours": outcome.ours, "verdict": outcome.verdict, "cause": cause, "detail": json_safe(outcome.detail)})
