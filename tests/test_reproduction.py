@@ -26,11 +26,11 @@ import pytest
 import yaml
 
 from conftest import ROOT, SMOKE, copy_project, snakemake
-from test_render import QUAL_CFG, make_metrics, table_cfg
+from test_render import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
 from swm import provenance
-from swm.render import reproduction, tables
+from swm.render import reproduction
 
 CLAIMS = [
     {"id": "C01", "section": "Abstract", "tags": [], "claim": "Sparse beats dense by 2.5-4.6x in one-step L2",
@@ -65,7 +65,7 @@ C04 & Sparse is not better than random & $p=0.3$ & $p=0.01$ & does not hold \\
 C05 & Success at $N=8$ & 0.2 & -- & not run \\
 \end{longtable}
 """
-TABLES = [f"tables/{name}.tex" for name in tables.TABLES]
+TABLES = [f"tables/{name}.tex" for name in FIXTURE_TABLES]
 FIGURES = ["figures/qualitative.pdf", "figures/deadband.pdf"]
 STUDY = yaml.safe_load((ROOT / "config.yaml").read_text())
 
@@ -104,14 +104,14 @@ def project(tmp_path_factory) -> Path:
     plantime = [p for p in metrics if "/plantime/" in p]
     steady = [p for p in metrics if "/plantime/" not in p and "/latency/" not in p]
     runs = [["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics]
-            for name in tables.TABLES]
+            for name in FIXTURE_TABLES]
     runs += [
         ["numbers", "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
         ["numbers", "--out", "tables/timing.tex", "--config", "{}", *plantime],
         ["compare", "--paper", ROOT / "workflow/reference/paper.yaml", "--out", "tables/comparison.tex",
          "--config", json.dumps({"seeds": [0, 1, 2], "objects": [3, 5], "fractions": {}}), *metrics],
         ["figure", "qualitative", "--out", FIGURES[0], "--config", QUAL_CFG, *metrics],
-        ["figure", "deadband", "--out", FIGURES[1], "--config", "{}", *metrics],
+        ["figure", "deadband", "--out", FIGURES[1], "--config", DEADBAND_CFG, *metrics],
     ]
     run(root, *[word for r in runs for word in (*r, "::")][:-1])
     write_claims(root)
