@@ -22,7 +22,7 @@
   section: Abstract
   claim: Sparse's overall one-step L2 is 2.5-4.6x lower than dense's.
   paper: 2.5--4.6×
-  cause: 'Dense matches the paper''s error but our sparse error is lower: the paper scored yaw unwrapped, as its released code does; with yaw unwrapped sparse''s error is \SparseLtwoUnwrappedNThree / \SparseLtwoUnwrappedNFive / \SparseLtwoUnwrappedNEight and the factor \SparseDenseLtwoUnwrappedRatioRange, inside the paper''s range (the released-code claim below).'
+  cause: 'Dense matches the paper''s error but our sparse error is lower: the paper scored yaw unwrapped, as its released code does; with yaw unwrapped sparse''s error is \SparseLtwoUnwrappedNThree / \SparseLtwoUnwrappedNFive / \SparseLtwoUnwrappedNEight and the factor \SparseDenseLtwoUnwrappedRatioRange, at the paper''s range (the released-code claim below).'
   check: {kind: range, quantity: {of: ratio, num: dense, den: sparse, field: l2.overall}, bounds: [2.5, 4.6],
           tolerance: 0.05, direction: {above: 1.0}, suffix: "×"}
 - id: C02
@@ -505,7 +505,7 @@
   section: App. F (oracle gate)
   claim: The oracle gate does not lower changed-object L2 below the predicted gate's.
   paper: 0.314 vs 0.312 ...
-  cause: 'At the smallest count the oracle gate is better by a negligible margin (\SparseOracleLtwoChangedNThree against \SparseLtwoChangedNThree, means over seeds).'
+  cause: 'On the ladder''s seed the two gates differ negligibly at the smallest count; over all seeds the oracle gate is even the worse one there (\SparseOracleLtwoChangedNThree against \SparseLtwoChangedNThree).'
   seeds: [0]
   check: {kind: ordering, lower: {of: mean, model: sparse, field: l2.changed},
           higher: {of: mean, model: sparse, field: oracle_gate.l2_changed}}
@@ -530,6 +530,7 @@
   section: Abstract
   claim: "Under the released code's one-step metric (yaw unwrapped): sparse's overall L2 is 2.5-4.6x lower than dense's."
   paper: 2.5--4.6×
+  cause: 'Under the released code''s convention our factor (\SparseDenseLtwoUnwrappedRatioRange) starts just below the paper''s range at the smallest count, where our unwrapped sparse error (\SparseLtwoUnwrappedNThree) is a little above the paper''s, within its spread over seeds.'
   check: {kind: range, quantity: {of: ratio, num: dense, den: sparse, field: l2_unwrapped_yaw.overall}, bounds: [2.5, 4.6],
           tolerance: 0.05, direction: {above: 1.0}, suffix: "×"}
 - id: C72
