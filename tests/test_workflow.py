@@ -346,7 +346,9 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     from conftest import swm_cli
 
     log = smoke_project / "logs/evaluate/dense_N3.log"
-    assert log.read_text().count("swm work:") == 6  # every metric kind, transfer and rollout too, in one process
+    kinds = {p.parts[-4] for p in (smoke_project / "results/metrics").glob("*/dense/N3/seed0.json")}
+    assert len(kinds) >= 7 and {"transfer", "rollout", "diagnosis"} <= kinds
+    assert log.read_text().count("swm work:") == len(kinds)  # every metric kind of dense, in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"
     config = json.dumps({**json.loads((smoke_project / out).read_text())["provenance"]["config"]},
                         sort_keys=True, separators=(",", ":"))
