@@ -36,11 +36,11 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
-from swm.render.lineage import MEAN_STD, Lineage, operation
+from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.quantities import (CH, F1, L2, MEAN, RATIO, RETENTION, UNCH, at_end, difference, extreme, gap_share,
-                                   mean, mean_at_end, oc_param_mismatch, percent_of, ratio, ratio_at_end,
-                                   retention, transfer_f1, values)
+from swm.render.quantities import (CH, F1, L2, MEAN, RETENTION, UNCH, at_end, difference, extreme, field_ratio,
+                                   gap_share, last_mean, mean, mean_at_end, oc_param_mismatch, part_share, percent,
+                                   percent_of, ratio, ratio_at_end, retention, transfer_f1, values)
 from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
@@ -136,15 +136,13 @@ QUANTITIES = [
     *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
-    # ---- issue 18: what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py), helper C1 ----
+    # ---- issue 18: what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py) ----
     # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
     # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
     # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
     # to the pusher, the predicted step (median, 99th percentile) and the share of fed-back yaws outside [-pi, pi)
     *(
-        Quantity(f"{macro(k)}{name}", fmt, operation(f"{MEAN} at the last horizon" + (", percent" if pct else ""))(
-            lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * float(
-                np.mean(m.last_of("diagnosis", k, n, field)))))
+        Quantity(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(last_mean(k, field)))
         for models, fields in (
             (("sparse", "sparse_converged", "sparse_all", "noop"), (
                 ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
@@ -175,8 +173,7 @@ QUANTITIES = [
     # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
     # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
     *(
-        Quantity(f"{macro(k)}{name}", fmt, operation(MEAN + (", percent" if pct else ""))(
-            lambda m, n, k=k, field=field, pct=pct: (100 if pct else 1) * m.mean("diagnosis", k, n, field)))
+        Quantity(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(mean(k, field, "diagnosis")))
         for k in ("sparse", "sparse_converged", "sparse_all")
         for name, fmt, field, pct in (
             ("OnestepMoverTranslation", "value", "onestep.translation.model", False),
@@ -192,26 +189,20 @@ QUANTITIES = [
     ),
     # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
     # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
-    Quantity("DeltaTargetYawShare", "percent2", operation(f"{MEAN}: yaw mean square over the step's, percent")(
-        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "train_squares.target_yaw") / (
-            m.mean("diagnosis", "sparse", n, "train_squares.target_yaw")
-            + m.mean("diagnosis", "sparse", n, "train_squares.target_xy")))),
-    Quantity("DeltaTargetYawTailShare", "percent", operation(f"{MEAN}, percent")(
-        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "train_squares.target_yaw_tail_share"))),
-    *(Quantity(f"{macro(k)}TrainXYErrorOverZero", "ratio", over_field)
-      for k in ("sparse", "sparse_converged", "sparse_all")
-      for over_field in [operation(f"{RATIO}, xy error mean square / xy step mean square (train, changed)")(
-          lambda m, n, k=k: m.mean("diagnosis", k, n, "train_squares.error_xy")
-          / m.mean("diagnosis", k, n, "train_squares.target_xy"))]),
+    Quantity("DeltaTargetYawShare", "percent2",
+             percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy"))),
+    Quantity("DeltaTargetYawTailShare", "percent", percent(mean("sparse", "train_squares.target_yaw_tail_share",
+                                                                "diagnosis"))),
+    *(Quantity(f"{macro(k)}TrainXYErrorOverZero", "ratio",
+               field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"))
+      for k in ("sparse", "sparse_converged", "sparse_all")),
     *(Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
       for what in ("Translation", "Yaw")),
     Quantity("NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop",
                                                           "diagnosis")),
-    Quantity("HeldoutOtherChangedShare", "percent", operation(f"{MEAN}: changed held-out slots outside the hard "
-                                                              "subset over all changed slots, percent")(
-        lambda m, n: 100 * m.mean("diagnosis", "sparse", n, "heldout_onestep.other.changed_slots") / (
-            m.mean("diagnosis", "sparse", n, "heldout_onestep.other.changed_slots")
-            + m.mean("diagnosis", "sparse", n, "heldout_onestep.hard.changed_slots")))),
+    # changed held-out slots outside the hard subset over all changed slots
+    Quantity("HeldoutOtherChangedShare", "percent", percent(part_share(
+        "sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots"))),
     # ---- end of issue 18 block ----
 ]
 

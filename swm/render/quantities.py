@@ -69,6 +69,27 @@ def ratio_at_end(num: str, den: str, field: str = L2) -> Quantity:
         lambda m, n: mean_at_end(num, field)(m, n) / mean_at_end(den, field)(m, n))
 
 
+def last_mean(model: str, field: str, kind: str = "diagnosis") -> Quantity:
+    """The seed mean of a per-horizon curve of ``kind`` at its record's last horizon."""
+    return operation(f"{MEAN} at the last horizon")(lambda m, n: float(np.mean(m.last_of(kind, model, n, field))))
+
+
+def field_ratio(model: str, num: str, den: str, kind: str = "diagnosis") -> Quantity:
+    """One model's seed mean of ``num`` over its seed mean of ``den``."""
+    return operation(f"{RATIO}, {num} / {den}")(lambda m, n: m.mean(kind, model, n, num) / m.mean(kind, model, n, den))
+
+
+def part_share(model: str, part: str, rest: str, kind: str = "diagnosis") -> Quantity:
+    """``part``'s share of part + rest, of one model's seed means (as a fraction)."""
+    return operation(f"seed means, {part} / ({part} + {rest})")(
+        lambda m, n: m.mean(kind, model, n, part) / (m.mean(kind, model, n, part) + m.mean(kind, model, n, rest)))
+
+
+def percent(q: Quantity) -> Quantity:
+    """A fraction quantity as a percent."""
+    return operation(f"{q.op}, percent")(lambda m, n: 100 * q(m, n))
+
+
 def gap_share(upper: str, lower: str) -> Quantity:
     """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
 
