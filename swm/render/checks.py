@@ -55,7 +55,7 @@ class Outcome:
 
 
 def number(x: float) -> str:
-    """A value at three significant digits (0.0812, 3.41, 99.4); a count whole (6,916)."""
+    """A value at three significant digits (0.0123, 4.56, 78.9); a count whole (1,234)."""
     if abs(x) >= 1000 or (abs(x) >= 10 and float(x).is_integer()):
         return f"{x:,.0f}"
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"

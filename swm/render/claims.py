@@ -109,12 +109,9 @@ class Causes:
 
     def macros(self) -> numbers.Macros:
         if self._macros is None:
-            self._macros = numbers.compute(self.m.of_seeds(self.cfg.get("seeds") or self.seeds(), Lineage()),
+            self._macros = numbers.compute(self.m.of_seeds(self.cfg["seeds"], Lineage()),
                                            {k: self.cfg[k] for k in ("objects", "fractions") if k in self.cfg})
         return self._macros
-
-    def seeds(self) -> list[int]:
-        return sorted({r.seed for found in self.m.records.values() for r in found})
 
     def other_count(self, name: str) -> bool:
         """Whether a per-N macro name is of an object count outside the config's (\\...NFive
@@ -185,9 +182,14 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
         outcome = found["outcome"]
         cause = None
         if outcome.verdict in (checks.FAILS, checks.DIRECTION):
-            cause = claim.get("cause") or UNDIAGNOSED
-            body.append(below(m, claim["id"], "cause", lambda cause=cause: causes.text(cause)))
-            cause = causes.text(cause)
+            found["cause"] = claim.get("cause") or UNDIAGNOSED
+
+            def expanded(found=found) -> str:  # the macros replaced once, for the table and the JSON
+                found["cause"] = causes.text(found["cause"])
+                return found["cause"]
+
+            body.append(below(m, claim["id"], "cause", expanded))
+            cause = found["cause"]
         elif outcome.verdict == checks.NOT_RUN:
             body.append(below(m, claim["id"], "not run",  # the table names what is absent; the JSON also what is there
                               lambda why=outcome.detail["why"]: plain_tex(why.split(" (have ")[0].removeprefix("claims: "))))
