@@ -37,8 +37,12 @@ def build(study_edit: dict) -> dict:
         study = {**yaml.safe_load(study_path.read_text()), **study_edit}
         study_path.write_text(yaml.safe_dump(study))
         start = time.perf_counter()
-        done = subprocess.run([sys.executable, "-m", "snakemake", "-c2", "--profile", "workflow/profiles/smoke"],
-                              cwd=project, capture_output=True, text=True)
+        done = subprocess.run(
+            [sys.executable, "-m", "snakemake", "-c2", "--profile", "workflow/profiles/smoke"],
+            cwd=project,
+            capture_output=True,
+            text=True,
+        )
         seconds = time.perf_counter() - start
         if done.returncode != 0:
             raise SystemExit(f"{study_edit}: snakemake failed\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
@@ -48,9 +52,16 @@ def build(study_edit: dict) -> dict:
         for job, (total, _) in zip(jobs, totals):
             stage = Path(job["benchmark"]).parts[2]
             by_stage[stage] = by_stage.get(stage, 0.0) + total
-        return {"jobs": len(jobs), "wall": wall, "call": seconds, "job": sum(t for t, _ in totals),
-                "work": sum(w for _, w in totals), "cores": cores, "top": max(by_stage, key=by_stage.get),
-                "stages": by_stage}
+        return {
+            "jobs": len(jobs),
+            "wall": wall,
+            "call": seconds,
+            "job": sum(t for t, _ in totals),
+            "work": sum(w for _, w in totals),
+            "cores": cores,
+            "top": max(by_stage, key=by_stage.get),
+            "stages": by_stage,
+        }
 
 
 def with_objects(n: int, base: dict) -> dict:
@@ -58,8 +69,12 @@ def with_objects(n: int, base: dict) -> dict:
     extra = [LAYOUT_12] if n == LAYOUT_12["n"] and all(e["n"] != n for e in layouts) else []
     layout = {**base["env"]["layout"], "by_count": [*layouts, *extra]}
     evaluation = {**base["evaluation"], "qualitative": {**base["evaluation"]["qualitative"], "n": n}}
-    return {"objects": [n], "ablation": {**base["ablation"], "objects": [n]}, "evaluation": evaluation,
-            "env": {**base["env"], "layout": layout}}
+    return {
+        "objects": [n],
+        "ablation": {**base["ablation"], "objects": [n]},
+        "evaluation": evaluation,
+        "env": {**base["env"], "layout": layout},
+    }
 
 
 def main() -> None:
@@ -74,8 +89,11 @@ def main() -> None:
     for label, edit in runs:
         r = build(edit)
         share = ", ".join(f"{k} {v:.0f}" for k, v in sorted(r["stages"].items(), key=lambda kv: -kv[1])[:3])
-        print(f"{label:<18}{r['jobs']:>6}{r['wall']:>9.1f}{r['job']:>9.1f}{r['work']:>9.1f}"
-              f"{1 - r['work'] / r['job']:>10.0%}  {share}", flush=True)
+        print(
+            f"{label:<18}{r['jobs']:>6}{r['wall']:>9.1f}{r['job']:>9.1f}{r['work']:>9.1f}"
+            f"{1 - r['work'] / r['job']:>10.0%}  {share}",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -77,7 +77,9 @@ def main() -> None:
             ours = min(_timed(fit, model, data, val, epochs, cfg, 0, n) for _ in range(args.repeats))
             bare = min(bare_loop(new_model(study, name, n, data)[0], noise, steps, cfg) for _ in range(args.repeats))
             samples = epochs * rows
-            print(f"{name:<8}{n:>3}{rows:>7}{steps:>7}{samples / ours:>10.0f}{samples / bare:>10.0f}{bare / ours:>7.2f}")
+            print(
+                f"{name:<8}{n:>3}{rows:>7}{steps:>7}{samples / ours:>10.0f}{samples / bare:>10.0f}{bare / ours:>7.2f}"
+            )
 
 
 def _timed(fn, *args) -> float:

@@ -42,7 +42,9 @@ VERBS = {
     "deadband": Verb("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
     "transfer": Verb("swm.eval.transfer", "one-step metrics of a checkpoint on the test split of every object count"),
     "rollout": Verb("swm.eval.rollout", "open-loop rollout error by horizon of a checkpoint on whole trajectories"),
-    "diagnosis": Verb("swm.eval.diagnosis", "what a checkpoint's rollout error is made of: gate, delta, off-table inputs"),
+    "diagnosis": Verb(
+        "swm.eval.diagnosis", "what a checkpoint's rollout error is made of: gate, delta, off-table inputs"
+    ),
     "qualitative": Verb("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
     "plan": Verb("swm.plan.episodes", "play planning episodes of one condition (CEM on a model or the simulator)"),
     "planstats": Verb("swm.plan.stats", "success rate, final distance and time per step of a condition's episodes"),
@@ -51,10 +53,13 @@ VERBS = {
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
     "claims": Verb("swm.render.claims", "the paper's claims, each with a verdict computed from our metrics"),
-    "reproduction": Verb("swm.render.reproduction", "the reproduction PDF (every table, figure and claim; pdflatex) "
-                         "and the claims as HTML"),
-    "audit": Verb("swm.audit", "trace a number or artifact to its files, code and config, and check every link",
-                  job=False),
+    "reproduction": Verb(
+        "swm.render.reproduction",
+        "the reproduction PDF (every table, figure and claim; pdflatex) and the claims as HTML",
+    ),
+    "audit": Verb(
+        "swm.audit", "trace a number or artifact to its files, code and config, and check every link", job=False
+    ),
 }
 
 

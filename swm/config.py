@@ -51,14 +51,22 @@ def datasets(config: dict) -> dict[str, dict]:
     for n in config["objects"]:
         for seed in config["seeds"]:
             stream = {"policy": "scripted", "seed": seed, **prediction}
-            sets[f"N{n}/seed{seed}"] = {"n": n, "streams": [stream], "split_seed": seed,
-                                        "subset": data["prediction"]["subset"]}
+            sets[f"N{n}/seed{seed}"] = {
+                "n": n,
+                "streams": [stream],
+                "split_seed": seed,
+                "subset": data["prediction"]["subset"],
+            }
     for n in config["objects"]:
         sets[f"heldout/N{n}"] = {"n": n, "streams": [{"policy": "scripted", **data["heldout"]}], "split_seed": None}
     planning = data["planning"]
     streams = [{"policy": policy, **planning[policy]} for policy in ("scripted", "random")]
-    sets["planning"] = {"n": planning["n"], "streams": streams, "split_seed": planning["split_seed"],
-                        "subset": planning["subset"]}
+    sets["planning"] = {
+        "n": planning["n"],
+        "streams": streams,
+        "split_seed": planning["split_seed"],
+        "subset": planning["subset"],
+    }
     return sets
 
 
@@ -119,8 +127,9 @@ def model_spec(config: dict, name: str) -> dict:
     if name in fractions:
         base, fraction = fractions[name]
         return {**config["models"][base], "fraction": fraction}
-    raise KeyError(f"no model '{name}' in config key models (nor in the ablation sweep, sample_efficiency "
-                   "or planning.models)")
+    raise KeyError(
+        f"no model '{name}' in config key models (nor in the ablation sweep, sample_efficiency or planning.models)"
+    )
 
 
 # ---------------------------------------------------------------- checks against the schema
@@ -185,8 +194,11 @@ def check(config: dict) -> None:
     for n in sorted(set(config["objects"]) | {config["data"]["planning"]["n"]}):
         env_for(config, n)
     planning_n = config["data"]["planning"]["n"]
-    played = [(f"planning.{group}.{name}", condition) for group in ("conditions", "beside")
-              for name, condition in config["planning"].get(group, {}).items()]
+    played = [
+        (f"planning.{group}.{name}", condition)
+        for group in ("conditions", "beside")
+        for name, condition in config["planning"].get(group, {}).items()
+    ]
     twice = sorted(set(config["planning"]["conditions"]) & set(config["planning"].get("beside", {})))
     if twice:
         raise PipelineError(f"config key planning.beside: {', '.join(twice)} also in planning.conditions")
@@ -197,9 +209,13 @@ def check(config: dict) -> None:
         trained_on = config["planning"]["models"] if data == "planning" else models
         if model not in trained_on:
             where = "planning.models" if data == "planning" else "models"
-            raise PipelineError(f"config key {key}.model: no model '{model}' in {where} (have "
-                                f"{', '.join(sorted(trained_on))}), which data '{data}' trains")
+            raise PipelineError(
+                f"config key {key}.model: no model '{model}' in {where} (have "
+                f"{', '.join(sorted(trained_on))}), which data '{data}' trains"
+            )
         n = planning_n if data == "planning" else int(data[1:])
         if n != planning_n or (data != "planning" and n not in config["objects"]):
-            raise PipelineError(f"config key {key}.data: '{data}' gives models of N={n}, but planning scenes have "
-                                f"N={planning_n} (data.planning.n) and the study trains N in {config['objects']}")
+            raise PipelineError(
+                f"config key {key}.data: '{data}' gives models of N={n}, but planning scenes have "
+                f"N={planning_n} (data.planning.n) and the study trains N in {config['objects']}"
+            )

@@ -21,9 +21,15 @@ KIND_KEY = b"swm.kind"
 
 # Artifacts that hold wall times (and the tables that show them): the only ones a rerun does
 # not reproduce byte for byte. Shell patterns on paths relative to the project.
-TIMED = ("results/metrics/latency/*", "results/metrics/plantime/*", "results/plantime/*",
-         "tables/efficiency.tex", "tables/timing.tex", "tables/efficiency.tex.lineage.json",
-         "tables/timing.tex.lineage.json")
+TIMED = (
+    "results/metrics/latency/*",
+    "results/metrics/plantime/*",
+    "results/plantime/*",
+    "tables/efficiency.tex",
+    "tables/timing.tex",
+    "tables/efficiency.tex.lineage.json",
+    "tables/timing.tex.lineage.json",
+)
 
 
 def reproducible(path: str) -> bool:

@@ -96,7 +96,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--n", type=int, required=True)
     parser.add_argument("--seed", type=int, required=True, help="initialisation and shuffling seed")
     parser.add_argument("--name", required=True, help="model name in config (recorded in the outputs)")
-    parser.add_argument("--config", required=True, help="JSON: model, match (or null), training, subset, labels[, geometry]")
+    parser.add_argument(
+        "--config", required=True, help="JSON: model, match (or null), training, subset, labels[, geometry]"
+    )
     parser.add_argument("--train", required=True, help="train split Parquet")
     parser.add_argument("--val", required=True, help="validation split Parquet")
     parser.add_argument("--out", required=True, help="checkpoint to write")
@@ -123,14 +125,29 @@ def main(job) -> None:
             prov["train_episodes"] = train_episodes(args.train, spec["fraction"], args.seed, args.n)
             train = train[torch.isin(train.episode, torch.tensor(prov["train_episodes"], dtype=train.episode.dtype))]
             if len(train) == 0:
-                raise PipelineError(f"{args.train}: the {spec['fraction']:g} share of its episodes has no {subset} "
-                                    "transition to train on; raise sample_efficiency.fractions or the episode count")
+                raise PipelineError(
+                    f"{args.train}: the {spec['fraction']:g} share of its episodes has no {subset} "
+                    "transition to train on; raise sample_efficiency.fractions or the episode count"
+                )
         model.prepare(train)
-        print(f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {subset} transitions, "
-              f"{sum(p.numel() for p in model.parameters())} parameters", file=sys.stderr)
+        print(
+            f"{args.name} N={args.n} seed={args.seed}: {len(train)} train / {len(val)} val {subset} transitions, "
+            f"{sum(p.numel() for p in model.parameters())} parameters",
+            file=sys.stderr,
+        )
         best_state, curve, best_epoch = fit(model, train, val, spec["epochs"], cfg["training"], args.seed, args.n)
         model.load_state_dict(best_state)
     save(args.out, model, prov, name=args.name, best_epoch=best_epoch)
-    write_json(args.curve, {"kind": "curve", "model": args.name, "n": args.n, "seed": args.seed,
-                            "best_epoch": best_epoch, "epochs": curve, "provenance": prov})
+    write_json(
+        args.curve,
+        {
+            "kind": "curve",
+            "model": args.name,
+            "n": args.n,
+            "seed": args.seed,
+            "best_epoch": best_epoch,
+            "epochs": curve,
+            "provenance": prov,
+        },
+    )
     print(f"wrote {args.out} (best epoch {best_epoch}) and {args.curve}")

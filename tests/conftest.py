@@ -44,8 +44,9 @@ UMASK = 0o022  # jobs run under the usual umask, so the tests can check artifact
 
 def snakemake(project: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
-    done = subprocess.run(cmd, cwd=project, env=run_env(), capture_output=True, text=True,
-                          preexec_fn=lambda: os.umask(UMASK))
+    done = subprocess.run(
+        cmd, cwd=project, env=run_env(), capture_output=True, text=True, preexec_fn=lambda: os.umask(UMASK)
+    )
     if check and done.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")
     return done

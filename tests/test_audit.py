@@ -46,8 +46,15 @@ def test_a_cell_is_traced_to_metrics_checkpoint_split_and_episodes(smoke_project
     done = audit(smoke_project, *CELL, "--recompute")
     assert done.returncode == 0, done.stdout + done.stderr
     out = done.stdout
-    for path in (SPARSE, CHECKPOINT, "data/N3/seed0/train.parquet", "data/N3/seed0/val.parquet",
-                 "data/N3/seed0/test.parquet", "data/N3/seed0/split.json", "data/N3/seed0/episodes.parquet"):
+    for path in (
+        SPARSE,
+        CHECKPOINT,
+        "data/N3/seed0/train.parquet",
+        "data/N3/seed0/val.parquet",
+        "data/N3/seed0/test.parquet",
+        "data/N3/seed0/split.json",
+        "data/N3/seed0/episodes.parquet",
+    ):
         assert path in out, path
     assert "detection.f1" in out and "best epoch" in out and "swm/models/sparse.py" in out
     assert "─ results/metrics/onestep/dense" not in out  # only what the cell reads in the tree
@@ -138,10 +145,21 @@ def test_a_comparison_cell_is_traced_to_the_metric_files_it_reads(smoke_project)
     assert number["recompute"]["ok"] and report["stale"] == []
     assert {(r["file"], r["field"]) for r in number["entry"]["reads"]} == {(SPARSE, "detection.f1")}
     assert CHECKPOINT in report["artifacts"]
-    ratio = json.loads(audit(smoke_project, "tables/comparison.tex", "--row", "Table III: sparse vs dense "
-                             "(dense / sparse), N=3", "--col", "ours", "--json").stdout)["numbers"][0]["entry"]
+    ratio = json.loads(
+        audit(
+            smoke_project,
+            "tables/comparison.tex",
+            "--row",
+            "Table III: sparse vs dense (dense / sparse), N=3",
+            "--col",
+            "ours",
+            "--json",
+        ).stdout
+    )["numbers"][0]["entry"]
     assert "SparseDenseRolloutRatio" in ratio["op"]
-    assert {r["file"] for r in ratio["reads"]} == {f"results/metrics/rollout/{m}/N3/seed0.json" for m in ("sparse", "dense")}
+    assert {r["file"] for r in ratio["reads"]} == {
+        f"results/metrics/rollout/{m}/N3/seed0.json" for m in ("sparse", "dense")
+    }
 
 
 @pytest.mark.parametrize("cell", [CELL, COMPARED], ids=["table", "comparison"])
@@ -181,9 +199,18 @@ def test_a_split_replaced_by_another_is_named(project):
 
 def test_a_split_replaced_by_another_seeds_is_named(project, tmp_path):
     other = tmp_path / "seed1"  # the same episodes split under seed 1, as a seed-1 build would have it
-    swm_cli(project, "split", "data/N3/seed0/episodes.parquet", "--seed", "1", "--config", '{"fractions": [0.8, 0.1, 0.1]}',
-            *(arg for name in ("train", "val", "test") for arg in (f"--{name}", str(other / f"{name}.parquet"))),
-            "--meta", str(other / "split.json"))
+    swm_cli(
+        project,
+        "split",
+        "data/N3/seed0/episodes.parquet",
+        "--seed",
+        "1",
+        "--config",
+        '{"fractions": [0.8, 0.1, 0.1]}',
+        *(arg for name in ("train", "val", "test") for arg in (f"--{name}", str(other / f"{name}.parquet"))),
+        "--meta",
+        str(other / "split.json"),
+    )
     test = project / "data/N3/seed0/test.parquet"
     assert test.read_bytes() != (other / "test.parquet").read_bytes()
     test.write_bytes((other / "test.parquet").read_bytes())
@@ -209,7 +236,7 @@ def test_a_removed_or_truncated_provenance_is_named(project):
     numbers.write_text("".join(ln for ln in numbers.read_text().splitlines(True) if not ln.startswith("% ")))
     headline = project / "tables/headline.tex"
     lines = headline.read_text().splitlines(True)
-    headline.write_text("".join(lines[:5] + lines[[i for i, ln in enumerate(lines) if ln.startswith("% ")][-1] + 1:]))
+    headline.write_text("".join(lines[:5] + lines[[i for i, ln in enumerate(lines) if ln.startswith("% ")][-1] + 1 :]))
     checkpoint = project / CHECKPOINT
     checkpoint.write_bytes(checkpoint.read_bytes()[:1000])
     out = stale(audit(project, "--all"))
@@ -237,7 +264,13 @@ def test_a_cell_that_is_not_there_names_the_nearest_rows_or_the_columns(smoke_pr
 
 def test_a_reader_that_stops_early_is_no_error(smoke_project):
     # the whole tree as JSON is far more than a pipe holds, so the writer meets the closed pipe
-    done = subprocess.run(f"{shlex.quote(sys.executable)} -m swm audit --all --json | head -1", shell=True,
-                          cwd=smoke_project, env=run_env(), capture_output=True, text=True)
+    done = subprocess.run(
+        f"{shlex.quote(sys.executable)} -m swm audit --all --json | head -1",
+        shell=True,
+        cwd=smoke_project,
+        env=run_env(),
+        capture_output=True,
+        text=True,
+    )
     assert done.stdout == "{\n"
     assert done.stderr == ""  # no BrokenPipeError traceback

@@ -27,15 +27,19 @@ def record(kind: str, model: str, n: int, seed: int, **fields) -> dict:
 
 
 def onestep(model: str, n: int, seed: int, l2: float, f1: float = 0.5, **extra) -> dict:
-    fields = {"l2": {"overall": l2, "changed": l2, "unchanged": l2 / 10},
-              "detection": {"f1": f1, "precision": f1, "recall": f1}, **extra}
+    fields = {
+        "l2": {"overall": l2, "changed": l2, "unchanged": l2 / 10},
+        "detection": {"f1": f1, "precision": f1, "recall": f1},
+        **extra,
+    }
     return record("onestep", model, n, seed, split="test", subset="hard", **fields)
 
 
 def planning(model: str, seed: int, wins: int, episodes: int = 20) -> dict:
     success = [True] * wins + [False] * (episodes - wins)
-    return record("planning", model, 3, seed, episodes=episodes, success=wins / episodes,
-                  per_episode={"success": success})
+    return record(
+        "planning", model, 3, seed, episodes=episodes, success=wins / episodes, per_episode={"success": success}
+    )
 
 
 def metrics(*data: dict) -> Metrics:
@@ -51,8 +55,10 @@ def mean_of(model: str, field: str = "l2.overall", kind: str = "onestep") -> dic
 
 
 # a sparse and a dense model at N=3 and N=5, three seeds each: dense/sparse L2 = 3 and 4
-TWO = metrics(*(onestep("sparse", n, s, l2) for n, l2 in ((3, 0.1), (5, 0.08)) for s in range(3)),
-              *(onestep("dense", n, s, l2 + 0.01 * (s - 1)) for n, l2 in ((3, 0.3), (5, 0.32)) for s in range(3)))
+TWO = metrics(
+    *(onestep("sparse", n, s, l2) for n, l2 in ((3, 0.1), (5, 0.08)) for s in range(3)),
+    *(onestep("dense", n, s, l2 + 0.01 * (s - 1)) for n, l2 in ((3, 0.3), (5, 0.32)) for s in range(3)),
+)
 
 
 def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None) -> checks.Outcome:
@@ -91,7 +97,10 @@ def test_a_ratio_over_an_exact_zero_is_infinite_and_holds_in_direction_only():
 
 
 def test_close_and_constant():
-    assert run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "tolerance": 0}).verdict == HOLDS
+    assert (
+        run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "tolerance": 0}).verdict
+        == HOLDS
+    )
     assert run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.1}).verdict == FAILS
     assert run({"kind": "constant", "quantity": mean_of("sparse")}).verdict == FAILS
     assert run({"kind": "constant", "quantity": mean_of("sparse"), "tolerance": 0.3}).verdict == HOLDS
@@ -104,30 +113,61 @@ def test_ordering_every_seed_every_n_or_only_on_the_mean():
     assert run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"}).verdict == HOLDS
     assert run({"kind": "ordering", "lower": dense, "higher": sparse}).verdict == FAILS
     # one seed of dense below sparse at N=3: the mean still orders them, not every seed
-    m = metrics(*(onestep("sparse", 3, s, 0.1) for s in range(3)),
-                *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.05, 0.3, 0.3))))
+    m = metrics(
+        *(onestep("sparse", 3, s, 0.1) for s in range(3)),
+        *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.05, 0.3, 0.3))),
+    )
     found = run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"}, m, ns=[3])
     assert found.verdict == DIRECTION and "below at 2 of 3 (N, seed) pairs" in found.ours
 
 
 def test_monotone_over_the_sparsity_sweep():
     lams = {0.0: (0.94, 0.81), 0.2: (0.95, 0.78), 0.5: (0.945, 0.74), 1.0: (0.97, 0.71)}  # precision, recall
-    m = metrics(*(onestep(f"sparse_ls{lam:g}", 3, 0, 0.1, model_config={"lambda_s": lam},
-                          detection={"f1": 0.8, "precision": p, "recall": r}) for lam, (p, r) in lams.items()))
-    rising = {"kind": "monotone", "sweep": {"of": "ablation", "field": "detection.precision"}, "direction": "increasing"}
+    m = metrics(
+        *(
+            onestep(
+                f"sparse_ls{lam:g}",
+                3,
+                0,
+                0.1,
+                model_config={"lambda_s": lam},
+                detection={"f1": 0.8, "precision": p, "recall": r},
+            )
+            for lam, (p, r) in lams.items()
+        )
+    )
+    rising = {
+        "kind": "monotone",
+        "sweep": {"of": "ablation", "field": "detection.precision"},
+        "direction": "increasing",
+    }
     assert run(rising, m, [3]).verdict == DIRECTION  # 0.95 -> 0.945 goes back
     assert run({**rising, "tolerance": 0.01}, m, [3]).verdict == HOLDS
     assert run({**rising, "direction": "decreasing"}, m, [3]).verdict == FAILS
-    assert run({**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"},
-               m, [3]).verdict == HOLDS
+    assert (
+        run(
+            {**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"}, m, [3]
+        ).verdict
+        == HOLDS
+    )
 
 
 def test_significance_fisher_binomial_welch_paired():
-    m = metrics(*(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))), planning("random", 0, 3),
-                *(planning("dense_planning", s, 0) for s in range(3)))
-    episodes = {m: {"of": "episodes", "model": m, "field": "success"} for m in ("sparse_contact", "random", "dense_planning")}
-    not_better = {"kind": "significance", "test": "fisher", "expect": "not significant",
-                  "a": episodes["sparse_contact"], "b": episodes["random"]}
+    m = metrics(
+        *(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))),
+        planning("random", 0, 3),
+        *(planning("dense_planning", s, 0) for s in range(3)),
+    )
+    episodes = {
+        m: {"of": "episodes", "model": m, "field": "success"} for m in ("sparse_contact", "random", "dense_planning")
+    }
+    not_better = {
+        "kind": "significance",
+        "test": "fisher",
+        "expect": "not significant",
+        "a": episodes["sparse_contact"],
+        "b": episodes["random"],
+    }
     found = run(not_better, m, [3])
     assert found.verdict == HOLDS and found.ours.startswith("14/60 vs 3/20, p = ")  # one-sided p about 0.4
     assert found.detail[3]["p"] > 0.05
@@ -135,44 +175,88 @@ def test_significance_fisher_binomial_welch_paired():
     assert run(separated, m, [3]).verdict == HOLDS  # 14/60 vs 0/60
     assert run({**separated, "b": episodes["random"]}, m, [3]).verdict == DIRECTION  # right way, not significant
     assert run({**not_better, "b": episodes["dense_planning"]}, m, [3]).verdict == FAILS
-    binomial = {"kind": "significance", "test": "binomial", "expect": "significant", "alternative": "less",
-                "a": {"of": "episodes", "model": "dense_planning", "field": "success"}, "rate": 0.15}
-    assert run(binomial, m, [3]).detail[3]["p"] == pytest.approx(0.85 ** 60)
+    binomial = {
+        "kind": "significance",
+        "test": "binomial",
+        "expect": "significant",
+        "alternative": "less",
+        "a": {"of": "episodes", "model": "dense_planning", "field": "success"},
+        "rate": 0.15,
+    }
+    assert run(binomial, m, [3]).detail[3]["p"] == pytest.approx(0.85**60)
     sparse, dense = ({"of": "values", "model": k, "field": "l2.overall"} for k in ("sparse", "dense"))
-    welch = {"kind": "significance", "test": "welch", "expect": "significant", "alternative": "less", "a": sparse, "b": dense}
+    welch = {
+        "kind": "significance",
+        "test": "welch",
+        "expect": "significant",
+        "alternative": "less",
+        "a": sparse,
+        "b": dense,
+    }
     assert run(welch, ns=[3]).verdict == HOLDS
     assert run({**welch, "test": "paired"}, ns=[3]).verdict == HOLDS
 
 
 def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
-    claim = {"id": "C1", "section": "s", "claim": "c", "paper": "p",
-             "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")}}
+    claim = {
+        "id": "C1",
+        "section": "s",
+        "claim": "c",
+        "paper": "p",
+        "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")},
+    }
     found = claims.judge(TWO, claim, {"objects": [3, 5]})
     assert found.verdict == NOT_RUN and found.ours == "--" and "oc_res" in found.detail["why"]
-    at_eight = {**claim, "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("dense")}, "at": [8]}
+    at_eight = {
+        **claim,
+        "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("dense")},
+        "at": [8],
+    }
     assert claims.judge(TWO, at_eight, {}).verdict == NOT_RUN
     assert claims.judge(TWO, {**at_eight, "at": "planning"}, {}).verdict == NOT_RUN  # no planning records at all
 
 
 def test_a_claims_seeds_select_its_records():
-    claim = {"id": "C1", "section": "s", "claim": "c", "paper": "p", "seeds": [0], "at": [3],
-             "check": {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29, "tolerance": 0.001}}
+    claim = {
+        "id": "C1",
+        "section": "s",
+        "claim": "c",
+        "paper": "p",
+        "seeds": [0],
+        "at": [3],
+        "check": {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29, "tolerance": 0.001},
+    }
     assert claims.judge(TWO, claim, {}).verdict == HOLDS  # seed 0's 0.29, not the mean 0.30
 
 
-@pytest.mark.parametrize("change, message", [
-    ({"check": {"kind": "rank"}}, "check's kind is one of"),
-    ({"check": {"kind": "value", "quantity": {"of": "mean", "model": "x"}, "paper": 1, "tolerance": 0}}, "missing field"),
-    ({"check": {"kind": "range", "quantity": {"of": "median", "model": "x", "field": "f"}, "bounds": [0, 1]}}, "needs 'of'"),
-    ({"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}}, "missing higher"),
-    ({"tags": ["wrong"]}, "unknown tag"),
-    ({"cause": "its error is 3 times no-op's"}, "types a number"),
-    ({"extra": 1}, "needs keys"),
-    ({"cause": "the variant sparse_all"}, "escape _"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"check": {"kind": "rank"}}, "check's kind is one of"),
+        (
+            {"check": {"kind": "value", "quantity": {"of": "mean", "model": "x"}, "paper": 1, "tolerance": 0}},
+            "missing field",
+        ),
+        (
+            {"check": {"kind": "range", "quantity": {"of": "median", "model": "x", "field": "f"}, "bounds": [0, 1]}},
+            "needs 'of'",
+        ),
+        ({"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}}, "missing higher"),
+        ({"tags": ["wrong"]}, "unknown tag"),
+        ({"cause": "its error is 3 times no-op's"}, "types a number"),
+        ({"extra": 1}, "needs keys"),
+        ({"cause": "the variant sparse_all"}, "escape _"),
+    ],
+)
 def test_a_malformed_claim_fails_naming_the_ledger_and_the_claim(tmp_path, change, message):
-    claim = {"id": "C7", "section": "s", "claim": "c", "paper": "p",
-             "check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0}, **change}
+    claim = {
+        "id": "C7",
+        "section": "s",
+        "claim": "c",
+        "paper": "p",
+        "check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0},
+        **change,
+    }
     path = tmp_path / "claims.yaml"
     path.write_text(yaml.safe_dump([claim]))
     with pytest.raises(ArtifactError, match=message) as err:
@@ -195,16 +279,20 @@ def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
 def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     m = metrics(*(onestep("sparse", 3, s, 0.1 + 0.01 * s) for s in range(3)))
     causes = claims.Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
-    assert causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree") == \
-        "its error is 0.110, \\emph{not} --"  # skipped by numbers.tex: no dense records
+    assert (
+        causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree")
+        == "its error is 0.110, \\emph{not} --"
+    )  # skipped by numbers.tex: no dense records
     assert causes.text("at five objects \\SparseLtwoNFive") == "at five objects --"  # not a count studied here
     with pytest.raises(ArtifactError, match="NoSuchMacro"):  # a typo in the ledger
         causes.text("\\NoSuchMacro")
 
 
 def write_metrics(folder: Path) -> list[str]:
-    data = [*(onestep("sparse", n, s, l2) for n, l2 in ((3, 0.1), (5, 0.08)) for s in range(3)),
-            *(onestep("dense", n, s, l2 + 0.01 * (s - 1)) for n, l2 in ((3, 0.3), (5, 0.32)) for s in range(3))]
+    data = [
+        *(onestep("sparse", n, s, l2) for n, l2 in ((3, 0.1), (5, 0.08)) for s in range(3)),
+        *(onestep("dense", n, s, l2 + 0.01 * (s - 1)) for n, l2 in ((3, 0.3), (5, 0.32)) for s in range(3)),
+    ]
     paths = []
     for d in data:
         path = folder / f"{d['model']}_N{d['n']}_seed{d['seed']}.json"
@@ -215,23 +303,63 @@ def write_metrics(folder: Path) -> list[str]:
 
 def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path):
     ledger = tmp_path / "claims.yaml"
-    ledger.write_text(yaml.safe_dump([
-        {"id": "C01", "section": "Abstract", "claim": "Sparse beats dense 2.5-4.6x & more.", "paper": "2.5--4.6×",
-         "check": {"kind": "range", "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"},
-                   "bounds": [2.5, 4.6]}},
-        {"id": "C02", "section": "Abstract", "claim": "Sparse matches dense.", "paper": "equal",
-         "cause": "sparse's error is \\SparseLtwoNThree at N three",
-         "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.01}},
-        {"id": "C03", "section": "Sec. VI", "claim": "oc-res is worse.", "paper": "x", "tags": ["qualified"],
-         "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")}},
-    ]))
+    ledger.write_text(
+        yaml.safe_dump(
+            [
+                {
+                    "id": "C01",
+                    "section": "Abstract",
+                    "claim": "Sparse beats dense 2.5-4.6x & more.",
+                    "paper": "2.5--4.6×",
+                    "check": {
+                        "kind": "range",
+                        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"},
+                        "bounds": [2.5, 4.6],
+                    },
+                },
+                {
+                    "id": "C02",
+                    "section": "Abstract",
+                    "claim": "Sparse matches dense.",
+                    "paper": "equal",
+                    "cause": "sparse's error is \\SparseLtwoNThree at N three",
+                    "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.01},
+                },
+                {
+                    "id": "C03",
+                    "section": "Sec. VI",
+                    "claim": "oc-res is worse.",
+                    "paper": "x",
+                    "tags": ["qualified"],
+                    "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")},
+                },
+            ]
+        )
+    )
     (tmp_path / "tables").mkdir()
     (tmp_path / "results").mkdir()
     paths = write_metrics(tmp_path)
     cfg = json.dumps({"seeds": [0, 1, 2], "objects": [3, 5]})
-    run_ = subprocess.run([sys.executable, "-m", "swm", "claims", "--ledger", str(ledger), "--json", "results/claims.json",
-                           "--out", "tables/claims.tex", "--config", cfg, *paths], cwd=tmp_path, capture_output=True,
-                          text=True)
+    run_ = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "swm",
+            "claims",
+            "--ledger",
+            str(ledger),
+            "--json",
+            "results/claims.json",
+            "--out",
+            "tables/claims.tex",
+            "--config",
+            cfg,
+            *paths,
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     assert run_.returncode == 0, run_.stderr
     assert "3 claims (1 holds, 0 holds in direction only, 1 does not hold, 1 not run)" in run_.stdout
     document = json.loads((tmp_path / "results/claims.json").read_text())
@@ -242,17 +370,27 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
     assert document["provenance"]["verb"] == "claims"
     tex = (tmp_path / "tables/claims.tex").read_text()
     assert "\\begin{longtable}" in tex and "C01 & Sparse beats dense 2.5-4.6x \\& more." in tex
-    audit = subprocess.run([sys.executable, "-m", "swm", "audit", "tables/claims.tex", "--row", "C01", "--col", "ours",
-                            "--recompute"], cwd=tmp_path, capture_output=True, text=True)
+    audit = subprocess.run(
+        [sys.executable, "-m", "swm", "audit", "tables/claims.tex", "--row", "C01", "--col", "ours", "--recompute"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     # hand-made metric files carry no provenance (the audit says so); the verdict's own chain is whole
     stale = [line for line in audit.stdout.splitlines() if line.strip().startswith("STALE")]
     assert stale and all(line.endswith("carries no swm provenance") for line in stale), audit.stdout
     assert "recomputed '3--4 (N=3: 3, N=5: 4)': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
-    (tmp_path / "doc.tex").write_text("\\documentclass{article}\\usepackage{booktabs,longtable,amssymb}"
-                                      "\\begin{document}\\input{tables/claims.tex}\\end{document}\n")
-    latex = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"], cwd=tmp_path,
-                           capture_output=True, text=True)  # install.sh installs TeX Live
+    (tmp_path / "doc.tex").write_text(
+        "\\documentclass{article}\\usepackage{booktabs,longtable,amssymb}"
+        "\\begin{document}\\input{tables/claims.tex}\\end{document}\n"
+    )
+    latex = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )  # install.sh installs TeX Live
     assert latex.returncode == 0, latex.stdout[-2000:]
 
 

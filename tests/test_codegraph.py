@@ -79,8 +79,9 @@ def top_packages_imported_by(verbs: list[str]) -> set[str]:
 
 
 def test_jobs_that_split_train_or_evaluate_never_import_mujoco():
-    found = top_packages_imported_by(["split", "guard", "train", "onestep", "efficiency", "latency", "deadband",
-                                      "qualitative"])
+    found = top_packages_imported_by(
+        ["split", "guard", "train", "onestep", "efficiency", "latency", "deadband", "qualitative"]
+    )
     assert "torch" in found and "mujoco" not in found
 
 

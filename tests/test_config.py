@@ -15,11 +15,13 @@ def edit_config(project, edit):
 
 def put(path: str, value):
     """An edit of config.yaml: set the dotted key ``path`` to ``value``."""
+
     def edit(cfg):
         *parents, last = path.split(".")
         for key in parents:
             cfg = cfg[key]
         cfg[last] = value
+
     return edit
 
 
@@ -28,33 +30,52 @@ BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
     "out of range": (put("env.timestep", -0.01), "config key env.timestep: -0.01 is less than or equal to the minimum"),
     "unknown model kind": (put("models.noop.kind", "nop"), "config key models.noop.kind: 'nop' is not one of"),
     "match names no model": (put("models.oc_abs.match", "sprase"), "config key models.oc_abs.match: no model 'sprase'"),
-    "fractions not summing to 1": (put("split.fractions", [0.8, 0.1, 0.05]),
-                                   "config key split.fractions: [0.8, 0.1, 0.05] sum to 0.95, not 1"),
+    "fractions not summing to 1": (
+        put("split.fractions", [0.8, 0.1, 0.05]),
+        "config key split.fractions: [0.8, 0.1, 0.05] sum to 0.95, not 1",
+    ),
     "an N with no layout": (put("objects", [3, 4]), "config key env.layout.by_count has no entry for n = 4"),
-    "deadband model not configured": (put("evaluation.deadband.models", ["dens"]),
-                                      "config key evaluation.deadband.models: no model 'dens'"),
-    "deadband span not a pair": (put("evaluation.deadband.paper_range", [1e-3]),
-                                 "config key evaluation.deadband.paper_range: [0.001] is too short"),
-    "deadband by the old points": (put("evaluation.deadband.points", 10),
-                                   "config key evaluation.deadband: Additional properties are not allowed ('points'"),
-    "qualitative model not configured": (put("evaluation.qualitative.models", ["sparse", "oc"]),
-                                         "config key evaluation.qualitative.models: no model 'oc'"),
-    "feature mode of a kind without modes": (put("models.dense.mode", "contact"),
-                                             "config key models.dense.mode: only sparse models take a feature mode"),
-    "no episodes": (put("data.heldout.episodes", 0), "config key data.heldout.episodes: 0 is less than the minimum of 1"),
+    "deadband model not configured": (
+        put("evaluation.deadband.models", ["dens"]),
+        "config key evaluation.deadband.models: no model 'dens'",
+    ),
+    "deadband span not a pair": (
+        put("evaluation.deadband.paper_range", [1e-3]),
+        "config key evaluation.deadband.paper_range: [0.001] is too short",
+    ),
+    "deadband by the old points": (
+        put("evaluation.deadband.points", 10),
+        "config key evaluation.deadband: Additional properties are not allowed ('points'",
+    ),
+    "qualitative model not configured": (
+        put("evaluation.qualitative.models", ["sparse", "oc"]),
+        "config key evaluation.qualitative.models: no model 'oc'",
+    ),
+    "feature mode of a kind without modes": (
+        put("models.dense.mode", "contact"),
+        "config key models.dense.mode: only sparse models take a feature mode",
+    ),
+    "no episodes": (
+        put("data.heldout.episodes", 0),
+        "config key data.heldout.episodes: 0 is less than the minimum of 1",
+    ),
     "no epochs": (put("models.sparse.epochs", 0), "config key models.sparse.epochs: 0 is less than the minimum of 1"),
     "planning condition on a model that is not trained there": (
         put("planning.conditions.sparse_contact", {"model": "sparse", "data": "planning"}),
-        "config key planning.conditions.sparse_contact.model: no model 'sparse' in planning.models"),
+        "config key planning.conditions.sparse_contact.model: no model 'sparse' in planning.models",
+    ),
     "planning condition on models of another N": (
         put("planning.conditions.sparse_round1", {"model": "sparse", "data": "N5"}),
-        "config key planning.conditions.sparse_round1.data: 'N5' gives models of N=5, but planning scenes have N=3"),
+        "config key planning.conditions.sparse_round1.data: 'N5' gives models of N=5, but planning scenes have N=3",
+    ),
     "a condition beside Table IV's with a name of Table IV's": (
         put("planning.beside.random", {"policy": "random", "streams": "authors"}),
-        "config key planning.beside: random also in planning.conditions"),
+        "config key planning.beside: random also in planning.conditions",
+    ),
     "a condition beside Table IV's on an untrained model": (
         put("planning.beside.sparse_contact_authors", {"model": "sparse", "data": "planning", "streams": "authors"}),
-        "config key planning.beside.sparse_contact_authors.model: no model 'sparse' in planning.models"),
+        "config key planning.beside.sparse_contact_authors.model: no model 'sparse' in planning.models",
+    ),
 }
 
 
@@ -100,9 +121,21 @@ def test_every_verb_has_help(tmp_path):
 
 def test_a_contact_model_gets_its_geometry_from_the_env_config(tmp_path):
     project = copy_project(tmp_path)
-    edit_config(project, lambda c: c["models"].update(
-        {"sparse_contact": {"kind": "sparse", "mode": "contact", "hidden": 128, "temperature": 1.0,
-                            "lambda_s": 0.05, "epochs": 25}}))
+    edit_config(
+        project,
+        lambda c: c["models"].update(
+            {
+                "sparse_contact": {
+                    "kind": "sparse",
+                    "mode": "contact",
+                    "hidden": 128,
+                    "temperature": 1.0,
+                    "lambda_s": 0.05,
+                    "epochs": 25,
+                }
+            }
+        ),
+    )
     done = snakemake(project, "-n", "--printshellcmds", "results/models/sparse_contact/N3/seed0/model.pt")
     geometry = '"geometry":{"contact_offset":0.045,"limit":0.26,"step":0.04}'
     assert geometry in done.stdout.replace("\\", "")
@@ -117,7 +150,9 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
     from swm.config import check_slice
 
     out = snakemake(copy_project(tmp_path), "-n").stdout
-    commands = [line.split("Shell command: ", 1)[1] for line in out.splitlines() if "Shell command: python -m swm" in line]
+    commands = [
+        line.split("Shell command: ", 1)[1] for line in out.splitlines() if "Shell command: python -m swm" in line
+    ]
     checked = set()
     for command in commands:
         words = shlex.split(command.split(" > ")[0])[3:]  # after `python -m swm`, before the log redirection
@@ -125,7 +160,24 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
             if "--config" in run:
                 check_slice(run[0], json.loads(run[run.index("--config") + 1]))
                 checked.add(run[0])
-    assert len(commands) > 100 and checked == {"generate", "split", "train", "onestep", "efficiency", "latency",
-                                               "deadband", "transfer", "rollout", "qualitative", "table", "figure",
-                                               "numbers", "compare", "claims", "reproduction", "plan", "planstats",
-                                               "diagnosis"}, checked
+    assert len(commands) > 100 and checked == {
+        "generate",
+        "split",
+        "train",
+        "onestep",
+        "efficiency",
+        "latency",
+        "deadband",
+        "transfer",
+        "rollout",
+        "qualitative",
+        "table",
+        "figure",
+        "numbers",
+        "compare",
+        "claims",
+        "reproduction",
+        "plan",
+        "planstats",
+        "diagnosis",
+    }, checked

@@ -35,11 +35,18 @@ def test_sweep_of_a_real_dense_model_trades_recall_for_threshold(study):
     n, rows = 3, 64
     g = torch.Generator().manual_seed(0)
     state = torch.rand(rows, 4 + 9 * n, generator=g) * 0.4 - 0.2
-    poses = state[:, 2:2 + 3 * n].reshape(rows, n, 3)
+    poses = state[:, 2 : 2 + 3 * n].reshape(rows, n, 3)
     changed = torch.rand(rows, n, generator=g) < 0.4
-    batch = Batch(state=state, action=torch.rand(rows, 2, generator=g) * 2 - 1, next_poses=poses, delta=poses * 0,
-                  changed=changed, hard=torch.ones(rows, dtype=torch.bool), episode=torch.arange(rows),
-                  step=torch.zeros(rows, dtype=torch.long))
+    batch = Batch(
+        state=state,
+        action=torch.rand(rows, 2, generator=g) * 2 - 1,
+        next_poses=poses,
+        delta=poses * 0,
+        changed=changed,
+        hard=torch.ones(rows, dtype=torch.bool),
+        episode=torch.arange(rows),
+        step=torch.zeros(rows, dtype=torch.long),
+    )
     model = configured(study, "dense", n).eval()
     grid = [0.0, *taus(1e-3, 0.34, 10), 1e3]
     got = sweep(Evaluation(model, {}, batch, "hand-made"), grid)

@@ -43,21 +43,46 @@ def project(study, tmp_path_factory):
     stream = {"policy": "scripted", "episodes": 8, "max_steps": 30, "seed": 7}
     write_parquet(root / DATA, generate(3, generation(study, 3, [stream])), transitions.KIND, {"verb": "test"})
     save(root / "noop.pt", build_model("noop", 3).eval(), {"verb": "test"}, name="noop", best_epoch=0)
-    save(root / "dense.pt", build_model("dense", 3, {"eps_xy": 1e-3, "eps_yaw": 1e-2}).eval(), {"verb": "test"},
-         name="dense", best_epoch=0)
+    save(
+        root / "dense.pt",
+        build_model("dense", 3, {"eps_xy": 1e-3, "eps_yaw": 1e-2}).eval(),
+        {"verb": "test"},
+        name="dense",
+        best_epoch=0,
+    )
     save(root / "push.pt", pushing_model(), {"verb": "test"}, name="sparse", best_epoch=0)
     return root
 
 
 def config(study):
-    return {"horizon": HORIZON, "table_half": HALF, "split": "test", "subset": "all", "train_subset": "all",
-            **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}}
+    return {
+        "horizon": HORIZON,
+        "table_half": HALF,
+        "split": "test",
+        "subset": "all",
+        "train_subset": "all",
+        **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")},
+    }
 
 
 def diagnose(study, root, model):
     out = f"diagnosis_{model}.json"
-    swm_cli(root, "diagnosis", "--checkpoint", f"{model}.pt", "--data", DATA, DATA, DATA, "--seed", "0",
-            "--config", json.dumps(config(study)), "--out", out)
+    swm_cli(
+        root,
+        "diagnosis",
+        "--checkpoint",
+        f"{model}.pt",
+        "--data",
+        DATA,
+        DATA,
+        DATA,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(config(study)),
+        "--out",
+        out,
+    )
     return json.loads((root / out).read_text())
 
 
@@ -91,8 +116,20 @@ def test_no_op_never_gates_never_leaves_the_table_and_errs_by_the_true_motion(st
 def test_the_closed_loop_is_the_rollouts(study, project):
     got = diagnose(study, project, "dense")
     cfg = {"horizon": HORIZON, "subset": "all", **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}}
-    swm_cli(project, "rollout", "--checkpoint", "dense.pt", "--data", DATA, "--seed", "0", "--config",
-            json.dumps(cfg), "--out", "rollout_dense.json")
+    swm_cli(
+        project,
+        "rollout",
+        "--checkpoint",
+        "dense.pt",
+        "--data",
+        DATA,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg),
+        "--out",
+        "rollout_dense.json",
+    )
     rollout = json.loads((project / "rollout_dense.json").read_text())
     for subset in ("overall", "mover", "static"):
         assert got["closed_loop"]["l2"][subset] == rollout["l2"][subset], subset
@@ -135,8 +172,10 @@ def test_the_table_and_the_macros_read_the_diagnosis(study, project):
     assert f"& {off:.1f} / {oracle:.1f} &" in text
     lineage = json.loads((project / "diag.tex.lineage.json").read_text())
     cell = lineage["numbers"]["sparse, N=3, seed 0 | off table % gate / oracle"]
-    assert {r["field"] for r in cell["reads"]} == {f"closed_loop.off_table.{HORIZON - 1}",
-                                                   f"oracle_gate.off_table.{HORIZON - 1}"}
+    assert {r["field"] for r in cell["reads"]} == {
+        f"closed_loop.off_table.{HORIZON - 1}",
+        f"oracle_gate.off_table.{HORIZON - 1}",
+    }
 
 
 def test_the_figure_plots_the_diagnosis_curves(study, project):
@@ -146,21 +185,47 @@ def test_the_figure_plots_the_diagnosis_curves(study, project):
     off = lineage["numbers"]["(a) diagnosis N=3 | sparse"]
     assert off["text"].startswith("x 1 2 3 4 5 6; mean ")
     assert [float(v) for v in off["text"].split("mean ")[1].split()] == pytest.approx(
-        [100 * v for v in got["closed_loop"]["off_table"]], rel=1e-5)
+        [100 * v for v in got["closed_loop"]["off_table"]], rel=1e-5
+    )
     assert (project / "diag.png").stat().st_size > 0
 
 
 def test_the_macros_read_the_last_horizon(study, project):
     got = diagnose(study, project, "push")
-    swm_cli(project, "onestep", "--checkpoint", "push.pt", "--data", DATA, "--seed", "0", "--config",
-            json.dumps({"split": "test", "subset": "all"}), "--out", "onestep_push.json")
-    swm_cli(project, "numbers", "--out", "numbers.tex", "--config", json.dumps({"objects": [3]}),
-            "diagnosis_push.json", "onestep_push.json")
+    swm_cli(
+        project,
+        "onestep",
+        "--checkpoint",
+        "push.pt",
+        "--data",
+        DATA,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps({"split": "test", "subset": "all"}),
+        "--out",
+        "onestep_push.json",
+    )
+    swm_cli(
+        project,
+        "numbers",
+        "--out",
+        "numbers.tex",
+        "--config",
+        json.dumps({"objects": [3]}),
+        "diagnosis_push.json",
+        "onestep_push.json",
+    )
     text = (project / "numbers.tex").read_text()
     assert f"\\newcommand{{\\SparseOffTableShareNThree}}{{{100 * got['closed_loop']['off_table'][-1]:.0f}\\%}}" in text
-    assert f"\\newcommand{{\\SparseStepPredictedGatedNThree}}{{{got['closed_loop']['step']['predicted_gated'][-1]:.3f}}}" \
+    assert (
+        f"\\newcommand{{\\SparseStepPredictedGatedNThree}}{{{got['closed_loop']['step']['predicted_gated'][-1]:.3f}}}"
         in text
-    assert "% skipped \\SparseConvergedRolloutLtwoNThree: numbers: no diagnosis metrics for model 'sparse_converged'" in text
+    )
+    assert (
+        "% skipped \\SparseConvergedRolloutLtwoNThree: numbers: no diagnosis metrics for model 'sparse_converged'"
+        in text
+    )
     lineage = json.loads((project / "numbers.tex.lineage.json").read_text())
     reads = lineage["numbers"]["SparseOffTableShareNThree"]["reads"]
     assert [r["field"] for r in reads] == [f"closed_loop.off_table[horizon={HORIZON}]"]
@@ -174,6 +239,19 @@ def test_a_null_measure_is_named_not_crashed_on(study, project):
 
 
 def test_three_data_files_or_a_clear_line(study, project):
-    done = swm_cli(project, "diagnosis", "--checkpoint", "noop.pt", "--data", DATA, "--seed", "0", "--config",
-                   json.dumps(config(study)), "--out", "x.json", check=False)
+    done = swm_cli(
+        project,
+        "diagnosis",
+        "--checkpoint",
+        "noop.pt",
+        "--data",
+        DATA,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(config(study)),
+        "--out",
+        "x.json",
+        check=False,
+    )
     assert done.returncode == 2 and "--data" in done.stderr and not (project / "x.json").exists()

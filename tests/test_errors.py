@@ -28,18 +28,47 @@ def fails_naming(project, out, needle, *args):
 
 
 def onestep(ckpt, data, out, cfg=ONESTEP):
-    return ("onestep", "--checkpoint", str(ckpt), "--data", str(data), "--seed", "0", "--config", json.dumps(cfg),
-            "--out", str(out))
+    return (
+        "onestep",
+        "--checkpoint",
+        str(ckpt),
+        "--data",
+        str(data),
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg),
+        "--out",
+        str(out),
+    )
 
 
 def train_config(project) -> str:
-    return json.dumps(json.loads((project / "results/models/dense/N3/seed0/curve.json").read_text())["provenance"]["config"])
+    return json.dumps(
+        json.loads((project / "results/models/dense/N3/seed0/curve.json").read_text())["provenance"]["config"]
+    )
 
 
 def train(project, data, out, n=3, cfg=None):
-    return ("train", "--n", str(n), "--seed", "0", "--name", "dense", "--config", cfg or train_config(project),
-            "--train", str(data), "--val", "data/N3/seed0/val.parquet", "--out", str(out), "--curve",
-            str(out.with_suffix(".json")))
+    return (
+        "train",
+        "--n",
+        str(n),
+        "--seed",
+        "0",
+        "--name",
+        "dense",
+        "--config",
+        cfg or train_config(project),
+        "--train",
+        str(data),
+        "--val",
+        "data/N3/seed0/val.parquet",
+        "--out",
+        str(out),
+        "--curve",
+        str(out.with_suffix(".json")),
+    )
 
 
 def rows_of(project, tmp_path, name, keep):
@@ -65,8 +94,9 @@ def n5_data(smoke_project, tmp_path_factory):
 def test_a_missing_file(smoke_project, tmp_path):
     out = tmp_path / "o.json"
     fails_naming(smoke_project, out, f"{tmp_path}/none.pt: file not found", *onestep(tmp_path / "none.pt", TEST, out))
-    fails_naming(smoke_project, out, f"{tmp_path}/none.parquet: file not found",
-                 *onestep(SPARSE, tmp_path / "none.parquet", out))
+    fails_naming(
+        smoke_project, out, f"{tmp_path}/none.parquet: file not found", *onestep(SPARSE, tmp_path / "none.parquet", out)
+    )
 
 
 def test_a_truncated_checkpoint(smoke_project, tmp_path):
@@ -88,19 +118,49 @@ def test_checkpoint_given_as_data(smoke_project, tmp_path):
 
 def test_checkpoint_given_as_metrics(smoke_project, tmp_path):
     out = tmp_path / "t.tex"
-    fails_naming(smoke_project, out, f"{SPARSE}: not valid JSON",
-                 "table", "headline", "--out", str(out), "--config", "{}", SPARSE)
+    fails_naming(
+        smoke_project,
+        out,
+        f"{SPARSE}: not valid JSON",
+        "table",
+        "headline",
+        "--out",
+        str(out),
+        "--config",
+        "{}",
+        SPARSE,
+    )
 
 
 def test_json_of_another_kind_given_to_a_table(smoke_project, tmp_path):
     out = tmp_path / "t.tex"
     rollout = "results/metrics/rollout/sparse/N3/seed0.json"
-    fails_naming(smoke_project, out, f"no onestep metrics for model 'sparse' at any N among the inputs "
-                 f"(have onestep: none; the inputs are rollout files (e.g. {rollout}))",
-                 "table", "headline", "--out", str(out), "--config", "{}", rollout)
+    fails_naming(
+        smoke_project,
+        out,
+        f"no onestep metrics for model 'sparse' at any N among the inputs "
+        f"(have onestep: none; the inputs are rollout files (e.g. {rollout}))",
+        "table",
+        "headline",
+        "--out",
+        str(out),
+        "--config",
+        "{}",
+        rollout,
+    )
     curve = "results/models/sparse/N3/seed0/curve.json"
-    fails_naming(smoke_project, out, f"{curve}: unknown metric kind 'curve'",
-                 "table", "headline", "--out", str(out), "--config", "{}", curve)
+    fails_naming(
+        smoke_project,
+        out,
+        f"{curve}: unknown metric kind 'curve'",
+        "table",
+        "headline",
+        "--out",
+        str(out),
+        "--config",
+        "{}",
+        curve,
+    )
 
 
 def test_a_metric_file_missing_a_field_a_table_needs(smoke_project, tmp_path):
@@ -109,8 +169,18 @@ def test_a_metric_file_missing_a_field_a_table_needs(smoke_project, tmp_path):
     path = tmp_path / "seed0.json"
     path.write_text(json.dumps(record))
     out = tmp_path / "t.tex"
-    fails_naming(smoke_project, out, f"{path}: missing field(s) l2 of a 'onestep' file",
-                 "table", "oraclegate", "--out", str(out), "--config", "{}", str(path))
+    fails_naming(
+        smoke_project,
+        out,
+        f"{path}: missing field(s) l2 of a 'onestep' file",
+        "table",
+        "oraclegate",
+        "--out",
+        str(out),
+        "--config",
+        "{}",
+        str(path),
+    )
 
 
 @pytest.mark.parametrize("verb", ["onestep", "rollout"])
@@ -118,14 +188,19 @@ def test_a_checkpoint_for_another_object_count(smoke_project, tmp_path, n5_data,
     out = tmp_path / "o.json"
     cfg = {"onestep": ONESTEP, "rollout": {"horizon": 3, "eps_xy": 1e-3, "eps_yaw": 1e-2, "subset": "all"}}[verb]
     args = onestep(SPARSE, n5_data, out, cfg)
-    fails_naming(smoke_project, out, f"{n5_data}: has N=5 objects, but {SPARSE} is a sparse model for N=3 only",
-                 verb, *args[1:])
+    fails_naming(
+        smoke_project, out, f"{n5_data}: has N=5 objects, but {SPARSE} is a sparse model for N=3 only", verb, *args[1:]
+    )
 
 
 def test_training_on_data_of_another_object_count(smoke_project, tmp_path):
     out = tmp_path / "m.pt"
-    fails_naming(smoke_project, out, "data/N3/seed0/train.parquet: has N=3 objects, but --n is 5",
-                 *train(smoke_project, "data/N3/seed0/train.parquet", out, n=5))
+    fails_naming(
+        smoke_project,
+        out,
+        "data/N3/seed0/train.parquet: has N=3 objects, but --n is 5",
+        *train(smoke_project, "data/N3/seed0/train.parquet", out, n=5),
+    )
 
 
 @pytest.mark.parametrize("edit", ["layout", "kind"])
@@ -139,11 +214,14 @@ def test_a_checkpoint_whose_model_does_not_fit_this_code(smoke_project, tmp_path
     fails_naming(smoke_project, out, f"{bad}: its model", *onestep(bad, TEST, out))
 
 
-@pytest.mark.parametrize("cfg,needle", [
-    ({"subset": "hard"}, "--config of onestep: 'split' is a required property"),
-    ({"split": 3, "subset": "hard"}, "--config of onestep key split: 3 is not one of ['train', 'val', 'test']"),
-    ({"split": "test", "subset": "hard", "horizon": 3}, "--config of onestep: Additional properties"),
-])
+@pytest.mark.parametrize(
+    "cfg,needle",
+    [
+        ({"subset": "hard"}, "--config of onestep: 'split' is a required property"),
+        ({"split": 3, "subset": "hard"}, "--config of onestep key split: 3 is not one of ['train', 'val', 'test']"),
+        ({"split": "test", "subset": "hard", "horizon": 3}, "--config of onestep: Additional properties"),
+    ],
+)
 def test_an_evaluation_config_slice_missing_a_key_or_of_the_wrong_type(smoke_project, tmp_path, cfg, needle):
     out = tmp_path / "o.json"
     fails_naming(smoke_project, out, needle, *onestep(SPARSE, TEST, out, cfg))
@@ -153,28 +231,57 @@ def test_a_training_config_slice_with_a_wrong_value(smoke_project, tmp_path):
     cfg = json.loads(train_config(smoke_project))
     cfg["model"]["epochs"] = "25"
     out = tmp_path / "m.pt"
-    fails_naming(smoke_project, out, "--config of train key model.epochs: '25' is not of type 'integer'",
-                 *train(smoke_project, "data/N3/seed0/train.parquet", out, cfg=json.dumps(cfg)))
+    fails_naming(
+        smoke_project,
+        out,
+        "--config of train key model.epochs: '25' is not of type 'integer'",
+        *train(smoke_project, "data/N3/seed0/train.parquet", out, cfg=json.dumps(cfg)),
+    )
     del cfg["training"]
-    fails_naming(smoke_project, out, "--config of train: 'training' is a required property",
-                 *train(smoke_project, "data/N3/seed0/train.parquet", out, cfg=json.dumps(cfg)))
+    fails_naming(
+        smoke_project,
+        out,
+        "--config of train: 'training' is a required property",
+        *train(smoke_project, "data/N3/seed0/train.parquet", out, cfg=json.dumps(cfg)),
+    )
 
 
 def test_a_split_config_slice_of_the_wrong_type(smoke_project, tmp_path):
     outs = {name: tmp_path / f"{name}.parquet" for name in ("train", "val", "test")}
-    fails_naming(smoke_project, outs["train"], "--config of split key fractions: 'abc' is not of type 'array'",
-                 "split", "data/N3/seed0/episodes.parquet", "--seed", "0", "--config", '{"fractions": "abc"}',
-                 *(f"--{k}={v}" for k, v in outs.items()), "--meta", str(tmp_path / "split.json"))
+    fails_naming(
+        smoke_project,
+        outs["train"],
+        "--config of split key fractions: 'abc' is not of type 'array'",
+        "split",
+        "data/N3/seed0/episodes.parquet",
+        "--seed",
+        "0",
+        "--config",
+        '{"fractions": "abc"}',
+        *(f"--{k}={v}" for k, v in outs.items()),
+        "--meta",
+        str(tmp_path / "split.json"),
+    )
 
 
 def test_an_empty_split(smoke_project, tmp_path):
     empty = rows_of(smoke_project, tmp_path, "empty.parquet", lambda t: pc.less(t.column("step"), 0))
     out = tmp_path / "o.json"
     fails_naming(smoke_project, out, f"{empty}: no transitions in subset 'hard'", *onestep(SPARSE, empty, out))
-    fails_naming(smoke_project, tmp_path / "train.parquet", f"{empty}: no transitions to split",
-                 "split", str(empty), "--seed", "0", "--config", '{"fractions": [0.8, 0.1, 0.1]}',
-                 *(f"--{k}={tmp_path / k}.parquet" for k in ("train", "val", "test")),
-                 "--meta", str(tmp_path / "split.json"))
+    fails_naming(
+        smoke_project,
+        tmp_path / "train.parquet",
+        f"{empty}: no transitions to split",
+        "split",
+        str(empty),
+        "--seed",
+        "0",
+        "--config",
+        '{"fractions": [0.8, 0.1, 0.1]}',
+        *(f"--{k}={tmp_path / k}.parquet" for k in ("train", "val", "test")),
+        "--meta",
+        str(tmp_path / "split.json"),
+    )
 
 
 def test_a_split_without_hard_transitions(smoke_project, tmp_path):
@@ -182,9 +289,22 @@ def test_a_split_without_hard_transitions(smoke_project, tmp_path):
     out = tmp_path / "m.pt"
     fails_naming(smoke_project, out, f"{easy}: no transitions in subset 'hard'", *train(smoke_project, easy, out))
     out = tmp_path / "o.json"
-    fails_naming(smoke_project, out, f"{easy}: no transitions in subset 'hard'",
-                 "efficiency", "--checkpoint", SPARSE, "--data", str(easy), "--seed", "0", "--config",
-                 '{"subset": "hard"}', "--out", str(out))
+    fails_naming(
+        smoke_project,
+        out,
+        f"{easy}: no transitions in subset 'hard'",
+        "efficiency",
+        "--checkpoint",
+        SPARSE,
+        "--data",
+        str(easy),
+        "--seed",
+        "0",
+        "--config",
+        '{"subset": "hard"}',
+        "--out",
+        str(out),
+    )
 
 
 def test_every_verb_with_a_config_has_a_slice_in_the_schema():
@@ -206,8 +326,28 @@ def test_every_verb_with_a_config_has_a_slice_in_the_schema():
 
 def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
     out = tmp_path / "c.tex"
-    fails_naming(smoke_project, out, f"{tmp_path}/paper.yaml: file not found", "compare", "--paper",
-                 str(tmp_path / "paper.yaml"), "--out", str(out), "--config", '{"seeds": [0]}',
-                 "results/metrics/onestep/sparse/N3/seed0.json")
-    fails_naming(smoke_project, out, f"{tmp_path}/seed0.json: file not found",
-                 "table", "headline", "--out", str(out), "--config", "{}", str(tmp_path / "seed0.json"))
+    fails_naming(
+        smoke_project,
+        out,
+        f"{tmp_path}/paper.yaml: file not found",
+        "compare",
+        "--paper",
+        str(tmp_path / "paper.yaml"),
+        "--out",
+        str(out),
+        "--config",
+        '{"seeds": [0]}',
+        "results/metrics/onestep/sparse/N3/seed0.json",
+    )
+    fails_naming(
+        smoke_project,
+        out,
+        f"{tmp_path}/seed0.json: file not found",
+        "table",
+        "headline",
+        "--out",
+        str(out),
+        "--config",
+        "{}",
+        str(tmp_path / "seed0.json"),
+    )

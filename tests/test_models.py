@@ -187,9 +187,7 @@ def predict_flops(model, n: int) -> int:
     return counter.get_total_flops()
 
 
-@pytest.mark.parametrize(
-    "n,sparse_flops,dense_flops", [(3, 39936, 152576), (5, 81920, 164864), (8, 167936, 183296)]
-)
+@pytest.mark.parametrize("n,sparse_flops,dense_flops", [(3, 39936, 152576), (5, 81920, 164864), (8, 167936, 183296)])
 def test_forward_flops(n, sparse_flops, dense_flops):
     assert predict_flops(build_model("sparse", n, {"lambda_s": 0.2}), n) == sparse_flops
     assert predict_flops(build_model("dense", n, EPS), n) == dense_flops
@@ -281,14 +279,24 @@ def test_eval_gate_is_deterministic_without_noise():
 
 def batch(state, action, next_poses, delta, changed) -> Batch:
     rows = len(state)
-    return Batch(state, action, next_poses, delta, changed, hard=torch.ones(rows, dtype=torch.bool),
-                 episode=torch.zeros(rows, dtype=torch.int32), step=torch.arange(rows, dtype=torch.int32))
+    return Batch(
+        state,
+        action,
+        next_poses,
+        delta,
+        changed,
+        hard=torch.ones(rows, dtype=torch.bool),
+        episode=torch.zeros(rows, dtype=torch.int32),
+        step=torch.arange(rows, dtype=torch.int32),
+    )
 
 
 def targets(state: torch.Tensor, seed: int = 1) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     poses = poses_of(state)
     gen = torch.Generator().manual_seed(seed)
-    delta = 0.01 * torch.randn(poses.shape, generator=gen) * (torch.rand(poses.shape[:2], generator=gen) < 0.3)[..., None]
+    delta = (
+        0.01 * torch.randn(poses.shape, generator=gen) * (torch.rand(poses.shape[:2], generator=gen) < 0.3)[..., None]
+    )
     return poses + delta, delta, changed_mask(delta, **EPS)
 
 
@@ -479,7 +487,8 @@ def test_our_flop_count_is_pytorchs(n, batch):
     from swm.eval.efficiency import count_flops
 
     models = [
-        build_model("sparse", n, {"lambda_s": 0.2, "mode": mode, **CONTACT}) for mode in ("global", "invariant", "contact")
+        build_model("sparse", n, {"lambda_s": 0.2, "mode": mode, **CONTACT})
+        for mode in ("global", "invariant", "contact")
     ]
     models += [build_model("dense", n, {**EPS, "residual": r}) for r in (False, True)]
     models += [build_model("oc", n, {**EPS, "hidden": 17, "residual": r}) for r in (False, True)]

@@ -28,8 +28,17 @@ def identity(actions: np.ndarray) -> np.ndarray:
 
 
 def cem(**overrides) -> CEM:
-    return CEM(**{"horizon": 3, "samples": 256, "iterations": 3, "elite_fraction": 0.1, "init_std": 0.6,
-                  "min_std": 0.05, **overrides})
+    return CEM(
+        **{
+            "horizon": 3,
+            "samples": 256,
+            "iterations": 3,
+            "elite_fraction": 0.1,
+            "init_std": 0.6,
+            "min_std": 0.05,
+            **overrides,
+        }
+    )
 
 
 def test_elites_are_the_rounded_up_fraction():
@@ -73,8 +82,9 @@ def states_with_box0(xy: np.ndarray, pusher: np.ndarray, n: int = 3) -> np.ndarr
     lead = xy.shape[:-1]
     poses = np.zeros((*lead, n, 3))
     poses[..., 0, :2] = xy
-    return Layout(n).join(np.broadcast_to(pusher, (*lead, 2)), poses, np.zeros((*lead, n, 6)),
-                          np.broadcast_to([0.18, 0.18], (*lead, 2)))
+    return Layout(n).join(
+        np.broadcast_to(pusher, (*lead, 2)), poses, np.zeros((*lead, n, 6)), np.broadcast_to([0.18, 0.18], (*lead, 2))
+    )
 
 
 def test_cost_is_mean_distance_plus_terminal_and_proximity_terms():
@@ -90,7 +100,7 @@ def test_a_successful_candidate_stays_at_its_success_pose():
     frozen = freeze_after_success(states, 0.05)
     first = int(np.argmax(goal_distance(states[0]) < 0.05))
     assert 0 < first < 5
-    np.testing.assert_array_equal(frozen[0, :first + 1], states[0, :first + 1])
+    np.testing.assert_array_equal(frozen[0, : first + 1], states[0, : first + 1])
     assert (frozen[0, first:] == states[0, first]).all()
 
 
@@ -142,6 +152,7 @@ def test_learned_imagination_moves_the_pusher_analytically_and_holds_velocities(
         pusher = pusher_target(pusher, actions[:, h], 0.04, 0.26)
         np.testing.assert_allclose(imagined[:, h, layout.pusher], pusher, atol=1e-6)
     for part in (layout.poses, layout.velocities, layout.goal):  # no-op poses; held velocities; the goal
-        np.testing.assert_allclose(imagined[..., part], np.broadcast_to(state[part], (5, 4, part.stop - part.start)),
-                                   atol=1e-6)
+        np.testing.assert_allclose(
+            imagined[..., part], np.broadcast_to(state[part], (5, 4, part.stop - part.start)), atol=1e-6
+        )
     assert np.abs(state[layout.velocities]).max() > 1e-3  # the held velocities are not trivially zero

@@ -18,8 +18,13 @@ from swm.sim.env import Tabletop
 
 
 def play(study, name: str, condition: dict, first: int = 0, stop: int = 20) -> dict:
-    cfg = {"n": 3, "env": env_for(study, 3), "condition": condition, "policies": study["policies"],
-           "planning": {"max_steps": 60, "layout_seed": 1000}}
+    cfg = {
+        "n": 3,
+        "env": env_for(study, 3),
+        "condition": condition,
+        "policies": study["policies"],
+        "planning": {"max_steps": 60, "layout_seed": 1000},
+    }
     args = types.SimpleNamespace(condition=name, seed=0, episodes=(first, stop), checkpoint=None)
     return episodes(args, cfg)[0]
 
@@ -34,8 +39,11 @@ def test_the_authors_layouts_draw_a_box_yaw_once_after_its_spot_is_free(study):
     for _ in range(3):
         while True:
             x, y = draws.uniform(-0.18, 0.18, size=2)
-            free = (np.hypot(x, y + 0.22) >= 0.1 and np.hypot(x - 0.18, y - 0.18) >= 0.1
-                    and all(np.hypot(x - px, y - py) > 0.12 for px, py, _ in expected))
+            free = (
+                np.hypot(x, y + 0.22) >= 0.1
+                and np.hypot(x - 0.18, y - 0.18) >= 0.1
+                and all(np.hypot(x - px, y - py) > 0.12 for px, py, _ in expected)
+            )
             if free:
                 break
         expected.append((x, y, draws.uniform(-np.pi, np.pi)))

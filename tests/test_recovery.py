@@ -24,9 +24,15 @@ LOCKED = "Error: Directory cannot be locked."
 def start(project, *targets) -> subprocess.Popen:
     """Snakemake on the smoke profile in the background, leading a process group of its own."""
     log = open(project / "snakemake.out", "w")
-    return subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", *SMOKE, *targets], cwd=project,
-                            env=run_env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
-                            preexec_fn=lambda: os.umask(UMASK))
+    return subprocess.Popen(
+        [sys.executable, "-m", "snakemake", "--cores", "2", *SMOKE, *targets],
+        cwd=project,
+        env=run_env(),
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+        preexec_fn=lambda: os.umask(UMASK),
+    )
 
 
 def said(done: subprocess.CompletedProcess) -> str:
@@ -118,8 +124,17 @@ def test_killing_snakemake_mid_generation_leaves_its_job_marked_incomplete(smoke
     psutil.wait_procs([verb], timeout=120)
     episodes = project / "data/N3/seed0/episodes.parquet"
     assert episodes.is_file()
-    strict = snakemake(project, "--workflow-profile", "none", "-n", target, "--configfile", "config.yaml",
-                       "workflow/profiles/smoke/study.yaml", check=False)
+    strict = snakemake(
+        project,
+        "--workflow-profile",
+        "none",
+        "-n",
+        target,
+        "--configfile",
+        "config.yaml",
+        "workflow/profiles/smoke/study.yaml",
+        check=False,
+    )
     assert strict.returncode == 1 and "IncompleteFilesException" in said(strict), said(strict)
     assert "Incomplete files:\ndata/N3/seed0/episodes.parquet" in said(strict)
     snakemake(project, *SMOKE, "--unlock")

@@ -88,11 +88,16 @@ TAUS = taus(1e-3, 0.34, 3)  # 1, 2.15, 4.64, 10, ..., 215 mm, then 340 mm
 DEADBAND_CFG = '{"paper_range": [0.001, 0.01]}'
 # (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
 ROLLOUT = {
-    ("sparse", 3): (0.373, 0.61), ("sparse", 5): (0.293, 0.71),
-    ("dense", 3): (1.241, 1.30), ("dense", 5): (1.097, 1.20),
-    ("noop", 3): (0.277, 0.58), ("noop", 5): (0.180, 0.68),
-    ("dense_residual", 3): (0.500, 0.70), ("dense_residual", 5): (0.450, 0.75),
-    ("oc_res", 3): (0.800, 0.90), ("oc_res", 5): (0.700, 0.95),
+    ("sparse", 3): (0.373, 0.61),
+    ("sparse", 5): (0.293, 0.71),
+    ("dense", 3): (1.241, 1.30),
+    ("dense", 5): (1.097, 1.20),
+    ("noop", 3): (0.277, 0.58),
+    ("noop", 5): (0.180, 0.68),
+    ("dense_residual", 3): (0.500, 0.70),
+    ("dense_residual", 5): (0.450, 0.75),
+    ("oc_res", 3): (0.800, 0.90),
+    ("oc_res", 5): (0.700, 0.95),
 }
 HORIZONS = list(range(1, 21))
 # (trained N, evaluated N) -> F1 of the count-invariant sparse model (means over seeds; spread 0.01)
@@ -214,11 +219,23 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
             continue
         for seed in seeds:
             d = 0.0 if model == "noop" else 0.01 * (seed - 1)
-            curve = {"overall": [overall * h / 20 + d for h in HORIZONS], "mover": [mover * h / 20 + d for h in HORIZONS]}
+            curve = {
+                "overall": [overall * h / 20 + d for h in HORIZONS],
+                "mover": [mover * h / 20 + d for h in HORIZONS],
+            }
             unwrapped = {k: [v + 0.1 for v in values] for k, values in curve.items()}
-            rec = {"kind": "rollout", "model": model, "n": n, "seed": seed, "data": "heldout", "subset": "all",
-                   "horizon": HORIZONS, "starts": [500 - 10 * h for h in HORIZONS], "l2": curve,
-                   "l2_unwrapped_yaw": unwrapped}
+            rec = {
+                "kind": "rollout",
+                "model": model,
+                "n": n,
+                "seed": seed,
+                "data": "heldout",
+                "subset": "all",
+                "horizon": HORIZONS,
+                "starts": [500 - 10 * h for h in HORIZONS],
+                "l2": curve,
+                "l2_unwrapped_yaw": unwrapped,
+            }
             paths.append(write(root, f"rollout/{model}/N{n}/seed{seed}.json", rec))
     for model in ("sparse_invariant", "dense"):
         for n in ns:
@@ -230,8 +247,15 @@ def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
                     else:
                         f1 = TRANSFER[(n, m)] + 0.01 * (seed - 1) if model != "dense" else 0.5
                         targets.append({"n": m, "detection": {"f1": f1}, "l2": {"overall": 0.1}})
-                rec = {"kind": "transfer", "model": model, "n": n, "seed": seed, "split": "test", "subset": "hard",
-                       "targets": targets}
+                rec = {
+                    "kind": "transfer",
+                    "model": model,
+                    "n": n,
+                    "seed": seed,
+                    "split": "test",
+                    "subset": "hard",
+                    "targets": targets,
+                }
                 paths.append(write(root, f"transfer/{model}/N{n}/seed{seed}.json", rec))
     paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
     return paths + make_planning(root, seeds)
@@ -245,13 +269,24 @@ def planning_record(condition: str, seed: int, success: float, final: float) -> 
     spec = {"oracle": {"planner": "oracle"}, "scripted": {"policy": "scripted"}, "random": {"policy": "random"}}
     data = "N3" if condition.endswith("round1") else "planning"
     return {
-        "kind": "planning", "model": condition, "n": 3, "seed": seed,
+        "kind": "planning",
+        "model": condition,
+        "n": 3,
+        "seed": seed,
         "condition": spec.get(condition, {"model": condition.replace("_round1", ""), "data": data}),
-        "episodes": EPISODES, "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
-        "success": success, "final_distance": final, "steps": sum(steps) / EPISODES,
-        "steps_success": 11.0 if wins else None, "initial_distance": 0.26,
-        "per_episode": {"success": won, "steps": steps, "final_distance": [final] * EPISODES,
-                        "initial_distance": [0.26] * EPISODES},
+        "episodes": EPISODES,
+        "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
+        "success": success,
+        "final_distance": final,
+        "steps": sum(steps) / EPISODES,
+        "steps_success": 11.0 if wins else None,
+        "initial_distance": 0.26,
+        "per_episode": {
+            "success": won,
+            "steps": steps,
+            "final_distance": [final] * EPISODES,
+            "initial_distance": [0.26] * EPISODES,
+        },
     }
 
 
@@ -264,8 +299,15 @@ def make_planning(root: Path, seeds=SEEDS) -> list[Path]:
             paths.append(write(root, f"planning/{condition}/N3/seed{seed}.json", rec))
     for condition, seconds in PLANTIME.items():
         for i, seed in enumerate(seeds if len(seconds) > 1 else (0,)):
-            rec = {"kind": "plantime", "model": condition, "n": 3, "seed": seed, "seconds_per_step": seconds[i],
-                   "threads": 1, "steps": 812}
+            rec = {
+                "kind": "plantime",
+                "model": condition,
+                "n": 3,
+                "seed": seed,
+                "seconds_per_step": seconds[i],
+                "threads": 1,
+                "steps": 812,
+            }
             paths.append(write(root, f"plantime/{condition}/N3/seed{seed}.json", rec))
     return paths
 
@@ -536,7 +578,9 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
-    assert {r["file"] for r in seeds} == {p for p in paths if "/onestep/" in p} and {r["field"] for r in seeds} == {"seed"}
+    assert {r["file"] for r in seeds} == {p for p in paths if "/onestep/" in p} and {r["field"] for r in seeds} == {
+        "seed"
+    }
     lam = lineage.numbers["AblationLambdaMaxNThree"]["reads"]
     assert {r["field"] for r in lam} == {"model_config.lambda_s"} and all("/sparse_ls1/N3/" in r["file"] for r in lam)
     _, planning = numbers.rendered(planning_paths(metrics), {}, {"verb": "numbers"})
@@ -590,8 +634,9 @@ def test_figure_errors_name_what_is_missing(metrics, tmp_path):
     done = cli(tmp_path, "figure", "qualitative", "--out", tmp_path / "q.pdf", "--config", "{}", *metrics, check=False)
     assert done.returncode == 1 and "box_half_size, table_half" in done.stderr
     kept = [p for p in metrics if "onestep/sparse/N5" not in p.as_posix()]
-    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", DEADBAND_CFG, *kept,
-               check=False)
+    done = cli(
+        tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", DEADBAND_CFG, *kept, check=False
+    )
     assert done.returncode == 1 and "model 'sparse' at N=5" in done.stderr and not (tmp_path / "d.pdf").exists()
     done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *metrics, check=False)
     assert done.returncode == 1 and "lacks paper_range" in done.stderr and not (tmp_path / "d.pdf").exists()
@@ -655,15 +700,22 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
     assert "seed 0, test split" in text and "; seed 0 only." in text
     # each computed cell's lineage: the text it printed and the files and fields it read
     cells = m.lineage.numbers
-    assert cells["Table I: sparse L2, N=5 | paper"] == {**cells["Table I: sparse L2, N=5 | paper"], "text": "0.100",
-                                                        "reads": []}  # the paper's value reads no metric file
+    assert cells["Table I: sparse L2, N=5 | paper"] == {
+        **cells["Table I: sparse L2, N=5 | paper"],
+        "text": "0.100",
+        "reads": [],
+    }  # the paper's value reads no metric file
     ours, alt = cells["Table I: sparse L2, N=5 | ours"], cells["Table I: sparse L2, N=5 | ours, yaw unwrapped"]
     n5_files = {str(p) for p in metrics if "/onestep/sparse/N5/" in str(p)}
     assert ours["text"] == "$0.101 \\pm 0.004$" and ours["row"] == "Table I: sparse L2, N=5"
     assert {(r["file"], r["field"]) for r in ours["reads"]} == {(f, "l2.overall") for f in n5_files}
     assert {r["field"] for r in alt["reads"]} == {"l2_unwrapped_yaw.overall"} and alt["text"] == "$0.510 \\pm 0.010$"
     assert [r["seed"] for r in cells["Table II: sparse F1, N=3 | ours"]["reads"]] == [0]
-    assert cells["Table I: sparse L2, N=8 | ours"] == {**cells["Table I: sparse L2, N=8 | ours"], "text": "--", "reads": []}
+    assert cells["Table I: sparse L2, N=8 | ours"] == {
+        **cells["Table I: sparse L2, N=8 | ours"],
+        "text": "--",
+        "reads": [],
+    }
 
 
 def test_comparison_rejects_a_malformed_paper_file(tmp_path):
@@ -712,11 +764,19 @@ def test_sample_efficiency_share_macros(metrics, tmp_path):
         for seed in SEEDS:
             base = ONESTEP[("sparse", n)]
             values = (*base[:3], 0.9 * base[3], *base[4:])  # F1 at 90 % of the full-data model's
-            extra.append(write(tmp_path, f"onestep/sparse_frac0.25/N{n}/seed{seed}.json",
-                               onestep("sparse_frac0.25", n, seed, values)))
+            extra.append(
+                write(
+                    tmp_path,
+                    f"onestep/sparse_frac0.25/N{n}/seed{seed}.json",
+                    onestep("sparse_frac0.25", n, seed, values),
+                )
+            )
     paths = sorted(map(str, [*metrics, *extra]))
-    got = macros(numbers.render(paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}},
-                                {"verb": "numbers"}))
+    got = macros(
+        numbers.render(
+            paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}}, {"verb": "numbers"}
+        )
+    )
     assert got["SparseFoneSharePctTwoFiveNThree"] == "90\\%" and got["SparseFoneSharePctTwoFiveRange"] == "90--90\\%"
 
 
@@ -726,9 +786,16 @@ def worldmodel_figure(metrics, tmp_path):
     from swm.render import figures
     from swm.render.load import load
 
-    extra = [write(tmp_path, f"onestep/{model}_frac0.25/N{n}/seed{seed}.json",
-                   onestep(f"{model}_frac0.25", n, seed, ONESTEP[(model, n)]))
-             for model in ("sparse", "dense") for n in NS for seed in SEEDS]
+    extra = [
+        write(
+            tmp_path,
+            f"onestep/{model}_frac0.25/N{n}/seed{seed}.json",
+            onestep(f"{model}_frac0.25", n, seed, ONESTEP[(model, n)]),
+        )
+        for model in ("sparse", "dense")
+        for n in NS
+        for seed in SEEDS
+    ]
     fractions = {"sparse_frac0.25": ["sparse", 0.25], "dense_frac0.25": ["dense", 0.25]}
     m = load(sorted(map(str, [*metrics, *extra])), "figure worldmodel")
     return figures.worldmodel(m, {"fractions": fractions}), m
@@ -751,19 +818,25 @@ def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
 def test_worldmodel_figure_records_every_series_with_the_files_of_every_seed(metrics, tmp_path):
     _, m = worldmodel_figure(metrics, tmp_path)
     found = m.lineage.numbers
-    rollout = [f"(a) rollout{movers} N=3 | {model}" for movers in ("", " movers")
-               for model in ("sparse", "dense", "no-op", "dense-residual", "oc-res")]
+    rollout = [
+        f"(a) rollout{movers} N=3 | {model}"
+        for movers in ("", " movers")
+        for model in ("sparse", "dense", "no-op", "dense-residual", "oc-res")
+    ]
     transfer = [f"(b) transfer trained N={n} | {model}" for n in NS for model in ("sparse (invariant)", "dense")]
     efficiency = [f"(c) efficiency N={n} | {model}" for n in NS for model in ("sparse", "dense")]
     assert sorted(found) == sorted(rollout + transfer + efficiency)
     sparse = found["(a) rollout N=3 | sparse"]
     overall = ROLLOUT[("sparse", 3)][0]
     assert sparse["row"] == "(a) rollout N=3" and sparse["col"] == "sparse" and "horizon" in sparse["op"]
-    assert sparse["text"] == (f"x {' '.join(map(str, HORIZONS))}; mean {' '.join(f'{overall * h / 20:.6g}' for h in HORIZONS)}"
-                              f"; std {' '.join(['0.01'] * len(HORIZONS))}")  # seeds at -0.01, 0, +0.01
+    assert sparse["text"] == (
+        f"x {' '.join(map(str, HORIZONS))}; mean {' '.join(f'{overall * h / 20:.6g}' for h in HORIZONS)}"
+        f"; std {' '.join(['0.01'] * len(HORIZONS))}"
+    )  # seeds at -0.01, 0, +0.01
     reads = {(r["file"].split("metrics/")[1], r["field"]) for r in sparse["reads"]}
     assert reads == {("rollout/sparse/N3/seed0.json", "horizon")} | {
-        (f"rollout/sparse/N3/seed{seed}.json", "l2.overall") for seed in SEEDS}
+        (f"rollout/sparse/N3/seed{seed}.json", "l2.overall") for seed in SEEDS
+    }
     assert found["(b) transfer trained N=3 | dense"]["text"] == "x 3 5; mean 0.5 --"  # cannot run at N=5
     assert found["(c) efficiency N=5 | sparse"]["text"].startswith("x 25 100; mean ")
 
@@ -776,7 +849,8 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     figures.deadband(m, json.loads(DEADBAND_CFG))
     point = m.lineage.numbers["(b) precision-recall N=3 | sparse"]
     assert {(r["file"].split("metrics/")[1], r["field"]) for r in point["reads"]} == {
-        (f"onestep/sparse/N3/seed{seed}.json", f"detection.{key}") for seed in SEEDS for key in ("precision", "recall")}
+        (f"onestep/sparse/N3/seed{seed}.json", f"detection.{key}") for seed in SEEDS for key in ("precision", "recall")
+    }
     assert point["text"].startswith("recall ") and "; precision_std " in point["text"]
     f1 = m.lineage.numbers["(a) deadband N=5 | f1"]
     assert f1["text"].startswith("x 1 2.15443 4.64159 10 ") and {r["field"] for r in f1["reads"]} == {"taus", "f1"}
@@ -786,8 +860,9 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     m = load(sorted(map(str, metrics)), "figure qualitative")
     figures.qualitative(m, json.loads(QUAL_CFG))
     truth = m.lineage.numbers["N=3 seed 0 episode 12 step 7 | ground truth"]
-    assert {r["field"] for r in truth["reads"]} == {f"scenes.0.{f}" for f in ("current", "truth", "changed", "goal",
-                                                                             "pusher")}
+    assert {r["field"] for r in truth["reads"]} == {
+        f"scenes.0.{f}" for f in ("current", "truth", "changed", "goal", "pusher")
+    }
     assert "; outlined 1 0 0; goal 0.18 0.18; pusher 0 -0.05" in truth["text"]
     dense = m.lineage.numbers["N=3 seed 0 episode 30 step 2 | dense"]  # no gate: nothing outlined, none read
     assert "scenes.1.predictions.dense" in {r["field"] for r in dense["reads"]} and "outlined 0 0 0" in dense["text"]
@@ -850,17 +925,23 @@ def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metr
     assert ratio3.ours == pytest.approx([1.241 / 0.373])  # a ratio of seed means
     assert ratio8.ours is None  # no N=8 in these metrics
     assert f1.ours == pytest.approx([0.846])  # seed 0's F1 alone, not the mean over seeds
-    assert retention.n is None and retention.ours == pytest.approx([100 * quantities.retention(m.of_seeds([0]),
-        "sparse_invariant", [3, 5])])
+    assert retention.n is None and retention.ours == pytest.approx(
+        [100 * quantities.retention(m.of_seeds([0]), "sparse_invariant", [3, 5])]
+    )
     text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"}, m)
-    assert f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text
+    assert (
+        f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text
+    )
     assert "retention & all & 99.40 &" in text
     # a macro row hands on the reads of numbers.tex's macro, from the group's seeds only
     reads = m.lineage.numbers["Seed 0: retention, N=all | ours"]["reads"]
     assert {r["seed"] for r in reads} == {0} and all("/transfer/" in r["file"] for r in reads)
     reads = m.lineage.numbers["Rollout: ratio, N=3 | ours"]["reads"]
-    assert {r["file"] for r in reads} == {str(p) for p in metrics if "/rollout/" in str(p) and "/N3/" in str(p)
-                                          and ("/sparse/" in str(p) or "/dense/" in str(p))}
+    assert {r["file"] for r in reads} == {
+        str(p)
+        for p in metrics
+        if "/rollout/" in str(p) and "/N3/" in str(p) and ("/sparse/" in str(p) or "/dense/" in str(p))
+    }
 
 
 def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_path):
@@ -871,7 +952,6 @@ def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_pat
     bad.write_text("- table: T\n  seeds: all\n  rows:\n    - {label: x, values: {3: 1}}\n")
     with pytest.raises(ArtifactError, match="a row of 'T' needs label, model, field, values or label, macro"):
         compare.read_paper(str(bad))
-
 
 
 # ---------------------------------------------------------------- planning (Table IV, App. G)
@@ -1013,8 +1093,9 @@ def test_planning_and_plantime_missing_fields_name_the_file(metrics):
     rec = json.loads(path.read_text())
     del rec["final_distance"], rec["layout_seeds"]
     path.write_text(json.dumps(rec))
-    with pytest.raises(ArtifactError, match=re.escape(f"{path}: missing field(s) layout_seeds, final_distance of a "
-                                                      "'planning' file")):
+    with pytest.raises(
+        ArtifactError, match=re.escape(f"{path}: missing field(s) layout_seeds, final_distance of a 'planning' file")
+    ):
         render_table("planning", metrics)
     timing = next(p for p in metrics if p.as_posix().endswith("plantime/oracle/N3/seed0.json"))
     rec = json.loads(timing.read_text())
@@ -1050,14 +1131,18 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
-    paper.write_text("- table: IV\n  seeds: all\n  kind: planning\n  rows:\n"
-                     "    - {label: oracle, model: oracle, field: success, values: {3: 1.0}}\n")
+    paper.write_text(
+        "- table: IV\n  seeds: all\n  kind: planning\n  rows:\n"
+        "    - {label: oracle, model: oracle, field: success, values: {3: 1.0}}\n"
+    )
     m = load_metrics(planning_paths(metrics), "compare")
     (cell,) = compare.comparisons(m, compare.read_paper(str(paper)), {"seeds": [0, 1, 2]})
     assert cell.ours is None  # oracle ran seed 0 only: "--", never a partial mean
     bad = tmp_path / "bad.yaml"
-    bad.write_text("- table: IV\n  seeds: all\n  rows:\n    - {label: x, model: oracle, field: success, seeds: 0, "
-                   "values: {3: 1}}\n")
+    bad.write_text(
+        "- table: IV\n  seeds: all\n  rows:\n    - {label: x, model: oracle, field: success, seeds: 0, "
+        "values: {3: 1}}\n"
+    )
     with pytest.raises(ArtifactError, match="a row's seeds in 'IV' must be a list of seeds"):
         compare.read_paper(str(bad))
 
@@ -1072,7 +1157,8 @@ def test_comparison_shows_a_field_without_a_value_as_not_run(metrics, tmp_path):
         "    - {label: solved steps, model: dense_planning, field: steps_success, values: {3: 11}}\n"
         "    - {label: solved steps, model: oracle, field: steps_success, seeds: [0], values: {3: 11}}\n"
     )
-    dense, oracle = compare.comparisons(load_metrics(sorted(map(str, metrics)), "test"),
-                                        compare.read_paper(str(paper)), {"seeds": [0, 1, 2]})
+    dense, oracle = compare.comparisons(
+        load_metrics(sorted(map(str, metrics)), "test"), compare.read_paper(str(paper)), {"seeds": [0, 1, 2]}
+    )
     assert dense.ours is None  # dense solved no episode: no mean of solved steps, shown as "--"
     assert oracle.ours == pytest.approx([11.0])

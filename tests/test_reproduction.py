@@ -33,16 +33,56 @@ from swm import provenance
 from swm.render import reproduction
 
 CLAIMS = [
-    {"id": "C01", "section": "Abstract", "tags": [], "claim": "Sparse beats dense by 2.5-4.6x in one-step L2",
-     "paper": "2.5-4.6x", "ours": "2.6-3.2x", "verdict": "holds", "cause": None},
-    {"id": "C02", "section": "Introduction", "tags": [], "claim": "Sparse needs about ten times fewer parameters",
-     "paper": "11.1x", "ours": "9.8-11.1x", "verdict": "holds", "cause": None},
-    {"id": "C03", "section": "Ladder", "tags": [], "claim": "The gate is the largest step <of the ladder> & more",
-     "paper": "0.05", "ours": "0.02", "verdict": "holds in direction only", "cause": "the step is smaller"},
-    {"id": "C04", "section": "Planning", "tags": ["qualified"], "claim": "Sparse is not better than random",
-     "paper": "p=0.3", "ours": "p=0.01", "verdict": "does not hold", "cause": "not yet diagnosed"},
-    {"id": "C05", "section": "Appendix G", "tags": [], "claim": "Success at N=8 \u00b1 std",
-     "paper": "0.2", "ours": "--", "verdict": "not run", "cause": None},
+    {
+        "id": "C01",
+        "section": "Abstract",
+        "tags": [],
+        "claim": "Sparse beats dense by 2.5-4.6x in one-step L2",
+        "paper": "2.5-4.6x",
+        "ours": "2.6-3.2x",
+        "verdict": "holds",
+        "cause": None,
+    },
+    {
+        "id": "C02",
+        "section": "Introduction",
+        "tags": [],
+        "claim": "Sparse needs about ten times fewer parameters",
+        "paper": "11.1x",
+        "ours": "9.8-11.1x",
+        "verdict": "holds",
+        "cause": None,
+    },
+    {
+        "id": "C03",
+        "section": "Ladder",
+        "tags": [],
+        "claim": "The gate is the largest step <of the ladder> & more",
+        "paper": "0.05",
+        "ours": "0.02",
+        "verdict": "holds in direction only",
+        "cause": "the step is smaller",
+    },
+    {
+        "id": "C04",
+        "section": "Planning",
+        "tags": ["qualified"],
+        "claim": "Sparse is not better than random",
+        "paper": "p=0.3",
+        "ours": "p=0.01",
+        "verdict": "does not hold",
+        "cause": "not yet diagnosed",
+    },
+    {
+        "id": "C05",
+        "section": "Appendix G",
+        "tags": [],
+        "claim": "Success at N=8 \u00b1 std",
+        "paper": "0.2",
+        "ours": "--",
+        "verdict": "not run",
+        "cause": None,
+    },
 ]
 COUNTS = {"holds": 2, "holds in direction only": 1, "does not hold": 1, "not run": 1}
 CLAIMS_TEX = r"""% {"verb": "hand-made"}
@@ -85,14 +125,39 @@ def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims")
     (root / f"tables/{name}.tex").write_text(CLAIMS_TEX)
 
 
-def reproduce(root: Path, stem: str = "reproduction", documents=(*TABLES, *FIGURES), claims="results/claims.json",
-              check: bool = True) -> subprocess.CompletedProcess:
+def reproduce(
+    root: Path,
+    stem: str = "reproduction",
+    documents=(*TABLES, *FIGURES),
+    claims="results/claims.json",
+    check: bool = True,
+) -> subprocess.CompletedProcess:
     """The verb as the rule runs it, writing reports/STEM.{pdf,tex} and reports/STEM.html."""
-    return run(root, "reproduction", "--out", f"reports/{stem}.pdf", "--tex", f"reports/{stem}.tex",
-               "--html", f"reports/{stem}.html", "--claims", claims, "--claims-table", "tables/claims.tex",
-               "--comparison", "tables/comparison.tex", "--macros", "tables/numbers.tex", "tables/timing.tex",
-               "--latex-log", f"logs/{stem}.latex.log", "--config", json.dumps({"study": STUDY}), *documents,
-               check=check)
+    return run(
+        root,
+        "reproduction",
+        "--out",
+        f"reports/{stem}.pdf",
+        "--tex",
+        f"reports/{stem}.tex",
+        "--html",
+        f"reports/{stem}.html",
+        "--claims",
+        claims,
+        "--claims-table",
+        "tables/claims.tex",
+        "--comparison",
+        "tables/comparison.tex",
+        "--macros",
+        "tables/numbers.tex",
+        "tables/timing.tex",
+        "--latex-log",
+        f"logs/{stem}.latex.log",
+        "--config",
+        json.dumps({"study": STUDY}),
+        *documents,
+        check=check,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -103,13 +168,22 @@ def project(tmp_path_factory) -> Path:
     metrics = [str(p) for p in make_metrics(root / "metrics")]
     plantime = [p for p in metrics if "/plantime/" in p]
     steady = [p for p in metrics if "/plantime/" not in p and "/latency/" not in p]
-    runs = [["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics]
-            for name in FIXTURE_TABLES]
+    runs = [
+        ["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics] for name in FIXTURE_TABLES
+    ]
     runs += [
         ["numbers", "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
         ["numbers", "--out", "tables/timing.tex", "--config", "{}", *plantime],
-        ["compare", "--paper", ROOT / "workflow/reference/paper.yaml", "--out", "tables/comparison.tex",
-         "--config", json.dumps({"seeds": [0, 1, 2], "objects": [3, 5], "fractions": {}}), *metrics],
+        [
+            "compare",
+            "--paper",
+            ROOT / "workflow/reference/paper.yaml",
+            "--out",
+            "tables/comparison.tex",
+            "--config",
+            json.dumps({"seeds": [0, 1, 2], "objects": [3, 5], "fractions": {}}),
+            *metrics,
+        ],
         ["figure", "qualitative", "--out", FIGURES[0], "--config", QUAL_CFG, *metrics],
         ["figure", "deadband", "--out", FIGURES[1], "--config", DEADBAND_CFG, *metrics],
     ]
@@ -168,8 +242,11 @@ def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
     text = pdftotext(project / "reports/reproduction.pdf")
     assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
     contents = pdftotext(project / "reports/reproduction.pdf", 2)
-    assert [line.split()[0] for line in contents.splitlines() if line.strip().startswith(("tables/", "figures/"))] \
-        == [*TABLES, "tables/comparison.tex", *FIGURES]
+    assert [line.split()[0] for line in contents.splitlines() if line.strip().startswith(("tables/", "figures/"))] == [
+        *TABLES,
+        "tables/comparison.tex",
+        *FIGURES,
+    ]
 
 
 def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
@@ -181,8 +258,15 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
     assert b"PTEX.FileName" not in first  # no path of the scratch directory either
     prov = provenance.read(pdf)
     assert prov == provenance.read(project / "reports/reproduction.tex") and prov["verb"] == "reproduction"
-    given = {"results/claims.json", "tables/claims.tex", "tables/comparison.tex", "tables/numbers.tex",
-             "tables/timing.tex", *TABLES, *FIGURES}
+    given = {
+        "results/claims.json",
+        "tables/claims.tex",
+        "tables/comparison.tex",
+        "tables/numbers.tex",
+        "tables/timing.tex",
+        *TABLES,
+        *FIGURES,
+    }
     assert set(prov["inputs"]) == given
     assert prov["inputs"]["tables/headline.tex"] == hashlib.sha256((project / TABLES[0]).read_bytes()).hexdigest()
     assert prov["config"] == {"study": STUDY}
@@ -194,8 +278,10 @@ def test_latex_error_is_one_line_naming_the_file_line_and_log(project):
     done = reproduce(project, "broken", documents=("tables/headline.tex", "tables/broken.tex"), check=False)
     line = broken.read_text().splitlines().index("\\midrule \\NoSuchMacro") + 1
     assert done.returncode == 1 and len(done.stderr.strip().splitlines()) == 1, done.stderr
-    assert done.stderr.startswith(f"error: tables/broken.tex:{line}: Undefined control sequence. "
-                                  f"at '\\midrule \\NoSuchMacro' (LaTeX log: logs/broken.latex.log)"), done.stderr
+    assert done.stderr.startswith(
+        f"error: tables/broken.tex:{line}: Undefined control sequence. "
+        f"at '\\midrule \\NoSuchMacro' (LaTeX log: logs/broken.latex.log)"
+    ), done.stderr
     assert not (project / "reports/broken.pdf").exists() and not (project / "reports/broken.html").exists()
     assert "Undefined control sequence" in (project / "logs/broken.latex.log").read_text()
 
@@ -229,8 +315,11 @@ def test_claims_html_has_a_row_per_claim_with_its_verdict_and_its_provenance(pro
 
 def reproduction_args(dry_run: str) -> argparse.Namespace:
     """The reproduction job's arguments, parsed by the verb's own parser from a dry run's command."""
-    command = next(line.split(": ", 1)[1] for line in dry_run.splitlines()
-                   if line.startswith("Shell command: python -m swm reproduction "))
+    command = next(
+        line.split(": ", 1)[1]
+        for line in dry_run.splitlines()
+        if line.startswith("Shell command: python -m swm reproduction ")
+    )
     parser = argparse.ArgumentParser()
     reproduction.add_arguments(parser)
     return parser.parse_args(shlex.split(command.split(" > ")[0])[4:])
@@ -242,8 +331,10 @@ def test_the_rule_sets_every_table_and_figure_of_the_rules_dicts(tmp_path):
     write_claims(project)  # where no rule makes them, the claims are inputs like any other file
     rules = project / "workflow/rules/render.smk"
     text = rules.read_text()
-    for anchor, line in [("PLANNING_TABLES = ", 'TABLE_INPUTS["extra"] = TABLE_INPUTS["headline"]\n'),
-                         ("FIGURE_CONFIG = ", 'FIGURE_INPUTS["extra"] = FIGURE_INPUTS["deadband"]\n')]:
+    for anchor, line in [
+        ("PLANNING_TABLES = ", 'TABLE_INPUTS["extra"] = TABLE_INPUTS["headline"]\n'),
+        ("FIGURE_CONFIG = ", 'FIGURE_INPUTS["extra"] = FIGURE_INPUTS["deadband"]\n'),
+    ]:
         assert text.count(anchor) == 1, anchor
         text = text.replace(anchor, line + anchor)
     rules.write_text(text)
@@ -267,9 +358,21 @@ def chromium(url: str, *args: str) -> subprocess.CompletedProcess:
         pytest.fail("chromium not found: run ./install.sh as root (it installs Debian's chromium)")
     with tempfile.TemporaryDirectory(prefix="swm-chromium.") as profile:
         return subprocess.run(
-            [exe, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-             f"--user-data-dir={profile}", "--virtual-time-budget=10000", *args, url],
-            capture_output=True, text=True, timeout=180,
+            [
+                exe,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--no-first-run",
+                "--disable-background-networking",
+                f"--user-data-dir={profile}",
+                "--virtual-time-budget=10000",
+                *args,
+                url,
+            ],
+            capture_output=True,
+            text=True,
+            timeout=180,
         )
 
 
@@ -337,7 +440,7 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     ids = [(c["id"], c["verdict"]) for c in record["claims"]]
     assert [(row[0], row[5]) for row in dom.rows] == ids and ids  # the landing page's claims table
     assert {v for _, v in ids} <= set(record["counts"])
-    menu = dom.text[dom.text.index("Results") + 1:]
+    menu = dom.text[dom.text.index("Results") + 1 :]
     categories = [t for t in menu if t in ("Claims and reproduction", "Figures", "Tables")]
     assert categories[0] == "Claims and reproduction", menu[:20]
 

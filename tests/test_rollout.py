@@ -22,15 +22,29 @@ def heldout(study, tmp_path_factory):
     """Eight real scripted episodes, whole, and a noop and a dense checkpoint."""
     root = tmp_path_factory.mktemp("rollout")
     stream = {"policy": "scripted", "episodes": 8, "max_steps": 30, "seed": 7}
-    write_parquet(root / "episodes.parquet", generate(3, generation(study, 3, [stream])), transitions.KIND, {"verb": "test"})
+    write_parquet(
+        root / "episodes.parquet", generate(3, generation(study, 3, [stream])), transitions.KIND, {"verb": "test"}
+    )
     for kind, options in (("noop", {}), ("dense", {"eps_xy": 1e-3, "eps_yaw": 1e-2})):
         save(root / f"{kind}.pt", build_model(kind, 3, options).eval(), {"verb": "test"}, name=kind, best_epoch=0)
     return root
 
 
 def evaluate(root, verb, model, data, cfg, out):
-    swm_cli(root, verb, "--checkpoint", f"{model}.pt", "--data", data, "--seed", "0", "--config", json.dumps(cfg),
-            "--out", out)
+    swm_cli(
+        root,
+        verb,
+        "--checkpoint",
+        f"{model}.pt",
+        "--data",
+        data,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg),
+        "--out",
+        out,
+    )
     return json.loads((root / out).read_text())
 
 
@@ -42,8 +56,9 @@ def rollout(study, root, model, data="episodes.parquet"):
 @pytest.mark.parametrize("model", ["noop", "dense"])
 def test_horizon_one_is_the_one_step_evaluation_of_the_same_transitions(study, heldout, model):
     # `split` only labels the metric file and must be one of config's splits; the data is held-out episodes
-    onestep = evaluate(heldout, "onestep", model, "episodes.parquet", {"split": "test", "subset": "all"},
-                       f"onestep_{model}.json")
+    onestep = evaluate(
+        heldout, "onestep", model, "episodes.parquet", {"split": "test", "subset": "all"}, f"onestep_{model}.json"
+    )
     first = rollout(study, heldout, model)
     assert first["horizon"] == list(range(1, HORIZON + 1)) and first["starts"][0] == onestep["transitions"]
     for key in ("overall", "changed", "unchanged"):
@@ -80,8 +95,14 @@ def test_nothing_moves_so_no_op_is_exact(study, heldout):
     layout = Layout(3)
     rng = np.random.default_rng(0)
     still = np.tile(rng.uniform(-0.2, 0.2, layout.dim), (12, 1))  # 11 steps of a scene that never moves
-    columns = episode_columns(0, "scripted", still, rng.uniform(-1, 1, (11, 2)), np.zeros(11, bool),
-                              {"labels": study["labels"], "fingerprint_decimals": 4})
+    columns = episode_columns(
+        0,
+        "scripted",
+        still,
+        rng.uniform(-1, 1, (11, 2)),
+        np.zeros(11, bool),
+        {"labels": study["labels"], "fingerprint_decimals": 4},
+    )
     write_parquet(heldout / "still.parquet", to_table([columns], 3), transitions.KIND, {"verb": "test"})
     got = rollout(study, heldout, "noop", "still.parquet")
     assert got["starts"] == [11 - k for k in range(HORIZON)]
@@ -93,7 +114,20 @@ def test_rows_that_are_not_whole_episodes_are_refused(study, heldout):
     shuffled = table.take(np.random.default_rng(1).permutation(table.num_rows))
     write_parquet(heldout / "shuffled.parquet", shuffled, transitions.KIND, {"verb": "test"})
     cfg = {"horizon": 2, "subset": "all", "eps_xy": 1e-3, "eps_yaw": 1e-2}
-    done = swm_cli(heldout, "rollout", "--checkpoint", "noop.pt", "--data", "shuffled.parquet", "--seed", "0",
-                   "--config", json.dumps(cfg), "--out", "x.json", check=False)
+    done = swm_cli(
+        heldout,
+        "rollout",
+        "--checkpoint",
+        "noop.pt",
+        "--data",
+        "shuffled.parquet",
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg),
+        "--out",
+        "x.json",
+        check=False,
+    )
     assert done.returncode == 1 and "shuffled.parquet: rows are not whole episodes" in done.stderr
     assert not (heldout / "x.json").exists()

@@ -59,8 +59,16 @@ def test_split_and_join_round_trip(as_tensor):
 @pytest.mark.parametrize("as_tensor", [False, True])
 def test_wrap_angle_at_and_beyond_pi(as_tensor):
     x = [math.pi, -math.pi, 3 * math.pi, -3.5 * math.pi, 1.5 * math.pi, 7.0, 0.0, 100.0]
-    expected = [-math.pi, -math.pi, -math.pi, 0.5 * math.pi, -0.5 * math.pi, 7.0 - 2 * math.pi, 0.0,
-                100.0 - 32 * math.pi]
+    expected = [
+        -math.pi,
+        -math.pi,
+        -math.pi,
+        0.5 * math.pi,
+        -0.5 * math.pi,
+        7.0 - 2 * math.pi,
+        0.0,
+        100.0 - 32 * math.pi,
+    ]
     got = wrap_angle(torch.tensor(x, dtype=torch.float64) if as_tensor else np.array(x))
     assert np.allclose(np.asarray(got), expected, rtol=0, atol=1e-12)
     dense = np.linspace(-50, 50, 100001)

@@ -30,13 +30,30 @@ def splits(study, tmp_path_factory):
 def train(study, root, name, out_dir, seed=0, spec=None):
     spec = spec or model_spec(study, name)
     match = model_spec(study, spec["match"]) if "match" in spec else None
-    cfg = {"model": spec, "match": match, "training": study["training"], "subset": "hard",
-           "labels": study["labels"]}
+    cfg = {"model": spec, "match": match, "training": study["training"], "subset": "hard", "labels": study["labels"]}
     if spec.get("mode") == "contact":
         cfg["geometry"] = contact_geometry(study)
     out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
-    swm_cli(root, "train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
-            "--train", "train.parquet", "--val", "val.parquet", "--out", str(out), "--curve", str(curve))
+    swm_cli(
+        root,
+        "train",
+        "--n",
+        "3",
+        "--seed",
+        str(seed),
+        "--name",
+        name,
+        "--config",
+        json.dumps(cfg),
+        "--train",
+        "train.parquet",
+        "--val",
+        "val.parquet",
+        "--out",
+        str(out),
+        "--curve",
+        str(curve),
+    )
     return out, json.loads(curve.read_text())
 
 
@@ -84,7 +101,10 @@ def test_a_contact_feature_model_trains_with_the_env_geometry(study, splits):
     model, facts = checkpoint.load(out)
     assert facts["model_config"]["mode"] == "contact" and len(curve["epochs"]) == 2
     assert {k: facts["model_config"][k] for k in ("step", "limit", "contact_offset")} == {
-        "step": 0.04, "limit": 0.26, "contact_offset": 0.045}
+        "step": 0.04,
+        "limit": 0.26,
+        "contact_offset": 0.045,
+    }
     assert sum(p.numel() for p in model.parameters()) == 2 * (19 * 128 + 128) + (128 + 1) + (128 * 3 + 3)
 
 
@@ -94,11 +114,28 @@ def test_invocations_in_one_process_write_what_each_writes_alone(study, splits, 
     runs = []
     for name, seed in (("sparse", 0), ("sparse", 1), ("dense", 0)):
         spec = model_spec(study, name)
-        cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard",
-           "labels": study["labels"]}
-        runs.append(["train", "--n", "3", "--seed", str(seed), "--name", name, "--config", json.dumps(cfg),
-                     "--train", "train.parquet", "--val", "val.parquet",
-                     "--out", str(tmp_path / f"{name}{seed}.pt"), "--curve", str(tmp_path / f"{name}{seed}.json")])
+        cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard", "labels": study["labels"]}
+        runs.append(
+            [
+                "train",
+                "--n",
+                "3",
+                "--seed",
+                str(seed),
+                "--name",
+                name,
+                "--config",
+                json.dumps(cfg),
+                "--train",
+                "train.parquet",
+                "--val",
+                "val.parquet",
+                "--out",
+                str(tmp_path / f"{name}{seed}.pt"),
+                "--curve",
+                str(tmp_path / f"{name}{seed}.json"),
+            ]
+        )
     swm_cli(splits, *[word for run in runs for word in (*run, "::")][:-1])
     together = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
     for run in runs:
@@ -111,8 +148,9 @@ def test_a_bad_invocation_anywhere_stops_the_process_before_any_work(splits, tmp
     assert done.returncode == 0
     done = swm_cli(splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "frobnicate", check=False)
     assert done.returncode == 2 and "after '::' comes a verb, not frobnicate" in done.stderr
-    done = swm_cli(splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "guard", "--bogus",
-                   check=False)
+    done = swm_cli(
+        splits, "guard", "train.parquet", "val.parquet", "test.parquet", "::", "guard", "--bogus", check=False
+    )
     assert done.returncode == 2 and "guard passed" not in done.stdout  # arguments are checked before any run
 
 
@@ -133,10 +171,27 @@ def test_a_sample_efficiency_model_trains_on_its_episodes_only(study, splits):
 
     assert all(f < 1 for _, f in fraction_names(study).values())  # the 100% point is the model itself
     spec = model_spec(study, "sparse_frac0.25")
-    cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard",
-           "labels": study["labels"]}
-    done = swm_cli(splits, "train", "--n", "3", "--seed", "0", "--name", "sparse_frac0.25", "--config", json.dumps(cfg),
-                   "--train", "train.parquet", "--val", "val.parquet", "--out", "frac.pt", "--curve", "frac.json")
+    cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard", "labels": study["labels"]}
+    done = swm_cli(
+        splits,
+        "train",
+        "--n",
+        "3",
+        "--seed",
+        "0",
+        "--name",
+        "sparse_frac0.25",
+        "--config",
+        json.dumps(cfg),
+        "--train",
+        "train.parquet",
+        "--val",
+        "val.parquet",
+        "--out",
+        "frac.pt",
+        "--curve",
+        "frac.json",
+    )
     kept = train_episodes(str(splits / "train.parquet"), 0.25, 0, 3)
     assert provenance.read(splits / "frac.pt")["train_episodes"] == kept
     table = transitions.read(splits / "train.parquet")

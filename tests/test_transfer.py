@@ -24,7 +24,10 @@ def counts(study, tmp_path_factory):
         stream = {"policy": "scripted", "episodes": 6, "max_steps": 40, "seed": 3}
         table = generate(n, generation(study, n, [stream]))
         write_parquet(root / f"N{n}.parquet", table, transitions.KIND, {"verb": "test"})
-    models = {"dense": build_model("dense", 3, EPS), "invariant": build_model("sparse", 3, {"lambda_s": 0.2, "mode": "invariant"})}
+    models = {
+        "dense": build_model("dense", 3, EPS),
+        "invariant": build_model("sparse", 3, {"lambda_s": 0.2, "mode": "invariant"}),
+    }
     for name, model in models.items():
         save(root / f"{name}.pt", model.eval(), {"verb": "test"}, name=name, best_epoch=0)
     return root
@@ -32,8 +35,20 @@ def counts(study, tmp_path_factory):
 
 def run(root, verb, model, *data):
     out = f"{verb}_{model}.json"
-    swm_cli(root, verb, "--checkpoint", f"{model}.pt", "--data", *data, "--seed", "0", "--config", json.dumps(CFG),
-            "--out", out)
+    swm_cli(
+        root,
+        verb,
+        "--checkpoint",
+        f"{model}.pt",
+        "--data",
+        *data,
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(CFG),
+        "--out",
+        out,
+    )
     return json.loads((root / out).read_text())
 
 

@@ -122,8 +122,19 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
     assert digests(smoke_project, paths) == before
 
 
-TABLES = ("headline", "ladder", "efficiency", "ablation", "matched", "oraclegate", "rollout", "transfer",
-          "planning", "planseed", "rollout_diagnosis")
+TABLES = (
+    "headline",
+    "ladder",
+    "efficiency",
+    "ablation",
+    "matched",
+    "oraclegate",
+    "rollout",
+    "transfer",
+    "planning",
+    "planseed",
+    "rollout_diagnosis",
+)
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):
@@ -168,7 +179,9 @@ def test_generated_tables_compile_with_pdflatex(smoke_project, tmp_path):
     )
     done = subprocess.run(
         ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
-        cwd=tmp_path, capture_output=True, text=True,
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
     )
     assert done.returncode == 0, done.stdout[-3000:]
     assert (tmp_path / "doc.pdf").stat().st_size > 0
@@ -183,8 +196,12 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     variants = {"sparse_converged", "sparse_all"}  # the rollout diagnosis's (issue 18)
     assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions, *variants}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
-    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {"sparse_contact", "sparse_round1",
-                                                                      "sparse_contact_authors", "sparse_contact_warm_best"}
+    assert {w["condition"] for rule, w in jobs if rule == "plan"} == {
+        "sparse_contact",
+        "sparse_round1",
+        "sparse_contact_authors",
+        "sparse_contact_warm_best",
+    }
     evaluated = {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w}
     assert evaluated == trained - {"sparse_contact"}  # planning models are judged by planning only
     assert ("evaluate_qualitative", {"n": "3", "seed": "0"}) in jobs  # it shows sparse predictions
@@ -210,9 +227,12 @@ ENV = "swm/sim/env.py"
 
 
 def test_comment_and_docstring_edits_plan_no_job(smoke_project):
-    with edited(smoke_project / ENV, "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0",
-                "        # boxes are placed; let MuJoCo compute the derived quantities\n"
-                "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0"):
+    with edited(
+        smoke_project / ENV,
+        "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0",
+        "        # boxes are placed; let MuJoCo compute the derived quantities\n"
+        "        mujoco.mj_forward(self.model, self.data)\n        self.steps = 0",
+    ):
         assert planned_jobs(smoke_project) == {}
     with edited(smoke_project / ENV, "N boxes on a walled table", "N cubes on a table with walls,"):
         assert planned_jobs(smoke_project) == {}
@@ -251,10 +271,22 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
     assert not any(rule in ("generate", "split", "train", "evaluate") for rule, _ in jobs)
     with edited(smoke_project / "swm/plan/cem.py"):
         planners = conditions_planned(planned(smoke_project))
-    assert planners == {"oracle", "sparse_contact", "dense_planning", "sparse_round1", "dense_round1",
-                        "sparse_contact_authors", "sparse_contact_warm_best"}
+    assert planners == {
+        "oracle",
+        "sparse_contact",
+        "dense_planning",
+        "sparse_round1",
+        "dense_round1",
+        "sparse_contact_authors",
+        "sparse_contact_warm_best",
+    }
     with edited(smoke_project / "swm/plan/baseline.py"):
-        assert conditions_planned(planned(smoke_project)) == {"scripted", "random", "scripted_authors", "random_authors"}
+        assert conditions_planned(planned(smoke_project)) == {
+            "scripted",
+            "random",
+            "scripted_authors",
+            "random_authors",
+        }
 
 
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
@@ -285,8 +317,11 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "figures/qualitative.png": ("figure",),
         "results/planning/oracle/seed0/episodes0-1.parquet": ("plan", "swm.plan.oracle"),
         "results/plantime/scripted/seed0/episodes1-2.json": ("plan", "swm.plan.baseline"),
-        "results/planning/sparse_contact/seed0/episodes0-1.parquet": ("plan", "swm.plan.learned",
-                                                                      family("sparse_contact")),
+        "results/planning/sparse_contact/seed0/episodes0-1.parquet": (
+            "plan",
+            "swm.plan.learned",
+            family("sparse_contact"),
+        ),
         "results/metrics/planning/dense_round1/N3/seed0.json": ("planstats",),
     }
     for path, (verb, *loaded) in expected.items():
@@ -332,8 +367,9 @@ def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(sm
     with edited(smoke_project / f"swm/eval/{verb}.py"):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
-    prediction_models = {w["model"] for rule, w in planned(smoke_project, "--forceall")
-                         if rule == "train" and w["data"] != "planning"}  # planning models are judged by planning
+    prediction_models = {
+        w["model"] for rule, w in planned(smoke_project, "--forceall") if rule == "train" and w["data"] != "planning"
+    }  # planning models are judged by planning
     assert len(evaluated) == len(set(evaluated)) and set(evaluated) == prediction_models
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
     for kind in ("onestep", "efficiency", "latency", "deadband", "transfer", "rollout"):
@@ -350,10 +386,22 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     assert len(kinds) >= 7 and {"transfer", "rollout", "diagnosis"} <= kinds
     assert log.read_text().count("swm work:") == len(kinds)  # every metric kind of dense, in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"
-    config = json.dumps({**json.loads((smoke_project / out).read_text())["provenance"]["config"]},
-                        sort_keys=True, separators=(",", ":"))
-    args = ["deadband", "--checkpoint", "results/models/dense/N3/seed0/model.pt", "--data",
-            "data/N3/seed0/test.parquet", "--seed", "0", "--config", config, "--out", out]
+    config = json.dumps(
+        {**json.loads((smoke_project / out).read_text())["provenance"]["config"]}, sort_keys=True, separators=(",", ":")
+    )
+    args = [
+        "deadband",
+        "--checkpoint",
+        "results/models/dense/N3/seed0/model.pt",
+        "--data",
+        "data/N3/seed0/test.parquet",
+        "--seed",
+        "0",
+        "--config",
+        config,
+        "--out",
+        out,
+    ]
     before = (smoke_project / out).read_bytes()
     swm_cli(smoke_project, *args)
     assert (smoke_project / out).read_bytes() == before, shlex.join(args)

@@ -39,20 +39,28 @@ for p in (0.15, 0.0125, 0.0187):
     zero, three = stats.binom.pmf(0, 20, p), stats.binom.sf(2, 20, p)
     print(f"  p={p}: P(0/20) = {zero:.4f}, P(>=3/20) = {three:.4f}")
 print(f"sparse-contact: ours {ours}/{n}, on the authors' layouts {theirs_layouts}/60, warm start best {warm}/60")
-print(f"  Fisher: ours vs paper {fisher(ours, PAPER):.3f}; "
-      f"authors' layouts vs paper {fisher(theirs_layouts, PAPER):.3f}; "
-      f"ours vs authors' layouts {fisher(ours, theirs_layouts):.3f}; ours vs warm best {fisher(ours, warm):.3f}; "
-      f"ours vs every authors' run {fisher(ours, PAPER + RERUN, 60, 120):.3f}")
+print(
+    f"  Fisher: ours vs paper {fisher(ours, PAPER):.3f}; "
+    f"authors' layouts vs paper {fisher(theirs_layouts, PAPER):.3f}; "
+    f"ours vs authors' layouts {fisher(ours, theirs_layouts):.3f}; ours vs warm best {fisher(ours, warm):.3f}; "
+    f"ours vs every authors' run {fisher(ours, PAPER + RERUN, 60, 120):.3f}"
+)
 print(f"  binomial sd of one seed's 20 episodes at p={ours / n:.2f}: {np.sqrt(ours / n * (1 - ours / n) / 20):.3f}")
 near_ours = np.array(rec_ours[0]["per_episode"]["initial_distance"])
 near_theirs = np.array(rec_theirs[0]["per_episode"]["initial_distance"])
-print(f"initial box0-goal distance: ours mean {near_ours.mean():.3f}, {int((near_ours < 0.25).sum())}/20 < 0.25 m; "
-      f"authors' {near_theirs.mean():.3f}, {int((near_theirs < 0.25).sum())}/20; "
-      f"Mann-Whitney p = {stats.mannwhitneyu(near_ours, near_theirs).pvalue:.3f}")
-for condition, root, distances in (("sparse_contact", ours_build, near_ours),
-                                   ("sparse_contact_authors", build, near_theirs),
-                                   ("sparse_contact_warm_best", build, near_ours)):
+print(
+    f"initial box0-goal distance: ours mean {near_ours.mean():.3f}, {int((near_ours < 0.25).sum())}/20 < 0.25 m; "
+    f"authors' {near_theirs.mean():.3f}, {int((near_theirs < 0.25).sum())}/20; "
+    f"Mann-Whitney p = {stats.mannwhitneyu(near_ours, near_theirs).pvalue:.3f}"
+)
+for condition, root, distances in (
+    ("sparse_contact", ours_build, near_ours),
+    ("sparse_contact_authors", build, near_theirs),
+    ("sparse_contact_warm_best", build, near_ours),
+):
     per_layout = np.sum([wins(root, condition, (s,))[2][0]["per_episode"]["success"] for s in (0, 1, 2)], axis=0)
     near = distances < np.median(distances)
-    print(f"  {condition}: success on the nearer half {per_layout[near].sum() / (3 * near.sum()):.2f}, "
-          f"farther half {per_layout[~near].sum() / (3 * (~near).sum()):.2f}")
+    print(
+        f"  {condition}: success on the nearer half {per_layout[near].sum() / (3 * near.sum()):.2f}, "
+        f"farther half {per_layout[~near].sum() / (3 * (~near).sum()):.2f}"
+    )

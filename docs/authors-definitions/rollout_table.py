@@ -13,11 +13,15 @@ build, theirs = Path(sys.argv[1]), Path(sys.argv[2])
 for n in (3, 5, 8):
     for model in ("noop", "sparse", "dense"):
         cells = []
-        for name, path in (("ours", lambda s: build / f"results/metrics/rollout/{model}/N{n}/seed{s}.json"),
-                           ("released stream", lambda s: theirs / f"rollout_{model}_N{n}_seed{s}.json")):
+        for name, path in (
+            ("ours", lambda s, model=model, n=n: build / f"results/metrics/rollout/{model}/N{n}/seed{s}.json"),
+            ("released stream", lambda s, model=model, n=n: theirs / f"rollout_{model}_N{n}_seed{s}.json"),
+        ):
             found = [json.load(open(path(s))) for s in (0, 1, 2) if path(s).exists()]
             overall = [r["l2"]["overall"][-1] for r in found]
             mover = [r["l2"]["mover"][-1] for r in found]
-            cells.append(f"{name}: {' / '.join(f'{v:.3f}' for v in overall)} (mean {np.mean(overall):.3f}), "
-                         f"mover mean {np.mean(mover):.3f}")
+            cells.append(
+                f"{name}: {' / '.join(f'{v:.3f}' for v in overall)} (mean {np.mean(overall):.3f}), "
+                f"mover mean {np.mean(mover):.3f}"
+            )
         print(f"N={n} {model:6s} " + "; ".join(cells))

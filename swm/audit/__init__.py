@@ -43,7 +43,9 @@ def resolve(args) -> tuple[str, list[str] | None]:
             return args.target, None
         return args.target, cells.select(args.target, cells.lineage_of(args.target), args.row, args.col)
     if args.row is not None or args.col is not None:
-        raise PipelineError(f"{args.target}: file not found (--row and --col select a cell of a table or a series of a figure)")
+        raise PipelineError(
+            f"{args.target}: file not found (--row and --col select a cell of a table or a series of a figure)"
+        )
     artifact, name = cells.find_macro(args.target)
     return artifact, [name]
 

@@ -61,11 +61,17 @@ def select(artifact: str, numbers: dict, row: str | None, col: str | None) -> li
     rows = list(dict.fromkeys(e["row"] for _, e in placed))
     if row is not None and not any(same(r, row) for r in rows):
         near = difflib.get_close_matches(row, rows, n=5, cutoff=0)
-        raise PipelineError(f"{artifact}: no row {row!r} among {len(rows)} rows; the nearest: "
-                            + ", ".join(f"--row '{r}'" for r in near))
+        raise PipelineError(
+            f"{artifact}: no row {row!r} among {len(rows)} rows; the nearest: "
+            + ", ".join(f"--row '{r}'" for r in near)
+        )
     cols = list(dict.fromkeys(e["col"] for _, e in placed if same(e["row"], row)))
-    raise PipelineError(f"{artifact}: no column {col!r}" + (f" in row {row!r}" if row else "") + "; columns: "
-                        + ", ".join(f"--col '{c}'" for c in cols))
+    raise PipelineError(
+        f"{artifact}: no column {col!r}"
+        + (f" in row {row!r}" if row else "")
+        + "; columns: "
+        + ", ".join(f"--col '{c}'" for c in cols)
+    )
 
 
 def kind(entry: dict) -> str:
@@ -89,7 +95,7 @@ def printed(artifact: str, name: str, entry: dict) -> str | None:
     found = [ln for ln in lines if ln.startswith(f"\\newcommand{{\\{name}}}{{")]
     if not found:
         return None
-    return found[0][len(f"\\newcommand{{\\{name}}}{{"): -1]
+    return found[0][len(f"\\newcommand{{\\{name}}}{{") : -1]
 
 
 def recompute(artifact: str, names: list[str], numbers: dict) -> list[dict]:
@@ -108,8 +114,16 @@ def recompute(artifact: str, names: list[str], numbers: dict) -> list[dict]:
     for name in names:
         shown = printed(artifact, name, numbers[name])
         now = fresh.get(name, {}).get("text")
-        out.append({"name": name, "printed": shown, "recorded": numbers[name]["text"], "recomputed": now,
-                    "ok": shown == numbers[name]["text"] == now, **({"error": why} if why else {})})
+        out.append(
+            {
+                "name": name,
+                "printed": shown,
+                "recorded": numbers[name]["text"],
+                "recomputed": now,
+                "ok": shown == numbers[name]["text"] == now,
+                **({"error": why} if why else {}),
+            }
+        )
     return out
 
 

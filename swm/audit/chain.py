@@ -129,8 +129,13 @@ def details(record: dict) -> dict:
     they were generated from, with their seeds."""
     args, cfg = record.get("args") or {}, record.get("config") or {}
     if record["verb"] == "train":
-        out = {"model": args.get("name"), "n": args.get("n"), "seed": args.get("seed"),
-               "model config": cfg.get("model"), "training": cfg.get("training")}
+        out = {
+            "model": args.get("name"),
+            "n": args.get("n"),
+            "seed": args.get("seed"),
+            "model config": cfg.get("model"),
+            "training": cfg.get("training"),
+        }
         curve = args.get("curve")
         if curve and Path(curve).is_file():
             try:
@@ -141,8 +146,10 @@ def details(record: dict) -> dict:
             out["train episodes"] = len(record["train_episodes"])
         return out
     if record["verb"] == "generate":
-        streams = "; ".join(f"{s.get('episodes')} {s.get('policy')} episodes of up to {s.get('max_steps')} steps, "
-                            f"seed {s.get('seed')}" for s in cfg.get("streams", []))
+        streams = "; ".join(
+            f"{s.get('episodes')} {s.get('policy')} episodes of up to {s.get('max_steps')} steps, seed {s.get('seed')}"
+            for s in cfg.get("streams", [])
+        )
         return {"n": args.get("n"), "generation": streams}
     if record["verb"] == "split":
         return {k: args[k] for k in ("n", "seed") if k in args}

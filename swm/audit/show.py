@@ -45,11 +45,12 @@ def node_lines(node: dict, nodes: dict, shown: set[str], prefix: str, brief: boo
     if job in shown:  # another output of a job shown above (a split's train, val and test)
         return [f"{prefix}written by the {node['verb']} job shown above"]
     shown.add(job)
-    args = " ".join(f"--{k} {v if not isinstance(v, list) else ' '.join(map(str, v))}"
-                    for k, v in node["args"].items())
+    args = " ".join(f"--{k} {v if not isinstance(v, list) else ' '.join(map(str, v))}" for k, v in node["args"].items())
     out = [f"{prefix}verb: {node['verb']}  {args}"]
-    out += [f"{prefix}{key}: {compact(value) if isinstance(value, dict) else value}"
-            for key, value in node["details"].items()]
+    out += [
+        f"{prefix}{key}: {compact(value) if isinstance(value, dict) else value}"
+        for key, value in node["details"].items()
+    ]
     out.append(f"{prefix}config: {compact(node['config'])}")
     git = node["git"] or {}
     out.append(f"{prefix}git: {git.get('commit')} dirty={git.get('dirty')}")

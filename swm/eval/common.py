@@ -27,7 +27,9 @@ def add_arguments(parser, data_files: str | None = None) -> None:
     """The arguments of every evaluation; ``data_files`` (a help text) makes --data take several."""
     parser.add_argument("--checkpoint", required=True, help="model checkpoint from `train`")
     if data_files is None:
-        parser.add_argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)")
+        parser.add_argument(
+            "--data", required=True, help="split Parquet file (config `subset` chooses its transitions)"
+        )
     else:
         parser.add_argument("--data", required=True, nargs="+", help=data_files)
     parser.add_argument("--seed", type=int, required=True)
@@ -46,8 +48,10 @@ def load(checkpoint_path: str, data_path: str, subset: str) -> Evaluation:
     model, facts = open_checkpoint(checkpoint_path)
     data = Batch.load(data_path, subset)
     if not model.takes(data.n):
-        raise ArtifactError(f"{data_path}: has N={data.n} objects, but {checkpoint_path} is a {model.kind} model "
-                            f"for N={model.n} only; give it data of N={model.n}")
+        raise ArtifactError(
+            f"{data_path}: has N={data.n} objects, but {checkpoint_path} is a {model.kind} model "
+            f"for N={model.n} only; give it data of N={model.n}"
+        )
     return Evaluation(model, facts, data, data_path)
 
 
@@ -62,7 +66,12 @@ def run(job, measure: Callable[[Evaluation, dict], dict]) -> dict:
 
 def write(job, model: WorldModel, facts: dict, metrics: dict, inputs: list[str]) -> None:
     """The metric file of kind ``job.verb``: who was measured, the metrics, the provenance."""
-    header = {"kind": job.verb, "model": facts["name"], "model_config": facts["model_config"], "n": model.n,
-              "seed": job.args.seed}
+    header = {
+        "kind": job.verb,
+        "model": facts["name"],
+        "model_config": facts["model_config"],
+        "n": model.n,
+        "seed": job.args.seed,
+    }
     write_json(job.args.out, {**header, **metrics, "provenance": job.provenance(inputs=inputs)})
     print(f"wrote {job.args.out}")

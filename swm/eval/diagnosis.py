@@ -48,16 +48,32 @@ from swm.state import XY, Layout, changed_mask, pose_change, poses_of, wrap_angl
 
 __all__ = ["add_arguments", "diagnose", "main"]
 DATA = ("the evaluation split", "the train split", "the held-out episodes")
-FEATURES = ("x", "y", "yaw", "w_x", "w_y", "w_z", "v_x", "v_y", "v_z", "goal-x", "goal-y", "pusher-x", "pusher-y",
-            "a_x", "a_y")  # the object's own global features (swm.models.features), in order
+FEATURES = (
+    "x",
+    "y",
+    "yaw",
+    "w_x",
+    "w_y",
+    "w_z",
+    "v_x",
+    "v_y",
+    "v_z",
+    "goal-x",
+    "goal-y",
+    "pusher-x",
+    "pusher-y",
+    "a_x",
+    "a_y",
+)  # the object's own global features (swm.models.features), in order
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("--checkpoint", required=True, help="model checkpoint from `train`")
     parser.add_argument("--data", required=True, nargs=len(DATA), metavar="PARQUET", help=", ".join(DATA))
     parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--config", required=True,
-                        help="JSON: horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset")
+    parser.add_argument(
+        "--config", required=True, help="JSON: horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset"
+    )
     parser.add_argument("--out", required=True, help="metric JSON to write")
 
 
@@ -142,9 +158,13 @@ def squared_parts(model, d: Batch) -> dict:
     err_yaw = wrap_angle(pred[..., XY] - d.next_poses[..., XY]).square()
     yaw2 = true[..., XY][ch].double().square().sort(descending=True).values
     tail = yaw2[: math.ceil(TAIL * len(yaw2))].sum() / yaw2.sum() if len(yaw2) else None
-    return {"target_xy": mean(true[..., :XY].square().sum(dim=-1), ch), "target_yaw": mean(true[..., XY].square(), ch),
-            "error_xy": mean(err_xy, ch), "error_yaw": mean(err_yaw, ch),
-            "target_yaw_tail_share": None if tail is None else float(tail)}
+    return {
+        "target_xy": mean(true[..., :XY].square().sum(dim=-1), ch),
+        "target_yaw": mean(true[..., XY].square(), ch),
+        "error_xy": mean(err_xy, ch),
+        "error_yaw": mean(err_yaw, ch),
+        "target_yaw_tail_share": None if tail is None else float(tail),
+    }
 
 
 class Curves:
@@ -164,8 +184,11 @@ class Curves:
 def errors(curves: Curves, step: Step, truth: Tensor, moved: Tensor) -> None:
     """Translation and yaw error over all, mover and static objects, and the pose L2."""
     subsets = {"overall": None, "mover": moved, "static": ~moved}
-    for name, err in (("translation", translation(step.predicted, truth)), ("yaw", yaw_error(step.predicted, truth)),
-                      ("l2", pose_error(step.predicted, truth))):
+    for name, err in (
+        ("translation", translation(step.predicted, truth)),
+        ("yaw", yaw_error(step.predicted, truth)),
+        ("l2", pose_error(step.predicted, truth)),
+    ):
         for subset, mask in subsets.items():
             curves.add(f"{name}.{subset}", mean(err, mask))
 
@@ -204,8 +227,14 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         curves.add("step.predicted_gated", quantile(pred_step, 0.5, step.gate))
         curves.add("step.predicted_gated_p99", quantile(pred_step, 0.99, step.gate))
         curves.add("step.true_changed", quantile(true_step, 0.5, ch))
-        curves.add("displacement_ratio", ratio_median(translation(step.predicted, start_poses[step.starts]),
-                                                      translation(truth, start_poses[step.starts]), moved))
+        curves.add(
+            "displacement_ratio",
+            ratio_median(
+                translation(step.predicted, start_poses[step.starts]),
+                translation(truth, start_poses[step.starts]),
+                moved,
+            ),
+        )
         curves.add("fed_yaw_outside", mean(((fed[..., XY] >= math.pi) | (fed[..., XY] < -math.pi)).double()))
         off = off_table(step.predicted, half)
         curves.add("off_table", mean(off.double()))
@@ -235,9 +264,14 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         "heldout_onestep": {"hard": onestep(model, d[d.hard]), "other": onestep(model, d[~d.hard])},
         "closed_loop": run,
         "oracle_gate": oracle_curves.data,
-        "first_off": {"pairs": len(d) * d.n, "features": list(FEATURES), "train_min": lo.tolist(),
-                      "train_max": hi.tolist(), "outside_onestep": outside(teacher).double().mean(dim=0).tolist(),
-                      **first_off(events, outside, centre, scale)},
+        "first_off": {
+            "pairs": len(d) * d.n,
+            "features": list(FEATURES),
+            "train_min": lo.tolist(),
+            "train_max": hi.tolist(),
+            "outside_onestep": outside(teacher).double().mean(dim=0).tolist(),
+            **first_off(events, outside, centre, scale),
+        },
     }
 
 
@@ -245,21 +279,31 @@ def first_off(events: list[tuple[Tensor, Tensor, Tensor]], outside, centre: Tens
     """The inputs (features, horizon, predicted step) at each first step off the table, against
     the training inputs: per feature the share outside their range and the median |z|."""
     if not events:
-        return {"events": 0, **dict.fromkeys(("horizon_median", "step_median", "outside_any", "outside_events",
-                                              "z_median"))}
+        return {
+            "events": 0,
+            **dict.fromkeys(("horizon_median", "step_median", "outside_any", "outside_events", "z_median")),
+        }
     feats, horizons, steps = (torch.cat(parts).double() for parts in zip(*events))
     out = outside(feats)
-    return {"events": len(feats), "horizon_median": float(horizons.median()), "step_median": float(steps.median()),
-            "outside_any": float(out.any(dim=1).double().mean()), "outside_events": out.double().mean(dim=0).tolist(),
-            "z_median": ((feats - centre) / scale).abs().median(dim=0).values.tolist()}
+    return {
+        "events": len(feats),
+        "horizon_median": float(horizons.median()),
+        "step_median": float(steps.median()),
+        "outside_any": float(out.any(dim=1).double().mean()),
+        "outside_events": out.double().mean(dim=0).tolist(),
+        "z_median": ((feats - centre) / scale).abs().median(dim=0).values.tolist(),
+    }
 
 
 def main(job) -> None:
     args, cfg = job.args, job.config
     split_path, train_path, heldout_path = args.data
     model, facts = open_checkpoint(args.checkpoint)
-    loaded = [Batch.load(split_path, cfg["subset"]), Batch.load(train_path, cfg["train_subset"]),
-              Batch.load(heldout_path, "all")]
+    loaded = [
+        Batch.load(split_path, cfg["subset"]),
+        Batch.load(train_path, cfg["train_subset"]),
+        Batch.load(heldout_path, "all"),
+    ]
     for path, data in zip(args.data, loaded):
         if not model.takes(data.n) or data.n != model.n:
             raise PipelineError(f"{path}: has N={data.n} objects, but {args.checkpoint} is a model of N={model.n}")
@@ -268,5 +312,7 @@ def main(job) -> None:
         metrics = diagnose(Evaluation(model, facts, heldout, heldout_path), split, train, cfg)
     write(job, model, facts, metrics, inputs=[args.checkpoint, *args.data])
     cl, h = metrics["closed_loop"], metrics["horizon"][-1]
-    print(f"H{h}: translation {cl['translation']['overall'][-1]:.4f} m, yaw {cl['yaw']['overall'][-1]:.4f} rad, "
-          f"off table {100 * cl['off_table'][-1]:.1f}%; oracle gate L2 {metrics['oracle_gate']['l2']['overall'][-1]:.4f}")
+    print(
+        f"H{h}: translation {cl['translation']['overall'][-1]:.4f} m, yaw {cl['yaw']['overall'][-1]:.4f} rad, "
+        f"off table {100 * cl['off_table'][-1]:.1f}%; oracle gate L2 {metrics['oracle_gate']['l2']['overall'][-1]:.4f}"
+    )

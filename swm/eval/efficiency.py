@@ -36,8 +36,10 @@ def count_flops(model, state, action) -> int:
 
 def efficiency(ev, cfg: dict) -> dict:
     first = ev.data[:1]
-    return {"params": sum(p.numel() for p in ev.model.parameters()),
-            "flops": count_flops(ev.model, first.state, first.action)}
+    return {
+        "params": sum(p.numel() for p in ev.model.parameters()),
+        "flops": count_flops(ev.model, first.state, first.action),
+    }
 
 
 def main(job) -> None:

@@ -29,8 +29,10 @@ def latency_ms(model, state, action, warmup: int, calls: int) -> dict[str, float
 def latency(ev, cfg: dict) -> dict:
     torch.set_num_threads(cfg["threads"])
     first = ev.data[:1]
-    return {"latency_ms": latency_ms(ev.model, first.state, first.action, cfg["warmup"], cfg["calls"]),
-            **{k: cfg[k] for k in SETTINGS}}
+    return {
+        "latency_ms": latency_ms(ev.model, first.state, first.action, cfg["warmup"], cfg["calls"]),
+        **{k: cfg[k] for k in SETTINGS},
+    }
 
 
 def main(job) -> None:

@@ -36,13 +36,17 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--config", required=True, help="JSON: split, subset, scenes")
     parser.add_argument("--out", required=True, help="scene JSON to write")
-    parser.add_argument("checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show")
+    parser.add_argument(
+        "checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show"
+    )
 
 
 def named_path(text: str) -> str:
     name, sep, path = text.partition("=")
     if not (name and sep and path):
-        raise argparse.ArgumentTypeError(f"{text!r} is not NAME=PATH (e.g. sparse=results/models/sparse/N3/seed0/model.pt)")
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not NAME=PATH (e.g. sparse=results/models/sparse/N3/seed0/model.pt)"
+        )
     return text
 
 
@@ -77,6 +81,15 @@ def main(job) -> None:
             if model.gated:
                 scene["gates"][name] = m
     prov = job.provenance(inputs=[args.data, *paths.values()])
-    write_json(args.out, {"kind": "qualitative", "n": arrays.n, "seed": args.seed, "split": cfg["split"],
-                          "scenes": scenes, "provenance": prov})
+    write_json(
+        args.out,
+        {
+            "kind": "qualitative",
+            "n": arrays.n,
+            "seed": args.seed,
+            "split": cfg["split"],
+            "scenes": scenes,
+            "provenance": prov,
+        },
+    )
     print(f"wrote {args.out}: scenes from episodes {[s['episode'] for s in scenes]}")

@@ -61,8 +61,10 @@ def closed_loop(ev, horizon: int, predict: Predictor | None = None) -> Iterator[
     poses back; ``predict`` replaces the model's own prediction (e.g. an oracle gate)."""
     d = ev.data
     if predict is None:
+
         def predict(state: Tensor, action: Tensor, now: Tensor) -> tuple[Tensor, Tensor]:
             return ev.model.predict(state, action)
+
     reach = torch.from_numpy(steps_left(d.episode.numpy(), d.step.numpy(), ev.data_path))
     starts = torch.arange(len(d))  # one rollout from every row
     predicted = poses_of(d.state).clone()
@@ -80,18 +82,23 @@ def closed_loop(ev, horizon: int, predict: Predictor | None = None) -> Iterator[
 def rollout(ev, cfg: dict) -> dict:
     d = ev.data
     start_poses = poses_of(d.state)
-    curves = {"horizon": [], "starts": [], "l2": {k: [] for k in SUBSETS},
-              "l2_unwrapped_yaw": {k: [] for k in SUBSETS}}
+    curves = {"horizon": [], "starts": [], "l2": {k: [] for k in SUBSETS}, "l2_unwrapped_yaw": {k: [] for k in SUBSETS}}
     with torch.no_grad():
         for step in closed_loop(ev, cfg["horizon"]):
             truth = d.next_poses[step.now]
             moved = changed_mask(pose_change(start_poses[step.starts], truth), cfg["eps_xy"], cfg["eps_yaw"])
-            masks = {"changed": d.changed[step.now], "unchanged": ~d.changed[step.now], "mover": moved,
-                     "static": ~moved}
+            masks = {
+                "changed": d.changed[step.now],
+                "unchanged": ~d.changed[step.now],
+                "mover": moved,
+                "static": ~moved,
+            }
             curves["horizon"].append(step.horizon)
             curves["starts"].append(len(step.starts))
-            for key, errors in (("l2", pose_error(step.predicted, truth)),
-                                ("l2_unwrapped_yaw", pose_error(step.predicted, truth, wrap=False))):
+            for key, errors in (
+                ("l2", pose_error(step.predicted, truth)),
+                ("l2_unwrapped_yaw", pose_error(step.predicted, truth, wrap=False)),
+            ):
                 for name, value in pooled(errors, masks).items():
                     curves[key][name].append(value)
     return {"data": "heldout", "subset": cfg["subset"], "transitions": len(d), **curves}

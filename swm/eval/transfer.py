@@ -18,8 +18,11 @@ def on(model, facts: dict, path: str, cfg: dict) -> dict:
     """The metrics of ``model`` on one data file, or why it cannot run there."""
     data = Batch.load(path, cfg["subset"])
     if not model.takes(data.n):
-        return {"n": data.n, "data": path,
-                "cannot_run": f"{model.kind} model built for N={model.n} takes only N={model.n} states"}
+        return {
+            "n": data.n,
+            "data": path,
+            "cannot_run": f"{model.kind} model built for N={model.n} takes only N={model.n} states",
+        }
     return {"n": data.n, "data": path, **onestep(Evaluation(model, facts, data, path), cfg)}
 
 
@@ -29,5 +32,7 @@ def main(job) -> None:
     targets = sorted((on(model, facts, path, cfg) for path in args.data), key=lambda t: t["n"])
     metrics = {"split": cfg["split"], "subset": cfg["subset"], "targets": targets}
     write(job, model, facts, metrics, inputs=[args.checkpoint, *args.data])
-    print("F1 by N: " + ", ".join(f"{t['n']}: {t['detection']['f1']:.3f}" if "detection" in t else f"{t['n']}: --"
-                                  for t in targets))
+    print(
+        "F1 by N: "
+        + ", ".join(f"{t['n']}: {t['detection']['f1']:.3f}" if "detection" in t else f"{t['n']}: --" for t in targets)
+    )

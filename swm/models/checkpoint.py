@@ -33,8 +33,9 @@ def load_payload(path: str | Path) -> dict:
     except FileNotFoundError:
         raise ArtifactError(f"{path}: file not found") from None
     except Exception as err:  # torch raises several types for a corrupt or foreign file
-        raise ArtifactError(f"{path}: not a readable checkpoint, truncated or another kind of file? "
-                            f"({reason(err)})") from None
+        raise ArtifactError(
+            f"{path}: not a readable checkpoint, truncated or another kind of file? ({reason(err)})"
+        ) from None
     if not isinstance(payload, dict) or "model_config" not in payload or "state_dict" not in payload:
         raise ArtifactError(f"{path}: not an swm checkpoint (no model_config/state_dict)")
     return payload
@@ -48,7 +49,9 @@ def load(path: str | Path) -> tuple[WorldModel, dict]:
         model = model_from_config(config)
         model.load_state_dict(payload["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as err:  # unknown kind or options; weights of another shape
-        raise ArtifactError(f"{path}: its model ({config.get('kind')}, N={config.get('n')}) does not fit this code's "
-                            f"models and state layout; retrain it ({reason(err)})") from None
+        raise ArtifactError(
+            f"{path}: its model ({config.get('kind')}, N={config.get('n')}) does not fit this code's "
+            f"models and state layout; retrain it ({reason(err)})"
+        ) from None
     model.eval()
     return model, {k: v for k, v in payload.items() if k != "state_dict"}

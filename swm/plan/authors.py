@@ -17,6 +17,7 @@ import numpy as np
 
 from swm.sim.env import LayoutError, Tabletop
 
+
 class AuthorsTabletop(Tabletop):
     """The same table, boxes placed in the released code's order of draws: per box, x and
     y until the spot is free (same rules and tries as ours), then its yaw once."""
@@ -28,13 +29,17 @@ class AuthorsTabletop(Tabletop):
         for i in range(self.n):
             for _ in range(tries):
                 x, y = rng.uniform(-bound, bound, size=2)
-                if (math.hypot(x - pusher_start[0], y - pusher_start[1]) >= clearance
-                        and math.hypot(x - self.goal[0], y - self.goal[1]) >= clearance
-                        and all(math.hypot(x - px, y - py) > separation for px, py, _ in placed)):
+                if (
+                    math.hypot(x - pusher_start[0], y - pusher_start[1]) >= clearance
+                    and math.hypot(x - self.goal[0], y - self.goal[1]) >= clearance
+                    and all(math.hypot(x - px, y - py) > separation for px, py, _ in placed)
+                ):
                     break
             else:
-                raise LayoutError(f"could not place box {i} of {self.n} in {tries} tries in the authors' "
-                                  f"layout stream (bound {bound}, separation {separation})")
+                raise LayoutError(
+                    f"could not place box {i} of {self.n} in {tries} tries in the authors' "
+                    f"layout stream (bound {bound}, separation {separation})"
+                )
             placed.append((float(x), float(y), float(rng.uniform(-math.pi, math.pi))))
         return placed
 

@@ -31,7 +31,9 @@ class Cost:
         pusher, poses, _, goal = Layout.of(states).split(states)
         box = poses[..., 0, :XY]
         distance = norm(box - goal)
-        return distance.mean(axis=1) + self.terminal * distance[:, -1] + self.proximity * norm(pusher - box).mean(axis=1)
+        return (
+            distance.mean(axis=1) + self.terminal * distance[:, -1] + self.proximity * norm(pusher - box).mean(axis=1)
+        )
 
 
 @dataclass(frozen=True)
@@ -47,8 +49,9 @@ class CEM:
     def elites(self) -> int:
         return math.ceil(self.elite_fraction * self.samples)
 
-    def plan(self, imagine: Imagine, cost: Callable[[np.ndarray], np.ndarray], warm: np.ndarray,
-             rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    def plan(
+        self, imagine: Imagine, cost: Callable[[np.ndarray], np.ndarray], warm: np.ndarray, rng: np.random.Generator
+    ) -> tuple[np.ndarray, np.ndarray]:
         """(the best sequence seen [H, 2], the refitted mean [H, 2]) from the mean ``warm``.
 
         Samples are mean + std·noise clipped to [-1, 1]; mean and std are refitted to the

@@ -54,8 +54,16 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
     module = import_by_name(controller_module(condition))
     table, draws = streams(condition, n, args.seed)
     env = table(n, cfg["env"], cfg["env"]["layout"])
-    rows = {"condition": [], "seed": [], "episode": [], "layout_seed": [], "success": [], "steps": [],
-            "final_distance": [], "initial_distance": []}
+    rows = {
+        "condition": [],
+        "seed": [],
+        "episode": [],
+        "layout_seed": [],
+        "success": [],
+        "steps": [],
+        "final_distance": [],
+        "initial_distance": [],
+    }
     times = []
     for i in range(*args.episodes):
         layout = planning["layout_seed"] + i
@@ -71,21 +79,38 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
         for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance, initial)):
             rows[key].append(value)
         times.append(seconds)
-        print(f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
-              f"after {steps} steps, final distance {distance:.3f} m")
+        print(
+            f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
+            f"after {steps} steps, final distance {distance:.3f} m"
+        )
     return rows, times
 
 
-SCHEMA = pa.schema([("condition", pa.string()), ("seed", pa.int32()), ("episode", pa.int32()),
-                    ("layout_seed", pa.int32()), ("success", pa.bool_()), ("steps", pa.int32()),
-                    ("final_distance", pa.float64()), ("initial_distance", pa.float64())])
+SCHEMA = pa.schema(
+    [
+        ("condition", pa.string()),
+        ("seed", pa.int32()),
+        ("episode", pa.int32()),
+        ("layout_seed", pa.int32()),
+        ("success", pa.bool_()),
+        ("steps", pa.int32()),
+        ("final_distance", pa.float64()),
+        ("initial_distance", pa.float64()),
+    ]
+)
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("--condition", required=True, help="condition name (config planning.conditions)")
     parser.add_argument("--seed", type=int, required=True, help="training seed of the model (0 for the others)")
-    parser.add_argument("--episodes", type=int, nargs=2, required=True, metavar=("FIRST", "STOP"),
-                        help="play episodes FIRST <= i < STOP")
+    parser.add_argument(
+        "--episodes",
+        type=int,
+        nargs=2,
+        required=True,
+        metavar=("FIRST", "STOP"),
+        help="play episodes FIRST <= i < STOP",
+    )
     parser.add_argument("--checkpoint", help="the model of a model condition")
     parser.add_argument("--config", required=True, help="JSON: n, env, policies, planning, condition")
     parser.add_argument("--out", required=True, help="episode Parquet to write")
@@ -98,6 +123,15 @@ def main(job) -> None:
     inputs = [args.checkpoint] if args.checkpoint else []
     prov = job.provenance(inputs=inputs)
     write_parquet(args.out, pa.table(rows, schema=SCHEMA), KIND, prov)
-    write_json(args.timing, {"kind": "planning-timing", "condition": args.condition, "seed": args.seed,
-                             "episodes": list(range(*args.episodes)), "seconds": times, "provenance": prov})
+    write_json(
+        args.timing,
+        {
+            "kind": "planning-timing",
+            "condition": args.condition,
+            "seed": args.seed,
+            "episodes": list(range(*args.episodes)),
+            "seconds": times,
+            "provenance": prov,
+        },
+    )
     print(f"wrote {args.out} and {args.timing}: {sum(rows['success'])}/{len(rows['success'])} successes")

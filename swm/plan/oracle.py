@@ -57,8 +57,9 @@ class Oracle:
         for h in range(horizon):
             target = pusher_target(physics[:, pusher_q], actions[:, h], cfg["action_scale"], env.limit)
             control = np.repeat(target[:, None, :], cfg["substeps"], axis=1)
-            steps, _ = self.runner.rollout(env.model, self.datas, physics, control,
-                                           initial_warmstart=warmstart if h == 0 else None)
+            steps, _ = self.runner.rollout(
+                env.model, self.datas, physics, control, initial_warmstart=warmstart if h == 0 else None
+            )
             physics = trajectory[:, h] = steps[:, -1]
         states = env.states(trajectory[..., self.qpos], trajectory[..., self.qvel])
         return freeze_after_success(states, cfg["success_radius"])

@@ -49,8 +49,12 @@ def summary(table: pa.Table) -> dict:
         "initial_distance": float(initial.mean()),
         "steps": float(steps.mean()),
         "steps_success": float(steps[success].mean()) if success.any() else None,
-        "per_episode": {"success": success.tolist(), "steps": steps.tolist(), "final_distance": distance.tolist(),
-                        "initial_distance": initial.tolist()},
+        "per_episode": {
+            "success": success.tolist(),
+            "steps": steps.tolist(),
+            "final_distance": distance.tolist(),
+            "initial_distance": initial.tolist(),
+        },
     }
 
 
@@ -74,10 +78,20 @@ def main(job) -> None:
     args, cfg = job.args, job.config
     header = {"model": args.condition, "n": args.n, "seed": args.seed, "condition": cfg["condition"]}
     metrics = summary(read_episodes(args.episodes, args.condition, args.seed))
-    write_json(args.out, {"kind": "planning", **header, **metrics,
-                          "provenance": job.provenance(inputs=args.episodes)})
+    write_json(args.out, {"kind": "planning", **header, **metrics, "provenance": job.provenance(inputs=args.episodes)})
     mean, steps = seconds_per_step(args.timing)
-    write_json(args.out_timing, {"kind": "plantime", **header, "seconds_per_step": mean, "threads": cfg["threads"],
-                                 "steps": steps, "provenance": job.provenance(inputs=args.timing)})
-    print(f"{args.condition} seed {args.seed}: success {metrics['success']:.2f}, final distance "
-          f"{metrics['final_distance']:.3f} m over {metrics['episodes']} episodes; {mean:.3f} s per step")
+    write_json(
+        args.out_timing,
+        {
+            "kind": "plantime",
+            **header,
+            "seconds_per_step": mean,
+            "threads": cfg["threads"],
+            "steps": steps,
+            "provenance": job.provenance(inputs=args.timing),
+        },
+    )
+    print(
+        f"{args.condition} seed {args.seed}: success {metrics['success']:.2f}, final distance "
+        f"{metrics['final_distance']:.3f} m over {metrics['episodes']} episodes; {mean:.3f} s per step"
+    )

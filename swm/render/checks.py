@@ -153,10 +153,14 @@ def close(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """a and b within ``tolerance`` of each other at every N (a "matches" b)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
     pairs = [(scalar(a(m, n)), scalar(b(m, n))) for n in ns]
-    text = ", ".join(f"{'N=' + str(n) + ': ' if len(ns) > 1 else ''}{number(x)} vs {number(y)}"
-                     for n, (x, y) in zip(ns, pairs))
-    detail = {"a": dict(zip(ns, [x for x, _ in pairs])), "b": dict(zip(ns, [y for _, y in pairs])),
-              "tolerance": spec["tolerance"]}
+    text = ", ".join(
+        f"{'N=' + str(n) + ': ' if len(ns) > 1 else ''}{number(x)} vs {number(y)}" for n, (x, y) in zip(ns, pairs)
+    )
+    detail = {
+        "a": dict(zip(ns, [x for x, _ in pairs])),
+        "b": dict(zip(ns, [y for _, y in pairs])),
+        "tolerance": spec["tolerance"],
+    }
     ok = all(abs(x - y) <= spec["tolerance"] + SLACK for x, y in pairs)
     return Outcome(HOLDS if ok else FAILS, text, detail)
 
@@ -210,10 +214,17 @@ def monotone(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         if len(ys) < 2:
             raise PipelineError(f"monotone check at N={n}: a sweep of {len(ys)} point(s)")
         steps = sign * np.diff(ys)
-        verdicts.append(HOLDS if (steps >= -tol).all() and sign * (ys[-1] - ys[0]) > 0
-                        else DIRECTION if sign * (ys[-1] - ys[0]) > 0 else FAILS)
-        texts.append(f"{number(ys[0])} \u2192 {number(ys[-1])} over {number(xs[0])}--{number(xs[-1])}"
-                     + (f" (N={n})" if len(ns) > 1 else ""))
+        verdicts.append(
+            HOLDS
+            if (steps >= -tol).all() and sign * (ys[-1] - ys[0]) > 0
+            else DIRECTION
+            if sign * (ys[-1] - ys[0]) > 0
+            else FAILS
+        )
+        texts.append(
+            f"{number(ys[0])} \u2192 {number(ys[-1])} over {number(xs[0])}--{number(xs[-1])}"
+            + (f" (N={n})" if len(ns) > 1 else "")
+        )
         detail[n] = {"x": list(map(float, xs)), "y": list(map(float, ys))}
     worst = max(verdicts, key=VERDICTS.index)
     return Outcome(worst, "; ".join(texts), detail)
@@ -241,7 +252,11 @@ def significance(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
                 p = stats.fisher_exact(table, alternative=alternative).pvalue
                 texts.append(f"{int(a.sum())}/{len(a)} vs {int(b.sum())}/{len(b)}, p = {p:.3g}")
             else:
-                run = stats.ttest_rel if test == "paired" else lambda x, y, **k: stats.ttest_ind(x, y, equal_var=False, **k)
+                run = (
+                    stats.ttest_rel
+                    if test == "paired"
+                    else lambda x, y, **k: stats.ttest_ind(x, y, equal_var=False, **k)
+                )
                 p = run(a, b, alternative=alternative).pvalue
                 texts.append(f"{number(a.mean())} vs {number(b.mean())}, p = {p:.3g}")
             effect = a.mean() - b.mean()
@@ -291,9 +306,12 @@ def validate(spec: dict, where: str) -> None:
     missing = [k for k in required if k not in spec]
     unknown = [k for k in spec if k not in (*required, *optional, "kind")]
     if missing or unknown:
-        raise PipelineError(f"{where}: check '{spec['kind']}' takes {', '.join(required)} (optional "
-                            f"{', '.join(optional) or 'none'})" + (f"; missing {', '.join(missing)}" if missing else "")
-                            + (f"; unknown {', '.join(unknown)}" if unknown else ""))
+        raise PipelineError(
+            f"{where}: check '{spec['kind']}' takes {', '.join(required)} (optional "
+            f"{', '.join(optional) or 'none'})"
+            + (f"; missing {', '.join(missing)}" if missing else "")
+            + (f"; unknown {', '.join(unknown)}" if unknown else "")
+        )
     for key in QUANTITY_KEYS:
         if key in spec and not (spec["kind"] == "significance" and spec[key].get("of") == "episodes"):
             parse(spec[key], f"{where}, {key}")
@@ -307,7 +325,9 @@ def validate(spec: dict, where: str) -> None:
         if spec["expect"] not in ("significant", "not significant"):
             raise PipelineError(f"{where}: expect is 'significant' or 'not significant'")
         if ("rate" if spec["test"] == "binomial" else "b") not in spec:
-            raise PipelineError(f"{where}: test '{spec['test']}' needs " + ("rate" if spec["test"] == "binomial" else "b"))
+            raise PipelineError(
+                f"{where}: test '{spec['test']}' needs " + ("rate" if spec["test"] == "binomial" else "b")
+            )
 
 
 def run(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -341,8 +361,9 @@ def sweep_fractions(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[flo
     """F1 (or ``field``) of ``base`` trained on each configured fraction of the train
     episodes, then on all of them."""
     field_ = spec.get("field", "detection.f1")
-    points = sorted((fraction, name) for name, (base, fraction) in cfg.get("fractions", {}).items()
-                    if base == spec["base"])
+    points = sorted(
+        (fraction, name) for name, (base, fraction) in cfg.get("fractions", {}).items() if base == spec["base"]
+    )
     if not points:
         raise PipelineError(f"no train-episode fractions of '{spec['base']}' in the config")
     xs = [f for f, _ in points] + [1.0]
@@ -361,8 +382,13 @@ def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float]
     return list(range(len(spec["models"]))), [m.mean("onestep", model, n, spec["field"]) for model in spec["models"]]
 
 
-SWEEPS = {"ablation": sweep_ablation, "ladder": sweep_ladder, "deadband": sweep_deadband, "fractions": sweep_fractions,
-          "horizon": sweep_horizon}
+SWEEPS = {
+    "ablation": sweep_ablation,
+    "ladder": sweep_ladder,
+    "deadband": sweep_deadband,
+    "fractions": sweep_fractions,
+    "horizon": sweep_horizon,
+}
 
 
 def samples(m: Metrics, n: int, spec: dict, cfg: dict) -> list[float]:

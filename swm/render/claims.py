@@ -54,7 +54,9 @@ def read_ledger(path: str) -> list[dict]:
     for i, claim in enumerate(claims):
         where = f"{path}: claim {claim.get('id', i) if isinstance(claim, dict) else i}"
         if not isinstance(claim, dict) or not KEYS <= set(claim) or set(claim) - KEYS - OPTIONAL:
-            raise ArtifactError(f"{where} needs keys {', '.join(sorted(KEYS))} (optional {', '.join(sorted(OPTIONAL))})")
+            raise ArtifactError(
+                f"{where} needs keys {', '.join(sorted(KEYS))} (optional {', '.join(sorted(OPTIONAL))})"
+            )
         if claim["id"] in seen:
             raise ArtifactError(f"{where}: id used twice")
         seen.add(claim["id"])
@@ -109,8 +111,10 @@ class Causes:
 
     def macros(self) -> numbers.Macros:
         if self._macros is None:
-            self._macros = numbers.compute(self.m.of_seeds(self.cfg["seeds"], Lineage()),
-                                           {k: self.cfg[k] for k in ("objects", "fractions") if k in self.cfg})
+            self._macros = numbers.compute(
+                self.m.of_seeds(self.cfg["seeds"], Lineage()),
+                {k: self.cfg[k] for k in ("objects", "fractions") if k in self.cfg},
+            )
         return self._macros
 
     def other_count(self, name: str) -> bool:
@@ -128,8 +132,9 @@ class Causes:
             return cause
         found = self.macros().lineage.numbers
 
-        skipped = [line.split()[2].lstrip("\\").rstrip(":") for line in self.macros().lines
-                   if line.startswith("% skipped")]
+        skipped = [
+            line.split()[2].lstrip("\\").rstrip(":") for line in self.macros().lines if line.startswith("% skipped")
+        ]
 
         def value(match: re.Match) -> str:
             name = match[1]
@@ -145,15 +150,22 @@ class Causes:
         return MACRO.sub(value, cause)
 
 
-SYMBOLS = {"\u00d7": "$\\times$", "\u2248": "$\\approx$", "\u2192": "$\\to$", "\u00b1": "$\\pm$",
-           "\u2264": "$\\leq$", "\u2265": "$\\geq$"}  # the ledger's and the checks' symbols, for pdflatex
+SYMBOLS = {
+    "\u00d7": "$\\times$",
+    "\u2248": "$\\approx$",
+    "\u2192": "$\\to$",
+    "\u00b1": "$\\pm$",
+    "\u2264": "$\\leq$",
+    "\u2265": "$\\geq$",
+}  # the ledger's and the checks' symbols, for pdflatex
 
 
 def plain_tex(text: str) -> str:
     """The ledger's plain text for LaTeX (its own math, in $...$, kept)."""
     parts = re.split(r"(\$[^$]*\$)", text)
-    return "".join(p if p.startswith("$") else re.sub("|".join(SYMBOLS), lambda m: SYMBOLS[m[0]], tex_escape(p))
-                   for p in parts)
+    return "".join(
+        p if p.startswith("$") else re.sub("|".join(SYMBOLS), lambda m: SYMBOLS[m[0]], tex_escape(p)) for p in parts
+    )
 
 
 def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], list[dict]]:
@@ -163,7 +175,9 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
     for claim in claims:
         if claim["section"] != section:
             section = claim["section"]
-            body += (["\\midrule"] if body else []) + [row([f"\\multicolumn{{5}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])]
+            body += (["\\midrule"] if body else []) + [
+                row([f"\\multicolumn{{5}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
+            ]
         found: dict = {}
 
         def ours(claim=claim, found=found) -> str:
@@ -176,8 +190,13 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
         tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
         check = claim["check"]
         op = f"check '{check['kind']}' of the claims ledger"
-        cells = [claim["id"], plain_tex(claim["claim"]) + tags, plain_tex(str(claim["paper"])),
-                 Num("ours", op, ours), Num("verdict", f"verdict of {op}", verdict)]
+        cells = [
+            claim["id"],
+            plain_tex(claim["claim"]) + tags,
+            plain_tex(str(claim["paper"])),
+            Num("ours", op, ours),
+            Num("verdict", f"verdict of {op}", verdict),
+        ]
         body.append(row(m.lineage.row(claim["id"], cells)))
         outcome = found["outcome"]
         cause = None
@@ -191,11 +210,28 @@ def render_rows(m: Metrics, claims: list[dict], cfg: dict) -> tuple[list[str], l
             body.append(below(m, claim["id"], "cause", expanded))
             cause = found["cause"]
         elif outcome.verdict == checks.NOT_RUN:
-            body.append(below(m, claim["id"], "not run",  # the table names what is absent; the JSON also what is there
-                              lambda why=outcome.detail["why"]: plain_tex(why.split(" (have ")[0].removeprefix("claims: "))))
-        rows.append({"id": claim["id"], "section": claim["section"], "tags": claim.get("tags", []),
-                     "claim": claim["claim"], "paper": str(claim["paper"]), "check": check["kind"],
-                     "ours": outcome.ours, "verdict": outcome.verdict, "cause": cause, "detail": json_safe(outcome.detail)})
+            body.append(
+                below(
+                    m,
+                    claim["id"],
+                    "not run",  # the table names what is absent; the JSON also what is there
+                    lambda why=outcome.detail["why"]: plain_tex(why.split(" (have ")[0].removeprefix("claims: ")),
+                )
+            )
+        rows.append(
+            {
+                "id": claim["id"],
+                "section": claim["section"],
+                "tags": claim.get("tags", []),
+                "claim": claim["claim"],
+                "paper": str(claim["paper"]),
+                "check": check["kind"],
+                "ours": outcome.ours,
+                "verdict": outcome.verdict,
+                "cause": cause,
+                "detail": json_safe(outcome.detail),
+            }
+        )
     return body, rows
 
 
@@ -212,10 +248,17 @@ def json_safe(value):
 
 def below(m: Metrics, claim: str, what: str, text) -> str:
     """The line under a claim's row: its cause, or why it was not run."""
-    op = ("the ledger's cause, its macros computed by numbers.tex" if what == "cause"
-          else "the absent metrics, as the check found them")
-    return row(m.lineage.row(claim, ["", Num(what, op, lambda: f"\\multicolumn{{4}}{{p{{0.93\\linewidth}}}}"
-                                                               f"{{\\emph{{{what}:}} {text()}}}")]))
+    op = (
+        "the ledger's cause, its macros computed by numbers.tex"
+        if what == "cause"
+        else "the absent metrics, as the check found them"
+    )
+    return row(
+        m.lineage.row(
+            claim,
+            ["", Num(what, op, lambda: f"\\multicolumn{{4}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
+        )
+    )
 
 
 def counts(rows: list[dict]) -> dict[str, int]:
@@ -229,9 +272,16 @@ def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
         f"\\begin{{longtable}}{{{COLUMNS}}}",
         f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
         "or holds in direction only, gives its cause below it.}\\label{tab:claims}\\\\",
-        "\\toprule", head, "\\midrule", "\\endfirsthead",
-        "\\toprule", head, "\\midrule", "\\endhead",
-        "\\bottomrule", "\\endfoot",
+        "\\toprule",
+        head,
+        "\\midrule",
+        "\\endfirsthead",
+        "\\toprule",
+        head,
+        "\\midrule",
+        "\\endhead",
+        "\\bottomrule",
+        "\\endfoot",
         *body,
         "\\end{longtable}",
     ]

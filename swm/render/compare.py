@@ -40,8 +40,10 @@ def read_paper(path: str) -> list[dict]:
             raise ArtifactError(f"{path}: entry {i} needs keys table, seeds, rows")
         for spec in group["rows"]:
             if not ({"label", "model", "field", "values"} <= set(spec) or {"label", "macro"} <= set(spec)):
-                raise ArtifactError(f"{path}: a row of '{group['table']}' needs label, model, field, values "
-                                    f"or label, macro (with values per N or one value): {spec}")
+                raise ArtifactError(
+                    f"{path}: a row of '{group['table']}' needs label, model, field, values "
+                    f"or label, macro (with values per N or one value): {spec}"
+                )
             seeds = spec.get("seeds", [])
             if not (isinstance(seeds, list) and all(isinstance(s, int) for s in seeds)):
                 raise ArtifactError(f"{path}: a row's seeds in '{group['table']}' must be a list of seeds: {spec}")
@@ -124,8 +126,9 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         op = f"numbers.tex's \\{name} over seeds {', '.join(map(str, seeds))}"
         if name in macros.lineage.numbers:
             op += f": {macros.lineage.numbers[name]['op']}"
-        yield Cell(group["table"], spec["label"], None if n is None else int(n), float(paper), read, op=op,
-                   fmt=fmt or "value")
+        yield Cell(
+            group["table"], spec["label"], None if n is None else int(n), float(paper), read, op=op, fmt=fmt or "value"
+        )
 
 
 def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
@@ -133,8 +136,16 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
         alt = partial(ours, m, group, spec["model"], int(n), UNWRAPPED[field], seeds) if field in UNWRAPPED else None
-        yield Cell(group["table"], spec["label"], int(n), float(paper), read, alt, op=f"{field}: {over(seeds)}",
-                   digits=spec.get("digits", 3))
+        yield Cell(
+            group["table"],
+            spec["label"],
+            int(n),
+            float(paper),
+            read,
+            alt,
+            op=f"{field}: {over(seeds)}",
+            digits=spec.get("digits", 3),
+        )
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
@@ -171,9 +182,14 @@ def shown(cell: Cell, yaw: bool) -> list:
         return bare(mean_std(found)[0] - cell.paper) if found else "--"
 
     paper = Num("paper", "the paper's reported value, from the --paper file", lambda: bare(cell.paper))
-    return [cell.label, "all" if cell.n is None else str(cell.n), paper, Num("ours", cell.op, mine),
-            *([Num("ours, yaw unwrapped", f"{cell.op}, yaw unwrapped", alt)] if yaw else []),
-            Num("ours - paper", "the mean of ours minus the paper's value", diff)]
+    return [
+        cell.label,
+        "all" if cell.n is None else str(cell.n),
+        paper,
+        Num("ours", cell.op, mine),
+        *([Num("ours, yaw unwrapped", f"{cell.op}, yaw unwrapped", alt)] if yaw else []),
+        Num("ours - paper", "the mean of ours minus the paper's value", diff),
+    ]
 
 
 def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
@@ -188,17 +204,26 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
         own = any("seeds" in spec for spec in group["rows"])
         caption = (
             f"{group['table']}: the paper's value beside ours ("
-            + (f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}")
+            + (
+                f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}"
+                if len(seeds) > 1
+                else f"seed {seeds[0]}"
+            )
             + (", or the seeds a row names" if own else "")
             + f", {data_phrase(group, m)}"
             + ("; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)" if yaw else ")")
             + (f"; {note}." if note else ".")
         )
         label = "tab:compare-" + "".join(c for c in short(group["table"]).lower() if c.isalnum())
-        body = [row(m.lineage.row(f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}",
-                                  shown(c, yaw))) for c in items]
-        out.append(table(tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label,
-                         size="\\scriptsize"))
+        body = [
+            row(m.lineage.row(f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", shown(c, yaw)))
+            for c in items
+        ]
+        out.append(
+            table(
+                tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label, size="\\scriptsize"
+            )
+        )
     return "\n".join(out)
 
 

@@ -74,8 +74,7 @@ class Band(Plotted):
         """The mean as a line, ± the std as a shaded band when there are several seeds."""
         ax.plot(self.x, self.mean, color=colour, **line)
         if self.std is not None:
-            ax.fill_between(self.x, self.mean - self.std, self.mean + self.std, color=colour, alpha=0.15,
-                            linewidth=0)
+            ax.fill_between(self.x, self.mean - self.std, self.mean + self.std, color=colour, alpha=0.15, linewidth=0)
 
 
 # ---------------------------------------------------------------- qualitative
@@ -199,7 +198,7 @@ def qualitative(m: Metrics, cfg: dict):
             if i == 0:
                 axes[i, j].set_title(title)
         axes[i, 0].set_ylabel(
-            f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, " f"step {scene['step']}",
+            f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
             fontsize=6,
         )
     fig.text(
@@ -277,7 +276,9 @@ def pr_curve(m: Metrics, n: int) -> Curve:
 
 
 def operating_point(m: Metrics, n: int) -> Point:
-    (r, sr), (p, sp) = (mean_std(m.values("onestep", "sparse", n, f"detection.{key}")) for key in ("recall", "precision"))
+    (r, sr), (p, sp) = (
+        mean_std(m.values("onestep", "sparse", n, f"detection.{key}")) for key in ("recall", "precision")
+    )
     return Point(r, p, sr, sp)
 
 
@@ -296,25 +297,55 @@ def deadband(m: Metrics, cfg: dict):
     ns = m.required_ns("deadband", "dense")
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
-    band = ax_a.axvspan(low, high, facecolor=style.SCENE["table"], edgecolor=style.SCENE["table_edge"],
-                        linewidth=0.5, zorder=0, label=PAPER_RANGE)
-    ax_a.text(math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6,
-              color=style.SCENE["table_edge"])
+    band = ax_a.axvspan(
+        low,
+        high,
+        facecolor=style.SCENE["table"],
+        edgecolor=style.SCENE["table_edge"],
+        linewidth=0.5,
+        zorder=0,
+        label=PAPER_RANGE,
+    )
+    ax_a.text(
+        math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6, color=style.SCENE["table_edge"]
+    )
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
         for key, _, dash in CURVES:
-            curve = series(m, f"(a) deadband N={n}", key, "dense, mean ± sample std over seeds at each tau (mm)",
-                           partial(sweep, m, n, key, MM))
+            curve = series(
+                m,
+                f"(a) deadband N={n}",
+                key,
+                "dense, mean ± sample std over seeds at each tau (mm)",
+                partial(sweep, m, n, key, MM),
+            )
             curve.draw(ax_a, colour, linestyle=dash)
-        pr = series(m, f"(b) precision-recall N={n}", "dense",
-                    "dense, mean recall and precision over seeds at each tau (mm)", partial(pr_curve, m, n))
+        pr = series(
+            m,
+            f"(b) precision-recall N={n}",
+            "dense",
+            "dense, mean recall and precision over seeds at each tau (mm)",
+            partial(pr_curve, m, n),
+        )
         inside = (pr.tau >= low * (1 - 1e-9)) & (pr.tau <= high * (1 + 1e-9))
-        ax_b.plot(pr.recall, pr.precision, color=colour, marker="o", markersize=2.5, markerfacecolor="white",
-                  markeredgewidth=0.6, label=f"dense, N={n}")
-        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5,
-                  linestyle="none")
-        point = series(m, f"(b) precision-recall N={n}", "sparse", "sparse, mean ± sample std over seeds",
-                       partial(operating_point, m, n))
+        ax_b.plot(
+            pr.recall,
+            pr.precision,
+            color=colour,
+            marker="o",
+            markersize=2.5,
+            markerfacecolor="white",
+            markeredgewidth=0.6,
+            label=f"dense, N={n}",
+        )
+        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5, linestyle="none")
+        point = series(
+            m,
+            f"(b) precision-recall N={n}",
+            "sparse",
+            "sparse, mean ± sample std over seeds",
+            partial(operating_point, m, n),
+        )
         ax_b.errorbar(
             point.recall,
             point.precision,
@@ -341,10 +372,17 @@ def deadband(m: Metrics, cfg: dict):
     ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
     ax_b.set_xlim(-0.02, 1.02)
     ax_b.set_ylim(-0.02, 1.02)
-    marks = [Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face,
-                    label=label) for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))]
-    ax_b.legend(handles=[*ax_b.get_legend_handles_labels()[0], *marks], loc="upper center",
-                bbox_to_anchor=(0.5, -0.3), ncol=2, fontsize=6)
+    marks = [
+        Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face, label=label)
+        for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))
+    ]
+    ax_b.legend(
+        handles=[*ax_b.get_legend_handles_labels()[0], *marks],
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.3),
+        ncol=2,
+        fontsize=6,
+    )
     fig.subplots_adjust(left=0.09, right=0.98, top=0.91, bottom=0.38, wspace=0.3)  # room for the legends below
     return fig
 
@@ -365,8 +403,13 @@ def rollout_panel(ax, m: Metrics, n: int) -> None:
         colour = style.colour(model)
         overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
         overall.draw(ax, colour, label=text(model))
-        movers = series(m, f"(a) rollout movers N={n}", text(model), f"{op}, movers only (-- where none moved)",
-                        partial(rollout_band, m, model, n, "l2.mover"))
+        movers = series(
+            m,
+            f"(a) rollout movers N={n}",
+            text(model),
+            f"{op}, movers only (-- where none moved)",
+            partial(rollout_band, m, model, n, "l2.mover"),
+        )
         movers.draw(inset, colour)
     ax.set_xlabel("horizon (steps)")
     ax.set_ylabel("per-object $L_2$, all objects")
@@ -385,8 +428,14 @@ def transfer_panel(ax, m: Metrics) -> None:
     ns = m.required_ns("transfer", TRANSFER[0])
     rows = [(model, trained) for model in TRANSFER for trained in m.required_ns("transfer", model)]
     op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
-    grid = np.array([series(m, f"(b) transfer trained N={trained}", text(model), op,
-                            partial(transfer_row, m, model, trained, ns)).mean for model, trained in rows])
+    grid = np.array(
+        [
+            series(
+                m, f"(b) transfer trained N={trained}", text(model), op, partial(transfer_row, m, model, trained, ns)
+            ).mean
+            for model, trained in rows
+        ]
+    )
     ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
     for i in range(len(rows)):
         for j in range(len(ns)):
@@ -476,8 +525,9 @@ DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # as the table
 def diagnosis_band(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
     """``model``'s diagnosis curve ``field`` (a value per horizon) at N, times ``scale``."""
     records = m.take("diagnosis", model, n)
-    return Band.of(records[0].get("horizon"),
-                   [[None if v is None else scale * v for v in r.get(field)] for r in records])
+    return Band.of(
+        records[0].get("horizon"), [[None if v is None else scale * v for v in r.get(field)] for r in records]
+    )
 
 
 def rollout_diagnosis(m: Metrics, cfg: dict):
@@ -487,25 +537,49 @@ def rollout_diagnosis(m: Metrics, cfg: dict):
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     axes = fig.subplots(1, 4)
     panels = (
-        ("(a) off the table (%)", [(model, "closed_loop.off_table", "-", text(model)) for model in models]
-         + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")], 100),
-        ("(b) translation error (m)", [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
-         + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")], 1),
-        ("(c) sparse's gate firing rate", [
-            ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
-            ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
-            ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
-            ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced")], 1),
-        ("(d) gated object to pusher (m)", [
-            ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
-            ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)")], 1),
+        (
+            "(a) off the table (%)",
+            [(model, "closed_loop.off_table", "-", text(model)) for model in models]
+            + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")],
+            100,
+        ),
+        (
+            "(b) translation error (m)",
+            [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
+            + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")],
+            1,
+        ),
+        (
+            "(c) sparse's gate firing rate",
+            [
+                ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
+                ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
+                ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
+                ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced"),
+            ],
+            1,
+        ),
+        (
+            "(d) gated object to pusher (m)",
+            [
+                ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
+                ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)"),
+            ],
+            1,
+        ),
     )
     for ax, (title, lines, scale) in zip(axes, panels):
         for model, field, dash, name in lines:
-            band = series(m, f"{title.split(' ', 1)[0]} diagnosis N={n}", name, op,
-                          partial(diagnosis_band, m, model, n, field, scale))
-            band.draw(ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black",
-                      linestyle=dash, label=name)
+            band = series(
+                m,
+                f"{title.split(' ', 1)[0]} diagnosis N={n}",
+                name,
+                op,
+                partial(diagnosis_band, m, model, n, field, scale),
+            )
+            band.draw(
+                ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black", linestyle=dash, label=name
+            )
         ax.set_title(title, loc="left", fontsize=7)
         ax.set_xlabel("horizon (steps)", fontsize=6)
         ax.tick_params(labelsize=6)

@@ -22,13 +22,35 @@ REQUIRED = {
     "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
     "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
     "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
-    "diagnosis": ("model", "n", "seed", "data", "split", "subset", "horizon", "onestep", "closed_loop", "oracle_gate",
-                  "first_off"),
+    "diagnosis": (
+        "model",
+        "n",
+        "seed",
+        "data",
+        "split",
+        "subset",
+        "horizon",
+        "onestep",
+        "closed_loop",
+        "oracle_gate",
+        "first_off",
+    ),
     "transfer": ("model", "n", "seed", "split", "subset", "targets"),
     "qualitative": ("n", "seed", "split", "scenes"),
     # "model" is the planning condition (oracle, scripted, random, or a model condition)
-    "planning": ("model", "n", "seed", "condition", "episodes", "layout_seeds", "success", "final_distance",
-                 "steps", "steps_success", "per_episode"),
+    "planning": (
+        "model",
+        "n",
+        "seed",
+        "condition",
+        "episodes",
+        "layout_seeds",
+        "success",
+        "final_distance",
+        "steps",
+        "steps_success",
+        "per_episode",
+    ),
     "plantime": ("model", "n", "seed", "seconds_per_step", "threads", "steps"),
 }
 
@@ -74,7 +96,9 @@ class Metrics:
     def of_seeds(self, seeds: list[int], lineage: Lineage | None = None) -> Metrics:
         """The same records, only those of ``seeds``; noting their reads in ``lineage`` if given."""
         lineage = self.lineage if lineage is None else lineage
-        kept = {key: [replace(r, lineage=lineage) for r in found if r.seed in seeds] for key, found in self.records.items()}
+        kept = {
+            key: [replace(r, lineage=lineage) for r in found if r.seed in seeds] for key, found in self.records.items()
+        }
         return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=lineage)
 
     def ns(self, kind: str, model: str | None = None) -> list[int]:
@@ -157,7 +181,9 @@ class Metrics:
 
     def last_horizon(self) -> int:
         """The horizon every rollout record reaches (their curves' last point); fail if they differ."""
-        ends = {r.data["horizon"][-1] for (kind, _, _), found in self.records.items() if kind == "rollout" for r in found}
+        ends = {
+            r.data["horizon"][-1] for (kind, _, _), found in self.records.items() if kind == "rollout" for r in found
+        }
         if len(ends) != 1:
             raise PipelineError(f"{self.context}: rollout curves end at horizons {sorted(ends) or 'none'}, not one")
         return ends.pop()
@@ -273,7 +299,11 @@ def episodes_phrase(records: list[Record], noun: str = "episodes") -> str:
     if len(layouts) == 1:
         seeds = layouts.pop()
         contiguous = len(seeds) > 1 and list(seeds) == list(range(seeds[0], seeds[0] + len(seeds)))
-        text += f" (layout seeds {seeds[0]}--{seeds[-1]})" if contiguous else f" (layout seeds {', '.join(map(str, seeds))})"
+        text += (
+            f" (layout seeds {seeds[0]}--{seeds[-1]})"
+            if contiguous
+            else f" (layout seeds {', '.join(map(str, seeds))})"
+        )
     return text
 
 

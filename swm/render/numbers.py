@@ -38,9 +38,31 @@ from swm.render import verb
 from swm.render.latex import fixed, integer, pm, provenance_header
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
-from swm.render.quantities import (CH, F1, L2, MEAN, RETENTION, UNCH, at_end, difference, extreme, field_ratio,
-                                   gap_share, last_mean, mean, mean_at_end, oc_param_mismatch, part_share, percent,
-                                   percent_of, ratio, ratio_at_end, retention, transfer_f1, values)
+from swm.render.quantities import (
+    CH,
+    F1,
+    L2,
+    MEAN,
+    RETENTION,
+    UNCH,
+    at_end,
+    difference,
+    extreme,
+    field_ratio,
+    gap_share,
+    last_mean,
+    mean,
+    mean_at_end,
+    oc_param_mismatch,
+    part_share,
+    percent,
+    percent_of,
+    ratio,
+    ratio_at_end,
+    retention,
+    transfer_f1,
+    values,
+)
 from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
@@ -88,7 +110,9 @@ LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "
 QUANTITIES = [
     # headline and abstract
     Quantity("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
-    Quantity("SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True),
+    Quantity(
+        "SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True
+    ),
     Quantity("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
     Quantity("SparseFone", "value", mean("sparse", F1), ranged=True),
     Quantity("SparseFonePm", "pm", values("sparse", F1)),
@@ -144,28 +168,34 @@ QUANTITIES = [
     *(
         Quantity(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(last_mean(k, field)))
         for models, fields in (
-            (("sparse", "sparse_converged", "sparse_all", "noop"), (
-                ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
-                ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
-                ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
-                ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
-            )),
+            (
+                ("sparse", "sparse_converged", "sparse_all", "noop"),
+                (
+                    ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
+                    ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
+                    ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
+                    ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
+                ),
+            ),
             (("sparse_converged", "sparse_all"), (("RolloutLtwo", "value", "closed_loop.l2.overall", False),)),
-            (("sparse", "sparse_converged", "sparse_all"), (
-                ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
-                ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
-                ("OffTableShare", "percent", "closed_loop.off_table", True),
-                ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
-                ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
-                ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
-                ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
-                ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
-                ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
-                ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
-                ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
-                ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
-                ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
-            )),
+            (
+                ("sparse", "sparse_converged", "sparse_all"),
+                (
+                    ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
+                    ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
+                    ("OffTableShare", "percent", "closed_loop.off_table", True),
+                    ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
+                    ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
+                    ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
+                    ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
+                    ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
+                    ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
+                    ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
+                    ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
+                    ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
+                    ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
+                ),
+            ),
         )
         for k in models
         for name, fmt, field, pct in fields
@@ -189,20 +219,37 @@ QUANTITIES = [
     ),
     # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
     # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
-    Quantity("DeltaTargetYawShare", "percent2",
-             percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy"))),
-    Quantity("DeltaTargetYawTailShare", "percent", percent(mean("sparse", "train_squares.target_yaw_tail_share",
-                                                                "diagnosis"))),
-    *(Quantity(f"{macro(k)}TrainXYErrorOverZero", "ratio",
-               field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"))
-      for k in ("sparse", "sparse_converged", "sparse_all")),
-    *(Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
-      for what in ("Translation", "Yaw")),
-    Quantity("NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop",
-                                                          "diagnosis")),
+    Quantity(
+        "DeltaTargetYawShare",
+        "percent2",
+        percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy")),
+    ),
+    Quantity(
+        "DeltaTargetYawTailShare",
+        "percent",
+        percent(mean("sparse", "train_squares.target_yaw_tail_share", "diagnosis")),
+    ),
+    *(
+        Quantity(
+            f"{macro(k)}TrainXYErrorOverZero",
+            "ratio",
+            field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"),
+        )
+        for k in ("sparse", "sparse_converged", "sparse_all")
+    ),
+    *(
+        Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
+        for what in ("Translation", "Yaw")
+    ),
+    Quantity(
+        "NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop", "diagnosis")
+    ),
     # changed held-out slots outside the hard subset over all changed slots
-    Quantity("HeldoutOtherChangedShare", "percent", percent(part_share(
-        "sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots"))),
+    Quantity(
+        "HeldoutOtherChangedShare",
+        "percent",
+        percent(part_share("sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots")),
+    ),
     # ---- end of issue 18 block ----
 ]
 
@@ -267,8 +314,11 @@ def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> 
     bare, suffix = FORMATS[q.fmt]
     lo, hi = min(found.values()), max(found.values())
     parts = [q.name + n_word(n) for n in ns]
-    for name, text, op in zip(names, (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}"),
-                              ("min over N", "max over N", "range (min--max) over N")):
+    for name, text, op in zip(
+        names,
+        (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}"),
+        ("min over N", "max over N", "range (min--max) over N"),
+    ):
         out.define(name, text)
         out.lineage.derived(name, f"{op} of {q.name} ({q.value.op})", text, parts)
 
@@ -286,11 +336,18 @@ def ablation(out: Macros, m: Metrics) -> None:
     for n in sorted({n for n, _ in groups}):
         lams = sorted(lam for k, lam in groups if k == n)
         for end, lam in (("LambdaMin", lams[0]), ("LambdaMax", lams[-1])):
-            out.text(f"Ablation{end}{n_word(n)}", "lambda_s of the model config (one value over seeds)",
-                     lambda model=groups[(n, lam)], n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}")
+            out.text(
+                f"Ablation{end}{n_word(n)}",
+                "lambda_s of the model config (one value over seeds)",
+                lambda model=groups[(n, lam)], n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}",
+            )
             for what, field in ABLATION_FIELDS.items():
-                out.compute(f"Ablation{what}{end}{n_word(n)}", "value", MEAN,
-                            lambda model=groups[(n, lam)], n=n, field=field: mean(model, field)(m, n))
+                out.compute(
+                    f"Ablation{what}{end}{n_word(n)}",
+                    "value",
+                    MEAN,
+                    lambda model=groups[(n, lam)], n=n, field=field: mean(model, field)(m, n),
+                )
 
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
@@ -309,8 +366,12 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
         return
     out.compute(names[0], "percent2", f"{RETENTION}, percent", lambda: 100 * retention(m, model, ns))
     for name, diagonal in zip(names[1:], (True, False)):
-        out.compute(name, "value", f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
-                    lambda diagonal=diagonal: transfer_f1(m, model, ns, diagonal))
+        out.compute(
+            name,
+            "value",
+            f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
+            lambda diagonal=diagonal: transfer_f1(m, model, ns, diagonal),
+        )
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
@@ -321,8 +382,12 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
 
 
-PLAN_FIELDS = (("Success", "success", "rate"), ("FinalDist", "final_distance", "value"), ("Steps", "steps", "steps"),
-               ("InitialDist", "initial_distance", "value"))  # box 0's start: how hard the layouts are
+PLAN_FIELDS = (
+    ("Success", "success", "rate"),
+    ("FinalDist", "final_distance", "value"),
+    ("Steps", "steps", "steps"),
+    ("InitialDist", "initial_distance", "value"),
+)  # box 0's start: how hard the layouts are
 SPREAD = ("Success", "FinalDist")  # the fields whose spread over training seeds gets a macro
 GAINS = (("sparse_contact", "sparse_round1"), ("sparse_contact", "random"))  # round 2 over round 1; over random
 
@@ -332,8 +397,11 @@ def planning(out: Macros, m: Metrics) -> None:
     extremes of the model conditions; success gains (see the module doc)."""
     for n in m.ns("planning"):
         suffix = n_word(n)
-        out.text("PlanEpisodes" + suffix, "the distinct episode counts of the planning records",
-                 lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))))
+        out.text(
+            "PlanEpisodes" + suffix,
+            "the distinct episode counts of the planning records",
+            lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))),
+        )
         for name, condition in {**CONDITIONS, **BESIDE}.items():
             stem = condition.macro
             try:
@@ -342,32 +410,61 @@ def planning(out: Macros, m: Metrics) -> None:
                 out.skip(f"{stem}*{suffix}", str(err))
                 continue
             for what, field, fmt in PLAN_FIELDS:
-                out.compute(stem + what + suffix, fmt, MEAN, lambda field=field: mean(name, field, "planning")(m, n))
+                out.compute(
+                    stem + what + suffix,
+                    fmt,
+                    MEAN,
+                    lambda field=field, name=name, n=n: mean(name, field, "planning")(m, n),
+                )
                 if learned and what in SPREAD:
-                    out.compute(f"{stem}{what}Pm{suffix}", "ratepm" if fmt == "rate" else "pm", MEAN_STD,
-                                lambda field=field: values(name, field, "planning")(m, n))
+                    out.compute(
+                        f"{stem}{what}Pm{suffix}",
+                        "ratepm" if fmt == "rate" else "pm",
+                        MEAN_STD,
+                        lambda field=field, name=name, n=n: values(name, field, "planning")(m, n),
+                    )
             if learned:
                 for end, pick in (("Min", min), ("Max", max)):
                     q = extreme(name, "success", pick, "planning")
-                    out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q: q(m, n))
-            won = lambda name=name: [float(v) for v in (r.get("steps_success") for r in  # noqa: E731
-                                     m.take("planning", name, n)) if v is not None]
-            if won():
-                out.compute(f"{stem}StepsSuccess{suffix}", "steps", "mean over the seeds with a solved episode",
-                            lambda won=won: np.mean(won()))
+                    out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q, n=n: q(m, n))
+            won = [float(r["steps_success"]) for r in m.take("planning", name, n) if r.get("steps_success") is not None]
+            if won:
+                out.compute(
+                    f"{stem}StepsSuccess{suffix}",
+                    "steps",
+                    "mean over the seeds with a solved episode",
+                    lambda won=won: np.mean(won),
+                )
             else:
                 out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
         for a, b in GAINS:
-            one(out, m, [n], Quantity(f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain", "rate",
-                                      difference(a, b, "success", "planning")))
-        one(out, m, [n], Quantity("SparseContactSparseRoundOneFinalDistRatio", "ratio",  # round 1's over round 2's
-                                  ratio("sparse_round1", "sparse_contact", "final_distance", "planning")))
+            one(
+                out,
+                m,
+                [n],
+                Quantity(
+                    f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain",
+                    "rate",
+                    difference(a, b, "success", "planning"),
+                ),
+            )
+        one(
+            out,
+            m,
+            [n],
+            Quantity(
+                "SparseContactSparseRoundOneFinalDistRatio",
+                "ratio",  # round 1's over round 2's
+                ratio("sparse_round1", "sparse_contact", "final_distance", "planning"),
+            ),
+        )
 
 
 def distinct(m: Metrics, kind: str, field: str, n: int | None = None) -> list:
     """The distinct values of ``field`` over every record of ``kind`` (at N, if given), sorted."""
-    return sorted({r.get(field) for (k, _, at), records in m.records.items()
-                   if k == kind and n in (None, at) for r in records})
+    return sorted(
+        {r.get(field) for (k, _, at), records in m.records.items() if k == kind and n in (None, at) for r in records}
+    )
 
 
 def timing(out: Macros, m: Metrics) -> None:
@@ -376,10 +473,17 @@ def timing(out: Macros, m: Metrics) -> None:
         suffix = n_word(n)
         for name in (k for k in CONDITIONS if k in m.models("plantime")):
             if n in m.ns("plantime", name):
-                out.compute(f"{CONDITIONS[name].macro}SecondsPerStep{suffix}", "seconds", MEAN,
-                            lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"))
-        out.text("PlanTimeThreads" + suffix, "the distinct thread counts of the plan-time records",
-                 lambda n=n: "/".join(map(str, distinct(m, "plantime", "threads", n))))
+                out.compute(
+                    f"{CONDITIONS[name].macro}SecondsPerStep{suffix}",
+                    "seconds",
+                    MEAN,
+                    lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"),
+                )
+        out.text(
+            "PlanTimeThreads" + suffix,
+            "the distinct thread counts of the plan-time records",
+            lambda n=n: "/".join(map(str, distinct(m, "plantime", "threads", n))),
+        )
 
 
 PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
@@ -399,8 +503,11 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
     if m.ns("onestep"):
-        out.text("SeedCount", "the number of distinct seeds of the onestep records",
-                 lambda: str(len(distinct(m, "onestep", "seed"))))
+        out.text(
+            "SeedCount",
+            "the number of distinct seeds of the onestep records",
+            lambda: str(len(distinct(m, "onestep", "seed"))),
+        )
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)

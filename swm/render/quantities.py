@@ -41,7 +41,8 @@ def ratio(num: str, den: str, field: str, kind: str = "onestep") -> Quantity:
 
 def difference(a: str, b: str, field: str, kind: str = "onestep") -> Quantity:
     return operation(f"difference of seed means, {a} - {b}")(
-        lambda m, n: m.mean(kind, a, n, field) - m.mean(kind, b, n, field))
+        lambda m, n: m.mean(kind, a, n, field) - m.mean(kind, b, n, field)
+    )
 
 
 def extreme(model: str, field: str, pick: Callable = min, kind: str = "onestep") -> Quantity:
@@ -52,7 +53,8 @@ def extreme(model: str, field: str, pick: Callable = min, kind: str = "onestep")
 def percent_of(name: str, base: str, field: str = F1) -> Quantity:
     """``name``'s seed mean as a percent of ``base``'s (a train-episode fraction's F1 of all episodes')."""
     return operation(f"{RATIO}, {name} / {base}, percent")(
-        lambda m, n: 100 * m.mean("onestep", name, n, field) / m.mean("onestep", base, n, field))
+        lambda m, n: 100 * m.mean("onestep", name, n, field) / m.mean("onestep", base, n, field)
+    )
 
 
 def at_end(model: str, field: str) -> Quantity:
@@ -66,7 +68,8 @@ def mean_at_end(model: str, field: str) -> Quantity:
 
 def ratio_at_end(num: str, den: str, field: str = L2) -> Quantity:
     return operation(f"{RATIO} at the last horizon, {num} / {den}")(
-        lambda m, n: mean_at_end(num, field)(m, n) / mean_at_end(den, field)(m, n))
+        lambda m, n: mean_at_end(num, field)(m, n) / mean_at_end(den, field)(m, n)
+    )
 
 
 def last_mean(model: str, field: str, kind: str = "diagnosis") -> Quantity:
@@ -82,7 +85,8 @@ def field_ratio(model: str, num: str, den: str, kind: str = "diagnosis") -> Quan
 def part_share(model: str, part: str, rest: str, kind: str = "diagnosis") -> Quantity:
     """``part``'s share of part + rest, of one model's seed means (as a fraction)."""
     return operation(f"seed means, {part} / ({part} + {rest})")(
-        lambda m, n: m.mean(kind, model, n, part) / (m.mean(kind, model, n, part) + m.mean(kind, model, n, rest)))
+        lambda m, n: m.mean(kind, model, n, part) / (m.mean(kind, model, n, part) + m.mean(kind, model, n, rest))
+    )
 
 
 def percent(q: Quantity) -> Quantity:
@@ -138,34 +142,51 @@ def over_counts(compute: Callable[[Metrics, list[int]], float | None], kind: str
         ns = m.required_ns(kind, model)
         found = compute(m, ns)
         if found is None:
-            raise PipelineError(f"{m.context}: {kind} metrics of '{model}' at N {', '.join(map(str, ns))}, "
-                                "not at two object counts")
+            raise PipelineError(
+                f"{m.context}: {kind} metrics of '{model}' at N {', '.join(map(str, ns))}, not at two object counts"
+            )
         return found
 
     return over
 
 
 def transfer_retention(model: str) -> Quantity:
-    return over_counts(lambda m, ns: None if (r := retention(m, model, ns)) is None else 100 * r,
-                       "transfer", model, f"{RETENTION}, percent")
+    return over_counts(
+        lambda m, ns: None if (r := retention(m, model, ns)) is None else 100 * r,
+        "transfer",
+        model,
+        f"{RETENTION}, percent",
+    )
 
 
 def transfer_mean(model: str, diagonal: bool) -> Quantity:
-    return over_counts(lambda m, ns: transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None, "transfer", model,
-                       f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1")
+    return over_counts(
+        lambda m, ns: transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None,
+        "transfer",
+        model,
+        f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
+    )
 
 
 def transfer_runs(model: str) -> Quantity:
     """The share of off-diagonal cells (trained at one count, run at another) where ``model`` runs."""
-    return over_counts(lambda m, ns: None if len(ns) < 2 else float(np.mean(
-        [m.transfer_f1(model, i, j) is not None for i in ns for j in ns if i != j])), "transfer", model,
-        "share of off-diagonal transfer cells the model can run")
+    return over_counts(
+        lambda m, ns: (
+            None
+            if len(ns) < 2
+            else float(np.mean([m.transfer_f1(model, i, j) is not None for i in ns for j in ns if i != j]))
+        ),
+        "transfer",
+        model,
+        "share of off-diagonal transfer cells the model can run",
+    )
 
 
 def best_deadband(model: str, field: str = "f1") -> Quantity:
     """The best seed-mean ``field`` over a model's deadband sweep."""
-    return operation(f"max over the deadband taus of the {MEAN}")(lambda m, n: float(np.max(np.mean(
-        [r.get(field) for r in m.take("deadband", model, n)], axis=0))))
+    return operation(f"max over the deadband taus of the {MEAN}")(
+        lambda m, n: float(np.max(np.mean([r.get(field) for r in m.take("deadband", model, n)], axis=0)))
+    )
 
 
 # ---------------------------------------------------------------- from the claims ledger
@@ -201,8 +222,10 @@ def parse(spec: dict, where: str) -> Quantity:
     missing = [k for k in required if k not in args]
     unknown = [k for k in args if k not in (*required, *optional)]
     if missing or unknown:
-        raise PipelineError(f"{where}: quantity '{spec['of']}' takes {', '.join(required)}"
-                            + (f" (optional {', '.join(optional)})" if optional else "")
-                            + (f"; missing {', '.join(missing)}" if missing else "")
-                            + (f"; unknown {', '.join(unknown)}" if unknown else ""))
+        raise PipelineError(
+            f"{where}: quantity '{spec['of']}' takes {', '.join(required)}"
+            + (f" (optional {', '.join(optional)})" if optional else "")
+            + (f"; missing {', '.join(missing)}" if missing else "")
+            + (f"; unknown {', '.join(unknown)}" if unknown else "")
+        )
     return build(**args)

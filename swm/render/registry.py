@@ -77,4 +77,3 @@ def text(name: str) -> str:
 
 def macro(name: str) -> str:
     return MODELS[name].macro
-

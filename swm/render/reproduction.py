@@ -89,8 +89,9 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict]]:
         if missing:
             raise ArtifactError(f"{path}: claim {i} has no {', '.join(missing)}")
         if claim["verdict"] not in VERDICTS:
-            raise ArtifactError(f"{path}: claim {claim['id']} has verdict '{claim['verdict']}', "
-                                f"not one of {', '.join(VERDICTS)}")
+            raise ArtifactError(
+                f"{path}: claim {claim['id']} has verdict '{claim['verdict']}', not one of {', '.join(VERDICTS)}"
+            )
     for v in VERDICTS:
         tally = sum(c["verdict"] == v for c in claims)
         if counts[v] != tally:
@@ -217,11 +218,15 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
 
     def set_figure(path: str) -> str:
         name = tex_escape(Path(path).stem)
-        return (f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\begin{{swmset}}{{figure}}\n"
-                f"\\includegraphics[width=\\linewidth,height=0.4\\textheight,keepaspectratio]{{{path}}}\n"
-                f"\\caption{{The figure \\texttt{{{name}}} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n")
+        return (
+            f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\begin{{swmset}}{{figure}}\n"
+            f"\\includegraphics[width=\\linewidth,height=0.4\\textheight,keepaspectratio]{{{path}}}\n"
+            f"\\caption{{The figure \\texttt{{{name}}} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n"
+        )
 
-    info = f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(_compact(prov))})}}"
+    info = (
+        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(_compact(prov))})}}"
+    )
     parts = [
         provenance_header(prov),
         PREAMBLE,
@@ -261,7 +266,7 @@ def latex_error(log: str, latex_log: str) -> str:
         where = f"{found['file']}:{found['line']}"
     if found is None:
         return f"pdflatex failed (see its log {latex_log})"
-    context = re.search(r"^l\.\d+ (.*)$", log[found.end():], re.M)
+    context = re.search(r"^l\.\d+ (.*)$", log[found.end() :], re.M)
     at = f" at '{context[1].strip()}'" if context else ""
     return f"{where}: {found['msg'].strip()}{at} (LaTeX log: {latex_log})"
 
@@ -276,9 +281,20 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
         log_path = Path(scratch) / "reproduction.log"
         for passes in range(1, MAX_PASSES + 1):
             done = subprocess.run(
-                [pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-                 f"-output-directory={scratch}", "-jobname=reproduction", tex],
-                env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace",
+                [
+                    pdflatex,
+                    "-interaction=nonstopmode",
+                    "-halt-on-error",
+                    "-file-line-error",
+                    f"-output-directory={scratch}",
+                    "-jobname=reproduction",
+                    tex,
+                ],
+                env=env,
+                stdin=subprocess.DEVNULL,
+                capture_output=True,
+                text=True,
+                errors="replace",
             )
             log = log_path.read_text(errors="replace") if log_path.exists() else done.stdout
             write_text(latex_log, log)
@@ -350,5 +366,8 @@ def main(job: Job) -> None:
     write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
     write_text(args.html, claims_html(job.provenance(inputs=[args.claims]), counts, claims))  # made from it alone
-    verb.report(job, f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, "
-                     f"{passes} pdflatex passes", written=f"{args.out}, {args.tex}, {args.html}")
+    verb.report(
+        job,
+        f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",
+        written=f"{args.out}, {args.tex}, {args.html}",
+    )

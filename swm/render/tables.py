@@ -64,7 +64,8 @@ def stat(model: str, field: str, bold: bool = False) -> Render:
 
 def count(model: str, field: str) -> Render:
     return operation("integer, identical over seeds (else mean ± sample std)")(
-        lambda m, n: integer_cell(values(model, field, "efficiency")(m, n)))
+        lambda m, n: integer_cell(values(model, field, "efficiency")(m, n))
+    )
 
 
 def times(quantity: Quantity) -> Render:
@@ -206,8 +207,14 @@ def ablation(m: Metrics) -> Built:
                 [
                     *([str(n)] if several else []),
                     f"{lam:g}",
-                    *(Num(plain(f"{h} {sub}"), MEAN_STD, lambda model=model, n=n, field=field:
-                          cell(values(model, field)(m, n))) for h, sub, field in ABLATION_COLUMNS),
+                    *(
+                        Num(
+                            plain(f"{h} {sub}"),
+                            MEAN_STD,
+                            lambda model=model, n=n, field=field: cell(values(model, field)(m, n)),
+                        )
+                        for h, sub, field in ABLATION_COLUMNS
+                    ),
                 ],
             )
         )
@@ -281,14 +288,21 @@ def transfer(m: Metrics) -> Built:
     for model in TRANSFER:
         for trained in m.required_ns("transfer", model):
             cells = [
-                Num(f"N={evaluated}", MEAN_STD + " (or cannot run)", lambda model=model, trained=trained, j=evaluated:
-                    "cannot run" if (v := m.transfer_f1(model, trained, j)) is None else cell(v))
+                Num(
+                    f"N={evaluated}",
+                    MEAN_STD + " (or cannot run)",
+                    lambda model=model, trained=trained, j=evaluated: (
+                        "cannot run" if (v := m.transfer_f1(model, trained, j)) is None else cell(v)
+                    ),
+                )
                 for evaluated in ns
             ]
             name = f"{plain(label(model))} trained on N={trained}"
             body.append(row(m.lineage.row(name, [label(model), f"$N{{=}}{trained}$", *cells])))
-    head = [row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
-            row(["", "", *(f"$N{{=}}{n}$" for n in ns)])]
+    head = [
+        row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
+        row(["", "", *(f"$N{{=}}{n}$" for n in ns)]),
+    ]
     held = retention(m, TRANSFER[0], ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     caption = (
@@ -315,10 +329,19 @@ def planning(m: Metrics, success_radius: float) -> Built:
         if round1:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
         for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
-            seeds = Num("seeds", "the number of seeds with records",
-                        lambda name=name: str(len({r.get("seed") for r in m.take("planning", name, n)})))
-            cells = [Num(plain(title), MEAN_STD, lambda name=name, field=field, digits=digits:
-                         cell(values(name, field, "planning")(m, n), digits)) for field, title, digits in PLAN_FIELDS]
+            seeds = Num(
+                "seeds",
+                "the number of seeds with records",
+                lambda name=name: str(len({r.get("seed") for r in m.take("planning", name, n)})),
+            )
+            cells = [
+                Num(
+                    plain(title),
+                    MEAN_STD,
+                    lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
+                )
+                for field, title, digits in PLAN_FIELDS
+            ]
             body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, seeds, *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
@@ -341,11 +364,23 @@ def planseed(m: Metrics) -> Built:
             body.append("\\midrule")
         body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))
         for name in learned:
-            per_seed = [Num(f"seed {s}", "one seed's value", lambda name=name, field=field, digits=digits, s=s:
-                            fixed(float(records[name][s].get(field)), digits)) if s in records[name] else "--"
-                        for s in seeds]
-            spread = Num("mean ± std", MEAN_STD, lambda name=name, field=field, digits=digits:
-                         cell(values(name, field, "planning")(m, n), digits))
+            per_seed = [
+                Num(
+                    f"seed {s}",
+                    "one seed's value",
+                    lambda name=name, field=field, digits=digits, s=s: fixed(
+                        float(records[name][s].get(field)), digits
+                    ),
+                )
+                if s in records[name]
+                else "--"
+                for s in seeds
+            ]
+            spread = Num(
+                "mean ± std",
+                MEAN_STD,
+                lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
+            )
             name_row = f"{plain(title)}: {plain(CONDITIONS[name].label)}"
             body.append(row(m.lineage.row(name_row, [CONDITIONS[name].label, *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
@@ -385,8 +420,9 @@ def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -
     settings = {key: cfg[key] for key in CONFIG.get(name, ())}
     m = load(paths, context=f"table {name}")
     built = TABLES[name](m, **settings)
-    text = provenance_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size,
-                                           built.tabcolsep)
+    text = provenance_header(prov) + table(
+        built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
+    )
     return text, m.lineage
 
 
@@ -444,25 +480,60 @@ def diagnosis_columns(h: int) -> list[tuple[str, str, Callable]]:
         ("yaw", "(rad)", one("closed_loop.yaw.overall" + at)),
         ("oracle-gate", "$L_2$", one("oracle_gate.l2.overall" + at)),
         ("off table \\%", "gate / oracle", pair("closed_loop.off_table" + at, "oracle_gate.off_table" + at, 100, 1)),
-        ("gate, changed", "1-step / closed", pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at)),
-        ("gate, unch.", "1-step / closed", pair("closed_loop.onestep_gate.unchanged" + at,
-                                                 "closed_loop.gate.unchanged" + at)),
-        ("gated--pusher", "1-step / closed (cm)", pair("closed_loop.gated_pusher_distance.onestep" + at,
-                                                        "closed_loop.gated_pusher_distance.closed" + at, 100, 1)),
-        ("movers, 1-step", "transl.\\ / no-op (cm)", pair("onestep.translation.model", "onestep.translation.noop",
-                                                          100, 2)),
-        ("step ratio", "hard / other", pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1)),
-        ("first off", "OOD \\% (most)", lambda r: f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} "
-                                                 f"({most_outside(r)})" if r.get("first_off.events") else "--"),
+        (
+            "gate, changed",
+            "1-step / closed",
+            pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at),
+        ),
+        (
+            "gate, unch.",
+            "1-step / closed",
+            pair("closed_loop.onestep_gate.unchanged" + at, "closed_loop.gate.unchanged" + at),
+        ),
+        (
+            "gated--pusher",
+            "1-step / closed (cm)",
+            pair(
+                "closed_loop.gated_pusher_distance.onestep" + at,
+                "closed_loop.gated_pusher_distance.closed" + at,
+                100,
+                1,
+            ),
+        ),
+        (
+            "movers, 1-step",
+            "transl.\\ / no-op (cm)",
+            pair("onestep.translation.model", "onestep.translation.noop", 100, 2),
+        ),
+        (
+            "step ratio",
+            "hard / other",
+            pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1),
+        ),
+        (
+            "first off",
+            "OOD \\% (most)",
+            lambda r: (
+                f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} ({most_outside(r)})"
+                if r.get("first_off.events")
+                else "--"
+            ),
+        ),
     ]
 
 
 def rollout_diagnosis(m: Metrics) -> Built:
-    ends = {r.get("horizon", note=False)[-1] for model in DIAGNOSED for n in m.ns("diagnosis", model)
-            for r in m.take("diagnosis", model, n)}
+    ends = {
+        r.get("horizon", note=False)[-1]
+        for model in DIAGNOSED
+        for n in m.ns("diagnosis", model)
+        for r in m.take("diagnosis", model, n)
+    }
     if len(ends) != 1:
-        raise PipelineError(f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
-                            "not one (is there a diagnosis file of sparse among the inputs?)")
+        raise PipelineError(
+            f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
+            "not one (is there a diagnosis file of sparse among the inputs?)"
+        )
     horizon = ends.pop()
     columns = diagnosis_columns(horizon - 1)
     body = []
@@ -471,8 +542,10 @@ def rollout_diagnosis(m: Metrics) -> Built:
             body.append("\\midrule")
         for n in m.ns("diagnosis", model):
             for r in m.take("diagnosis", model, n):
-                cells = [Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
-                         for head, sub, render in columns]
+                cells = [
+                    Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
+                    for head, sub, render in columns
+                ]
                 name = f"{plain(label(model))}, N={n}, seed {r.seed}"
                 body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
     head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
@@ -494,8 +567,13 @@ def rollout_diagnosis(m: Metrics) -> Built:
         "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
         "transition instead of the hard subset; no-op for reference."
     )
-    return Built(caption, tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body), wide=True,
-                 size="\\scriptsize", tabcolsep="2pt")
+    return Built(
+        caption,
+        tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body),
+        wide=True,
+        size="\\scriptsize",
+        tabcolsep="2pt",
+    )
 
 
 TABLES["rollout_diagnosis"] = rollout_diagnosis

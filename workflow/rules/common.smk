@@ -150,6 +150,13 @@ def train_slice(wildcards):
     )
 
 
+def training_files(split):
+    return lambda wildcards: [
+        f"data/{swm_config.training_set(config, wildcards.data, seed)}/{split}.parquet"
+        for seed in config["seeds"]
+    ]
+
+
 def checkpoint_path(model, n, seed):
     return f"results/models/{model}/N{n}/seed{seed}/model.pt"
 

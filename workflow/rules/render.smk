@@ -7,7 +7,9 @@ from swm.render.lineage import SUFFIX as LINEAGE
 from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
 ABLATION = list(swm_config.ablation_names(config))
-DIAGNOSIS = config["evaluation"]["diagnosis"]  # the variants the rollout diagnosis shows, and where
+DIAGNOSIS = config["evaluation"][
+    "diagnosis"
+]  # the variants the rollout diagnosis shows, and where
 for _name in DIAGNOSIS["variants"]:
     if _name not in config["models"]:
         sys.exit(

@@ -3,13 +3,6 @@
 # the training).
 
 
-def training_files(split):
-    return lambda wildcards: [
-        f"data/{swm_config.training_set(config, wildcards.data, seed)}/{split}.parquet"
-        for seed in config["seeds"]
-    ]
-
-
 rule train:
     input:
         train=training_files("train"),
