@@ -3,9 +3,11 @@
 For every job of one run (a `.snakemake/log/*.snakemake.log`, by default the newest that
 finished), the job time is the `s` column of its benchmark file and the work time is the
 `swm work:` line its verb wrote to its log (the seconds spent after start-up and imports).
-Per stage (the benchmark file's folder: the rule, or for evaluations the metric kind) it
-prints jobs, job time, work time and the overhead share (1 - work / job time); then the
-run's wall time against its summed work time divided by the cores it had.
+A job's core-seconds are its threads times its job time (a 2-thread oracle job holds both
+cores). Per stage (the benchmark file's folder: the rule, or for evaluations the metric
+kind) it prints jobs, job time, core-seconds, work time and the overhead share (1 - work /
+job time); then the run's wall time against its core-seconds divided by the cores it had:
+1.0 means both cores were busy from the first job to the last.
 
     python benchmarks/dag.py [--log .snakemake/log/....snakemake.log] [--dir PROJECT]
 
@@ -26,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from swm.cli import WORK_MARK  # noqa: E402
 
 JOB = re.compile(r"^(?:local)?rule (\w+):$")
-FIELD = re.compile(r"^\s+(log|benchmark): (.+)$")
+FIELD = re.compile(r"^\s+(log|benchmark|threads): (.+)$")
 
 
 def newest_log(project: Path) -> Path:
@@ -74,21 +76,21 @@ def main() -> None:
     args = parser.parse_args()
     log = args.log or newest_log(args.dir)
     jobs, wall, cores = jobs_of(log)
-    per_stage: dict[str, list[float]] = defaultdict(lambda: [0, 0.0, 0.0])
+    per_stage: dict[str, list[float]] = defaultdict(lambda: [0, 0.0, 0.0, 0.0])
     for job in jobs:
         total, work = job_seconds(args.dir, job)
         row = per_stage[Path(job["benchmark"]).parts[2]]  # logs/benchmark/<stage>/...
         row[0] += 1
         row[1] += total
-        row[2] += work
+        row[2] += int(job.get("threads", 1)) * total  # Snakemake logs `threads:` of every job
+        row[3] += work
     print(f"run {log.name}: {len(jobs)} jobs on {cores} core(s)")
-    print(f"{'stage':<14}{'jobs':>6}{'job s':>10}{'work s':>10}{'overhead':>10}")
-    for stage, (count, total, work) in sorted(per_stage.items(), key=lambda kv: -kv[1][1]):
-        print(f"{stage:<14}{count:>6}{total:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
-    total = sum(r[1] for r in per_stage.values())
-    work = sum(r[2] for r in per_stage.values())
-    print(f"{'all':<14}{len(jobs):>6}{total:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
-    print(f"wall {wall:.1f} s; work / cores {work / cores:.1f} s; wall / (work / cores) {wall / (work / cores):.2f}")
+    print(f"{'stage':<14}{'jobs':>6}{'job s':>10}{'core s':>10}{'work s':>10}{'overhead':>10}")
+    for stage, (count, total, core, work) in sorted(per_stage.items(), key=lambda kv: -kv[1][2]):
+        print(f"{stage:<14}{count:>6}{total:>10.1f}{core:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
+    count, total, core, work = (sum(r[i] for r in per_stage.values()) for i in range(4))
+    print(f"{'all':<14}{count:>6}{total:>10.1f}{core:>10.1f}{work:>10.1f}{1 - work / total:>10.0%}")
+    print(f"wall {wall:.1f} s; core s / cores {core / cores:.1f} s; wall / (core s / cores) {wall * cores / core:.2f}")
     print(f"overhead {1 - work / total:.0%} of job time")
 
 
