@@ -37,23 +37,21 @@ def _is_ours(name: str) -> bool:
     return name.split(".")[0] == PACKAGE and module_path(name) is not None
 
 
-@functools.lru_cache(maxsize=None)
-def _parse(source: str, filename: str) -> ast.Module:
-    return ast.parse(source, filename)
-
-
-def _tree(path: Path) -> ast.Module:
-    return _parse(path.read_text(), str(path))  # cached by content: an edited file is parsed anew
-
-
 def imports(name: str) -> frozenset[str]:
     """The swm modules ``name`` imports anywhere in its source (``from a import b`` may name a module b)."""
     path = module_path(name)
     if path is None:
         raise ValueError(f"codegraph: no module {name} under {ROOT}")
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    return _imports(name, path.read_text(), str(path), ROOT)
+
+
+@functools.lru_cache(maxsize=None)
+def _imports(name: str, source: str, filename: str, root: Path) -> frozenset[str]:
+    """Cached by content (and tree): the workflow asks for the closures of some twenty jobs'
+    modules at parse time, which share most of their modules."""
+    package = name if filename.endswith("__init__.py") else name.rpartition(".")[0]
     found: set[str] = set()
-    for node in ast.walk(_tree(path)):
+    for node in ast.walk(ast.parse(source, filename)):
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
