@@ -3,9 +3,13 @@
 (a) The oracle's step against MuJoCo's batched rollout of the same physics with no planner
     around it: `iterations` calls of samples x (horizon x substeps) steps with fixed controls.
 (b) The sparse (contact) and dense planners' step against the bare batched forward passes
-    the planner needs: iterations x horizon calls of `predict` on a batch of `samples`.
-Each pair is measured in the same run, for 1 and 2 threads, best of `--repeats`; the ratio
-is planner / bare. Models are freshly initialised: their time does not depend on weights.
+    the planner needs: iterations x horizon calls of `predict` on a batch of `samples`,
+    and against the arithmetic floor of those passes: their FLOPs (every linear layer's,
+    as swm.eval.efficiency counts them) at this machine's fp32 GEMM rate, measured in the
+    same run on a 1024 x 1024 matmul.
+Each is measured in the same run, for 1 and 2 threads, best of `--repeats`; the ratios are
+planner / bare and planner / floor. Models are freshly initialised: their time does not
+depend on weights.
 
     python benchmarks/plan.py [--repeats 3] [--threads 1 2]
 """
@@ -23,6 +27,7 @@ import torch
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 from swm.config import contact_geometry, env_for, load_study  # noqa: E402
+from swm.eval.efficiency import count_flops  # noqa: E402
 from swm.models import build_model  # noqa: E402
 from swm.plan.learned import LearnedPlanner  # noqa: E402
 from swm.plan.oracle import OraclePlanner  # noqa: E402
@@ -38,6 +43,17 @@ def best_of(repeats: int, work) -> float:
         work()
         times.append(time.perf_counter() - start)
     return min(times)
+
+
+GEMM = 1024
+
+
+def gemm_rate(threads: int, repeats: int) -> float:
+    """FLOP/s of a GEMM x GEMM fp32 matmul on ``threads`` threads (best of ``repeats``)."""
+    torch.set_num_threads(threads)
+    a, b = torch.randn(GEMM, GEMM), torch.randn(GEMM, GEMM)
+    a @ b  # warm up
+    return 2 * GEMM**3 / best_of(repeats, lambda: a @ b)
 
 
 def scene(study: dict) -> Tabletop:
@@ -66,7 +82,7 @@ def oracle(study: dict, cfg: dict, threads: int, repeats: int) -> tuple[float, f
         planner.close()
 
 
-def learned(study: dict, cfg: dict, name: str, threads: int, repeats: int) -> tuple[float, float]:
+def learned(study: dict, cfg: dict, name: str, threads: int, repeats: int, rate: float) -> tuple[float, float, float]:
     torch.set_num_threads(threads)
     env, cem = scene(study), cfg["planning"]["cem"]
     spec = study["planning"]["models"][name]
@@ -81,7 +97,8 @@ def learned(study: dict, cfg: dict, name: str, threads: int, repeats: int) -> tu
             for _ in range(cem["iterations"] * cem["horizon"]):
                 model.predict(states, actions)
 
-    return best_of(repeats, planner.act), best_of(repeats, bare)
+    floor = cem["iterations"] * cem["horizon"] * count_flops(model, states, actions) / rate
+    return best_of(repeats, planner.act), best_of(repeats, bare), floor
 
 
 def main() -> None:
@@ -91,13 +108,20 @@ def main() -> None:
     args = parser.parse_args()
     study = load_study()
     cfg = {"planning": {k: study["planning"][k] for k in ("cem", "cost")}}
-    print(f"{'planner':<16}{'threads':>8}{'step s':>10}{'bare s':>10}{'ratio':>8}  bare = ")
+    print(f"{'planner':<16}{'threads':>8}{'step s':>10}{'bare s':>10}{'floor s':>10}{'/bare':>8}{'/floor':>8}  bare = ")
     for threads in args.threads:
-        rows = [("oracle", *oracle(study, cfg, threads, args.repeats), "batched MuJoCo rollout")]
+        rate = gemm_rate(threads, args.repeats)
+        print(f"fp32 GEMM {GEMM}x{GEMM} on {threads} thread(s): {rate / 1e9:.0f} GFLOP/s")
+        step, bare = oracle(study, cfg, threads, args.repeats)
+        print(
+            f"{'oracle':<16}{threads:>8}{step:>10.4f}{bare:>10.4f}{'':>10}{step / bare:>7.2f}x{'':>8}  batched MuJoCo rollout"
+        )
         for name in study["planning"]["models"]:
-            rows.append((name, *learned(study, cfg, name, threads, args.repeats), "batched forward passes"))
-        for name, step, bare, what in rows:
-            print(f"{name:<16}{threads:>8}{step:>10.4f}{bare:>10.4f}{step / bare:>7.2f}x  {what}")
+            step, bare, floor = learned(study, cfg, name, threads, args.repeats, rate)
+            print(
+                f"{name:<16}{threads:>8}{step:>10.4f}{bare:>10.4f}{floor:>10.4f}{step / bare:>7.2f}x{step / floor:>7.1f}x"
+                "  batched forward passes"
+            )
 
 
 if __name__ == "__main__":
