@@ -92,19 +92,19 @@ planning:                   # §8: N = data.planning.n, box 0 to the goal
   models:                   # trained on data/planning, one per training seed (config `seeds`)
     sparse_contact: {kind: sparse, mode: contact, hidden: 128, temperature: 1.0, lambda_s: 0.05, epochs: 25}
     dense_planning: {kind: dense, hidden: 256, residual: false, epochs: 25}
-  conditions:               # what chooses the actions; `model` conditions plan with CEM on a checkpoint
-    oracle: {planner: oracle}                       # CEM on the true simulator
-    scripted: {policy: scripted}                    # the data-collection controller (§2)
-    random: {policy: random}
-    sparse_contact: {model: sparse_contact, data: planning}
-    dense_planning: {model: dense_planning, data: planning}
-    sparse_round1: {model: sparse, data: N3}        # prediction-trained ("round 1")
-    dense_round1: {model: dense, data: N3}
+  conditions:               # what chooses the actions: each names its type (swm/plan: oracle, policy, model)
+    oracle: {type: oracle}                          # CEM on the true simulator
+    scripted: {type: policy, policy: scripted}      # the data-collection controller (§2)
+    random: {type: policy, policy: random}
+    sparse_contact: {type: model, model: sparse_contact, data: planning}   # CEM on a checkpoint
+    dense_planning: {type: model, model: dense_planning, data: planning}
+    sparse_round1: {type: model, model: sparse, data: N3}                  # prediction-trained ("round 1")
+    dense_round1: {type: model, model: dense, data: N3}
   beside:                   # conditions beside Table IV's, in no table: the released code's layouts
-    random_authors: {policy: random, streams: authors}           # 1000 + i and action streams
-    scripted_authors: {policy: scripted, streams: authors}       # (swm.plan.authors)
-    sparse_contact_authors: {model: sparse_contact, data: planning, streams: authors}
-    sparse_contact_warm_best: {model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
+    random_authors: {type: policy, policy: random, streams: authors}       # 1000 + i and action streams
+    scripted_authors: {type: policy, policy: scripted, streams: authors}   # (swm.plan.authors)
+    sparse_contact_authors: {type: model, model: sparse_contact, data: planning, streams: authors}
+    sparse_contact_warm_best: {type: model, model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
   episodes: 20              # per condition and training seed ...
   layout_seed: 1000         # ... on layouts 1000 + i
   episodes_per_job: 5       # a job plays this many of them

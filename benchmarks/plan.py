@@ -90,7 +90,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     args = parser.parse_args()
     study = load_study()
-    cfg = {"planning": {k: study["planning"][k] for k in ("cem", "cost")}}
+    cfg = {"planning": {k: study["planning"][k] for k in ("cem", "cost")}, "condition": {}}  # our warm start
     print(f"{'planner':<16}{'threads':>8}{'step s':>10}{'bare s':>10}{'ratio':>8}  bare = ")
     for threads in args.threads:
         rows = [("oracle", *oracle(study, cfg, threads, args.repeats), "batched MuJoCo rollout")]

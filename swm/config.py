@@ -9,6 +9,7 @@ from pathlib import Path
 
 import yaml
 
+from swm import plan
 from swm.errors import PipelineError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -68,6 +69,24 @@ def datasets(config: dict) -> dict[str, dict]:
         "subset": planning["subset"],
     }
     return sets
+
+
+def planning_conditions(config: dict) -> dict[str, dict]:
+    """Every condition the study plays: Table IV's (``planning.conditions``), then those beside them."""
+    return config["planning"]["conditions"] | config["planning"].get("beside", {})
+
+
+def plan_slice(config: dict, name: str) -> dict:
+    """The `plan` verb's config of condition ``name``: what its type declares it takes."""
+    condition = planning_conditions(config)[name]
+    kind, planning, n = plan.condition_type(condition), config["planning"], config["data"]["planning"]["n"]
+    return {
+        "n": n,
+        "env": env_for(config, n),
+        "condition": condition,
+        "planning": {k: planning[k] for k in (*plan.EVERY_EPISODE, *kind.planning)},
+        **{k: config[k] for k in kind.study},
+    }
 
 
 def training_set(config: dict, data: str, seed: int) -> str:
@@ -142,19 +161,22 @@ def _validator(pointer: str):
     from referencing import Registry, Resource
 
     schema = yaml.safe_load(SCHEMA.read_text())
+    schema["$defs"]["condition"] = plan.condition_schema()
     registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema))
     return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
 
 
 def validate(instance, pointer: str, what: str) -> None:
     """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``.
-    A failing schema's ``message`` (this project's keyword) replaces the validator's wording."""
+    A failing schema's ``message`` (this project's keyword) replaces the validator's wording;
+    ``{value}`` in it stands for the failing value."""
     from jsonschema.exceptions import best_match
 
     err = best_match(_validator(pointer).iter_errors(instance))
     if err is None:
         return
-    text = (err.schema.get("message") if isinstance(err.schema, dict) else None) or err.message
+    message = err.schema.get("message") if isinstance(err.schema, dict) else None
+    text = message.replace("{value}", repr(err.instance)) if message else err.message
     where = ".".join(map(str, err.absolute_path))
     raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
 
@@ -203,7 +225,7 @@ def check(config: dict) -> None:
     if twice:
         raise PipelineError(f"config key planning.beside: {', '.join(twice)} also in planning.conditions")
     for key, condition in played:
-        if "model" not in condition:
+        if not plan.condition_type(condition).checkpoint:
             continue
         model, data = condition["model"], condition["data"]
         trained_on = config["planning"]["models"] if data == "planning" else models

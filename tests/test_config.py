@@ -61,20 +61,35 @@ BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
     ),
     "no epochs": (put("models.sparse.epochs", 0), "config key models.sparse.epochs: 0 is less than the minimum of 1"),
     "planning condition on a model that is not trained there": (
-        put("planning.conditions.sparse_contact", {"model": "sparse", "data": "planning"}),
+        put("planning.conditions.sparse_contact", {"type": "model", "model": "sparse", "data": "planning"}),
         "config key planning.conditions.sparse_contact.model: no model 'sparse' in planning.models",
     ),
     "planning condition on models of another N": (
-        put("planning.conditions.sparse_round1", {"model": "sparse", "data": "N5"}),
+        put("planning.conditions.sparse_round1", {"type": "model", "model": "sparse", "data": "N5"}),
         "config key planning.conditions.sparse_round1.data: 'N5' gives models of N=5, but planning scenes have N=3",
     ),
     "a condition beside Table IV's with a name of Table IV's": (
-        put("planning.beside.random", {"policy": "random", "streams": "authors"}),
+        put("planning.beside.random", {"type": "policy", "policy": "random", "streams": "authors"}),
         "config key planning.beside: random also in planning.conditions",
     ),
     "a condition beside Table IV's on an untrained model": (
-        put("planning.beside.sparse_contact_authors", {"model": "sparse", "data": "planning", "streams": "authors"}),
+        put(
+            "planning.beside.sparse_contact_authors",
+            {"type": "model", "model": "sparse", "data": "planning", "streams": "authors"},
+        ),
         "config key planning.beside.sparse_contact_authors.model: no model 'sparse' in planning.models",
+    ),
+    "a planning condition that names no type": (
+        put("planning.conditions.random", {"policy": "random"}),
+        "config key planning.conditions.random: a planning condition names its type: one of model, oracle, policy",
+    ),
+    "a planning condition with a key of another type": (
+        put("planning.conditions.oracle", {"type": "oracle", "policy": "random"}),
+        "config key planning.conditions.oracle: Additional properties are not allowed ('policy'",
+    ),
+    "a policy condition with an unknown policy": (
+        put("planning.conditions.random", {"type": "policy", "policy": "lazy"}),
+        "config key planning.conditions.random.policy: 'lazy' is not one of ['scripted', 'random']",
     ),
 }
 

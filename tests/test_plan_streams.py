@@ -9,7 +9,7 @@ import numpy as np
 import pyarrow as pa
 import pytest
 
-from swm.config import env_for
+from swm.config import env_for, plan_slice
 from swm.plan import authors
 from swm.plan.episodes import SCHEMA, episodes
 from swm.plan.stats import summary
@@ -17,16 +17,10 @@ from swm.seeding import rng
 from swm.sim.env import Tabletop
 
 
-def play(study, name: str, condition: dict, first: int = 0, stop: int = 20) -> dict:
-    cfg = {
-        "n": 3,
-        "env": env_for(study, 3),
-        "condition": condition,
-        "policies": study["policies"],
-        "planning": {"max_steps": 60, "layout_seed": 1000},
-    }
+def play(study, name: str, first: int = 0, stop: int = 20) -> dict:
+    """The episode rows of config condition ``name``, played as its `plan` job would."""
     args = types.SimpleNamespace(condition=name, seed=0, episodes=(first, stop), checkpoint=None)
-    return episodes(args, cfg)[0]
+    return episodes(args, plan_slice(study, name))[0]
 
 
 def test_the_authors_layouts_draw_a_box_yaw_once_after_its_spot_is_free(study):
@@ -55,17 +49,17 @@ def test_the_authors_layouts_draw_a_box_yaw_once_after_its_spot_is_free(study):
 def test_random_under_the_authors_streams_replays_the_papers_random_row(study):
     """The paper's random baseline (3/20, final distance 0.281, 21.7 steps on success) is
     these episodes: layouts 1006, 1013 and 1016 succeed; our own streams solve none."""
-    rows = play(study, "random_authors", {"policy": "random", "streams": "authors"})
+    rows = play(study, "random_authors")
     won = [layout for layout, ok in zip(rows["layout_seed"], rows["success"]) if ok]
     assert won == [1006, 1013, 1016]
     assert [s for s, ok in zip(rows["steps"], rows["success"]) if ok] == [33, 18, 14]
     assert np.mean(rows["final_distance"]) == pytest.approx(0.281, abs=0.001)
-    ours = play(study, "random", {"policy": "random"})
+    ours = play(study, "random")
     assert not any(ours["success"]) and ours["layout_seed"] == rows["layout_seed"]
 
 
 def test_every_episode_records_box0s_initial_distance_to_the_goal(study):
-    rows = play(study, "scripted", {"policy": "scripted"}, 3, 5)
+    rows = play(study, "scripted", 3, 5)
     env = env_for(study, 3)
     table = Tabletop(3, env, env["layout"])
     for layout, initial in zip(rows["layout_seed"], rows["initial_distance"]):
@@ -84,7 +78,7 @@ def test_planstats_names_an_episode_file_without_a_column(tmp_path, study):
     from swm.plan.episodes import KIND
     from swm.plan.stats import read_episodes
 
-    rows = play(study, "random", {"policy": "random"}, 0, 1)
+    rows = play(study, "random", 0, 1)
     old = pa.table({k: v for k, v in rows.items() if k != "initial_distance"})
     path = str(tmp_path / "episodes0-1.parquet")
     write_parquet(path, old, KIND, {"verb": "plan"})

@@ -266,14 +266,19 @@ def planning_record(condition: str, seed: int, success: float, final: float) -> 
     wins = round(success * EPISODES)
     won = [i < wins for i in range(EPISODES)]
     steps = [11 if w else 60 for w in won]
-    spec = {"oracle": {"planner": "oracle"}, "scripted": {"policy": "scripted"}, "random": {"policy": "random"}}
+    spec = {
+        "oracle": {"type": "oracle"},
+        "scripted": {"type": "policy", "policy": "scripted"},
+        "random": {"type": "policy", "policy": "random"},
+    }
     data = "N3" if condition.endswith("round1") else "planning"
+    learned = {"type": "model", "model": condition.replace("_round1", ""), "data": data}
     return {
         "kind": "planning",
         "model": condition,
         "n": 3,
         "seed": seed,
-        "condition": spec.get(condition, {"model": condition.replace("_round1", ""), "data": data}),
+        "condition": spec.get(condition, learned),
         "episodes": EPISODES,
         "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
         "success": success,
@@ -961,15 +966,15 @@ def planning_paths(paths: list[Path], kind: str = "planning") -> list[str]:
     return sorted(str(p) for p in paths if f"/{kind}/" in p.as_posix())
 
 
-def test_conditions_registry_matches_the_planning_config():
+def test_conditions_registry_styles_the_planning_config():
     import yaml
 
     from swm.render.registry import CONDITIONS
 
     conditions = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["conditions"]
     assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
-    assert set(CONDITIONS) == set(conditions)
-    round1 = {name for name, c in conditions.items() if "model" in c and c["data"] != "planning"}
+    assert set(CONDITIONS) == set(conditions)  # a new one needs no entry (the next test), but none is stale
+    round1 = {name for name, c in conditions.items() if c["type"] == "model" and c["data"] != "planning"}
     assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
     from swm.render.registry import BESIDE
@@ -1044,6 +1049,25 @@ def test_planning_single_seed_cells_have_no_spread(tmp_path):
     got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["SparseContactSuccessPmNThree"] == "\\ensuremath{0.25}"
     assert got["SparseContactSuccessSeedMinNThree"] == got["SparseContactSuccessSeedMaxNThree"] == "0.25"
+
+
+def test_a_condition_nobody_styled_gets_its_row_and_macros_by_its_name(tmp_path):
+    paths = make_planning(tmp_path)
+    for seed, success in enumerate((0.5, 0.6, 0.7)):  # a model condition of config, not of the registry
+        paths.append(
+            write(
+                tmp_path,
+                f"planning/dense_more_data/N3/seed{seed}.json",
+                planning_record("dense_more_data", seed, success, 0.1),
+            )
+        )
+    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    assert rows[5] == "dense\\_more\\_data & 3 & $0.60 \\pm 0.10$ & $0.100 \\pm 0.000$ \\\\"  # after the registry's ...
+    assert rows[6].startswith("sparse (prediction-trained) & ")  # ... before round 1
+    seeds = body_rows(tables.render("planseed", planning_paths(paths), {"verb": "table"}, None))
+    assert seeds[4] == "dense\\_more\\_data & 0.50 & 0.60 & 0.70 & $0.60 \\pm 0.10$ \\\\"
+    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    assert got["DenseMoreDataSuccessNThree"] == "0.60" and got["DenseMoreDataSuccessSeedMaxNThree"] == "0.70"
 
 
 def test_planning_macros(metrics):

@@ -8,6 +8,16 @@ import numpy as np
 from swm.sim.env import Tabletop
 from swm.sim.policies import random_action, scripted_action
 
+CONDITION_TYPE = {  # a policy that does not plan (what the keys mean: swm/plan/__init__.py)
+    "type": "policy",
+    "keys": {"policy": {"enum": ["scripted", "random"]}},
+    "required": ["policy"],
+    "planning": [],
+    "study": ["policies"],
+    "threads": 1,
+    "seeds": "once",
+}
+
 
 class Baseline:
     def __init__(self, env: Tabletop, policy: str, scripted: dict, rng: np.random.Generator):

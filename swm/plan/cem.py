@@ -97,6 +97,9 @@ class RecedingHorizon:
 
 
 def receding(cfg: dict, rng: np.random.Generator) -> RecedingHorizon:
-    """The planner of the `plan` verb's config slice (keys ``cem``, ``cost`` and, for a
-    condition that names one, ``warm_start``)."""
-    return RecedingHorizon(CEM(**cfg["cem"]), Cost(**cfg["cost"]), rng, cfg.get("warm_start", "mean"))
+    """The planner of the `plan` verb's config slice: its planning ``cem`` and ``cost``, and
+    its condition's ``warm_start`` if it names one."""
+    planning = cfg["planning"]
+    return RecedingHorizon(
+        CEM(**planning["cem"]), Cost(**planning["cost"]), rng, cfg["condition"].get("warm_start", "mean")
+    )

@@ -16,6 +16,21 @@ from swm.plan.cem import receding
 from swm.sim.env import Tabletop
 from swm.state import advance
 
+CONDITION_TYPE = {  # CEM on a trained model (what the keys mean: swm/plan/__init__.py)
+    "type": "model",
+    "keys": {
+        "model": {"type": "string"},
+        "data": {"type": "string", "pattern": "^(N[0-9]+|planning)$"},  # the `train` rule's data wildcard
+        "warm_start": {"$ref": "#/$defs/warm_start"},
+    },
+    "required": ["model", "data"],
+    "planning": ["cem", "cost"],
+    "study": [],
+    "threads": 1,
+    "seeds": "training",
+    "checkpoint": True,
+}
+
 
 class LearnedImagination:
     def __init__(self, model: WorldModel, step: float, limit: float):
@@ -39,7 +54,7 @@ class LearnedPlanner:
     def __init__(self, env: Tabletop, model: WorldModel, cfg: dict, rng: np.random.Generator):
         self.env = env
         self.imagination = LearnedImagination(model, env.cfg["action_scale"], env.limit)
-        self.planner = receding(cfg["planning"], rng)
+        self.planner = receding(cfg, rng)
 
     def act(self) -> np.ndarray:
         state = self.env.state()  # plan-time state: its velocities are held over the horizon

@@ -18,6 +18,16 @@ from swm.plan.cem import receding
 from swm.sim.env import Tabletop
 from swm.state import goal_distance, pusher_target
 
+CONDITION_TYPE = {  # CEM on the true simulator (what the keys mean: swm/plan/__init__.py)
+    "type": "oracle",
+    "keys": {"warm_start": {"$ref": "#/$defs/warm_start"}},
+    "required": [],
+    "planning": ["cem", "cost", "oracle_threads"],
+    "study": [],
+    "threads": "oracle_threads",
+    "seeds": "once",
+}
+
 PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
@@ -76,7 +86,7 @@ def freeze_after_success(states: np.ndarray, radius: float) -> np.ndarray:
 class OraclePlanner:
     def __init__(self, env: Tabletop, cfg: dict, rng: np.random.Generator):
         self.oracle = Oracle(env, cfg["planning"]["oracle_threads"])
-        self.planner = receding(cfg["planning"], rng)
+        self.planner = receding(cfg, rng)
 
     def act(self) -> np.ndarray:
         return self.planner.act(self.oracle.imagine)

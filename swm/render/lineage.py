@@ -46,7 +46,7 @@ def plain(latex: str) -> str:
     '$\\lambda_s{=}0$' -> 'lambda_s=0'."""
     text = re.sub(GREEK, r"\1", latex)
     text = re.sub(r"\\[a-zA-Z]+\*?(\[[^]]*\])?", "", text)
-    text = re.sub(r"\\([%&#])", r"\1", text)
+    text = re.sub(r"\\([%&#_])", r"\1", text)
     text = re.sub(r"_(?=\{?\d)", "", text)  # a numeric subscript joins its symbol; lambda_s keeps its _
     text = re.sub(r"[{}$~]|\\[,;! ]", lambda m: " " if m[0] in ("~", "\\,", "\\ ") else "", text)
     return " ".join(text.split())

@@ -13,6 +13,7 @@ import numpy as np
 
 from swm.errors import ArtifactError, PipelineError
 from swm.io import read_json
+from swm.plan import condition_type
 from swm.render.lineage import Lineage
 
 # Fields each kind must carry besides "kind" (the brief of every evaluation verb).
@@ -143,12 +144,19 @@ class Metrics:
         return float(np.mean(self.values(kind, model, n, dotted)))
 
     def learned(self, condition: str, n: int) -> bool:
-        """Whether a planning condition plans on a trained model (its records name one); not
+        """Whether a planning condition is played once per training seed, as a learned model
+        is (its type's ``seeds``, ``swm.plan``, from the condition its records hold); not
         counted as used."""
         found = self.records.get(("planning", condition, n))
         if not found:
             self._missing("planning", condition, f"at N={n}")
-        return all("model" in r.get("condition") for r in found)
+        types = []
+        for r in found:
+            try:
+                types.append(condition_type(r.get("condition")))
+            except PipelineError as err:
+                raise ArtifactError(f"{r.path}: {err} (rerun its planstats)") from None
+        return all(t.seeds == "training" for t in types)
 
     def only_n(self, kind: str) -> int:
         """The one N of ``kind``'s records (planning runs at one object count); fail otherwise."""

@@ -15,9 +15,11 @@ All values are means over seeds (and ratios or differences of those means). Conf
 Each section runs only on its own metric kinds, so one verb writes two files: numbers.tex
 from the reproducible metrics (prediction kinds and `planning`), and timing.tex from the
 `plantime` files alone (wall time, which no rerun reproduces). Planning macros, per
-condition of the registry (stem e.g. `SparseContact`) at the planning N: `...Success`,
+condition with records (stem: the registry's, e.g. `SparseContact`, or spelt from its
+name, ``swm.render.registry.condition``) at the planning N: `...Success`,
 `...FinalDist`, `...Steps` (mean over episodes, then seeds), `...StepsSuccess` (of the
-successful episodes, mean over the seeds that have any); for model conditions also
+successful episodes, mean over the seeds that have any); for conditions played per
+training seed also
 `...SuccessPm`, `...FinalDistPm` (mean ± sample std over training seeds) and
 `...SuccessSeedMin`/`...SuccessSeedMax` (the weakest and strongest seed). `\\<A><B>SuccessGain`
 is A's success minus B's (`\\SparseContactSparseRoundOneSuccessGainNThree`: round 2 over
@@ -63,9 +65,7 @@ from swm.render.quantities import (
     transfer_f1,
     values,
 )
-from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
-
-DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
+from swm.render.registry import BESIDE, CONDITIONS, DIGITS, TRANSFER, condition, macro, table_conditions, unstyled
 
 
 def n_word(n: int) -> str:
@@ -402,8 +402,8 @@ def planning(out: Macros, m: Metrics) -> None:
             "the distinct episode counts of the planning records",
             lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))),
         )
-        for name, condition in {**CONDITIONS, **BESIDE}.items():
-            stem = condition.macro
+        for name in [*CONDITIONS, *BESIDE, *unstyled(m.models("planning"))]:
+            stem = condition(name).macro
             try:
                 learned = m.learned(name, n)
             except PipelineError as err:
@@ -427,13 +427,17 @@ def planning(out: Macros, m: Metrics) -> None:
                 for end, pick in (("Min", min), ("Max", max)):
                     q = extreme(name, "success", pick, "planning")
                     out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q, n=n: q(m, n))
-            won = [float(r["steps_success"]) for r in m.take("planning", name, n) if r.get("steps_success") is not None]
-            if won:
+
+            def solved(name=name, n=n) -> list[float]:  # read inside the macro's computation: its lineage
+                found = (r.get("steps_success") for r in m.take("planning", name, n))
+                return [float(v) for v in found if v is not None]
+
+            if solved():
                 out.compute(
                     f"{stem}StepsSuccess{suffix}",
                     "steps",
                     "mean over the seeds with a solved episode",
-                    lambda won=won: np.mean(won),
+                    lambda solved=solved: np.mean(solved()),
                 )
             else:
                 out.skip(f"{stem}StepsSuccess{suffix}", "no successful episode")
@@ -471,10 +475,10 @@ def timing(out: Macros, m: Metrics) -> None:
     """Mean wall time per replanning step of every condition with plantime records."""
     for n in m.ns("plantime"):
         suffix = n_word(n)
-        for name in (k for k in CONDITIONS if k in m.models("plantime")):
+        for name in (k for k in table_conditions(m.models("plantime")) if k in m.models("plantime")):
             if n in m.ns("plantime", name):
                 out.compute(
-                    f"{CONDITIONS[name].macro}SecondsPerStep{suffix}",
+                    f"{condition(name).macro}SecondsPerStep{suffix}",
                     "seconds",
                     MEAN,
                     lambda name=name, n=n: m.mean("plantime", name, n, "seconds_per_step"),

@@ -3,12 +3,14 @@ macro stem (and a model's plain text and colour), in order.
 
 ``MODELS`` is in display order: the ladder's rungs first, then the models off it.
 ``CONDITIONS`` is the planning study's (config ``planning.conditions``) in Table IV's order,
-round 1 (the prediction-trained models) last. The workflow reads ``LADDER`` while Snakemake
+round 1 (the prediction-trained models) last; a condition nobody styled yet follows them
+(before round 1), labelled by its name. The workflow reads ``LADDER`` while Snakemake
 parses the DAG, so this module imports nothing.
 """
 
 from __future__ import annotations
 
+import re
 from typing import NamedTuple
 
 
@@ -64,6 +66,36 @@ BESIDE = {
     "sparse_contact_authors": Condition("sparse (contact), released code's layouts", "SparseContactAuthors"),
     "sparse_contact_warm_best": Condition("sparse (contact), released code's warm start", "SparseContactWarmBest"),
 }
+
+
+def condition(name: str) -> Condition:
+    """A condition's style: the registry's, or for one nobody styled yet its name as its
+    label and a macro stem spelt from its name (``my_cond2`` -> ``my\\_cond2``, ``MyCondTwo``)."""
+    return CONDITIONS.get(name) or BESIDE.get(name) or Condition(tex_escape(name), macro_stem(name))
+
+
+def unstyled(names) -> list[str]:
+    """Of ``names`` (conditions with records), those the registry does not style, by name."""
+    return sorted(set(names) - set(CONDITIONS) - set(BESIDE))
+
+
+def table_conditions(names) -> list[str]:
+    """Table IV's conditions in order: the registry's, then the unstyled ones among ``names``."""
+    return [*CONDITIONS, *unstyled(names)]
+
+
+DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")  # macro names are letters
+TEX_SPECIAL = {c: f"\\{c}" for c in "_&%$#{}"} | {"\\": "\\textbackslash{}", "~": "\\~{}", "^": "\\^{}"}
+
+
+def tex_escape(text: str) -> str:
+    return "".join(TEX_SPECIAL.get(c, c) for c in text)
+
+
+def macro_stem(name: str) -> str:
+    """A macro stem spelt from a name: its words capitalised, digits spelt, the rest dropped."""
+    words = re.findall(r"[A-Za-z]+|[0-9]", name)
+    return "".join(DIGITS[int(w)] if w.isdigit() else w.capitalize() for w in words)
 
 
 def label(name: str) -> str:

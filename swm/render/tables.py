@@ -22,7 +22,7 @@ from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
 from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
-from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
+from swm.render.registry import LADDER, ROLLOUT, TRANSFER, condition, label, table_conditions
 
 Render = Callable[[Metrics, int], str]
 
@@ -328,7 +328,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
     for round1 in (False, True):  # the prediction-trained models in a block of their own
         if round1:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
-        for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
+        for name in (k for k in table_conditions(m.models("planning")) if condition(k).round1 == round1):
             seeds = Num(
                 "seeds",
                 "the number of seeds with records",
@@ -342,7 +342,8 @@ def planning(m: Metrics, success_radius: float) -> Built:
                 )
                 for field, title, digits in PLAN_FIELDS
             ]
-            body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, seeds, *cells])))
+            shown = condition(name).label
+            body.append(row(m.lineage.row(plain(shown), [shown, seeds, *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
@@ -355,7 +356,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
 
 def planseed(m: Metrics) -> Built:
     n = m.only_n("planning")
-    learned = [name for name in CONDITIONS if m.learned(name, n)]
+    learned = [name for name in table_conditions(m.models("planning")) if m.learned(name, n)]
     records = {name: {r.seed: r for r in m.take("planning", name, n)} for name in learned}
     seeds = sorted({seed for found in records.values() for seed in found})
     body = []
@@ -381,8 +382,8 @@ def planseed(m: Metrics) -> Built:
                 MEAN_STD,
                 lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
             )
-            name_row = f"{plain(title)}: {plain(CONDITIONS[name].label)}"
-            body.append(row(m.lineage.row(name_row, [CONDITIONS[name].label, *per_seed, spread])))
+            shown = condition(name).label
+            body.append(row(m.lineage.row(f"{plain(title)}: {plain(shown)}", [shown, *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "

@@ -1,84 +1,58 @@
 # Planning (SPEC §8): each condition plays the configured episodes, a slice of them per job,
-# per training seed for model conditions (once for the others); `planstats` gathers a
+# per training seed for the types that say so (once for the others); `planstats` gathers a
 # condition and seed's slices into its metric file and its (not reproducible) timing file.
-from swm.plan import controller_module
+# What a condition's jobs take follows from its type (swm.plan.TYPES, declared by its module).
+import swm.plan as swm_plan
 
 PLANNING = config["planning"]
 # Table IV's conditions, then those beside them (config planning.beside)
-CONDITIONS = PLANNING["conditions"] | PLANNING.get("beside", {})
+CONDITIONS = swm_config.planning_conditions(config)
+CONDITION_TYPES = {name: swm_plan.condition_type(c) for name, c in CONDITIONS.items()}
 PLANNING_N = DATASETS["planning"]["n"]
+PLANNING_SEEDS = {
+    name: swm_plan.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
+}
+PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
+# the checkpoint a condition plans on, per training seed (types that declare `checkpoint`)
+PLAN_CHECKPOINTS = {
+    name: f"results/models/{c['model']}/{c['data']}/seed{{seed}}/model.pt"
+    for name, c in CONDITIONS.items()
+    if CONDITION_TYPES[name].checkpoint
+}
+# the modules a `plan` job loads by name: its type's, and the family of the model it plans on
+PLAN_CODE = {
+    name: code_key(
+        "plan",
+        CONDITION_TYPES[name].module,
+        *([family(c["model"])] if CONDITION_TYPES[name].checkpoint else []),
+    )
+    for name, c in CONDITIONS.items()
+}
 
 
 wildcard_constraints:
-    condition="|".join(sorted(CONDITIONS, key=len, reverse=True)),
+    condition="|".join(re.escape(c) for c in sorted(CONDITIONS, key=len, reverse=True)),
     first=r"\d+",
     stop=r"\d+",
-
-
-def planning_seeds(name):
-    """Training seeds of a model condition; the others play once (the first seed)."""
-    return config["seeds"] if "model" in CONDITIONS[name] else config["seeds"][:1]
 
 
 SLICES = [
     (first, min(first + PLANNING["episodes_per_job"], PLANNING["episodes"]))
     for first in range(0, PLANNING["episodes"], PLANNING["episodes_per_job"])
 ]
-
-
-def episode_path(condition, seed, first, stop):
-    return f"results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
-
-
-def episode_timing_path(condition, seed, first, stop):
-    """The wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)."""
-    return f"results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
-
-
-def plan_checkpoint(wildcards):
-    cond = CONDITIONS[wildcards.condition]
-    if "model" not in cond:
-        return []
-    return [
-        f"results/models/{cond['model']}/{cond['data']}/seed{wildcards.seed}/model.pt"
-    ]
-
-
-def plan_slice(name):
-    cond = CONDITIONS[name]
-    planning = {k: PLANNING[k] for k in ("max_steps", "layout_seed")}
-    if "policy" not in cond:
-        planning |= {"cem": PLANNING["cem"], "cost": PLANNING["cost"]}
-        planning |= {"warm_start": cond["warm_start"]} if "warm_start" in cond else {}
-    if "planner" in cond:
-        planning["oracle_threads"] = PLANNING["oracle_threads"]
-    return {
-        "n": PLANNING_N,
-        "env": swm_config.env_for(config, PLANNING_N),
-        "condition": cond,
-        "planning": planning,
-        **({"policies": config["policies"]} if "policy" in cond else {}),
-    }
-
-
-def plan_code(name):
-    cond = CONDITIONS[name]
-    by_name = [controller_module(cond)]
-    if "model" in cond:
-        by_name.append(family(cond["model"]))
-    return code_key("plan", *by_name)
-
-
-def plan_threads(name):
-    return PLANNING["oracle_threads"] if "planner" in CONDITIONS[name] else 1
+EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
+# the wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)
+EPISODE_TIMES = "results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
 
 
 rule plan:
     input:
-        plan_checkpoint,
+        lambda wildcards: expand(
+            PLAN_CHECKPOINTS.get(wildcards.condition, []), seed=wildcards.seed
+        ),
     output:
-        episodes=episode_path("{condition}", "{seed}", "{first}", "{stop}"),
-        timing=episode_timing_path("{condition}", "{seed}", "{first}", "{stop}"),
+        episodes=EPISODES,
+        timing=EPISODE_TIMES,
     log:
         log_path("plan", "{condition}_seed{seed}_{first}-{stop}"),
     benchmark:
@@ -87,13 +61,15 @@ rule plan:
         "plan"
     conda:
         CONDA_ENV
-    threads: lambda wildcards: plan_threads(wildcards.condition)
+    threads: lambda wildcards: PLAN_THREADS[wildcards.condition]
     resources:
         mem_mb=2000,
         runtime=60,
     params:
-        cfg=lambda wildcards: as_json(plan_slice(wildcards.condition)),
-        code=lambda wildcards: plan_code(wildcards.condition),
+        cfg=lambda wildcards: as_json(
+            swm_config.plan_slice(config, wildcards.condition)
+        ),
+        code=lambda wildcards: PLAN_CODE[wildcards.condition],
         checkpoint=lambda wildcards, input: (
             f"--checkpoint {input[0]}" if len(input) else ""
         ),
@@ -103,17 +79,21 @@ rule plan:
         " --out {output.episodes} --timing {output.timing} > {log} 2>&1"
 
 
-def planning_metric(kind, condition, seed):
-    return metric_path(kind, condition, PLANNING_N, seed)
-
-
 rule planstats:
     input:
-        episodes=[episode_path("{condition}", "{seed}", *s) for s in SLICES],
-        timing=[episode_timing_path("{condition}", "{seed}", *s) for s in SLICES],
+        episodes=[
+            EPISODES.format(condition="{condition}", seed="{seed}", first=a, stop=b)
+            for a, b in SLICES
+        ],
+        timing=[
+            EPISODE_TIMES.format(
+                condition="{condition}", seed="{seed}", first=a, stop=b
+            )
+            for a, b in SLICES
+        ],
     output:
-        metrics=planning_metric("planning", "{condition}", "{seed}"),
-        timing=planning_metric("plantime", "{condition}", "{seed}"),
+        metrics=metric_path("planning", "{condition}", PLANNING_N, "{seed}"),
+        timing=metric_path("plantime", "{condition}", PLANNING_N, "{seed}"),
     log:
         log_path("planstats", "{condition}_seed{seed}"),
     benchmark:
@@ -130,7 +110,7 @@ rule planstats:
         cfg=lambda wildcards: as_json(
             {
                 "condition": CONDITIONS[wildcards.condition],
-                "threads": plan_threads(wildcards.condition),
+                "threads": PLAN_THREADS[wildcards.condition],
             }
         ),
         code=code_key("planstats"),
@@ -142,21 +122,21 @@ rule planstats:
 
 
 PLANNING_METRICS = [
-    planning_metric("planning", c, s)
+    metric_path("planning", c, PLANNING_N, s)
     for c in PLANNING["conditions"]
-    for s in planning_seeds(c)
+    for s in PLANNING_SEEDS[c]
 ]
 PLANTIME_METRICS = [
-    planning_metric("plantime", c, s)
+    metric_path("plantime", c, PLANNING_N, s)
     for c in PLANNING["conditions"]
-    for s in planning_seeds(c)
+    for s in PLANNING_SEEDS[c]
 ]
 # the conditions beside Table IV's (config planning.beside): metric files no table reads yet
 BESIDE_METRICS = [
-    planning_metric(kind, c, s)
+    metric_path(kind, c, PLANNING_N, s)
     for kind in ("planning", "plantime")
     for c in PLANNING.get("beside", {})
-    for s in planning_seeds(c)
+    for s in PLANNING_SEEDS[c]
 ]
 
 

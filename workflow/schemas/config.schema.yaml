@@ -9,6 +9,10 @@ $defs:
   seed: {type: integer, minimum: 0}
   warm_start: {enum: [mean, best]}  # CEM's next mean: the refitted mean shifted (ours) or the best sequence (theirs)
   streams: {enum: [ours, authors]}  # a planning condition's layout and action streams: ours, or the released code's
+  # A planning condition (planning.conditions, planning.beside): its `type`, one of the types
+  # swm/plan's modules declare (CONDITION_TYPE), and the keys that type takes. swm.config puts
+  # the schema derived from those declarations here (swm.plan.condition_schema) before it checks.
+  condition: {type: object, required: [type]}
   friction:
     type: array
     items: {type: number, minimum: 0}
@@ -340,7 +344,7 @@ $defs:
       properties:
         n: {$ref: "#/$defs/count"}
         env: {$ref: "#/$defs/slices/generate/properties/env"}
-        condition: {$ref: "#/properties/planning/properties/conditions/additionalProperties"}
+        condition: {$ref: "#/$defs/condition"}
         policies: {$ref: "#/properties/policies"}
         planning:
           type: object
@@ -351,14 +355,13 @@ $defs:
             layout_seed: {$ref: "#/properties/planning/properties/layout_seed"}
             cem: {$ref: "#/properties/planning/properties/cem"}
             cost: {$ref: "#/properties/planning/properties/cost"}
-            warm_start: {$ref: "#/$defs/warm_start"}
             oracle_threads: {$ref: "#/properties/planning/properties/oracle_threads"}
     planstats:
       type: object
       additionalProperties: false
       required: [condition, threads]
       properties:
-        condition: {$ref: "#/properties/planning/properties/conditions/additionalProperties"}
+        condition: {$ref: "#/$defs/condition"}
         threads: {$ref: "#/$defs/count"}
     reproduction:  # the whole study config: the front page states its hash, seeds and object counts
       type: object
@@ -510,20 +513,11 @@ properties:
         type: object
         minProperties: 1
         propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
-        additionalProperties:
-          oneOf:  # streams: how layouts and action streams are drawn (swm.plan.authors), ours by default
-            - {type: object, additionalProperties: false, required: [planner],
-               properties: {planner: {const: oracle}, streams: {$ref: "#/$defs/streams"},
-                            warm_start: {$ref: "#/$defs/warm_start"}}}
-            - {type: object, additionalProperties: false, required: [policy],
-               properties: {policy: {enum: [scripted, random]}, streams: {$ref: "#/$defs/streams"}}}
-            - {type: object, additionalProperties: false, required: [model, data],
-               properties: {model: {type: string}, data: {type: string, pattern: "^(N[0-9]+|planning)$"},
-                            streams: {$ref: "#/$defs/streams"}, warm_start: {$ref: "#/$defs/warm_start"}}}
+        additionalProperties: {$ref: "#/$defs/condition"}
       beside:  # more conditions, played like the others but shown in no table
         type: object
         propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
-        additionalProperties: {$ref: "#/properties/planning/properties/conditions/additionalProperties"}
+        additionalProperties: {$ref: "#/$defs/condition"}
       episodes: {$ref: "#/$defs/count"}
       layout_seed: {$ref: "#/$defs/seed"}
       episodes_per_job: {$ref: "#/$defs/count"}
