@@ -109,3 +109,29 @@ def test_a_condition_of_an_unknown_type_fails_the_config_check_with_one_line(tmp
     ], done.stderr
     assert "Traceback" not in done.stdout + done.stderr
     assert not re.search(r"^\s*rule ", done.stdout, re.M)
+
+
+def test_the_types_are_what_the_controller_modules_declare(study):
+    from swm.plan import TYPES, seeds, threads
+
+    assert {name: t.module for name, t in TYPES.items()} == {
+        "model": "swm.plan.learned",
+        "oracle": "swm.plan.oracle",
+        "policy": "swm.plan.baseline",
+    }
+    oracle, model = study["planning"]["conditions"]["oracle"], study["planning"]["conditions"]["sparse_contact"]
+    assert threads(study["planning"], oracle) == study["planning"]["oracle_threads"] and threads({}, model) == 1
+    assert seeds([0, 1, 2], model) == [0, 1, 2] and seeds([0, 1, 2], oracle) == [0]
+
+
+def test_a_declaration_that_breaks_the_contract_fails_naming_its_module():
+    from swm.declared import DeclarationError
+    from swm.plan import _declared_type
+
+    declared = {"type": "still", "keys": {}, "required": [], "planning": [], "study": [], "threads": 1}
+    with pytest.raises(DeclarationError, match=r"^swm.plan.still: CONDITION_TYPE has no 'seeds', unknown 'gpus' "):
+        _declared_type("swm.plan.still", {**declared, "gpus": 1})
+    with pytest.raises(
+        DeclarationError, match="^swm.plan.still: CONDITION_TYPE seeds is one of training, once, not 'all'"
+    ):
+        _declared_type("swm.plan.still", {**declared, "seeds": "all"})
