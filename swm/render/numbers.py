@@ -19,8 +19,7 @@ condition with records (stem: the registry's, e.g. `SparseContact`, or spelt fro
 name, ``swm.render.registry.condition``) at the planning N: `...Success`,
 `...FinalDist`, `...Steps` (mean over episodes, then seeds), `...StepsSuccess` (of the
 successful episodes, mean over the seeds that have any); for conditions played per
-training seed also
-`...SuccessPm`, `...FinalDistPm` (mean ± sample std over training seeds) and
+training seed also `...SuccessPm`, `...FinalDistPm` (mean ± sample std over training seeds) and
 `...SuccessSeedMin`/`...SuccessSeedMax` (the weakest and strongest seed). `\\<A><B>SuccessGain`
 is A's success minus B's (`\\SparseContactSparseRoundOneSuccessGainNThree`: round 2 over
 round 1); `\\SparseContactSparseRoundOneFinalDistRatio` is round 1's final distance over
