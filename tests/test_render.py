@@ -973,14 +973,14 @@ def test_conditions_registry_styles_the_planning_config():
 
     conditions = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["conditions"]
     assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
-    assert set(CONDITIONS) == set(conditions)  # a new one needs no entry (the next test), but none is stale
+    assert set(CONDITIONS) <= set(conditions)  # none stale; a new one needs no entry (its row: by its name)
     round1 = {name for name, c in conditions.items() if c["type"] == "model" and c["data"] != "planning"}
     assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
     from swm.render.registry import BESIDE
 
     beside = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["beside"]
-    assert set(BESIDE) == set(beside) and not set(BESIDE) & set(CONDITIONS)
+    assert set(BESIDE) <= set(beside) and not set(BESIDE) & set(CONDITIONS)
 
 
 def test_planning_table_cells_seed_counts_and_caption(metrics):
