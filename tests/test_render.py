@@ -975,7 +975,11 @@ def test_conditions_registry_styles_the_planning_config():
     assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
     assert set(CONDITIONS) <= set(conditions)  # none stale; a new one needs no entry (its row: by its name)
     round1 = {name for name, c in conditions.items() if c["type"] == "model" and c["data"] != "planning"}
-    assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
+    assert (
+        {name for name, c in CONDITIONS.items() if c.round1}
+        == round1 & set(CONDITIONS)
+        == {"sparse_round1", "dense_round1"}
+    )
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
     from swm.render.registry import BESIDE
 
