@@ -74,6 +74,11 @@ models:                     # §5 architectures, §6 epochs; `match` sizes a mod
   sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300}
   sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all}
 
+tables:                     # the models of the tables that list models, in their columns' or rows' order
+  ladder: [dense, dense_residual, oc_abs, oc_res, sparse, noop]   # the capacity-matched ladder's rungs
+  rollout: [sparse, dense, noop, dense_residual, oc_res]          # open-loop rollout, and the world-model figure
+  transfer: [sparse_invariant, dense]                             # cross-count transfer, and the world-model figure
+
 training:                   # §6: Adam, shuffled in-memory batches, best-validation checkpoint
   lr: 1.0e-3
   batch_size: 128

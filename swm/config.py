@@ -3,13 +3,17 @@ and the checks of the study config and of each verb's slice against the config s
 
 from __future__ import annotations
 
+import json
 import math
+import os
 from functools import lru_cache
 from pathlib import Path
 
 import yaml
 
+from swm import declared
 from swm.errors import PipelineError
+from swm.models import families
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -68,6 +72,11 @@ def datasets(config: dict) -> dict[str, dict]:
         "subset": planning["subset"],
     }
     return sets
+
+
+def training_count(config: dict, data: str) -> int:
+    """The object count of models trained on the `train` rule's ``data`` (N3 or planning)."""
+    return config["data"]["planning"]["n"] if data == "planning" else int(data[1:])
 
 
 def training_set(config: dict, data: str, seed: int) -> str:
@@ -136,13 +145,67 @@ def model_spec(config: dict, name: str) -> dict:
 
 
 @lru_cache(maxsize=None)
+def schema() -> dict:
+    """The config schema (``SCHEMA``) with what the model families declare filled in: the
+    feature modes, the kinds, and each kind's options (``swm.models``). Not to be modified."""
+    whole = yaml.safe_load(SCHEMA.read_text())
+    defs = whole["$defs"]
+    defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))
+    declared_families = families()
+    fields = defs["model_fields"]
+    fields["properties"]["kind"]["enum"] = list(declared_families)
+    fields["properties"] |= {"epochs": {}} | {key: {} for key in _takers(declared_families)}  # known keys
+    fields["allOf"] = [_kind_rule(kind, f, _takers(declared_families)) for kind, f in declared_families.items()]
+    return whole
+
+
+def _takers(declared_families: dict[str, dict]) -> dict[str, tuple[list[str], str]]:
+    """Each option some family takes -> (the kinds that take it, what it is, for messages)."""
+    takers: dict[str, tuple[list[str], str]] = {}
+    for kind, family in declared_families.items():
+        for key, rule in family["options"].get("properties", {}).items():
+            takers.setdefault(key, ([], rule.get("description", key)))[0].append(kind)
+    return takers
+
+
+def _kind_rule(kind: str, family: dict, takers: dict[str, tuple[list[str], str]]) -> dict:
+    """The rule of one kind: its options' schema, ``epochs`` if it trains, no other kind's option."""
+    options = family["options"]
+    own = options.get("properties", {})
+    properties, required = dict(own), list(options.get("required", []))
+    if family["trainable"]:
+        properties["epochs"], required = {"$ref": "#/$defs/count"}, [*required, "epochs"]
+    else:
+        properties["epochs"] = {"not": {}, "message": f"a {kind} model is not trained"}
+    for key, (kinds, what) in takers.items():
+        if key not in own:
+            named = ", ".join(kinds[:-1]) + " and " + kinds[-1] if len(kinds) > 1 else kinds[0]
+            properties[key] = {"not": {}, "message": f"only {named} models take {what}"}
+    rule = {"properties": properties, "required": required}
+    rest = {k: v for k, v in options.items() if k not in rule}  # e.g. oneOf, with its own message
+    return {"if": {"properties": {"kind": {"const": kind}}}, "then": {**rule, **({"allOf": [rest]} if rest else {})}}
+
+
+def schema_file(folder: str | Path) -> str:
+    """``schema()`` written as JSON into ``folder`` (for Snakemake's own validate); its path."""
+    path = Path(folder).resolve() / "config.schema.json"
+    text = json.dumps(schema(), indent=1, sort_keys=True)
+    if not path.is_file() or path.read_text() != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
+    return str(path)
+
+
+@lru_cache(maxsize=None)
 def _validator(pointer: str):
     """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
     from jsonschema import Draft202012Validator
     from referencing import Registry, Resource
 
-    schema = yaml.safe_load(SCHEMA.read_text())
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema))
+    whole = schema()
+    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(whole))
     return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
 
 
@@ -184,6 +247,7 @@ def check(config: dict) -> None:
         "sample_efficiency.models": config["sample_efficiency"]["models"],
         "evaluation.deadband.models": evaluation["deadband"]["models"],
         "evaluation.qualitative.models": evaluation["qualitative"]["models"],
+        **{f"tables.{table}": names for table, names in config["tables"].items()},
     }
     for key, names in named.items():
         for name in names:
@@ -213,7 +277,7 @@ def check(config: dict) -> None:
                 f"config key {key}.model: no model '{model}' in {where} (have "
                 f"{', '.join(sorted(trained_on))}), which data '{data}' trains"
             )
-        n = planning_n if data == "planning" else int(data[1:])
+        n = training_count(config, data)
         if n != planning_n or (data != "planning" and n not in config["objects"]):
             raise PipelineError(
                 f"config key {key}.data: '{data}' gives models of N={n}, but planning scenes have "

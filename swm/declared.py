@@ -42,6 +42,13 @@ def declarations(package: str, name: str, key: str) -> dict[str, tuple[str, dict
     return found
 
 
+def literal(module: str, name: str):
+    """The literal that ``module`` assigns to its top-level ``name`` (None if it assigns none),
+    read from source: for a fact a module states that Snakemake needs while it parses."""
+    path = codegraph.module_path(module)
+    return _declared(path.read_text(), str(path.relative_to(codegraph.ROOT)), name)
+
+
 @functools.lru_cache(maxsize=None)
 def _declared(source: str, filename: str, name: str):
     for node in ast.parse(source, filename).body:

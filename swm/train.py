@@ -20,19 +20,19 @@ from swm.batch import Batch
 from swm.data import transitions
 from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
-from swm.models import BUDGET, build_model, load_module
+from swm.models import BUDGET, build_model, family, load_module, model_from_config
 from swm.models.checkpoint import save
 from swm.seeding import rng, torch_seed
 
-UNGATED_KINDS = ("dense", "oc")
 NON_OPTIONS = ("kind", "epochs", "match", "fraction")
 
 
 def model_options(spec: dict, labels: dict, n: int, match_spec: dict | None, geometry: dict | None = None) -> dict:
-    """Constructor options of a model from its config entry, the one it is matched to, and,
-    for contact features, the env geometry they need."""
+    """Constructor options of a model from its config entry, the change thresholds if its
+    family takes them (FAMILY ``thresholds``), the parameter count of the model it is matched
+    to, and, for contact features, the env geometry they need."""
     options = {k: v for k, v in spec.items() if k not in NON_OPTIONS}
-    if spec["kind"] in UNGATED_KINDS:
+    if family(spec["kind"])["thresholds"]:
         options.update(eps_xy=labels["eps_xy"], eps_yaw=labels["eps_yaw"])
     if spec.get("mode") == "contact":
         options.update(geometry)
@@ -118,6 +118,7 @@ def main(job) -> None:
     with torch.random.fork_rng():
         torch.manual_seed(torch_seed(args.seed, args.n, "init"))
         model = build_model(spec["kind"], args.n, options)
+        model_from_config(model.config)  # what loading its checkpoint does: fails now, not after training
     prov = job.provenance(inputs=[args.train, args.val])
     curve, best_epoch = [], 0
     if model.trainable:

@@ -471,7 +471,8 @@ def test_families_are_imported_lazily_and_independently():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
     package = Path(swm.models.__file__).parent
-    for name in swm.models.FAMILIES.values():
+    for kind in swm.models.families():
+        name = swm.models.family_module(kind).rsplit(".", 1)[1]
         tree = ast.parse((package / f"{name}.py").read_text())
         imported = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)}
         imported |= {a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}

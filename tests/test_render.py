@@ -115,7 +115,13 @@ PLANNING = {
 }
 PLANTIME = {"oracle": (0.05,), "sparse_contact": (0.21, 0.22, 0.23), "dense_planning": (0.30, 0.31, 0.32)}
 EPISODES, LAYOUT = 20, 1000
-PLAN_CFG = {"planning": {"success_radius": 0.05}}  # what the table rule passes per table
+LISTED = {  # config tables: the models of the tables that list models
+    "ladder": ["dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop"],
+    "rollout": ["sparse", "dense", "noop", "dense_residual", "oc_res"],
+    "transfer": ["sparse_invariant", "dense"],
+}
+# what the table rule passes per table
+PLAN_CFG = {"planning": {"success_radius": 0.05}, **{table: {"models": models} for table, models in LISTED.items()}}
 
 
 def table_cfg(name: str) -> str:
@@ -389,17 +395,17 @@ def test_cells_mean_sample_std_and_single_seed():
 # ---------------------------------------------------------------- model registry
 
 
-def test_registry_names_every_configured_model_and_imports_nothing_heavy():
+def test_registry_styles_every_configured_model_or_gives_it_the_default():
     import yaml
 
-    from swm.render.registry import LADDER, MODELS
+    from swm.render.registry import DEFAULT_COLOURS, MODELS, style
 
-    assert set(MODELS) == set(yaml.safe_load((ROOT / "config.yaml").read_text())["models"])
-    assert LADDER == ("dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop")
-    # the workflow imports the registry while Snakemake parses the DAG
-    code = "import sys, swm.render.registry; print(sorted({'numpy', 'matplotlib', 'torch'} & set(sys.modules)))"
-    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "[]"
+    study = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert set(MODELS) <= set(study["models"])  # no style of a model the study lost
+    assert study["tables"] == LISTED
+    assert style("linear_v2.x") == ("linear\\_v2.x", style("linear_v2.x").colour, "LinearVTwoX", "linear_v2.x")
+    assert style("linear_v2.x").colour in DEFAULT_COLOURS
+    assert not set(DEFAULT_COLOURS) & {model.colour for model in MODELS.values()}
 
 
 # ---------------------------------------------------------------- tables
@@ -506,7 +512,9 @@ def test_missing_model_fails_naming_table_model_and_n(metrics, tmp_path):
     kept = [p for p in metrics if "onestep/dense/N5" not in p.as_posix()]
     with pytest.raises(PipelineError, match=r"table headline: no onestep metrics for model 'dense' at N=5"):
         render_table("headline", kept)
-    done = cli(tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", "{}", *kept, check=False)
+    done = cli(
+        tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", table_cfg("ladder"), *kept, check=False
+    )
     assert done.returncode == 1 and not (tmp_path / "x.tex").exists()
     assert done.stderr.startswith("error: table ladder: no onestep metrics for model 'dense' at N=5")
     assert len(done.stderr.strip().splitlines()) == 1
@@ -798,7 +806,9 @@ def worldmodel_figure(metrics, tmp_path):
     ]
     fractions = {"sparse_frac0.25": ["sparse", 0.25], "dense_frac0.25": ["dense", 0.25]}
     m = load(sorted(map(str, [*metrics, *extra])), "figure worldmodel")
-    return figures.worldmodel(m, {"fractions": fractions}), m
+    return figures.worldmodel(
+        m, {"fractions": fractions, "rollout": LISTED["rollout"], "transfer": LISTED["transfer"]}
+    ), m
 
 
 def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):

@@ -1,9 +1,22 @@
 """World-model families, built by name.
 
-Families are imported lazily so that a job imports (and depends on) only its own family
-module plus ``base``/``features``; families never import each other. The functions that
-name these modules are the ones that import them, and the workflow asks the same
-functions which modules a job loads (``swm.codegraph``).
+A family is one module of this package that declares itself in a literal ``FAMILY = {...}``
+(read from source by ``swm.declared``, without importing it):
+
+- ``kind``: the name config entries give in ``kind``;
+- ``trainable``: it has a loss (its config entry then needs ``epochs``);
+- ``gated``: it predicts a change gate (``predict`` takes an oracle ``gate``);
+- ``thresholds``: its constructor takes the change thresholds ``eps_xy``, ``eps_yaw``
+  (config ``labels``), which an ungated model's changed mask is thresholded with;
+- ``options``: a JSON-schema fragment of its config entry's keys (``properties``, and
+  ``required``, ``oneOf``, ...), which ``swm.config`` puts into the config schema.
+
+The module defines ``build(n, **options)``; the model records every option in its
+``config``, and ``build(n, **config)`` must rebuild it. Families are imported lazily, so a
+job imports (and depends on) only its own family module plus ``base``/``features``, and
+adding a family edits no other module. The functions that name these modules are the ones
+that import them, and the workflow asks the same functions which modules a job loads
+(``swm.codegraph``).
 """
 
 from __future__ import annotations
@@ -11,15 +24,44 @@ from __future__ import annotations
 from typing import Any
 
 from swm.codegraph import import_by_name
+from swm.declared import declarations
+from swm.errors import PipelineError
 
-FAMILIES: dict[str, str] = {"noop": "noop", "dense": "dense", "sparse": "sparse", "oc": "objcentric"}
 BUDGET = f"{__name__}.budget"  # sizes a model with `match` against another's parameter count
 
 
+class FamilyError(PipelineError):
+    """A family module breaks the family contract (see this module's docstring)."""
+
+
+DECLARED = ("kind", "trainable", "gated", "thresholds", "options")  # what every FAMILY says
+
+
+def families() -> dict[str, dict]:
+    """``{kind: FAMILY}`` of every family module, in module order; one that lacks a
+    declaration fails naming its module."""
+    found = declarations(__name__, "FAMILY", "kind")
+    for module, declared in found.values():
+        missing = [key for key in DECLARED if key not in declared]
+        if missing:
+            raise FamilyError(f"{module}: its FAMILY lacks {', '.join(missing)} (see swm/models/__init__.py)")
+    return {kind: declared for kind, (_, declared) in found.items()}
+
+
+def _declared(kind: str) -> tuple[str, dict]:
+    found = declarations(__name__, "FAMILY", "kind")
+    if kind not in found:
+        raise ValueError(f"unknown model kind {kind!r}; expected one of {sorted(found)}")
+    return found[kind]
+
+
 def family_module(kind: str) -> str:
-    if kind not in FAMILIES:
-        raise ValueError(f"unknown model kind {kind!r}; expected one of {sorted(FAMILIES)}")
-    return f"{__name__}.{FAMILIES[kind]}"
+    return _declared(kind)[0]
+
+
+def family(kind: str) -> dict:
+    """The FAMILY declaration of ``kind``."""
+    return _declared(kind)[1]
 
 
 def training_modules(spec: dict[str, Any]) -> list[str]:
@@ -32,12 +74,26 @@ def load_module(name: str):
     return import_by_name(name)
 
 
-def build_model(kind: str, n: int, options: dict[str, Any] | None = None):
-    """Build a family's model: ``kind`` in FAMILIES, ``options`` its keyword options."""
-    return load_module(family_module(kind)).build(n, **(options or {}))
+def build_model(kind: str, n: int, options: dict[str, Any] | None = None, given: str = "the pipeline passes it"):
+    """Build a family's model: ``kind`` a declared FAMILY kind, ``options`` its keyword options.
+    A module without ``build``, or whose constructor rejects an option, fails naming it."""
+    name = family_module(kind)
+    build = getattr(load_module(name), "build", None)
+    if not callable(build):
+        raise FamilyError(f"{name}: a model family module needs a function build(n, **options); it has none")
+    options = options or {}
+    try:
+        return build(n, **options)
+    except TypeError as err:
+        if "argument" not in str(err):  # not a call that does not fit the signature
+            raise
+        raise FamilyError(
+            f"{name}: build(n, **options) rejects the options {given} ({', '.join(sorted(options)) or 'none'}): "
+            f"{err}; its constructor must take each of them as a keyword option"
+        ) from None
 
 
 def model_from_config(config: dict[str, Any]):
     """Rebuild an (untrained) model from its ``config`` dict; then load its state_dict."""
     options = {k: v for k, v in config.items() if k not in ("kind", "n")}
-    return build_model(config["kind"], config["n"], options)
+    return build_model(config["kind"], config["n"], options, given="its model records in its config to be rebuilt")

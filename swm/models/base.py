@@ -62,9 +62,9 @@ class WorldModel(nn.Module, abc.ABC):
 
     ``config`` is a JSON-serialisable dict ``{"kind", "n", **options}`` that, with the
     ``state_dict``, rebuilds the model through ``swm.models.build_model``.
-    Capabilities are declared: ``trainable`` (has a loss), ``gated`` (predicts a change
-    gate, so ``predict`` takes an oracle ``gate``), ``transferable`` (``predict`` accepts
-    states with another object count).
+    Capabilities: ``trainable`` (has a loss) and ``gated`` (predicts a change gate, so
+    ``predict`` takes an oracle ``gate``) are its family's FAMILY declaration
+    (``swm.models``); ``transferable`` (``predict`` accepts states with another object count).
     """
 
     kind: ClassVar[str]

@@ -9,7 +9,7 @@ import torch
 
 from swm.errors import ArtifactError
 from swm.io import atomic_path, dumps
-from swm.models import model_from_config
+from swm.models import FamilyError, model_from_config
 from swm.models.base import WorldModel
 
 
@@ -48,6 +48,8 @@ def load(path: str | Path) -> tuple[WorldModel, dict]:
     try:
         model = model_from_config(config)
         model.load_state_dict(payload["state_dict"])
+    except FamilyError as err:  # retraining would not help: the family's code must change
+        raise ArtifactError(f"{path}: cannot rebuild its model from its config: {err}") from None
     except (KeyError, TypeError, ValueError, RuntimeError) as err:  # unknown kind or options; weights of another shape
         raise ArtifactError(
             f"{path}: its model ({config.get('kind')}, N={config.get('n')}) does not fit this code's "

@@ -8,6 +8,20 @@ from torch import Tensor
 from swm.models.base import UngatedModel, match_width, mlp, mlp_param_count
 from swm.state import ACTION, POSE, state_dim
 
+FAMILY = {
+    "kind": "dense",
+    "trainable": True,
+    "gated": False,
+    "thresholds": True,
+    "options": {
+        "properties": {
+            "hidden": {"type": "integer", "minimum": 1, "description": "a hidden width"},
+            "match": {"type": "string", "description": "a model to match in parameters"},
+            "residual": {"type": "boolean", "description": "a residual option"},
+        },
+    },
+}
+
 
 def dense_param_count(n: int, hidden: int) -> int:
     """Parameters of Linear(D+2, h)-ReLU-Linear(h, h)-ReLU-Linear(h, 3N)."""
@@ -17,7 +31,7 @@ def dense_param_count(n: int, hidden: int) -> int:
 class DenseModel(UngatedModel):
     """Dense MLP; ``match_params``, when given, overrides ``hidden`` with the best-matching width."""
 
-    kind = "dense"
+    kind = FAMILY["kind"]
 
     def __init__(
         self,

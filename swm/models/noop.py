@@ -8,12 +8,14 @@ from torch import Tensor
 from swm.models.base import WorldModel
 from swm.state import Layout
 
+FAMILY = {"kind": "noop", "trainable": False, "gated": False, "thresholds": False, "options": {}}
+
 
 class NoopModel(WorldModel):
     """Predicts no change for any object count; has no parameters."""
 
-    kind = "noop"
-    trainable = False
+    kind = FAMILY["kind"]
+    trainable = FAMILY["trainable"]
     transferable = True
 
     def __init__(self, n: int) -> None:

@@ -8,6 +8,22 @@ from swm.models.base import UngatedModel, match_width, mlp, mlp_param_count
 from swm.models.features import feature_width, object_features
 from swm.state import POSE
 
+FAMILY = {
+    "kind": "oc",
+    "trainable": True,
+    "gated": False,
+    "thresholds": True,
+    "options": {
+        "properties": {
+            "hidden": {"type": "integer", "minimum": 1, "description": "a hidden width"},
+            "match": {"type": "string", "description": "a model to match in parameters"},
+            "residual": {"type": "boolean", "description": "a residual option"},
+        },
+        "oneOf": [{"required": ["hidden"]}, {"required": ["match"]}],
+        "message": "an oc model takes exactly one of hidden and match",
+    },
+}
+
 
 def oc_param_count(n: int, hidden: int) -> int:
     """Parameters of Linear(F, h)-ReLU-Linear(h, 3) on global features."""
@@ -20,7 +36,7 @@ class ObjectCentricModel(UngatedModel):
     Exactly one of ``hidden`` and ``match_params`` (total parameters to match) is given.
     """
 
-    kind = "oc"
+    kind = FAMILY["kind"]
 
     def __init__(
         self,

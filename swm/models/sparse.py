@@ -14,6 +14,22 @@ from swm.models.base import WorldModel, gated_heads
 from swm.models.features import feature_width, object_features
 from swm.state import POSE, Layout
 
+FAMILY = {
+    "kind": "sparse",
+    "trainable": True,
+    "gated": True,
+    "thresholds": False,
+    "options": {
+        "required": ["lambda_s"],
+        "properties": {
+            "mode": {"$ref": "#/$defs/feature_mode", "description": "a feature mode"},
+            "hidden": {"type": "integer", "minimum": 1, "description": "a hidden width"},
+            "temperature": {"$ref": "#/$defs/positive", "description": "a gate temperature"},
+            "lambda_s": {"type": "number", "minimum": 0, "description": "a sparsity weight"},
+        },
+    },
+}
+
 
 def straight_through_gate(logits: Tensor, generator: torch.Generator, temperature: float) -> Tensor:
     """Hard {0, 1} gate whose gradient is that of y = sigmoid((logit + logistic noise) / T)."""
@@ -29,8 +45,8 @@ def straight_through_gate(logits: Tensor, generator: torch.Generator, temperatur
 class SparseModel(WorldModel):
     """Gated residual model; ``prepare(train)`` fixes the class balance of the gate loss before training."""
 
-    kind = "sparse"
-    gated = True
+    kind = FAMILY["kind"]
+    gated = FAMILY["gated"]
 
     def __init__(
         self,

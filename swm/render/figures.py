@@ -33,7 +33,7 @@ from swm.render import style, verb
 from swm.render.latex import mean_std
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record, load
-from swm.render.registry import ROLLOUT, TRANSFER, text
+from swm.render.registry import COUNT_INVARIANT, text
 from swm.state import wrap_angle
 
 
@@ -396,10 +396,10 @@ def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
     return Band.of(records[0].get("horizon"), [r.get(field) for r in records])
 
 
-def rollout_panel(ax, m: Metrics, n: int) -> None:
+def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
     inset = ax.inset_axes([0.1, 0.5, 0.38, 0.42])
     op = "mean ± sample std over seeds at each horizon"
-    for model in ROLLOUT:
+    for model in models:
         colour = style.colour(model)
         overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
         overall.draw(ax, colour, label=text(model))
@@ -424,9 +424,9 @@ def transfer_row(m: Metrics, model: str, trained: int, ns: list[int]) -> Band:
     return Band.of(ns, [[m.transfer_mean(model, trained, j) for j in ns]])
 
 
-def transfer_panel(ax, m: Metrics) -> None:
-    ns = m.required_ns("transfer", TRANSFER[0])
-    rows = [(model, trained) for model in TRANSFER for trained in m.required_ns("transfer", model)]
+def transfer_panel(ax, m: Metrics, models: list[str]) -> None:
+    ns = m.required_ns("transfer", COUNT_INVARIANT)
+    rows = [(model, trained) for model in models for trained in m.required_ns("transfer", model)]
     op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
     grid = np.array(
         [
@@ -474,10 +474,14 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
 
 
 def worldmodel(m: Metrics, cfg: dict):
+    """``cfg``: ``rollout`` and ``transfer``, the models of those tables (config ``tables``), and ``fractions``."""
+    missing = [k for k in ("rollout", "transfer") if k not in cfg]
+    if missing:
+        raise PipelineError(f"figure worldmodel: --config needs {', '.join(missing)} (config tables)")
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     ax_a, ax_b, ax_c = fig.subplots(1, 3)
-    rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")))
-    transfer_panel(ax_b, m)
+    rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")), cfg["rollout"])
+    transfer_panel(ax_b, m, cfg["transfer"])
     efficiency_panel(ax_c, m, cfg.get("fractions", {}))
     fig.tight_layout()
     return fig
@@ -491,7 +495,8 @@ def add_arguments(parser) -> None:
         parser,
         name=("which figure", FIGURES),
         out="PDF to write; the PNG goes beside it",
-        config="JSON config slice (qualitative: box_half_size, table_half; deadband: paper_range)",
+        config="JSON config slice (qualitative: box_half_size, table_half; deadband: paper_range; "
+        "worldmodel: rollout, transfer, fractions)",
     )
 
 

@@ -63,7 +63,7 @@ from swm.render.quantities import (
     transfer_f1,
     values,
 )
-from swm.render.registry import BESIDE, CONDITIONS, TRANSFER, macro
+from swm.render.registry import BESIDE, CONDITIONS, COUNT_INVARIANT, macro
 
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
@@ -352,7 +352,7 @@ def ablation(out: Macros, m: Metrics) -> None:
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
     """Retention and the mean diagonal and off-diagonal F1 of the count-invariant model."""
-    model = TRANSFER[0]
+    model = COUNT_INVARIANT
     names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
     try:
         held = retention(m, model, ns)

@@ -1,22 +1,26 @@
 """The models and planning conditions the render stage shows: each one's LaTeX label,
 macro stem (and a model's plain text and colour), in order.
 
-``MODELS`` is in display order: the ladder's rungs first, then the models off it.
-``CONDITIONS`` is the planning study's (config ``planning.conditions``) in Table IV's order,
-round 1 (the prediction-trained models) last. The workflow reads ``LADDER`` while Snakemake
-parses the DAG, so this module imports nothing.
+``MODELS`` is in display order. Which models a table that lists models shows, and in
+which order, is config ``tables``; a model nobody styled here gets ``style``'s default (its
+name as label, a colour, a macro stem from its name). ``CONDITIONS`` is the planning
+study's (config ``planning.conditions``) in Table IV's order, round 1 (the
+prediction-trained models) last.
 """
 
 from __future__ import annotations
 
+import re
+import zlib
 from typing import NamedTuple
+
+from swm.render.load import tex_escape
 
 
 class Model(NamedTuple):
     label: str  # LaTeX, as a table head prints it
     colour: str  # in figures
     macro: str  # stem of its macro names in numbers.tex, e.g. \OcAbsLtwoNThree
-    rung: bool = True  # a rung of the capacity-matched ladder
     text: str | None = None  # plain text for figures, where the label has LaTeX markup
 
 
@@ -27,16 +31,18 @@ MODELS = {
     "oc_res": Model("\\textsc{oc-res}", "#e377c2", "OcRes", text="oc-res"),
     "sparse": Model("sparse", "#1f77b4", "Sparse"),
     "noop": Model("no-op", "#7f7f7f", "Noop"),
-    "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched", rung=False),
-    "sparse_invariant": Model("sparse (invariant)", "#17becf", "SparseInvariant", rung=False),
+    "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched"),
+    "sparse_invariant": Model("sparse (invariant)", "#17becf", "SparseInvariant"),
     # variants that test a cause of the rollout's deviation (issue 18), not the paper's models
-    "sparse_converged": Model("sparse (converged)", "#2ca02c", "SparseConverged", rung=False),
-    "sparse_all": Model("sparse (every transition)", "#bcbd22", "SparseAll", rung=False),
+    "sparse_converged": Model("sparse (converged)", "#2ca02c", "SparseConverged"),
+    "sparse_all": Model("sparse (every transition)", "#bcbd22", "SparseAll"),
 }
 
-LADDER = tuple(name for name, model in MODELS.items() if model.rung)
-ROLLOUT = ("sparse", "dense", "noop", "dense_residual", "oc_res")  # the rollout table's columns, in order
-TRANSFER = ("sparse_invariant", "dense")  # the transfer table's models: count-invariant, and count-bound
+COUNT_INVARIANT = "sparse_invariant"  # the transfer table's model whose retention the text quotes
+
+# colours of the models nobody styled, picked by their name (none is one of MODELS')
+DEFAULT_COLOURS = ("#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354")
+DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")
 
 
 class Condition(NamedTuple):
@@ -66,14 +72,30 @@ BESIDE = {
 }
 
 
+def style(name: str) -> Model:
+    """The model's style: its ``MODELS`` entry, or the default of a model nobody styled."""
+    if name in MODELS:
+        return MODELS[name]
+    return Model(
+        tex_escape(name), DEFAULT_COLOURS[zlib.crc32(name.encode()) % len(DEFAULT_COLOURS)], macro_stem(name), name
+    )
+
+
+def macro_stem(name: str) -> str:
+    """A macro stem from a model name (TeX macro names are letters): ``linear_v2`` -> ``LinearVTwo``."""
+    return "".join(
+        DIGITS[int(part)] if part.isdigit() else part.capitalize() for part in re.findall(r"[A-Za-z]+|\d", name)
+    )
+
+
 def label(name: str) -> str:
-    return MODELS[name].label
+    return style(name).label
 
 
 def text(name: str) -> str:
     """The model's name as a figure prints it."""
-    return MODELS[name].text or MODELS[name].label
+    return style(name).text or style(name).label
 
 
 def macro(name: str) -> str:
-    return MODELS[name].macro
+    return style(name).macro

@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from swm.io import atomic_path  # noqa: E402
-from swm.render.registry import MODELS  # noqa: E402
+from swm.render.registry import style  # noqa: E402
 
 RC = {
     "font.family": "DejaVu Sans",
@@ -53,8 +53,8 @@ SCENE = {
 
 
 def colour(name: str) -> str:
-    """The colour of a model (``registry.MODELS``) or of the ground truth ("truth")."""
-    return TRUTH_COLOUR if name == "truth" else MODELS[name].colour
+    """The colour of a model (``registry.style``) or of the ground truth ("truth")."""
+    return TRUTH_COLOUR if name == "truth" else style(name).colour
 
 
 def n_colour(index: int) -> str:

@@ -22,7 +22,7 @@ from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
 from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
-from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
+from swm.render.registry import CONDITIONS, COUNT_INVARIANT, label
 
 Render = Callable[[Metrics, int], str]
 
@@ -129,10 +129,10 @@ def headline(m: Metrics) -> Built:
     return Built(caption, body, tabcolsep="3pt")
 
 
-LADDER_BLOCKS = [  # title, field, rungs shown (no-op has no change detection)
-    ("overall $L_2$", "l2.overall", LADDER),
-    ("unchanged-object $L_2$", "l2.unchanged", LADDER),
-    ("F1", "detection.f1", [model for model in LADDER if model != "noop"]),
+LADDER_BLOCKS = [  # title, field, whether a rung shows it (no-op has no change detection)
+    ("overall $L_2$", "l2.overall", lambda model: True),
+    ("unchanged-object $L_2$", "l2.unchanged", lambda model: True),
+    ("F1", "detection.f1", lambda model: model != "noop"),
 ]
 
 
@@ -141,19 +141,20 @@ def rung_label(model: str) -> str:
     return f"\\textbf{{{label(model)}}}" if model == "sparse" else label(model)
 
 
-def ladder(m: Metrics) -> Built:
+def ladder(m: Metrics, models: list[str]) -> Built:
+    """``models``: the rungs, in order (config ``tables.ladder``)."""
     ns = m.required_ns("onestep", "sparse")
     body = []
     for title, field, shown in LADDER_BLOCKS:
         if body:
             body.append("\\midrule")
-        body.append(row([f"\\multicolumn{{{len(LADDER) + 1}}}{{@{{}}l}}{{{title}}}"]))
+        body.append(row([f"\\multicolumn{{{len(models) + 1}}}{{@{{}}l}}{{{title}}}"]))
         columns = [
-            Column(rung_label(model), stat(model, field, bold=model == "sparse") if model in shown else blank)
-            for model in LADDER
+            Column(rung_label(model), stat(model, field, bold=model == "sparse") if shown(model) else blank)
+            for model in models
         ]
         body += per_n_rows(m, ns, columns, block=title)
-    head = header("$N$", [Column(rung_label(model), blank) for model in LADDER])
+    head = header("$N$", [Column(rung_label(model), blank) for model in models])
     caption = (
         "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
         "predicting residuals; \\textsc{oc-abs}: shared per-object MLP, absolute poses; "
@@ -161,7 +162,7 @@ def ladder(m: Metrics) -> Built:
         "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
         f"thresholded at $\\epsilon_p$); {describe(m)}."
     )
-    return Built(caption, tabular("@{}c" + "c" * len(LADDER) + "@{}", head, body), wide=True)
+    return Built(caption, tabular("@{}c" + "c" * len(models) + "@{}", head, body), wide=True)
 
 
 def efficiency(m: Metrics) -> Built:
@@ -260,7 +261,8 @@ def oraclegate(m: Metrics) -> Built:
     return Built(caption, body)
 
 
-def rollout(m: Metrics) -> Built:
+def rollout(m: Metrics, models: list[str]) -> Built:
+    """``models``: its columns' models, in order (config ``tables.rollout``)."""
     h = m.last_horizon()
 
     @operation(f"seed means at horizon {h}, sparse / no-op")
@@ -271,7 +273,7 @@ def rollout(m: Metrics) -> Built:
         return formatted(at_end(model, L2), cell)
 
     versus = times(ratio_at_end("dense", "sparse"))
-    columns = [Column(label(model), overall(model)) for model in ROLLOUT]
+    columns = [Column(label(model), overall(model)) for model in models]
     columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
     body = per_n(m, "rollout", "sparse", columns)
     caption = (
@@ -282,10 +284,11 @@ def rollout(m: Metrics) -> Built:
     return Built(caption, body, size="\\scriptsize", tabcolsep="2.5pt")
 
 
-def transfer(m: Metrics) -> Built:
-    ns = m.required_ns("transfer", TRANSFER[0])
+def transfer(m: Metrics, models: list[str]) -> Built:
+    """``models``: its rows' models, in order (config ``tables.transfer``)."""
+    ns = m.required_ns("transfer", COUNT_INVARIANT)
     body = []
-    for model in TRANSFER:
+    for model in models:
         for trained in m.required_ns("transfer", model):
             cells = [
                 Num(
@@ -303,12 +306,12 @@ def transfer(m: Metrics) -> Built:
         row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
         row(["", "", *(f"$N{{=}}{n}$" for n in ns)]),
     ]
-    held = retention(m, TRANSFER[0], ns)
+    held = retention(m, COUNT_INVARIANT, ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     caption = (
         f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
-        f"(hard subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
-        f"count. Retention of {label(TRANSFER[0])} (mean over off-diagonal cells of F1 over the diagonal F1 of "
+        f"(hard subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, dense cannot take another "
+        f"count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the diagonal F1 of "
         f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
     return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))
@@ -404,7 +407,8 @@ TABLES: dict[str, Callable[..., Built]] = {
     "planning": planning,
     "planseed": planseed,
 }
-CONFIG = {"planning": ("success_radius",)}  # table -> the config keys its builder takes
+# table -> the config keys its builder takes (models: config `tables`, the models it lists)
+CONFIG = {"planning": ("success_radius",), "ladder": ("models",), "rollout": ("models",), "transfer": ("models",)}
 
 
 def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:

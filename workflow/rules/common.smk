@@ -19,7 +19,8 @@ try:
     swm_config.check(config)
 except PipelineError as err:
     sys.exit(f"error: {err}")
-validate(config, "../schemas/config.schema.yaml")  # fills in the schema's defaults
+# fills in the schema's defaults; the schema with the model families' declarations in it
+validate(config, swm_config.schema_file(".snakemake/swm"))
 
 
 DATASETS = swm_config.datasets(config)
@@ -104,7 +105,9 @@ MODEL_NAMES = swm_config.model_names(config)
 
 
 wildcard_constraints:
-    model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
+    model="|".join(
+        re.escape(name) for name in sorted(MODEL_NAMES, key=len, reverse=True)
+    ),
 
 
 def spec(name):
@@ -123,7 +126,7 @@ def family(name):
 
 def training_count(data):
     """The object count of the `train` rule's ``data`` wildcard (N3 or planning)."""
-    return DATASETS["planning"]["n"] if data == "planning" else int(data[1:])
+    return swm_config.training_count(config, data)
 
 
 def train_slice(wildcards):
@@ -157,8 +160,13 @@ def training_files(split):
     ]
 
 
+def trained_path(model, data, seed, file="model.pt"):
+    """A file the `train` rule writes: ``data`` is its wildcard (N3 or planning)."""
+    return f"results/models/{model}/{data}/seed{seed}/{file}"
+
+
 def checkpoint_path(model, n, seed):
-    return f"results/models/{model}/N{n}/seed{seed}/model.pt"
+    return trained_path(model, f"N{n}", seed)
 
 
 def per_seed(pattern):
@@ -168,6 +176,12 @@ def per_seed(pattern):
 
 def metric_path(kind, model, n, seed):
     return f"results/metrics/{kind}/{model}/N{n}/seed{seed}.json"
+
+
+def metric_model(path):
+    """The model of a ``metric_path``; None for any other path."""
+    parts = path.split("/")
+    return parts[3] if len(parts) == 6 and parts[:2] == ["results", "metrics"] else None
 
 
 def metrics(kind, models, objects=None, seeds=None):

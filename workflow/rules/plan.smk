@@ -39,9 +39,7 @@ def plan_checkpoint(wildcards):
     cond = CONDITIONS[wildcards.condition]
     if "model" not in cond:
         return []
-    return [
-        f"results/models/{cond['model']}/{cond['data']}/seed{wildcards.seed}/model.pt"
-    ]
+    return [trained_path(cond["model"], cond["data"], wildcards.seed)]
 
 
 def plan_slice(name):

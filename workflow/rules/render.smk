@@ -4,8 +4,9 @@
 import yaml
 
 from swm.render.lineage import SUFFIX as LINEAGE
-from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
+# the models of the tables that list models (config tables), in order
+LISTED = config["tables"]
 ABLATION = list(swm_config.ablation_names(config))
 DIAGNOSIS = config["evaluation"][
     "diagnosis"
@@ -20,14 +21,14 @@ for _name in DIAGNOSIS["variants"]:
 TABLE_INPUTS = {
     "headline": metrics("onestep", ["sparse", "dense"])
     + metrics("efficiency", ["sparse", "dense"]),
-    "ladder": metrics("onestep", LADDER),
+    "ladder": metrics("onestep", LISTED["ladder"]),
     "efficiency": metrics("efficiency", ["sparse", "dense"])
     + metrics("latency", ["sparse", "dense"]),
     "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
     "matched": metrics("onestep", ["sparse", "dense_matched"]),
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
-    "rollout": metrics("rollout", ROLLOUT),
-    "transfer": metrics("transfer", TRANSFER),
+    "rollout": metrics("rollout", LISTED["rollout"]),
+    "transfer": metrics("transfer", LISTED["transfer"]),
     "planning": PLANNING_METRICS,
     "planseed": PLANNING_METRICS,
     # issue 18: sparse at every N, and the variants that test a cause where they are trained
@@ -38,6 +39,7 @@ PLANNING_TABLES = ("planning", "planseed")
 # what a table takes that its records do not carry (tables.CONFIG names the keys)
 TABLE_CONFIG = {
     "planning": as_json({"success_radius": config["env"]["success_radius"]}),
+    **{table: as_json({"models": models}) for table, models in LISTED.items()},
 }
 
 # Every deterministic metric the tables use (planning included, and the conditions beside
@@ -60,8 +62,8 @@ FIGURE_INPUTS = {
     "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
     + metrics("onestep", ["sparse"]),
     "rollout_diagnosis": TABLE_INPUTS["rollout_diagnosis"],
-    "worldmodel": metrics("rollout", ROLLOUT)
-    + metrics("transfer", TRANSFER)
+    "worldmodel": metrics("rollout", LISTED["rollout"])
+    + metrics("transfer", LISTED["transfer"])
     + metrics(
         "onestep",
         sorted({*FRACTIONS, *(base for base, _ in FRACTIONS.values())}),
@@ -79,7 +81,13 @@ FIGURE_CONFIG = {
     "deadband": as_json(
         {"paper_range": config["evaluation"]["deadband"]["paper_range"]}
     ),
-    "worldmodel": as_json({"fractions": FRACTIONS}),
+    "worldmodel": as_json(
+        {
+            "fractions": FRACTIONS,
+            "rollout": LISTED["rollout"],
+            "transfer": LISTED["transfer"],
+        }
+    ),
 }
 
 
@@ -305,6 +313,28 @@ rule claims:
     shell:
         "python -m swm claims --ledger {input.ledger} --json {output.json} --out {output.tex}"
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+
+
+# A model of `models:` whose metrics no table, figure or macro reads (nor a planning
+# condition or the qualitative figure its checkpoint) is never trained: say so.
+READ_MODELS = {
+    metric_model(path)
+    for paths in [
+        *TABLE_INPUTS.values(),
+        *FIGURE_INPUTS.values(),
+        NUMBERS_INPUTS,
+        COMPARED,
+        CLAIMS_INPUTS,
+    ]
+    for path in paths
+} | {*QUALITATIVE["models"], *(c["model"] for c in CONDITIONS.values() if "model" in c)}
+for _name in config["models"]:
+    if _name not in READ_MODELS:
+        print(
+            f"warning: models.{_name} is trained by no target: no table or figure reads it"
+            " (add it to a list of config tables, or give a table of workflow/rules/render.smk its metrics)",
+            file=sys.stderr,
+        )
 
 
 # the lineage of each table's numbers and each figure's series is asked for by name, so a

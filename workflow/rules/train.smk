@@ -8,8 +8,8 @@ rule train:
         train=training_files("train"),
         val=training_files("val"),
     output:
-        models=per_seed("results/models/{model}/{data}/seed{seed}/model.pt"),
-        curves=per_seed("results/models/{model}/{data}/seed{seed}/curve.json"),
+        models=per_seed(trained_path("{model}", "{data}", "{seed}")),
+        curves=per_seed(trained_path("{model}", "{data}", "{seed}", "curve.json")),
     log:
         log_path("train", "{model}_{data}"),
     benchmark:

@@ -25,46 +25,19 @@ $defs:
     minItems: 2
     maxItems: 2
   # An entry of `models:`; `model_fields` leaves it open so that a training job's entry
-  # (with the `fraction` of the sample-efficiency series) can add to it.
+  # (with the `fraction` of the sample-efficiency series) can add to it. The kinds and what
+  # each takes are the model families' (the FAMILY of each module of swm/models/):
+  # swm.config.schema() fills in kind's enum, a property for every option some family
+  # takes, and one rule per kind in allOf (`message` is what swm prints).
   model_fields:
     type: object
     required: [kind]
     properties:
-      kind: {enum: [noop, dense, oc, sparse]}
-      hidden: {type: integer, minimum: 1}
-      match: {type: string}
-      residual: {type: boolean}
-      mode: {enum: [global, invariant, contact]}
-      temperature: {$ref: "#/$defs/positive"}
-      lambda_s: {type: number, minimum: 0}
-      epochs: {$ref: "#/$defs/count"}
+      kind: {enum: []}  # the declared kinds
       subset: {$ref: "#/$defs/subset"}  # the transitions it trains on, if not its data set's
-    allOf:  # what each kind takes (its family's constructor options); `message` is what swm prints
-      - if: {properties: {kind: {enum: [dense, oc, sparse]}}}
-        then: {required: [epochs]}
-      - if: {properties: {kind: {const: noop}}}
-        then:
-          properties:
-            hidden: {not: {}, message: "a noop model has no layers to size"}
-            match: {not: {}, message: "a noop model has no parameters to match"}
-            residual: {not: {}, message: "a noop model has no residual option"}
-            epochs: {not: {}, message: "a noop model is not trained"}
-      - if: {properties: {kind: {enum: [noop, dense, oc]}}}
-        then:
-          properties:
-            mode: {not: {}, message: "only sparse models take a feature mode"}
-            temperature: {not: {}, message: "only sparse models have a gate temperature"}
-            lambda_s: {not: {}, message: "only sparse models have a sparsity weight"}
-      - if: {properties: {kind: {const: sparse}}}
-        then:
-          required: [lambda_s]
-          properties:
-            match: {not: {}, message: "a sparse model is sized by hidden, not matched"}
-            residual: {not: {}, message: "sparse models take no residual option"}
-      - if: {properties: {kind: {const: oc}}}
-        then:
-          oneOf: [{required: [hidden]}, {required: [match]}]
-          message: "an oc model takes exactly one of hidden and match"
+    allOf: []  # per kind: its options' rules, and no option only other kinds take
+  feature_mode: {enum: []}  # swm.models.features.MODES
+  model_list: {type: array, items: {type: string}, minItems: 1, uniqueItems: true}
   model:
     $ref: "#/$defs/model_fields"
     unevaluatedProperties: false
@@ -296,11 +269,12 @@ $defs:
         split: {$ref: "#/properties/evaluation/properties/split"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
         scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
-    table:  # the planning table names the success radius
+    table:  # the planning table names the success radius; a table of config `tables` its models
       type: object
       additionalProperties: false
       properties:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
+        models: {$ref: "#/$defs/model_list"}
     figure:  # qualitative needs box_half_size and table_half, deadband paper_range (the verb says so)
       type: object
       additionalProperties: false
@@ -309,6 +283,8 @@ $defs:
         table_half: {$ref: "#/$defs/positive"}
         fractions: {$ref: "#/$defs/fraction_names"}
         paper_range: {$ref: "#/$defs/span"}  # the deadband figure marks the paper's tau span
+        rollout: {$ref: "#/properties/tables/properties/rollout"}  # the world-model figure's models
+        transfer: {$ref: "#/properties/tables/properties/transfer"}
         arrow_floor: {$ref: "#/$defs/positive"}  # by hand only: the qualitative figure's arrow floors
         yaw_floor: {$ref: "#/$defs/positive"}
     numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
@@ -369,7 +345,7 @@ $defs:
 
 type: object
 additionalProperties: false
-required: [objects, seeds, env, policies, labels, data, split, models, training, ablation, sample_efficiency, planning,
+required: [objects, seeds, env, policies, labels, data, split, models, tables, training, ablation, sample_efficiency, planning,
   evaluation]
 properties:
   objects:
@@ -463,6 +439,15 @@ properties:
     required: [noop, dense, dense_matched, dense_residual, oc_abs, oc_res, sparse]
     propertyNames: {pattern: "^[a-z][a-z_]*$"}
     additionalProperties: {$ref: "#/$defs/model"}
+
+  tables:  # the models each table that lists models shows, in order (names of `models`)
+    type: object
+    additionalProperties: false
+    required: [ladder, rollout, transfer]
+    properties:
+      ladder: {$ref: "#/$defs/model_list"}
+      rollout: {$ref: "#/$defs/model_list"}
+      transfer: {$ref: "#/$defs/model_list"}
 
   training:
     type: object
