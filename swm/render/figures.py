@@ -239,9 +239,9 @@ MM = 1e3  # the sweep is drawn in millimetres
 PAPER_RANGE = "paper's range"
 
 
-def sweep(m: Metrics, n: int, key: str, scale: float = 1.0) -> Band:
-    """Dense's ``key`` (a curve over the taus every seed shares) at N, over the taus times ``scale``."""
-    records = m.take("deadband", "dense", n)
+def sweep(m: Metrics, model: str, n: int, key: str, scale: float = 1.0) -> Band:
+    """The swept model's ``key`` (a curve over the taus every seed shares) at N, over the taus times ``scale``."""
+    records = m.take("deadband", model, n)
     taus = records[0].get("taus")
     for r in records:
         if r.get("taus") != taus:
@@ -270,9 +270,17 @@ class Point(Plotted):
     precision_std: float | None
 
 
-def pr_curve(m: Metrics, n: int) -> Curve:
-    recall = sweep(m, n, "recall", MM)
-    return Curve(recall.mean, sweep(m, n, "precision").mean, recall.x)
+def pr_curve(m: Metrics, model: str, n: int) -> Curve:
+    recall = sweep(m, model, n, "recall", MM)
+    return Curve(recall.mean, sweep(m, model, n, "precision").mean, recall.x)
+
+
+def swept_model(m: Metrics) -> str:
+    """The one model of the deadband records (config evaluation.deadband.models)."""
+    models = m.models("deadband")
+    if len(models) != 1:
+        raise PipelineError(f"{m.context}: draws one model's deadband sweep, got {models or 'none'}")
+    return models[0]
 
 
 def operating_point(m: Metrics, n: int) -> Point:
@@ -294,7 +302,9 @@ def paper_range(cfg: dict) -> tuple[float, float]:
 
 def deadband(m: Metrics, cfg: dict):
     low, high = paper_range(cfg)
-    ns = m.required_ns("deadband", "dense")
+    model = swept_model(m)
+    name = text(model)
+    ns = m.required_ns("deadband", model)
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
     band = ax_a.axvspan(
@@ -316,16 +326,16 @@ def deadband(m: Metrics, cfg: dict):
                 m,
                 f"(a) deadband N={n}",
                 key,
-                "dense, mean ± sample std over seeds at each tau (mm)",
-                partial(sweep, m, n, key, MM),
+                f"{name}, mean ± sample std over seeds at each tau (mm)",
+                partial(sweep, m, model, n, key, MM),
             )
             curve.draw(ax_a, colour, linestyle=dash)
         pr = series(
             m,
             f"(b) precision-recall N={n}",
-            "dense",
-            "dense, mean recall and precision over seeds at each tau (mm)",
-            partial(pr_curve, m, n),
+            name,
+            f"{name}, mean recall and precision over seeds at each tau (mm)",
+            partial(pr_curve, m, model, n),
         )
         inside = (pr.tau >= low * (1 - 1e-9)) & (pr.tau <= high * (1 + 1e-9))
         ax_b.plot(
@@ -336,7 +346,7 @@ def deadband(m: Metrics, cfg: dict):
             markersize=2.5,
             markerfacecolor="white",
             markeredgewidth=0.6,
-            label=f"dense, N={n}",
+            label=f"{name}, N={n}",
         )
         ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5, linestyle="none")
         point = series(
@@ -361,8 +371,8 @@ def deadband(m: Metrics, cfg: dict):
         )
     ax_a.set_xscale("log")
     ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
-    ax_a.set_ylabel("dense, pooled over slots")
-    ax_a.set_title("(a) dense deadband sweep", loc="left")
+    ax_a.set_ylabel(f"{name}, pooled over slots")
+    ax_a.set_title(f"(a) {name} deadband sweep", loc="left")
     ax_a.set_ylim(-0.02, 1.02)
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]

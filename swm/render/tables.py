@@ -82,9 +82,21 @@ def blank(m: Metrics, n: int) -> str:
     return "--"
 
 
+# The models each table of fixed roles reads, per metric kind: the table rule's inputs
+# (workflow/rules/render.smk reads this literal without importing the module).
+READS = {
+    "headline": {"onestep": ["sparse", "dense"], "efficiency": ["sparse", "dense"]},
+    "efficiency": {"efficiency": ["sparse", "dense"], "latency": ["sparse", "dense"]},
+    "matched": {"onestep": ["sparse", "dense_matched"]},
+    "oraclegate": {"onestep": ["sparse", "noop"]},
+}
+
+
 @operation("seed means, sparse / dense")
 def latency(m: Metrics, n: int) -> str:
-    return " / ".join(fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in ("sparse", "dense"))
+    return " / ".join(
+        fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in READS["efficiency"]["latency"]
+    )
 
 
 def header(lead: str, columns: list[Column]) -> list[str]:
@@ -115,13 +127,14 @@ def describe(m: Metrics, spread: bool = True) -> str:
 
 
 def headline(m: Metrics) -> Built:
+    sparse, dense = READS["headline"]["onestep"]
     columns = [
-        model_column("sparse", stat, "detection.f1", "F1"),
-        model_column("sparse", stat, "l2.overall", "$L_2$"),
-        model_column("dense", stat, "l2.overall", "$L_2$"),
-        Column("params", times(ratio("dense", "sparse", "params", "efficiency")), "dense/sparse"),
+        model_column(sparse, stat, "detection.f1", "F1"),
+        model_column(sparse, stat, "l2.overall", "$L_2$"),
+        model_column(dense, stat, "l2.overall", "$L_2$"),
+        Column("params", times(ratio(dense, sparse, "params", "efficiency")), "dense/sparse"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Prediction accuracy and efficiency: overall per-object pose $L_2$, change-detection F1 "
         f"and the ratio of parameter counts ({describe(m)})."
@@ -166,15 +179,16 @@ def ladder(m: Metrics, models: list[str]) -> Built:
 
 
 def efficiency(m: Metrics) -> Built:
+    sparse, dense = READS["efficiency"]["efficiency"]
     columns = [
-        model_column("sparse", count, "params", "params"),
-        model_column("dense", count, "params", "params"),
-        Column("param", times(ratio("dense", "sparse", "params", "efficiency")), "ratio"),
-        model_column("sparse", count, "flops", "FLOPs"),
-        model_column("dense", count, "flops", "FLOPs"),
+        model_column(sparse, count, "params", "params"),
+        model_column(dense, count, "params", "params"),
+        Column("param", times(ratio(dense, sparse, "params", "efficiency")), "ratio"),
+        model_column(sparse, count, "flops", "FLOPs"),
+        model_column(dense, count, "flops", "FLOPs"),
         Column("lat.\\ (ms)", latency, "sparse/dense"),
     ]
-    body = per_n(m, "efficiency", "sparse", columns)
+    body = per_n(m, "efficiency", sparse, columns)
     caption = (
         "Efficiency: parameters, forward FLOPs at batch 1, and median CPU latency per call at batch 1 "
         f"({distinct(m, 'threads')} thread(s), {distinct(m, 'warmup')} warm-up and {distinct(m, 'calls')} "
@@ -233,13 +247,14 @@ def ablation(m: Metrics) -> Built:
 
 
 def matched(m: Metrics) -> Built:
+    sparse, matched_dense = READS["matched"]["onestep"]
     columns = [
-        model_column("sparse", stat, "l2.overall", "$L_2$"),
-        model_column("dense_matched", stat, "l2.overall", "$L_2$"),
-        model_column("sparse", stat, "detection.f1", "F1"),
-        model_column("dense_matched", stat, "detection.f1", "F1"),
+        model_column(sparse, stat, "l2.overall", "$L_2$"),
+        model_column(matched_dense, stat, "l2.overall", "$L_2$"),
+        model_column(sparse, stat, "detection.f1", "F1"),
+        model_column(matched_dense, stat, "detection.f1", "F1"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Sparse vs.\\ a dense MLP shrunk to the sparse parameter budget: overall per-object "
         f"pose $L_2$ and change-detection F1 ({describe(m)})."
@@ -248,12 +263,13 @@ def matched(m: Metrics) -> Built:
 
 
 def oraclegate(m: Metrics) -> Built:
+    sparse, noop = READS["oraclegate"]["onestep"]
     columns = [
-        Column("predicted gate", stat("sparse", "l2.changed")),
-        Column("oracle gate", stat("sparse", "oracle_gate.l2_changed")),
-        model_column("noop", stat, "l2.changed"),
+        Column("predicted gate", stat(sparse, "l2.changed")),
+        Column("oracle gate", stat(sparse, "oracle_gate.l2_changed")),
+        model_column(noop, stat, "l2.changed"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Changed-object $L_2$ of sparse with its predicted gate and with the ground-truth "
         f"mask as gate, and of no-op ({describe(m)})."

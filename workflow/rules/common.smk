@@ -161,7 +161,7 @@ def training_files(split):
 
 
 def trained_path(model, data, seed, file="model.pt"):
-    """A file the `train` rule writes: ``data`` is its wildcard (N3 or planning)."""
+    """A file that training writes, ``data`` its wildcard (N3 or planning)."""
     return f"results/models/{model}/{data}/seed{seed}/{file}"
 
 

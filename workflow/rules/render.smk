@@ -3,10 +3,18 @@
 
 import yaml
 
+from swm.declared import literal
 from swm.render.lineage import SUFFIX as LINEAGE
 
 # the models of the tables that list models (config tables), in order
 LISTED = config["tables"]
+# the inputs of the tables of fixed roles: the models they read per metric kind (tables.py READS)
+ROLE_INPUTS = {
+    table: [path for kind, models in reads.items() for path in metrics(kind, models)]
+    for table, reads in literal("swm.render.tables", "READS").items()
+}
+
+
 ABLATION = list(swm_config.ablation_names(config))
 DIAGNOSIS = config["evaluation"][
     "diagnosis"
@@ -19,14 +27,12 @@ for _name in DIAGNOSIS["variants"]:
         )
 
 TABLE_INPUTS = {
-    "headline": metrics("onestep", ["sparse", "dense"])
-    + metrics("efficiency", ["sparse", "dense"]),
+    "headline": ROLE_INPUTS["headline"],
     "ladder": metrics("onestep", LISTED["ladder"]),
-    "efficiency": metrics("efficiency", ["sparse", "dense"])
-    + metrics("latency", ["sparse", "dense"]),
+    "efficiency": ROLE_INPUTS["efficiency"],
     "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
-    "matched": metrics("onestep", ["sparse", "dense_matched"]),
-    "oraclegate": metrics("onestep", ["sparse", "noop"]),
+    "matched": ROLE_INPUTS["matched"],
+    "oraclegate": ROLE_INPUTS["oraclegate"],
     "rollout": metrics("rollout", LISTED["rollout"]),
     "transfer": metrics("transfer", LISTED["transfer"]),
     "planning": PLANNING_METRICS,
