@@ -92,7 +92,7 @@ def condition_schema() -> dict:
     """The config schema of a planning condition: a declared ``type``, then that type's keys
     (config.schema.yaml's ``$defs/condition``, filled in by ``swm.config``)."""
     known = ", ".join(TYPES)
-    every = {"type": True, "streams": {"$ref": "#/$defs/streams"}}
+    every = {"type": {}, "streams": {"$ref": "#/$defs/streams"}}
     return {
         "type": "object",
         "required": ["type"],

@@ -64,7 +64,16 @@ from swm.render.quantities import (
     transfer_f1,
     values,
 )
-from swm.render.registry import BESIDE, CONDITIONS, DIGITS, TRANSFER, condition, macro, table_conditions, unstyled
+from swm.render.registry import (
+    BESIDE,
+    CONDITIONS,
+    COUNT_INVARIANT,
+    DIGITS,
+    condition,
+    macro,
+    table_conditions,
+    unstyled,
+)
 
 
 def n_word(n: int) -> str:
@@ -351,7 +360,7 @@ def ablation(out: Macros, m: Metrics) -> None:
 
 def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
     """Retention and the mean diagonal and off-diagonal F1 of the count-invariant model."""
-    model = TRANSFER[0]
+    model = COUNT_INVARIANT
     names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
     try:
         held = retention(m, model, ns)

@@ -15,7 +15,7 @@ PLANNING_SEEDS = {
 PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
 # the checkpoint a condition plans on, per training seed (types that declare `checkpoint`)
 PLAN_CHECKPOINTS = {
-    name: f"results/models/{c['model']}/{c['data']}/seed{{seed}}/model.pt"
+    name: trained_path(c["model"], c["data"], "{seed}")
     for name, c in CONDITIONS.items()
     if CONDITION_TYPES[name].checkpoint
 }
