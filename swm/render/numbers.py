@@ -427,7 +427,7 @@ def planning(out: Macros, m: Metrics) -> None:
                 for end, pick in (("Min", min), ("Max", max)):
                     q = extreme(name, "success", pick, "planning")
                     out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q, n=n: q(m, n))
-            won = [float(r["steps_success"]) for r in m.take("planning", name, n) if r.get("steps_success") is not None]
+            won = [float(r.get("steps_success")) for r in m.take("planning", name, n) if r.get("steps_success") is not None]
             if won:
                 out.compute(
                     f"{stem}StepsSuccess{suffix}",
@@ -514,10 +514,6 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     ablation(out, m)
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
-
-
-def render(paths: list[str], cfg: dict, prov: dict) -> str:
-    return rendered(paths, cfg, prov)[0]
 
 
 def rendered(paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
