@@ -108,6 +108,30 @@ def fraction_names(config: dict) -> dict[str, tuple[str, float]]:
     return {f"{model}_frac{f:g}": (model, f) for model in se["models"] for f in se["fractions"]}
 
 
+DERIVED = {"fraction_names()": fraction_names}  # the settings derived from several keys
+
+
+def settings(config: dict, sources: dict[str, str], what: str) -> dict:
+    """A verb's --config from the study config: ``{key: source}`` names where each key's value
+    is, a dotted path (list items by index, ``env.table.half_size.0``) or a name in DERIVED;
+    ``what`` names the declaration in an error."""
+    found = {}
+    for key, source in sources.items():
+        if source in DERIVED:
+            found[key] = DERIVED[source](config)
+            continue
+        value = config
+        for part in source.split("."):
+            try:
+                value = value[int(part)] if isinstance(value, list) else value[part]
+            except (KeyError, IndexError, ValueError, TypeError):
+                raise PipelineError(
+                    f"{what}: {key} comes from config key {source}, which is not in the config"
+                ) from None
+        found[key] = value
+    return found
+
+
 def model_names(config: dict) -> list[str]:
     """Every model the study can train: config's, the sparsity sweep's, the sample-efficiency
     series' and the planning models."""

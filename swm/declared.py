@@ -42,6 +42,15 @@ def declarations(package: str, name: str, key: str) -> dict[str, tuple[str, dict
     return found
 
 
+def literal(module: str, name: str):
+    """The literal that ``module`` assigns to its top-level ``name`` (None: it assigns none),
+    read the same way, for a fact one module states for the workflow (a table's config keys)."""
+    path = codegraph.module_path(module)
+    if path is None:
+        raise DeclarationError(f"no module {module} under {codegraph.ROOT}")
+    return _declared(path.read_text(), str(path.relative_to(codegraph.ROOT)), name)
+
+
 @functools.lru_cache(maxsize=None)
 def _declared(source: str, filename: str, name: str):
     for node in ast.parse(source, filename).body:

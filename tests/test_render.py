@@ -19,7 +19,8 @@ import pytest
 
 from swm.errors import ArtifactError, PipelineError
 from swm.eval.deadband import taus
-from swm.render import numbers, quantities, tables
+from swm import config as swm_config
+from swm.render import figures, numbers, quantities, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,7 +86,6 @@ LATENCY = {
     "oc_res": (0.1, 0.1, 0.1),
 }
 TAUS = taus(1e-3, 0.34, 3)  # 1, 2.15, 4.64, 10, ..., 215 mm, then 340 mm
-DEADBAND_CFG = '{"paper_range": [0.001, 0.01]}'
 # (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
 ROLLOUT = {
     ("sparse", 3): (0.373, 0.61),
@@ -115,7 +115,9 @@ PLANNING = {
 }
 PLANTIME = {"oracle": (0.05,), "sparse_contact": (0.21, 0.22, 0.23), "dense_planning": (0.30, 0.31, 0.32)}
 EPISODES, LAYOUT = 20, 1000
-PLAN_CFG = {"planning": {"success_radius": 0.05}}  # what the table rule passes per table
+STUDY = swm_config.load_study()
+# what the table and figure rules pass: the settings tables.CONFIG and figures.CONFIG declare
+PLAN_CFG = {name: swm_config.settings(STUDY, sources, name) for name, sources in tables.CONFIG.items()}
 
 
 def table_cfg(name: str) -> str:
@@ -343,7 +345,11 @@ def qualitative_record() -> dict:
     return {"kind": "qualitative", "n": 3, "seed": 0, "split": "test", "scenes": [scene, second]}
 
 
-QUAL_CFG = '{"box_half_size": 0.025, "table_half": 0.34}'
+def figure_cfg(name: str) -> str:
+    return json.dumps(swm_config.settings(STUDY, figures.CONFIG[name], name))
+
+
+QUAL_CFG, DEADBAND_CFG = figure_cfg("qualitative"), figure_cfg("deadband")
 
 
 @pytest.fixture
@@ -351,8 +357,16 @@ def metrics(tmp_path) -> list[Path]:
     return make_metrics(tmp_path / "metrics")
 
 
+def table_text(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
+    return tables.rendered(name, paths, prov, cfg)[0]
+
+
+def numbers_text(paths: list[str], cfg: dict, prov: dict) -> str:
+    return numbers.rendered(paths, cfg, prov)[0]
+
+
 def render_table(name: str, paths: list[Path]) -> str:
-    return tables.render(name, sorted(map(str, paths)), {"verb": "table"}, PLAN_CFG.get(name))
+    return table_text(name, sorted(map(str, paths)), {"verb": "table"}, PLAN_CFG.get(name))
 
 
 def body_rows(tex: str) -> list[str]:
@@ -529,7 +543,7 @@ def test_missing_field_and_duplicate_name_the_file(metrics, tmp_path):
 
 
 def test_numbers_macros_have_expected_values(metrics):
-    found = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    found = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
     times = "\\ensuremath{\\times}"
     expected = {
         "SeedCount": "3",
@@ -589,7 +603,7 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
 
 def test_numbers_skip_what_is_absent(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
-    text = numbers.render(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
+    text = numbers_text(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
     found = macros(text)
     assert found["SparseLtwoNThree"] == "0.090" and found["SparseLtwoPmNThree"] == "\\ensuremath{0.090}"
     assert found["SeedCount"] == "1"
@@ -738,7 +752,7 @@ def test_rollout_table_is_the_last_horizon_with_ratio_and_movers(metrics):
 
 
 def test_rollout_macros(metrics):
-    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
     assert got["SparseDenseRolloutRatioNThree"] == f"{1.241 / 0.373:.1f}\\ensuremath{{\\times}}"
     assert got["SparseDenseRolloutRatioRange"] == f"{1.241 / 0.373:.1f}--{1.097 / 0.293:.1f}\\ensuremath{{\\times}}"
     assert got["SparseRolloutLtwoNFive"] == "0.293" and got["NoopRolloutLtwoNThree"] == "0.277"
@@ -753,7 +767,7 @@ def test_transfer_table_and_retention(metrics):
     assert rows[2] == "dense & $N{=}3$ & $0.500 \\pm 0.000$ & cannot run \\\\"
     retention = 100 * (0.80 / 0.84 + 0.82 / 0.85) / 2
     assert f"{retention:.1f}\\%" in caption(tex)
-    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
     assert got["TransferRetention"] == f"{retention:.2f}\\%"
     assert got["TransferFoneDiagonal"] == "0.845" and got["TransferFoneOffDiagonal"] == "0.810"
 
@@ -773,7 +787,7 @@ def test_sample_efficiency_share_macros(metrics, tmp_path):
             )
     paths = sorted(map(str, [*metrics, *extra]))
     got = macros(
-        numbers.render(
+        numbers_text(
             paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}}, {"verb": "numbers"}
         )
     )
@@ -1002,16 +1016,16 @@ def test_planning_table_cells_seed_counts_and_caption(metrics):
 
 def test_planning_table_radius_comes_from_config_and_is_required(metrics):
     paths = planning_paths(metrics)
-    assert "within 2.5\\,cm" in tables.render("planning", paths, {"verb": "table"}, {"success_radius": 0.025})
+    assert "within 2.5\\,cm" in table_text("planning", paths, {"verb": "table"}, {"success_radius": 0.025})
     with pytest.raises(PipelineError, match="table planning: --config needs success_radius"):
-        tables.render("planning", paths, {"verb": "table"}, {})
+        table_text("planning", paths, {"verb": "table"}, {})
 
 
 def test_planning_tables_fail_naming_a_missing_condition(metrics):
     kept = [p for p in planning_paths(metrics) if "/sparse_round1/" not in p]
     for name in ("planning", "planseed"):
         with pytest.raises(PipelineError, match=f"table {name}: no planning metrics for model 'sparse_round1' at N=3"):
-            tables.render(name, kept, {"verb": "table"}, PLAN_CFG.get(name))
+            table_text(name, kept, {"verb": "table"}, PLAN_CFG.get(name))
 
 
 def test_planseed_has_a_column_per_training_seed(metrics):
@@ -1030,7 +1044,7 @@ def test_planseed_has_a_column_per_training_seed(metrics):
 def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path):
     paths = make_planning(tmp_path, seeds=(4, 7, 9))
     kept = [str(p) for p in paths if not p.as_posix().endswith("planning/dense_planning/N3/seed9.json")]
-    tex = tables.render("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
+    tex = table_text("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
     assert "seed 4 & seed 7 & seed 9" in tex
     rows = body_rows(tex)
     assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & -- & $0.00 \\pm 0.00$ \\\\"
@@ -1039,15 +1053,15 @@ def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path)
 
 def test_planning_single_seed_cells_have_no_spread(tmp_path):
     paths = make_planning(tmp_path, seeds=(0,))
-    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    rows = body_rows(table_text("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
     assert rows[2] == "sparse (contact features) & 1 & $0.25$ & $0.188$ \\\\"
-    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    got = macros(numbers_text(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["SparseContactSuccessPmNThree"] == "\\ensuremath{0.25}"
     assert got["SparseContactSuccessSeedMinNThree"] == got["SparseContactSuccessSeedMaxNThree"] == "0.25"
 
 
 def test_planning_macros(metrics):
-    text = numbers.render(planning_paths(metrics), {}, {"verb": "numbers"})
+    text = numbers_text(planning_paths(metrics), {}, {"verb": "numbers"})
     got = macros(text)
     expected = {
         "PlanEpisodesNThree": "20",
@@ -1078,7 +1092,7 @@ def test_planning_macros(metrics):
 
 
 def test_timing_macros_come_from_plantime_files_alone(metrics):
-    text = numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+    text = numbers_text(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
     body = [line for line in text.splitlines() if not line.startswith("% ") or line.startswith("% skipped")]
     assert body == [
         "\\newcommand{\\OracleSecondsPerStepNThree}{0.050}",
@@ -1102,7 +1116,7 @@ def test_planning_and_plantime_missing_fields_name_the_file(metrics):
     del rec["seconds_per_step"]
     timing.write_text(json.dumps(rec))
     with pytest.raises(ArtifactError, match=re.escape(f"{timing}: missing field(s) seconds_per_step")):
-        numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+        numbers_text(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
 
 
 def test_comparison_planning_rows_from_the_papers_file(metrics):

@@ -24,10 +24,15 @@ from swm.errors import ArtifactError
 from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
 from swm.render.lineage import MEAN_STD, Lineage, Num, plain
-from swm.render.load import Metrics, episodes_phrase, load
+from swm.render.load import Metrics, episodes_phrase, load, split_phrase
 
 UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
 YAW_KINDS = ("onestep", "rollout")  # the kinds whose records carry the unwrapped-yaw variant
+
+
+def kind(group: dict) -> str:
+    """The metric kind of a paper group's rows (planning: a row's model is a condition)."""
+    return group.get("kind", "onestep")
 
 
 def read_paper(path: str) -> list[dict]:
@@ -48,6 +53,13 @@ def read_paper(path: str) -> list[dict]:
             if not (isinstance(seeds, list) and all(isinstance(s, int) for s in seeds)):
                 raise ArtifactError(f"{path}: a row's seeds in '{group['table']}' must be a list of seeds: {spec}")
     return groups
+
+
+def reads(groups: list[dict]) -> tuple[set[tuple[str, str]], bool]:
+    """What the comparison reads: the (metric kind, model) of every field row, and whether a
+    row names a macro of numbers.tex (then it reads numbers.tex's inputs too)."""
+    fields = {(kind(group), spec["model"]) for group in groups for spec in group["rows"] if "macro" not in spec}
+    return fields, any("macro" in spec for group in groups for spec in group["rows"])
 
 
 @dataclass(frozen=True)
@@ -75,7 +87,7 @@ def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[in
     """Our values over ``seeds`` (of the group's metric kind, at its horizon for rollout), or
     None when any of them was not run or has no value (e.g. the steps of solved episodes
     when none was solved)."""
-    records = {r.seed: r for r in m.records.get((group.get("kind", "onestep"), model, n), [])}
+    records = {r.seed: r for r in m.records.get((kind(group), model, n), [])}
     if not all(s in records for s in seeds):
         return None
     values = [records[s].get(field) for s in seeds]
@@ -85,12 +97,13 @@ def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[in
 
 
 def data_phrase(group: dict, m: Metrics) -> str:
-    if group.get("kind") == "rollout":
+    """What the group's numbers were measured on, as the records of its kind say."""
+    found = [r for (k, _, _), records in m.records.items() if k == kind(group) for r in records]
+    if kind(group) == "rollout":
         return f"held-out trajectories, horizon {group['horizon']}"
-    if group.get("kind") == "planning":
-        found = [r for (kind, _, _), records in m.records.items() if kind == "planning" for r in records]
+    if kind(group) == "planning":
         return episodes_phrase(found, "planning episodes") if found else "planning episodes"
-    return "test split, hard subset"
+    return split_phrase(found)
 
 
 def seeds_of(group: dict, all_seeds: list[int], spec: dict | None = None) -> list[int]:
@@ -199,7 +212,8 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
         seeds, note = seeds_of(group, all_seeds), group.get("note")
-        yaw = group.get("kind", "onestep") in YAW_KINDS
+        yaw = kind(group) in YAW_KINDS
+        where = data_phrase(group, m)
         head = ["quantity", "$N$", "paper", "ours", *(["ours, yaw unwrapped"] if yaw else []), "ours $-$ paper"]
         own = any("seeds" in spec for spec in group["rows"])
         caption = (
@@ -210,7 +224,7 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
                 else f"seed {seeds[0]}"
             )
             + (", or the seeds a row names" if own else "")
-            + f", {data_phrase(group, m)}"
+            + (f", {where}" if where else "")
             + ("; yaw error wrapped, and for $L_2$ also unwrapped as in the released code)" if yaw else ")")
             + (f"; {note}." if note else ".")
         )

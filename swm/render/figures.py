@@ -1,15 +1,16 @@
 """Verb `figure`: a figure (PDF, and a PNG beside it) from metric JSON files.
 
 `python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`
-- qualitative: scenes (rows) x ground truth / sparse / dense; config needs
-  `box_half_size` and `table_half` (metres), optional `arrow_floor` (default 1e-3 m, the
-  change threshold eps_p) and `yaw_floor` (1e-2 rad).
+- qualitative: scenes (rows) x ground truth / sparse / dense; an object whose move exceeds
+  the change thresholds (`eps_xy` m, `eps_yaw` rad) gets its next pose outlined, and an arrow
+  when it moved more than `eps_xy`.
 - deadband: (a) dense precision/recall/F1 against the deadband tau (log axis), one colour
   per N, the paper's swept span shaded; (b) dense precision-recall curve over tau (filled
-  where tau is in the paper's span) with sparse's operating point; config needs
-  `paper_range` (metres).
+  where tau is in the paper's span) with sparse's operating point.
 - worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
   per trained and evaluated N, (c) F1 against the train-episode fraction.
+
+The settings a figure takes from --config are its entry of CONFIG.
 
 Every plotted series is computed inside ``Lineage.series``, named by its panel and series
 (``(a) rollout N=3``, ``sparse``), and recorded as a line of the values it plots
@@ -32,7 +33,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.render import style, verb
 from swm.render.latex import mean_std
 from swm.render.lineage import Lineage
-from swm.render.load import Metrics, Record, load
+from swm.render.load import Metrics, Record, load, split_names
 from swm.render.registry import ROLLOUT, TRANSFER, text
 from swm.state import wrap_angle
 
@@ -128,7 +129,7 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
             )
         )
         dx, dy = new[0] - cur[0], new[1] - cur[1]
-        if math.hypot(dx, dy) > cfg["arrow_floor"] or abs(wrap_angle(new[2] - cur[2])) > cfg["yaw_floor"]:
+        if math.hypot(dx, dy) > cfg["eps_xy"] or abs(wrap_angle(new[2] - cur[2])) > cfg["eps_yaw"]:
             ax.add_patch(
                 Polygon(
                     corners(*new, half),
@@ -140,7 +141,7 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
                     zorder=2,
                 )
             )
-        if math.hypot(dx, dy) > cfg["arrow_floor"]:
+        if math.hypot(dx, dy) > cfg["eps_xy"]:
             arrows.append((cur[0], cur[1], dx, dy))
     if arrows:
         x, y, u, v = np.array(arrows).T
@@ -171,15 +172,7 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
         spine.set_visible(False)
 
 
-def qualitative_cfg(cfg: dict) -> dict:
-    missing = [k for k in ("box_half_size", "table_half") if k not in cfg]
-    if missing:
-        raise PipelineError(f"figure qualitative: --config lacks {', '.join(missing)} (metres)")
-    return {"arrow_floor": 1e-3, "yaw_floor": 1e-2, **cfg}
-
-
 def qualitative(m: Metrics, cfg: dict):
-    cfg = qualitative_cfg(cfg)
     scenes = [
         (r, i, scene)
         for n in m.required_ns("qualitative")
@@ -284,8 +277,6 @@ def operating_point(m: Metrics, n: int) -> Point:
 
 def paper_range(cfg: dict) -> tuple[float, float]:
     """The paper's swept tau span in mm, from --config ``paper_range`` (metres)."""
-    if "paper_range" not in cfg:
-        raise PipelineError("figure deadband: --config lacks paper_range (the paper's tau span, metres)")
     low, high = cfg["paper_range"]
     if not 0 < low < high:
         raise PipelineError(f"figure deadband: --config paper_range {cfg['paper_range']} is not 0 < low < high")
@@ -465,7 +456,8 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
             band = series(m, f"(c) efficiency N={n}", text(base), op, partial(efficiency_band, m, points, n))
             band.draw(ax, style.n_colour(i), linestyle=dash, marker="o", markersize=2.5)
     ax.set_xlabel("train episodes (%)")
-    ax.set_ylabel("F1 (test, hard subset)")
+    split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", "sparse", n)]))
+    ax.set_ylabel(f"F1 ({split}, {subset} subset)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title("(c) sample efficiency", loc="left")
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
@@ -478,12 +470,24 @@ def worldmodel(m: Metrics, cfg: dict):
     ax_a, ax_b, ax_c = fig.subplots(1, 3)
     rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")))
     transfer_panel(ax_b, m)
-    efficiency_panel(ax_c, m, cfg.get("fractions", {}))
+    efficiency_panel(ax_c, m, cfg["fractions"])
     fig.tight_layout()
     return fig
 
 
 FIGURES = {"qualitative": qualitative, "deadband": deadband, "worldmodel": worldmodel}
+# figure -> {a setting it takes: where the study config has it} (swm.config.settings); the
+# workflow reads this literal to build each figure's --config
+CONFIG = {
+    "qualitative": {
+        "box_half_size": "env.box.half_size",
+        "table_half": "env.table.half_size.0",
+        "eps_xy": "labels.eps_xy",
+        "eps_yaw": "labels.eps_yaw",
+    },
+    "deadband": {"paper_range": "evaluation.deadband.paper_range"},
+    "worldmodel": {"fractions": "fraction_names()"},
+}
 
 
 def add_arguments(parser) -> None:
@@ -491,12 +495,15 @@ def add_arguments(parser) -> None:
         parser,
         name=("which figure", FIGURES),
         out="PDF to write; the PNG goes beside it",
-        config="JSON config slice (qualitative: box_half_size, table_half; deadband: paper_range)",
+        config="JSON config slice: the keys a figure names in CONFIG",
     )
 
 
 def drawn(name: str, paths: list[str], cfg: dict):
     """The figure, unsaved, and the metrics it was drawn from (with the lineage of its series)."""
+    missing = [key for key in CONFIG.get(name, {}) if key not in cfg]
+    if missing:
+        raise PipelineError(f"figure {name}: --config lacks {', '.join(missing)}")
     m = load(paths, context=f"figure {name}")
     return FIGURES[name](m, cfg), m
 

@@ -278,10 +278,17 @@ def seeds_phrase(records: list[Record], spread: bool = True) -> str:
     return f"{how} over {count} seeds per cell (seeds {listed}{note})"
 
 
+def split_names(records: list[Record]) -> tuple[list[str], list[str]]:
+    """The splits and the subsets of the records that carry them (efficiency has none)."""
+    return (
+        sorted({r.data["split"] for r in records if "split" in r.data}),
+        sorted({r.data["subset"] for r in records if "subset" in r.data}),
+    )
+
+
 def split_phrase(records: list[Record]) -> str:
-    """'test split, hard subset' from the records that carry a split (efficiency has none)."""
-    splits = sorted({r.data["split"] for r in records if "split" in r.data})
-    subsets = sorted({r.data["subset"] for r in records if "subset" in r.data})
+    """'test split, hard subset' from the records that carry a split."""
+    splits, subsets = split_names(records)
     parts = []
     if splits:
         parts.append(f"{', '.join(splits)} split" + ("s" if len(splits) > 1 else ""))

@@ -20,7 +20,16 @@ from swm.render import verb
 from swm.render.latex import cell, fixed, integer_cell, provenance_header, row, table, tabular
 from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
-from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
+from swm.render.load import (
+    Metrics,
+    ablation_groups,
+    episodes_phrase,
+    load,
+    seeds_phrase,
+    split_names,
+    split_phrase,
+    tex_escape,
+)
 from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
 from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
 
@@ -305,9 +314,10 @@ def transfer(m: Metrics) -> Built:
     ]
     held = retention(m, TRANSFER[0], ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
+    split, subset = (tex_escape("/".join(names)) for names in split_names(m.used))
     caption = (
-        f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
-        f"(hard subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
+        f"Cross-count transfer: change-detection F1 of models trained at one object count on the {split} split "
+        f"({subset} subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
         f"count. Retention of {label(TRANSFER[0])} (mean over off-diagonal cells of F1 over the diagonal F1 of "
         f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
@@ -404,11 +414,9 @@ TABLES: dict[str, Callable[..., Built]] = {
     "planning": planning,
     "planseed": planseed,
 }
-CONFIG = {"planning": ("success_radius",)}  # table -> the config keys its builder takes
-
-
-def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
-    return rendered(name, paths, prov, cfg)[0]
+# table -> {a setting its builder takes: where the study config has it} (swm.config.settings);
+# the workflow reads this literal to build each table's --config
+CONFIG = {"planning": {"success_radius": "env.success_radius"}}
 
 
 def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:

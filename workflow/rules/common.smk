@@ -11,6 +11,7 @@ sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 from swm import codegraph
 from swm.cli import THEN, VERBS
+from swm.declared import literal
 from swm.errors import PipelineError
 from swm.models import family_module, training_modules
 
@@ -83,6 +84,15 @@ def generation_slice(wildcards):
 
 def split_slice():
     return as_json({"fractions": config["split"]["fractions"]})
+
+
+def render_settings(module):
+    """What each table or figure of ``module`` takes that its records do not carry: the
+    settings its module declares in CONFIG (read from its source), as --config."""
+    return {
+        name: as_json(swm_config.settings(config, sources, f"{module}.CONFIG {name}"))
+        for name, sources in literal(module, "CONFIG").items()
+    }
 
 
 # Each rule's resources (mem_mb, runtime in minutes) are what `python benchmarks/resources.py`

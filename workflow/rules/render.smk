@@ -1,8 +1,8 @@
 # Tables, figures and text macros, formatted from metric files only. The planning metric
 # lists (PLANNING_METRICS, PLANTIME_METRICS) come from plan.smk.
 
-import yaml
-
+from swm.errors import ArtifactError
+from swm.render import compare as comparison
 from swm.render.lineage import SUFFIX as LINEAGE
 from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
@@ -35,10 +35,9 @@ TABLE_INPUTS = {
     + metrics("diagnosis", DIAGNOSIS["variants"], objects=DIAGNOSIS["objects"]),
 }
 PLANNING_TABLES = ("planning", "planseed")
-# what a table takes that its records do not carry (tables.CONFIG names the keys)
-TABLE_CONFIG = {
-    "planning": as_json({"success_radius": config["env"]["success_radius"]}),
-}
+
+# what a table takes that its records do not carry: the settings tables.CONFIG declares
+TABLE_CONFIG = render_settings("swm.render.tables")
 
 # Every deterministic metric the tables use (planning included, and the conditions beside
 # Table IV's), and the oc rungs' parameter
@@ -68,19 +67,8 @@ FIGURE_INPUTS = {
     ),
 }
 
-# what a figure takes that its records do not carry (figures.py names the keys; the others take {})
-FIGURE_CONFIG = {
-    "qualitative": as_json(
-        {
-            "box_half_size": config["env"]["box"]["half_size"],
-            "table_half": config["env"]["table"]["half_size"][0],
-        }
-    ),
-    "deadband": as_json(
-        {"paper_range": config["evaluation"]["deadband"]["paper_range"]}
-    ),
-    "worldmodel": as_json({"fractions": FRACTIONS}),
-}
+# and a figure: the settings figures.CONFIG declares
+FIGURE_CONFIG = render_settings("swm.render.figures")
 
 
 rule table:
@@ -196,16 +184,15 @@ rule timing:
 
 
 # the (metric kind, model) pairs the paper reports numbers for, as far as this config trains
-# them (planning rows: the planning metrics); rows naming a macro of numbers.tex are derived
-# from numbers.tex's inputs
+# them (planning rows: the planning metrics); rows naming a macro of numbers.tex read
+# numbers.tex's inputs (compare.reads knows the rows' format)
 PAPER = "workflow/reference/paper.yaml"
-with open(f"{workflow.basedir}/{PAPER}") as _paper:
-    _PAPER_ROWS = [
-        (t.get("kind", "onestep"), row)
-        for t in yaml.safe_load(_paper)
-        for row in t["rows"]
-    ]
-PAPER_CELLS = {(kind, row["model"]) for kind, row in _PAPER_ROWS if "model" in row}
+try:
+    PAPER_CELLS, PAPER_MACROS = comparison.reads(
+        comparison.read_paper(f"{workflow.basedir}/{PAPER}")
+    )
+except ArtifactError as err:
+    sys.exit(f"error: {err}")
 COMPARED = sorted(
     {
         path
@@ -222,7 +209,7 @@ COMPARED = sorted(
         if any(kind == "planning" for kind, _ in PAPER_CELLS)
         else set()
     )
-    | (set(NUMBERS_INPUTS) if any("macro" in row for _, row in _PAPER_ROWS) else set())
+    | (set(NUMBERS_INPUTS) if PAPER_MACROS else set())
 )
 
 

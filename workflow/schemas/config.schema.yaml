@@ -296,12 +296,12 @@ $defs:
         split: {$ref: "#/properties/evaluation/properties/split"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
         scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
-    table:  # the planning table names the success radius
+    table:  # the settings tables.CONFIG names (the planning table: the success radius)
       type: object
       additionalProperties: false
       properties:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
-    figure:  # qualitative needs box_half_size and table_half, deadband paper_range (the verb says so)
+    figure:  # the settings figures.CONFIG names for each figure
       type: object
       additionalProperties: false
       properties:
@@ -309,8 +309,8 @@ $defs:
         table_half: {$ref: "#/$defs/positive"}
         fractions: {$ref: "#/$defs/fraction_names"}
         paper_range: {$ref: "#/$defs/span"}  # the deadband figure marks the paper's tau span
-        arrow_floor: {$ref: "#/$defs/positive"}  # by hand only: the qualitative figure's arrow floors
-        yaw_floor: {$ref: "#/$defs/positive"}
+        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}  # the qualitative figure marks changes
+        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
     numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
       type: object
       additionalProperties: false
