@@ -15,8 +15,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from swm.errors import ArtifactError
+from swm.provenance import parquet_metadata
 
-PROVENANCE_KEY = b"swm.provenance"
 KIND_KEY = b"swm.kind"
 
 # Artifacts that hold wall times (and the tables that show them): the only ones a rerun does
@@ -88,7 +88,7 @@ def read_json(path: str | Path, required: tuple[str, ...] = ()) -> dict:
 
 
 def write_parquet(path: str | Path, table: pa.Table, kind: str, provenance: dict) -> None:
-    meta = {KIND_KEY: kind.encode(), PROVENANCE_KEY: dumps(provenance).encode()}
+    meta = {KIND_KEY: kind.encode(), **parquet_metadata(provenance)}
     table = table.replace_schema_metadata(meta)
     with atomic_path(path) as tmp:
         pq.write_table(table, tmp, compression="zstd")
@@ -118,10 +118,6 @@ def check_schema(path: str | Path, table: pa.Table, schema: pa.Schema) -> pa.Tab
         if got != field.type:
             raise ArtifactError(f"{path}: column '{field.name}' has type {got}, expected {field.type}")
     return table
-
-
-def provenance_of(table: pa.Table) -> dict:
-    return json.loads(table.schema.metadata[PROVENANCE_KEY])
 
 
 def column(table: pa.Table, name: str) -> np.ndarray:

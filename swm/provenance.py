@@ -6,7 +6,9 @@ fingerprints the workflow keys the job on), the git commit and whether ``swm/`` 
 and package versions. Only facts a rerun reproduces go in: no times, hosts or durations.
 
 Where it lives: Parquet schema metadata, a ``provenance`` field in JSON and checkpoints,
-the ``%`` comment header of LaTeX, the PDF Subject and PNG Description metadata.
+the ``%`` comment header of LaTeX, the PDF Subject and PNG Description metadata. This module
+writes each of those formats (``parquet_metadata``, ``text``, ``latex_header``,
+``figure_metadata``; a JSON artifact holds the record itself) and reads them all back (``read``).
 """
 
 from __future__ import annotations
@@ -25,7 +27,9 @@ from swm import codegraph
 from swm.errors import ArtifactError
 
 PACKAGES = ("numpy", "mujoco", "torch", "pyarrow", "pandas", "matplotlib")
-PARQUET_KEY = b"swm.provenance"
+PARQUET_KEY = b"swm.provenance"  # the schema metadata key
+LATEX_MARK = "% "  # each line of the header
+PDF_KEY, PNG_KEY = "Subject", "Description"  # the metadata entries of a figure
 
 
 def sha256(path: str | Path) -> str:
@@ -92,6 +96,36 @@ class Job:
         }
 
 
+# ---------------------------------------------------------------- the writers
+
+
+def text(record: dict) -> str:
+    """The record as indented JSON, as Parquet metadata, checkpoints and the LaTeX header hold it."""
+    return json.dumps(record, indent=1, sort_keys=True, allow_nan=False) + "\n"
+
+
+def one_line(record: dict) -> str:
+    """The record as one line of JSON, as a PDF's and a PNG's metadata hold it."""
+    return json.dumps(record, sort_keys=True, separators=(",", ":"))
+
+
+def parquet_metadata(record: dict) -> dict[bytes, bytes]:
+    return {PARQUET_KEY: text(record).encode()}
+
+
+def latex_header(record: dict) -> str:
+    """The record as the LaTeX file's leading comment lines."""
+    return "".join(f"{LATEX_MARK}{line}\n" for line in text(record).splitlines())
+
+
+def figure_metadata(record: dict, title: str) -> dict[str, dict]:
+    """The metadata of a figure's PDF and PNG (matplotlib's ``savefig`` keys), without dates."""
+    return {
+        "pdf": {"Title": title, PDF_KEY: one_line(record), "CreationDate": None},
+        "png": {"Title": title, PNG_KEY: one_line(record)},
+    }
+
+
 # ---------------------------------------------------------------- the reader
 
 
@@ -144,9 +178,9 @@ def _from_checkpoint(path: Path):
 def _from_latex(path: Path):
     header = []
     for line in path.read_text().splitlines():
-        if not line.startswith("% "):
+        if not line.startswith(LATEX_MARK):
             break
-        header.append(line[2:])
+        header.append(line[len(LATEX_MARK) :])
     return "\n".join(header) or None
 
 
@@ -154,12 +188,12 @@ def _from_png(path: Path):
     from PIL import Image
 
     with Image.open(path) as image:
-        return image.text.get("Description")
+        return image.text.get(PNG_KEY)
 
 
 def _from_pdf(path: Path):
     # matplotlib writes the info dictionary uncompressed, the Subject as a literal string
-    found = re.search(rb"/Subject \(((?:[^\\()]|\\.)*)\)", path.read_bytes(), re.S)
+    found = re.search(rb"/" + PDF_KEY.encode() + rb" \(((?:[^\\()]|\\.)*)\)", path.read_bytes(), re.S)
     return re.sub(rb"\\(.)", rb"\1", found[1]).decode() if found else None
 
 

@@ -441,6 +441,21 @@ def test_provenance_header_is_the_json(metrics, tmp_path):
     assert sorted(prov["inputs"]) == sorted(map(str, metrics)) and "swm/render/tables.py" in prov["code"]
 
 
+def test_each_provenance_format_is_read_back_as_its_writer_wrote_it(tmp_path):
+    import pyarrow as pa
+
+    from swm import provenance
+    from swm.io import write_parquet
+    from swm.render import style
+
+    record = {"verb": "test", "args": {"name": "a (b) \\ c"}, "inputs": {"x.json": "0" * 64}}
+    write_parquet(tmp_path / "a.parquet", pa.table({"x": [1]}), "test", record)
+    (tmp_path / "a.tex").write_text(provenance.latex_header(record) + "\\begin{table}\n")
+    style.save(style.figure(1, 1), tmp_path / "a.pdf", "title", record)  # and a.png beside it
+    for name in ("a.parquet", "a.tex", "a.pdf", "a.png"):
+        assert provenance.read(tmp_path / name) == record, name
+
+
 def test_single_seed_shows_mean_alone(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
     tex = render_table("headline", paths)

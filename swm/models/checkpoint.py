@@ -8,13 +8,19 @@ from pathlib import Path
 import torch
 
 from swm.errors import ArtifactError
-from swm.io import atomic_path, dumps
+from swm.io import atomic_path
 from swm.models import model_from_config
 from swm.models.base import WorldModel
+from swm.provenance import text as provenance_text
 
 
 def save(path: str | Path, model: WorldModel, provenance: dict, **facts) -> None:
-    payload = {"state_dict": model.state_dict(), "model_config": model.config, "provenance": dumps(provenance), **facts}
+    payload = {
+        "state_dict": model.state_dict(),
+        "model_config": model.config,
+        "provenance": provenance_text(provenance),
+        **facts,
+    }
     buffer = io.BytesIO()  # a file object gives the archive a fixed inner name, not the temp file's
     torch.save(payload, buffer)
     with atomic_path(path) as tmp:

@@ -28,8 +28,9 @@ import yaml
 
 from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
+from swm.provenance import latex_header
 from swm.render import checks, numbers, verb
-from swm.render.latex import provenance_header, row
+from swm.render.latex import row
 from swm.render.lineage import Lineage, Num
 from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
@@ -285,7 +286,7 @@ def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
         *body,
         "\\end{longtable}",
     ]
-    return provenance_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
 def rendered(ledger: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:

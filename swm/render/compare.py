@@ -21,8 +21,9 @@ from typing import Callable
 import yaml
 
 from swm.errors import ArtifactError
+from swm.provenance import latex_header
 from swm.render import numbers, verb
-from swm.render.latex import fixed, mean_std, pm, provenance_header, row, table, tabular
+from swm.render.latex import fixed, mean_std, pm, row, table, tabular
 from swm.render.lineage import MEAN_STD, Lineage, Num, plain
 from swm.render.load import Metrics, episodes_phrase, load, split_phrase
 
@@ -208,7 +209,7 @@ def shown(cell: Cell, yaw: bool) -> list:
 def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
     """The comparison tables; every computed cell goes into ``m``'s lineage under the row
     'TABLE: QUANTITY, N=n' (``Table I: sparse F1, N=3``)."""
-    out = [provenance_header(prov)]
+    out = [latex_header(prov)]
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
         seeds, note = seeds_of(group, all_seeds), group.get("note")

@@ -1,10 +1,8 @@
-"""LaTeX formatting shared by tables and macros: cells, integers, ratios, provenance header."""
+"""LaTeX formatting shared by tables and macros: cells, integers, ratios, floats."""
 
 from __future__ import annotations
 
 import numpy as np
-
-from swm.io import dumps
 
 
 def mean_std(values: list[float]) -> tuple[float, float | None]:
@@ -45,11 +43,6 @@ def integer_cell(values: list[float]) -> str:
 
 def ratio(x: float) -> str:
     return f"{x:.1f}\\times"
-
-
-def provenance_header(prov: dict) -> str:
-    """The provenance JSON as LaTeX comment lines, one '% ' per line of ``dumps``."""
-    return "".join(f"% {line}\n" for line in dumps(prov).splitlines())
 
 
 def row(cells: list[str]) -> str:

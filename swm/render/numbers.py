@@ -34,8 +34,9 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
+from swm.provenance import latex_header
 from swm.render import verb
-from swm.render.latex import fixed, integer, pm, provenance_header
+from swm.render.latex import fixed, integer, pm
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.quantities import (
@@ -427,7 +428,9 @@ def planning(out: Macros, m: Metrics) -> None:
                 for end, pick in (("Min", min), ("Max", max)):
                     q = extreme(name, "success", pick, "planning")
                     out.compute(f"{stem}SuccessSeed{end}{suffix}", "rate", q.op, lambda q=q, n=n: q(m, n))
-            won = [float(r.get("steps_success")) for r in m.take("planning", name, n) if r.get("steps_success") is not None]
+            won = [
+                float(r.get("steps_success")) for r in m.take("planning", name, n) if r.get("steps_success") is not None
+            ]
             if won:
                 out.compute(
                     f"{stem}StepsSuccess{suffix}",
@@ -519,7 +522,7 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
 def rendered(paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The macros' text and their lineage."""
     macros = compute(load(paths, context="numbers"), cfg)
-    return provenance_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
+    return latex_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
 
 
 def rebuild(prov: dict) -> tuple[str, Lineage]:

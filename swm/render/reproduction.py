@@ -44,10 +44,10 @@ from pathlib import Path
 
 from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
-from swm.provenance import Job
+from swm.provenance import Job, latex_header, one_line
+from swm.provenance import text as provenance_text
 from swm.render import verb
 from swm.render.checks import VERDICTS  # in the order the front page counts them
-from swm.render.latex import provenance_header
 from swm.render.load import tex_escape
 
 CLAIM_FIELDS = ("id", "section", "claim", "paper", "ours", "verdict", "cause")  # the HTML table's columns
@@ -225,10 +225,10 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         )
 
     info = (
-        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(_compact(prov))})}}"
+        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(one_line(prov))})}}"
     )
     parts = [
-        provenance_header(prov),
+        latex_header(prov),
         PREAMBLE,
         *(f"\\input{{{path}}}\n" for path in args.macros),
         *(newcommand(name, value) + "\n" for name, value in macros.items()),
@@ -246,10 +246,6 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         "\\end{document}\n",
     ]
     return "".join(parts)
-
-
-def _compact(prov: dict) -> str:
-    return json.dumps(prov, sort_keys=True, separators=(",", ":"))
 
 
 # ---------------------------------------------------------------- compiling
@@ -326,8 +322,8 @@ HTML_MARK = "<!-- swm.provenance"  # the HTML's first line: this mark, the prove
 
 def html_comment(prov: dict) -> str:
     """The provenance as the HTML's leading comment (JSON's escape keeps "--" out of it)."""
-    text = json.dumps(prov, indent=1, sort_keys=True).replace("--", "-\\u002d")
-    return f"{HTML_MARK}\n{text}\n-->\n"
+    escaped = provenance_text(prov).replace("--", "-\\u002d")
+    return f"{HTML_MARK}\n{escaped}-->\n"
 
 
 def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:

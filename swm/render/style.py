@@ -6,7 +6,6 @@ timestamps, so two renders from the same inputs give the same bytes.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -15,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from swm.io import atomic_path  # noqa: E402
+from swm.provenance import figure_metadata  # noqa: E402
 from swm.render.registry import MODELS  # noqa: E402
 
 RC = {
@@ -70,11 +70,11 @@ def save(fig, pdf_path: str | Path, title: str, prov: dict) -> Path:
     """Write ``pdf_path`` and its PNG sibling, provenance in the metadata, no dates."""
     pdf_path = Path(pdf_path)
     png_path = pdf_path.with_suffix(".png")
-    text = json.dumps(prov, sort_keys=True, separators=(",", ":"))
+    metadata = figure_metadata(prov, title)
     with atomic_path(pdf_path) as tmp:
-        fig.savefig(tmp, format="pdf", metadata={"Title": title, "Subject": text, "CreationDate": None})
+        fig.savefig(tmp, format="pdf", metadata=metadata["pdf"])
     with atomic_path(png_path) as tmp:
-        fig.savefig(tmp, format="png", metadata={"Title": title, "Description": text})
+        fig.savefig(tmp, format="png", metadata=metadata["png"])
     close(fig)
     return png_path
 

@@ -16,8 +16,9 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
+from swm.provenance import latex_header
 from swm.render import verb
-from swm.render.latex import cell, fixed, integer_cell, provenance_header, row, table, tabular
+from swm.render.latex import cell, fixed, integer_cell, row, table, tabular
 from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import (
@@ -428,9 +429,7 @@ def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -
     settings = {key: cfg[key] for key in CONFIG.get(name, ())}
     m = load(paths, context=f"table {name}")
     built = TABLES[name](m, **settings)
-    text = provenance_header(prov) + table(
-        built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
-    )
+    text = latex_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
     return text, m.lineage
 
 
