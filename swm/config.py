@@ -108,7 +108,7 @@ def fraction_names(config: dict) -> dict[str, tuple[str, float]]:
     return {f"{model}_frac{f:g}": (model, f) for model in se["models"] for f in se["fractions"]}
 
 
-DERIVED = {"fraction_names()": fraction_names}  # the settings derived from several keys
+DERIVED = {"fraction_names()": fraction_names, "ablation_names()": ablation_names}  # settings made of several keys
 
 
 def settings(config: dict, sources: dict[str, str], what: str) -> dict:

@@ -141,15 +141,14 @@ def test_monotone_over_the_sparsity_sweep():
         "sweep": {"of": "ablation", "field": "detection.precision"},
         "direction": "increasing",
     }
-    assert run(rising, m, [3]).verdict == DIRECTION  # 0.95 -> 0.945 goes back
-    assert run({**rising, "tolerance": 0.01}, m, [3]).verdict == HOLDS
-    assert run({**rising, "direction": "decreasing"}, m, [3]).verdict == FAILS
-    assert (
-        run(
-            {**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"}, m, [3]
-        ).verdict
-        == HOLDS
-    )
+    sweep = {"ablation": {f"sparse_ls{lam:g}": lam for lam in lams}}  # the config's sweep, as the rule passes it
+    assert run(rising, m, [3], sweep).verdict == DIRECTION  # 0.95 -> 0.945 goes back
+    assert run({**rising, "tolerance": 0.01}, m, [3], sweep).verdict == HOLDS
+    assert run({**rising, "direction": "decreasing"}, m, [3], sweep).verdict == FAILS
+    recall = {**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"}
+    assert run(recall, m, [3], sweep).verdict == HOLDS
+    with pytest.raises(PipelineError, match="no onestep metrics of a model of the sparsity sweep"):
+        run(rising, m, [3])  # no sweep configured: no model is of it (the claim is "not run")
 
 
 def test_significance_fisher_binomial_welch_paired():

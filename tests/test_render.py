@@ -118,6 +118,7 @@ EPISODES, LAYOUT = 20, 1000
 STUDY = swm_config.load_study()
 # what the table and figure rules pass: the settings tables.CONFIG and figures.CONFIG declare
 PLAN_CFG = {name: swm_config.settings(STUDY, sources, name) for name, sources in tables.CONFIG.items()}
+NUMBERS_CFG = {"objects": [3, 5], "ablation": swm_config.ablation_names(STUDY)}  # the fixture's N, the study's sweep
 
 
 def table_cfg(name: str) -> str:
@@ -558,7 +559,7 @@ def test_missing_field_and_duplicate_name_the_file(metrics, tmp_path):
 
 
 def test_numbers_macros_have_expected_values(metrics):
-    found = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    found = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     times = "\\ensuremath{\\times}"
     expected = {
         "SeedCount": "3",
@@ -603,7 +604,7 @@ def test_numbers_macros_have_expected_values(metrics):
 
 def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     paths = sorted(map(str, metrics))
-    text, lineage = numbers.rendered(paths, {"objects": [3, 5]}, {"verb": "numbers"})
+    text, lineage = numbers.rendered(paths, NUMBERS_CFG, {"verb": "numbers"})
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
@@ -618,7 +619,7 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
 
 def test_numbers_skip_what_is_absent(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
-    text = numbers_text(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
+    text = numbers_text(sorted(map(str, paths)), NUMBERS_CFG, {"verb": "numbers"})
     found = macros(text)
     assert found["SparseLtwoNThree"] == "0.090" and found["SparseLtwoPmNThree"] == "\\ensuremath{0.090}"
     assert found["SeedCount"] == "1"
@@ -677,7 +678,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in FIXTURE_TABLES:
         cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
-    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", '{"objects": [3, 5]}', *metrics)
+    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", json.dumps(NUMBERS_CFG), *metrics)
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
@@ -767,7 +768,7 @@ def test_rollout_table_is_the_last_horizon_with_ratio_and_movers(metrics):
 
 
 def test_rollout_macros(metrics):
-    got = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     assert got["SparseDenseRolloutRatioNThree"] == f"{1.241 / 0.373:.1f}\\ensuremath{{\\times}}"
     assert got["SparseDenseRolloutRatioRange"] == f"{1.241 / 0.373:.1f}--{1.097 / 0.293:.1f}\\ensuremath{{\\times}}"
     assert got["SparseRolloutLtwoNFive"] == "0.293" and got["NoopRolloutLtwoNThree"] == "0.277"
@@ -782,7 +783,7 @@ def test_transfer_table_and_retention(metrics):
     assert rows[2] == "dense & $N{=}3$ & $0.500 \\pm 0.000$ & cannot run \\\\"
     retention = 100 * (0.80 / 0.84 + 0.82 / 0.85) / 2
     assert f"{retention:.1f}\\%" in caption(tex)
-    got = macros(numbers_text(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     assert got["TransferRetention"] == f"{retention:.2f}\\%"
     assert got["TransferFoneDiagonal"] == "0.845" and got["TransferFoneOffDiagonal"] == "0.810"
 

@@ -339,7 +339,7 @@ def run(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
 def sweep_ablation(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
     """The lambda_s sweep at N: (lambda_s, seed mean of ``field``) in lambda order."""
-    groups = {lam: model for (at, lam), model in ablation_groups(m).items() if at == n}
+    groups = {lam: model for (at, lam), model in ablation_groups(m, cfg.get("ablation", {})).items() if at == n}
     if not groups:
         raise PipelineError(f"no lambda_s sweep at N={n} among the inputs")
     lams = sorted(groups)

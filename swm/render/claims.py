@@ -114,7 +114,7 @@ class Causes:
         if self._macros is None:
             self._macros = numbers.compute(
                 self.m.of_seeds(self.cfg["seeds"], Lineage()),
-                {k: self.cfg[k] for k in ("objects", "fractions") if k in self.cfg},
+                {k: self.cfg[k] for k in ("objects", "fractions", "ablation") if k in self.cfg},
             )
         return self._macros
 

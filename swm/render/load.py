@@ -239,14 +239,15 @@ def _check_fields(path, data: dict, required: tuple[str, ...]) -> None:
         raise ArtifactError(f"{path}: missing field(s) {', '.join(missing)} of a '{data['kind']}' file")
 
 
-ABLATION_PREFIX = "sparse_ls"
-
-
-def ablation_groups(m: Metrics) -> dict[tuple[int, float], str]:
-    """(N, lambda_s) -> model name of every sparse_ls* one-step model; lambda_s read from its config."""
-    models = [model for model in m.models("onestep") if model.startswith(ABLATION_PREFIX)]
+def ablation_groups(m: Metrics, sweep: dict[str, float]) -> dict[tuple[int, float], str]:
+    """(N, lambda_s) -> model name of every one-step model of the sparsity sweep (``sweep``: its
+    model names, ``swm.config.ablation_names``); lambda_s read from the records' model config."""
+    models = [model for model in m.models("onestep") if model in sweep]
     if not models:
-        raise PipelineError(f"{m.context}: no onestep metrics of a {ABLATION_PREFIX}* model among the inputs")
+        raise PipelineError(
+            f"{m.context}: no onestep metrics of a model of the sparsity sweep ({', '.join(sweep) or 'none configured'})"
+            " among the inputs"
+        )
     groups: dict[tuple[int, float], str] = {}
     for model in models:
         for n in m.ns("onestep", model):

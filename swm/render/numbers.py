@@ -10,7 +10,8 @@ B (`\\SparseDenseLtwoRatioNThree` = dense L2 / sparse L2). A ranged quantity als
 when every expected N (config `objects`, else every N present) has a value. A macro whose
 inputs are absent is not written; a `% skipped` line names it and what is missing.
 All values are means over seeds (and ratios or differences of those means). Config
-`fractions` names the sample-efficiency models (name -> [base model, fraction]).
+`fractions` names the sample-efficiency models (name -> [base model, fraction]), `ablation`
+the sparsity sweep's (name -> lambda_s, ``swm.config.ablation_names``).
 
 Each section runs only on its own metric kinds, so one verb writes two files: numbers.tex
 from the reproducible metrics (prediction kinds and `planning`), and timing.tex from the
@@ -327,10 +328,10 @@ def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> 
 ABLATION_FIELDS = {"Fone": F1, "Precision": "detection.precision", "Recall": "detection.recall"}
 
 
-def ablation(out: Macros, m: Metrics) -> None:
+def ablation(out: Macros, m: Metrics, sweep: dict[str, float]) -> None:
     """F1, precision and recall at the smallest and largest lambda_s, per N of the sweep."""
     try:
-        groups = ablation_groups(m)
+        groups = ablation_groups(m, sweep)
     except PipelineError as err:
         out.skip("Ablation*", str(err))
         return
@@ -514,7 +515,7 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)
-    ablation(out, m)
+    ablation(out, m, cfg.get("ablation", {}))
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 

@@ -206,8 +206,8 @@ ABLATION_COLUMNS = [
 ]
 
 
-def ablation(m: Metrics) -> Built:
-    groups = ablation_groups(m)  # (N, lambda_s) -> model
+def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
+    groups = ablation_groups(m, sweep)  # (N, lambda_s) -> model
     ns = sorted({n for n, _ in groups})
     several = len(ns) > 1  # an N column only when the sweep spans several counts
     body = [
@@ -417,7 +417,7 @@ TABLES: dict[str, Callable[..., Built]] = {
 }
 # table -> {a setting its builder takes: where the study config has it} (swm.config.settings);
 # the workflow reads this literal to build each table's --config
-CONFIG = {"planning": {"success_radius": "env.success_radius"}}
+CONFIG = {"ablation": {"sweep": "ablation_names()"}, "planning": {"success_radius": "env.success_radius"}}
 
 
 def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:

@@ -6,7 +6,9 @@ from swm.render import compare as comparison
 from swm.render.lineage import SUFFIX as LINEAGE
 from swm.render.registry import LADDER, ROLLOUT, TRANSFER
 
-ABLATION = list(swm_config.ablation_names(config))
+ABLATION = swm_config.ablation_names(
+    config
+)  # the sparsity sweep: model name -> lambda_s
 DIAGNOSIS = config["evaluation"][
     "diagnosis"
 ]  # the variants the rollout diagnosis shows, and where
@@ -23,7 +25,9 @@ TABLE_INPUTS = {
     "ladder": metrics("onestep", LADDER),
     "efficiency": metrics("efficiency", ["sparse", "dense"])
     + metrics("latency", ["sparse", "dense"]),
-    "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
+    "ablation": metrics(
+        "onestep", list(ABLATION), objects=config["ablation"]["objects"]
+    ),
     "matched": metrics("onestep", ["sparse", "dense_matched"]),
     "oraclegate": metrics("onestep", ["sparse", "noop"]),
     "rollout": metrics("rollout", ROLLOUT),
@@ -151,7 +155,13 @@ rule numbers:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=as_json({"objects": config["objects"], "fractions": FRACTIONS}),
+        cfg=as_json(
+            {
+                "objects": config["objects"],
+                "fractions": FRACTIONS,
+                "ablation": ABLATION,
+            }
+        ),
         code=code_key("numbers"),
     shell:
         "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
@@ -240,6 +250,7 @@ rule compare:
                 "seeds": config["seeds"],
                 "objects": config["objects"],
                 "fractions": FRACTIONS,
+                "ablation": ABLATION,
             }
         ),
         code=code_key("compare"),
@@ -286,6 +297,7 @@ rule claims:
                 "seeds": config["seeds"],
                 "objects": config["objects"],
                 "fractions": FRACTIONS,
+                "ablation": ABLATION,
             }
         ),
         code=code_key("claims"),

@@ -169,6 +169,9 @@ $defs:
       prefixItems: [{type: string}, {$ref: "#/properties/sample_efficiency/properties/fractions/items"}]
       minItems: 2
       maxItems: 2
+  ablation_names:  # sparsity-sweep model name -> its lambda_s (swm.config.ablation_names)
+    type: object
+    additionalProperties: {$ref: "#/properties/ablation/properties/lambda_s/items"}
   slices:
     generate:
       type: object
@@ -301,6 +304,7 @@ $defs:
       additionalProperties: false
       properties:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
+        sweep: {$ref: "#/$defs/ablation_names"}  # the ablation table's models
     figure:  # the settings figures.CONFIG names for each figure
       type: object
       additionalProperties: false
@@ -311,21 +315,14 @@ $defs:
         paper_range: {$ref: "#/$defs/span"}  # the deadband figure marks the paper's tau span
         eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}  # the qualitative figure marks changes
         eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
-    numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
+    numbers:  # without objects: every N present; without fractions or ablation: no macros of that sweep
       type: object
       additionalProperties: false
       properties:
         objects: {$ref: "#/properties/objects"}
         fractions: {$ref: "#/$defs/fraction_names"}
-    compare:  # objects and fractions: numbers.tex's slice, for rows that name its macros
-      type: object
-      additionalProperties: false
-      required: [seeds]
-      properties:
-        seeds: {$ref: "#/properties/seeds"}
-        objects: {$ref: "#/properties/objects"}
-        fractions: {$ref: "#/$defs/fraction_names"}
-    claims:  # the seeds and objects a claim is checked over; fractions: the sample-efficiency sweep
+        ablation: {$ref: "#/$defs/ablation_names"}
+    compare:  # objects, fractions, ablation: numbers.tex's slice, for rows that name its macros
       type: object
       additionalProperties: false
       required: [seeds]
@@ -333,6 +330,16 @@ $defs:
         seeds: {$ref: "#/properties/seeds"}
         objects: {$ref: "#/properties/objects"}
         fractions: {$ref: "#/$defs/fraction_names"}
+        ablation: {$ref: "#/$defs/ablation_names"}
+    claims:  # the seeds and objects a claim is checked over; fractions, ablation: the two sweeps
+      type: object
+      additionalProperties: false
+      required: [seeds]
+      properties:
+        seeds: {$ref: "#/properties/seeds"}
+        objects: {$ref: "#/properties/objects"}
+        fractions: {$ref: "#/$defs/fraction_names"}
+        ablation: {$ref: "#/$defs/ablation_names"}
     plan:
       type: object
       additionalProperties: false
