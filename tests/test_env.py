@@ -7,7 +7,7 @@ import pytest
 from swm.config import env_for
 from swm.sim.env import LayoutError, Tabletop, yaw_from_quat
 from swm.state import Layout, poses_of, state_dim
-from swm.sim.policies import random_action, scripted_action
+from swm.sim.policies import scripted_action
 
 
 def make_env(study, n):
@@ -38,27 +38,6 @@ def test_layout_failure_is_a_clear_error(study):
     env = Tabletop(8, cfg, impossible)
     with pytest.raises(LayoutError, match=r"could not place box \d of 8 in 50 tries.*env.layout"):
         env.reset(np.random.default_rng(0))
-
-
-def test_snapshot_restore_repeats_trajectory_exactly(study):
-    env = make_env(study, 5)
-    env.reset(np.random.default_rng(3))
-    rng = np.random.default_rng(4)
-    for _ in range(15):  # get boxes moving and contacts warm
-        env.step(scripted_action(env.pusher_xy(), env.box_xy(0), env.goal, study["policies"]["scripted"]))
-    snap = env.snapshot()
-    actions = [random_action(rng) for _ in range(25)]
-    first = []
-    for a in actions:
-        env.step(a)
-        first.append(env.state())
-    env.restore(snap)
-    assert env.steps == 15
-    again = []
-    for a in actions:
-        env.step(a)
-        again.append(env.state())
-    assert np.array_equal(np.array(first), np.array(again))
 
 
 def test_state_layout_and_yaw_on_hand_set_pose(study):

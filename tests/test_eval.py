@@ -8,6 +8,7 @@ from swm.eval.efficiency import count_flops
 from swm.eval.metrics import detection, l2_summary, pose_error
 from swm.models import build_model
 from swm.train import model_options
+from test_models import predict_flops
 
 PARAMS = {"dense": {3: 76809, 5: 82959, 8: 92184}, "sparse": {3: 6916, 5: 8452, 8: 10756}}
 FLOPS = {"dense": {3: 152576, 5: 164864, 8: 183296}, "sparse": {3: 39936, 5: 81920, 8: 167936}}
@@ -20,12 +21,14 @@ def configured(study, name, n):
 
 
 @pytest.mark.parametrize("n", [3, 5, 8])
-@pytest.mark.parametrize("name", ["dense", "sparse"])
-def test_configured_models_have_the_papers_parameters_and_flops(study, name, n):
+@pytest.mark.parametrize("name, paper", [("dense", "dense"), ("dense_residual", "dense"), ("sparse", "sparse")])
+def test_configured_models_have_the_papers_parameters_and_flops(study, name, paper, n):
+    """As configured, and counted as the efficiency verb counts (its FLOPs also as torch's own
+    counter sees them); the residual adds neither parameters nor counted FLOPs."""
     model = configured(study, name, n)
-    assert sum(p.numel() for p in model.parameters()) == PARAMS[name][n]
+    assert sum(p.numel() for p in model.parameters()) == PARAMS[paper][n]
     state, action = torch.zeros(1, 4 + 9 * n), torch.zeros(1, 2)
-    assert count_flops(model, state, action) == FLOPS[name][n]
+    assert count_flops(model, state, action) == predict_flops(model, n) == FLOPS[paper][n]
 
 
 def test_matched_widths_follow_the_sparse_budget(study):

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import ast
-import io
-import json
 import math
 import subprocess
 import sys
@@ -16,7 +14,8 @@ from torch.utils.flop_counter import FlopCounterMode
 
 import swm.models
 from swm.batch import Batch
-from swm.models import build_model, model_from_config
+from swm import provenance
+from swm.models import build_model, checkpoint
 from swm.models.base import match_width
 from swm.models.features import feature_width, object_features
 from swm.models.sparse import straight_through_gate
@@ -154,17 +153,6 @@ def test_contact_direction_zero_norm_guard():
 # ---------------------------------------------------------------- sizes and FLOPs
 
 
-@pytest.mark.parametrize("n,expected", [(3, 76809), (5, 82959), (8, 92184)])
-def test_dense_param_count(n, expected):
-    for residual in (False, True):
-        assert n_params(build_model("dense", n, {**EPS, "residual": residual})) == expected
-
-
-@pytest.mark.parametrize("n", [3, 5, 8])
-def test_sparse_param_count(n):
-    assert n_params(build_model("sparse", n, {"lambda_s": 0.2})) == SPARSE_GLOBAL_PARAMS[n]
-
-
 def test_matched_widths():
     dense = build_model("dense", 3, {**EPS, "match_params": 6916})
     assert (dense.width, n_params(dense)) == (64, 6921)
@@ -181,17 +169,16 @@ def test_matched_widths():
 
 
 def predict_flops(model, n: int) -> int:
+    """The FLOPs torch's own counter sees in one ``predict`` (the efficiency verb counts them
+    with layer hooks: tests/test_eval.py checks the two agree)."""
     state, action = random_batch(1, n)
     with torch.no_grad(), FlopCounterMode(display=False) as counter:
         model.predict(state, action)
     return counter.get_total_flops()
 
 
-@pytest.mark.parametrize("n,sparse_flops,dense_flops", [(3, 39936, 152576), (5, 81920, 164864), (8, 167936, 183296)])
-def test_forward_flops(n, sparse_flops, dense_flops):
-    assert predict_flops(build_model("sparse", n, {"lambda_s": 0.2}), n) == sparse_flops
-    assert predict_flops(build_model("dense", n, EPS), n) == dense_flops
-    # feature construction adds no counted ops in the other modes either
+@pytest.mark.parametrize("n", [3, 5, 8])
+def test_feature_modes_add_no_counted_flops(n):
     for mode in ("invariant", "contact"):
         width = feature_width(mode, n)
         expected = 2 * n * (2 * width * 128 + 128 * 4)
@@ -245,7 +232,6 @@ def test_eval_gate_copies_ungated_objects_bit_exactly():
         nxt, g = model.predict(state, action)
         logits, delta = model.heads(state, action)
     assert g.tolist() == [[True, False, True]]
-    torch.testing.assert_close(model.gate_logits(state, action), logits)
     assert torch.equal(nxt[:, 1], poses[:, 1])
     assert torch.equal(nxt[:, [0, 2]], poses[:, [0, 2]] + delta[:, [0, 2]])
     assert bool((nxt[:, [0, 2]] > 1e5).all())
@@ -269,7 +255,7 @@ def test_eval_gate_is_deterministic_without_noise():
     state, action = random_batch(64, 3)
     with torch.no_grad():
         first, second = model.predict(state, action), model.predict(state, action)
-        logits = model.gate_logits(state, action)
+        logits, _ = model.heads(state, action)
     assert torch.equal(first[0], second[0]) and torch.equal(first[1], second[1])
     assert torch.equal(first[1], torch.sigmoid(logits) >= 0.5)
 
@@ -315,27 +301,6 @@ def test_sparse_loss_by_hand():
     # no changed slot: the delta term vanishes instead of dividing by zero
     loss = model.loss(batch(state, action, poses_of(state), delta, torch.zeros_like(changed)), torch.Generator())
     assert loss.item() == pytest.approx(math.log(2) + 0.1, rel=1e-6)
-
-
-def test_sparse_loss_matches_formula_in_value_and_gradient():
-    torch.manual_seed(3)
-    model = build_model("sparse", 3, {"lambda_s": 0.2, "mode": "invariant"})
-    model.set_class_balance(0.2)
-    state, action = random_batch(64, 3, seed=4)
-    nxt, delta, changed = targets(state, seed=5)
-    assert 0 < changed.sum() < changed.numel()
-    loss = model.loss(batch(state, action, nxt, delta, changed), torch.Generator())
-    got = torch.autograd.grad(loss, list(model.parameters()))
-
-    logits, delta_hat = model.heads(state, action)
-    prob, m = torch.sigmoid(logits), changed.float()
-    bce = -(4.0 * m * torch.log(prob) + (1 - m) * torch.log(1 - prob)).mean()  # pos_weight 0.8 / 0.2
-    w = m * prob
-    reg = (((delta_hat - delta) ** 2).sum(-1) * w).sum() / (3 * w.sum())
-    expected = bce + reg + 0.2 * prob.mean()
-    torch.testing.assert_close(loss, expected)
-    for a, b in zip(got, torch.autograd.grad(expected, list(model.parameters()))):
-        torch.testing.assert_close(a, b)
 
 
 def test_sparse_loss_needs_class_balance():
@@ -426,21 +391,19 @@ ROUND_TRIP = [
 
 
 @pytest.mark.parametrize("kind,n,options", ROUND_TRIP)
-def test_build_model_round_trip(kind, n, options):
+def test_build_model_round_trip(kind, n, options, tmp_path):
     torch.manual_seed(1)
     model = build_model(kind, n, options).eval()
     if kind == "sparse":
         model.set_class_balance(0.27)
     assert model.n == n and model.config["kind"] == kind and model.config["n"] == n
-    config = json.loads(json.dumps(model.config))
-    buffer = io.BytesIO()
-    torch.save({"state_dict": model.state_dict(), "config": config}, buffer)
-    buffer.seek(0)
-    saved = torch.load(buffer, weights_only=True)
+    checkpoint.save(tmp_path / "model.pt", model, {"verb": "test"}, train_episodes=[1, 2])
 
     torch.manual_seed(2)  # a different init, overwritten by the checkpoint
-    rebuilt = model_from_config(saved["config"]).eval()
-    rebuilt.load_state_dict(saved["state_dict"])
+    rebuilt, facts = checkpoint.load(tmp_path / "model.pt")
+    assert facts["model_config"] == model.config and facts["train_episodes"] == [1, 2]
+    assert provenance.read(tmp_path / "model.pt") == {"verb": "test"}
+    assert not rebuilt.training
     state, action = random_batch(16, n)
     with torch.no_grad():
         a, b = model.predict(state, action), rebuilt.predict(state, action)

@@ -104,8 +104,8 @@ def test_a_successful_candidate_stays_at_its_success_pose():
     assert (frozen[0, first:] == states[0, first]).all()
 
 
-@pytest.fixture
-def tabletop(study) -> Tabletop:
+def warm_tabletop(study) -> Tabletop:
+    """The planning table, a few steps in; built the same way twice it is in the same state."""
     env = env_for(study, 3)
     table = Tabletop(3, env, env["layout"])
     table.reset(rng(1000, 3, "planning-layout"))
@@ -114,20 +114,23 @@ def tabletop(study) -> Tabletop:
     return table
 
 
-def test_the_oracle_imagines_what_stepping_the_real_environment_gives(tabletop):
+@pytest.fixture
+def tabletop(study) -> Tabletop:
+    return warm_tabletop(study)
+
+
+def test_the_oracle_imagines_what_stepping_the_real_environment_gives(study, tabletop):
     actions = rng(0, 3, "test-actions").uniform(-1, 1, size=(4, 10, 2))
     actions[:, :, 1] = 1.0  # push up, into the boxes
     with Oracle(tabletop, threads=2) as oracle:
         imagined = oracle.imagine(actions)
-    start = tabletop.snapshot()
     for p in range(len(actions)):
-        tabletop.restore(start)
+        real_table = warm_tabletop(study)  # the same start, stepped for real
         real = []
         for a in actions[p]:
-            tabletop.step(a)
-            real.append(tabletop.state())
+            real_table.step(a)
+            real.append(real_table.state())
         np.testing.assert_allclose(imagined[p], np.array(real), atol=1e-6, rtol=0)
-    tabletop.restore(start)
     assert not np.allclose(imagined[0, -1], imagined[1, -1])  # candidates differ
 
 

@@ -79,9 +79,6 @@ class SparseModel(WorldModel):
         b = state.shape[0]
         return self.gate_head(flat).reshape(b, -1), self.delta_head(flat).reshape(b, -1, POSE)
 
-    def gate_logits(self, state: Tensor, action: Tensor) -> Tensor:
-        return self.gate_head(self._features(state, action)).reshape(state.shape[0], -1)
-
     def forward(self, state: Tensor, action: Tensor, generator: torch.Generator) -> tuple[Tensor, Tensor]:
         """Training-mode prediction with the noisy straight-through gate: (next poses, gate)."""
         logits, delta = self.heads(state, action)

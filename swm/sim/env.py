@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -12,7 +11,6 @@ from swm.errors import PipelineError
 from swm.sim.scene import scene_xml
 from swm.state import Layout, pusher_target
 
-SNAPSHOT_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION  # full physics, controls and warm start
 
 
 class LayoutError(PipelineError):
@@ -30,12 +28,6 @@ def rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
     w, u = quat[..., :1], quat[..., 1:]
     t = 2.0 * np.cross(u, vec)
     return vec + w * t + np.cross(u, t)
-
-
-@dataclass
-class Snapshot:
-    physics: np.ndarray
-    steps: int
 
 
 class Tabletop:
@@ -130,13 +122,3 @@ class Tabletop:
     def state(self) -> np.ndarray:
         return self.states(self.data.qpos, self.data.qvel)
 
-    # --- snapshot / restore ----------------------------------------------------------
-    def snapshot(self) -> Snapshot:
-        buf = np.empty(mujoco.mj_stateSize(self.model, SNAPSHOT_SPEC))
-        mujoco.mj_getState(self.model, self.data, buf, SNAPSHOT_SPEC)
-        return Snapshot(buf, self.steps)
-
-    def restore(self, snap: Snapshot) -> None:
-        mujoco.mj_setState(self.model, self.data, snap.physics, SNAPSHOT_SPEC)
-        mujoco.mj_forward(self.model, self.data)
-        self.steps = snap.steps
