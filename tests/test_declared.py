@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from swm import codegraph
-from swm.declared import DeclarationError, declarations
+from swm.declared import DeclarationError, declarations, literal
 
 
 @pytest.fixture
@@ -44,3 +44,11 @@ def test_two_modules_declaring_one_name_are_both_named(package):
         (package / f"{module}.py").write_text('THING = {"name": "toy"}\n')
     with pytest.raises(DeclarationError, match="swm.scratch.b and swm.scratch.a both declare THING name 'toy'"):
         declarations("swm.scratch", "THING", "name")
+
+
+def test_one_modules_literal_is_read_without_importing_it(package):
+    (package / "toy.py").write_text('raise SystemExit("imported")\nCONFIG = {"a": {"key": "env.x"}}\n')
+    assert literal("swm.scratch.toy", "CONFIG") == {"a": {"key": "env.x"}}
+    assert literal("swm.scratch.toy", "OTHER") is None
+    with pytest.raises(DeclarationError, match="no module swm.scratch.absent"):
+        literal("swm.scratch.absent", "CONFIG")

@@ -404,6 +404,21 @@ def test_cells_mean_sample_std_and_single_seed():
 # ---------------------------------------------------------------- model registry
 
 
+@pytest.mark.parametrize("verb, module", [("table", tables), ("figure", figures)])
+def test_declared_settings_come_from_the_study_config_and_fit_the_verbs_slice(verb, module):
+    for name, sources in module.CONFIG.items():
+        assert name in getattr(module, f"{verb.upper()}S"), name
+        cfg = json.loads(json.dumps(swm_config.settings(STUDY, sources, name)))  # as the rule passes it
+        assert set(cfg) == set(sources)
+        swm_config.check_slice(verb, cfg)  # and as the verb checks it
+
+
+def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():
+    with pytest.raises(PipelineError, match=r"^figures.CONFIG x: floor comes from config key labels.nope, which"):
+        swm_config.settings(STUDY, {"floor": "labels.nope"}, "figures.CONFIG x")
+    assert swm_config.settings(STUDY, {"half": "env.table.half_size.1"}, "x") == {"half": 0.34}
+
+
 def test_registry_names_every_configured_model_and_imports_nothing_heavy():
     import yaml
 

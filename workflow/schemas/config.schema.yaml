@@ -299,7 +299,7 @@ $defs:
         split: {$ref: "#/properties/evaluation/properties/split"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
         scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
-    table:  # the settings tables.CONFIG names (the planning table: the success radius)
+    table:  # the settings tables.CONFIG names (the success radius, the ablation table's sweep)
       type: object
       additionalProperties: false
       properties:
