@@ -12,7 +12,6 @@ from swm.sim.scene import scene_xml
 from swm.state import Layout, pusher_target
 
 
-
 class LayoutError(PipelineError):
     """Box placement by rejection sampling ran out of tries."""
 
@@ -121,4 +120,3 @@ class Tabletop:
 
     def state(self) -> np.ndarray:
         return self.states(self.data.qpos, self.data.qvel)
-
