@@ -43,9 +43,11 @@ def declarations(package: str, name: str, key: str) -> dict[str, tuple[str, dict
 
 
 def literal(module: str, name: str):
-    """The literal that ``module`` assigns to its top-level ``name`` (None if it assigns none),
-    read from source: for a fact a module states that Snakemake needs while it parses."""
+    """The literal that ``module`` assigns to its top-level ``name`` (None: it assigns none),
+    read the same way, for a fact one module states for the workflow (a table's config keys)."""
     path = codegraph.module_path(module)
+    if path is None:
+        raise DeclarationError(f"no module {module} under {codegraph.ROOT}")
     return _declared(path.read_text(), str(path.relative_to(codegraph.ROOT)), name)
 
 

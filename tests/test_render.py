@@ -19,7 +19,8 @@ import pytest
 
 from swm.errors import ArtifactError, PipelineError
 from swm.eval.deadband import taus
-from swm.render import numbers, quantities, tables
+from swm import config as swm_config
+from swm.render import figures, numbers, quantities, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,7 +86,6 @@ LATENCY = {
     "oc_res": (0.1, 0.1, 0.1),
 }
 TAUS = taus(1e-3, 0.34, 3)  # 1, 2.15, 4.64, 10, ..., 215 mm, then 340 mm
-DEADBAND_CFG = '{"paper_range": [0.001, 0.01]}'
 # (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
 ROLLOUT = {
     ("sparse", 3): (0.373, 0.61),
@@ -120,8 +120,10 @@ LISTED = {  # config tables: the models of the tables that list models
     "rollout": ["sparse", "dense", "noop", "dense_residual", "oc_res"],
     "transfer": ["sparse_invariant", "dense"],
 }
-# what the table rule passes per table
-PLAN_CFG = {"planning": {"success_radius": 0.05}, **{table: {"models": models} for table, models in LISTED.items()}}
+STUDY = swm_config.load_study()
+# what the table and figure rules pass: the settings tables.CONFIG and figures.CONFIG declare
+PLAN_CFG = {name: swm_config.settings(STUDY, sources, name) for name, sources in tables.CONFIG.items()}
+NUMBERS_CFG = {"objects": [3, 5], "ablation": swm_config.ablation_names(STUDY)}  # the fixture's N, the study's sweep
 
 
 def table_cfg(name: str) -> str:
@@ -354,7 +356,11 @@ def qualitative_record() -> dict:
     return {"kind": "qualitative", "n": 3, "seed": 0, "split": "test", "scenes": [scene, second]}
 
 
-QUAL_CFG = '{"box_half_size": 0.025, "table_half": 0.34}'
+def figure_cfg(name: str) -> str:
+    return json.dumps(swm_config.settings(STUDY, figures.CONFIG[name], name))
+
+
+QUAL_CFG, DEADBAND_CFG = figure_cfg("qualitative"), figure_cfg("deadband")
 
 
 @pytest.fixture
@@ -362,8 +368,16 @@ def metrics(tmp_path) -> list[Path]:
     return make_metrics(tmp_path / "metrics")
 
 
+def table_text(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
+    return tables.rendered(name, paths, prov, cfg)[0]
+
+
+def numbers_text(paths: list[str], cfg: dict, prov: dict) -> str:
+    return numbers.rendered(paths, cfg, prov)[0]
+
+
 def render_table(name: str, paths: list[Path]) -> str:
-    return tables.render(name, sorted(map(str, paths)), {"verb": "table"}, PLAN_CFG.get(name))
+    return table_text(name, sorted(map(str, paths)), {"verb": "table"}, PLAN_CFG.get(name))
 
 
 def body_rows(tex: str) -> list[str]:
@@ -398,6 +412,21 @@ def test_cells_mean_sample_std_and_single_seed():
 
 
 # ---------------------------------------------------------------- model registry
+
+
+@pytest.mark.parametrize("verb, module", [("table", tables), ("figure", figures)])
+def test_declared_settings_come_from_the_study_config_and_fit_the_verbs_slice(verb, module):
+    for name, sources in module.CONFIG.items():
+        assert name in getattr(module, f"{verb.upper()}S"), name
+        cfg = json.loads(json.dumps(swm_config.settings(STUDY, sources, name)))  # as the rule passes it
+        assert set(cfg) == set(sources)
+        swm_config.check_slice(verb, cfg)  # and as the verb checks it
+
+
+def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():
+    with pytest.raises(PipelineError, match=r"^figures.CONFIG x: floor comes from config key labels.nope, which"):
+        swm_config.settings(STUDY, {"floor": "labels.nope"}, "figures.CONFIG x")
+    assert swm_config.settings(STUDY, {"half": "env.table.half_size.1"}, "x") == {"half": 0.34}
 
 
 def test_registry_styles_every_configured_model_or_gives_it_the_default():
@@ -436,6 +465,21 @@ def test_provenance_header_is_the_json(metrics, tmp_path):
     prov = json.loads("\n".join(header))
     assert prov["verb"] == "table" and prov["args"]["name"] == "headline"
     assert sorted(prov["inputs"]) == sorted(map(str, metrics)) and "swm/render/tables.py" in prov["code"]
+
+
+def test_each_provenance_format_is_read_back_as_its_writer_wrote_it(tmp_path):
+    import pyarrow as pa
+
+    from swm import provenance
+    from swm.io import write_parquet
+    from swm.render import style
+
+    record = {"verb": "test", "args": {"name": "a (b) \\ c"}, "inputs": {"x.json": "0" * 64}}
+    write_parquet(tmp_path / "a.parquet", pa.table({"x": [1]}), "test", record)
+    (tmp_path / "a.tex").write_text(provenance.latex_header(record) + "\\begin{table}\n")
+    style.save(style.figure(1, 1), tmp_path / "a.pdf", "title", record)  # and a.png beside it
+    for name in ("a.parquet", "a.tex", "a.pdf", "a.png"):
+        assert provenance.read(tmp_path / name) == record, name
 
 
 def test_single_seed_shows_mean_alone(tmp_path):
@@ -542,7 +586,7 @@ def test_missing_field_and_duplicate_name_the_file(metrics, tmp_path):
 
 
 def test_numbers_macros_have_expected_values(metrics):
-    found = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    found = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     times = "\\ensuremath{\\times}"
     expected = {
         "SeedCount": "3",
@@ -587,7 +631,7 @@ def test_numbers_macros_have_expected_values(metrics):
 
 def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     paths = sorted(map(str, metrics))
-    text, lineage = numbers.rendered(paths, {"objects": [3, 5]}, {"verb": "numbers"})
+    text, lineage = numbers.rendered(paths, NUMBERS_CFG, {"verb": "numbers"})
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
@@ -602,7 +646,7 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
 
 def test_numbers_skip_what_is_absent(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
-    text = numbers.render(sorted(map(str, paths)), {"objects": [3, 5]}, {"verb": "numbers"})
+    text = numbers_text(sorted(map(str, paths)), NUMBERS_CFG, {"verb": "numbers"})
     found = macros(text)
     assert found["SparseLtwoNThree"] == "0.090" and found["SparseLtwoPmNThree"] == "\\ensuremath{0.090}"
     assert found["SeedCount"] == "1"
@@ -661,7 +705,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in FIXTURE_TABLES:
         cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
-    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", '{"objects": [3, 5]}', *metrics)
+    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", json.dumps(NUMBERS_CFG), *metrics)
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
@@ -751,7 +795,7 @@ def test_rollout_table_is_the_last_horizon_with_ratio_and_movers(metrics):
 
 
 def test_rollout_macros(metrics):
-    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     assert got["SparseDenseRolloutRatioNThree"] == f"{1.241 / 0.373:.1f}\\ensuremath{{\\times}}"
     assert got["SparseDenseRolloutRatioRange"] == f"{1.241 / 0.373:.1f}--{1.097 / 0.293:.1f}\\ensuremath{{\\times}}"
     assert got["SparseRolloutLtwoNFive"] == "0.293" and got["NoopRolloutLtwoNThree"] == "0.277"
@@ -766,7 +810,7 @@ def test_transfer_table_and_retention(metrics):
     assert rows[2] == "dense & $N{=}3$ & $0.500 \\pm 0.000$ & cannot run \\\\"
     retention = 100 * (0.80 / 0.84 + 0.82 / 0.85) / 2
     assert f"{retention:.1f}\\%" in caption(tex)
-    got = macros(numbers.render(sorted(map(str, metrics)), {"objects": [3, 5]}, {"verb": "numbers"}))
+    got = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     assert got["TransferRetention"] == f"{retention:.2f}\\%"
     assert got["TransferFoneDiagonal"] == "0.845" and got["TransferFoneOffDiagonal"] == "0.810"
 
@@ -786,7 +830,7 @@ def test_sample_efficiency_share_macros(metrics, tmp_path):
             )
     paths = sorted(map(str, [*metrics, *extra]))
     got = macros(
-        numbers.render(
+        numbers_text(
             paths, {"objects": [3, 5], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}}, {"verb": "numbers"}
         )
     )
@@ -1021,16 +1065,16 @@ def test_planning_table_cells_seed_counts_and_caption(metrics):
 
 def test_planning_table_radius_comes_from_config_and_is_required(metrics):
     paths = planning_paths(metrics)
-    assert "within 2.5\\,cm" in tables.render("planning", paths, {"verb": "table"}, {"success_radius": 0.025})
+    assert "within 2.5\\,cm" in table_text("planning", paths, {"verb": "table"}, {"success_radius": 0.025})
     with pytest.raises(PipelineError, match="table planning: --config needs success_radius"):
-        tables.render("planning", paths, {"verb": "table"}, {})
+        table_text("planning", paths, {"verb": "table"}, {})
 
 
 def test_planning_tables_fail_naming_a_missing_condition(metrics):
     kept = [p for p in planning_paths(metrics) if "/sparse_round1/" not in p]
     for name in ("planning", "planseed"):
         with pytest.raises(PipelineError, match=f"table {name}: no planning metrics for model 'sparse_round1' at N=3"):
-            tables.render(name, kept, {"verb": "table"}, PLAN_CFG.get(name))
+            table_text(name, kept, {"verb": "table"}, PLAN_CFG.get(name))
 
 
 def test_planseed_has_a_column_per_training_seed(metrics):
@@ -1049,7 +1093,7 @@ def test_planseed_has_a_column_per_training_seed(metrics):
 def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path):
     paths = make_planning(tmp_path, seeds=(4, 7, 9))
     kept = [str(p) for p in paths if not p.as_posix().endswith("planning/dense_planning/N3/seed9.json")]
-    tex = tables.render("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
+    tex = table_text("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
     assert "seed 4 & seed 7 & seed 9" in tex
     rows = body_rows(tex)
     assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & -- & $0.00 \\pm 0.00$ \\\\"
@@ -1058,9 +1102,9 @@ def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path)
 
 def test_planning_single_seed_cells_have_no_spread(tmp_path):
     paths = make_planning(tmp_path, seeds=(0,))
-    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    rows = body_rows(table_text("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
     assert rows[2] == "sparse (contact features) & 1 & $0.25$ & $0.188$ \\\\"
-    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    got = macros(numbers_text(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["SparseContactSuccessPmNThree"] == "\\ensuremath{0.25}"
     assert got["SparseContactSuccessSeedMinNThree"] == got["SparseContactSuccessSeedMaxNThree"] == "0.25"
 
@@ -1085,7 +1129,7 @@ def test_a_condition_nobody_styled_gets_its_row_and_macros_by_its_name(tmp_path)
 
 
 def test_planning_macros(metrics):
-    text = numbers.render(planning_paths(metrics), {}, {"verb": "numbers"})
+    text = numbers_text(planning_paths(metrics), {}, {"verb": "numbers"})
     got = macros(text)
     expected = {
         "PlanEpisodesNThree": "20",
@@ -1116,7 +1160,7 @@ def test_planning_macros(metrics):
 
 
 def test_timing_macros_come_from_plantime_files_alone(metrics):
-    text = numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+    text = numbers_text(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
     body = [line for line in text.splitlines() if not line.startswith("% ") or line.startswith("% skipped")]
     assert body == [
         "\\newcommand{\\OracleSecondsPerStepNThree}{0.050}",
@@ -1140,7 +1184,7 @@ def test_planning_and_plantime_missing_fields_name_the_file(metrics):
     del rec["seconds_per_step"]
     timing.write_text(json.dumps(rec))
     with pytest.raises(ArtifactError, match=re.escape(f"{timing}: missing field(s) seconds_per_step")):
-        numbers.render(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
+        numbers_text(planning_paths(metrics, "plantime"), {}, {"verb": "numbers"})
 
 
 def test_comparison_planning_rows_from_the_papers_file(metrics):

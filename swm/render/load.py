@@ -247,14 +247,15 @@ def _check_fields(path, data: dict, required: tuple[str, ...]) -> None:
         raise ArtifactError(f"{path}: missing field(s) {', '.join(missing)} of a '{data['kind']}' file")
 
 
-ABLATION_PREFIX = "sparse_ls"
-
-
-def ablation_groups(m: Metrics) -> dict[tuple[int, float], str]:
-    """(N, lambda_s) -> model name of every sparse_ls* one-step model; lambda_s read from its config."""
-    models = [model for model in m.models("onestep") if model.startswith(ABLATION_PREFIX)]
+def ablation_groups(m: Metrics, sweep: dict[str, float]) -> dict[tuple[int, float], str]:
+    """(N, lambda_s) -> model name of every one-step model of the sparsity sweep (``sweep``: its
+    model names, ``swm.config.ablation_names``); lambda_s read from the records' model config."""
+    models = [model for model in m.models("onestep") if model in sweep]
     if not models:
-        raise PipelineError(f"{m.context}: no onestep metrics of a {ABLATION_PREFIX}* model among the inputs")
+        raise PipelineError(
+            f"{m.context}: no onestep metrics of a model of the sparsity sweep ({', '.join(sweep) or 'none configured'})"
+            " among the inputs"
+        )
     groups: dict[tuple[int, float], str] = {}
     for model in models:
         for n in m.ns("onestep", model):
@@ -286,10 +287,17 @@ def seeds_phrase(records: list[Record], spread: bool = True) -> str:
     return f"{how} over {count} seeds per cell (seeds {listed}{note})"
 
 
+def split_names(records: list[Record]) -> tuple[list[str], list[str]]:
+    """The splits and the subsets of the records that carry them (efficiency has none)."""
+    return (
+        sorted({r.data["split"] for r in records if "split" in r.data}),
+        sorted({r.data["subset"] for r in records if "subset" in r.data}),
+    )
+
+
 def split_phrase(records: list[Record]) -> str:
-    """'test split, hard subset' from the records that carry a split (efficiency has none)."""
-    splits = sorted({r.data["split"] for r in records if "split" in r.data})
-    subsets = sorted({r.data["subset"] for r in records if "subset" in r.data})
+    """'test split, hard subset' from the records that carry a split."""
+    splits, subsets = split_names(records)
     parts = []
     if splits:
         parts.append(f"{', '.join(splits)} split" + ("s" if len(splits) > 1 else ""))

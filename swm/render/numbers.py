@@ -10,7 +10,8 @@ B (`\\SparseDenseLtwoRatioNThree` = dense L2 / sparse L2). A ranged quantity als
 when every expected N (config `objects`, else every N present) has a value. A macro whose
 inputs are absent is not written; a `% skipped` line names it and what is missing.
 All values are means over seeds (and ratios or differences of those means). Config
-`fractions` names the sample-efficiency models (name -> [base model, fraction]).
+`fractions` names the sample-efficiency models (name -> [base model, fraction]), `ablation`
+the sparsity sweep's (name -> lambda_s, ``swm.config.ablation_names``).
 
 Each section runs only on its own metric kinds, so one verb writes two files: numbers.tex
 from the reproducible metrics (prediction kinds and `planning`), and timing.tex from the
@@ -35,8 +36,9 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
+from swm.provenance import latex_header
 from swm.render import verb
-from swm.render.latex import fixed, integer, pm, provenance_header
+from swm.render.latex import fixed, integer, pm
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.quantities import (
@@ -334,10 +336,10 @@ def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> 
 ABLATION_FIELDS = {"Fone": F1, "Precision": "detection.precision", "Recall": "detection.recall"}
 
 
-def ablation(out: Macros, m: Metrics) -> None:
+def ablation(out: Macros, m: Metrics, sweep: dict[str, float]) -> None:
     """F1, precision and recall at the smallest and largest lambda_s, per N of the sweep."""
     try:
-        groups = ablation_groups(m)
+        groups = ablation_groups(m, sweep)
     except PipelineError as err:
         out.skip("Ablation*", str(err))
         return
@@ -523,19 +525,15 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n(out, m, ns)
-    ablation(out, m)
+    ablation(out, m, cfg.get("ablation", {}))
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
-
-
-def render(paths: list[str], cfg: dict, prov: dict) -> str:
-    return rendered(paths, cfg, prov)[0]
 
 
 def rendered(paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The macros' text and their lineage."""
     macros = compute(load(paths, context="numbers"), cfg)
-    return provenance_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
+    return latex_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
 
 
 def rebuild(prov: dict) -> tuple[str, Lineage]:

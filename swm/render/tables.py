@@ -16,11 +16,21 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
+from swm.provenance import latex_header
 from swm.render import verb
-from swm.render.latex import cell, fixed, integer_cell, provenance_header, row, table, tabular
+from swm.render.latex import cell, fixed, integer_cell, row, table, tabular
 from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
-from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
+from swm.render.load import (
+    Metrics,
+    ablation_groups,
+    episodes_phrase,
+    load,
+    seeds_phrase,
+    split_names,
+    split_phrase,
+    tex_escape,
+)
 from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
 from swm.render.registry import COUNT_INVARIANT, condition, label, table_conditions
 
@@ -211,8 +221,8 @@ ABLATION_COLUMNS = [
 ]
 
 
-def ablation(m: Metrics) -> Built:
-    groups = ablation_groups(m)  # (N, lambda_s) -> model
+def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
+    groups = ablation_groups(m, sweep)  # (N, lambda_s) -> model
     ns = sorted({n for n, _ in groups})
     several = len(ns) > 1  # an N column only when the sweep spans several counts
     body = [
@@ -324,9 +334,10 @@ def transfer(m: Metrics, models: list[str]) -> Built:
     ]
     held = retention(m, COUNT_INVARIANT, ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
+    split, subset = (tex_escape("/".join(names)) for names in split_names(m.used))
     caption = (
-        f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
-        f"(hard subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, dense cannot take another "
+        f"Cross-count transfer: change-detection F1 of models trained at one object count on the {split} split "
+        f"({subset} subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, dense cannot take another "
         f"count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the diagonal F1 of "
         f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
@@ -424,12 +435,15 @@ TABLES: dict[str, Callable[..., Built]] = {
     "planning": planning,
     "planseed": planseed,
 }
-# table -> the config keys its builder takes (models: config `tables`, the models it lists)
-CONFIG = {"planning": ("success_radius",), "ladder": ("models",), "rollout": ("models",), "transfer": ("models",)}
-
-
-def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
-    return rendered(name, paths, prov, cfg)[0]
+# table -> {a setting its builder takes: where the study config has it} (swm.config.settings);
+# the workflow reads this literal to build each table's --config
+CONFIG = {
+    "ablation": {"sweep": "ablation_names()"},
+    "planning": {"success_radius": "env.success_radius"},
+    "ladder": {"models": "tables.ladder"},  # the listing tables' models: config `tables`
+    "rollout": {"models": "tables.rollout"},
+    "transfer": {"models": "tables.transfer"},
+}
 
 
 def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:
@@ -441,9 +455,7 @@ def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -
     settings = {key: cfg[key] for key in CONFIG.get(name, ())}
     m = load(paths, context=f"table {name}")
     built = TABLES[name](m, **settings)
-    text = provenance_header(prov) + table(
-        built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep
-    )
+    text = latex_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
     return text, m.lineage
 
 

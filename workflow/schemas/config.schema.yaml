@@ -146,6 +146,9 @@ $defs:
       prefixItems: [{type: string}, {$ref: "#/properties/sample_efficiency/properties/fractions/items"}]
       minItems: 2
       maxItems: 2
+  ablation_names:  # sparsity-sweep model name -> its lambda_s (swm.config.ablation_names)
+    type: object
+    additionalProperties: {$ref: "#/properties/ablation/properties/lambda_s/items"}
   slices:
     generate:
       type: object
@@ -273,13 +276,14 @@ $defs:
         split: {$ref: "#/properties/evaluation/properties/split"}
         subset: {$ref: "#/properties/evaluation/properties/subset"}
         scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
-    table:  # the planning table names the success radius; a table of config `tables` its models
+    table:  # the settings tables.CONFIG names (the success radius, the ablation table's sweep, a listing table's models)
       type: object
       additionalProperties: false
       properties:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
         models: {$ref: "#/$defs/model_list"}
-    figure:  # qualitative needs box_half_size and table_half, deadband paper_range (the verb says so)
+        sweep: {$ref: "#/$defs/ablation_names"}  # the ablation table's models
+    figure:  # the settings figures.CONFIG names for each figure
       type: object
       additionalProperties: false
       properties:
@@ -289,23 +293,16 @@ $defs:
         paper_range: {$ref: "#/$defs/span"}  # the deadband figure marks the paper's tau span
         rollout: {$ref: "#/properties/tables/properties/rollout"}  # the world-model figure's models
         transfer: {$ref: "#/properties/tables/properties/transfer"}
-        arrow_floor: {$ref: "#/$defs/positive"}  # by hand only: the qualitative figure's arrow floors
-        yaw_floor: {$ref: "#/$defs/positive"}
-    numbers:  # without objects: every N present; without fractions: no sample-efficiency macros
+        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}  # the qualitative figure marks changes
+        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
+    numbers:  # without objects: every N present; without fractions or ablation: no macros of that sweep
       type: object
       additionalProperties: false
       properties:
         objects: {$ref: "#/properties/objects"}
         fractions: {$ref: "#/$defs/fraction_names"}
-    compare:  # objects and fractions: numbers.tex's slice, for rows that name its macros
-      type: object
-      additionalProperties: false
-      required: [seeds]
-      properties:
-        seeds: {$ref: "#/properties/seeds"}
-        objects: {$ref: "#/properties/objects"}
-        fractions: {$ref: "#/$defs/fraction_names"}
-    claims:  # the seeds and objects a claim is checked over; fractions: the sample-efficiency sweep
+        ablation: {$ref: "#/$defs/ablation_names"}
+    compare:  # objects, fractions, ablation: numbers.tex's slice, for rows that name its macros
       type: object
       additionalProperties: false
       required: [seeds]
@@ -313,6 +310,16 @@ $defs:
         seeds: {$ref: "#/properties/seeds"}
         objects: {$ref: "#/properties/objects"}
         fractions: {$ref: "#/$defs/fraction_names"}
+        ablation: {$ref: "#/$defs/ablation_names"}
+    claims:  # the seeds and objects a claim is checked over; fractions, ablation: the two sweeps
+      type: object
+      additionalProperties: false
+      required: [seeds]
+      properties:
+        seeds: {$ref: "#/properties/seeds"}
+        objects: {$ref: "#/properties/objects"}
+        fractions: {$ref: "#/$defs/fraction_names"}
+        ablation: {$ref: "#/$defs/ablation_names"}
     plan:
       type: object
       additionalProperties: false
