@@ -1119,12 +1119,12 @@ def test_a_condition_nobody_styled_gets_its_row_and_macros_by_its_name(tmp_path)
                 planning_record("dense_more_data", seed, success, 0.1),
             )
         )
-    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    rows = body_rows(table_text("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
     assert rows[5] == "dense\\_more\\_data & 3 & $0.60 \\pm 0.10$ & $0.100 \\pm 0.000$ \\\\"  # after the registry's ...
     assert rows[6].startswith("sparse (prediction-trained) & ")  # ... before round 1
-    seeds = body_rows(tables.render("planseed", planning_paths(paths), {"verb": "table"}, None))
+    seeds = body_rows(table_text("planseed", planning_paths(paths), {"verb": "table"}, None))
     assert seeds[4] == "dense\\_more\\_data & 0.50 & 0.60 & 0.70 & $0.60 \\pm 0.10$ \\\\"
-    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    got = macros(numbers_text(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["DenseMoreDataSuccessNThree"] == "0.60" and got["DenseMoreDataSuccessSeedMaxNThree"] == "0.70"
 
 
