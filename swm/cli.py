@@ -74,7 +74,8 @@ def top_parser() -> argparse.ArgumentParser:
 
 
 def parse(argv: list[str]) -> Job:
-    """One ``VERB ARGS...`` invocation, parsed (argparse exits on bad arguments)."""
+    """One ``VERB ARGS...`` invocation, parsed (argparse exits on bad arguments; a bad --config
+    raises a PipelineError, one line like every other bad input)."""
     name, rest = argv[0], argv[1:]
     verb = VERBS[name]
     module = importlib.import_module(verb.module)
@@ -86,7 +87,7 @@ def parse(argv: list[str]) -> Job:
         try:
             cfg = json.loads(args.config)
         except json.JSONDecodeError as err:
-            parser.error(f"--config is not valid JSON: {err}")
+            raise PipelineError(f"--config of {name} is not valid JSON ({err}); pass one JSON object") from None
         check_slice(name, cfg)
     return Job(name, verb.module, args, cfg)
 

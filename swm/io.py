@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import fnmatch
+import glob
 import json
+import math
 import os
+import socket
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -14,7 +17,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from swm.errors import ArtifactError
+from swm.errors import ArtifactError, PipelineError
 
 PROVENANCE_KEY = b"swm.provenance"
 KIND_KEY = b"swm.kind"
@@ -44,20 +47,54 @@ def ordinary_mode() -> int:
     return 0o666 & ~umask
 
 
+def temporary_prefix(path: Path) -> str:
+    """What the temporaries of ``path`` start with: ``.NAME.HOST.`` (then ``PID.XXXXXXXX.tmp``)."""
+    return f".{path.name}.{socket.gethostname()}."
+
+
+def owner_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process: alive
+        pass
+    return True
+
+
+def remove_stale_temporaries(path: Path) -> None:
+    """Delete temporaries of ``path`` that a writer on this host left when it was killed: those
+    whose pid no longer runs. A live writer's temporary stays, and so does another host's."""
+    prefix = temporary_prefix(path)
+    for tmp in path.parent.glob(f"{glob.escape(prefix)}*.tmp"):
+        pid = tmp.name[len(prefix) :].split(".")[0]
+        if pid.isdigit() and not owner_alive(int(pid)):
+            tmp.unlink(missing_ok=True)  # a second cleaner may have been first
+
+
+class WriteError(PipelineError):
+    """An output could not be written: a full disk, no permission, a read-only filesystem."""
+
+
 @contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; rename it into place only on success, with the
-    permissions of an ordinary file (the temporary file is created private, 0600)."""
+    permissions of an ordinary file (the temporary file is created private, 0600). Stale
+    temporaries of ``path`` go first; an OSError while writing is one WriteError naming ``path``."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = None
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        remove_stale_temporaries(path)
+        fd, tmp = tempfile.mkstemp(prefix=f"{temporary_prefix(path)}{os.getpid()}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
         yield Path(tmp)
         os.chmod(tmp, ordinary_mode())
         os.replace(tmp, path)
+    except OSError as err:
+        raise WriteError(f"{path}: cannot write it: {err.strerror or err}") from None
     finally:
-        if os.path.exists(tmp):
+        if tmp is not None and os.path.exists(tmp):
             os.unlink(tmp)
 
 
@@ -66,12 +103,33 @@ def write_text(path: str | Path, text: str) -> None:
         tmp.write_text(text)
 
 
-def dumps(obj) -> str:
-    return json.dumps(obj, indent=1, sort_keys=True, allow_nan=False) + "\n"
+def non_finite_field(obj, where: str = "") -> tuple[str, float] | None:
+    """The dotted path (``l2.overall``, ``curve.3``) and value of the first NaN or infinity in a JSON-like object."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return where or "(the whole value)", obj
+    items = obj.items() if isinstance(obj, dict) else enumerate(obj) if isinstance(obj, (list, tuple)) else ()
+    for key, value in items:
+        found = non_finite_field(value, f"{where}.{key}" if where else str(key))
+        if found:
+            return found
+    return None
+
+
+def dumps(obj, dest: str | Path = "a JSON output") -> str:
+    """Indented, sorted JSON; a NaN or infinity (which JSON cannot hold) fails naming ``dest`` and the field."""
+    try:
+        return json.dumps(obj, indent=1, sort_keys=True, allow_nan=False) + "\n"
+    except ValueError:
+        found = non_finite_field(obj)
+        if found is None:
+            raise
+        raise ArtifactError(
+            f"{dest}: field {found[0]} is {found[1]}, not a number JSON can hold; nothing written"
+        ) from None
 
 
 def write_json(path: str | Path, obj) -> None:
-    write_text(path, dumps(obj))
+    write_text(path, dumps(obj, path))
 
 
 def read_json(path: str | Path, required: tuple[str, ...] = ()) -> dict:

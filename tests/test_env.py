@@ -36,7 +36,10 @@ def test_layout_failure_is_a_clear_error(study):
     cfg = env_for(study, 8)
     impossible = {**cfg["layout"], "separation": 0.5, "max_tries": 50}
     env = Tabletop(8, cfg, impossible)
-    with pytest.raises(LayoutError, match=r"could not place box \d of 8 in 50 tries.*env.layout"):
+    with pytest.raises(
+        LayoutError,
+        match=r"could not place box \d of 8 in 50 tries .*: loosen config key env\.layout\.by_count for n=8$",
+    ):
         env.reset(np.random.default_rng(0))
 
 

@@ -15,6 +15,7 @@ from tqdm import tqdm
 
 from swm import state
 from swm.data import labels, transitions
+from swm.errors import PipelineError
 from swm.io import write_parquet
 from swm.seeding import rng
 from swm.sim.env import Tabletop
@@ -34,6 +35,12 @@ def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
         else:
             action = random_action(actions_rng)
         success = env.step(action)
+        if env.blew_up():
+            raise PipelineError(
+                f"generation of N={env.n}, stream seed {seed}: episode {episode} went unstable at step "
+                f"{len(actions)} (non-finite or huge accelerations); nothing written; try a smaller "
+                "env.timestep or env.actuator_kp"
+            )
         recorded.append(env.raw())
         actions.append(action)
         successes.append(success)

@@ -15,7 +15,7 @@ import pyarrow.compute as pc
 
 from swm.data import transitions
 from swm.errors import PipelineError
-from swm.io import atomic_path, column, dumps, write_parquet, write_text
+from swm.io import atomic_path, column, write_json, write_parquet
 from swm.seeding import rng
 
 SPLITS = ("train", "val", "test")
@@ -106,7 +106,7 @@ def main(job) -> None:
             write_parquet(temps[name], part, transitions.KIND, prov)
         checked = guard(temps)
     counts = {name: {**split_counts(part), **checked[name]} for name, part in parts.items()}
-    write_text(args.meta, dumps({"provenance": prov, "n": n, "guard": "passed", "splits": counts}))
+    write_json(args.meta, {"provenance": prov, "n": n, "guard": "passed", "splits": counts})
     for name, c in counts.items():
         print(f"{name}: {c['episodes']} episodes, {c['transitions']} transitions, {c['hard_transitions']} hard")
     print("guard passed: no episode or fingerprint in two splits")

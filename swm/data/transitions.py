@@ -45,9 +45,28 @@ def n_objects(table: pa.Table, path: str | Path) -> int:
 
 
 def read(path: str | Path, with_split: bool = False) -> pa.Table:
-    """Read a transitions file, checking kind and the full schema for its object count."""
+    """Read a transitions file, checking kind, the full schema for its object count and that
+    every number is finite."""
     table = read_parquet(path, KIND)
-    return check_schema(path, table, schema(n_objects(table, path), with_split))
+    check_schema(path, table, schema(n_objects(table, path), with_split))
+    return check_finite(path, table)
+
+
+def check_finite(path: str | Path, table: pa.Table) -> pa.Table:
+    """Fail naming the column and the first row (episode, step) that holds a NaN or infinity."""
+    for field in table.schema:
+        if pa.types.is_floating(field.type) or pa.types.is_floating(getattr(field.type, "value_type", pa.null())):
+            values = column(table, field.name).reshape(table.num_rows, -1)
+            finite = np.isfinite(values)
+            if not finite.all():
+                row = int(np.argmin(finite.all(axis=1)))
+                value = values[row][~finite[row]][0]
+                episode, step = (table.column(name)[row].as_py() for name in ("episode", "step"))
+                raise ArtifactError(
+                    f"{path}: column '{field.name}' holds {value} at episode {episode}, step {step} "
+                    f"(row {row}), not a finite number; regenerate the file"
+                )
+    return table
 
 
 @dataclass

@@ -88,7 +88,7 @@ class Tabletop:
                 raise LayoutError(
                     f"could not place box {i} of {self.n} in {tries} tries "
                     f"(bound {bound}, separation {separation}, clearance {clearance}): "
-                    f"loosen env.layouts for n={self.n}"
+                    f"loosen config key env.layout.by_count for n={self.n}"
                 )
         return placed
 
@@ -112,6 +112,13 @@ class Tabletop:
         adr = self._qadr[0]
         q = self.data.qpos
         return math.hypot(q[adr] - self.goal[0], q[adr + 1] - self.goal[1]) < self.cfg["success_radius"]
+
+    def blew_up(self) -> bool:
+        """Whether the simulation has gone unstable since the reset: non-finite positions or
+        velocities, or MuJoCo's warning of non-finite or huge accelerations (after which
+        MuJoCo resets the physics itself, so the states go on but are no simulation's)."""
+        unstable = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0
+        return unstable or not (np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all())
 
     def raw(self) -> tuple[np.ndarray, np.ndarray]:
         """Copies of (qpos, qvel): cheap to record every step, turned into states later."""
