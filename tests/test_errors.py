@@ -4,6 +4,7 @@ no traceback, nothing written."""
 
 import json
 
+import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
@@ -351,3 +352,57 @@ def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
         "{}",
         str(tmp_path / "seed0.json"),
     )
+
+
+def with_values(project, tmp_path, source, name, column, row, value):
+    """A copy of ``source`` (its swm metadata kept) with ``column`` of ``row`` set to ``value``
+    (every entry of a fixed-size list column)."""
+    table = pq.read_table(project / source)
+    values = table.column(column).to_pylist()
+    values[row] = [value] * len(values[row]) if isinstance(values[row], list) else value
+    field = table.schema.field(column)
+    changed = table.set_column(table.schema.get_field_index(column), field, pa.array(values, type=field.type))
+    path = tmp_path / name
+    pq.write_table(changed.replace_schema_metadata(table.schema.metadata), path)
+    return path
+
+
+def test_a_non_finite_number_in_a_split(smoke_project, tmp_path):
+    table = pq.read_table(smoke_project / TEST)
+    row = table.column("hard").to_pylist().index(True)  # a row the hard subset keeps
+    episode, step = table.column("episode")[row].as_py(), table.column("step")[row].as_py()
+    nan = with_values(smoke_project, tmp_path, TEST, "nan.parquet", "state", row, float("nan"))
+    out = tmp_path / "o.json"
+    line = fails_naming(
+        smoke_project,
+        out,
+        f"{nan}: column 'state' holds nan at episode {episode}, step {step}",
+        *onestep(SPARSE, nan, out),
+    )
+    print(line)
+    inf = with_values(smoke_project, tmp_path, TEST, "inf.parquet", "reward", row + 1, float("inf"))
+    fails_naming(smoke_project, out, f"{inf}: column 'reward' holds inf at episode", *onestep(SPARSE, inf, out))
+
+
+def test_invalid_json_in_config(smoke_project, tmp_path):
+    out = tmp_path / "o.json"
+    args = onestep(SPARSE, TEST, out)
+    args = (*args[: args.index("--config") + 1], '{"split": "test",', *args[args.index("--out") :])
+    print(fails_naming(smoke_project, out, "--config of onestep is not valid JSON (Expecting property name", *args))
+
+
+def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
+    from swm import config
+
+    study = config.load_study()
+    study["env"]["timestep"] = 1.0  # far past what the contacts and the actuator gain can take
+    cfg = config.generation(study, 3, [{"policy": "scripted", "seed": 4, "episodes": 2, "max_steps": 20}])
+    out = tmp_path / "episodes.parquet"
+    done = swm_cli(smoke_project, "generate", "--n", "3", "--config", json.dumps(cfg), "--out", str(out), check=False)
+    # before the error line come the progress bar and MuJoCo's own warning
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    line = done.stderr.strip().splitlines()[-1]
+    assert line.startswith("error: generation of N=3, stream seed 4: episode 0 went unstable at step "), line
+    assert "nothing written; try a smaller env.timestep" in line
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+    print(line)
