@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import errno
 import fnmatch
 import glob
 import json
 import math
 import os
+import re
 import socket
 import tempfile
 from contextlib import contextmanager
@@ -67,8 +69,8 @@ def remove_stale_temporaries(path: Path) -> None:
     whose pid no longer runs. A live writer's temporary stays, and so does another host's."""
     prefix = temporary_prefix(path)
     for tmp in path.parent.glob(f"{glob.escape(prefix)}*.tmp"):
-        pid = tmp.name[len(prefix) :].split(".")[0]
-        if pid.isdigit() and not owner_alive(int(pid)):
+        owner = re.fullmatch(r"(\d+)\.\w+\.tmp", tmp.name[len(prefix) :])  # mkstemp's letters are \w
+        if owner and not owner_alive(int(owner.group(1))):
             tmp.unlink(missing_ok=True)  # a second cleaner may have been first
 
 
@@ -92,7 +94,10 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         os.chmod(tmp, ordinary_mode())
         os.replace(tmp, path)
     except OSError as err:
-        raise WriteError(f"{path}: cannot write it: {err.strerror or err}") from None
+        cause = os.strerror(err.errno) if err.errno else str(err)  # pyarrow's own wording names the errno
+        if tmp is None and err.errno in (errno.EEXIST, errno.ENOTDIR):
+            cause = "a file stands where its folder should be"
+        raise WriteError(f"{path}: cannot write it: {cause}") from None
     finally:
         if tmp is not None and os.path.exists(tmp):
             os.unlink(tmp)
