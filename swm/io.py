@@ -9,7 +9,9 @@ import json
 import math
 import os
 import re
+import signal
 import socket
+import sys
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -74,6 +76,17 @@ def remove_stale_temporaries(path: Path) -> None:
             tmp.unlink(missing_ok=True)  # a second cleaner may have been first
 
 
+# An output path: its writer stops itself (SIGSTOP) just before renaming the finished temporary
+# into place, the moment a kill does most harm, and says so on stderr. For the recovery tests.
+STOP_BEFORE_RENAME = "SWM_STOP_BEFORE_RENAME"
+
+
+def stop_if_asked(path: Path) -> None:
+    if os.environ.get(STOP_BEFORE_RENAME) == str(path):
+        print(f"swm: stopped before putting {path} in place ({STOP_BEFORE_RENAME})", file=sys.stderr, flush=True)
+        os.kill(os.getpid(), signal.SIGSTOP)
+
+
 class WriteError(PipelineError):
     """An output could not be written: a full disk, no permission, a read-only filesystem."""
 
@@ -92,6 +105,7 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         os.close(fd)
         yield Path(tmp)
         os.chmod(tmp, ordinary_mode())
+        stop_if_asked(path)
         os.replace(tmp, path)
     except OSError as err:
         cause = os.strerror(err.errno) if err.errno else str(err)  # pyarrow's own wording names the errno

@@ -406,3 +406,85 @@ def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
     assert "nothing written; try a smaller env.timestep" in line
     assert not out.exists() and list(tmp_path.iterdir()) == []
     print(line)
+
+
+PLANNED = "results/planning/dense_planning/seed0"
+
+
+def planstats(project, out, episodes=(f"{PLANNED}/episodes0-1.parquet", f"{PLANNED}/episodes1-2.parquet")):
+    timing = [f"results/plantime/dense_planning/seed0/episodes{part}.json" for part in ("0-1", "1-2")]
+    cfg = json.loads((project / "results/metrics/planning/dense_planning/N3/seed0.json").read_text())
+    return (
+        "planstats",
+        "--episodes",
+        *map(str, episodes),
+        "--timing",
+        *timing,
+        "--condition",
+        "dense_planning",
+        "--n",
+        "3",
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg["provenance"]["config"]),
+        "--out",
+        str(out),
+        "--out-timing",
+        str(out.with_name("timing.json")),
+    )
+
+
+def test_planstats_takes_its_episode_files_as_they_are(smoke_project, tmp_path):
+    """The check the failing cases below are measured against: the files as `plan` wrote them pass."""
+    out = tmp_path / "planning.json"
+    swm_cli(smoke_project, *planstats(smoke_project, out))
+    assert json.loads(out.read_text())["episodes"] == 2
+
+
+def test_planstats_episode_files_missing_a_column_or_of_another_condition(smoke_project, tmp_path):
+    first = f"{PLANNED}/episodes0-1.parquet"
+    table = pq.read_table(smoke_project / first)
+    older = tmp_path / "older.parquet"
+    pq.write_table(table.drop_columns(["initial_distance"]), older)
+    out = tmp_path / "planning.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{older}: no column initial_distance (written by an older `plan`: rerun it)",
+        *planstats(smoke_project, out, [older]),
+    )
+    for column, value in (("condition", "oracle"), ("seed", 1)):
+        other = with_values(smoke_project, tmp_path, first, f"{column}.parquet", column, 0, value)
+        fails_naming(
+            smoke_project,
+            out,
+            f"{other}: episodes of another condition or seed than dense_planning seed 0",
+            *planstats(smoke_project, out, [other]),
+        )
+
+
+def test_planstats_given_an_episode_twice(smoke_project, tmp_path):
+    first = f"{PLANNED}/episodes0-1.parquet"
+    out = tmp_path / "planning.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{first}, {first}: an episode appears twice",
+        *planstats(smoke_project, out, [first, first]),
+    )
+
+
+def test_planstats_with_a_non_finite_distance(smoke_project, tmp_path):
+    nan = with_values(
+        smoke_project, tmp_path, f"{PLANNED}/episodes0-1.parquet", "nan.parquet", "final_distance", 0, float("nan")
+    )
+    out = tmp_path / "planning.json"
+    print(
+        fails_naming(
+            smoke_project,
+            out,
+            f"{out}: field final_distance is nan, not a number JSON can hold",
+            *planstats(smoke_project, out, [nan]),
+        )
+    )

@@ -15,19 +15,22 @@ from pathlib import Path
 import psutil
 
 from conftest import SMOKE, UMASK, copy_project, run_env, snakemake
+from swm.io import STOP_BEFORE_RENAME
 from test_workflow import deterministic_outputs, digests, planned
 
 MODEL = "results/models/dense/N3/seed0/model.pt"  # generate, split, then a 25-epoch training job
 LOCKED = "Error: Directory cannot be locked."
 
 
-def start(project, *targets) -> subprocess.Popen:
-    """Snakemake on the smoke profile in the background, leading a process group of its own."""
+def start(project, *targets, stop_before: str | None = None) -> subprocess.Popen:
+    """Snakemake on the smoke profile in the background, leading a process group of its own;
+    ``stop_before``: an output whose writer stops itself just before putting it in place."""
     log = open(project / "snakemake.out", "w")
+    env = run_env() | ({STOP_BEFORE_RENAME: stop_before} if stop_before else {})
     return subprocess.Popen(
         [sys.executable, "-m", "snakemake", "--cores", "2", *SMOKE, *targets],
         cwd=project,
-        env=run_env(),
+        env=env,
         stdout=log,
         stderr=subprocess.STDOUT,
         start_new_session=True,
@@ -61,23 +64,27 @@ def verb_process(run: subprocess.Popen, verb: str) -> psutil.Process | None:
     return None
 
 
-def has_loaded(proc: psutil.Process, library: str) -> bool:
+def stopped(proc: psutil.Process) -> bool:
     try:
-        return library in Path(f"/proc/{proc.pid}/maps").read_text()
-    except OSError:  # not started yet, or gone
+        return proc.status() == psutil.STATUS_STOPPED
+    except psutil.NoSuchProcess:
         return False
 
 
 def frozen_training(project, run) -> psutil.Process:
-    """The training job's verb, stopped (SIGSTOP) once it has loaded torch. By then it has asked
-    to die with its parent (swm/__main__.py), and it is seconds from saving: importing the rest
-    of torch and the data takes that long, where the smoke training itself takes a tenth of a
-    second, so waiting for an epoch line instead raced the save. The test checks it won."""
+    """The training job's verb, stopped by itself with its checkpoint written to a temporary,
+    just before the rename (io.STOP_BEFORE_RENAME): the moment a kill leaves most behind. By
+    then it has asked to die with its parent (swm/__main__.py)."""
     verb = wait_for(lambda: verb_process(run, "train"), "the training job's verb")
-    wait_for(lambda: has_loaded(verb, "libtorch"), "the training verb to load torch")
-    verb.suspend()
-    assert not (project / MODEL).exists() and "wrote" not in (project / "logs/train/dense_N3.log").read_text()
+    wait_for(lambda: stopped(verb), "the training verb to stop before putting its checkpoint in place")
+    log = (project / "logs/train/dense_N3.log").read_text()
+    assert f"swm: stopped before putting {MODEL} in place" in log and "wrote" not in log
+    assert not (project / MODEL).exists() and temporaries_of(project / MODEL)
     return verb
+
+
+def temporaries_of(path: Path) -> list[Path]:
+    return list(path.parent.glob(f".{path.name}.*.tmp"))
 
 
 def gone(proc: psutil.Process) -> bool:
@@ -96,7 +103,7 @@ def same_bytes_as_uninterrupted(project, reference):
 
 def test_killing_the_job_process_group_mid_training_then_unlock_and_rerun(smoke_project, tmp_path):
     project = copy_project(tmp_path)
-    run = start(project, MODEL)
+    run = start(project, MODEL, stop_before=MODEL)
     verb = frozen_training(project, run)
     assert os.getpgid(verb.pid) == run.pid
     os.killpg(run.pid, signal.SIGSTOP)  # the whole run frozen inside the training job, holding the lock
@@ -105,7 +112,7 @@ def test_killing_the_job_process_group_mid_training_then_unlock_and_rerun(smoke_
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()
     wait_for(lambda: gone(verb), "the training verb to die")
-    assert not (project / MODEL).exists()
+    assert not (project / MODEL).exists() and temporaries_of(project / MODEL)  # the rerun's write removes it
     refused = snakemake(project, *SMOKE, MODEL, check=False)  # the killed run's lock is still there
     assert refused.returncode == 1 and LOCKED in said(refused) and "--unlock" in said(refused)
     snakemake(project, *SMOKE, "--unlock")
@@ -147,7 +154,7 @@ def test_killing_a_jobs_shell_takes_its_verb_along(tmp_path):
     """The verb dies with its parent (PR_SET_PDEATHSIG), so nothing writes the outputs of the
     job after Snakemake has failed it and removed its incomplete marker."""
     project = copy_project(tmp_path)
-    run = start(project, MODEL)
+    run = start(project, MODEL, stop_before=MODEL)
     verb = frozen_training(project, run)
     shell = verb.parent()
     assert shell.cmdline()[0].endswith("bash") and shell.ppid() == run.pid
