@@ -1,11 +1,11 @@
-# The study of "Modeling What Changes" (../shared/reference/paper.tex), every value in one
-# place. Section marks point to ../shared/SPEC.md. Validated against
+# The study of "Modeling What Changes" (the README cites it), every value in one
+# place. Section marks (#environment and the like) point to docs/definitions.md. Validated against
 # workflow/schemas/config.schema.yaml before any job runs.
 
-objects: [3, 5, 8]          # box counts N (§1)
-seeds: [0, 1, 2]            # one seed drives data, split and initialisation (§6)
+objects: [3, 5, 8]          # box counts N (#environment)
+seeds: [0, 1, 2]            # one seed drives data, split and initialisation (#training)
 
-env:                        # §1: MuJoCo tabletop
+env:                        # #environment: MuJoCo tabletop
   timestep: 0.005
   integrator: implicitfast
   gravity: -9.81
@@ -38,15 +38,15 @@ env:                        # §1: MuJoCo tabletop
       - {n: 5, bound: 0.18, separation: 0.12}
       - {n: 8, bound: 0.22, separation: 0.09}
 
-policies:                   # §2
+policies:                   # #policies
   scripted: {behind: 0.08, switch: 0.028, lead: 0.015, gain: 6.0}
 
-labels:                     # §3
+labels:                     # #labels
   eps_xy: 1.0e-3            # changed: |Δxy| > eps_xy or |Δyaw| > eps_yaw
   eps_yaw: 1.0e-2
   hard_min_xy: 0.02         # hard subset: max_i |Δxy_i| >= 0.02 and some object changed
 
-data:                       # §3
+data:                       # #data
   prediction: {episodes: 250, max_steps: 100, subset: hard}   # scripted, per (N, seed); models train on the hard subset
   heldout: {episodes: 250, max_steps: 100, seed: 100}  # scripted, per N; seed unused by training
   planning:                 # N = 3, both streams in one data set
@@ -56,11 +56,11 @@ data:                       # §3
     split_seed: 0
     subset: all             # no hard filter: the planning models train on every transition
 
-split:                      # §4
+split:                      # #splits
   fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
   fingerprint_decimals: 4      # initial box poses rounded to 1e-4 before hashing
 
-models:                     # §5 architectures, §6 epochs; `match` sizes a model to another's parameters
+models:                     # #models architectures, #training epochs; `match` sizes a model to another's parameters
   noop: {kind: noop}
   dense: {kind: dense, hidden: 256, residual: false, epochs: 25}
   dense_matched: {kind: dense, match: sparse, residual: false, epochs: 25}
@@ -68,33 +68,33 @@ models:                     # §5 architectures, §6 epochs; `match` sizes a mod
   oc_abs: {kind: oc, match: sparse, residual: false, epochs: 15}
   oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
   sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
-  sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # §7 transfer
+  sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # #metrics transfer
   # not the paper's: variants of sparse that test a cause of the rollout's deviation (issue 18), trained only
   # where evaluation.diagnosis asks for them (N=3): to convergence, and on every transition (not the hard subset)
   sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300}
   sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all}
 
-training:                   # §6: Adam, shuffled in-memory batches, best-validation checkpoint
+training:                   # #training: Adam, shuffled in-memory batches, best-validation checkpoint
   lr: 1.0e-3
   batch_size: 128
   threads: 1
 
-ablation:                   # §7 sparsity sweep: the `model` retrained with each lambda_s
+ablation:                   # #metrics sparsity sweep: the `model` retrained with each lambda_s
   model: sparse
   objects: [3]
   lambda_s: [0.0, 0.05, 0.2, 0.5, 1.0]
 
-sample_efficiency:          # §7: each model retrained on a seeded random share of its train episodes
+sample_efficiency:          # #metrics: each model retrained on a seeded random share of its train episodes
   models: [sparse, dense]
   fractions: [0.1, 0.25, 0.5]   # nested; the 100% point is the model itself
 
-planning:                   # §8: N = data.planning.n, box 0 to the goal
+planning:                   # #planning: N = data.planning.n, box 0 to the goal
   models:                   # trained on data/planning, one per training seed (config `seeds`)
     sparse_contact: {kind: sparse, mode: contact, hidden: 128, temperature: 1.0, lambda_s: 0.05, epochs: 25}
     dense_planning: {kind: dense, hidden: 256, residual: false, epochs: 25}
   conditions:               # what chooses the actions; `model` conditions plan with CEM on a checkpoint
     oracle: {planner: oracle}                       # CEM on the true simulator
-    scripted: {policy: scripted}                    # the data-collection controller (§2)
+    scripted: {policy: scripted}                    # the data-collection controller (#policies)
     random: {policy: random}
     sparse_contact: {model: sparse_contact, data: planning}
     dense_planning: {model: dense_planning, data: planning}
@@ -113,12 +113,12 @@ planning:                   # §8: N = data.planning.n, box 0 to the goal
   cost: {terminal: 3.0, proximity: 0.3}   # mean_h d_h + terminal·d_H + proximity·mean_h |pusher_h - box0_h|
   oracle_threads: 2         # MuJoCo rollout threads of the oracle (each candidate is independent: same result)
 
-evaluation:                 # §7
+evaluation:                 # #metrics
   split: test               # evaluations use this split ...
-  subset: hard              # ... and these of its transitions (hard: the hard subset of §3)
+  subset: hard              # ... and these of its transitions (hard: the hard subset of #labels)
   latency: {warmup: 50, calls: 500, threads: 1}
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
-  # Dense's deadband sweep (App. A). The paper swept tau over 1-10 mm (paper_range, shaded on
+  # Dense's deadband sweep (paper App. B). The paper swept tau over 1-10 mm (paper_range, shaded on
   # the figure), where our dense precision is flat: dense regresses absolute poses, and its
   # predicted |Δxy| has a median of 0.11-0.18 m on unchanged objects. Measured on the paper
   # build (3 seeds per N, taus 0.1 mm-0.34 m), its mean precision stays within 0.01 of its

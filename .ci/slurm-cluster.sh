@@ -7,8 +7,8 @@
 #
 # The configs are linked from /etc/slurm, where every Slurm command looks (SLURM_CONF would
 # not do: the executor drops SLURM_* variables before it calls srun inside a job). Needs root
-# (apt-get; the daemons run as root, munge and mysql). Facts behind the settings:
-# ../shared/notes/slurm-local.md.
+# (apt-get; the daemons run as root, munge and mysql). The reason for each setting is in the
+# comment beside it.
 set -euo pipefail
 
 PACKAGES=(slurmctld slurmd slurm-client munge slurmdbd mariadb-server)

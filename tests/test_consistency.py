@@ -120,3 +120,10 @@ def test_nothing_tracked_points_outside_the_repository():
     tracked = subprocess.run(grep, cwd=ROOT, capture_output=True, text=True)
     assert tracked.returncode in (0, 1), tracked.stderr  # 1: no match
     assert tracked.stdout.split() == [], "these files point to ../shared, which a clone does not have"
+
+
+def test_every_section_mark_of_the_config_is_a_section_of_the_definitions():
+    marks = set(re.findall(r"#([a-z][\w-]*)", (ROOT / "config.yaml").read_text()))  # a comment's "#" has a space
+    headings = re.findall(r"^## (.+)$", (ROOT / "docs/definitions.md").read_text(), flags=re.M)
+    anchors = {re.sub(r"[^\w\- ]", "", h).strip().lower().replace(" ", "-") for h in headings}
+    assert len(marks) > 5 and marks <= anchors, sorted(marks - anchors)

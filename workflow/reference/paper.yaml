@@ -1,4 +1,4 @@
-# Numbers the paper reports (../shared/reference/paper.tex), used only to build
+# Numbers "Modeling What Changes" reports (its Tables I-IX), used only to build
 # tables/comparison.tex beside ours: results always come from runs, never from here.
 # Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
 # or a list), an optional note for the caption, the metric kind (default onestep; rollout
