@@ -373,13 +373,12 @@ def test_a_non_finite_number_in_a_split(smoke_project, tmp_path):
     episode, step = table.column("episode")[row].as_py(), table.column("step")[row].as_py()
     nan = with_values(smoke_project, tmp_path, TEST, "nan.parquet", "state", row, float("nan"))
     out = tmp_path / "o.json"
-    line = fails_naming(
+    fails_naming(
         smoke_project,
         out,
         f"{nan}: column 'state' holds nan at episode {episode}, step {step}",
         *onestep(SPARSE, nan, out),
     )
-    print(line)
     inf = with_values(smoke_project, tmp_path, TEST, "inf.parquet", "reward", row + 1, float("inf"))
     fails_naming(smoke_project, out, f"{inf}: column 'reward' holds inf at episode", *onestep(SPARSE, inf, out))
 
@@ -388,7 +387,7 @@ def test_invalid_json_in_config(smoke_project, tmp_path):
     out = tmp_path / "o.json"
     args = onestep(SPARSE, TEST, out)
     args = (*args[: args.index("--config") + 1], '{"split": "test",', *args[args.index("--out") :])
-    print(fails_naming(smoke_project, out, "--config of onestep is not valid JSON (Expecting property name", *args))
+    fails_naming(smoke_project, out, "--config of onestep is not valid JSON (Expecting property name", *args)
 
 
 def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
@@ -405,7 +404,6 @@ def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
     assert line.startswith("error: generation of N=3, stream seed 4: episode 0 went unstable at step "), line
     assert "nothing written; try a smaller env.timestep" in line
     assert not out.exists() and list(tmp_path.iterdir()) == []
-    print(line)
 
 
 PLANNED = "results/planning/dense_planning/seed0"
@@ -480,11 +478,9 @@ def test_planstats_with_a_non_finite_distance(smoke_project, tmp_path):
         smoke_project, tmp_path, f"{PLANNED}/episodes0-1.parquet", "nan.parquet", "final_distance", 0, float("nan")
     )
     out = tmp_path / "planning.json"
-    print(
-        fails_naming(
-            smoke_project,
-            out,
-            f"{out}: field final_distance is nan, not a number JSON can hold",
-            *planstats(smoke_project, out, [nan]),
-        )
+    fails_naming(
+        smoke_project,
+        out,
+        f"{out}: field final_distance is nan, not a number JSON can hold",
+        *planstats(smoke_project, out, [nan]),
     )

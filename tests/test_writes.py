@@ -58,11 +58,7 @@ def split_args(outputs, meta):
 def test_a_full_disk(smoke_project, tmpfs):
     fill(tmpfs)
     out = tmpfs / "o.json"
-    print(
-        fails_naming(
-            smoke_project, out, f"{out}: cannot write it: No space left on device", *onestep(SPARSE, TEST, out)
-        )
-    )
+    fails_naming(smoke_project, out, f"{out}: cannot write it: No space left on device", *onestep(SPARSE, TEST, out))
     parquet = {name: tmpfs / f"{name}.parquet" for name in ("train", "val", "test")}
     split = split_args(parquet, tmpfs / "split.json")
     fails_naming(
