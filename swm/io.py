@@ -165,10 +165,14 @@ def read_json(path: str | Path, required: tuple[str, ...] = ()) -> dict:
 
 
 def write_parquet(path: str | Path, table: pa.Table, kind: str, provenance: dict) -> None:
-    meta = {KIND_KEY: kind.encode(), PROVENANCE_KEY: dumps(provenance).encode()}
-    table = table.replace_schema_metadata(meta)
     with atomic_path(path) as tmp:
-        pq.write_table(table, tmp, compression="zstd")
+        write_parquet_into(tmp, table, kind, provenance)
+
+
+def write_parquet_into(tmp: Path, table: pa.Table, kind: str, provenance: dict) -> None:
+    """Write a Parquet artifact to ``tmp``, a temporary of ``atomic_path`` (whose errors name its output)."""
+    meta = {KIND_KEY: kind.encode(), PROVENANCE_KEY: dumps(provenance).encode()}
+    pq.write_table(table.replace_schema_metadata(meta), tmp, compression="zstd")
 
 
 def read_parquet(path: str | Path, kind: str) -> pa.Table:

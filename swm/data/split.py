@@ -7,6 +7,7 @@ id or configuration fingerprint appears in two splits.
 
 from __future__ import annotations
 
+from contextlib import ExitStack
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ import pyarrow.compute as pc
 
 from swm.data import transitions
 from swm.errors import PipelineError
-from swm.io import atomic_path, column, write_json, write_parquet
+from swm.io import atomic_path, column, write_json, write_parquet_into
 from swm.seeding import rng
 
 SPLITS = ("train", "val", "test")
@@ -100,10 +101,12 @@ def main(job) -> None:
     outputs = {name: getattr(args, name) for name in SPLITS}
     prov = job.provenance(inputs=[args.episodes])
     # Write to temporaries, let the guard read those back, and only then put them in place.
-    with atomic_path(outputs["train"]) as t, atomic_path(outputs["val"]) as v, atomic_path(outputs["test"]) as s:
-        temps = {"train": t, "val": v, "test": s}
+    # A write that fails reaches the innermost temporary's context first: enter each just before its write.
+    with ExitStack() as temporaries:
+        temps = {}
         for name, part in parts.items():
-            write_parquet(temps[name], part, transitions.KIND, prov)
+            temps[name] = temporaries.enter_context(atomic_path(outputs[name]))
+            write_parquet_into(temps[name], part, transitions.KIND, prov)
         checked = guard(temps)
     counts = {name: {**split_counts(part), **checked[name]} for name, part in parts.items()}
     write_json(args.meta, {"provenance": prov, "n": n, "guard": "passed", "splits": counts})
