@@ -104,7 +104,8 @@ def test_full_paper_dag_dry_run(tmp_path):
 
 def test_cli_rejects_bad_arguments(tmp_path):
     bad_json = swm_cli(tmp_path, "generate", "--n", "3", "--config", "{nope", "--out", "x.parquet", check=False)
-    assert bad_json.returncode == 2 and "--config is not valid JSON" in bad_json.stderr
+    assert bad_json.returncode == 1 and bad_json.stderr.startswith("error: --config of generate is not valid JSON (")
+    assert len(bad_json.stderr.splitlines()) == 1 and not (tmp_path / "x.parquet").exists()  # no usage block
     unknown = swm_cli(tmp_path, "frobnicate", check=False)
     assert unknown.returncode == 2 and "unknown verb 'frobnicate'" in unknown.stderr
     missing = swm_cli(tmp_path, "guard", "a.parquet", "b.parquet", "c.parquet", check=False)

@@ -383,13 +383,6 @@ def test_a_non_finite_number_in_a_split(smoke_project, tmp_path):
     fails_naming(smoke_project, out, f"{inf}: column 'reward' holds inf at episode", *onestep(SPARSE, inf, out))
 
 
-def test_invalid_json_in_config(smoke_project, tmp_path):
-    out = tmp_path / "o.json"
-    args = onestep(SPARSE, TEST, out)
-    args = (*args[: args.index("--config") + 1], '{"split": "test",', *args[args.index("--out") :])
-    fails_naming(smoke_project, out, "--config of onestep is not valid JSON (Expecting property name", *args)
-
-
 def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
     from swm import config
 
