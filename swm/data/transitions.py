@@ -54,6 +54,8 @@ def read(path: str | Path, with_split: bool = False) -> pa.Table:
 
 def check_finite(path: str | Path, table: pa.Table) -> pa.Table:
     """Fail naming the column and the first row (episode, step) that holds a NaN or infinity."""
+    if table.num_rows == 0:  # nothing to check, and an empty column has no row width to reshape by
+        return table
     for field in table.schema:
         if pa.types.is_floating(field.type) or pa.types.is_floating(getattr(field.type, "value_type", pa.null())):
             values = column(table, field.name).reshape(table.num_rows, -1)
