@@ -383,20 +383,20 @@ def test_a_non_finite_number_in_a_split(smoke_project, tmp_path):
     fails_naming(smoke_project, out, f"{inf}: column 'reward' holds inf at episode", *onestep(SPARSE, inf, out))
 
 
-def test_a_simulation_that_blows_up_is_not_written(smoke_project, tmp_path):
+def test_a_simulation_that_blows_up_is_not_written(tmp_path):
     from swm import config
 
     study = config.load_study()
     study["env"]["timestep"] = 1.0  # far past what the contacts and the actuator gain can take
     cfg = config.generation(study, 3, [{"policy": "scripted", "seed": 4, "episodes": 2, "max_steps": 20}])
-    out = tmp_path / "episodes.parquet"
-    done = swm_cli(smoke_project, "generate", "--n", "3", "--config", json.dumps(cfg), "--out", str(out), check=False)
-    # before the error line come the progress bar and MuJoCo's own warning
+    out = tmp_path / "data" / "episodes.parquet"
+    # run where MuJoCo may leave its MUJOCO_LOG.TXT; before the error line come the progress bar and MuJoCo's warning
+    done = swm_cli(tmp_path, "generate", "--n", "3", "--config", json.dumps(cfg), "--out", str(out), check=False)
     assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
     line = done.stderr.strip().splitlines()[-1]
     assert line.startswith("error: generation of N=3, stream seed 4: episode 0 went unstable at step "), line
     assert "nothing written; try a smaller env.timestep" in line
-    assert not out.exists() and list(tmp_path.iterdir()) == []
+    assert not out.parent.exists()  # not even its folder: nothing was written
 
 
 PLANNED = "results/planning/dense_planning/seed0"
