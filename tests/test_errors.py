@@ -4,6 +4,7 @@ no traceback, nothing written."""
 
 import json
 
+import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
@@ -350,4 +351,129 @@ def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
         "--config",
         "{}",
         str(tmp_path / "seed0.json"),
+    )
+
+
+def with_values(project, tmp_path, source, name, column, row, value):
+    """A copy of ``source`` (its swm metadata kept) with ``column`` of ``row`` set to ``value``
+    (every entry of a fixed-size list column)."""
+    table = pq.read_table(project / source)
+    values = table.column(column).to_pylist()
+    values[row] = [value] * len(values[row]) if isinstance(values[row], list) else value
+    field = table.schema.field(column)
+    changed = table.set_column(table.schema.get_field_index(column), field, pa.array(values, type=field.type))
+    path = tmp_path / name
+    pq.write_table(changed.replace_schema_metadata(table.schema.metadata), path)
+    return path
+
+
+def test_a_non_finite_number_in_a_split(smoke_project, tmp_path):
+    table = pq.read_table(smoke_project / TEST)
+    row = table.column("hard").to_pylist().index(True)  # a row the hard subset keeps
+    episode, step = table.column("episode")[row].as_py(), table.column("step")[row].as_py()
+    nan = with_values(smoke_project, tmp_path, TEST, "nan.parquet", "state", row, float("nan"))
+    out = tmp_path / "o.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{nan}: column 'state' holds nan at episode {episode}, step {step}",
+        *onestep(SPARSE, nan, out),
+    )
+    inf = with_values(smoke_project, tmp_path, TEST, "inf.parquet", "reward", row + 1, float("inf"))
+    fails_naming(smoke_project, out, f"{inf}: column 'reward' holds inf at episode", *onestep(SPARSE, inf, out))
+
+
+def test_a_simulation_that_blows_up_is_not_written(tmp_path):
+    from swm import config
+
+    study = config.load_study()
+    study["env"]["timestep"] = 1.0  # far past what the contacts and the actuator gain can take
+    cfg = config.generation(study, 3, [{"policy": "scripted", "seed": 4, "episodes": 2, "max_steps": 20}])
+    out = tmp_path / "data" / "episodes.parquet"
+    # run where MuJoCo may leave its MUJOCO_LOG.TXT; before the error line come the progress bar and MuJoCo's warning
+    done = swm_cli(tmp_path, "generate", "--n", "3", "--config", json.dumps(cfg), "--out", str(out), check=False)
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    line = done.stderr.strip().splitlines()[-1]
+    assert line.startswith("error: generation of N=3, stream seed 4: episode 0 went unstable at step "), line
+    assert "nothing written; try a smaller env.timestep" in line
+    assert not out.parent.exists()  # not even its folder: nothing was written
+
+
+PLANNED = "results/planning/dense_planning/seed0"
+
+
+def planstats(project, out, episodes=(f"{PLANNED}/episodes0-1.parquet", f"{PLANNED}/episodes1-2.parquet")):
+    timing = [f"results/plantime/dense_planning/seed0/episodes{part}.json" for part in ("0-1", "1-2")]
+    cfg = json.loads((project / "results/metrics/planning/dense_planning/N3/seed0.json").read_text())
+    return (
+        "planstats",
+        "--episodes",
+        *map(str, episodes),
+        "--timing",
+        *timing,
+        "--condition",
+        "dense_planning",
+        "--n",
+        "3",
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg["provenance"]["config"]),
+        "--out",
+        str(out),
+        "--out-timing",
+        str(out.with_name("timing.json")),
+    )
+
+
+def test_planstats_takes_its_episode_files_as_they_are(smoke_project, tmp_path):
+    """The check the failing cases below are measured against: the files as `plan` wrote them pass."""
+    out = tmp_path / "planning.json"
+    swm_cli(smoke_project, *planstats(smoke_project, out))
+    assert json.loads(out.read_text())["episodes"] == 2
+
+
+def test_planstats_episode_files_missing_a_column_or_of_another_condition(smoke_project, tmp_path):
+    first = f"{PLANNED}/episodes0-1.parquet"
+    table = pq.read_table(smoke_project / first)
+    older = tmp_path / "older.parquet"
+    pq.write_table(table.drop_columns(["initial_distance"]), older)
+    out = tmp_path / "planning.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{older}: no column initial_distance (written by an older `plan`: rerun it)",
+        *planstats(smoke_project, out, [older]),
+    )
+    for column, value in (("condition", "oracle"), ("seed", 1)):
+        other = with_values(smoke_project, tmp_path, first, f"{column}.parquet", column, 0, value)
+        fails_naming(
+            smoke_project,
+            out,
+            f"{other}: episodes of another condition or seed than dense_planning seed 0",
+            *planstats(smoke_project, out, [other]),
+        )
+
+
+def test_planstats_given_an_episode_twice(smoke_project, tmp_path):
+    first = f"{PLANNED}/episodes0-1.parquet"
+    out = tmp_path / "planning.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{first}, {first}: an episode appears twice",
+        *planstats(smoke_project, out, [first, first]),
+    )
+
+
+def test_planstats_with_a_non_finite_distance(smoke_project, tmp_path):
+    nan = with_values(
+        smoke_project, tmp_path, f"{PLANNED}/episodes0-1.parquet", "nan.parquet", "final_distance", 0, float("nan")
+    )
+    out = tmp_path / "planning.json"
+    fails_naming(
+        smoke_project,
+        out,
+        f"{out}: field final_distance is nan, not a number JSON can hold",
+        *planstats(smoke_project, out, [nan]),
     )
