@@ -23,6 +23,7 @@ rule all:
     input:
         rules.all_data.input,
         rules.all_prediction.input,
+        rules.all_evaluations.input,
         rules.all_planning.input,
         BESIDE_METRICS,
         rules.claims.output,

@@ -18,6 +18,7 @@ from typing import NamedTuple
 from swm import codegraph
 from swm.config import check_slice
 from swm.errors import PipelineError
+from swm.eval.kinds import metric_kinds
 from swm.provenance import Job
 
 
@@ -31,21 +32,13 @@ class Verb(NamedTuple):
     job: bool = True  # run by a rule: its log gets the work line benchmarks/dag.py reads
 
 
+# the verbs of the metric kinds come from their modules' declarations (swm.eval.kinds)
 VERBS = {
     "generate": Verb("swm.data.generate", "simulate episodes and write transitions"),
     "split": Verb("swm.data.split", "episode-level train/val/test split with the leakage guard"),
     "guard": Verb("swm.data.guard", "check written split files for shared episodes or fingerprints"),
     "train": Verb("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
-    "onestep": Verb("swm.eval.onestep", "one-step metrics of a checkpoint on a split's hard subset"),
-    "efficiency": Verb("swm.eval.efficiency", "parameters and forward FLOPs at batch 1 of a checkpoint"),
-    "latency": Verb("swm.eval.latency", "batch-1, single-thread CPU latency of a checkpoint"),
-    "deadband": Verb("swm.eval.deadband", "precision/recall/F1 of an ungated model over a deadband threshold"),
-    "transfer": Verb("swm.eval.transfer", "one-step metrics of a checkpoint on the test split of every object count"),
-    "rollout": Verb("swm.eval.rollout", "open-loop rollout error by horizon of a checkpoint on whole trajectories"),
-    "diagnosis": Verb(
-        "swm.eval.diagnosis", "what a checkpoint's rollout error is made of: gate, delta, off-table inputs"
-    ),
-    "qualitative": Verb("swm.eval.qualitative", "predicted displacements of models on chosen test scenes"),
+    **{kind: Verb(metric["module"], metric["help"]) for kind, metric in metric_kinds().items()},
     "plan": Verb("swm.plan.episodes", "play planning episodes of one condition (CEM on a model or the simulator)"),
     "planstats": Verb("swm.plan.stats", "success rate, final distance and time per step of a condition's episodes"),
     "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),

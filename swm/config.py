@@ -9,7 +9,9 @@ from pathlib import Path
 
 import yaml
 
+from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
+from swm.eval.kinds import metric_kinds
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -136,13 +138,53 @@ def model_spec(config: dict, name: str) -> dict:
 
 
 @lru_cache(maxsize=None)
+def schema() -> dict:
+    """The config schema, with the split and subset names of the code (``swm.data.names``) and
+    the --config slice of every metric kind made from its declaration: each entry's schema is
+    that of the config key it comes from, a constant's is the constant."""
+    whole = yaml.safe_load(SCHEMA.read_text())
+    whole["$defs"]["split"] = {"enum": list(SPLITS)}
+    whole["$defs"]["subset"] = {"enum": list(SUBSETS)}
+    for kind, metric in metric_kinds().items():
+        whole["$defs"]["slices"][kind] = {
+            "type": "object",
+            "additionalProperties": False,
+            "required": [*metric["config"], *metric["constants"]],
+            "properties": {
+                **{key: part_of(whole, dotted, metric["module"]) for key, dotted in metric["config"].items()},
+                **{key: {"const": value} for key, value in metric["constants"].items()},
+            },
+        }
+    return whole
+
+
+def part_of(whole: dict, dotted: str, who: str) -> dict:
+    """The part of the schema ``whole`` that describes the dotted config key (``env.table.half_size.0``)."""
+    node = whole
+    for part in dotted.split("."):
+        while part not in node.get("properties", {}) and not (part.isdigit() and "items" in node):
+            if "$ref" not in node:
+                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA.name})")
+            node = resolve(whole, node["$ref"])
+        node = node["items"] if part.isdigit() else node["properties"][part]
+    return node
+
+
+def resolve(whole: dict, ref: str) -> dict:
+    """The schema part a local ``$ref`` (``#/$defs/...``) points to."""
+    node = whole
+    for part in ref.removeprefix("#/").split("/"):
+        node = node[part]
+    return node
+
+
+@lru_cache(maxsize=None)
 def _validator(pointer: str):
     """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
     from jsonschema import Draft202012Validator
     from referencing import Registry, Resource
 
-    schema = yaml.safe_load(SCHEMA.read_text())
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema))
+    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
     return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
 
 

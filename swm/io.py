@@ -15,14 +15,16 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from swm.errors import ArtifactError
+from swm.eval.kinds import metric_kinds
 
 PROVENANCE_KEY = b"swm.provenance"
 KIND_KEY = b"swm.kind"
 
 # Artifacts that hold wall times (and the tables that show them): the only ones a rerun does
-# not reproduce byte for byte. Shell patterns on paths relative to the project.
+# not reproduce byte for byte. Shell patterns on paths relative to the project; the metric
+# kinds that are timed say so themselves (swm.eval.kinds).
 TIMED = (
-    "results/metrics/latency/*",
+    *(f"results/metrics/{kind}/*" for kind, metric in metric_kinds().items() if metric["timed"]),
     "results/metrics/plantime/*",
     "results/plantime/*",
     "tables/efficiency.tex",

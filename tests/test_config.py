@@ -148,6 +148,7 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
 
     from swm.cli import split_runs
     from swm.config import check_slice
+    from swm.eval.kinds import metric_kinds
 
     out = snakemake(copy_project(tmp_path), "-n").stdout
     commands = [
@@ -164,13 +165,7 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
         "generate",
         "split",
         "train",
-        "onestep",
-        "efficiency",
-        "latency",
-        "deadband",
-        "transfer",
-        "rollout",
-        "qualitative",
+        *metric_kinds(),  # every metric kind's jobs, as the kinds declare them
         "table",
         "figure",
         "numbers",
@@ -179,5 +174,4 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
         "reproduction",
         "plan",
         "planstats",
-        "diagnosis",
     }, checked

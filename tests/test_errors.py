@@ -311,12 +311,10 @@ def test_every_verb_with_a_config_has_a_slice_in_the_schema():
     import argparse
     import importlib
 
-    import yaml
-
     from swm.cli import VERBS
-    from swm.config import SCHEMA
+    from swm.config import schema
 
-    slices = yaml.safe_load(SCHEMA.read_text())["$defs"]["slices"]
+    slices = schema()["$defs"]["slices"]  # the metric kinds' made from their declarations
     for name, verb in VERBS.items():
         parser = argparse.ArgumentParser()
         importlib.import_module(verb.module).add_arguments(parser)

@@ -372,8 +372,15 @@ def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(sm
     }  # planning models are judged by planning
     assert len(evaluated) == len(set(evaluated)) and set(evaluated) == prediction_models
     assert not any(rule in ("generate", "split", "train", "evaluate_qualitative") for rule, _ in jobs)
-    for kind in ("onestep", "efficiency", "latency", "deadband", "transfer", "rollout"):
+    for kind in bundled_kinds():
         assert (smoke_project / f"results/metrics/{kind}/oc_res/N3/seed0.json").is_file(), kind
+
+
+def bundled_kinds() -> list[str]:
+    """The metric kinds that share the one evaluation job per (model, N), as they declare."""
+    from swm.eval.kinds import BUNDLE, metric_kinds
+
+    return [kind for kind, metric in metric_kinds().items() if metric["job"] == BUNDLE]
 
 
 def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_project, tmp_path):
@@ -382,9 +389,10 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
     from conftest import swm_cli
 
     log = smoke_project / "logs/evaluate/dense_N3.log"
-    kinds = {p.parts[-4] for p in (smoke_project / "results/metrics").glob("*/dense/N3/seed0.json")}
-    assert len(kinds) >= 7 and {"transfer", "rollout", "diagnosis"} <= kinds
-    assert log.read_text().count("swm work:") == len(kinds)  # every metric kind of dense, in one process
+    kinds = bundled_kinds()
+    assert len(kinds) >= 7 and {"transfer", "rollout", "diagnosis"} <= set(kinds)
+    assert all((smoke_project / f"results/metrics/{kind}/dense/N3/seed0.json").is_file() for kind in kinds)
+    assert log.read_text().count("swm work:") == len(kinds)  # every bundled metric kind of dense, in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"
     config = json.dumps(
         {**json.loads((smoke_project / out).read_text())["provenance"]["config"]}, sort_keys=True, separators=(",", ":")

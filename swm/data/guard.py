@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from swm.data.split import SPLITS, guard
+from swm.data.names import SPLITS
+from swm.data.split import guard
 
 
 def add_arguments(parser) -> None:

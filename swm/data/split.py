@@ -14,11 +14,10 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from swm.data import transitions
+from swm.data.names import SPLITS
 from swm.errors import PipelineError
 from swm.io import atomic_path, column, dumps, write_parquet, write_text
 from swm.seeding import rng
-
-SPLITS = ("train", "val", "test")
 
 
 class LeakageError(PipelineError):

@@ -8,11 +8,11 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
+from swm.data.names import SUBSETS
 from swm.io import ArtifactError, check_schema, column, read_parquet
 from swm.state import ACTION, POSE, Layout, poses_of
 
 KIND = "transitions"
-SUBSETS = ("hard", "all")  # which transitions of a split a job uses
 
 
 def schema(n: int, with_split: bool = False) -> pa.Schema:

@@ -15,6 +15,21 @@ from swm.eval.common import add_arguments, run
 from swm.eval.metrics import detection
 from swm.state import XY, norm
 
+METRIC = {
+    "kind": "deadband",
+    "help": "precision/recall/F1 of an ungated model over a deadband threshold",
+    "fields": ["model", "n", "seed", "split", "taus", "precision", "recall", "f1"],
+    "data": "split",
+    "config": {
+        "tau_min": "evaluation.deadband.tau_min",
+        "tau_max": "evaluation.deadband.tau_max",
+        "per_decade": "evaluation.deadband.per_decade",
+        "split": "evaluation.split",
+        "subset": "evaluation.subset",
+    },
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "main", "sweep", "taus"]
 
 

@@ -46,6 +46,35 @@ from swm.eval.rollout import Step, closed_loop
 from swm.models.features import OWN, object_features
 from swm.state import XY, Layout, changed_mask, pose_change, poses_of, wrap_angle
 
+METRIC = {
+    "kind": "diagnosis",
+    "help": "what a checkpoint's rollout error is made of: gate, delta, off-table inputs",
+    "fields": [
+        "model",
+        "n",
+        "seed",
+        "data",
+        "split",
+        "subset",
+        "horizon",
+        "onestep",
+        "closed_loop",
+        "oracle_gate",
+        "first_off",
+    ],
+    "data": "split_train_heldout",  # DATA, in this order
+    "config": {
+        "horizon": "evaluation.rollout.horizon",
+        "eps_xy": "labels.eps_xy",
+        "eps_yaw": "labels.eps_yaw",
+        "split": "evaluation.split",
+        "subset": "evaluation.subset",
+        "table_half": "env.table.half_size.0",
+        "train_subset": "data.prediction.subset",
+    },
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "diagnose", "main"]
 DATA = ("the evaluation split", "the train split", "the held-out episodes")
 FEATURES = (

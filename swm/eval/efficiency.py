@@ -10,6 +10,15 @@ from torch import nn
 
 from swm.eval.common import add_arguments, run
 
+METRIC = {
+    "kind": "efficiency",
+    "help": "parameters and forward FLOPs at batch 1 of a checkpoint",
+    "fields": ["model", "n", "seed", "params", "flops"],
+    "data": "split",
+    "config": {"subset": "evaluation.subset"},
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "count_flops", "main"]
 
 

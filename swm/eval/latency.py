@@ -10,6 +10,21 @@ import torch
 
 from swm.eval.common import add_arguments, run
 
+METRIC = {
+    "kind": "latency",
+    "help": "batch-1, single-thread CPU latency of a checkpoint",
+    "fields": ["model", "n", "seed", "latency_ms", "threads", "warmup", "calls"],
+    "data": "split",
+    "config": {
+        "warmup": "evaluation.latency.warmup",
+        "calls": "evaluation.latency.calls",
+        "threads": "evaluation.latency.threads",
+        "subset": "evaluation.subset",
+    },
+    "timed": True,
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "latency_ms", "main"]
 SETTINGS = ("warmup", "calls", "threads")
 

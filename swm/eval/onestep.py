@@ -7,6 +7,15 @@ import torch
 from swm.eval.common import add_arguments, run
 from swm.eval.metrics import detection, l2_summary, pose_error
 
+METRIC = {
+    "kind": "onestep",
+    "help": "one-step metrics of a checkpoint on a split's hard subset",
+    "fields": ["model", "n", "seed", "split", "subset", "l2", "detection"],
+    "data": "split",
+    "config": {"split": "evaluation.split", "subset": "evaluation.subset"},
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "main", "onestep"]
 
 

@@ -18,6 +18,15 @@ from swm.eval.common import open_checkpoint
 from swm.io import write_json
 from swm.state import XY, Layout, norm
 
+METRIC = {
+    "kind": "qualitative",
+    "help": "predicted displacements of models on chosen test scenes",
+    "fields": ["n", "seed", "split", "scenes"],
+    "data": "split",
+    "config": {"split": "evaluation.split", "subset": "evaluation.subset", "scenes": "evaluation.qualitative.scenes"},
+    "job": "evaluate_qualitative",  # one job per (N, seed) shows several models (evaluate.smk)
+}
+
 
 def choose_scenes(arrays: transitions.Arrays, count: int) -> list[int]:
     moved = norm(arrays.delta[..., :XY]).max(axis=-1)

@@ -27,6 +27,16 @@ from swm.eval.common import add_arguments, run
 from swm.eval.metrics import pooled, pose_error
 from swm.state import changed_mask, pose_change, poses_of, with_poses
 
+METRIC = {
+    "kind": "rollout",
+    "help": "open-loop rollout error by horizon of a checkpoint on whole trajectories",
+    "fields": ["model", "n", "seed", "data", "horizon", "starts", "l2"],
+    "data": "heldout",
+    "config": {"horizon": "evaluation.rollout.horizon", "eps_xy": "labels.eps_xy", "eps_yaw": "labels.eps_yaw"},
+    "constants": {"subset": "all"},  # whole held-out trajectories
+    "job": "evaluate",
+}
+
 __all__ = ["add_arguments", "closed_loop", "main", "rollout"]
 SUBSETS = ("overall", "changed", "unchanged", "mover", "static")
 # (state, action, logged rows) -> (next poses, gate); the default is the model's own predict

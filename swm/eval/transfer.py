@@ -9,6 +9,15 @@ from swm.eval.common import Evaluation, open_checkpoint, write
 from swm.eval.common import add_arguments as eval_arguments
 from swm.eval.onestep import onestep
 
+METRIC = {
+    "kind": "transfer",
+    "help": "one-step metrics of a checkpoint on the test split of every object count",
+    "fields": ["model", "n", "seed", "split", "subset", "targets"],
+    "data": "every_count",
+    "config": {"split": "evaluation.split", "subset": "evaluation.subset"},
+    "job": "evaluate",
+}
+
 
 def add_arguments(parser) -> None:
     eval_arguments(parser, data_files="split Parquet files, one per object count to run on")

@@ -12,31 +12,13 @@ from pathlib import Path
 import numpy as np
 
 from swm.errors import ArtifactError, PipelineError
+from swm.eval.kinds import metric_kinds
 from swm.io import read_json
 from swm.render.lineage import Lineage
 
-# Fields each kind must carry besides "kind" (the brief of every evaluation verb).
+# Fields each kind must carry besides "kind": the metric kinds declare theirs (swm.eval.kinds).
 REQUIRED = {
-    "onestep": ("model", "n", "seed", "split", "subset", "l2", "detection"),
-    "efficiency": ("model", "n", "seed", "params", "flops"),
-    "latency": ("model", "n", "seed", "latency_ms", "threads", "warmup", "calls"),
-    "deadband": ("model", "n", "seed", "split", "taus", "precision", "recall", "f1"),
-    "rollout": ("model", "n", "seed", "data", "horizon", "starts", "l2"),
-    "diagnosis": (
-        "model",
-        "n",
-        "seed",
-        "data",
-        "split",
-        "subset",
-        "horizon",
-        "onestep",
-        "closed_loop",
-        "oracle_gate",
-        "first_off",
-    ),
-    "transfer": ("model", "n", "seed", "split", "subset", "targets"),
-    "qualitative": ("n", "seed", "split", "scenes"),
+    **{kind: tuple(metric["fields"]) for kind, metric in metric_kinds().items()},
     # "model" is the planning condition (oracle, scripted, random, or a model condition)
     "planning": (
         "model",

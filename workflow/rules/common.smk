@@ -5,6 +5,7 @@ import shlex
 import sys
 from functools import lru_cache
 
+from snakemake.io import regex_from_filepattern
 from snakemake.utils import validate
 
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
@@ -12,6 +13,7 @@ import swm.config as swm_config
 from swm import codegraph
 from swm.cli import THEN, VERBS
 from swm.errors import PipelineError
+from swm.eval.kinds import BUNDLE, OWN, config_slice, metric_kinds
 from swm.models import family_module, training_modules
 
 # A bad config stops here, before any job, with one line naming the key.
@@ -179,26 +181,98 @@ def metrics(kind, models, objects=None, seeds=None):
     )
 
 
+# --- metric kinds ----------------------------------------------------------------------
+# Each module of swm/eval/ that declares a METRIC is a metric kind (swm.eval.kinds): its
+# verb, its config slice, the data it reads and the job that runs it come from there.
+METRICS = metric_kinds()
+
+
+def metric_slice(kind):
+    return config_slice(METRICS[kind], config)
+
+
+def qualitative_path(n, seed):
+    return f"results/metrics/qualitative/N{n}/seed{seed}.json"
+
+
+def checkpoints_of(paths, kinds):
+    """The (model, N) of every metric file of ``kinds`` among ``paths``, sorted."""
+    pattern = re.compile(
+        regex_from_filepattern(metric_path("{kind}", "{model}", "{n}", "{seed}"))
+    )
+    found = (pattern.match(path) for path in paths)
+    return sorted({(m["model"], m["n"]) for m in found if m and m["kind"] in kinds})
+
+
 # --- evaluation data -------------------------------------------------------------------
+# The data sources a metric kind names (its declaration's `data`): the files it reads for
+# one (N, seed), in the order its verb takes them.
 def split_data(n, seed):
+    """The evaluation split."""
     return [f"data/N{n}/seed{seed}/{config['evaluation']['split']}.parquet"]
 
 
 def every_count(n, seed):
+    """The evaluation split of every object count."""
     return [path for m in config["objects"] for path in split_data(m, seed)]
 
 
 def heldout_data(n, seed):
+    """Whole held-out trajectories."""
     return [f"data/heldout/N{n}/episodes.parquet"]
 
 
-def evaluation_data(evaluations):
+def split_train_heldout(n, seed):
+    """The evaluation split, the train split (its input range) and the held-out episodes."""
+    return [
+        *split_data(n, seed),
+        f"data/N{n}/seed{seed}/train.parquet",
+        *heldout_data(n, seed),
+    ]
+
+
+EVALUATION_DATA = {
+    "split": split_data,
+    "every_count": every_count,
+    "heldout": heldout_data,
+    "split_train_heldout": split_train_heldout,
+}
+
+
+def evaluation_files(kind, n, seed):
+    return EVALUATION_DATA[METRICS[kind]["data"]](n, seed)
+
+
+# --- evaluation jobs: one per (model, N), every seed, one or several kinds --------------
+def evaluation_data(kinds):
     """Input function: every data file the evaluations of a (model, N) job read."""
     return lambda wildcards: sorted(
         {
             path
-            for e in evaluations.values()
+            for kind in kinds
             for seed in config["seeds"]
-            for path in e["data"](wildcards.n, seed)
+            for path in evaluation_files(kind, wildcards.n, seed)
         }
+    )
+
+
+def evaluation_code(kinds):
+    return lambda wildcards: code_key(tuple(kinds), family(wildcards.model))
+
+
+def evaluation_runs(kinds):
+    """Params function: the invocations of every kind for every seed's checkpoint."""
+    return lambda wildcards: invocations(
+        (
+            kind,
+            {
+                "checkpoint": checkpoint_path(wildcards.model, wildcards.n, seed),
+                "data": evaluation_files(kind, wildcards.n, seed),
+                "seed": seed,
+                "config": as_json(metric_slice(kind)),
+                "out": metric_path(kind, wildcards.model, wildcards.n, seed),
+            },
+        )
+        for kind in kinds
+        for seed in config["seeds"]
     )

@@ -1,58 +1,22 @@
-# Evaluations of checkpoints on the configured split and subset.
+# Evaluations of checkpoints, one metric kind per module of swm/eval/ (common.smk METRICS).
+#
+# Which checkpoints are evaluated: every (model, N) whose metrics a table, figure or macro
+# reads (render.smk RENDERED_METRICS), by every metric kind with jobs per (model, N). The
+# paper's kinds share one job per (model, N) (starting Python and torch costs more than
+# their work); any other kind gets one of its own, so adding it reruns no evaluation that was.
 
-EVAL_SPLIT = config["evaluation"]["split"]
-EVAL_DATA = {"split": EVAL_SPLIT, "subset": config["evaluation"]["subset"]}
-DEADBAND = {
-    k: config["evaluation"]["deadband"][k] for k in ("tau_min", "tau_max", "per_decade")
-}
-THRESHOLDS = {k: config["labels"][k] for k in ("eps_xy", "eps_yaw")}
-
-
-def diagnosis_data(n, seed):
-    """The evaluation split, the train split (its input range) and the held-out episodes."""
-    return [
-        *split_data(n, seed),
-        f"data/N{n}/seed{seed}/train.parquet",
-        *heldout_data(n, seed),
-    ]
+BUNDLE_KINDS = [kind for kind, m in METRICS.items() if m["job"] == BUNDLE]
+OWN_KINDS = [kind for kind, m in METRICS.items() if m["job"] == OWN]
 
 
-# metric kind (and the verb that writes it) -> its config slice and the data files it reads
-EVALUATIONS = {
-    "onestep": {"config": EVAL_DATA, "data": split_data},
-    "efficiency": {"config": {"subset": EVAL_DATA["subset"]}, "data": split_data},
-    "latency": {
-        "config": {**config["evaluation"]["latency"], "subset": EVAL_DATA["subset"]},
-        "data": split_data,
-    },
-    "deadband": {"config": {**DEADBAND, **EVAL_DATA}, "data": split_data},
-    "transfer": {"config": EVAL_DATA, "data": every_count},  # the test split of every N
-    "rollout": {  # whole held-out trajectories
-        "config": {**config["evaluation"]["rollout"], **THRESHOLDS, "subset": "all"},
-        "data": heldout_data,
-    },
-    "diagnosis": {  # what the rollout error is made of (issue 18)
-        "config": {
-            **config["evaluation"]["rollout"],
-            **THRESHOLDS,
-            **EVAL_DATA,
-            "table_half": config["env"]["table"]["half_size"][0],
-            "train_subset": config["data"]["prediction"]["subset"],
-        },
-        "data": diagnosis_data,
-    },
-}
-
-
-# One job per (model, N) evaluates every seed's checkpoint with every metric kind.
 rule evaluate:
     input:
         models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        data=evaluation_data(EVALUATIONS),
+        data=evaluation_data(BUNDLE_KINDS),
     output:
         [
             per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
-            for kind in EVALUATIONS
+            for kind in BUNDLE_KINDS
         ],
     log:
         log_path("evaluate", "{model}_N{n}"),
@@ -67,24 +31,52 @@ rule evaluate:
         mem_mb=2000,
         runtime=5,
     params:
-        cfg=as_json({kind: e["config"] for kind, e in EVALUATIONS.items()}),  # compared for reruns
-        code=lambda wildcards: code_key(tuple(EVALUATIONS), family(wildcards.model)),
-        runs=lambda wildcards: invocations(
-            (
-                kind,
-                {
-                    "checkpoint": checkpoint_path(wildcards.model, wildcards.n, seed),
-                    "data": e["data"](wildcards.n, seed),
-                    "seed": seed,
-                    "config": as_json(e["config"]),
-                    "out": metric_path(kind, wildcards.model, wildcards.n, seed),
-                },
-            )
-            for kind, e in EVALUATIONS.items()
-            for seed in config["seeds"]
-        ),
+        cfg=as_json({kind: metric_slice(kind) for kind in BUNDLE_KINDS}),  # compared for reruns
+        code=evaluation_code(BUNDLE_KINDS),
+        runs=evaluation_runs(BUNDLE_KINDS),
     shell:
         "python -m swm {params.runs} > {log} 2>&1"
+
+
+for _kind in OWN_KINDS:
+
+    rule:
+        name:
+            f"evaluate_{_kind}"
+        input:
+            models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
+            data=evaluation_data([_kind]),
+        output:
+            per_seed(metric_path(_kind, "{model}", "{n}", "{seed}")),
+        log:
+            log_path(f"evaluate/{_kind}", "{model}_N{n}"),
+        benchmark:
+            bench_path(f"evaluate/{_kind}", "{model}_N{n}")
+        group:
+            "evaluate"
+        conda:
+            CONDA_ENV
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=5,
+        params:
+            cfg=as_json(metric_slice(_kind)),
+            code=evaluation_code([_kind]),
+            runs=evaluation_runs([_kind]),
+        shell:
+            "python -m swm {params.runs} > {log} 2>&1"
+
+
+# The kinds of their own jobs, for every checkpoint the study evaluates (in the default target).
+rule all_evaluations:
+    input:
+        lambda wildcards: [
+            path
+            for model, n in checkpoints_of(RENDERED_METRICS, BUNDLE_KINDS)
+            for kind in OWN_KINDS
+            for path in per_seed(metric_path(kind, model, n, "{seed}"))
+        ],
 
 
 QUALITATIVE = config["evaluation"]["qualitative"]
@@ -93,9 +85,11 @@ QUALITATIVE = config["evaluation"]["qualitative"]
 rule evaluate_qualitative:
     input:
         models=[checkpoint_path(m, "{n}", "{seed}") for m in QUALITATIVE["models"]],
-        data=f"data/N{{n}}/seed{{seed}}/{EVAL_SPLIT}.parquet",
+        data=lambda wildcards: evaluation_files(
+            "qualitative", wildcards.n, wildcards.seed
+        ),
     output:
-        "results/metrics/qualitative/N{n}/seed{seed}.json",
+        qualitative_path("{n}", "{seed}"),
     log:
         log_path("qualitative", "N{n}_seed{seed}"),
     benchmark:
@@ -109,7 +103,7 @@ rule evaluate_qualitative:
         mem_mb=1000,
         runtime=5,
     params:
-        cfg=as_json({**EVAL_DATA, "scenes": QUALITATIVE["scenes"]}),
+        cfg=as_json(metric_slice("qualitative")),
         pairs=lambda wildcards, input: " ".join(
             f"{m}={path}" for m, path in zip(QUALITATIVE["models"], input.models)
         ),
@@ -119,3 +113,12 @@ rule evaluate_qualitative:
     shell:
         "python -m swm qualitative --data {input.data} --seed {wildcards.seed} --config {params.cfg:q}"
         " --out {output} {params.pairs} > {log} 2>&1"
+
+
+# a kind whose job names a rule of its own names one written above
+for _m in METRICS.values():
+    if _m["job"] not in (BUNDLE, OWN, *(r.name for r in workflow.rules)):
+        sys.exit(
+            f"error: {_m['module']}: METRIC job {_m['job']!r} is no rule of evaluate.smk;"
+            f" say {BUNDLE!r} or {OWN!r} (swm/eval/kinds.py)"
+        )

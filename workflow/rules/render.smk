@@ -54,9 +54,7 @@ NUMBERS_INPUTS = sorted(
 )
 
 FIGURE_INPUTS = {
-    "qualitative": [
-        "results/metrics/qualitative/N{n}/seed{seed}.json".format(**QUALITATIVE)
-    ],
+    "qualitative": [qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"])],
     "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
     + metrics("onestep", ["sparse"]),
     "rollout_diagnosis": TABLE_INPUTS["rollout_diagnosis"],
@@ -305,6 +303,14 @@ rule claims:
     shell:
         "python -m swm claims --ledger {input.ledger} --json {output.json} --out {output.tex}"
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+
+
+# Every metric file a table, figure or macro reads: the checkpoints these name are the ones
+# the study evaluates (evaluate.smk).
+RENDERED_METRICS = sorted(
+    {p for inputs in (*TABLE_INPUTS.values(), *FIGURE_INPUTS.values()) for p in inputs}
+    | {*NUMBERS_INPUTS, *COMPARED, *CLAIMS_INPUTS}
+)
 
 
 # the lineage of each table's numbers and each figure's series is asked for by name, so a

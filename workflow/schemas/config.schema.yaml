@@ -79,7 +79,10 @@ $defs:
     $ref: "#/$defs/stream_fields"
     required: [seed]
     unevaluatedProperties: false
-  subset: {enum: [all, hard]}  # of a split: every transition, or the hard subset (SPEC §3)
+  # of a split: every transition, or the hard subset (SPEC §3); a split's files. Their enums
+  # are the code's (swm/data/names.py), which swm.config.schema() adds.
+  subset: {type: string}
+  split: {type: string}
   # env and its layout without the layout's per-count entries: the config's env adds
   # `by_count`, a generation job's env has the one entry of its count resolved.
   env_fields:
@@ -161,7 +164,8 @@ $defs:
 
   # What each verb's --config holds: the slice of this config its rule passes, described by
   # the parts of this schema it comes from. `python -m swm VERB` checks its --config against
-  # `slices.VERB` before it reads anything else.
+  # `slices.VERB` before it reads anything else. The metric kinds' slices are not listed here:
+  # swm.config.schema() adds them from what each kind declares (swm.eval.kinds).
   fraction_names:  # sample-efficiency model name -> [base model, share of train episodes]
     type: object
     additionalProperties:
@@ -234,68 +238,6 @@ $defs:
             contact_offset: {$ref: "#/$defs/positive"}
       if: {properties: {model: {required: [mode], properties: {mode: {const: contact}}}}}
       then: {required: [geometry]}
-    onestep:
-      type: object
-      additionalProperties: false
-      required: [split, subset]
-      properties:
-        split: {$ref: "#/properties/evaluation/properties/split"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-    transfer: {$ref: "#/$defs/slices/onestep"}
-    efficiency:
-      type: object
-      additionalProperties: false
-      required: [subset]
-      properties:
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-    latency:
-      type: object
-      additionalProperties: false
-      required: [warmup, calls, threads, subset]
-      properties:
-        warmup: {$ref: "#/properties/evaluation/properties/latency/properties/warmup"}
-        calls: {$ref: "#/properties/evaluation/properties/latency/properties/calls"}
-        threads: {$ref: "#/properties/evaluation/properties/latency/properties/threads"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-    deadband:
-      type: object
-      additionalProperties: false
-      required: [tau_min, tau_max, per_decade, split, subset]
-      properties:
-        tau_min: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_min"}
-        tau_max: {$ref: "#/properties/evaluation/properties/deadband/properties/tau_max"}
-        per_decade: {$ref: "#/properties/evaluation/properties/deadband/properties/per_decade"}
-        split: {$ref: "#/properties/evaluation/properties/split"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-    rollout:
-      type: object
-      additionalProperties: false
-      required: [horizon, eps_xy, eps_yaw, subset]
-      properties:
-        horizon: {$ref: "#/properties/evaluation/properties/rollout/properties/horizon"}
-        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
-        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-    diagnosis:
-      type: object
-      additionalProperties: false
-      required: [horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset]
-      properties:
-        horizon: {$ref: "#/properties/evaluation/properties/rollout/properties/horizon"}
-        eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}
-        eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
-        table_half: {$ref: "#/$defs/positive"}
-        split: {$ref: "#/properties/evaluation/properties/split"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-        train_subset: {$ref: "#/$defs/subset"}
-    qualitative:
-      type: object
-      additionalProperties: false
-      required: [split, subset, scenes]
-      properties:
-        split: {$ref: "#/properties/evaluation/properties/split"}
-        subset: {$ref: "#/properties/evaluation/properties/subset"}
-        scenes: {$ref: "#/properties/evaluation/properties/qualitative/properties/scenes"}
     table:  # the planning table names the success radius
       type: object
       additionalProperties: false
@@ -560,8 +502,8 @@ properties:
         properties:
           variants: {type: array, items: {type: string}}
           objects: {type: array, items: {$ref: "#/$defs/count"}, minItems: 1}
-      split: {enum: [train, val, test]}
-      subset: {enum: [hard, all]}
+      split: {$ref: "#/$defs/split"}
+      subset: {$ref: "#/$defs/subset"}
       latency:
         type: object
         additionalProperties: false

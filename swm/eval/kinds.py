@@ -1,0 +1,62 @@
+"""The metric kinds: what each evaluation module of ``swm.eval`` declares about itself.
+
+A metric kind is one module here with a top-level literal ``METRIC = {...}`` (read by
+``swm.declared``, without importing the module). The CLI's verbs, the workflow's evaluation
+rules, the timed files, the fields a renderer checks and the schema of each kind's --config
+are derived from these declarations; adding a kind is its module, no list beside it.
+
+- ``kind``: the metric kind, its verb (`python -m swm KIND`) and its folder under results/metrics/;
+- ``help``: the verb's one-line help;
+- ``fields``: the top-level fields every file of the kind carries (``swm.render.load`` checks them);
+- ``data``: the data it reads per (N, seed), one of the sources the rules name
+  (workflow/rules/common.smk ``EVALUATION_DATA``);
+- ``config`` (default none): its --config slice, ``{slice key: dotted key of the study config}``;
+  each entry's schema is that key's (``swm.config.schema``);
+- ``constants`` (default none): slice entries that are fixed, ``{slice key: value}``;
+- ``timed`` (default False): its files hold wall times, which no rerun reproduces (``swm.io.TIMED``);
+- ``job``: ``"evaluate"`` joins the one job per (model, N) of the paper's kinds; ``"own"`` (the
+  default) gets jobs of its own, one per (model, N), so adding it reruns no other evaluation;
+  any other value names a rule written for it in workflow/rules/evaluate.smk (qualitative).
+Kinds of jobs per (model, N) evaluate every (model, N) the study evaluates (evaluate.smk).
+"""
+
+from __future__ import annotations
+
+from swm.declared import DeclarationError, declarations
+
+PACKAGE = "swm.eval"
+NAME = "METRIC"
+REQUIRED = ("kind", "help", "fields", "data")
+DEFAULTS = {"config": {}, "constants": {}, "timed": False, "job": "own"}
+BUNDLE = "evaluate"  # the job of the paper's kinds
+OWN = "own"
+
+
+def metric_kinds() -> dict[str, dict]:
+    """``{kind: declaration}`` with the defaults filled in and the declaring ``module``, in module order."""
+    kinds = {}
+    for kind, (module, declared) in declarations(PACKAGE, NAME, "kind").items():
+        missing = [k for k in REQUIRED if k not in declared]
+        unknown = sorted(set(declared) - {*REQUIRED, *DEFAULTS})
+        if missing or unknown:
+            what = [f"lacks {', '.join(missing)}"] * bool(missing) + [f"has unknown {', '.join(unknown)}"] * bool(
+                unknown
+            )
+            raise DeclarationError(
+                f"{module}: {NAME} {' and '.join(what)} (swm/eval/kinds.py says what a declaration holds)"
+            )
+        kinds[kind] = {**DEFAULTS, **declared, "module": module}
+    return kinds
+
+
+def config_slice(metric: dict, config: dict) -> dict:
+    """The kind's --config: its declared study config keys' values, and its constants."""
+    return {**{key: lookup(config, dotted) for key, dotted in metric["config"].items()}, **metric["constants"]}
+
+
+def lookup(config: dict, dotted: str):
+    """The value of a dotted config key; a list's item by its index (``env.table.half_size.0``)."""
+    value = config
+    for part in dotted.split("."):
+        value = value[int(part)] if isinstance(value, list) else value[part]
+    return value
