@@ -11,6 +11,7 @@ import sys
 import pytest
 
 from conftest import SMOKE, run_env, snakemake, swm_cli
+from swm.errors import PipelineError
 from test_workflow import planned
 
 TOY = '''"""A toy metric kind: the mean predicted x of a checkpoint's objects on the evaluation split."""
@@ -104,3 +105,48 @@ def test_the_toy_kind_runs_as_a_verb_and_as_a_job(extended):
         check=False,
     )
     assert bad.returncode == 1 and re.search(r"--config of toykind key subset: .*most", bad.stderr), bad.stderr
+
+
+def package_with(tmp_path, monkeypatch, **modules: str):
+    """A scratch swm/eval/ holding ``modules`` (name -> source), where the declarations are read."""
+    from swm import codegraph
+
+    folder = tmp_path / "swm" / "eval"
+    folder.mkdir(parents=True)
+    for path in (tmp_path / "swm" / "__init__.py", folder / "__init__.py"):
+        path.write_text("")
+    for name, source in modules.items():
+        (folder / f"{name}.py").write_text(source)
+    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
+
+
+def test_a_declaration_that_lacks_a_key_fails_naming_its_module(tmp_path, monkeypatch):
+    from swm.declared import DeclarationError
+    from swm.eval.kinds import metric_kinds
+
+    package_with(tmp_path, monkeypatch, bad='METRIC = {"kind": "bad", "help": "h", "data": "split", "timd": True}\n')
+    with pytest.raises(DeclarationError, match=r"^swm\.eval\.bad: METRIC lacks fields and has unknown timd \("):
+        metric_kinds()
+
+
+def test_a_declared_config_key_the_schema_lacks_fails_naming_its_module(tmp_path, monkeypatch):
+    from swm.config import schema
+    from swm.errors import PipelineError
+
+    declared = (
+        'METRIC = {"kind": "k", "help": "h", "fields": [], "data": "split", "config": {"x": "evaluation.nope"}}\n'
+    )
+    package_with(tmp_path, monkeypatch, k=declared)
+    with pytest.raises(PipelineError, match=r"^swm\.eval\.k: config key evaluation\.nope is not in the config schema"):
+        schema.__wrapped__()  # uncached: the scratch package's declarations
+
+
+def test_a_slice_entry_has_the_schema_of_its_config_key_and_a_constant_is_const():
+    from swm.config import check_slice, schema
+
+    slices = schema()["$defs"]["slices"]
+    assert slices["diagnosis"]["properties"]["table_half"] == {"$ref": "#/$defs/positive"}  # env.table.half_size.0
+    assert slices["rollout"]["properties"]["subset"] == {"const": "all"}
+    check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "all"})
+    with pytest.raises(PipelineError, match="--config of rollout key subset"):
+        check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "hard"})

@@ -115,8 +115,13 @@ rule evaluate_qualitative:
         " --out {output} {params.pairs} > {log} 2>&1"
 
 
-# a kind whose job names a rule of its own names one written above
+# a kind names a data source there is, and a job that is the bundle, its own or a rule above
 for _m in METRICS.values():
+    if _m["data"] not in EVALUATION_DATA:
+        sys.exit(
+            f"error: {_m['module']}: METRIC data {_m['data']!r} is no data source;"
+            f" choose one of {', '.join(EVALUATION_DATA)} (workflow/rules/common.smk)"
+        )
     if _m["job"] not in (BUNDLE, OWN, *(r.name for r in workflow.rules)):
         sys.exit(
             f"error: {_m['module']}: METRIC job {_m['job']!r} is no rule of evaluate.smk;"
