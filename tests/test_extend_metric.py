@@ -129,16 +129,14 @@ def test_a_declaration_that_lacks_a_key_fails_naming_its_module(tmp_path, monkey
         metric_kinds()
 
 
-def test_a_declared_config_key_the_schema_lacks_fails_naming_its_module(tmp_path, monkeypatch):
-    from swm.config import schema
-    from swm.errors import PipelineError
+def test_a_declared_config_key_the_schema_lacks_fails_naming_its_module(monkeypatch):
+    from swm import config
+    from swm.eval.kinds import DEFAULTS
 
-    declared = (
-        'METRIC = {"kind": "k", "help": "h", "fields": [], "data": "split", "config": {"x": "evaluation.nope"}}\n'
-    )
-    package_with(tmp_path, monkeypatch, k=declared)
+    declared = {**DEFAULTS, "kind": "k", "module": "swm.eval.k", "config": {"x": "evaluation.nope"}}
+    monkeypatch.setattr(config, "metric_kinds", lambda: {"k": declared})
     with pytest.raises(PipelineError, match=r"^swm\.eval\.k: config key evaluation\.nope is not in the config schema"):
-        schema.__wrapped__()  # uncached: the scratch package's declarations
+        config.schema.__wrapped__()  # uncached: with the declaration above
 
 
 def test_a_slice_entry_has_the_schema_of_its_config_key_and_a_constant_is_const():

@@ -115,7 +115,13 @@ PLANNING = {
 }
 PLANTIME = {"oracle": (0.05,), "sparse_contact": (0.21, 0.22, 0.23), "dense_planning": (0.30, 0.31, 0.32)}
 EPISODES, LAYOUT = 20, 1000
-PLAN_CFG = {"planning": {"success_radius": 0.05}}  # what the table rule passes per table
+LISTED = {  # config tables: the models of the tables that list models
+    "ladder": ["dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop"],
+    "rollout": ["sparse", "dense", "noop", "dense_residual", "oc_res"],
+    "transfer": ["sparse_invariant", "dense"],
+}
+# what the table rule passes per table
+PLAN_CFG = {"planning": {"success_radius": 0.05}, **{table: {"models": models} for table, models in LISTED.items()}}
 
 
 def table_cfg(name: str) -> str:
@@ -266,14 +272,19 @@ def planning_record(condition: str, seed: int, success: float, final: float) -> 
     wins = round(success * EPISODES)
     won = [i < wins for i in range(EPISODES)]
     steps = [11 if w else 60 for w in won]
-    spec = {"oracle": {"planner": "oracle"}, "scripted": {"policy": "scripted"}, "random": {"policy": "random"}}
+    spec = {
+        "oracle": {"type": "oracle"},
+        "scripted": {"type": "policy", "policy": "scripted"},
+        "random": {"type": "policy", "policy": "random"},
+    }
     data = "N3" if condition.endswith("round1") else "planning"
+    learned = {"type": "model", "model": condition.replace("_round1", ""), "data": data}
     return {
         "kind": "planning",
         "model": condition,
         "n": 3,
         "seed": seed,
-        "condition": spec.get(condition, {"model": condition.replace("_round1", ""), "data": data}),
+        "condition": spec.get(condition, learned),
         "episodes": EPISODES,
         "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
         "success": success,
@@ -389,17 +400,17 @@ def test_cells_mean_sample_std_and_single_seed():
 # ---------------------------------------------------------------- model registry
 
 
-def test_registry_names_every_configured_model_and_imports_nothing_heavy():
+def test_registry_styles_every_configured_model_or_gives_it_the_default():
     import yaml
 
-    from swm.render.registry import LADDER, MODELS
+    from swm.render.registry import DEFAULT_COLOURS, MODELS, style
 
-    assert set(MODELS) == set(yaml.safe_load((ROOT / "config.yaml").read_text())["models"])
-    assert LADDER == ("dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop")
-    # the workflow imports the registry while Snakemake parses the DAG
-    code = "import sys, swm.render.registry; print(sorted({'numpy', 'matplotlib', 'torch'} & set(sys.modules)))"
-    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "[]"
+    study = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert set(MODELS) <= set(study["models"])  # no style of a model the study lost
+    assert study["tables"] == LISTED
+    assert style("linear_v2.x") == ("linear\\_v2.x", style("linear_v2.x").colour, "LinearVTwoX", "linear_v2.x")
+    assert style("linear_v2.x").colour in DEFAULT_COLOURS
+    assert not set(DEFAULT_COLOURS) & {model.colour for model in MODELS.values()}
 
 
 # ---------------------------------------------------------------- tables
@@ -506,7 +517,9 @@ def test_missing_model_fails_naming_table_model_and_n(metrics, tmp_path):
     kept = [p for p in metrics if "onestep/dense/N5" not in p.as_posix()]
     with pytest.raises(PipelineError, match=r"table headline: no onestep metrics for model 'dense' at N=5"):
         render_table("headline", kept)
-    done = cli(tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", "{}", *kept, check=False)
+    done = cli(
+        tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", table_cfg("ladder"), *kept, check=False
+    )
     assert done.returncode == 1 and not (tmp_path / "x.tex").exists()
     assert done.stderr.startswith("error: table ladder: no onestep metrics for model 'dense' at N=5")
     assert len(done.stderr.strip().splitlines()) == 1
@@ -798,7 +811,9 @@ def worldmodel_figure(metrics, tmp_path):
     ]
     fractions = {"sparse_frac0.25": ["sparse", 0.25], "dense_frac0.25": ["dense", 0.25]}
     m = load(sorted(map(str, [*metrics, *extra])), "figure worldmodel")
-    return figures.worldmodel(m, {"fractions": fractions}), m
+    return figures.worldmodel(
+        m, {"fractions": fractions, "rollout": LISTED["rollout"], "transfer": LISTED["transfer"]}
+    ), m
 
 
 def test_worldmodel_figure_has_three_panels_with_data(metrics, tmp_path):
@@ -961,21 +976,25 @@ def planning_paths(paths: list[Path], kind: str = "planning") -> list[str]:
     return sorted(str(p) for p in paths if f"/{kind}/" in p.as_posix())
 
 
-def test_conditions_registry_matches_the_planning_config():
+def test_conditions_registry_styles_the_planning_config():
     import yaml
 
     from swm.render.registry import CONDITIONS
 
     conditions = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["conditions"]
     assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
-    assert set(CONDITIONS) == set(conditions)
-    round1 = {name for name, c in conditions.items() if "model" in c and c["data"] != "planning"}
-    assert {name for name, c in CONDITIONS.items() if c.round1} == round1 == {"sparse_round1", "dense_round1"}
+    assert set(CONDITIONS) <= set(conditions)  # none stale; a new one needs no entry (its row: by its name)
+    round1 = {name for name, c in conditions.items() if c["type"] == "model" and c["data"] != "planning"}
+    assert (
+        {name for name, c in CONDITIONS.items() if c.round1}
+        == round1 & set(CONDITIONS)
+        == {"sparse_round1", "dense_round1"}
+    )
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
     from swm.render.registry import BESIDE
 
     beside = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["beside"]
-    assert set(BESIDE) == set(beside) and not set(BESIDE) & set(CONDITIONS)
+    assert set(BESIDE) <= set(beside) and not set(BESIDE) & set(CONDITIONS)
 
 
 def test_planning_table_cells_seed_counts_and_caption(metrics):
@@ -1044,6 +1063,25 @@ def test_planning_single_seed_cells_have_no_spread(tmp_path):
     got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["SparseContactSuccessPmNThree"] == "\\ensuremath{0.25}"
     assert got["SparseContactSuccessSeedMinNThree"] == got["SparseContactSuccessSeedMaxNThree"] == "0.25"
+
+
+def test_a_condition_nobody_styled_gets_its_row_and_macros_by_its_name(tmp_path):
+    paths = make_planning(tmp_path)
+    for seed, success in enumerate((0.5, 0.6, 0.7)):  # a model condition of config, not of the registry
+        paths.append(
+            write(
+                tmp_path,
+                f"planning/dense_more_data/N3/seed{seed}.json",
+                planning_record("dense_more_data", seed, success, 0.1),
+            )
+        )
+    rows = body_rows(tables.render("planning", planning_paths(paths), {"verb": "table"}, PLAN_CFG["planning"]))
+    assert rows[5] == "dense\\_more\\_data & 3 & $0.60 \\pm 0.10$ & $0.100 \\pm 0.000$ \\\\"  # after the registry's ...
+    assert rows[6].startswith("sparse (prediction-trained) & ")  # ... before round 1
+    seeds = body_rows(tables.render("planseed", planning_paths(paths), {"verb": "table"}, None))
+    assert seeds[4] == "dense\\_more\\_data & 0.50 & 0.60 & 0.70 & $0.60 \\pm 0.10$ \\\\"
+    got = macros(numbers.render(planning_paths(paths), {}, {"verb": "numbers"}))
+    assert got["DenseMoreDataSuccessNThree"] == "0.60" and got["DenseMoreDataSuccessSeedMaxNThree"] == "0.70"
 
 
 def test_planning_macros(metrics):

@@ -22,7 +22,7 @@ from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import Metrics, ablation_groups, episodes_phrase, load, seeds_phrase, split_phrase
 from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
-from swm.render.registry import CONDITIONS, LADDER, ROLLOUT, TRANSFER, label
+from swm.render.registry import COUNT_INVARIANT, condition, label, table_conditions
 
 Render = Callable[[Metrics, int], str]
 
@@ -82,9 +82,21 @@ def blank(m: Metrics, n: int) -> str:
     return "--"
 
 
+# The models each table of fixed roles reads, per metric kind: the table rule's inputs
+# (workflow/rules/render.smk reads this literal without importing the module).
+READS = {
+    "headline": {"onestep": ["sparse", "dense"], "efficiency": ["sparse", "dense"]},
+    "efficiency": {"efficiency": ["sparse", "dense"], "latency": ["sparse", "dense"]},
+    "matched": {"onestep": ["sparse", "dense_matched"]},
+    "oraclegate": {"onestep": ["sparse", "noop"]},
+}
+
+
 @operation("seed means, sparse / dense")
 def latency(m: Metrics, n: int) -> str:
-    return " / ".join(fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in ("sparse", "dense"))
+    return " / ".join(
+        fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in READS["efficiency"]["latency"]
+    )
 
 
 def header(lead: str, columns: list[Column]) -> list[str]:
@@ -115,13 +127,14 @@ def describe(m: Metrics, spread: bool = True) -> str:
 
 
 def headline(m: Metrics) -> Built:
+    sparse, dense = READS["headline"]["onestep"]
     columns = [
-        model_column("sparse", stat, "detection.f1", "F1"),
-        model_column("sparse", stat, "l2.overall", "$L_2$"),
-        model_column("dense", stat, "l2.overall", "$L_2$"),
-        Column("params", times(ratio("dense", "sparse", "params", "efficiency")), "dense/sparse"),
+        model_column(sparse, stat, "detection.f1", "F1"),
+        model_column(sparse, stat, "l2.overall", "$L_2$"),
+        model_column(dense, stat, "l2.overall", "$L_2$"),
+        Column("params", times(ratio(dense, sparse, "params", "efficiency")), "dense/sparse"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Prediction accuracy and efficiency: overall per-object pose $L_2$, change-detection F1 "
         f"and the ratio of parameter counts ({describe(m)})."
@@ -129,10 +142,10 @@ def headline(m: Metrics) -> Built:
     return Built(caption, body, tabcolsep="3pt")
 
 
-LADDER_BLOCKS = [  # title, field, rungs shown (no-op has no change detection)
-    ("overall $L_2$", "l2.overall", LADDER),
-    ("unchanged-object $L_2$", "l2.unchanged", LADDER),
-    ("F1", "detection.f1", [model for model in LADDER if model != "noop"]),
+LADDER_BLOCKS = [  # title, field, whether a rung shows it (no-op has no change detection)
+    ("overall $L_2$", "l2.overall", lambda model: True),
+    ("unchanged-object $L_2$", "l2.unchanged", lambda model: True),
+    ("F1", "detection.f1", lambda model: model != "noop"),
 ]
 
 
@@ -141,19 +154,20 @@ def rung_label(model: str) -> str:
     return f"\\textbf{{{label(model)}}}" if model == "sparse" else label(model)
 
 
-def ladder(m: Metrics) -> Built:
+def ladder(m: Metrics, models: list[str]) -> Built:
+    """``models``: the rungs, in order (config ``tables.ladder``)."""
     ns = m.required_ns("onestep", "sparse")
     body = []
     for title, field, shown in LADDER_BLOCKS:
         if body:
             body.append("\\midrule")
-        body.append(row([f"\\multicolumn{{{len(LADDER) + 1}}}{{@{{}}l}}{{{title}}}"]))
+        body.append(row([f"\\multicolumn{{{len(models) + 1}}}{{@{{}}l}}{{{title}}}"]))
         columns = [
-            Column(rung_label(model), stat(model, field, bold=model == "sparse") if model in shown else blank)
-            for model in LADDER
+            Column(rung_label(model), stat(model, field, bold=model == "sparse") if shown(model) else blank)
+            for model in models
         ]
         body += per_n_rows(m, ns, columns, block=title)
-    head = header("$N$", [Column(rung_label(model), blank) for model in LADDER])
+    head = header("$N$", [Column(rung_label(model), blank) for model in models])
     caption = (
         "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
         "predicting residuals; \\textsc{oc-abs}: shared per-object MLP, absolute poses; "
@@ -161,19 +175,20 @@ def ladder(m: Metrics) -> Built:
         "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
         f"thresholded at $\\epsilon_p$); {describe(m)}."
     )
-    return Built(caption, tabular("@{}c" + "c" * len(LADDER) + "@{}", head, body), wide=True)
+    return Built(caption, tabular("@{}c" + "c" * len(models) + "@{}", head, body), wide=True)
 
 
 def efficiency(m: Metrics) -> Built:
+    sparse, dense = READS["efficiency"]["efficiency"]
     columns = [
-        model_column("sparse", count, "params", "params"),
-        model_column("dense", count, "params", "params"),
-        Column("param", times(ratio("dense", "sparse", "params", "efficiency")), "ratio"),
-        model_column("sparse", count, "flops", "FLOPs"),
-        model_column("dense", count, "flops", "FLOPs"),
+        model_column(sparse, count, "params", "params"),
+        model_column(dense, count, "params", "params"),
+        Column("param", times(ratio(dense, sparse, "params", "efficiency")), "ratio"),
+        model_column(sparse, count, "flops", "FLOPs"),
+        model_column(dense, count, "flops", "FLOPs"),
         Column("lat.\\ (ms)", latency, "sparse/dense"),
     ]
-    body = per_n(m, "efficiency", "sparse", columns)
+    body = per_n(m, "efficiency", sparse, columns)
     caption = (
         "Efficiency: parameters, forward FLOPs at batch 1, and median CPU latency per call at batch 1 "
         f"({distinct(m, 'threads')} thread(s), {distinct(m, 'warmup')} warm-up and {distinct(m, 'calls')} "
@@ -232,13 +247,14 @@ def ablation(m: Metrics) -> Built:
 
 
 def matched(m: Metrics) -> Built:
+    sparse, matched_dense = READS["matched"]["onestep"]
     columns = [
-        model_column("sparse", stat, "l2.overall", "$L_2$"),
-        model_column("dense_matched", stat, "l2.overall", "$L_2$"),
-        model_column("sparse", stat, "detection.f1", "F1"),
-        model_column("dense_matched", stat, "detection.f1", "F1"),
+        model_column(sparse, stat, "l2.overall", "$L_2$"),
+        model_column(matched_dense, stat, "l2.overall", "$L_2$"),
+        model_column(sparse, stat, "detection.f1", "F1"),
+        model_column(matched_dense, stat, "detection.f1", "F1"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Sparse vs.\\ a dense MLP shrunk to the sparse parameter budget: overall per-object "
         f"pose $L_2$ and change-detection F1 ({describe(m)})."
@@ -247,12 +263,13 @@ def matched(m: Metrics) -> Built:
 
 
 def oraclegate(m: Metrics) -> Built:
+    sparse, noop = READS["oraclegate"]["onestep"]
     columns = [
-        Column("predicted gate", stat("sparse", "l2.changed")),
-        Column("oracle gate", stat("sparse", "oracle_gate.l2_changed")),
-        model_column("noop", stat, "l2.changed"),
+        Column("predicted gate", stat(sparse, "l2.changed")),
+        Column("oracle gate", stat(sparse, "oracle_gate.l2_changed")),
+        model_column(noop, stat, "l2.changed"),
     ]
-    body = per_n(m, "onestep", "sparse", columns)
+    body = per_n(m, "onestep", sparse, columns)
     caption = (
         "Changed-object $L_2$ of sparse with its predicted gate and with the ground-truth "
         f"mask as gate, and of no-op ({describe(m)})."
@@ -260,7 +277,8 @@ def oraclegate(m: Metrics) -> Built:
     return Built(caption, body)
 
 
-def rollout(m: Metrics) -> Built:
+def rollout(m: Metrics, models: list[str]) -> Built:
+    """``models``: its columns' models, in order (config ``tables.rollout``)."""
     h = m.last_horizon()
 
     @operation(f"seed means at horizon {h}, sparse / no-op")
@@ -271,7 +289,7 @@ def rollout(m: Metrics) -> Built:
         return formatted(at_end(model, L2), cell)
 
     versus = times(ratio_at_end("dense", "sparse"))
-    columns = [Column(label(model), overall(model)) for model in ROLLOUT]
+    columns = [Column(label(model), overall(model)) for model in models]
     columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
     body = per_n(m, "rollout", "sparse", columns)
     caption = (
@@ -282,10 +300,11 @@ def rollout(m: Metrics) -> Built:
     return Built(caption, body, size="\\scriptsize", tabcolsep="2.5pt")
 
 
-def transfer(m: Metrics) -> Built:
-    ns = m.required_ns("transfer", TRANSFER[0])
+def transfer(m: Metrics, models: list[str]) -> Built:
+    """``models``: its rows' models, in order (config ``tables.transfer``)."""
+    ns = m.required_ns("transfer", COUNT_INVARIANT)
     body = []
-    for model in TRANSFER:
+    for model in models:
         for trained in m.required_ns("transfer", model):
             cells = [
                 Num(
@@ -303,12 +322,12 @@ def transfer(m: Metrics) -> Built:
         row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
         row(["", "", *(f"$N{{=}}{n}$" for n in ns)]),
     ]
-    held = retention(m, TRANSFER[0], ns)
+    held = retention(m, COUNT_INVARIANT, ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     caption = (
         f"Cross-count transfer: change-detection F1 of models trained at one object count on the test split "
-        f"(hard subset) of each; {label(TRANSFER[0])} has count-invariant features, dense cannot take another "
-        f"count. Retention of {label(TRANSFER[0])} (mean over off-diagonal cells of F1 over the diagonal F1 of "
+        f"(hard subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, dense cannot take another "
+        f"count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the diagonal F1 of "
         f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
     return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))
@@ -328,7 +347,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
     for round1 in (False, True):  # the prediction-trained models in a block of their own
         if round1:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
-        for name in (k for k, condition in CONDITIONS.items() if condition.round1 == round1):
+        for name in (k for k in table_conditions(m.models("planning")) if condition(k).round1 == round1):
             seeds = Num(
                 "seeds",
                 "the number of seeds with records",
@@ -342,7 +361,8 @@ def planning(m: Metrics, success_radius: float) -> Built:
                 )
                 for field, title, digits in PLAN_FIELDS
             ]
-            body.append(row(m.lineage.row(plain(CONDITIONS[name].label), [CONDITIONS[name].label, seeds, *cells])))
+            shown = condition(name).label
+            body.append(row(m.lineage.row(plain(shown), [shown, seeds, *cells])))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
@@ -355,7 +375,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
 
 def planseed(m: Metrics) -> Built:
     n = m.only_n("planning")
-    learned = [name for name in CONDITIONS if m.learned(name, n)]
+    learned = [name for name in table_conditions(m.models("planning")) if m.learned(name, n)]
     records = {name: {r.seed: r for r in m.take("planning", name, n)} for name in learned}
     seeds = sorted({seed for found in records.values() for seed in found})
     body = []
@@ -381,8 +401,8 @@ def planseed(m: Metrics) -> Built:
                 MEAN_STD,
                 lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
             )
-            name_row = f"{plain(title)}: {plain(CONDITIONS[name].label)}"
-            body.append(row(m.lineage.row(name_row, [CONDITIONS[name].label, *per_seed, spread])))
+            shown = condition(name).label
+            body.append(row(m.lineage.row(f"{plain(title)}: {plain(shown)}", [shown, *per_seed, spread])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
@@ -404,7 +424,8 @@ TABLES: dict[str, Callable[..., Built]] = {
     "planning": planning,
     "planseed": planseed,
 }
-CONFIG = {"planning": ("success_radius",)}  # table -> the config keys its builder takes
+# table -> the config keys its builder takes (models: config `tables`, the models it lists)
+CONFIG = {"planning": ("success_radius",), "ladder": ("models",), "rollout": ("models",), "transfer": ("models",)}
 
 
 def render(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:

@@ -21,7 +21,8 @@ try:
     swm_config.check(config)
 except PipelineError as err:
     sys.exit(f"error: {err}")
-validate(config, "../schemas/config.schema.yaml")  # fills in the schema's defaults
+# fills in the schema's defaults; the schema with the model families' declarations in it
+validate(config, swm_config.schema_file(".snakemake/swm"))
 
 
 DATASETS = swm_config.datasets(config)
@@ -106,7 +107,9 @@ MODEL_NAMES = swm_config.model_names(config)
 
 
 wildcard_constraints:
-    model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
+    model="|".join(
+        re.escape(name) for name in sorted(MODEL_NAMES, key=len, reverse=True)
+    ),
 
 
 def spec(name):
@@ -125,7 +128,7 @@ def family(name):
 
 def training_count(data):
     """The object count of the `train` rule's ``data`` wildcard (N3 or planning)."""
-    return DATASETS["planning"]["n"] if data == "planning" else int(data[1:])
+    return swm_config.training_count(config, data)
 
 
 def train_slice(wildcards):
@@ -159,8 +162,13 @@ def training_files(split):
     ]
 
 
+def trained_path(model, data, seed, file="model.pt"):
+    """A file that training writes, ``data`` its wildcard (N3 or planning)."""
+    return f"results/models/{model}/{data}/seed{seed}/{file}"
+
+
 def checkpoint_path(model, n, seed):
-    return f"results/models/{model}/N{n}/seed{seed}/model.pt"
+    return trained_path(model, f"N{n}", seed)
 
 
 def per_seed(pattern):
@@ -170,6 +178,20 @@ def per_seed(pattern):
 
 def metric_path(kind, model, n, seed):
     return f"results/metrics/{kind}/{model}/N{n}/seed{seed}.json"
+
+
+def metric_fields(path):
+    """The kind, model, n and seed of a ``metric_path``; None for any other path."""
+    found = re.match(
+        regex_from_filepattern(metric_path("{kind}", "{model}", "{n}", "{seed}")), path
+    )
+    return found.groupdict() if found else None
+
+
+def metric_model(path):
+    """The model of a ``metric_path``; None for any other path."""
+    fields = metric_fields(path)
+    return fields and fields["model"]
 
 
 def metrics(kind, models, objects=None, seeds=None):
@@ -197,11 +219,8 @@ def qualitative_path(n, seed):
 
 def checkpoints_of(paths, kinds):
     """The (model, N) of every metric file of ``kinds`` among ``paths``, sorted."""
-    pattern = re.compile(
-        regex_from_filepattern(metric_path("{kind}", "{model}", "{n}", "{seed}"))
-    )
-    found = (pattern.match(path) for path in paths)
-    return sorted({(m["model"], m["n"]) for m in found if m and m["kind"] in kinds})
+    found = (metric_fields(path) for path in paths)
+    return sorted({(f["model"], f["n"]) for f in found if f and f["kind"] in kinds})
 
 
 # --- evaluation data -------------------------------------------------------------------
