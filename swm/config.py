@@ -12,7 +12,9 @@ from pathlib import Path
 import yaml
 
 from swm import declared, plan
+from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
+from swm.eval.kinds import metric_kinds
 from swm.models import families
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -188,8 +190,11 @@ def model_spec(config: dict, name: str) -> dict:
 
 @lru_cache(maxsize=None)
 def schema() -> dict:
-    """The config schema (``SCHEMA``) with what the model families declare filled in: the
-    feature modes, the kinds, and each kind's options (``swm.models``). Not to be modified."""
+    """The config schema (``SCHEMA``) with what the modules declare filled in: the model
+    families' feature modes, kinds and each kind's options (``swm.models``), the condition
+    types (``swm.plan``), the split and subset names of the code (``swm.data.names``), and
+    the --config slice of every metric kind (``swm.eval.kinds``): each entry's schema is that
+    of the config key it comes from, a constant's is the constant. Not to be modified."""
     whole = yaml.safe_load(SCHEMA.read_text())
     defs = whole["$defs"]
     defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))
@@ -199,7 +204,39 @@ def schema() -> dict:
     fields["properties"] |= {"epochs": {}} | {key: {} for key in _takers(declared_families)}  # known keys
     fields["allOf"] = [_kind_rule(kind, f, _takers(declared_families)) for kind, f in declared_families.items()]
     defs["condition"] = plan.condition_schema()  # what the condition types declare (swm.plan)
+    defs["split"] = {"enum": list(SPLITS)}
+    defs["subset"] = {"enum": list(SUBSETS)}
+    for kind, metric in metric_kinds().items():
+        defs["slices"][kind] = {
+            "type": "object",
+            "additionalProperties": False,
+            "required": [*metric["config"], *metric["constants"]],
+            "properties": {
+                **{key: part_of(whole, dotted, metric["module"]) for key, dotted in metric["config"].items()},
+                **{key: {"const": value} for key, value in metric["constants"].items()},
+            },
+        }
     return whole
+
+
+def part_of(whole: dict, dotted: str, who: str) -> dict:
+    """The part of the schema ``whole`` that describes the dotted config key (``env.table.half_size.0``)."""
+    node = whole
+    for part in dotted.split("."):
+        while part not in node.get("properties", {}) and not (part.isdigit() and "items" in node):
+            if "$ref" not in node:
+                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA.name})")
+            node = resolve(whole, node["$ref"])
+        node = node["items"] if part.isdigit() else node["properties"][part]
+    return node
+
+
+def resolve(whole: dict, ref: str) -> dict:
+    """The schema part a local ``$ref`` (``#/$defs/...``) points to."""
+    node = whole
+    for part in ref.removeprefix("#/").split("/"):
+        node = node[part]
+    return node
 
 
 def _takers(declared_families: dict[str, dict]) -> dict[str, tuple[list[str], str]]:

@@ -5,6 +5,7 @@ import shlex
 import sys
 from functools import lru_cache
 
+from snakemake.io import regex_from_filepattern
 from snakemake.utils import validate
 
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
@@ -13,6 +14,7 @@ from swm import codegraph
 from swm.cli import THEN, VERBS
 from swm.declared import literal
 from swm.errors import PipelineError
+from swm.eval.kinds import BUNDLE, OWN, config_slice, metric_kinds
 from swm.models import family_module, training_modules
 
 # A bad config stops here, before any job, with one line naming the key.
@@ -188,10 +190,18 @@ def metric_path(kind, model, n, seed):
     return f"results/metrics/{kind}/{model}/N{n}/seed{seed}.json"
 
 
+def metric_fields(path):
+    """The kind, model, n and seed of a ``metric_path``; None for any other path."""
+    found = re.match(
+        regex_from_filepattern(metric_path("{kind}", "{model}", "{n}", "{seed}")), path
+    )
+    return found.groupdict() if found else None
+
+
 def metric_model(path):
     """The model of a ``metric_path``; None for any other path."""
-    parts = path.split("/")
-    return parts[3] if len(parts) == 6 and parts[:2] == ["results", "metrics"] else None
+    fields = metric_fields(path)
+    return fields and fields["model"]
 
 
 def metrics(kind, models, objects=None, seeds=None):
@@ -203,26 +213,95 @@ def metrics(kind, models, objects=None, seeds=None):
     )
 
 
+# --- metric kinds ----------------------------------------------------------------------
+# Each module of swm/eval/ that declares a METRIC is a metric kind (swm.eval.kinds): its
+# verb, its config slice, the data it reads and the job that runs it come from there.
+METRICS = metric_kinds()
+
+
+def metric_slice(kind):
+    return config_slice(METRICS[kind], config)
+
+
+def qualitative_path(n, seed):
+    return f"results/metrics/qualitative/N{n}/seed{seed}.json"
+
+
+def checkpoints_of(paths, kinds):
+    """The (model, N) of every metric file of ``kinds`` among ``paths``, sorted."""
+    found = (metric_fields(path) for path in paths)
+    return sorted({(f["model"], f["n"]) for f in found if f and f["kind"] in kinds})
+
+
 # --- evaluation data -------------------------------------------------------------------
+# The data sources a metric kind names (its declaration's `data`): the files it reads for
+# one (N, seed), in the order its verb takes them.
 def split_data(n, seed):
+    """The evaluation split."""
     return [f"data/N{n}/seed{seed}/{config['evaluation']['split']}.parquet"]
 
 
 def every_count(n, seed):
+    """The evaluation split of every object count."""
     return [path for m in config["objects"] for path in split_data(m, seed)]
 
 
 def heldout_data(n, seed):
+    """Whole held-out trajectories."""
     return [f"data/heldout/N{n}/episodes.parquet"]
 
 
-def evaluation_data(evaluations):
+def split_train_heldout(n, seed):
+    """The evaluation split, the train split (its input range) and the held-out episodes."""
+    return [
+        *split_data(n, seed),
+        f"data/N{n}/seed{seed}/train.parquet",
+        *heldout_data(n, seed),
+    ]
+
+
+EVALUATION_DATA = {
+    "split": split_data,
+    "every_count": every_count,
+    "heldout": heldout_data,
+    "split_train_heldout": split_train_heldout,
+}
+
+
+def evaluation_files(kind, n, seed):
+    return EVALUATION_DATA[METRICS[kind]["data"]](n, seed)
+
+
+# --- evaluation jobs: one per (model, N), every seed, one or several kinds --------------
+def evaluation_data(kinds):
     """Input function: every data file the evaluations of a (model, N) job read."""
     return lambda wildcards: sorted(
         {
             path
-            for e in evaluations.values()
+            for kind in kinds
             for seed in config["seeds"]
-            for path in e["data"](wildcards.n, seed)
+            for path in evaluation_files(kind, wildcards.n, seed)
         }
+    )
+
+
+def evaluation_code(kinds):
+    return lambda wildcards: code_key(tuple(kinds), family(wildcards.model))
+
+
+def evaluation_runs(kinds):
+    """Params function: the invocations of every kind for every seed's checkpoint."""
+    return lambda wildcards: invocations(
+        (
+            kind,
+            {
+                "checkpoint": checkpoint_path(wildcards.model, wildcards.n, seed),
+                "data": evaluation_files(kind, wildcards.n, seed),
+                "seed": seed,
+                "config": as_json(metric_slice(kind)),
+                "out": metric_path(kind, wildcards.model, wildcards.n, seed),
+            },
+        )
+        for kind in kinds
+        for seed in config["seeds"]
     )

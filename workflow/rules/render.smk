@@ -62,9 +62,7 @@ NUMBERS_INPUTS = sorted(
 )
 
 FIGURE_INPUTS = {
-    "qualitative": [
-        "results/metrics/qualitative/N{n}/seed{seed}.json".format(**QUALITATIVE)
-    ],
+    "qualitative": [qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"])],
     "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
     + metrics("onestep", ["sparse"]),
     "rollout_diagnosis": TABLE_INPUTS["rollout_diagnosis"],
@@ -311,19 +309,27 @@ rule claims:
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
+# Every metric file a table, figure or macro reads: the checkpoints these name are the ones
+# the study evaluates (evaluate.smk).
+RENDERED_METRICS = sorted(
+    {
+        path
+        for paths in [
+            *TABLE_INPUTS.values(),
+            *FIGURE_INPUTS.values(),
+            NUMBERS_INPUTS,
+            COMPARED,
+            CLAIMS_INPUTS,
+        ]
+        for path in paths
+    }
+)
 # A model of `models:` whose metrics no table, figure or macro reads (nor a planning
 # condition or the qualitative figure its checkpoint) is never trained: say so.
-READ_MODELS = {
-    metric_model(path)
-    for paths in [
-        *TABLE_INPUTS.values(),
-        *FIGURE_INPUTS.values(),
-        NUMBERS_INPUTS,
-        COMPARED,
-        CLAIMS_INPUTS,
-    ]
-    for path in paths
-} | {*QUALITATIVE["models"], *(c["model"] for c in CONDITIONS.values() if "model" in c)}
+READ_MODELS = {metric_model(path) for path in RENDERED_METRICS} | {
+    *QUALITATIVE["models"],
+    *(c["model"] for c in CONDITIONS.values() if "model" in c),
+}
 for _name in config["models"]:
     if _name not in READ_MODELS:
         print(
