@@ -9,12 +9,10 @@ import sys
 import tomllib
 from importlib.metadata import packages_distributions
 
-import yaml
-
 from conftest import ROOT
-from swm.config import SCHEMA
+from swm.config import SCHEMA, schema
 
-SCHEMA_TREE = yaml.safe_load(SCHEMA.read_text())
+SCHEMA_TREE = schema()  # as validated: with what the model families, metric kinds and condition types declare
 
 
 def strings(package: str):
