@@ -11,6 +11,7 @@ import argparse
 import importlib
 import json
 import os
+import shlex
 import sys
 import time
 from typing import NamedTuple
@@ -23,6 +24,7 @@ from swm.provenance import Job
 
 
 WORK_MARK = "swm work:"
+COMMAND_MARK = "swm command:"
 THEN = "::"  # separates invocations run one after another in one process
 
 
@@ -105,7 +107,8 @@ def split_runs(argv: list[str]) -> list[list[str]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    runs = split_runs(sys.argv[1:] if argv is None else argv)
+    argv = sys.argv[1:] if argv is None else argv
+    runs = split_runs(argv)
     if not runs[0] or runs[0][0] not in VERBS:
         parser = top_parser()
         if runs[0] and runs[0][0] not in ("-h", "--help"):
@@ -117,6 +120,8 @@ def main(argv: list[str] | None = None) -> int:
         top_parser().error(f"after '{THEN}' comes a verb, not {unknown[0]}; choose one of {', '.join(VERBS)}")
     try:
         jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
+        if all(VERBS[job.verb].job for job in jobs):  # a rule's job: its log starts with how to rerun it by hand
+            print(f"{COMMAND_MARK} python -m swm {shlex.join(argv)}", file=sys.stderr, flush=True)
         for job in jobs:
             run(job)
     except PipelineError as err:

@@ -85,6 +85,7 @@ class Job:
         return codegraph.fingerprints(codegraph.job_modules(self.module, *sorted(codegraph.LOADED_BY_NAME)))
 
     def provenance(self, inputs: list[str | Path]) -> dict:
+        """The record (its keys are ``FIELDS``)."""
         return {
             "verb": self.verb,
             "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},
@@ -94,6 +95,9 @@ class Job:
             "git": git_state(),
             "versions": versions(),
         }
+
+
+FIELDS = ("verb", "args", "config", "inputs", "code", "git", "versions")  # of every record; the reader checks them
 
 
 # ---------------------------------------------------------------- the writers
@@ -126,6 +130,15 @@ def figure_metadata(record: dict, title: str) -> dict[str, dict]:
     }
 
 
+HTML_MARK = "<!-- swm.provenance"  # an HTML file's first line: this mark, the record as JSON, "-->"
+
+
+def html_comment(record: dict) -> str:
+    """The record as an HTML file's leading comment (JSON's escape keeps "--" out of it)."""
+    escaped = text(record).replace("--", "-\\u002d")
+    return f"{HTML_MARK}\n{escaped}-->\n"
+
+
 # ---------------------------------------------------------------- the reader
 
 
@@ -143,8 +156,9 @@ def read(path: str | Path) -> dict:
         record = json.loads(text) if isinstance(text, str) else text
     except json.JSONDecodeError as err:
         raise ArtifactError(f"{path}: provenance is not valid JSON ({err})") from None
-    if not isinstance(record, dict) or "verb" not in record:
-        raise ArtifactError(f"{path}: provenance has no verb")
+    missing = [k for k in FIELDS if k not in record] if isinstance(record, dict) else ["every field"]
+    if missing:
+        raise ArtifactError(f"{path}: provenance lacks {', '.join(missing)}; rebuild it with its rule")
     return record
 
 
@@ -191,6 +205,13 @@ def _from_png(path: Path):
         return image.text.get(PNG_KEY)
 
 
+def _from_html(path: Path):
+    head = path.read_text()
+    if not head.startswith(HTML_MARK):
+        return None
+    return head[len(HTML_MARK) : head.find("-->")]
+
+
 def _from_pdf(path: Path):
     # matplotlib writes the info dictionary uncompressed, the Subject as a literal string
     found = re.search(rb"/" + PDF_KEY.encode() + rb" \(((?:[^\\()]|\\.)*)\)", path.read_bytes(), re.S)
@@ -203,5 +224,6 @@ READERS = {  # by file suffix: the artifact types that carry provenance
     ".pt": _from_checkpoint,
     ".tex": _from_latex,
     ".pdf": _from_pdf,
+    ".html": _from_html,
     ".png": _from_png,
 }

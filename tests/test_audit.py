@@ -274,3 +274,12 @@ def test_a_reader_that_stops_early_is_no_error(smoke_project):
     )
     assert done.stdout == "{\n"
     assert done.stderr == ""  # no BrokenPipeError traceback
+
+
+def test_a_record_that_lacks_fields_is_named_not_a_crash(project):
+    path = project / ROLLOUT
+    metric = json.loads(path.read_text())
+    metric["provenance"] = {"verb": "rollout"}
+    path.write_text(json.dumps(metric))
+    out = stale(audit(project, ROLLOUT))
+    assert f"{ROLLOUT}: provenance lacks args, config, inputs, code, git, versions; rebuild it with its rule" in out

@@ -415,3 +415,20 @@ def test_every_artifact_is_readable_by_the_group(smoke_project):
     for path in files:
         mode = stat.S_IMODE(path.stat().st_mode)
         assert mode == 0o644, (path, oct(mode))
+
+
+def test_a_jobs_log_starts_with_the_command_that_rebuilds_its_outputs(smoke_project, tmp_path):
+    import shlex
+
+    from conftest import swm_cli
+    from swm.cli import COMMAND_MARK
+
+    project = shutil.copytree(smoke_project, tmp_path / "project", symlinks=True)
+    first = (project / "logs/train/dense_N3.log").read_text().splitlines()[0]
+    assert first.startswith(f"{COMMAND_MARK} python -m swm train "), first
+    words = shlex.split(first.removeprefix(COMMAND_MARK))[3:]  # after `python -m swm`
+    out = project / words[words.index("--out") + 1]
+    before = out.read_bytes()
+    out.unlink()
+    swm_cli(project, *words)
+    assert out.read_bytes() == before

@@ -156,7 +156,7 @@ def details(record: dict) -> dict:
     return {}
 
 
-ROOTS = ("data", "results", "tables", "figures")
+ROOTS = ("data", "results", "tables", "figures", "reports")
 
 
 def artifacts(root: Path = Path(".")) -> list[str]:

@@ -44,8 +44,7 @@ from pathlib import Path
 
 from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
-from swm.provenance import Job, latex_header, one_line
-from swm.provenance import text as provenance_text
+from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
 from swm.render.checks import VERDICTS  # in the order the front page counts them
 from swm.render.load import tex_escape
@@ -316,14 +315,6 @@ table.swm-claims tr.verdict-does-not-hold td.verdict { color: #b91c1c; }
 table.swm-claims tr.verdict-not-run td.verdict { color: #6b7280; }
 </style>
 """
-
-HTML_MARK = "<!-- swm.provenance"  # the HTML's first line: this mark, the provenance JSON, "-->"
-
-
-def html_comment(prov: dict) -> str:
-    """The provenance as the HTML's leading comment (JSON's escape keeps "--" out of it)."""
-    escaped = provenance_text(prov).replace("--", "-\\u002d")
-    return f"{HTML_MARK}\n{escaped}-->\n"
 
 
 def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
