@@ -121,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         jobs = [parse(r) for r in runs]  # every invocation's arguments are checked before any runs
         if all(VERBS[job.verb].job for job in jobs):  # a rule's job: its log starts with how to rerun it by hand
-            print(f"{COMMAND_MARK} python -m swm {shlex.join(argv)}", file=sys.stderr, flush=True)
+            print(f"{COMMAND_MARK} python -m swm {shlex.join(argv)}", flush=True)  # stdout: an error stays one line
         for job in jobs:
             run(job)
     except PipelineError as err:

@@ -397,12 +397,13 @@ def test_build_model_round_trip(kind, n, options, tmp_path):
     if kind == "sparse":
         model.set_class_balance(0.27)
     assert model.n == n and model.config["kind"] == kind and model.config["n"] == n
-    checkpoint.save(tmp_path / "model.pt", model, {"verb": "test"}, train_episodes=[1, 2])
+    record = dict.fromkeys(provenance.FIELDS, {}) | {"verb": "test"}  # what a job records, in shape
+    checkpoint.save(tmp_path / "model.pt", model, record, train_episodes=[1, 2])
 
     torch.manual_seed(2)  # a different init, overwritten by the checkpoint
     rebuilt, facts = checkpoint.load(tmp_path / "model.pt")
     assert facts["model_config"] == model.config and facts["train_episodes"] == [1, 2]
-    assert provenance.read(tmp_path / "model.pt") == {"verb": "test"}
+    assert provenance.read(tmp_path / "model.pt") == record
     assert not rebuilt.training
     state, action = random_batch(16, n)
     with torch.no_grad():

@@ -474,11 +474,16 @@ def test_each_provenance_format_is_read_back_as_its_writer_wrote_it(tmp_path):
     from swm.io import write_parquet
     from swm.render import style
 
-    record = {"verb": "test", "args": {"name": "a (b) \\ c"}, "inputs": {"x.json": "0" * 64}}
+    record = dict.fromkeys(provenance.FIELDS, {}) | {
+        "verb": "test",
+        "args": {"name": "a (b) \\ c -- d"},  # parentheses, a backslash and an HTML comment's end mark
+        "inputs": {"x.json": "0" * 64},
+    }
     write_parquet(tmp_path / "a.parquet", pa.table({"x": [1]}), "test", record)
     (tmp_path / "a.tex").write_text(provenance.latex_header(record) + "\\begin{table}\n")
     style.save(style.figure(1, 1), tmp_path / "a.pdf", "title", record)  # and a.png beside it
-    for name in ("a.parquet", "a.tex", "a.pdf", "a.png"):
+    (tmp_path / "a.html").write_text(provenance.html_comment(record) + "<table></table>\n")
+    for name in ("a.parquet", "a.tex", "a.pdf", "a.png", "a.html"):
         assert provenance.read(tmp_path / name) == record, name
 
 
