@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 from conftest import SMOKE, copy_project, run_env, snakemake
+from swm.cli import COMMAND_MARK
 from swm.errors import ArtifactError
 from swm.models import build_model, checkpoint
 
@@ -125,12 +126,13 @@ def test_a_constructor_that_rejects_what_its_model_records_fails_before_training
     done = snakemake(extended, *SMOKE, "results/models/linear/N3/seed0/model.pt", check=False)
     assert done.returncode != 0
     log = (extended / "logs/train/linear_N3.log").read_text()
-    assert log.startswith(
+    command, *error = log.strip().splitlines()  # the job's command, then one line
+    assert command.startswith(f"{COMMAND_MARK} python -m swm train "), log
+    assert error == [
         "error: swm.models.linear: build(n, **options) rejects the options its model records in its config to "
         "be rebuilt (eps_xy, eps_yaw, residual): LinearModel.__init__() got an unexpected keyword argument "
         "'residual'; its constructor must take each of them as a keyword option"
-    ), log
-    assert "Traceback" not in log and len(log.strip().splitlines()) == 1
+    ], log
     assert not (extended / "logs/train/linear_N3.log").read_text().count("epoch ")
 
 
