@@ -10,6 +10,12 @@ stream are drawn: ours from (seed, N, role), or the released code's (``swm.plan.
 Each row also records box 0's distance to the goal at the start, the layout's difficulty.
 Its rows are reproducible; the wall time of choosing each action is not, so it goes to the
 timing file only (as latency metrics do).
+
+A condition type whose module defines ``act_together(choosers)`` (the next action of each of
+several episodes, computed together) plays the job's episodes in lockstep, each on its own
+env with its own chooser and stream: each round chooses the next action of every episode
+still playing in one call, and that call's wall time is split evenly over them. Episodes
+drop out when they end. Other types play their episodes one after another.
 """
 
 from __future__ import annotations
@@ -28,16 +34,25 @@ from swm.sim.env import Tabletop
 KIND = "planning-episodes"
 
 
-def play(env: Tabletop, chooser, max_steps: int) -> tuple[bool, int, list[float]]:
-    """(success, env steps taken, seconds per chosen action) from the env's current state."""
-    seconds: list[float] = []
-    success = env.success()
-    while not success and len(seconds) < max_steps:
+def one_by_one(choosers: list) -> list[np.ndarray]:
+    return [chooser.act() for chooser in choosers]
+
+
+def play(envs: list[Tabletop], choosers: list, act_together, max_steps: int) -> list[tuple[bool, int, list[float]]]:
+    """Per episode, (success, env steps taken, seconds per chosen action) from its env's
+    current state, every round one ``act_together`` call for the episodes still playing."""
+    success = [env.success() for env in envs]
+    seconds: list[list[float]] = [[] for _ in envs]
+    playing = [i for i, done in enumerate(success) if not done and max_steps > 0]
+    while playing:
         start = time.perf_counter()
-        action = chooser.act()
-        seconds.append(time.perf_counter() - start)
-        success = env.step(action)
-    return success, len(seconds), seconds
+        actions = act_together([choosers[i] for i in playing])
+        share = (time.perf_counter() - start) / len(playing)
+        for i, action in zip(playing, actions):
+            seconds[i].append(share)
+            success[i] = envs[i].step(action)
+        playing = [i for i in playing if not success[i] and len(seconds[i]) < max_steps]
+    return [(done, len(times), times) for done, times in zip(success, seconds)]
 
 
 def streams(condition: dict, n: int, seed: int):
@@ -48,12 +63,32 @@ def streams(condition: dict, n: int, seed: int):
     return Tabletop, lambda layout, i: (rng(layout, n, "planning-layout"), rng(layout, n, "planning-actions", seed))
 
 
+def played(group: range, module, act_together, args, cfg: dict) -> list[tuple[Tabletop, float, tuple]]:
+    """Per episode of ``group`` played side by side: (its env, box 0's initial distance to
+    the goal, its outcome from ``play``)."""
+    condition, planning = cfg["condition"], cfg["planning"]
+    table, draws = streams(condition, cfg["n"], args.seed)
+    envs, initials, choosers = [], [], []
+    try:
+        for i in group:
+            layout_stream, action_stream = draws(planning["layout_seed"] + i, i)
+            env = table(cfg["n"], cfg["env"], cfg["env"]["layout"])
+            env.reset(layout_stream)
+            envs.append(env)
+            initials.append(float(np.linalg.norm(env.box_xy(0) - env.goal)))
+            choosers.append(module.controller(env, condition, cfg, action_stream, args.checkpoint))
+        return list(zip(envs, initials, play(envs, choosers, act_together, planning["max_steps"])))
+    finally:
+        for chooser in choosers:
+            chooser.close()
+
+
 def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
     """The episode columns and each episode's action times."""
-    condition, planning, n = cfg["condition"], cfg["planning"], cfg["n"]
-    module = import_by_name(controller_module(condition))
-    table, draws = streams(condition, n, args.seed)
-    env = table(n, cfg["env"], cfg["env"]["layout"])
+    module = import_by_name(controller_module(cfg["condition"]))
+    act_together = getattr(module, "act_together", None)
+    first, stop = args.episodes
+    size = stop - first if act_together else 1  # in lockstep, the whole job
     rows = {
         "condition": [],
         "seed": [],
@@ -65,24 +100,20 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
         "initial_distance": [],
     }
     times = []
-    for i in range(*args.episodes):
-        layout = planning["layout_seed"] + i
-        layout_stream, action_stream = draws(layout, i)
-        env.reset(layout_stream)
-        initial = float(np.linalg.norm(env.box_xy(0) - env.goal))
-        chooser = module.controller(env, condition, cfg, action_stream, args.checkpoint)
-        try:
-            success, steps, seconds = play(env, chooser, planning["max_steps"])
-        finally:
-            chooser.close()
-        distance = float(np.linalg.norm(env.box_xy(0) - env.goal))
-        for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance, initial)):
-            rows[key].append(value)
-        times.append(seconds)
-        print(
-            f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
-            f"after {steps} steps, final distance {distance:.3f} m"
-        )
+    for start in range(first, stop, size):
+        group = range(start, min(start + size, stop))
+        for i, (env, initial, (success, steps, seconds)) in zip(
+            group, played(group, module, act_together or one_by_one, args, cfg)
+        ):
+            layout = cfg["planning"]["layout_seed"] + i
+            distance = float(np.linalg.norm(env.box_xy(0) - env.goal))
+            for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance, initial)):
+                rows[key].append(value)
+            times.append(seconds)
+            print(
+                f"{args.condition} seed {args.seed} layout {layout}: {'success' if success else 'failure'} "
+                f"after {steps} steps, final distance {distance:.3f} m"
+            )
     return rows, times
 
 

@@ -1,6 +1,12 @@
 """A learned model's imagination (SPEC §8): the pusher advanced analytically as the env step
 moves it, velocities held at their plan-time values, the goal copied; the model predicts the
-object poses (sparse: p + g·Δ; dense: absolute poses). One batched call per imagined step."""
+object poses (sparse: p + g·Δ; dense: absolute poses). One batched call per imagined step,
+through the model's ``planning_poses`` where its family has one (the numbers of ``predict``
+in fewer operations), else through ``predict``.
+
+A job's episodes plan in lockstep (``act_together``, driven by swm.plan.episodes): each
+keeps its own env, CEM state and random stream, and every CEM iteration is one imagination
+call over the candidates of all of them."""
 
 from __future__ import annotations
 
@@ -12,9 +18,9 @@ import torch
 from swm.errors import PipelineError
 from swm.models.base import WorldModel
 from swm.models.checkpoint import load as load_checkpoint
-from swm.plan.cem import receding
+from swm.plan.cem import lockstep, receding
 from swm.sim.env import Tabletop
-from swm.state import advance
+from swm.state import ACTION, Layout, object_count, pusher_target
 
 CONDITION_TYPE = {  # CEM on a trained model (what the keys mean: swm/plan/__init__.py)
     "type": "model",
@@ -32,22 +38,41 @@ CONDITION_TYPE = {  # CEM on a trained model (what the keys mean: swm/plan/__ini
 }
 
 
+def predicted_poses(model: WorldModel):
+    """rows [B, D + 2] of state then action -> the next object poses [B, 3N] of ``predict``."""
+
+    def poses(rows: torch.Tensor) -> torch.Tensor:
+        return model.predict(rows[:, :-ACTION], rows[:, -ACTION:])[0].reshape(len(rows), -1)
+
+    return poses
+
+
+def planning_poses(model: WorldModel):
+    """``predicted_poses`` through the family's fast path if it has one (the same numbers)."""
+    fast = getattr(model, "planning_poses", None)
+    return fast() if fast is not None else predicted_poses(model)
+
+
 class LearnedImagination:
     def __init__(self, model: WorldModel, step: float, limit: float):
-        self.model, self.step, self.limit = model, step, limit
+        self.poses, self.step, self.limit = planning_poses(model), step, limit
 
-    def imagine(self, state: np.ndarray, actions: np.ndarray) -> np.ndarray:
-        """Imagined states [P, H, D] after each of ``actions`` [P, H, 2] from ``state`` [D]."""
+    def imagine(self, starts: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """Imagined states [P, H, D] after each of ``actions`` [P, H, 2] from ``starts``: one
+        state [D] for every sequence, or one each [P, D]."""
         population, horizon, _ = actions.shape
-        current = torch.as_tensor(state, dtype=torch.float32).expand(population, -1)
-        acts = torch.as_tensor(actions, dtype=torch.float32)
-        out = []
-        with torch.no_grad():
+        width = starts.shape[-1]
+        layout = Layout(object_count(width))
+        with torch.inference_mode():
+            # row h: the state before action h, then action h; velocities and goal held throughout
+            rows = torch.zeros(population, horizon + 1, width + ACTION)
+            rows[:, :, :width] = torch.as_tensor(starts, dtype=torch.float32).reshape(-1, 1, width)
+            rows[:, :horizon, width:] = torch.as_tensor(actions, dtype=torch.float32)
             for h in range(horizon):
-                poses, _ = self.model.predict(current, acts[:, h])
-                current = advance(current, acts[:, h], poses, step=self.step, limit=self.limit)
-                out.append(current)
-        return torch.stack(out, dim=1).double().numpy()
+                now, after = rows[:, h], rows[:, h + 1]
+                after[:, layout.pusher] = pusher_target(now[:, layout.pusher], now[:, width:], self.step, self.limit)
+                after[:, layout.poses] = self.poses(now)
+            return rows[:, 1:, :width].double().numpy()
 
 
 class LearnedPlanner:
@@ -57,11 +82,24 @@ class LearnedPlanner:
         self.planner = receding(cfg, rng)
 
     def act(self) -> np.ndarray:
-        state = self.env.state()  # plan-time state: its velocities are held over the horizon
-        return self.planner.act(lambda actions: self.imagination.imagine(state, actions))
+        return act_together([self])[0]
 
     def close(self) -> None:
         pass
+
+
+def act_together(planners: list[LearnedPlanner]) -> list[np.ndarray]:
+    """The next action of each of ``planners`` (a job's: one model), each from its own CEM and
+    stream, every CEM iteration one imagination call over all their candidates."""
+    starts = [p.env.state() for p in planners]  # plan-time states: their velocities are held over the horizon
+    imagination = planners[0].imagination
+
+    def imagine(which: list[int], candidates: list[np.ndarray]) -> list[np.ndarray]:
+        sizes = [len(c) for c in candidates]
+        states = imagination.imagine(np.repeat([starts[i] for i in which], sizes, axis=0), np.concatenate(candidates))
+        return np.split(states, np.cumsum(sizes)[:-1])
+
+    return lockstep([p.planner.choose() for p in planners], imagine)
 
 
 @functools.lru_cache(maxsize=None)

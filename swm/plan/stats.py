@@ -8,7 +8,8 @@ the mean final distance and steps over the episodes, the mean steps of the succe
 the mean initial distance of box 0 to the goal (how hard the layouts are), and every
 episode's row.
 The timing file (kind ``plantime``, not reproducible) holds the mean wall time of choosing
-an action over every step of every episode.
+an action over every step of every episode (of episodes played in lockstep, each its even
+share of the round's time: swm.plan.episodes).
 """
 
 from __future__ import annotations
