@@ -64,15 +64,16 @@ class LearnedImagination:
         width = starts.shape[-1]
         layout = Layout(object_count(width))
         with torch.inference_mode():
-            # row h: the state before action h, then action h; velocities and goal held throughout
-            rows = torch.zeros(population, horizon + 1, width + ACTION)
-            rows[:, :, :width] = torch.as_tensor(starts, dtype=torch.float32).reshape(-1, 1, width)
-            rows[:, :horizon, width:] = torch.as_tensor(actions, dtype=torch.float32)
+            # rows[h]: the states before action h, then action h; velocities and goal held throughout
+            rows = torch.empty(horizon + 1, population, width + ACTION)
+            rows[:, :, :width] = torch.as_tensor(starts, dtype=torch.float32)
+            rows[:horizon, :, width:] = torch.as_tensor(actions, dtype=torch.float32).transpose(0, 1)
+            rows[horizon, :, width:] = 0.0
             for h in range(horizon):
-                now, after = rows[:, h], rows[:, h + 1]
+                now, after = rows[h], rows[h + 1]
                 after[:, layout.pusher] = pusher_target(now[:, layout.pusher], now[:, width:], self.step, self.limit)
                 after[:, layout.poses] = self.poses(now)
-            return rows[:, 1:, :width].double().numpy()
+            return rows[1:].double().numpy().transpose(1, 0, 2)[..., :width]
 
 
 class LearnedPlanner:
