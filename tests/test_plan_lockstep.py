@@ -1,5 +1,5 @@
-"""The learned planner's fast path and its lockstep episodes (issue 21): the fast
-imagination gives the numbers of `predict`, an episode plays the same whichever episodes
+"""The learned planner's fast paths and its lockstep episodes (issue 21): the fast
+imagination gives the numbers of `predict` to float rounding, an episode plays the same whichever episodes
 share its job, finished episodes drop out, and a rerun gives the same rows."""
 
 from __future__ import annotations
@@ -14,10 +14,11 @@ from swm.config import contact_geometry, env_for, plan_slice
 from swm.models import build_model
 from swm.models.checkpoint import save
 from swm.plan.episodes import episodes, play
-from swm.plan.learned import LearnedImagination, LearnedPlanner, act_together, predicted_poses
+from swm.plan.fast import predicted
+from swm.plan.learned import LearnedImagination, LearnedPlanner, act_together
 from swm.seeding import rng
 from swm.sim.env import Tabletop
-from swm.state import advance
+from swm.state import Layout, advance
 from swm.train import model_options
 
 THRESHOLDS = {"eps_xy": 1e-3, "eps_yaw": 1e-2}
@@ -44,21 +45,41 @@ def table(study, episode: int) -> Tabletop:
     return scene
 
 
+CLOSE = 1e-5  # metres / radians: a fast path's float rounding, far below any move a model predicts
+
+
+def imagined_both_ways(model, starts: np.ndarray, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The imagination through the family's fast path, and through `predict`."""
+    fast, slow = LearnedImagination(model, 0.04, 0.26), LearnedImagination(model, 0.04, 0.26)
+    slow.model_step = predicted(model)
+    return fast.imagine(starts, actions), slow.imagine(starts, actions)
+
+
 @pytest.mark.parametrize("name", FAMILIES)
 def test_the_fast_imagination_gives_the_numbers_of_predict(study, name):
     model = fresh(study, name)
     starts = np.stack([table(study, i).state() for i in range(4)]).repeat(16, axis=0)  # 64 sequences
     actions = rng(3, 3, "test-actions").uniform(-1.5, 1.5, size=(64, 6, 2))
-    fast = LearnedImagination(model, 0.04, 0.26)
-    slow = LearnedImagination(model, 0.04, 0.26)
-    slow.poses = predicted_poses(model)
-    imagined = fast.imagine(starts, actions)
-    np.testing.assert_array_equal(imagined, slow.imagine(starts, actions))
+    imagined, predicted_states = imagined_both_ways(model, starts, actions)
+    np.testing.assert_allclose(imagined, predicted_states, rtol=0, atol=CLOSE)
     with torch.no_grad():  # the first step is `advance` of `predict`, as the planner imagined before
         start, first = torch.as_tensor(starts, dtype=torch.float32), torch.as_tensor(actions[:, 0], dtype=torch.float32)
         step = advance(start, first, model.predict(start, first)[0], step=0.04, limit=0.26)
-    np.testing.assert_array_equal(imagined[:, 0], step.double().numpy())
+    np.testing.assert_allclose(imagined[:, 0], step.double().numpy(), rtol=0, atol=CLOSE)
     assert np.abs(np.diff(imagined[:, :, 2:11], axis=1)).max() > 1e-3  # the model moves boxes: poses are its
+
+
+@pytest.mark.parametrize("n", [1, 2])
+def test_the_contact_fast_path_holds_at_other_object_counts(study, n):
+    torch.manual_seed(0)
+    _, options = FAMILIES["sparse contact"]
+    model = build_model("sparse", n, {**options, **contact_geometry(study)}).eval()
+    pusher, poses, velocities, goal = Layout(3).split(np.stack([table(study, i).state() for i in range(3)]))
+    starts = Layout(n).join(pusher, poses[:, :n], velocities[:, :n], goal).repeat(8, axis=0)  # the first n boxes
+    actions = rng(4, n, "test-actions").uniform(-1.5, 1.5, size=(24, 5, 2))
+    imagined, predicted_states = imagined_both_ways(model, starts, actions)
+    np.testing.assert_allclose(imagined, predicted_states, rtol=0, atol=CLOSE)
+    assert np.abs(np.diff(imagined[..., 2 : 2 + 3 * n], axis=1)).max() > 1e-3
 
 
 def small_cem(cfg: dict) -> dict:

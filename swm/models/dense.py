@@ -55,18 +55,6 @@ class DenseModel(UngatedModel):
         self.count(state)
         return self.net(torch.cat([state, action], dim=-1)).reshape(-1, self.n, POSE)
 
-    def planning_poses(self):
-        """Planning's fast path of ``predict`` (swm.plan.learned): rows [B, D + 2] of state then
-        action, the net's input as they are, -> the next poses [B, 3N], the same numbers
-        without checks or changed mask."""
-        poses_at = self.layout.poses
-
-        def poses(rows: Tensor) -> Tensor:
-            out = self.net(rows)
-            return rows[:, poses_at] + out if self.residual else out
-
-        return poses
-
 
 def build(n: int, **options) -> DenseModel:
     return DenseModel(n, **options)

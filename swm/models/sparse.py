@@ -12,7 +12,7 @@ from torch import Tensor
 
 from swm.models.base import WorldModel, gated_heads
 from swm.models.features import feature_width, object_features
-from swm.state import ACTION, POSE, Layout
+from swm.state import POSE, Layout
 
 FAMILY = {
     "kind": "sparse",
@@ -108,28 +108,6 @@ class SparseModel(WorldModel):
         g = torch.sigmoid(logits) >= 0.5 if gate is None else gate.to(torch.bool)
         poses = Layout.of(state).split(state)[1]
         return torch.where(g[..., None], poses + delta, poses), g
-
-    def planning_poses(self):
-        """Planning's fast path of ``predict`` (swm.plan.learned): rows [B, D + 2] of state then
-        action -> the next poses [B, 3N], the same numbers with both heads' first layers as one
-        product (weights as they are now) and no checks or changed mask."""
-        (gate_in, _, gate_out), (delta_in, _, delta_out) = self.gate_head, self.delta_head
-        hidden = gate_in.out_features
-        with torch.no_grad():
-            weight = torch.cat([gate_in.weight, delta_in.weight]).t()
-            bias = torch.cat([gate_in.bias, delta_in.bias])
-        poses_at = self.layout.poses
-
-        def poses(rows: Tensor) -> Tensor:
-            state, action = rows[:, :-ACTION], rows[:, -ACTION:]
-            phi = object_features(state, action, self.mode, **self.geometry)
-            first = torch.addmm(bias, phi.reshape(-1, phi.shape[-1]), weight).relu_()
-            logits = F.linear(first[:, :hidden], gate_out.weight, gate_out.bias)
-            delta = F.linear(first[:, hidden:], delta_out.weight, delta_out.bias)
-            now = state[:, poses_at].reshape(-1, POSE)
-            return torch.where(torch.sigmoid(logits) >= 0.5, now + delta, now).reshape(len(rows), -1)
-
-        return poses
 
     def loss(self, batch, generator=None) -> Tensor:
         """Class-balanced gate BCE + gate-weighted delta MSE on changed slots + lambda_s * mean gate."""

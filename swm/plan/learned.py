@@ -1,8 +1,8 @@
 """A learned model's imagination (SPEC §8): the pusher advanced analytically as the env step
 moves it, velocities held at their plan-time values, the goal copied; the model predicts the
 object poses (sparse: p + g·Δ; dense: absolute poses). One batched call per imagined step,
-through the model's ``planning_poses`` where its family has one (the numbers of ``predict``
-in fewer operations), else through ``predict``.
+through its family's fast path where swm.plan.fast has one (``predict``'s arithmetic in fewer
+operations, float rounding apart), else through ``predict``.
 
 A job's episodes plan in lockstep (``act_together``, driven by swm.plan.episodes): each
 keeps its own env, CEM state and random stream, and every CEM iteration is one imagination
@@ -19,6 +19,7 @@ from swm.errors import PipelineError
 from swm.models.base import WorldModel
 from swm.models.checkpoint import load as load_checkpoint
 from swm.plan.cem import lockstep, receding
+from swm.plan.fast import imagined_step
 from swm.sim.env import Tabletop
 from swm.state import ACTION, Layout, object_count, pusher_target
 
@@ -38,24 +39,9 @@ CONDITION_TYPE = {  # CEM on a trained model (what the keys mean: swm/plan/__ini
 }
 
 
-def predicted_poses(model: WorldModel):
-    """rows [B, D + 2] of state then action -> the next object poses [B, 3N] of ``predict``."""
-
-    def poses(rows: torch.Tensor) -> torch.Tensor:
-        return model.predict(rows[:, :-ACTION], rows[:, -ACTION:])[0].reshape(len(rows), -1)
-
-    return poses
-
-
-def planning_poses(model: WorldModel):
-    """``predicted_poses`` through the family's fast path if it has one (the same numbers)."""
-    fast = getattr(model, "planning_poses", None)
-    return fast() if fast is not None else predicted_poses(model)
-
-
 class LearnedImagination:
     def __init__(self, model: WorldModel, step: float, limit: float):
-        self.poses, self.step, self.limit = planning_poses(model), step, limit
+        self.model_step, self.step, self.limit = imagined_step(model), step, limit
 
     def imagine(self, starts: np.ndarray, actions: np.ndarray) -> np.ndarray:
         """Imagined states [P, H, D] after each of ``actions`` [P, H, 2] from ``starts``: one
@@ -64,16 +50,18 @@ class LearnedImagination:
         width = starts.shape[-1]
         layout = Layout(object_count(width))
         with torch.inference_mode():
-            # rows[h]: the states before action h, then action h; velocities and goal held throughout
-            rows = torch.empty(horizon + 1, population, width + ACTION)
-            rows[:, :, :width] = torch.as_tensor(starts, dtype=torch.float32)
-            rows[:horizon, :, width:] = torch.as_tensor(actions, dtype=torch.float32).transpose(0, 1)
-            rows[horizon, :, width:] = 0.0
+            # rows[h]: the states before action h, then action h, feature-major (a row per component,
+            # the sequences along it: the fast paths' products and the cost read whole rows);
+            # velocities and goal held throughout
+            rows = torch.empty(horizon + 1, width + ACTION, population)
+            rows[:, :width] = torch.as_tensor(starts, dtype=torch.float32).reshape(-1, width).t()
+            rows[:horizon, width:] = torch.as_tensor(actions, dtype=torch.float32).permute(1, 2, 0)
+            rows[horizon, width:] = 0.0
             for h in range(horizon):
                 now, after = rows[h], rows[h + 1]
-                after[:, layout.pusher] = pusher_target(now[:, layout.pusher], now[:, width:], self.step, self.limit)
-                after[:, layout.poses] = self.poses(now)
-            return rows[1:].double().numpy().transpose(1, 0, 2)[..., :width]
+                after[layout.pusher] = pusher_target(now[layout.pusher], now[width:], self.step, self.limit)
+                self.model_step(now, after[layout.poses])
+            return rows[1:, :width].permute(2, 0, 1).double().numpy()
 
 
 class LearnedPlanner:
