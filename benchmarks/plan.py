@@ -13,9 +13,10 @@
     machine's fp32 GEMM rate, measured in the same run on a 1024 x 1024 matmul.
 Each is measured in the same run, for 1 and 2 threads, best of `--repeats`; the ratios are
 before / step and step / floor. Models are freshly initialised: their time does not depend
-on weights.
+on weights. `--clock cpu` times the process's CPU time instead of wall time (steadier on a
+loaded machine; with 2 threads it counts both).
 
-    python benchmarks/plan.py [--repeats 3] [--threads 1 2] [--lockstep 1 2 3 4 5 8]
+    python benchmarks/plan.py [--repeats 3] [--threads 1 2] [--lockstep 1 2 3 4 5 8] [--clock wall]
 """
 
 from __future__ import annotations
@@ -42,24 +43,27 @@ from swm.state import advance  # noqa: E402
 from swm.train import model_options  # noqa: E402
 
 
-def best_of(repeats: int, work) -> float:
+CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
+
+
+def best_of(repeats: int, clock, work) -> float:
     times = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = clock()
         work()
-        times.append(time.perf_counter() - start)
+        times.append(clock() - start)
     return min(times)
 
 
 GEMM = 1024
 
 
-def gemm_rate(threads: int, repeats: int) -> float:
-    """FLOP/s of a GEMM x GEMM fp32 matmul on ``threads`` threads (best of ``repeats``)."""
+def gemm_rate(threads: int, timed) -> float:
+    """FLOP/s of a GEMM x GEMM fp32 matmul on ``threads`` threads (``timed``: best_of's time)."""
     torch.set_num_threads(threads)
     a, b = torch.randn(GEMM, GEMM), torch.randn(GEMM, GEMM)
     a @ b  # warm up
-    return 2 * GEMM**3 / best_of(repeats, lambda: a @ b)
+    return 2 * GEMM**3 / timed(lambda: a @ b)
 
 
 def scene(study: dict, episode: int = 0) -> Tabletop:
@@ -70,7 +74,7 @@ def scene(study: dict, episode: int = 0) -> Tabletop:
     return table
 
 
-def oracle(study: dict, cfg: dict, threads: int, repeats: int) -> tuple[float, float]:
+def oracle(study: dict, cfg: dict, threads: int, timed) -> tuple[float, float]:
     env, cem = scene(study), cfg["planning"]["cem"]
     cfg = {**cfg, "planning": {**cfg["planning"], "oracle_threads": threads}}
     planner = OraclePlanner(env, cfg, rng(0, env.n, "benchmark"))
@@ -83,7 +87,7 @@ def oracle(study: dict, cfg: dict, threads: int, repeats: int) -> tuple[float, f
             planner.oracle.runner.rollout(env.model, planner.oracle.datas, physics, control)
 
     try:
-        return best_of(repeats, planner.act), best_of(repeats, bare)
+        return timed(planner.act), timed(bare)
     finally:
         planner.close()
 
@@ -107,7 +111,7 @@ class PredictLoop:
         return torch.stack(out, dim=1).double().numpy()
 
 
-def learned(study: dict, cfg: dict, name: str, threads: int, repeats: int, lockstep: list[int]) -> tuple[dict, int]:
+def learned(study: dict, cfg: dict, name: str, threads: int, timed, lockstep: list[int]) -> tuple[dict, int]:
     """({"before", "alone", k: seconds per episode's step}, the FLOPs of one step)."""
     torch.set_num_threads(threads)
     cem = cfg["planning"]["cem"]
@@ -118,9 +122,9 @@ def learned(study: dict, cfg: dict, name: str, threads: int, repeats: int, locks
     planners = [LearnedPlanner(env, model, cfg, rng(i, env.n, "benchmark")) for i, env in enumerate(envs)]
     before = LearnedPlanner(envs[0], model, cfg, rng(0, envs[0].n, "benchmark"))
     before.imagination = PredictLoop(model, envs[0].cfg["action_scale"], envs[0].limit)
-    times = {"before": best_of(repeats, before.act), "alone": best_of(repeats, planners[0].act)}
+    times = {"before": timed(before.act), "alone": timed(planners[0].act)}
     for k in lockstep:
-        times[k] = best_of(repeats, functools.partial(act_together, planners[:k])) / k
+        times[k] = timed(functools.partial(act_together, planners[:k])) / k
     states = torch.as_tensor(envs[0].state(), dtype=torch.float32).expand(cem["samples"], -1)
     flops = cem["iterations"] * cem["horizon"] * count_flops(model, states, torch.zeros(cem["samples"], 2))
     return times, flops
@@ -131,18 +135,20 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--lockstep", type=int, nargs="+", default=[1, 2, 3, 4, 5, 8], help="episodes side by side")
+    parser.add_argument("--clock", choices=CLOCKS, default="wall", help="wall time, or the process's CPU time")
     args = parser.parse_args()
+    timed = functools.partial(best_of, args.repeats, CLOCKS[args.clock])
     study = load_study()
     cfg = {"planning": {k: study["planning"][k] for k in ("cem", "cost")}, "condition": {}}  # our warm start
     for threads in args.threads:
-        rate = gemm_rate(threads, args.repeats)
+        rate = gemm_rate(threads, timed)
         print(f"fp32 GEMM {GEMM}x{GEMM} on {threads} thread(s): {rate / 1e9:.0f} GFLOP/s")
-        step, bare = oracle(study, cfg, threads, args.repeats)
+        step, bare = oracle(study, cfg, threads, timed)
         print(
             f"oracle, {threads} thread(s): step {step:.4f} s, batched MuJoCo rollout {bare:.4f} s, {step / bare:.2f}x"
         )
         for name in study["planning"]["models"]:
-            times, flops = learned(study, cfg, name, threads, args.repeats, args.lockstep)
+            times, flops = learned(study, cfg, name, threads, timed, args.lockstep)
             floor = flops / rate
             print(
                 f"{name}, {threads} thread(s), seconds per episode's step (floor {floor:.4f} s: "

@@ -5,9 +5,10 @@ A path is built once per model (``imagined_step(model)``) and called once per im
 as ``step(now, out)``: ``now`` [D + 2, P] is the state then the action of P sequences,
 feature-major (one row per state component, as swm.plan.learned keeps its imagination), and
 the next object poses [3N, P] go into ``out``. The paths are ``predict``'s arithmetic in fewer,
-larger operations: weights rearranged once, biases folded where that saves a pass, products
-transposed so that the long axis is the sequences. Float rounding differs from ``predict``
-(summation order); the gate, the features and the layers are the same.
+larger operations: weights rearranged once (as they are when the path is built), biases
+folded into the products, products transposed so that the long axis is the sequences, their
+inputs in buffers reused from step to step. Float rounding may differ from ``predict``'s
+(summation order, the contact features' folds); the features, gate and layers are the same.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from torch import Tensor
 
 from swm.models.base import WorldModel
 from swm.models.features import CONTACT, NEIGHBOURS, object_features
-from swm.state import ACTION, POSE, XY, Layout
+from swm.state import ACTION, POSE, XY, Layout, pusher_target
 
 Step = Callable[[Tensor, Tensor], None]
 
@@ -105,8 +106,7 @@ def contact_features(n: int, geometry: dict) -> Callable[[Tensor, Tensor], None]
         torch.sub(pusher, xy, out=phi[PUSHER_AT : PUSHER_AT + XY])
         clipped = action.clamp(-1.0, 1.0)
         phi[CLIP_AT : CLIP_AT + ACTION] = clipped[:, None]
-        pusher_next = (pusher + step * clipped[:, None]).clamp_(-limit, limit)
-        rel_next = torch.sub(pusher_next, xy, out=phi[NEXT_AT : NEXT_AT + XY])
+        rel_next = torch.sub(pusher_target(pusher, clipped[:, None], step, limit), xy, out=phi[NEXT_AT : NEXT_AT + XY])
         dist = torch.hypot(rel_next[0], rel_next[1], out=phi[DIST_AT])
         torch.div(rel_next, dist.clamp_min(torch.finfo(dist.dtype).tiny), out=phi[DIRECTION_AT : DIRECTION_AT + XY])
         if n == 1:  # no neighbours: the block is zero

@@ -44,24 +44,26 @@ class LearnedImagination:
         self.model_step, self.step, self.limit = imagined_step(model), step, limit
 
     def imagine(self, starts: np.ndarray, actions: np.ndarray) -> np.ndarray:
-        """Imagined states [P, H, D] after each of ``actions`` [P, H, 2] from ``starts``: one
-        state [D] for every sequence, or one each [P, D]."""
+        """Imagined states [P, H, D] (float32) after each of ``actions`` [P, H, 2] from
+        ``starts``: one state [D] for every sequence, or one each [P, D]."""
         population, horizon, _ = actions.shape
         width = starts.shape[-1]
         layout = Layout(object_count(width))
         with torch.inference_mode():
             # rows[h]: the states before action h, then action h, feature-major (a row per component,
             # the sequences along it: the fast paths' products and the cost read whole rows);
-            # velocities and goal held throughout
+            # velocities and goal held throughout, copied from the start
             rows = torch.empty(horizon + 1, width + ACTION, population)
-            rows[:, :width] = torch.as_tensor(starts, dtype=torch.float32).reshape(-1, width).t()
+            rows[0, :width] = torch.as_tensor(starts, dtype=torch.float32).reshape(-1, width).t()
+            held = slice(layout.velocities.start, width)
+            rows[1:, held] = rows[0, held]
             rows[:horizon, width:] = torch.as_tensor(actions, dtype=torch.float32).permute(1, 2, 0)
             rows[horizon, width:] = 0.0
             for h in range(horizon):
                 now, after = rows[h], rows[h + 1]
                 after[layout.pusher] = pusher_target(now[layout.pusher], now[width:], self.step, self.limit)
                 self.model_step(now, after[layout.poses])
-            return rows[1:, :width].permute(2, 0, 1).double().numpy()
+            return rows[1:, :width].permute(2, 0, 1).numpy()  # float32: the cost needs no more
 
 
 class LearnedPlanner:
