@@ -116,7 +116,10 @@ planning:                   # #planning: N = data.planning.n, box 0 to the goal
   max_steps: 60
   cem: {horizon: 15, samples: 256, iterations: 3, elite_fraction: 0.1, init_std: 0.6, min_std: 0.05}
   cost: {terminal: 3.0, proximity: 0.3}   # mean_h d_h + terminal·d_H + proximity·mean_h |pusher_h - box0_h|
-  oracle_threads: 2         # MuJoCo rollout threads of the oracle (each candidate is independent: same result)
+  # MuJoCo rollout threads of the oracle (each candidate is independent: same result). One: on
+  # two, a slice kept its two cores 1.06-1.26 busy (mean load in its benchmark file; the CEM
+  # between rollouts is serial), so two one-thread jobs side by side do nearly twice the work.
+  oracle_threads: 1
 
 evaluation:                 # #metrics
   split: test               # evaluations use this split ...

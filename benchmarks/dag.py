@@ -62,10 +62,11 @@ def job_seconds(project: Path, job: dict) -> tuple[float, float]:
     bench = project / job["benchmark"]
     with open(bench) as f:
         total = float(next(csv.DictReader(f, delimiter="\t"))["s"])
-    text = (project / job["log"]).read_text() if "log" in job else ""
+    logs = job["log"].split(", ") if "log" in job else []  # a rule may name several logs
+    text = "".join((project / log).read_text() for log in logs)
     found = re.findall(rf"^{re.escape(WORK_MARK)} ([\d.]+) s$", text, re.M)
     if not found:
-        raise SystemExit(f"{project / job['log']}: no '{WORK_MARK}' line; was it written by this version?")
+        raise SystemExit(f"{project}/{job.get('log')}: no '{WORK_MARK}' line; was it written by this version?")
     return total, sum(map(float, found))
 
 

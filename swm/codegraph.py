@@ -15,9 +15,12 @@ records the same fingerprints.
 from __future__ import annotations
 
 import ast
+import atexit
 import functools
 import hashlib
 import importlib
+import json
+import os
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent  # the tree that holds the swm package
@@ -51,14 +54,11 @@ def _imports(name: str, source: str, filename: str, root: Path) -> frozenset[str
     modules at parse time, which share most of their modules."""
     package = name if filename.endswith("__init__.py") else name.rpartition(".")[0]
     found: set[str] = set()
-    for node in ast.walk(ast.parse(source, filename)):
-        if isinstance(node, ast.Import):
-            found.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            base = package.rsplit(".", node.level - 1)[0] if node.level else ""
-            target = ".".join(p for p in (base, node.module) if p)
-            found.add(target)
-            found.update(f"{target}.{alias.name}" for alias in node.names)
+    for level, module, names in _facts(source, filename)[0]:
+        base = package.rsplit(".", level - 1)[0] if level else ""
+        target = ".".join(p for p in (base, module) if p)
+        found.add(target)
+        found.update(f"{target}.{alias}" for alias in names)
     return frozenset(m for m in found if _is_ours(m))
 
 
@@ -95,13 +95,55 @@ def _strip_docstrings(tree: ast.AST) -> ast.AST:
 
 def fingerprint(path: Path) -> str:
     """sha256 of the module's syntax tree with docstrings dropped (comments and layout never reach it)."""
-    return _fingerprint(Path(path).read_text(), str(path))
+    return _facts(Path(path).read_text(), str(path))[1]
 
 
-@functools.lru_cache(maxsize=None)
-def _fingerprint(source: str, filename: str) -> str:
-    tree = _strip_docstrings(ast.parse(source, filename))
-    return hashlib.sha256(ast.dump(tree, annotate_fields=False).encode()).hexdigest()
+# What parsing a source gives, by the source's sha256: its import statements as (level,
+# module, names) and its fingerprint. Parsing is most of what the workflow spends on code
+# keys (some sixty modules); with ``use_cache`` the facts outlive the process, so a run
+# parses only what changed since the last. A digest names exactly one source: no entry
+# can be stale.
+_FACTS: dict[str, list] = {}
+
+
+def _facts(source: str, filename: str) -> list:
+    digest = hashlib.sha256(source.encode()).hexdigest()
+    if digest not in _FACTS:
+        tree = ast.parse(source, filename)
+        statements = []
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                statements += [[0, alias.name, []] for alias in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                statements.append([node.level, node.module, [alias.name for alias in node.names]])
+        tree = _strip_docstrings(tree)
+        _FACTS[digest] = [statements, hashlib.sha256(ast.dump(tree, annotate_fields=False).encode()).hexdigest()]
+    return _FACTS[digest]
+
+
+def use_cache(path: str | Path) -> None:
+    """Read the facts of earlier runs from ``path`` (JSON) and write them back at exit,
+    those of the tree's current sources only (a foreign or broken file is ignored)."""
+    path = Path(path)
+    try:
+        earlier = json.loads(path.read_text())
+    except (OSError, ValueError):
+        earlier = None
+    if isinstance(earlier, dict):
+        _FACTS.update(earlier)
+    atexit.register(_write_cache, path)
+
+
+def _write_cache(path: Path) -> None:
+    current = {hashlib.sha256(p.read_text().encode()).hexdigest() for p in (ROOT / PACKAGE).rglob("*.py")}
+    kept = {digest: facts for digest, facts in sorted(_FACTS.items()) if digest in current}
+    text = json.dumps(kept, separators=(",", ":"))
+    if path.is_file() and path.read_text() == text:
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    tmp.replace(path)  # atomic: a run that reads it meanwhile sees the old or the new file
 
 
 def fingerprints(modules: list[str]) -> dict[str, str]:

@@ -9,6 +9,7 @@ rule generate:
         log_path("generate", "{dataset}"),
     benchmark:
         bench_path("generate", "{dataset}")
+    priority: PRIORITY["generate"]
     conda:
         CONDA_ENV
     threads: 1
@@ -37,6 +38,7 @@ rule split:
         bench_path("split", "{dataset}")
     wildcard_constraints:
         dataset="|".join(re.escape(name) for name in SPLIT_DATASETS),
+    priority: PRIORITY["split"]
     conda:
         CONDA_ENV
     threads: 1

@@ -13,6 +13,9 @@ PLANNING_SEEDS = {
     name: swm_plan.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
 }
 PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
+PLAN_PRIORITY = {
+    name: PRIORITY["plan"].get(c["type"], 0) for name, c in CONDITIONS.items()
+}
 # the checkpoint a condition plans on, per training seed (types that declare `checkpoint`)
 PLAN_CHECKPOINTS = {
     name: trained_path(c["model"], c["data"], "{seed}")
@@ -57,6 +60,7 @@ rule plan:
         log_path("plan", "{condition}_seed{seed}_{first}-{stop}"),
     benchmark:
         bench_path("plan", "{condition}_seed{seed}_{first}-{stop}")
+    priority: lambda wildcards: PLAN_PRIORITY[wildcards.condition]
     group:
         "plan"
     conda:

@@ -16,6 +16,9 @@ rule train:
         bench_path("train", "{model}_{data}")
     wildcard_constraints:
         data=r"N\d+|planning",
+    priority: PRIORITY["train"]
+    group:
+        "train"
     conda:
         CONDA_ENV
     threads: config["training"]["threads"]

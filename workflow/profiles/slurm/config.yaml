@@ -13,11 +13,13 @@ slurm-init-seconds-before-status-checks: 2
 seconds-between-status-checks: 5
 slurm-logdir: logs/slurm  # one log per Slurm job: logs/slurm/<rule>/<wildcards>/<job id>.log
 slurm-keep-successful-logs: true
-# Short jobs share Slurm jobs (the rules' `group:`): evaluation jobs (9-47 s each on the
-# paper config, ~1 s on the smoke config) eight to a submission, all render jobs in one.
+# Short jobs share Slurm jobs (the rules' `group:`): training and evaluation jobs (1-30 s
+# each on the paper config, 1-4 s on the smoke config) eight to a submission, all render
+# jobs in one.
 # A submission asks for at most `cores` cores and `resources` memory, runs its jobs side by
 # side as far as those go and in turn beyond (its time limit is the sum of theirs).
 group-components:
+  train: 8
   evaluate: 8
   plan: 4  # planning episode slices (a learned condition's slice takes tens of seconds)
   render: 100
