@@ -80,6 +80,7 @@ python -m pip install -q -e '.[slurm]' >"$scratch/pip.log" 2>&1 || fail "pip ins
 # armed, whose scancel -u and `down` (munged's pid file is the Debian package's, shared)
 # would end that run's jobs and daemons.
 if [ -e /etc/slurm/slurm.conf ] || [ -L /etc/slurm/slurm.conf ]; then
+    rm -rf "$scratch"
     fail "/etc/slurm/slurm.conf exists: another Slurm stage is running (or left it behind); not touching it"
 fi
 trap teardown EXIT
