@@ -67,11 +67,11 @@ def job_seconds(project: Path, job: dict) -> tuple[float, float, float]:
     with open(bench) as f:
         row = next(csv.DictReader(f, delimiter="\t"))
     total, cpu = float(row["s"]), float(row["cpu_time"])
-    logs = job["log"].split(", ") if "log" in job else []  # a rule may name several logs
-    text = "".join((project / log).read_text() for log in logs)
+    logs = job["log"].split(", ") if "log" in job else []  # a job may have several logs
+    text = "".join((project / name).read_text() for name in logs)
     found = re.findall(rf"^{re.escape(WORK_MARK)} ([\d.]+) s$", text, re.M)
     if not found:
-        raise SystemExit(f"{project}/{job.get('log')}: no '{WORK_MARK}' line; was it written by this version?")
+        raise SystemExit(f"{job.get('log')}: no '{WORK_MARK}' line; was it written by this version?")
     return total, cpu, sum(map(float, found))
 
 
