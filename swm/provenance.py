@@ -14,6 +14,7 @@ writes each of those formats (``parquet_metadata``, ``text``, ``latex_header``,
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import re
@@ -47,6 +48,7 @@ def sha256(path: str | Path) -> str:
     return digest.hexdigest()
 
 
+@functools.cache  # one process's records (an evaluation job writes a score of them) share one checkout
 def git_state() -> dict:
     def git(*args: str) -> str:
         out = subprocess.run(["git", "-C", str(codegraph.ROOT), *args], capture_output=True, text=True)
@@ -60,6 +62,7 @@ def git_state() -> dict:
         return {"commit": None, "dirty": None}
 
 
+@functools.cache
 def versions() -> dict[str, str]:
     found = {"python": sys.version.split()[0]}
     for name in PACKAGES:
@@ -92,8 +95,8 @@ class Job:
             "config": self.config,
             "inputs": {str(p): sha256(p) for p in inputs},
             "code": self.code(),
-            "git": git_state(),
-            "versions": versions(),
+            "git": dict(git_state()),
+            "versions": dict(versions()),
         }
 
 
