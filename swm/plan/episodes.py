@@ -34,6 +34,11 @@ from swm.sim.env import Tabletop
 KIND = "planning-episodes"
 
 
+def goal_gap(env: Tabletop) -> float:
+    """Box 0's distance to the goal (m): at the start, the layout's difficulty; at the end, the outcome."""
+    return float(np.linalg.norm(env.box_xy(0) - env.goal))
+
+
 def one_by_one(choosers: list) -> list[np.ndarray]:
     return [chooser.act() for chooser in choosers]
 
@@ -75,7 +80,7 @@ def played(group: range, module, act_together, args, cfg: dict) -> list[tuple[Ta
             env = table(cfg["n"], cfg["env"], cfg["env"]["layout"])
             env.reset(layout_stream)
             envs.append(env)
-            initials.append(float(np.linalg.norm(env.box_xy(0) - env.goal)))
+            initials.append(goal_gap(env))
             choosers.append(module.controller(env, condition, cfg, action_stream, args.checkpoint))
         return list(zip(envs, initials, play(envs, choosers, act_together, planning["max_steps"])))
     finally:
@@ -106,7 +111,7 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
             group, played(group, module, act_together or one_by_one, args, cfg)
         ):
             layout = cfg["planning"]["layout_seed"] + i
-            distance = float(np.linalg.norm(env.box_xy(0) - env.goal))
+            distance = goal_gap(env)
             for key, value in zip(rows, (args.condition, args.seed, i, layout, success, steps, distance, initial)):
                 rows[key].append(value)
             times.append(seconds)
