@@ -4,6 +4,8 @@
 #
 #   .ci/slurm-cluster.sh up DIR     install what is missing, write configs, start the daemons
 #   .ci/slurm-cluster.sh down DIR   stop every daemon by its pid file, list any left running
+#   .ci/slurm-cluster.sh busy       exit 0 and print its DIR if a cluster of this script is up
+#                                   (its configs linked from /etc/slurm, a daemon of it alive)
 #
 # The configs are linked from /etc/slurm, where every Slurm command looks (SLURM_CONF would
 # not do: the executor drops SLURM_* variables before it calls srun inside a job). Needs root
@@ -15,15 +17,17 @@ PACKAGES=(slurmctld slurmd slurm-client munge slurmdbd mariadb-server)
 DB_PORT=3316  # not MariaDB's default port, so a system database on this machine is left alone
 DB_PASS=swm-ci
 
-usage() { echo "usage: $0 up|down DIR" >&2; exit 2; }
-[ $# -eq 2 ] || usage
-cmd=$1
-dir=$(mkdir -p "$2" && cd "$2" && pwd)
-CONFIGS=(slurm.conf slurmdbd.conf)  # in $dir, linked from /etc/slurm
+usage() { echo "usage: $0 up|down DIR | busy" >&2; exit 2; }
+CONFIGS=(slurm.conf slurmdbd.conf)  # in a cluster's DIR, linked from /etc/slurm
+DAEMONS=(munged mariadbd slurmdbd slurmctld slurmd)  # in the order they start
 
-# pid files of the daemons, in the order they start (munged keeps the Debian package's paths)
-PIDFILES=(/run/munge/munged.pid "$dir/run/mariadb.pid" "$dir/run/slurmdbd.pid" "$dir/run/slurmctld.pid"
-          "$dir/run/slurmd.pid")
+pidfile() {  # pidfile DIR DAEMON: where DAEMON of the cluster in DIR writes its pid
+    case $2 in
+        munged) echo /run/munge/munged.pid ;;  # the Debian package's path
+        mariadbd) echo "$1/run/mariadb.pid" ;;
+        *) echo "$1/run/$2.pid" ;;
+    esac
+}
 
 wait_for() {  # wait_for SECONDS DESCRIPTION COMMAND...: retry COMMAND every 0.5 s
     local seconds=$1 what=$2
@@ -96,17 +100,29 @@ StorageLoc=slurm_acct_db
 EOF
     chmod 600 "$dir/slurmdbd.conf"
     for f in "${CONFIGS[@]}"; do
-        if [ -e "/etc/slurm/$f" ] && [ "$(readlink "/etc/slurm/$f")" != "$dir/$f" ]; then
-            echo "slurm-cluster: /etc/slurm/$f exists and is not this cluster's; not replacing it" >&2
+        local link=/etc/slurm/$f
+        if [ -L "$link" ] && [ "$(readlink "$link")" != "$dir/$f" ]; then
+            # left by a run that was stopped before its teardown (a killed session, a reboot)
+            if owner=$(busy); then
+                echo "slurm-cluster: $link is the cluster's in $owner, which is up; not replacing it" >&2
+                return 1
+            fi
+            echo "slurm-cluster: replacing $link -> $(readlink "$link") (no daemon of that cluster runs)"
+        elif [ -e "$link" ] && [ ! -L "$link" ]; then
+            echo "slurm-cluster: $link exists and is not a cluster of this script's; not replacing it" >&2
             return 1
         fi
-        ln -sfn "$dir/$f" "/etc/slurm/$f"
+        ln -sfn "$dir/$f" "$link"
     done
 }
 
 start_munge() {
     install -d -o munge -g munge -m 0755 /run/munge
-    runuser -u munge -- /usr/sbin/munged
+    if alive "$(pidfile "$dir" munged)" munged; then  # an interrupted run's, no cluster of it up
+        echo "slurm-cluster: munged already runs (pid $(cat /run/munge/munged.pid)); using it"
+    else
+        runuser -u munge -- /usr/sbin/munged
+    fi
     wait_for 10 munged munge -n
 }
 
@@ -153,23 +169,35 @@ up() {
     echo "slurm-cluster: up in $dir"
 }
 
-alive() {  # a pid that runs and is no zombie (a killed daemon can linger as <defunct>)
-    local state
-    state=$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null) || return 1
-    [ "$state" != Z ]
+alive() {  # alive PIDFILE DAEMON: its pid runs DAEMON and is no zombie (a killed daemon can
+    # linger as <defunct>; after a reboot the pid may be another program's)
+    local pid
+    [ -s "$1" ] && pid=$(cat "$1") || return 1
+    [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$2" ] || return 1
+    [ "$(awk '{print $3}' "/proc/$pid/stat" 2>/dev/null)" != Z ]
+}
+
+busy() {  # the DIR of the cluster /etc/slurm links to, if a daemon of its own runs
+    local conf owner d
+    conf=$(readlink /etc/slurm/slurm.conf) || return 1
+    owner=$(dirname "$conf")
+    for d in "${DAEMONS[@]:1}"; do  # munged is shared with any other user of munge
+        alive "$(pidfile "$owner" "$d")" "$d" && echo "$owner" && return 0
+    done
+    return 1
 }
 
 down() {
-    local pid pidfile state comm i left=()
-    for ((i = ${#PIDFILES[@]} - 1; i >= 0; i--)); do  # the reverse of the start order
-        pidfile=${PIDFILES[i]}
-        [ -s "$pidfile" ] || continue
+    local pid pidfile daemon state comm i left=()
+    for ((i = ${#DAEMONS[@]} - 1; i >= 0; i--)); do  # the reverse of the start order
+        daemon=${DAEMONS[i]}
+        pidfile=$(pidfile "$dir" "$daemon")
+        alive "$pidfile" "$daemon" || continue
         pid=$(cat "$pidfile")
-        alive "$pid" || continue
         kill -TERM "$pid" 2>/dev/null || true
-        for _ in $(seq 60); do alive "$pid" || break; sleep 0.5; done  # MariaDB takes seconds
-        alive "$pid" && kill -KILL "$pid" 2>/dev/null || true
-        for _ in $(seq 10); do alive "$pid" || break; sleep 0.5; done
+        for _ in $(seq 60); do alive "$pidfile" "$daemon" || break; sleep 0.5; done  # MariaDB takes seconds
+        alive "$pidfile" "$daemon" && kill -KILL "$pid" 2>/dev/null || true
+        for _ in $(seq 10); do alive "$pidfile" "$daemon" || break; sleep 0.5; done
     done
     for f in "${CONFIGS[@]}"; do
         [ "$(readlink "/etc/slurm/$f")" = "$dir/$f" ] && rm "/etc/slurm/$f"
@@ -187,8 +215,12 @@ down() {
     fi
 }
 
-case $cmd in
-    up) up ;;
-    down) down ;;
+case "$*" in
+    "busy") busy ;;
+    "up "* | "down "*)
+        [ $# -eq 2 ] || usage
+        dir=$(mkdir -p "$2" && cd "$2" && pwd)
+        "$1"
+        ;;
     *) usage ;;
 esac

@@ -76,12 +76,13 @@ slurm_ids() { grep -o 'submitted with SLURM jobid [0-9]*' "$1" | awk '{print $NF
 # --- bring-up ------------------------------------------------------------------------
 t=$(now)
 python -m pip install -q -e '.[slurm]' >"$scratch/pip.log" 2>&1 || fail "pip install -e '.[slurm]' (log: $scratch/pip.log)"
-# Another run's cluster (its configs linked from /etc/slurm): stop before the teardown is
-# armed, whose scancel -u and `down` (munged's pid file is the Debian package's, shared)
-# would end that run's jobs and daemons.
-if [ -e /etc/slurm/slurm.conf ] || [ -L /etc/slurm/slurm.conf ]; then
+# Another run's cluster (its configs linked from /etc/slurm, its daemons alive): stop before
+# the teardown is armed, whose scancel -u and `down` (munged's pid file is the Debian
+# package's, shared) would end that run's jobs and daemons. A run stopped before its
+# teardown leaves only links behind, which `up` replaces.
+if owner=$(.ci/slurm-cluster.sh busy); then
     rm -rf "$scratch"
-    fail "/etc/slurm/slurm.conf exists: another Slurm stage is running (or left it behind); not touching it"
+    fail "a Slurm cluster of another Slurm stage is up in $owner; not touching it"
 fi
 trap teardown EXIT
 timeout -s KILL 300 .ci/slurm-cluster.sh up "$scratch/cluster"
