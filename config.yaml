@@ -112,7 +112,10 @@ planning:                   # #planning: N = data.planning.n, box 0 to the goal
     sparse_contact_warm_best: {type: model, model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
   episodes: 20              # per condition and training seed ...
   layout_seed: 1000         # ... on layouts 1000 + i
-  episodes_per_job: 5       # a job plays this many of them
+  # a job plays this many of a condition's episodes, by its type: the oracle's, physics-bound
+  # (~16 s an episode), over four jobs; a learned condition's side by side in one (lockstep:
+  # 0.0085 s an episode's step at 20 against 0.0105 at 5, sparse contact, benchmarks/plan.py)
+  episodes_per_job: {oracle: 5, model: 20, policy: 20}
   max_steps: 60
   cem: {horizon: 15, samples: 256, iterations: 3, elite_fraction: 0.1, init_std: 0.6, min_std: 0.05}
   cost: {terminal: 3.0, proximity: 0.3}   # mean_h d_h + terminal·d_H + proximity·mean_h |pusher_h - box0_h|

@@ -192,7 +192,7 @@ def model_spec(config: dict, name: str) -> dict:
 def schema() -> dict:
     """The config schema (``SCHEMA``) with what the modules declare filled in: the model
     families' feature modes, kinds and each kind's options (``swm.models``), the condition
-    types (``swm.plan``), the split and subset names of the code (``swm.data.names``), and
+    types (``swm.plan``) and a job's episodes of each, the split and subset names of the code (``swm.data.names``), and
     the --config slice of every metric kind (``swm.eval.kinds``): each entry's schema is that
     of the config key it comes from, a constant's is the constant. Not to be modified."""
     whole = yaml.safe_load(SCHEMA.read_text())
@@ -204,6 +204,11 @@ def schema() -> dict:
     fields["properties"] |= {"epochs": {}} | {key: {} for key in _takers(declared_families)}  # known keys
     fields["allOf"] = [_kind_rule(kind, f, _takers(declared_families)) for kind, f in declared_families.items()]
     defs["condition"] = plan.condition_schema()  # what the condition types declare (swm.plan)
+    defs["episodes_per_job"] |= {  # a count for every condition type
+        "additionalProperties": False,
+        "required": list(plan.TYPES),
+        "properties": {name: {"$ref": "#/$defs/count"} for name in plan.TYPES},
+    }
     defs["split"] = {"enum": list(SPLITS)}
     defs["subset"] = {"enum": list(SUBSETS)}
     for kind, metric in metric_kinds().items():

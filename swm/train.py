@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 import torch
-import torch._dynamo  # noqa: F401  torch.optim loads it with the first optimiser (~1 s): here it counts as start-up
+from torch.optim.adam import adam
 
 from swm.batch import Batch
 from swm.data import transitions
@@ -59,9 +59,46 @@ def deterministic(threads: int) -> None:
     torch._C._set_deterministic_algorithms(True)
 
 
+class Adam:
+    """``torch.optim.Adam`` at its defaults, step for step (its arithmetic is torch's functional
+    ``adam``, with the state the class keeps), without ``torch.optim.Optimizer``, whose step
+    and zero_grad import ``torch._dynamo`` first: 1.2-1.6 s of every training job's start-up."""
+
+    def __init__(self, params, lr: float):
+        self.params, self.lr, self.state = list(params), lr, {}
+
+    def zero_grad(self) -> None:
+        for p in self.params:
+            p.grad = None
+
+    @torch.no_grad()
+    def step(self) -> None:
+        params = [p for p in self.params if p.grad is not None]
+        for p in params:  # created at a parameter's first gradient, as torch.optim.Adam does
+            if p not in self.state:
+                self.state[p] = (torch.tensor(0.0), torch.zeros_like(p), torch.zeros_like(p))
+        steps, exp_avgs, exp_avg_sqs = zip(*(self.state[p] for p in params)) if params else ((), (), ())
+        adam(
+            params,
+            [p.grad for p in params],
+            list(exp_avgs),
+            list(exp_avg_sqs),
+            [],
+            list(steps),
+            amsgrad=False,
+            has_complex=False,
+            beta1=0.9,
+            beta2=0.999,
+            lr=self.lr,
+            weight_decay=0.0,
+            eps=1e-8,
+            maximize=False,
+        )
+
+
 def fit(model, train: Batch, val: Batch, epochs: int, cfg: dict, seed: int, n: int) -> tuple[dict, list[dict], int]:
     """Train; return the best-validation state_dict, the per-epoch curve and the best epoch."""
-    optimiser = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
+    optimiser = Adam(model.parameters(), lr=cfg["lr"])
     order = torch.Generator().manual_seed(torch_seed(seed, n, "shuffle"))
     noise = torch.Generator().manual_seed(torch_seed(seed, n, "gate-noise"))
     rows, size = len(train), cfg["batch_size"]

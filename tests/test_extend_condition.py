@@ -41,14 +41,15 @@ def controller(env, condition, cfg, rng, checkpoint):
     return Still()
 '''
 ENTRY = "    still: {type: still}\n"  # a condition of Table IV (config planning.conditions)
+PER_JOB = "still: 1, "  # the episodes a job of its type plays (config planning.episodes_per_job)
 
 
-def add_condition(project, entry=ENTRY):
+def add_condition(project, entry=ENTRY, per_job=PER_JOB):
     config = project / "config.yaml"
     text = config.read_text()
-    first = "    oracle: {type: oracle}"
-    assert text.count(first) == 1
-    config.write_text(text.replace(first, entry + first))
+    first, opening = "    oracle: {type: oracle}", "episodes_per_job: {"
+    assert text.count(first) == 1 and text.count(opening) == 1
+    config.write_text(text.replace(first, entry + first).replace(opening, opening + per_job))
 
 
 @pytest.fixture(scope="module")
@@ -101,7 +102,7 @@ def test_its_row_and_macros_appear_once_built(extended):
 
 def test_a_condition_of_an_unknown_type_fails_the_config_check_with_one_line(tmp_path):
     project = copy_project(tmp_path)
-    add_condition(project, "    mine: {type: mppi}\n")
+    add_condition(project, "    mine: {type: mppi}\n", per_job="")
     done = snakemake(project, "-n", check=False)
     errors = [line for line in done.stderr.splitlines() if line.startswith("error: ")]
     assert done.returncode == 1 and errors == [

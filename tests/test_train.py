@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import swm_cli
+from conftest import ROOT, swm_cli
 from swm.batch import Batch
 from swm.config import contact_geometry, generation, model_spec
 from swm.data.generate import generate
@@ -198,3 +198,37 @@ def test_a_sample_efficiency_model_trains_on_its_episodes_only(study, splits):
     hard = column(table, "hard") & np.isin(column(table, "episode"), kept)
     assert f"sparse_frac0.25 N=3 seed=0: {int(hard.sum())} train / " in done.stderr
     assert 0 < hard.sum() < column(table, "hard").sum()
+
+
+def test_the_optimiser_steps_as_torch_adam_does_without_importing_the_compiler(study, splits):
+    import subprocess
+    import sys
+
+    from swm.models import build_model
+    from swm.train import Adam, model_options
+
+    batch = Batch.load(splits / "train.parquet", "hard")[torch.arange(64)]
+    spec = model_spec(study, "sparse")
+    params = []
+    for make in (lambda p: torch.optim.Adam(p, lr=1e-3), lambda p: Adam(p, lr=1e-3)):
+        torch.manual_seed(0)
+        model = build_model("sparse", 3, model_options(spec, study["labels"], 3, None))
+        model.prepare(batch)
+        optimiser, noise = make(model.parameters()), torch.Generator().manual_seed(1)
+        for _ in range(5):
+            optimiser.zero_grad()
+            model.loss(batch, noise).backward()
+            optimiser.step()
+        params.append([p.detach().clone() for p in model.parameters()])
+    assert all(torch.equal(a, b) for a, b in zip(*params)) and len(params[0]) > 2
+    # torch.optim.Optimizer's step would have imported torch._dynamo (1.2-1.6 s a job)
+    script = """
+import sys, torch
+from swm.train import Adam
+p = torch.nn.Parameter(torch.ones(3))
+o = Adam([p], lr=0.1)
+(p * p).sum().backward(); o.step(); o.zero_grad()
+assert p.grad is None and float(p[0]) < 1
+assert "torch._dynamo" not in sys.modules, "torch._dynamo imported"
+"""
+    subprocess.run([sys.executable, "-c", script], check=True, cwd=ROOT)

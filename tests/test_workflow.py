@@ -379,7 +379,7 @@ def test_an_invocation_of_a_grouped_job_run_alone_writes_the_same_bytes(smoke_pr
 
     log = smoke_project / "logs/evaluate/dense_N3.log"
     kinds = bundled_kinds()
-    assert len(kinds) >= 7 and {"transfer", "rollout", "diagnosis"} <= set(kinds)
+    assert len(kinds) >= 6 and {"transfer", "rollout"} <= set(kinds)
     assert all((smoke_project / f"results/metrics/{kind}/dense/N3/seed0.json").is_file() for kind in kinds)
     assert log.read_text().count("swm work:") == len(kinds)  # every bundled metric kind of dense, in one process
     out = "results/metrics/deadband/dense/N3/seed0.json"

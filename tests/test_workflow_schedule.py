@@ -75,3 +75,18 @@ def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path,
     codegraph._write_cache(cache)  # keeps the facts of the tree's current sources only
     kept = json.loads(cache.read_text())
     assert set(kept) == {hashlib.sha256(p.read_text().encode()).hexdigest() for p in package.glob("*.py")}
+
+
+def test_a_plan_job_plays_the_episodes_its_conditions_type_gives(tmp_path):
+    """planning.episodes_per_job, by type (paper config): the oracle's physics-bound episodes
+    spread over jobs, a model condition's all in one job per seed (they share each imagination
+    call), a policy's in one."""
+    out = snakemake(copy_project(tmp_path), "-n", "--forceall").stdout
+    slices: dict[str, set] = {}
+    for condition, seed, first, stop in re.findall(
+        r"^\s+wildcards: condition=(\w+), seed=(\d+), first=(\d+), stop=(\d+)$", out, re.M
+    ):
+        slices.setdefault(condition, set()).add((int(seed), int(first), int(stop)))
+    assert slices["oracle"] == {(0, first, first + 5) for first in range(0, 20, 5)}
+    assert slices["sparse_contact"] == slices["dense_round1"] == {(seed, 0, 20) for seed in range(3)}
+    assert slices["random"] == slices["scripted_authors"] == {(0, 0, 20)}

@@ -71,8 +71,7 @@ METRIC = {
         "subset": "evaluation.subset",
         "table_half": "env.table.half_size.0",
         "train_subset": "data.prediction.subset",
-    },
-    "job": "evaluate",
+    },  # its own jobs (not the paper's): run where the rollout diagnosis reads it
 }
 
 __all__ = ["add_arguments", "diagnose", "main"]

@@ -17,7 +17,9 @@ are derived from these declarations; adding a kind is its module, no list beside
 - ``job``: ``"evaluate"`` joins the one job per (model, N) of the paper's kinds; ``"own"`` (the
   default) gets jobs of its own, one per (model, N), so adding it reruns no other evaluation;
   any other value names a rule written for it in workflow/rules/evaluate.smk (qualitative).
-Kinds of jobs per (model, N) evaluate every (model, N) the study evaluates (evaluate.smk).
+The paper's kinds (``"evaluate"``) run at every (model, N) the study evaluates, so each has a
+complete set; a kind of its own jobs runs where a table, figure or macro reads it, or, while
+none does (a kind just added), at every (model, N) the study evaluates (evaluate.smk).
 """
 
 from __future__ import annotations

@@ -68,13 +68,16 @@ for _kind in OWN_KINDS:
             "python -m swm {params.runs} > {log} 2>&1"
 
 
-# The kinds of their own jobs, for every checkpoint the study evaluates (in the default target).
+# The kinds of their own jobs that no table, figure or macro reads (a kind just added), for
+# every checkpoint the study evaluates (in the default target); what reads a kind asks for it
+# where it reads it (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints).
 rule all_evaluations:
     input:
         lambda wildcards: [
             path
             for model, n in checkpoints_of(RENDERED_METRICS, BUNDLE_KINDS)
             for kind in OWN_KINDS
+            if not checkpoints_of(RENDERED_METRICS, [kind])
             for path in per_seed(metric_path(kind, model, n, "{seed}"))
         ],
 

@@ -39,13 +39,28 @@ wildcard_constraints:
     stop=r"\d+",
 
 
-SLICES = [
-    (first, min(first + PLANNING["episodes_per_job"], PLANNING["episodes"]))
-    for first in range(0, PLANNING["episodes"], PLANNING["episodes_per_job"])
-]
+def slices(condition):
+    """The (first, stop) episodes of each of a condition's jobs (planning.episodes_per_job of its type)."""
+    total, per_job = (
+        PLANNING["episodes"],
+        PLANNING["episodes_per_job"][CONDITIONS[condition]["type"]],
+    )
+    return [(first, min(first + per_job, total)) for first in range(0, total, per_job)]
+
+
 EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
 # the wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)
 EPISODE_TIMES = "results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
+
+
+def slice_paths(pattern, wildcards):
+    """``pattern``'s file of each of the condition and seed's jobs."""
+    return [
+        pattern.format(
+            condition=wildcards.condition, seed=wildcards.seed, first=a, stop=b
+        )
+        for a, b in slices(wildcards.condition)
+    ]
 
 
 rule plan:
@@ -85,16 +100,8 @@ rule plan:
 
 rule planstats:
     input:
-        episodes=[
-            EPISODES.format(condition="{condition}", seed="{seed}", first=a, stop=b)
-            for a, b in SLICES
-        ],
-        timing=[
-            EPISODE_TIMES.format(
-                condition="{condition}", seed="{seed}", first=a, stop=b
-            )
-            for a, b in SLICES
-        ],
+        episodes=lambda wildcards: slice_paths(EPISODES, wildcards),
+        timing=lambda wildcards: slice_paths(EPISODE_TIMES, wildcards),
     output:
         metrics=metric_path("planning", "{condition}", PLANNING_N, "{seed}"),
         timing=metric_path("plantime", "{condition}", PLANNING_N, "{seed}"),

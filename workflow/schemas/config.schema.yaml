@@ -13,6 +13,7 @@ $defs:
   # swm/plan's modules declare (CONDITION_TYPE), and the keys that type takes. swm.config puts
   # the schema derived from those declarations here (swm.plan.condition_schema) before it checks.
   condition: {type: object, required: [type]}
+  episodes_per_job: {type: object}  # per condition type (filled in by swm.config from swm.plan)
   friction:
     type: array
     items: {type: number, minimum: 0}
@@ -454,7 +455,7 @@ properties:
         additionalProperties: {$ref: "#/$defs/condition"}
       episodes: {$ref: "#/$defs/count"}
       layout_seed: {$ref: "#/$defs/seed"}
-      episodes_per_job: {$ref: "#/$defs/count"}
+      episodes_per_job: {$ref: "#/$defs/episodes_per_job"}
       max_steps: {$ref: "#/$defs/count"}
       cem:
         type: object
