@@ -172,7 +172,7 @@ up() {
 alive() {  # alive PIDFILE DAEMON: its pid runs DAEMON and is no zombie (a killed daemon can
     # linger as <defunct>; after a reboot the pid may be another program's)
     local pid
-    [ -s "$1" ] && pid=$(cat "$1") || return 1
+    pid=$(cat "$1" 2>/dev/null) && [ -n "$pid" ] || return 1  # a daemon removes it as it exits
     [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$2" ] || return 1
     [ "$(awk '{print $3}' "/proc/$pid/stat" 2>/dev/null)" != Z ]
 }
