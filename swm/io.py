@@ -179,8 +179,9 @@ def write_parquet_into(tmp: Path, table: pa.Table, kind: str, provenance: dict) 
 
 def read_parquet(path: str | Path, kind: str) -> pa.Table:
     """Read a Parquet artifact, checking that it is whole and of ``kind``."""
-    try:
-        table = pq.read_table(path)
+    try:  # one file, not pq.read_table's dataset API, whose import costs a job 0.24 s
+        with pq.ParquetFile(path) as parquet:
+            table = parquet.read()
     except FileNotFoundError:
         raise ArtifactError(f"{path}: file not found") from None
     except (pa.ArrowException, OSError) as err:
