@@ -88,6 +88,13 @@ def seeds(study_seeds: list[int], condition: dict) -> list[int]:
     return study_seeds if condition_type(condition).seeds == "training" else study_seeds[:1]
 
 
+def slices(planning: dict, condition: dict) -> list[tuple[int, int]]:
+    """The (first, stop) episodes of each `plan` job of ``condition``: config
+    ``planning.episodes_per_job`` of its type, over ``planning.episodes``."""
+    total, per_job = planning["episodes"], planning["episodes_per_job"][condition["type"]]
+    return [(first, min(first + per_job, total)) for first in range(0, total, per_job)]
+
+
 def condition_schema() -> dict:
     """The config schema of a planning condition: a declared ``type``, then that type's keys
     (config.schema.yaml's ``$defs/condition``, filled in by ``swm.config``)."""

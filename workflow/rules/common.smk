@@ -200,6 +200,17 @@ def per_seed(pattern):
     return expand(pattern, seed=config["seeds"], allow_missing=True)
 
 
+def per_slice(pattern, slices):
+    """Input function: ``pattern`` for each (first, stop) of ``slices[condition]`` (plan.smk
+    SLICES), at the job's condition and seed."""
+    return lambda wildcards: [
+        pattern.format(
+            condition=wildcards.condition, seed=wildcards.seed, first=first, stop=stop
+        )
+        for first, stop in slices[wildcards.condition]
+    ]
+
+
 def metric_path(kind, model, n, seed):
     return f"results/metrics/{kind}/{model}/N{n}/seed{seed}.json"
 

@@ -68,16 +68,21 @@ for _kind in OWN_KINDS:
             "python -m swm {params.runs} > {log} 2>&1"
 
 
-# The kinds of their own jobs that no table, figure or macro reads (a kind just added), for
-# every checkpoint the study evaluates (in the default target); what reads a kind asks for it
-# where it reads it (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints).
+# Every checkpoint the study evaluates (a table, figure or macro reads a metric of it) gets
+# the paper's kinds, so each has a complete set, and the kinds of their own jobs that nothing
+# reads yet (a kind just added); a kind of its own jobs that something reads is computed where
+# it is read (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints).
 rule all_evaluations:
     input:
         lambda wildcards: [
             path
-            for model, n in checkpoints_of(RENDERED_METRICS, BUNDLE_KINDS)
-            for kind in OWN_KINDS
-            if not checkpoints_of(RENDERED_METRICS, [kind])
+            for model, n in checkpoints_of(
+                RENDERED_METRICS, [*BUNDLE_KINDS, *OWN_KINDS]
+            )
+            for kind in [
+                *BUNDLE_KINDS,
+                *(k for k in OWN_KINDS if not checkpoints_of(RENDERED_METRICS, [k])),
+            ]
             for path in per_seed(metric_path(kind, model, n, "{seed}"))
         ],
 

@@ -13,6 +13,8 @@ PLANNING_SEEDS = {
     name: swm_plan.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
 }
 PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
+# the (first, stop) episodes of each of a condition's jobs
+SLICES = {name: swm_plan.slices(PLANNING, c) for name, c in CONDITIONS.items()}
 PLAN_PRIORITY = {
     name: PRIORITY["plan"].get(c["type"], 0) for name, c in CONDITIONS.items()
 }
@@ -39,28 +41,9 @@ wildcard_constraints:
     stop=r"\d+",
 
 
-def slices(condition):
-    """The (first, stop) episodes of each of a condition's jobs (planning.episodes_per_job of its type)."""
-    total, per_job = (
-        PLANNING["episodes"],
-        PLANNING["episodes_per_job"][CONDITIONS[condition]["type"]],
-    )
-    return [(first, min(first + per_job, total)) for first in range(0, total, per_job)]
-
-
 EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
 # the wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)
 EPISODE_TIMES = "results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
-
-
-def slice_paths(pattern, wildcards):
-    """``pattern``'s file of each of the condition and seed's jobs."""
-    return [
-        pattern.format(
-            condition=wildcards.condition, seed=wildcards.seed, first=a, stop=b
-        )
-        for a, b in slices(wildcards.condition)
-    ]
 
 
 rule plan:
@@ -100,8 +83,8 @@ rule plan:
 
 rule planstats:
     input:
-        episodes=lambda wildcards: slice_paths(EPISODES, wildcards),
-        timing=lambda wildcards: slice_paths(EPISODE_TIMES, wildcards),
+        episodes=per_slice(EPISODES, SLICES),
+        timing=per_slice(EPISODE_TIMES, SLICES),
     output:
         metrics=metric_path("planning", "{condition}", PLANNING_N, "{seed}"),
         timing=metric_path("plantime", "{condition}", PLANNING_N, "{seed}"),
