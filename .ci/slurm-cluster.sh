@@ -118,8 +118,10 @@ EOF
 
 start_munge() {
     install -d -o munge -g munge -m 0755 /run/munge
-    if alive "$(pidfile "$dir" munged)" munged; then  # an interrupted run's, no cluster of it up
-        echo "slurm-cluster: munged already runs (pid $(cat /run/munge/munged.pid)); using it"
+    local pid
+    pid=$(pid_in "$(pidfile "$dir" munged)")
+    if alive "$pid" munged; then  # an interrupted run's, no cluster of it up
+        echo "slurm-cluster: munged already runs (pid $pid); using it"
     else
         runuser -u munge -- /usr/sbin/munged
     fi
@@ -169,12 +171,12 @@ up() {
     echo "slurm-cluster: up in $dir"
 }
 
-alive() {  # alive PIDFILE DAEMON: its pid runs DAEMON and is no zombie (a killed daemon can
-    # linger as <defunct>; after a reboot the pid may be another program's)
-    local pid
-    pid=$(cat "$1" 2>/dev/null) && [ -n "$pid" ] || return 1  # a daemon removes it as it exits
-    [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$2" ] || return 1
-    [ "$(awk '{print $3}' "/proc/$pid/stat" 2>/dev/null)" != Z ]
+pid_in() { cat "$1" 2>/dev/null || true; }  # a pid file's pid, or nothing (a daemon removes it as it exits)
+
+alive() {  # alive PID DAEMON: PID runs DAEMON and is no zombie (a killed daemon can linger as
+    # <defunct>; after a reboot a pid from a pid file may be another program's)
+    [ -n "$1" ] && [ "$(cat "/proc/$1/comm" 2>/dev/null)" = "$2" ] &&
+        [ "$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null)" != Z ]
 }
 
 busy() {  # the DIR of the cluster /etc/slurm links to, if a daemon of its own runs
@@ -182,22 +184,21 @@ busy() {  # the DIR of the cluster /etc/slurm links to, if a daemon of its own r
     conf=$(readlink /etc/slurm/slurm.conf) || return 1
     owner=$(dirname "$conf")
     for d in "${DAEMONS[@]:1}"; do  # munged is shared with any other user of munge
-        alive "$(pidfile "$owner" "$d")" "$d" && echo "$owner" && return 0
+        alive "$(pid_in "$(pidfile "$owner" "$d")")" "$d" && echo "$owner" && return 0
     done
     return 1
 }
 
 down() {
-    local pid pidfile daemon state comm i left=()
+    local pid daemon state comm i left=()
     for ((i = ${#DAEMONS[@]} - 1; i >= 0; i--)); do  # the reverse of the start order
         daemon=${DAEMONS[i]}
-        pidfile=$(pidfile "$dir" "$daemon")
-        alive "$pidfile" "$daemon" || continue
-        pid=$(cat "$pidfile")
+        pid=$(pid_in "$(pidfile "$dir" "$daemon")")
+        alive "$pid" "$daemon" || continue
         kill -TERM "$pid" 2>/dev/null || true
-        for _ in $(seq 60); do alive "$pidfile" "$daemon" || break; sleep 0.5; done  # MariaDB takes seconds
-        alive "$pidfile" "$daemon" && kill -KILL "$pid" 2>/dev/null || true
-        for _ in $(seq 10); do alive "$pidfile" "$daemon" || break; sleep 0.5; done
+        for _ in $(seq 60); do alive "$pid" "$daemon" || break; sleep 0.5; done  # MariaDB takes seconds
+        alive "$pid" "$daemon" && kill -KILL "$pid" 2>/dev/null || true
+        for _ in $(seq 10); do alive "$pid" "$daemon" || break; sleep 0.5; done
     done
     for f in "${CONFIGS[@]}"; do
         [ "$(readlink "/etc/slurm/$f")" = "$dir/$f" ] && rm "/etc/slurm/$f"

@@ -192,9 +192,10 @@ def model_spec(config: dict, name: str) -> dict:
 def schema() -> dict:
     """The config schema (``SCHEMA``) with what the modules declare filled in: the model
     families' feature modes, kinds and each kind's options (``swm.models``), the condition
-    types (``swm.plan``) and a job's episodes of each, the split and subset names of the code (``swm.data.names``), and
-    the --config slice of every metric kind (``swm.eval.kinds``): each entry's schema is that
-    of the config key it comes from, a constant's is the constant. Not to be modified."""
+    types and a job's episodes of each (``swm.plan``), the split and subset names of the code
+    (``swm.data.names``), and the --config slice of every metric kind (``swm.eval.kinds``):
+    each entry's schema is that of the config key it comes from, a constant's is the constant.
+    Not to be modified."""
     whole = yaml.safe_load(SCHEMA.read_text())
     defs = whole["$defs"]
     defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))

@@ -77,14 +77,14 @@ class Adam:
         for p in params:  # created at a parameter's first gradient, as torch.optim.Adam does
             if p not in self.state:
                 self.state[p] = (torch.tensor(0.0), torch.zeros_like(p), torch.zeros_like(p))
-        steps, exp_avgs, exp_avg_sqs = zip(*(self.state[p] for p in params)) if params else ((), (), ())
+        steps, exp_avgs, exp_avg_sqs = ([self.state[p][i] for p in params] for i in range(3))
         adam(
             params,
             [p.grad for p in params],
-            list(exp_avgs),
-            list(exp_avg_sqs),
+            exp_avgs,
+            exp_avg_sqs,
             [],
-            list(steps),
+            steps,
             amsgrad=False,
             has_complex=False,
             beta1=0.9,
