@@ -130,8 +130,10 @@ t=$(now)
 if run "$scratch/slurm" "$scratch/fail.log" --profile workflow/profiles/slurm "${SMOKE_CONFIG[@]}"; then
     fail "Snakemake exited 0 on a corrupted $checkpoint (log: $scratch/fail.log)"
 fi
-grep -q "not a readable checkpoint" "$scratch/slurm/logs/evaluate/noop_N3.log" ||
-    fail "the failed job's log does not say why (logs/evaluate/noop_N3.log)"
+# both jobs that read it share a group, so which fails first varies: that one's log says why
+readers=(logs/evaluate/noop_N3.log logs/evaluate/diagnosis/noop_N3.log)
+(cd "$scratch/slurm" && grep -q "not a readable checkpoint" "${readers[@]}") ||
+    fail "no failed job's log says why (${readers[*]})"
 ids=$(slurm_ids "$scratch/fail.log")
 for _ in $(seq 30); do
     sacct -X -n -P -j "$ids" -o State,ExitCode | grep -q '^FAILED|1:0$' && break
