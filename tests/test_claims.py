@@ -5,6 +5,7 @@ the verb writes the table, the JSON and a lineage the audit can recompute."""
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -14,12 +15,13 @@ import yaml
 
 from swm.errors import ArtifactError, PipelineError
 from swm.render import checks, claims
-from swm.render.checks import DIRECTION, FAILS, HOLDS, NOT_RUN
+from swm.render.checks import DIRECTION, FAILS, HOLDS, INCONCLUSIVE, NOT_RUN
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record
 
 ROOT = Path(__file__).resolve().parent.parent
 LEDGER = ROOT / "workflow" / "reference" / "claims.yaml"
+PAPER = ROOT / "workflow" / "reference" / "paper.yaml"
 
 
 def record(kind: str, model: str, n: int, seed: int, **fields) -> dict:
@@ -61,94 +63,158 @@ TWO = metrics(
 )
 
 
-def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None) -> checks.Outcome:
+def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None, seeds=None) -> checks.Outcome:
     checks.validate(spec, "test")
-    return checks.run(m, spec, list(ns), cfg or {})
+    return checks.run(m, spec, list(ns), cfg or {}, seeds=seeds)
 
 
-def test_value_holds_within_tolerance_in_direction_when_on_the_reference_side_else_fails():
-    ratio = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
-    spec = {"kind": "value", "quantity": ratio, "paper": {3: 3.1, 5: 3.9}, "tolerance": 0.2}
-    assert run(spec).verdict == HOLDS
-    assert run({**spec, "paper": 5.0, "direction": {"above": 1.0}}).verdict == DIRECTION
-    assert run({**spec, "paper": 5.0}).verdict == FAILS
-    assert run({**spec, "paper": 3.3, "tolerance": 0.25, "relative": True}).verdict == HOLDS  # 25 % of 3.3
+RATIO = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
 
 
-def test_range_holds_inside_bounds_direction_on_the_side_fails_otherwise():
-    q = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
-    found = run({"kind": "range", "quantity": q, "bounds": [2.5, 4.6], "suffix": "×"})
-    assert found.verdict == HOLDS and found.ours == "3--4× (N=3: 3, N=5: 4)"
-    assert run({"kind": "range", "quantity": q, "bounds": [4.5, 6], "direction": {"above": 1}}).verdict == DIRECTION
-    assert run({"kind": "range", "quantity": q, "bounds": [4.5, 6]}).verdict == FAILS
+def test_a_printed_number_stands_for_what_it_rounds_from():
+    assert checks.printed(0.23) == pytest.approx((0.225, 0.235))
+    assert checks.printed("1.00") == pytest.approx((0.995, 1.005))  # a string keeps the trailing zeros
+    assert checks.printed(6916) == pytest.approx((6915.5, 6916.5))
+    assert checks.printed("9e1") == pytest.approx((85, 95))  # "about 90": one significant digit
 
 
-def test_ratio_in_direction_only_when_every_ratio_is_on_the_bounds_side_of_one():
+def test_a_value_holds_when_our_interval_over_seeds_meets_the_papers_number():
+    # dense / sparse per seed: 2.9, 3.0, 3.1 at N=3 (interval 3 ± 4.30 * 0.1 / sqrt 3), 3.875, 4, 4.125 at N=5
+    spec = {"kind": "value", "quantity": RATIO, "paper": {3: 3.1, 5: 3.9}}
+    found = run(spec)
+    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.75, 3.25]; N=5: 4 [3.69, 4.31]"
+    assert run({**spec, "paper": 4.5}).verdict == FAILS  # outside N=3's interval, by more than its digits
+    assert run({**spec, "paper": 4.5, "direction": {"above": 1.0}}).verdict == DIRECTION
+    assert run({**spec, "paper": 3.25}, ns=[3]).verdict == HOLDS  # 3.245-3.255 meets 2.75-3.25
+
+
+def test_a_value_with_the_papers_spread_is_judged_by_welchs_test_and_one_seed_decides_nothing():
+    spec = {"kind": "value", "quantity": RATIO, "paper": 3.0, "paper_sd": 0.1, "paper_seeds": 3}
+    found = run(spec, ns=[3])
+    assert found.verdict == HOLDS and found.detail[3]["p"] == pytest.approx(1.0)
+    assert run({**spec, "paper": 4.0}, ns=[3]).verdict == FAILS
+    one = metrics(onestep("dense", 3, 0, 0.3), onestep("sparse", 3, 0, 0.1))
+    assert run({"kind": "value", "quantity": RATIO, "paper": 3.0}, one, [3]).verdict == INCONCLUSIVE
+
+
+def test_a_claims_own_seeds_give_its_value_every_seed_its_spread():
+    spec = {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29}
+    on_zero = run(spec, ns=[3], seeds=[0])
+    assert on_zero.detail[3]["ours"] == pytest.approx(0.29) and run(spec, ns=[3]).detail[3]["ours"] == pytest.approx(0.3)
+    # one seed's value wanders by a seed's std (0.01), not the mean's: 0.29 ± 4.30 * 0.01
+    assert on_zero.ours == "0.29 [0.247, 0.333]"
+
+
+def test_a_range_and_a_ratio_hold_in_direction_only_when_the_interval_is_wholly_on_the_claimed_side():
+    found = run({"kind": "range", "quantity": RATIO, "bounds": [2.5, 4.6], "suffix": "×"})
+    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.75, 3.25]×; N=5: 4 [3.69, 4.31]×"
+    assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6], "direction": {"above": 1}}).verdict == DIRECTION
+    assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6]}).verdict == FAILS
     spec = {"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse")}
     assert run({**spec, "bounds": [2.9, 4.1]}).verdict == HOLDS
     assert run({**spec, "bounds": [5, 6]}).verdict == DIRECTION
     assert run({**spec, "bounds": [0.1, 0.5]}).verdict == FAILS  # a factor below 1 claimed
 
 
-def test_a_ratio_over_an_exact_zero_is_infinite_and_holds_in_direction_only():
-    m = metrics(onestep("dense", 3, 0, 0.2), record("onestep", "sparse", 3, 0, l2={"overall": 0.0}))
-    found = run({"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse"), "bounds": [100, 1000]}, m, [3])
-    assert found.verdict == DIRECTION and found.ours == "inf×"
-
-
-def test_close_and_constant():
-    assert (
-        run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "tolerance": 0}).verdict
-        == HOLDS
+def test_a_ratio_over_an_exact_zero_is_infinite_and_has_no_interval():
+    m = metrics(
+        *(onestep("dense", 3, s, 0.2) for s in range(2)),
+        *(record("onestep", "sparse", 3, s, l2={"overall": 0.0}) for s in range(2)),
     )
-    assert run({"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.1}).verdict == FAILS
+    found = run({"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse"), "bounds": [100, 1000]}, m, [3])
+    assert found.verdict == INCONCLUSIVE and found.ours == "inf×"
+
+
+def test_close_compares_our_difference_with_the_papers_and_constant_is_exact():
+    same = {"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "paper": [0.1, 0.1]}
+    assert run(same).verdict == HOLDS
+    apart = {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "paper": [0.1, 0.1]}
+    assert run(apart).verdict == FAILS
+    assert run({**apart, "paper": {3: [0.1, 0.3], 5: [0.08, 0.32]}}).verdict == HOLDS
     assert run({"kind": "constant", "quantity": mean_of("sparse")}).verdict == FAILS
-    assert run({"kind": "constant", "quantity": mean_of("sparse"), "tolerance": 0.3}).verdict == HOLDS
+    flat = metrics(*(onestep("sparse", n, 0, 0.1) for n in (3, 5)))
+    assert run({"kind": "constant", "quantity": mean_of("sparse")}, flat).verdict == HOLDS
     with pytest.raises(PipelineError, match="two object counts"):  # one N says nothing of growth with N
         run({"kind": "constant", "quantity": mean_of("sparse")}, ns=[3])
 
 
-def test_ordering_every_seed_every_n_or_only_on_the_mean():
+def test_an_ordering_is_a_one_sided_test_over_seeds():
     sparse, dense = ({"of": "values", "model": m, "field": "l2.overall"} for m in ("sparse", "dense"))
-    assert run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"}).verdict == HOLDS
-    assert run({"kind": "ordering", "lower": dense, "higher": sparse}).verdict == FAILS
-    # one seed of dense below sparse at N=3: the mean still orders them, not every seed
+    found = run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"})
+    assert found.verdict == HOLDS and "below at 3 of 3 seeds" in found.ours
+    assert run({"kind": "ordering", "lower": dense, "higher": sparse}).verdict == FAILS  # the opposite, significant
+    # one seed of dense below sparse: gaps -0.05, 0.2, 0.2 (t = 1.4, 2 df): the data cannot decide
     m = metrics(
         *(onestep("sparse", 3, s, 0.1) for s in range(3)),
         *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.05, 0.3, 0.3))),
     )
+    assert run({"kind": "ordering", "lower": sparse, "higher": dense}, m, ns=[3]).verdict == INCONCLUSIVE
+    # at five seeds the mean gap is significant though one seed is reversed
+    m = metrics(
+        *(onestep("sparse", 3, s, 0.1) for s in range(5)),
+        *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.09, 0.4, 0.4, 0.4, 0.4))),
+    )
     found = run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"}, m, ns=[3])
-    assert found.verdict == DIRECTION and "below at 2 of 3 (N, seed) pairs" in found.ours
+    assert found.verdict == DIRECTION and "below at 4 of 5 seeds" in found.ours
 
 
-def test_monotone_over_the_sparsity_sweep():
+def test_a_sweeps_trend_from_first_to_last_point_or_at_every_step():
     lams = {0.0: (0.94, 0.81), 0.2: (0.95, 0.78), 0.5: (0.945, 0.74), 1.0: (0.97, 0.71)}  # precision, recall
     m = metrics(
         *(
             onestep(
                 f"sparse_ls{lam:g}",
                 3,
-                0,
+                s,
                 0.1,
                 model_config={"lambda_s": lam},
-                detection={"f1": 0.8, "precision": p, "recall": r},
+                detection={"f1": 0.8, "precision": p + 0.001 * s, "recall": r - 0.002 * s},
             )
             for lam, (p, r) in lams.items()
+            for s in range(3)
         )
     )
-    rising = {
-        "kind": "monotone",
-        "sweep": {"of": "ablation", "field": "detection.precision"},
-        "direction": "increasing",
-    }
+    rising = {"kind": "monotone", "sweep": {"of": "ablation", "field": "detection.precision"}, "direction": "increasing"}
     sweep = {"ablation": {f"sparse_ls{lam:g}": lam for lam in lams}}  # the config's sweep, as the rule passes it
-    assert run(rising, m, [3], sweep).verdict == DIRECTION  # 0.95 -> 0.945 goes back
-    assert run({**rising, "tolerance": 0.01}, m, [3], sweep).verdict == HOLDS
+    assert run(rising, m, [3], sweep).verdict == HOLDS  # 0.941 -> 0.971 at every seed
+    assert run({**rising, "every": "step"}, m, [3], sweep).verdict == FAILS  # 0.95 -> 0.945 goes back
     assert run({**rising, "direction": "decreasing"}, m, [3], sweep).verdict == FAILS
+    assert run({**rising, "direction": "flat"}, m, [3], sweep).verdict == FAILS
     recall = {**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"}
     assert run(recall, m, [3], sweep).verdict == HOLDS
     with pytest.raises(PipelineError, match="no onestep metrics of a model of the sparsity sweep"):
         run(rising, m, [3])  # no sweep configured: no model is of it (the claim is "not run")
+
+
+def test_a_success_rate_is_compared_with_the_papers_count_and_a_single_run_over_its_episodes():
+    m = metrics(
+        planning("random", 0, 3),
+        *(planning("dense_planning", s, 0) for s in range(3)),
+        {**planning("oracle", 0, 20), "steps_success": 11.0, "per_episode": {"success": [True] * 20, "steps": [10, 12] * 10}},
+    )
+    rate = {"kind": "value", "quantity": mean_of("random", "success", "planning"), "paper": 0.15, "episodes": 20}
+    found = run(rate, m, [3])
+    assert found.verdict == HOLDS and found.ours.startswith("3/20 [0.0321, 0.379] vs 3/20, p = 1")
+    dense = {**rate, "quantity": mean_of("dense_planning", "success", "planning")}
+    assert run(dense, m, [3]).verdict == FAILS  # 0/60 against 3/20: Fisher p = 0.013
+    strongest = {**dense, "quantity": {"of": "seed_max", "model": "dense_planning", "field": "success", "kind": "planning"}}
+    assert run({**strongest, "paper": "0.00"}, m, [3]).ours == "0/20 [0, 0.168] vs 0/20, p = 1"
+    steps = {"kind": "value", "quantity": mean_of("oracle", "steps_success", "planning"), "paper": 11}
+    found = run(steps, m, [3])  # 11 ± 2.09 * 1.03 / sqrt 20 over its episodes
+    assert found.verdict == HOLDS and found.ours == "11 [10.5, 11.5] over episodes"
+
+
+def test_a_claim_of_several_parts_takes_the_worst_and_an_unchecked_claim_says_why():
+    parts = {
+        "kind": "all",
+        "checks": [
+            {"kind": "range", "quantity": RATIO, "bounds": [2.5, 4.6]},
+            {"kind": "range", "quantity": RATIO, "bounds": [4.5, 6]},
+        ],
+    }
+    assert run(parts).verdict == FAILS
+    found = run({"kind": "none", "why": "the paper never defines it"})
+    assert found.verdict == NOT_RUN and found.detail["why"] == "the paper never defines it"
 
 
 def test_significance_fisher_binomial_welch_paired():
@@ -172,7 +238,7 @@ def test_significance_fisher_binomial_welch_paired():
     assert found.detail[3]["p"] > 0.05
     separated = {**not_better, "expect": "significant", "b": episodes["dense_planning"]}
     assert run(separated, m, [3]).verdict == HOLDS  # 14/60 vs 0/60
-    assert run({**separated, "b": episodes["random"]}, m, [3]).verdict == DIRECTION  # right way, not significant
+    assert run({**separated, "b": episodes["random"]}, m, [3]).verdict == INCONCLUSIVE  # right way, not significant
     assert run({**not_better, "b": episodes["dense_planning"]}, m, [3]).verdict == FAILS
     binomial = {
         "kind": "significance",
@@ -215,25 +281,12 @@ def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
     assert claims.judge(TWO, {**at_eight, "at": "planning"}, {}).verdict == NOT_RUN  # no planning records at all
 
 
-def test_a_claims_seeds_select_its_records():
-    claim = {
-        "id": "C1",
-        "section": "s",
-        "claim": "c",
-        "paper": "p",
-        "seeds": [0],
-        "at": [3],
-        "check": {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29, "tolerance": 0.001},
-    }
-    assert claims.judge(TWO, claim, {}).verdict == HOLDS  # seed 0's 0.29, not the mean 0.30
-
-
 @pytest.mark.parametrize(
     "change, message",
     [
         ({"check": {"kind": "rank"}}, "check's kind is one of"),
         (
-            {"check": {"kind": "value", "quantity": {"of": "mean", "model": "x"}, "paper": 1, "tolerance": 0}},
+            {"check": {"kind": "value", "quantity": {"of": "mean", "model": "x"}, "paper": 1}},
             "missing field",
         ),
         (
@@ -242,6 +295,8 @@ def test_a_claims_seeds_select_its_records():
         ),
         ({"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}}, "missing higher"),
         ({"tags": ["wrong"]}, "unknown tag"),
+        ({"check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0.1}}, "unknown tolerance"),
+        ({"check": {"kind": "close", "a": mean_of("a"), "b": mean_of("b"), "paper": 0.1}}, "the paper's two numbers"),
         ({"cause": "its error is 3 times no-op's"}, "types a number"),
         ({"extra": 1}, "needs keys"),
         ({"cause": "the variant sparse_all"}, "escape _"),
@@ -256,7 +311,7 @@ def test_a_malformed_claim_fails_naming_the_ledger_and_the_claim(tmp_path, chang
         "section": "s",
         "claim": "c",
         "paper": "p",
-        "check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0},
+        "check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1},
         **change,
     }
     path = tmp_path / "claims.yaml"
@@ -270,7 +325,8 @@ def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
     ledger = claims.read_ledger(str(LEDGER))  # validates every check and cause
     assert len(ledger) >= 50
     ids = [c["id"] for c in ledger]
-    assert ids == [f"C{i:02d}" for i in range(1, len(ids) + 1)]
+    assert len(set(ids)) == len(ids) and all(re.fullmatch(r"C\d\d", i) for i in ids)
+    assert "C28" not in ids  # retired (see the ledger's header): an id is never given to another claim
     tags = {t for c in ledger for t in c.get("tags", [])}
     assert {"qualified", "retracted", "no table"} <= tags
     sections = {c["section"].split(" (")[0] for c in ledger}
@@ -325,7 +381,7 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
                     "claim": "Sparse matches dense.",
                     "paper": "equal",
                     "cause": "sparse's error is \\SparseLtwoNThree at N three",
-                    "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "tolerance": 0.01},
+                    "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "paper": [0.1, 0.1]},
                 },
                 {
                     "id": "C03",
@@ -350,6 +406,8 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
             "claims",
             "--ledger",
             str(ledger),
+            "--paper",
+            str(PAPER),
             "--json",
             "results/claims.json",
             "--out",
@@ -363,9 +421,10 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
         text=True,
     )
     assert run_.returncode == 0, run_.stderr
-    assert "3 claims (1 holds, 0 holds in direction only, 1 does not hold, 1 not run)" in run_.stdout
+    assert "3 claims (1 holds, 0 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in run_.stdout
     document = json.loads((tmp_path / "results/claims.json").read_text())
-    assert document["counts"] == {HOLDS: 1, DIRECTION: 0, FAILS: 1, NOT_RUN: 1}
+    assert document["counts"] == {HOLDS: 1, DIRECTION: 0, INCONCLUSIVE: 0, FAILS: 1, NOT_RUN: 1}
+    assert document["claims"][0]["on_paper"]["reading"] == "holds"  # Table I: 2.55, 3.16, 4.63
     assert [c["verdict"] for c in document["claims"]] == [HOLDS, FAILS, NOT_RUN]
     assert document["claims"][1]["cause"] == "sparse's error is 0.100 at N three"
     assert "oc_res" in document["claims"][2]["detail"]["why"]
@@ -381,7 +440,7 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
     # hand-made metric files carry no provenance (the audit says so); the verdict's own chain is whole
     stale = [line for line in audit.stdout.splitlines() if line.strip().startswith("STALE")]
     assert stale and all(line.endswith("carries no swm provenance") for line in stale), audit.stdout
-    assert "recomputed '3--4 (N=3: 3, N=5: 4)': matches" in audit.stdout
+    assert "recomputed 'N=3: 3 [2.75, 3.25]; N=5: 4 [3.69, 4.31]': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
     (tmp_path / "doc.tex").write_text(
         "\\documentclass{article}\\usepackage{booktabs,longtable,amssymb}"
@@ -426,7 +485,9 @@ def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_cla
         ledger = tmp_path / "claims.yaml"
         second = {**other, "check": {**other["check"], "bounds": list(bounds)}}
         ledger.write_text(yaml.safe_dump([{**shown, "requires": requires}, second]))
-        document = claims.rendered(str(ledger), paths, {**cfg, "unmet_requirement": unmet}, {"verb": "claims"})[2]
+        document = claims.rendered(
+            str(ledger), str(PAPER), paths, {**cfg, "unmet_requirement": unmet}, {"verb": "claims"}
+        )[2]
         return {r["id"]: (r["verdict"], r["cause"]) for r in document["claims"]}
 
     found = judged([{"claim": "C2", "verdict": "holds"}])
@@ -486,3 +547,26 @@ def test_planning_significance_within_layouts_per_training_seed():
     outcome = run(spec, m, ns=(3,))
     assert outcome.ours == "4/8 vs 0/4, p = 0.148 within layouts (per seed 0.25, 0.25)"  # 4/27: layouts 1000-1002
     assert set(outcome.detail["3 per seed"]) == {0, 1}
+
+
+def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
+    """The ledger's test: each check, run on the paper's own tables (taken as printed), holds
+    there, unless the paper prints nothing behind the claim (no table) or the ledger names the
+    cell of the paper that contradicts its text (disagrees), and such a tag is never stale."""
+    from swm.config import ablation_names
+    from swm.render.compare import read_paper
+
+    cfg = {"ablation": ablation_names(yaml.safe_load((ROOT / "config.yaml").read_text()))}
+    paper = read_paper(str(PAPER))
+    ledger = claims.read_ledger(str(LEDGER))
+    readings = {c["id"]: claims.on_paper(paper, c, cfg) for c in ledger}
+    misread = {i: (r["reading"], r["ours"]) for i, r in readings.items() if r["reading"] not in claims.ON_PAPER.values()}
+    assert not misread, misread
+    stale = [c["id"] for c in ledger if ("disagrees" in c) != (readings[c["id"]]["reading"] == claims.ON_PAPER["self"])]
+    assert not stale, f"claims tagged disagrees that hold on the paper's numbers: {stale}"
+    assert readings["C27"]["verdict"] == FAILS  # Table II's N=5 gate step, 0.171 / 0.104 = 1.64
+    # the gap-share reading of featurisation's 35-47 % fails on the paper's own ladder (51, 58, 61 %)
+    gap = {**next(c for c in ledger if c["id"] == "C25"), "check": {
+        "kind": "range", "quantity": {"of": "gap_share", "upper": "dense", "lower": "oc_abs"}, "bounds": [35, 47]}}
+    found = claims.on_paper(paper, gap, cfg)
+    assert found["reading"] == "misread: does not hold" and found["ours"] == "N=3: 51; N=5: 57.9; N=8: 61.2"

@@ -1,45 +1,57 @@
-"""The vocabulary of the claims ledger: each kind of check a paper claim can be, computed
-from our metrics into a verdict.
+"""The claims ledger's check kinds and the one statistical policy every one of them applies.
 
 A check is a dict of the ledger (``workflow/reference/claims.yaml``) with a ``kind`` and the
 quantities it compares (``swm.render.quantities.parse``), evaluated at the object counts
-``ns``. It returns an ``Outcome``: one of the four verdicts, the text of our numbers, and
-its detail (values, bounds, a p-value). A check whose metrics are absent raises
-``PipelineError`` from ``Metrics``; the claims verb turns that into "not run".
+``ns`` on ``Evidence``: the claim's own seeds (the paper's protocol for it: seed 0 where the
+paper used seed 0) and every seed of the build. It returns an ``Outcome``: a verdict, the
+text of our numbers with their interval or p-value, and its detail. A check whose metrics
+are absent raises ``PipelineError``; the claims verb turns that into "not run".
 
-| kind         | holds                                  | holds in direction only                  |
-|--------------|----------------------------------------|------------------------------------------|
-| value        | within ``tolerance`` of the paper's    | on the paper's side of ``reference``     |
-| range        | every N within ``bounds`` (± tolerance)| every N on the bounds' side of reference |
-| ratio        | num / den within ``bounds`` at every N | every ratio on the bounds' side of 1     |
-| close        | abs(a - b) <= tolerance at every N     | (none)                                   |
-| constant     | the same at every N (± tolerance)      | (none)                                   |
-| ordering     | lower < higher at every N (or seed)    | lower < higher for the mean over them    |
-| monotone     | the sweep moves one way (± tolerance)  | its last point beyond its first          |
-| significance | the test agrees with ``expect``        | expected significant, effect right way   |
-
-Significance tests (``scipy.stats``), chosen by what is compared:
-- ``fisher``: Fisher's exact test on two sets of binary episode outcomes (planning success):
-  exact at 20-60 episodes, where a normal approximation is poor; it takes the episodes as
-  independent, which episodes played on shared layouts are not;
-- ``stratified``: for two planning conditions played on the same layouts, an exact test
-  within layouts (layouts as strata, the exact form of Cochran–Mantel–Haenszel): given each
-  layout's total of successes, under no difference the successes of a on that layout are
-  hypergeometric, and a's total is their convolution over layouts. Training seeds played on
-  one layout are not independent episodes but draws of one stratum, so pooling them as
-  Fisher does overstates the evidence; the detail also gives the test per training seed of a;
-- ``binomial``: an exact binomial test of one set of binary outcomes against a rate (a
-  baseline's reported success rate);
-- ``welch``: Welch's t-test over seeds (unequal variances) for a continuous metric, two
-  independent groups; with three seeds per group it has little power, which the verdict
-  shows rather than hides;
-- ``paired``: a paired t-test over seeds, when both models are trained on the same seed's
-  data (the seed pairs them).
+The policy (alpha = 0.05 throughout; each p-value as computed, no correction across claims):
+- **Uncertainty of a value.** A quantity is computed on the claim's seeds (a ratio of seed
+  means is a ratio of means) and, separately, on each seed of the build; the spread of those
+  per-seed values (sample std, n seeds) is how far one seed's value wanders, so a value over
+  k of the seeds has the 95 % interval value ± t(0.975, n-1) · std / sqrt(k). A value the
+  architecture fixes (a parameter count) has no spread and an interval of one point. A
+  planning condition that runs once (oracle, scripted, random) is judged over its episodes:
+  a success rate by its Clopper–Pearson interval, a distance or a step count by the t
+  interval over episodes.
+- **A number the paper prints** stands for every value it rounds from: 0.23 for
+  [0.225, 0.235], 2.5--4.6x for [2.45, 4.65]. No other tolerance is written per claim.
+- **value, range, ratio, close** (a value, a range over N, a ratio, a difference of two
+  values): *holds* when our interval meets the paper's number (or range) at every N; where
+  the paper prints a spread over seeds (its ±, ``paper_sd``), by Welch's test of our seeds
+  against its mean, std and seeds (p >= alpha: no evidence they differ). A success rate with
+  the paper's episode count (``episodes``) is compared with the paper's count by a
+  two-sided Fisher exact test (p >= alpha holds). *Holds in direction only*: the magnitude
+  misses, but our interval lies wholly on the side the claim states (``direction``: a
+  factor above 1, a value below another). *Does not hold*: the interval misses both.
+- **ordering, monotone** (A below B; a sweep rising or falling from its first point to its
+  last): a one-sided t test over seeds of the difference (per-seed differences, so paired by
+  seed). *Holds*: significant at every N; *does not hold*: the opposite order significant at
+  some N; otherwise *inconclusive*. ``every: seed`` also asks each seed's order: significant
+  on average but reversed at a seed holds in direction only.
+- **significance** (a test the paper itself reports): planning success of two conditions
+  played on the same layouts by an exact test within layouts (``stratified``: layouts as
+  strata, the exact form of Cochran–Mantel–Haenszel; training seeds replay one layout, so
+  pooling their episodes as independent overstates the evidence), per training seed in the
+  detail; ``fisher``, ``binomial``, ``welch``, ``paired`` where the data are of that shape.
+  *Holds* when significance agrees with ``expect``; a difference expected significant that
+  goes the right way but is not significant is *inconclusive*.
+- **constant** and exact values of architecture counts: the counts themselves, no statistics.
+- **Inconclusive at n seeds**: what the data cannot decide. At 3 seeds t(0.975, 2) = 4.30,
+  so an interval is about 2.5 standard deviations of a seed wide on each side: a verdict of
+  holds says the paper's number is within our seed-to-seed noise, not that we measured it to
+  the paper's precision; an ordering needs a gap of about 2.9 standard errors to count. One
+  seed gives no spread at all: every statistical verdict there is inconclusive.
+- **On the paper's own numbers** (``Evidence.exact``) the same checks run with no spread:
+  each value is taken as printed, an ordering by its sign.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from decimal import Decimal
 from typing import Callable
 
 import numpy as np
@@ -47,11 +59,12 @@ from scipy import stats
 
 from swm.errors import PipelineError
 from swm.render.load import Metrics, ablation_groups
-from swm.render.quantities import parse
+from swm.render.quantities import EVERY, parse
 
 HOLDS, DIRECTION, FAILS, NOT_RUN = "holds", "holds in direction only", "does not hold", "not run"
-SLACK = 1e-9  # a value exactly at its tolerance holds, whatever the float arithmetic
-VERDICTS = (HOLDS, DIRECTION, FAILS, NOT_RUN)
+INCONCLUSIVE = "inconclusive"
+VERDICTS = (HOLDS, DIRECTION, INCONCLUSIVE, FAILS, NOT_RUN)  # best to worst: a claim over N takes its worst
+ALPHA = 0.05
 
 
 @dataclass(frozen=True)
@@ -61,6 +74,58 @@ class Outcome:
     detail: dict = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class Evidence:
+    """What a check reads: ``m``, the claim's own seeds; ``pool``, every seed of the build (the
+    spread of one seed's value); ``exact``: the paper's own numbers, taken as printed."""
+
+    m: Metrics
+    pool: Metrics
+    exact: bool = False
+
+    @classmethod
+    def of(cls, m: Metrics, seeds: list[int] | None = None, exact: bool = False) -> Evidence:
+        return cls(m if seeds is None else m.of_seeds(seeds, m.lineage), m, exact)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A value with its standard error over ``df + 1`` units (seeds, or episodes); ``se``
+    None when one unit gives no spread, 0 for an exact value."""
+
+    value: float
+    se: float | None
+    df: int = 0
+    units: str = "seeds"
+
+    @property
+    def known(self) -> bool:
+        return self.se is not None and np.isfinite(self.value)
+
+    def interval(self, level: float = 0.95) -> tuple[float, float]:
+        if not self.known:
+            raise PipelineError("an interval of a value with no spread")
+        half = 0.0 if self.se == 0 else float(stats.t.ppf(0.5 + level / 2, self.df)) * self.se
+        return self.value - half, self.value + half
+
+    def text(self) -> str:
+        if not self.known or self.se == 0:
+            return number(self.value)
+        lo, hi = self.interval()
+        return f"{number(self.value)} [{number(lo)}, {number(hi)}]"
+
+    def p_above(self, x: float = 0.0) -> float:
+        """One-sided p of the value being above ``x`` (small: it is)."""
+        if self.se == 0:
+            return 0.0 if self.value > x else 1.0
+        return float(stats.t.sf((self.value - x) / self.se, self.df))
+
+    def p_below(self, x: float = 0.0) -> float:
+        if self.se == 0:
+            return 0.0 if self.value < x else 1.0
+        return float(stats.t.cdf((self.value - x) / self.se, self.df))
+
+
 def number(x: float) -> str:
     """A value at three significant digits (0.0123, 4.56, 78.9); a count whole (1,234)."""
     if abs(x) >= 1000 or (abs(x) >= 10 and float(x).is_integer()):
@@ -68,8 +133,8 @@ def number(x: float) -> str:
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"
 
 
-def per_n(ns: list[int], xs: list[float]) -> str:
-    return ", ".join(f"N={n}: {number(x)}" for n, x in zip(ns, xs)) if len(ns) > 1 else number(xs[0])
+def per_n(ns: list[int], texts: list[str]) -> str:
+    return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
 
 
 def scalar(value) -> float:
@@ -77,35 +142,167 @@ def scalar(value) -> float:
     return float(np.mean(value)) if isinstance(value, (list, tuple, np.ndarray)) else float(value)
 
 
-def side_of(x: float, reference: dict | None) -> bool | None:
-    """Whether ``x`` is on the side ``reference`` names (``{above: 1}`` or ``{below: 0.3}``)."""
+def printed(x) -> tuple[float, float]:
+    """The values a number printed in the paper rounds from: '0.23' (or 0.23) is 0.225--0.235,
+    6916 is 6915.5--6916.5. A string keeps trailing zeros the YAML float would drop ('1.00')."""
+    text = x if isinstance(x, str) else str(x) if isinstance(x, int) else repr(float(x))
+    half = 0.5 * 10.0 ** Decimal(text).as_tuple().exponent
+    return float(text) - half, float(text) + half
+
+
+def worst(verdicts: list[str]) -> str:
+    return max(verdicts, key=VERDICTS.index)
+
+
+# ---------------------------------------------------------------- estimates
+
+
+def at_seed(m: Metrics, seed: int) -> Metrics:
+    """The records of one seed, and every record of a planning condition that runs once (its
+    value is the same whichever training seed it is compared with)."""
+    once = {
+        key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])
+    }
+    kept = m.of_seeds([seed], m.lineage)
+    kept.records.update({key: m.records[key] for key in once})
+    return kept
+
+
+def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int) -> Estimate:
+    """The quantity on the claim's seeds, its standard error from its spread over every seed."""
+    value = scalar(q(e.m, n))
+    if e.exact:
+        return Estimate(value, 0.0)
+    per_seed = []
+    for seed in e.pool.seeds():
+        try:
+            per_seed.append(scalar(q(at_seed(e.pool, seed), n)))
+        except (PipelineError, ZeroDivisionError):  # the quantity has no value at this seed
+            continue
+    if len(per_seed) < 2 or not np.all(np.isfinite(per_seed)):
+        return Estimate(value, None, max(len(per_seed) - 1, 0))
+    k = max(1, min(len(e.m.seeds()), len(per_seed)))
+    return Estimate(value, float(np.std(per_seed, ddof=1) / np.sqrt(k)), len(per_seed) - 1)
+
+
+EPISODE_FIELDS = {"success": "success", "final_distance": "final_distance", "steps": "steps", "steps_success": "steps"}
+
+
+def over_episodes(m: Metrics, q: dict, n: int) -> Estimate:
+    """A planning mean of a condition that runs once, with its standard error over episodes
+    (the steps of solved episodes over those alone)."""
+    if q.get("of") != "mean" or q.get("kind") != "planning" or q.get("field") not in EPISODE_FIELDS:
+        return Estimate(float("nan"), None)
+    records = m.take("planning", q["model"], n)
+    values = [
+        float(v)
+        for r in records
+        for v, won in zip(r.get(f"per_episode.{EPISODE_FIELDS[q['field']]}"), r.get("per_episode.success"))
+        if won or q["field"] != "steps_success"
+    ]
+    if len(values) < 2:
+        return Estimate(float("nan"), None)
+    return Estimate(float(np.mean(values)), float(np.std(values, ddof=1) / np.sqrt(len(values))), len(values) - 1, "episodes")
+
+
+def meets(est: Estimate, band: tuple[float, float]) -> bool:
+    lo, hi = est.interval()
+    return lo <= band[1] and hi >= band[0]
+
+
+def on_side(est: Estimate, reference: dict | None) -> bool:
+    """Whether the interval lies wholly on the side ``reference`` names (``{above: 1}``)."""
     if reference is None:
-        return None
+        return False
     if set(reference) == {"above"}:
-        return x > reference["above"]
+        return est.interval()[0] > reference["above"]
     if set(reference) == {"below"}:
-        return x < reference["below"]
+        return est.interval()[1] < reference["below"]
     raise PipelineError(f"a direction is {{above: X}} or {{below: X}}, not {reference!r}")
+
+
+def judged(est: Estimate, band: tuple[float, float], reference: dict | None) -> str:
+    """The verdict of one value against the paper's printed band (see the policy)."""
+    if not est.known:
+        return INCONCLUSIVE
+    if meets(est, band):
+        return HOLDS
+    return DIRECTION if on_side(est, reference) else FAILS
+
+
+def of_paper(paper, n: int):
+    return paper[n] if isinstance(paper, dict) else paper
 
 
 # ---------------------------------------------------------------- the check kinds
 
 
-def value(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value within ``tolerance`` (``relative: true``: a fraction of the paper's) of the
-    paper's ``paper`` (one value, or one per N)."""
+def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """Our value against the paper's ``paper`` (one, or one per N): by its printed digits, by
+    Welch's test where it prints a spread over seeds (``paper_sd``, over ``paper_seeds``), by
+    Fisher's test of counts where it is a rate of ``episodes`` episodes."""
+    if "episodes" in spec:
+        return rate(e, spec, ns)
     q = parse(spec["quantity"], "value check")
-    ours = [scalar(q(m, n)) for n in ns]
-    paper = spec["paper"]
-    papers = [float(paper[n] if isinstance(paper, dict) else paper) for n in ns]
-    tol = [spec["tolerance"] * (abs(p) if spec.get("relative") else 1) for p in papers]
-    detail = {"ours": dict(zip(ns, ours)), "paper": dict(zip(ns, papers)), "tolerance": spec["tolerance"]}
-    if all(abs(o - p) <= t + SLACK for o, p, t in zip(ours, papers, tol)):
-        return Outcome(HOLDS, per_n(ns, ours), detail)
-    reference = spec.get("direction")
-    if reference and all(side_of(o, reference) and side_of(p, reference) for o, p in zip(ours, papers)):
-        return Outcome(DIRECTION, per_n(ns, ours), detail)
-    return Outcome(FAILS, per_n(ns, ours), detail)
+    verdicts, texts, detail = [], [], {}
+    for n in ns:
+        est, paper = estimate(e, q, n), of_paper(spec["paper"], n)
+        if not est.known and not e.exact:
+            est = over_episodes(e.m, spec["quantity"], n)
+        if "paper_sd" in spec and est.known and not e.exact:
+            p = welch_against(est, float(paper), spec["paper_sd"], spec.get("paper_seeds", 3))
+            verdict = HOLDS if p >= ALPHA else DIRECTION if on_side(est, spec.get("direction")) else FAILS
+            texts.append(f"{est.text()}, p = {p:.2g}")
+            detail[n] = {"ours": est.value, "paper": float(paper), "p": p}
+        else:
+            verdict = judged(est, printed(paper), spec.get("direction"))
+            texts.append(est.text() + (" over episodes" if est.known and est.units == "episodes" else ""))
+            detail[n] = {"ours": est.value, "paper": float(paper), "band": printed(paper)}
+        verdicts.append(verdict)
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+
+
+def welch_against(est: Estimate, mean: float, sd: float, seeds: int) -> float:
+    """Two-sided Welch test of our seeds (their mean and std) against the paper's mean ± sd
+    over ``seeds`` (the paper's ± is the population std, ddof 0)."""
+    ours_sd, ours_n = est.se * np.sqrt(est.df + 1), est.df + 1
+    paper_sd = sd * np.sqrt(seeds / (seeds - 1))
+    if ours_sd == 0 and paper_sd == 0:
+        return 1.0 if est.value == mean else 0.0
+    return float(stats.ttest_ind_from_stats(est.value, ours_sd, ours_n, mean, paper_sd, seeds, equal_var=False).pvalue)
+
+
+def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
+    """A planning success rate (of one condition, or its weakest or strongest seed) against the
+    paper's rate of ``episodes`` episodes: a two-sided Fisher exact test of the two counts."""
+    q = spec["quantity"]
+    verdicts, texts, detail = [], [], {}
+    for n in ns:
+        hits, total = successes(e.m, q, n)
+        paper = float(of_paper(spec["paper"], n))
+        theirs = round(paper * spec["episodes"])
+        p = float(stats.fisher_exact([[hits, total - hits], [theirs, spec["episodes"] - theirs]]).pvalue)
+        lo, hi = clopper_pearson(hits, total)
+        verdicts.append(HOLDS if p >= ALPHA else FAILS)
+        texts.append(f"{hits}/{total} [{number(lo)}, {number(hi)}] vs {theirs}/{spec['episodes']}, p = {p:.2g}")
+        detail[n] = {"ours": [hits, total], "paper": [theirs, spec["episodes"]], "p": p}
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+
+
+def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
+    """(successes, episodes) of a rate quantity: every seed's episodes pooled (``of: mean``), or
+    the weakest or strongest seed's (``of: seed_min``, ``seed_max``)."""
+    if q.get("kind") != "planning" or q.get("field") != "success" or q["of"] not in ("mean", "seed_min", "seed_max"):
+        raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
+    counts = [(int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success"))) for r in m.take("planning", q["model"], n)]
+    if q["of"] == "mean":
+        return sum(h for h, _ in counts), sum(t for _, t in counts)
+    return (min if q["of"] == "seed_min" else max)(counts, key=lambda c: c[0] / c[1])
+
+
+def clopper_pearson(hits: int, total: int, level: float = 0.95) -> tuple[float, float]:
+    found = stats.binomtest(hits, total).proportion_ci(confidence_level=level, method="exact")
+    return float(found.low), float(found.high)
 
 
 def divided(a: float, b: float) -> float:
@@ -117,133 +314,159 @@ def divided(a: float, b: float) -> float:
     return a / b
 
 
-def in_bounds(xs: list[float], bounds: list[float], tolerance: float) -> bool:
-    lo, hi = bounds
-    return all(lo - tolerance - SLACK <= x <= hi + tolerance + SLACK for x in xs)
+def bounds_band(bounds: list) -> tuple[float, float]:
+    return printed(bounds[0])[0], printed(bounds[1])[1]
 
 
-def spread(ns: list[int], xs: list[float], suffix: str = "") -> str:
-    """'2.81--4.4× (N=3: 4.4, N=5: 2.81, ...)': the range over N, then each N."""
-    if len(xs) == 1:
-        return number(xs[0]) + suffix
-    return f"{number(min(xs))}--{number(max(xs))}{suffix} ({per_n(ns, xs)})"
+def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """Our value at every N within the paper's range ``bounds`` (as printed)."""
+    return bounded(e, parse(spec["quantity"], "range check"), ns, spec, spec.get("direction"), spec.get("suffix", ""))
 
 
-def range_(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value at every N within the paper's range ``bounds`` (± ``tolerance``)."""
-    q = parse(spec["quantity"], "range check")
-    xs = [scalar(q(m, n)) for n in ns]
-    return bounded(xs, ns, spec, spec.get("direction"), spec.get("suffix", ""))
+def bounded(e: Evidence, q, ns: list[int], spec: dict, reference: dict | None, suffix: str) -> Outcome:
+    band = bounds_band(spec["bounds"])
+    ests = [estimate(e, q, n) for n in ns]
+    verdicts = [judged(est, band, reference) for est in ests]
+    detail = {n: {"ours": est.value, "interval": est.interval() if est.known else None} for n, est in zip(ns, ests)}
+    detail["bounds"] = list(band)
+    return Outcome(worst(verdicts), per_n(ns, [est.text() + suffix for est in ests]), detail)
 
 
-def bounded(xs: list[float], ns: list[int], spec: dict, reference: dict | None, suffix: str) -> Outcome:
-    detail = {"ours": dict(zip(ns, xs)), "bounds": spec["bounds"], "tolerance": spec.get("tolerance", 0.0)}
-    text = spread(ns, xs, suffix)
-    if in_bounds(xs, spec["bounds"], spec.get("tolerance", 0.0)):
-        return Outcome(HOLDS, text, detail)
-    if reference and all(side_of(x, reference) for x in xs):
-        return Outcome(DIRECTION, text, detail)
-    return Outcome(FAILS, text, detail)
-
-
-def ratio(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """num / den within ``bounds`` at every N; in direction only when every ratio is on the
-    bounds' side of 1 (a factor above 1 claimed, any factor above 1 found)."""
+def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """num / den (of seed means) within ``bounds``; in direction only when every ratio's
+    interval lies on the bounds' side of 1 (a factor above 1 claimed, one found)."""
     num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
-    xs = [divided(scalar(num(m, n)), scalar(den(m, n))) for n in ns]
+    q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
     lo, hi = spec["bounds"]
-    reference = {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None
-    return bounded(xs, ns, spec, reference, "\u00d7")
+    reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
+    return bounded(e, q, ns, spec, reference, "\u00d7")
 
 
-def close(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """a and b within ``tolerance`` of each other at every N (a "matches" b)."""
+def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """a - b against the paper's two numbers (``paper``: [a, b], or one pair per N): our
+    difference's interval meets the difference of the paper's numbers as printed (the claim
+    that a "matches" or "is at" b, in the paper's own terms)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
-    pairs = [(scalar(a(m, n)), scalar(b(m, n))) for n in ns]
-    text = ", ".join(
-        f"{'N=' + str(n) + ': ' if len(ns) > 1 else ''}{number(x)} vs {number(y)}" for n, (x, y) in zip(ns, pairs)
-    )
-    detail = {
-        "a": dict(zip(ns, [x for x, _ in pairs])),
-        "b": dict(zip(ns, [y for _, y in pairs])),
-        "tolerance": spec["tolerance"],
-    }
-    ok = all(abs(x - y) <= spec["tolerance"] + SLACK for x, y in pairs)
-    return Outcome(HOLDS if ok else FAILS, text, detail)
+    q = lambda m, n: scalar(a(m, n)) - scalar(b(m, n))  # noqa: E731
+    verdicts, texts, detail = [], [], {}
+    for n in ns:
+        pa, pb = (printed(x) for x in of_paper(spec["paper"], n))
+        band = (pa[0] - pb[1], pa[1] - pb[0])
+        est = estimate(e, q, n)
+        verdicts.append(judged(est, band, spec.get("direction")))
+        x, y = scalar(a(e.m, n)), scalar(b(e.m, n))
+        texts.append(f"{number(x)} vs {number(y)}, difference {est.text()}")
+        detail[n] = {"a": x, "b": y, "difference": est.value, "paper": list(band)}
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
 
 
-def constant(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """The same value at every N, within ``tolerance`` as a fraction of the smallest (a count
-    that does not grow with N)."""
+def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """The same count at every N (a layer the architecture does not size to N): exact."""
     if len(ns) < 2:
         raise PipelineError(f"a constant check needs at least two object counts, not N {', '.join(map(str, ns))}")
     q = parse(spec["quantity"], "constant check")
-    xs = [scalar(q(m, n)) for n in ns]
-    lo, hi = min(xs), max(xs)
-    ok = hi - lo <= spec.get("tolerance", 0.0) * abs(lo) + SLACK
-    return Outcome(HOLDS if ok else FAILS, spread(ns, xs), {"ours": dict(zip(ns, xs))})
+    xs = [scalar(q(e.m, n)) for n in ns]
+    text = per_n(ns, [number(x) for x in xs])
+    return Outcome(HOLDS if max(xs) == min(xs) else FAILS, text, {"ours": dict(zip(ns, xs))})
 
 
-def ordering(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """``lower`` below ``higher`` at every N (``every: seed``: at every seed of every N, seeds
-    paired by index); in direction only when it holds for the mean over those units alone."""
+def ordered(est: Estimate) -> tuple[str, float]:
+    """(verdict, one-sided p) of a difference claimed above 0 (see the policy)."""
+    if not est.known:
+        return INCONCLUSIVE, float("nan")
+    right, reversed_ = est.p_above(), est.p_below()
+    return (HOLDS if right < ALPHA else FAILS if reversed_ < ALPHA else INCONCLUSIVE), right
+
+
+def p_text(p: float) -> str:
+    return "no spread" if not np.isfinite(p) else f"p = {p:.2g}"
+
+
+def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """``lower`` below ``higher`` at every N, by a one-sided test over seeds of higher - lower;
+    ``every: seed`` also at each seed."""
+    if spec.get("every") == "horizon":
+        return at_every_horizon(e, spec, ns, cfg)
     lower, higher = (parse(spec[k], f"ordering check ({k})") for k in ("lower", "higher"))
-    units: list[tuple[float, float]] = []
-    for n in ns:
-        lo, hi = lower(m, n), higher(m, n)
-        if spec.get("every", "n") == "seed":
-            lo, hi = np.atleast_1d(lo), np.atleast_1d(hi)
-            if len(lo) != len(hi) and 1 not in (len(lo), len(hi)):
-                raise PipelineError(f"ordering check at N={n}: {len(lo)} seeds against {len(hi)}")
-            units += list(zip(*np.broadcast_arrays(lo, hi)))
-        else:
-            units.append((scalar(lo), scalar(hi)))
-    below = [float(a) < float(b) for a, b in units]
-    a, b = (float(np.mean([u[i] for u in units])) for i in (0, 1))
-    unit = "(N, seed) pairs" if spec.get("every") == "seed" else "N"
-    text = f"{number(a)} vs {number(b)}; below at {sum(below)} of {len(units)} {unit}"
-    detail = {"lower": [float(u[0]) for u in units], "higher": [float(u[1]) for u in units]}
-    if all(below):
-        return Outcome(HOLDS, text, detail)
-    return Outcome(DIRECTION if a < b else FAILS, text, detail)
-
-
-def monotone(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """The sweep's points move one way (``direction: increasing`` or ``decreasing``), no step
-    going back by more than ``tolerance``; in direction only when the last point is beyond
-    the first but a step goes back."""
-    sweep = SWEEPS[spec["sweep"]["of"]]
-    sign = {"increasing": 1, "decreasing": -1}[spec["direction"]]
-    tol = spec.get("tolerance", 0.0)
+    gap = lambda m, n: scalar(higher(m, n)) - scalar(lower(m, n))  # noqa: E731
     verdicts, texts, detail = [], [], {}
     for n in ns:
-        xs, ys = sweep(m, n, spec["sweep"], cfg)
-        if len(ys) < 2:
-            raise PipelineError(f"monotone check at N={n}: a sweep of {len(ys)} point(s)")
-        steps = sign * np.diff(ys)
-        verdicts.append(
-            HOLDS
-            if (steps >= -tol).all() and sign * (ys[-1] - ys[0]) > 0
-            else DIRECTION
-            if sign * (ys[-1] - ys[0]) > 0
-            else FAILS
-        )
-        texts.append(
-            f"{number(ys[0])} \u2192 {number(ys[-1])} over {number(xs[0])}--{number(xs[-1])}"
-            + (f" (N={n})" if len(ns) > 1 else "")
-        )
-        detail[n] = {"x": list(map(float, xs)), "y": list(map(float, ys))}
-    worst = max(verdicts, key=VERDICTS.index)
-    return Outcome(worst, "; ".join(texts), detail)
+        est = estimate(e, gap, n)
+        verdict, p = ordered(est)
+        lo, hi = scalar(lower(e.m, n)), scalar(higher(e.m, n))
+        text = f"{number(lo)} vs {number(hi)}, {p_text(p)}"
+        if spec.get("every") == "seed":
+            pairs = list(zip(*np.broadcast_arrays(np.atleast_1d(lower(e.m, n)), np.atleast_1d(higher(e.m, n)))))
+            below = sum(float(a) < float(b) for a, b in pairs)
+            text += f", below at {below} of {len(pairs)} seeds"
+            if verdict == HOLDS and below < len(pairs):
+                verdict = DIRECTION
+        verdicts.append(verdict)
+        texts.append(text)
+        detail[n] = {"lower": lo, "higher": hi, "p": p}
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+
+
+def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """An ordering of two rollout curves (``of: at_end`` quantities) at every horizon they have."""
+    verdicts, texts, detail = [], [], {}
+    for n in ns:
+        horizons = e.m.take("rollout", spec["lower"]["model"], n)[0].get("horizon", note=False)
+        found = []
+        for h in horizons:
+            at = {k: {**spec[k], "of": "at_horizon", "horizon": h} for k in ("lower", "higher")}
+            found.append(ordering(e, {"kind": "ordering", **at}, [n], cfg))
+        held = sum(o.verdict == HOLDS for o in found)
+        largest = max(o.detail[n]["p"] for o in found)
+        verdicts.append(worst([o.verdict for o in found]))
+        texts.append(f"below at {held} of {len(found)} horizons ({p_text(largest).replace('p =', 'largest p')})")
+        detail[n] = {int(h): o.detail[n] for h, o in zip(horizons, found)}
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+
+
+def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """The sweep moves from its first point to its last the way ``direction`` says (increasing
+    or decreasing), by a one-sided test over seeds of last - first (``every: step``: each step
+    of it); ``flat``: last - first consistent with no change (its interval holds 0)."""
+    sweep = SWEEPS[spec["sweep"]["of"]]
+    sign = {"increasing": 1, "decreasing": -1, "flat": 1}[spec["direction"]]
+
+    def step(i: int, j: int):
+        def moved(m: Metrics, n: int) -> float:
+            xs, ys = sweep(m, n, spec["sweep"], cfg)
+            if len(ys) < 2:
+                raise PipelineError(f"monotone check at N={n}: a sweep of {len(ys)} point(s)")
+            return sign * (ys[j] - ys[i])
+
+        return moved
+
+    verdicts, texts, detail = [], [], {}
+    for n in ns:
+        xs, ys = sweep(e.m, n, spec["sweep"], cfg)
+        steps = [(i, i + 1) for i in range(len(ys) - 1)] if spec.get("every") == "step" else [(0, -1)]
+        if spec["direction"] == "flat":
+            est = estimate(e, step(0, -1), n)
+            verdict, p = judged(est, (0.0, 0.0), None), float("nan")
+        else:
+            found = [ordered(estimate(e, step(i, j), n)) for i, j in steps]
+            verdict, p = worst([v for v, _ in found]), max(p for _, p in found)
+        verdicts.append(verdict)
+        moved = f"change {estimate(e, step(0, -1), n).text()}" if spec["direction"] == "flat" else p_text(p)
+        points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
+        texts.append(f"{points} over {number(xs[0])}--{number(xs[-1])}, {moved}")
+        detail[n] = {"x": list(map(float, xs)), "y": list(map(float, ys)), "p": p}
+    return Outcome(worst(verdicts), per_n(ns, texts), detail)
 
 
 TESTS = ("fisher", "stratified", "binomial", "welch", "paired")
 
 
-def significance(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """A one-sided (``alternative``, default greater: a above b) test at level ``alpha``
-    (default 0.05); ``expect`` says whether the paper finds the difference significant."""
-    test, alternative, alpha = spec["test"], spec.get("alternative", "greater"), spec.get("alpha", 0.05)
+def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """A one-sided (``alternative``, default greater: a above b) test at ``ALPHA``; ``expect``
+    says whether the paper finds the difference significant."""
+    m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
+    if test == "stratified" and e.exact:
+        test = "fisher"  # the paper prints counts, not layouts
     texts, detail, verdicts = [], {}, []
     for n in ns:
         a = np.asarray(samples(m, n, spec["a"], cfg), float)
@@ -265,26 +488,43 @@ def significance(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
                 p = stats.fisher_exact(table, alternative=alternative).pvalue
                 texts.append(f"{int(a.sum())}/{len(a)} vs {int(b.sum())}/{len(b)}, p = {p:.3g}")
             else:
-                run = (
+                run_test = (
                     stats.ttest_rel
                     if test == "paired"
                     else lambda x, y, **k: stats.ttest_ind(x, y, equal_var=False, **k)
                 )
-                p = run(a, b, alternative=alternative).pvalue
+                p = run_test(a, b, alternative=alternative).pvalue
                 texts.append(f"{number(a.mean())} vs {number(b.mean())}, p = {p:.3g}")
             effect = a.mean() - b.mean()
         p = float(p)
         if not np.isfinite(p):  # identical constant groups: no evidence of a difference
             p = 1.0
         right_way = effect > 0 if alternative == "greater" else effect < 0 if alternative == "less" else effect != 0
-        significant = p < alpha
+        significant = p < ALPHA
         expected = spec["expect"] == "significant"
-        verdicts.append(HOLDS if significant == expected else DIRECTION if expected and right_way else FAILS)
-        detail[n] = {"test": test, "alternative": alternative, "alpha": alpha, "p": p, "effect": float(effect)}
-    return Outcome(max(verdicts, key=VERDICTS.index), "; ".join(texts), detail)
+        verdicts.append(HOLDS if significant == expected else INCONCLUSIVE if expected and right_way else FAILS)
+        detail[n] = {"test": test, "alternative": alternative, "alpha": ALPHA, "p": p, "effect": float(effect)}
+    return Outcome(worst(verdicts), "; ".join(texts), detail)
 
 
-KINDS: dict[str, Callable[[Metrics, dict, list[int], dict], Outcome]] = {
+def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """Every one of ``checks`` (a claim with two parts: the worst verdict of them); a part with
+    ``at: all`` is one check over every object count (a sweep over N)."""
+    found = [
+        run_on(e, {k: v for k, v in part.items() if k != "at"}, [EVERY] if part.get("at") == "all" else ns, cfg)
+        for part in spec["checks"]
+    ]
+    return Outcome(
+        worst([o.verdict for o in found]), "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)}
+    )
+
+
+def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """A claim no metric of ours can check: not run, for the reason ``why``."""
+    return Outcome(NOT_RUN, "--", {"why": spec["why"]})
+
+
+KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
     "value": value,
     "range": range_,
     "ratio": ratio,
@@ -293,19 +533,23 @@ KINDS: dict[str, Callable[[Metrics, dict, list[int], dict], Outcome]] = {
     "ordering": ordering,
     "monotone": monotone,
     "significance": significance,
+    "all": all_of,
+    "none": unchecked,
 }
 
 
 # kind -> (required keys, optional keys); the keys holding a quantity are parsed by ``validate``
 KEYS = {
-    "value": (("quantity", "paper", "tolerance"), ("relative", "direction")),
-    "range": (("quantity", "bounds"), ("tolerance", "direction", "suffix")),
-    "ratio": (("num", "den", "bounds"), ("tolerance",)),
-    "close": (("a", "b", "tolerance"), ()),
-    "constant": (("quantity",), ("tolerance",)),
+    "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes")),
+    "range": (("quantity", "bounds"), ("direction", "suffix")),
+    "ratio": (("num", "den", "bounds"), ("direction",)),
+    "close": (("a", "b", "paper"), ("direction",)),
+    "constant": (("quantity",), ()),
     "ordering": (("lower", "higher"), ("every",)),
-    "monotone": (("sweep", "direction"), ("tolerance",)),
-    "significance": (("test", "a", "expect"), ("b", "rate", "alternative", "alpha")),
+    "monotone": (("sweep", "direction"), ("every",)),
+    "significance": (("test", "a", "expect"), ("b", "rate", "alternative")),
+    "all": (("checks",), ()),
+    "none": (("why",), ()),
 }
 QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher")
 
@@ -325,13 +569,27 @@ def validate(spec: dict, where: str) -> None:
             + (f"; missing {', '.join(missing)}" if missing else "")
             + (f"; unknown {', '.join(unknown)}" if unknown else "")
         )
+    if spec["kind"] == "all":
+        for i, part in enumerate(spec["checks"]):
+            if part.get("at", "all") != "all":
+                raise PipelineError(f"{where}, part {i + 1}: a part's at is all (one check over every N) or absent")
+            validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
+        return
     for key in QUANTITY_KEYS:
         if key in spec and not (spec["kind"] == "significance" and spec[key].get("of") == "episodes"):
             parse(spec[key], f"{where}, {key}")
+    if spec["kind"] == "value" and "episodes" in spec:
+        q = spec["quantity"]
+        if q.get("kind") != "planning" or q.get("field") != "success" or q["of"] not in ("mean", "seed_min", "seed_max"):
+            raise PipelineError(f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)")
+    if spec["kind"] == "close":
+        pairs = spec["paper"].values() if isinstance(spec["paper"], dict) else [spec["paper"]]
+        if not all(isinstance(p, list) and len(p) == 2 for p in pairs):
+            raise PipelineError(f"{where}: a close check's paper is the paper's two numbers [a, b] (or one pair per N)")
     if spec["kind"] == "monotone" and spec["sweep"].get("of") not in SWEEPS:
         raise PipelineError(f"{where}: a sweep is one of {', '.join(SWEEPS)}")
-    if spec["kind"] == "monotone" and spec["direction"] not in ("increasing", "decreasing"):
-        raise PipelineError(f"{where}: a monotone check's direction is increasing or decreasing")
+    if spec["kind"] == "monotone" and spec["direction"] not in ("increasing", "decreasing", "flat"):
+        raise PipelineError(f"{where}: a monotone check's direction is increasing, decreasing or flat")
     if spec["kind"] == "significance":
         if spec["test"] not in TESTS:
             raise PipelineError(f"{where}: test '{spec['test']}' is not one of {', '.join(TESTS)}")
@@ -343,8 +601,13 @@ def validate(spec: dict, where: str) -> None:
             )
 
 
-def run(m: Metrics, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    return KINDS[spec["kind"]](m, spec, ns, cfg)
+def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    return KINDS[spec["kind"]](e, spec, ns, cfg)
+
+
+def run(m: Metrics, spec: dict, ns: list[int], cfg: dict, seeds: list[int] | None = None) -> Outcome:
+    """The check on a build's metrics, on ``seeds`` (default every seed)."""
+    return run_on(Evidence.of(m, seeds), spec, ns, cfg)
 
 
 # ---------------------------------------------------------------- sweeps and samples
@@ -395,7 +658,16 @@ def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float]
     return list(range(len(spec["models"]))), [m.mean("onestep", model, n, spec["field"]) for model in spec["models"]]
 
 
+def sweep_counts(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
+    """A quantity (``quantity``) at every object count its metric kind has, in order (a claim
+    over every N: ``at: all``)."""
+    q = parse(spec["quantity"], "counts sweep")
+    ns = m.required_ns(spec["quantity"].get("kind", "onestep"))
+    return list(map(float, ns)), [scalar(q(m, k)) for k in ns]
+
+
 SWEEPS = {
+    "counts": sweep_counts,
     "ablation": sweep_ablation,
     "ladder": sweep_ladder,
     "deadband": sweep_deadband,

@@ -34,19 +34,23 @@ import yaml
 from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
 from swm.provenance import latex_header
-from swm.render import checks, numbers, verb
+from swm.render import checks, numbers, papers, verb
+from swm.render.compare import read_paper
 from swm.render.latex import row
 from swm.render.lineage import Lineage, Num
 from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
 
-TAGS = ("qualified", "retracted", "no table")
+TAGS = ("qualified", "retracted", "no table", "timed")
 KEYS = {"id", "section", "claim", "paper", "check"}
-OPTIONAL = {"tags", "at", "seeds", "cause", "requires"}
+OPTIONAL = {"tags", "at", "seeds", "cause", "requires", "disagrees"}
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
-COLUMNS = "@{}p{0.045\\linewidth}p{0.35\\linewidth}p{0.14\\linewidth}p{0.27\\linewidth}p{0.11\\linewidth}@{}"
+COLUMNS = (
+    "@{}p{0.045\\linewidth}p{0.3\\linewidth}p{0.12\\linewidth}p{0.29\\linewidth}p{0.1\\linewidth}"
+    "p{0.08\\linewidth}@{}"
+)
 
 
 def read_ledger(path: str) -> list[dict]:
@@ -148,20 +152,40 @@ def object_counts(m: Metrics, claim: dict, cfg: dict) -> list[int]:
     return [int(n) for n in (at or m.ns("onestep"))]
 
 
-def judge(m: Metrics, claim: dict, cfg: dict) -> checks.Outcome:
-    """The claim's outcome on its seeds (``seeds``, default all), or "not run" when its metrics
-    (or its object counts) are absent."""
+def judge(m: Metrics, claim: dict, cfg: dict, exact: bool = False) -> checks.Outcome:
+    """The claim's outcome on its seeds (``seeds``, default all) with every seed's spread, or
+    "not run" when its metrics (or its object counts) are absent; ``exact``: ``m`` is the
+    paper's own numbers under the claim's protocol."""
     ns = object_counts(m, claim, cfg)
     if not ns:
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
-    if "seeds" in claim:
-        m = m.of_seeds(claim["seeds"], m.lineage)
+    evidence = checks.Evidence(m, m, exact=True) if exact else checks.Evidence.of(m, claim.get("seeds"))
     try:
-        return checks.run(m, claim["check"], ns, cfg)
+        return checks.run_on(evidence, claim["check"], ns, cfg)
     except PipelineError as err:  # absent metrics (the ledger was checked when read)
         return checks.Outcome(checks.NOT_RUN, "--", {"why": " ".join(str(err).split())})
     except ZeroDivisionError:  # a quantity's own ratio over a zero mean
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
+
+
+ON_PAPER = {"holds": "holds", "self": "contradicts itself", "absent": "no table"}
+
+
+def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
+    """The claim's check on the paper's own numbers under its protocol: how it reads there
+    (``ON_PAPER``; any other verdict is a misreading, which the tests refuse) and the outcome."""
+    seed_zero = claim.get("seeds") == [0]
+    m = papers.paper_metrics(groups, seed_zero, cfg.get("ablation"))
+    outcome = judge(m, claim, {**cfg, "objects": None}, exact=True)
+    if outcome.verdict == checks.HOLDS:
+        reading = ON_PAPER["holds"]
+    elif "disagrees" in claim:
+        reading = ON_PAPER["self"]
+    elif outcome.verdict == checks.NOT_RUN and "no table" in claim.get("tags", []):
+        reading = ON_PAPER["absent"]
+    else:
+        reading = f"misread: {outcome.verdict}"
+    return {"reading": reading, "verdict": outcome.verdict, "ours": outcome.ours, "disagrees": claim.get("disagrees")}
 
 
 class Causes:
@@ -231,10 +255,11 @@ def plain_tex(text: str) -> str:
 
 
 def render_rows(
-    m: Metrics, claims: list[dict], cfg: dict, withheld: dict[str, str] | None = None
+    m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
     """The table's body (a row per claim, a cause line where it needs one), the JSON rows and
-    the causes' macros; a ``withheld`` claim's cause is replaced by the requirement it fails."""
+    the causes' macros; ``paper``: the paper's numbers (``compare.read_paper``), each claim's
+    check run on them too; a ``withheld`` claim's cause is replaced by the requirement it fails."""
     causes = Causes(m, cfg)
     withheld = withheld or {}
     body, rows, section = [], [], None
@@ -242,7 +267,7 @@ def render_rows(
         if claim["section"] != section:
             section = claim["section"]
             body += (["\\midrule"] if body else []) + [
-                row([f"\\multicolumn{{5}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
+                row([f"\\multicolumn{{6}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
             ]
         found: dict = {}
 
@@ -254,6 +279,7 @@ def render_rows(
             return found["outcome"].verdict
 
         tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
+        reading = on_paper(paper, claim, cfg)
         check = claim["check"]
         op = f"check '{check['kind']}' of the claims ledger"
         cells = [
@@ -262,6 +288,7 @@ def render_rows(
             plain_tex(str(claim["paper"])),
             Num("ours", op, ours),
             Num("verdict", f"verdict of {op}", verdict),
+            plain_tex(reading["reading"]),
         ]
         body.append(row(m.lineage.row(claim["id"], cells)))
         outcome = found["outcome"]
@@ -299,6 +326,7 @@ def render_rows(
                 "verdict": outcome.verdict,
                 "cause": cause,
                 "detail": json_safe(outcome.detail),
+                "on_paper": json_safe(reading),
             }
         )
     return body, rows, causes
@@ -325,7 +353,7 @@ def below(m: Metrics, claim: str, what: str, text) -> str:
     return row(
         m.lineage.row(
             claim,
-            ["", Num(what, op, lambda: f"\\multicolumn{{4}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
+            ["", Num(what, op, lambda: f"\\multicolumn{{5}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
         )
     )
 
@@ -336,11 +364,14 @@ def counts(rows: list[dict]) -> dict[str, int]:
 
 def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
-    head = row(["id", "claim", "paper", "ours", "verdict"])
+    head = row(["id", "claim", "paper", "ours", "verdict", "on the paper"])
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",
         f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
-        "or holds in direction only, gives its cause below it.}\\label{tab:claims}\\\\",
+        "or holds in direction only, gives its cause below it; ours: the value with its 95~\\% interval over seeds, "
+        "or a test's p (the policy: workflow/reference/claims.yaml's header). On the paper: the same check on the "
+        "paper's own numbers (no table: it prints none behind the claim; contradicts itself: a table of the paper "
+        "says otherwise than its text).}\\label{tab:claims}\\\\",
         "\\toprule",
         head,
         "\\midrule",
@@ -357,24 +388,25 @@ def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
     return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
-def rendered(ledger: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
+def rendered(ledger: str, paper_path: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
     """The claims table, its lineage, and the JSON document of every claim."""
-    claims = read_ledger(ledger)
+    claims, paper = read_ledger(ledger), read_paper(paper_path)
     m = load(paths, context="claims")
-    body, rows, causes = render_rows(m, claims, cfg)
+    body, rows, causes = render_rows(m, claims, cfg, paper)
     unmet_ = unmet_requirements(claims, rows, causes)
     if unmet_ and cfg.get("unmet_requirement", "fail") == "fail":
         raise requirement_error(ledger, *next(iter(unmet_.items())))
     if unmet_:  # withheld: the table again, those causes replaced (a fresh lineage)
         m = load(paths, context="claims")
-        body, rows, _ = render_rows(m, claims, cfg, withheld=unmet_)
+        body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
     tally = counts(rows)
     text = latex(body, tally, prov)
     return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": prov}
 
 
 def rebuild(prov: dict) -> tuple[str, Lineage]:
-    return rendered(prov["args"]["ledger"], sorted(prov["args"]["metrics"]), prov["config"], prov)[:2]
+    args = prov["args"]
+    return rendered(args["ledger"], args["paper"], sorted(args["metrics"]), prov["config"], prov)[:2]
 
 
 def add_arguments(parser) -> None:
@@ -382,6 +414,7 @@ def add_arguments(parser) -> None:
         parser,
         metrics="metric JSON files (every kind a claim reads)",
         ledger="YAML claims ledger",
+        paper="YAML of the paper's own numbers (each check also runs on them)",
         json="JSON file of every claim, its verdict and detail",
         out="LaTeX file (a longtable) to write",
         config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}',
@@ -389,8 +422,8 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job, job.args.ledger)
-    text, lineage, document = rendered(job.args.ledger, paths, job.config, prov)
+    paths, prov = verb.inputs(job, job.args.ledger, job.args.paper)
+    text, lineage, document = rendered(job.args.ledger, job.args.paper, paths, job.config, prov)
     write_json(job.args.json, document)
     tally = ", ".join(f"{k} {v}" for v, k in document["counts"].items())
     verb.write(job, text, f"{len(document['claims'])} claims ({tally})", lineage)

@@ -84,6 +84,9 @@ class Metrics:
         }
         return Metrics({key: found for key, found in kept.items() if found}, self.context, lineage=lineage)
 
+    def seeds(self) -> list[int]:
+        return sorted({r.seed for found in self.records.values() for r in found})
+
     def ns(self, kind: str, model: str | None = None) -> list[int]:
         return sorted({k[2] for k in self.records if k[0] == kind and (model is None or k[1] == model)})
 

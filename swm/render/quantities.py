@@ -94,6 +94,18 @@ def percent(q: Quantity) -> Quantity:
     return operation(f"{q.op}, percent")(lambda m, n: 100 * q(m, n))
 
 
+def reduction(model: str, base: str, field: str = L2) -> Quantity:
+    """Percent by which ``model``'s seed mean is below ``base``'s: 100 (1 - model / base)."""
+    return operation(f"{RATIO}, 100 (1 - {model} / {base})")(
+        lambda m, n: 100 * (1 - m.mean("onestep", model, n, field) / m.mean("onestep", base, n, field))
+    )
+
+
+def at_horizon(model: str, field: str, horizon: int) -> Quantity:
+    """Every seed's rollout ``field`` at ``horizon``."""
+    return operation(f"{MEAN_STD} at horizon {horizon}")(lambda m, n: m.at_horizon(model, n, field, horizon))
+
+
 def gap_share(upper: str, lower: str) -> Quantity:
     """Percent of the dense -> sparse overall-L2 gap closed by the step upper -> lower."""
 
@@ -113,16 +125,16 @@ def oc_param_mismatch(m: Metrics, n: int) -> float:
 
 # ---------------------------------------------------------------- over every object count
 
-RETENTION = "mean over off-diagonal cells of F1[i, j] / F1[j, j] of seed means"
+RETENTION = "mean off-diagonal F1 / mean diagonal F1 of the seed-mean matrix"
 
 
 def retention(m: Metrics, model: str, ns: list[int]) -> float | None:
-    """Mean over off-diagonal cells of F1[i, j] / F1[j, j] of the seed-mean matrix (trained
-    i, evaluated j); None with fewer than two object counts."""
+    """The mean off-diagonal F1 (trained at one count, run at another) over the mean diagonal
+    F1 of the seed-mean matrix, as the paper takes it (0.827 / 0.832 = 99.4 %); None with
+    fewer than two object counts."""
     if len(ns) < 2:
         return None
-    cells = m.transfer_means(model, ns)
-    return float(np.mean([cells[i, j] / cells[j, j] for i in ns for j in ns if i != j]))
+    return transfer_f1(m, model, ns, diagonal=False) / transfer_f1(m, model, ns, diagonal=True)
 
 
 def transfer_f1(m: Metrics, model: str, ns: list[int], diagonal: bool) -> float:
@@ -182,11 +194,31 @@ def transfer_runs(model: str) -> Quantity:
     )
 
 
-def best_deadband(model: str, field: str = "f1") -> Quantity:
-    """The best seed-mean ``field`` over a model's deadband sweep."""
+def deadband_curve(m: Metrics, model: str, n: int, field: str, taus: list[float] | None) -> np.ndarray:
+    """The seed-mean ``field`` over a model's deadband sweep, only at taus within ``taus: [lo, hi]``."""
+    records = m.take("deadband", model, n)
+    found = np.asarray(records[0].get("taus"), float)
+    lo, hi = taus or (-np.inf, np.inf)
+    keep = (found >= lo * (1 - 1e-9)) & (found <= hi * (1 + 1e-9))
+    return np.mean([r.get(field) for r in records], axis=0)[keep]
+
+
+def best_deadband(model: str, field: str = "f1", taus: list[float] | None = None) -> Quantity:
+    """The best seed-mean ``field`` over a model's deadband sweep (within ``taus``)."""
     return operation(f"max over the deadband taus of the {MEAN}")(
-        lambda m, n: float(np.max(np.mean([r.get(field) for r in m.take("deadband", model, n)], axis=0)))
+        lambda m, n: float(np.max(deadband_curve(m, model, n, field, taus)))
     )
+
+
+def deadband_share(model: str, field: str, taus: list[float]) -> Quantity:
+    """The seed-mean ``field`` at the last tau within ``taus`` over its value at the first."""
+
+    @operation(f"{MEAN} at the last deadband tau / at the first, within {taus[0]:g}--{taus[1]:g}")
+    def share(m: Metrics, n: int) -> float:
+        curve = deadband_curve(m, model, n, field, taus)
+        return float(curve[-1] / curve[0])
+
+    return share
 
 
 # ---------------------------------------------------------------- from the claims ledger
@@ -202,13 +234,16 @@ KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]
     "mean_at_end": (mean_at_end, ("model", "field"), ()),
     "ratio_at_end": (ratio_at_end, ("num", "den"), ("field",)),
     "gap_share": (gap_share, ("upper", "lower"), ()),
+    "reduction": (reduction, ("model", "base"), ("field",)),
+    "at_horizon": (at_horizon, ("model", "field", "horizon"), ()),
+    "deadband_share": (deadband_share, ("model", "field", "taus"), ()),
     "seed_min": (lambda model, field, kind="onestep": extreme(model, field, min, kind), ("model", "field"), ("kind",)),
     "seed_max": (lambda model, field, kind="onestep": extreme(model, field, max, kind), ("model", "field"), ("kind",)),
     "oc_param_mismatch": (lambda: oc_param_mismatch, (), ()),
     "retention": (transfer_retention, ("model",), ()),
     "transfer_mean": (transfer_mean, ("model", "diagonal"), ()),
     "transfer_runs": (transfer_runs, ("model",), ()),
-    "best_deadband": (best_deadband, ("model",), ("field",)),
+    "best_deadband": (best_deadband, ("model",), ("field", "taus")),
 }
 
 

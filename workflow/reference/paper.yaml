@@ -1,11 +1,14 @@
-# Numbers "Modeling What Changes" reports (its Tables I-IX), used only to build
-# tables/comparison.tex beside ours: results always come from runs, never from here.
+# Numbers "Modeling What Changes" reports (its Tables I-IX and numbers its text quotes), used
+# to build tables/comparison.tex beside ours and to test the claims ledger's readings on the
+# paper's own numbers: results always come from runs, never from here.
 # Each group is one paper table: the seeds it used ("all": mean over the config's seeds,
 # or a list), an optional note for the caption, the metric kind (default onestep; rollout
 # with its horizon; planning, whose "model" is the planning condition), and rows of (label,
 # model, metric field, value per N) or of (label, macro of tables/numbers.tex, value per N or
 # one value) for numbers derived from several cells. A row may name its own seeds (a per-seed
-# value, or a condition that runs once) and digits (2 for success rates).
+# value, or a condition that runs once), digits (2 for success rates) and, for a planning
+# success rate, its episodes (default 20). The claims ledger's checks also run on these
+# numbers (swm/render/papers.py): the paper's own tables are the ledger's test.
 
 - table: "Table I (headline)"
   seeds: all
@@ -23,6 +26,7 @@
     - {label: "sparse $L_2$", model: sparse, field: l2.overall, values: {3: 0.116, 5: 0.104, 8: 0.081}}
     - {label: "no-op $L_2$", model: noop, field: l2.overall, values: {3: 0.128, 5: 0.107, 8: 0.081}}
     - {label: "ungated F1", model: dense, field: detection.f1, values: {3: 0.538, 5: 0.388, 8: 0.294}}
+    - {label: "ungated F1 (oc-res, the same column)", model: oc_res, field: detection.f1, values: {3: 0.538, 5: 0.388, 8: 0.294}}
     - {label: "sparse F1", model: sparse, field: detection.f1, values: {3: 0.885, 5: 0.777, 8: 0.837}}
 
 - table: "Table VII (parameter-matched dense)"
@@ -45,10 +49,35 @@
     - {label: "$\\lambda_s{=}0$ F1", model: sparse_ls0, field: detection.f1, values: {3: 0.873}}
     - {label: "$\\lambda_s{=}0$ precision", model: sparse_ls0, field: detection.precision, values: {3: 0.941}}
     - {label: "$\\lambda_s{=}0$ recall", model: sparse_ls0, field: detection.recall, values: {3: 0.814}}
+    - {label: "$\\lambda_s{=}0$ overall $L_2$", model: sparse_ls0, field: l2.overall, values: {3: 0.146}}
     - {label: "$\\lambda_s{=}1$ F1", model: sparse_ls1, field: detection.f1, values: {3: 0.815}}
     - {label: "$\\lambda_s{=}1$ precision", model: sparse_ls1, field: detection.precision, values: {3: 0.965}}
     - {label: "$\\lambda_s{=}1$ recall", model: sparse_ls1, field: detection.recall, values: {3: 0.705}}
     - {label: "$\\lambda_s{=}1$ overall $L_2$", model: sparse_ls1, field: l2.overall, values: {3: 0.143}}
+
+- table: "Table IX (efficiency)"
+  seeds: all
+  kind: efficiency
+  rows:
+    - {label: "sparse params", model: sparse, field: params, digits: 0, values: {3: 6916, 5: 8452, 8: 10756}}
+    - {label: "dense params", model: dense, field: params, digits: 0, values: {3: 76809, 5: 82959, 8: 92184}}
+    - {label: "sparse FLOPs", model: sparse, field: flops, digits: 0, values: {3: 39936, 5: 81920, 8: 167936}}
+    - {label: "dense FLOPs", model: dense, field: flops, digits: 0, values: {3: 152576, 5: 164864, 8: 183296}}
+
+- table: "Table IX (latency, wall time)"
+  seeds: all
+  kind: latency
+  rows:
+    - {label: "sparse latency (ms)", model: sparse, field: latency_ms.median, digits: 2, values: {3: 0.19, 5: 0.20, 8: 0.20}}
+    - {label: "dense latency (ms)", model: dense, field: latency_ms.median, digits: 2, values: {3: 0.04, 5: 0.04, 8: 0.04}}
+
+- table: "Sec. VI text (unchanged objects, N=3)"
+  seeds: [0]
+  rows:
+    - {label: "dense $L_2^{unch}$", model: dense, field: l2.unchanged, values: {3: 0.211}}
+    - {label: "oc-abs $L_2^{unch}$", model: oc_abs, field: l2.unchanged, values: {3: 0.111}}
+    - {label: "oc-res $L_2^{unch}$", model: oc_res, field: l2.unchanged, values: {3: 0.086}}
+    - {label: "sparse $L_2^{unch}$", model: sparse, field: l2.unchanged, values: {3: 0.001}}
 
 - table: "Table III (rollout)"
   seeds: all
@@ -77,7 +106,7 @@
   kind: planning
   note: "the paper's $\\pm$ (Table IV, App.~G) is the population std (ddof 0: 0.25/0.15/0.30 gives 0.06), ours the sample std (0.08 for the same values); the paper's oracle ran 10 episodes, ours the same 20 as every condition; oracle, scripted and random run once (seed 0); the text's \\emph{halves final distance} (round 1 to round 2) has no printed number behind it, taken as 2.0"
   rows:
-    - {label: "oracle success", model: oracle, field: success, seeds: [0], digits: 2, values: {3: 1.00}}
+    - {label: "oracle success", model: oracle, field: success, seeds: [0], digits: 2, episodes: 10, values: {3: 1.00}}
     - {label: "oracle final distance", model: oracle, field: final_distance, seeds: [0], values: {3: 0.001}}
     - {label: "oracle steps (solved episodes, text: about 11)", model: oracle, field: steps_success, seeds: [0], digits: 1, values: {3: 11}}
     - {label: "scripted success", model: scripted, field: success, seeds: [0], digits: 2, values: {3: 0.95}}

@@ -263,7 +263,7 @@ rule compare:
 
 
 # The claims ledger: every claim checked on the metrics it reads (the kinds its checks name;
-# latency and plan time, which no rerun reproduces, stay out).
+# plan time, which no claim is about, stays out; latency is read by the one claim marked timed).
 CLAIMS = "workflow/reference/claims.yaml"
 CLAIMS_INPUTS = sorted(
     set(NUMBERS_INPUTS)
@@ -271,12 +271,14 @@ CLAIMS_INPUTS = sorted(
     | set(FIGURE_INPUTS["deadband"])
     | set(FIGURE_INPUTS["worldmodel"])
     | set(metrics("efficiency", ["sparse_invariant"]))
+    | set(metrics("latency", ["sparse", "dense"]))  # the one timed claim: an ordering of wall time
 )
 
 
 rule claims:
     input:
         ledger=CLAIMS,
+        paper=PAPER,
         metrics=CLAIMS_INPUTS,
     output:
         tex="tables/claims.tex",  # in the report as reports/claims.html and the PDF
@@ -306,7 +308,7 @@ rule claims:
         ),
         code=code_key("claims"),
     shell:
-        "python -m swm claims --ledger {input.ledger} --json {output.json} --out {output.tex}"
+        "python -m swm claims --ledger {input.ledger} --paper {input.paper} --json {output.json} --out {output.tex}"
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
