@@ -84,7 +84,7 @@ CLAIMS = [
         "cause": None,
     },
 ]
-COUNTS = {"holds": 2, "holds in direction only": 1, "does not hold": 1, "not run": 1}
+COUNTS = {"holds": 2, "holds in direction only": 1, "inconclusive": 0, "does not hold": 1, "not run": 1}
 CLAIMS_TEX = r"""% {"verb": "hand-made"}
 \begin{longtable}{@{}lp{0.42\linewidth}p{0.12\linewidth}p{0.16\linewidth}l@{}}
 \caption{The paper's claims and their verdicts.}\label{tab:claims}\\
@@ -304,7 +304,7 @@ def test_claims_html_has_a_row_per_claim_with_its_verdict_and_its_provenance(pro
     rows = re.findall(r'<tr class="verdict-([a-z-]+)"><td class="id">(C\d+)</td>', page)
     assert rows == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
     assert '<td class="cause">not yet diagnosed</td>' in page
-    assert "(5 claims: 2 holds, 1 holds in direction only, 1 does not hold, 1 not run)" in page
+    assert "(5 claims: 2 holds, 1 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in page
     found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
     prov = json.loads(found[1])  # the HTML is made from the claims file alone
     assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json"]

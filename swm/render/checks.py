@@ -112,6 +112,8 @@ class Estimate:
         if not self.known or self.se == 0:
             return number(self.value)
         lo, hi = self.interval()
+        if number(lo) == number(hi):  # a spread below the printed digits (a count the seeds share)
+            return number(self.value)
         return f"{number(self.value)} [{number(lo)}, {number(hi)}]"
 
     def p_above(self, x: float = 0.0) -> float:
@@ -175,10 +177,13 @@ def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int) -> Estima
         return Estimate(value, 0.0)
     per_seed = []
     for seed in e.pool.seeds():
+        alone = at_seed(e.pool, seed)
         try:
-            per_seed.append(scalar(q(at_seed(e.pool, seed), n)))
+            found = scalar(q(alone, n))
         except (PipelineError, ZeroDivisionError):  # the quantity has no value at this seed
             continue
+        if any(r.seed == seed for r in alone.used):  # not a condition that runs once, read again
+            per_seed.append(found)
     if len(per_seed) < 2 or not np.all(np.isfinite(per_seed)):
         return Estimate(value, None, max(len(per_seed) - 1, 0))
     k = max(1, min(len(e.m.seeds()), len(per_seed)))
@@ -252,7 +257,7 @@ def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         if "paper_sd" in spec and est.known and not e.exact:
             p = welch_against(est, float(paper), spec["paper_sd"], spec.get("paper_seeds", 3))
             verdict = HOLDS if p >= ALPHA else DIRECTION if on_side(est, spec.get("direction")) else FAILS
-            texts.append(f"{est.text()}, p = {p:.2g}")
+            texts.append(f"{est.text()}, {p_text(p)}")
             detail[n] = {"ours": est.value, "paper": float(paper), "p": p}
         else:
             verdict = judged(est, printed(paper), spec.get("direction"))
@@ -284,7 +289,7 @@ def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
         p = float(stats.fisher_exact([[hits, total - hits], [theirs, spec["episodes"] - theirs]]).pvalue)
         lo, hi = clopper_pearson(hits, total)
         verdicts.append(HOLDS if p >= ALPHA else FAILS)
-        texts.append(f"{hits}/{total} [{number(lo)}, {number(hi)}] vs {theirs}/{spec['episodes']}, p = {p:.2g}")
+        texts.append(f"{hits}/{total} [{number(lo)}, {number(hi)}] vs {theirs}/{spec['episodes']}, {p_text(p)}")
         detail[n] = {"ours": [hits, total], "paper": [theirs, spec["episodes"]], "p": p}
     return Outcome(worst(verdicts), per_n(ns, texts), detail)
 
@@ -379,7 +384,11 @@ def ordered(est: Estimate) -> tuple[str, float]:
 
 
 def p_text(p: float) -> str:
-    return "no spread" if not np.isfinite(p) else f"p = {p:.2g}"
+    """'p = 0.031'; at two digits, a p that rounds to alpha shows a third (0.0496)."""
+    if not np.isfinite(p):
+        return "no spread"
+    text = f"{p:.2g}"
+    return f"p = {p:.3g}" if float(text) == ALPHA else f"p = {text}"
 
 
 def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:

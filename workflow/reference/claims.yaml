@@ -320,6 +320,7 @@
   claim: "Over the paper's deadband range (1-10 mm) dense's recall collapses: at 10 mm it keeps less than half of its recall at 1 mm."
   paper: collapses
   tags: [no table]
+  cause: 'Dense''s predicted step is large on every object (the precision claim above), so a deadband of up to a centimetre removes almost none of the changes it predicts and its recall stays where the change threshold leaves it; recall collapses only at taus of several centimetres (the extended sweep of the deadband figure).'
   check: {kind: range, quantity: {of: deadband_share, model: dense, field: recall, taus: [1.0e-3, 1.0e-2]}, bounds: [0, 0.5]}
 - id: C35
   section: Sec. VI (why it wins)
