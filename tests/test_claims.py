@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -39,8 +40,22 @@ def onestep(model: str, n: int, seed: int, l2: float, f1: float = 0.5, **extra) 
 
 def planning(model: str, seed: int, wins: int, episodes: int = 20) -> dict:
     success = [True] * wins + [False] * (episodes - wins)
+    condition = (
+        {"type": "oracle"}
+        if model == "oracle"
+        else {"type": "policy", "policy": model}
+        if model in ("random", "scripted")
+        else {"type": "model", "model": model, "data": "planning"}
+    )
     return record(
-        "planning", model, 3, seed, episodes=episodes, success=wins / episodes, per_episode={"success": success}
+        "planning",
+        model,
+        3,
+        seed,
+        condition=condition,
+        episodes=episodes,
+        success=wins / episodes,
+        per_episode={"success": success},
     )
 
 
@@ -79,13 +94,13 @@ def test_a_printed_number_stands_for_what_it_rounds_from():
 
 
 def test_a_value_holds_when_our_interval_over_seeds_meets_the_papers_number():
-    # dense / sparse per seed: 2.9, 3.0, 3.1 at N=3 (interval 3 ± 4.30 * 0.1 / sqrt 3), 3.875, 4, 4.125 at N=5
+    # dense / sparse per seed: 2.9, 3.0, 3.1 at N=3, 3.875, 4, 4.125 at N=5 (a ratio: its interval on the log scale)
     spec = {"kind": "value", "quantity": RATIO, "paper": {3: 3.1, 5: 3.9}}
     found = run(spec)
-    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.75, 3.25]; N=5: 4 [3.69, 4.31]"
+    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]"
     assert run({**spec, "paper": 4.5}).verdict == FAILS  # outside N=3's interval, by more than its digits
     assert run({**spec, "paper": 4.5, "direction": {"above": 1.0}}).verdict == DIRECTION
-    assert run({**spec, "paper": 3.25}, ns=[3]).verdict == HOLDS  # 3.245-3.255 meets 2.75-3.25
+    assert run({**spec, "paper": 3.26}, ns=[3]).verdict == HOLDS  # 3.255-3.265 meets 2.76-3.26
 
 
 def test_a_value_with_the_papers_spread_is_judged_by_welchs_test_and_one_seed_decides_nothing():
@@ -107,7 +122,7 @@ def test_a_claims_own_seeds_give_its_value_every_seed_its_spread():
 
 def test_a_range_and_a_ratio_hold_in_direction_only_when_the_interval_is_wholly_on_the_claimed_side():
     found = run({"kind": "range", "quantity": RATIO, "bounds": [2.5, 4.6], "suffix": "×"})
-    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.75, 3.25]×; N=5: 4 [3.69, 4.31]×"
+    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.76, 3.26]×; N=5: 4 [3.7, 4.32]×"
     assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6], "direction": {"above": 1}}).verdict == DIRECTION
     assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6]}).verdict == FAILS
     spec = {"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse")}
@@ -440,7 +455,7 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
     # hand-made metric files carry no provenance (the audit says so); the verdict's own chain is whole
     stale = [line for line in audit.stdout.splitlines() if line.strip().startswith("STALE")]
     assert stale and all(line.endswith("carries no swm provenance") for line in stale), audit.stdout
-    assert "recomputed 'N=3: 3 [2.75, 3.25]; N=5: 4 [3.69, 4.31]': matches" in audit.stdout
+    assert "recomputed 'N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
     (tmp_path / "doc.tex").write_text(
         "\\documentclass{article}\\usepackage{booktabs,longtable,amssymb}"
@@ -570,3 +585,19 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
         "kind": "range", "quantity": {"of": "gap_share", "upper": "dense", "lower": "oc_abs"}, "bounds": [35, 47]}}
     found = claims.on_paper(paper, gap, cfg)
     assert found["reading"] == "misread: does not hold" and found["ours"] == "N=3: 51; N=5: 57.9; N=8: 61.2"
+
+
+def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
+    from scipy import stats
+
+    m = metrics(planning("random", 0, 3), *(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))))
+    gaps = [0.25 - 0.15, 0.0, 0.3 - 0.15]  # each training seed against the one random run
+    spec = {
+        "kind": "ordering",
+        "lower": mean_of("random", "success", "planning"),
+        "higher": mean_of("sparse_contact", "success", "planning"),
+    }
+    t = sum(gaps) / 3 / (float(np.std(gaps, ddof=1)) / 3**0.5)
+    assert run(spec, m, [3]).detail[3]["p"] == pytest.approx(stats.t.sf(t, 2))
+    alone = run({"kind": "value", "quantity": mean_of("random", "success", "planning"), "paper": 0.15}, m, [3])
+    assert alone.verdict == HOLDS and alone.ours.endswith("over episodes")  # its 20 episodes, not 3 copies of one value

@@ -97,6 +97,7 @@ class Estimate:
     se: float | None
     df: int = 0
     units: str = "seeds"
+    log: bool = False  # a ratio: its standard error, and so its interval, on the log scale
 
     @property
     def known(self) -> bool:
@@ -106,6 +107,8 @@ class Estimate:
         if not self.known:
             raise PipelineError("an interval of a value with no spread")
         half = 0.0 if self.se == 0 else float(stats.t.ppf(0.5 + level / 2, self.df)) * self.se
+        if self.log:
+            return self.value * float(np.exp(-half)), self.value * float(np.exp(half))
         return self.value - half, self.value + half
 
     def text(self) -> str:
@@ -116,16 +119,20 @@ class Estimate:
             return number(self.value)
         return f"{number(self.value)} [{number(lo)}, {number(hi)}]"
 
+    def distance(self, x: float) -> float:
+        """(value - x) in standard errors, on the estimate's scale."""
+        return (float(np.log(self.value / x)) if self.log else self.value - x) / self.se
+
     def p_above(self, x: float = 0.0) -> float:
         """One-sided p of the value being above ``x`` (small: it is)."""
         if self.se == 0:
             return 0.0 if self.value > x else 1.0
-        return float(stats.t.sf((self.value - x) / self.se, self.df))
+        return float(stats.t.sf(self.distance(x), self.df))
 
     def p_below(self, x: float = 0.0) -> float:
         if self.se == 0:
             return 0.0 if self.value < x else 1.0
-        return float(stats.t.cdf((self.value - x) / self.se, self.df))
+        return float(stats.t.cdf(self.distance(x), self.df))
 
 
 def number(x: float) -> str:
@@ -170,11 +177,12 @@ def at_seed(m: Metrics, seed: int) -> Metrics:
     return kept
 
 
-def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int) -> Estimate:
-    """The quantity on the claim's seeds, its standard error from its spread over every seed."""
+def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int, log: bool = False) -> Estimate:
+    """The quantity on the claim's seeds, its standard error from its spread over every seed
+    (``log``: a ratio, whose spread is taken on the log scale, so its interval stays positive)."""
     value = scalar(q(e.m, n))
     if e.exact:
-        return Estimate(value, 0.0)
+        return Estimate(value, 0.0, log=log)
     per_seed = []
     for seed in e.pool.seeds():
         alone = at_seed(e.pool, seed)
@@ -184,10 +192,12 @@ def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int) -> Estima
             continue
         if any(r.seed == seed for r in alone.used):  # not a condition that runs once, read again
             per_seed.append(found)
+    log = log and value > 0 and all(x > 0 for x in per_seed)
     if len(per_seed) < 2 or not np.all(np.isfinite(per_seed)):
         return Estimate(value, None, max(len(per_seed) - 1, 0))
     k = max(1, min(len(e.m.seeds()), len(per_seed)))
-    return Estimate(value, float(np.std(per_seed, ddof=1) / np.sqrt(k)), len(per_seed) - 1)
+    spread = np.std(np.log(per_seed) if log else per_seed, ddof=1)
+    return Estimate(value, float(spread / np.sqrt(k)), len(per_seed) - 1, log=log)
 
 
 EPISODE_FIELDS = {"success": "success", "final_distance": "final_distance", "steps": "steps", "steps_success": "steps"}
@@ -251,7 +261,7 @@ def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     q = parse(spec["quantity"], "value check")
     verdicts, texts, detail = [], [], {}
     for n in ns:
-        est, paper = estimate(e, q, n), of_paper(spec["paper"], n)
+        est, paper = estimate(e, q, n, spec["quantity"]["of"] in RATIOS), of_paper(spec["paper"], n)
         if not est.known and not e.exact:
             est = over_episodes(e.m, spec["quantity"], n)
         if "paper_sd" in spec and est.known and not e.exact:
@@ -323,14 +333,20 @@ def bounds_band(bounds: list) -> tuple[float, float]:
     return printed(bounds[0])[0], printed(bounds[1])[1]
 
 
+RATIOS = ("ratio", "ratio_at_end", "percent_of")  # quantities whose interval is taken on the log scale
+
+
 def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """Our value at every N within the paper's range ``bounds`` (as printed)."""
-    return bounded(e, parse(spec["quantity"], "range check"), ns, spec, spec.get("direction"), spec.get("suffix", ""))
+    q, log = parse(spec["quantity"], "range check"), spec["quantity"]["of"] in RATIOS
+    return bounded(e, q, ns, spec, spec.get("direction"), spec.get("suffix", ""), log)
 
 
-def bounded(e: Evidence, q, ns: list[int], spec: dict, reference: dict | None, suffix: str) -> Outcome:
+def bounded(
+    e: Evidence, q, ns: list[int], spec: dict, reference: dict | None, suffix: str, log: bool = False
+) -> Outcome:
     band = bounds_band(spec["bounds"])
-    ests = [estimate(e, q, n) for n in ns]
+    ests = [estimate(e, q, n, log) for n in ns]
     verdicts = [judged(est, band, reference) for est in ests]
     detail = {n: {"ours": est.value, "interval": est.interval() if est.known else None} for n, est in zip(ns, ests)}
     detail["bounds"] = list(band)
@@ -344,7 +360,7 @@ def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
     lo, hi = spec["bounds"]
     reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
-    return bounded(e, q, ns, spec, reference, "\u00d7")
+    return bounded(e, q, ns, spec, reference, "\u00d7", log=True)
 
 
 def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
