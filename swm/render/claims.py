@@ -108,13 +108,14 @@ def requirement_shape(need) -> bool:
     return False
 
 
-def unmet(need: dict, verdicts: dict[str, str], causes: "Causes") -> str | None:
-    """How a cause's requirement fails on this build, or None when it holds."""
+def unmet(need: dict, verdicts: dict[str, str], causes: "Causes", seeds: list[int] | None = None) -> str | None:
+    """How a cause's requirement fails on this build (its macros on the claim's ``seeds``), or
+    None when it holds."""
     if "claim" in need:
         found = verdicts[need["claim"]]
         return None if found == need["verdict"] else f"{need['claim']} {need['verdict']}, but it {found}"
     a, op, b = need["order"]
-    values = causes.macros().values
+    values = causes.macros(seeds).values
     names = [x.lstrip("\\") for x in (a, b)]
     for name in names:
         if name not in values:
@@ -128,7 +129,11 @@ def unmet_requirements(claims: list[dict], rows: list[dict], causes: "Causes") -
     verdicts = {r["id"]: r["verdict"] for r in rows}
     found = {}
     for claim, r in zip(claims, rows):
-        whys = (unmet(need, verdicts, causes) for need in claim.get("requires", []) if r["cause"] is not None)
+        whys = (
+            unmet(need, verdicts, causes, claim.get("seeds"))
+            for need in claim.get("requires", [])
+            if r["cause"] is not None
+        )
         why = next((w for w in whys if w is not None), None)
         if why is not None:
             found[claim["id"]] = why
@@ -193,15 +198,17 @@ class Causes:
     same metric files (computed once, under a lineage of its own)."""
 
     def __init__(self, m: Metrics, cfg: dict) -> None:
-        self.m, self.cfg, self._macros = m, cfg, None
+        self.m, self.cfg, self._macros = m, cfg, {}
 
-    def macros(self) -> numbers.Macros:
-        if self._macros is None:
-            self._macros = numbers.compute(
-                self.m.of_seeds(self.cfg["seeds"], Lineage()),
+    def macros(self, seeds: list[int] | None = None) -> numbers.Macros:
+        """numbers.tex's macros on ``seeds`` (a claim's own; default the config's)."""
+        seeds = list(seeds or self.cfg["seeds"])
+        if tuple(seeds) not in self._macros:
+            self._macros[tuple(seeds)] = numbers.compute(
+                self.m.of_seeds(seeds, Lineage()),
                 {k: self.cfg[k] for k in ("objects", "fractions", "ablation") if k in self.cfg},
             )
-        return self._macros
+        return self._macros[tuple(seeds)]
 
     def other_count(self, name: str) -> bool:
         """Whether a per-N macro name is of an object count outside the config's (\\...NFive
@@ -212,15 +219,15 @@ class Causes:
         n = int("".join(str(numbers.DIGITS.index(d)) for d in re.findall("|".join(numbers.DIGITS), found[1])))
         return n not in self.cfg.get("objects", [])
 
-    def text(self, cause: str) -> str:
-        """The cause as LaTeX, each macro replaced by its value ('--' where numbers.tex skipped it)."""
+    def text(self, cause: str, seeds: list[int] | None = None) -> str:
+        """The cause as LaTeX, each macro replaced by its value on ``seeds`` (the claim's own:
+        a cause quotes the selection its claim is judged on; '--' where numbers.tex skipped it)."""
         if not MACRO.search(cause):
             return cause
-        found = self.macros().lineage.numbers
+        macros = self.macros(seeds)
+        found = macros.lineage.numbers
 
-        skipped = [
-            line.split()[2].lstrip("\\").rstrip(":") for line in self.macros().lines if line.startswith("% skipped")
-        ]
+        skipped = [line.split()[2].lstrip("\\").rstrip(":") for line in macros.lines if line.startswith("% skipped")]
 
         def value(match: re.Match) -> str:
             name = match[1]
@@ -299,8 +306,8 @@ def render_rows(
                 why = MACRO.sub(r"\1", withheld[claim["id"]])
                 found["cause"] = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
 
-            def expanded(found=found) -> str:  # the macros replaced once, for the table and the JSON
-                found["cause"] = causes.text(found["cause"])
+            def expanded(found=found, seeds=claim.get("seeds")) -> str:  # macros replaced once, table and JSON
+                found["cause"] = causes.text(found["cause"], seeds)
                 return found["cause"]
 
             body.append(below(m, claim["id"], "cause", expanded))

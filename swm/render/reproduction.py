@@ -49,7 +49,7 @@ from swm.render import verb
 from swm.render.checks import VERDICTS  # in the order the front page counts them
 from swm.render.load import tex_escape
 
-CLAIM_FIELDS = ("id", "section", "claim", "paper", "ours", "verdict", "cause")  # the HTML table's columns
+CLAIM_FIELDS = ("id", "section", "claim", "paper", "ours", "verdict", "on_paper", "cause")  # the HTML table's columns
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
 SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
@@ -321,6 +321,8 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
     """One table of the claims (a row per claim, the verdict as a class of its row), ASCII only."""
 
     def cell(value) -> str:
+        if isinstance(value, dict):  # on_paper: how the check reads on the paper's own numbers
+            value = value.get("reading")
         return html.escape("" if value is None else str(value))
 
     tally = ", ".join(f"{counts[v]} {cell(v)}" for v in VERDICTS)

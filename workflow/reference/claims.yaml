@@ -59,7 +59,7 @@
   section: Abstract
   claim: At N=5 and N=8 sparse's overall L2 is no better than no-op's (0.104 vs 0.107; 0.081 vs 0.081).
   paper: 0.104/0.107; 0.081/0.081
-  cause: 'Wrapped, our sparse error is clearly below no-op''s; with yaw unwrapped as the paper scored it, sparse is \SparseLtwoUnwrappedNFive against no-op''s \NoopLtwoUnwrappedNFive and \SparseLtwoUnwrappedNEight against \NoopLtwoUnwrappedNEight (means over seeds), the paper''s near-equality.'
+  cause: 'Wrapped, our sparse error is clearly below no-op''s; with yaw unwrapped as the paper scored it, sparse is \SparseLtwoUnwrappedNFive against no-op''s \NoopLtwoUnwrappedNFive and \SparseLtwoUnwrappedNEight against \NoopLtwoUnwrappedNEight, the paper''s near-equality.'
   at: [5, 8]
   seeds: [0]
   check: {kind: close, a: {of: mean, model: sparse, field: l2.overall}, b: {of: mean, model: noop, field: l2.overall},
@@ -68,7 +68,7 @@
   section: Abstract
   claim: On changed objects sparse is at or barely above the no-op floor at N=5 and N=8.
   paper: 0.426/0.446; 0.466/0.470
-  cause: 'Wrapped, sparse''s changed-object error is below no-op''s by more than the tolerance; with yaw unwrapped it is \SparseLtwoChangedUnwrappedNFive against \NoopLtwoChangedUnwrappedNFive and \SparseLtwoChangedUnwrappedNEight against \NoopLtwoChangedUnwrappedNEight (means over seeds), at the no-op floor as the paper says.'
+  cause: 'Wrapped, sparse''s changed-object error is below no-op''s; with yaw unwrapped it is \SparseLtwoChangedUnwrappedNFive against \NoopLtwoChangedUnwrappedNFive and \SparseLtwoChangedUnwrappedNEight against \NoopLtwoChangedUnwrappedNEight, at the no-op floor as the paper says.'
   at: [5, 8]
   seeds: [0]
   check: {kind: close, a: {of: mean, model: sparse, field: l2.changed}, b: {of: mean, model: noop, field: l2.changed},
@@ -228,7 +228,7 @@
   section: Sec. VI (why it wins)
   claim: At matched parameters, sparse's overall L2 is 3-5x lower than dense's.
   paper: 3--5×
-  cause: 'As for the headline factor, our wrapped-yaw sparse error is lower than the paper''s, so sparse beats the matched dense by more (\SparseDenseMatchedLtwoRatioRange over seeds).'
+  cause: 'As for the headline factor, our wrapped-yaw sparse error is lower than the paper''s, so sparse beats the matched dense by more (\SparseDenseMatchedLtwoRatioRange on the ladder''s seed).'
   seeds: [0]
   check: {kind: ratio, num: {of: mean, model: dense_matched, field: l2.overall}, den: {of: mean, model: sparse, field: l2.overall},
           bounds: [3, 5]}
@@ -264,7 +264,7 @@
   claim: The gate is the largest single step of the ladder (as a ratio of L2), oc-res / sparse 1.7-2.0x.
   paper: 1.7--2.0×
   disagrees: 'Table II, N=5: oc-res / sparse = 0.171 / 0.104 = 1.64, below the text''s 1.7'
-  cause: 'At the smallest count our oc-res rung is far closer to sparse (\OcResLtwoNThree against \SparseLtwoNThree, means over seeds) than the paper''s; not yet diagnosed.'
+  cause: 'At the smallest count our oc-res rung is far closer to sparse (\OcResLtwoNThree against \SparseLtwoNThree on the ladder''s seed) than the paper''s, so the gate''s step is smaller there than featurisation''s; not yet diagnosed.'
   seeds: [0]
   check: {kind: all, checks: [
           {kind: ordering, lower: {of: ratio, num: dense, den: oc_abs, field: l2.overall},
@@ -611,7 +611,7 @@
   section: App. F (oracle gate)
   claim: The oracle gate does not lower changed-object L2 below the predicted gate's.
   paper: 0.314 vs 0.312 ...
-  cause: 'On the ladder''s seed the two gates differ negligibly at the smallest count; over all seeds the oracle gate is even the worse one there (\SparseOracleLtwoChangedNThree against \SparseLtwoChangedNThree).'
+  cause: 'On the ladder''s seed the two gates differ by less than a seed''s noise at the smallest count (oracle \SparseOracleLtwoChangedNThree against predicted \SparseLtwoChangedNThree).'
   seeds: [0]
   check: {kind: ordering, lower: {of: mean, model: sparse, field: l2.changed},
           higher: {of: mean, model: sparse, field: oracle_gate.l2_changed}}
