@@ -371,7 +371,7 @@ def counts(rows: list[dict]) -> dict[str, int]:
 
 def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
-    head = row(["id", "claim", "paper", "ours", "verdict", "on the paper"])
+    head = row(["id", "claim", "paper", "ours", "verdict", "on paper"])
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",
         f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
