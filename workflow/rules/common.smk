@@ -179,10 +179,10 @@ def train_slice(wildcards):
     )
 
 
-def training_files(split):
+def training_files(split, seeds):
     return lambda wildcards: [
         f"data/{swm_config.training_set(config, wildcards.data, seed)}/{split}.parquet"
-        for seed in config["seeds"]
+        for seed in seeds
     ]
 
 
@@ -195,9 +195,24 @@ def checkpoint_path(model, n, seed):
     return trained_path(model, f"N{n}", seed)
 
 
-def per_seed(pattern):
-    """``pattern`` (with {n} and {model} left as wildcards) for every seed of the study."""
-    return expand(pattern, seed=config["seeds"], allow_missing=True)
+SEED_BLOCKS = swm_config.seed_blocks(config["seeds"])
+
+
+def block_rule(stage, block):
+    """The name of a stage's rule for one block of seeds: the stage's own for block 0."""
+    return stage if block == 0 else f"{stage}_seeds{block}"
+
+
+def block_log(name, block):
+    """A job's log or benchmark name, its block's seeds appended past block 0."""
+    seeds = SEED_BLOCKS[block]
+    return name if block == 0 else f"{name}_seeds{seeds[0]}-{seeds[-1]}"
+
+
+def per_seed(pattern, seeds=None):
+    """``pattern`` (with {n} and {model} left as wildcards) for every seed of the study (or
+    of ``seeds``, a block's)."""
+    return expand(pattern, seed=seeds or config["seeds"], allow_missing=True)
 
 
 def per_slice(pattern, slices):
@@ -297,14 +312,14 @@ def evaluation_files(kind, n, seed):
     return EVALUATION_DATA[METRICS[kind]["data"]](n, seed)
 
 
-# --- evaluation jobs: one per (model, N), every seed, one or several kinds --------------
-def evaluation_data(kinds):
+# --- evaluation jobs: one per (model, N, block of seeds), one or several kinds -----------
+def evaluation_data(kinds, seeds):
     """Input function: every data file the evaluations of a (model, N) job read."""
     return lambda wildcards: sorted(
         {
             path
             for kind in kinds
-            for seed in config["seeds"]
+            for seed in seeds
             for path in evaluation_files(kind, wildcards.n, seed)
         }
     )
@@ -314,8 +329,8 @@ def evaluation_code(kinds):
     return lambda wildcards: code_key(tuple(kinds), family(wildcards.model))
 
 
-def evaluation_runs(kinds):
-    """Params function: the invocations of every kind for every seed's checkpoint."""
+def evaluation_runs(kinds, seeds):
+    """Params function: the invocations of every kind for every checkpoint of ``seeds``."""
     return lambda wildcards: invocations(
         (
             kind,
@@ -328,5 +343,5 @@ def evaluation_runs(kinds):
             },
         )
         for kind in kinds
-        for seed in config["seeds"]
+        for seed in seeds
     )

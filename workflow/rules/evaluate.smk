@@ -1,7 +1,8 @@
 # Evaluations of checkpoints, one metric kind per module of swm/eval/ (common.smk METRICS).
 #
 # Which checkpoints are evaluated: every (model, N) whose metrics a table, figure or macro
-# reads (render.smk RENDERED_METRICS), by every metric kind with jobs per (model, N). The
+# reads (render.smk RENDERED_METRICS), by every metric kind with jobs per (model, N, block of
+# seeds: swm.config.seed_blocks). The
 # paper's kinds share one job per (model, N) (starting Python and torch costs more than
 # their work); any other kind gets one of its own, so adding it reruns no evaluation that was.
 
@@ -9,63 +10,66 @@ BUNDLE_KINDS = [kind for kind, m in METRICS.items() if m["job"] == BUNDLE]
 OWN_KINDS = [kind for kind, m in METRICS.items() if m["job"] == OWN]
 
 
-rule evaluate:
-    input:
-        models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-        data=evaluation_data(BUNDLE_KINDS),
-    output:
-        [
-            per_seed(metric_path(kind, "{model}", "{n}", "{seed}"))
-            for kind in BUNDLE_KINDS
-        ],
-    log:
-        log_path("evaluate", "{model}_N{n}"),
-    benchmark:
-        bench_path("evaluate", "{model}_N{n}")
-    group:
-        "evaluate"
-    conda:
-        CONDA_ENV
-    threads: config["evaluation"]["latency"]["threads"]
-    resources:
-        mem_mb=2000,
-        runtime=5,
-    params:
-        cfg=as_json({kind: metric_slice(kind) for kind in BUNDLE_KINDS}),  # compared for reruns
-        code=evaluation_code(BUNDLE_KINDS),
-        runs=evaluation_runs(BUNDLE_KINDS),
-    shell:
-        "python -m swm {params.runs} > {log} 2>&1"
-
-
-for _kind in OWN_KINDS:
+for _block, _seeds in SEED_BLOCKS.items():
 
     rule:
         name:
-            f"evaluate_{_kind}"
+            block_rule("evaluate", _block)
         input:
-            models=per_seed(checkpoint_path("{model}", "{n}", "{seed}")),
-            data=evaluation_data([_kind]),
+            models=per_seed(checkpoint_path("{model}", "{n}", "{seed}"), _seeds),
+            data=evaluation_data(BUNDLE_KINDS, _seeds),
         output:
-            per_seed(metric_path(_kind, "{model}", "{n}", "{seed}")),
+            [
+                per_seed(metric_path(kind, "{model}", "{n}", "{seed}"), _seeds)
+                for kind in BUNDLE_KINDS
+            ],
         log:
-            log_path(f"evaluate/{_kind}", "{model}_N{n}"),
+            log_path("evaluate", block_log("{model}_N{n}", _block)),
         benchmark:
-            bench_path(f"evaluate/{_kind}", "{model}_N{n}")
+            bench_path("evaluate", block_log("{model}_N{n}", _block))
         group:
             "evaluate"
         conda:
             CONDA_ENV
-        threads: 1
+        threads: config["evaluation"]["latency"]["threads"]
         resources:
             mem_mb=2000,
             runtime=5,
         params:
-            cfg=as_json(metric_slice(_kind)),
-            code=evaluation_code([_kind]),
-            runs=evaluation_runs([_kind]),
+            cfg=as_json({kind: metric_slice(kind) for kind in BUNDLE_KINDS}),  # compared for reruns
+            code=evaluation_code(BUNDLE_KINDS),
+            runs=evaluation_runs(BUNDLE_KINDS, _seeds),
         shell:
             "python -m swm {params.runs} > {log} 2>&1"
+
+    for _kind in OWN_KINDS:
+
+        rule:
+            name:
+                block_rule(f"evaluate_{_kind}", _block)
+            input:
+                models=per_seed(checkpoint_path("{model}", "{n}", "{seed}"), _seeds),
+                data=evaluation_data([_kind], _seeds),
+            output:
+                per_seed(metric_path(_kind, "{model}", "{n}", "{seed}"), _seeds),
+            log:
+                log_path(f"evaluate/{_kind}", block_log("{model}_N{n}", _block)),
+            benchmark:
+                bench_path(f"evaluate/{_kind}", block_log("{model}_N{n}", _block))
+            group:
+                "evaluate"
+            conda:
+                CONDA_ENV
+            threads: 1
+            resources:
+                mem_mb=2000,
+                runtime=5,
+            params:
+                cfg=as_json(metric_slice(_kind)),
+                code=evaluation_code([_kind]),
+                runs=evaluation_runs([_kind], _seeds),
+            shell:
+                "python -m swm {params.runs} > {log} 2>&1"
 
 
 # Every checkpoint the study evaluates (a table, figure or macro reads a metric of it) gets
