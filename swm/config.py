@@ -125,20 +125,6 @@ def architecture(spec: dict) -> dict:
     return {k: v for k, v in spec.items() if k not in TRAINING_ONLY}
 
 
-SEED_BLOCK = 3  # seeds per training or evaluation job
-
-
-def seed_blocks(seeds: list[int]) -> dict[int, list[int]]:
-    """The study's seeds in blocks of ``SEED_BLOCK`` by value, {block: its seeds}: seeds 0-2
-    are block 0, 3-5 block 1, ... A training or evaluation job covers one block of one (model,
-    N), so it amortises starting Python and torch over a few seeds, while adding a seed reruns
-    only its own block's jobs (seeds 0-9 over seeds 0-2: blocks 1-3, never block 0)."""
-    blocks: dict[int, list[int]] = {}
-    for seed in sorted(seeds):
-        blocks.setdefault(seed // SEED_BLOCK, []).append(seed)
-    return blocks
-
-
 def ablation_names(config: dict) -> dict[str, float]:
     """Model names of the sparsity sweep, e.g. ``sparse_ls0.05``, with their lambda_s."""
     base = config["ablation"]["model"]

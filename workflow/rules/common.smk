@@ -10,6 +10,7 @@ from snakemake.utils import validate
 
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
+import swm.jobs as swm_jobs
 from swm import codegraph
 from swm.cli import THEN, VERBS
 from swm.declared import literal
@@ -195,7 +196,7 @@ def checkpoint_path(model, n, seed):
     return trained_path(model, f"N{n}", seed)
 
 
-SEED_BLOCKS = swm_config.seed_blocks(config["seeds"])
+SEED_BLOCKS = swm_jobs.seed_blocks(config["seeds"])
 
 
 def block_rule(stage, block):

@@ -2,7 +2,7 @@
 #
 # Which checkpoints are evaluated: every (model, N) whose metrics a table, figure or macro
 # reads (render.smk RENDERED_METRICS), by every metric kind with jobs per (model, N, block of
-# seeds: swm.config.seed_blocks). The
+# seeds: swm.jobs.seed_blocks). The
 # paper's kinds share one job per (model, N) (starting Python and torch costs more than
 # their work); any other kind gets one of its own, so adding it reruns no evaluation that was.
 

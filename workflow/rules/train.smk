@@ -1,5 +1,5 @@
 # One training job per (model, data, block of seeds): it trains each seed of the block, one
-# checkpoint each (swm.config.seed_blocks: adding a seed reruns only its block). ``data`` is
+# checkpoint each (swm.jobs.seed_blocks: adding a seed reruns only its block). ``data`` is
 # N<n> (the prediction data of each seed) or planning (one data set, the seed varies only
 # the training).
 
