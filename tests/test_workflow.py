@@ -434,3 +434,23 @@ def test_a_jobs_log_starts_with_the_command_that_rebuilds_its_outputs(smoke_proj
     out.unlink()
     swm_cli(project, *words)
     assert out.read_bytes() == before
+
+
+def test_adding_a_seed_plans_only_that_seeds_jobs_and_what_reads_them(smoke_project, tmp_path):
+    """Training and evaluation jobs cover one block of seeds (swm.jobs.seed_blocks), so a seed
+    of a new block reruns no job of the seeds already built; only the tables, figures and
+    claims that read every seed run again."""
+    from swm.jobs import seed_blocks
+
+    project = shutil.copytree(smoke_project, tmp_path / "project", symlinks=True)
+    assert seed_blocks([0, 1, 2, 3, 7]) == {0: [0, 1, 2], 1: [3], 2: [7]}
+    study = project / "workflow/profiles/smoke/study.yaml"
+    study.write_text(study.read_text().replace("seeds: [0]", "seeds: [0, 3]"))
+    jobs = planned(project)
+    seeds = {w["seed"] for _, w in jobs if "seed" in w} | {
+        w.get("dataset", "").rsplit("seed", 1)[-1] for _, w in jobs if "dataset" in w
+    }
+    assert seeds <= {"3", ""}, sorted(seeds)  # no job of seed 0 (planning data is seed-free)
+    rules = {rule for rule, _ in jobs}
+    assert {"train_seeds1", "evaluate_seeds1", "generate", "split"} <= rules
+    assert not rules & {"train", "evaluate"}  # block 0's rules: nothing of seed 0 reruns
