@@ -48,8 +48,8 @@ ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
 COLUMNS = (
-    "@{}p{0.045\\linewidth}p{0.3\\linewidth}p{0.12\\linewidth}p{0.29\\linewidth}p{0.1\\linewidth}"
-    "p{0.08\\linewidth}@{}"
+    "@{}p{0.045\\linewidth}p{0.27\\linewidth}p{0.11\\linewidth}p{0.28\\linewidth}p{0.09\\linewidth}"
+    "p{0.08\\linewidth}p{0.065\\linewidth}@{}"
 )
 
 
@@ -173,6 +173,26 @@ def judge(m: Metrics, claim: dict, cfg: dict, exact: bool = False) -> checks.Out
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
 
 
+def leave_one_out(m: Metrics, claim: dict, cfg: dict, verdict: str) -> dict:
+    """The claim's verdict on the build's seeds with each one left out in turn, and how many of
+    them agree with ``verdict``; a subset that lacks what the claim reads (the seed of its
+    protocol, or of a planning condition that runs once) is not counted."""
+    seeds, found = m.seeds(), {}
+    for out in seeds if len(seeds) > 2 else []:  # two seeds left: a spread of one difference
+        kept = [s for s in seeds if s != out]
+        own = [s for s in claim.get("seeds", kept) if s in kept]
+        if not own:
+            continue
+        outcome = judge(m.of_seeds(kept), {**claim, "seeds": own}, cfg)
+        if outcome.verdict != checks.NOT_RUN:
+            found[out] = outcome.verdict
+    return {"agree": sum(v == verdict for v in found.values()), "of": len(found), "verdicts": found}
+
+
+def agreement(found: dict) -> str:
+    return f"{found['agree']}/{found['of']}" if found["of"] else "--"
+
+
 ON_PAPER = {"holds": "holds", "self": "contradicts itself", "absent": "no table"}
 
 
@@ -274,7 +294,7 @@ def render_rows(
         if claim["section"] != section:
             section = claim["section"]
             body += (["\\midrule"] if body else []) + [
-                row([f"\\multicolumn{{6}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
+                row([f"\\multicolumn{{7}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
             ]
         found: dict = {}
 
@@ -284,6 +304,10 @@ def render_rows(
 
         def verdict(found=found) -> str:
             return found["outcome"].verdict
+
+        def stable(claim=claim, found=found) -> str:
+            found["loo"] = leave_one_out(m, claim, cfg, found["outcome"].verdict)
+            return agreement(found["loo"])
 
         tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
         reading = on_paper(paper, claim, cfg)
@@ -296,6 +320,7 @@ def render_rows(
             Num("ours", op, ours),
             Num("verdict", f"verdict of {op}", verdict),
             plain_tex(reading["reading"]),
+            Num("leave-one-out", f"the {op} on every seed but one, agreeing with the verdict", stable),
         ]
         body.append(row(m.lineage.row(claim["id"], cells)))
         outcome = found["outcome"]
@@ -334,6 +359,7 @@ def render_rows(
                 "cause": cause,
                 "detail": json_safe(outcome.detail),
                 "on_paper": json_safe(reading),
+                "leave_one_out": json_safe(found["loo"]),
             }
         )
     return body, rows, causes
@@ -360,7 +386,7 @@ def below(m: Metrics, claim: str, what: str, text) -> str:
     return row(
         m.lineage.row(
             claim,
-            ["", Num(what, op, lambda: f"\\multicolumn{{5}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
+            ["", Num(what, op, lambda: f"\\multicolumn{{6}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
         )
     )
 
@@ -371,14 +397,15 @@ def counts(rows: list[dict]) -> dict[str, int]:
 
 def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
-    head = row(["id", "claim", "paper", "ours", "verdict", "on paper"])
+    head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",
         f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
         "or holds in direction only, gives its cause below it; ours: the value with its 95~\\% interval over seeds, "
         "or a test's p (the policy: workflow/reference/claims.yaml's header). On the paper: the same check on the "
         "paper's own numbers (no table: it prints none behind the claim; contradicts itself: a table of the paper "
-        "says otherwise than its text).}\\label{tab:claims}\\\\",
+        "says otherwise than its text). One seed out: of the verdicts on every seed but one, in turn, how many "
+        "agree.}\\label{tab:claims}\\\\",
         "\\toprule",
         head,
         "\\midrule",
