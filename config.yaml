@@ -127,6 +127,9 @@ planning:                   # #planning: N = data.planning.n, box 0 to the goal
 evaluation:                 # #metrics
   split: test               # evaluations use this split ...
   subset: hard              # ... and these of its transitions (hard: the hard subset of #labels)
+  # A box tilted more than this at either end of a step is not upright: its ZYX yaw is not its
+  # heading there (docs/definitions.md #metrics). One-step error is also scored on upright slots only.
+  upright_tilt_deg: 10
   latency: {warmup: 50, calls: 500, threads: 1}
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
   # Dense's deadband sweep (paper App. B). The paper swept tau over 1-10 mm (paper_range, shaded on

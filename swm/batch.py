@@ -28,6 +28,7 @@ class Batch:
     next_poses: Tensor  # [B, N, 3]
     delta: Tensor  # [B, N, 3], yaw wrapped
     changed: Tensor  # [B, N] bool, the change mask m*
+    tilt: Tensor  # [B, N] the larger of each box's tilts before and after the step (rad)
     hard: Tensor  # [B] bool, in the hard subset
     episode: Tensor  # [B] episode id
     step: Tensor  # [B] step within the episode

@@ -43,6 +43,7 @@ def test_sweep_of_a_real_dense_model_trades_recall_for_threshold(study):
         next_poses=poses,
         delta=poses * 0,
         changed=changed,
+        tilt=torch.zeros(changed.shape),
         hard=torch.ones(rows, dtype=torch.bool),
         episode=torch.arange(rows),
         step=torch.zeros(rows, dtype=torch.long),

@@ -61,6 +61,7 @@ def config(study):
         "split": "test",
         "subset": "all",
         "train_subset": "all",
+        "upright_tilt_deg": 10,
         **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")},
     }
 
@@ -202,7 +203,7 @@ def test_the_macros_read_the_last_horizon(study, project):
         "--seed",
         "0",
         "--config",
-        json.dumps({"split": "test", "subset": "all"}),
+        json.dumps({"split": "test", "subset": "all", "upright_tilt_deg": 10}),
         "--out",
         "onestep_push.json",
     )

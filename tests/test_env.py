@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from swm.config import env_for
-from swm.sim.env import LayoutError, Tabletop, yaw_from_quat
+from swm.sim.env import tilt_from_quat, LayoutError, Tabletop, yaw_from_quat
 from swm.state import Layout, poses_of, state_dim
 from swm.sim.policies import scripted_action
 
@@ -71,6 +71,37 @@ def test_yaw_formula_across_the_circle():
     for yaw in np.linspace(-math.pi + 1e-6, math.pi - 1e-6, 17):
         quat = np.array([math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)])
         assert yaw_from_quat(quat) == pytest.approx(yaw)
+
+
+def test_tilt_is_the_angle_of_the_z_axis_from_upright_whatever_the_yaw():
+    for yaw in (0.0, 1.0, -2.5):
+        for tilt in (0.0, 0.2, math.pi / 2, 3.0):
+            turn = np.array([math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)])  # about z, then tipped about x
+            tip = np.array([math.cos(tilt / 2), math.sin(tilt / 2), 0, 0])
+            w1, x1, y1, z1 = turn
+            w2, x2, y2, z2 = tip
+            quat = np.array(
+                [
+                    w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+                    w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                    w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                    w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+                ]
+            )
+            assert tilt_from_quat(quat) == pytest.approx(tilt, abs=1e-7)
+
+
+def test_generated_steps_carry_each_boxs_tilt_at_both_ends(study):
+    from swm.config import generation
+    from swm.data.generate import generate
+
+    table = generate(3, generation(study, 3, [{"policy": "scripted", "seed": 0, "episodes": 2, "max_steps": 30}]))
+    tilt, after = (np.asarray(table.column(c).to_pylist()) for c in ("tilt", "next_tilt"))
+    assert tilt.shape == after.shape == (table.num_rows, 3) and (tilt >= 0).all()
+    assert tilt[0].max() < 1e-6  # the layout places every box flat
+    same_episode = np.asarray(table.column("episode").to_pylist())
+    follows = same_episode[1:] == same_episode[:-1]
+    assert np.allclose(after[:-1][follows], tilt[1:][follows])  # one step's after is the next one's before
 
 
 def test_step_applies_the_action_rule(study):

@@ -14,7 +14,7 @@ from conftest import swm_cli
 
 SPARSE = "results/models/sparse/N3/seed0/model.pt"
 TEST = "data/N3/seed0/test.parquet"
-ONESTEP = {"split": "test", "subset": "hard"}
+ONESTEP = {"split": "test", "subset": "hard", "upright_tilt_deg": 10}
 
 
 def fails_naming(project, out, needle, *args):
@@ -219,8 +219,8 @@ def test_a_checkpoint_whose_model_does_not_fit_this_code(smoke_project, tmp_path
     "cfg,needle",
     [
         ({"subset": "hard"}, "--config of onestep: 'split' is a required property"),
-        ({"split": 3, "subset": "hard"}, "--config of onestep key split: 3 is not one of ['train', 'val', 'test']"),
-        ({"split": "test", "subset": "hard", "horizon": 3}, "--config of onestep: Additional properties"),
+        ({"split": 3, "subset": "hard", "upright_tilt_deg": 10}, "--config of onestep key split: 3 is not one of ['train', 'val', 'test']"),
+        ({**ONESTEP, "horizon": 3}, "--config of onestep: Additional properties"),
     ],
 )
 def test_an_evaluation_config_slice_missing_a_key_or_of_the_wrong_type(smoke_project, tmp_path, cfg, needle):

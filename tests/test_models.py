@@ -271,6 +271,7 @@ def batch(state, action, next_poses, delta, changed) -> Batch:
         next_poses,
         delta,
         changed,
+        tilt=torch.zeros(changed.shape),
         hard=torch.ones(rows, dtype=torch.bool),
         episode=torch.zeros(rows, dtype=torch.int32),
         step=torch.arange(rows, dtype=torch.int32),

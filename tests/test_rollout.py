@@ -57,7 +57,7 @@ def rollout(study, root, model, data="episodes.parquet"):
 def test_horizon_one_is_the_one_step_evaluation_of_the_same_transitions(study, heldout, model):
     # `split` only labels the metric file and must be one of config's splits; the data is held-out episodes
     onestep = evaluate(
-        heldout, "onestep", model, "episodes.parquet", {"split": "test", "subset": "all"}, f"onestep_{model}.json"
+        heldout, "onestep", model, "episodes.parquet", {"split": "test", "subset": "all", "upright_tilt_deg": 10}, f"onestep_{model}.json"
     )
     first = rollout(study, heldout, model)
     assert first["horizon"] == list(range(1, HORIZON + 1)) and first["starts"][0] == onestep["transitions"]
@@ -102,6 +102,7 @@ def test_nothing_moves_so_no_op_is_exact(study, heldout):
         rng.uniform(-1, 1, (11, 2)),
         np.zeros(11, bool),
         {"labels": study["labels"], "fingerprint_decimals": 4},
+        np.zeros((12, 3)),
     )
     write_parquet(heldout / "still.parquet", to_table([columns], 3), transitions.KIND, {"verb": "test"})
     got = rollout(study, heldout, "noop", "still.parquet")

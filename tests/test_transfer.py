@@ -13,7 +13,7 @@ from swm.models import build_model
 from swm.models.checkpoint import save
 
 EPS = {"eps_xy": 1e-3, "eps_yaw": 1e-2}
-CFG = {"split": "test", "subset": "hard"}
+CFG = {"split": "test", "subset": "hard", "upright_tilt_deg": 10}
 
 
 @pytest.fixture(scope="module")

@@ -48,11 +48,14 @@ def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
             break
     qpos, qvel = (np.array(column) for column in zip(*recorded))
     states = env.states(qpos, qvel)
-    return episode_columns(episode, stream["policy"], states, np.array(actions), np.array(successes), cfg)
+    return episode_columns(
+        episode, stream["policy"], states, np.array(actions), np.array(successes), cfg, env.tilts(qpos)
+    )
 
 
-def episode_columns(episode, policy, states, actions, successes, cfg) -> dict:
-    """The columns of one episode from its T+1 states, T actions and T success flags."""
+def episode_columns(episode, policy, states, actions, successes, cfg, tilts) -> dict:
+    """The columns of one episode from its T+1 states, T actions, T success flags and T+1
+    tilts of each box."""
     lab = cfg["labels"]
     before, after = states[:-1], states[1:]
     delta = state.pose_delta(before, after)
@@ -70,6 +73,8 @@ def episode_columns(episode, policy, states, actions, successes, cfg) -> dict:
         "next_state": after,
         "delta": delta.reshape(steps, -1),
         "changed": changed,
+        "tilt": tilts[:-1],
+        "next_tilt": tilts[1:],
         "hard": labels.hard_mask(delta, changed, lab["hard_min_xy"]),
         "reward": state.reward(after),
         "success": successes,

@@ -27,6 +27,8 @@ def schema(n: int, with_split: bool = False) -> pa.Schema:
         ("next_state", pa.list_(pa.float64(), d)),
         ("delta", pa.list_(pa.float64(), POSE * n)),
         ("changed", pa.list_(pa.bool_(), n)),
+        ("tilt", pa.list_(pa.float64(), n)),  # each box's tilt (rad) before the step, swm.sim.env.tilt_from_quat
+        ("next_tilt", pa.list_(pa.float64(), n)),  # and after it
         ("hard", pa.bool_()),
         ("reward", pa.float64()),
         ("success", pa.bool_()),
@@ -83,6 +85,7 @@ class Arrays:
     next_poses: np.ndarray  # [T, N, 3]
     delta: np.ndarray  # [T, N, 3]
     changed: np.ndarray  # [T, N] bool
+    tilt: np.ndarray  # [T, N] the larger of each box's tilts before and after the step (rad)
     hard: np.ndarray  # [T] bool
 
     @classmethod
@@ -96,6 +99,7 @@ class Arrays:
             next_poses=poses_of(column(table, "next_state")).astype(np.float32),
             delta=column(table, "delta").reshape(-1, n, POSE).astype(np.float32),
             changed=column(table, "changed").astype(bool),
+            tilt=np.maximum(column(table, "tilt"), column(table, "next_tilt")).astype(np.float32),
             hard=column(table, "hard").astype(bool),
         )
 

@@ -71,6 +71,7 @@ METRIC = {
         "subset": "evaluation.subset",
         "table_half": "env.table.half_size.0",
         "train_subset": "data.prediction.subset",
+        "upright_tilt_deg": "evaluation.upright_tilt_deg",
     },  # its own jobs (not the paper's): run where the rollout diagnosis reads it
 }
 
@@ -175,23 +176,29 @@ def onestep(model, d: Batch) -> dict:
 TAIL = 0.05  # the largest yaw steps whose share of the yaw target's mean square is reported
 
 
-def squared_parts(model, d: Batch) -> dict:
+def squared_parts(model, d: Batch, upright_tilt: float) -> dict:
     """On the changed slots of ``d``: the mean squares of the target step, xy (m²) and yaw
     (rad²), and of the error of the model's step there (its raw delta, the oracle gate): what
-    the squared-error delta loss weighs, part by part; and the share of the yaw part carried
-    by the largest ``TAIL`` of the yaw steps."""
+    the squared-error delta loss weighs, part by part; the share of the yaw part carried by
+    the largest ``TAIL`` of the yaw steps; and the share of changed slots whose box tilts
+    past ``upright_tilt`` (rad) at either end of the step, with the share of the yaw part
+    they carry (where the ZYX yaw is not the box's heading)."""
     pred = oracle(model, d.changed)(d.state, d.action, torch.arange(len(d)))[0]
     ch, true = d.changed, d.delta
     err_xy = (pred[..., :XY] - d.next_poses[..., :XY]).square().sum(dim=-1)
     err_yaw = wrap_angle(pred[..., XY] - d.next_poses[..., XY]).square()
     yaw2 = true[..., XY][ch].double().square().sort(descending=True).values
     tail = yaw2[: math.ceil(TAIL * len(yaw2))].sum() / yaw2.sum() if len(yaw2) else None
+    tilted = d.tilt[ch] > upright_tilt
+    yaw_sq = true[..., XY][ch].double().square()
     return {
         "target_xy": mean(true[..., :XY].square().sum(dim=-1), ch),
         "target_yaw": mean(true[..., XY].square(), ch),
         "error_xy": mean(err_xy, ch),
         "error_yaw": mean(err_yaw, ch),
         "target_yaw_tail_share": None if tail is None else float(tail),
+        "tilted_share": float(tilted.double().mean()) if len(tilted) else None,
+        "target_yaw_tilted_share": float(yaw_sq[tilted].sum() / yaw_sq.sum()) if yaw_sq.sum() > 0 else None,
     }
 
 
@@ -288,7 +295,7 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         "transitions": len(d),
         "horizon": list(range(1, len(run["off_table"]) + 1)),
         "onestep": onestep(model, split),
-        "train_squares": squared_parts(model, train),
+        "train_squares": squared_parts(model, train, math.radians(cfg["upright_tilt_deg"])),
         "heldout_onestep": {"hard": onestep(model, d[d.hard]), "other": onestep(model, d[~d.hard])},
         "closed_loop": run,
         "oracle_gate": oracle_curves.data,

@@ -14,7 +14,11 @@ METRIC = {
     "help": "one-step metrics of a checkpoint on the test split of every object count",
     "fields": ["model", "n", "seed", "split", "subset", "targets"],
     "data": "every_count",
-    "config": {"split": "evaluation.split", "subset": "evaluation.subset"},
+    "config": {
+        "split": "evaluation.split",
+        "subset": "evaluation.subset",
+        "upright_tilt_deg": "evaluation.upright_tilt_deg",
+    },
     "job": "evaluate",
 }
 

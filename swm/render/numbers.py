@@ -239,6 +239,13 @@ QUANTITIES = [
         "percent",
         percent(mean("sparse", "train_squares.target_yaw_tail_share", "diagnosis")),
     ),
+    # changed slots of boxes that tilt past evaluation.upright_tilt_deg, and their share of the yaw target
+    Quantity("TiltedChangedShare", "percent", percent(mean("sparse", "train_squares.tilted_share", "diagnosis"))),
+    Quantity(
+        "TiltedYawTargetShare",
+        "percent",
+        percent(mean("sparse", "train_squares.target_yaw_tilted_share", "diagnosis")),
+    ),
     *(
         Quantity(
             f"{macro(k)}TrainXYErrorOverZero",

@@ -22,6 +22,14 @@ def yaw_from_quat(quat: np.ndarray) -> np.ndarray:
     return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
+def tilt_from_quat(quat: np.ndarray) -> np.ndarray:
+    """The angle (rad) between a body's z axis and the world's, of quaternions (w, x, y, z)
+    along the last axis: 0 for a box flat on the table. Where it is large, the yaw above is
+    not the box's heading."""
+    _, x, y, _ = np.moveaxis(quat, -1, 0)
+    return np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0))
+
+
 def rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
     """Rotate vectors by unit quaternions (w, x, y, z), broadcasting over leading axes."""
     w, u = quat[..., :1], quat[..., 1:]
@@ -127,3 +135,7 @@ class Tabletop:
 
     def state(self) -> np.ndarray:
         return self.states(self.data.qpos, self.data.qvel)
+
+    def tilts(self, qpos: np.ndarray) -> np.ndarray:
+        """Each box's tilt [..., N] from recorded qpos [..., nq]."""
+        return tilt_from_quat(qpos[..., self._qadr[:, None] + np.arange(3, 7)])

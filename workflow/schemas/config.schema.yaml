@@ -488,8 +488,9 @@ properties:
   evaluation:
     type: object
     additionalProperties: false
-    required: [split, subset, latency, rollout, deadband, qualitative, diagnosis]
+    required: [split, subset, latency, rollout, deadband, qualitative, diagnosis, upright_tilt_deg]
     properties:
+      upright_tilt_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
       diagnosis:
         type: object
         additionalProperties: false
