@@ -115,7 +115,9 @@ def test_a_value_with_the_papers_spread_is_judged_by_welchs_test_and_one_seed_de
 def test_a_claims_own_seeds_give_its_value_every_seed_its_spread():
     spec = {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29}
     on_zero = run(spec, ns=[3], seeds=[0])
-    assert on_zero.detail[3]["ours"] == pytest.approx(0.29) and run(spec, ns=[3]).detail[3]["ours"] == pytest.approx(0.3)
+    assert on_zero.detail[3]["ours"] == pytest.approx(0.29) and run(spec, ns=[3]).detail[3]["ours"] == pytest.approx(
+        0.3
+    )
     # one seed's value wanders by a seed's std (0.01), not the mean's: 0.29 ± 4.30 * 0.01
     assert on_zero.ours == "0.29 [0.247, 0.333]"
 
@@ -189,7 +191,11 @@ def test_a_sweeps_trend_from_first_to_last_point_or_at_every_step():
             for s in range(3)
         )
     )
-    rising = {"kind": "monotone", "sweep": {"of": "ablation", "field": "detection.precision"}, "direction": "increasing"}
+    rising = {
+        "kind": "monotone",
+        "sweep": {"of": "ablation", "field": "detection.precision"},
+        "direction": "increasing",
+    }
     sweep = {"ablation": {f"sparse_ls{lam:g}": lam for lam in lams}}  # the config's sweep, as the rule passes it
     assert run(rising, m, [3], sweep).verdict == HOLDS  # 0.941 -> 0.971 at every seed
     assert run({**rising, "every": "step"}, m, [3], sweep).verdict == FAILS  # 0.95 -> 0.945 goes back
@@ -205,14 +211,21 @@ def test_a_success_rate_is_compared_with_the_papers_count_and_a_single_run_over_
     m = metrics(
         planning("random", 0, 3),
         *(planning("dense_planning", s, 0) for s in range(3)),
-        {**planning("oracle", 0, 20), "steps_success": 11.0, "per_episode": {"success": [True] * 20, "steps": [10, 12] * 10}},
+        {
+            **planning("oracle", 0, 20),
+            "steps_success": 11.0,
+            "per_episode": {"success": [True] * 20, "steps": [10, 12] * 10},
+        },
     )
     rate = {"kind": "value", "quantity": mean_of("random", "success", "planning"), "paper": 0.15, "episodes": 20}
     found = run(rate, m, [3])
     assert found.verdict == HOLDS and found.ours.startswith("3/20 [0.0321, 0.379] vs 3/20, p = 1")
     dense = {**rate, "quantity": mean_of("dense_planning", "success", "planning")}
     assert run(dense, m, [3]).verdict == FAILS  # 0/60 against 3/20: Fisher p = 0.013
-    strongest = {**dense, "quantity": {"of": "seed_max", "model": "dense_planning", "field": "success", "kind": "planning"}}
+    strongest = {
+        **dense,
+        "quantity": {"of": "seed_max", "model": "dense_planning", "field": "success", "kind": "planning"},
+    }
     assert run({**strongest, "paper": "0.00"}, m, [3]).ours == "0/20 [0, 0.168] vs 0/20, p = 1"
     steps = {"kind": "value", "quantity": mean_of("oracle", "steps_success", "planning"), "paper": 11}
     found = run(steps, m, [3])  # 11 ± 2.09 * 1.03 / sqrt 20 over its episodes
@@ -310,7 +323,10 @@ def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
         ),
         ({"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}}, "missing higher"),
         ({"tags": ["wrong"]}, "unknown tag"),
-        ({"check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0.1}}, "unknown tolerance"),
+        (
+            {"check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0.1}},
+            "unknown tolerance",
+        ),
         ({"check": {"kind": "close", "a": mean_of("a"), "b": mean_of("b"), "paper": 0.1}}, "the paper's two numbers"),
         ({"cause": "its error is 3 times no-op's"}, "types a number"),
         ({"extra": 1}, "needs keys"),
@@ -575,14 +591,22 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
     paper = read_paper(str(PAPER))
     ledger = claims.read_ledger(str(LEDGER))
     readings = {c["id"]: claims.on_paper(paper, c, cfg) for c in ledger}
-    misread = {i: (r["reading"], r["ours"]) for i, r in readings.items() if r["reading"] not in claims.ON_PAPER.values()}
+    misread = {
+        i: (r["reading"], r["ours"]) for i, r in readings.items() if r["reading"] not in claims.ON_PAPER.values()
+    }
     assert not misread, misread
     stale = [c["id"] for c in ledger if ("disagrees" in c) != (readings[c["id"]]["reading"] == claims.ON_PAPER["self"])]
     assert not stale, f"claims tagged disagrees that hold on the paper's numbers: {stale}"
     assert readings["C27"]["verdict"] == FAILS  # Table II's N=5 gate step, 0.171 / 0.104 = 1.64
     # the gap-share reading of featurisation's 35-47 % fails on the paper's own ladder (51, 58, 61 %)
-    gap = {**next(c for c in ledger if c["id"] == "C25"), "check": {
-        "kind": "range", "quantity": {"of": "gap_share", "upper": "dense", "lower": "oc_abs"}, "bounds": [35, 47]}}
+    gap = {
+        **next(c for c in ledger if c["id"] == "C25"),
+        "check": {
+            "kind": "range",
+            "quantity": {"of": "gap_share", "upper": "dense", "lower": "oc_abs"},
+            "bounds": [35, 47],
+        },
+    }
     found = claims.on_paper(paper, gap, cfg)
     assert found["reading"] == "misread: does not hold" and found["ours"] == "N=3: 51; N=5: 57.9; N=8: 61.2"
 

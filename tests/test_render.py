@@ -813,7 +813,7 @@ def test_transfer_table_and_retention(metrics):
     rows = body_rows(tex)
     assert rows[0] == "sparse (invariant) & $N{=}3$ & $0.850 \\pm 0.010$ & $0.800 \\pm 0.010$ \\\\"
     assert rows[2] == "dense & $N{=}3$ & $0.500 \\pm 0.000$ & cannot run \\\\"
-    retention = 100 * (0.80 / 0.84 + 0.82 / 0.85) / 2
+    retention = 100 * ((0.80 + 0.82) / 2) / ((0.84 + 0.85) / 2)  # mean off-diagonal over mean diagonal
     assert f"{retention:.1f}\\%" in caption(tex)
     got = macros(numbers_text(sorted(map(str, metrics)), NUMBERS_CFG, {"verb": "numbers"}))
     assert got["TransferRetention"] == f"{retention:.2f}\\%"

@@ -169,9 +169,7 @@ def worst(verdicts: list[str]) -> str:
 def at_seed(m: Metrics, seed: int) -> Metrics:
     """The records of one seed, and every record of a planning condition that runs once (its
     value is the same whichever training seed it is compared with)."""
-    once = {
-        key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])
-    }
+    once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
     kept = m.of_seeds([seed], m.lineage)
     kept.records.update({key: m.records[key] for key in once})
     return kept
@@ -217,7 +215,9 @@ def over_episodes(m: Metrics, q: dict, n: int) -> Estimate:
     ]
     if len(values) < 2:
         return Estimate(float("nan"), None)
-    return Estimate(float(np.mean(values)), float(np.std(values, ddof=1) / np.sqrt(len(values))), len(values) - 1, "episodes")
+    return Estimate(
+        float(np.mean(values)), float(np.std(values, ddof=1) / np.sqrt(len(values))), len(values) - 1, "episodes"
+    )
 
 
 def meets(est: Estimate, band: tuple[float, float]) -> bool:
@@ -309,7 +309,10 @@ def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     the weakest or strongest seed's (``of: seed_min``, ``seed_max``)."""
     if q.get("kind") != "planning" or q.get("field") != "success" or q["of"] not in ("mean", "seed_min", "seed_max"):
         raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
-    counts = [(int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success"))) for r in m.take("planning", q["model"], n)]
+    counts = [
+        (int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success")))
+        for r in m.take("planning", q["model"], n)
+    ]
     if q["of"] == "mean":
         return sum(h for h, _ in counts), sum(t for _, t in counts)
     return (min if q["of"] == "seed_min" else max)(counts, key=lambda c: c[0] / c[1])
@@ -540,7 +543,9 @@ def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         for part in spec["checks"]
     ]
     return Outcome(
-        worst([o.verdict for o in found]), "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)}
+        worst([o.verdict for o in found]),
+        "; ".join(o.ours for o in found),
+        {str(i): o.detail for i, o in enumerate(found)},
     )
 
 
@@ -605,8 +610,14 @@ def validate(spec: dict, where: str) -> None:
             parse(spec[key], f"{where}, {key}")
     if spec["kind"] == "value" and "episodes" in spec:
         q = spec["quantity"]
-        if q.get("kind") != "planning" or q.get("field") != "success" or q["of"] not in ("mean", "seed_min", "seed_max"):
-            raise PipelineError(f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)")
+        if (
+            q.get("kind") != "planning"
+            or q.get("field") != "success"
+            or q["of"] not in ("mean", "seed_min", "seed_max")
+        ):
+            raise PipelineError(
+                f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
+            )
     if spec["kind"] == "close":
         pairs = spec["paper"].values() if isinstance(spec["paper"], dict) else [spec["paper"]]
         if not all(isinstance(p, list) and len(p) == 2 for p in pairs):

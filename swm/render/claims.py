@@ -6,7 +6,7 @@ METRIC_FILES...`
 
 The ledger lists each claim: its id, section, our paraphrase, the paper's numbers (text),
 optional tags (``qualified``: the paper itself hedges it; ``retracted``: the paper takes it
-back; ``no table``: the paper prints no number behind it), the object counts it is about
+back; ``no table``: the paper prints no number behind it; ``timed``: a claim of wall time), the object counts it is about
 (``at``: a list, or ``planning`` for the planning study's N; default the config's objects),
 a check (``swm.render.checks``) and a cause. A claim whose metrics are absent is "not run".
 A claim that does not hold (or holds in direction only) shows its cause, "not yet
@@ -48,8 +48,7 @@ ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
 COLUMNS = (
-    "@{}p{0.045\\linewidth}p{0.3\\linewidth}p{0.12\\linewidth}p{0.29\\linewidth}p{0.1\\linewidth}"
-    "p{0.08\\linewidth}@{}"
+    "@{}p{0.045\\linewidth}p{0.3\\linewidth}p{0.12\\linewidth}p{0.29\\linewidth}p{0.1\\linewidth}p{0.08\\linewidth}@{}"
 )
 
 
@@ -173,7 +172,7 @@ def judge(m: Metrics, claim: dict, cfg: dict, exact: bool = False) -> checks.Out
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
 
 
-ON_PAPER = {"holds": "holds", "self": "contradicts itself", "absent": "no table"}
+ON_PAPER = {"holds": "holds", "self": "contradicts itself", "absent": "no table", "timed": "timed"}
 
 
 def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
@@ -188,6 +187,8 @@ def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
         reading = ON_PAPER["self"]
     elif outcome.verdict == checks.NOT_RUN and "no table" in claim.get("tags", []):
         reading = ON_PAPER["absent"]
+    elif outcome.verdict == checks.NOT_RUN and "timed" in claim.get("tags", []):
+        reading = ON_PAPER["timed"]  # wall time: no check of ours runs on it
     else:
         reading = f"misread: {outcome.verdict}"
     return {"reading": reading, "verdict": outcome.verdict, "ours": outcome.ours, "disagrees": claim.get("disagrees")}
@@ -306,8 +307,8 @@ def render_rows(
                 why = MACRO.sub(r"\1", withheld[claim["id"]])
                 found["cause"] = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
 
-            def expanded(found=found, seeds=claim.get("seeds")) -> str:  # macros replaced once, table and JSON
-                found["cause"] = causes.text(found["cause"], seeds)
+            def expanded(found=found, claim=claim) -> str:  # macros replaced once, table and JSON
+                found["cause"] = causes.text(found["cause"], claim.get("seeds"))
                 return found["cause"]
 
             body.append(below(m, claim["id"], "cause", expanded))

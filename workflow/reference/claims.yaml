@@ -4,7 +4,8 @@
 # Object-Centric Manipulation"; sections and tables by the paper's own numbering.
 #
 # Each entry: id; section; claim (our paraphrase); paper (its numbers, as text); optional tags
-# (qualified: the paper itself hedges it; retracted: the paper takes it back; no table: the
+# (qualified: the paper itself hedges it; retracted: the paper takes it back; timed: a claim of
+# wall time, not checked since the claims rebuild byte for byte; no table: the
 # paper prints no number behind it); optional disagrees (the cell of the paper's own tables
 # that contradicts its text, when the check fails on the paper's numbers); optional at (object
 # counts: a list, planning, or all) and seeds (the paper's protocol for the claim: [0] where it
@@ -214,8 +215,7 @@
   claim: Dense is faster per call than sparse (about 5x), an ordering of wall time.
   paper: 0.19/0.04 ms ...
   tags: [timed]
-  check: {kind: ordering, lower: {of: mean, model: dense, field: latency_ms.median, kind: latency},
-          higher: {of: mean, model: sparse, field: latency_ms.median, kind: latency}}
+  check: {kind: none, why: "a claim of wall time: the claims must rebuild byte for byte, so its numbers stay in the timed tables (tables/efficiency.tex gives both models' latency)"}
 - id: C80
   section: Sec. V (prediction)
   claim: A dense-interaction control restores a margin of about 12x at N=8.

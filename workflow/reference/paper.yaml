@@ -64,13 +64,6 @@
     - {label: "sparse FLOPs", model: sparse, field: flops, digits: 0, values: {3: 39936, 5: 81920, 8: 167936}}
     - {label: "dense FLOPs", model: dense, field: flops, digits: 0, values: {3: 152576, 5: 164864, 8: 183296}}
 
-- table: "Table IX (latency, wall time)"
-  seeds: all
-  kind: latency
-  rows:
-    - {label: "sparse latency (ms)", model: sparse, field: latency_ms.median, digits: 2, values: {3: 0.19, 5: 0.20, 8: 0.20}}
-    - {label: "dense latency (ms)", model: dense, field: latency_ms.median, digits: 2, values: {3: 0.04, 5: 0.04, 8: 0.04}}
-
 - table: "Sec. VI text (unchanged objects, N=3)"
   seeds: [0]
   rows:

@@ -263,7 +263,8 @@ rule compare:
 
 
 # The claims ledger: every claim checked on the metrics it reads (the kinds its checks name;
-# plan time, which no claim is about, stays out; latency is read by the one claim marked timed).
+# latency and plan time, which no rerun reproduces, stay out: a claim of wall time is a row
+# marked timed, not checked here).
 CLAIMS = "workflow/reference/claims.yaml"
 CLAIMS_INPUTS = sorted(
     set(NUMBERS_INPUTS)
@@ -271,7 +272,6 @@ CLAIMS_INPUTS = sorted(
     | set(FIGURE_INPUTS["deadband"])
     | set(FIGURE_INPUTS["worldmodel"])
     | set(metrics("efficiency", ["sparse_invariant"]))
-    | set(metrics("latency", ["sparse", "dense"]))  # the one timed claim: an ordering of wall time
 )
 
 
