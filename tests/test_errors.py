@@ -219,7 +219,10 @@ def test_a_checkpoint_whose_model_does_not_fit_this_code(smoke_project, tmp_path
     "cfg,needle",
     [
         ({"subset": "hard"}, "--config of onestep: 'split' is a required property"),
-        ({"split": 3, "subset": "hard", "upright_tilt_deg": 10}, "--config of onestep key split: 3 is not one of ['train', 'val', 'test']"),
+        (
+            {"split": 3, "subset": "hard", "upright_tilt_deg": 10},
+            "--config of onestep key split: 3 is not one of ['train', 'val', 'test']",
+        ),
         ({**ONESTEP, "horizon": 3}, "--config of onestep: Additional properties"),
     ],
 )

@@ -13,7 +13,9 @@ for _block, _seeds in SEED_BLOCKS.items():
             val=training_files("val", _seeds),
         output:
             models=per_seed(trained_path("{model}", "{data}", "{seed}"), _seeds),
-            curves=per_seed(trained_path("{model}", "{data}", "{seed}", "curve.json"), _seeds),
+            curves=per_seed(
+                trained_path("{model}", "{data}", "{seed}", "curve.json"), _seeds
+            ),
         log:
             log_path("train", block_log("{model}_{data}", _block)),
         benchmark:
