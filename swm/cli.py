@@ -48,6 +48,7 @@ VERBS = {
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
     "claims": Verb("swm.render.claims", "the paper's claims, each with a verdict computed from our metrics"),
+    "robustness": Verb("swm.render.robustness", "how sure each verdict is: the seeds, the simulator, the yaw metric"),
     "reproduction": Verb(
         "swm.render.reproduction",
         "the reproduction PDF (every table, figure and claim; pdflatex) and the claims as HTML",

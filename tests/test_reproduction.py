@@ -84,6 +84,9 @@ CLAIMS = [
         "cause": None,
     },
 ]
+STEADY = {"leave_one_out": {"agree": 3, "of": 3, "verdicts": {}}, "paper_seeds": None, "upright": None}
+CLAIMS = [{**c, **STEADY} for c in CLAIMS]
+CLAIMS[1]["upright"] = "does not hold"  # C02 moves when pose error is scored on upright boxes only
 COUNTS = {"holds": 2, "holds in direction only": 1, "inconclusive": 0, "does not hold": 1, "not run": 1}
 CLAIMS_TEX = r"""% {"verb": "hand-made"}
 \begin{longtable}{@{}lp{0.42\linewidth}p{0.12\linewidth}p{0.16\linewidth}l@{}}
@@ -120,7 +123,12 @@ def run(cwd: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
 def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims") -> None:
     (root / "results").mkdir(parents=True, exist_ok=True)
     (root / "tables").mkdir(parents=True, exist_ok=True)
-    record = {"kind": "claims", "provenance": {"verb": "hand-made"}, "counts": counts, "claims": claims}
+    record = {
+        "kind": "claims",
+        "provenance": {"verb": "hand-made", "config": {"seeds": [0, 1, 2]}},
+        "counts": counts,
+        "claims": claims,
+    }
     (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
     (root / f"tables/{name}.tex").write_text(CLAIMS_TEX)
 
@@ -148,6 +156,10 @@ def reproduce(
         "tables/claims.tex",
         "--comparison",
         "tables/comparison.tex",
+        "--robustness",
+        "results/robustness.json",
+        "--robustness-table",
+        "tables/robustness.tex",
         "--macros",
         "tables/numbers.tex",
         "tables/timing.tex",
@@ -189,6 +201,15 @@ def project(tmp_path_factory) -> Path:
     ]
     run(root, *[word for r in runs for word in (*r, "::")][:-1])
     write_claims(root)
+    robustness = [
+        "--claims",
+        "results/claims.json",
+        "--out",
+        "tables/robustness.tex",
+        "--json",
+        "results/robustness.json",
+    ]
+    run(root, "robustness", *robustness, "--config", "{}")
     reproduce(root)
     return root
 
@@ -298,16 +319,30 @@ def test_a_bad_claims_file_fails_naming_it_and_writes_nothing(project):
     assert not [n for n in written if n.startswith(("miscounted", "unknown"))]
 
 
-def test_claims_html_has_a_row_per_claim_with_its_verdict_and_its_provenance(project):
+def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details_on_demand(project):
     page = (project / "reports/reproduction.html").read_text()
     assert page.isascii() and "&lt;of the ladder&gt; &amp; more" in page and "&#177; std" in page
-    rows = re.findall(r'<tr class="verdict-([a-z-]+)"><td class="id">(C\d+)</td>', page)
-    assert rows == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
-    assert '<td class="cause">not yet diagnosed</td>' in page
-    assert "(5 claims: 2 holds, 1 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in page
+    lines = re.findall(r'<details class="verdict-([a-z-]+)"><summary><span>(C\d+)</span>', page)
+    assert lines == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
+    assert "<dt>cause</dt><dd>not yet diagnosed</dd>" in page
+    counts = "".join(f"<span>{n} {v}</span>" for v, n in COUNTS.items())
+    assert f"<strong>5 claims:</strong> {counts}" in page
+    assert "<strong>3 of the 4 verdicts that ran are robust</strong>" in page  # C02 moves, C05 did not run
+    assert '<span class="not-robust">not robust</span><span>Sparse needs about ten times' in page
+    assert "<dt>moved by</dt><dd>upright yaw: fails</dd>" in page
     found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
-    prov = json.loads(found[1])  # the HTML is made from the claims file alone
-    assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json"]
+    prov = json.loads(found[1])  # the HTML is made from the claims and robustness files alone
+    assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json", "results/robustness.json"]
+
+
+def test_the_robustness_table_names_what_moves_a_verdict(project):
+    document = json.loads((project / "results/robustness.json").read_text())
+    assert (document["robust"], document["ran"]) == (3, 4)
+    moved = {c["id"]: c["moves"] for c in document["claims"] if c["moves"]}
+    assert moved == {"C02": ["upright yaw: fails"]}
+    tex = (project / "tables/robustness.tex").read_text()
+    assert "C02 & holds & 3/3 & fails & no & upright yaw: fails" in tex
+    assert "3 of 4 verdicts that ran are robust" in tex
 
 
 # ---------------------------------------------------------------- the workflow
@@ -377,9 +412,9 @@ def chromium(url: str, *args: str) -> subprocess.CompletedProcess:
 
 
 class Rendered(HTMLParser):
-    """What a rendered DOM shows: the claims rows (cells of each <tr> of a table.swm-claims) and
-    its text, outside every <script> (whose text holds the report's data whether or not the
-    page rendered it) and <style>."""
+    """What a rendered DOM shows: the claims lines (the texts of each claim's <summary> in
+    div.swm-claims) and its text, outside every <script> (whose text holds the report's data
+    whether or not the page rendered it) and <style>."""
 
     def __init__(self):
         super().__init__()
@@ -389,21 +424,20 @@ class Rendered(HTMLParser):
         attrs = dict(attrs)
         if tag in ("script", "style"):
             self._script += 1
-        elif tag == "table" and "swm-claims" in (attrs.get("class") or "").split():
+        elif tag == "div" and "swm-claims" in (attrs.get("class") or "").split():
             self._claims += 1
-        elif tag == "tr" and self._claims:
+        elif tag == "summary" and self._claims:
             self._row = []
-        elif tag == "td" and self._row is not None:
+        elif tag == "span" and self._row is not None:
             self._row.append("")
 
     def handle_endtag(self, tag):
         if tag in ("script", "style"):
             self._script -= 1
-        elif tag == "table" and self._claims:
+        elif tag == "div" and self._claims:
             self._claims -= 1
-        elif tag == "tr" and self._row is not None:
-            if self._row:
-                self.rows.append(self._row)
+        elif tag == "summary" and self._row is not None:
+            self.rows.append(self._row)
             self._row = None
 
     def handle_data(self, data):
@@ -438,7 +472,7 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     assert shown.returncode == 0, shown.stderr[-2000:]
     dom = rendered(shown.stdout)
     ids = [(c["id"], c["verdict"]) for c in record["claims"]]
-    assert [(row[0], row[5]) for row in dom.rows] == ids and ids  # the landing page's claims table
+    assert [(row[0], row[1]) for row in dom.rows] == ids and ids  # the landing page's claims, one line each
     assert {v for _, v in ids} <= set(record["counts"])
     menu = dom.text[dom.text.index("Results") + 1 :]
     categories = [t for t in menu if t in ("Claims and reproduction", "Figures", "Tables")]

@@ -189,6 +189,50 @@ def leave_one_out(m: Metrics, claim: dict, cfg: dict, verdict: str) -> dict:
     return {"agree": sum(v == verdict for v in found.values()), "of": len(found), "verdicts": found}
 
 
+PAPER_SEEDS = [0, 1, 2]  # the paper's seeds: a build with more also judges every claim on these
+UPRIGHT = ("l2.", "l2_upright.")  # a pose-error field, and the same error over upright boxes only
+
+
+def fields_of(spec) -> list[str]:
+    if isinstance(spec, dict):
+        own = [spec["field"]] if isinstance(spec.get("field"), str) else []
+        return own + [f for v in spec.values() for f in fields_of(v)]
+    return [f for v in spec for f in fields_of(v)] if isinstance(spec, list) else []
+
+
+def upright_check(spec: dict) -> dict | None:
+    """The check with every pose-error field scored on upright boxes only, or None when it
+    reads none, or one with no upright variant (the oracle gate's, the unwrapped yaw's)."""
+    fields = [f for f in fields_of(spec) if "l2" in f]
+    if not fields or not all(f.startswith(UPRIGHT[0]) for f in fields):
+        return None
+
+    def swapped(value):
+        if isinstance(value, dict):
+            found = {k: swapped(v) for k, v in value.items()}
+            if isinstance(value.get("field"), str) and value["field"].startswith(UPRIGHT[0]):
+                found["field"] = UPRIGHT[1] + value["field"].removeprefix(UPRIGHT[0])
+            return found
+        return [swapped(v) for v in value] if isinstance(value, list) else value
+
+    return swapped(spec)
+
+
+def robustness(m: Metrics, claim: dict, cfg: dict) -> dict:
+    """The claim's verdict on the paper's seeds alone (a build with more seeds), and with pose
+    error scored on upright boxes only (a claim about one-step pose error); None where the
+    axis does not apply or its metrics are absent."""
+    found = {"paper_seeds": None, "upright": None}
+    if set(m.seeds()) > set(PAPER_SEEDS):
+        own = [s for s in claim.get("seeds", PAPER_SEEDS) if s in PAPER_SEEDS]
+        found["paper_seeds"] = judge(m.of_seeds(PAPER_SEEDS, Lineage()), {**claim, "seeds": own}, cfg).verdict
+    upright = upright_check(claim["check"])
+    if upright is not None:
+        verdict = judge(m.of_seeds(m.seeds(), Lineage()), {**claim, "check": upright}, cfg).verdict
+        found["upright"] = None if verdict == checks.NOT_RUN else verdict
+    return found
+
+
 def agreement(found: dict) -> str:
     return f"{found['agree']}/{found['of']}" if found["of"] else "--"
 
@@ -362,6 +406,7 @@ def render_rows(
                 "detail": json_safe(outcome.detail),
                 "on_paper": json_safe(reading),
                 "leave_one_out": json_safe(found["loo"]),
+                **robustness(m, claim, cfg),
             }
         )
     return body, rows, causes

@@ -49,7 +49,6 @@ from swm.render import verb
 from swm.render.checks import VERDICTS  # in the order the front page counts them
 from swm.render.load import tex_escape
 
-CLAIM_FIELDS = ("id", "section", "claim", "paper", "ours", "verdict", "on_paper", "cause")  # the HTML table's columns
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
 SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
@@ -61,6 +60,8 @@ def add_arguments(parser) -> None:
         "--claims": "results/claims.json (the verdict counts of the front page, the HTML's rows)",
         "--claims-table": "tables/claims.tex (the longtable of the claims)",
         "--comparison": "tables/comparison.tex (the paper's numbers beside ours)",
+        "--robustness": "results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
+        "--robustness-table": "tables/robustness.tex (how sure each verdict is)",
         "--out": "the PDF to write",
         "--tex": "the generated LaTeX document to write",
         "--html": "the claims table as HTML to write",
@@ -122,7 +123,9 @@ def verdict_macro(verdict: str) -> str:
     return "ReproClaims" + "".join(word.capitalize() for word in verdict.split())
 
 
-def front_macros(prov: dict, study: dict, counts: dict[str, int], tables: list[str], figures: list[str]) -> dict:
+def front_macros(
+    prov: dict, study: dict, counts: dict[str, int], robust: dict, tables: list[str], figures: list[str]
+) -> dict:
     """Every number and identifier the front page states, by macro name."""
     commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
     return {
@@ -135,6 +138,8 @@ def front_macros(prov: dict, study: dict, counts: dict[str, int], tables: list[s
         "ReproObjects": ", ".join(map(str, study["objects"])),
         **{verdict_macro(v): str(counts[v]) for v in VERDICTS},
         "ReproClaims": str(sum(counts.values())),
+        "ReproRobust": str(robust["robust"]),
+        "ReproRobustOf": str(robust["ran"]),
         "ReproTables": str(len(tables)),
         "ReproFigures": str(len(figures)),
     }
@@ -199,6 +204,7 @@ object counts $N$ & \ReproObjects \\
 \midrule
 claims & \ReproClaims \\
 {counts}
+robust verdicts & \ReproRobust{{}} of the \ReproRobustOf{{}} that ran (Section~2) \\
 \midrule
 tables & \ReproTables \\
 figures & \ReproFigures \\
@@ -236,6 +242,8 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         front_page(),
         "\\section{The paper's claims}\n",
         f"\\input{{{args.claims_table}}}\n\\clearpage\n",
+        "\\section{How sure each verdict is}\n",
+        f"\\input{{{args.robustness_table}}}\n\\clearpage\n",
         "\\section{Tables}\n",
         *map(set_table, tables),
         "\\clearpage\n\\section{The paper's numbers beside ours}\n",
@@ -307,39 +315,58 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
 # The report's landing page sets its description in a narrow column (Tailwind's max-w-lg):
 # the column holding the claims is widened, and each verdict has a colour.
 HTML_STYLE = """<style>
-.prose:has(table.swm-claims) { max-width: 64rem; }
-table.swm-claims td.verdict { font-weight: 600; white-space: nowrap; }
-table.swm-claims tr.verdict-holds td.verdict { color: #15803d; }
-table.swm-claims tr.verdict-holds-in-direction-only td.verdict { color: #a16207; }
-table.swm-claims tr.verdict-does-not-hold td.verdict { color: #b91c1c; }
-table.swm-claims tr.verdict-not-run td.verdict { color: #6b7280; }
+.prose:has(div.swm-claims) { max-width: 72rem; }
+div.swm-claims p.counts span { margin-right: 1.2em; white-space: nowrap; }
+div.swm-claims details { border-bottom: 1px solid #e5e7eb; padding: 0.25em 0; }
+div.swm-claims summary { display: grid; grid-template-columns: 3.2em 11em 5.5em 1fr; gap: 0.6em; cursor: pointer; }
+div.swm-claims .verdict { font-weight: 600; }
+div.swm-claims .verdict-holds .verdict { color: #15803d; }
+div.swm-claims .verdict-holds-in-direction-only .verdict { color: #a16207; }
+div.swm-claims .verdict-inconclusive .verdict { color: #1d4ed8; }
+div.swm-claims .verdict-does-not-hold .verdict { color: #b91c1c; }
+div.swm-claims .verdict-not-run .verdict { color: #6b7280; }
+div.swm-claims .not-robust { color: #b91c1c; }
+div.swm-claims dl { display: grid; grid-template-columns: 9em 1fr; gap: 0.2em 0.8em; margin: 0.4em 0 0.6em 3.8em; }
+div.swm-claims dt { color: #6b7280; }
+div.swm-claims dd { margin: 0; overflow-wrap: anywhere; }
 </style>
 """
+DETAILS = ("section", "paper", "ours", "on_paper", "cause", "moved by")  # shown on demand, in this order
 
 
-def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
-    """One table of the claims (a row per claim, the verdict as a class of its row), ASCII only."""
+def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: dict) -> str:
+    """The claims as HTML, ASCII only: the counts and how many verdicts are robust first, then one
+    line per claim (id, verdict, robust or not, the claim), its numbers and cause on demand."""
+    assessed = {c["id"]: c for c in robust["claims"]}
 
-    def cell(value) -> str:
+    def text(value) -> str:
         if isinstance(value, dict):  # on_paper: how the check reads on the paper's own numbers
             value = value.get("reading")
         return html.escape("" if value is None else str(value))
 
-    tally = ", ".join(f"{counts[v]} {cell(v)}" for v in VERDICTS)
-    head = "".join(f"<th>{f}</th>" for f in CLAIM_FIELDS)
-    rows = "\n".join(
-        f'<tr class="verdict-{c["verdict"].replace(" ", "-")}">'
-        + "".join(f'<td class="{f}">{cell(c.get(f))}</td>' for f in CLAIM_FIELDS)
-        + "</tr>"
-        for c in claims
-    )
-    text = (
+    def line(c: dict) -> str:
+        found = assessed.get(c["id"], {"robust": None, "moves": []})
+        sure = {True: "robust", False: "not robust", None: "--"}[found["robust"]]
+        values = {**c, "moved by": "; ".join(found["moves"]) or None}
+        details = "".join(
+            f"<dt>{k.replace('_', ' ')}</dt><dd>{text(values.get(k))}</dd>" for k in DETAILS if values.get(k)
+        )
+        return (
+            f'<details class="verdict-{c["verdict"].replace(" ", "-")}"><summary><span>{c["id"]}</span>'
+            f'<span class="verdict">{text(c["verdict"])}</span>'
+            f'<span class="{sure.replace(" ", "-")}">{sure}</span><span>{text(c["claim"])}</span></summary>'
+            f"<dl>{details}</dl></details>"
+        )
+
+    tally = "".join(f"<span>{counts[v]} {text(v)}</span>" for v in VERDICTS)
+    page = (
         f"{html_comment(prov)}{HTML_STYLE}"
-        f'<div class="swm-claims">\n<p>The paper\'s claims, each with the verdict our metrics give it '
-        f"({len(claims)} claims: {tally}).</p>\n"
-        f'<table class="swm-claims">\n<thead><tr>{head}</tr></thead>\n<tbody>\n{rows}\n</tbody>\n</table>\n</div>\n'
+        f'<div class="swm-claims">\n<p class="counts"><strong>{len(claims)} claims:</strong> {tally}</p>\n'
+        f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
+        "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; see the PDF's robustness table). "
+        "Click a claim for its numbers and cause.</p>\n" + "\n".join(map(line, claims)) + "\n</div>\n"
     )
-    return text.encode("ascii", "xmlcharrefreplace").decode()
+    return page.encode("ascii", "xmlcharrefreplace").decode()
 
 
 # ---------------------------------------------------------------- the verb
@@ -348,13 +375,26 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict]) -> str:
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    prov = job.provenance(inputs=[args.claims, args.claims_table, args.comparison, *args.macros, *tables, *figures])
+    prov = job.provenance(
+        inputs=[
+            args.claims,
+            args.claims_table,
+            args.robustness,
+            args.robustness_table,
+            args.comparison,
+            *args.macros,
+            *tables,
+            *figures,
+        ]
+    )
     counts, claims = read_claims(args.claims)
+    robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     study = job.config["study"]
-    macros = front_macros(prov, study, counts, tables, figures)
+    macros = front_macros(prov, study, counts, robust, tables, figures)
     write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
-    write_text(args.html, claims_html(job.provenance(inputs=[args.claims]), counts, claims))  # made from it alone
+    html_prov = job.provenance(inputs=[args.claims, args.robustness])
+    write_text(args.html, claims_html(html_prov, counts, claims, robust))  # made from these alone
     verb.report(
         job,
         f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",

@@ -3,6 +3,7 @@ import json
 import re
 import shlex
 import sys
+from pathlib import Path
 from functools import lru_cache
 
 from snakemake.io import regex_from_filepattern

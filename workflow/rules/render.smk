@@ -372,6 +372,40 @@ rule all_planning:
 
 
 # The reproduction document: every table of TABLE_INPUTS and every figure of FIGURE_INPUTS
+# How sure each verdict is: the claims' own axes (seeds, the upright-box yaw) and the verdicts
+# of reference builds (another MuJoCo version), each a dated file (swm/render/robustness.py).
+REFERENCE_BUILDS = sorted(
+    str(p.relative_to(workflow.basedir))
+    for p in Path(workflow.basedir, "workflow/reference/builds").glob("*.json")
+)
+
+
+rule robustness:
+    input:
+        claims="results/claims.json",
+        references=REFERENCE_BUILDS,
+    output:
+        tex="tables/robustness.tex",
+        json="results/robustness.json",
+    log:
+        log_path("render", "robustness"),
+    benchmark:
+        bench_path("render", "robustness")
+    group:
+        "render"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code_key("robustness"),
+    shell:
+        "python -m swm robustness --claims {input.claims} --references {input.references}"
+        " --out {output.tex} --json {output.json} --config '{{}}' > {log} 2>&1"
+
+
 # in their order (a table or figure added there appears in it with no edit here), the
 # comparison and the claims behind a front page, compiled with pdflatex; and the claims
 # table as HTML, which the report's landing page shows (workflow/report/workflow.rst). The
@@ -390,6 +424,8 @@ rule reproduction:
         comparison="tables/comparison.tex",
         claims="results/claims.json",
         claims_table="tables/claims.tex",
+        robustness="results/robustness.json",
+        robustness_table="tables/robustness.tex",
         macros=["tables/numbers.tex", "tables/timing.tex"],
     output:
         pdf=report(
@@ -422,6 +458,7 @@ rule reproduction:
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
         " --claims {input.claims} --claims-table {input.claims_table} --comparison {input.comparison}"
+        " --robustness {input.robustness} --robustness-table {input.robustness_table}"
         " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"
         " {input.documents} > {log.verb} 2>&1"
 

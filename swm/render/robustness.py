@@ -1,0 +1,167 @@
+"""Verb `robustness`: how sure each verdict is, claim by claim, along every axis we can move.
+
+`python -m swm robustness --claims results/claims.json --references REF... --out
+tables/robustness.tex --json results/robustness.json --config '{}'`
+
+Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with one seed
+left out agree (``claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
+build), under each reference build (another MuJoCo version: a dated file of that build's
+verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
+(claims about one-step pose error). A verdict is robust when every axis that applies agrees
+with it; what moves one that is not is named, axis by axis.
+
+A reference is made from another build's results/claims.json by
+`python -m swm.render.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
+(docs/environment.md gives the whole recipe for the MuJoCo version the lock did not choose).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from swm.errors import ArtifactError
+from swm.io import read_json, write_json, write_text
+from swm.provenance import latex_header
+from swm.render.claims import PAPER_SEEDS, agreement, plain_tex
+from swm.render.latex import row
+
+NOT_RUN = "not run"
+WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
+
+
+def columns(axes: int) -> str:
+    fixed = [WIDTHS["id"], WIDTHS["verdict"], *[WIDTHS["axis"]] * axes, WIDTHS["robust"]]
+    widths = [*fixed, 0.94 - sum(fixed)]
+    return "@{}" + "".join(f"p{{{w:.3f}\\linewidth}}" for w in widths) + "@{}"
+
+
+SHORT = {"holds": "holds", "holds in direction only": "direction", "inconclusive": "inconclusive",
+         "does not hold": "fails", NOT_RUN: "not run"}  # fmt: skip
+
+
+def reference_label(document: dict) -> str:
+    """'MuJoCo 4.1.0' from a reference's record of the build it was made from."""
+    return f"MuJoCo {document['build']['versions']['mujoco']}"
+
+
+def read_reference(path: str) -> dict:
+    document = read_json(path, required=("kind", "made", "how", "build", "claims"))
+    if document["kind"] != "claims-reference":
+        raise ArtifactError(f"{path}: not a reference build's verdicts (kind {document['kind']!r})")
+    return document
+
+
+def assess(row: dict, references: list[dict], seeds: int) -> dict:
+    """One claim's verdict on every axis, whether it is robust and what moves it."""
+    base = row["paper_seeds"] or row["verdict"]
+    axes = {"one seed out": row["leave_one_out"]}
+    if row["paper_seeds"] is not None:
+        axes[f"{seeds} seeds"] = row["verdict"]
+    for ref in references:
+        axes[reference_label(ref)] = ref["claims"].get(row["id"], {}).get("verdict")
+    axes["upright yaw"] = row["upright"]
+    moves = []
+    for axis, found in axes.items():
+        if axis == "one seed out":
+            if found["of"] and found["agree"] < found["of"]:
+                moves.append(f"one seed out: {found['agree']} of {found['of']} agree")
+        elif found not in (None, NOT_RUN) and found != base:
+            moves.append(f"{axis}: {SHORT[found]}")
+    return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
+
+
+def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[str, dict]:
+    document = read_json(claims_path, required=("kind", "claims", "provenance"))
+    references = [read_reference(p) for p in reference_paths]
+    seeds = len(document["provenance"]["config"]["seeds"])
+    found = [assess(r, references, seeds) for r in document["claims"]]
+    ran = [f for f in found if f["verdict"] != NOT_RUN]
+    robust = sum(f["robust"] for f in found)
+    heads = [
+        "id",
+        "verdict",
+        "one seed out",
+        *(a for a in found[0]["axes"] if a != "one seed out"),
+        "robust",
+        "moved by",
+    ]
+    body = [
+        row(
+            [
+                f["id"],
+                SHORT[f["verdict"]],
+                agreement(f["axes"]["one seed out"]),
+                *(SHORT.get(v, "--") if v else "--" for a, v in f["axes"].items() if a != "one seed out"),
+                "yes" if f["robust"] else "no",
+                plain_tex("; ".join(f["moves"])),
+            ]
+        )
+        for f in found
+    ]
+    refs = "; ".join(f"{reference_label(r)}: built {r['made']} at {r['build']['commit'][:7]}" for r in references)
+    caption = (
+        f"How sure each verdict is: {robust} of {len(ran)} verdicts that ran are robust (every axis agrees). "
+        f"Verdict at the paper's seeds ({', '.join(map(str, PAPER_SEEDS))}); one seed out: how many of the "
+        "verdicts with one seed left out agree; then the verdict at every seed of this build, under each "
+        "reference build" + (f" ({refs})" if refs else " (none given)") + ", and with one-step pose error "
+        "on upright boxes only (a tilted box's yaw is not its heading); -- where the axis does not apply."
+    )
+    lines = [
+        f"\\begin{{longtable}}{{{columns(len(heads) - 4)}}}",
+        f"\\caption{{{plain_tex(caption)}}}\\label{{tab:robustness}}\\\\",
+        "\\toprule",
+        row(heads),
+        "\\midrule",
+        "\\endhead",
+        "\\bottomrule",
+        "\\endfoot",
+        *body,
+        "\\end{longtable}",
+    ]
+    text = latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": prov}
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--claims", required=True, help="results/claims.json of this build")
+    parser.add_argument(
+        "--references", nargs="*", default=[], help="reference builds' verdicts (claims-reference JSON)"
+    )
+    parser.add_argument("--out", required=True, help="LaTeX file (a longtable) to write")
+    parser.add_argument("--json", required=True, help="JSON of every claim's axes")
+    parser.add_argument("--config", required=True, help="JSON: {}")
+
+
+def main(job) -> None:
+    prov = job.provenance(inputs=[job.args.claims, *job.args.references])
+    text, document = rendered(job.args.claims, job.args.references, prov)
+    write_json(job.args.json, document)
+    write_text(job.args.out, text)
+    print(f"robustness: {document['robust']} of {document['ran']} verdicts robust -> {job.args.out}")
+
+
+def reference(argv: list[str] | None = None) -> None:
+    """A reference file from another build's claims (its verdicts and the build they came from)."""
+    parser = argparse.ArgumentParser(prog="python -m swm.render.robustness", description=reference.__doc__)
+    parser.add_argument("claims", help="the other build's results/claims.json")
+    parser.add_argument("--made", required=True, help="the date of that build, YYYY-MM-DD")
+    parser.add_argument("--how", required=True, help="how that build differs and how it was made")
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args(argv)
+    document = read_json(args.claims, required=("kind", "claims", "provenance"))
+    prov = document["provenance"]
+    write_json(
+        args.out,
+        {
+            "kind": "claims-reference",
+            "made": args.made,
+            "how": args.how,
+            "build": {"commit": prov["git"]["commit"], "versions": prov["versions"], "dirty": prov["git"].get("dirty")},
+            "claims": {c["id"]: {"verdict": c["verdict"], "ours": c["ours"]} for c in document["claims"]},
+        },
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(reference())
