@@ -245,7 +245,9 @@ def test_every_number_of_the_front_page_is_a_macro(project):
     tex = (project / "reports/reproduction.tex").read_text()
     preamble, body = tex.split("\\begin{document}")
     defined = dict(re.findall(r"^\\newcommand\{\\(Repro\w+)\}\{(.*)\}$", preamble, re.M))
-    assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims"} <= set(defined)
+    assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims", "ReproRobust"} <= set(
+        defined
+    )
     assert {reproduction.verdict_macro(v) for v in COUNTS} <= set(defined)
     front = body.split("\\tableofcontents")[0]
     used = set(re.findall(r"\\(Repro\w+)", front))
@@ -258,7 +260,12 @@ def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
     tex = (project / "reports/reproduction.tex").read_text()
     preamble, body = tex.split("\\begin{document}")
     assert re.findall(r"^\\input\{(.+)\}$", preamble, re.M) == ["tables/numbers.tex", "tables/timing.tex"]
-    assert re.findall(r"^\\input\{(.+)\}$", body, re.M) == ["tables/claims.tex", *TABLES, "tables/comparison.tex"]
+    assert re.findall(r"^\\input\{(.+)\}$", body, re.M) == [
+        "tables/claims.tex",
+        "tables/robustness.tex",
+        *TABLES,
+        "tables/comparison.tex",
+    ]
     assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == FIGURES
     text = pdftotext(project / "reports/reproduction.pdf")
     assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
@@ -282,6 +289,8 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
     given = {
         "results/claims.json",
         "tables/claims.tex",
+        "results/robustness.json",
+        "tables/robustness.tex",
         "tables/comparison.tex",
         "tables/numbers.tex",
         "tables/timing.tex",

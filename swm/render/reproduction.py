@@ -204,7 +204,7 @@ object counts $N$ & \ReproObjects \\
 \midrule
 claims & \ReproClaims \\
 {counts}
-robust verdicts & \ReproRobust{{}} of the \ReproRobustOf{{}} that ran (Section~2) \\
+robust verdicts & \ReproRobust{{}} of the \ReproRobustOf{{}} that ran (the section on how sure each verdict is) \\
 \midrule
 tables & \ReproTables \\
 figures & \ReproFigures \\

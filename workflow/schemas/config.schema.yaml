@@ -290,6 +290,9 @@ $defs:
       properties:
         condition: {$ref: "#/$defs/condition"}
         threads: {$ref: "#/$defs/count"}
+    robustness:  # nothing: the claims file and the reference builds say everything it needs
+      type: object
+      additionalProperties: false
     reproduction:  # the whole study config: the front page states its hash, seeds and object counts
       type: object
       additionalProperties: false
