@@ -474,7 +474,7 @@ def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path)
     assert "recomputed 'N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
     (tmp_path / "doc.tex").write_text(
-        "\\documentclass{article}\\usepackage{booktabs,longtable,amssymb}"
+        "\\documentclass{article}\\usepackage{booktabs,longtable,array,amssymb}"
         "\\begin{document}\\input{tables/claims.tex}\\end{document}\n"
     )
     latex = subprocess.run(

@@ -162,7 +162,7 @@ def test_generated_tables_compile_with_pdflatex(smoke_project, tmp_path):
         raise AssertionError("pdflatex not found: run ./install.sh")
     inputs = "\n".join(f"\\input{{{smoke_project}/tables/{name}.tex}}" for name in (*TABLES, "comparison", "claims"))
     (tmp_path / "doc.tex").write_text(
-        "\\documentclass{article}\n\\usepackage{booktabs,longtable}\n\\usepackage{amsmath}\n"
+        "\\documentclass{article}\n\\usepackage{booktabs,longtable,array}\n\\usepackage{amsmath}\n"
         f"\\input{{{smoke_project}/tables/numbers.tex}}\n"
         f"\\begin{{document}}\n{inputs}\n\\end{{document}}\n"
     )

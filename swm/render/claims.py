@@ -36,7 +36,7 @@ from swm.io import write_json
 from swm.provenance import latex_header
 from swm.render import checks, numbers, papers, verb
 from swm.render.compare import read_paper
-from swm.render.latex import row
+from swm.render.latex import ragged_columns, row
 from swm.render.lineage import Lineage, Num
 from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
@@ -47,10 +47,7 @@ OPTIONAL = {"tags", "at", "seeds", "cause", "requires", "disagrees"}
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
-COLUMNS = (
-    "@{}p{0.045\\linewidth}p{0.27\\linewidth}p{0.11\\linewidth}p{0.28\\linewidth}p{0.09\\linewidth}"
-    "p{0.08\\linewidth}p{0.065\\linewidth}@{}"
-)
+COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, claim, paper, ours, verdict, ...
 
 
 def read_ledger(path: str) -> list[dict]:
@@ -433,7 +430,7 @@ def below(m: Metrics, claim: str, what: str, text) -> str:
     return row(
         m.lineage.row(
             claim,
-            ["", Num(what, op, lambda: f"\\multicolumn{{6}}{{p{{0.93\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
+            ["", Num(what, op, lambda: f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
         )
     )
 

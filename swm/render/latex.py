@@ -23,6 +23,12 @@ def pm(values: list[float], digits: int = 3, bold: bool = False) -> str:
     return f"\\mathbf{{{body}}}" if bold else body
 
 
+def ragged_columns(widths: list[float]) -> str:
+    """A longtable's column spec: a left-aligned paragraph column per width (a fraction of the
+    line; with their padding they should add up to less than one)."""
+    return "@{}" + "".join(f">{{\\raggedright\\arraybackslash}}p{{{w:.3f}\\linewidth}}" for w in widths) + "@{}"
+
+
 def cell(values: list[float], digits: int = 3, bold: bool = False) -> str:
     """A table cell '$m \\pm s$' over seeds."""
     return f"${pm(values, digits, bold)}$"

@@ -24,7 +24,7 @@ from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
 from swm.render.claims import PAPER_SEEDS, agreement, plain_tex
-from swm.render.latex import row
+from swm.render.latex import ragged_columns, row
 
 NOT_RUN = "not run"
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
@@ -32,8 +32,7 @@ WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the
 
 def columns(axes: int) -> str:
     fixed = [WIDTHS["id"], WIDTHS["verdict"], *[WIDTHS["axis"]] * axes, WIDTHS["robust"]]
-    widths = [*fixed, 0.94 - sum(fixed)]
-    return "@{}" + "".join(f"p{{{w:.3f}\\linewidth}}" for w in widths) + "@{}"
+    return ragged_columns([*fixed, 0.84 - sum(fixed)])
 
 
 SHORT = {"holds": "holds", "holds in direction only": "direction", "inconclusive": "inconclusive",
@@ -93,7 +92,7 @@ def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[
                 SHORT[f["verdict"]],
                 agreement(f["axes"]["one seed out"]),
                 *(SHORT.get(v, "--") if v else "--" for a, v in f["axes"].items() if a != "one seed out"),
-                "yes" if f["robust"] else "no",
+                "--" if f["verdict"] == NOT_RUN else "yes" if f["robust"] else "no",
                 plain_tex("; ".join(f["moves"])),
             ]
         )
