@@ -346,7 +346,7 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: 
 
     def line(c: dict) -> str:
         found = assessed.get(c["id"], {"robust": None, "moves": []})
-        sure = {True: "robust", False: "not robust", None: "--"}[found["robust"]]
+        sure = "--" if c["verdict"] == "not run" else {True: "robust", False: "not robust", None: "--"}[found["robust"]]
         values = {**c, "moved by": "; ".join(found["moves"]) or None}
         details = "".join(
             f"<dt>{k.replace('_', ' ')}</dt><dd>{text(values.get(k))}</dd>" for k in DETAILS if values.get(k)
