@@ -447,7 +447,7 @@ def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outco
         held = sum(o.verdict == HOLDS for o in found)
         largest = max(o.detail[n]["p"] for o in found)
         verdicts.append(worst([o.verdict for o in found]))
-        texts.append(f"below at {held} of {len(found)} horizons ({p_text(largest).replace('p =', 'largest p')})")
+        texts.append(f"significant at {held} of {len(found)} horizons ({p_text(largest).replace('p =', 'largest p')})")
         detail[n] = {int(h): o.detail[n] for h, o in zip(horizons, found)}
     return Outcome(worst(verdicts), per_n(ns, texts), detail)
 
