@@ -187,6 +187,7 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
         "numbers",
         "compare",
         "claims",
+        "robustness",
         "reproduction",
         "plan",
         "planstats",
