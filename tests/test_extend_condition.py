@@ -64,7 +64,7 @@ def extended(smoke_project, tmp_path_factory):
 
 # what reads every planning metric, so gains the new condition: Table IV and the per-seed
 # table (its inputs, though it shows learned conditions only), the macros, plan time, and
-# what reads them (the paper comparison, the claims, the report)
+# what reads them (the paper comparison, the claims and how sure each verdict is, the report)
 READERS = {
     ("table", (("table", "planning"),)),
     ("table", (("table", "planseed"),)),
@@ -72,6 +72,7 @@ READERS = {
     ("timing", ()),
     ("compare", ()),
     ("claims", ()),
+    ("robustness", ()),
     ("reproduction", ()),
     ("all", ()),
 }

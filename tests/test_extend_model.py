@@ -91,6 +91,7 @@ def test_a_new_family_plans_its_jobs_and_the_tables_that_gain_it_only(extended):
         "compare",
         "numbers",
         "reproduction",
+        "robustness",
     ]
     # and it really trains (with the thresholds its family declares it takes) and takes its rung
     snakemake(extended, *SMOKE, "tables/ladder.tex")

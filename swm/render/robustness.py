@@ -4,7 +4,7 @@
 tables/robustness.tex --json results/robustness.json --config '{}'`
 
 Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with one seed
-left out agree (``claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
+left out agree (``swm.render.claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
 build), under each reference build (another MuJoCo version: a dated file of that build's
 verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
 (claims about one-step pose error). A verdict is robust when every axis that applies agrees

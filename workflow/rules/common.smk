@@ -201,7 +201,7 @@ SEED_BLOCKS = swm_jobs.seed_blocks(config["seeds"])
 
 
 def block_rule(stage, block):
-    """The name of a stage's rule for one block of seeds: the stage's own for block 0."""
+    """A stage's rule name for one block of seeds (the stage's own name for block 0)."""
     return stage if block == 0 else f"{stage}_seeds{block}"
 
 
