@@ -101,8 +101,9 @@ def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[
     refs = "; ".join(f"{reference_label(r)}: built {r['made']} at {r['build']['commit'][:7]}" for r in references)
     caption = (
         f"How sure each verdict is: {robust} of {len(ran)} verdicts that ran are robust (every axis agrees). "
-        f"Verdict at the paper's seeds ({', '.join(map(str, PAPER_SEEDS))}); one seed out: how many of the "
-        "verdicts with one seed left out agree; then the verdict at every seed of this build, under each "
+        f"Verdict at the paper's seeds ({', '.join(map(str, PAPER_SEEDS))}); one seed out: of the verdicts on "
+        "every seed of this build but one, in turn, how many agree with its verdict on all of them; then that "
+        "verdict at every seed of this build (when it has more than the paper's), under each "
         "reference build" + (f" ({refs})" if refs else " (none given)") + ", and with one-step pose error "
         "on upright boxes only (a tilted box's yaw is not its heading); -- where the axis does not apply."
     )
