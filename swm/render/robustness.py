@@ -19,6 +19,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+
+import yaml
 
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
@@ -45,9 +48,17 @@ def reference_label(document: dict) -> str:
 
 
 def read_reference(path: str) -> dict:
-    document = read_json(path, required=("kind", "made", "how", "build", "claims"))
-    if document["kind"] != "claims-reference":
-        raise ArtifactError(f"{path}: not a reference build's verdicts (kind {document['kind']!r})")
+    """A reference build's verdicts: YAML, like the other references (a source of this tree, not
+    an artifact of it: the audit walks no further)."""
+    try:
+        document = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ArtifactError(f"{path}: not a readable reference build ({err})") from None
+    missing = [k for k in ("kind", "made", "how", "build", "claims") if k not in (document or {})]
+    if missing or document["kind"] != "claims-reference":
+        raise ArtifactError(
+            f"{path}: not a reference build's verdicts (needs kind claims-reference, made, how, build, claims)"
+        )
     return document
 
 
@@ -151,16 +162,14 @@ def reference(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     document = read_json(args.claims, required=("kind", "claims", "provenance"))
     prov = document["provenance"]
-    write_json(
-        args.out,
-        {
-            "kind": "claims-reference",
-            "made": args.made,
-            "how": args.how,
-            "build": {"commit": prov["git"]["commit"], "versions": prov["versions"], "dirty": prov["git"].get("dirty")},
-            "claims": {c["id"]: {"verdict": c["verdict"], "ours": c["ours"]} for c in document["claims"]},
-        },
-    )
+    reference_document = {
+        "kind": "claims-reference",
+        "made": args.made,
+        "how": args.how,
+        "build": {"commit": prov["git"]["commit"], "versions": prov["versions"], "dirty": prov["git"].get("dirty")},
+        "claims": {c["id"]: {"verdict": c["verdict"], "ours": c["ours"]} for c in document["claims"]},
+    }
+    write_text(args.out, yaml.safe_dump(reference_document, allow_unicode=True, sort_keys=True, width=120))
 
 
 if __name__ == "__main__":

@@ -376,7 +376,7 @@ rule all_planning:
 # of reference builds (another MuJoCo version), each a dated file (swm/render/robustness.py).
 REFERENCE_BUILDS = sorted(
     str(p.relative_to(workflow.basedir))
-    for p in Path(workflow.basedir, "workflow/reference/builds").glob("*.json")
+    for p in Path(workflow.basedir, "workflow/reference/builds").glob("*.yaml")
 )
 
 
