@@ -304,10 +304,15 @@ def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
     return Outcome(worst(verdicts), per_n(ns, texts), detail)
 
 
+def is_rate(q: dict) -> bool:
+    """Whether a quantity is a planning success rate whose episodes can be counted."""
+    return q.get("kind") == "planning" and q.get("field") == "success" and q["of"] in ("mean", "seed_min", "seed_max")
+
+
 def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     """(successes, episodes) of a rate quantity: every seed's episodes pooled (``of: mean``), or
     the weakest or strongest seed's (``of: seed_min``, ``seed_max``)."""
-    if q.get("kind") != "planning" or q.get("field") != "success" or q["of"] not in ("mean", "seed_min", "seed_max"):
+    if not is_rate(q):
         raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
     counts = [
         (int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success")))
@@ -609,12 +614,7 @@ def validate(spec: dict, where: str) -> None:
         if key in spec and not (spec["kind"] == "significance" and spec[key].get("of") == "episodes"):
             parse(spec[key], f"{where}, {key}")
     if spec["kind"] == "value" and "episodes" in spec:
-        q = spec["quantity"]
-        if (
-            q.get("kind") != "planning"
-            or q.get("field") != "success"
-            or q["of"] not in ("mean", "seed_min", "seed_max")
-        ):
+        if not is_rate(spec["quantity"]):
             raise PipelineError(
                 f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
             )

@@ -130,8 +130,8 @@ RETENTION = "mean off-diagonal F1 / mean diagonal F1 of the seed-mean matrix"
 
 def retention(m: Metrics, model: str, ns: list[int]) -> float | None:
     """The mean off-diagonal F1 (trained at one count, run at another) over the mean diagonal
-    F1 of the seed-mean matrix, as the paper takes it (0.827 / 0.832 = 99.4 %); None with
-    fewer than two object counts."""
+    F1 of the seed-mean matrix, as the paper takes its retention (its transfer claim's two
+    means, the diagonal's and the off-diagonal's); None with fewer than two object counts."""
     if len(ns) < 2:
         return None
     return transfer_f1(m, model, ns, diagonal=False) / transfer_f1(m, model, ns, diagonal=True)

@@ -46,7 +46,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
-from swm.render.checks import VERDICTS  # in the order the front page counts them
+from swm.render.checks import NOT_RUN, VERDICTS  # in the order the front page counts them
 from swm.render.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
@@ -346,7 +346,7 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: 
 
     def line(c: dict) -> str:
         found = assessed.get(c["id"], {"robust": None, "moves": []})
-        sure = "--" if c["verdict"] == "not run" else {True: "robust", False: "not robust", None: "--"}[found["robust"]]
+        sure = "--" if c["verdict"] == NOT_RUN else {True: "robust", False: "not robust", None: "--"}[found["robust"]]
         values = {**c, "moved by": "; ".join(found["moves"]) or None}
         details = "".join(
             f"<dt>{k.replace('_', ' ')}</dt><dd>{text(values.get(k))}</dd>" for k in DETAILS if values.get(k)

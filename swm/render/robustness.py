@@ -26,10 +26,10 @@ import yaml
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
+from swm.render.checks import NOT_RUN, VERDICTS
 from swm.render.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
 
-NOT_RUN = "not run"
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
 
 
@@ -38,8 +38,7 @@ def columns(axes: int) -> str:
     return ragged_columns([*fixed, 0.84 - sum(fixed)])
 
 
-SHORT = {"holds": "holds", "holds in direction only": "direction", "inconclusive": "inconclusive",
-         "does not hold": "fails", NOT_RUN: "not run"}  # fmt: skip
+SHORT = dict(zip(VERDICTS, ("holds", "direction", "inconclusive", "fails", "not run")))  # a verdict in a narrow column
 
 
 def reference_label(document: dict) -> str:
