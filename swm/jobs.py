@@ -6,15 +6,21 @@ cut reruns no job (``swm.codegraph`` keys each job on the modules its verb impor
 
 from __future__ import annotations
 
-SEED_BLOCK = 3  # seeds per training or evaluation job
+PAPER_BLOCK = 3  # seeds 0-2, the paper's, are one block: adding seeds never reruns them
+SEED_BLOCK = 7  # seeds per block after them: seeds 3-9 are one block, so ten seeds are two
+
+
+def block_of(seed: int) -> int:
+    return 0 if seed < PAPER_BLOCK else 1 + (seed - PAPER_BLOCK) // SEED_BLOCK
 
 
 def seed_blocks(seeds: list[int]) -> dict[int, list[int]]:
-    """The study's seeds in blocks of ``SEED_BLOCK`` by value, {block: its seeds}: seeds 0-2
-    are block 0, 3-5 block 1, ... A training or evaluation job covers one block of one (model,
-    N), so it amortises starting Python and torch over a few seeds, while adding a seed reruns
-    only its own block's jobs (seeds 0-9 after seeds 0-2: blocks 1-3, never block 0)."""
+    """The study's seeds in blocks by value, {block: its seeds}: seeds 0-2 are block 0, 3-9
+    block 1, 10-16 block 2, ... A training or evaluation job covers one block of one (model,
+    N): it pays for starting Python and torch (about 3.5 s a job here) once per block, while
+    adding a seed reruns only its own block's jobs (seeds 0-9 after seeds 0-2: block 1 only).
+    A block's seeds run one after another, so a cluster gets fewer, longer jobs."""
     blocks: dict[int, list[int]] = {}
     for seed in sorted(seeds):
-        blocks.setdefault(seed // SEED_BLOCK, []).append(seed)
+        blocks.setdefault(block_of(seed), []).append(seed)
     return blocks

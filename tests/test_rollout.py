@@ -1,4 +1,4 @@
-"""Rollout on whole trajectories: horizon 1 is the one-step evaluation, no-op is exact."""
+"""Rollout on whole trajectories: horizon 1 is the one-step evaluation (upright boxes too), no-op is exact."""
 
 import json
 
@@ -49,7 +49,8 @@ def evaluate(root, verb, model, data, cfg, out):
 
 
 def rollout(study, root, model, data="episodes.parquet"):
-    cfg = {"horizon": HORIZON, "subset": "all", **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}}
+    cfg = {"horizon": HORIZON, "subset": "all", "upright_tilt_deg": 10}
+    cfg |= {k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}
     return evaluate(root, "rollout", model, data, cfg, f"rollout_{model}_{data}.json")
 
 
@@ -69,6 +70,7 @@ def test_horizon_one_is_the_one_step_evaluation_of_the_same_transitions(study, h
     for key in ("overall", "changed", "unchanged"):
         assert first["l2"][key][0] == onestep["l2"][key], key
         assert first["l2_unwrapped_yaw"][key][0] == onestep["l2_unwrapped_yaw"][key], key
+        assert first["l2_upright"][key][0] == onestep["l2_upright"][key], key
     assert first["l2"]["mover"][0] == onestep["l2"]["changed"]  # one step: moved from the start = changed
 
 
@@ -119,7 +121,7 @@ def test_rows_that_are_not_whole_episodes_are_refused(study, heldout):
     table = transitions.read(heldout / "episodes.parquet")
     shuffled = table.take(np.random.default_rng(1).permutation(table.num_rows))
     write_parquet(heldout / "shuffled.parquet", shuffled, transitions.KIND, {"verb": "test"})
-    cfg = {"horizon": 2, "subset": "all", "eps_xy": 1e-3, "eps_yaw": 1e-2}
+    cfg = {"horizon": 2, "subset": "all", "eps_xy": 1e-3, "eps_yaw": 1e-2, "upright_tilt_deg": 10}
     done = swm_cli(
         heldout,
         "rollout",

@@ -443,7 +443,7 @@ def test_adding_a_seed_plans_only_that_seeds_jobs_and_what_reads_them(smoke_proj
     from swm.jobs import seed_blocks
 
     project = shutil.copytree(smoke_project, tmp_path / "project", symlinks=True)
-    assert seed_blocks([0, 1, 2, 3, 7]) == {0: [0, 1, 2], 1: [3], 2: [7]}
+    assert seed_blocks([0, 1, 2, 3, 9, 10]) == {0: [0, 1, 2], 1: [3, 9], 2: [10]}
     study = project / "workflow/profiles/smoke/study.yaml"
     study.write_text(study.read_text().replace("seeds: [0]", "seeds: [0, 3]"))
     jobs = planned(project)

@@ -9,6 +9,8 @@ reach h and their objects, overall and split two ways:
 - ``mover`` / ``static``: by whether the object's true pose at t+h differs from its pose
   at the start t by more than the change thresholds (the mover-only error, which the
   released code did not have).
+``l2_upright`` pools the same splits over the slots whose box is upright in the step into t+h
+(tilt at most ``evaluation.upright_tilt_deg``), where the yaw is the box's heading.
 Every start advances at once: one batched prediction per horizon step (``closed_loop``,
 which the diagnostics of ``swm.eval.diagnosis`` walk too, with a predictor of their own).
 """
@@ -17,6 +19,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from typing import NamedTuple
+
+import math
 
 import numpy as np
 import torch
@@ -32,13 +36,19 @@ METRIC = {
     "help": "open-loop rollout error by horizon of a checkpoint on whole trajectories",
     "fields": ["model", "n", "seed", "data", "horizon", "starts", "l2"],
     "data": "heldout",
-    "config": {"horizon": "evaluation.rollout.horizon", "eps_xy": "labels.eps_xy", "eps_yaw": "labels.eps_yaw"},
+    "config": {
+        "horizon": "evaluation.rollout.horizon",
+        "eps_xy": "labels.eps_xy",
+        "eps_yaw": "labels.eps_yaw",
+        "upright_tilt_deg": "evaluation.upright_tilt_deg",
+    },
     "constants": {"subset": "all"},  # whole held-out trajectories
     "job": "evaluate",
 }
 
 __all__ = ["add_arguments", "closed_loop", "main", "rollout"]
 SUBSETS = ("overall", "changed", "unchanged", "mover", "static")
+ERRORS = ("l2", "l2_unwrapped_yaw", "l2_upright")  # the paper's pose error and its two variants
 # (state, action, logged rows) -> (next poses, gate); the default is the model's own predict
 Predictor = Callable[[Tensor, Tensor, Tensor], tuple[Tensor, Tensor]]
 
@@ -92,7 +102,8 @@ def closed_loop(ev, horizon: int, predict: Predictor | None = None) -> Iterator[
 def rollout(ev, cfg: dict) -> dict:
     d = ev.data
     start_poses = poses_of(d.state)
-    curves = {"horizon": [], "starts": [], "l2": {k: [] for k in SUBSETS}, "l2_unwrapped_yaw": {k: [] for k in SUBSETS}}
+    upright_tilt = math.radians(cfg["upright_tilt_deg"])
+    curves = {"horizon": [], "starts": []} | {key: {k: [] for k in SUBSETS} for key in ERRORS}
     with torch.no_grad():
         for step in closed_loop(ev, cfg["horizon"]):
             truth = d.next_poses[step.now]
@@ -103,13 +114,16 @@ def rollout(ev, cfg: dict) -> dict:
                 "mover": moved,
                 "static": ~moved,
             }
+            upright = d.tilt[step.now] <= upright_tilt
+            error = pose_error(step.predicted, truth)
             curves["horizon"].append(step.horizon)
             curves["starts"].append(len(step.starts))
-            for key, errors in (
-                ("l2", pose_error(step.predicted, truth)),
-                ("l2_unwrapped_yaw", pose_error(step.predicted, truth, wrap=False)),
-            ):
-                for name, value in pooled(errors, masks).items():
+            for key, (errors, kept) in {
+                "l2": (error, masks),
+                "l2_unwrapped_yaw": (pose_error(step.predicted, truth, wrap=False), masks),
+                "l2_upright": (error[upright], {name: mask[upright] for name, mask in masks.items()}),
+            }.items():
+                for name, value in pooled(errors, kept).items():
                     curves[key][name].append(value)
     return {"data": "heldout", "subset": cfg["subset"], "transitions": len(d), **curves}
 

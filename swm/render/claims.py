@@ -217,7 +217,7 @@ def upright_check(spec: dict) -> dict | None:
 
 def robustness(m: Metrics, claim: dict, cfg: dict) -> dict:
     """The claim's verdict on the paper's seeds alone (a build with more seeds), and with pose
-    error scored on upright boxes only (a claim about one-step pose error); None where the
+    error scored on upright boxes only (a claim about pose error, one-step or rollout); None where the
     axis does not apply or its metrics are absent."""
     found = {"paper_seeds": None, "upright": None}
     if set(m.seeds()) > set(PAPER_SEEDS):

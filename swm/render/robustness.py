@@ -7,7 +7,7 @@ Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with
 left out agree (``swm.render.claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
 build), under each reference build (another MuJoCo version: a dated file of that build's
 verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
-(claims about one-step pose error). A verdict is robust when every axis that applies agrees
+(claims about pose error, one-step or rollout). A verdict is robust when every axis that applies agrees
 with it; what moves one that is not is named, axis by axis.
 
 A reference is made from another build's results/claims.json by
@@ -38,6 +38,7 @@ def columns(axes: int) -> str:
     return ragged_columns([*fixed, 0.84 - sum(fixed)])
 
 
+UPRIGHT = "upright yaw"  # the axis scoring pose error on upright boxes only
 SHORT = dict(zip(VERDICTS, ("holds", "direction", "inconclusive", "fails", "not run")))  # a verdict in a narrow column
 
 
@@ -69,14 +70,14 @@ def assess(row: dict, references: list[dict], seeds: int) -> dict:
         axes[f"{seeds} seeds"] = row["verdict"]
     for ref in references:
         axes[reference_label(ref)] = ref["claims"].get(row["id"], {}).get("verdict")
-    axes["upright yaw"] = row["upright"]
+    axes[UPRIGHT] = row["upright"]
     moves = []
     for axis, found in axes.items():
         if axis == "one seed out":
             if found["of"] and found["agree"] < found["of"]:
                 moves.append(f"one seed out: {found['agree']} of {found['of']} agree")
         elif found not in (None, NOT_RUN) and found != base:
-            moves.append(f"{axis}: {SHORT[found]}")
+            moves.append(f"{axis}: {SHORT[found]}" + (" (rests on tilted boxes)" if axis == UPRIGHT else ""))
     return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
 
 
@@ -114,8 +115,9 @@ def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[
         f"Verdict at the paper's seeds ({', '.join(map(str, PAPER_SEEDS))}); one seed out: of the verdicts on "
         "every seed of this build but one, in turn, how many agree with its verdict on all of them; then that "
         "verdict at every seed of this build (when it has more than the paper's), under each "
-        "reference build" + (f" ({refs})" if refs else " (none given)") + ", and with one-step pose error "
-        "on upright boxes only (a tilted box's yaw is not its heading); -- where the axis does not apply."
+        "reference build" + (f" ({refs})" if refs else " (none given)") + ", and with pose error "
+        "on upright boxes only (a tilted box's yaw is not its heading: a verdict that moves there rests on tilted "
+        "boxes); -- where the axis does not apply."
     )
     lines = [
         f"\\begin{{longtable}}{{{columns(len(heads) - 4)}}}",
