@@ -179,7 +179,7 @@ def write_parquet_into(tmp: Path, table: pa.Table, kind: str, provenance: dict) 
 
 def read_parquet(path: str | Path, kind: str) -> pa.Table:
     """Read a Parquet artifact, checking that it is whole and of ``kind``."""
-    try:  # one file, not pq.read_table's dataset API, whose import costs a job 0.24 s
+    try:  # one file, not pq.read_table's dataset API, whose import would slow every job
         with pq.ParquetFile(path) as parquet:
             table = parquet.read()
     except FileNotFoundError:

@@ -1,4 +1,4 @@
-"""The rollout diagnosis (issue 18) on real scripted episodes: no-op is exact, a model that
+"""The rollout diagnosis on real scripted episodes: no-op is exact, a model that
 pushes every box the same way leaves the table when arithmetic says, the closed loop is the
 rollout's, and the table and macros read it."""
 

@@ -1,6 +1,6 @@
 """Numbers in the docs: a measured number is dated with the commit and environment that gave it.
 
-A number typed into prose goes stale at the next change. The docs (README.md, docs/*.md) may
+A number typed into prose goes stale at the next change. The docs (README.md, benchmarks/README.md, docs/*.md) may
 hold definitions (the study's values, config.yaml's) and measurements; a measurement (a
 decimal of two or more places, a count out of a total, a ± spread, a percentage, a duration,
 a ratio ×) stands in a section that says where it came from, in a line such as
@@ -21,7 +21,7 @@ import pytest
 
 from conftest import ROOT
 
-DOCS = sorted([ROOT / "README.md", *(ROOT / "docs").glob("*.md")])
+DOCS = sorted([ROOT / "README.md", ROOT / "benchmarks/README.md", *(ROOT / "docs").glob("*.md")])
 MEASURED = re.compile(
     r"(?<![\w.])\d+\.\d{2,}(?![\w.])"  # 0.27, 1.241
     r"|(?<![/\w])\d+/\d+(?![/\w])"  # 16/60 (not 80/10/10, not a path)

@@ -1,4 +1,4 @@
-"""Extension in one place (issue 19): a planning condition of a new type is its module in
+"""Extension in one place: a planning condition of a new type is its module in
 swm/plan/, its config entry and this test. Added to a finished smoke build, it plans its own
 episodes and the planning tables and macros that gain its row, and nothing that was there."""
 

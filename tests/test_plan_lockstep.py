@@ -1,4 +1,4 @@
-"""The learned planner's fast paths and its lockstep episodes (issue 21): the fast
+"""The learned planner's fast paths and its lockstep episodes: the fast
 imagination gives the numbers of `predict` to float rounding, an episode plays the same whichever episodes
 share its job, finished episodes drop out, and a rerun gives the same rows."""
 

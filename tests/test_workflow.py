@@ -182,7 +182,7 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     trained = {w["model"] for rule, w in jobs if rule == "train"}
     sweep = {f"sparse_ls{lam}" for lam in ("0", "0.05", "0.2", "0.5", "1")}
     fractions = {f"sparse_frac{f}" for f in ("0.1", "0.25", "0.5")}
-    variants = {"sparse_converged", "sparse_all"}  # the rollout diagnosis's (issue 18)
+    variants = {"sparse_converged", "sparse_all"}  # the rollout diagnosis's
     assert trained == {"sparse", "sparse_invariant", "sparse_contact", *sweep, *fractions, *variants}
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
     assert {w["condition"] for rule, w in jobs if rule == "plan"} == {

@@ -1,4 +1,4 @@
-"""Why a model's rollout goes where it goes (issue 18): what the rollout metric pools, taken apart.
+"""Why a model's rollout goes where it goes: what the rollout metric pools, taken apart.
 
 Three data files, in this order: the evaluation split (one-step part, config ``subset``),
 the train split (the range of the training inputs, config ``train_subset``), and the

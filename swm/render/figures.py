@@ -538,7 +538,7 @@ def main(job) -> None:
     verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")
 
 
-# ---------------------------------------------------------------- rollout diagnosis (issue 18)
+# ---------------------------------------------------------------- rollout diagnosis
 
 DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # as the table; one without records is left out
 

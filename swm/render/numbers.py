@@ -144,7 +144,7 @@ QUANTITIES = [
         for k in ("sparse", "dense", "noop")
         for what, field in (("", "overall"), ("Changed", "changed"))
     ),
-    # the ladder's unchanged-object column: 0.211 -> 0.111 -> 0.086 -> 0.001 at N=3
+    # the ladder's unchanged-object column, rung by rung
     *(
         Quantity(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
         for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
@@ -170,7 +170,7 @@ QUANTITIES = [
     *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
     Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
     *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
-    # ---- issue 18: what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py) ----
+    # ---- what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py) ----
     # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
     # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
     # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
@@ -267,7 +267,7 @@ QUANTITIES = [
         "percent",
         percent(part_share("sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots")),
     ),
-    # ---- end of issue 18 block ----
+    # ---- end of the rollout diagnosis ----
 ]
 
 

@@ -34,7 +34,7 @@ MODELS = {
     "noop": Model("no-op", "#7f7f7f", "Noop"),
     "dense_matched": Model("dense-matched", "#ff7f0e", "DenseMatched"),
     "sparse_invariant": Model("sparse (invariant)", "#17becf", "SparseInvariant"),
-    # variants that test a cause of the rollout's deviation (issue 18), not the paper's models
+    # variants that test a cause of the rollout's deviation, not the paper's models
     "sparse_converged": Model("sparse (converged)", "#2ca02c", "SparseConverged"),
     "sparse_all": Model("sparse (every transition)", "#bcbd22", "SparseAll"),
 }

@@ -479,7 +479,7 @@ def main(job) -> None:
     verb.write(job, text, f"{len(paths)} metric files", lineage)
 
 
-# ---------------------------------------------------------------- rollout diagnosis (issue 18)
+# ---------------------------------------------------------------- rollout diagnosis
 
 DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
 

@@ -46,13 +46,11 @@ CONDA_ENV = (
 )
 
 # Scheduling (`priority:`; Snakemake starts the ready jobs of highest priority first): the
-# oracle's planning slices, the longest jobs of the DAG (a minute each) and ready from the
-# start, first of all; then every stage before the stages that read it, so the long jobs of
-# data and training (20-30 s: the planning models, the converged sparse) never run alone
-# at the end while one core idles. Replaying the paper build's jobs (their benchmark files)
-# on two cores in 30 random orders among equal priorities, the wall time came within 1.1 %
-# of core-seconds / 2 (up to 2 % with no priorities, 4 % with the stages alone). By rule,
-# `plan` by condition type; any other job 0.
+# oracle's planning slices, the longest jobs of the DAG and ready from the start, first of
+# all; then every stage before the stages that read it, so the long jobs of data and
+# training (the planning models, the converged sparse) never run alone at the end while one
+# core idles (`python benchmarks/dag.py` prints how close a run's wall time came to
+# core-seconds / cores). By rule, `plan` by condition type; any other job 0.
 PRIORITY = {"generate": 3, "split": 2, "train": 1, "plan": {"oracle": 4}}
 
 # Training, evaluation and render jobs take seconds, not much more than a cluster spends on

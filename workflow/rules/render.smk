@@ -39,7 +39,7 @@ TABLE_INPUTS = {
     "transfer": metrics("transfer", LISTED["transfer"]),
     "planning": PLANNING_METRICS,
     "planseed": PLANNING_METRICS,
-    # issue 18: sparse at every N, and the variants that test a cause where they are trained
+    # the rollout diagnosis: sparse at every N, and the variants that test a cause where they are trained
     "rollout_diagnosis": metrics("diagnosis", ["sparse", "noop"])
     + metrics("diagnosis", DIAGNOSIS["variants"], objects=DIAGNOSIS["objects"]),
 }
@@ -342,8 +342,8 @@ for _name in config["models"]:
         )
 
 
-# the lineage of each table's numbers and each figure's series is asked for by name, so a
-# build made before they had one gets it
+# each table's and figure's lineage file is named as a target of its own, so a lineage
+# missing beside an artifact that exists is made
 rule all_prediction:
     input:
         expand(
