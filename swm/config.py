@@ -137,7 +137,16 @@ def fraction_names(config: dict) -> dict[str, tuple[str, float]]:
     return {f"{model}_frac{f:g}": (model, f) for model in se["models"] for f in se["fractions"]}
 
 
-DERIVED = {"fraction_names()": fraction_names, "ablation_names()": ablation_names}  # settings made of several keys
+def beside_conditions(config: dict) -> list[str]:
+    """The planning conditions beside Table IV's (config ``planning.beside``, optional)."""
+    return list(config["planning"].get("beside", {}))
+
+
+DERIVED = {  # settings made of several keys, or of an optional one
+    "fraction_names()": fraction_names,
+    "ablation_names()": ablation_names,
+    "beside_conditions()": beside_conditions,
+}
 
 
 def settings(config: dict, sources: dict[str, str], what: str) -> dict:
@@ -335,6 +344,7 @@ def check(config: dict) -> None:
         "sample_efficiency.models": config["sample_efficiency"]["models"],
         "evaluation.deadband.models": evaluation["deadband"]["models"],
         "evaluation.qualitative.models": evaluation["qualitative"]["models"],
+        "evaluation.diagnosis.variants": evaluation["diagnosis"]["variants"],
         **{f"tables.{table}": names for table, names in config["tables"].items()},
     }
     for key, names in named.items():

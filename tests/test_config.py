@@ -51,6 +51,10 @@ BAD_CONFIGS = {  # what is wrong -> (edit, what the one line must say)
         put("evaluation.qualitative.models", ["sparse", "oc"]),
         "config key evaluation.qualitative.models: no model 'oc'",
     ),
+    "diagnosis variant not configured": (
+        put("evaluation.diagnosis.variants", ["sparse_convergd"]),
+        "config key evaluation.diagnosis.variants: no model 'sparse_convergd'",
+    ),
     "feature mode of a kind without modes": (
         put("models.dense.mode", "contact"),
         "config key models.dense.mode: only sparse models take a feature mode",

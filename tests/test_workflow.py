@@ -11,7 +11,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from conftest import SMOKE, snakemake
-from swm.render import figures, tables
+from swm.render import outputs
 
 DATA_OUTPUTS = [
     "data/N3/seed0/episodes.parquet",
@@ -123,14 +123,14 @@ def test_rebuilding_everything_gives_identical_bytes(smoke_project):
     assert digests(smoke_project, paths) == before
 
 
-TABLES = tuple(tables.TABLES)  # every table the table verb builds
+TABLES = tuple(outputs.declared("tables"))  # every table the table verb builds
 
 
 def test_smoke_dag_builds_every_table_and_figure(smoke_project):
     for name in TABLES:
         text = (smoke_project / f"tables/{name}.tex").read_text()
         assert text.startswith("% ") and "\\begin{tabular}" in text and "1 seed" in text, name
-    for name in figures.FIGURES:
+    for name in outputs.declared("figures"):
         for suffix in ("pdf", "png"):
             assert (smoke_project / f"figures/{name}.{suffix}").stat().st_size > 1000
     assert "\\newcommand" in (smoke_project / "tables/numbers.tex").read_text()

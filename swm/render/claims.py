@@ -45,6 +45,16 @@ TAGS = ("qualified", "retracted", "no table", "timed")
 KEYS = {"id", "section", "claim", "paper", "check"}
 OPTIONAL = {"tags", "at", "seeds", "cause", "requires", "disagrees"}
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
+# What the claims read (workflow/rules/render.smk resolves it, swm.render.outputs): the
+# macros' metrics, the figures' and sparse (invariant)'s parameters; no timed kind, so a claim
+# of wall time is a row marked timed, not checked here.
+READS = [
+    "macros:paper",
+    "macros:rollout_diagnosis",
+    "figure:deadband",
+    "figure:worldmodel",
+    ["efficiency", ["sparse_invariant"]],
+]
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
 COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, claim, paper, ours, verdict, ...

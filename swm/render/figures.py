@@ -10,7 +10,8 @@
 - worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
   per trained and evaluated N, (c) F1 against the train-episode fraction.
 
-The settings a figure takes from --config are its entry of CONFIG.
+The settings a figure takes from --config are those its FIGURES entry names; a figure of
+another module is declared there the same way (``swm.render.outputs``).
 
 Every plotted series is computed inside ``Lineage.series``, named by its panel and series
 (``(a) rollout N=3``, ``sparse``), and recorded as a line of the values it plots
@@ -30,7 +31,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle
 
 from swm.errors import ArtifactError, PipelineError
-from swm.render import style, verb
+from swm.render import outputs, style, verb
 from swm.render.latex import mean_std
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record, load, split_names
@@ -477,9 +478,6 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
 
 def worldmodel(m: Metrics, cfg: dict):
     """``cfg``: ``rollout`` and ``transfer``, the models of those tables (config ``tables``), and ``fractions``."""
-    missing = [k for k in ("rollout", "transfer") if k not in cfg]
-    if missing:
-        raise PipelineError(f"figure worldmodel: --config needs {', '.join(missing)} (config tables)")
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     ax_a, ax_b, ax_c = fig.subplots(1, 3)
     rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")), cfg["rollout"])
@@ -489,37 +487,48 @@ def worldmodel(m: Metrics, cfg: dict):
     return fig
 
 
-FIGURES = {"qualitative": qualitative, "deadband": deadband, "worldmodel": worldmodel}
-# figure -> {a setting it takes: where the study config has it} (swm.config.settings); the
-# workflow reads this literal to build each figure's --config
-CONFIG = {
+# The paper's figures, in its order (swm.render.outputs): what each reads and the settings
+# it takes; a figure's builder is the function of its name.
+FIGURES = {
     "qualitative": {
-        "box_half_size": "env.box.half_size",
-        "table_half": "env.table.half_size.0",
-        "eps_xy": "labels.eps_xy",
-        "eps_yaw": "labels.eps_yaw",
+        "reads": [["qualitative", None]],
+        "config": {
+            "box_half_size": "env.box.half_size",
+            "table_half": "env.table.half_size.0",
+            "eps_xy": "labels.eps_xy",
+            "eps_yaw": "labels.eps_yaw",
+        },
     },
-    "deadband": {"paper_range": "evaluation.deadband.paper_range"},
-    "worldmodel": {"fractions": "fraction_names()", "rollout": "tables.rollout", "transfer": "tables.transfer"},
+    "deadband": {
+        "reads": [["deadband", "evaluation.deadband.models"], ["onestep", ["sparse"]]],
+        "config": {"paper_range": "evaluation.deadband.paper_range"},
+    },
+    "worldmodel": {
+        "reads": [
+            "table:rollout",
+            "table:transfer",
+            ["onestep", "fraction_names()"],
+            ["onestep", "sample_efficiency.models"],
+        ],
+        "config": {"fractions": "fraction_names()", "rollout": "tables.rollout", "transfer": "tables.transfer"},
+    },
 }
 
 
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        name=("which figure", FIGURES),
+        name=("which figure", outputs.declared("figures")),
         out="PDF to write; the PNG goes beside it",
-        config="JSON config slice: the keys a figure names in CONFIG",
+        config="JSON config slice: the keys a figure's FIGURES entry names",
     )
 
 
 def drawn(name: str, paths: list[str], cfg: dict):
     """The figure, unsaved, and the metrics it was drawn from (with the lineage of its series)."""
-    missing = [key for key in CONFIG.get(name, {}) if key not in cfg]
-    if missing:
-        raise PipelineError(f"figure {name}: --config lacks {', '.join(missing)}")
+    verb.settings(f"figure {name}", outputs.entry("figures", name)[1], cfg)
     m = load(paths, context=f"figure {name}")
-    return FIGURES[name](m, cfg), m
+    return outputs.builder("figures", name)(m, cfg), m
 
 
 def rebuild(prov: dict) -> tuple[None, Lineage]:
@@ -536,78 +545,3 @@ def main(job) -> None:
     png = style.save(fig, job.args.out, job.args.name, prov)
     m.lineage.write(job.args.out)
     verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")
-
-
-# ---------------------------------------------------------------- rollout diagnosis
-
-DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # as the table; one without records is left out
-
-
-def diagnosis_band(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
-    """``model``'s diagnosis curve ``field`` (a value per horizon) at N, times ``scale``."""
-    records = m.take("diagnosis", model, n)
-    return Band.of(
-        records[0].get("horizon"), [[None if v is None else scale * v for v in r.get(field)] for r in records]
-    )
-
-
-def rollout_diagnosis(m: Metrics, cfg: dict):
-    n = min(m.required_ns("diagnosis", "sparse"))
-    models = [model for model in DIAGNOSED if n in m.ns("diagnosis", model)]
-    op = "mean ± sample std over seeds at each horizon"
-    fig = style.figure(style.TEXT_WIDTH, 2.9)
-    axes = fig.subplots(1, 4)
-    panels = (
-        (
-            "(a) off the table (%)",
-            [(model, "closed_loop.off_table", "-", text(model)) for model in models]
-            + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")],
-            100,
-        ),
-        (
-            "(b) translation error (m)",
-            [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
-            + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")],
-            1,
-        ),
-        (
-            "(c) sparse's gate firing rate",
-            [
-                ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
-                ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
-                ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
-                ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced"),
-            ],
-            1,
-        ),
-        (
-            "(d) gated object to pusher (m)",
-            [
-                ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
-                ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)"),
-            ],
-            1,
-        ),
-    )
-    for ax, (title, lines, scale) in zip(axes, panels):
-        for model, field, dash, name in lines:
-            band = series(
-                m,
-                f"{title.split(' ', 1)[0]} diagnosis N={n}",
-                name,
-                op,
-                partial(diagnosis_band, m, model, n, field, scale),
-            )
-            band.draw(
-                ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black", linestyle=dash, label=name
-            )
-        ax.set_title(title, loc="left", fontsize=7)
-        ax.set_xlabel("horizon (steps)", fontsize=6)
-        ax.tick_params(labelsize=6)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=1, fontsize=5)
-    fig.suptitle(f"Rollout diagnosis, N={n}, held-out trajectories", fontsize=7)
-    fig.tight_layout()
-    return fig
-
-
-FIGURES["rollout_diagnosis"] = rollout_diagnosis

@@ -37,7 +37,7 @@ import numpy as np
 
 from swm.errors import PipelineError
 from swm.provenance import latex_header
-from swm.render import verb
+from swm.render import outputs, verb
 from swm.render.latex import fixed, integer, pm
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
@@ -51,14 +51,10 @@ from swm.render.quantities import (
     at_end,
     difference,
     extreme,
-    field_ratio,
     gap_share,
-    last_mean,
     mean,
     mean_at_end,
     oc_param_mismatch,
-    part_share,
-    percent,
     percent_of,
     ratio,
     ratio_at_end,
@@ -107,167 +103,92 @@ def formatted(fmt: str, value) -> str:
 
 
 @dataclass(frozen=True)
-class Quantity:
+class Macro:
+    """A quantity's macro at every N (``ranged``: and its range over N)."""
+
     name: str
     fmt: str
     value: Callable[[Metrics, int], object]  # carries its operation (``operation``)
     ranged: bool = False
 
 
+# What the macros read (swm.render.outputs): the paper's, of the reproducible metrics, into
+# numbers.tex; the wall time per replanning step, which no rerun reproduces, into timing.tex
+MACROS = {
+    "paper": {
+        "reads": [
+            "table:headline",
+            "table:ladder",
+            "table:ablation",
+            "table:matched",
+            "table:oraclegate",
+            "table:rollout",
+            "table:transfer",
+            "table:planning",
+            ["efficiency", ["sparse", "dense", "oc_abs", "oc_res"]],  # not latency: no rerun reproduces it
+            ["onestep", "fraction_names()"],
+            ["planning", "beside_conditions()"],
+        ],
+        "config": {"objects": "objects", "fractions": "fraction_names()", "ablation": "ablation_names()"},
+        "builder": "QUANTITIES",
+    },
+    "timing": {"reads": [["plantime", "planning.conditions"]], "timed": True},
+}
+
 # every model's overall L2; not the registry's order, so numbers.tex keeps its macros' order
 LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "oc_res", "noop")
 
 QUANTITIES = [
     # headline and abstract
-    Quantity("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
-    Quantity(
-        "SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True
-    ),
-    Quantity("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
-    Quantity("SparseFone", "value", mean("sparse", F1), ranged=True),
-    Quantity("SparseFonePm", "pm", values("sparse", F1)),
-    Quantity("SparsePrecision", "value", mean("sparse", "detection.precision"), ranged=True),
-    Quantity("SparseRecall", "value", mean("sparse", "detection.recall"), ranged=True),
-    Quantity("DenseFone", "value", mean("dense", F1)),
-    Quantity("DensePrecision", "value", mean("dense", "detection.precision")),
-    Quantity("DenseRecall", "value", mean("dense", "detection.recall")),
+    Macro("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
+    Macro("SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True),
+    Macro("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
+    Macro("SparseFone", "value", mean("sparse", F1), ranged=True),
+    Macro("SparseFonePm", "pm", values("sparse", F1)),
+    Macro("SparsePrecision", "value", mean("sparse", "detection.precision"), ranged=True),
+    Macro("SparseRecall", "value", mean("sparse", "detection.recall"), ranged=True),
+    Macro("DenseFone", "value", mean("dense", F1)),
+    Macro("DensePrecision", "value", mean("dense", "detection.precision")),
+    Macro("DenseRecall", "value", mean("dense", "detection.recall")),
     # sparse vs no-op, overall and on the objects that move
-    *(Quantity(f"{macro(k)}Ltwo", "value", mean(k, L2)) for k in LTWO_MODELS),
-    Quantity("SparseLtwoPm", "pm", values("sparse", L2)),
-    Quantity("DenseLtwoPm", "pm", values("dense", L2)),
-    Quantity("SparseLtwoChanged", "value", mean("sparse", CH)),
-    Quantity("NoopLtwoChanged", "value", mean("noop", CH)),
-    Quantity("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
+    *(Macro(f"{macro(k)}Ltwo", "value", mean(k, L2)) for k in LTWO_MODELS),
+    Macro("SparseLtwoPm", "pm", values("sparse", L2)),
+    Macro("DenseLtwoPm", "pm", values("dense", L2)),
+    Macro("SparseLtwoChanged", "value", mean("sparse", CH)),
+    Macro("NoopLtwoChanged", "value", mean("noop", CH)),
+    Macro("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
     # the same errors with the yaw difference left unwrapped, as the released code computed them
     *(
-        Quantity(f"{macro(k)}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
+        Macro(f"{macro(k)}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
         for k in ("sparse", "dense", "noop")
         for what, field in (("", "overall"), ("Changed", "changed"))
     ),
     # the ladder's unchanged-object column, rung by rung
     *(
-        Quantity(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
+        Macro(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
         for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
     ),
-    Quantity("SparseOcResLtwoRatio", "ratio", ratio("oc_res", "sparse", L2), ranged=True),  # the gate step
-    Quantity("FeaturisationShare", "percent", gap_share("dense", "oc_abs"), ranged=True),
-    Quantity("ResidualShare", "percent", gap_share("oc_abs", "oc_res"), ranged=True),
-    Quantity("GateShare", "percent", gap_share("oc_res", "sparse"), ranged=True),
-    Quantity("OcParamMismatch", "percent2", oc_param_mismatch, ranged=True),
-    Quantity("DenseResidualDenseLtwoRatio", "ratio", ratio("dense", "dense_residual", L2), ranged=True),
+    Macro("SparseOcResLtwoRatio", "ratio", ratio("oc_res", "sparse", L2), ranged=True),  # the gate step
+    Macro("FeaturisationShare", "percent", gap_share("dense", "oc_abs"), ranged=True),
+    Macro("ResidualShare", "percent", gap_share("oc_abs", "oc_res"), ranged=True),
+    Macro("GateShare", "percent", gap_share("oc_res", "sparse"), ranged=True),
+    Macro("OcParamMismatch", "percent2", oc_param_mismatch, ranged=True),
+    Macro("DenseResidualDenseLtwoRatio", "ratio", ratio("dense", "dense_residual", L2), ranged=True),
     # parameter-matched dense
-    Quantity("SparseDenseMatchedLtwoRatio", "ratio", ratio("dense_matched", "sparse", L2), ranged=True),
-    Quantity("DenseMatchedFone", "value", mean("dense_matched", F1)),
+    Macro("SparseDenseMatchedLtwoRatio", "ratio", ratio("dense_matched", "sparse", L2), ranged=True),
+    Macro("DenseMatchedFone", "value", mean("dense_matched", F1)),
     # efficiency
-    Quantity("SparseDenseFlopsRatio", "ratio", ratio("dense", "sparse", "flops", "efficiency"), ranged=True),
+    Macro("SparseDenseFlopsRatio", "ratio", ratio("dense", "sparse", "flops", "efficiency"), ranged=True),
     *(
-        Quantity(f"{macro(k)}{what}", "count", mean(k, field, "efficiency"))
+        Macro(f"{macro(k)}{what}", "count", mean(k, field, "efficiency"))
         for k in ("sparse", "dense")
         for what, field in (("Params", "params"), ("Flops", "flops"))
     ),
     # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
-    Quantity("SparseDenseRolloutRatio", "ratio", ratio_at_end("dense", "sparse"), ranged=True),
-    *(Quantity(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
-    Quantity("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
-    *(Quantity(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
-    # ---- what the rollout error is made of (kind `diagnosis`, swm/eval/diagnosis.py) ----
-    # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
-    # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
-    # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
-    # to the pusher, the predicted step (median, 99th percentile) and the share of fed-back yaws outside [-pi, pi)
-    *(
-        Quantity(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(last_mean(k, field)))
-        for models, fields in (
-            (
-                ("sparse", "sparse_converged", "sparse_all", "noop"),
-                (
-                    ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
-                    ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
-                    ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
-                    ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
-                ),
-            ),
-            (("sparse_converged", "sparse_all"), (("RolloutLtwo", "value", "closed_loop.l2.overall", False),)),
-            (
-                ("sparse", "sparse_converged", "sparse_all"),
-                (
-                    ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
-                    ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
-                    ("OffTableShare", "percent", "closed_loop.off_table", True),
-                    ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
-                    ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
-                    ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
-                    ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
-                    ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
-                    ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
-                    ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
-                    ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
-                    ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
-                    ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
-                ),
-            ),
-        )
-        for k in models
-        for name, fmt, field, pct in fields
-    ),
-    # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
-    # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
-    *(
-        Quantity(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(mean(k, field, "diagnosis")))
-        for k in ("sparse", "sparse_converged", "sparse_all")
-        for name, fmt, field, pct in (
-            ("OnestepMoverTranslation", "value", "onestep.translation.model", False),
-            ("OnestepMoverYaw", "value", "onestep.yaw.model", False),
-            ("StepRatio", "ratio", "onestep.step_ratio", False),
-            ("StepRatioHeldoutHard", "ratio", "heldout_onestep.hard.step_ratio", False),
-            ("StepRatioHeldoutOther", "ratio", "heldout_onestep.other.step_ratio", False),
-            ("HeldoutOtherTranslation", "value", "heldout_onestep.other.translation.model", False),
-            ("FirstOffOutside", "percent", "first_off.outside_any", True),
-            ("FirstOffOutsideX", "percent", "first_off.outside_events.0", True),
-            ("FirstOffHorizon", "steps", "first_off.horizon_median", False),
-        )
-    ),
-    # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
-    # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
-    Quantity(
-        "DeltaTargetYawShare",
-        "percent2",
-        percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy")),
-    ),
-    Quantity(
-        "DeltaTargetYawTailShare",
-        "percent",
-        percent(mean("sparse", "train_squares.target_yaw_tail_share", "diagnosis")),
-    ),
-    # changed slots of boxes that tilt past evaluation.upright_tilt_deg, and their share of the yaw target
-    Quantity("TiltedChangedShare", "percent", percent(mean("sparse", "train_squares.tilted_share", "diagnosis"))),
-    Quantity(
-        "TiltedYawTargetShare",
-        "percent",
-        percent(mean("sparse", "train_squares.target_yaw_tilted_share", "diagnosis")),
-    ),
-    *(
-        Quantity(
-            f"{macro(k)}TrainXYErrorOverZero",
-            "ratio",
-            field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"),
-        )
-        for k in ("sparse", "sparse_converged", "sparse_all")
-    ),
-    *(
-        Quantity(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
-        for what in ("Translation", "Yaw")
-    ),
-    Quantity(
-        "NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop", "diagnosis")
-    ),
-    # changed held-out slots outside the hard subset over all changed slots
-    Quantity(
-        "HeldoutOtherChangedShare",
-        "percent",
-        percent(part_share("sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots")),
-    ),
-    # ---- end of the rollout diagnosis ----
+    Macro("SparseDenseRolloutRatio", "ratio", ratio_at_end("dense", "sparse"), ranged=True),
+    *(Macro(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
+    Macro("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
+    *(Macro(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
 ]
 
 
@@ -303,11 +224,13 @@ class Macros:
 
 
 def per_n(out: Macros, m: Metrics, ns: list[int]) -> None:
-    for q in QUANTITIES:
-        one(out, m, ns, q)
+    """The per-N macros of every macro set, the paper's first (``swm.render.outputs``)."""
+    for name, (_, entry) in outputs.declared("macros").items():
+        for q in outputs.builder("macros", name) if "builder" in entry else ():
+            one(out, m, ns, q)
 
 
-def one(out: Macros, m: Metrics, ns: list[int], q: Quantity) -> None:
+def one(out: Macros, m: Metrics, ns: list[int], q: Macro) -> None:
     """A quantity's macro per N (and its range), or a skipped line naming what is missing."""
     found = {}
     for n in ns:
@@ -320,7 +243,7 @@ def one(out: Macros, m: Metrics, ns: list[int], q: Quantity) -> None:
         ranges(out, q, found, ns)
 
 
-def ranges(out: Macros, q: Quantity, found: dict[int, float], ns: list[int]) -> None:
+def ranges(out: Macros, q: Macro, found: dict[int, float], ns: list[int]) -> None:
     names = [q.name + s for s in ("Min", "Max", "Range")]
     absent = [n for n in ns if n not in found]
     if absent or len(ns) < 2:
@@ -396,7 +319,7 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
     (\\SparseFoneSharePctTwoFiveNThree: 25 %, N=3), each a ratio of seed means."""
     for name, (base, fraction) in sorted(fractions.items()):
         digits = "".join(DIGITS[int(d)] for d in f"{round(100 * fraction)}")
-        one(out, m, ns, Quantity(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
+        one(out, m, ns, Macro(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
 
 
 PLAN_FIELDS = (
@@ -463,7 +386,7 @@ def planning(out: Macros, m: Metrics) -> None:
                 out,
                 m,
                 [n],
-                Quantity(
+                Macro(
                     f"{CONDITIONS[a].macro}{CONDITIONS[b].macro}SuccessGain",
                     "rate",
                     difference(a, b, "success", "planning"),
@@ -473,7 +396,7 @@ def planning(out: Macros, m: Metrics) -> None:
             out,
             m,
             [n],
-            Quantity(
+            Macro(
                 "SparseContactSparseRoundOneFinalDistRatio",
                 "ratio",  # round 1's over round 2's
                 ratio("sparse_round1", "sparse_contact", "final_distance", "planning"),

@@ -1,11 +1,12 @@
 """Verb `table`: one LaTeX table (booktabs, `\\input`-able) from metric JSON files.
 
-`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME one of TABLES.
+`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME a declared table.
 Each builder lists its rows from a `Metrics` index; the caption's seed count and split
 come from the records the builder actually used. Cells are mean ± sample std over seeds
 (the mean alone for one seed); ratios are ratios of those means. A table that needs a
-setting the records do not carry names it in CONFIG (the planning table: the success
-radius, `--config '{"success_radius": 0.05}'`).
+setting the records do not carry names it in its TABLES entry (the planning table: the
+success radius, `--config '{"success_radius": 0.05}'`); a table of another module is
+declared there the same way (``swm.render.outputs``).
 """
 
 from __future__ import annotations
@@ -13,11 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-import numpy as np
 
-from swm.errors import PipelineError
 from swm.provenance import latex_header
-from swm.render import verb
+from swm.render import outputs, verb
 from swm.render.latex import cell, fixed, integer_cell, row, table, tabular
 from swm.render.latex import ratio as ratio_text
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
@@ -92,20 +91,34 @@ def blank(m: Metrics, n: int) -> str:
     return "--"
 
 
-# The models each table of fixed roles reads, per metric kind: the table rule's inputs
-# (workflow/rules/render.smk reads this literal without importing the module).
-READS = {
-    "headline": {"onestep": ["sparse", "dense"], "efficiency": ["sparse", "dense"]},
-    "efficiency": {"efficiency": ["sparse", "dense"], "latency": ["sparse", "dense"]},
-    "matched": {"onestep": ["sparse", "dense_matched"]},
-    "oraclegate": {"onestep": ["sparse", "noop"]},
+# The paper's tables, in its order (swm.render.outputs): what each reads and the settings it
+# takes; a table's builder is the function of its name.
+TABLES = {
+    "headline": {"reads": [["onestep", ["sparse", "dense"]], ["efficiency", ["sparse", "dense"]]]},
+    "ladder": {"reads": [["onestep", "tables.ladder"]], "config": {"models": "tables.ladder"}},
+    "efficiency": {"reads": [["efficiency", ["sparse", "dense"]], ["latency", ["sparse", "dense"]]]},
+    "ablation": {
+        "reads": [["onestep", "ablation_names()", "ablation.objects"]],
+        "config": {"sweep": "ablation_names()"},
+    },
+    "matched": {"reads": [["onestep", ["sparse", "dense_matched"]]]},
+    "oraclegate": {"reads": [["onestep", ["sparse", "noop"]]]},
+    "rollout": {"reads": [["rollout", "tables.rollout"]], "config": {"models": "tables.rollout"}},
+    "transfer": {"reads": [["transfer", "tables.transfer"]], "config": {"models": "tables.transfer"}},
+    "planning": {"reads": [["planning", "planning.conditions"]], "config": {"success_radius": "env.success_radius"}},
+    "planseed": {"reads": [["planning", "planning.conditions"]]},
 }
+
+
+def roles(table: str, kind: str) -> list[str]:
+    """The models a table of fixed roles reads of ``kind``, as TABLES lists them."""
+    return outputs.roles("tables", table, kind)
 
 
 @operation("seed means, sparse / dense")
 def latency(m: Metrics, n: int) -> str:
     return " / ".join(
-        fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in READS["efficiency"]["latency"]
+        fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in roles("efficiency", "latency")
     )
 
 
@@ -137,7 +150,7 @@ def describe(m: Metrics, spread: bool = True) -> str:
 
 
 def headline(m: Metrics) -> Built:
-    sparse, dense = READS["headline"]["onestep"]
+    sparse, dense = roles("headline", "onestep")
     columns = [
         model_column(sparse, stat, "detection.f1", "F1"),
         model_column(sparse, stat, "l2.overall", "$L_2$"),
@@ -189,7 +202,7 @@ def ladder(m: Metrics, models: list[str]) -> Built:
 
 
 def efficiency(m: Metrics) -> Built:
-    sparse, dense = READS["efficiency"]["efficiency"]
+    sparse, dense = roles("efficiency", "efficiency")
     columns = [
         model_column(sparse, count, "params", "params"),
         model_column(dense, count, "params", "params"),
@@ -257,7 +270,7 @@ def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
 
 
 def matched(m: Metrics) -> Built:
-    sparse, matched_dense = READS["matched"]["onestep"]
+    sparse, matched_dense = roles("matched", "onestep")
     columns = [
         model_column(sparse, stat, "l2.overall", "$L_2$"),
         model_column(matched_dense, stat, "l2.overall", "$L_2$"),
@@ -273,7 +286,7 @@ def matched(m: Metrics) -> Built:
 
 
 def oraclegate(m: Metrics) -> Built:
-    sparse, noop = READS["oraclegate"]["onestep"]
+    sparse, noop = roles("oraclegate", "onestep")
     columns = [
         Column("predicted gate", stat(sparse, "l2.changed")),
         Column("oracle gate", stat(sparse, "oracle_gate.l2_changed")),
@@ -423,38 +436,11 @@ def planseed(m: Metrics) -> Built:
     return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))
 
 
-TABLES: dict[str, Callable[..., Built]] = {
-    "headline": headline,
-    "ladder": ladder,
-    "efficiency": efficiency,
-    "ablation": ablation,
-    "matched": matched,
-    "oraclegate": oraclegate,
-    "rollout": rollout,
-    "transfer": transfer,
-    "planning": planning,
-    "planseed": planseed,
-}
-# table -> {a setting its builder takes: where the study config has it} (swm.config.settings);
-# the workflow reads this literal to build each table's --config
-CONFIG = {
-    "ablation": {"sweep": "ablation_names()"},
-    "planning": {"success_radius": "env.success_radius"},
-    "ladder": {"models": "tables.ladder"},  # the listing tables' models: config `tables`
-    "rollout": {"models": "tables.rollout"},
-    "transfer": {"models": "tables.transfer"},
-}
-
-
 def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:
     """The table's text and the lineage of its cells."""
-    cfg = cfg or {}
-    missing = [key for key in CONFIG.get(name, ()) if key not in cfg]
-    if missing:
-        raise PipelineError(f"table {name}: --config needs {', '.join(missing)}")
-    settings = {key: cfg[key] for key in CONFIG.get(name, ())}
+    settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg or {})
     m = load(paths, context=f"table {name}")
-    built = TABLES[name](m, **settings)
+    built = outputs.builder("tables", name)(m, **settings)
     text = latex_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
     return text, m.lineage
 
@@ -467,7 +453,7 @@ def rebuild(prov: dict) -> tuple[str, Lineage]:
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        name=("which table", TABLES),
+        name=("which table", outputs.declared("tables")),
         out="LaTeX file to write",
         config="JSON config slice: '{}', or the keys a table names in CONFIG",
     )
@@ -477,136 +463,3 @@ def main(job) -> None:
     paths, prov = verb.inputs(job)
     text, lineage = rendered(job.args.name, paths, prov, job.config)
     verb.write(job, text, f"{len(paths)} metric files", lineage)
-
-
-# ---------------------------------------------------------------- rollout diagnosis
-
-DIAGNOSED = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
-
-
-def diagnosis_columns(h: int) -> list[tuple[str, str, Callable]]:
-    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``; '--' for a
-    measure with nothing to measure (no-op gates nothing)."""
-    at = f".{h}"
-
-    def number(r, field: str, scale: float, digits: int) -> str:
-        value = r.get(field)
-        return "--" if value is None else fixed(scale * float(value), digits)
-
-    def pair(a: str, b: str, scale: float = 1.0, digits: int = 2) -> Callable:
-        return lambda r: f"{number(r, a, scale, digits)} / {number(r, b, scale, digits)}"
-
-    def one(a: str, scale: float = 1.0, digits: int = 3) -> Callable:
-        return lambda r: number(r, a, scale, digits)
-
-    def most_outside(r) -> str:
-        shares = r.get("first_off.outside_events")
-        if shares is None:
-            return "--"
-        names = r.get("first_off.features")
-        i = int(np.argmax(shares))
-        return f"{plain(names[i])} {fixed(100 * shares[i], 0)}"
-
-    return [
-        ("$L_2$", "", one("closed_loop.l2.overall" + at)),
-        ("transl.", "(m)", one("closed_loop.translation.overall" + at)),
-        ("yaw", "(rad)", one("closed_loop.yaw.overall" + at)),
-        ("oracle-gate", "$L_2$", one("oracle_gate.l2.overall" + at)),
-        ("off table \\%", "gate / oracle", pair("closed_loop.off_table" + at, "oracle_gate.off_table" + at, 100, 1)),
-        (
-            "gate, changed",
-            "1-step / closed",
-            pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at),
-        ),
-        (
-            "gate, unch.",
-            "1-step / closed",
-            pair("closed_loop.onestep_gate.unchanged" + at, "closed_loop.gate.unchanged" + at),
-        ),
-        (
-            "gated--pusher",
-            "1-step / closed (cm)",
-            pair(
-                "closed_loop.gated_pusher_distance.onestep" + at,
-                "closed_loop.gated_pusher_distance.closed" + at,
-                100,
-                1,
-            ),
-        ),
-        (
-            "movers, 1-step",
-            "transl.\\ / no-op (cm)",
-            pair("onestep.translation.model", "onestep.translation.noop", 100, 2),
-        ),
-        (
-            "step ratio",
-            "hard / other",
-            pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1),
-        ),
-        (
-            "first off",
-            "OOD \\% (most)",
-            lambda r: (
-                f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} ({most_outside(r)})"
-                if r.get("first_off.events")
-                else "--"
-            ),
-        ),
-    ]
-
-
-def rollout_diagnosis(m: Metrics) -> Built:
-    ends = {
-        r.get("horizon", note=False)[-1]
-        for model in DIAGNOSED
-        for n in m.ns("diagnosis", model)
-        for r in m.take("diagnosis", model, n)
-    }
-    if len(ends) != 1:
-        raise PipelineError(
-            f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
-            "not one (is there a diagnosis file of sparse among the inputs?)"
-        )
-    horizon = ends.pop()
-    columns = diagnosis_columns(horizon - 1)
-    body = []
-    for model in (name for name in DIAGNOSED if m.ns("diagnosis", name)):
-        if body:
-            body.append("\\midrule")
-        for n in m.ns("diagnosis", model):
-            for r in m.take("diagnosis", model, n):
-                cells = [
-                    Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
-                    for head, sub, render in columns
-                ]
-                name = f"{plain(label(model))}, N={n}, seed {r.seed}"
-                body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
-    head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
-    half = {r.data["table_half"] for r in m.used}
-    seeds = sorted({r.seed for r in m.used})
-    caption = (
-        f"What the open-loop rollout error is made of, one row per seed ({len(seeds)} seed{'s' * (len(seeds) > 1)}: "
-        f"{', '.join(map(str, seeds))}), at horizon {horizon} on the held-out trajectories "
-        "unless said: pose $L_2$ and its translation and wrapped-yaw parts (mean over objects and starts); $L_2$ with "
-        "the step's true change mask as the gate; the share of predicted objects off the table "
-        f"($|x|$ or $|y| > {'/'.join(fixed(v, 2) for v in sorted(half))}$\\,m) with the model's gate and the oracle "
-        "gate; the gate's firing rate on changed and unchanged objects teacher-forced on the same logged steps and "
-        "in closed loop; the median distance of a gated object to the pusher (teacher-forced: the logged pose; "
-        "closed loop: the fed-back one); on the changed objects of the "
-        f"{split_phrase(m.used)}, the one-step translation error against no-op's; the median ratio of predicted to "
-        "true step on gated changed objects of the held-out transitions in the hard subset and of the others; "
-        "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
-        "range of the train split's inputs (its hard subset), and the feature most often outside (its share). Sparse (converged) and sparse "
-        "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
-        "transition instead of the hard subset; no-op for reference."
-    )
-    return Built(
-        caption,
-        tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body),
-        wide=True,
-        size="\\scriptsize",
-        tabcolsep="2pt",
-    )
-
-
-TABLES["rollout_diagnosis"] = rollout_diagnosis

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from typing import Iterable
 
+from swm.errors import PipelineError
 from swm.io import write_text
 from swm.render.lineage import Lineage
 from swm.provenance import Job
@@ -27,6 +28,14 @@ def add_arguments(
     parser.add_argument("metrics", nargs="+", help=metrics)
     for option, text in {**required, "out": out, "config": config}.items():
         parser.add_argument(f"--{option}", required=True, help=text)
+
+
+def settings(what: str, entry: dict, cfg: dict) -> dict:
+    """The settings an output's declaration names (``swm.render.outputs``), from --config."""
+    missing = [key for key in entry.get("config", {}) if key not in cfg]
+    if missing:
+        raise PipelineError(f"{what}: --config needs {', '.join(missing)}")
+    return {key: cfg[key] for key in entry.get("config", {})}
 
 
 def inputs(job: Job, *first: str) -> tuple[list[str], dict]:

@@ -1,81 +1,66 @@
-# Tables, figures and text macros, formatted from metric files only. The planning metric
-# lists (PLANNING_METRICS, PLANTIME_METRICS) come from plan.smk.
+# Tables, figures and text macros, formatted from metric files only. What each reads and the
+# settings it takes are its module's declaration (swm.render.outputs); the planning metric
+# lists (PLANNING_METRICS, PLANTIME_METRICS, BESIDE_METRICS) come from plan.smk.
 
-from swm.declared import literal
+from swm.declared import DeclarationError, literal
 from swm.errors import ArtifactError
 from swm.render import compare as comparison
+from swm.render import outputs as swm_outputs
 from swm.render.lineage import SUFFIX as LINEAGE
 
-# the models of the tables that list models (config tables), in order
-LISTED = config["tables"]
-# the inputs of the tables of fixed roles: the models they read per metric kind (tables.py READS)
-ROLE_INPUTS = {
-    table: [path for kind, models in reads.items() for path in metrics(kind, models)]
-    for table, reads in literal("swm.render.tables", "READS").items()
-}
+ABLATION = swm_config.ablation_names(config)  # the sparsity sweep: model name -> lambda_s
+FRACTIONS = swm_config.fraction_names(config)  # the sample-efficiency series: name -> (base, fraction)
 
 
-ABLATION = swm_config.ablation_names(
-    config
-)  # the sparsity sweep: model name -> lambda_s
-DIAGNOSIS = config["evaluation"][
-    "diagnosis"
-]  # the variants the rollout diagnosis shows, and where
-for _name in DIAGNOSIS["variants"]:
-    if _name not in config["models"]:
-        sys.exit(
-            f"error: config key evaluation.diagnosis.variants: no model '{_name}' in models"
-            f" (have {', '.join(sorted(config['models']))})"
-        )
+def declared_inputs(reads):
+    """The metric files of resolved reads (swm.render.outputs.resolve), sorted."""
+    found = set()
+    for kind, models, objects in reads:
+        if kind in ("planning", "plantime"):
+            found |= {metric_path(kind, c, PLANNING_N, s) for c in models for s in PLANNING_SEEDS[c]}
+        elif kind == "qualitative":
+            found.add(qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"]))
+        else:
+            found |= set(metrics(kind, models, objects=objects))
+    return sorted(found)
 
-TABLE_INPUTS = {
-    "headline": ROLE_INPUTS["headline"],
-    "ladder": metrics("onestep", LISTED["ladder"]),
-    "efficiency": ROLE_INPUTS["efficiency"],
-    "ablation": metrics("onestep", ABLATION, objects=config["ablation"]["objects"]),
-    "matched": ROLE_INPUTS["matched"],
-    "oraclegate": ROLE_INPUTS["oraclegate"],
-    "rollout": metrics("rollout", LISTED["rollout"]),
-    "transfer": metrics("transfer", LISTED["transfer"]),
-    "planning": PLANNING_METRICS,
-    "planseed": PLANNING_METRICS,
-    # the rollout diagnosis: sparse at every N, and the variants that test a cause where they are trained
-    "rollout_diagnosis": metrics("diagnosis", ["sparse", "noop"])
-    + metrics("diagnosis", DIAGNOSIS["variants"], objects=DIAGNOSIS["objects"]),
-}
-PLANNING_TABLES = ("planning", "planseed")
 
-# what a table takes that its records do not carry: the settings tables.CONFIG declares
-TABLE_CONFIG = render_settings("swm.render.tables")
+def outputs_of(kind):
+    """{name: (its metric files, its --config as JSON, its module)} of every output of ``kind``."""
+    try:
+        return {
+            name: (
+                declared_inputs(swm_outputs.reads(kind, name, config)),
+                as_json(swm_outputs.config_of(kind, name, config)),
+                declaring,
+            )
+            for name, (declaring, _) in swm_outputs.declared(kind).items()
+        }
+    except (PipelineError, DeclarationError) as err:
+        sys.exit(f"error: {err}")
 
-# Every deterministic metric the tables use (planning included, and the conditions beside
-# Table IV's), and the oc rungs' parameter
-# counts (the text quotes how closely they match sparse); latency and plan time stay out so
-# the macros reproduce bytewise (plan time goes to tables/timing.tex).
-# the sample-efficiency series: base model and train-episode fraction of each model name
-FRACTIONS = swm_config.fraction_names(config)
+
+TABLES = outputs_of("tables")
+FIGURES = outputs_of("figures")
+MACRO_SETS = outputs_of("macros")
+TABLE_INPUTS = {name: inputs for name, (inputs, _, _) in TABLES.items()}
+FIGURE_INPUTS = {name: inputs for name, (inputs, _, _) in FIGURES.items()}
+# the tables of the planning section (all_planning): those that read planning metrics alone
+PLANNING_TABLES = [
+    name
+    for name in TABLES
+    if all(kind == "planning" for kind, _, _ in swm_outputs.reads("tables", name, config))
+]
+# numbers.tex reads the macro sets of reproducible metrics; timing.tex the timed ones
+TIMED_SETS = [n for n, (_, e) in swm_outputs.declared("macros").items() if e.get("timed")]
 NUMBERS_INPUTS = sorted(
-    {p for paths in TABLE_INPUTS.values() for p in paths if "/latency/" not in p}
-    | set(metrics("efficiency", ["oc_abs", "oc_res"]))
-    | set(metrics("onestep", list(FRACTIONS)))
-    | {p for p in BESIDE_METRICS if "/plantime/" not in p}
+    {p for name, (inputs, _, _) in MACRO_SETS.items() if name not in TIMED_SETS for p in inputs}
 )
-
-FIGURE_INPUTS = {
-    "qualitative": [qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"])],
-    "deadband": metrics("deadband", config["evaluation"]["deadband"]["models"])
-    + metrics("onestep", ["sparse"]),
-    "rollout_diagnosis": TABLE_INPUTS["rollout_diagnosis"],
-    "worldmodel": metrics("rollout", LISTED["rollout"])
-    + metrics("transfer", LISTED["transfer"])
-    + metrics(
-        "onestep",
-        sorted({*FRACTIONS, *(base for base, _ in FRACTIONS.values())}),
-    ),
-}
-
-# and a figure: the settings figures.CONFIG declares
-FIGURE_CONFIG = render_settings("swm.render.figures")
+TIMING_INPUTS = sorted(
+    {p for name, (inputs, _, _) in MACRO_SETS.items() if name in TIMED_SETS for p in inputs}
+)
+NUMBERS_CONFIG = MACRO_SETS["paper"][1]
+MACRO_MODULES = sorted({declaring for _, _, declaring in MACRO_SETS.values()})
 
 
 rule table:
@@ -101,8 +86,8 @@ rule table:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=lambda wildcards: TABLE_CONFIG.get(wildcards.table, "{}"),
-        code=code_key("table"),
+        cfg=lambda wildcards: TABLES[wildcards.table][1],
+        code=lambda wildcards: code_key("table", TABLES[wildcards.table][2]),
     shell:
         "python -m swm table {wildcards.table} --out {output.tex} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
@@ -132,8 +117,8 @@ rule figure:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=lambda wildcards: FIGURE_CONFIG.get(wildcards.figure, "{}"),
-        code=code_key("figure"),
+        cfg=lambda wildcards: FIGURES[wildcards.figure][1],
+        code=lambda wildcards: code_key("figure", FIGURES[wildcards.figure][2]),
     shell:
         "python -m swm figure {wildcards.figure} --out {output.pdf} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
@@ -158,14 +143,8 @@ rule numbers:
         mem_mb=500,
         runtime=5,
     params:
-        cfg=as_json(
-            {
-                "objects": config["objects"],
-                "fractions": FRACTIONS,
-                "ablation": ABLATION,
-            }
-        ),
-        code=code_key("numbers"),
+        cfg=NUMBERS_CONFIG,
+        code=code_key("numbers", *MACRO_MODULES),
     shell:
         "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
@@ -174,7 +153,7 @@ rule numbers:
 # numbers.tex never depends on a measurement no rerun reproduces.
 rule timing:
     input:
-        metrics=PLANTIME_METRICS,
+        metrics=TIMING_INPUTS,
     output:
         tex="tables/timing.tex",
         lineage=f"tables/timing.tex{LINEAGE}",
@@ -191,7 +170,7 @@ rule timing:
         mem_mb=1000,
         runtime=5,
     params:
-        code=code_key("numbers"),
+        code=code_key("numbers", *MACRO_MODULES),
     shell:
         "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
 
@@ -262,17 +241,14 @@ rule compare:
         " {input.metrics} > {log} 2>&1"
 
 
-# The claims ledger: every claim checked on the metrics it reads (the kinds its checks name;
-# latency and plan time, which no rerun reproduces, stay out: a claim of wall time is a row
-# marked timed, not checked here).
+# The claims ledger: every claim checked on the metrics the claims verb declares it reads.
 CLAIMS = "workflow/reference/claims.yaml"
-CLAIMS_INPUTS = sorted(
-    set(NUMBERS_INPUTS)
-    | set(PLANNING_METRICS)
-    | set(FIGURE_INPUTS["deadband"])
-    | set(FIGURE_INPUTS["worldmodel"])
-    | set(metrics("efficiency", ["sparse_invariant"]))
-)
+try:
+    CLAIMS_INPUTS = declared_inputs(
+        swm_outputs.resolve(literal("swm.render.claims", "READS"), config, "swm.render.claims.READS")
+    )
+except (PipelineError, DeclarationError) as err:
+    sys.exit(f"error: {err}")
 
 
 rule claims:
@@ -337,7 +313,7 @@ for _name in config["models"]:
     if _name not in READ_MODELS:
         print(
             f"warning: models.{_name} is trained by no target: no table or figure reads it"
-            " (add it to a list of config tables, or give a table of workflow/rules/render.smk its metrics)",
+            " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
             file=sys.stderr,
         )
 
@@ -371,7 +347,6 @@ rule all_planning:
         ),
 
 
-# The reproduction document: every table of TABLE_INPUTS and every figure of FIGURE_INPUTS
 # How sure each verdict is: the claims' own axes (seeds, the upright-box yaw) and the verdicts
 # of reference builds (another MuJoCo version), each a dated file (swm/render/robustness.py).
 REFERENCE_BUILDS = sorted(
@@ -406,8 +381,9 @@ rule robustness:
         " --out {output.tex} --json {output.json} --config '{{}}' > {log} 2>&1"
 
 
-# in their order (a table or figure added there appears in it with no edit here), the
-# comparison and the claims behind a front page, compiled with pdflatex; and the claims
+# The reproduction document: every declared table and figure in their order (a table or
+# figure added to a module appears in it with no edit here), the comparison and the claims
+# behind a front page, compiled with pdflatex; and the claims
 # table as HTML, which the report's landing page shows (workflow/report/workflow.rst). The
 # job gets the whole study config: its front page states the config's hash, seeds and N.
 # The report's menu lists categories sorted by name (Snakemake 9.27's menu.js sorts them with

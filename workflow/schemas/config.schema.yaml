@@ -399,7 +399,7 @@ properties:
 
   tables:  # the models each table that lists models shows, in order (names of `models`)
     type: object
-    additionalProperties: false
+    additionalProperties: {$ref: "#/$defs/model_list"}  # a table added in its module (swm.render.outputs)
     required: [ladder, rollout, transfer]
     properties:
       ladder: {$ref: "#/$defs/model_list"}

@@ -1,0 +1,337 @@
+"""The rollout diagnosis, rendered: what the open-loop rollout error is made of.
+
+Its table (one row per model, N and seed), its figure (four panels over the horizon) and its
+macros (``numbers.tex``), all from the `diagnosis` metric kind (``swm.eval.diagnosis``), of
+sparse and no-op at every N and of the variants that test a cause (config
+``evaluation.diagnosis``: sparse trained to convergence, sparse trained on every transition)
+where they are trained. None of it is the paper's.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+from typing import Callable
+
+import numpy as np
+
+from swm.errors import PipelineError
+from swm.render import style
+from swm.render.figures import Band, series
+from swm.render.latex import fixed, row, tabular
+from swm.render.lineage import Num, plain
+from swm.render.load import Metrics, split_phrase
+from swm.render.numbers import Macro
+from swm.render.quantities import field_ratio, last_mean, mean, part_share, percent
+from swm.render.registry import label, macro, text
+from swm.render.tables import Built
+
+MODELS = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
+# sparse and no-op at every N, and the variants where config evaluation.diagnosis trains them
+TABLES = {
+    "rollout_diagnosis": {
+        "reads": [
+            ["diagnosis", ["sparse", "noop"]],
+            ["diagnosis", "evaluation.diagnosis.variants", "evaluation.diagnosis.objects"],
+        ],
+        "builder": "table",
+    }
+}
+FIGURES = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "figure"}}
+MACROS = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "QUANTITIES"}}
+
+
+def columns_at(h: int) -> list[tuple[str, str, Callable]]:
+    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``; '--' for a
+    measure with nothing to measure (no-op gates nothing)."""
+    at = f".{h}"
+
+    def number(r, field: str, scale: float, digits: int) -> str:
+        value = r.get(field)
+        return "--" if value is None else fixed(scale * float(value), digits)
+
+    def pair(a: str, b: str, scale: float = 1.0, digits: int = 2) -> Callable:
+        return lambda r: f"{number(r, a, scale, digits)} / {number(r, b, scale, digits)}"
+
+    def one(a: str, scale: float = 1.0, digits: int = 3) -> Callable:
+        return lambda r: number(r, a, scale, digits)
+
+    def most_outside(r) -> str:
+        shares = r.get("first_off.outside_events")
+        if shares is None:
+            return "--"
+        names = r.get("first_off.features")
+        i = int(np.argmax(shares))
+        return f"{plain(names[i])} {fixed(100 * shares[i], 0)}"
+
+    return [
+        ("$L_2$", "", one("closed_loop.l2.overall" + at)),
+        ("transl.", "(m)", one("closed_loop.translation.overall" + at)),
+        ("yaw", "(rad)", one("closed_loop.yaw.overall" + at)),
+        ("oracle-gate", "$L_2$", one("oracle_gate.l2.overall" + at)),
+        ("off table \\%", "gate / oracle", pair("closed_loop.off_table" + at, "oracle_gate.off_table" + at, 100, 1)),
+        (
+            "gate, changed",
+            "1-step / closed",
+            pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at),
+        ),
+        (
+            "gate, unch.",
+            "1-step / closed",
+            pair("closed_loop.onestep_gate.unchanged" + at, "closed_loop.gate.unchanged" + at),
+        ),
+        (
+            "gated--pusher",
+            "1-step / closed (cm)",
+            pair(
+                "closed_loop.gated_pusher_distance.onestep" + at,
+                "closed_loop.gated_pusher_distance.closed" + at,
+                100,
+                1,
+            ),
+        ),
+        (
+            "movers, 1-step",
+            "transl.\\ / no-op (cm)",
+            pair("onestep.translation.model", "onestep.translation.noop", 100, 2),
+        ),
+        (
+            "step ratio",
+            "hard / other",
+            pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1),
+        ),
+        (
+            "first off",
+            "OOD \\% (most)",
+            lambda r: (
+                f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} ({most_outside(r)})"
+                if r.get("first_off.events")
+                else "--"
+            ),
+        ),
+    ]
+
+
+def table(m: Metrics) -> Built:
+    ends = {
+        r.get("horizon", note=False)[-1]
+        for model in MODELS
+        for n in m.ns("diagnosis", model)
+        for r in m.take("diagnosis", model, n)
+    }
+    if len(ends) != 1:
+        raise PipelineError(
+            f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
+            "not one (is there a diagnosis file of sparse among the inputs?)"
+        )
+    horizon = ends.pop()
+    columns = columns_at(horizon - 1)
+    body = []
+    for model in (name for name in MODELS if m.ns("diagnosis", name)):
+        if body:
+            body.append("\\midrule")
+        for n in m.ns("diagnosis", model):
+            for r in m.take("diagnosis", model, n):
+                cells = [
+                    Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
+                    for head, sub, render in columns
+                ]
+                name = f"{plain(label(model))}, N={n}, seed {r.seed}"
+                body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
+    head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
+    half = {r.data["table_half"] for r in m.used}
+    seeds = sorted({r.seed for r in m.used})
+    caption = (
+        f"What the open-loop rollout error is made of, one row per seed ({len(seeds)} seed{'s' * (len(seeds) > 1)}: "
+        f"{', '.join(map(str, seeds))}), at horizon {horizon} on the held-out trajectories "
+        "unless said: pose $L_2$ and its translation and wrapped-yaw parts (mean over objects and starts); $L_2$ with "
+        "the step's true change mask as the gate; the share of predicted objects off the table "
+        f"($|x|$ or $|y| > {'/'.join(fixed(v, 2) for v in sorted(half))}$\\,m) with the model's gate and the oracle "
+        "gate; the gate's firing rate on changed and unchanged objects teacher-forced on the same logged steps and "
+        "in closed loop; the median distance of a gated object to the pusher (teacher-forced: the logged pose; "
+        "closed loop: the fed-back one); on the changed objects of the "
+        f"{split_phrase(m.used)}, the one-step translation error against no-op's; the median ratio of predicted to "
+        "true step on gated changed objects of the held-out transitions in the hard subset and of the others; "
+        "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
+        "range of the train split's inputs (its hard subset), and the feature most often outside (its share). Sparse (converged) and sparse "
+        "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
+        "transition instead of the hard subset; no-op for reference."
+    )
+    return Built(
+        caption,
+        tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body),
+        wide=True,
+        size="\\scriptsize",
+        tabcolsep="2pt",
+    )
+
+
+# ---------------------------------------------------------------- the figure
+
+
+def curve(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
+    """``model``'s diagnosis curve ``field`` (a value per horizon) at N, times ``scale``."""
+    records = m.take("diagnosis", model, n)
+    return Band.of(
+        records[0].get("horizon"), [[None if v is None else scale * v for v in r.get(field)] for r in records]
+    )
+
+
+def figure(m: Metrics, cfg: dict):
+    n = min(m.required_ns("diagnosis", "sparse"))
+    models = [model for model in MODELS if n in m.ns("diagnosis", model)]
+    op = "mean ± sample std over seeds at each horizon"
+    fig = style.figure(style.TEXT_WIDTH, 2.9)
+    axes = fig.subplots(1, 4)
+    panels = (
+        (
+            "(a) off the table (%)",
+            [(model, "closed_loop.off_table", "-", text(model)) for model in models]
+            + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")],
+            100,
+        ),
+        (
+            "(b) translation error (m)",
+            [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
+            + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")],
+            1,
+        ),
+        (
+            "(c) sparse's gate firing rate",
+            [
+                ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
+                ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
+                ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
+                ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced"),
+            ],
+            1,
+        ),
+        (
+            "(d) gated object to pusher (m)",
+            [
+                ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
+                ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)"),
+            ],
+            1,
+        ),
+    )
+    for ax, (title, lines, scale) in zip(axes, panels):
+        for model, field, dash, name in lines:
+            band = series(
+                m,
+                f"{title.split(' ', 1)[0]} diagnosis N={n}",
+                name,
+                op,
+                partial(curve, m, model, n, field, scale),
+            )
+            band.draw(
+                ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black", linestyle=dash, label=name
+            )
+        ax.set_title(title, loc="left", fontsize=7)
+        ax.set_xlabel("horizon (steps)", fontsize=6)
+        ax.tick_params(labelsize=6)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=1, fontsize=5)
+    fig.suptitle(f"Rollout diagnosis, N={n}, held-out trajectories", fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+# ---------------------------------------------------------------- the macros
+
+QUANTITIES = [  # per N, in numbers.tex after the paper's
+    # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
+    # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
+    # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
+    # to the pusher, the predicted step (median, 99th percentile) and the share of fed-back yaws outside [-pi, pi)
+    *(
+        Macro(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(last_mean(k, field)))
+        for models, fields in (
+            (
+                ("sparse", "sparse_converged", "sparse_all", "noop"),
+                (
+                    ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
+                    ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
+                    ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
+                    ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
+                ),
+            ),
+            (("sparse_converged", "sparse_all"), (("RolloutLtwo", "value", "closed_loop.l2.overall", False),)),
+            (
+                ("sparse", "sparse_converged", "sparse_all"),
+                (
+                    ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
+                    ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
+                    ("OffTableShare", "percent", "closed_loop.off_table", True),
+                    ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
+                    ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
+                    ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
+                    ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
+                    ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
+                    ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
+                    ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
+                    ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
+                    ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
+                    ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
+                ),
+            ),
+        )
+        for k in models
+        for name, fmt, field, pct in fields
+    ),
+    # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
+    # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
+    *(
+        Macro(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(mean(k, field, "diagnosis")))
+        for k in ("sparse", "sparse_converged", "sparse_all")
+        for name, fmt, field, pct in (
+            ("OnestepMoverTranslation", "value", "onestep.translation.model", False),
+            ("OnestepMoverYaw", "value", "onestep.yaw.model", False),
+            ("StepRatio", "ratio", "onestep.step_ratio", False),
+            ("StepRatioHeldoutHard", "ratio", "heldout_onestep.hard.step_ratio", False),
+            ("StepRatioHeldoutOther", "ratio", "heldout_onestep.other.step_ratio", False),
+            ("HeldoutOtherTranslation", "value", "heldout_onestep.other.translation.model", False),
+            ("FirstOffOutside", "percent", "first_off.outside_any", True),
+            ("FirstOffOutsideX", "percent", "first_off.outside_events.0", True),
+            ("FirstOffHorizon", "steps", "first_off.horizon_median", False),
+        )
+    ),
+    # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
+    # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
+    Macro(
+        "DeltaTargetYawShare",
+        "percent2",
+        percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy")),
+    ),
+    Macro(
+        "DeltaTargetYawTailShare",
+        "percent",
+        percent(mean("sparse", "train_squares.target_yaw_tail_share", "diagnosis")),
+    ),
+    # changed slots of boxes that tilt past evaluation.upright_tilt_deg, and their share of the yaw target
+    Macro("TiltedChangedShare", "percent", percent(mean("sparse", "train_squares.tilted_share", "diagnosis"))),
+    Macro(
+        "TiltedYawTargetShare",
+        "percent",
+        percent(mean("sparse", "train_squares.target_yaw_tilted_share", "diagnosis")),
+    ),
+    *(
+        Macro(
+            f"{macro(k)}TrainXYErrorOverZero",
+            "ratio",
+            field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"),
+        )
+        for k in ("sparse", "sparse_converged", "sparse_all")
+    ),
+    *(
+        Macro(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
+        for what in ("Translation", "Yaw")
+    ),
+    Macro(
+        "NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop", "diagnosis")
+    ),
+    # changed held-out slots outside the hard subset over all changed slots
+    Macro(
+        "HeldoutOtherChangedShare",
+        "percent",
+        percent(part_share("sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots")),
+    ),
+]

@@ -1,0 +1,111 @@
+"""The render stage's outputs: every table, figure and macro set, as its module declares it.
+
+A module of ``swm.render`` declares the tables it builds in a top-level literal ``TABLES =
+{NAME: {...}}`` (figures: ``FIGURES``, macro sets: ``MACROS``), read from source like a
+model family or a metric kind (``swm.declared``), so the workflow plans every output without
+importing render code. An output's entry holds
+
+- ``reads``: the metric files it reads, a list of ``[KIND, MODELS]`` or ``[KIND, MODELS,
+  OBJECTS]`` (MODELS a list of names or a config source, a dotted key or a name of
+  ``swm.config.DERIVED``, whose dict's keys are the models; OBJECTS a config source too,
+  every N by default; planning kinds name conditions, ``qualitative`` takes no models), or
+  a reference, ``"table:NAME"``, ``"figure:NAME"`` or ``"macros:NAME"``, to what that output
+  reads;
+- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}``
+  (``swm.config.settings``);
+- ``builder``: the module's function (a macro set's: its list of macros) that builds it,
+  when that is not named as the output.
+
+A kind's outputs come in order: those of its verb's own module first (``tables.py`` for
+tables), as it lists them, then those of every other module, by module name. So adding a
+table is its module (or an entry and a function in one) and, if it takes settings, their
+config entry; its job and what reads every table (the reproduction) are all it plans.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from swm import codegraph
+from swm.config import settings
+from swm.declared import DeclarationError, literal
+
+KINDS = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}
+OWN = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}
+REFERENCES = {"table": "tables", "figure": "figures", "macros": "macros"}
+NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
+
+
+def declared(kind: str) -> dict[str, tuple[str, dict]]:
+    """``{name: (module, entry)}`` of every output of ``kind``, in order (see the module doc)."""
+    folder = codegraph.module_path("swm.render").parent
+    modules = [OWN[kind], *sorted(f"swm.render.{p.stem}" for p in folder.glob("*.py") if p.stem != "__init__")]
+    found: dict[str, tuple[str, dict]] = {}
+    for module in dict.fromkeys(modules):
+        for name, entry in (literal(module, KINDS[kind]) or {}).items():
+            if name in found:
+                raise DeclarationError(f"{module} and {found[name][0]} both declare {KINDS[kind]} {name!r}")
+            found[name] = (module, entry)
+    return found
+
+
+def entry(kind: str, name: str) -> tuple[str, dict]:
+    """The module and entry of one output, or a clear error naming what there is."""
+    outputs = declared(kind)
+    if name not in outputs:
+        raise DeclarationError(f"no {kind[:-1]} {name!r} is declared (there are: {', '.join(outputs)})")
+    return outputs[name]
+
+
+def builder(kind: str, name: str):
+    """What builds the output: its module's function (or list) of that name."""
+    module, found = entry(kind, name)
+    return getattr(importlib.import_module(module), found.get("builder", name))
+
+
+def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
+    """The (metric kind, models, object counts) an output reads under ``config``, references
+    followed; models are condition names for the planning kinds."""
+    module, found = entry(kind, name)
+    return resolve(found.get("reads", []), config, f"{module}.{KINDS[kind]}[{name!r}]")
+
+
+def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
+    """``reads`` entries (see the module doc) under ``config``; ``what`` names them in an error."""
+    out = []
+    for read in declared_reads:
+        if isinstance(read, str):
+            scope, _, other = read.partition(":")
+            if scope not in REFERENCES:
+                raise DeclarationError(f"{what}: read {read!r} is no KIND:NAME reference ({', '.join(REFERENCES)})")
+            out += reads(REFERENCES[scope], other, config)
+            continue
+        metric, models, *objects = read
+        out.append(
+            (
+                metric,
+                [] if metric in NO_MODELS else names(models, config, what),
+                sorted(source(objects[0], config, what)) if objects else list(config["objects"]),
+            )
+        )
+    return out
+
+
+def names(models, config: dict, what: str) -> list[str]:
+    return list(models) if isinstance(models, list) else list(source(models, config, what))
+
+
+def source(key: str, config: dict, what: str):
+    return settings(config, {"reads": key}, what)["reads"]
+
+
+def config_of(kind: str, name: str, config: dict) -> dict:
+    """The settings an output takes (its --config), from the study config."""
+    module, found = entry(kind, name)
+    return settings(config, found.get("config", {}), f"{module}.{KINDS[kind]}[{name!r}]")
+
+
+def roles(kind: str, name: str, metric: str) -> list[str]:
+    """The models a fixed-role output reads of ``metric``, as its entry lists them."""
+    _, found = entry(kind, name)
+    return next(list(models) for m, models, *_ in (r for r in found["reads"] if isinstance(r, list)) if m == metric)
