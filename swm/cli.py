@@ -46,11 +46,13 @@ VERBS = {
     "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),
     "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
-    "compare": Verb("swm.render.compare", "the paper's reported numbers beside ours, cell by cell"),
-    "claims": Verb("swm.render.claims", "the paper's claims, each with a verdict computed from our metrics"),
-    "robustness": Verb("swm.render.robustness", "how sure each verdict is: the seeds, the simulator, the yaw metric"),
+    "compare": Verb("swm.reproduction.compare", "the paper's reported numbers beside ours, cell by cell"),
+    "claims": Verb("swm.reproduction.claims", "the paper's claims, each with a verdict computed from our metrics"),
+    "robustness": Verb(
+        "swm.reproduction.robustness", "how sure each verdict is: the seeds, the simulator, the yaw metric"
+    ),
     "reproduction": Verb(
-        "swm.render.reproduction",
+        "swm.reproduction.document",
         "the reproduction PDF (every table, figure and claim; pdflatex) and the claims as HTML",
     ),
     "audit": Verb(

@@ -15,8 +15,8 @@ import pytest
 import yaml
 
 from swm.errors import ArtifactError, PipelineError
-from swm.render import checks, claims
-from swm.render.checks import DIRECTION, FAILS, HOLDS, INCONCLUSIVE, NOT_RUN
+from swm.reproduction import checks, claims
+from swm.reproduction.checks import DIRECTION, FAILS, HOLDS, INCONCLUSIVE, NOT_RUN
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record
 
@@ -585,7 +585,7 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
     there, unless the paper prints nothing behind the claim (no table) or the ledger names the
     cell of the paper that contradicts its text (disagrees), and such a tag is never stale."""
     from swm.config import ablation_names
-    from swm.render.compare import read_paper
+    from swm.reproduction.compare import read_paper
 
     cfg = {"ablation": ablation_names(yaml.safe_load((ROOT / "config.yaml").read_text()))}
     paper = read_paper(str(PAPER))

@@ -761,7 +761,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
 
 
 def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
@@ -806,7 +806,7 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
 
 def test_comparison_rejects_a_malformed_paper_file(tmp_path):
     from swm.errors import ArtifactError
-    from swm.render import compare
+    from swm.reproduction import compare
 
     bad = tmp_path / "paper.yaml"
     bad.write_text("- {table: Table I, rows: []}\n")
@@ -977,7 +977,7 @@ def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics
 
 
 def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
@@ -995,7 +995,7 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
 
 
 def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
@@ -1034,7 +1034,7 @@ def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metr
 
 def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_path):
     from swm.errors import ArtifactError
-    from swm.render import compare
+    from swm.reproduction import compare
 
     bad = tmp_path / "paper.yaml"
     bad.write_text("- table: T\n  seeds: all\n  rows:\n    - {label: x, values: {3: 1}}\n")
@@ -1217,7 +1217,7 @@ def test_planning_and_plantime_missing_fields_name_the_file(metrics):
 
 
 def test_comparison_planning_rows_from_the_papers_file(metrics):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     groups = [g for g in compare.read_paper(str(ROOT / "workflow/reference/paper.yaml")) if g.get("kind") == "planning"]
@@ -1238,7 +1238,7 @@ def test_comparison_planning_rows_from_the_papers_file(metrics):
 
 
 def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfilled(metrics, tmp_path):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
@@ -1259,7 +1259,7 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
 
 
 def test_comparison_shows_a_field_without_a_value_as_not_run(metrics, tmp_path):
-    from swm.render import compare
+    from swm.reproduction import compare
     from swm.render.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"

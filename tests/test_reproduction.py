@@ -30,7 +30,7 @@ from test_render import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, ta
 from test_workflow import planned
 
 from swm import provenance
-from swm.render import reproduction
+from swm.reproduction import document
 
 CLAIMS = [
     {
@@ -248,7 +248,7 @@ def test_every_number_of_the_front_page_is_a_macro(project):
     assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims", "ReproRobust"} <= set(
         defined
     )
-    assert {reproduction.verdict_macro(v) for v in COUNTS} <= set(defined)
+    assert {document.verdict_macro(v) for v in COUNTS} <= set(defined)
     front = body.split("\\tableofcontents")[0]
     used = set(re.findall(r"\\(Repro\w+)", front))
     assert used == set(defined)  # each macro defined is stated, and each stated is defined
@@ -365,7 +365,7 @@ def reproduction_args(dry_run: str) -> argparse.Namespace:
         if line.startswith("Shell command: python -m swm reproduction ")
     )
     parser = argparse.ArgumentParser()
-    reproduction.add_arguments(parser)
+    document.add_arguments(parser)
     return parser.parse_args(shlex.split(command.split(" > ")[0])[4:])
 
 

@@ -142,7 +142,7 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
 
 
 def test_smoke_dag_checks_every_claim_of_the_ledger(smoke_project):
-    from swm.render import checks, claims
+    from swm.reproduction import checks, claims
 
     ledger = claims.read_ledger(str(smoke_project / "workflow/reference/claims.yaml"))
     document = json.loads((smoke_project / "results/claims.json").read_text())

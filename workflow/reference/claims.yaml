@@ -1,5 +1,5 @@
 # The paper's claims, each with a check over our metrics (python -m swm claims; the check
-# kinds and the quantities they compare are defined in swm/render/checks.py and
+# kinds and the quantities they compare are defined in swm/reproduction/checks.py and
 # swm/render/quantities.py). Paper: "Modeling What Changes: Sparse, Residual World Models for
 # Object-Centric Manipulation"; sections and tables by the paper's own numbering.
 #
@@ -15,7 +15,7 @@
 # another claim's verdict, {claim: C70, verdict: holds}, or an order of two macros, {order:
 # ['\A', '<', '\B']}; one that fails stops the claims job with one line naming the claim).
 #
-# The statistical policy (in full: swm/render/checks.py), one for every check, alpha 0.05:
+# The statistical policy (in full: swm/reproduction/checks.py), one for every check, alpha 0.05:
 # - a number the paper prints stands for what it rounds from (0.23: 0.225-0.235; 2.5-4.6x:
 #   2.45-4.65); no claim has a tolerance of its own;
 # - a value (value, range, ratio, close: a - b against the paper's a - b) holds when our 95 %

@@ -8,7 +8,7 @@
 # one value) for numbers derived from several cells. A row may name its own seeds (a per-seed
 # value, or a condition that runs once), digits (2 for success rates) and, for a planning
 # success rate, its episodes (default 20). The claims ledger's checks also run on these
-# numbers (swm/render/papers.py): the paper's own tables are the ledger's test.
+# numbers (swm/reproduction/papers.py): the paper's own tables are the ledger's test.
 
 - table: "Table I (headline)"
   seeds: all

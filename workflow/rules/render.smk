@@ -4,7 +4,7 @@
 
 from swm.declared import DeclarationError, literal
 from swm.errors import ArtifactError
-from swm.render import compare as comparison
+from swm.reproduction import compare as comparison
 from swm.render import outputs as swm_outputs
 from swm.render.lineage import SUFFIX as LINEAGE
 
@@ -245,7 +245,7 @@ rule compare:
 CLAIMS = "workflow/reference/claims.yaml"
 try:
     CLAIMS_INPUTS = declared_inputs(
-        swm_outputs.resolve(literal("swm.render.claims", "READS"), config, "swm.render.claims.READS")
+        swm_outputs.resolve(literal("swm.reproduction.claims", "READS"), config, "swm.reproduction.claims.READS")
     )
 except (PipelineError, DeclarationError) as err:
     sys.exit(f"error: {err}")
@@ -348,7 +348,7 @@ rule all_planning:
 
 
 # How sure each verdict is: the claims' own axes (seeds, the upright-box yaw) and the verdicts
-# of reference builds (another MuJoCo version), each a dated file (swm/render/robustness.py).
+# of reference builds (another MuJoCo version), each a dated file (swm/reproduction/robustness.py).
 REFERENCE_BUILDS = sorted(
     str(p.relative_to(workflow.basedir))
     for p in Path(workflow.basedir, "workflow/reference/builds").glob("*.yaml")

@@ -4,14 +4,14 @@
 tables/robustness.tex --json results/robustness.json --config '{}'`
 
 Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with one seed
-left out agree (``swm.render.claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
+left out agree (``swm.reproduction.claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
 build), under each reference build (another MuJoCo version: a dated file of that build's
 verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
 (claims about pose error, one-step or rollout). A verdict is robust when every axis that applies agrees
 with it; what moves one that is not is named, axis by axis.
 
 A reference is made from another build's results/claims.json by
-`python -m swm.render.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
+`python -m swm.reproduction.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
 (docs/environment.md gives the whole recipe for the MuJoCo version the lock did not choose).
 """
 
@@ -26,8 +26,8 @@ import yaml
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
-from swm.render.checks import NOT_RUN, VERDICTS
-from swm.render.claims import PAPER_SEEDS, agreement, plain_tex
+from swm.reproduction.checks import NOT_RUN, VERDICTS
+from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
 
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
@@ -155,7 +155,7 @@ def main(job) -> None:
 
 def reference(argv: list[str] | None = None) -> None:
     """A reference file from another build's claims (its verdicts and the build they came from)."""
-    parser = argparse.ArgumentParser(prog="python -m swm.render.robustness", description=reference.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m swm.reproduction.robustness", description=reference.__doc__)
     parser.add_argument("claims", help="the other build's results/claims.json")
     parser.add_argument("--made", required=True, help="the date of that build, YYYY-MM-DD")
     parser.add_argument("--how", required=True, help="how that build differs and how it was made")

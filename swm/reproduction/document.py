@@ -46,7 +46,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
-from swm.render.checks import NOT_RUN, VERDICTS  # in the order the front page counts them
+from swm.reproduction.checks import NOT_RUN, VERDICTS  # in the order the front page counts them
 from swm.render.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"

@@ -16,7 +16,7 @@ layout and action streams (``_authors``).
 
 from __future__ import annotations
 
-from swm.render.compare import kind as kind_of
+from swm.reproduction.compare import kind as kind_of
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record
 

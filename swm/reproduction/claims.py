@@ -8,7 +8,7 @@ The ledger lists each claim: its id, section, our paraphrase, the paper's number
 optional tags (``qualified``: the paper itself hedges it; ``retracted``: the paper takes it
 back; ``no table``: the paper prints no number behind it; ``timed``: a claim of wall time), the object counts it is about
 (``at``: a list, or ``planning`` for the planning study's N; default the config's objects),
-a check (``swm.render.checks``) and a cause. A claim whose metrics are absent is "not run".
+a check (``swm.reproduction.checks``) and a cause. A claim whose metrics are absent is "not run".
 A claim that does not hold (or holds in direction only) shows its cause, "not yet
 diagnosed" if the ledger has none; a cause states its numbers as macros of numbers.tex
 (``\\SparseLtwoNThree``), replaced here by their values from the same metric files, so no
@@ -34,8 +34,9 @@ import yaml
 from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
 from swm.provenance import latex_header
-from swm.render import checks, numbers, papers, verb
-from swm.render.compare import read_paper
+from swm.render import numbers, verb
+from swm.reproduction import checks, papers
+from swm.reproduction.compare import read_paper
 from swm.render.latex import ragged_columns, row
 from swm.render.lineage import Lineage, Num
 from swm.render.load import Metrics, load, tex_escape
