@@ -524,24 +524,24 @@ def add_arguments(parser) -> None:
     )
 
 
-def drawn(name: str, paths: list[str], cfg: dict):
-    """The figure, unsaved, and the metrics it was drawn from (with the lineage of its series)."""
+def rendered(args: dict, cfg: dict, prov: dict):
+    """The figure, unsaved, the lineage of its series and the provenance it will carry."""
+    name = args["name"]
     verb.settings(f"figure {name}", outputs.entry("figures", name)[1], cfg)
-    m = load(paths, context=f"figure {name}")
-    return outputs.builder("figures", name)(m, cfg), m
+    m = load(args["metrics"], context=f"figure {name}")
+    return outputs.builder("figures", name)(m, cfg), m.lineage, prov
 
 
 def rebuild(prov: dict) -> tuple[None, Lineage]:
     """The series of the figure an artifact's provenance describes, from its metric files as
     they are now; nothing is saved (a figure prints no text of its numbers)."""
-    fig, m = drawn(prov["args"]["name"], sorted(prov["args"]["metrics"]), prov["config"])
+    fig, lineage = verb.rebuilder(rendered)(prov)
     style.close(fig)
-    return None, m.lineage
+    return None, lineage
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job)
-    fig, m = drawn(job.args.name, paths, job.config)
+    fig, lineage, prov = verb.run(job, rendered)
     png = style.save(fig, job.args.out, job.args.name, prov)
-    m.lineage.write(job.args.out)
-    verb.report(job, f"{len(paths)} metric files", f"{job.args.out}, {png}")
+    lineage.write(job.args.out)
+    verb.report(job, f"{len(job.args.metrics)} metric files", f"{job.args.out}, {png}")

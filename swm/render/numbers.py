@@ -460,15 +460,13 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
 
-def rendered(paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The macros' text and their lineage."""
-    macros = compute(load(paths, context="numbers"), cfg)
+    macros = compute(load(args["metrics"], context="numbers"), cfg)
     return latex_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
 
 
-def rebuild(prov: dict) -> tuple[str, Lineage]:
-    """The macros an artifact's provenance describes, from its metric files as they are now."""
-    return rendered(sorted(prov["args"]["metrics"]), prov["config"], prov)
+rebuild = verb.rebuilder(rendered)
 
 
 def add_arguments(parser) -> None:
@@ -482,8 +480,7 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job)
-    text, lineage = rendered(paths, job.config, prov)
+    text, lineage = verb.run(job, rendered)
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())
     verb.write(job, text, f"{defined} macros, {skipped} skipped", lineage)

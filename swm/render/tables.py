@@ -436,18 +436,17 @@ def planseed(m: Metrics) -> Built:
     return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))
 
 
-def rendered(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The table's text and the lineage of its cells."""
-    settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg or {})
-    m = load(paths, context=f"table {name}")
+    name = args["name"]
+    settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg)
+    m = load(args["metrics"], context=f"table {name}")
     built = outputs.builder("tables", name)(m, **settings)
     text = latex_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
     return text, m.lineage
 
 
-def rebuild(prov: dict) -> tuple[str, Lineage]:
-    """The table an artifact's provenance describes, from its metric files as they are now."""
-    return rendered(prov["args"]["name"], sorted(prov["args"]["metrics"]), prov, prov["config"])
+rebuild = verb.rebuilder(rendered)
 
 
 def add_arguments(parser) -> None:
@@ -455,11 +454,10 @@ def add_arguments(parser) -> None:
         parser,
         name=("which table", outputs.declared("tables")),
         out="LaTeX file to write",
-        config="JSON config slice: '{}', or the keys a table names in CONFIG",
+        config="JSON config slice: '{}', or the settings a table's TABLES entry names",
     )
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job)
-    text, lineage = rendered(job.args.name, paths, prov, job.config)
-    verb.write(job, text, f"{len(paths)} metric files", lineage)
+    text, lineage = verb.run(job, rendered)
+    verb.write(job, text, f"{len(job.args.metrics)} metric files", lineage)

@@ -1,14 +1,22 @@
-"""What every render verb shares: `[NAME] METRIC_FILES... --out OUT --config JSON`, the
-provenance of its inputs, one output and one line of log."""
+"""What every render verb shares: its arguments, the provenance of its inputs, its outputs
+and one line of log.
+
+A render verb's ``rendered(args, cfg, prov)`` makes its artifact from its arguments (a dict,
+as the job parsed them and as the artifact's provenance records them), its --config and its
+provenance; ``run`` calls it for the job, and ``rebuilder`` makes the verb's ``rebuild``, the
+same call on what an artifact's provenance records (``swm audit --recompute``).
+"""
 
 from __future__ import annotations
 
-from typing import Iterable
+from typing import Callable, Iterable
 
 from swm.errors import PipelineError
 from swm.io import write_text
-from swm.render.lineage import Lineage
 from swm.provenance import Job
+from swm.render.lineage import Lineage
+
+Rendered = Callable[[dict, dict, dict], tuple]
 
 
 def add_arguments(
@@ -16,18 +24,21 @@ def add_arguments(
     *,
     out: str,
     config: str,
-    metrics: str = "metric JSON files",
+    files: tuple[str, str] | None = ("metrics", "metric JSON files"),
     name: tuple[str, Iterable[str]] | None = None,
-    **required: str,
+    **required: str | tuple[str, str],
 ) -> None:
-    """``name`` is (help, choices) of a verb that renders one of several things; each
-    keyword of ``required`` becomes a required option placed before --out."""
+    """``name`` is (help, choices) of a verb that renders one of several things; ``files`` the
+    positional input files (name, help), if it has any; each keyword of ``required`` becomes a
+    required option placed before --out, its value the help (or (help, nargs), for several)."""
     if name is not None:
         text, choices = name
         parser.add_argument("name", choices=sorted(choices), help=text)
-    parser.add_argument("metrics", nargs="+", help=metrics)
+    if files is not None:
+        parser.add_argument(files[0], nargs="+", help=files[1])
     for option, text in {**required, "out": out, "config": config}.items():
-        parser.add_argument(f"--{option}", required=True, help=text)
+        help_text, nargs = text if isinstance(text, tuple) else (text, None)
+        parser.add_argument(f"--{option.replace('_', '-')}", required=True, nargs=nargs, help=help_text)
 
 
 def settings(what: str, entry: dict, cfg: dict) -> dict:
@@ -38,10 +49,31 @@ def settings(what: str, entry: dict, cfg: dict) -> dict:
     return {key: cfg[key] for key in entry.get("config", {})}
 
 
-def inputs(job: Job, *first: str) -> tuple[list[str], dict]:
-    """The metric files, sorted, and the job's provenance over ``first`` and then them."""
-    paths = sorted(job.args.metrics)
-    return paths, job.provenance(inputs=[*first, *paths])
+def recorded(args: dict) -> dict:
+    """A verb's arguments with its metric files sorted, as it reads them."""
+    return {**args, "metrics": sorted(args["metrics"])} if "metrics" in args else dict(args)
+
+
+def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
+    """``rendered`` on the job's arguments, with the provenance of the files ``inputs`` names
+    (argument names, each one file or a list) and then of its metric files."""
+    args = recorded(vars(job.args))
+    files = [f for key in (*inputs, "metrics") if key in args for f in _listed(args[key])]
+    return rendered(args, job.config, job.provenance(inputs=files))
+
+
+def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
+    """A verb's ``rebuild``: its artifact (text or None, lineage) from what an artifact's
+    provenance records, from its input files as they are now."""
+
+    def rebuild(prov: dict) -> tuple:
+        return rendered(recorded(prov["args"]), prov["config"], prov)[:2]
+
+    return rebuild
+
+
+def _listed(value) -> list[str]:
+    return list(value) if isinstance(value, list) else [value]
 
 
 def write(job: Job, text: str, summary: str, lineage: Lineage | None = None) -> None:

@@ -477,9 +477,10 @@ def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
     return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
-def rendered(ledger: str, paper_path: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
+def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
     """The claims table, its lineage, and the JSON document of every claim."""
-    claims, paper = read_ledger(ledger), read_paper(paper_path)
+    ledger, paths = args["ledger"], args["metrics"]
+    claims, paper = read_ledger(ledger), read_paper(args["paper"])
     m = load(paths, context="claims")
     body, rows, causes = render_rows(m, claims, cfg, paper)
     unmet_ = unmet_requirements(claims, rows, causes)
@@ -493,9 +494,7 @@ def rendered(ledger: str, paper_path: str, paths: list[str], cfg: dict, prov: di
     return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": prov}
 
 
-def rebuild(prov: dict) -> tuple[str, Lineage]:
-    args = prov["args"]
-    return rendered(args["ledger"], args["paper"], sorted(args["metrics"]), prov["config"], prov)[:2]
+rebuild = verb.rebuilder(rendered)
 
 
 def add_arguments(parser) -> None:
@@ -511,8 +510,7 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job, job.args.ledger, job.args.paper)
-    text, lineage, document = rendered(job.args.ledger, job.args.paper, paths, job.config, prov)
+    text, lineage, document = verb.run(job, rendered, "ledger", "paper")
     write_json(job.args.json, document)
     tally = ", ".join(f"{k} {v}" for v, k in document["counts"].items())
     verb.write(job, text, f"{len(document['claims'])} claims ({tally})", lineage)

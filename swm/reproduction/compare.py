@@ -245,16 +245,14 @@ def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dic
     return "\n".join(out)
 
 
-def rendered(paper: str, paths: list[str], cfg: dict, prov: dict) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The comparison's text and the lineage of its cells."""
-    groups = read_paper(paper)
-    m = load(paths, context="compare")
+    groups = read_paper(args["paper"])
+    m = load(args["metrics"], context="compare")
     return latex(list(comparisons(m, groups, cfg)), groups, cfg["seeds"], prov, m), m.lineage
 
 
-def rebuild(prov: dict) -> tuple[str, Lineage]:
-    """The comparison an artifact's provenance describes, from its files as they are now."""
-    return rendered(prov["args"]["paper"], sorted(prov["args"]["metrics"]), prov["config"], prov)
+rebuild = verb.rebuilder(rendered)
 
 
 def add_arguments(parser) -> None:
@@ -269,7 +267,6 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    paths, prov = verb.inputs(job, job.args.paper)
-    text, lineage = rendered(job.args.paper, paths, job.config, prov)
+    text, lineage = verb.run(job, rendered, "paper")
     ours = [e["text"] for e in lineage.numbers.values() if e.get("col") == "ours"]
     verb.write(job, text, f"{len(ours)} cells, {ours.count('--')} not run", lineage)

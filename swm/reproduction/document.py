@@ -55,21 +55,21 @@ SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("documents", nargs="+", help="the tables (.tex) and figures (.pdf) to set, in order")
-    for option, text in {
-        "--claims": "results/claims.json (the verdict counts of the front page, the HTML's rows)",
-        "--claims-table": "tables/claims.tex (the longtable of the claims)",
-        "--comparison": "tables/comparison.tex (the paper's numbers beside ours)",
-        "--robustness": "results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
-        "--robustness-table": "tables/robustness.tex (how sure each verdict is)",
-        "--out": "the PDF to write",
-        "--tex": "the generated LaTeX document to write",
-        "--html": "the claims table as HTML to write",
-        "--latex-log": "where to keep pdflatex's log",
-        "--config": 'JSON {"study": the whole study config}',
-    }.items():
-        parser.add_argument(option, required=True, help=text)
-    parser.add_argument("--macros", nargs="+", required=True, help="macro files to input in the preamble")
+    verb.add_arguments(
+        parser,
+        files=("documents", "the tables (.tex) and figures (.pdf) to set, in order"),
+        claims="results/claims.json (the verdict counts of the front page, the HTML's rows)",
+        claims_table="tables/claims.tex (the longtable of the claims)",
+        comparison="tables/comparison.tex (the paper's numbers beside ours)",
+        robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
+        robustness_table="tables/robustness.tex (how sure each verdict is)",
+        macros=("macro files to input in the preamble", "+"),
+        tex="the generated LaTeX document to write",
+        html="the claims table as HTML to write",
+        latex_log="where to keep pdflatex's log",
+        out="the PDF to write",
+        config='JSON {"study": the whole study config}',
+    )
 
 
 # ---------------------------------------------------------------- inputs

@@ -26,6 +26,7 @@ import yaml
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
+from swm.render import verb
 from swm.reproduction.checks import NOT_RUN, VERDICTS
 from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
@@ -81,9 +82,10 @@ def assess(row: dict, references: list[dict], seeds: int) -> dict:
     return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
 
 
-def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[str, dict]:
-    document = read_json(claims_path, required=("kind", "claims", "provenance"))
-    references = [read_reference(p) for p in reference_paths]
+def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, dict]:
+    """The robustness table and the JSON document of every claim's axes."""
+    document = read_json(args["claims"], required=("kind", "claims", "provenance"))
+    references = [read_reference(p) for p in args["references"]]
     seeds = len(document["provenance"]["config"]["seeds"])
     found = [assess(r, references, seeds) for r in document["claims"]]
     ran = [f for f in found if f["verdict"] != NOT_RUN]
@@ -136,21 +138,21 @@ def rendered(claims_path: str, reference_paths: list[str], prov: dict) -> tuple[
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--claims", required=True, help="results/claims.json of this build")
-    parser.add_argument(
-        "--references", nargs="*", default=[], help="reference builds' verdicts (claims-reference JSON)"
+    verb.add_arguments(
+        parser,
+        files=None,
+        claims="results/claims.json of this build",
+        references=("reference builds' verdicts (workflow/reference/builds/*.yaml)", "*"),
+        json="JSON of every claim's axes",
+        out="LaTeX file (a longtable) to write",
+        config="JSON: {}",
     )
-    parser.add_argument("--out", required=True, help="LaTeX file (a longtable) to write")
-    parser.add_argument("--json", required=True, help="JSON of every claim's axes")
-    parser.add_argument("--config", required=True, help="JSON: {}")
 
 
 def main(job) -> None:
-    prov = job.provenance(inputs=[job.args.claims, *job.args.references])
-    text, document = rendered(job.args.claims, job.args.references, prov)
+    text, document = verb.run(job, rendered, "claims", "references")
     write_json(job.args.json, document)
-    write_text(job.args.out, text)
-    print(f"robustness: {document['robust']} of {document['ran']} verdicts robust -> {job.args.out}")
+    verb.write(job, text, f"{document['robust']} of {document['ran']} verdicts robust")
 
 
 def reference(argv: list[str] | None = None) -> None:
