@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import errno
-import fnmatch
 import glob
 import json
 import math
@@ -22,28 +21,9 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from swm.errors import ArtifactError, PipelineError
-from swm.eval.kinds import metric_kinds
 from swm.provenance import parquet_metadata
 
 KIND_KEY = b"swm.kind"
-
-# Artifacts that hold wall times (and the tables that show them): the only ones a rerun does
-# not reproduce byte for byte. Shell patterns on paths relative to the project; the metric
-# kinds that are timed say so themselves (swm.eval.kinds).
-TIMED = (
-    *(f"results/metrics/{kind}/*" for kind, metric in metric_kinds().items() if metric["timed"]),
-    "results/metrics/plantime/*",
-    "results/plantime/*",
-    "tables/efficiency.tex",
-    "tables/timing.tex",
-    "tables/efficiency.tex.lineage.json",
-    "tables/timing.tex.lineage.json",
-)
-
-
-def reproducible(path: str) -> bool:
-    """Whether a rerun writes the artifact at ``path`` (relative to the project) byte for byte."""
-    return not any(fnmatch.fnmatch(path, pattern) for pattern in TIMED)
 
 
 def ordinary_mode() -> int:

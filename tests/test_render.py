@@ -21,7 +21,7 @@ from swm.declared import DeclarationError
 from swm.errors import ArtifactError, PipelineError
 from swm.eval.deadband import taus
 from swm import config as swm_config
-from swm.render import numbers, outputs, quantities, tables
+from swm.render import numbers, outputs, quantities, reads, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -123,7 +123,7 @@ LISTED = {  # config tables: the models of the tables that list models
 }
 STUDY = swm_config.load_study()
 # what the table and figure rules pass: the settings each declares (swm.render.outputs)
-PLAN_CFG = {name: outputs.config_of("tables", name, STUDY) for name in outputs.declared("tables")}
+PLAN_CFG = {name: reads.config_of("tables", name, STUDY) for name in outputs.declared("tables")}
 NUMBERS_CFG = {"objects": [3, 5], "ablation": swm_config.ablation_names(STUDY)}  # the fixture's N, the study's sweep
 
 
@@ -358,7 +358,7 @@ def qualitative_record() -> dict:
 
 
 def figure_cfg(name: str) -> str:
-    return json.dumps(outputs.config_of("figures", name, STUDY))
+    return json.dumps(reads.config_of("figures", name, STUDY))
 
 
 QUAL_CFG, DEADBAND_CFG = figure_cfg("qualitative"), figure_cfg("deadband")
@@ -418,33 +418,33 @@ def test_cells_mean_sample_std_and_single_seed():
 @pytest.mark.parametrize("verb", ["table", "figure"])
 def test_declared_settings_come_from_the_study_config_and_fit_the_verbs_slice(verb):
     for name, (_, entry) in outputs.declared(f"{verb}s").items():
-        cfg = json.loads(json.dumps(outputs.config_of(f"{verb}s", name, STUDY)))  # as the rule passes it
+        cfg = json.loads(json.dumps(reads.config_of(f"{verb}s", name, STUDY)))  # as the rule passes it
         assert set(cfg) == set(entry.get("config", {})), name
         swm_config.check_slice(verb, cfg)  # and as the verb checks it
 
 
 def test_outputs_read_what_they_declare_under_the_study_config():
     every = list(STUDY["objects"])
-    assert outputs.reads("tables", "headline", STUDY) == [
+    assert reads.reads("tables", "headline", STUDY) == [
         ("onestep", ["sparse", "dense"], every),
         ("efficiency", ["sparse", "dense"], every),
     ]
-    assert outputs.reads("tables", "ladder", STUDY) == [("onestep", STUDY["tables"]["ladder"], every)]
-    ((kind, sweep, objects),) = outputs.reads("tables", "ablation", STUDY)
+    assert reads.reads("tables", "ladder", STUDY) == [("onestep", STUDY["tables"]["ladder"], every)]
+    ((kind, sweep, objects),) = reads.reads("tables", "ablation", STUDY)
     assert sweep == list(swm_config.ablation_names(STUDY)) and objects == STUDY["ablation"]["objects"]
-    paper = outputs.reads("macros", "paper", STUDY)  # references followed
-    assert all(read in paper for read in outputs.reads("tables", "ladder", STUDY))
+    paper = reads.reads("macros", "paper", STUDY)  # references followed
+    assert all(read in paper for read in reads.reads("tables", "ladder", STUDY))
     names = list(outputs.declared("tables"))
     assert names[:2] == ["headline", "ladder"] and names[-1] == "rollout_diagnosis"  # tables.py's first
 
 
 def test_a_bad_read_is_named_with_its_declaration():
     with pytest.raises(DeclarationError, match=r"^here: read 'tabel:x' is no KIND:NAME reference"):
-        outputs.resolve(["tabel:x"], STUDY, "here")
+        reads.resolve(["tabel:x"], STUDY, "here")
     with pytest.raises(PipelineError, match=r"^here: reads comes from config key tables.nope, which is not"):
-        outputs.resolve([["onestep", "tables.nope"]], STUDY, "here")
+        reads.resolve([["onestep", "tables.nope"]], STUDY, "here")
     with pytest.raises(DeclarationError, match=r"^no table 'nope' is declared \(there are: headline, ladder"):
-        outputs.reads("tables", "nope", STUDY)
+        reads.reads("tables", "nope", STUDY)
 
 
 def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():

@@ -13,7 +13,7 @@ are derived from these declarations; adding a kind is its module, no list beside
 - ``config`` (default none): its --config slice, ``{slice key: dotted key of the study config}``;
   each entry's schema is that key's (``swm.config.schema``);
 - ``constants`` (default none): slice entries that are fixed, ``{slice key: value}``;
-- ``timed`` (default False): its files hold wall times, which no rerun reproduces (``swm.io.TIMED``);
+- ``timed`` (default False): its files hold wall times, which no rerun reproduces;
 - ``job``: ``"evaluate"`` joins the one job per (model, N) of the paper's kinds; ``"own"`` (the
   default) gets jobs of its own, one per (model, N), so adding it reruns no other evaluation;
   any other value names a rule written for it in workflow/rules/evaluate.smk (qualitative).

@@ -16,6 +16,9 @@ importing render code. An output's entry holds
 - ``builder``: the module's function (a macro set's: its list of macros) that builds it,
   when that is not named as the output.
 
+What an output reads and its settings under a study config are ``swm.render.reads``' (the
+workflow's and the tests', not the verbs': a verb only finds its output's builder here).
+
 A kind's outputs come in order: those of its verb's own module first (``tables.py`` for
 tables), as it lists them, then those of every other module, by module name. So adding a
 table is its module (or an entry and a function in one) and, if it takes settings, their
@@ -27,13 +30,10 @@ from __future__ import annotations
 import importlib
 
 from swm import codegraph
-from swm.config import settings
 from swm.declared import DeclarationError, literal
 
 KINDS = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}
 OWN = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}
-REFERENCES = {"table": "tables", "figure": "figures", "macros": "macros"}
-NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
 
 
 def declared(kind: str) -> dict[str, tuple[str, dict]]:
@@ -61,48 +61,6 @@ def builder(kind: str, name: str):
     """What builds the output: its module's function (or list) of that name."""
     module, found = entry(kind, name)
     return getattr(importlib.import_module(module), found.get("builder", name))
-
-
-def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
-    """The (metric kind, models, object counts) an output reads under ``config``, references
-    followed; models are condition names for the planning kinds."""
-    module, found = entry(kind, name)
-    return resolve(found.get("reads", []), config, f"{module}.{KINDS[kind]}[{name!r}]")
-
-
-def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
-    """``reads`` entries (see the module doc) under ``config``; ``what`` names them in an error."""
-    out = []
-    for read in declared_reads:
-        if isinstance(read, str):
-            scope, _, other = read.partition(":")
-            if scope not in REFERENCES:
-                raise DeclarationError(f"{what}: read {read!r} is no KIND:NAME reference ({', '.join(REFERENCES)})")
-            out += reads(REFERENCES[scope], other, config)
-            continue
-        metric, models, *objects = read
-        out.append(
-            (
-                metric,
-                [] if metric in NO_MODELS else names(models, config, what),
-                sorted(source(objects[0], config, what)) if objects else list(config["objects"]),
-            )
-        )
-    return out
-
-
-def names(models, config: dict, what: str) -> list[str]:
-    return list(models) if isinstance(models, list) else list(source(models, config, what))
-
-
-def source(key: str, config: dict, what: str):
-    return settings(config, {"reads": key}, what)["reads"]
-
-
-def config_of(kind: str, name: str, config: dict) -> dict:
-    """The settings an output takes (its --config), from the study config."""
-    module, found = entry(kind, name)
-    return settings(config, found.get("config", {}), f"{module}.{KINDS[kind]}[{name!r}]")
 
 
 def roles(kind: str, name: str, metric: str) -> list[str]:

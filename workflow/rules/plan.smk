@@ -42,7 +42,7 @@ wildcard_constraints:
 
 
 EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
-# the wall times of choosing each action: apart, under a timed folder (swm.io.TIMED)
+# the wall times of choosing each action: apart, under a folder of their own (no rerun reproduces them)
 EPISODE_TIMES = "results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
 
 

@@ -6,6 +6,7 @@ from swm.declared import DeclarationError, literal
 from swm.errors import ArtifactError
 from swm.reproduction import compare as comparison
 from swm.render import outputs as swm_outputs
+from swm.render import reads as swm_reads
 from swm.render.lineage import SUFFIX as LINEAGE
 
 ABLATION = swm_config.ablation_names(config)  # the sparsity sweep: model name -> lambda_s
@@ -13,7 +14,7 @@ FRACTIONS = swm_config.fraction_names(config)  # the sample-efficiency series: n
 
 
 def declared_inputs(reads):
-    """The metric files of resolved reads (swm.render.outputs.resolve), sorted."""
+    """The metric files of resolved reads (swm.render.reads), sorted."""
     found = set()
     for kind, models, objects in reads:
         if kind in ("planning", "plantime"):
@@ -30,8 +31,8 @@ def outputs_of(kind):
     try:
         return {
             name: (
-                declared_inputs(swm_outputs.reads(kind, name, config)),
-                as_json(swm_outputs.config_of(kind, name, config)),
+                declared_inputs(swm_reads.reads(kind, name, config)),
+                as_json(swm_reads.config_of(kind, name, config)),
                 declaring,
             )
             for name, (declaring, _) in swm_outputs.declared(kind).items()
@@ -49,7 +50,7 @@ FIGURE_INPUTS = {name: inputs for name, (inputs, _, _) in FIGURES.items()}
 PLANNING_TABLES = [
     name
     for name in TABLES
-    if all(kind == "planning" for kind, _, _ in swm_outputs.reads("tables", name, config))
+    if all(kind == "planning" for kind, _, _ in swm_reads.reads("tables", name, config))
 ]
 # numbers.tex reads the macro sets of reproducible metrics; timing.tex the timed ones
 TIMED_SETS = [n for n, (_, e) in swm_outputs.declared("macros").items() if e.get("timed")]
@@ -245,7 +246,7 @@ rule compare:
 CLAIMS = "workflow/reference/claims.yaml"
 try:
     CLAIMS_INPUTS = declared_inputs(
-        swm_outputs.resolve(literal("swm.reproduction.claims", "READS"), config, "swm.reproduction.claims.READS")
+        swm_reads.resolve(literal("swm.reproduction.claims", "READS"), config, "swm.reproduction.claims.READS")
     )
 except (PipelineError, DeclarationError) as err:
     sys.exit(f"error: {err}")
