@@ -779,7 +779,7 @@ def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
     assert n5.ours == pytest.approx([0.097, 0.101, 0.105]) and n5.unwrapped == pytest.approx([0.50, 0.51, 0.52])
     assert n8.ours is None  # not run at N=8: shown as "--", never filled
     assert n3.ours == pytest.approx([0.846]) and n3.unwrapped is None  # seed 0 only; F1 has no unwrapped variant
-    text = compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"}, m)
+    text = compare.comparison_text(cells, groups, [0, 1, 2], {"verb": "compare"}, m)
     assert "sparse L2 & 5 & 0.100 & $0.101 \\pm 0.004$ & $0.510 \\pm 0.010$ & 0.001 \\\\" in text
     assert "sparse F1 & 3 & 0.900 & $0.846$ & -- & -0.054 \\\\" in text
     assert "sparse L2 & 8 & 0.200 & -- & -- & -- \\\\" in text
@@ -991,7 +991,9 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
     cells = list(compare.comparisons(m, groups, {"seeds": [0, 1, 2]}))
     assert cells[0].ours == pytest.approx([0.363, 0.373, 0.383]) and cells[1].ours == pytest.approx([0.70, 0.71, 0.72])
     assert cells[0].unwrapped == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
-    assert "held-out trajectories, horizon 20" in compare.latex(cells, groups, [0, 1, 2], {"verb": "compare"}, m)
+    assert "held-out trajectories, horizon 20" in compare.comparison_text(
+        cells, groups, [0, 1, 2], {"verb": "compare"}, m
+    )
 
 
 def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
@@ -1016,7 +1018,7 @@ def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metr
     assert retention.n is None and retention.ours == pytest.approx(
         [100 * quantities.retention(m.of_seeds([0]), "sparse_invariant", [3, 5])]
     )
-    text = compare.latex([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"}, m)
+    text = compare.comparison_text([ratio3, ratio8, f1, retention], groups, [0, 1, 2], {"verb": "compare"}, m)
     assert (
         f"ratio & 3 & 3.4 & {ratio3.ours[0]:.1f}\\ensuremath{{\\times}} & -- & {ratio3.ours[0] - 3.4:.1f} \\\\" in text
     )
@@ -1230,7 +1232,7 @@ def test_comparison_planning_rows_from_the_papers_file(metrics):
     assert cells["sparse (contact) success, seed 1"].ours == pytest.approx([0.15])
     assert cells["sparse (contact) final distance, seed 2"].ours == pytest.approx([0.193])
     assert cells["sparse weakest seed's success (text: exactly 0.15)"].ours == pytest.approx([0.15])
-    text = compare.latex(list(cells.values()), groups, [0, 1, 2], {"verb": "compare"}, m)
+    text = compare.comparison_text(list(cells.values()), groups, [0, 1, 2], {"verb": "compare"}, m)
     assert "oracle success & 3 & 1.00 & $1.00$ & 0.00 \\\\" in text
     assert "sparse (contact) success & 3 & 0.23 & $0.23 \\pm 0.08$ & 0.00 \\\\" in text
     assert "dense (diverse data) final distance & 3 & 0.318 & $0.318 \\pm 0.018$ & 0.000 \\\\" in text

@@ -47,7 +47,7 @@ def integer_cell(values: list[float]) -> str:
     return f"${integer(m)} \\pm {integer(s)}$"
 
 
-def ratio(x: float) -> str:
+def factor(x: float) -> str:
     return f"{x:.1f}\\times"
 
 

@@ -150,7 +150,7 @@ class Metrics:
             raise PipelineError(f"{self.context}: {kind} metrics at N {', '.join(map(str, ns)) or 'none'}, not one N")
         return ns[0]
 
-    def transfer_f1(self, model: str, trained: int, evaluated: int) -> list[float] | None:
+    def transfer_f1_by_seed(self, model: str, trained: int, evaluated: int) -> list[float] | None:
         """Every seed's F1 of ``model`` trained at N=``trained`` on N=``evaluated``; None if it cannot run there."""
         values = []
         for r in self.take("transfer", model, trained):
@@ -169,7 +169,7 @@ class Metrics:
         return {(i, j): self.transfer_mean(model, i, j) for i in ns for j in ns}
 
     def transfer_mean(self, model: str, trained: int, evaluated: int) -> float | None:
-        f1 = self.transfer_f1(model, trained, evaluated)
+        f1 = self.transfer_f1_by_seed(model, trained, evaluated)
         return None if f1 is None else float(np.mean(f1))
 
     def last_horizon(self) -> int:

@@ -59,7 +59,7 @@ from swm.render.quantities import (
     ratio,
     ratio_at_end,
     retention,
-    transfer_f1,
+    mean_transfer_f1,
     values,
 )
 from swm.render.registry import (
@@ -95,7 +95,7 @@ FORMATS: dict[str, tuple[Callable[[float], str], str]] = {
 PM_DIGITS = {"pm": 3, "ratepm": 2}  # mean ± std formats (their value is every seed's)
 
 
-def formatted(fmt: str, value) -> str:
+def macro_text(fmt: str, value) -> str:
     if fmt in PM_DIGITS:
         return f"\\ensuremath{{{pm(value, PM_DIGITS[fmt])}}}"
     bare, suffix = FORMATS[fmt]
@@ -205,13 +205,13 @@ class Macros:
         self.lines.append(f"\\newcommand{{\\{name}}}{{{text}}}")
 
     def number(self, name: str, fmt: str, value) -> None:
-        self.define(name, formatted(fmt, value))
+        self.define(name, macro_text(fmt, value))
         if fmt not in PM_DIGITS:
             self.values[name] = (fmt, float(value))
 
     def compute(self, name: str, fmt: str, op: str, value: Callable[[], object]):
         """Compute a macro's value with its lineage, and define it; returns the value."""
-        found = self.lineage.number(name, op, value, lambda v: formatted(fmt, v))
+        found = self.lineage.number(name, op, value, lambda v: macro_text(fmt, v))
         self.number(name, fmt, found)
         return found
 
@@ -223,7 +223,7 @@ class Macros:
         self.lines.append(f"% skipped \\{name}: {why}")
 
 
-def per_n(out: Macros, m: Metrics, ns: list[int]) -> None:
+def per_n_macros(out: Macros, m: Metrics, ns: list[int]) -> None:
     """The per-N macros of every macro set, the paper's first (``swm.render.outputs``)."""
     for name, (_, entry) in outputs.declared("macros").items():
         for q in outputs.builder("macros", name) if "builder" in entry else ():
@@ -310,7 +310,7 @@ def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
             name,
             "value",
             f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
-            lambda diagonal=diagonal: transfer_f1(m, model, ns, diagonal),
+            lambda diagonal=diagonal: mean_transfer_f1(m, model, ns, diagonal),
         )
 
 
@@ -322,7 +322,7 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, Macro(f"{macro(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True))
 
 
-PLAN_FIELDS = (
+PLAN_MACROS = (
     ("Success", "success", "rate"),
     ("FinalDist", "final_distance", "value"),
     ("Steps", "steps", "steps"),
@@ -349,7 +349,7 @@ def planning(out: Macros, m: Metrics) -> None:
             except PipelineError as err:
                 out.skip(f"{stem}*{suffix}", str(err))
                 continue
-            for what, field, fmt in PLAN_FIELDS:
+            for what, field, fmt in PLAN_MACROS:
                 out.compute(
                     stem + what + suffix,
                     fmt,
@@ -454,7 +454,7 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
         )
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
-    per_n(out, m, ns)
+    per_n_macros(out, m, ns)
     ablation(out, m, cfg.get("ablation", {}))
     transfer(out, m, ns)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))

@@ -32,7 +32,7 @@ import importlib
 from swm import codegraph
 from swm.declared import DeclarationError, literal
 
-KINDS = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}
+DECLARED = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}
 OWN = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}
 
 
@@ -42,9 +42,9 @@ def declared(kind: str) -> dict[str, tuple[str, dict]]:
     modules = [OWN[kind], *sorted(f"swm.render.{p.stem}" for p in folder.glob("*.py") if p.stem != "__init__")]
     found: dict[str, tuple[str, dict]] = {}
     for module in dict.fromkeys(modules):
-        for name, entry in (literal(module, KINDS[kind]) or {}).items():
+        for name, entry in (literal(module, DECLARED[kind]) or {}).items():
             if name in found:
-                raise DeclarationError(f"{module} and {found[name][0]} both declare {KINDS[kind]} {name!r}")
+                raise DeclarationError(f"{module} and {found[name][0]} both declare {DECLARED[kind]} {name!r}")
             found[name] = (module, entry)
     return found
 

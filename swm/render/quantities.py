@@ -134,10 +134,10 @@ def retention(m: Metrics, model: str, ns: list[int]) -> float | None:
     means, the diagonal's and the off-diagonal's); None with fewer than two object counts."""
     if len(ns) < 2:
         return None
-    return transfer_f1(m, model, ns, diagonal=False) / transfer_f1(m, model, ns, diagonal=True)
+    return mean_transfer_f1(m, model, ns, diagonal=False) / mean_transfer_f1(m, model, ns, diagonal=True)
 
 
-def transfer_f1(m: Metrics, model: str, ns: list[int], diagonal: bool) -> float:
+def mean_transfer_f1(m: Metrics, model: str, ns: list[int], diagonal: bool) -> float:
     """Mean over the (off-)diagonal cells of the seed-mean transfer F1 matrix."""
     return float(np.mean([v for (i, j), v in m.transfer_means(model, ns).items() if (i == j) == diagonal]))
 
@@ -173,7 +173,7 @@ def transfer_retention(model: str) -> Quantity:
 
 def transfer_mean(model: str, diagonal: bool) -> Quantity:
     return over_counts(
-        lambda m, ns: transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None,
+        lambda m, ns: mean_transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None,
         "transfer",
         model,
         f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
@@ -186,7 +186,7 @@ def transfer_runs(model: str) -> Quantity:
         lambda m, ns: (
             None
             if len(ns) < 2
-            else float(np.mean([m.transfer_f1(model, i, j) is not None for i in ns for j in ns if i != j]))
+            else float(np.mean([m.transfer_f1_by_seed(model, i, j) is not None for i in ns for j in ns if i != j]))
         ),
         "transfer",
         model,
@@ -224,7 +224,7 @@ def deadband_share(model: str, field: str, taus: list[float]) -> Quantity:
 # ---------------------------------------------------------------- from the claims ledger
 
 # "of" -> (the quantity's constructor, its required keys, its optional keys)
-KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]]] = {
+QUANTITY_KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]]] = {
     "values": (values, ("model", "field"), ("kind",)),
     "mean": (mean, ("model", "field"), ("kind",)),
     "ratio": (ratio, ("num", "den", "field"), ("kind",)),
@@ -250,9 +250,9 @@ KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]
 def parse(spec: dict, where: str) -> Quantity:
     """The quantity a ledger entry describes, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
     a bad description fails naming ``where`` and the keys it takes."""
-    if not isinstance(spec, dict) or spec.get("of") not in KINDS:
-        raise PipelineError(f"{where}: a quantity needs 'of', one of {', '.join(KINDS)} (got {spec!r})")
-    build, required, optional = KINDS[spec["of"]]
+    if not isinstance(spec, dict) or spec.get("of") not in QUANTITY_KINDS:
+        raise PipelineError(f"{where}: a quantity needs 'of', one of {', '.join(QUANTITY_KINDS)} (got {spec!r})")
+    build, required, optional = QUANTITY_KINDS[spec["of"]]
     args = {k: v for k, v in spec.items() if k != "of"}
     missing = [k for k in required if k not in args]
     unknown = [k for k in args if k not in (*required, *optional)]

@@ -17,8 +17,7 @@ from typing import Callable
 
 from swm.provenance import latex_header
 from swm.render import outputs, verb
-from swm.render.latex import cell, fixed, integer_cell, row, table, tabular
-from swm.render.latex import ratio as ratio_text
+from swm.render.latex import cell, factor, fixed, integer_cell, row, table, tabular
 from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
 from swm.render.load import (
     Metrics,
@@ -62,13 +61,13 @@ class Built:
 # ---------------------------------------------------------------- cells and rows
 
 
-def formatted(quantity: Quantity, fmt: Callable[[object], str]) -> Render:
+def rendered_as(quantity: Quantity, fmt: Callable[[object], str]) -> Render:
     """A quantity's value at N as a cell text, keeping the quantity's operation."""
     return operation(quantity.op)(lambda m, n: fmt(quantity(m, n)))
 
 
 def stat(model: str, field: str, bold: bool = False) -> Render:
-    return formatted(values(model, field), lambda v: cell(v, bold=bold))
+    return rendered_as(values(model, field), lambda v: cell(v, bold=bold))
 
 
 def count(model: str, field: str) -> Render:
@@ -79,7 +78,7 @@ def count(model: str, field: str) -> Render:
 
 def times(quantity: Quantity) -> Render:
     """A ratio quantity as '$1.1\\times$'."""
-    return formatted(quantity, lambda x: f"${ratio_text(x)}$")
+    return rendered_as(quantity, lambda x: f"${factor(x)}$")
 
 
 def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
@@ -135,7 +134,7 @@ def per_n_rows(m: Metrics, ns: list[int], columns: list[Column], block: str = ""
     return [row(m.lineage.row(f"{prefix}N={n}", [str(n), *(c.cell(m, n) for c in columns)])) for n in ns]
 
 
-def per_n(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
+def per_n_table(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
     """One row per N at which ``primary`` has ``kind`` metrics; every column must exist there."""
     body = per_n_rows(m, m.required_ns(kind, primary), columns)
     return tabular("@{}" + "c" * (len(columns) + 1) + "@{}", header("$N$", columns), body)
@@ -157,7 +156,7 @@ def headline(m: Metrics) -> Built:
         model_column(dense, stat, "l2.overall", "$L_2$"),
         Column("params", times(ratio(dense, sparse, "params", "efficiency")), "dense/sparse"),
     ]
-    body = per_n(m, "onestep", sparse, columns)
+    body = per_n_table(m, "onestep", sparse, columns)
     caption = (
         "Prediction accuracy and efficiency: overall per-object pose $L_2$, change-detection F1 "
         f"and the ratio of parameter counts ({describe(m)})."
@@ -211,16 +210,16 @@ def efficiency(m: Metrics) -> Built:
         model_column(dense, count, "flops", "FLOPs"),
         Column("lat.\\ (ms)", latency, "sparse/dense"),
     ]
-    body = per_n(m, "efficiency", sparse, columns)
+    body = per_n_table(m, "efficiency", sparse, columns)
     caption = (
         "Efficiency: parameters, forward FLOPs at batch 1, and median CPU latency per call at batch 1 "
-        f"({distinct(m, 'threads')} thread(s), {distinct(m, 'warmup')} warm-up and {distinct(m, 'calls')} "
+        f"({latency_setting(m, 'threads')} thread(s), {latency_setting(m, 'warmup')} warm-up and {latency_setting(m, 'calls')} "
         f"timed calls); {describe(m, spread=False)}."
     )
     return Built(caption, body, tabcolsep="3.5pt")
 
 
-def distinct(m: Metrics, field: str) -> str:
+def latency_setting(m: Metrics, field: str) -> str:
     """The values of a setting over the records used, e.g. '1', or '1/4' if they differ."""
     return "/".join(str(v) for v in sorted({r.data[field] for r in m.used if r.data["kind"] == "latency"}))
 
@@ -277,7 +276,7 @@ def matched(m: Metrics) -> Built:
         model_column(sparse, stat, "detection.f1", "F1"),
         model_column(matched_dense, stat, "detection.f1", "F1"),
     ]
-    body = per_n(m, "onestep", sparse, columns)
+    body = per_n_table(m, "onestep", sparse, columns)
     caption = (
         "Sparse vs.\\ a dense MLP shrunk to the sparse parameter budget: overall per-object "
         f"pose $L_2$ and change-detection F1 ({describe(m)})."
@@ -292,7 +291,7 @@ def oraclegate(m: Metrics) -> Built:
         Column("oracle gate", stat(sparse, "oracle_gate.l2_changed")),
         model_column(noop, stat, "l2.changed"),
     ]
-    body = per_n(m, "onestep", sparse, columns)
+    body = per_n_table(m, "onestep", sparse, columns)
     caption = (
         "Changed-object $L_2$ of sparse with its predicted gate and with the ground-truth "
         f"mask as gate, and of no-op ({describe(m)})."
@@ -309,12 +308,12 @@ def rollout(m: Metrics, models: list[str]) -> Built:
         return " / ".join(fixed(mean_at_end(model, "l2.mover")(m, n), 2) for model in ("sparse", "noop"))
 
     def overall(model: str) -> Render:
-        return formatted(at_end(model, L2), cell)
+        return rendered_as(at_end(model, L2), cell)
 
     versus = times(ratio_at_end("dense", "sparse"))
     columns = [Column(label(model), overall(model)) for model in models]
     columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
-    body = per_n(m, "rollout", "sparse", columns)
+    body = per_n_table(m, "rollout", "sparse", columns)
     caption = (
         f"Open-loop rollout on held-out trajectories from every start step: per-object pose $L_2$ at horizon {h} "
         "(yaw wrapped), dense's mean over sparse's, and the mover-only $L_2$ (objects whose pose at the horizon "
@@ -334,7 +333,7 @@ def transfer(m: Metrics, models: list[str]) -> Built:
                     f"N={evaluated}",
                     MEAN_STD + " (or cannot run)",
                     lambda model=model, trained=trained, j=evaluated: (
-                        "cannot run" if (v := m.transfer_f1(model, trained, j)) is None else cell(v)
+                        "cannot run" if (v := m.transfer_f1_by_seed(model, trained, j)) is None else cell(v)
                     ),
                 )
                 for evaluated in ns
@@ -360,13 +359,13 @@ def transfer(m: Metrics, models: list[str]) -> Built:
 # ---------------------------------------------------------------- planning (Table IV, App. G)
 
 # metric field, row or column title, digits: success is a rate over 20 episodes, so two digits are exact
-PLAN_FIELDS = (("success", "success", 2), ("final_distance", "final dist.\\ (m)", 3))
+PLAN_COLUMNS = (("success", "success", 2), ("final_distance", "final dist.\\ (m)", 3))
 POPULATION_NOTE = "the paper's $\\pm$ is the population std"
 
 
 def planning(m: Metrics, success_radius: float) -> Built:
     n = m.only_n("planning")
-    width = 2 + len(PLAN_FIELDS)
+    width = 2 + len(PLAN_COLUMNS)
     body = []
     for round1 in (False, True):  # the prediction-trained models in a block of their own
         if round1:
@@ -383,11 +382,11 @@ def planning(m: Metrics, success_radius: float) -> Built:
                     MEAN_STD,
                     lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
                 )
-                for field, title, digits in PLAN_FIELDS
+                for field, title, digits in PLAN_COLUMNS
             ]
             shown = condition(name).label
             body.append(row(m.lineage.row(plain(shown), [shown, seeds, *cells])))
-    head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_FIELDS)])]
+    head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_COLUMNS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
         f"{100 * success_radius:g}\\,cm of the goal): success rate and final box--goal distance, "
@@ -403,7 +402,7 @@ def planseed(m: Metrics) -> Built:
     records = {name: {r.seed: r for r in m.take("planning", name, n)} for name in learned}
     seeds = sorted({seed for found in records.values() for seed in found})
     body = []
-    for field, title, digits in PLAN_FIELDS:
+    for field, title, digits in PLAN_COLUMNS:
         if body:
             body.append("\\midrule")
         body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))

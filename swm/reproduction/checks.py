@@ -142,7 +142,7 @@ def number(x: float) -> str:
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"
 
 
-def per_n(ns: list[int], texts: list[str]) -> str:
+def at_each_n(ns: list[int], texts: list[str]) -> str:
     return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
 
 
@@ -274,7 +274,7 @@ def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
             texts.append(est.text() + (" over episodes" if est.known and est.units == "episodes" else ""))
             detail[n] = {"ours": est.value, "paper": float(paper), "band": printed(paper)}
         verdicts.append(verdict)
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 def welch_against(est: Estimate, mean: float, sd: float, seeds: int) -> float:
@@ -301,7 +301,7 @@ def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
         verdicts.append(HOLDS if p >= ALPHA else FAILS)
         texts.append(f"{hits}/{total} [{number(lo)}, {number(hi)}] vs {theirs}/{spec['episodes']}, {p_text(p)}")
         detail[n] = {"ours": [hits, total], "paper": [theirs, spec["episodes"]], "p": p}
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 def is_rate(q: dict) -> bool:
@@ -358,7 +358,7 @@ def bounded(
     verdicts = [judged(est, band, reference) for est in ests]
     detail = {n: {"ours": est.value, "interval": est.interval() if est.known else None} for n, est in zip(ns, ests)}
     detail["bounds"] = list(band)
-    return Outcome(worst(verdicts), per_n(ns, [est.text() + suffix for est in ests]), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, [est.text() + suffix for est in ests]), detail)
 
 
 def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -386,7 +386,7 @@ def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         x, y = scalar(a(e.m, n)), scalar(b(e.m, n))
         texts.append(f"{number(x)} vs {number(y)}, difference {est.text()}")
         detail[n] = {"a": x, "b": y, "difference": est.value, "paper": list(band)}
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -395,7 +395,7 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         raise PipelineError(f"a constant check needs at least two object counts, not N {', '.join(map(str, ns))}")
     q = parse(spec["quantity"], "constant check")
     xs = [scalar(q(e.m, n)) for n in ns]
-    text = per_n(ns, [number(x) for x in xs])
+    text = at_each_n(ns, [number(x) for x in xs])
     return Outcome(HOLDS if max(xs) == min(xs) else FAILS, text, {"ours": dict(zip(ns, xs))})
 
 
@@ -437,7 +437,7 @@ def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         verdicts.append(verdict)
         texts.append(text)
         detail[n] = {"lower": lo, "higher": hi, "p": p}
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -454,7 +454,7 @@ def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outco
         verdicts.append(worst([o.verdict for o in found]))
         texts.append(f"significant at {held} of {len(found)} horizons ({p_text(largest).replace('p =', 'largest p')})")
         detail[n] = {int(h): o.detail[n] for h, o in zip(horizons, found)}
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -488,7 +488,7 @@ def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
         texts.append(f"{points} over {number(xs[0])}--{number(xs[-1])}, {moved}")
         detail[n] = {"x": list(map(float, xs)), "y": list(map(float, ys)), "p": p}
-    return Outcome(worst(verdicts), per_n(ns, texts), detail)
+    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
 
 
 TESTS = ("fisher", "stratified", "binomial", "welch", "paired")
@@ -559,7 +559,7 @@ def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return Outcome(NOT_RUN, "--", {"why": spec["why"]})
 
 
-KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
+CHECK_KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
     "value": value,
     "range": range_,
     "ratio": ratio,
@@ -574,7 +574,7 @@ KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
 
 
 # kind -> (required keys, optional keys); the keys holding a quantity are parsed by ``validate``
-KEYS = {
+CHECK_KEYS = {
     "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes")),
     "range": (("quantity", "bounds"), ("direction", "suffix")),
     "ratio": (("num", "den", "bounds"), ("direction",)),
@@ -592,9 +592,9 @@ QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher")
 def validate(spec: dict, where: str) -> None:
     """A check's keys and the quantities it names, before any metric is read: a malformed
     ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
-    if not isinstance(spec, dict) or spec.get("kind") not in KINDS:
-        raise PipelineError(f"{where}: a check's kind is one of {', '.join(KINDS)}, not {spec.get('kind')!r}")
-    required, optional = KEYS[spec["kind"]]
+    if not isinstance(spec, dict) or spec.get("kind") not in CHECK_KINDS:
+        raise PipelineError(f"{where}: a check's kind is one of {', '.join(CHECK_KINDS)}, not {spec.get('kind')!r}")
+    required, optional = CHECK_KEYS[spec["kind"]]
     missing = [k for k in required if k not in spec]
     unknown = [k for k in spec if k not in (*required, *optional, "kind")]
     if missing or unknown:
@@ -638,7 +638,7 @@ def validate(spec: dict, where: str) -> None:
 
 
 def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    return KINDS[spec["kind"]](e, spec, ns, cfg)
+    return CHECK_KINDS[spec["kind"]](e, spec, ns, cfg)
 
 
 def run(m: Metrics, spec: dict, ns: list[int], cfg: dict, seeds: list[int] | None = None) -> Outcome:

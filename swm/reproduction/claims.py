@@ -43,7 +43,7 @@ from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
 
 TAGS = ("qualified", "retracted", "no table", "timed")
-KEYS = {"id", "section", "claim", "paper", "check"}
+CLAIM_KEYS = {"id", "section", "claim", "paper", "check"}
 OPTIONAL = {"tags", "at", "seeds", "cause", "requires", "disagrees"}
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
 # What the claims read (workflow/rules/render.smk resolves it, swm.render.outputs): the
@@ -72,9 +72,9 @@ def read_ledger(path: str) -> list[dict]:
     seen = set()
     for i, claim in enumerate(claims):
         where = f"{path}: claim {claim.get('id', i) if isinstance(claim, dict) else i}"
-        if not isinstance(claim, dict) or not KEYS <= set(claim) or set(claim) - KEYS - OPTIONAL:
+        if not isinstance(claim, dict) or not CLAIM_KEYS <= set(claim) or set(claim) - CLAIM_KEYS - OPTIONAL:
             raise ArtifactError(
-                f"{where} needs keys {', '.join(sorted(KEYS))} (optional {', '.join(sorted(OPTIONAL))})"
+                f"{where} needs keys {', '.join(sorted(CLAIM_KEYS))} (optional {', '.join(sorted(OPTIONAL))})"
             )
         if claim["id"] in seen:
             raise ArtifactError(f"{where}: id used twice")
@@ -450,7 +450,7 @@ def counts(rows: list[dict]) -> dict[str, int]:
     return {v: sum(r["verdict"] == v for r in rows) for v in checks.VERDICTS}
 
 
-def latex(body: list[str], tally: dict[str, int], prov: dict) -> str:
+def claims_text(body: list[str], tally: dict[str, int], prov: dict) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     lines = [
@@ -490,7 +490,7 @@ def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
         m = load(paths, context="claims")
         body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
     tally = counts(rows)
-    text = latex(body, tally, prov)
+    text = claims_text(body, tally, prov)
     return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": prov}
 
 

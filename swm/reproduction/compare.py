@@ -188,7 +188,7 @@ def shown(cell: Cell, yaw: bool) -> list:
         found = cell.ours
         if found is None:
             return "--"
-        return numbers.formatted(cell.fmt, found[0]) if cell.fmt else f"${pm(found, cell.digits)}$"
+        return numbers.macro_text(cell.fmt, found[0]) if cell.fmt else f"${pm(found, cell.digits)}$"
 
     def alt() -> str:
         found = cell.unwrapped
@@ -209,7 +209,7 @@ def shown(cell: Cell, yaw: bool) -> list:
     ]
 
 
-def latex(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
+def comparison_text(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
     """The comparison tables; every computed cell goes into ``m``'s lineage under the row
     'TABLE: QUANTITY, N=n' (``Table I: sparse F1, N=3``)."""
     out = [latex_header(prov)]
@@ -249,7 +249,7 @@ def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
     """The comparison's text and the lineage of its cells."""
     groups = read_paper(args["paper"])
     m = load(args["metrics"], context="compare")
-    return latex(list(comparisons(m, groups, cfg)), groups, cfg["seeds"], prov, m), m.lineage
+    return comparison_text(list(comparisons(m, groups, cfg)), groups, cfg["seeds"], prov, m), m.lineage
 
 
 rebuild = verb.rebuilder(rendered)
