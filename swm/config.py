@@ -106,6 +106,25 @@ def training_set(config: dict, data: str, seed: int) -> str:
     return data if data == "planning" else f"{data}/seed{seed}"
 
 
+def training_slice(config: dict, name: str, data: str) -> dict:
+    """The train verb's --config for model ``name`` on the `train` rule's ``data`` (N3 or
+    planning): the model's entry, the architecture it is sized against (``match``), the
+    training settings, the subset it trains on (the entry's own ``subset``, else its data
+    set's: every seed's data set trains on the same one), the labels and, for contact
+    features, the env's geometry."""
+    model = dict(model_spec(config, name))
+    subset = model.pop("subset", datasets(config)[training_set(config, data, config["seeds"][0])]["subset"])
+    target = model.get("match")
+    return {
+        "model": model,
+        "match": architecture(model_spec(config, target)) if target else None,
+        "training": config["training"],
+        "subset": subset,
+        "labels": config["labels"],
+        **({"geometry": contact_geometry(config)} if model.get("mode") == "contact" else {}),
+    }
+
+
 def contact_geometry(config: dict) -> dict:
     """What `contact` features take from the env: the action step, the pusher's range, and
     the centre distance at which pusher and box touch."""

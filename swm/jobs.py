@@ -6,6 +6,10 @@ cut reruns no job (``swm.codegraph`` keys each job on the modules its verb impor
 
 from __future__ import annotations
 
+import shlex
+
+from swm.cli import THEN
+
 PAPER_BLOCK = 3  # seeds 0-2, the paper's, are one block: adding seeds never reruns them
 SEED_BLOCK = 7  # seeds per block after them: seeds 3-9 are one block, so ten seeds are two
 
@@ -24,3 +28,18 @@ def seed_blocks(seeds: list[int]) -> dict[int, list[int]]:
     for seed in sorted(seeds):
         blocks.setdefault(block_of(seed), []).append(seed)
     return blocks
+
+
+def invocations(runs: list[tuple[str, dict]]) -> str:
+    """The shell words after `python -m swm` of a job that runs several invocations one after
+    another in one process (``runs``: (verb, {option: value or list of values}) pairs): starting
+    Python and torch costs more than the work of one checkpoint, and each runs exactly as it
+    would alone."""
+
+    def words(value) -> str:
+        values = value if isinstance(value, list) else [value]
+        return " ".join(shlex.quote(str(v)) for v in values)
+
+    return f" {THEN} ".join(
+        " ".join([verb, *(f"--{k} {words(v)}" for k, v in options.items())]) for verb, options in runs
+    )

@@ -4,6 +4,8 @@ import pytest
 import yaml
 
 from conftest import copy_project, snakemake, swm_cli
+from swm import config as swm_config
+from swm.jobs import invocations
 
 
 def edit_config(project, edit):
@@ -196,3 +198,22 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
         "plan",
         "planstats",
     }, checked
+
+
+def test_a_models_training_slice_is_its_entry_its_budget_its_subset_and_the_labels(study):
+    sparse = swm_config.training_slice(study, "sparse", "N3")
+    assert sparse["model"] == study["models"]["sparse"] and sparse["match"] is None and "geometry" not in sparse
+    assert (
+        sparse["subset"] == "hard" and sparse["labels"] == study["labels"] and sparse["training"] == study["training"]
+    )
+    matched = swm_config.training_slice(study, "dense_matched", "N5")
+    assert matched["match"] == swm_config.architecture(study["models"]["sparse"])
+    everything = swm_config.training_slice(study, "sparse_all", "N3")  # an entry's own subset wins
+    assert everything["subset"] == "all" and "subset" not in everything["model"]
+    contact = swm_config.training_slice(study, "sparse_contact", "planning")
+    assert contact["geometry"] == swm_config.contact_geometry(study) and contact["subset"] == "all"
+
+
+def test_a_job_of_several_invocations_quotes_each_value_and_joins_them():
+    runs = [("train", {"n": 3, "train": ["a b.parquet", "c.parquet"]}), ("onestep", {"seed": 0})]
+    assert invocations(runs) == "train --n 3 --train 'a b.parquet' c.parquet :: onestep --seed 0"

@@ -1,7 +1,6 @@
 # Shared helpers: config validation, wildcard constraints, config slices and code keys.
 import json
 import re
-import shlex
 import sys
 from pathlib import Path
 from functools import lru_cache
@@ -13,7 +12,7 @@ sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 import swm.jobs as swm_jobs
 from swm import codegraph
-from swm.cli import THEN, VERBS
+from swm.cli import VERBS
 from swm.declared import literal
 from swm.errors import PipelineError
 from swm.eval.kinds import BUNDLE, OWN, config_slice, metric_kinds
@@ -71,22 +70,8 @@ def code_key(verbs, *loaded_by_name):
     return codegraph.job_key(*(VERBS[v].module for v in verbs), *loaded_by_name)
 
 
-# --- several invocations in one job ---------------------------------------------------
-# Starting Python and importing torch costs more than the work of one checkpoint, so a job
-# covers every seed of a (model, N): `python -m swm VERB ARGS :: VERB ARGS ...` runs the
-# invocations one after another in one process, each exactly as it would run alone.
-def invocations(runs):
-    """``runs``: (verb, {option: value or list of values}) pairs -> the shell words after
-    `python -m swm`."""
-
-    def words(value):
-        values = value if isinstance(value, list) else [value]
-        return " ".join(shlex.quote(str(v)) for v in values)
-
-    return f" {THEN} ".join(
-        " ".join([verb, *(f"--{k} {words(v)}" for k, v in options.items())])
-        for verb, options in runs
-    )
+# several invocations in one job: swm.jobs.invocations
+invocations = swm_jobs.invocations
 
 
 # --- config slices ---------------------------------------------------------------------
@@ -140,11 +125,6 @@ def spec(name):
     return swm_config.model_spec(config, name)
 
 
-def match_spec(name):
-    target = spec(name).get("match")
-    return swm_config.architecture(spec(target)) if target else None
-
-
 def family(name):
     """The module of a model's family, which loading its checkpoint imports by name."""
     return family_module(spec(name)["kind"])
@@ -156,27 +136,7 @@ def training_count(data):
 
 
 def train_slice(wildcards):
-    model = dict(spec(wildcards.model))
-    some_seed = config["seeds"][0]  # every seed's data set trains on the same subset
-    subset = model.pop(  # a model entry's own `subset` overrides its data set's
-        "subset",
-        DATASETS[swm_config.training_set(config, wildcards.data, some_seed)]["subset"],
-    )
-    geometry = (
-        {"geometry": swm_config.contact_geometry(config)}
-        if model.get("mode") == "contact"
-        else {}
-    )
-    return as_json(
-        {
-            "model": model,
-            "match": match_spec(wildcards.model),
-            "training": config["training"],
-            "subset": subset,
-            "labels": config["labels"],
-            **geometry,
-        }
-    )
+    return as_json(swm_config.training_slice(config, wildcards.model, wildcards.data))
 
 
 def training_files(split, seeds):
