@@ -1,8 +1,8 @@
 """`python -m swm VERB ...`: one verb per rule kind.
 
-``VERBS`` is the one map from a verb to its module: the CLI dispatches through it and the
-workflow derives each rule's code from it (``swm.codegraph``). Verb modules are imported
-only when their verb runs, so a job loads its own verb's import graph and nothing else.
+The CLI dispatches through ``swm.verbs.VERBS``, the one map from a verb to its module. Verb
+modules are imported only when their verb runs, so a job loads its own verb's import graph
+and nothing else.
 """
 
 from __future__ import annotations
@@ -14,56 +14,16 @@ import os
 import shlex
 import sys
 import time
-from typing import NamedTuple
 
 from swm import codegraph
 from swm.config import check_slice
 from swm.errors import PipelineError
-from swm.eval.kinds import metric_kinds
 from swm.provenance import Job
+from swm.verbs import THEN, VERBS
 
 
 WORK_MARK = "swm work:"
 COMMAND_MARK = "swm command:"
-THEN = "::"  # separates invocations run one after another in one process
-
-
-class Verb(NamedTuple):
-    module: str
-    help: str
-    job: bool = True  # run by a rule: its log gets the work line benchmarks/dag.py reads
-
-
-# the verbs of the metric kinds come from their modules' declarations (swm.eval.kinds)
-VERBS = {
-    "generate": Verb("swm.data.generate", "simulate episodes and write transitions"),
-    "split": Verb("swm.data.split", "episode-level train/val/test split with the leakage guard"),
-    "guard": Verb("swm.data.guard", "check written split files for shared episodes or fingerprints"),
-    "train": Verb("swm.train", "train one model on one (N, seed) and keep the best-validation checkpoint"),
-    **{kind: Verb(metric["module"], metric["help"]) for kind, metric in metric_kinds().items()},
-    "plan": Verb("swm.plan.episodes", "play planning episodes of one condition (CEM on a model or the simulator)"),
-    "planstats": Verb("swm.plan.stats", "success rate, final distance and time per step of a condition's episodes"),
-    "table": Verb("swm.render.tables", "render a LaTeX table from metric files"),
-    "figure": Verb("swm.render.figures", "render a figure (PDF and PNG) from metric files"),
-    "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
-    "compare": Verb("swm.reproduction.compare", "the paper's reported numbers beside ours, cell by cell"),
-    "claims": Verb("swm.reproduction.claims", "the paper's claims, each with a verdict computed from our metrics"),
-    "robustness": Verb(
-        "swm.reproduction.robustness", "how sure each verdict is: the seeds, the simulator, the yaw metric"
-    ),
-    "reproduction": Verb(
-        "swm.reproduction.document",
-        "the reproduction PDF (every table, figure and claim; pdflatex) and the claims as HTML",
-    ),
-    "audit": Verb(
-        "swm.audit", "trace a number or artifact to its files, code and config, and check every link", job=False
-    ),
-    "claims-diff": Verb(
-        "swm.audit.claims_diff",
-        "two builds' verdicts side by side, flips first, and what differs between them",
-        job=False,
-    ),
-}
 
 
 def top_parser() -> argparse.ArgumentParser:

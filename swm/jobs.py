@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import shlex
 
-from swm.cli import THEN
+from swm.verbs import THEN
 
 PAPER_BLOCK = 3  # seeds 0-2, the paper's, are one block: adding seeds never reruns them
 SEED_BLOCK = 7  # seeds per block after them: seeds 3-9 are one block, so ten seeds are two

@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from swm import codegraph
-from swm.cli import VERBS
+from swm.verbs import VERBS
 from swm.config import model_spec
 from swm.models import training_modules
 

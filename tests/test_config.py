@@ -134,7 +134,7 @@ def test_cli_rejects_bad_arguments(tmp_path):
 
 
 def test_every_verb_has_help(tmp_path):
-    from swm.cli import VERBS
+    from swm.verbs import VERBS
 
     for verb in VERBS:
         done = swm_cli(tmp_path, verb, "--help")

@@ -12,7 +12,7 @@ from packaging.utils import canonicalize_name
 from conftest import ROOT, SMOKE, snakemake, swm_cli
 from swm import codegraph, environment
 from swm.audit.chain import Chain
-from swm.cli import VERBS
+from swm.verbs import VERBS
 
 
 def requirements() -> list[Requirement]:

@@ -315,7 +315,7 @@ def test_every_verb_with_a_config_has_a_slice_in_the_schema():
     import argparse
     import importlib
 
-    from swm.cli import VERBS
+    from swm.verbs import VERBS
     from swm.config import schema
 
     slices = schema()["$defs"]["slices"]  # the metric kinds' made from their declarations

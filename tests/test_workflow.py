@@ -304,7 +304,7 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     """Provenance records the fingerprints of exactly the modules whose key the rule carries."""
     from swm import codegraph, provenance
-    from swm.cli import VERBS
+    from swm.verbs import VERBS
     from swm.config import model_spec
     from swm.models import family_module, training_modules
 

@@ -13,7 +13,7 @@ import importlib
 from pathlib import Path
 
 from swm import provenance
-from swm.cli import VERBS
+from swm.verbs import VERBS
 from swm.errors import ArtifactError, PipelineError
 from swm.io import read_json
 from swm.render.lineage import SUFFIX, sidecar

@@ -12,7 +12,7 @@ sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 import swm.jobs as swm_jobs
 from swm import codegraph
-from swm.cli import VERBS
+from swm.verbs import VERBS
 from swm.declared import literal
 from swm.errors import PipelineError
 from swm.eval.kinds import BUNDLE, OWN, config_slice, metric_kinds
