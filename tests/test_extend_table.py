@@ -13,7 +13,7 @@ from test_workflow import planned
 TOY = '''"""A toy table: the F1 of each model of config tables.toy per N."""
 
 from swm.render.latex import cell, row, tabular
-from swm.render.lineage import MEAN_STD, Num
+from swm.render.lineage import MEAN_STD
 from swm.render.quantities import values
 from swm.render.tables import Built
 
@@ -21,10 +21,14 @@ TABLES = {"toy": {"reads": [["onestep", "tables.toy"]], "config": {"models": "ta
 
 
 def toy(m, models):
-    body = [
-        row(m.lineage.row(f"N={n}", [str(n), *(Num(model, MEAN_STD, lambda model=model, n=n: cell(values(model, "detection.f1")(m, n))) for model in models)]))
-        for n in m.ns("onestep", models[0])
-    ]
+    body = []
+    for n in m.ns("onestep", models[0]):
+        cells = [str(n)]
+        for model in models:
+            with m.lineage.cell(f"N={n}", model, MEAN_STD) as found:
+                found.text = cell(values(model, "detection.f1")(m, n))
+            cells.append(found)
+        body.append(row(m.lineage.row(f"N={n}", cells)))
     return Built("Toy: F1 per N.", tabular("@{}" + "c" * (len(models) + 1) + "@{}", [row(["$N$", *models])], body))
 '''
 

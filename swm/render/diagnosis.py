@@ -18,7 +18,7 @@ from swm.errors import PipelineError
 from swm.render import style
 from swm.render.figures import Band, series
 from swm.render.latex import fixed, row, tabular
-from swm.render.lineage import Num, plain
+from swm.render.lineage import plain
 from swm.render.load import Metrics, split_phrase
 from swm.render.numbers import Macro
 from swm.render.quantities import field_ratio, last_mean, mean, part_share, percent
@@ -131,12 +131,13 @@ def table(m: Metrics) -> Built:
             body.append("\\midrule")
         for n in m.ns("diagnosis", model):
             for r in m.take("diagnosis", model, n):
-                cells = [
-                    Num(plain(f"{head} {sub}"), "one seed's value(s)", lambda r=r, render=render: render(r))
-                    for head, sub, render in columns
-                ]
                 name = f"{plain(label(model))}, N={n}, seed {r.seed}"
-                body.append(row(m.lineage.row(name, [label(model), str(n), str(r.seed), *cells])))
+                cells = [label(model), str(n), str(r.seed)]
+                for head, sub, render in columns:
+                    with m.lineage.cell(name, plain(f"{head} {sub}"), "one seed's value(s)") as found:
+                        found.text = render(r)
+                    cells.append(found)
+                body.append(row(m.lineage.row(name, cells)))
     head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
     half = {r.data["table_half"] for r in m.used}
     seeds = sorted({r.seed for r in m.used})

@@ -18,9 +18,10 @@ from __future__ import annotations
 
 import hashlib
 import re
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 from swm.io import dumps, write_text
 from swm.render import latex
@@ -62,13 +63,13 @@ def operation(text: str):
     return attach
 
 
-@dataclass(frozen=True)
-class Num:
-    """A table cell to compute: its column name, operation, and the thunk that renders it."""
+@dataclass
+class Cell:
+    """A table cell computed under ``Lineage.cell``: the code inside sets its ``text``."""
 
+    row: str
     col: str
-    op: str
-    render: Callable[[], str]
+    text: str = ""
 
 
 class Lineage:
@@ -107,6 +108,22 @@ class Lineage:
         self.numbers[name] = {**where, "op": op, "text": text, "reads": reads}
         return value
 
+    @contextmanager
+    def cell(self, row: str, col: str, op: str) -> Iterator[Cell]:
+        """Compute a table cell in the ``with`` block, noting its reads; it is kept as (``row``,
+        ``col``) with the text the block set, and placed in its row by ``row``. A failure (a
+        missing input) keeps nothing and propagates."""
+        found = Cell(row, col)
+        outer, self._reads = self._reads, []
+        try:
+            yield found
+            reads = self._reads
+        finally:
+            self._reads = outer
+        if outer is not None:
+            outer.extend(r for r in reads if r not in outer)
+        self.numbers[key(row, col)] = {"row": row, "col": col, "op": op, "text": found.text, "reads": reads}
+
     def derived(self, name: str, op: str, text: str, parts: list[str]) -> None:
         """A number made from numbers already kept (a range over N): their reads, in order."""
         reads = []
@@ -115,14 +132,17 @@ class Lineage:
         self.numbers[name] = {"op": op, "text": text, "of": parts, "reads": reads}
 
     def row(self, name: str, cells: list) -> list[str]:
-        """The cells of a table row: strings as they are, each ``Num`` computed and kept as
-        (row ``name``, its column); the row is placed in the finished file by ``locate``."""
+        """The texts of a table row: strings as they are, each ``Cell`` (computed under
+        ``cell`` with row ``name``) given its column; the row is placed in the finished file by
+        ``locate``."""
         out, kept = [], []
         for i, c in enumerate(cells):
-            if isinstance(c, Num):
-                cell = key(name, c.col)
-                out.append(self.number(cell, c.op, c.render, row=name, col=c.col, column=i))
-                kept.append(self.numbers[cell])
+            if isinstance(c, Cell):
+                assert c.row == name, f"cell of row {c.row!r} in row {name!r}"
+                entry = self.numbers[key(name, c.col)]
+                entry["column"] = i
+                out.append(entry["text"])
+                kept.append(entry)
             else:
                 out.append(c)
         self.rows.append((latex.row(out), kept))

@@ -18,7 +18,7 @@ from typing import Callable
 from swm.provenance import latex_header
 from swm.render import outputs, verb
 from swm.render.latex import cell, factor, fixed, integer_cell, row, table, tabular
-from swm.render.lineage import MEAN_STD, Lineage, Num, operation, plain
+from swm.render.lineage import MEAN_STD, Cell, Lineage, operation, plain
 from swm.render.load import (
     Metrics,
     ablation_groups,
@@ -41,12 +41,15 @@ class Column:
     render: Render
     sub: str = ""  # second header line
 
-    def cell(self, m: Metrics, n: int) -> Num | str:
-        """The cell at N, to compute with its lineage (a column without an operation is text)."""
+    def cell(self, m: Metrics, n: int, row_name: str) -> Cell | str:
+        """The cell at N of the row ``row_name``, computed with its lineage (a column without an
+        operation is text)."""
         op = getattr(self.render, "op", None)
         if op is None:
             return self.render(m, n)
-        return Num(plain(f"{self.head} {self.sub}"), op, lambda: self.render(m, n))
+        with m.lineage.cell(row_name, plain(f"{self.head} {self.sub}"), op) as found:
+            found.text = self.render(m, n)
+        return found
 
 
 @dataclass(frozen=True)
@@ -131,7 +134,11 @@ def header(lead: str, columns: list[Column]) -> list[str]:
 def per_n_rows(m: Metrics, ns: list[int], columns: list[Column], block: str = "") -> list[str]:
     """One row per N, named 'N=3' (in a block of rows, 'TITLE: N=3')."""
     prefix = f"{plain(block)}: " if block else ""
-    return [row(m.lineage.row(f"{prefix}N={n}", [str(n), *(c.cell(m, n) for c in columns)])) for n in ns]
+    rows = []
+    for n in ns:
+        name = f"{prefix}N={n}"
+        rows.append(row(m.lineage.row(name, [str(n), *(c.cell(m, n, name) for c in columns)])))
+    return rows
 
 
 def per_n_table(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
@@ -237,26 +244,15 @@ def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
     groups = ablation_groups(m, sweep)  # (N, lambda_s) -> model
     ns = sorted({n for n, _ in groups})
     several = len(ns) > 1  # an N column only when the sweep spans several counts
-    body = [
-        row(
-            m.lineage.row(
-                f"N={n}, lambda_s={lam:g}",
-                [
-                    *([str(n)] if several else []),
-                    f"{lam:g}",
-                    *(
-                        Num(
-                            plain(f"{h} {sub}"),
-                            MEAN_STD,
-                            lambda model=model, n=n, field=field: cell(values(model, field)(m, n)),
-                        )
-                        for h, sub, field in ABLATION_COLUMNS
-                    ),
-                ],
-            )
-        )
-        for (n, lam), model in groups.items()
-    ]
+    body = []
+    for (n, lam), model in groups.items():
+        name = f"N={n}, lambda_s={lam:g}"
+        cells = [*([str(n)] if several else []), f"{lam:g}"]
+        for h, sub, field in ABLATION_COLUMNS:
+            with m.lineage.cell(name, plain(f"{h} {sub}"), MEAN_STD) as found:
+                found.text = cell(values(model, field)(m, n))
+            cells.append(found)
+        body.append(row(m.lineage.row(name, cells)))
     lead = ["$N$"] if several else []
     head = [
         row([*lead, "$\\lambda_s$", *(h for h, _, _ in ABLATION_COLUMNS)]),
@@ -328,18 +324,14 @@ def transfer(m: Metrics, models: list[str]) -> Built:
     body = []
     for model in models:
         for trained in m.required_ns("transfer", model):
-            cells = [
-                Num(
-                    f"N={evaluated}",
-                    MEAN_STD + " (or cannot run)",
-                    lambda model=model, trained=trained, j=evaluated: (
-                        "cannot run" if (v := m.transfer_f1_by_seed(model, trained, j)) is None else cell(v)
-                    ),
-                )
-                for evaluated in ns
-            ]
             name = f"{plain(label(model))} trained on N={trained}"
-            body.append(row(m.lineage.row(name, [label(model), f"$N{{=}}{trained}$", *cells])))
+            cells = [label(model), f"$N{{=}}{trained}$"]
+            for evaluated in ns:
+                with m.lineage.cell(name, f"N={evaluated}", MEAN_STD + " (or cannot run)") as found:
+                    f1 = m.transfer_f1_by_seed(model, trained, evaluated)
+                    found.text = "cannot run" if f1 is None else cell(f1)
+                cells.append(found)
+            body.append(row(m.lineage.row(name, cells)))
     head = [
         row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
         row(["", "", *(f"$N{{=}}{n}$" for n in ns)]),
@@ -371,21 +363,16 @@ def planning(m: Metrics, success_radius: float) -> Built:
         if round1:
             body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
         for name in (k for k in table_conditions(m.models("planning")) if condition(k).round1 == round1):
-            seeds = Num(
-                "seeds",
-                "the number of seeds with records",
-                lambda name=name: str(len({r.get("seed") for r in m.take("planning", name, n)})),
-            )
-            cells = [
-                Num(
-                    plain(title),
-                    MEAN_STD,
-                    lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
-                )
-                for field, title, digits in PLAN_COLUMNS
-            ]
             shown = condition(name).label
-            body.append(row(m.lineage.row(plain(shown), [shown, seeds, *cells])))
+            cells = [shown]
+            with m.lineage.cell(plain(shown), "seeds", "the number of seeds with records") as found:
+                found.text = str(len({r.get("seed") for r in m.take("planning", name, n)}))
+            cells.append(found)
+            for field, title, digits in PLAN_COLUMNS:
+                with m.lineage.cell(plain(shown), plain(title), MEAN_STD) as found:
+                    found.text = cell(values(name, field, "planning")(m, n), digits)
+                cells.append(found)
+            body.append(row(m.lineage.row(plain(shown), cells)))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_COLUMNS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
@@ -407,25 +394,19 @@ def planseed(m: Metrics) -> Built:
             body.append("\\midrule")
         body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))
         for name in learned:
-            per_seed = [
-                Num(
-                    f"seed {s}",
-                    "one seed's value",
-                    lambda name=name, field=field, digits=digits, s=s: fixed(
-                        float(records[name][s].get(field)), digits
-                    ),
-                )
-                if s in records[name]
-                else "--"
-                for s in seeds
-            ]
-            spread = Num(
-                "mean ± std",
-                MEAN_STD,
-                lambda name=name, field=field, digits=digits: cell(values(name, field, "planning")(m, n), digits),
-            )
             shown = condition(name).label
-            body.append(row(m.lineage.row(f"{plain(title)}: {plain(shown)}", [shown, *per_seed, spread])))
+            row_name = f"{plain(title)}: {plain(shown)}"
+            cells = [shown]
+            for s in seeds:
+                if s not in records[name]:
+                    cells.append("--")
+                    continue
+                with m.lineage.cell(row_name, f"seed {s}", "one seed's value") as found:
+                    found.text = fixed(float(records[name][s].get(field)), digits)
+                cells.append(found)
+            with m.lineage.cell(row_name, "mean ± std", MEAN_STD) as found:
+                found.text = cell(values(name, field, "planning")(m, n), digits)
+            body.append(row(m.lineage.row(row_name, [*cells, found])))
     head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "

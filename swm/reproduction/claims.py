@@ -27,7 +27,10 @@ from __future__ import annotations
 import fnmatch
 import math
 import re
+from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterator
 
 import yaml
 
@@ -38,7 +41,7 @@ from swm.render import numbers, verb
 from swm.reproduction import checks, papers
 from swm.reproduction.compare import read_paper
 from swm.render.latex import ragged_columns, row
-from swm.render.lineage import Lineage, Num
+from swm.render.lineage import Lineage
 from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
 
@@ -350,56 +353,38 @@ def render_rows(
             body += (["\\midrule"] if body else []) + [
                 row([f"\\multicolumn{{7}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
             ]
-        found: dict = {}
-
-        def ours(claim=claim, found=found) -> str:
-            found["outcome"] = outcome = judge(m, claim, cfg)
-            return plain_tex(outcome.ours)
-
-        def verdict(found=found) -> str:
-            return found["outcome"].verdict
-
-        def stable(claim=claim, found=found) -> str:
-            found["loo"] = leave_one_out(m, claim, cfg, found["outcome"].verdict)
-            return agreement(found["loo"])
-
         tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
         reading = on_paper(paper, claim, cfg)
         check = claim["check"]
         op = f"check '{check['kind']}' of the claims ledger"
-        cells = [
-            claim["id"],
-            plain_tex(claim["claim"]) + tags,
-            plain_tex(str(claim["paper"])),
-            Num("ours", op, ours),
-            Num("verdict", f"verdict of {op}", verdict),
-            plain_tex(reading["reading"]),
-            Num("leave-one-out", f"the {op} on every seed but one, agreeing with the verdict", stable),
-        ]
-        body.append(row(m.lineage.row(claim["id"], cells)))
-        outcome = found["outcome"]
+        name = claim["id"]
+        cells = [name, plain_tex(claim["claim"]) + tags, plain_tex(str(claim["paper"]))]
+        with m.lineage.cell(name, "ours", op) as ours:
+            outcome = judge(m, claim, cfg)
+            ours.text = plain_tex(outcome.ours)
+        with m.lineage.cell(name, "verdict", f"verdict of {op}") as verdict:
+            verdict.text = outcome.verdict
+        cells += [ours, verdict, plain_tex(reading["reading"])]
+        with m.lineage.cell(
+            name, "leave-one-out", f"the {op} on every seed but one, agreeing with the verdict"
+        ) as kept:
+            loo = leave_one_out(m, claim, cfg, outcome.verdict)
+            kept.text = agreement(loo)
+        body.append(row(m.lineage.row(name, [*cells, kept])))
         cause = None
         if outcome.verdict in (checks.FAILS, checks.DIRECTION):
-            found["cause"] = claim.get("cause") or UNDIAGNOSED
-            if claim["id"] in withheld:  # its macros named, not computed; the order in math
-                why = MACRO.sub(r"\1", withheld[claim["id"]])
-                found["cause"] = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
-
-            def expanded(found=found, claim=claim) -> str:  # macros replaced once, table and JSON
-                found["cause"] = causes.text(found["cause"], claim.get("seeds"))
-                return found["cause"]
-
-            body.append(below(m, claim["id"], "cause", expanded))
-            cause = found["cause"]
+            cause = claim.get("cause") or UNDIAGNOSED
+            if name in withheld:  # its macros named, not computed; the order in math
+                why = MACRO.sub(r"\1", withheld[name])
+                cause = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
+            with below(m, name, "cause") as line:  # macros replaced once, table and JSON
+                cause = causes.text(cause, claim.get("seeds"))
+                line.text = cause
+            body.append(line.row)
         elif outcome.verdict == checks.NOT_RUN:
-            body.append(
-                below(
-                    m,
-                    claim["id"],
-                    "not run",  # the table names what is absent; the JSON also what is there
-                    lambda why=outcome.detail["why"]: plain_tex(why.split(" (have ")[0].removeprefix("claims: ")),
-                )
-            )
+            with below(m, name, "not run") as line:  # the table names what is absent; the JSON also what is there
+                line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
+            body.append(line.row)
         rows.append(
             {
                 "id": claim["id"],
@@ -413,7 +398,7 @@ def render_rows(
                 "cause": cause,
                 "detail": json_safe(outcome.detail),
                 "on_paper": json_safe(reading),
-                "leave_one_out": json_safe(found["loo"]),
+                "leave_one_out": json_safe(loo),
                 **robustness(m, claim, cfg),
             }
         )
@@ -431,19 +416,28 @@ def json_safe(value):
     return value
 
 
-def below(m: Metrics, claim: str, what: str, text) -> str:
-    """The line under a claim's row: its cause, or why it was not run."""
+@dataclass
+class Line:
+    """The line under a claim's row: the ``with below(...)`` block sets its ``text``."""
+
+    text: str = ""
+    row: str = ""  # the LaTeX row, once the block is done
+
+
+@contextmanager
+def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
+    """The line under a claim's row, its cause or why it was not run, computed in the block
+    with its lineage and set across the table."""
     op = (
         "the ledger's cause, its macros computed by numbers.tex"
         if what == "cause"
         else "the absent metrics, as the check found them"
     )
-    return row(
-        m.lineage.row(
-            claim,
-            ["", Num(what, op, lambda: f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {text()}}}")],
-        )
-    )
+    line = Line()
+    with m.lineage.cell(claim, what, op) as found:
+        yield line
+        found.text = f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {line.text}}}"
+    line.row = row(m.lineage.row(claim, ["", found]))
 
 
 def counts(rows: list[dict]) -> dict[str, int]:

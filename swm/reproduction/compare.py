@@ -24,7 +24,7 @@ from swm.errors import ArtifactError
 from swm.provenance import latex_header
 from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, row, table, tabular
-from swm.render.lineage import MEAN_STD, Lineage, Num, plain
+from swm.render.lineage import MEAN_STD, Lineage, plain
 from swm.render.load import Metrics, episodes_phrase, load, split_phrase
 
 UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
@@ -67,7 +67,7 @@ def reads(groups: list[dict]) -> tuple[set[tuple[str, str]], bool]:
 
 
 @dataclass(frozen=True)
-class Cell:
+class Compared:
     table: str
     label: str
     n: int | None  # None: a number over all object counts
@@ -143,7 +143,7 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         op = f"numbers.tex's \\{name} over seeds {', '.join(map(str, seeds))}"
         if name in macros.lineage.numbers:
             op += f": {macros.lineage.numbers[name]['op']}"
-        yield Cell(
+        yield Compared(
             group["table"], spec["label"], None if n is None else int(n), float(paper), read, op=op, fmt=fmt or "value"
         )
 
@@ -153,7 +153,7 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
         alt = partial(ours, m, group, spec["model"], int(n), UNWRAPPED[field], seeds) if field in UNWRAPPED else None
-        yield Cell(
+        yield Compared(
             group["table"],
             spec["label"],
             int(n),
@@ -166,7 +166,7 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
-    """Every paper number as a Cell; ``cfg`` is the verb's config (seeds, and for macro rows
+    """Every paper number as a Compared; ``cfg`` is the verb's config (seeds, and for macro rows
     the objects and fractions numbers.tex uses)."""
     derived: dict[tuple, numbers.Macros] = {}
     for group in groups:
@@ -179,37 +179,34 @@ def short(table: str) -> str:
     return table.split(" (")[0]
 
 
-def shown(cell: Cell, yaw: bool) -> list:
-    """The row: quantity, N, then paper, ours, ours unwrapped (groups with yaw) and ours -
-    paper, each kept with its lineage (the paper's value reads no metric file)."""
+def shown(m: Metrics, name: str, cell: Compared, yaw: bool) -> list:
+    """The row ``name``: quantity, N, then paper, ours, ours unwrapped (groups with yaw) and
+    ours - paper, each kept with its lineage (the paper's value reads no metric file)."""
     bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
-
-    def mine() -> str:
+    cells = [cell.label, "all" if cell.n is None else str(cell.n)]
+    with m.lineage.cell(name, "paper", "the paper's reported value, from the --paper file") as paper:
+        paper.text = bare(cell.paper)
+    cells.append(paper)
+    with m.lineage.cell(name, "ours", cell.op) as ours:  # each cell reads ours itself: its lineage
         found = cell.ours
         if found is None:
-            return "--"
-        return numbers.macro_text(cell.fmt, found[0]) if cell.fmt else f"${pm(found, cell.digits)}$"
-
-    def alt() -> str:
-        found = cell.unwrapped
-        return f"${pm(found)}$" if found else "--"
-
-    def diff() -> str:
+            ours.text = "--"
+        else:
+            ours.text = numbers.macro_text(cell.fmt, found[0]) if cell.fmt else f"${pm(found, cell.digits)}$"
+    cells.append(ours)
+    if yaw:
+        with m.lineage.cell(name, "ours, yaw unwrapped", f"{cell.op}, yaw unwrapped") as unwrapped:
+            values = cell.unwrapped
+            unwrapped.text = f"${pm(values)}$" if values else "--"
+        cells.append(unwrapped)
+    with m.lineage.cell(name, "ours - paper", "the mean of ours minus the paper's value") as diff:
         found = cell.ours
-        return bare(mean_std(found)[0] - cell.paper) if found else "--"
-
-    paper = Num("paper", "the paper's reported value, from the --paper file", lambda: bare(cell.paper))
-    return [
-        cell.label,
-        "all" if cell.n is None else str(cell.n),
-        paper,
-        Num("ours", cell.op, mine),
-        *([Num("ours, yaw unwrapped", f"{cell.op}, yaw unwrapped", alt)] if yaw else []),
-        Num("ours - paper", "the mean of ours minus the paper's value", diff),
-    ]
+        diff.text = bare(mean_std(found)[0] - cell.paper) if found else "--"
+    cells.append(diff)
+    return m.lineage.row(name, cells)
 
 
-def comparison_text(cells: list[Cell], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
+def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
     """The comparison tables; every computed cell goes into ``m``'s lineage under the row
     'TABLE: QUANTITY, N=n' (``Table I: sparse F1, N=3``)."""
     out = [latex_header(prov)]
@@ -234,7 +231,7 @@ def comparison_text(cells: list[Cell], groups: list[dict], all_seeds: list[int],
         )
         label = "tab:compare-" + "".join(c for c in short(group["table"]).lower() if c.isalnum())
         body = [
-            row(m.lineage.row(f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", shown(c, yaw)))
+            row(shown(m, f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", c, yaw))
             for c in items
         ]
         out.append(
