@@ -47,7 +47,10 @@ def snakemake(project: Path, *args: str, check: bool = True, env: dict | None = 
     return done
 
 
-def swm_cli(project: Path, *args: str, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:
+def swm_cli(project: Path, *args, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:
+    """`python -m swm ARGS` run in ``project`` (the one CLI runner of the tests); a failure
+    raises with what it printed unless ``check`` is off."""
+    args = tuple(map(str, args))
     done = subprocess.run(
         [sys.executable, "-m", "swm", *args],
         cwd=project,
@@ -58,6 +61,12 @@ def swm_cli(project: Path, *args: str, check: bool = True, env: dict | None = No
     if check and done.returncode != 0:
         raise AssertionError(f"swm {' '.join(args)} failed:\n{done.stdout}\n{done.stderr}")
     return done
+
+
+def python_in(project: Path, code: str) -> subprocess.CompletedProcess:
+    """``python -c CODE`` in ``project``, whose swm it imports (the current directory comes
+    first on sys.path)."""
+    return subprocess.run([sys.executable, "-c", code], cwd=project, env=run_env(), capture_output=True, text=True)
 
 
 @pytest.fixture(scope="session")

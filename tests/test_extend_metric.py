@@ -5,12 +5,10 @@ evaluation that was; its verb, its config slice's schema and its readers come wi
 import json
 import re
 import shutil
-import subprocess
-import sys
 
 import pytest
 
-from conftest import SMOKE, run_env, snakemake, swm_cli
+from conftest import SMOKE, python_in, snakemake, swm_cli
 from swm.errors import PipelineError
 from test_workflow import planned
 
@@ -49,11 +47,6 @@ def extended(smoke_project, tmp_path_factory):
     shutil.copytree(smoke_project, project, symlinks=True)
     (project / "swm/eval/toykind.py").write_text(TOY)
     return project
-
-
-def python_in(project, code: str) -> subprocess.CompletedProcess:
-    """Run ``code`` with the copy's swm (the current directory comes first on sys.path)."""
-    return subprocess.run([sys.executable, "-c", code], cwd=project, env=run_env(), capture_output=True, text=True)
 
 
 def evaluated(project) -> set[tuple[str, str]]:

@@ -5,13 +5,11 @@ from __future__ import annotations
 
 import re
 import shutil
-import subprocess
-import sys
 
 import pytest
 import yaml
 
-from conftest import SMOKE, copy_project, run_env, snakemake
+from conftest import SMOKE, copy_project, python_in, snakemake
 from swm.cli import COMMAND_MARK
 from swm.errors import ArtifactError
 from swm.models import build_model, checkpoint
@@ -137,15 +135,11 @@ def test_a_constructor_that_rejects_what_its_model_records_fails_before_training
     assert not (extended / "logs/train/linear_N3.log").read_text().count("epoch ")
 
 
-def run_python(project, code: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", code], cwd=project, env=run_env(), capture_output=True, text=True)
-
-
 def test_a_family_module_without_build_or_a_declaration_fails_naming_it(tmp_path):
     project = copy_project(tmp_path)
     module = project / "swm/models/linear.py"
     module.write_text(LINEAR.split("\n\ndef build")[0] + "\n")
-    done = run_python(project, "from swm.models import build_model\nbuild_model('linear', 3, {})")
+    done = python_in(project, "from swm.models import build_model\nbuild_model('linear', 3, {})")
     assert done.stderr.strip().splitlines()[-1] == (
         "swm.models.FamilyError: swm.models.linear: a model family module needs a function "
         "build(n, **options); it has none"

@@ -12,10 +12,11 @@ import json
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from conftest import swm_cli
 
 from swm.declared import DeclarationError
 from swm.errors import ArtifactError, PipelineError
@@ -395,13 +396,6 @@ def macros(text: str) -> dict[str, str]:
     return dict(re.findall(r"^\\newcommand\{\\([A-Za-z]+)\}\{(.*)\}$", text, flags=re.M))
 
 
-def cli(cwd: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
-    done = subprocess.run([sys.executable, "-m", "swm", *map(str, args)], cwd=cwd, capture_output=True, text=True)
-    if check and done.returncode != 0:
-        raise AssertionError(f"swm {' '.join(map(str, args))} failed:\n{done.stdout}\n{done.stderr}")
-    return done
-
-
 # ---------------------------------------------------------------- cells
 
 
@@ -482,7 +476,7 @@ def test_headline_cells_caption_and_provenance(metrics):
 
 def test_provenance_header_is_the_json(metrics, tmp_path):
     out = tmp_path / "tables" / "headline.tex"
-    cli(tmp_path, "table", "headline", "--out", out, "--config", "{}", *metrics)
+    swm_cli(tmp_path, "table", "headline", "--out", out, "--config", "{}", *metrics)
     lines = out.read_text().splitlines()
     header = [line[2:] for line in lines if line.startswith("% ")]
     assert lines[0] == "% {" and lines[len(header)] == "\\begin{table}[t]"
@@ -590,7 +584,7 @@ def test_missing_model_fails_naming_table_model_and_n(metrics, tmp_path):
     kept = [p for p in metrics if "onestep/dense/N5" not in p.as_posix()]
     with pytest.raises(PipelineError, match=r"table headline: no onestep metrics for model 'dense' at N=5"):
         render_table("headline", kept)
-    done = cli(
+    done = swm_cli(
         tmp_path, "table", "ladder", "--out", tmp_path / "x.tex", "--config", table_cfg("ladder"), *kept, check=False
     )
     assert done.returncode == 1 and not (tmp_path / "x.tex").exists()
@@ -693,9 +687,9 @@ def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
     jobs.append(("numbers", "--out", "tables/numbers.tex", "--config", "{}"))
     for job in jobs:
         out = tmp_path / job[job.index("--out") + 1]
-        cli(tmp_path, *job, *metrics)
+        swm_cli(tmp_path, *job, *metrics)
         first = out.read_bytes()
-        cli(tmp_path, *job, *metrics)
+        swm_cli(tmp_path, *job, *metrics)
         assert out.read_bytes() == first, job
 
 
@@ -705,9 +699,9 @@ def test_figures_pdf_and_png_with_provenance_byte_identical(metrics, tmp_path, n
 
     pdf, png = tmp_path / "figures" / f"{name}.pdf", tmp_path / "figures" / f"{name}.png"
     side = tmp_path / "figures" / f"{name}.pdf.lineage.json"
-    cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
+    swm_cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
     first = pdf.read_bytes(), png.read_bytes(), side.read_bytes()
-    cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
+    swm_cli(tmp_path, "figure", name, "--out", pdf, "--config", cfg, *metrics)
     assert (pdf.read_bytes(), png.read_bytes(), side.read_bytes()) == first
     assert first[0].startswith(b"%PDF") and first[1].startswith(b"\x89PNG")
     assert json.loads(first[2])["sha256"] == hashlib.sha256(first[0]).hexdigest()
@@ -717,14 +711,16 @@ def test_figures_pdf_and_png_with_provenance_byte_identical(metrics, tmp_path, n
 
 
 def test_figure_errors_name_what_is_missing(metrics, tmp_path):
-    done = cli(tmp_path, "figure", "qualitative", "--out", tmp_path / "q.pdf", "--config", "{}", *metrics, check=False)
+    done = swm_cli(
+        tmp_path, "figure", "qualitative", "--out", tmp_path / "q.pdf", "--config", "{}", *metrics, check=False
+    )
     assert done.returncode == 1 and "box_half_size, table_half" in done.stderr
     kept = [p for p in metrics if "onestep/sparse/N5" not in p.as_posix()]
-    done = cli(
+    done = swm_cli(
         tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", DEADBAND_CFG, *kept, check=False
     )
     assert done.returncode == 1 and "model 'sparse' at N=5" in done.stderr and not (tmp_path / "d.pdf").exists()
-    done = cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *metrics, check=False)
+    done = swm_cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *metrics, check=False)
     assert done.returncode == 1 and "lacks paper_range" in done.stderr and not (tmp_path / "d.pdf").exists()
 
 
@@ -733,8 +729,8 @@ def test_generated_latex_compiles(metrics, tmp_path):
     if pdflatex is None:
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in FIXTURE_TABLES:
-        cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
-    cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", json.dumps(NUMBERS_CFG), *metrics)
+        swm_cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
+    swm_cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", json.dumps(NUMBERS_CFG), *metrics)
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "

@@ -17,7 +17,6 @@ import re
 import shlex
 import shutil
 import subprocess
-import sys
 import tempfile
 from html.parser import HTMLParser
 from pathlib import Path
@@ -25,7 +24,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SMOKE, copy_project, snakemake
+from conftest import ROOT, SMOKE, copy_project, snakemake, swm_cli
 from test_render import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
@@ -113,13 +112,6 @@ FIGURES = ["figures/qualitative.pdf", "figures/deadband.pdf"]
 STUDY = yaml.safe_load((ROOT / "config.yaml").read_text())
 
 
-def run(cwd: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
-    done = subprocess.run([sys.executable, "-m", "swm", *map(str, args)], cwd=cwd, capture_output=True, text=True)
-    if check and done.returncode != 0:
-        raise AssertionError(f"swm {' '.join(map(str, args[:2]))} failed:\n{done.stdout}\n{done.stderr}")
-    return done
-
-
 def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims") -> None:
     (root / "results").mkdir(parents=True, exist_ok=True)
     (root / "tables").mkdir(parents=True, exist_ok=True)
@@ -141,7 +133,7 @@ def reproduce(
     check: bool = True,
 ) -> subprocess.CompletedProcess:
     """The verb as the rule runs it, writing reports/STEM.{pdf,tex} and reports/STEM.html."""
-    return run(
+    return swm_cli(
         root,
         "reproduction",
         "--out",
@@ -199,7 +191,7 @@ def project(tmp_path_factory) -> Path:
         ["figure", "qualitative", "--out", FIGURES[0], "--config", QUAL_CFG, *metrics],
         ["figure", "deadband", "--out", FIGURES[1], "--config", DEADBAND_CFG, *metrics],
     ]
-    run(root, *[word for r in runs for word in (*r, "::")][:-1])
+    swm_cli(root, *[word for r in runs for word in (*r, "::")][:-1])
     write_claims(root)
     robustness = [
         "--claims",
@@ -209,7 +201,7 @@ def project(tmp_path_factory) -> Path:
         "--json",
         "results/robustness.json",
     ]
-    run(root, "robustness", *robustness, "--config", "{}")
+    swm_cli(root, "robustness", *robustness, "--config", "{}")
     reproduce(root)
     return root
 
