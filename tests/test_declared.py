@@ -52,3 +52,16 @@ def test_one_modules_literal_is_read_without_importing_it(package):
     assert literal("swm.scratch.toy", "OTHER") is None
     with pytest.raises(DeclarationError, match="no module swm.scratch.absent"):
         literal("swm.scratch.absent", "CONFIG")
+
+
+def test_a_kind_naming_no_data_source_or_no_job_rule_is_refused():
+    from swm.eval.kinds import check_jobs, metric_kinds
+
+    kinds = metric_kinds()
+    check_jobs(kinds, ["split", "every_count", "heldout", "split_train_heldout"], ["evaluate_qualitative"])
+    bad = {"x": {**kinds["onestep"], "data": "nowhere"}}
+    with pytest.raises(DeclarationError, match=r"^swm.eval.onestep: METRIC data 'nowhere' is no data source"):
+        check_jobs(bad, ["split"], [])
+    bad = {"x": {**kinds["onestep"], "job": "elsewhere"}}
+    with pytest.raises(DeclarationError, match=r"METRIC job 'elsewhere' is no rule of evaluate.smk"):
+        check_jobs(bad, ["split"], [])

@@ -51,6 +51,22 @@ def metric_kinds() -> dict[str, dict]:
     return kinds
 
 
+def check_jobs(kinds: dict[str, dict], sources, rules) -> None:
+    """Each kind's ``data`` is one of ``sources`` (the data the rules can give it) and its
+    ``job`` the bundle, its own or one of ``rules``; else a clear error naming the module."""
+    for metric in kinds.values():
+        if metric["data"] not in sources:
+            raise DeclarationError(
+                f"{metric['module']}: METRIC data {metric['data']!r} is no data source;"
+                f" choose one of {', '.join(sources)} (workflow/rules/common.smk)"
+            )
+        if metric["job"] not in (BUNDLE, OWN, *rules):
+            raise DeclarationError(
+                f"{metric['module']}: METRIC job {metric['job']!r} is no rule of evaluate.smk;"
+                f" say {BUNDLE!r} or {OWN!r} (swm/eval/kinds.py)"
+            )
+
+
 def config_slice(metric: dict, config: dict) -> dict:
     """The kind's --config: its declared study config keys' values, and its constants."""
     return {**{key: lookup(config, dotted) for key, dotted in metric["config"].items()}, **metric["constants"]}

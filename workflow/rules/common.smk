@@ -13,9 +13,9 @@ import swm.config as swm_config
 import swm.jobs as swm_jobs
 from swm import codegraph
 from swm.verbs import VERBS
-from swm.declared import literal
+from swm.declared import DeclarationError, literal
 from swm.errors import PipelineError
-from swm.eval.kinds import BUNDLE, OWN, config_slice, metric_kinds
+from swm.eval.kinds import BUNDLE, OWN, check_jobs, config_slice, metric_kinds
 from swm.models import family_module, training_modules
 
 # parse only the modules that changed since the last run (swm.codegraph)

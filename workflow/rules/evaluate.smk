@@ -128,14 +128,7 @@ rule evaluate_qualitative:
 
 
 # a kind names a data source there is, and a job that is the bundle, its own or a rule above
-for _m in METRICS.values():
-    if _m["data"] not in EVALUATION_DATA:
-        sys.exit(
-            f"error: {_m['module']}: METRIC data {_m['data']!r} is no data source;"
-            f" choose one of {', '.join(EVALUATION_DATA)} (workflow/rules/common.smk)"
-        )
-    if _m["job"] not in (BUNDLE, OWN, *(r.name for r in workflow.rules)):
-        sys.exit(
-            f"error: {_m['module']}: METRIC job {_m['job']!r} is no rule of evaluate.smk;"
-            f" say {BUNDLE!r} or {OWN!r} (swm/eval/kinds.py)"
-        )
+try:
+    check_jobs(METRICS, EVALUATION_DATA, [r.name for r in workflow.rules])
+except DeclarationError as err:
+    sys.exit(f"error: {err}")
