@@ -27,8 +27,6 @@ config entry; its job and what reads every table (the reproduction) are all it p
 
 from __future__ import annotations
 
-import importlib
-
 from swm import codegraph
 from swm.declared import DeclarationError, literal
 
@@ -60,7 +58,7 @@ def entry(kind: str, name: str) -> tuple[str, dict]:
 def builder(kind: str, name: str):
     """What builds the output: its module's function (or list) of that name."""
     module, found = entry(kind, name)
-    return getattr(importlib.import_module(module), found.get("builder", name))
+    return getattr(codegraph.import_by_name(module), found.get("builder", name))  # in its job's code key
 
 
 def roles(kind: str, name: str, metric: str) -> list[str]:
