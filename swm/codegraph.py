@@ -32,7 +32,7 @@ from swm import environment
 
 ROOT = Path(__file__).resolve().parent.parent  # the tree that holds the swm package
 PACKAGE = "swm"
-ENTRY_POINTS = ("swm.cli", "swm.__main__")  # route to a verb; part of no job's code
+ENTRY_POINTS = ("swm.cli", "swm.__main__", "swm.verbs")  # route to a verb; part of no job's code
 
 
 def module_path(name: str) -> Path | None:

@@ -15,7 +15,7 @@ def test_a_verb_runs_its_import_graph_and_the_provenance_writer_not_the_dispatch
     modules = codegraph.job_modules(VERBS["split"].module)
     assert {"swm", "swm.data", "swm.data.split", "swm.data.transitions", "swm.state", "swm.io"} <= set(modules)
     assert {"swm.provenance", "swm.codegraph", "swm.errors"} <= set(modules)  # the CLI writes every record
-    assert "swm.cli" not in modules and "swm.sim.env" not in modules
+    assert not {"swm.cli", "swm.verbs"} & set(modules) and "swm.sim.env" not in modules  # routing is no job's
 
 
 def test_modules_loaded_by_name_are_found_for_exactly_the_models_that_load_them(study):
