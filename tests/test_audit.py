@@ -10,7 +10,7 @@ import sys
 import pytest
 
 from conftest import run_env, swm_cli
-from test_render import make_metrics
+from fixtures.metrics import make_metrics
 
 CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
 COMPARED = ("tables/comparison.tex", "--row", "Table I: sparse F1, N=3", "--col", "ours")

@@ -1,8 +1,5 @@
-"""Render stage: tables, macros and figures formatted from hand-made metric files.
-
-The fixture writes one-step, efficiency, deadband and qualitative JSON files for N in
-{3, 5} and seeds {0, 1, 2} whose means and sample std are known (seed offsets -d, 0, +d
-give mean = base, std = d), plus a one-seed case.
+"""Render stage: tables, macros and figures formatted from hand-made metric files
+(``tests/fixtures/metrics.py``), whose means and sample std are known, plus a one-seed case.
 """
 
 from __future__ import annotations
@@ -17,352 +14,34 @@ from pathlib import Path
 import pytest
 
 from conftest import swm_cli
+from fixtures.metrics import (
+    DEADBAND_CFG,
+    FIXTURE_TABLES,
+    HORIZONS,
+    LISTED,
+    NS,
+    NUMBERS_CFG,
+    ONESTEP,
+    PLAN_CFG,
+    QUAL_CFG,
+    ROLLOUT,
+    SEEDS,
+    STUDY,
+    make_metrics,
+    make_planning,
+    onestep,
+    planning_record,
+    table_cfg,
+    write,
+)
 
 from swm.declared import DeclarationError
 from swm.errors import ArtifactError, PipelineError
-from swm.eval.deadband import taus
 from swm import config as swm_config
 from swm.render import numbers, outputs, quantities, reads, tables
 from swm.render.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
-# the tables this file's records feed; the rollout diagnosis reads diagnosis records, which
-# tests/test_diagnosis.py makes from real models (and the smoke DAG compiles it)
-FIXTURE_TABLES = [name for name in outputs.declared("tables") if name != "rollout_diagnosis"]
-SEEDS = (0, 1, 2)
-NS = (3, 5)
-
-# (model, N) -> overall, changed, unchanged L2, F1, precision, recall (means over seeds)
-ONESTEP = {
-    ("noop", 3): (0.128, 0.348, 0.0, 0.0, 0.0, 0.0),
-    ("noop", 5): (0.107, 0.446, 0.0, 0.0, 0.0, 0.0),
-    ("dense", 3): (0.347, 0.512, 0.211, 0.538, 0.368, 1.0),
-    ("dense", 5): (0.319, 0.530, 0.240, 0.388, 0.241, 1.0),
-    ("dense_matched", 3): (0.363, 0.520, 0.230, 0.537, 0.367, 1.0),
-    ("dense_matched", 5): (0.404, 0.560, 0.300, 0.389, 0.242, 1.0),
-    ("dense_residual", 3): (0.250, 0.400, 0.150, 0.540, 0.370, 1.0),
-    ("dense_residual", 5): (0.210, 0.450, 0.120, 0.390, 0.243, 1.0),
-    ("oc_abs", 3): (0.239, 0.420, 0.111, 0.538, 0.368, 1.0),
-    ("oc_abs", 5): (0.194, 0.460, 0.110, 0.388, 0.241, 1.0),
-    ("oc_res", 3): (0.225, 0.410, 0.086, 0.538, 0.368, 1.0),
-    ("oc_res", 5): (0.171, 0.455, 0.080, 0.388, 0.241, 1.0),
-    ("sparse", 3): (0.136, 0.312, 0.001, 0.867, 0.941, 0.804),
-    ("sparse", 5): (0.101, 0.426, 0.002, 0.802, 0.920, 0.711),
-}
-FIELDS = ("l2.overall", "l2.changed", "l2.unchanged", "detection.f1", "detection.precision", "detection.recall")
-# spread d per (model, N, field); every other field has d = 0.004 (0 for noop)
-SPREAD = {("sparse", 3, "detection.f1"): 0.021, ("sparse", 3, "l2.overall"): 0.046}
-ORACLE = {3: 0.314, 5: 0.432}
-# lambda_s -> F1, precision, recall, changed, overall (N = 3)
-ABLATION = {
-    0.0: (0.873, 0.941, 0.814, 0.389, 0.146),
-    0.05: (0.865, 0.940, 0.801, 0.389, 0.146),
-    0.2: (0.849, 0.938, 0.776, 0.388, 0.145),
-    0.5: (0.845, 0.967, 0.750, 0.387, 0.144),
-    1.0: (0.815, 0.965, 0.705, 0.385, 0.143),
-}
-PARAMS = {
-    ("sparse", 3): 6916,
-    ("sparse", 5): 8452,
-    ("dense", 3): 76809,
-    ("dense", 5): 82959,
-    ("oc_abs", 3): 6918,
-    ("oc_abs", 5): 8455,
-    ("oc_res", 3): 6918,
-    ("oc_res", 5): 8455,
-}
-FLOPS = {
-    ("sparse", 3): 39936,
-    ("sparse", 5): 81920,
-    ("dense", 3): 152576,
-    ("dense", 5): 164864,
-    ("oc_abs", 3): 40000,
-    ("oc_abs", 5): 82000,
-    ("oc_res", 3): 40000,
-    ("oc_res", 5): 82000,
-}
-LATENCY = {
-    "sparse": (0.18, 0.19, 0.20),
-    "dense": (0.04, 0.04, 0.04),
-    "oc_abs": (0.1, 0.1, 0.1),
-    "oc_res": (0.1, 0.1, 0.1),
-}
-TAUS = taus(1e-3, 0.34, 3)  # 1, 2.15, 4.64, 10, ..., 215 mm, then 340 mm
-# (model, N) -> overall and mover-only L2 at horizon 20 (means over seeds; spread 0.01)
-ROLLOUT = {
-    ("sparse", 3): (0.373, 0.61),
-    ("sparse", 5): (0.293, 0.71),
-    ("dense", 3): (1.241, 1.30),
-    ("dense", 5): (1.097, 1.20),
-    ("noop", 3): (0.277, 0.58),
-    ("noop", 5): (0.180, 0.68),
-    ("dense_residual", 3): (0.500, 0.70),
-    ("dense_residual", 5): (0.450, 0.75),
-    ("oc_res", 3): (0.800, 0.90),
-    ("oc_res", 5): (0.700, 0.95),
-}
-HORIZONS = list(range(1, 21))
-# (trained N, evaluated N) -> F1 of the count-invariant sparse model (means over seeds; spread 0.01)
-TRANSFER = {(3, 3): 0.85, (3, 5): 0.80, (5, 3): 0.82, (5, 5): 0.84}
-# planning condition -> success rate and final distance per seed (App. G's sparse values); the
-# first three run once (seed 0), the model conditions once per training seed
-PLANNING = {
-    "oracle": ((1.00,), (0.001,)),
-    "scripted": ((0.95,), (0.045,)),
-    "random": ((0.15,), (0.281,)),
-    "sparse_contact": ((0.25, 0.15, 0.30), (0.188, 0.231, 0.193)),
-    "dense_planning": ((0.0, 0.0, 0.0), (0.300, 0.318, 0.336)),
-    "sparse_round1": ((0.0, 0.05, 0.0), (0.400, 0.410, 0.420)),
-    "dense_round1": ((0.0, 0.0, 0.0), (0.350, 0.360, 0.370)),
-}
-PLANTIME = {"oracle": (0.05,), "sparse_contact": (0.21, 0.22, 0.23), "dense_planning": (0.30, 0.31, 0.32)}
-EPISODES, LAYOUT = 20, 1000
-LISTED = {  # config tables: the models of the tables that list models
-    "ladder": ["dense", "dense_residual", "oc_abs", "oc_res", "sparse", "noop"],
-    "rollout": ["sparse", "dense", "noop", "dense_residual", "oc_res"],
-    "transfer": ["sparse_invariant", "dense"],
-}
-STUDY = swm_config.load_study()
-# what the table and figure rules pass: the settings each declares (swm.render.outputs)
-PLAN_CFG = {name: reads.config_of("tables", name, STUDY) for name in outputs.declared("tables")}
-NUMBERS_CFG = {"objects": [3, 5], "ablation": swm_config.ablation_names(STUDY)}  # the fixture's N, the study's sweep
-
-
-def table_cfg(name: str) -> str:
-    return json.dumps(PLAN_CFG.get(name, {}))
-
-
-def put(nested: dict, dotted: str, value) -> None:
-    head, _, tail = dotted.partition(".")
-    if tail:
-        put(nested.setdefault(head, {}), tail, value)
-    else:
-        nested[head] = value
-
-
-def write(root: Path, rel: str, obj: dict) -> Path:
-    path = root / rel
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({**obj, "provenance": {"verb": "hand-made"}}, indent=1))
-    return path
-
-
-def onestep(model: str, n: int, seed: int, values: tuple, lambda_s: float = 0.2, spread=None) -> dict:
-    rec = {
-        "kind": "onestep",
-        "model": model,
-        "model_config": {"lambda_s": lambda_s},
-        "n": n,
-        "seed": seed,
-        "split": "test",
-        "subset": "hard",
-        "transitions": 153,
-        "slots": 153 * n,
-        "changed_slots": 180,
-    }
-    for field, base in zip(FIELDS, values):
-        d = (spread or {}).get(field, 0.0 if model == "noop" else 0.004)
-        put(rec, field, base + d * (seed - 1))
-    put(rec, "detection.tp", 1)
-    put(rec, "l2_unwrapped_yaw.overall", 0.5 + 0.01 * seed)
-    put(rec, "l2_unwrapped_yaw.changed", 0.7)
-    if model.startswith("sparse"):
-        put(rec, "oracle_gate.l2_overall", 0.1)
-        put(rec, "oracle_gate.l2_changed", ORACLE.get(n, 0.3) + 0.004 * (seed - 1))
-    return rec
-
-
-def make_metrics(root: Path, seeds=SEEDS, ns=NS) -> list[Path]:
-    paths = []
-    for (model, n), values in ONESTEP.items():
-        if n not in ns:
-            continue
-        spread = {f: d for (m, k, f), d in SPREAD.items() if (m, k) == (model, n)}
-        for seed in seeds:
-            paths.append(
-                write(root, f"onestep/{model}/N{n}/seed{seed}.json", onestep(model, n, seed, values, spread=spread))
-            )
-    for lam, (f1, p, r, ch, overall) in ABLATION.items():
-        for seed in seeds:
-            rec = onestep(f"sparse_ls{lam:g}", 3, seed, (overall, ch, 0.001, f1, p, r), lambda_s=lam)
-            paths.append(write(root, f"onestep/sparse_ls{lam:g}/N3/seed{seed}.json", rec))
-    for (model, n), params in PARAMS.items():
-        if n not in ns:
-            continue
-        for i, seed in enumerate(seeds):
-            rec = {
-                "kind": "efficiency",
-                "model": model,
-                "n": n,
-                "seed": seed,
-                "params": params,
-                "flops": FLOPS[(model, n)],
-            }
-            paths.append(write(root, f"efficiency/{model}/N{n}/seed{seed}.json", rec))
-            timing = {
-                "kind": "latency",
-                "model": model,
-                "n": n,
-                "seed": seed,
-                "latency_ms": {"median": LATENCY[model][i], "mean": 1.0},
-                "threads": 1,
-                "warmup": 50,
-                "calls": 500,
-            }
-            paths.append(write(root, f"latency/{model}/N{n}/seed{seed}.json", timing))
-    for n in ns:
-        for seed in seeds:
-            rec = {
-                "kind": "deadband",
-                "model": "dense",
-                "n": n,
-                "seed": seed,
-                "split": "test",
-                "taus": TAUS,
-                "precision": [0.37 + 0.04 * k + 0.01 * seed - 0.02 * n for k in range(len(TAUS))],
-                "recall": [1.0 - 0.09 * k - 0.01 * seed for k in range(len(TAUS))],
-                "f1": [0.54 + 0.02 * k - 0.02 * n for k in range(len(TAUS))],
-            }
-            paths.append(write(root, f"deadband/dense/N{n}/seed{seed}.json", rec))
-    for (model, n), (overall, mover) in ROLLOUT.items():
-        if n not in ns:
-            continue
-        for seed in seeds:
-            d = 0.0 if model == "noop" else 0.01 * (seed - 1)
-            curve = {
-                "overall": [overall * h / 20 + d for h in HORIZONS],
-                "mover": [mover * h / 20 + d for h in HORIZONS],
-            }
-            unwrapped = {k: [v + 0.1 for v in values] for k, values in curve.items()}
-            rec = {
-                "kind": "rollout",
-                "model": model,
-                "n": n,
-                "seed": seed,
-                "data": "heldout",
-                "subset": "all",
-                "horizon": HORIZONS,
-                "starts": [500 - 10 * h for h in HORIZONS],
-                "l2": curve,
-                "l2_unwrapped_yaw": unwrapped,
-            }
-            paths.append(write(root, f"rollout/{model}/N{n}/seed{seed}.json", rec))
-    for model in ("sparse_invariant", "dense"):
-        for n in ns:
-            for seed in seeds:
-                targets = []
-                for m in ns:
-                    if model == "dense" and m != n:
-                        targets.append({"n": m, "cannot_run": f"dense model built for N={n} takes only N={n} states"})
-                    else:
-                        f1 = TRANSFER[(n, m)] + 0.01 * (seed - 1) if model != "dense" else 0.5
-                        targets.append({"n": m, "detection": {"f1": f1}, "l2": {"overall": 0.1}})
-                rec = {
-                    "kind": "transfer",
-                    "model": model,
-                    "n": n,
-                    "seed": seed,
-                    "split": "test",
-                    "subset": "hard",
-                    "targets": targets,
-                }
-                paths.append(write(root, f"transfer/{model}/N{n}/seed{seed}.json", rec))
-    paths.append(write(root, "qualitative/N3/seed0.json", qualitative_record()))
-    return paths + make_planning(root, seeds)
-
-
-def planning_record(condition: str, seed: int, success: float, final: float) -> dict:
-    """One (condition, seed) of 20 episodes whose success rate and mean final distance are the given ones."""
-    wins = round(success * EPISODES)
-    won = [i < wins for i in range(EPISODES)]
-    steps = [11 if w else 60 for w in won]
-    spec = {
-        "oracle": {"type": "oracle"},
-        "scripted": {"type": "policy", "policy": "scripted"},
-        "random": {"type": "policy", "policy": "random"},
-    }
-    data = "N3" if condition.endswith("round1") else "planning"
-    learned = {"type": "model", "model": condition.replace("_round1", ""), "data": data}
-    return {
-        "kind": "planning",
-        "model": condition,
-        "n": 3,
-        "seed": seed,
-        "condition": spec.get(condition, learned),
-        "episodes": EPISODES,
-        "layout_seeds": list(range(LAYOUT, LAYOUT + EPISODES)),
-        "success": success,
-        "final_distance": final,
-        "steps": sum(steps) / EPISODES,
-        "steps_success": 11.0 if wins else None,
-        "initial_distance": 0.26,
-        "per_episode": {
-            "success": won,
-            "steps": steps,
-            "final_distance": [final] * EPISODES,
-            "initial_distance": [0.26] * EPISODES,
-        },
-    }
-
-
-def make_planning(root: Path, seeds=SEEDS) -> list[Path]:
-    """Planning and plan-time records: seed 0 alone for oracle, scripted and random, else ``seeds``."""
-    paths = []
-    for condition, (success, final) in PLANNING.items():
-        for i, seed in enumerate(seeds if len(success) > 1 else (0,)):
-            rec = planning_record(condition, seed, success[i], final[i])
-            paths.append(write(root, f"planning/{condition}/N3/seed{seed}.json", rec))
-    for condition, seconds in PLANTIME.items():
-        for i, seed in enumerate(seeds if len(seconds) > 1 else (0,)):
-            rec = {
-                "kind": "plantime",
-                "model": condition,
-                "n": 3,
-                "seed": seed,
-                "seconds_per_step": seconds[i],
-                "threads": 1,
-                "steps": 812,
-            }
-            paths.append(write(root, f"plantime/{condition}/N3/seed{seed}.json", rec))
-    return paths
-
-
-def qualitative_record() -> dict:
-    current = [[0.05, 0.02, 0.3], [-0.15, 0.1, 1.0], [0.12, -0.12, -0.4]]
-
-    def moved(poses, shifts):
-        return [[x + dx, y + dy, yaw + dyaw] for (x, y, yaw), (dx, dy, dyaw) in zip(poses, shifts)]
-
-    scene = {
-        "episode": 12,
-        "step": 7,
-        "pusher": [0.0, -0.05],
-        "goal": [0.18, 0.18],
-        "action": [0.2, 1.0],
-        "current": current,
-        "truth": moved(current, [(0.01, 0.03, 0.1), (0, 0, 0), (0, 0, 0)]),
-        "changed": [True, False, False],
-        "predictions": {
-            "sparse": moved(current, [(0.008, 0.025, 0.05), (0, 0, 0), (0, 0, 0)]),
-            "dense": moved(current, [(0.02, 0.01, 0.2), (0.003, -0.002, 0.3), (-0.01, 0.0, 0.0)]),
-        },
-        "gates": {"sparse": [True, False, False]},
-    }
-    second = {
-        **scene,
-        "episode": 30,
-        "step": 2,
-        "changed": [False, True, False],
-        "gates": {"sparse": [False, True, True]},
-    }
-    return {"kind": "qualitative", "n": 3, "seed": 0, "split": "test", "scenes": [scene, second]}
-
-
-def figure_cfg(name: str) -> str:
-    return json.dumps(reads.config_of("figures", name, STUDY))
-
-
-QUAL_CFG, DEADBAND_CFG = figure_cfg("qualitative"), figure_cfg("deadband")
 
 
 @pytest.fixture

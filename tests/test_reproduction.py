@@ -25,7 +25,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, SMOKE, copy_project, snakemake, swm_cli
-from test_render import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
+from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
 from swm import provenance
