@@ -7,13 +7,13 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
+from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
 from swm.reproduction import checks, claims
 from swm.reproduction.checks import DIRECTION, FAILS, HOLDS, INCONCLUSIVE, NOT_RUN
@@ -390,100 +390,88 @@ def write_metrics(folder: Path) -> list[str]:
     return paths
 
 
-def test_the_verb_writes_table_json_and_a_lineage_the_audit_recomputes(tmp_path):
-    ledger = tmp_path / "claims.yaml"
-    ledger.write_text(
-        yaml.safe_dump(
-            [
-                {
-                    "id": "C01",
-                    "section": "Abstract",
-                    "claim": "Sparse beats dense 2.5-4.6x & more.",
-                    "paper": "2.5--4.6×",
-                    "check": {
-                        "kind": "range",
-                        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"},
-                        "bounds": [2.5, 4.6],
-                    },
-                },
-                {
-                    "id": "C02",
-                    "section": "Abstract",
-                    "claim": "Sparse matches dense.",
-                    "paper": "equal",
-                    "cause": "sparse's error is \\SparseLtwoNThree at N three",
-                    "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "paper": [0.1, 0.1]},
-                },
-                {
-                    "id": "C03",
-                    "section": "Sec. VI",
-                    "claim": "oc-res is worse.",
-                    "paper": "x",
-                    "tags": ["qualified"],
-                    "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")},
-                },
-            ]
-        )
-    )
-    (tmp_path / "tables").mkdir()
-    (tmp_path / "results").mkdir()
-    paths = write_metrics(tmp_path)
+VERB_LEDGER = [
+    {
+        "id": "C01",
+        "section": "Abstract",
+        "claim": "Sparse beats dense 2.5-4.6x & more.",
+        "paper": "2.5--4.6×",
+        "check": {
+            "kind": "range",
+            "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"},
+            "bounds": [2.5, 4.6],
+        },
+    },
+    {
+        "id": "C02",
+        "section": "Abstract",
+        "claim": "Sparse matches dense.",
+        "paper": "equal",
+        "cause": "sparse's error is \\SparseLtwoNThree at N three",
+        "check": {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "paper": [0.1, 0.1]},
+    },
+    {
+        "id": "C03",
+        "section": "Sec. VI",
+        "claim": "oc-res is worse.",
+        "paper": "x",
+        "tags": ["qualified"],
+        "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")},
+    },
+]
+
+
+@pytest.fixture(scope="module")
+def judged(tmp_path_factory) -> tuple[Path, str]:
+    """A folder where the claims verb judged VERB_LEDGER on hand-made metric files, and what it printed."""
+    root = tmp_path_factory.mktemp("claims_verb")
+    (root / "claims.yaml").write_text(yaml.safe_dump(VERB_LEDGER))
+    (root / "tables").mkdir()
+    (root / "results").mkdir()
+    paths = write_metrics(root)
     cfg = json.dumps({"seeds": [0, 1, 2], "objects": [3, 5]})
-    run_ = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "swm",
-            "claims",
-            "--ledger",
-            str(ledger),
-            "--paper",
-            str(PAPER),
-            "--json",
-            "results/claims.json",
-            "--out",
-            "tables/claims.tex",
-            "--config",
-            cfg,
-            *paths,
-        ],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
+    done = swm_cli(
+        root,
+        *("claims", "--ledger", "claims.yaml", "--paper", PAPER, "--json", "results/claims.json"),
+        *("--out", "tables/claims.tex", "--config", cfg, *paths),
     )
-    assert run_.returncode == 0, run_.stderr
-    assert "3 claims (1 holds, 0 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in run_.stdout
-    document = json.loads((tmp_path / "results/claims.json").read_text())
+    return root, done.stdout
+
+
+def test_the_verb_writes_every_verdict_its_cause_and_how_it_reads_on_the_paper(judged):
+    root, printed = judged
+    assert "3 claims (1 holds, 0 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in printed
+    document = json.loads((root / "results/claims.json").read_text())
     assert document["counts"] == {HOLDS: 1, DIRECTION: 0, INCONCLUSIVE: 0, FAILS: 1, NOT_RUN: 1}
     assert document["claims"][0]["on_paper"]["reading"] == "holds"  # Table I: 2.55, 3.16, 4.63
     assert [c["verdict"] for c in document["claims"]] == [HOLDS, FAILS, NOT_RUN]
     assert document["claims"][1]["cause"] == "sparse's error is 0.100 at N three"
     assert "oc_res" in document["claims"][2]["detail"]["why"]
     assert document["provenance"]["verb"] == "claims"
-    tex = (tmp_path / "tables/claims.tex").read_text()
+
+
+def test_the_claims_table_is_a_longtable_latex_compiles(judged):
+    root, _ = judged
+    tex = (root / "tables/claims.tex").read_text()
     assert "\\begin{longtable}" in tex and "C01 & Sparse beats dense 2.5-4.6x \\& more." in tex
-    audit = subprocess.run(
-        [sys.executable, "-m", "swm", "audit", "tables/claims.tex", "--row", "C01", "--col", "ours", "--recompute"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
+    (root / "doc.tex").write_text(
+        "\\documentclass{article}\\usepackage{booktabs,longtable,array,amssymb}"
+        "\\begin{document}\\input{tables/claims.tex}\\end{document}\n"
     )
+    latex = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"], cwd=root, capture_output=True, text=True
+    )  # install.sh installs TeX Live
+    assert latex.returncode == 0, latex.stdout[-2000:]
+
+
+def test_the_audit_recomputes_a_verdict_from_its_lineage(judged):
+    root, _ = judged
+    audit = swm_cli(root, "audit", "tables/claims.tex", "--row", "C01", "--col", "ours", "--recompute", check=False)
     # hand-made metric files carry no provenance (the audit says so); the verdict's own chain is whole
     stale = [line for line in audit.stdout.splitlines() if line.strip().startswith("STALE")]
     assert stale and all(line.endswith("carries no swm provenance") for line in stale), audit.stdout
     assert "recomputed 'N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
-    (tmp_path / "doc.tex").write_text(
-        "\\documentclass{article}\\usepackage{booktabs,longtable,array,amssymb}"
-        "\\begin{document}\\input{tables/claims.tex}\\end{document}\n"
-    )
-    latex = subprocess.run(
-        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-    )  # install.sh installs TeX Live
-    assert latex.returncode == 0, latex.stdout[-2000:]
 
 
 def test_every_symbol_of_the_ledger_has_a_latex_spelling():
