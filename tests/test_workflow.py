@@ -324,7 +324,9 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "results/metrics/onestep/noop/N3/seed0.json": ("onestep", family("noop")),
         "results/metrics/qualitative/N3/seed0.json": ("qualitative", family("sparse"), family("dense")),
         "tables/headline.tex": ("table",),
-        "tables/numbers.tex": ("numbers",),
+        "tables/rollout_diagnosis.tex": ("table", "swm.render.diagnosis"),  # its module, loaded by name
+        "tables/numbers.tex": ("numbers", "swm.render.diagnosis"),  # every macro set's module
+        "tables/timing.tex": ("numbers",),  # plan time alone: no macro set's
         "figures/deadband.pdf": ("figure",),
         "figures/qualitative.png": ("figure",),
         "results/planning/oracle/seed0/episodes0-1.parquet": ("plan", "swm.plan.oracle"),

@@ -171,7 +171,7 @@ rule timing:
         mem_mb=1000,
         runtime=5,
     params:
-        code=code_key("numbers", *MACRO_MODULES),
+        code=code_key("numbers"),  # plan-time files alone: no macro set's module is loaded
     shell:
         "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
 
