@@ -472,7 +472,7 @@ rebuild = verb.rebuilder(rendered)
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        metrics="metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)",
+        files=("metrics", "metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)"),
         out="LaTeX file of \\newcommand lines to write",
         config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
         "(both keys optional)",

@@ -494,7 +494,7 @@ rebuild = verb.rebuilder(rendered)
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        metrics="metric JSON files (every kind a claim reads)",
+        files=("metrics", "metric JSON files (every kind a claim reads)"),
         ledger="YAML claims ledger",
         paper="YAML of the paper's own numbers (each check also runs on them)",
         json="JSON file of every claim, its verdict and detail",

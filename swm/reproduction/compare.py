@@ -255,7 +255,7 @@ rebuild = verb.rebuilder(rendered)
 def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
-        metrics="metric JSON files (those of the paper's cells and of numbers.tex)",
+        files=("metrics", "metric JSON files (those of the paper's cells and of numbers.tex)"),
         paper="YAML of the paper's reported numbers",
         out="LaTeX file to write",
         config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
