@@ -400,7 +400,7 @@ def test_figure_errors_name_what_is_missing(metrics, tmp_path):
     )
     assert done.returncode == 1 and "model 'sparse' at N=5" in done.stderr and not (tmp_path / "d.pdf").exists()
     done = swm_cli(tmp_path, "figure", "deadband", "--out", tmp_path / "d.pdf", "--config", "{}", *metrics, check=False)
-    assert done.returncode == 1 and "lacks paper_range" in done.stderr and not (tmp_path / "d.pdf").exists()
+    assert done.returncode == 1 and "--config needs paper_range" in done.stderr and not (tmp_path / "d.pdf").exists()
 
 
 def test_generated_latex_compiles(metrics, tmp_path):
