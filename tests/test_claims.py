@@ -315,17 +315,20 @@ def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
         ({"check": {"kind": "rank"}}, "check's kind is one of"),
         (
             {"check": {"kind": "value", "quantity": {"of": "mean", "model": "x"}, "paper": 1}},
-            "missing field",
+            "'field' is a required property",
         ),
         (
             {"check": {"kind": "range", "quantity": {"of": "median", "model": "x", "field": "f"}, "bounds": [0, 1]}},
             "needs 'of'",
         ),
-        ({"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}}, "missing higher"),
+        (
+            {"check": {"kind": "ordering", "lower": {"of": "mean", "model": "a", "field": "f"}}},
+            "'higher' is a required property",
+        ),
         ({"tags": ["wrong"]}, "unknown tag"),
         (
             {"check": {"kind": "value", "quantity": mean_of("sparse"), "paper": 1, "tolerance": 0.1}},
-            "unknown tolerance",
+            "'tolerance' was unexpected",
         ),
         ({"check": {"kind": "close", "a": mean_of("a"), "b": mean_of("b"), "paper": 0.1}}, "the paper's two numbers"),
         ({"cause": "its error is 3 times no-op's"}, "types a number"),

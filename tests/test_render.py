@@ -346,6 +346,25 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     assert {r["field"] for r in planning.numbers["PlanEpisodesNThree"]["reads"]} == {"episodes"}
 
 
+def test_macros_are_data_checked_against_their_schema():
+    (ratio,) = numbers.expand(
+        [{"name": "SparseDenseLtwoRatio", "format": "ratio", "ranged": True, "quantity": RATIO_SPEC}], "set"
+    )
+    assert (ratio.name, ratio.fmt, ratio.ranged) == ("SparseDenseLtwoRatio", "ratio", True)
+    group = {"each": ["sparse", "oc_res"], "macros": [{"name": "{Model}Fone", "format": "value", "quantity": F1_SPEC}]}
+    assert [q.name for q in numbers.expand([group], "set")] == ["SparseFone", "OcResFone"]
+    with pytest.raises(PipelineError, match=r"^set, entry 0 key format: 'percent3' is not one of"):
+        numbers.expand([{"name": "A", "format": "percent3", "quantity": RATIO_SPEC}], "set")
+    with pytest.raises(PipelineError, match=r"^set, entry 0: a macro takes name, format, quantity; 'name' is"):
+        numbers.expand([{"format": "value", "quantity": RATIO_SPEC}], "set")
+    with pytest.raises(PipelineError, match=r"^set, macro A: quantity 'mean' takes model, field \(optional kind\)"):
+        numbers.expand([{"name": "A", "format": "value", "quantity": {"of": "mean", "model": "sparse"}}], "set")
+
+
+RATIO_SPEC = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
+F1_SPEC = {"of": "mean", "field": "detection.f1"}
+
+
 def test_numbers_skip_what_is_absent(tmp_path):
     paths = make_metrics(tmp_path / "one", seeds=(0,), ns=(3,))
     text = numbers_text(sorted(map(str, paths)), NUMBERS_CFG, {"verb": "numbers"})
@@ -485,7 +504,9 @@ def test_comparison_rejects_a_malformed_paper_file(tmp_path):
 
     bad = tmp_path / "paper.yaml"
     bad.write_text("- {table: Table I, rows: []}\n")
-    with pytest.raises(ArtifactError, match=f"{bad}: entry 0 needs keys table, seeds, rows"):
+    with pytest.raises(
+        ArtifactError, match=f"{bad} key 0: a table needs table, seeds, rows; 'seeds' is a required property"
+    ):
         compare.read_paper(str(bad))
 
 
@@ -715,7 +736,7 @@ def test_comparison_rejects_a_row_that_names_neither_a_field_nor_a_macro(tmp_pat
 
     bad = tmp_path / "paper.yaml"
     bad.write_text("- table: T\n  seeds: all\n  rows:\n    - {label: x, values: {3: 1}}\n")
-    with pytest.raises(ArtifactError, match="a row of 'T' needs label, model, field, values or label, macro"):
+    with pytest.raises(ArtifactError, match="key 0.rows.0: a row needs label, model, field, values or label, macro"):
         compare.read_paper(str(bad))
 
 
@@ -932,7 +953,7 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
         "- table: IV\n  seeds: all\n  rows:\n    - {label: x, model: oracle, field: success, seeds: 0, "
         "values: {3: 1}}\n"
     )
-    with pytest.raises(ArtifactError, match="a row's seeds in 'IV' must be a list of seeds"):
+    with pytest.raises(ArtifactError, match="key 0.rows.0.seeds: seeds are a list of seeds, not 0"):
         compare.read_paper(str(bad))
 
 

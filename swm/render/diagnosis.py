@@ -20,9 +20,7 @@ from swm.render.figures import Band, series
 from swm.render.latex import fixed, row, tabular
 from swm.render.lineage import plain
 from swm.render.load import Metrics, split_phrase
-from swm.render.numbers import Macro
-from swm.render.quantities import field_ratio, last_mean, mean, part_share, percent
-from swm.render.registry import label, macro, text
+from swm.render.registry import label, text
 from swm.render.tables import Built
 
 MODELS = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
@@ -37,7 +35,7 @@ TABLES = {
     }
 }
 FIGURES = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "figure"}}
-MACROS = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "QUANTITIES"}}
+MACROS = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "DIAGNOSIS_MACROS"}}
 
 
 def columns_at(h: int) -> list[tuple[str, str, Callable]]:
@@ -238,101 +236,255 @@ def figure(m: Metrics, cfg: dict):
 
 # ---------------------------------------------------------------- the macros
 
-QUANTITIES = [  # per N, in numbers.tex after the paper's
+DIAGNOSIS_MACROS = [  # per N, in numbers.tex after the paper's (the vocabulary of swm.render.numbers.PAPER_MACROS)
     # closed loop at the last horizon, mean over seeds: the error's parts (also no-op's), the variants' L2 (sparse's
     # and no-op's are above, from the rollout files), and for sparse and the variants the 95th percentile, the
     # oracle-gate L2, the off-table share (percent) with either gate, the gate's rates, the gated object's distance
     # to the pusher, the predicted step (median, 99th percentile) and the share of fed-back yaws outside [-pi, pi)
-    *(
-        Macro(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(last_mean(k, field)))
-        for models, fields in (
-            (
-                ("sparse", "sparse_converged", "sparse_all", "noop"),
-                (
-                    ("RolloutTranslation", "value", "closed_loop.translation.overall", False),
-                    ("RolloutYaw", "value", "closed_loop.yaw.overall", False),
-                    ("RolloutMoverTranslation", "value", "closed_loop.translation.mover", False),
-                    ("RolloutMoverYaw", "value", "closed_loop.yaw.mover", False),
-                ),
-            ),
-            (("sparse_converged", "sparse_all"), (("RolloutLtwo", "value", "closed_loop.l2.overall", False),)),
-            (
-                ("sparse", "sparse_converged", "sparse_all"),
-                (
-                    ("RolloutTranslationPNinetyFive", "value", "closed_loop.translation.p95", False),
-                    ("OracleRolloutLtwo", "value", "oracle_gate.l2.overall", False),
-                    ("OffTableShare", "percent", "closed_loop.off_table", True),
-                    ("OracleOffTableShare", "percent", "oracle_gate.off_table", True),
-                    ("GateChangedClosed", "rate", "closed_loop.gate.changed", False),
-                    ("GateChangedOnestep", "rate", "closed_loop.onestep_gate.changed", False),
-                    ("GateUnchangedClosed", "rate", "closed_loop.gate.unchanged", False),
-                    ("GateUnchangedOnestep", "rate", "closed_loop.onestep_gate.unchanged", False),
-                    ("GatedPusherDistanceClosed", "value", "closed_loop.gated_pusher_distance.closed", False),
-                    ("GatedPusherDistanceOnestep", "value", "closed_loop.gated_pusher_distance.onestep", False),
-                    ("StepPredictedGated", "value", "closed_loop.step.predicted_gated", False),
-                    ("StepPredictedGatedPNinetyNine", "value", "closed_loop.step.predicted_gated_p99", False),
-                    ("FedYawOutsideShare", "percent", "closed_loop.fed_yaw_outside", True),
-                ),
-            ),
-        )
-        for k in models
-        for name, fmt, field, pct in fields
-    ),
+    {
+        "each": ["sparse", "sparse_converged", "sparse_all", "noop"],
+        "macros": [
+            {
+                "name": "{Model}RolloutTranslation",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.translation.overall"},
+            },
+            {
+                "name": "{Model}RolloutYaw",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.yaw.overall"},
+            },
+            {
+                "name": "{Model}RolloutMoverTranslation",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.translation.mover"},
+            },
+            {
+                "name": "{Model}RolloutMoverYaw",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.yaw.mover"},
+            },
+        ],
+    },
+    {
+        "each": ["sparse_converged", "sparse_all"],
+        "macros": [
+            {
+                "name": "{Model}RolloutLtwo",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.l2.overall"},
+            },
+        ],
+    },
+    {
+        "each": ["sparse", "sparse_converged", "sparse_all"],
+        "macros": [
+            {
+                "name": "{Model}RolloutTranslationPNinetyFive",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.translation.p95"},
+            },
+            {
+                "name": "{Model}OracleRolloutLtwo",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "oracle_gate.l2.overall"},
+            },
+            {
+                "name": "{Model}OffTableShare",
+                "format": "percent",
+                "percent": True,
+                "quantity": {"of": "last_mean", "field": "closed_loop.off_table"},
+            },
+            {
+                "name": "{Model}OracleOffTableShare",
+                "format": "percent",
+                "percent": True,
+                "quantity": {"of": "last_mean", "field": "oracle_gate.off_table"},
+            },
+            {
+                "name": "{Model}GateChangedClosed",
+                "format": "rate",
+                "quantity": {"of": "last_mean", "field": "closed_loop.gate.changed"},
+            },
+            {
+                "name": "{Model}GateChangedOnestep",
+                "format": "rate",
+                "quantity": {"of": "last_mean", "field": "closed_loop.onestep_gate.changed"},
+            },
+            {
+                "name": "{Model}GateUnchangedClosed",
+                "format": "rate",
+                "quantity": {"of": "last_mean", "field": "closed_loop.gate.unchanged"},
+            },
+            {
+                "name": "{Model}GateUnchangedOnestep",
+                "format": "rate",
+                "quantity": {"of": "last_mean", "field": "closed_loop.onestep_gate.unchanged"},
+            },
+            {
+                "name": "{Model}GatedPusherDistanceClosed",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.gated_pusher_distance.closed"},
+            },
+            {
+                "name": "{Model}GatedPusherDistanceOnestep",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.gated_pusher_distance.onestep"},
+            },
+            {
+                "name": "{Model}StepPredictedGated",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.step.predicted_gated"},
+            },
+            {
+                "name": "{Model}StepPredictedGatedPNinetyNine",
+                "format": "value",
+                "quantity": {"of": "last_mean", "field": "closed_loop.step.predicted_gated_p99"},
+            },
+            {
+                "name": "{Model}FedYawOutsideShare",
+                "format": "percent",
+                "percent": True,
+                "quantity": {"of": "last_mean", "field": "closed_loop.fed_yaw_outside"},
+            },
+        ],
+    },
     # one step: movers' translation (m) against no-op's on the evaluation split, the step ratio on the
     # held-out transitions in the hard subset and the others, and the inputs at the first step off the table
-    *(
-        Macro(f"{macro(k)}{name}", fmt, (percent if pct else lambda q: q)(mean(k, field, "diagnosis")))
-        for k in ("sparse", "sparse_converged", "sparse_all")
-        for name, fmt, field, pct in (
-            ("OnestepMoverTranslation", "value", "onestep.translation.model", False),
-            ("OnestepMoverYaw", "value", "onestep.yaw.model", False),
-            ("StepRatio", "ratio", "onestep.step_ratio", False),
-            ("StepRatioHeldoutHard", "ratio", "heldout_onestep.hard.step_ratio", False),
-            ("StepRatioHeldoutOther", "ratio", "heldout_onestep.other.step_ratio", False),
-            ("HeldoutOtherTranslation", "value", "heldout_onestep.other.translation.model", False),
-            ("FirstOffOutside", "percent", "first_off.outside_any", True),
-            ("FirstOffOutsideX", "percent", "first_off.outside_events.0", True),
-            ("FirstOffHorizon", "steps", "first_off.horizon_median", False),
-        )
-    ),
+    {
+        "each": ["sparse", "sparse_converged", "sparse_all"],
+        "macros": [
+            {
+                "name": "{Model}OnestepMoverTranslation",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "onestep.translation.model", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}OnestepMoverYaw",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "onestep.yaw.model", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}StepRatio",
+                "format": "ratio",
+                "quantity": {"of": "mean", "field": "onestep.step_ratio", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}StepRatioHeldoutHard",
+                "format": "ratio",
+                "quantity": {"of": "mean", "field": "heldout_onestep.hard.step_ratio", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}StepRatioHeldoutOther",
+                "format": "ratio",
+                "quantity": {"of": "mean", "field": "heldout_onestep.other.step_ratio", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}HeldoutOtherTranslation",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "heldout_onestep.other.translation.model", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}FirstOffOutside",
+                "format": "percent",
+                "percent": True,
+                "quantity": {"of": "mean", "field": "first_off.outside_any", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}FirstOffOutsideX",
+                "format": "percent",
+                "percent": True,
+                "quantity": {"of": "mean", "field": "first_off.outside_events.0", "kind": "diagnosis"},
+            },
+            {
+                "name": "{Model}FirstOffHorizon",
+                "format": "steps",
+                "quantity": {"of": "mean", "field": "first_off.horizon_median", "kind": "diagnosis"},
+            },
+        ],
+    },
     # the squared-error delta loss, part by part, on the train split's changed slots: the yaw share of the
     # target's mean square (percent), and the model's xy mean square error over the target's (1 = predicting 0)
-    Macro(
-        "DeltaTargetYawShare",
-        "percent2",
-        percent(part_share("sparse", "train_squares.target_yaw", "train_squares.target_xy")),
-    ),
-    Macro(
-        "DeltaTargetYawTailShare",
-        "percent",
-        percent(mean("sparse", "train_squares.target_yaw_tail_share", "diagnosis")),
-    ),
+    {
+        "name": "DeltaTargetYawShare",
+        "format": "percent2",
+        "percent": True,
+        "quantity": {
+            "of": "part_share",
+            "model": "sparse",
+            "part": "train_squares.target_yaw",
+            "rest": "train_squares.target_xy",
+        },
+    },
+    {
+        "name": "DeltaTargetYawTailShare",
+        "format": "percent",
+        "percent": True,
+        "quantity": {
+            "of": "mean",
+            "model": "sparse",
+            "field": "train_squares.target_yaw_tail_share",
+            "kind": "diagnosis",
+        },
+    },
     # changed slots of boxes that tilt past evaluation.upright_tilt_deg, and their share of the yaw target
-    Macro("TiltedChangedShare", "percent", percent(mean("sparse", "train_squares.tilted_share", "diagnosis"))),
-    Macro(
-        "TiltedYawTargetShare",
-        "percent",
-        percent(mean("sparse", "train_squares.target_yaw_tilted_share", "diagnosis")),
-    ),
-    *(
-        Macro(
-            f"{macro(k)}TrainXYErrorOverZero",
-            "ratio",
-            field_ratio(k, "train_squares.error_xy", "train_squares.target_xy"),
-        )
-        for k in ("sparse", "sparse_converged", "sparse_all")
-    ),
-    *(
-        Macro(f"NoopOnestepMover{what}", "value", mean("sparse", f"onestep.{what.lower()}.noop", "diagnosis"))
-        for what in ("Translation", "Yaw")
-    ),
-    Macro(
-        "NoopHeldoutOtherTranslation", "value", mean("sparse", "heldout_onestep.other.translation.noop", "diagnosis")
-    ),
+    {
+        "name": "TiltedChangedShare",
+        "format": "percent",
+        "percent": True,
+        "quantity": {"of": "mean", "model": "sparse", "field": "train_squares.tilted_share", "kind": "diagnosis"},
+    },
+    {
+        "name": "TiltedYawTargetShare",
+        "format": "percent",
+        "percent": True,
+        "quantity": {
+            "of": "mean",
+            "model": "sparse",
+            "field": "train_squares.target_yaw_tilted_share",
+            "kind": "diagnosis",
+        },
+    },
+    {
+        "each": ["sparse", "sparse_converged", "sparse_all"],
+        "macros": [
+            {
+                "name": "{Model}TrainXYErrorOverZero",
+                "format": "ratio",
+                "quantity": {"of": "field_ratio", "num": "train_squares.error_xy", "den": "train_squares.target_xy"},
+            },
+        ],
+    },
+    {
+        "name": "NoopOnestepMoverTranslation",
+        "format": "value",
+        "quantity": {"of": "mean", "model": "sparse", "field": "onestep.translation.noop", "kind": "diagnosis"},
+    },
+    {
+        "name": "NoopOnestepMoverYaw",
+        "format": "value",
+        "quantity": {"of": "mean", "model": "sparse", "field": "onestep.yaw.noop", "kind": "diagnosis"},
+    },
+    {
+        "name": "NoopHeldoutOtherTranslation",
+        "format": "value",
+        "quantity": {
+            "of": "mean",
+            "model": "sparse",
+            "field": "heldout_onestep.other.translation.noop",
+            "kind": "diagnosis",
+        },
+    },
     # changed held-out slots outside the hard subset over all changed slots
-    Macro(
-        "HeldoutOtherChangedShare",
-        "percent",
-        percent(part_share("sparse", "heldout_onestep.other.changed_slots", "heldout_onestep.hard.changed_slots")),
-    ),
+    {
+        "name": "HeldoutOtherChangedShare",
+        "format": "percent",
+        "percent": True,
+        "quantity": {
+            "of": "part_share",
+            "model": "sparse",
+            "part": "heldout_onestep.other.changed_slots",
+            "rest": "heldout_onestep.hard.changed_slots",
+        },
+    },
 ]

@@ -30,11 +30,13 @@ round 2's (the text's "halves final distance"). Timing: `...SecondsPerStep` (mea
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
+import swm.schema
 from swm.errors import PipelineError
 from swm.provenance import latex_header
 from swm.render import outputs, verb
@@ -42,22 +44,16 @@ from swm.render.latex import fixed, integer, pm
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.quantities import (
-    CH,
     F1,
-    L2,
     MEAN,
     RETENTION,
-    UNCH,
-    at_end,
     difference,
     extreme,
-    gap_share,
     mean,
-    mean_at_end,
-    oc_param_mismatch,
+    parse,
+    percent,
     percent_of,
     ratio,
-    ratio_at_end,
     retention,
     mean_transfer_f1,
     values,
@@ -130,66 +126,247 @@ MACROS = {
             ["planning", "beside_conditions()"],
         ],
         "config": {"objects": "objects", "fractions": "fraction_names()", "ablation": "ablation_names()"},
-        "builder": "QUANTITIES",
+        "builder": "PAPER_MACROS",
     },
     "timing": {"reads": [["plantime", "planning.conditions"]], "timed": True},
 }
 
-# every model's overall L2; not the registry's order, so numbers.tex keeps its macros' order
-LTWO_MODELS = ("sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "oc_res", "noop")
-
-QUANTITIES = [
+# The per-N macros of the paper's text, as data in the claims ledger's vocabulary (a
+# quantity of ``swm.render.quantities``): name, format (``FORMATS``), quantity, optional ranged
+# (also ...Min, ...Max, ...Range over N) and percent (the quantity times 100). A group
+# ``{each: MODELS, macros: [...]}`` is each of its entries per model, model-major: the model's
+# macro stem stands for ``{Model}`` in the name and the model is the quantity's ``model``.
+PAPER_MACROS = [
     # headline and abstract
-    Macro("SparseDenseLtwoRatio", "ratio", ratio("dense", "sparse", L2), ranged=True),
-    Macro("SparseDenseLtwoUnwrappedRatio", "ratio", ratio("dense", "sparse", "l2_unwrapped_yaw.overall"), ranged=True),
-    Macro("SparseDenseParamsRatio", "ratio", ratio("dense", "sparse", "params", "efficiency"), ranged=True),
-    Macro("SparseFone", "value", mean("sparse", F1), ranged=True),
-    Macro("SparseFonePm", "pm", values("sparse", F1)),
-    Macro("SparsePrecision", "value", mean("sparse", "detection.precision"), ranged=True),
-    Macro("SparseRecall", "value", mean("sparse", "detection.recall"), ranged=True),
-    Macro("DenseFone", "value", mean("dense", F1)),
-    Macro("DensePrecision", "value", mean("dense", "detection.precision")),
-    Macro("DenseRecall", "value", mean("dense", "detection.recall")),
-    # sparse vs no-op, overall and on the objects that move
-    *(Macro(f"{macro(k)}Ltwo", "value", mean(k, L2)) for k in LTWO_MODELS),
-    Macro("SparseLtwoPm", "pm", values("sparse", L2)),
-    Macro("DenseLtwoPm", "pm", values("dense", L2)),
-    Macro("SparseLtwoChanged", "value", mean("sparse", CH)),
-    Macro("NoopLtwoChanged", "value", mean("noop", CH)),
-    Macro("SparseOracleLtwoChanged", "value", mean("sparse", "oracle_gate.l2_changed")),
+    {
+        "name": "SparseDenseLtwoRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"},
+    },
+    {
+        "name": "SparseDenseLtwoUnwrappedRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2_unwrapped_yaw.overall"},
+    },
+    {
+        "name": "SparseDenseParamsRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "params", "kind": "efficiency"},
+    },
+    {
+        "name": "SparseFone",
+        "format": "value",
+        "ranged": True,
+        "quantity": {"of": "mean", "model": "sparse", "field": "detection.f1"},
+    },
+    {"name": "SparseFonePm", "format": "pm", "quantity": {"of": "values", "model": "sparse", "field": "detection.f1"}},
+    {
+        "name": "SparsePrecision",
+        "format": "value",
+        "ranged": True,
+        "quantity": {"of": "mean", "model": "sparse", "field": "detection.precision"},
+    },
+    {
+        "name": "SparseRecall",
+        "format": "value",
+        "ranged": True,
+        "quantity": {"of": "mean", "model": "sparse", "field": "detection.recall"},
+    },
+    {
+        "each": ["dense"],
+        "macros": [
+            {"name": "{Model}Fone", "format": "value", "quantity": {"of": "mean", "field": "detection.f1"}},
+            {"name": "{Model}Precision", "format": "value", "quantity": {"of": "mean", "field": "detection.precision"}},
+            {"name": "{Model}Recall", "format": "value", "quantity": {"of": "mean", "field": "detection.recall"}},
+        ],
+    },
+    # sparse vs no-op, overall and on the objects that move (not the registry's order: numbers.tex keeps its own)
+    {
+        "each": ["sparse", "dense", "dense_residual", "dense_matched", "oc_abs", "oc_res", "noop"],
+        "macros": [
+            {"name": "{Model}Ltwo", "format": "value", "quantity": {"of": "mean", "field": "l2.overall"}},
+        ],
+    },
+    {
+        "each": ["sparse", "dense"],
+        "macros": [
+            {"name": "{Model}LtwoPm", "format": "pm", "quantity": {"of": "values", "field": "l2.overall"}},
+        ],
+    },
+    {
+        "each": ["sparse", "noop"],
+        "macros": [
+            {"name": "{Model}LtwoChanged", "format": "value", "quantity": {"of": "mean", "field": "l2.changed"}},
+        ],
+    },
+    {
+        "name": "SparseOracleLtwoChanged",
+        "format": "value",
+        "quantity": {"of": "mean", "model": "sparse", "field": "oracle_gate.l2_changed"},
+    },
     # the same errors with the yaw difference left unwrapped, as the released code computed them
-    *(
-        Macro(f"{macro(k)}Ltwo{what}Unwrapped", "value", mean(k, f"l2_unwrapped_yaw.{field}"))
-        for k in ("sparse", "dense", "noop")
-        for what, field in (("", "overall"), ("Changed", "changed"))
-    ),
+    {
+        "each": ["sparse", "dense", "noop"],
+        "macros": [
+            {
+                "name": "{Model}LtwoUnwrapped",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "l2_unwrapped_yaw.overall"},
+            },
+            {
+                "name": "{Model}LtwoChangedUnwrapped",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "l2_unwrapped_yaw.changed"},
+            },
+        ],
+    },
     # the ladder's unchanged-object column, rung by rung
-    *(
-        Macro(f"{macro(k)}LtwoUnchanged", "value", mean(k, UNCH))
-        for k in ("dense", "dense_residual", "oc_abs", "oc_res", "sparse")
-    ),
-    Macro("SparseOcResLtwoRatio", "ratio", ratio("oc_res", "sparse", L2), ranged=True),  # the gate step
-    Macro("FeaturisationShare", "percent", gap_share("dense", "oc_abs"), ranged=True),
-    Macro("ResidualShare", "percent", gap_share("oc_abs", "oc_res"), ranged=True),
-    Macro("GateShare", "percent", gap_share("oc_res", "sparse"), ranged=True),
-    Macro("OcParamMismatch", "percent2", oc_param_mismatch, ranged=True),
-    Macro("DenseResidualDenseLtwoRatio", "ratio", ratio("dense", "dense_residual", L2), ranged=True),
+    {
+        "each": ["dense", "dense_residual", "oc_abs", "oc_res", "sparse"],
+        "macros": [
+            {"name": "{Model}LtwoUnchanged", "format": "value", "quantity": {"of": "mean", "field": "l2.unchanged"}},
+        ],
+    },
+    {
+        "name": "SparseOcResLtwoRatio",
+        "format": "ratio",
+        "ranged": True,  # the gate step
+        "quantity": {"of": "ratio", "num": "oc_res", "den": "sparse", "field": "l2.overall"},
+    },
+    {
+        "name": "FeaturisationShare",
+        "format": "percent",
+        "ranged": True,
+        "quantity": {"of": "gap_share", "upper": "dense", "lower": "oc_abs"},
+    },
+    {
+        "name": "ResidualShare",
+        "format": "percent",
+        "ranged": True,
+        "quantity": {"of": "gap_share", "upper": "oc_abs", "lower": "oc_res"},
+    },
+    {
+        "name": "GateShare",
+        "format": "percent",
+        "ranged": True,
+        "quantity": {"of": "gap_share", "upper": "oc_res", "lower": "sparse"},
+    },
+    {"name": "OcParamMismatch", "format": "percent2", "ranged": True, "quantity": {"of": "oc_param_mismatch"}},
+    {
+        "name": "DenseResidualDenseLtwoRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense", "den": "dense_residual", "field": "l2.overall"},
+    },
     # parameter-matched dense
-    Macro("SparseDenseMatchedLtwoRatio", "ratio", ratio("dense_matched", "sparse", L2), ranged=True),
-    Macro("DenseMatchedFone", "value", mean("dense_matched", F1)),
+    {
+        "name": "SparseDenseMatchedLtwoRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense_matched", "den": "sparse", "field": "l2.overall"},
+    },
+    {
+        "name": "DenseMatchedFone",
+        "format": "value",
+        "quantity": {"of": "mean", "model": "dense_matched", "field": "detection.f1"},
+    },
     # efficiency
-    Macro("SparseDenseFlopsRatio", "ratio", ratio("dense", "sparse", "flops", "efficiency"), ranged=True),
-    *(
-        Macro(f"{macro(k)}{what}", "count", mean(k, field, "efficiency"))
-        for k in ("sparse", "dense")
-        for what, field in (("Params", "params"), ("Flops", "flops"))
-    ),
+    {
+        "name": "SparseDenseFlopsRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio", "num": "dense", "den": "sparse", "field": "flops", "kind": "efficiency"},
+    },
+    {
+        "each": ["sparse", "dense"],
+        "macros": [
+            {
+                "name": "{Model}Params",
+                "format": "count",
+                "quantity": {"of": "mean", "field": "params", "kind": "efficiency"},
+            },
+            {
+                "name": "{Model}Flops",
+                "format": "count",
+                "quantity": {"of": "mean", "field": "flops", "kind": "efficiency"},
+            },
+        ],
+    },
     # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
-    Macro("SparseDenseRolloutRatio", "ratio", ratio_at_end("dense", "sparse"), ranged=True),
-    *(Macro(f"{macro(k)}RolloutLtwo", "value", mean_at_end(k, L2)) for k in ("sparse", "dense", "noop")),
-    Macro("SparseRolloutLtwoPm", "pm", at_end("sparse", L2)),
-    *(Macro(f"{macro(k)}RolloutMover", "value", mean_at_end(k, "l2.mover")) for k in ("sparse", "noop")),
+    {
+        "name": "SparseDenseRolloutRatio",
+        "format": "ratio",
+        "ranged": True,
+        "quantity": {"of": "ratio_at_end", "num": "dense", "den": "sparse"},
+    },
+    {
+        "each": ["sparse", "dense", "noop"],
+        "macros": [
+            {"name": "{Model}RolloutLtwo", "format": "value", "quantity": {"of": "mean_at_end", "field": "l2.overall"}},
+        ],
+    },
+    {
+        "name": "SparseRolloutLtwoPm",
+        "format": "pm",
+        "quantity": {"of": "at_end", "model": "sparse", "field": "l2.overall"},
+    },
+    {
+        "each": ["sparse", "noop"],
+        "macros": [
+            {"name": "{Model}RolloutMover", "format": "value", "quantity": {"of": "mean_at_end", "field": "l2.mover"}},
+        ],
+    },
 ]
+
+
+MACRO_SCHEMA = {
+    "type": "object",
+    "if": {"required": ["each"]},
+    "then": {
+        **swm.schema.exactly(("each", "macros"), (), "a group of macros takes each (a list of models), macros"),
+        "properties": {"each": {"type": "array", "items": {"type": "string"}}, "macros": {"type": "array"}},
+    },
+    "else": {
+        **swm.schema.exactly(
+            ("name", "format", "quantity"), ("ranged", "percent"), "a macro takes name, format, quantity"
+        ),
+        "properties": {
+            "name": {"type": "string", "pattern": "^[A-Za-z{}]+$"},
+            "format": {"enum": [*FORMATS, *PM_DIGITS]},
+            "quantity": {"type": "object"},  # parsed by quantities.parse, naming the macro
+            "ranged": {"type": "boolean"},
+            "percent": {"type": "boolean"},
+        },
+    },
+}
+
+
+def expand(entries: list[dict], where: str) -> list[Macro]:
+    """The macros a macro set's entries describe (see ``PAPER_MACROS``); one that does not fit
+    ``MACRO_SCHEMA`` fails naming ``where`` and the entry."""
+    found = []
+    for i, entry in enumerate(entries):
+        swm.schema.check(entry, _macro_checker(), f"{where}, entry {i}")
+        if "each" in entry:
+            named = [
+                {**e, "name": e["name"].replace("{Model}", macro(k)), "quantity": {**e["quantity"], "model": k}}
+                for k in entry["each"]
+                for e in entry["macros"]
+            ]
+            found += expand(named, f"{where}, entry {i}")
+            continue
+        value = parse(entry["quantity"], f"{where}, macro {entry['name']}")
+        value = percent(value) if entry.get("percent") else value
+        found.append(Macro(entry["name"], entry["format"], value, entry.get("ranged", False)))
+    return found
+
+
+@functools.cache
+def _macro_checker():
+    return swm.schema.validator(MACRO_SCHEMA)
 
 
 class Macros:
@@ -226,7 +403,7 @@ class Macros:
 def per_n_macros(out: Macros, m: Metrics, ns: list[int]) -> None:
     """The per-N macros of every macro set, the paper's first (``swm.render.outputs``)."""
     for name, (_, entry) in outputs.declared("macros").items():
-        for q in outputs.builder("macros", name) if "builder" in entry else ():
+        for q in expand(outputs.builder("macros", name), f"macro set {name}") if "builder" in entry else ():
             one(out, m, ns, q)
 
 

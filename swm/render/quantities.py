@@ -11,10 +11,12 @@ ledger (``{of: ratio, num: dense, den: sparse, field: l2.overall}``).
 
 from __future__ import annotations
 
+import functools
 from typing import Callable
 
 import numpy as np
 
+from swm import schema
 from swm.errors import PipelineError
 from swm.render.lineage import MEAN_STD, operation
 from swm.render.load import Metrics
@@ -244,23 +246,42 @@ QUANTITY_KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[
     "transfer_mean": (transfer_mean, ("model", "diagonal"), ()),
     "transfer_runs": (transfer_runs, ("model",), ()),
     "best_deadband": (best_deadband, ("model",), ("field", "taus")),
+    "last_mean": (last_mean, ("model", "field"), ("kind",)),
+    "field_ratio": (field_ratio, ("model", "num", "den"), ("kind",)),
+    "part_share": (part_share, ("model", "part", "rest"), ("kind",)),
+}
+
+
+def takes(of: str) -> str:
+    required, optional = QUANTITY_KINDS[of][1:]
+    return f"quantity '{of}' takes {', '.join(required) or 'nothing'}" + (
+        f" (optional {', '.join(optional)})" if optional else ""
+    )
+
+
+NEEDS_OF = f"a quantity needs 'of', one of {', '.join(QUANTITY_KINDS)} (got {{value}})"
+SCHEMA = {
+    "type": "object",
+    "required": ["of"],
+    "properties": {"of": {"enum": list(QUANTITY_KINDS), "message": NEEDS_OF}},
+    "message": NEEDS_OF,
+    "allOf": schema.by_kind(
+        "of",
+        {
+            of: schema.exactly(required, optional, takes(of), also=("of",))
+            for of, (_, required, optional) in QUANTITY_KINDS.items()
+        },
+    ),
 }
 
 
 def parse(spec: dict, where: str) -> Quantity:
-    """The quantity a ledger entry describes, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
-    a bad description fails naming ``where`` and the keys it takes."""
-    if not isinstance(spec, dict) or spec.get("of") not in QUANTITY_KINDS:
-        raise PipelineError(f"{where}: a quantity needs 'of', one of {', '.join(QUANTITY_KINDS)} (got {spec!r})")
-    build, required, optional = QUANTITY_KINDS[spec["of"]]
-    args = {k: v for k, v in spec.items() if k != "of"}
-    missing = [k for k in required if k not in args]
-    unknown = [k for k in args if k not in (*required, *optional)]
-    if missing or unknown:
-        raise PipelineError(
-            f"{where}: quantity '{spec['of']}' takes {', '.join(required)}"
-            + (f" (optional {', '.join(optional)})" if optional else "")
-            + (f"; missing {', '.join(missing)}" if missing else "")
-            + (f"; unknown {', '.join(unknown)}" if unknown else "")
-        )
-    return build(**args)
+    """The quantity a description names, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
+    one that does not fit ``SCHEMA`` fails naming ``where`` and what its kind takes."""
+    schema.check(spec, _checker(), where)
+    return QUANTITY_KINDS[spec["of"]][0](**{k: v for k, v in spec.items() if k != "of"})
+
+
+@functools.cache
+def _checker():
+    return schema.validator(SCHEMA)

@@ -50,6 +50,7 @@ The policy (alpha = 0.05 throughout; each p-value as computed, no correction acr
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from decimal import Decimal
 from typing import Callable
@@ -57,8 +58,10 @@ from typing import Callable
 import numpy as np
 from scipy import stats
 
+import swm.schema
 from swm.errors import PipelineError
 from swm.render.load import Metrics, ablation_groups
+from swm.render import quantities
 from swm.render.quantities import EVERY, parse
 
 HOLDS, DIRECTION, FAILS, NOT_RUN = "holds", "holds in direction only", "does not hold", "not run"
@@ -573,7 +576,7 @@ CHECK_KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
 }
 
 
-# kind -> (required keys, optional keys); the keys holding a quantity are parsed by ``validate``
+# kind -> (required keys, optional keys); what the keys hold: ``schema``
 CHECK_KEYS = {
     "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes")),
     "range": (("quantity", "bounds"), ("direction", "suffix")),
@@ -589,52 +592,93 @@ CHECK_KEYS = {
 QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher")
 
 
+@functools.cache
+def schema() -> dict:
+    """A check's schema: its kind's keys (``CHECK_KEYS``), a quantity of
+    ``swm.render.quantities`` under each quantity key, and what the other keys may hold."""
+    rules = {
+        kind: swm.schema.exactly(
+            required,
+            optional,
+            f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})",
+            also=("kind",),
+        )
+        for kind, (required, optional) in CHECK_KEYS.items()
+    }
+    for rule in rules.values():
+        rule["properties"] |= {k: quantities.SCHEMA for k in QUANTITY_KEYS if k in rule["properties"]}
+    counted = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or episodes
+    pair = {
+        "type": "array",
+        "minItems": 2,
+        "maxItems": 2,
+        "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
+    }
+    rules["close"]["properties"]["paper"] = {
+        "if": {"type": "object"},
+        "then": {"additionalProperties": pair},
+        "else": pair,
+    }
+    rules["monotone"]["properties"] |= {
+        "sweep": {
+            "type": "object",
+            "required": ["of"],
+            "properties": {"of": {"enum": list(SWEEPS)}},
+            "message": f"a sweep is one of {', '.join(SWEEPS)}",
+        },
+        "direction": {
+            "enum": ["increasing", "decreasing", "flat"],
+            "message": "a monotone check's direction is increasing, decreasing or flat",
+        },
+    }
+    rules["significance"]["properties"] |= {
+        "a": counted,
+        "b": counted,
+        "test": {"enum": list(TESTS), "message": f"test {{value}} is not one of {', '.join(TESTS)}"},
+        "expect": {
+            "enum": ["significant", "not significant"],
+            "message": "expect is 'significant' or 'not significant'",
+        },
+    }
+    rules["significance"]["allOf"] = [
+        {
+            "if": {"properties": {"test": {"const": "binomial"}}},
+            "then": {"required": ["rate"], "message": "test 'binomial' needs rate"},
+            "else": {"required": ["b"], "message": "a test of two samples needs b"},
+        }
+    ]
+    rules["all"]["properties"]["checks"] = {
+        "type": "array",
+        "items": {
+            "type": "object",
+            "properties": {"at": {"const": "all", "message": "a part's at is all (one check over every N) or absent"}},
+        },
+    }
+    kind_is = f"a check's kind is one of {', '.join(CHECK_KINDS)} (got {{value}})"
+    return {
+        "type": "object",
+        "required": ["kind"],
+        "properties": {"kind": {"enum": list(CHECK_KINDS), "message": kind_is}},
+        "message": kind_is,
+        "allOf": swm.schema.by_kind("kind", rules),
+    }
+
+
 def validate(spec: dict, where: str) -> None:
     """A check's keys and the quantities it names, before any metric is read: a malformed
     ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
-    if not isinstance(spec, dict) or spec.get("kind") not in CHECK_KINDS:
-        raise PipelineError(f"{where}: a check's kind is one of {', '.join(CHECK_KINDS)}, not {spec.get('kind')!r}")
-    required, optional = CHECK_KEYS[spec["kind"]]
-    missing = [k for k in required if k not in spec]
-    unknown = [k for k in spec if k not in (*required, *optional, "kind")]
-    if missing or unknown:
+    swm.schema.check(spec, _checker(), where)
+    for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
+        validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
+    if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
         raise PipelineError(
-            f"{where}: check '{spec['kind']}' takes {', '.join(required)} (optional "
-            f"{', '.join(optional) or 'none'})"
-            + (f"; missing {', '.join(missing)}" if missing else "")
-            + (f"; unknown {', '.join(unknown)}" if unknown else "")
+            f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
         )
-    if spec["kind"] == "all":
-        for i, part in enumerate(spec["checks"]):
-            if part.get("at", "all") != "all":
-                raise PipelineError(f"{where}, part {i + 1}: a part's at is all (one check over every N) or absent")
-            validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
-        return
-    for key in QUANTITY_KEYS:
-        if key in spec and not (spec["kind"] == "significance" and spec[key].get("of") == "episodes"):
-            parse(spec[key], f"{where}, {key}")
-    if spec["kind"] == "value" and "episodes" in spec:
-        if not is_rate(spec["quantity"]):
-            raise PipelineError(
-                f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
-            )
-    if spec["kind"] == "close":
-        pairs = spec["paper"].values() if isinstance(spec["paper"], dict) else [spec["paper"]]
-        if not all(isinstance(p, list) and len(p) == 2 for p in pairs):
-            raise PipelineError(f"{where}: a close check's paper is the paper's two numbers [a, b] (or one pair per N)")
-    if spec["kind"] == "monotone" and spec["sweep"].get("of") not in SWEEPS:
-        raise PipelineError(f"{where}: a sweep is one of {', '.join(SWEEPS)}")
-    if spec["kind"] == "monotone" and spec["direction"] not in ("increasing", "decreasing", "flat"):
-        raise PipelineError(f"{where}: a monotone check's direction is increasing, decreasing or flat")
-    if spec["kind"] == "significance":
-        if spec["test"] not in TESTS:
-            raise PipelineError(f"{where}: test '{spec['test']}' is not one of {', '.join(TESTS)}")
-        if spec["expect"] not in ("significant", "not significant"):
-            raise PipelineError(f"{where}: expect is 'significant' or 'not significant'")
-        if ("rate" if spec["test"] == "binomial" else "b") not in spec:
-            raise PipelineError(
-                f"{where}: test '{spec['test']}' needs " + ("rate" if spec["test"] == "binomial" else "b")
-            )
+
+
+@functools.cache
+def _checker():
+    return swm.schema.validator(schema())
 
 
 def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:

@@ -25,6 +25,7 @@ the cause on a line below; every cell has lineage (`swm audit tables/claims.tex 
 from __future__ import annotations
 
 import fnmatch
+import functools
 import math
 import re
 from contextlib import contextmanager
@@ -34,6 +35,7 @@ from typing import Iterator
 
 import yaml
 
+import swm.schema
 from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
 from swm.provenance import latex_header
@@ -46,8 +48,8 @@ from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
 
 TAGS = ("qualified", "retracted", "no table", "timed")
-CLAIM_KEYS = {"id", "section", "claim", "paper", "check"}
-OPTIONAL = {"tags", "at", "seeds", "cause", "requires", "disagrees"}
+CLAIM_KEYS = ("id", "section", "claim", "paper", "check")
+OPTIONAL = ("tags", "at", "seeds", "cause", "requires", "disagrees")
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
 # What the claims read (workflow/rules/render.smk resolves it, swm.render.outputs): the
 # macros' metrics, the figures' and sparse (invariant)'s parameters; no timed kind, so a claim
@@ -64,8 +66,48 @@ MACRO = re.compile(r"\\([A-Za-z]+)")
 COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, claim, paper, ours, verdict, ...
 
 
+NOT_A_REQUIREMENT = f"a requirement is {{claim: ID, verdict: V}} or {{order: [MACRO, OP, MACRO]}} (OP one of {' '.join(ORDERS)}), not {{value}}"
+
+
+@functools.cache
+def claim_checker():
+    """A claim's schema: its keys, tags, requirements (``{claim: ID, verdict: V}`` or ``{order:
+    [MACRO, OP, MACRO]}``) and check (``checks.schema``)."""
+    requirement = {
+        "type": "object",
+        "if": {"required": ["claim"]},
+        "then": {**swm.schema.exactly(("claim", "verdict"), (), "a verdict requirement"), "message": NOT_A_REQUIREMENT},
+        "else": {**swm.schema.exactly(("order",), (), "an order requirement"), "message": NOT_A_REQUIREMENT},
+        "properties": {
+            "verdict": {"enum": list(checks.VERDICTS), "message": NOT_A_REQUIREMENT},
+            "order": {
+                "type": "array",
+                "prefixItems": [{}, {"enum": list(ORDERS), "message": NOT_A_REQUIREMENT}, {}],
+                "minItems": 3,
+                "maxItems": 3,
+                "message": NOT_A_REQUIREMENT,
+            },
+        },
+        "message": NOT_A_REQUIREMENT,
+    }
+    claim = swm.schema.exactly(
+        CLAIM_KEYS, OPTIONAL, f"a claim needs keys {', '.join(CLAIM_KEYS)} (optional {', '.join(OPTIONAL)})"
+    )
+    claim["properties"] |= {
+        "tags": {
+            "type": "array",
+            "items": {"enum": list(TAGS), "message": f"unknown tag {{value}}; tags are {', '.join(TAGS)}"},
+        },
+        "requires": {"type": "array", "items": requirement},
+        "check": checks.schema(),
+    }
+    return swm.schema.validator(claim)
+
+
 def read_ledger(path: str) -> list[dict]:
-    """The ledger's claims, each checked for its keys; fails naming the file and the claim."""
+    """The ledger's claims, each checked against the claim schema and for what a schema cannot
+    say (ids used once, causes with no typed number and no unescaped LaTeX, requirements
+    naming claims of the ledger); fails naming the file and the claim."""
     try:
         claims = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
@@ -75,48 +117,25 @@ def read_ledger(path: str) -> list[dict]:
     seen = set()
     for i, claim in enumerate(claims):
         where = f"{path}: claim {claim.get('id', i) if isinstance(claim, dict) else i}"
-        if not isinstance(claim, dict) or not CLAIM_KEYS <= set(claim) or set(claim) - CLAIM_KEYS - OPTIONAL:
-            raise ArtifactError(
-                f"{where} needs keys {', '.join(sorted(CLAIM_KEYS))} (optional {', '.join(sorted(OPTIONAL))})"
-            )
+        try:
+            swm.schema.check(claim, claim_checker(), where)
+            checks.validate(claim["check"], f"{where} key check")
+        except PipelineError as err:
+            raise ArtifactError(str(err)) from None
         if claim["id"] in seen:
             raise ArtifactError(f"{where}: id used twice")
         seen.add(claim["id"])
-        bad = [t for t in claim.get("tags", []) if t not in TAGS]
-        if bad:
-            raise ArtifactError(f"{where}: unknown tag(s) {', '.join(bad)}; tags are {', '.join(TAGS)}")
-        try:
-            checks.validate(claim["check"], where)
-        except PipelineError as err:
-            raise ArtifactError(str(err)) from None
         typed = re.findall(r"(?<![A-Za-z])\d", MACRO.sub("", claim.get("cause", "")))  # F1, L2 are names
         if typed:
             raise ArtifactError(f"{where}: its cause types a number; state numbers as macros of numbers.tex")
         if re.search(r"(?<!\\)[_&%#]", claim.get("cause", "")):
             raise ArtifactError(f"{where}: its cause is LaTeX; escape _ & % # with a backslash")
-        for need in claim.get("requires", []):
-            if not requirement_shape(need):
-                raise ArtifactError(
-                    f"{where}: a requirement is {{claim: ID, verdict: V}} or {{order: [MACRO, OP, MACRO]}} "
-                    f"(OP one of {' '.join(ORDERS)}), not {need!r}"
-                )
     known = {c["id"] for c in claims}
     for claim in claims:
         for need in claim.get("requires", []):
             if "claim" in need and need["claim"] not in known:
                 raise ArtifactError(f"{path}: claim {claim['id']} requires {need['claim']}, which the ledger lacks")
     return claims
-
-
-def requirement_shape(need) -> bool:
-    if not isinstance(need, dict):
-        return False
-    if set(need) == {"claim", "verdict"}:
-        return need["verdict"] in checks.VERDICTS
-    if set(need) == {"order"}:
-        order = need["order"]
-        return isinstance(order, list) and len(order) == 3 and order[1] in ORDERS
-    return False
 
 
 def unmet(need: dict, verdicts: dict[str, str], causes: "Causes", seeds: list[int] | None = None) -> str | None:

@@ -14,13 +14,15 @@ it). Cells we did not run (e.g. in the smoke DAG) show "--": the comparison neve
 from __future__ import annotations
 
 from dataclasses import dataclass
+import functools
 from functools import partial
 from pathlib import Path
 from typing import Callable
 
 import yaml
 
-from swm.errors import ArtifactError
+import swm.schema
+from swm.errors import ArtifactError, PipelineError
 from swm.provenance import latex_header
 from swm.render import numbers, verb
 from swm.render.latex import fixed, mean_std, pm, row, table, tabular
@@ -39,24 +41,55 @@ def kind(group: dict) -> str:
     return group.get("kind", "onestep")
 
 
+ROW = "a row needs label, model, field, values or label, macro (with values per N or one value)"
+SEEDS = {"type": "array", "items": {"type": "integer"}, "message": "seeds are a list of seeds, not {value}"}
+PAPER_SCHEMA = {
+    "type": "array",
+    "message": "the paper's numbers are a list of tables",
+    "items": {
+        **swm.schema.exactly(
+            ("table", "seeds", "rows"), ("kind", "horizon", "note"), "a table needs table, seeds, rows"
+        ),
+        "properties": {
+            "table": {"type": "string"},
+            "seeds": {"anyOf": [{"const": "all"}, SEEDS], "message": "a table's seeds are all or a list of seeds"},
+            "kind": {"type": "string"},
+            "horizon": {"type": "integer"},
+            "note": {"type": "string"},
+            "rows": {
+                "type": "array",
+                "items": {
+                    "if": {"required": ["macro"]},
+                    "then": swm.schema.exactly(
+                        ("label", "macro"), ("values", "value", "digits", "seeds", "episodes"), ROW
+                    ),
+                    "else": swm.schema.exactly(
+                        ("label", "model", "field", "values"), ("digits", "seeds", "episodes"), ROW
+                    ),
+                    "properties": {"seeds": SEEDS, "values": {"type": "object"}},
+                },
+            },
+        },
+    },
+}
+
+
 def read_paper(path: str) -> list[dict]:
+    """The paper's numbers, checked against ``PAPER_SCHEMA``; fails naming the file and key."""
     try:
         groups = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
         raise ArtifactError(f"{path}: not a readable paper-numbers file ({err})") from None
-    for i, group in enumerate(groups if isinstance(groups, list) else [None]):
-        if not isinstance(group, dict) or not {"table", "seeds", "rows"} <= set(group):
-            raise ArtifactError(f"{path}: entry {i} needs keys table, seeds, rows")
-        for spec in group["rows"]:
-            if not ({"label", "model", "field", "values"} <= set(spec) or {"label", "macro"} <= set(spec)):
-                raise ArtifactError(
-                    f"{path}: a row of '{group['table']}' needs label, model, field, values "
-                    f"or label, macro (with values per N or one value): {spec}"
-                )
-            seeds = spec.get("seeds", [])
-            if not (isinstance(seeds, list) and all(isinstance(s, int) for s in seeds)):
-                raise ArtifactError(f"{path}: a row's seeds in '{group['table']}' must be a list of seeds: {spec}")
+    try:
+        swm.schema.check(groups, _paper_checker(), path)
+    except PipelineError as err:
+        raise ArtifactError(str(err)) from None
     return groups
+
+
+@functools.cache
+def _paper_checker():
+    return swm.schema.validator(PAPER_SCHEMA)
 
 
 def reads(groups: list[dict]) -> tuple[set[tuple[str, str]], bool]:
