@@ -82,7 +82,12 @@ def top_level_imports(folder: str) -> set[str]:
                 names |= {alias.name.split(".")[0] for alias in node.names}
             elif isinstance(node, ast.ImportFrom) and node.level == 0:
                 names.add(node.module.split(".")[0])
-    local = {"swm", "conftest", *(p.stem for p in (ROOT / folder).glob("*.py"))}
+    local = {
+        "swm",
+        "conftest",
+        *(p.stem for p in (ROOT / folder).glob("*.py")),
+        *(p.name for p in (ROOT / folder).iterdir() if p.is_dir()),
+    }
     return {name for name in names if name not in sys.stdlib_module_names and name not in local}
 
 

@@ -116,7 +116,12 @@ def test_no_op_never_gates_never_leaves_the_table_and_errs_by_the_true_motion(st
 
 def test_the_closed_loop_is_the_rollouts(study, project):
     got = diagnose(study, project, "dense")
-    cfg = {"horizon": HORIZON, "subset": "all", **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}}
+    cfg = {
+        "horizon": HORIZON,
+        "subset": "all",
+        "upright_tilt_deg": 10,
+        **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")},
+    }
     swm_cli(
         project,
         "rollout",
