@@ -187,7 +187,10 @@ def test_a_metric_file_missing_a_field_a_table_needs(smoke_project, tmp_path):
 @pytest.mark.parametrize("verb", ["onestep", "rollout"])
 def test_a_checkpoint_for_another_object_count(smoke_project, tmp_path, n5_data, verb):
     out = tmp_path / "o.json"
-    cfg = {"onestep": ONESTEP, "rollout": {"horizon": 3, "eps_xy": 1e-3, "eps_yaw": 1e-2, "subset": "all"}}[verb]
+    cfg = {
+        "onestep": ONESTEP,
+        "rollout": {"horizon": 3, "eps_xy": 1e-3, "eps_yaw": 1e-2, "subset": "all", "upright_tilt_deg": 10},
+    }[verb]
     args = onestep(SPARSE, n5_data, out, cfg)
     fails_naming(
         smoke_project, out, f"{n5_data}: has N=5 objects, but {SPARSE} is a sparse model for N=3 only", verb, *args[1:]

@@ -138,6 +138,6 @@ def test_a_slice_entry_has_the_schema_of_its_config_key_and_a_constant_is_const(
     slices = schema()["$defs"]["slices"]
     assert slices["diagnosis"]["properties"]["table_half"] == {"$ref": "#/$defs/positive"}  # env.table.half_size.0
     assert slices["rollout"]["properties"]["subset"] == {"const": "all"}
-    check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "all"})
+    check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "all", "upright_tilt_deg": 10})
     with pytest.raises(PipelineError, match="--config of rollout key subset"):
-        check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "hard"})
+        check_slice("rollout", {"horizon": 2, "eps_xy": 0.1, "eps_yaw": 0.1, "subset": "hard", "upright_tilt_deg": 10})
