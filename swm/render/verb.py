@@ -30,7 +30,8 @@ def add_arguments(
 ) -> None:
     """``name`` is (help, choices) of a verb that renders one of several things; ``files`` the
     positional input files (name, help), if it has any; each keyword of ``required`` becomes a
-    required option placed before --out, its value the help (or (help, nargs), for several)."""
+    required option placed before --out, its value the help (or (help, nargs), for several; nargs
+    "*" may be left out, for none)."""
     if name is not None:
         text, choices = name
         parser.add_argument("name", choices=sorted(choices), help=text)
@@ -38,7 +39,8 @@ def add_arguments(
         parser.add_argument(files[0], nargs="+", help=files[1])
     for option, text in {**required, "out": out, "config": config}.items():
         help_text, nargs = text if isinstance(text, tuple) else (text, None)
-        parser.add_argument(f"--{option.replace('_', '-')}", required=True, nargs=nargs, help=help_text)
+        optional = {"required": False, "default": []} if nargs == "*" else {"required": True}  # "*": none is a list
+        parser.add_argument(f"--{option.replace('_', '-')}", nargs=nargs, help=help_text, **optional)
 
 
 def settings(what: str, entry: dict, cfg: dict) -> dict:
