@@ -17,6 +17,8 @@ from swm.declared import DeclarationError, literal
 from swm.errors import PipelineError
 from swm.eval.kinds import BUNDLE, OWN, check_jobs, config_slice, metric_kinds
 from swm.models import family_module, training_modules
+from swm.render import outputs as swm_outputs
+from swm.render import reads as swm_reads
 
 # parse only the modules that changed since the last run (swm.codegraph)
 codegraph.use_cache(".snakemake/swm/codegraph.json")
@@ -305,3 +307,38 @@ def evaluation_runs(kinds, seeds):
         for kind in kinds
         for seed in seeds
     )
+
+
+# ---------------------------------------------------------------- render outputs
+
+
+def declared_inputs(reads):
+    """The metric files of resolved reads (swm.render.reads), sorted."""
+    found = set()
+    for kind, models, objects in reads:
+        if kind in ("planning", "plantime"):
+            found |= {
+                metric_path(kind, c, PLANNING_N, s)
+                for c in models
+                for s in PLANNING_SEEDS[c]
+            }
+        elif kind == "qualitative":
+            found.add(qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"]))
+        else:
+            found |= set(metrics(kind, models, objects=objects))
+    return sorted(found)
+
+
+def outputs_of(kind):
+    """{name: (its metric files, its --config as JSON, its module)} of every output of ``kind``."""
+    try:
+        return {
+            name: (
+                declared_inputs(swm_reads.reads(kind, name, config)),
+                as_json(swm_reads.config_of(kind, name, config)),
+                declaring,
+            )
+            for name, (declaring, _) in swm_outputs.declared(kind).items()
+        }
+    except (PipelineError, DeclarationError) as err:
+        sys.exit(f"error: {err}")

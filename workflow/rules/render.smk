@@ -5,40 +5,14 @@
 from swm.declared import DeclarationError, literal
 from swm.errors import ArtifactError
 from swm.reproduction import compare as comparison
-from swm.render import outputs as swm_outputs
-from swm.render import reads as swm_reads
 from swm.render.lineage import SUFFIX as LINEAGE
 
-ABLATION = swm_config.ablation_names(config)  # the sparsity sweep: model name -> lambda_s
-FRACTIONS = swm_config.fraction_names(config)  # the sample-efficiency series: name -> (base, fraction)
-
-
-def declared_inputs(reads):
-    """The metric files of resolved reads (swm.render.reads), sorted."""
-    found = set()
-    for kind, models, objects in reads:
-        if kind in ("planning", "plantime"):
-            found |= {metric_path(kind, c, PLANNING_N, s) for c in models for s in PLANNING_SEEDS[c]}
-        elif kind == "qualitative":
-            found.add(qualitative_path(QUALITATIVE["n"], QUALITATIVE["seed"]))
-        else:
-            found |= set(metrics(kind, models, objects=objects))
-    return sorted(found)
-
-
-def outputs_of(kind):
-    """{name: (its metric files, its --config as JSON, its module)} of every output of ``kind``."""
-    try:
-        return {
-            name: (
-                declared_inputs(swm_reads.reads(kind, name, config)),
-                as_json(swm_reads.config_of(kind, name, config)),
-                declaring,
-            )
-            for name, (declaring, _) in swm_outputs.declared(kind).items()
-        }
-    except (PipelineError, DeclarationError) as err:
-        sys.exit(f"error: {err}")
+ABLATION = swm_config.ablation_names(
+    config
+)  # the sparsity sweep: model name -> lambda_s
+FRACTIONS = swm_config.fraction_names(
+    config
+)  # the sample-efficiency series: name -> (base, fraction)
 
 
 TABLES = outputs_of("tables")
@@ -53,12 +27,24 @@ PLANNING_TABLES = [
     if all(kind == "planning" for kind, _, _ in swm_reads.reads("tables", name, config))
 ]
 # numbers.tex reads the macro sets of reproducible metrics; timing.tex the timed ones
-TIMED_SETS = [n for n, (_, e) in swm_outputs.declared("macros").items() if e.get("timed")]
+TIMED_SETS = [
+    n for n, (_, e) in swm_outputs.declared("macros").items() if e.get("timed")
+]
 NUMBERS_INPUTS = sorted(
-    {p for name, (inputs, _, _) in MACRO_SETS.items() if name not in TIMED_SETS for p in inputs}
+    {
+        p
+        for name, (inputs, _, _) in MACRO_SETS.items()
+        if name not in TIMED_SETS
+        for p in inputs
+    }
 )
 TIMING_INPUTS = sorted(
-    {p for name, (inputs, _, _) in MACRO_SETS.items() if name in TIMED_SETS for p in inputs}
+    {
+        p
+        for name, (inputs, _, _) in MACRO_SETS.items()
+        if name in TIMED_SETS
+        for p in inputs
+    }
 )
 NUMBERS_CONFIG = MACRO_SETS["paper"][1]
 MACRO_MODULES = sorted({declaring for _, _, declaring in MACRO_SETS.values()})
@@ -246,7 +232,11 @@ rule compare:
 CLAIMS = "workflow/reference/claims.yaml"
 try:
     CLAIMS_INPUTS = declared_inputs(
-        swm_reads.resolve(literal("swm.reproduction.claims", "READS"), config, "swm.reproduction.claims.READS")
+        swm_reads.resolve(
+            literal("swm.reproduction.claims", "READS"),
+            config,
+            "swm.reproduction.claims.READS",
+        )
     )
 except (PipelineError, DeclarationError) as err:
     sys.exit(f"error: {err}")
