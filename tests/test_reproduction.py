@@ -330,7 +330,7 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
     assert f"<strong>5 claims:</strong> {counts}" in page
     assert "<strong>3 of the 4 verdicts that ran are robust</strong>" in page  # C02 moves, C05 did not run
     assert '<span class="not-robust">not robust</span><span>Sparse needs about ten times' in page
-    assert "<dt>moved by</dt><dd>upright yaw: fails</dd>" in page
+    assert "<dt>moved by</dt><dd>upright yaw: fails (rests on tilted boxes)</dd>" in page
     found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
     prov = json.loads(found[1])  # the HTML is made from the claims and robustness files alone
     assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json", "results/robustness.json"]
@@ -340,7 +340,7 @@ def test_the_robustness_table_names_what_moves_a_verdict(project):
     document = json.loads((project / "results/robustness.json").read_text())
     assert (document["robust"], document["ran"]) == (3, 4)
     moved = {c["id"]: c["moves"] for c in document["claims"] if c["moves"]}
-    assert moved == {"C02": ["upright yaw: fails"]}
+    assert moved == {"C02": ["upright yaw: fails (rests on tilted boxes)"]}
     tex = (project / "tables/robustness.tex").read_text()
     assert "C02 & holds & 3/3 & fails & no & upright yaw: fails" in tex
     assert "3 of 4 verdicts that ran are robust" in tex
@@ -362,18 +362,23 @@ def reproduction_args(dry_run: str) -> argparse.Namespace:
 
 
 def test_the_rule_sets_every_table_and_figure_of_the_rules_dicts(tmp_path):
-    """A table and a figure added to the rules' dicts are set in the PDF with no other edit."""
+    """A table and a figure among the rules' outputs are set in the PDF with no other edit."""
     project = copy_project(tmp_path)
     write_claims(project)  # where no rule makes them, the claims are inputs like any other file
     rules = project / "workflow/rules/render.smk"
     text = rules.read_text()
-    for anchor, line in [
-        ("PLANNING_TABLES = ", 'TABLE_INPUTS["extra"] = TABLE_INPUTS["headline"]\n'),
-        ("FIGURE_CONFIG = ", 'FIGURE_INPUTS["extra"] = FIGURE_INPUTS["deadband"]\n'),
-    ]:
-        assert text.count(anchor) == 1, anchor
-        text = text.replace(anchor, line + anchor)
-    rules.write_text(text)
+    anchor = "TIMED_SETS = ["  # after the outputs and the planning tables are derived
+    assert text.count(anchor) == 1, anchor
+    extra = "".join(
+        f'{outputs}["extra"] = {outputs}["{like}"]\n'
+        for outputs, like in [
+            ("TABLES", "headline"),
+            ("TABLE_INPUTS", "headline"),
+            ("FIGURES", "deadband"),
+            ("FIGURE_INPUTS", "deadband"),
+        ]
+    )
+    rules.write_text(text.replace(anchor, extra + anchor))
     out = snakemake(project, *SMOKE, "-n", "reports/reproduction.pdf").stdout
     args = reproduction_args(out)
     jobs = planned(project, "reports/reproduction.pdf")
