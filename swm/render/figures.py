@@ -541,6 +541,7 @@ def rebuild(prov: dict) -> tuple[None, Lineage]:
 
 
 def main(job) -> None:
+    outputs.builder("figures", job.args.name)  # its module loaded before the provenance lists the job's code
     fig, lineage, prov = verb.run(job, rendered)
     png = style.save(fig, job.args.out, job.args.name, prov)
     lineage.write(job.args.out)

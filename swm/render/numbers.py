@@ -657,6 +657,10 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
+    if any(kind in PREDICTION_KINDS for kind, _, _ in load(job.args.metrics, context="numbers").records):
+        for name, (_, entry) in outputs.declared("macros").items():  # loaded before the provenance lists the code
+            if "builder" in entry:
+                outputs.builder("macros", name)
     text, lineage = verb.run(job, rendered)
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())

@@ -439,5 +439,6 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
+    outputs.builder("tables", job.args.name)  # its module loaded before the provenance lists the job's code
     text, lineage = verb.run(job, rendered)
     verb.write(job, text, f"{len(job.args.metrics)} metric files", lineage)
