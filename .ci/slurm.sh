@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI's Slurm stage, after the tests: the smoke DAG through workflow/profiles/slurm on a real
 # single-node cluster with accounting (.ci/slurm-cluster.sh), checked against a local run:
-#   - every artifact is byte-identical to the local run's (timed ones aside, swm.io.TIMED:
+#   - every artifact is byte-identical to the local run's (timed ones aside, swm/timed.py:
 #     latency and plan time, the measurements that differ run to run);
 #   - sacct lists every submission with its rule, resources and exit code, all COMPLETED;
 #   - `swm audit --all --recompute` finds the Slurm-built tree's provenance and numbers clean;
@@ -17,7 +17,8 @@ chmod 755 "$scratch"  # the daemons' users (munge, mysql) reach their directorie
 export PATH=$root/.venv/bin:$PATH  # the rules call `python -m swm`
 umask 022
 SMOKE_CONFIG=(--configfile config.yaml workflow/profiles/smoke/study.yaml)
-HARD_LIMIT=900  # seconds for one Snakemake run, then SIGKILL (a hung executor ignores TERM)
+HARD_LIMIT=1800  # seconds for one Snakemake run, then SIGKILL (a hung executor ignores TERM): a guard
+# against a hang, about twice what the smoke DAG takes under Slurm here
 
 say() { echo "slurm-stage: $*"; }
 fail() { echo "slurm-stage: FAILED: $*" >&2; exit 1; }
@@ -52,18 +53,20 @@ run() {  # run DIR LOG SNAKEMAKE-ARGS...: Snakemake in DIR under the hard limit,
     return $rc
 }
 
-artifacts() {  # every artifact of a run but the timed ones (swm.io.TIMED: latency, plan time)
-    (cd "$1" && find data results tables figures -type f | sort |
-        python -c 'import sys; from swm.io import reproducible; [print(p) for p in sys.stdin.read().split() if reproducible(p)]')
+artifacts() {  # every artifact of a run but the timed ones (swm/timed.py: latency, plan time)
+    (cd "$1" && find data results tables figures -type f | python -m swm.timed)
 }
 
 same_bytes() {  # same_bytes LOCAL SLURM: the same artifacts with the same bytes
-    [ "$(artifacts "$1")" = "$(artifacts "$2")" ] || fail "$2 has other artifacts than $1"
-    local n=0 path
+    local here there n=0 path
+    here=$(artifacts "$1") || fail "cannot list the artifacts of $1"
+    there=$(artifacts "$2") || fail "cannot list the artifacts of $2"
+    [ -n "$here" ] || fail "$1 has no artifacts to compare"
+    [ "$here" = "$there" ] || fail "$2 has other artifacts than $1"
     while read -r path; do
         cmp -s "$1/$path" "$2/$path" || fail "$path differs between the local and the Slurm run"
         n=$((n + 1))
-    done < <(artifacts "$1")
+    done <<<"$here"
     say "$n artifacts byte-identical to the local run's"
 }
 
@@ -118,6 +121,10 @@ say "sacct (JobID|Comment|ReqCPUS|ReqMem|Timelimit|State|ExitCode):"
 "${SACCT[@]}" | sed 's/^/    /'
 [ "$("${SACCT[@]}" | grep -c '|COMPLETED|0:0$')" -eq "$(tr , '\n' <<<"$ids" | wc -l)" ] ||
     fail "sacct does not list every submission as COMPLETED with exit code 0"
+# the smoke config's jobs have one thread each, and a submission runs its jobs one at a time:
+# only the render submission may ask for two cores (workflow/profiles/slurm/config.yaml)
+"${SACCT[@]}" | awk -F'|' '$3 != 1 && $2 !~ /^rule_render_/ { wide = 1 } END { exit wide }' ||
+    fail "a submission other than the render group's asks for more than one CPU"
 for rule in generate split train evaluate render; do
     "${SACCT[@]}" | grep -q "|rule_${rule}_" || fail "sacct lists no job of rule or group $rule"
 done

@@ -1,6 +1,5 @@
 """The smoke DAG end to end in a scratch copy: outputs, reruns, determinism."""
 
-import fnmatch
 import hashlib
 import json
 import re
@@ -12,10 +11,8 @@ import pyarrow.parquet as pq
 import pytest
 
 from conftest import SMOKE, snakemake
-from swm import config as swm_config
-from swm.eval.kinds import metric_kinds
-from swm.render import outputs, reads
-from swm.render.lineage import SUFFIX as LINEAGE
+from swm import timed
+from swm.render import outputs
 
 DATA_OUTPUTS = [
     "data/N3/seed0/episodes.parquet",
@@ -110,32 +107,12 @@ def test_editing_the_split_module_reruns_splits_only(smoke_project):
     assert "generate" not in jobs, jobs
 
 
-def timed_artifacts() -> list[str]:
-    """Shell patterns of the artifacts that hold wall times, the only ones a rerun does not
-    reproduce byte for byte: the files of a timed metric kind (its METRIC says so) and of plan
-    time, and each table or macro file made from them (what it reads, swm.render.reads)."""
-    kinds = {kind for kind, metric in metric_kinds().items() if metric["timed"]} | {"plantime"}
-    study = swm_config.load_study()
-    shown = [
-        name
-        for kind in ("tables", "macros")
-        for name in outputs.declared(kind)
-        if any(metric in kinds for metric, _, _ in reads.reads(kind, name, study))
-    ]
-    return [
-        *(f"results/metrics/{kind}/*" for kind in kinds),
-        "results/plantime/*",
-        *(f"tables/{name}.tex{side}" for name in shown for side in ("", LINEAGE)),
-    ]
-
-
 def deterministic_outputs(project) -> list[str]:
     """Every output but timings (latency, plan time) and the files that show them."""
     roots = ("data", "results", "tables", "figures")
     paths = [str(p.relative_to(project)) for root in roots for p in (project / root).rglob("*") if p.is_file()]
-    timed = timed_artifacts()
-    assert {"tables/efficiency.tex", "tables/timing.tex"} <= set(timed)
-    return sorted(p for p in paths if not any(fnmatch.fnmatch(p, pattern) for pattern in timed))
+    assert {"tables/efficiency.tex", "tables/timing.tex"} <= set(timed.patterns())
+    return timed.reproducible(paths)
 
 
 def test_rebuilding_everything_gives_identical_bytes(smoke_project):

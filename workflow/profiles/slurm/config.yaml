@@ -16,16 +16,23 @@ slurm-keep-successful-logs: true
 # Short jobs share Slurm jobs (the rules' `group:`): training and evaluation jobs (1-30 s
 # each on the paper config, 1-4 s on the smoke config) eight to a submission, all render
 # jobs in one.
-# A submission asks for at most `cores` cores and `resources` memory, runs its jobs side by
-# side as far as those go and in turn beyond (its time limit is the sum of theirs).
 group-components:
   train: 8
   evaluate: 8
   plan: 4  # planning episode slices (a learned condition's slice takes tens of seconds)
   render: 100
+# A shared submission runs its jobs one at a time (the plugin's jobstep starts them with
+# `--jobs 1`), but Snakemake sizes it for as many of its jobs as fit side by side in
+# `cores` and in the memory below (memory counts per submission, cores across all at
+# once). With the largest job's memory as that pool, no two training, evaluation or
+# planning jobs fit side by side: their submissions ask for one job's cores, and a
+# two-core node runs two of them at once. Render jobs (500 MB) still fit two to a layer,
+# so the render submission, which comes last, asks for two cores. (A custom resource of
+# one slot per submission would size every submission to one job, but the jobstep sizes
+# the submission again without it and then asks srun for more cores than it was given.)
 cores: 2
 resources:
-  mem_mb: 4000
+  mem_mb: 2000  # the largest job's (evaluation, planning)
 # The one thing to set for a site: without these, jobs go to the cluster's default
 # partition (sinfo's `*`) and the account Slurm gives the user by default.
 # default-resources:
