@@ -357,6 +357,10 @@ def test_macros_are_data_checked_against_their_schema():
         numbers.expand([{"name": "A", "format": "percent3", "quantity": RATIO_SPEC}], "set")
     with pytest.raises(PipelineError, match=r"^set, entry 0: a macro takes name, format, quantity; 'name' is"):
         numbers.expand([{"format": "value", "quantity": RATIO_SPEC}], "set")
+    with pytest.raises(
+        PipelineError, match=r"^set, entry 0 key macros.0: a macro takes name, format, quantity; 'format'"
+    ):
+        numbers.expand([{**group, "macros": [{"name": "{Model}Fone", "quantity": F1_SPEC}]}], "set")
     with pytest.raises(PipelineError, match=r"^set, macro A: quantity 'mean' takes model, field \(optional kind\)"):
         numbers.expand([{"name": "A", "format": "value", "quantity": {"of": "mean", "model": "sparse"}}], "set")
 

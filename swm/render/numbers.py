@@ -322,25 +322,28 @@ PAPER_MACROS = [
 ]
 
 
-MACRO_SCHEMA = {
+ONE_MACRO = {
+    "type": "object",
+    **swm.schema.exactly(("name", "format", "quantity"), ("ranged", "percent"), "a macro takes name, format, quantity"),
+    "properties": {
+        "name": {"type": "string", "pattern": "^[A-Za-z{}]+$"},
+        "format": {"enum": [*FORMATS, *PM_DIGITS]},
+        "quantity": {"type": "object"},  # parsed by quantities.parse, naming the macro
+        "ranged": {"type": "boolean"},
+        "percent": {"type": "boolean"},
+    },
+}
+MACRO_SCHEMA = {  # a macro, or a group of macros repeated for each model
     "type": "object",
     "if": {"required": ["each"]},
     "then": {
         **swm.schema.exactly(("each", "macros"), (), "a group of macros takes each (a list of models), macros"),
-        "properties": {"each": {"type": "array", "items": {"type": "string"}}, "macros": {"type": "array"}},
-    },
-    "else": {
-        **swm.schema.exactly(
-            ("name", "format", "quantity"), ("ranged", "percent"), "a macro takes name, format, quantity"
-        ),
         "properties": {
-            "name": {"type": "string", "pattern": "^[A-Za-z{}]+$"},
-            "format": {"enum": [*FORMATS, *PM_DIGITS]},
-            "quantity": {"type": "object"},  # parsed by quantities.parse, naming the macro
-            "ranged": {"type": "boolean"},
-            "percent": {"type": "boolean"},
+            "each": {"type": "array", "items": {"type": "string"}},
+            "macros": {"type": "array", "items": ONE_MACRO},
         },
     },
+    "else": ONE_MACRO,
 }
 
 
