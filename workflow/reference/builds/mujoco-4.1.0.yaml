@@ -1,5 +1,5 @@
 build:
-  commit: 368b7e6407c05258e86b7b64bcdc59af5f89969a
+  commit: 60f5ad974d7384e698deda65007c15bae8769a0d
   dirty: false
   versions:
     matplotlib: 3.11.2
@@ -237,8 +237,8 @@ claims:
       N=8: 0.264 vs 0.286, difference -0.0227 [-0.0897, 0.0442]'
     verdict: holds
   C73:
-    ours: 'N=3: below at 2 of 20 horizons (largest p 0.15); N=5: below at 17 of 20 horizons (largest p 0.082); N=8: below
-      at 20 of 20 horizons (largest p 0.047)'
+    ours: 'N=3: significant at 2 of 20 horizons (largest p 0.15); N=5: significant at 17 of 20 horizons (largest p 0.082);
+      N=8: significant at 20 of 20 horizons (largest p 0.047)'
     verdict: inconclusive
   C74:
     ours: 'N=3: 0.319 → 0.202 → 0.101 → 0.0839 over 0--3, p = 0.11; N=5: 0.274 → 0.166 → 0.0821 → 0.0398 over 0--3, p = 0.012;
@@ -267,4 +267,4 @@ how: the paper build (snakemake -c2 tables/claims.tex) of a fresh clone of this 
   and mujoco-studio-wasm 4.1.0 installed over the lock (pip install --no-deps), on this project's 2-core machine beside a
   test run
 kind: claims-reference
-made: '2026-12-18'
+made: '2026-12-22'
