@@ -508,7 +508,7 @@ def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_cla
         second = {**other, "check": {**other["check"], "bounds": list(bounds)}}
         ledger.write_text(yaml.safe_dump([{**shown, "requires": requires}, second]))
         args = {"ledger": str(ledger), "paper": str(PAPER), "metrics": paths}
-        document = claims.rendered(args, {**cfg, "unmet_requirement": unmet}, {"verb": "claims"})[2]
+        document = claims.rendered(args, {**cfg, "unmet_requirement": unmet}, lambda: {"verb": "claims"})[2]
         return {r["id"]: (r["verdict"], r["cause"]) for r in document["claims"]}
 
     found = judged([{"claim": "C2", "verdict": "holds"}])

@@ -50,11 +50,11 @@ def metrics(tmp_path) -> list[Path]:
 
 
 def table_text(name: str, paths: list[str], prov: dict, cfg: dict | None = None) -> str:
-    return tables.rendered({"name": name, "metrics": paths}, cfg or {}, prov)[0]
+    return tables.rendered({"name": name, "metrics": paths}, cfg or {}, lambda: prov)[0]
 
 
 def numbers_text(paths: list[str], cfg: dict, prov: dict) -> str:
-    return numbers.rendered({"metrics": paths}, cfg, prov)[0]
+    return numbers.rendered({"metrics": paths}, cfg, lambda: prov)[0]
 
 
 def render_table(name: str, paths: list[Path]) -> str:
@@ -333,7 +333,7 @@ def test_numbers_macros_have_expected_values(metrics):
 
 def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     paths = sorted(map(str, metrics))
-    text, lineage = numbers.rendered({"metrics": paths}, NUMBERS_CFG, {"verb": "numbers"})
+    text, lineage = numbers.rendered({"metrics": paths}, NUMBERS_CFG, lambda: {"verb": "numbers"})
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
@@ -342,7 +342,7 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     }
     lam = lineage.numbers["AblationLambdaMaxNThree"]["reads"]
     assert {r["field"] for r in lam} == {"model_config.lambda_s"} and all("/sparse_ls1/N3/" in r["file"] for r in lam)
-    _, planning = numbers.rendered({"metrics": planning_paths(metrics)}, {}, {"verb": "numbers"})
+    _, planning = numbers.rendered({"metrics": planning_paths(metrics)}, {}, lambda: {"verb": "numbers"})
     assert {r["field"] for r in planning.numbers["PlanEpisodesNThree"]["reads"]} == {"episodes"}
 
 
@@ -790,7 +790,7 @@ def test_planning_table_cells_seed_counts_and_caption(metrics):
     assert "20 episodes per condition and seed (layout seeds 1000--1019)" in text
     assert "sample std over 1--3 seeds per cell (seeds 0, 1, 2" in text and "population std" in text
     args = {"name": "planning", "metrics": sorted(map(str, metrics))}
-    _, lineage = tables.rendered(args, PLAN_CFG["planning"], {"verb": "table"})
+    _, lineage = tables.rendered(args, PLAN_CFG["planning"], lambda: {"verb": "table"})
     seeds = lineage.numbers["sparse (contact features) | seeds"]
     assert seeds["text"] == "3" and [r["seed"] for r in seeds["reads"]] == [0, 1, 2]  # the seed count has a lineage too
 

@@ -524,12 +524,13 @@ def add_arguments(parser) -> None:
     )
 
 
-def rendered(args: dict, cfg: dict, prov: dict):
+def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     """The figure, unsaved, the lineage of its series and the provenance it will carry."""
     name = args["name"]
     verb.settings(f"figure {name}", outputs.entry("figures", name)[1], cfg)
     m = load(args["metrics"], context=f"figure {name}")
-    return outputs.builder("figures", name)(m, cfg), m.lineage, prov
+    fig = outputs.builder("figures", name)(m, cfg)
+    return fig, m.lineage, prov()
 
 
 def rebuild(prov: dict) -> tuple[None, Lineage]:
@@ -541,7 +542,6 @@ def rebuild(prov: dict) -> tuple[None, Lineage]:
 
 
 def main(job) -> None:
-    outputs.builder("figures", job.args.name)  # its module loaded before the provenance lists the job's code
     fig, lineage, prov = verb.run(job, rendered)
     png = style.save(fig, job.args.out, job.args.name, prov)
     lineage.write(job.args.out)

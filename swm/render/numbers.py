@@ -640,10 +640,10 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
 
-def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
     """The macros' text and their lineage."""
     macros = compute(load(args["metrics"], context="numbers"), cfg)
-    return latex_header(prov) + "\n".join(macros.lines) + "\n", macros.lineage
+    return latex_header(prov()) + "\n".join(macros.lines) + "\n", macros.lineage
 
 
 rebuild = verb.rebuilder(rendered)
@@ -660,10 +660,6 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    if any(kind in PREDICTION_KINDS for kind, _, _ in load(job.args.metrics, context="numbers").records):
-        for name, (_, entry) in outputs.declared("macros").items():  # loaded before the provenance lists the code
-            if "builder" in entry:
-                outputs.builder("macros", name)
     text, lineage = verb.run(job, rendered)
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())

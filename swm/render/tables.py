@@ -416,14 +416,14 @@ def planseed(m: Metrics) -> Built:
     return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))
 
 
-def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
     """The table's text and the lineage of its cells."""
     name = args["name"]
     settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg)
     m = load(args["metrics"], context=f"table {name}")
     built = outputs.builder("tables", name)(m, **settings)
-    text = latex_header(prov) + table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
-    return text, m.lineage
+    text = table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)
+    return latex_header(prov()) + text, m.lineage
 
 
 rebuild = verb.rebuilder(rendered)
@@ -439,6 +439,5 @@ def add_arguments(parser) -> None:
 
 
 def main(job) -> None:
-    outputs.builder("tables", job.args.name)  # its module loaded before the provenance lists the job's code
     text, lineage = verb.run(job, rendered)
     verb.write(job, text, f"{len(job.args.metrics)} metric files", lineage)

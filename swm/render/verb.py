@@ -5,6 +5,10 @@ A render verb's ``rendered(args, cfg, prov)`` makes its artifact from its argume
 as the job parsed them and as the artifact's provenance records them), its --config and its
 provenance; ``run`` calls it for the job, and ``rebuilder`` makes the verb's ``rebuild``, the
 same call on what an artifact's provenance records (``swm audit --recompute``).
+
+``prov`` is a function that returns the provenance: ``rendered`` calls it once its artifact is
+built, because a builder loads its module by name as it builds (``outputs.builder``), and the
+record lists the code the job ran.
 """
 
 from __future__ import annotations
@@ -16,7 +20,8 @@ from swm.io import write_text
 from swm.provenance import Job
 from swm.render.lineage import Lineage
 
-Rendered = Callable[[dict, dict, dict], tuple]
+Provenance = Callable[[], dict]
+Rendered = Callable[[dict, dict, Provenance], tuple]
 
 
 def add_arguments(
@@ -61,7 +66,7 @@ def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
     (argument names, each one file or a list) and then of its metric files."""
     args = recorded(vars(job.args))
     files = [f for key in (*inputs, "metrics") if key in args for f in _listed(args[key])]
-    return rendered(args, job.config, job.provenance(inputs=files))
+    return rendered(args, job.config, lambda: job.provenance(inputs=files))
 
 
 def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
@@ -69,7 +74,7 @@ def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
     provenance records, from its input files as they are now."""
 
     def rebuild(prov: dict) -> tuple:
-        return rendered(recorded(prov["args"]), prov["config"], prov)[:2]
+        return rendered(recorded(prov["args"]), prov["config"], lambda: prov)[:2]
 
     return rebuild
 

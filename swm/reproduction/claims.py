@@ -490,7 +490,7 @@ def claims_text(body: list[str], tally: dict[str, int], prov: dict) -> str:
     return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
-def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
+def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, dict]:
     """The claims table, its lineage, and the JSON document of every claim."""
     ledger, paths = args["ledger"], args["metrics"]
     claims, paper = read_ledger(ledger), read_paper(args["paper"])
@@ -502,9 +502,9 @@ def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage, dict]:
     if unmet_:  # withheld: the table again, those causes replaced (a fresh lineage)
         m = load(paths, context="claims")
         body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
-    tally = counts(rows)
-    text = claims_text(body, tally, prov)
-    return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": prov}
+    tally, record = counts(rows), prov()
+    text = claims_text(body, tally, record)
+    return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": record}
 
 
 rebuild = verb.rebuilder(rendered)

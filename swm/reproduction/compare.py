@@ -275,11 +275,12 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
     return "\n".join(out)
 
 
-def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, Lineage]:
+def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
     """The comparison's text and the lineage of its cells."""
     groups = read_paper(args["paper"])
     m = load(args["metrics"], context="compare")
-    return comparison_text(list(comparisons(m, groups, cfg)), groups, cfg["seeds"], prov, m), m.lineage
+    compared = list(comparisons(m, groups, cfg))
+    return comparison_text(compared, groups, cfg["seeds"], prov(), m), m.lineage
 
 
 rebuild = verb.rebuilder(rendered)

@@ -82,7 +82,7 @@ def assess(row: dict, references: list[dict], seeds: int) -> dict:
     return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
 
 
-def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, dict]:
+def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
     """The robustness table and the JSON document of every claim's axes."""
     document = read_json(args["claims"], required=("kind", "claims", "provenance"))
     references = [read_reference(p) for p in args["references"]]
@@ -133,8 +133,9 @@ def rendered(args: dict, cfg: dict, prov: dict) -> tuple[str, dict]:
         *body,
         "\\end{longtable}",
     ]
-    text = latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
-    return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": prov}
+    record = prov()
+    text = latex_header(record) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": record}
 
 
 def add_arguments(parser) -> None:
