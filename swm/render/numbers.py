@@ -44,9 +44,9 @@ from swm.render.latex import fixed, integer, pm
 from swm.render.lineage import MEAN_STD, Lineage
 from swm.render.load import Metrics, ablation_groups, load
 from swm.render.quantities import (
+    EVERY,
     F1,
     MEAN,
-    RETENTION,
     difference,
     extreme,
     mean,
@@ -54,8 +54,6 @@ from swm.render.quantities import (
     percent,
     percent_of,
     ratio,
-    retention,
-    mean_transfer_f1,
     values,
 )
 from swm.render.registry import (
@@ -470,28 +468,27 @@ def ablation(out: Macros, m: Metrics, sweep: dict[str, float]) -> None:
                 )
 
 
-def transfer(out: Macros, m: Metrics, ns: list[int]) -> None:
+# over every object count the count-invariant model has transfer metrics at (no N in the name)
+TRANSFER_MACROS = [
+    {"name": "TransferRetention", "format": "percent2", "quantity": {"of": "retention", "model": COUNT_INVARIANT}},
+    *(
+        {
+            "name": f"TransferFone{name}",
+            "format": "value",
+            "quantity": {"of": "transfer_mean", "model": COUNT_INVARIANT, "diagonal": diagonal},
+        }
+        for name, diagonal in (("Diagonal", True), ("OffDiagonal", False))
+    ),
+]
+
+
+def transfer(out: Macros, m: Metrics) -> None:
     """Retention and the mean diagonal and off-diagonal F1 of the count-invariant model."""
-    model = COUNT_INVARIANT
-    names = ("TransferRetention", "TransferFoneDiagonal", "TransferFoneOffDiagonal")
-    try:
-        held = retention(m, model, ns)
-    except PipelineError as err:
-        for name in names:
-            out.skip(name, str(err))
-        return
-    if held is None:
-        for name in names:
-            out.skip(name, "needs at least two object counts")
-        return
-    out.compute(names[0], "percent2", f"{RETENTION}, percent", lambda: 100 * retention(m, model, ns))
-    for name, diagonal in zip(names[1:], (True, False)):
-        out.compute(
-            name,
-            "value",
-            f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
-            lambda diagonal=diagonal: mean_transfer_f1(m, model, ns, diagonal),
-        )
+    for q in expand(TRANSFER_MACROS, "the transfer macros"):
+        try:
+            out.compute(q.name, q.fmt, q.value.op, lambda q=q: q.value(m, EVERY))
+        except PipelineError as err:
+            out.skip(q.name, str(err))
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
@@ -636,7 +633,7 @@ def prediction(out: Macros, m: Metrics, cfg: dict) -> None:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     per_n_macros(out, m, ns)
     ablation(out, m, cfg.get("ablation", {}))
-    transfer(out, m, ns)
+    transfer(out, m)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
 
