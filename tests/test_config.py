@@ -217,3 +217,13 @@ def test_a_models_training_slice_is_its_entry_its_budget_its_subset_and_the_labe
 def test_a_job_of_several_invocations_quotes_each_value_and_joins_them():
     runs = [("train", {"n": 3, "train": ["a b.parquet", "c.parquet"]}), ("onestep", {"seed": 0})]
     assert invocations(runs) == "train --n 3 --train 'a b.parquet' c.parquet :: onestep --seed 0"
+
+
+def test_a_model_is_unread_when_no_metric_file_planner_or_qualitative_figure_needs_it(study):
+    assert "sparse" in study["evaluation"]["qualitative"]["models"] and "dense_matched" in study["models"]
+    unread = swm_config.unread_models(study, set())
+    assert "sparse" not in unread and "dense_matched" in unread and unread[0] == next(iter(study["models"]))
+    assert "dense_matched" not in swm_config.unread_models(study, {"dense_matched"})
+    planned = {**study, "planning": {**study["planning"], "beside": {"oc_abs_plan": {"model": "oc_abs"}}}}
+    assert "oc_abs" in unread and "oc_abs" not in swm_config.unread_models(planned, set())
+    assert swm_config.unread_models(study, set(study["models"])) == []

@@ -294,19 +294,14 @@ RENDERED_METRICS = sorted(
         for path in paths
     }
 )
-# A model of `models:` whose metrics no table, figure or macro reads (nor a planning
-# condition or the qualitative figure its checkpoint) is never trained: say so.
-READ_MODELS = {metric_model(path) for path in RENDERED_METRICS} | {
-    *QUALITATIVE["models"],
-    *(c["model"] for c in CONDITIONS.values() if "model" in c),
-}
-for _name in config["models"]:
-    if _name not in READ_MODELS:
-        print(
-            f"warning: models.{_name} is trained by no target: no table or figure reads it"
-            " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
-            file=sys.stderr,
-        )
+# a model of `models:` nothing reads is never trained: say so
+_read = {metric_model(path) for path in RENDERED_METRICS}
+for _name in swm_config.unread_models(config, _read):
+    print(
+        f"warning: models.{_name} is trained by no target: no table or figure reads it"
+        " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
+        file=sys.stderr,
+    )
 
 
 # each table's and figure's lineage file is named as a target of its own, so a lineage
