@@ -656,6 +656,27 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     assert "scenes.1.predictions.dense" in {r["field"] for r in dense["reads"]} and "outlined 0 0 0" in dense["text"]
 
 
+@pytest.mark.parametrize("name", ["deadband", "worldmodel"])
+def test_every_legend_sits_under_its_panels_axis_label_inside_the_page(metrics, tmp_path, name):
+    from swm.render import figures, style
+    from swm.render.load import load
+
+    if name == "deadband":
+        fig = figures.deadband(load(sorted(map(str, metrics)), "figure deadband"), json.loads(DEADBAND_CFG))
+    else:
+        fig, _ = worldmodel_figure(metrics, tmp_path)
+    fig.canvas.draw()
+    renderer, page = fig.canvas.get_renderer(), fig.bbox
+    legends = [(ax, ax.get_legend()) for ax in fig.axes if ax.get_legend() is not None]
+    assert len(legends) == {"deadband": 2, "worldmodel": 2}[name]
+    for ax, legend in legends:
+        box, label = legend.get_window_extent(renderer), ax.xaxis.label.get_window_extent(renderer)
+        panel = ax.get_title(loc="left")
+        assert box.y1 <= label.y0, f"{panel}: the legend overlaps the axis label"
+        assert page.x0 <= box.x0 and box.x1 <= page.x1 and page.y0 <= box.y0, f"{panel}: off the page"
+    style.close(fig)
+
+
 def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics):
     from matplotlib.patches import Rectangle
 

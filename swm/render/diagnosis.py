@@ -228,9 +228,8 @@ def figure(m: Metrics, cfg: dict):
         ax.set_title(title, loc="left", fontsize=7)
         ax.set_xlabel("horizon (steps)", fontsize=6)
         ax.tick_params(labelsize=6)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=1, fontsize=5)
+        style.legend_below(ax, ncol=1, fontsize=5)
     fig.suptitle(f"Rollout diagnosis, N={n}, held-out trajectories", fontsize=7)
-    fig.tight_layout()
     return fig
 
 

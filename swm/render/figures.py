@@ -195,16 +195,11 @@ def qualitative(m: Metrics, cfg: dict):
             f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
             fontsize=6,
         )
-    fig.text(
-        0.5,
-        0.01,
+    fig.supxlabel(
         "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
         "thick outline: truly changed (ground truth), gate on (sparse)",
-        ha="center",
-        va="bottom",
         fontsize=6,
     )
-    fig.subplots_adjust(left=0.08, right=0.99, top=0.94, bottom=0.1, wspace=0.04, hspace=0.06)
     return fig
 
 
@@ -368,7 +363,7 @@ def deadband(m: Metrics, cfg: dict):
     ax_a.set_ylim(-0.02, 1.02)
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]
-    ax_a.legend(handles=[*handles, band], loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=6)
+    style.legend_below(ax_a, handles=[*handles, band], ncol=3, fontsize=6)
     ax_b.set_xlabel("recall")
     ax_b.set_ylabel("precision")
     ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
@@ -378,14 +373,7 @@ def deadband(m: Metrics, cfg: dict):
         Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face, label=label)
         for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))
     ]
-    ax_b.legend(
-        handles=[*ax_b.get_legend_handles_labels()[0], *marks],
-        loc="upper center",
-        bbox_to_anchor=(0.5, -0.3),
-        ncol=2,
-        fontsize=6,
-    )
-    fig.subplots_adjust(left=0.09, right=0.98, top=0.91, bottom=0.38, wspace=0.3)  # room for the legends below
+    style.legend_below(ax_b, handles=[*ax_b.get_legend_handles_labels()[0], *marks], ncol=2, fontsize=6)
     return fig
 
 
@@ -416,7 +404,7 @@ def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
     ax.set_xlabel("horizon (steps)")
     ax.set_ylabel("per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3, fontsize=6)
+    style.legend_below(ax, ncol=3, fontsize=6)
     inset.set_title("movers only", fontsize=6)
     inset.tick_params(labelsize=5)
 
@@ -473,7 +461,7 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
     ax.set_title("(c) sample efficiency", loc="left")
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=text(base)) for base, dash in dashes.items()]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=6)
+    style.legend_below(ax, handles=handles, ncol=2, fontsize=6)
 
 
 def worldmodel(m: Metrics, cfg: dict):
@@ -483,7 +471,6 @@ def worldmodel(m: Metrics, cfg: dict):
     rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")), cfg["rollout"])
     transfer_panel(ax_b, m, cfg["transfer"])
     efficiency_panel(ax_c, m, cfg["fractions"])
-    fig.tight_layout()
     return fig
 
 

@@ -12,6 +12,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
 from swm.io import atomic_path  # noqa: E402
 from swm.provenance import figure_metadata  # noqa: E402
@@ -62,8 +63,21 @@ def n_colour(index: int) -> str:
 
 
 def figure(width: float, height: float):
+    """A figure matplotlib lays out: its panels, their titles and the legends below them fit
+    the page width without hand-set margins."""
     plt.rcParams.update(RC)
-    return plt.figure(figsize=(width, height))
+    return plt.figure(figsize=(width, height), layout="constrained")
+
+
+GAP = 3  # points between an axis label and the legend under it
+
+
+def legend_below(ax, **kwargs):
+    """``ax``'s legend centred under its tick labels and axis label (call it once they are set);
+    constrained layout makes room for it."""
+    under = ax.bbox.y0 - ax.xaxis.get_tightbbox(ax.figure.canvas.get_renderer()).y0  # pixels
+    offset = ScaledTranslation(0, -(under / ax.figure.dpi + GAP / 72), ax.figure.dpi_scale_trans)
+    return ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0), bbox_transform=ax.transAxes + offset, **kwargs)
 
 
 def save(fig, pdf_path: str | Path, title: str, prov: dict) -> Path:
