@@ -17,7 +17,7 @@ from typing import Callable, Iterable
 
 from swm.errors import PipelineError
 from swm.io import write_text
-from swm.provenance import Job
+from swm.provenance import Job, sha256
 from swm.render.lineage import Lineage
 
 Provenance = Callable[[], dict]
@@ -66,7 +66,8 @@ def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
     (argument names, each one file or a list) and then of its metric files."""
     args = recorded(vars(job.args))
     files = [f for key in (*inputs, "metrics") if key in args for f in _listed(args[key])]
-    return rendered(args, job.config, lambda: job.provenance(inputs=files))
+    digests = {str(f): sha256(f) for f in files}  # before they are read: a missing one fails naming it
+    return rendered(args, job.config, lambda: job.provenance(inputs=files, digests=digests))
 
 
 def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
