@@ -88,14 +88,13 @@ class Job:
         (one process may run several verbs; each records only its own code)."""
         return codegraph.job_modules(self.module, *sorted(codegraph.LOADED_BY_NAME))
 
-    def provenance(self, inputs: list[str | Path], digests: dict[str, str] | None = None) -> dict:
-        """The record (its keys are ``FIELDS``); ``digests``: the inputs' sha256, when they were
-        taken before the job read them."""
+    def provenance(self, inputs: list[str | Path]) -> dict:
+        """The record (its keys are ``FIELDS``)."""
         return {
             "verb": self.verb,
             "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},
             "config": self.config,
-            "inputs": digests if digests is not None else {str(p): sha256(p) for p in inputs},
+            "inputs": {str(p): sha256(p) for p in inputs},
             "code": codegraph.fingerprints(modules := self.modules()),
             "environment": codegraph.job_environment(modules),
             "git": dict(git_state()),
