@@ -7,7 +7,7 @@ code stays out of their code keys.
 
 from __future__ import annotations
 
-from swm.config import settings
+from swm.config import planning_conditions, settings
 from swm.declared import DeclarationError
 from swm.render.outputs import DECLARED, entry
 
@@ -55,3 +55,15 @@ def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config."""
     module, found = entry(kind, name)
     return settings(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")
+
+
+def unread_models(config: dict, read: set[str]) -> list[str]:
+    """The models of ``models:`` no target needs: not among ``read`` (the models of the metric
+    files the tables, figures, macros and claims read), not a qualitative model, no planning
+    condition's. The workflow never trains them."""
+    needed = {
+        *read,
+        *config["evaluation"]["qualitative"]["models"],
+        *(c["model"] for c in planning_conditions(config).values() if "model" in c),
+    }
+    return [name for name in config["models"] if name not in needed]
