@@ -668,7 +668,7 @@ def test_every_legend_sits_under_its_panels_axis_label_inside_the_page(metrics, 
     fig.canvas.draw()
     renderer, page = fig.canvas.get_renderer(), fig.bbox
     legends = [(ax, ax.get_legend()) for ax in fig.axes if ax.get_legend() is not None]
-    assert len(legends) == {"deadband": 2, "worldmodel": 2}[name]
+    assert len(legends) == 2
     for ax, legend in legends:
         box, label = legend.get_window_extent(renderer), ax.xaxis.label.get_window_extent(renderer)
         panel = ax.get_title(loc="left")
