@@ -31,8 +31,11 @@ def run_env() -> dict:
 UMASK = 0o022  # jobs run under the usual umask, so the tests can check artifact permissions
 
 
-def snakemake(project: Path, *args: str, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:
-    """Snakemake run in ``project`` by this interpreter, ``env`` added to its environment."""
+def snakemake(
+    project: Path, *args: str, check: bool = True, env: dict | None = None, timeout: float | None = None
+) -> subprocess.CompletedProcess:
+    """Snakemake run in ``project`` by this interpreter, ``env`` added to its environment;
+    a run past ``timeout`` seconds raises subprocess.TimeoutExpired."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
     done = subprocess.run(
         cmd,
@@ -41,6 +44,7 @@ def snakemake(project: Path, *args: str, check: bool = True, env: dict | None = 
         capture_output=True,
         text=True,
         preexec_fn=lambda: os.umask(UMASK),
+        timeout=timeout,
     )
     if check and done.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")

@@ -9,6 +9,8 @@ from contextlib import contextmanager
 
 import pyarrow.parquet as pq
 import pytest
+import yaml
+from snakemake.settings.types import MaxJobsPerTimespan
 
 from conftest import SMOKE, snakemake
 from swm import timed
@@ -80,6 +82,16 @@ def test_smoke_dag_builds_data_with_provenance(smoke_project):
 
 def test_complete_run_has_nothing_to_do(smoke_project):
     assert planned_jobs(smoke_project) == {}
+
+
+def test_a_finished_run_does_not_wait_out_the_rate_limiters_timespan(smoke_project):
+    """profiles/default/ gives Snakemake's job-rate limiter a timespan of minutes, and the
+    limiter's last timer would keep a finished run's process alive that long; the workflow
+    cancels it when the run ends (else: TimeoutExpired)."""
+    profile = yaml.safe_load((smoke_project / "profiles/default/config.yaml").read_text())
+    timespan = MaxJobsPerTimespan.parse_choice(profile["max-jobs-per-timespan"]).timespan
+    assert timespan >= 120, "a short timespan would hide the wait in the run's own time"
+    snakemake(smoke_project, *SMOKE, "--forcerun", "timing", "tables/timing.tex", timeout=timespan / 2)
 
 
 def test_touching_a_source_file_reruns_nothing(smoke_project):

@@ -5,9 +5,10 @@
 printshellcmds: true
 rerun-incomplete: true
 show-failed-logs: true
-# Snakemake's job-rate limiter (default 100/1s) re-runs its scheduling pass once per
-# timespan, and every finished job starts one more such chain of passes while jobs wait
-# for a core; each pass stats every input of every ready job. On two cores with a hundred
-# ready jobs that takes the scheduler to half a core (benchmarks/README.md, "Snakemake's
-# own CPU"). Ten seconds makes the passes ten times rarer; a run ends up to that much later.
-max-jobs-per-timespan: 100/10s
+# Snakemake's job-rate limiter re-runs its scheduling pass once per timespan, and each
+# finished job starts one more such chain of passes while other jobs wait for a core; a
+# pass stats every input of every ready job. At the default of one second that pass becomes
+# most of what Snakemake's own process does in a ten-seed build (benchmarks/README.md, "The
+# scheduler's own CPU"). A timespan of minutes makes the passes rare and, with a count no
+# run reaches, limits nothing; the Snakefile cancels the limiter's last timer at the end.
+max-jobs-per-timespan: 100000/5m

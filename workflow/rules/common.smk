@@ -2,6 +2,7 @@
 import json
 import re
 import sys
+import threading
 from pathlib import Path
 from functools import lru_cache
 
@@ -22,6 +23,24 @@ from swm.render import reads as swm_reads
 
 # parse only the modules that changed since the last run (swm.codegraph)
 codegraph.use_cache(".snakemake/swm/codegraph.json")
+
+
+# profiles/default/ gives Snakemake's job-rate limiter a timespan of minutes (why: there).
+# Its last timer would keep the finished process alive that long, so a run that ends,
+# well or not, cancels it.
+def cancel_rate_limiter_timers():
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
+onsuccess:
+    cancel_rate_limiter_timers()
+
+
+onerror:
+    cancel_rate_limiter_timers()
+
 
 # A bad config stops here, before any job, with one line naming the key.
 try:
@@ -103,8 +122,7 @@ def render_settings(module):
 # derives from logs/benchmark/ of a from-scratch paper-config build (`snakemake -c2 all`):
 # twice the largest peak RSS, rounded up to 500 MB, and three times the longest job in
 # whole minutes, at least 5 (starting Python and torch from a cold shared filesystem can
-# take a minute). Measured on 2 shared cores: train and evaluate up to 47 s and 0.8 GB,
-# generate 30 s, the rest 1-11 s and 0.1-0.4 GB. Measure again when the study grows.
+# take a minute). Measure again when the study grows.
 def log_path(stage, name):
     return f"logs/{stage}/{name}.log"
 

@@ -13,9 +13,8 @@ slurm-init-seconds-before-status-checks: 2
 seconds-between-status-checks: 5
 slurm-logdir: logs/slurm  # one log per Slurm job: logs/slurm/<rule>/<wildcards>/<job id>.log
 slurm-keep-successful-logs: true
-# Short jobs share Slurm jobs (the rules' `group:`): training and evaluation jobs (1-30 s
-# each on the paper config, 1-4 s on the smoke config) eight to a submission, all render
-# jobs in one.
+# Short jobs share Slurm jobs (the rules' `group:`): training and evaluation jobs (seconds
+# each, benchmarks/README.md) eight to a submission, all render jobs in one.
 group-components:
   train: 8
   evaluate: 8
