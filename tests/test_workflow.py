@@ -91,7 +91,9 @@ def test_a_finished_run_does_not_wait_out_the_rate_limiters_timespan(smoke_proje
     profile = yaml.safe_load((smoke_project / "profiles/default/config.yaml").read_text())
     timespan = MaxJobsPerTimespan.parse_choice(profile["max-jobs-per-timespan"]).timespan
     assert timespan >= 120, "a short timespan would hide the wait in the run's own time"
-    snakemake(smoke_project, *SMOKE, "--forcerun", "timing", "tables/timing.tex", timeout=timespan / 2)
+    # the timing table and the report that reads it, so the tree stays complete for the next tests
+    snakemake(smoke_project, *SMOKE, "--forcerun", "timing", timeout=timespan / 2)
+    assert planned_jobs(smoke_project) == {}
 
 
 def test_touching_a_source_file_reruns_nothing(smoke_project):
