@@ -5,10 +5,8 @@
 printshellcmds: true
 rerun-incomplete: true
 show-failed-logs: true
-# Snakemake's job-rate limiter re-runs its scheduling pass once per timespan, and each
-# finished job starts one more such chain of passes while other jobs wait for a core; a
-# pass stats every input of every ready job. At the default of one second that pass becomes
-# most of what Snakemake's own process does in a ten-seed build (benchmarks/README.md, "The
-# scheduler's own CPU"). A timespan of minutes makes the passes rare and, with a count no
-# run reaches, limits nothing; the Snakefile cancels the limiter's last timer at the end.
+# A timespan of minutes for Snakemake's job-rate limiter, with a count no run reaches: at
+# its default of one second its timers multiply with the finished jobs and the scheduling
+# passes they run take Snakemake's own CPU (docs/architecture.md, "Interrupted runs, locks
+# and bad input"); workflow/rules/common.smk cancels the last timer when a run ends.
 max-jobs-per-timespan: 100000/5m

@@ -25,9 +25,9 @@ from swm.render import reads as swm_reads
 codegraph.use_cache(".snakemake/swm/codegraph.json")
 
 
-# profiles/default/ gives Snakemake's job-rate limiter a timespan of minutes (why: there).
-# Its last timer would keep the finished process alive that long, so a run that ends,
-# well or not, cancels it.
+# profiles/default/ gives Snakemake's job-rate limiter a timespan of minutes; its last
+# timer would keep the finished process alive that long, so a run that ends, well or not,
+# cancels it.
 def cancel_rate_limiter_timers():
     for thread in threading.enumerate():
         if isinstance(thread, threading.Timer):
