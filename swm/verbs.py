@@ -48,4 +48,9 @@ VERBS = {
         "two builds' verdicts side by side, flips first, and what differs between them",
         job=False,
     ),
+    "outputs-diff": Verb(
+        "swm.audit.outputs_diff",
+        "two builds' outputs compared with their provenance taken out: what a change changed",
+        job=False,
+    ),
 }
