@@ -109,7 +109,8 @@ def same_value(x, y) -> bool:
 
 def pdf(path: Path) -> bytes:
     found = path.read_bytes()
-    found = found[: found.rfind(b"\nxref\n")]  # the offsets of the objects, which the Subject's length moves
+    table = found.rfind(b"\nxref\n")  # the objects' offsets, which the Subject's length moves (pdflatex: a stream)
+    found = found[:table] if table >= 0 else found
     return re.sub(rb"/Subject \((?:[^\\()]|\\.)*\)|/Subject <[0-9A-Fa-f]*>", b"", found, flags=re.S)
 
 
