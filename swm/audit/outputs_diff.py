@@ -18,7 +18,8 @@ made it and so differs between builds of two commits even where the output does 
 It is the check of a change that should change no output (a refactor): what differs is
 listed, with the first changed lines of each text (a PDF's by pdftotext), and the exit
 status is 1. Timed outputs (``swm.timed``) differ from run to run: they are counted, not
-listed. A document that prints its commit (the reproduction PDF) differs in that line.
+listed. The reproduction PDF prints its commit and sets the timed tables: it differs in those
+lines.
 """
 
 from __future__ import annotations
