@@ -18,7 +18,7 @@ from swm.render.lineage import sidecar
 
 
 def copy_outputs(src, dest):
-    for name in outputs_diff.FOLDERS:
+    for name in outputs_diff.ROOTS:
         shutil.copytree(src / name, dest / name)
     return dest
 

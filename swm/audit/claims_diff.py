@@ -19,6 +19,7 @@ from collections import Counter
 from pathlib import Path
 
 from swm import environment, provenance
+from swm.audit import outputs_diff
 from swm.errors import ArtifactError, PipelineError
 from swm.render.lineage import sidecar
 
@@ -74,12 +75,9 @@ class Build:
     def content(self, path: str) -> str | None:
         """A metric file without its provenance, for comparing two builds' numbers."""
         try:
-            found = json.loads((self.tree / path).read_text())
+            return outputs_diff.json_object(self.tree / path)
         except (OSError, ValueError):
             return None
-        if isinstance(found, dict):
-            found.pop("provenance", None)
-        return json.dumps(found, sort_keys=True)
 
 
 def environments(ra: dict, rb: dict) -> tuple[dict[str, str], dict[str, str]]:

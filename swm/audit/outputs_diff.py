@@ -35,11 +35,9 @@ from collections import Counter
 from pathlib import Path
 
 from swm import provenance, timed
+from swm.audit.chain import ROOTS
 from swm.errors import PipelineError
 from swm.render.lineage import SUFFIX as LINEAGE
-
-FOLDERS = ("data", "results", "tables", "figures", "reports")
-TEXTS = (".tex", ".html", ".json", ".pdf")  # the kinds whose differing lines are shown
 
 
 def add_arguments(parser) -> None:
@@ -97,8 +95,12 @@ def checkpoint(path: Path):
 
 
 def same_value(x, y) -> bool:
+    """Equal contents: tensors bit for bit, Arrow tables by ``equals``, containers item by item."""
+    import pyarrow as pa
     import torch
 
+    if isinstance(x, pa.Table):
+        return isinstance(y, pa.Table) and x.equals(y)
     if isinstance(x, torch.Tensor):
         return isinstance(y, torch.Tensor) and x.dtype == y.dtype and x.shape == y.shape and torch.equal(x, y)
     if isinstance(x, dict):
@@ -137,7 +139,7 @@ CONTENT = {  # by suffix: what is compared (any other file: its bytes)
     ".pdf": pdf,
     ".png": pixels,
 }
-SHOWN = {".pdf": pdf_text}  # the text shown of a differing file, where it is not its content
+SHOWN = {".tex": latex, ".html": html, ".json": json_object, ".pdf": pdf_text}  # the lines of a differing file
 
 
 def same(a: Path, b: Path) -> bool:
@@ -147,20 +149,16 @@ def same(a: Path, b: Path) -> bool:
     if read is None:
         return False
     try:
-        ca, cb = read(a), read(b)
+        return same_value(read(a), read(b))
     except Exception:  # a file its kind's reader cannot read: it differs from the other, as its bytes do
         return False
-    if a.suffix == ".parquet":
-        return ca[0] == cb[0] and ca[1].equals(cb[1])
-    return same_value(ca, cb) if a.suffix == ".pt" else ca == cb
 
 
 def changed_lines(a: Path, b: Path, limit: int, width: int = 150) -> list[str]:
     """The first ``limit`` changed lines, old ("-") above new ("+"), a long line cut to the
     ``width`` characters from just before where the pair starts to differ."""
-    show = SHOWN.get(a.suffix) or CONTENT[a.suffix]
     try:
-        la, lb = show(a).splitlines(), show(b).splitlines()
+        la, lb = SHOWN[a.suffix](a).splitlines(), SHOWN[a.suffix](b).splitlines()
     except (OSError, ValueError) as err:
         return [f"(not readable: {err})"]
     lines = []
@@ -177,7 +175,7 @@ def changed_lines(a: Path, b: Path, limit: int, width: int = 150) -> list[str]:
 
 
 def files(tree: Path) -> set[str]:
-    return {str(p.relative_to(tree)) for f in FOLDERS for p in (tree / f).rglob("*") if p.is_file()}
+    return {str(p.relative_to(tree)) for f in ROOTS for p in (tree / f).rglob("*") if p.is_file()}
 
 
 def group(path: str) -> str:
@@ -195,7 +193,7 @@ def compare(a: Path, b: Path, limit: int) -> dict:
         verdict = "same" if same(a / path, b / path) else "timed, differs" if is_timed else "differs"
         counts[f"{group(path)}: {verdict}"] += 1
         if verdict == "differs":
-            shown = changed_lines(a / path, b / path, limit) if Path(path).suffix in TEXTS else []
+            shown = changed_lines(a / path, b / path, limit) if Path(path).suffix in SHOWN else []
             differ.append({"path": path, "lines": shown})
     return {
         "a": str(a),
@@ -226,8 +224,8 @@ def text(report: dict) -> str:
 def main(job) -> None:
     args = job.args
     for tree in (args.a, args.b):
-        if not any((tree / f).is_dir() for f in FOLDERS):
-            raise PipelineError(f"{tree}: not a build (it has none of {', '.join(FOLDERS)}); give a project folder")
+        if not any((tree / f).is_dir() for f in ROOTS):
+            raise PipelineError(f"{tree}: not a build (it has none of {', '.join(ROOTS)}); give a project folder")
     report = compare(args.a, args.b, args.lines)
     print(json.dumps(report, indent=1, sort_keys=True) if args.json else text(report))
     if report["differ"] or report["only_in_a"] or report["only_in_b"]:
