@@ -1,57 +1,39 @@
-"""The claims ledger's check kinds and the one statistical policy every one of them applies.
+"""The claims ledger's check kinds, each a comparison of ours against the paper's under one
+policy (docs/claims.md; the statistics in ``swm.reproduction.equivalence``).
 
 A check is a dict of the ledger (``workflow/reference/claims.yaml``) with a ``kind`` and the
 quantities it compares (``swm.render.quantities.parse``), evaluated at the object counts
-``ns`` on ``Evidence``: the claim's own seeds (the paper's protocol for it: seed 0 where the
-paper used seed 0) and every seed of the build. It returns an ``Outcome``: a verdict, the
-text of our numbers with their interval or p-value, and its detail. A check whose metrics
-are absent raises ``PipelineError``; the claims verb turns that into "not run".
+``ns`` on ``Evidence``: every seed of the build (ours is the mean over them), the paper's own
+numbers under the claim's protocol, and the seeds behind the paper's number (one where the
+paper used seed 0). It returns an ``Outcome``: a verdict, the text of our numbers with their
+interval, the deciding p-value (corrected over the ledger by ``settled``), what would decide
+an undecided claim, and the detail. A check whose metrics are absent raises
+``PipelineError``; the claims verb turns that into "not run".
 
-The policy (alpha = 0.05 throughout; each p-value as computed, no correction across claims):
-- **Uncertainty of a value.** A quantity is computed on the claim's seeds (a ratio of seed
-  means is a ratio of means) and, separately, on each seed of the build; the spread of those
-  per-seed values (sample std, n seeds) is how far one seed's value wanders, so a value over
-  k of the seeds has the 95 % interval value ± t(0.975, n-1) · std / sqrt(k). A value the
-  architecture fixes (a parameter count) has no spread and an interval of one point. A
-  planning condition that runs once (oracle, scripted, random) is judged over its episodes:
-  a success rate by its Clopper–Pearson interval, a distance or a step count by the t
-  interval over episodes.
-- **A number the paper prints** stands for every value it rounds from: 0.23 for
-  [0.225, 0.235], 2.5--4.6x for [2.45, 4.65]. No other tolerance is written per claim.
-- **value, range, ratio, close** (a value, a range over N, a ratio, a difference of two
-  values): *holds* when our interval meets the paper's number (or range) at every N; where
-  the paper prints a spread over seeds (its ±, ``paper_sd``), by Welch's test of our seeds
-  against its mean, std and seeds (p >= alpha: no evidence they differ). A success rate with
-  the paper's episode count (``episodes``) is compared with the paper's count by a
-  two-sided Fisher exact test (p >= alpha holds). *Holds in direction only*: the magnitude
-  misses, but our interval lies wholly on the side the claim states (``direction``: a
-  factor above 1, a value below another). *Does not hold*: the interval misses both.
-- **ordering, monotone** (A below B; a sweep rising or falling from its first point to its
-  last): a one-sided t test over seeds of the difference (per-seed differences, so paired by
-  seed). *Holds*: significant at every N; *does not hold*: the opposite order significant at
-  some N; otherwise *inconclusive*. ``every: seed`` also asks each seed's order: significant
-  on average but reversed at a seed holds in direction only.
-- **significance** (a test the paper itself reports): planning success of two conditions
-  played on the same layouts by an exact test within layouts (``stratified``: layouts as
-  strata, the exact form of Cochran–Mantel–Haenszel; training seeds replay one layout, so
-  pooling their episodes as independent overstates the evidence), per training seed in the
-  detail; ``fisher``, ``binomial``, ``welch``, ``paired`` where the data are of that shape.
-  *Holds* when significance agrees with ``expect``; a difference expected significant that
-  goes the right way but is not significant is *inconclusive*.
-- **constant** and exact values of architecture counts: the counts themselves, no statistics.
-- **Inconclusive at n seeds**: what the data cannot decide. At 3 seeds t(0.975, 2) = 4.30,
-  so an interval is about 2.5 standard deviations of a seed wide on each side: a verdict of
-  holds says the paper's number is within our seed-to-seed noise, not that we measured it to
-  the paper's precision; an ordering needs a gap of about 2.9 standard errors to count. One
-  seed gives no spread at all: every statistical verdict there is inconclusive.
-- **On the paper's own numbers** (``Evidence.exact``) the same checks run with no spread:
-  each value is taken as printed, an ordering by its sign.
+The kinds, by their margin rule (``equivalence.RULES``):
+- **value, range, ratio** (magnitudes): our value against the paper's at each N (its table's
+  value where it prints one per N, else the ledger's number or range), within 80-125 %; a
+  number of zero is "near zero" against the claim's ``contrast``; an architecture count
+  (``EXACT``) is compared exactly; a success rate with the paper's episode count
+  (``episodes``) as the difference of two binomials (Newcombe).
+- **close** ("A is about B"): our a - b against the paper's a - b, within 20 % of the compared
+  level (the paper's b, or ``contrast``); a sweep that stays ``flat`` likewise, its last point
+  about its first.
+- **ordering, monotone** (A below B; a sweep rising or falling): the gap the claimed way round,
+  one-sided over seeds (paired by seed); refuted by the reverse significant, or by a gap
+  shown to be below half the paper's. ``every: seed`` also asks each seed's order.
+- **significance** (a difference the paper finds significant): planning success of two
+  conditions on the same layouts, by an exact test within layouts; refuted by the reverse.
+- **constant**: the same count at every N, exactly. **all**: parts, the worst verdict.
+  **none**: not run, with its reason.
+On the paper's own numbers (``Evidence.exact``) the same checks run with no noise at all.
 """
 
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass, field, replace
 from decimal import Decimal
 from typing import Callable
 
@@ -63,11 +45,18 @@ from swm.errors import PipelineError
 from swm.render.load import Metrics, ablation_groups
 from swm.render import quantities
 from swm.render.quantities import EVERY, parse
+from swm.reproduction import equivalence as eq
+from swm.reproduction.equivalence import ALPHA, INSIDE, LEVEL, MARGIN, NEITHER, OUTSIDE
 
-HOLDS, DIRECTION, FAILS, NOT_RUN = "holds", "holds in direction only", "does not hold", "not run"
-INCONCLUSIVE = "inconclusive"
-VERDICTS = (HOLDS, DIRECTION, INCONCLUSIVE, FAILS, NOT_RUN)  # best to worst: a claim over N takes its worst
-ALPHA = 0.05
+REPRODUCED, DIRECTION, UNDECIDED = "reproduced", "reproduced in direction only", "undecided"
+NOT_REPRODUCED, NOT_RUN = "not reproduced", "not run"
+VERDICTS = (REPRODUCED, DIRECTION, UNDECIDED, NOT_REPRODUCED, NOT_RUN)  # the order the counts are given in
+# a claim over several N (or parts) takes the worst: one N's miss is the claim's, one N undecided leaves it so
+WORST = (REPRODUCED, UNDECIDED, DIRECTION, NOT_REPRODUCED, NOT_RUN)
+DECISIVE = (REPRODUCED, DIRECTION, NOT_REPRODUCED)
+ABOVE = (math.ulp(0.0), math.inf)  # a gap claimed above 0: a gap of 0 is not
+# an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
+EARLIER = {"holds": REPRODUCED, "holds in direction only": DIRECTION, "inconclusive": UNDECIDED, "does not hold": NOT_REPRODUCED}
 
 
 @dataclass(frozen=True)
@@ -75,74 +64,74 @@ class Outcome:
     verdict: str
     ours: str  # our numbers, as the claims table prints them
     detail: dict = field(default_factory=dict)
+    p: float | None = None  # the deciding p-value of a decisive verdict (before the correction)
+    decide: str | None = None  # what would decide an undecided one
 
 
 @dataclass(frozen=True)
 class Evidence:
-    """What a check reads: ``m``, the claim's own seeds; ``pool``, every seed of the build (the
-    spread of one seed's value); ``exact``: the paper's own numbers, taken as printed."""
+    """What a check reads: ``m``, every seed of the build; ``paper``, the paper's numbers under
+    the claim's protocol (None: none known); ``paper_seeds``, the seeds behind the paper's
+    number; ``exact``: ``m`` is the paper's own numbers, taken as printed; ``margin``: the
+    fraction of every margin rule."""
 
     m: Metrics
-    pool: Metrics
+    paper: Metrics | None = None
+    paper_seeds: int = 3
     exact: bool = False
-
-    @classmethod
-    def of(cls, m: Metrics, seeds: list[int] | None = None, exact: bool = False) -> Evidence:
-        return cls(m if seeds is None else m.of_seeds(seeds, m.lineage), m, exact)
+    margin: float = MARGIN
+    printed: str = ""  # the claim's paper text: a number in it is as printed, with its digits' precision
 
 
 @dataclass(frozen=True)
-class Estimate:
-    """A value with its standard error over ``df + 1`` units (seeds, or episodes); ``se``
-    None when one unit gives no spread, 0 for an exact value."""
+class Part:
+    """One comparison of a check (at one N, one step, one part): its verdict, p and needs."""
 
-    value: float
-    se: float | None
-    df: int = 0
-    units: str = "seeds"
-    log: bool = False  # a ratio: its standard error, and so its interval, on the log scale
+    verdict: str
+    text: str
+    detail: dict
+    p: float | None = None
+    decide: str | None = None
 
-    @property
-    def known(self) -> bool:
-        return self.se is not None and np.isfinite(self.value)
 
-    def interval(self, level: float = 0.95) -> tuple[float, float]:
-        if not self.known:
-            raise PipelineError("an interval of a value with no spread")
-        half = 0.0 if self.se == 0 else float(stats.t.ppf(0.5 + level / 2, self.df)) * self.se
-        if self.log:
-            return self.value * float(np.exp(-half)), self.value * float(np.exp(half))
-        return self.value - half, self.value + half
+def worst(verdicts: list[str]) -> str:
+    return max(verdicts, key=WORST.index)
 
-    def text(self) -> str:
-        if not self.known or self.se == 0:
-            return number(self.value)
-        lo, hi = self.interval()
-        if number(lo) == number(hi):  # a spread below the printed digits (a count the seeds share)
-            return number(self.value)
-        return f"{number(self.value)} [{number(lo)}, {number(hi)}]"
 
-    def distance(self, x: float) -> float:
-        """(value - x) in standard errors, on the estimate's scale."""
-        return (float(np.log(self.value / x)) if self.log else self.value - x) / self.se
+def combined(parts: list[Part], texts: str, detail: dict) -> Outcome:
+    """A claim of several comparisons: the worst verdict; reproduced needs every one (the
+    largest p), a miss needs one (the smallest p, times their number)."""
+    verdict = worst([p.verdict for p in parts])
+    deciding = [p.p for p in parts if p.verdict == verdict and p.p is not None]
+    p = None
+    if verdict == REPRODUCED:
+        p = max(p.p if p.p is not None else 0.0 for p in parts)
+    elif verdict in (DIRECTION, NOT_REPRODUCED) and deciding:
+        p = min(1.0, min(deciding) * len(parts))
+    decide = None
+    if verdict == UNDECIDED:
+        needs = [p.decide for p in parts if p.verdict == UNDECIDED and p.decide]
+        decide = max(needs, key=need_rank) if needs else None
+    return Outcome(verdict, texts, detail, p, decide)
 
-    def p_above(self, x: float = 0.0) -> float:
-        """One-sided p of the value being above ``x`` (small: it is)."""
-        if self.se == 0:
-            return 0.0 if self.value > x else 1.0
-        return float(stats.t.sf(self.distance(x), self.df))
 
-    def p_below(self, x: float = 0.0) -> float:
-        if self.se == 0:
-            return 0.0 if self.value < x else 1.0
-        return float(stats.t.cdf(self.distance(x), self.df))
+def need_rank(text: str) -> float:
+    """'about 12 seeds' -> 12; the paper's precision, or no spread, counts as most."""
+    first = text.split()[1] if text.startswith("about ") else ""
+    return float(first) if first.isdigit() else math.inf
 
 
 def number(x: float) -> str:
     """A value at three significant digits (0.0123, 4.56, 78.9); a count whole (1,234)."""
+    if not math.isfinite(x):
+        return str(x)
     if abs(x) >= 1000 or (abs(x) >= 10 and float(x).is_integer()):
         return f"{x:,.0f}"
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"
+
+
+def span(lo: float, hi: float) -> str:
+    return f"[{number(lo)}, {number(hi)}]"
 
 
 def at_each_n(ns: list[int], texts: list[str]) -> str:
@@ -157,16 +146,57 @@ def scalar(value) -> float:
 def printed(x) -> tuple[float, float]:
     """The values a number printed in the paper rounds from: '0.23' (or 0.23) is 0.225--0.235,
     6916 is 6915.5--6916.5. A string keeps trailing zeros the YAML float would drop ('1.00')."""
-    text = x if isinstance(x, str) else str(x) if isinstance(x, int) else repr(float(x))
+    text = spelling(x)
     half = 0.5 * 10.0 ** Decimal(text).as_tuple().exponent
     return float(text) - half, float(text) + half
 
 
-def worst(verdicts: list[str]) -> str:
-    return max(verdicts, key=VERDICTS.index)
+def spelling(x) -> str:
+    return x if isinstance(x, str) else str(x) if isinstance(x, int) else repr(float(x))
 
 
-# ---------------------------------------------------------------- estimates
+def precision(x, text: str) -> float:
+    """Half a unit of the last digit of a number the paper prints (it appears in the claim's
+    paper text, ``text``); 0 for a number the paper states in words ("halves": 2)."""
+    spelled = spelling(x)
+    if spelled.lstrip("-") not in text.replace(",", ""):
+        return 0.0
+    lo, hi = printed(spelled)
+    return (hi - lo) / 2
+
+
+def of_paper(paper, n: int):
+    return paper[n] if isinstance(paper, dict) else paper
+
+
+# ---------------------------------------------------------------- our values and the paper's
+
+RATIOS = ("ratio", "ratio_at_end", "percent_of", "retention")  # positive by construction
+UNIT_FIELDS = ("f1", "precision", "recall", "success")  # a rate or a detection score, in [0, 1]
+POSITIVE_FIELDS = ("final_distance", "steps", "steps_success", "params", "flops")
+EXACT = ("oc_param_mismatch", "transfer_runs")  # numbers the architecture (or the code) fixes: no noise
+PAPER_EPISODES = 20  # the paper's episodes per planning condition and seed (Table IV, App. G)
+NOT_THERE = (PipelineError, ZeroDivisionError, KeyError, TypeError, ValueError, IndexError)
+
+
+def possible(spec: dict) -> tuple[float, float]:
+    """The range a quantity can take, which sets the scale of its interval."""
+    of, name = spec.get("of"), str(spec.get("field", ""))
+    leaf = name.split(".")[-1]
+    if of in RATIOS:
+        return (0.0, math.inf)
+    if of in ("deadband_share", "transfer_mean", "best_deadband") or leaf in UNIT_FIELDS:
+        return (0.0, 1.0)
+    if "l2" in name or leaf in POSITIVE_FIELDS or name.startswith("no_contact"):
+        return (0.0, math.inf)
+    return (-math.inf, math.inf)
+
+
+def is_exact(spec: dict) -> bool:
+    """A count the architecture fixes (parameters, FLOPs, a parameter mismatch, how many runs)."""
+    if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
+        return is_exact(spec["num"]) and is_exact(spec["den"])
+    return spec.get("kind") == "efficiency" or spec.get("of") in EXACT
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
@@ -178,133 +208,198 @@ def at_seed(m: Metrics, seed: int) -> Metrics:
     return kept
 
 
-def estimate(e: Evidence, q: Callable[[Metrics, int], object], n: int, log: bool = False) -> Estimate:
-    """The quantity on the claim's seeds, its standard error from its spread over every seed
-    (``log``: a ratio, whose spread is taken on the log scale, so its interval stays positive)."""
+def per_seed(e: Evidence, q: Callable, n: int) -> tuple[float, list[float]]:
+    """The quantity over every seed of the build, and each seed's own value (none from a
+    condition that runs once, which every seed reads alike)."""
     value = scalar(q(e.m, n))
-    if e.exact:
-        return Estimate(value, 0.0, log=log)
-    per_seed = []
-    for seed in e.pool.seeds():
-        alone = at_seed(e.pool, seed)
+    found = []
+    for seed in [] if e.exact else e.m.seeds():
+        alone = at_seed(e.m, seed)
         try:
-            found = scalar(q(alone, n))
-        except (PipelineError, ZeroDivisionError):  # the quantity has no value at this seed
+            x = scalar(q(alone, n))
+        except NOT_THERE:  # the quantity has no value at this seed
             continue
-        if any(r.seed == seed for r in alone.used):  # not a condition that runs once, read again
-            per_seed.append(found)
-    log = log and value > 0 and all(x > 0 for x in per_seed)
-    if len(per_seed) < 2 or not np.all(np.isfinite(per_seed)):
-        return Estimate(value, None, max(len(per_seed) - 1, 0))
-    k = max(1, min(len(e.m.seeds()), len(per_seed)))
-    spread = np.std(np.log(per_seed) if log else per_seed, ddof=1)
-    return Estimate(value, float(spread / np.sqrt(k)), len(per_seed) - 1, log=log)
+        if any(r.seed == seed for r in alone.used):
+            found.append(x)
+    return value, found
+
+
+def on_paper(e: Evidence, q: Callable, n: int) -> float | None:
+    """The quantity on the paper's own tables at N, None where they do not print it."""
+    if e.paper is None:
+        return None
+    try:
+        found = scalar(q(e.paper.of_seeds(e.paper.seeds()), n))
+    except NOT_THERE:
+        return None
+    return found if math.isfinite(found) else None
 
 
 EPISODE_FIELDS = {"success": "success", "final_distance": "final_distance", "steps": "steps", "steps_success": "steps"}
 
 
-def over_episodes(m: Metrics, q: dict, n: int) -> Estimate:
-    """A planning mean of a condition that runs once, with its standard error over episodes
-    (the steps of solved episodes over those alone)."""
+def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
+    """The episodes of a planning condition that runs once (the steps of solved ones alone)."""
     if q.get("of") != "mean" or q.get("kind") != "planning" or q.get("field") not in EPISODE_FIELDS:
-        return Estimate(float("nan"), None)
-    records = m.take("planning", q["model"], n)
-    values = [
+        return None
+    return [
         float(v)
-        for r in records
+        for r in m.take("planning", q["model"], n)
         for v, won in zip(r.get(f"per_episode.{EPISODE_FIELDS[q['field']]}"), r.get("per_episode.success"))
         if won or q["field"] != "steps_success"
     ]
-    if len(values) < 2:
-        return Estimate(float("nan"), None)
-    return Estimate(
-        float(np.mean(values)), float(np.std(values, ddof=1) / np.sqrt(len(values))), len(values) - 1, "episodes"
+
+
+def measured(
+    e: Evidence,
+    spec: dict,
+    q: Callable,
+    n: int,
+    paper: float | None,
+    sd: float | None = None,
+    seeds: int | None = None,
+    rounding: float = 0.0,
+    episodes: int | None = None,
+) -> eq.Comparison:
+    """Our value of ``q`` at N with an interval that carries our spread over seeds and the
+    paper's noise: its printed ± (``sd``, the std over its ``seeds``), else our spread at the
+    paper's seed count; plus its rounding (``rounding``, half a unit of its last digit). A
+    condition that runs once is taken over its episodes, the paper's over its ``episodes``."""
+    value, found = per_seed(e, q, n)
+    bounds = possible(spec)
+    if e.exact or is_exact(spec):
+        return eq.Comparison(value, bounds, sd=0.0)
+    unit, k = "seeds", e.paper_seeds
+    if len(found) < 2:
+        found = over_episodes(e.m, spec, n) or found
+        unit, k = ("episodes", episodes or PAPER_EPISODES) if len(found) > 1 and unit else (unit, k)
+    if len(found) < 2:
+        return eq.Comparison(value, bounds, sd=None, units=len(found), unit=unit)
+    scale = eq.scale_for(bounds, [value, *found, *([paper] if paper else [])]) if unit == "seeds" else eq.Scale(
+        "identity", *bounds
     )
+    spread = float(np.std(scale.to(np.asarray(found)), ddof=1))
+    slope = scale.slope(paper) if paper else 1.0
+    if sd is not None and unit == "seeds":
+        k = seeds or 3
+        paper_var, df = (sd * math.sqrt(k / (k - 1)) * slope) ** 2 / k, k - 1
+    else:
+        paper_var, df = spread**2 / k, "ours"
+    paper_var += (slope * rounding) ** 2 / 3
+    return eq.Comparison(value, bounds, scale, spread, len(found), paper_var, df, unit)
 
 
-def meets(est: Estimate, band: tuple[float, float]) -> bool:
-    lo, hi = est.interval()
-    return lo <= band[1] and hi >= band[0]
-
-
-def on_side(est: Estimate, reference: dict | None) -> bool:
+def on_side(c, reference: dict | None) -> bool:
     """Whether the interval lies wholly on the side ``reference`` names (``{above: 1}``)."""
     if reference is None:
         return False
+    lo, hi = c.interval()
     if set(reference) == {"above"}:
-        return est.interval()[0] > reference["above"]
+        return lo > reference["above"]
     if set(reference) == {"below"}:
-        return est.interval()[1] < reference["below"]
+        return hi < reference["below"]
     raise PipelineError(f"a direction is {{above: X}} or {{below: X}}, not {reference!r}")
 
 
-def judged(est: Estimate, band: tuple[float, float], reference: dict | None) -> str:
-    """The verdict of one value against the paper's printed band (see the policy)."""
-    if not est.known:
-        return INCONCLUSIVE
-    if meets(est, band):
-        return HOLDS
-    return DIRECTION if on_side(est, reference) else FAILS
+def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Part:
+    """One comparison's verdict: inside the band reproduced, wholly outside not (in direction
+    only where the interval lies on the claimed side), neither undecided with what would decide."""
+    info = {"ours": c.ours, "target": list(target), **detail}
+    if not c.known:
+        return Part(UNDECIDED, text + ", no spread", info, None, "a spread: at least two seeds")
+    lo, hi = c.interval()
+    info |= {"interval": [lo, hi], "units": c.units, "unit": c.unit}
+    where, p = eq.decide(c, target)
+    if where == INSIDE:
+        return Part(REPRODUCED, text, info, p)
+    if where == OUTSIDE:
+        return Part(DIRECTION if on_side(c, reference) else NOT_REPRODUCED, text, info, p)
+    return Part(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit))
 
 
-def of_paper(paper, n: int):
-    return paper[n] if isinstance(paper, dict) else paper
+def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "") -> str:
+    """'4.86 [3.1, 7.2]× against 4.63 (3.70--5.79)': ours with its interval, the paper's
+    number and the band that counts as it."""
+    ours = number(c.ours) + (f" {span(*c.interval())}" if c.known and not c.exact else "")
+    against = f"{number(paper)} " if paper is not None else ""
+    return f"{ours}{suffix} against {against}({number(target[0])}--{number(target[1])})"
+
+
+def paper_number(e: Evidence, q: Callable, given, n: int) -> tuple[float, str | None]:
+    """The paper's number at N: its table's value where it prints one per N (None: no spelling
+    of ours), else the ledger's number as printed (with its spelling, whose digits are its
+    precision)."""
+    found = on_paper(e, q, n)
+    if found is not None:
+        return found, None
+    spelled = spelling(of_paper(given, n))
+    return float(spelled), spelled
+
+
+def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str | None) -> tuple[float, float]:
+    """The band of a value: a count exactly (to its printed digits), zero within the
+    ``contrast``, else the magnitude margin."""
+    if e.exact:  # the paper's table against its own text
+        return printed(spelling(of_paper(spec["paper"], n)))
+    if is_exact(spec["quantity"]):
+        return printed(spelled) if spelled else (paper, paper)
+    if paper == 0:
+        return eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
+    return eq.band("magnitude", paper, e.margin)
+
+
+def contrast_level(e: Evidence, spec: dict, n: int) -> float:
+    """The named contrast's level: the paper's value of it where its tables print one, else ours."""
+    if "contrast" not in spec:
+        raise PipelineError("a value of zero needs a contrast: the quantity its nearness to zero is measured against")
+    q = parse(spec["contrast"], "contrast")
+    found = on_paper(e, q, n)
+    return found if found is not None else scalar(q(e.m, n))
 
 
 # ---------------------------------------------------------------- the check kinds
 
 
 def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value against the paper's ``paper`` (one, or one per N): by its printed digits, by
-    Welch's test where it prints a spread over seeds (``paper_sd``, over ``paper_seeds``), by
-    Fisher's test of counts where it is a rate of ``episodes`` episodes."""
+    """Our value against the paper's (its table's at each N, else ``paper``): within the
+    magnitude margin, a count exactly, zero against the ``contrast``; its noise its printed ±
+    (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes``
+    episodes as two binomials."""
     if "episodes" in spec:
         return rate(e, spec, ns)
-    q = parse(spec["quantity"], "value check")
-    verdicts, texts, detail = [], [], {}
+    q, parts = parse(spec["quantity"], "value check"), []
     for n in ns:
-        est, paper = estimate(e, q, n, spec["quantity"]["of"] in RATIOS), of_paper(spec["paper"], n)
-        if not est.known and not e.exact:
-            est = over_episodes(e.m, spec["quantity"], n)
-        if "paper_sd" in spec and est.known and not e.exact:
-            p = welch_against(est, float(paper), spec["paper_sd"], spec.get("paper_seeds", 3))
-            verdict = HOLDS if p >= ALPHA else DIRECTION if on_side(est, spec.get("direction")) else FAILS
-            texts.append(f"{est.text()}, {p_text(p)}")
-            detail[n] = {"ours": est.value, "paper": float(paper), "p": p}
-        else:
-            verdict = judged(est, printed(paper), spec.get("direction"))
-            texts.append(est.text() + (" over episodes" if est.known and est.units == "episodes" else ""))
-            detail[n] = {"ours": est.value, "paper": float(paper), "band": printed(paper)}
-        verdicts.append(verdict)
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
-
-
-def welch_against(est: Estimate, mean: float, sd: float, seeds: int) -> float:
-    """Two-sided Welch test of our seeds (their mean and std) against the paper's mean ± sd
-    over ``seeds`` (the paper's ± is the population std, ddof 0)."""
-    ours_sd, ours_n = est.se * np.sqrt(est.df + 1), est.df + 1
-    paper_sd = sd * np.sqrt(seeds / (seeds - 1))
-    if ours_sd == 0 and paper_sd == 0:
-        return 1.0 if est.value == mean else 0.0
-    return float(stats.ttest_ind_from_stats(est.value, ours_sd, ours_n, mean, paper_sd, seeds, equal_var=False).pvalue)
+        paper, spelled = paper_number(e, q, spec["paper"], n)
+        rounding = precision(spelled, e.printed) if spelled else 0.0
+        c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
+        target = value_target(e, spec, n, paper, spelled)
+        parts.append(judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
-    """A planning success rate (of one condition, or its weakest or strongest seed) against the
-    paper's rate of ``episodes`` episodes: a two-sided Fisher exact test of the two counts."""
-    q = spec["quantity"]
-    verdicts, texts, detail = [], [], {}
+    """A planning success rate (of one condition pooled over its seeds, or its weakest or
+    strongest seed) against the paper's rate of ``episodes`` episodes: the difference of the two
+    binomials (Newcombe's interval), set on the paper's rate, within the magnitude margin (zero:
+    within the ``contrast``)."""
+    q, parts = spec["quantity"], []
     for n in ns:
         hits, total = successes(e.m, q, n)
-        paper = float(of_paper(spec["paper"], n))
+        paper, _ = paper_number(e, parse(q, "rate"), spec["paper"], n)
         theirs = round(paper * spec["episodes"])
-        p = float(stats.fisher_exact([[hits, total - hits], [theirs, spec["episodes"] - theirs]]).pvalue)
-        lo, hi = clopper_pearson(hits, total)
-        verdicts.append(HOLDS if p >= ALPHA else FAILS)
-        texts.append(f"{hits}/{total} [{number(lo)}, {number(hi)}] vs {theirs}/{spec['episodes']}, {p_text(p)}")
-        detail[n] = {"ours": [hits, total], "paper": [theirs, spec["episodes"]], "p": p}
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
+        if e.exact:  # the paper's table against its own text
+            c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
+            target = printed(spelling(of_paper(spec["paper"], n)))
+        else:
+            target = (
+                eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
+                if paper == 0
+                else eq.band("magnitude", paper, e.margin)
+            )
+            c = eq.RateComparison(hits, total, theirs, spec["episodes"], (0.0, 1.0))
+        text = f"{hits}/{total} against {theirs}/{spec['episodes']}: {shown(c, None, target)}"
+        parts.append(judged(c, target, text, ours_count=[hits, total], paper_count=[theirs, spec["episodes"]]))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def is_rate(q: dict) -> bool:
@@ -326,11 +421,6 @@ def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     return (min if q["of"] == "seed_min" else max)(counts, key=lambda c: c[0] / c[1])
 
 
-def clopper_pearson(hits: int, total: int, level: float = 0.95) -> tuple[float, float]:
-    found = stats.binomtest(hits, total).proportion_ci(confidence_level=level, method="exact")
-    return float(found.low), float(found.high)
-
-
 def divided(a: float, b: float) -> float:
     """a / b, infinite for a positive a over zero (sparse's unchanged-object error can be exactly 0)."""
     if b == 0:
@@ -340,56 +430,65 @@ def divided(a: float, b: float) -> float:
     return a / b
 
 
-def bounds_band(bounds: list) -> tuple[float, float]:
-    return printed(bounds[0])[0], printed(bounds[1])[1]
-
-
-RATIOS = ("ratio", "ratio_at_end", "percent_of")  # quantities whose interval is taken on the log scale
-
-
 def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value at every N within the paper's range ``bounds`` (as printed)."""
-    q, log = parse(spec["quantity"], "range check"), spec["quantity"]["of"] in RATIOS
-    return bounded(e, q, ns, spec, spec.get("direction"), spec.get("suffix", ""), log)
+    """Our value at every N against the paper's at that N where its tables print it, else
+    within the paper's range ``bounds`` (each end widened by the magnitude margin)."""
+    q = parse(spec["quantity"], "range check")
+    return in_range(e, q, spec["quantity"], ns, spec, spec.get("direction"), spec.get("suffix", ""))
 
 
-def bounded(
-    e: Evidence, q, ns: list[int], spec: dict, reference: dict | None, suffix: str, log: bool = False
-) -> Outcome:
-    band = bounds_band(spec["bounds"])
-    ests = [estimate(e, q, n, log) for n in ns]
-    verdicts = [judged(est, band, reference) for est in ests]
-    detail = {n: {"ours": est.value, "interval": est.interval() if est.known else None} for n, est in zip(ns, ests)}
-    detail["bounds"] = list(band)
-    return Outcome(worst(verdicts), at_each_n(ns, [est.text() + suffix for est in ests]), detail)
+def in_range(e: Evidence, q: Callable, quantity: dict, ns: list[int], spec: dict, reference, suffix: str) -> Outcome:
+    parts = []
+    lo, hi = (float(b) for b in spec["bounds"])
+    for n in ns:
+        paper = on_paper(e, q, n)
+        c = measured(e, quantity, q, n, paper)
+        if e.exact or is_exact(quantity):  # the paper's table against its own text; a count to its digits
+            target = (printed(spec["bounds"][0])[0] if lo else 0.0, printed(spec["bounds"][1])[1])
+        elif paper is not None:
+            target = eq.band("magnitude", paper, e.margin)
+        else:
+            target = eq.widened((lo, hi), e.margin)
+        parts.append(judged(c, target, shown(c, paper, target, suffix), reference, paper=paper))
+    detail = {n: p.detail for n, p in zip(ns, parts)} | {"bounds": [lo, hi]}
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), detail)
 
 
 def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """num / den (of seed means) within ``bounds``; in direction only when every ratio's
-    interval lies on the bounds' side of 1 (a factor above 1 claimed, one found)."""
+    """num / den (of seed means) against the paper's, as a range check; in direction only when
+    the ratio misses but lies on the bounds' side of 1 (a factor above 1 claimed, one found)."""
     num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
     q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
-    lo, hi = spec["bounds"]
+    lo, hi = (float(b) for b in spec["bounds"])
     reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
-    return bounded(e, q, ns, spec, reference, "\u00d7", log=True)
+    quantity = {"of": "ratio", "num": spec["num"], "den": spec["den"]}
+    return in_range(e, q, quantity, ns, spec, reference, "\u00d7")
 
 
 def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """a - b against the paper's two numbers (``paper``: [a, b], or one pair per N): our
-    difference's interval meets the difference of the paper's numbers as printed (the claim
-    that a "matches" or "is at" b, in the paper's own terms)."""
+    """a - b against the paper's a - b (its tables' where they print both, else ``paper``: [a,
+    b], or one pair per N), within the "about" margin of the paper's level of b (or of the
+    ``contrast``)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
     q = lambda m, n: scalar(a(m, n)) - scalar(b(m, n))  # noqa: E731
-    verdicts, texts, detail = [], [], {}
+    parts = []
     for n in ns:
-        pa, pb = (printed(x) for x in of_paper(spec["paper"], n))
-        band = (pa[0] - pb[1], pa[1] - pb[0])
-        est = estimate(e, q, n)
-        verdicts.append(judged(est, band, spec.get("direction")))
+        pa, pb = on_paper(e, a, n), on_paper(e, b, n)
+        rounding = 0.0
+        if pa is None or pb is None:
+            pair = of_paper(spec["paper"], n)
+            pa, pb = (float(x) for x in pair)
+            rounding = math.hypot(*(precision(x, e.printed) for x in pair))
+        level = contrast_level(e, spec, n) if "contrast" in spec else pb
+        target = eq.band("about", pa - pb, e.margin, level)
+        if e.exact:  # the paper's tables against its own text
+            (a_lo, a_hi), (b_lo, b_hi) = (printed(x) for x in of_paper(spec["paper"], n))
+            target = (a_lo - b_hi, a_hi - b_lo)
+        c = measured(e, {}, q, n, pa - pb, rounding=rounding)
         x, y = scalar(a(e.m, n)), scalar(b(e.m, n))
-        texts.append(f"{number(x)} vs {number(y)}, difference {est.text()}")
-        detail[n] = {"a": x, "b": y, "difference": est.value, "paper": list(band)}
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
+        text = f"{number(x)} vs {number(y)}, difference {shown(c, pa - pb, target)}"
+        parts.append(judged(c, target, text, spec.get("direction"), a=x, b=y, paper=[pa, pb]))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -399,71 +498,82 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     q = parse(spec["quantity"], "constant check")
     xs = [scalar(q(e.m, n)) for n in ns]
     text = at_each_n(ns, [number(x) for x in xs])
-    return Outcome(HOLDS if max(xs) == min(xs) else FAILS, text, {"ours": dict(zip(ns, xs))})
-
-
-def ordered(est: Estimate) -> tuple[str, float]:
-    """(verdict, one-sided p) of a difference claimed above 0 (see the policy)."""
-    if not est.known:
-        return INCONCLUSIVE, float("nan")
-    right, reversed_ = est.p_above(), est.p_below()
-    return (HOLDS if right < ALPHA else FAILS if reversed_ < ALPHA else INCONCLUSIVE), right
+    return Outcome(REPRODUCED if max(xs) == min(xs) else NOT_REPRODUCED, text, {"ours": dict(zip(ns, xs))}, 0.0)
 
 
 def p_text(p: float) -> str:
     """'p = 0.031'; at two digits, a p that rounds to alpha shows a third (0.0496)."""
-    if not np.isfinite(p):
+    if p is None or not np.isfinite(p):
         return "no spread"
     text = f"{p:.2g}"
     return f"p = {p:.3g}" if float(text) == ALPHA else f"p = {text}"
 
 
+def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part:
+    """A gap claimed above 0, over seeds (paired by seed): reproduced when significant, not
+    reproduced when the reverse is, or when it is shown to be below half the paper's gap (the
+    paper's noise our spread at its seed count)."""
+    value, found = per_seed(e, gap, n)
+    if e.exact:
+        c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
+    else:
+        c = eq.Comparison(value, (-math.inf, math.inf), sd=float(np.std(found, ddof=1)) if len(found) > 1 else None, units=len(found))
+    part = judged(c, ABOVE, "", paper_gap=paper_gap)
+    p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
+    part = replace(part, text=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
+    if part.verdict != UNDECIDED or not c.known or e.exact or paper_gap is None or paper_gap <= 0:
+        return part
+    half = replace(c, paper_var=c.sd**2 / (4 * e.paper_seeds), paper_df="ours")
+    target = (paper_gap / 2, math.inf)
+    where, p = eq.decide(half, target)
+    if where == OUTSIDE:
+        return replace(part, verdict=NOT_REPRODUCED, p=p, text=part.text + f", below half the paper's gap ({number(paper_gap)})")
+    needs = [eq.units_to_decide(c, ABOVE), eq.units_to_decide(half, target)]
+    needed = min((x for x in needs if x is not None), default=None)
+    return replace(part, decide=eq.to_decide(needed, c.unit))
+
+
 def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """``lower`` below ``higher`` at every N, by a one-sided test over seeds of higher - lower;
-    ``every: seed`` also at each seed."""
+    """``lower`` below ``higher`` at every N (``ordered``); ``every: seed`` also at each seed."""
     if spec.get("every") == "horizon":
         return at_every_horizon(e, spec, ns, cfg)
     lower, higher = (parse(spec[k], f"ordering check ({k})") for k in ("lower", "higher"))
     gap = lambda m, n: scalar(higher(m, n)) - scalar(lower(m, n))  # noqa: E731
-    verdicts, texts, detail = [], [], {}
+    parts = []
     for n in ns:
-        est = estimate(e, gap, n)
-        verdict, p = ordered(est)
+        part = ordered(e, gap, n, on_paper(e, gap, n))
         lo, hi = scalar(lower(e.m, n)), scalar(higher(e.m, n))
-        text = f"{number(lo)} vs {number(hi)}, {p_text(p)}"
+        text = f"{number(lo)} vs {number(hi)}, {part.text}"
         if spec.get("every") == "seed":
             pairs = list(zip(*np.broadcast_arrays(np.atleast_1d(lower(e.m, n)), np.atleast_1d(higher(e.m, n)))))
             below = sum(float(a) < float(b) for a, b in pairs)
             text += f", below at {below} of {len(pairs)} seeds"
-            if verdict == HOLDS and below < len(pairs):
-                verdict = DIRECTION
-        verdicts.append(verdict)
-        texts.append(text)
-        detail[n] = {"lower": lo, "higher": hi, "p": p}
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
+            if part.verdict == REPRODUCED and below < len(pairs):
+                part = replace(part, verdict=DIRECTION)
+        parts.append(replace(part, text=text, detail={**part.detail, "lower": lo, "higher": hi}))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """An ordering of two rollout curves (``of: at_end`` quantities) at every horizon they have."""
-    verdicts, texts, detail = [], [], {}
+    parts = []
     for n in ns:
         horizons = e.m.take("rollout", spec["lower"]["model"], n)[0].get("horizon", note=False)
         found = []
         for h in horizons:
             at = {k: {**spec[k], "of": "at_horizon", "horizon": h} for k in ("lower", "higher")}
             found.append(ordering(e, {"kind": "ordering", **at}, [n], cfg))
-        held = sum(o.verdict == HOLDS for o in found)
-        largest = max(o.detail[n]["p"] for o in found)
-        verdicts.append(worst([o.verdict for o in found]))
-        texts.append(f"significant at {held} of {len(found)} horizons ({p_text(largest).replace('p =', 'largest p')})")
-        detail[n] = {int(h): o.detail[n] for h, o in zip(horizons, found)}
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
+        held = sum(o.verdict == REPRODUCED for o in found)
+        inner = combined([Part(o.verdict, "", {}, o.p, o.decide) for o in found], "", {})
+        text = f"significant at {held} of {len(found)} horizons"
+        parts.append(Part(inner.verdict, text, {int(h): o.detail for h, o in zip(horizons, found)}, inner.p, inner.decide))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """The sweep moves from its first point to its last the way ``direction`` says (increasing
-    or decreasing), by a one-sided test over seeds of last - first (``every: step``: each step
-    of it); ``flat``: last - first consistent with no change (its interval holds 0)."""
+    or decreasing; ``every: step``: each step of it), as an ordering; ``flat``: its last point
+    about its first (the "about" margin of the first point's level)."""
     sweep = SWEEPS[spec["sweep"]["of"]]
     sign = {"increasing": 1, "decreasing": -1, "flat": 1}[spec["direction"]]
 
@@ -476,71 +586,68 @@ def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
         return moved
 
-    verdicts, texts, detail = [], [], {}
+    def first(m: Metrics, n: int) -> float:
+        return sweep(m, n, spec["sweep"], cfg)[1][0]
+
+    parts = []
     for n in ns:
         xs, ys = sweep(e.m, n, spec["sweep"], cfg)
         steps = [(i, i + 1) for i in range(len(ys) - 1)] if spec.get("every") == "step" else [(0, -1)]
         if spec["direction"] == "flat":
-            est = estimate(e, step(0, -1), n)
-            verdict, p = judged(est, (0.0, 0.0), None), float("nan")
+            change, level = on_paper(e, step(0, -1), n), on_paper(e, first, n)
+            change, level = change or 0.0, level if level is not None else ys[0]
+            c = measured(e, {}, step(0, -1), n, change)
+            target = eq.band("about", change, e.margin, level)
+            part = judged(c, target, f"change {shown(c, change, target)}")
         else:
-            found = [ordered(estimate(e, step(i, j), n)) for i, j in steps]
-            verdict, p = worst([v for v, _ in found]), max(p for _, p in found)
-        verdicts.append(verdict)
-        moved = f"change {estimate(e, step(0, -1), n).text()}" if spec["direction"] == "flat" else p_text(p)
+            inner = [ordered(e, step(i, j), n, on_paper(e, step(i, j), n)) for i, j in steps]
+            part = combined([*inner], "", {})
+            part = Part(part.verdict, inner[0].text.split(", ")[-1] if len(inner) == 1 else "", {}, part.p, part.decide)
         points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
-        texts.append(f"{points} over {number(xs[0])}--{number(xs[-1])}, {moved}")
-        detail[n] = {"x": list(map(float, xs)), "y": list(map(float, ys)), "p": p}
-    return Outcome(worst(verdicts), at_each_n(ns, texts), detail)
+        text = f"{points} over {number(xs[0])}--{number(xs[-1])}" + (f", {part.text}" if part.text else "")
+        parts.append(replace(part, text=text, detail={**part.detail, "x": list(map(float, xs)), "y": list(map(float, ys))}))
+    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
-TESTS = ("fisher", "stratified", "binomial", "welch", "paired")
+TESTS = ("stratified", "fisher")
 
 
 def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """A one-sided (``alternative``, default greater: a above b) test at ``ALPHA``; ``expect``
-    says whether the paper finds the difference significant."""
+    """A one-sided (``alternative``, default greater: a above b) test the paper finds
+    significant: reproduced when ours is, not reproduced when the reverse is; undecided with
+    the episodes that would decide it (a's pooled over its seeds, b's grown alike)."""
     m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
     if test == "stratified" and e.exact:
         test = "fisher"  # the paper prints counts, not layouts
-    texts, detail, verdicts = [], {}, []
+    reverse = {"greater": "less", "less": "greater"}[alternative]
+    parts = []
     for n in ns:
-        a = np.asarray(samples(m, n, spec["a"], cfg), float)
-        if test == "binomial":
-            hits, total = int(a.sum()), len(a)
-            p = stats.binomtest(hits, total, spec["rate"], alternative=alternative).pvalue
-            effect = hits / total - spec["rate"]
-            texts.append(f"{hits}/{total} vs rate {number(spec['rate'])}, p = {p:.3g}")
-        elif test == "stratified":
-            hits, total, b_hits, b_total, p, per_seed = stratified(m, n, spec["a"], spec["b"], alternative)
-            effect = hits / total - b_hits / b_total
-            seeds = ", ".join(f"{p_seed:.2g}" for p_seed in per_seed.values())
-            texts.append(f"{hits}/{total} vs {b_hits}/{b_total}, p = {p:.3g} within layouts (per seed {seeds})")
-            detail[f"{n} per seed"] = per_seed
+        detail: dict = {"test": test, "alternative": alternative}
+        if test == "stratified":
+            hits, total, b_hits, b_total, p, per_seed_p = stratified(m, n, spec["a"], spec["b"], alternative)
+            p_reverse = stratified(m, n, spec["a"], spec["b"], reverse)[4]
+            seeds = ", ".join(f"{x:.2g}" for x in per_seed_p.values())
+            text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)} within layouts (per seed {seeds})"
+            detail["per seed"] = per_seed_p
         else:
-            b = np.asarray(samples(m, n, spec["b"], cfg), float)
-            if test == "fisher":
-                table = [[int(a.sum()), len(a) - int(a.sum())], [int(b.sum()), len(b) - int(b.sum())]]
-                p = stats.fisher_exact(table, alternative=alternative).pvalue
-                texts.append(f"{int(a.sum())}/{len(a)} vs {int(b.sum())}/{len(b)}, p = {p:.3g}")
-            else:
-                run_test = (
-                    stats.ttest_rel
-                    if test == "paired"
-                    else lambda x, y, **k: stats.ttest_ind(x, y, equal_var=False, **k)
-                )
-                p = run_test(a, b, alternative=alternative).pvalue
-                texts.append(f"{number(a.mean())} vs {number(b.mean())}, p = {p:.3g}")
-            effect = a.mean() - b.mean()
-        p = float(p)
-        if not np.isfinite(p):  # identical constant groups: no evidence of a difference
-            p = 1.0
-        right_way = effect > 0 if alternative == "greater" else effect < 0 if alternative == "less" else effect != 0
-        significant = p < ALPHA
-        expected = spec["expect"] == "significant"
-        verdicts.append(HOLDS if significant == expected else INCONCLUSIVE if expected and right_way else FAILS)
-        detail[n] = {"test": test, "alternative": alternative, "alpha": ALPHA, "p": p, "effect": float(effect)}
-    return Outcome(worst(verdicts), "; ".join(texts), detail)
+            a, b = (np.asarray(samples(m, n, spec[k], cfg), float) for k in ("a", "b"))
+            hits, total, b_hits, b_total = int(a.sum()), len(a), int(b.sum()), len(b)
+            table = [[hits, total - hits], [b_hits, b_total - b_hits]]
+            p = float(stats.fisher_exact(table, alternative=alternative).pvalue)
+            p_reverse = float(stats.fisher_exact(table, alternative=reverse).pvalue)
+            text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)}"
+        detail |= {"p": p, "p_reverse": p_reverse, "effect": hits / total - b_hits / b_total}
+        if p < ALPHA:
+            parts.append(Part(REPRODUCED, text, detail, p))
+        elif p_reverse < ALPHA:
+            parts.append(Part(NOT_REPRODUCED, text, detail, p_reverse))
+        else:
+            pb = b_hits / b_total
+            c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
+            target = (pb, 1.0) if alternative == "greater" else (0.0, pb)
+            needed = None if e.exact else eq.units_to_decide(c, target)
+            parts.append(Part(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes") if needed else None))
+    return combined(parts, "; ".join(p.text for p in parts), {n: p.detail for n, p in zip(ns, parts)})
 
 
 def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -550,11 +657,8 @@ def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         run_on(e, {k: v for k, v in part.items() if k != "at"}, [EVERY] if part.get("at") == "all" else ns, cfg)
         for part in spec["checks"]
     ]
-    return Outcome(
-        worst([o.verdict for o in found]),
-        "; ".join(o.ours for o in found),
-        {str(i): o.detail for i, o in enumerate(found)},
-    )
+    parts = [Part(o.verdict, o.ours, o.detail, o.p, o.decide) for o in found]
+    return combined(parts, "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)})
 
 
 def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -576,20 +680,40 @@ CHECK_KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
 }
 
 
+def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
+    """The ledger's outcomes with their deciding p-values corrected for their number
+    (``equivalence.corrected``): a decision that does not survive it is undecided."""
+    adjusted = eq.corrected([o.p if o.verdict in DECISIVE else None for o in outcomes], method)
+    decided = sum(q is not None for q in adjusted)
+    found = []
+    for o, q in zip(outcomes, adjusted):
+        if q is not None and q >= ALPHA:
+            why = f"decided at {p_text(o.p)}, not after the correction over {decided} decisions (adjusted {q:.2g})"
+            o = replace(o, verdict=UNDECIDED, decide=why)
+        found.append(replace(o, detail={**o.detail, "p": o.p, "p_adjusted": q}))
+    return found
+
+
+def expected_false(outcomes: list[Outcome]) -> float:
+    """At most how many decisive verdicts are expected false under the correction: the false
+    discovery rate it controls (ALPHA) times the decisions."""
+    return ALPHA * sum(o.verdict in DECISIVE for o in outcomes)
+
+
 # kind -> (required keys, optional keys); what the keys hold: ``schema``
 CHECK_KEYS = {
-    "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes")),
+    "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
     "range": (("quantity", "bounds"), ("direction", "suffix")),
     "ratio": (("num", "den", "bounds"), ("direction",)),
-    "close": (("a", "b", "paper"), ("direction",)),
+    "close": (("a", "b", "paper"), ("direction", "contrast")),
     "constant": (("quantity",), ()),
     "ordering": (("lower", "higher"), ("every",)),
     "monotone": (("sweep", "direction"), ("every",)),
-    "significance": (("test", "a", "expect"), ("b", "rate", "alternative")),
+    "significance": (("test", "a", "b", "expect"), ("alternative",)),
     "all": (("checks",), ()),
     "none": (("why",), ()),
 }
-QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher")
+QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher", "contrast")
 
 
 @functools.cache
@@ -636,17 +760,10 @@ def schema() -> dict:
         "b": counted,
         "test": {"enum": list(TESTS), "message": f"test {{value}} is not one of {', '.join(TESTS)}"},
         "expect": {
-            "enum": ["significant", "not significant"],
-            "message": "expect is 'significant' or 'not significant'",
+            "const": "significant",
+            "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
         },
     }
-    rules["significance"]["allOf"] = [
-        {
-            "if": {"properties": {"test": {"const": "binomial"}}},
-            "then": {"required": ["rate"], "message": "test 'binomial' needs rate"},
-            "else": {"required": ["b"], "message": "a test of two samples needs b"},
-        }
-    ]
     rules["all"]["properties"]["checks"] = {
         "type": "array",
         "items": {
@@ -674,6 +791,13 @@ def validate(spec: dict, where: str) -> None:
         raise PipelineError(
             f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
         )
+    zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
+    if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
+        raise PipelineError(f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against")
+    for key in ("paper", "bounds"):
+        for x in numbers_of(spec.get(key)):
+            if "e" in spelling(x).lower() and not isinstance(x, float):
+                raise PipelineError(f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it")
 
 
 @functools.cache
@@ -685,9 +809,9 @@ def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return CHECK_KINDS[spec["kind"]](e, spec, ns, cfg)
 
 
-def run(m: Metrics, spec: dict, ns: list[int], cfg: dict, seeds: list[int] | None = None) -> Outcome:
-    """The check on a build's metrics, on ``seeds`` (default every seed)."""
-    return run_on(Evidence.of(m, seeds), spec, ns, cfg)
+def run(m: Metrics, spec: dict, ns: list[int], cfg: dict, paper: Metrics | None = None, paper_seeds: int = 3) -> Outcome:
+    """The check on a build's metrics (every seed) against ``paper``, the paper's numbers."""
+    return run_on(Evidence(m, paper, paper_seeds), spec, ns, cfg)
 
 
 # ---------------------------------------------------------------- sweeps and samples
@@ -803,3 +927,12 @@ def samples(m: Metrics, n: int, spec: dict, cfg: dict) -> list[float]:
         return [float(v) for r in m.take("planning", spec["model"], n) for v in r.get(f"per_episode.{spec['field']}")]
     found = parse(spec, "significance check")(m, n)
     return list(np.atleast_1d(found))
+
+
+def numbers_of(value) -> list:
+    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
+    if isinstance(value, dict):
+        return [x for v in value.values() for x in numbers_of(v)]
+    if isinstance(value, list):
+        return [x for v in value for x in numbers_of(v)]
+    return [] if value is None else [value]

@@ -43,9 +43,11 @@ from swm.render import numbers, verb
 from swm.reproduction import checks, papers
 from swm.reproduction.compare import read_paper
 from swm.render.latex import ragged_columns, row
-from swm.render.lineage import Lineage
+from swm.render.lineage import Lineage, key as lineage_key
 from swm.render.load import Metrics, load, tex_escape
 from swm.render.quantities import EVERY
+from swm.reproduction import equivalence as eq
+from swm.reproduction.equivalence import MARGIN, SENSITIVITY
 
 TAGS = ("qualified", "retracted", "no table", "timed")
 CLAIM_KEYS = ("id", "section", "claim", "paper", "check")
@@ -187,14 +189,17 @@ def object_counts(m: Metrics, claim: dict, cfg: dict) -> list[int]:
     return [int(n) for n in (at or m.ns("onestep"))]
 
 
-def judge(m: Metrics, claim: dict, cfg: dict, exact: bool = False) -> checks.Outcome:
-    """The claim's outcome on its seeds (``seeds``, default all) with every seed's spread, or
-    "not run" when its metrics (or its object counts) are absent; ``exact``: ``m`` is the
-    paper's own numbers under the claim's protocol."""
+def judge(
+    m: Metrics, claim: dict, cfg: dict, paper: Metrics | None = None, exact: bool = False, margin: float = MARGIN
+) -> checks.Outcome:
+    """The claim's outcome on every seed of ``m`` against ``paper`` (the paper's numbers under
+    the claim's protocol), or "not run" when its metrics (or its object counts) are absent;
+    ``exact``: ``m`` is the paper's own numbers; ``margin``: of every margin rule."""
     ns = object_counts(m, claim, cfg)
     if not ns:
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
-    evidence = checks.Evidence(m, m, exact=True) if exact else checks.Evidence.of(m, claim.get("seeds"))
+    behind = len(claim["seeds"]) if "seeds" in claim else claim["check"].get("paper_seeds", len(PAPER_SEEDS))
+    evidence = checks.Evidence(m, paper, behind, exact, margin, str(claim["paper"]))
     try:
         return checks.run_on(evidence, claim["check"], ns, cfg)
     except PipelineError as err:  # absent metrics (the ledger was checked when read)
@@ -203,20 +208,48 @@ def judge(m: Metrics, claim: dict, cfg: dict, exact: bool = False) -> checks.Out
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
 
 
-def leave_one_out(m: Metrics, claim: dict, cfg: dict, verdict: str) -> dict:
-    """The claim's verdict on the build's seeds with each one left out in turn, and how many of
-    them agree with ``verdict``; a subset that lacks what the claim reads (the seed of its
-    protocol, or of a planning condition that runs once) is not counted."""
-    seeds, found = m.seeds(), {}
+def judge_all(
+    m: Metrics, claims: list[dict], cfg: dict, papers_: "PaperNumbers", margin: float = MARGIN, checks_=None
+) -> list[checks.Outcome]:
+    """Every claim judged on ``m`` (``checks_``: a check per claim in place of its own, None
+    to keep it), the deciding p-values corrected over the ledger (``checks.settled``)."""
+    found = []
+    for i, claim in enumerate(claims):
+        if checks_ is not None and checks_[i] is not None:
+            claim = {**claim, "check": checks_[i]}
+        found.append(judge(m, claim, cfg, papers_.of(claim), margin=margin))
+    return checks.settled(found)
+
+
+class PaperNumbers:
+    """The paper's numbers as metrics under each protocol (seed 0, or every seed), built once."""
+
+    def __init__(self, groups: list[dict], cfg: dict) -> None:
+        self.groups, self.cfg, self._found = groups, cfg, {}
+
+    def of(self, claim: dict) -> Metrics:
+        seed_zero = claim.get("seeds") == [0]
+        if seed_zero not in self._found:
+            self._found[seed_zero] = papers.paper_metrics(self.groups, seed_zero, self.cfg.get("ablation"))
+        return self._found[seed_zero]
+
+
+def leave_one_out(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers) -> dict[str, dict[int, str]]:
+    """{claim id: {seed left out: the verdict on the others}}: the ledger judged with each seed
+    of the build left out in turn (a claim of seed 0 keeps its protocol, so seed 0 is never left
+    out of it); a verdict that is not run there is not counted."""
+    seeds, found = m.seeds(), {c["id"]: {} for c in claims}
     for out in seeds if len(seeds) > 2 else []:  # two seeds left: a spread of one difference
         kept = [s for s in seeds if s != out]
-        own = [s for s in claim.get("seeds", kept) if s in kept]
-        if not own:
-            continue
-        outcome = judge(m.of_seeds(kept), {**claim, "seeds": own}, cfg)
-        if outcome.verdict != checks.NOT_RUN:
-            found[out] = outcome.verdict
-    return {"agree": sum(v == verdict for v in found.values()), "of": len(found), "verdicts": found}
+        outcomes = judge_all(m.of_seeds(kept, Lineage()), claims, cfg, papers_)
+        for claim, outcome in zip(claims, outcomes):
+            if outcome.verdict != checks.NOT_RUN and not (claim.get("seeds") == [0] and out == 0):
+                found[claim["id"]][out] = outcome.verdict
+    return found
+
+
+def agreeing(verdicts: dict[int, str], verdict: str) -> dict:
+    return {"agree": sum(v == verdict for v in verdicts.values()), "of": len(verdicts), "verdicts": verdicts}
 
 
 PAPER_SEEDS = [0, 1, 2]  # the paper's seeds: a build with more also judges every claim on these
@@ -248,18 +281,21 @@ def upright_check(spec: dict) -> dict | None:
     return swapped(spec)
 
 
-def robustness(m: Metrics, claim: dict, cfg: dict) -> dict:
-    """The claim's verdict on the paper's seeds alone (a build with more seeds), and with pose
-    error scored on upright boxes only (a claim about pose error, one-step or rollout); None where the
-    axis does not apply or its metrics are absent."""
-    found = {"paper_seeds": None, "upright": None}
+def robustness(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers) -> list[dict]:
+    """Each claim's verdict on the paper's seeds alone (a build with more seeds), and with pose
+    error scored on upright boxes only (a claim about pose error, one-step or rollout), each
+    axis corrected over the ledger as the verdicts are; None where the axis does not apply or
+    its metrics are absent."""
+    found = [{"paper_seeds": None, "upright": None} for _ in claims]
     if set(m.seeds()) > set(PAPER_SEEDS):
-        own = [s for s in claim.get("seeds", PAPER_SEEDS) if s in PAPER_SEEDS]
-        found["paper_seeds"] = judge(m.of_seeds(PAPER_SEEDS, Lineage()), {**claim, "seeds": own}, cfg).verdict
-    upright = upright_check(claim["check"])
-    if upright is not None:
-        verdict = judge(m.of_seeds(m.seeds(), Lineage()), {**claim, "check": upright}, cfg).verdict
-        found["upright"] = None if verdict == checks.NOT_RUN else verdict
+        for row, outcome in zip(found, judge_all(m.of_seeds(PAPER_SEEDS, Lineage()), claims, cfg, papers_)):
+            row["paper_seeds"] = outcome.verdict
+    upright = [upright_check(c["check"]) for c in claims]
+    if any(u is not None for u in upright):
+        outcomes = judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, checks_=upright)
+        for row, check, outcome in zip(found, upright, outcomes):
+            if check is not None and outcome.verdict != checks.NOT_RUN:
+                row["upright"] = outcome.verdict
     return found
 
 
@@ -267,17 +303,16 @@ def agreement(found: dict) -> str:
     return f"{found['agree']}/{found['of']}" if found["of"] else "--"
 
 
-ON_PAPER = {"holds": "holds", "self": "contradicts itself", "absent": "no table", "timed": "timed"}
+ON_PAPER = {"reproduced": "reproduced", "self": "contradicts itself", "absent": "no table", "timed": "timed"}
 
 
 def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
     """The claim's check on the paper's own numbers under its protocol: how it reads there
     (``ON_PAPER``; any other verdict is a misreading, which the tests refuse) and the outcome."""
-    seed_zero = claim.get("seeds") == [0]
-    m = papers.paper_metrics(groups, seed_zero, cfg.get("ablation"))
-    outcome = judge(m, claim, {**cfg, "objects": None}, exact=True)
-    if outcome.verdict == checks.HOLDS:
-        reading = ON_PAPER["holds"]
+    m = groups.of(claim) if isinstance(groups, PaperNumbers) else PaperNumbers(groups, cfg).of(claim)
+    outcome = judge(m, claim, {**cfg, "objects": None}, m, exact=True)
+    if outcome.verdict == checks.REPRODUCED:
+        reading = ON_PAPER["reproduced"]
     elif "disagrees" in claim:
         reading = ON_PAPER["self"]
     elif outcome.verdict == checks.NOT_RUN and "no table" in claim.get("tags", []):
@@ -360,38 +395,47 @@ def plain_tex(text: str) -> str:
 def render_rows(
     m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
-    """The table's body (a row per claim, a cause line where it needs one), the JSON rows and
+    """The table's body (a row per claim, a line below where it needs one), the JSON rows and
     the causes' macros; ``paper``: the paper's numbers (``compare.read_paper``), each claim's
-    check run on them too; a ``withheld`` claim's cause is replaced by the requirement it fails."""
-    causes = Causes(m, cfg)
+    check run on them too and judged against them; a ``withheld`` claim's cause is replaced by
+    the requirement it fails. The verdicts are settled over the whole ledger (the correction),
+    so every claim is judged before any row is written."""
+    causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
     withheld = withheld or {}
-    body, rows, section = [], [], None
+    ours_cells, raw = [], []
     for claim in claims:
+        op = f"check '{claim['check']['kind']}' of the claims ledger"
+        with m.lineage.cell(claim["id"], "ours", op) as ours:
+            outcome = judge(m, claim, cfg, papers_.of(claim))
+            ours.text = plain_tex(outcome.ours)
+        ours_cells.append(ours)
+        raw.append(outcome)
+    outcomes = checks.settled(raw)
+    margins = {f"{round(100 * x)} %": judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, x) for x in SENSITIVITY}
+    loo = leave_one_out(m, claims, cfg, papers_)
+    axes = robustness(m, claims, cfg, papers_)
+    body, rows, section = [], [], None
+    for i, (claim, outcome, ours) in enumerate(zip(claims, outcomes, ours_cells)):
         if claim["section"] != section:
             section = claim["section"]
             body += (["\\midrule"] if body else []) + [
                 row([f"\\multicolumn{{7}}{{@{{}}l}}{{\\textbf{{{plain_tex(section)}}}}}"])
             ]
         tags = "".join(f" \\emph{{({t})}}" for t in claim.get("tags", []))
-        reading = on_paper(paper, claim, cfg)
-        check = claim["check"]
-        op = f"check '{check['kind']}' of the claims ledger"
+        reading = on_paper(papers_, claim, cfg)
+        op = f"check '{claim['check']['kind']}' of the claims ledger"
         name = claim["id"]
         cells = [name, plain_tex(claim["claim"]) + tags, plain_tex(str(claim["paper"]))]
-        with m.lineage.cell(name, "ours", op) as ours:
-            outcome = judge(m, claim, cfg)
-            ours.text = plain_tex(outcome.ours)
-        with m.lineage.cell(name, "verdict", f"verdict of {op}") as verdict:
+        with m.lineage.cell(name, "verdict", f"verdict of {op}, corrected over the ledger") as verdict:
+            m.lineage.replay(m.lineage.numbers[lineage_key(name, "ours")]["reads"])
             verdict.text = outcome.verdict
-        cells += [ours, verdict, plain_tex(reading["reading"])]
-        with m.lineage.cell(
-            name, "leave-one-out", f"the {op} on every seed but one, agreeing with the verdict"
-        ) as kept:
-            loo = leave_one_out(m, claim, cfg, outcome.verdict)
-            kept.text = agreement(loo)
-        body.append(row(m.lineage.row(name, [*cells, kept])))
+        with m.lineage.cell(name, "leave-one-out", f"the {op} on every seed but one, agreeing with the verdict") as kept:
+            m.lineage.replay(m.lineage.numbers[lineage_key(name, "ours")]["reads"])
+            agreed = agreeing(loo[name], outcome.verdict)
+            kept.text = agreement(agreed)
+        body.append(row(m.lineage.row(name, [*cells, ours, verdict, plain_tex(reading["reading"]), kept])))
         cause = None
-        if outcome.verdict in (checks.FAILS, checks.DIRECTION):
+        if outcome.verdict in (checks.NOT_REPRODUCED, checks.DIRECTION):
             cause = claim.get("cause") or UNDIAGNOSED
             if name in withheld:  # its macros named, not computed; the order in math
                 why = MACRO.sub(r"\1", withheld[name])
@@ -404,6 +448,10 @@ def render_rows(
             with below(m, name, "not run") as line:  # the table names what is absent; the JSON also what is there
                 line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
             body.append(line.row)
+        elif outcome.verdict == checks.UNDECIDED and outcome.decide:
+            with below(m, name, "to decide") as line:
+                line.text = plain_tex(outcome.decide)
+            body.append(line.row)
         rows.append(
             {
                 "id": claim["id"],
@@ -411,14 +459,18 @@ def render_rows(
                 "tags": claim.get("tags", []),
                 "claim": claim["claim"],
                 "paper": str(claim["paper"]),
-                "check": check["kind"],
+                "check": claim["check"]["kind"],
                 "ours": outcome.ours,
                 "verdict": outcome.verdict,
+                "p": outcome.p,
+                "p_adjusted": outcome.detail.get("p_adjusted"),
+                "decide": outcome.decide,
+                "margins": {k: found[i].verdict for k, found in margins.items()},
                 "cause": cause,
                 "detail": json_safe(outcome.detail),
                 "on_paper": json_safe(reading),
-                "leave_one_out": json_safe(loo),
-                **robustness(m, claim, cfg),
+                "leave_one_out": json_safe(agreed),
+                **axes[i],
             }
         )
     return body, rows, causes
@@ -447,11 +499,11 @@ class Line:
 def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
     """The line under a claim's row, its cause or why it was not run, computed in the block
     with its lineage and set across the table."""
-    op = (
-        "the ledger's cause, its macros computed by numbers.tex"
-        if what == "cause"
-        else "the absent metrics, as the check found them"
-    )
+    op = {
+        "cause": "the ledger's cause, its macros computed by numbers.tex",
+        "not run": "the absent metrics, as the check found them",
+        "to decide": "the seeds or episodes that would decide the check at its observed value and spread",
+    }[what]
     line = Line()
     with m.lineage.cell(claim, what, op) as found:
         yield line
@@ -463,17 +515,39 @@ def counts(rows: list[dict]) -> dict[str, int]:
     return {v: sum(r["verdict"] == v for r in rows) for v in checks.VERDICTS}
 
 
-def claims_text(body: list[str], tally: dict[str, int], prov: dict) -> str:
+def correction(rows: list[dict]) -> dict:
+    """The correction's summary: decisions, at most how many expected false, and how many
+    survive Benjamini-Yekutieli (the sensitivity: valid however the claims' metrics depend)."""
+    decided = [r for r in rows if r["verdict"] in checks.DECISIVE]
+    by = eq.corrected([r["p"] if r["verdict"] in checks.DECISIVE else None for r in rows], "by")
+    return {
+        "method": "Benjamini-Hochberg",
+        "alpha": eq.ALPHA,
+        "decisive": len(decided),
+        "expected_false": round(eq.ALPHA * len(decided), 2),
+        "survive_by": sum(q is not None and q < eq.ALPHA for q in by),
+    }
+
+
+def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
+    caption = (
+        f"The paper's claims, each judged on our metrics ({summary}; of the {fdr['decisive']} decided, at most "
+        f"{fdr['expected_false']:.1f} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
+        f"{fdr['survive_by']} survive Benjamini-Yekutieli's). Reproduced: our interval, which carries our spread "
+        "over seeds and the paper's own noise, lies within the margin of the paper's number (80-125~\\% for a "
+        "magnitude, 20~\\% of the compared level for an equality), or an ordering is significant; not reproduced: "
+        "it lies wholly outside, or the reverse order is significant; undecided: neither, with the seeds or "
+        "episodes that would decide it below (the policy: docs/claims.md). Ours: the mean over every seed, its "
+        "90~\\% interval, against the paper's number (the band that counts as it). A claim not reproduced gives "
+        "its cause below it. On the paper: the same check on the paper's own numbers (no table: it prints none "
+        "behind the claim; contradicts itself: a table of the paper says otherwise than its text). One seed out: of "
+        "the verdicts on every seed but one, in turn, how many agree (at three seeds it judges two)."
+    )
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",
-        f"\\caption{{The paper's claims, each checked on our metrics ({summary}). A claim that does not hold, "
-        "or holds in direction only, gives its cause below it; ours: the value with its 95~\\% interval over seeds, "
-        "or a test's p (the policy: workflow/reference/claims.yaml's header). On the paper: the same check on the "
-        "paper's own numbers (no table: it prints none behind the claim; contradicts itself: a table of the paper "
-        "says otherwise than its text). One seed out: of the verdicts on every seed but one, in turn, how many "
-        "agree.}\\label{tab:claims}\\\\",
+        f"\\caption{{{caption}}}\\label{{tab:claims}}\\\\",
         "\\toprule",
         head,
         "\\midrule",
@@ -502,9 +576,10 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     if unmet_:  # withheld: the table again, those causes replaced (a fresh lineage)
         m = load(paths, context="claims")
         body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
-    tally, record = counts(rows), prov()
-    text = claims_text(body, tally, record)
-    return text, m.lineage, {"kind": "claims", "counts": tally, "claims": rows, "provenance": record}
+    tally, fdr, record = counts(rows), correction(rows), prov()
+    text = claims_text(body, tally, fdr, record)
+    document = {"kind": "claims", "counts": tally, "correction": fdr, "claims": rows, "provenance": record}
+    return text, m.lineage, document
 
 
 rebuild = verb.rebuilder(rendered)

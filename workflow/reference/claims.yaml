@@ -15,28 +15,17 @@
 # another claim's verdict, {claim: C70, verdict: holds}, or an order of two macros, {order:
 # ['\A', '<', '\B']}; one that fails stops the claims job with one line naming the claim).
 #
-# The statistical policy (in full: swm/reproduction/checks.py), one for every check, alpha 0.05:
-# - a number the paper prints stands for what it rounds from (0.23: 0.225-0.235; 2.5-4.6x:
-#   2.45-4.65); no claim has a tolerance of its own;
-# - a value (value, range, ratio, close: a - b against the paper's a - b) holds when our 95 %
-#   interval meets the paper's number: the claim's value on its seeds, its interval from the
-#   spread of the per-seed values over every seed of the build (t, n - 1 degrees of freedom);
-#   where the paper prints a ± over seeds (paper_sd), by Welch's test against it; a success
-#   rate of a condition with the paper's episode count (episodes) by Fisher's exact test of
-#   the two counts; a condition that runs once over its episodes (Clopper-Pearson for a rate);
-#   holds in direction only when the magnitude misses but the interval lies wholly on the
-#   claimed side (direction); does not hold when it misses both;
-# - an ordering or a sweep's trend holds when a one-sided t test over seeds (paired by seed)
-#   is significant at every N, does not hold when the opposite is significant at some N, and
-#   is inconclusive otherwise; planning success of two conditions is compared within layouts
-#   (test: stratified), since their training seeds replay the same layouts;
-# - counts the architecture fixes (parameters, FLOPs) are compared exactly;
-# - at 3 seeds an interval is wide (t = 4.30): "holds" says the paper's number is within our
-#   seed-to-seed noise, not that we measured it to the paper's precision; at one seed no
-#   spread is known and a statistical verdict is inconclusive;
-# - every check also runs on the paper's own numbers (workflow/reference/paper.yaml), taken
-#   as exact; a claim must hold there, unless the paper prints nothing behind it (no table)
-#   or the ledger names the table cell that contradicts it (disagrees).
+# The statistical policy, one for every check (docs/claims.md says it in full; the check kinds
+# are swm/reproduction/checks.py, the statistics swm/reproduction/equivalence.py): ours is the
+# mean over every seed of the build, with an interval that carries our spread and the paper's
+# noise; a margin rule per kind of statement (a magnitude within 80-125 %, "A is about B" within
+# 20 % of the compared level, "near zero" within 20 % of the named contrast, an architecture
+# count exactly) decides reproduced, not reproduced or undecided; the deciding p-values are
+# corrected over the ledger. A number is written as the paper prints it (its digits are its
+# precision); a number the paper states in words ("halves") is exact. No claim has a tolerance
+# of its own. Every check also runs on the paper's own numbers (workflow/reference/paper.yaml),
+# taken as exact; a claim must be reproduced there, unless the paper prints nothing behind it
+# (no table) or the ledger names the table cell that contradicts it (disagrees).
 # A claim repeated in the introduction or the conclusion is listed once, where the paper first
 # makes it; a claim no metric of ours can check is a row with check {kind: none, why: ...}.
 # Ids are never reused: C28 (the gate step larger than featurisation in absolute L2) is retired,
@@ -152,10 +141,10 @@
   paper: 0.23 vs 0.15, n.s.
   cause: 'Our random solves nothing on our layouts (see the random claim), so sparse is significantly better; on the released code''s layout and action streams the paper''s verdict returns (the released-code claim below).'
   requires:
-    - {claim: C70, verdict: holds}
+    - {claim: C70, verdict: reproduced}
   at: planning
-  check: {kind: significance, test: stratified, expect: not significant, alternative: greater,
-          a: {of: episodes, model: sparse_contact, field: success}, b: {of: episodes, model: random, field: success}}
+  check: {kind: close, a: {of: mean, model: sparse_contact, field: success, kind: planning},
+          b: {of: mean, model: random, field: success, kind: planning}, paper: [0.23, 0.15]}
 - id: C15
   section: Abstract
   claim: Sparse is separated from dense in planning at every training seed.
@@ -360,7 +349,7 @@
   disagrees: 'Table III: sparse 0.373 / 0.293 / 0.182 against no-op 0.277 / 0.180 / 0.108 at horizon 20'
   cause: 'As the paper itself says, sparse is worse than no-op in closed loop (\SparseRolloutLtwoNThree against \NoopRolloutLtwoNThree).'
   check: {kind: close, a: {of: mean_at_end, model: sparse, field: l2.overall}, b: {of: mean_at_end, model: noop, field: l2.overall},
-          paper: ["0.00", "0.00"]}
+          paper: ["0.00", "0.00"], contrast: {of: mean_at_end, model: noop, field: l2.overall}}
 - id: C39
   section: Sec. VII (world model)
   claim: On movers at horizon 20 sparse is at roughly no-op quality.
@@ -374,7 +363,8 @@
   paper: near 0
   tags: [qualified, no table]
   cause: 'Objects that never move still drift in closed loop: the gate fires on \SparseGateUnchangedClosedNThree of unchanged objects (\SparseGateUnchangedOnestepNThree teacher-forced, so not a gate defect) and each firing adds the overshooting delta; the runaway tail (rollout diagnosis) does the rest.'
-  check: {kind: value, quantity: {of: mean_at_end, model: sparse, field: l2.static}, paper: "0.0"}
+  check: {kind: value, quantity: {of: mean_at_end, model: sparse, field: l2.static}, paper: 0,
+          contrast: {of: mean_at_end, model: sparse, field: l2.overall}}
 - id: C41
   section: Sec. VII (world model)
   claim: Dense drifts, its rollout error growing with the horizon.
@@ -396,7 +386,7 @@
   paper: cannot run
   tags: [no table]
   at: all
-  check: {kind: value, quantity: {of: transfer_runs, model: dense}, paper: "0.0"}
+  check: {kind: value, quantity: {of: transfer_runs, model: dense}, paper: 0}
 - id: C44
   section: Sec. VII (world model)
   claim: With 25 % of the train episodes sparse reaches about 90 % of its full-data F1.
@@ -404,7 +394,7 @@
   tags: [no table]
   at: [3]
   seeds: [0]
-  check: {kind: value, quantity: {of: percent_of, name: sparse_frac0.25, base: sparse}, paper: "9e1"}
+  check: {kind: value, quantity: {of: percent_of, name: sparse_frac0.25, base: sparse}, paper: 90}
 - id: C45
   section: Sec. VII (world model)
   claim: Sparse beats dense at every data budget (F1), while dense stays flat.
@@ -456,14 +446,14 @@
   cause: 'On our layouts, which start the target box closer to the goal (\SparseRoundOneInitialDistNThree against \RandomAuthorsInitialDistNThree on the released code''s), a round-one seed solves an episode now and then (\SparseRoundOneSuccessNThree on average).'
   at: planning
   check: {kind: value, quantity: {of: seed_max, model: sparse_round1, field: success, kind: planning}, paper: "0.00",
-          episodes: 20}
+          episodes: 20, contrast: {of: mean, model: sparse_contact, field: success, kind: planning}}
 - id: C51
   section: Sec. VIII (planning)
   claim: Round 1, the prediction-trained dense model solves nothing.
   paper: "0.00"
   at: planning
   check: {kind: value, quantity: {of: seed_max, model: dense_round1, field: success, kind: planning}, paper: "0.00",
-          episodes: 20}
+          episodes: 20, contrast: {of: mean, model: sparse_contact, field: success, kind: planning}}
 - id: C52
   section: Sec. VIII (planning)
   claim: Round 1's learned models plan worse than random.
@@ -496,7 +486,7 @@
   cause: 'One dense seed solves a single episode (\DensePlanningSuccessSeedMaxNThree); dense otherwise leaves the target box near where it starts.'
   at: planning
   check: {kind: value, quantity: {of: seed_max, model: dense_planning, field: success, kind: planning}, paper: "0.00",
-          episodes: 20}
+          episodes: 20, contrast: {of: mean, model: sparse_contact, field: success, kind: planning}}
 - id: C56
   section: Sec. VIII (planning)
   claim: Sparse (contact) ends 0.204 ± 0.019 m from the goal.
@@ -629,9 +619,8 @@
   claim: "Under the released code's layout and action streams: sparse's planning success is not significantly better than random's."
   paper: 0.23 vs 0.15, n.s.
   at: planning
-  check: {kind: significance, test: stratified, expect: not significant, alternative: greater,
-          a: {of: episodes, model: sparse_contact_authors, field: success},
-          b: {of: episodes, model: random_authors, field: success}}
+  check: {kind: close, a: {of: mean, model: sparse_contact_authors, field: success, kind: planning},
+          b: {of: mean, model: random_authors, field: success, kind: planning}, paper: [0.23, 0.15]}
 - id: C71
   section: Abstract
   claim: "Under the released code's one-step metric (yaw unwrapped): sparse's overall L2 is 2.5-4.6x lower than dense's."
