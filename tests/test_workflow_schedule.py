@@ -80,7 +80,7 @@ def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path,
 def test_a_plan_job_plays_the_episodes_its_conditions_type_gives(tmp_path):
     """planning.episodes_per_job, by type (paper config): the oracle's physics-bound episodes
     spread over jobs, a model condition's all in one job per seed (they share each imagination
-    call), a policy's in one."""
+    call), a policy's in one (random's per seed, swm.plan.perseed)."""
     out = snakemake(copy_project(tmp_path), "-n", "--forceall").stdout
     slices: dict[str, set] = {}
     for condition, seed, first, stop in re.findall(
@@ -89,4 +89,5 @@ def test_a_plan_job_plays_the_episodes_its_conditions_type_gives(tmp_path):
         slices.setdefault(condition, set()).add((int(seed), int(first), int(stop)))
     assert slices["oracle"] == {(0, first, first + 5) for first in range(0, 20, 5)}
     assert slices["sparse_contact"] == slices["dense_round1"] == {(seed, 0, 20) for seed in range(3)}
-    assert slices["random"] == slices["scripted_authors"] == {(0, 0, 20)}
+    assert slices["random"] == {(seed, 0, 20) for seed in range(3)}  # a draw of actions per training seed
+    assert slices["scripted"] == slices["scripted_authors"] == slices["random_authors"] == {(0, 0, 20)}

@@ -17,7 +17,10 @@ A declaration holds, beside its ``type``:
   ``max_steps`` and ``layout_seed``, which every episode needs), ``study``: the top-level
   config keys it takes;
 - ``threads``: its thread count, or the key of config ``planning`` that holds it;
-- ``seeds``: ``training`` (played once per training seed) or ``once`` (the first seed);
+- ``seeds``: ``training`` (played once per training seed) or ``once`` (the first seed); a
+  module may also declare ``SEED_FREE``, the conditions of a ``training`` type that play the
+  same episodes at every seed and so run once (``swm.plan.perseed``, which the workflow and
+  the render stage ask);
 - ``checkpoint`` (default false): it plans on the checkpoint of its ``model`` trained on its
   ``data``.
 """
@@ -84,7 +87,8 @@ def threads(planning: dict, condition: dict) -> int:
 
 
 def seeds(study_seeds: list[int], condition: dict) -> list[int]:
-    """The training seeds ``condition`` is played for: each, or only the first."""
+    """The training seeds ``condition``'s type is played for: each, or only the first (a
+    condition's own, its type's ``SEED_FREE`` taken into account: ``swm.plan.perseed.seeds``)."""
     return study_seeds if condition_type(condition).seeds == "training" else study_seeds[:1]
 
 

@@ -1,5 +1,10 @@
 """The reference conditions that do not plan: the scripted controller that collected the
-data (SPEC §2) and uniform random actions."""
+data (SPEC §2) and uniform random actions.
+
+Random is played once per training seed: each seed's episode i draws its actions from
+(layout ``layout_seed + i``, N, that seed) (``swm.plan.episodes``) on the layouts every condition
+plays, so its success rests on as many draws as a learned model's. Those in ``SEED_FREE``
+play the same episodes at every seed and run once (``swm.plan.perseed``)."""
 
 from __future__ import annotations
 
@@ -15,8 +20,13 @@ CONDITION_TYPE = {  # a policy that does not plan (what the keys mean: swm/plan/
     "planning": [],
     "study": ["policies"],
     "threads": 1,
-    "seeds": "once",
+    "seeds": "training",
 }
+
+# The policies of this type that play the same episodes at every training seed, so run once
+# (swm.plan.perseed): scripted is deterministic on layouts no training seed enters, and the
+# released code seeds the action stream of episode i by i alone (swm.plan.authors).
+SEED_FREE = [{"policy": "scripted"}, {"streams": "authors"}]
 
 
 class Baseline:

@@ -14,7 +14,7 @@ import numpy as np
 from swm.errors import ArtifactError, PipelineError
 from swm.eval.kinds import metric_kinds
 from swm.io import read_json
-from swm.plan import condition_type
+from swm.plan.perseed import per_training_seed
 from swm.render.lineage import Lineage
 
 # Fields each kind must carry besides "kind": the metric kinds declare theirs (swm.eval.kinds).
@@ -130,18 +130,19 @@ class Metrics:
 
     def learned(self, condition: str, n: int) -> bool:
         """Whether a planning condition is played once per training seed, as a learned model
-        is (its type's ``seeds``, ``swm.plan``, from the condition its records hold); not
-        counted as used."""
+        is (``swm.plan.perseed``: a model, and random on our streams; not the oracle, scripted
+        or the released code's streams), from the condition its records hold; not counted as
+        used."""
         found = self.records.get(("planning", condition, n))
         if not found:
             self._missing("planning", condition, f"at N={n}")
-        types = []
+        per_seed = []
         for r in found:
             try:
-                types.append(condition_type(r.get("condition")))
+                per_seed.append(per_training_seed(r.get("condition")))
             except PipelineError as err:
                 raise ArtifactError(f"{r.path}: {err} (rerun its planstats)") from None
-        return all(t.seeds == "training" for t in types)
+        return all(per_seed)
 
     def only_n(self, kind: str) -> int:
         """The one N of ``kind``'s records (planning runs at one object count); fail otherwise."""

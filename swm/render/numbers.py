@@ -511,7 +511,8 @@ GAINS = (("sparse_contact", "sparse_round1"), ("sparse_contact", "random"))  # r
 
 def planning(out: Macros, m: Metrics) -> None:
     """Per condition at the planning N: success, final distance, steps; spread and per-seed
-    extremes of the model conditions; success gains (see the module doc)."""
+    extremes of the conditions played per training seed (the model conditions, random); success
+    gains (see the module doc)."""
     for n in m.ns("planning"):
         suffix = n_word(n)
         out.text(

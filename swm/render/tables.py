@@ -407,10 +407,11 @@ def planseed(m: Metrics) -> Built:
             with m.lineage.cell(row_name, "mean ± std", MEAN_STD) as found:
                 found.text = cell(values(name, field, "planning")(m, n), digits)
             body.append(row(m.lineage.row(row_name, [*cells, found])))
-    head = [row(["model", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
+    head = [row(["condition", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
-        f"learned model, {episodes_phrase(m.used)}; the last column: {seeds_phrase(m.used)} "
+        f"condition played per training seed (a checkpoint, or random actions, per seed; the same layouts), "
+        f"{episodes_phrase(m.used)}; the last column: {seeds_phrase(m.used)} "
         f"(the paper's App.~G uses the population std)."
     )
     return Built(caption, tabular("@{}l" + "c" * (len(seeds) + 1) + "@{}", head, body))

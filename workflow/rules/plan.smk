@@ -1,8 +1,10 @@
 # Planning (SPEC §8): each condition plays the configured episodes, a slice of them per job,
-# per training seed for the types that say so (once for the others); `planstats` gathers a
-# condition and seed's slices into its metric file and its (not reproducible) timing file.
-# What a condition's jobs take follows from its type (swm.plan.TYPES, declared by its module).
+# per training seed for the conditions that depend on it (once, at the first seed, for the
+# others: swm.plan.perseed); `planstats` gathers a condition and seed's slices into its metric
+# file and its (not reproducible) timing file. What a condition's jobs take follows from its
+# type (swm.plan.TYPES, declared by its module).
 import swm.plan as swm_plan
+import swm.plan.perseed as swm_perseed
 
 PLANNING = config["planning"]
 # Table IV's conditions, then those beside them (config planning.beside)
@@ -10,7 +12,7 @@ CONDITIONS = swm_config.planning_conditions(config)
 CONDITION_TYPES = {name: swm_plan.condition_type(c) for name, c in CONDITIONS.items()}
 PLANNING_N = DATASETS["planning"]["n"]
 PLANNING_SEEDS = {
-    name: swm_plan.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
+    name: swm_perseed.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
 }
 PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
 # the (first, stop) episodes of each of a condition's jobs
