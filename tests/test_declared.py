@@ -58,7 +58,11 @@ def test_a_kind_naming_no_data_source_or_no_job_rule_is_refused():
     from swm.eval.kinds import check_jobs, metric_kinds
 
     kinds = metric_kinds()
-    check_jobs(kinds, ["split", "every_count", "heldout", "split_train_heldout"], ["evaluate_qualitative"])
+    check_jobs(
+        kinds,
+        ["split", "every_count", "heldout", "split_train_heldout", "planning_episodes"],
+        ["evaluate_qualitative", "evaluate_nocontact"],
+    )
     bad = {"x": {**kinds["onestep"], "data": "nowhere"}}
     with pytest.raises(DeclarationError, match=r"^swm.eval.onestep: METRIC data 'nowhere' is no data source"):
         check_jobs(bad, ["split"], [])

@@ -9,14 +9,17 @@ are derived from these declarations; adding a kind is its module, no list beside
 - ``help``: the verb's one-line help;
 - ``fields``: the top-level fields every file of the kind carries (``swm.render.load`` checks them);
 - ``data``: the data it reads per (N, seed), one of the sources the rules name
-  (workflow/rules/common.smk ``EVALUATION_DATA``);
+  (workflow/rules/common.smk ``EVALUATION_DATA``); ``planning_episodes`` is per (planning
+  condition, training seed) instead, and a kind of it is read as the planning metrics are
+  (its files' ``model`` the condition, at the planning N);
 - ``config`` (default none): its --config slice, ``{slice key: dotted key of the study config}``;
   each entry's schema is that key's (``swm.config.schema``);
 - ``constants`` (default none): slice entries that are fixed, ``{slice key: value}``;
 - ``timed`` (default False): its files hold wall times, which no rerun reproduces;
 - ``job``: ``"evaluate"`` joins the one job per (model, N) of the paper's kinds; ``"own"`` (the
   default) gets jobs of its own, one per (model, N), so adding it reruns no other evaluation;
-  any other value names a rule written for it in workflow/rules/evaluate.smk (qualitative).
+  any other value names a rule written for it in workflow/rules/evaluate.smk (qualitative,
+  nocontact).
 The paper's kinds (``"evaluate"``) run at every (model, N) the study evaluates, so each has a
 complete set; a kind of its own jobs runs where a table, figure or macro reads it, or, while
 none does (a kind just added), at every (model, N) the study evaluates (evaluate.smk).

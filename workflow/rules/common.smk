@@ -280,12 +280,37 @@ def split_train_heldout(n, seed):
     ]
 
 
+def planning_episodes(condition, seed):
+    """The episodes a planning condition's `plan` jobs played at a training seed (plan.smk
+    EPISODES, a file per job): what a kind of the planner's visited states replays. Its
+    jobs are its own rule's (evaluate.smk), so it takes a condition, not an N."""
+    return [
+        EPISODES.format(condition=condition, seed=seed, first=first, stop=stop)
+        for first, stop in SLICES[condition]
+    ]
+
+
+def nocontact_metrics():
+    """The no-contact motion files (evaluate.smk NOCONTACT_CONDITIONS) of every model
+    condition of Table IV, at each training seed it is played for (plan.smk PLANNING_SEEDS).
+    """
+    return [
+        metric_path("nocontact", name, PLANNING_N, seed)
+        for name in config["planning"]["conditions"]
+        if name in NOCONTACT_CONDITIONS
+        for seed in PLANNING_SEEDS[name]
+    ]
+
+
 EVALUATION_DATA = {
     "split": split_data,
     "every_count": every_count,
     "heldout": heldout_data,
     "split_train_heldout": split_train_heldout,
+    "planning_episodes": planning_episodes,
 }
+# kinds whose files are per planning condition (their "model" is the condition), as planning's
+PLANNING_DATA = "planning_episodes"
 
 
 def evaluation_files(kind, n, seed):
@@ -334,7 +359,10 @@ def declared_inputs(reads):
     """The metric files of resolved reads (swm.render.reads), sorted."""
     found = set()
     for kind, models, objects in reads:
-        if kind in ("planning", "plantime"):
+        if (
+            kind in ("planning", "plantime")
+            or METRICS.get(kind, {}).get("data") == PLANNING_DATA
+        ):
             found |= {
                 metric_path(kind, c, PLANNING_N, s)
                 for c in models

@@ -75,7 +75,8 @@ for _block, _seeds in SEED_BLOCKS.items():
 # Every checkpoint the study evaluates (a table, figure or macro reads a metric of it) gets
 # the paper's kinds, so each has a complete set, and the kinds of their own jobs that nothing
 # reads yet (a kind just added); a kind of its own jobs that something reads is computed where
-# it is read (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints).
+# it is read (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints); and the
+# no-contact motion of every model condition of Table IV (below).
 rule all_evaluations:
     input:
         lambda wildcards: [
@@ -88,7 +89,8 @@ rule all_evaluations:
                 *(k for k in OWN_KINDS if not checkpoints_of(RENDERED_METRICS, [k])),
             ]
             for path in per_seed(metric_path(kind, model, n, "{seed}"))
-        ],
+        ]
+        + nocontact_metrics(),
 
 
 QUALITATIVE = config["evaluation"]["qualitative"]
@@ -125,6 +127,66 @@ rule evaluate_qualitative:
     shell:
         "python -m swm qualitative --data {input.data} --seed {wildcards.seed} --config {params.cfg:q}"
         " --out {output} {params.pairs} > {log} 2>&1"
+
+
+# The box motion a planning model predicts on the states its planner visits where nothing
+# touches a box (swm/eval/nocontact.py): one job per model condition and training seed, which
+# replays that condition's recorded episodes (plan.smk's files) in the simulator. Every model
+# condition can be built; the target (and all_evaluations) asks for Table IV's.
+import swm.plan as swm_plan
+
+NOCONTACT = "nocontact"
+NOCONTACT_CONDITIONS = {
+    name: c
+    for name, c in swm_config.planning_conditions(config).items()
+    if swm_plan.condition_type(c).checkpoint
+}
+
+
+rule evaluate_nocontact:
+    input:
+        checkpoint=lambda wildcards: trained_path(
+            NOCONTACT_CONDITIONS[wildcards.condition]["model"],
+            NOCONTACT_CONDITIONS[wildcards.condition]["data"],
+            wildcards.seed,
+        ),
+        episodes=lambda wildcards: planning_episodes(
+            wildcards.condition, wildcards.seed
+        ),
+    output:
+        metric_path(NOCONTACT, "{condition}", DATASETS["planning"]["n"], "{seed}"),
+    log:
+        log_path(f"evaluate/{NOCONTACT}", "{condition}_seed{seed}"),
+    benchmark:
+        bench_path(f"evaluate/{NOCONTACT}", "{condition}_seed{seed}")
+    wildcard_constraints:
+        condition="|".join(
+            re.escape(c) for c in sorted(NOCONTACT_CONDITIONS, key=len, reverse=True)
+        ),
+    group:
+        "evaluate"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,  # it plays the condition's episodes again: as long as its plan jobs
+    params:
+        cfg=as_json(metric_slice(NOCONTACT)),
+        code=lambda wildcards: code_key(
+            NOCONTACT,
+            swm_plan.controller_module(NOCONTACT_CONDITIONS[wildcards.condition]),
+            family(NOCONTACT_CONDITIONS[wildcards.condition]["model"]),
+        ),
+    shell:
+        "python -m swm nocontact --checkpoint {input.checkpoint} --episodes {input.episodes}"
+        " --condition {wildcards.condition} --seed {wildcards.seed} --config {params.cfg:q}"
+        " --out {output} > {log} 2>&1"
+
+
+rule all_nocontact:
+    input:
+        lambda wildcards: nocontact_metrics(),
 
 
 # a kind names a data source there is, and a job that is the bundle, its own or a rule above
