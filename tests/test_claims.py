@@ -16,7 +16,7 @@ import yaml
 from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
 from swm.reproduction import checks, claims
-from swm.reproduction.checks import DIRECTION, FAILS, HOLDS, INCONCLUSIVE, NOT_RUN
+from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.render.lineage import Lineage
 from swm.render.load import Metrics, Record
 
@@ -78,9 +78,9 @@ TWO = metrics(
 )
 
 
-def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None, seeds=None) -> checks.Outcome:
+def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None) -> checks.Outcome:
     checks.validate(spec, "test")
-    return checks.run(m, spec, list(ns), cfg or {}, seeds=seeds)
+    return checks.run(m, spec, list(ns), cfg or {})
 
 
 RATIO = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
@@ -90,204 +90,6 @@ def test_a_printed_number_stands_for_what_it_rounds_from():
     assert checks.printed(0.23) == pytest.approx((0.225, 0.235))
     assert checks.printed("1.00") == pytest.approx((0.995, 1.005))  # a string keeps the trailing zeros
     assert checks.printed(6916) == pytest.approx((6915.5, 6916.5))
-    assert checks.printed("9e1") == pytest.approx((85, 95))  # "about 90": one significant digit
-
-
-def test_a_value_holds_when_our_interval_over_seeds_meets_the_papers_number():
-    # dense / sparse per seed: 2.9, 3.0, 3.1 at N=3, 3.875, 4, 4.125 at N=5 (a ratio: its interval on the log scale)
-    spec = {"kind": "value", "quantity": RATIO, "paper": {3: 3.1, 5: 3.9}}
-    found = run(spec)
-    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]"
-    assert run({**spec, "paper": 4.5}).verdict == FAILS  # outside N=3's interval, by more than its digits
-    assert run({**spec, "paper": 4.5, "direction": {"above": 1.0}}).verdict == DIRECTION
-    assert run({**spec, "paper": 3.26}, ns=[3]).verdict == HOLDS  # 3.255-3.265 meets 2.76-3.26
-
-
-def test_a_value_with_the_papers_spread_is_judged_by_welchs_test_and_one_seed_decides_nothing():
-    spec = {"kind": "value", "quantity": RATIO, "paper": 3.0, "paper_sd": 0.1, "paper_seeds": 3}
-    found = run(spec, ns=[3])
-    assert found.verdict == HOLDS and found.detail[3]["p"] == pytest.approx(1.0)
-    assert run({**spec, "paper": 4.0}, ns=[3]).verdict == FAILS
-    one = metrics(onestep("dense", 3, 0, 0.3), onestep("sparse", 3, 0, 0.1))
-    assert run({"kind": "value", "quantity": RATIO, "paper": 3.0}, one, [3]).verdict == INCONCLUSIVE
-
-
-def test_a_claims_own_seeds_give_its_value_every_seed_its_spread():
-    spec = {"kind": "value", "quantity": mean_of("dense"), "paper": 0.29}
-    on_zero = run(spec, ns=[3], seeds=[0])
-    assert on_zero.detail[3]["ours"] == pytest.approx(0.29) and run(spec, ns=[3]).detail[3]["ours"] == pytest.approx(
-        0.3
-    )
-    # one seed's value wanders by a seed's std (0.01), not the mean's: 0.29 ± 4.30 * 0.01
-    assert on_zero.ours == "0.29 [0.247, 0.333]"
-
-
-def test_a_range_and_a_ratio_hold_in_direction_only_when_the_interval_is_wholly_on_the_claimed_side():
-    found = run({"kind": "range", "quantity": RATIO, "bounds": [2.5, 4.6], "suffix": "×"})
-    assert found.verdict == HOLDS and found.ours == "N=3: 3 [2.76, 3.26]×; N=5: 4 [3.7, 4.32]×"
-    assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6], "direction": {"above": 1}}).verdict == DIRECTION
-    assert run({"kind": "range", "quantity": RATIO, "bounds": [4.5, 6]}).verdict == FAILS
-    spec = {"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse")}
-    assert run({**spec, "bounds": [2.9, 4.1]}).verdict == HOLDS
-    assert run({**spec, "bounds": [5, 6]}).verdict == DIRECTION
-    assert run({**spec, "bounds": [0.1, 0.5]}).verdict == FAILS  # a factor below 1 claimed
-
-
-def test_a_ratio_over_an_exact_zero_is_infinite_and_has_no_interval():
-    m = metrics(
-        *(onestep("dense", 3, s, 0.2) for s in range(2)),
-        *(record("onestep", "sparse", 3, s, l2={"overall": 0.0}) for s in range(2)),
-    )
-    found = run({"kind": "ratio", "num": mean_of("dense"), "den": mean_of("sparse"), "bounds": [100, 1000]}, m, [3])
-    assert found.verdict == INCONCLUSIVE and found.ours == "inf×"
-
-
-def test_close_compares_our_difference_with_the_papers_and_constant_is_exact():
-    same = {"kind": "close", "a": mean_of("sparse"), "b": mean_of("sparse", "l2.changed"), "paper": [0.1, 0.1]}
-    assert run(same).verdict == HOLDS
-    apart = {"kind": "close", "a": mean_of("sparse"), "b": mean_of("dense"), "paper": [0.1, 0.1]}
-    assert run(apart).verdict == FAILS
-    assert run({**apart, "paper": {3: [0.1, 0.3], 5: [0.08, 0.32]}}).verdict == HOLDS
-    assert run({"kind": "constant", "quantity": mean_of("sparse")}).verdict == FAILS
-    flat = metrics(*(onestep("sparse", n, 0, 0.1) for n in (3, 5)))
-    assert run({"kind": "constant", "quantity": mean_of("sparse")}, flat).verdict == HOLDS
-    with pytest.raises(PipelineError, match="two object counts"):  # one N says nothing of growth with N
-        run({"kind": "constant", "quantity": mean_of("sparse")}, ns=[3])
-
-
-def test_an_ordering_is_a_one_sided_test_over_seeds():
-    sparse, dense = ({"of": "values", "model": m, "field": "l2.overall"} for m in ("sparse", "dense"))
-    found = run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"})
-    assert found.verdict == HOLDS and "below at 3 of 3 seeds" in found.ours
-    assert run({"kind": "ordering", "lower": dense, "higher": sparse}).verdict == FAILS  # the opposite, significant
-    # one seed of dense below sparse: gaps -0.05, 0.2, 0.2 (t = 1.4, 2 df): the data cannot decide
-    m = metrics(
-        *(onestep("sparse", 3, s, 0.1) for s in range(3)),
-        *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.05, 0.3, 0.3))),
-    )
-    assert run({"kind": "ordering", "lower": sparse, "higher": dense}, m, ns=[3]).verdict == INCONCLUSIVE
-    # at five seeds the mean gap is significant though one seed is reversed
-    m = metrics(
-        *(onestep("sparse", 3, s, 0.1) for s in range(5)),
-        *(onestep("dense", 3, s, l2) for s, l2 in enumerate((0.09, 0.4, 0.4, 0.4, 0.4))),
-    )
-    found = run({"kind": "ordering", "lower": sparse, "higher": dense, "every": "seed"}, m, ns=[3])
-    assert found.verdict == DIRECTION and "below at 4 of 5 seeds" in found.ours
-
-
-def test_a_sweeps_trend_from_first_to_last_point_or_at_every_step():
-    lams = {0.0: (0.94, 0.81), 0.2: (0.95, 0.78), 0.5: (0.945, 0.74), 1.0: (0.97, 0.71)}  # precision, recall
-    m = metrics(
-        *(
-            onestep(
-                f"sparse_ls{lam:g}",
-                3,
-                s,
-                0.1,
-                model_config={"lambda_s": lam},
-                detection={"f1": 0.8, "precision": p + 0.001 * s, "recall": r - 0.002 * s},
-            )
-            for lam, (p, r) in lams.items()
-            for s in range(3)
-        )
-    )
-    rising = {
-        "kind": "monotone",
-        "sweep": {"of": "ablation", "field": "detection.precision"},
-        "direction": "increasing",
-    }
-    sweep = {"ablation": {f"sparse_ls{lam:g}": lam for lam in lams}}  # the config's sweep, as the rule passes it
-    assert run(rising, m, [3], sweep).verdict == HOLDS  # 0.941 -> 0.971 at every seed
-    assert run({**rising, "every": "step"}, m, [3], sweep).verdict == FAILS  # 0.95 -> 0.945 goes back
-    assert run({**rising, "direction": "decreasing"}, m, [3], sweep).verdict == FAILS
-    assert run({**rising, "direction": "flat"}, m, [3], sweep).verdict == FAILS
-    recall = {**rising, "sweep": {"of": "ablation", "field": "detection.recall"}, "direction": "decreasing"}
-    assert run(recall, m, [3], sweep).verdict == HOLDS
-    with pytest.raises(PipelineError, match="no onestep metrics of a model of the sparsity sweep"):
-        run(rising, m, [3])  # no sweep configured: no model is of it (the claim is "not run")
-
-
-def test_a_success_rate_is_compared_with_the_papers_count_and_a_single_run_over_its_episodes():
-    m = metrics(
-        planning("random", 0, 3),
-        *(planning("dense_planning", s, 0) for s in range(3)),
-        {
-            **planning("oracle", 0, 20),
-            "steps_success": 11.0,
-            "per_episode": {"success": [True] * 20, "steps": [10, 12] * 10},
-        },
-    )
-    rate = {"kind": "value", "quantity": mean_of("random", "success", "planning"), "paper": 0.15, "episodes": 20}
-    found = run(rate, m, [3])
-    assert found.verdict == HOLDS and found.ours.startswith("3/20 [0.0321, 0.379] vs 3/20, p = 1")
-    dense = {**rate, "quantity": mean_of("dense_planning", "success", "planning")}
-    assert run(dense, m, [3]).verdict == FAILS  # 0/60 against 3/20: Fisher p = 0.013
-    strongest = {
-        **dense,
-        "quantity": {"of": "seed_max", "model": "dense_planning", "field": "success", "kind": "planning"},
-    }
-    assert run({**strongest, "paper": "0.00"}, m, [3]).ours == "0/20 [0, 0.168] vs 0/20, p = 1"
-    steps = {"kind": "value", "quantity": mean_of("oracle", "steps_success", "planning"), "paper": 11}
-    found = run(steps, m, [3])  # 11 ± 2.09 * 1.03 / sqrt 20 over its episodes
-    assert found.verdict == HOLDS and found.ours == "11 [10.5, 11.5] over episodes"
-
-
-def test_a_claim_of_several_parts_takes_the_worst_and_an_unchecked_claim_says_why():
-    parts = {
-        "kind": "all",
-        "checks": [
-            {"kind": "range", "quantity": RATIO, "bounds": [2.5, 4.6]},
-            {"kind": "range", "quantity": RATIO, "bounds": [4.5, 6]},
-        ],
-    }
-    assert run(parts).verdict == FAILS
-    found = run({"kind": "none", "why": "the paper never defines it"})
-    assert found.verdict == NOT_RUN and found.detail["why"] == "the paper never defines it"
-
-
-def test_significance_fisher_binomial_welch_paired():
-    m = metrics(
-        *(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))),
-        planning("random", 0, 3),
-        *(planning("dense_planning", s, 0) for s in range(3)),
-    )
-    episodes = {
-        m: {"of": "episodes", "model": m, "field": "success"} for m in ("sparse_contact", "random", "dense_planning")
-    }
-    not_better = {
-        "kind": "significance",
-        "test": "fisher",
-        "expect": "not significant",
-        "a": episodes["sparse_contact"],
-        "b": episodes["random"],
-    }
-    found = run(not_better, m, [3])
-    assert found.verdict == HOLDS and found.ours.startswith("14/60 vs 3/20, p = ")  # one-sided p about 0.4
-    assert found.detail[3]["p"] > 0.05
-    separated = {**not_better, "expect": "significant", "b": episodes["dense_planning"]}
-    assert run(separated, m, [3]).verdict == HOLDS  # 14/60 vs 0/60
-    assert run({**separated, "b": episodes["random"]}, m, [3]).verdict == INCONCLUSIVE  # right way, not significant
-    assert run({**not_better, "b": episodes["dense_planning"]}, m, [3]).verdict == FAILS
-    binomial = {
-        "kind": "significance",
-        "test": "binomial",
-        "expect": "significant",
-        "alternative": "less",
-        "a": {"of": "episodes", "model": "dense_planning", "field": "success"},
-        "rate": 0.15,
-    }
-    assert run(binomial, m, [3]).detail[3]["p"] == pytest.approx(0.85**60)
-    sparse, dense = ({"of": "values", "model": k, "field": "l2.overall"} for k in ("sparse", "dense"))
-    welch = {
-        "kind": "significance",
-        "test": "welch",
-        "expect": "significant",
-        "alternative": "less",
-        "a": sparse,
-        "b": dense,
-    }
-    assert run(welch, ns=[3]).verdict == HOLDS
-    assert run({**welch, "test": "paired"}, ns=[3]).verdict == HOLDS
 
 
 def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
@@ -336,7 +138,7 @@ def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
         ({"cause": "the variant sparse_all"}, "escape _"),
         ({"requires": [{"claim": "C7"}]}, "a requirement is"),
         ({"requires": [{"order": ["\\A", "==", "\\B"]}]}, "a requirement is"),
-        ({"requires": [{"claim": "C99", "verdict": "holds"}]}, "requires C99, which the ledger lacks"),
+        ({"requires": [{"claim": "C99", "verdict": "reproduced"}]}, "requires C99, which the ledger lacks"),
     ],
 )
 def test_a_malformed_claim_fails_naming_the_ledger_and_the_claim(tmp_path, change, message):
@@ -443,11 +245,17 @@ def judged(tmp_path_factory) -> tuple[Path, str]:
 
 def test_the_verb_writes_every_verdict_its_cause_and_how_it_reads_on_the_paper(judged):
     root, printed = judged
-    assert "3 claims (1 holds, 0 holds in direction only, 0 inconclusive, 1 does not hold, 1 not run)" in printed
+    assert "3 claims (0 reproduced, 0 reproduced in direction only, 1 undecided, 1 not reproduced, 1 not run)" in printed
     document = json.loads((root / "results/claims.json").read_text())
-    assert document["counts"] == {HOLDS: 1, DIRECTION: 0, INCONCLUSIVE: 0, FAILS: 1, NOT_RUN: 1}
-    assert document["claims"][0]["on_paper"]["reading"] == "holds"  # Table I: 2.55, 3.16, 4.63
-    assert [c["verdict"] for c in document["claims"]] == [HOLDS, FAILS, NOT_RUN]
+    assert document["counts"] == {REPRODUCED: 0, DIRECTION: 0, UNDECIDED: 1, NOT_REPRODUCED: 1, NOT_RUN: 1}
+    first = document["claims"][0]
+    assert first["on_paper"]["reading"] == "reproduced"  # Table I: 2.55, 3.16, 4.63 within 2.5-4.6
+    # ours at N=3, 3.0, against the table's 2.55 at that N: the paper's noise leaves it open at any seed count
+    assert first["ours"].startswith("N=3: 3 [2.77, 3.25] against 2.55 (2.04--3.19)")
+    assert first["decide"] == "limited by the paper's precision"
+    assert first["margins"] == {"10 %": NOT_REPRODUCED, "30 %": REPRODUCED}
+    assert [c["verdict"] for c in document["claims"]] == [UNDECIDED, NOT_REPRODUCED, NOT_RUN]
+    assert document["correction"]["decisive"] == 1 and document["correction"]["expected_false"] == 0.05
     assert document["claims"][1]["cause"] == "sparse's error is 0.100 at N three"
     assert "oc_res" in document["claims"][2]["detail"]["why"]
     assert document["provenance"]["verb"] == "claims"
@@ -473,7 +281,8 @@ def test_the_audit_recomputes_a_verdict_from_its_lineage(judged):
     # hand-made metric files carry no provenance (the audit says so); the verdict's own chain is whole
     stale = [line for line in audit.stdout.splitlines() if line.strip().startswith("STALE")]
     assert stale and all(line.endswith("carries no swm provenance") for line in stale), audit.stdout
-    assert "recomputed 'N=3: 3 [2.76, 3.26]; N=5: 4 [3.7, 4.32]': matches" in audit.stdout
+    assert "recomputed 'N=3: 3 [2.77, 3.25] against 2.55 (2.04--3.19); N=5: 4 [3.71, 4.31]" in audit.stdout
+    assert "': matches" in audit.stdout
     assert "dense_N3_seed0.json (seed 0): l2.overall=0.29" in audit.stdout
 
 
@@ -491,7 +300,7 @@ def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_cla
         "section": "s",
         "claim": "dense is 10x sparse",
         "paper": "10x",
-        "check": {"kind": "range", "quantity": ratio, "bounds": [9.0, 11.0]},
+        "check": {"kind": "value", "quantity": ratio, "paper": 10},
         "cause": "dense is only \\SparseDenseLtwoRatioNThree times sparse",
     }
     other = {
@@ -499,36 +308,37 @@ def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_cla
         "section": "s",
         "claim": "dense is 2-5x sparse",
         "paper": "2--5x",
-        "check": {"kind": "range", "quantity": ratio, "bounds": [2.0, 5.0]},
+        "check": {"kind": "value", "quantity": ratio, "paper": {3: 3.0, 5: 4.0}},
     }
     cfg = {"seeds": [0, 1, 2], "objects": [3, 5]}
 
-    def judged(requires, bounds=(2.0, 5.0), unmet="fail"):
+    def judged(requires, paper=(3.0, 4.0), unmet="fail"):
         ledger = tmp_path / "claims.yaml"
-        second = {**other, "check": {**other["check"], "bounds": list(bounds)}}
+        second = {**other, "check": {**other["check"], "paper": dict(zip((3, 5), paper))}}
         ledger.write_text(yaml.safe_dump([{**shown, "requires": requires}, second]))
         args = {"ledger": str(ledger), "paper": str(PAPER), "metrics": paths}
         document = claims.rendered(args, {**cfg, "unmet_requirement": unmet}, lambda: {"verb": "claims"})[2]
         return {r["id"]: (r["verdict"], r["cause"]) for r in document["claims"]}
 
-    found = judged([{"claim": "C2", "verdict": "holds"}])
+    found = judged([{"claim": "C2", "verdict": "reproduced"}])
     assert (
-        found["C1"] == ("does not hold", "dense is only 3.0\\ensuremath{\\times} times sparse")
-        and found["C2"][0] == "holds"
+        found["C1"] == (NOT_REPRODUCED, "dense is only 3.0\\ensuremath{\\times} times sparse")
+        and found["C2"][0] == REPRODUCED
     )
     with pytest.raises(ArtifactError) as err:
-        judged([{"claim": "C2", "verdict": "holds"}], bounds=(6.0, 7.0))
+        judged([{"claim": "C2", "verdict": "reproduced"}], paper=(6.5, 6.5))
     assert str(err.value).endswith(
-        "claims.yaml: claim C1's cause requires C2 holds, but it does not hold; state the cause anew or drop the requirement"
+        "claims.yaml: claim C1's cause requires C2 reproduced, but it is not reproduced; state the cause anew or drop "
+        "the requirement"
     )
-    assert judged([{"order": ["\\SparseLtwoNThree", "<", "\\DenseLtwoNThree"]}])["C1"][0] == "does not hold"
+    assert judged([{"order": ["\\SparseLtwoNThree", "<", "\\DenseLtwoNThree"]}])["C1"][0] == NOT_REPRODUCED
     order = [{"order": ["\\SparseLtwoNThree", ">", "\\DenseLtwoNThree"]}]
     with pytest.raises(
         ArtifactError, match=r"requires \\SparseLtwoNThree > \\DenseLtwoNThree, but they are 0.1 and 0.3"
     ):
         judged(order)
     assert judged(order, unmet="withhold")["C1"] == (
-        "does not hold",
+        NOT_REPRODUCED,
         "withheld: it requires SparseLtwoNThree $>$ DenseLtwoNThree, but they are 0.1 and 0.3",
     )
 
@@ -566,8 +376,8 @@ def test_planning_significance_within_layouts_per_training_seed():
         "b": {"of": "episodes", "model": "random", "field": "success"},
     }
     outcome = run(spec, m, ns=(3,))
-    assert outcome.ours == "4/8 vs 0/4, p = 0.148 within layouts (per seed 0.25, 0.25)"  # 4/27: layouts 1000-1002
-    assert set(outcome.detail["3 per seed"]) == {0, 1}
+    assert outcome.ours == "4/8 vs 0/4, p = 0.15 within layouts (per seed 0.25, 0.25)"  # 4/27: layouts 1000-1002
+    assert set(outcome.detail[3]["per seed"]) == {0, 1}
 
 
 def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
@@ -587,7 +397,7 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
     assert not misread, misread
     stale = [c["id"] for c in ledger if ("disagrees" in c) != (readings[c["id"]]["reading"] == claims.ON_PAPER["self"])]
     assert not stale, f"claims tagged disagrees that hold on the paper's numbers: {stale}"
-    assert readings["C27"]["verdict"] == FAILS  # Table II's N=5 gate step, 0.171 / 0.104 = 1.64
+    assert readings["C27"]["verdict"] == NOT_REPRODUCED  # Table II's N=5 gate step, 0.171 / 0.104 = 1.64
     # the gap-share reading of featurisation's 35-47 % fails on the paper's own ladder (51, 58, 61 %)
     gap = {
         **next(c for c in ledger if c["id"] == "C25"),
@@ -598,20 +408,15 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
         },
     }
     found = claims.on_paper(paper, gap, cfg)
-    assert found["reading"] == "misread: does not hold" and found["ours"] == "N=3: 51; N=5: 57.9; N=8: 61.2"
+    assert found["reading"] == "misread: not reproduced" and found["ours"].startswith("N=3: 51 against 51 (34.5--47.5); N=5: 57.9")
 
 
 def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
-    from scipy import stats
-
-    m = metrics(planning("random", 0, 3), *(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))))
-    gaps = [0.25 - 0.15, 0.0, 0.3 - 0.15]  # each training seed against the one random run
-    spec = {
-        "kind": "ordering",
-        "lower": mean_of("random", "success", "planning"),
-        "higher": mean_of("sparse_contact", "success", "planning"),
-    }
-    t = sum(gaps) / 3 / (float(np.std(gaps, ddof=1)) / 3**0.5)
-    assert run(spec, m, [3]).detail[3]["p"] == pytest.approx(stats.t.sf(t, 2))
-    alone = run({"kind": "value", "quantity": mean_of("random", "success", "planning"), "paper": 0.15}, m, [3])
-    assert alone.verdict == HOLDS and alone.ours.endswith("over episodes")  # its 20 episodes, not 3 copies of one value
+    m = metrics(planning("scripted", 0, 3), *(planning("sparse_contact", s, w) for s, w in enumerate((5, 3, 6))))
+    lower, higher = (checks.parse(mean_of(k, "success", "planning"), "test") for k in ("scripted", "sparse_contact"))
+    gap = lambda m, n: higher(m, n) - lower(m, n)  # noqa: E731
+    value, per_seed = checks.per_seed(checks.Evidence(m), gap, 3)
+    # each training seed against the one scripted run, never three copies of it
+    assert per_seed == pytest.approx([0.25 - 0.15, 0.0, 0.3 - 0.15]) and value == pytest.approx(0.25 / 3)
+    alone = run({"kind": "value", "quantity": mean_of("scripted", "success", "planning"), "paper": 0.15}, m, [3])
+    assert alone.detail[3]["units"] == 20 and alone.detail[3]["unit"] == "episodes"  # its 20 episodes

@@ -11,8 +11,8 @@ an undecided claim, and the detail. A check whose metrics are absent raises
 ``PipelineError``; the claims verb turns that into "not run".
 
 The kinds, by their margin rule (``equivalence.RULES``):
-- **value, range, ratio** (magnitudes): our value against the paper's at each N (its table's
-  value where it prints one per N, else the ledger's number or range), within 80-125 %; a
+- **value, range, ratio** (magnitudes): our value against the paper's number (a range over N
+  against its table's value at each N where it prints one), within 80-125 %; a
   number of zero is "near zero" against the claim's ``contrast``; an architecture count
   (``EXACT``) is compared exactly; a success rate with the paper's episode count
   (``episodes``) as the difference of two binomials (Newcombe).
@@ -166,6 +166,8 @@ def precision(x, text: str) -> float:
 
 
 def of_paper(paper, n: int):
+    if isinstance(paper, dict) and n not in paper:
+        raise PipelineError(f"the ledger gives the paper's number at N {', '.join(map(str, paper))}, not at N={n}")
     return paper[n] if isinstance(paper, dict) else paper
 
 
@@ -325,24 +327,19 @@ def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "")
     return f"{ours}{suffix} against {against}({number(target[0])}--{number(target[1])})"
 
 
-def paper_number(e: Evidence, q: Callable, given, n: int) -> tuple[float, str | None]:
-    """The paper's number at N: its table's value where it prints one per N (None: no spelling
-    of ours), else the ledger's number as printed (with its spelling, whose digits are its
-    precision)."""
-    found = on_paper(e, q, n)
-    if found is not None:
-        return found, None
+def paper_number(given, n: int) -> tuple[float, str]:
+    """The ledger's number at N, as the paper prints it (its spelling's digits are its precision)."""
     spelled = spelling(of_paper(given, n))
     return float(spelled), spelled
 
 
-def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str | None) -> tuple[float, float]:
+def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) -> tuple[float, float]:
     """The band of a value: a count exactly (to its printed digits), zero within the
     ``contrast``, else the magnitude margin."""
     if e.exact:  # the paper's table against its own text
         return printed(spelling(of_paper(spec["paper"], n)))
     if is_exact(spec["quantity"]):
-        return printed(spelled) if spelled else (paper, paper)
+        return printed(spelled)
     if paper == 0:
         return eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
     return eq.band("magnitude", paper, e.margin)
@@ -361,16 +358,15 @@ def contrast_level(e: Evidence, spec: dict, n: int) -> float:
 
 
 def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value against the paper's (its table's at each N, else ``paper``): within the
-    magnitude margin, a count exactly, zero against the ``contrast``; its noise its printed ±
+    """Our value against the paper's ``paper`` (one, or one per N): within the magnitude margin, a count exactly, zero against the ``contrast``; its noise its printed ±
     (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes``
     episodes as two binomials."""
     if "episodes" in spec:
         return rate(e, spec, ns)
     q, parts = parse(spec["quantity"], "value check"), []
     for n in ns:
-        paper, spelled = paper_number(e, q, spec["paper"], n)
-        rounding = precision(spelled, e.printed) if spelled else 0.0
+        paper, spelled = paper_number(spec["paper"], n)
+        rounding = precision(spelled, e.printed)
         c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
         target = value_target(e, spec, n, paper, spelled)
         parts.append(judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper))
@@ -385,7 +381,7 @@ def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
     q, parts = spec["quantity"], []
     for n in ns:
         hits, total = successes(e.m, q, n)
-        paper, _ = paper_number(e, parse(q, "rate"), spec["paper"], n)
+        paper, _ = paper_number(spec["paper"], n)
         theirs = round(paper * spec["episodes"])
         if e.exact:  # the paper's table against its own text
             c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
@@ -466,19 +462,15 @@ def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
 
 def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """a - b against the paper's a - b (its tables' where they print both, else ``paper``: [a,
-    b], or one pair per N), within the "about" margin of the paper's level of b (or of the
-    ``contrast``)."""
+    """a - b against the paper's a - b (``paper``: [a, b], or one pair per N), within the
+    "about" margin of the paper's level of b (or of the ``contrast``)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
     q = lambda m, n: scalar(a(m, n)) - scalar(b(m, n))  # noqa: E731
     parts = []
     for n in ns:
-        pa, pb = on_paper(e, a, n), on_paper(e, b, n)
-        rounding = 0.0
-        if pa is None or pb is None:
-            pair = of_paper(spec["paper"], n)
-            pa, pb = (float(x) for x in pair)
-            rounding = math.hypot(*(precision(x, e.printed) for x in pair))
+        pair = of_paper(spec["paper"], n)
+        pa, pb = (float(x) for x in pair)
+        rounding = math.hypot(*(precision(x, e.printed) for x in pair))
         level = contrast_level(e, spec, n) if "contrast" in spec else pb
         target = eq.band("about", pa - pb, e.margin, level)
         if e.exact:  # the paper's tables against its own text
@@ -908,10 +900,14 @@ def within_layouts(a: dict[int, list[float]], b: dict[int, list[float]], alterna
 
 def stratified(m: Metrics, n: int, a: dict, b: dict, alternative: str):
     """(a's successes, episodes, b's successes, episodes, the p-value within layouts, {seed: p}
-    of each training seed of a against all of b)."""
+    of each training seed of a against b at that seed, or all of b where b runs once)."""
     ra, rb = m.take("planning", a["model"], n), m.take("planning", b["model"], n)
     la, lb = by_layout(ra), by_layout(rb)
-    per_seed = {r.seed: within_layouts(by_layout([r]), lb, alternative) for r in ra}
+    b_at = {r.seed: r for r in rb} if m.learned(b["model"], n) else {}
+    per_seed = {
+        r.seed: within_layouts(by_layout([r]), by_layout([b_at[r.seed]]) if r.seed in b_at else lb, alternative)
+        for r in ra
+    }
     return (*tally(la), *tally(lb), within_layouts(la, lb, alternative), per_seed)
 
 

@@ -145,7 +145,7 @@ def unmet(need: dict, verdicts: dict[str, str], causes: "Causes", seeds: list[in
     None when it holds."""
     if "claim" in need:
         found = verdicts[need["claim"]]
-        return None if found == need["verdict"] else f"{need['claim']} {need['verdict']}, but it {found}"
+        return None if found == need["verdict"] else f"{need['claim']} {need['verdict']}, but it is {found}"
     a, op, b = need["order"]
     values = causes.macros(seeds).values
     names = [x.lstrip("\\") for x in (a, b)]

@@ -79,11 +79,14 @@ class Scale:
         return {"identity": lambda v: v, "log": np.log, "logit": logit}[self.name](x)
 
     def back(self, y):
-        return {"identity": lambda v: v, "log": np.exp, "logit": expit}[self.name](y)
+        with np.errstate(over="ignore"):  # an interval at a level near 1 is as wide as the scale
+            return {"identity": lambda v: v, "log": np.exp, "logit": expit}[self.name](y)
 
     def slope(self, x: float) -> float:
         """d scale / dx at x (the delta method's factor for the paper's rounding)."""
-        return {"identity": 1.0, "log": 1 / x, "logit": 1 / (x * (1 - x))}[self.name] if x else 1.0
+        if self.name == "identity" or not x:
+            return 1.0
+        return 1 / x if self.name == "log" else 1 / (x * (1 - x))
 
     def clip(self, lo: float, hi: float) -> tuple[float, float]:
         return max(lo, self.low), min(hi, self.high)
