@@ -27,4 +27,5 @@ rule all:
         rules.all_planning.input,
         BESIDE_METRICS,
         rules.claims.output,
+        rules.claims_timed.output,
         rules.all_reports.input,

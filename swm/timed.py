@@ -30,6 +30,8 @@ def patterns() -> list[str]:
         *(f"results/metrics/{kind}/*" for kind in kinds),
         "results/plantime/*",
         *(f"tables/{name}.tex{side}" for name in shown for side in ("", LINEAGE)),
+        *(f"tables/claims_timed.tex{side}" for side in ("", LINEAGE)),  # the claims of wall time
+        "results/claims_timed.json",
     ]
 
 

@@ -9,7 +9,6 @@ import re
 import subprocess
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
 
@@ -245,7 +244,9 @@ def judged(tmp_path_factory) -> tuple[Path, str]:
 
 def test_the_verb_writes_every_verdict_its_cause_and_how_it_reads_on_the_paper(judged):
     root, printed = judged
-    assert "3 claims (0 reproduced, 0 reproduced in direction only, 1 undecided, 1 not reproduced, 1 not run)" in printed
+    assert (
+        "3 claims (0 reproduced, 0 reproduced in direction only, 1 undecided, 1 not reproduced, 1 not run)" in printed
+    )
     document = json.loads((root / "results/claims.json").read_text())
     assert document["counts"] == {REPRODUCED: 0, DIRECTION: 0, UNDECIDED: 1, NOT_REPRODUCED: 1, NOT_RUN: 1}
     first = document["claims"][0]
@@ -408,7 +409,9 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
         },
     }
     found = claims.on_paper(paper, gap, cfg)
-    assert found["reading"] == "misread: not reproduced" and found["ours"].startswith("N=3: 51 against 51 (34.5--47.5); N=5: 57.9")
+    assert found["reading"] == "misread: not reproduced" and found["ours"].startswith(
+        "N=3: 51 against 51 (34.5--47.5); N=5: 57.9"
+    )
 
 
 def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
@@ -420,3 +423,72 @@ def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
     assert per_seed == pytest.approx([0.25 - 0.15, 0.0, 0.3 - 0.15]) and value == pytest.approx(0.25 / 3)
     alone = run({"kind": "value", "quantity": mean_of("scripted", "success", "planning"), "paper": 0.15}, m, [3])
     assert alone.detail[3]["units"] == 20 and alone.detail[3]["unit"] == "episodes"  # its 20 episodes
+
+
+def moved(check: dict) -> dict | None:
+    """The check with the paper's numbers moved past the margin, or its compared models (or its
+    direction) swapped: a counterfactual its verdict must follow; None where no such move exists."""
+    kind = check["kind"]
+    far = lambda x: str(2 * float(x)) if float(x) else "0.5"  # noqa: E731
+    if kind == "value":
+        paper = check["paper"]
+        return {**check, "paper": {n: far(x) for n, x in paper.items()} if isinstance(paper, dict) else far(paper)}
+    if kind in ("range", "ratio"):
+        hi = float(check["bounds"][1])
+        return {**check, "bounds": [2 * hi, 4 * hi]}
+    if kind == "close":
+
+        def shift(pair):
+            a, b = (float(x) for x in pair)
+            return [a + 2 * max(abs(a), abs(b), 0.01), b]
+
+        paper = check["paper"]
+        return {**check, "paper": {n: shift(p) for n, p in paper.items()} if isinstance(paper, dict) else shift(paper)}
+    if kind == "ordering":
+        return {**check, "lower": check["higher"], "higher": check["lower"]}
+    if kind == "monotone":
+        flipped = {"increasing": "decreasing", "decreasing": "increasing", "flat": "increasing"}
+        return {**check, "direction": flipped[check["direction"]]}
+    if kind == "significance":
+        return {**check, "alternative": {"greater": "less", "less": "greater"}[check.get("alternative", "greater")]}
+    if kind == "all":
+        parts = [moved({k: v for k, v in part.items() if k != "at"}) for part in check["checks"]]
+        if any(p is None for p in parts):
+            return None
+        return {
+            **check,
+            "checks": [{**p, **({"at": q["at"]} if "at" in q else {})} for p, q in zip(parts, check["checks"])],
+        }
+    return None  # constant (a count that does not change with N) and none
+
+
+def test_every_claim_checked_on_the_papers_numbers_can_fail():
+    """Each claim's counterfactual: the paper's numbers moved past the margin, or the compared
+    models swapped, turns its verdict on the paper's own numbers from reproduced to not; the
+    claims the paper prints nothing behind (or whose check has no counterfactual) are named."""
+    from swm.config import ablation_names
+    from swm.reproduction.compare import read_paper
+
+    cfg = {"ablation": ablation_names(yaml.safe_load((ROOT / "config.yaml").read_text()))}
+    paper = claims.PaperNumbers(read_paper(str(PAPER)), cfg)
+    held, cannot, untested = [], [], []
+    for claim in claims.read_ledger(str(LEDGER)):
+        if claims.on_paper(paper, claim, cfg)["reading"] != claims.ON_PAPER["reproduced"]:
+            untested.append(claim["id"])  # no table, timed, or the paper contradicts itself
+            continue
+        counter = moved(claim["check"])
+        if counter is None:
+            cannot.append(claim["id"])
+            continue
+        checks.validate(counter, claim["id"])
+        found = claims.on_paper(paper, {**claim, "check": counter}, cfg)
+        if found["verdict"] not in (NOT_REPRODUCED, DIRECTION):
+            held.append((claim["id"], found["verdict"], found["ours"]))
+    assert not held, held
+    assert cannot == [], cannot
+    tagged = [
+        c["id"]
+        for c in claims.read_ledger(str(LEDGER))
+        if {"no table", "timed"} & set(c.get("tags", [])) or "disagrees" in c
+    ]
+    assert set(untested) <= set(tagged), sorted(set(untested) - set(tagged))

@@ -3,7 +3,8 @@ report as a reader's browser shows it.
 
 The verb runs on real tables, macros, comparison and figures rendered by their own verbs from
 test_render's hand-made metric files, with a hand-made results/claims.json and
-tables/claims.tex (one claim of each verdict, one cause with a numbers.tex macro). The
+tables/claims.tex (one claim of each verdict, one cause with a numbers.tex macro, the
+correction over the ledger). The
 workflow tests read the reproduction rule's inputs from a dry run, and on the smoke DAG
 compile the PDF and render report.html in headless Chromium.
 """
@@ -29,7 +30,7 @@ from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metric
 from test_workflow import planned
 
 from swm import provenance
-from swm.reproduction import document
+from swm.reproduction import checks, document
 
 CLAIMS = [
     {
@@ -39,7 +40,7 @@ CLAIMS = [
         "claim": "Sparse beats dense by 2.5-4.6x in one-step L2",
         "paper": "2.5-4.6x",
         "ours": "2.6-3.2x",
-        "verdict": "holds",
+        "verdict": "reproduced",
         "cause": None,
     },
     {
@@ -49,7 +50,7 @@ CLAIMS = [
         "claim": "Sparse needs about ten times fewer parameters",
         "paper": "11.1x",
         "ours": "9.8-11.1x",
-        "verdict": "holds",
+        "verdict": "reproduced",
         "cause": None,
     },
     {
@@ -59,7 +60,7 @@ CLAIMS = [
         "claim": "The gate is the largest step <of the ladder> & more",
         "paper": "0.05",
         "ours": "0.02",
-        "verdict": "holds in direction only",
+        "verdict": "reproduced in direction only",
         "cause": "the step is smaller",
     },
     {
@@ -69,7 +70,7 @@ CLAIMS = [
         "claim": "Sparse is not better than random",
         "paper": "p=0.3",
         "ours": "p=0.01",
-        "verdict": "does not hold",
+        "verdict": "not reproduced",
         "cause": "not yet diagnosed",
     },
     {
@@ -82,11 +83,27 @@ CLAIMS = [
         "verdict": "not run",
         "cause": None,
     },
+    {
+        "id": "C06",
+        "section": "Rollouts",
+        "tags": [],
+        "claim": "Rollout error grows slower for sparse",
+        "paper": "0.4",
+        "ours": "0.31 (0.18--0.52)",
+        "verdict": "undecided",
+        "p": 0.04,
+        "p_adjusted": 0.16,
+        "decide": "about 12 seeds",
+        "margins": {"10 %": "undecided", "30 %": "reproduced"},
+        "cause": None,
+    },
 ]
 STEADY = {"leave_one_out": {"agree": 3, "of": 3, "verdicts": {}}, "paper_seeds": None, "upright": None}
 CLAIMS = [{**c, **STEADY} for c in CLAIMS]
-CLAIMS[1]["upright"] = "does not hold"  # C02 moves when pose error is scored on upright boxes only
-COUNTS = {"holds": 2, "holds in direction only": 1, "inconclusive": 0, "does not hold": 1, "not run": 1}
+CLAIMS[1]["upright"] = "not reproduced"  # C02 moves when pose error is scored on upright boxes only
+COUNTS = {"reproduced": 2, "reproduced in direction only": 1, "undecided": 1, "not reproduced": 1, "not run": 1}
+assert tuple(COUNTS) == checks.VERDICTS  # the fixture names every verdict of the policy, in its order
+CORRECTION = {"method": "Benjamini-Hochberg", "alpha": 0.05, "decisive": 4, "expected_false": 0.2, "survive_by": 3}
 CLAIMS_TEX = r"""% {"verb": "hand-made"}
 \begin{longtable}{@{}lp{0.42\linewidth}p{0.12\linewidth}p{0.16\linewidth}l@{}}
 \caption{The paper's claims and their verdicts.}\label{tab:claims}\\
@@ -100,11 +117,12 @@ id & claim & paper & ours & verdict \\
 \endhead
 \bottomrule
 \endfoot
-C01 & Sparse beats dense by 2.5--4.6$\times$ in one-step $L_2$ & 2.5--4.6$\times$ & \SparseDenseLtwoRatioRange & holds \\
-C02 & Sparse needs about ten times fewer parameters & 11.1$\times$ & \SparseDenseParamsRatioRange & holds \\
-C03 & The gate is the largest step & 0.05 & 0.02 & holds in direction only \\
-C04 & Sparse is not better than random & $p=0.3$ & $p=0.01$ & does not hold \\
+C01 & Sparse beats dense by 2.5--4.6$\times$ in one-step $L_2$ & 2.5--4.6$\times$ & \SparseDenseLtwoRatioRange & reproduced \\
+C02 & Sparse needs about ten times fewer parameters & 11.1$\times$ & \SparseDenseParamsRatioRange & reproduced \\
+C03 & The gate is the largest step & 0.05 & 0.02 & reproduced in direction only \\
+C04 & Sparse is not better than random & $p=0.3$ & $p=0.01$ & not reproduced \\
 C05 & Success at $N=8$ & 0.2 & -- & not run \\
+C06 & Rollout error grows slower for sparse & 0.4 & 0.31 (0.18--0.52) & undecided \\
 \end{longtable}
 """
 TABLES = [f"tables/{name}.tex" for name in FIXTURE_TABLES]
@@ -112,13 +130,15 @@ FIGURES = ["figures/qualitative.pdf", "figures/deadband.pdf"]
 STUDY = yaml.safe_load((ROOT / "config.yaml").read_text())
 
 
-def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims") -> None:
+def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims", correction=CORRECTION) -> None:
+    """A claims file and its table; ``correction=None``: a file from before the correction."""
     (root / "results").mkdir(parents=True, exist_ok=True)
     (root / "tables").mkdir(parents=True, exist_ok=True)
     record = {
         "kind": "claims",
         "provenance": {"verb": "hand-made", "config": {"seeds": [0, 1, 2]}},
         "counts": counts,
+        **({} if correction is None else {"correction": correction}),
         "claims": claims,
     }
     (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
@@ -227,10 +247,23 @@ def test_front_page_states_commit_config_hash_seeds_objects_and_verdict_counts(p
     assert hashlib.sha256(study_json.encode()).hexdigest() in page
     assert git_commit() in page
     assert re.search(r"seeds\s+0, 1, 2 \(3 in all\)", page) and re.search(r"object counts N\s+3, 5, 8", page)
-    assert re.search(r"^\s*claims\s+5$", page, re.M)
-    for verdict, count in COUNTS.items():  # "holds" alone on its line, not the "holds" of the next one
+    assert re.search(r"^\s*claims\s+6$", page, re.M)
+    for verdict, count in COUNTS.items():  # "reproduced" alone on its line, not the "reproduced" of the next one
         assert re.search(rf"^\s*{verdict}\s+{count}$", page, re.M), verdict
+    assert re.search(words(CORRECTION_LINE), page), page
     assert re.search(r"tables\s+10$", page, re.M) and re.search(r"figures\s+2$", page, re.M)
+
+
+# the front page's line on the correction, from CORRECTION
+CORRECTION_LINE = (
+    "correction of the 4 decided, at most 0.2 expected false under Benjamini-Hochberg at 0.05; "
+    "3 survive Benjamini-Yekutieli"
+)
+
+
+def words(line: str) -> str:
+    """A regex of ``line`` as pdftotext may set it: any spacing or line break between its words."""
+    return r"\s+".join(map(re.escape, line.split()))
 
 
 def test_every_number_of_the_front_page_is_a_macro(project):
@@ -240,6 +273,8 @@ def test_every_number_of_the_front_page_is_a_macro(project):
     assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims", "ReproRobust"} <= set(
         defined
     )
+    assert {"ReproDecided", "ReproExpectedFalse", "ReproAlpha", "ReproSurviveBY"} <= set(defined)
+    assert (defined["ReproDecided"], defined["ReproExpectedFalse"], defined["ReproSurviveBY"]) == ("4", "0.2", "3")
     assert {document.verdict_macro(v) for v in COUNTS} <= set(defined)
     front = body.split("\\tableofcontents")[0]
     used = set(re.findall(r"\\(Repro\w+)", front))
@@ -309,15 +344,38 @@ def test_latex_error_is_one_line_naming_the_file_line_and_log(project):
 
 
 def test_a_bad_claims_file_fails_naming_it_and_writes_nothing(project):
-    write_claims(project, counts={**COUNTS, "holds": 3}, name="miscounted")
+    write_claims(project, counts={**COUNTS, "reproduced": 3}, name="miscounted")
     done = reproduce(project, "miscounted", claims="results/miscounted.json", check=False)
     assert done.returncode == 1
-    assert done.stderr.strip() == "error: results/miscounted.json: counts say 3 claims 'holds', the claims have 2"
+    assert done.stderr.strip() == "error: results/miscounted.json: counts say 3 claims 'reproduced', the claims have 2"
     write_claims(project, claims=[{**CLAIMS[0], "verdict": "mostly"}], name="unknown")
     done = reproduce(project, "unknown", claims="results/unknown.json", check=False)
     assert done.returncode == 1 and "claim C01 has verdict 'mostly'" in done.stderr
+    earlier = {new: old for old, new in checks.EARLIER.items()}
+    old_names = [{**c, "verdict": earlier.get(c["verdict"], c["verdict"])} for c in CLAIMS]
+    write_claims(project, claims=old_names, name="earlier", correction=None)
+    done = reproduce(project, "earlier", claims="results/earlier.json", check=False)
+    assert done.returncode == 1
+    assert "claim C01 has the earlier policy's verdict 'holds' (now 'reproduced', judged otherwise)" in done.stderr
+    write_claims(project, name="uncorrected", correction={**CORRECTION, "decisive": 5})
+    done = reproduce(project, "uncorrected", claims="results/uncorrected.json", check=False)
+    assert done.returncode == 1
+    assert done.stderr.strip() == "error: results/uncorrected.json: correction says 5 decided, the counts have 4"
+    write_claims(project, name="bad-p", claims=[{**c, "p": "small"} for c in CLAIMS])
+    done = reproduce(project, "bad-p", claims="results/bad-p.json", check=False)
+    assert done.returncode == 1 and "claim C01's p is 'small', not a number" in done.stderr
     written = [p.name for p in (project / "reports").iterdir()]
-    assert not [n for n in written if n.startswith(("miscounted", "unknown"))]
+    assert not [n for n in written if n.startswith(("miscounted", "unknown", "earlier", "uncorrected", "bad-p"))]
+
+
+def test_a_claims_file_from_before_the_correction_renders_saying_it_is_not_recorded(project):
+    write_claims(project, name="older", correction=None)
+    reproduce(project, "older", claims="results/older.json")
+    page = pdftotext(project / "reports/older.pdf", 1)
+    assert re.search(words("correction not recorded (a claims file of a build from before the correction)"), page)
+    assert "Benjamini" not in page
+    html_page = (project / "reports/older.html").read_text()
+    assert "<strong>Correction over the ledger:</strong> not recorded" in html_page
 
 
 def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details_on_demand(project):
@@ -325,12 +383,20 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
     assert page.isascii() and "&lt;of the ladder&gt; &amp; more" in page and "&#177; std" in page
     lines = re.findall(r'<details class="verdict-([a-z-]+)"><summary><span>(C\d+)</span>', page)
     assert lines == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
+    styled = set(re.findall(r"\.verdict-([a-z-]+) \.verdict \{", page))
+    assert styled == {v.replace(" ", "-") for v in checks.VERDICTS}  # a colour for each verdict, and no other
     assert "<dt>cause</dt><dd>not yet diagnosed</dd>" in page
     counts = "".join(f"<span>{n} {v}</span>" for v, n in COUNTS.items())
-    assert f"<strong>5 claims:</strong> {counts}" in page
-    assert "<strong>3 of the 4 verdicts that ran are robust</strong>" in page  # C02 moves, C05 did not run
+    assert f"<strong>6 claims:</strong> {counts}</p>\n<p><strong>Of the 4 decided, at most 0.2 expected false" in page
+    assert "under Benjamini-Hochberg at 0.05; 3 survive Benjamini-Yekutieli" in page
+    assert "<strong>4 of the 5 verdicts that ran are robust</strong>" in page  # C02 moves, C05 did not run
     assert '<span class="not-robust">not robust</span><span>Sparse needs about ten times' in page
-    assert "<dt>moved by</dt><dd>upright yaw: fails (rests on tilted boxes)</dd>" in page
+    assert "<dt>moved by</dt><dd>upright yaw: not reproduced (rests on tilted boxes)</dd>" in page
+    undecided = page.split('<details class="verdict-undecided">')[1].split("</details>")[0]
+    assert "<dt>to decide</dt><dd>about 12 seeds</dd>" in undecided
+    assert "<dt>p</dt><dd>0.04 (0.16 after the correction)</dd>" in undecided
+    assert "<dt>other margins</dt><dd>10 %: undecided; 30 %: reproduced</dd>" in undecided
+    assert page.count("<dt>to decide</dt>") == 1  # only an undecided claim says what would decide it
     found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
     prov = json.loads(found[1])  # the HTML is made from the claims and robustness files alone
     assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json", "results/robustness.json"]
@@ -338,12 +404,47 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
 
 def test_the_robustness_table_names_what_moves_a_verdict(project):
     document = json.loads((project / "results/robustness.json").read_text())
-    assert (document["robust"], document["ran"]) == (3, 4)
+    assert (document["robust"], document["ran"]) == (4, 5)
     moved = {c["id"]: c["moves"] for c in document["claims"] if c["moves"]}
-    assert moved == {"C02": ["upright yaw: fails (rests on tilted boxes)"]}
+    assert moved == {"C02": ["upright yaw: not reproduced (rests on tilted boxes)"]}
     tex = (project / "tables/robustness.tex").read_text()
-    assert "C02 & holds & 3/3 & fails & no & upright yaw: fails" in tex
-    assert "3 of 4 verdicts that ran are robust" in tex
+    assert "C02 & reproduced & 3/3 & not repr. & no & upright yaw: not reproduced" in tex
+    assert "C06 & undecided & 3/3 & -- & yes & " in tex
+    assert "4 of 5 verdicts that ran are robust" in tex
+    assert "(at n seeds it judges n-1: at three seeds, two, where t(0.95, 1) = 6.31," in tex  # its limit beside it
+
+
+def test_a_reference_of_the_earlier_policy_is_shown_marked_and_moves_nothing(project):
+    """A reference build judged under the earlier policy: its verdicts marked, compared with none."""
+    earlier = {new: old for old, new in checks.EARLIER.items()}
+    reference = {
+        "kind": "claims-reference",
+        "made": "2026-01-01",
+        "how": "hand-made",
+        "build": {"commit": "0" * 40, "versions": {"mujoco": "9.9.9"}, "dirty": False},
+        "claims": {c["id"]: {"verdict": earlier.get(c["verdict"], c["verdict"]), "ours": ""} for c in CLAIMS},
+    }
+    reference["claims"]["C01"]["verdict"] = "does not hold"  # would move C01 if it were compared
+    (project / "reference.yaml").write_text(yaml.safe_dump(reference))
+    out = ["--out", "tables/robustness-earlier.tex", "--json", "results/robustness-earlier.json"]
+    swm_cli(
+        project,
+        "robustness",
+        "--claims",
+        "results/claims.json",
+        "--references",
+        "reference.yaml",
+        *out,
+        "--config",
+        "{}",
+    )
+    found = json.loads((project / "results/robustness-earlier.json").read_text())
+    assert (found["robust"], found["ran"]) == (4, 5)  # as without it: C02 moves on upright boxes alone
+    assert {c["id"]: c["axes"]["MuJoCo 9.9.9"] for c in found["claims"]}["C01"] == "does not hold"
+    tex = (project / "tables/robustness-earlier.tex").read_text()
+    assert "C01 & reproduced & 3/3 & fails* & -- & yes" in tex and "C06 & undecided & 3/3 & inconcl.* &" in tex
+    assert "MuJoCo 9.9.9: built 2026-01-01 at 0000000, judged under the earlier policy" in tex
+    assert "A verdict marked * is the earlier policy's" in tex
 
 
 # ---------------------------------------------------------------- the workflow

@@ -123,7 +123,9 @@ def test_the_correction_makes_a_marginal_decision_undecided():
     settled = checks.settled(outcomes)
     assert [o.verdict for o in settled[:10]] == [REPRODUCED] * 10  # exact decisions survive
     assert settled[10].verdict == NOT_REPRODUCED  # 0.04 * 11 / 11 = 0.04
-    many = [checks.Outcome(NOT_REPRODUCED, "", {}, 0.04)] + [checks.Outcome(REPRODUCED, "", {}, 0.5 - i / 100) for i in range(10)]
+    many = [checks.Outcome(NOT_REPRODUCED, "", {}, 0.04)] + [
+        checks.Outcome(REPRODUCED, "", {}, 0.5 - i / 100) for i in range(10)
+    ]
     # a p of 0.04 among larger ones: Benjamini-Hochberg adjusts it to 0.04 * 11 / 1
     found = checks.settled(many)[0]
     assert found.verdict == UNDECIDED and "not after the correction over 11 decisions" in found.decide
@@ -297,7 +299,11 @@ def simulated(rng, mean: float, sd: float, seeds: int, paper_mean: float) -> str
     three-seed mean is drawn at (paper_mean, sd)."""
     paper = float(np.mean(rng.normal(paper_mean, sd, 3)))
     m = metrics(*seeds_of("sparse", list(rng.normal(mean, sd, seeds))))
-    spec = {"kind": "value", "quantity": {"of": "mean", "model": "sparse", "field": "l2.overall"}, "paper": round(paper, 3)}
+    spec = {
+        "kind": "value",
+        "quantity": {"of": "mean", "model": "sparse", "field": "l2.overall"},
+        "paper": round(paper, 3),
+    }
     return judge(spec, m, printed=str(round(paper, 3))).verdict
 
 

@@ -10,6 +10,12 @@ every artifact upstream of the claims, matched by path: the study's seeds and ob
 the versions of the numeric packages the jobs ran under (``environment``; where a build is
 older than that field, the numeric packages of ``versions``), config slices (by key) and code files, and the artifacts only
 one build has. It is what to run after any change: which verdicts did it move, and why.
+
+A build from before the equivalence policy names its verdicts as that policy did ("holds",
+"holds in direction only", "inconclusive", "does not hold": ``checks.EARLIER``). They are read
+as they are, not renamed: the earlier policy judged otherwise, so "holds" and "reproduced" are
+different verdicts, and such a claim is a flip, shown as "holds (earlier policy) -> reproduced".
+The JSON keeps the names as each file has them, and says each build's policy.
 """
 
 from __future__ import annotations
@@ -21,9 +27,15 @@ from pathlib import Path
 from swm import environment, provenance
 from swm.audit import outputs_diff
 from swm.errors import ArtifactError, PipelineError
+from swm.reproduction.checks import EARLIER
 from swm.render.lineage import sidecar
 
 CLAIMS_TABLE = "tables/claims.tex"
+
+
+def named(verdict: str | None) -> str | None:
+    """A verdict as the text shows it: the earlier policy's marked so."""
+    return f"{verdict} (earlier policy)" if verdict in EARLIER else verdict
 
 
 def add_arguments(parser) -> None:
@@ -45,6 +57,7 @@ class Build:
             raise ArtifactError(f"{claims_file}: not a claims file of a build ({err})") from None
         self.reads = self._reads()
         self.records = self._upstream()
+        self.policy = "earlier" if any(c.get("verdict") in EARLIER for c in self.claims.values()) else "current"
 
     def _reads(self) -> dict[str, set[str]]:
         side = self.tree / sidecar(CLAIMS_TABLE)
@@ -144,7 +157,14 @@ def compare(a: Build, b: Build) -> dict:
             }
         )
     counts = [dict(Counter(c["verdict"] for c in build.claims.values())) for build in (a, b)]
-    return {"a": str(a.tree), "b": str(b.tree), "counts": counts, "claims": rows, "builds": build_differences(a, b)}
+    return {
+        "a": str(a.tree),
+        "b": str(b.tree),
+        "policy": [a.policy, b.policy],
+        "counts": counts,
+        "claims": rows,
+        "builds": build_differences(a, b),
+    }
 
 
 def top(counter: dict, limit: int = 8) -> str:
@@ -155,9 +175,16 @@ def top(counter: dict, limit: int = 8) -> str:
 
 def text(report: dict) -> str:
     def counts(c: dict) -> str:
-        return ", ".join(f"{n} {v}" for v, n in sorted(c.items()))
+        return ", ".join(f"{n} {named(v)}" for v, n in sorted(c.items()))
 
     out = [f"A: {report['a']}  ({counts(report['counts'][0])})", f"B: {report['b']}  ({counts(report['counts'][1])})"]
+    policy = report.get("policy", ["current", "current"])
+    if policy[0] != policy[1]:
+        earlier_, current = ("A", "B") if policy[0] == "earlier" else ("B", "A")
+        out.append(
+            f"{earlier_} was judged under the earlier verdict policy, {current} under the current one "
+            "(docs/claims.md): their verdicts differ by policy as well as by build."
+        )
     flips = [r for r in report["claims"] if r["verdict"][0] != r["verdict"][1]]
     moved = [r for r in report["claims"] if r["verdict"][0] == r["verdict"][1] and r["ours"][0] != r["ours"][1]]
 
@@ -168,9 +195,9 @@ def text(report: dict) -> str:
         return f"  {r['id']} {r['claim']}\n      ours: {r['ours'][0]}  ->  {r['ours'][1]}   [{inputs}]"
 
     out.append(f"\n{len(flips)} verdicts differ:")
-    out += [f"{line(r)}\n      verdict: {r['verdict'][0]} -> {r['verdict'][1]}" for r in flips]
+    out += [f"{line(r)}\n      verdict: {named(r['verdict'][0])} -> {named(r['verdict'][1])}" for r in flips]
     out.append(f"\n{len(moved)} claims keep their verdict with other numbers:")
-    out += [f"{line(r)}  ({r['verdict'][0]})" for r in moved]
+    out += [f"{line(r)}  ({named(r['verdict'][0])})" for r in moved]
     same = len(report["claims"]) - len(flips) - len(moved)
     out.append(f"\n{same} claims the same in both.")
     d = report["builds"]

@@ -46,7 +46,7 @@ from swm.render.load import Metrics, ablation_groups
 from swm.render import quantities
 from swm.render.quantities import EVERY, parse
 from swm.reproduction import equivalence as eq
-from swm.reproduction.equivalence import ALPHA, INSIDE, LEVEL, MARGIN, NEITHER, OUTSIDE
+from swm.reproduction.equivalence import ALPHA, INSIDE, MARGIN, OUTSIDE
 
 REPRODUCED, DIRECTION, UNDECIDED = "reproduced", "reproduced in direction only", "undecided"
 NOT_REPRODUCED, NOT_RUN = "not reproduced", "not run"
@@ -56,7 +56,12 @@ WORST = (REPRODUCED, UNDECIDED, DIRECTION, NOT_REPRODUCED, NOT_RUN)
 DECISIVE = (REPRODUCED, DIRECTION, NOT_REPRODUCED)
 ABOVE = (math.ulp(0.0), math.inf)  # a gap claimed above 0: a gap of 0 is not
 # an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
-EARLIER = {"holds": REPRODUCED, "holds in direction only": DIRECTION, "inconclusive": UNDECIDED, "does not hold": NOT_REPRODUCED}
+EARLIER = {
+    "holds": REPRODUCED,
+    "holds in direction only": DIRECTION,
+    "inconclusive": UNDECIDED,
+    "does not hold": NOT_REPRODUCED,
+}
 
 
 @dataclass(frozen=True)
@@ -277,8 +282,10 @@ def measured(
         unit, k = ("episodes", episodes or PAPER_EPISODES) if len(found) > 1 and unit else (unit, k)
     if len(found) < 2:
         return eq.Comparison(value, bounds, sd=None, units=len(found), unit=unit)
-    scale = eq.scale_for(bounds, [value, *found, *([paper] if paper else [])]) if unit == "seeds" else eq.Scale(
-        "identity", *bounds
+    scale = (
+        eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
+        if unit == "seeds"
+        else eq.Scale("identity", *bounds)
     )
     spread = float(np.std(scale.to(np.asarray(found)), ddof=1))
     slope = scale.slope(paper) if paper else 1.0
@@ -509,7 +516,9 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
     if e.exact:
         c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
     else:
-        c = eq.Comparison(value, (-math.inf, math.inf), sd=float(np.std(found, ddof=1)) if len(found) > 1 else None, units=len(found))
+        c = eq.Comparison(
+            value, (-math.inf, math.inf), sd=float(np.std(found, ddof=1)) if len(found) > 1 else None, units=len(found)
+        )
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
     part = replace(part, text=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
@@ -519,7 +528,9 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
     target = (paper_gap / 2, math.inf)
     where, p = eq.decide(half, target)
     if where == OUTSIDE:
-        return replace(part, verdict=NOT_REPRODUCED, p=p, text=part.text + f", below half the paper's gap ({number(paper_gap)})")
+        return replace(
+            part, verdict=NOT_REPRODUCED, p=p, text=part.text + f", below half the paper's gap ({number(paper_gap)})"
+        )
     needs = [eq.units_to_decide(c, ABOVE), eq.units_to_decide(half, target)]
     needed = min((x for x in needs if x is not None), default=None)
     return replace(part, decide=eq.to_decide(needed, c.unit))
@@ -558,7 +569,9 @@ def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outco
         held = sum(o.verdict == REPRODUCED for o in found)
         inner = combined([Part(o.verdict, "", {}, o.p, o.decide) for o in found], "", {})
         text = f"significant at {held} of {len(found)} horizons"
-        parts.append(Part(inner.verdict, text, {int(h): o.detail for h, o in zip(horizons, found)}, inner.p, inner.decide))
+        parts.append(
+            Part(inner.verdict, text, {int(h): o.detail for h, o in zip(horizons, found)}, inner.p, inner.decide)
+        )
     return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
@@ -597,7 +610,9 @@ def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
             part = Part(part.verdict, inner[0].text.split(", ")[-1] if len(inner) == 1 else "", {}, part.p, part.decide)
         points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
         text = f"{points} over {number(xs[0])}--{number(xs[-1])}" + (f", {part.text}" if part.text else "")
-        parts.append(replace(part, text=text, detail={**part.detail, "x": list(map(float, xs)), "y": list(map(float, ys))}))
+        parts.append(
+            replace(part, text=text, detail={**part.detail, "x": list(map(float, xs)), "y": list(map(float, ys))})
+        )
     return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
 
 
@@ -785,11 +800,15 @@ def validate(spec: dict, where: str) -> None:
         )
     zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
     if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
-        raise PipelineError(f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against")
+        raise PipelineError(
+            f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against"
+        )
     for key in ("paper", "bounds"):
         for x in numbers_of(spec.get(key)):
             if "e" in spelling(x).lower() and not isinstance(x, float):
-                raise PipelineError(f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it")
+                raise PipelineError(
+                    f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it"
+                )
 
 
 @functools.cache
@@ -801,7 +820,9 @@ def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return CHECK_KINDS[spec["kind"]](e, spec, ns, cfg)
 
 
-def run(m: Metrics, spec: dict, ns: list[int], cfg: dict, paper: Metrics | None = None, paper_seeds: int = 3) -> Outcome:
+def run(
+    m: Metrics, spec: dict, ns: list[int], cfg: dict, paper: Metrics | None = None, paper_seeds: int = 3
+) -> Outcome:
     """The check on a build's metrics (every seed) against ``paper``, the paper's numbers."""
     return run_on(Evidence(m, paper, paper_seeds), spec, ns, cfg)
 

@@ -62,7 +62,12 @@ READS = [
     "figure:deadband",
     "figure:worldmodel",
     ["efficiency", ["sparse_invariant"]],
+    ["nocontact", ["dense_planning", "sparse_contact"]],
 ]
+# What the claims of wall time (tagged timed) read: judged apart (config "timed": true), into
+# tables/claims_timed.tex and results/claims_timed.json, which swm.timed counts as timed.
+TIMED_READS = [["latency", ["sparse", "dense"]]]
+TIMED = "a claim of wall time: judged apart in tables/claims_timed.tex, since no rerun reproduces its numbers"
 UNDIAGNOSED = "not yet diagnosed"
 MACRO = re.compile(r"\\([A-Za-z]+)")
 COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, claim, paper, ours, verdict, ...
@@ -195,6 +200,8 @@ def judge(
     """The claim's outcome on every seed of ``m`` against ``paper`` (the paper's numbers under
     the claim's protocol), or "not run" when its metrics (or its object counts) are absent;
     ``exact``: ``m`` is the paper's own numbers; ``margin``: of every margin rule."""
+    if ("timed" in claim.get("tags", [])) != bool(cfg.get("timed")):
+        return checks.Outcome(checks.NOT_RUN, "--", {"why": TIMED})
     ns = object_counts(m, claim, cfg)
     if not ns:
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
@@ -288,14 +295,14 @@ def robustness(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers)
     its metrics are absent."""
     found = [{"paper_seeds": None, "upright": None} for _ in claims]
     if set(m.seeds()) > set(PAPER_SEEDS):
-        for row, outcome in zip(found, judge_all(m.of_seeds(PAPER_SEEDS, Lineage()), claims, cfg, papers_)):
-            row["paper_seeds"] = outcome.verdict
+        for axes, outcome in zip(found, judge_all(m.of_seeds(PAPER_SEEDS, Lineage()), claims, cfg, papers_)):
+            axes["paper_seeds"] = outcome.verdict
     upright = [upright_check(c["check"]) for c in claims]
     if any(u is not None for u in upright):
         outcomes = judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, checks_=upright)
-        for row, check, outcome in zip(found, upright, outcomes):
+        for axes, check, outcome in zip(found, upright, outcomes):
             if check is not None and outcome.verdict != checks.NOT_RUN:
-                row["upright"] = outcome.verdict
+                axes["upright"] = outcome.verdict
     return found
 
 
@@ -411,7 +418,9 @@ def render_rows(
         ours_cells.append(ours)
         raw.append(outcome)
     outcomes = checks.settled(raw)
-    margins = {f"{round(100 * x)} %": judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, x) for x in SENSITIVITY}
+    margins = {
+        f"{round(100 * x)} %": judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, x) for x in SENSITIVITY
+    }
     loo = leave_one_out(m, claims, cfg, papers_)
     axes = robustness(m, claims, cfg, papers_)
     body, rows, section = [], [], None
@@ -429,7 +438,9 @@ def render_rows(
         with m.lineage.cell(name, "verdict", f"verdict of {op}, corrected over the ledger") as verdict:
             m.lineage.replay(m.lineage.numbers[lineage_key(name, "ours")]["reads"])
             verdict.text = outcome.verdict
-        with m.lineage.cell(name, "leave-one-out", f"the {op} on every seed but one, agreeing with the verdict") as kept:
+        with m.lineage.cell(
+            name, "leave-one-out", f"the {op} on every seed but one, agreeing with the verdict"
+        ) as kept:
             m.lineage.replay(m.lineage.numbers[lineage_key(name, "ours")]["reads"])
             agreed = agreeing(loo[name], outcome.verdict)
             kept.text = agreement(agreed)
@@ -529,10 +540,12 @@ def correction(rows: list[dict]) -> dict:
     }
 
 
-def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict) -> str:
+def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict, timed: bool = False) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     caption = (
+        "The paper's claims of wall time, judged on this build's timings, which no rerun reproduces. " if timed else ""
+    ) + (
         f"The paper's claims, each judged on our metrics ({summary}; of the {fdr['decisive']} decided, at most "
         f"{fdr['expected_false']:.1f} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
         f"{fdr['survive_by']} survive Benjamini-Yekutieli's). Reproduced: our interval, which carries our spread "
@@ -568,6 +581,8 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     """The claims table, its lineage, and the JSON document of every claim."""
     ledger, paths = args["ledger"], args["metrics"]
     claims, paper = read_ledger(ledger), read_paper(args["paper"])
+    if cfg.get("timed"):  # the claims of wall time alone
+        claims = [c for c in claims if "timed" in c.get("tags", [])]
     m = load(paths, context="claims")
     body, rows, causes = render_rows(m, claims, cfg, paper)
     unmet_ = unmet_requirements(claims, rows, causes)
@@ -577,7 +592,7 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
         m = load(paths, context="claims")
         body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
     tally, fdr, record = counts(rows), correction(rows), prov()
-    text = claims_text(body, tally, fdr, record)
+    text = claims_text(body, tally, fdr, record, bool(cfg.get("timed")))
     document = {"kind": "claims", "counts": tally, "correction": fdr, "claims": rows, "provenance": record}
     return text, m.lineage, document
 

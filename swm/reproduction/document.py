@@ -10,8 +10,10 @@ The rule passes every table of ``TABLE_INPUTS`` and every figure of ``FIGURE_INP
 (`workflow/rules/render.smk`) in their order, so a table or figure added there appears here
 with no edit. The document (``--tex``, generated prose only) has:
 - a front page: the git commit (this job's provenance), the config hash, the seeds and the
-  object counts of the study config, and the number of claims per verdict; each of them a
-  ``\\newcommand`` of the preamble. The config hash is the sha-256 of the study config this
+  object counts of the study config, the number of claims per verdict and the correction over
+  the ledger (how many decided, at most how many of them expected false under
+  Benjamini-Hochberg, how many survive Benjamini-Yekutieli; "not recorded" for a claims file
+  from before the correction); each of them a ``\\newcommand`` of the preamble. The config hash is the sha-256 of the study config this
   job's --config carries (config.yaml with any profile's overrides and the schema's defaults
   filled in, as Snakemake parsed it), as JSON with sorted keys and no spaces;
 - the claims table, every table where it is input (tables are redefined not to float, so
@@ -26,8 +28,10 @@ FORCE_SOURCE_DATE for anything that reads the date): the same inputs give the sa
 The provenance is the PDF's Subject, as the figures carry it. A LaTeX error ends in one line
 naming the file and line where it happened and the LaTeX log, which --latex-log keeps.
 
-The HTML (``--html``) is the claims table of results/claims.json as one ``<table>``, for the
-report's landing page and the caption of its result (`workflow/report/`).
+The HTML (``--html``) is the claims of results/claims.json, a line each (what would decide an
+undecided one, its p-values and its verdicts at the other margins on demand), after the counts
+and the correction, for the report's landing page and the caption of its result
+(`workflow/report/`).
 """
 
 from __future__ import annotations
@@ -46,7 +50,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
-from swm.reproduction.checks import NOT_RUN, VERDICTS  # in the order the front page counts them
+from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
 from swm.render.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
@@ -58,7 +62,7 @@ def add_arguments(parser) -> None:
     verb.add_arguments(
         parser,
         files=("documents", "the tables (.tex) and figures (.pdf) to set, in order"),
-        claims="results/claims.json (the verdict counts of the front page, the HTML's rows)",
+        claims="results/claims.json (the verdict counts and the correction of the front page, the HTML's rows)",
         claims_table="tables/claims.tex (the longtable of the claims)",
         comparison="tables/comparison.tex (the paper's numbers beside ours)",
         robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
@@ -75,8 +79,12 @@ def add_arguments(parser) -> None:
 # ---------------------------------------------------------------- inputs
 
 
-def read_claims(path: str) -> tuple[dict[str, int], list[dict]]:
-    """The verdict counts (in VERDICTS order) and the claims of a claims file, checked to agree."""
+CORRECTION = ("method", "alpha", "decisive", "expected_false", "survive_by")  # claims.json's "correction"
+
+
+def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None]:
+    """The verdict counts (in VERDICTS order), the claims and the correction over the ledger of a
+    claims file, checked to agree; the correction is None in a file from before it."""
     record = read_json(path, required=("kind", "counts", "claims"))
     if record["kind"] != "claims":
         raise ArtifactError(f"{path}: expected an swm 'claims' file, found kind '{record['kind']}'")
@@ -88,15 +96,55 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict]]:
         missing = [k for k in ("id", "claim", "verdict") if k not in claim]
         if missing:
             raise ArtifactError(f"{path}: claim {i} has no {', '.join(missing)}")
+        if claim["verdict"] in EARLIER:
+            raise ArtifactError(
+                f"{path}: claim {claim['id']} has the earlier policy's verdict '{claim['verdict']}' (now "
+                f"'{EARLIER[claim['verdict']]}', judged otherwise): a claims file of an older build; rebuild it"
+            )
         if claim["verdict"] not in VERDICTS:
             raise ArtifactError(
                 f"{path}: claim {claim['id']} has verdict '{claim['verdict']}', not one of {', '.join(VERDICTS)}"
             )
+        check_optional(path, claim)
     for v in VERDICTS:
         tally = sum(c["verdict"] == v for c in claims)
         if counts[v] != tally:
             raise ArtifactError(f"{path}: counts say {counts[v]} claims '{v}', the claims have {tally}")
-    return {v: counts[v] for v in VERDICTS}, claims
+    return {v: counts[v] for v in VERDICTS}, claims, read_correction(path, record.get("correction"), counts)
+
+
+def check_optional(path: str, claim: dict) -> None:
+    """A claim's fields of the equivalence policy, where it has them: p-values numbers, what
+    would decide it text, its verdicts at the other margins verdicts."""
+    for key in ("p", "p_adjusted"):
+        value = claim.get(key)
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise ArtifactError(f"{path}: claim {claim['id']}'s {key} is {value!r}, not a number")
+    if claim.get("decide") is not None and not isinstance(claim["decide"], str):
+        raise ArtifactError(f"{path}: claim {claim['id']}'s decide is {claim['decide']!r}, not text")
+    margins = claim.get("margins") or {}
+    if not isinstance(margins, dict) or any(v not in VERDICTS for v in margins.values()):
+        raise ArtifactError(f"{path}: claim {claim['id']}'s margins must map each margin to a verdict")
+
+
+def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
+    """claims.json's "correction", checked: its numbers of the right type, its decisions those
+    the counts give; None where the file has none (an older build)."""
+    if found is None:
+        return None
+    if not isinstance(found, dict) or set(found) != set(CORRECTION):
+        raise ArtifactError(f"{path}: correction must have exactly {', '.join(CORRECTION)}")
+    number = (int, float)
+    kinds = {"method": (str,), "alpha": number, "decisive": (int,), "expected_false": number, "survive_by": (int,)}
+    for key, kind in kinds.items():
+        if isinstance(found[key], bool) or not isinstance(found[key], kind):
+            raise ArtifactError(f"{path}: correction's {key} is {found[key]!r}, not a {kind[0].__name__}")
+    decided = sum(counts[v] for v in DECISIVE)
+    if found["decisive"] != decided:
+        raise ArtifactError(f"{path}: correction says {found['decisive']} decided, the counts have {decided}")
+    if not 0 <= found["survive_by"] <= decided:
+        raise ArtifactError(f"{path}: correction says {found['survive_by']} survive of {decided} decided")
+    return found
 
 
 HASH = hashlib.sha256  # of the config, named on the front page
@@ -119,12 +167,31 @@ def check_documents(paths: list[str]) -> tuple[list[str], list[str]]:
 
 
 def verdict_macro(verdict: str) -> str:
-    """'holds in direction only' -> 'ReproClaimsHoldsInDirectionOnly'."""
+    """'reproduced in direction only' -> 'ReproClaimsReproducedInDirectionOnly'."""
     return "ReproClaims" + "".join(word.capitalize() for word in verdict.split())
 
 
+def correction_macros(correction: dict | None) -> dict:
+    """The front page's line on the correction: its numbers, or that the claims file has none."""
+    if correction is None:
+        return {"ReproCorrection": "not recorded (a claims file of a build from before the correction)"}
+    return {
+        "ReproDecided": str(correction["decisive"]),
+        "ReproExpectedFalse": f"{correction['expected_false']:g}",
+        "ReproCorrectionMethod": correction["method"],
+        "ReproAlpha": f"{correction['alpha']:g}",
+        "ReproSurviveBY": str(correction["survive_by"]),
+    }
+
+
 def front_macros(
-    prov: dict, study: dict, counts: dict[str, int], robust: dict, tables: list[str], figures: list[str]
+    prov: dict,
+    study: dict,
+    counts: dict[str, int],
+    correction: dict | None,
+    robust: dict,
+    tables: list[str],
+    figures: list[str],
 ) -> dict:
     """Every number and identifier the front page states, by macro name."""
     commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
@@ -138,6 +205,7 @@ def front_macros(
         "ReproObjects": ", ".join(map(str, study["objects"])),
         **{verdict_macro(v): str(counts[v]) for v in VERDICTS},
         "ReproClaims": str(sum(counts.values())),
+        **correction_macros(correction),
         "ReproRobust": str(robust["robust"]),
         "ReproRobustOf": str(robust["ran"]),
         "ReproTables": str(len(tables)),
@@ -176,8 +244,15 @@ def newcommand(name: str, value: str) -> str:
     return f"\\newcommand{{\\{name}}}{{{tex_escape(value)}}}"
 
 
-def front_page() -> str:
+CORRECTION_LINE = (
+    r"correction & of the \ReproDecided{} decided, at most \ReproExpectedFalse{} expected false under "
+    r"\ReproCorrectionMethod{} at \ReproAlpha{}; \ReproSurviveBY{} survive Benjamini-Yekutieli \\"
+)
+
+
+def front_page(corrected: bool = True) -> str:
     counts = "\n".join(f"\\quad {v} & \\{verdict_macro(v)} \\\\" for v in VERDICTS)
+    correction = CORRECTION_LINE if corrected else r"correction & \ReproCorrection \\"
     return rf"""\thispagestyle{{empty}}
 \begin{{center}}
 {{\LARGE Reproduction report}}\\[6pt]
@@ -204,6 +279,7 @@ object counts $N$ & \ReproObjects \\
 \midrule
 claims & \ReproClaims \\
 {counts}
+{correction}
 robust verdicts & \ReproRobust{{}} of the \ReproRobustOf{{}} that ran (the section on how sure each verdict is) \\
 \midrule
 tables & \ReproTables \\
@@ -239,7 +315,7 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         *(newcommand(name, value) + "\n" for name, value in macros.items()),
         info + "\n",
         "\\begin{document}\n",
-        front_page(),
+        front_page("ReproCorrection" not in macros),
         "\\section{The paper's claims}\n",
         f"\\input{{{args.claims_table}}}\n\\clearpage\n",
         "\\section{How sure each verdict is}\n",
@@ -320,10 +396,10 @@ div.swm-claims p.counts span { margin-right: 1.2em; white-space: nowrap; }
 div.swm-claims details { border-bottom: 1px solid #e5e7eb; padding: 0.25em 0; }
 div.swm-claims summary { display: grid; grid-template-columns: 3.2em 11em 5.5em 1fr; gap: 0.6em; cursor: pointer; }
 div.swm-claims .verdict { font-weight: 600; }
-div.swm-claims .verdict-holds .verdict { color: #15803d; }
-div.swm-claims .verdict-holds-in-direction-only .verdict { color: #a16207; }
-div.swm-claims .verdict-inconclusive .verdict { color: #1d4ed8; }
-div.swm-claims .verdict-does-not-hold .verdict { color: #b91c1c; }
+div.swm-claims .verdict-reproduced .verdict { color: #15803d; }
+div.swm-claims .verdict-reproduced-in-direction-only .verdict { color: #a16207; }
+div.swm-claims .verdict-undecided .verdict { color: #1d4ed8; }
+div.swm-claims .verdict-not-reproduced .verdict { color: #b91c1c; }
 div.swm-claims .verdict-not-run .verdict { color: #6b7280; }
 div.swm-claims .not-robust { color: #b91c1c; }
 div.swm-claims dl { display: grid; grid-template-columns: 9em 1fr; gap: 0.2em 0.8em; margin: 0.4em 0 0.6em 3.8em; }
@@ -331,12 +407,33 @@ div.swm-claims dt { color: #6b7280; }
 div.swm-claims dd { margin: 0; overflow-wrap: anywhere; }
 </style>
 """
-DETAILS = ("section", "paper", "ours", "on_paper", "cause", "moved by")  # shown on demand, in this order
+# shown on demand, in this order ("to decide": an undecided claim's "decide"; "p": its p-values)
+DETAILS = ("section", "paper", "ours", "to decide", "p", "other margins", "on_paper", "cause", "moved by")
 
 
-def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: dict) -> str:
-    """The claims as HTML, ASCII only: the counts and how many verdicts are robust first, then one
-    line per claim (id, verdict, robust or not, the claim), its numbers and cause on demand."""
+def p_text(c: dict) -> str | None:
+    """'0.012 (0.036 after the correction)' of a claim's p and p_adjusted, None without a p."""
+    p, adjusted = c.get("p"), c.get("p_adjusted")
+    if p is None:
+        return None
+    return f"{p:.3g}" + (f" ({adjusted:.3g} after the correction)" if adjusted is not None else "")
+
+
+def correction_html(correction: dict | None) -> str:
+    if correction is None:
+        return "<p><strong>Correction over the ledger:</strong> not recorded (a claims file of a build from before it).</p>\n"
+    c = correction
+    return (
+        f"<p><strong>Of the {c['decisive']} decided, at most {c['expected_false']:g} expected false</strong> under "
+        f"{html.escape(c['method'])} at {c['alpha']:g}; {c['survive_by']} survive Benjamini-Yekutieli "
+        "(valid however the claims' metrics depend on each other).</p>\n"
+    )
+
+
+def claims_html(prov: dict, counts: dict[str, int], correction: dict | None, claims: list[dict], robust: dict) -> str:
+    """The claims as HTML, ASCII only: the counts, the correction and how many verdicts are robust
+    first, then one line per claim (id, verdict, robust or not, the claim), its numbers, what would
+    decide it (undecided), its cause on demand."""
     assessed = {c["id"]: c for c in robust["claims"]}
 
     def text(value) -> str:
@@ -347,7 +444,14 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: 
     def line(c: dict) -> str:
         found = assessed.get(c["id"], {"robust": None, "moves": []})
         sure = "--" if c["verdict"] == NOT_RUN else {True: "robust", False: "not robust", None: "--"}[found["robust"]]
-        values = {**c, "moved by": "; ".join(found["moves"]) or None}
+        margins = c.get("margins") or {}
+        values = {
+            **c,
+            "to decide": c.get("decide") if c["verdict"] == UNDECIDED else None,
+            "p": p_text(c),
+            "other margins": "; ".join(f"{k}: {v}" for k, v in margins.items()) or None,
+            "moved by": "; ".join(found["moves"]) or None,
+        }
         details = "".join(
             f"<dt>{k.replace('_', ' ')}</dt><dd>{text(values.get(k))}</dd>" for k in DETAILS if values.get(k)
         )
@@ -362,9 +466,12 @@ def claims_html(prov: dict, counts: dict[str, int], claims: list[dict], robust: 
     page = (
         f"{html_comment(prov)}{HTML_STYLE}"
         f'<div class="swm-claims">\n<p class="counts"><strong>{len(claims)} claims:</strong> {tally}</p>\n'
-        f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
+        + correction_html(correction)
+        + f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
         "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; see the PDF's robustness table). "
-        "Click a claim for its numbers and cause.</p>\n" + "\n".join(map(line, claims)) + "\n</div>\n"
+        "Click a claim for its numbers, what would decide it and its cause.</p>\n"
+        + "\n".join(map(line, claims))
+        + "\n</div>\n"
     )
     return page.encode("ascii", "xmlcharrefreplace").decode()
 
@@ -387,14 +494,14 @@ def main(job: Job) -> None:
             *figures,
         ]
     )
-    counts, claims = read_claims(args.claims)
+    counts, claims, correction = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     study = job.config["study"]
-    macros = front_macros(prov, study, counts, robust, tables, figures)
+    macros = front_macros(prov, study, counts, correction, robust, tables, figures)
     write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
     html_prov = job.provenance(inputs=[args.claims, args.robustness])
-    write_text(args.html, claims_html(html_prov, counts, claims, robust))  # made from these alone
+    write_text(args.html, claims_html(html_prov, counts, correction, claims, robust))  # made from these alone
     verb.report(
         job,
         f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",

@@ -37,7 +37,7 @@ RULES = {
     "magnitude": "our value within [1 - m, 1 / (1 - m)] of the paper's (80-125 %: the bioequivalence margin, "
     "symmetric on the log scale)",
     "about": "a - b within the paper's a - b plus or minus m times the compared level, the paper's |b| "
-    "(\"A is about B\")",
+    '("A is about B")',
     "near zero": "within m times the named contrast of zero (the paper's value of the quantity it sets against)",
     "count": "exactly the printed count: a number the architecture fixes has no noise, only its digits",
     "ordering": "the gap the claimed way round, significant; refuted by the reverse, or by a gap shown to be "

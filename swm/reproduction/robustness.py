@@ -10,6 +10,13 @@ verdicts, ``workflow/reference/builds/``), and with pose error scored on upright
 (claims about pose error, one-step or rollout). A verdict is robust when every axis that applies agrees
 with it; what moves one that is not is named, axis by axis.
 
+One seed out judges n - 1 of the build's n seeds (at three seeds, two: one degree of freedom,
+where t(0.95, 1) = 6.31 and only a large effect decides), which the caption says beside it. A
+reference judged under the earlier policy (its verdicts named "holds", "inconclusive", ...:
+``checks.EARLIER``) is shown marked with an asterisk and compared with nothing: comparing two
+policies' verdicts would count a change of policy as a change of MuJoCo. Rebuild the reference
+under this policy to compare it.
+
 A reference is made from another build's results/claims.json by
 `python -m swm.reproduction.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
 (docs/environment.md gives the whole recipe for the MuJoCo version the lock did not choose).
@@ -22,12 +29,14 @@ import sys
 from pathlib import Path
 
 import yaml
+from scipy import stats
 
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
 from swm.render import verb
-from swm.reproduction.checks import NOT_RUN, VERDICTS
+from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
+from swm.reproduction.equivalence import ALPHA
 from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
 
@@ -40,7 +49,22 @@ def columns(axes: int) -> str:
 
 
 UPRIGHT = "upright yaw"  # the axis scoring pose error on upright boxes only
-SHORT = dict(zip(VERDICTS, ("holds", "direction", "inconclusive", "fails", "not run")))  # a verdict in a narrow column
+# a verdict in a narrow column
+SHORT = dict(zip(VERDICTS, ("reproduced", "direction", "undecided", "not repr.", "not run")))
+# a reference's verdict of the earlier policy: shown, marked, compared with nothing
+SHORT_EARLIER = {
+    "holds": "holds*",
+    "holds in direction only": "direction*",
+    "inconclusive": "inconcl.*",
+    "does not hold": "fails*",
+}
+
+
+def short(verdict: str | None) -> str:
+    """A verdict in a narrow column: "--" for none, an earlier policy's marked with "*"."""
+    if not verdict:
+        return "--"
+    return SHORT.get(verdict) or SHORT_EARLIER.get(verdict) or verdict
 
 
 def reference_label(document: dict) -> str:
@@ -63,6 +87,11 @@ def read_reference(path: str) -> dict:
     return document
 
 
+def earlier(reference: dict) -> bool:
+    """Whether a reference build was judged under the earlier policy (its verdicts so named)."""
+    return any(c.get("verdict") in EARLIER for c in reference["claims"].values())
+
+
 def assess(row: dict, references: list[dict], seeds: int) -> dict:
     """One claim's verdict on every axis, whether it is robust and what moves it."""
     base = row["paper_seeds"] or row["verdict"]
@@ -77,8 +106,8 @@ def assess(row: dict, references: list[dict], seeds: int) -> dict:
         if axis == "one seed out":
             if found["of"] and found["agree"] < found["of"]:
                 moves.append(f"one seed out: {found['agree']} of {found['of']} agree")
-        elif found not in (None, NOT_RUN) and found != base:
-            moves.append(f"{axis}: {SHORT[found]}" + (" (rests on tilted boxes)" if axis == UPRIGHT else ""))
+        elif found not in (None, NOT_RUN) and found not in EARLIER and found != base:
+            moves.append(f"{axis}: {found}" + (" (rests on tilted boxes)" if axis == UPRIGHT else ""))
     return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
 
 
@@ -104,22 +133,34 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
                 f["id"],
                 SHORT[f["verdict"]],
                 agreement(f["axes"]["one seed out"]),
-                *(SHORT.get(v, "--") if v else "--" for a, v in f["axes"].items() if a != "one seed out"),
+                *(short(v) for a, v in f["axes"].items() if a != "one seed out"),
                 "--" if f["verdict"] == NOT_RUN else "yes" if f["robust"] else "no",
                 plain_tex("; ".join(f["moves"])),
             ]
         )
         for f in found
     ]
-    refs = "; ".join(f"{reference_label(r)}: built {r['made']} at {r['build']['commit'][:7]}" for r in references)
+    refs = "; ".join(
+        f"{reference_label(r)}: built {r['made']} at {r['build']['commit'][:7]}"
+        + (", judged under the earlier policy" if earlier(r) else "")
+        for r in references
+    )
+    marked = (
+        " A verdict marked * is the earlier policy's (holds, holds in direction only, inconclusive, does not "
+        "hold), judged otherwise than this build's: shown, not compared, until that reference is rebuilt."
+        if any(earlier(r) for r in references)
+        else ""
+    )
     caption = (
         f"How sure each verdict is: {robust} of {len(ran)} verdicts that ran are robust (every axis agrees). "
         f"Verdict at the paper's seeds ({', '.join(map(str, PAPER_SEEDS))}); one seed out: of the verdicts on "
-        "every seed of this build but one, in turn, how many agree with its verdict on all of them; then that "
+        "every seed of this build but one, in turn, how many agree with its verdict on all of them (at n seeds "
+        f"it judges n-1: at three seeds, two, where t({1 - ALPHA:g}, 1) = {stats.t.ppf(1 - ALPHA, 1):.2f}, so only "
+        f"a large effect decides there; below three it is not run; this build has {seeds}); then that "
         "verdict at every seed of this build (when it has more than the paper's), under each "
         "reference build" + (f" ({refs})" if refs else " (none given)") + ", and with pose error "
         "on upright boxes only (a tilted box's yaw is not its heading: a verdict that moves there rests on tilted "
-        "boxes); -- where the axis does not apply."
+        "boxes); -- where the axis does not apply." + marked
     )
     lines = [
         f"\\begin{{longtable}}{{{columns(len(heads) - 4)}}}",

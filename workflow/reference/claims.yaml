@@ -204,7 +204,10 @@
   claim: Dense is faster per call than sparse (about 5x), an ordering of wall time.
   paper: 0.19/0.04 ms ...
   tags: [timed]
-  check: {kind: none, why: "a claim of wall time: the claims must rebuild byte for byte, so its numbers stay in the timed tables (tables/efficiency.tex gives both models' latency)"}
+  check: {kind: all, checks: [
+          {kind: ordering, lower: {of: mean, model: dense, field: latency_ms.median, kind: latency},
+           higher: {of: mean, model: sparse, field: latency_ms.median, kind: latency}},
+          {kind: value, quantity: {of: ratio, num: sparse, den: dense, field: latency_ms.median, kind: latency}, paper: 5}]}
 - id: C80
   section: Sec. V (prediction)
   claim: A dense-interaction control restores a margin of about 12x at N=8.
@@ -529,10 +532,12 @@
           a: {of: episodes, model: sparse_contact, field: success}, b: {of: episodes, model: scripted, field: success}}
 - id: C79
   section: Sec. VIII (planning)
-  claim: On the planner's no-contact states dense hallucinates 5-10 cm of motion.
+  claim: On the planner's no-contact states dense hallucinates 5-10 cm of motion (its mean predicted box step).
   paper: 5--10 cm
   tags: [no table]
-  check: {kind: none, why: no metric of ours measures a model's predicted motion on the states the planner visits}
+  at: planning
+  check: {kind: range, quantity: {of: mean, model: dense_planning, field: no_contact.pred_xy_mean, kind: nocontact},
+          bounds: [0.05, "0.10"]}
 
 # ---------------------------------------------------------------- appendices
 - id: C61

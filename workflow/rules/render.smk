@@ -279,6 +279,37 @@ rule claims:
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
+# The claims of wall time, judged apart on the timed metrics (their outputs are timed, swm.timed).
+try:
+    CLAIMS_TIMED_INPUTS = declared_inputs(
+        swm_reads.resolve(
+            literal("swm.reproduction.claims", "TIMED_READS"),
+            config,
+            "swm.reproduction.claims.TIMED_READS",
+        )
+    )
+except (PipelineError, DeclarationError) as err:
+    sys.exit(f"error: {err}")
+
+
+use rule claims as claims_timed with:
+    input:
+        ledger=CLAIMS,
+        paper=PAPER,
+        metrics=CLAIMS_TIMED_INPUTS,
+    output:
+        tex="tables/claims_timed.tex",
+        lineage=f"tables/claims_timed.tex{LINEAGE}",
+        json="results/claims_timed.json",
+    log:
+        log_path("render", "claims_timed"),
+    benchmark:
+        bench_path("render", "claims_timed")
+    params:
+        cfg=as_json({"seeds": config["seeds"], "objects": config["objects"], "timed": True}),
+        code=code_key("claims"),
+
+
 # Every metric file a table, figure or macro reads: the checkpoints these name are the ones
 # the study evaluates (evaluate.smk).
 RENDERED_METRICS = sorted(
