@@ -421,8 +421,8 @@ def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
     value, per_seed = checks.per_seed(checks.Evidence(m), gap, 3)
     # each training seed against the one scripted run, never three copies of it
     assert per_seed == pytest.approx([0.25 - 0.15, 0.0, 0.3 - 0.15]) and value == pytest.approx(0.25 / 3)
-    alone = run({"kind": "value", "quantity": mean_of("scripted", "success", "planning"), "paper": 0.15}, m, [3])
-    assert alone.detail[3]["units"] == 20 and alone.detail[3]["unit"] == "episodes"  # its 20 episodes
+    rate = {"kind": "value", "quantity": mean_of("scripted", "success", "planning"), "paper": 0.15, "episodes": 20}
+    assert run(rate, m, [3]).ours.startswith("3/20 against 3/20")  # its 20 episodes, not 3 copies of them
 
 
 def moved(check: dict) -> dict | None:

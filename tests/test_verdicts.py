@@ -64,6 +64,12 @@ def judge(spec: dict, m: Metrics, ns=(3,), paper: Metrics | None = None, paper_s
 
 TIGHT = [0.100, 0.101, 0.099, 0.1005, 0.0995, 0.1002, 0.0998, 0.1001, 0.0999, 0.1]  # a spread of 0.7 %
 WIDE = [0.07, 0.13, 0.10]  # a spread of 30 %
+JITTER = [0.0002, -0.0001, 0.0001, -0.0002, 0.0, 0.0001, -0.0001, 0.0002, -0.0002, 0.0]  # a gap's own spread
+
+
+def shifted(by: float) -> list[float]:
+    """TIGHT moved by ``by``, each seed's gap a little different (values that agree exactly give no spread)."""
+    return [x + by + j for x, j in zip(TIGHT, JITTER)]
 
 
 # ---------------------------------------------------------------- the statistics
@@ -187,10 +193,10 @@ def test_a_range_each_outcome_and_per_n_against_the_papers_table():
 
 def test_close_each_outcome():
     a, b = mean_of("sparse"), mean_of("noop")
-    near = metrics(*seeds_of("sparse", TIGHT), *seeds_of("noop", [x + 0.002 for x in TIGHT]))
+    near = metrics(*seeds_of("sparse", TIGHT), *seeds_of("noop", shifted(0.002)))
     spec = {"kind": "close", "a": a, "b": b, "paper": [0.104, 0.107]}
     assert judge(spec, near).verdict == REPRODUCED  # -0.002 within -0.003 ± 0.0214
-    apart = metrics(*seeds_of("sparse", TIGHT), *seeds_of("noop", [x + 0.05 for x in TIGHT]))
+    apart = metrics(*seeds_of("sparse", TIGHT), *seeds_of("noop", shifted(0.05)))
     assert judge(spec, apart).verdict == NOT_REPRODUCED
     noisy = metrics(*seeds_of("sparse", WIDE), *seeds_of("noop", [0.1, 0.1, 0.1]))
     assert judge(spec, noisy).verdict == UNDECIDED
@@ -207,7 +213,7 @@ def test_an_ordering_each_outcome():
     found = judge(spec, mixed)
     assert found.verdict == UNDECIDED and found.decide.startswith("about ")
     # a small gap, shown below half of the paper's 0.2
-    small = metrics(*seeds_of("sparse", TIGHT), *seeds_of("dense", [x + 0.001 for x in TIGHT]))
+    small = metrics(*seeds_of("sparse", TIGHT), *seeds_of("dense", shifted(0.001)))
     paper = metrics(onestep("sparse", 3, 0, 0.1), onestep("dense", 3, 0, 0.3))
     found = judge(spec, small, paper=paper)
     assert found.verdict == REPRODUCED  # still significant the right way: the order is what is claimed
@@ -219,7 +225,7 @@ def test_an_ordering_each_outcome():
 def test_a_sweep_each_outcome():
     m = metrics(
         *(onestep("sparse_ls0", 3, s, 0.1, f1=0.8 + 0.001 * s) for s in range(3)),
-        *(onestep("sparse_ls1", 3, s, 0.1, f1=0.5 + 0.001 * s) for s in range(3)),
+        *(onestep("sparse_ls1", 3, s, 0.1, f1=0.5 - 0.002 * s) for s in range(3)),
     )
     for model, lam in (("sparse_ls0", 0.0), ("sparse_ls1", 1.0)):
         for r in m.records[("onestep", model, 3)]:

@@ -246,8 +246,11 @@ EPISODE_FIELDS = {"success": "success", "final_distance": "final_distance", "ste
 
 
 def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
-    """The episodes of a planning condition that runs once (the steps of solved ones alone)."""
+    """The episodes of a planning condition that runs once (the steps of solved ones alone); None
+    for one played per training seed, whose spread is over seeds."""
     if q.get("of") != "mean" or q.get("kind") != "planning" or q.get("field") not in EPISODE_FIELDS:
+        return None
+    if m.learned(q["model"], n) or q["field"] == "success":  # per seed; a rate is two binomials
         return None
     return [
         float(v)
@@ -278,9 +281,10 @@ def measured(
         return eq.Comparison(value, bounds, sd=0.0)
     unit, k = "seeds", e.paper_seeds
     if len(found) < 2:
-        found = over_episodes(e.m, spec, n) or found
-        unit, k = ("episodes", episodes or PAPER_EPISODES) if len(found) > 1 and unit else (unit, k)
-    if len(found) < 2:
+        played = over_episodes(e.m, spec, n)
+        if played and len(played) > 1:
+            found, unit, k = played, "episodes", episodes or PAPER_EPISODES
+    if len(found) < 2 or len(set(found)) == 1:  # one value, or values that agree exactly: no spread known
         return eq.Comparison(value, bounds, sd=None, units=len(found), unit=unit)
     scale = (
         eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
@@ -315,7 +319,8 @@ def judged(c, target: tuple[float, float], text: str, reference: dict | None = N
     only where the interval lies on the claimed side), neither undecided with what would decide."""
     info = {"ours": c.ours, "target": list(target), **detail}
     if not c.known:
-        return Part(UNDECIDED, text + ", no spread", info, None, "a spread: at least two seeds")
+        why = f"a spread: its {c.units} {c.unit} agree exactly" if c.units > 1 else "a spread: at least two seeds"
+        return Part(UNDECIDED, text + ", no spread", info, None, why)
     lo, hi = c.interval()
     info |= {"interval": [lo, hi], "units": c.units, "unit": c.unit}
     where, p = eq.decide(c, target)
@@ -323,7 +328,12 @@ def judged(c, target: tuple[float, float], text: str, reference: dict | None = N
         return Part(REPRODUCED, text, info, p)
     if where == OUTSIDE:
         return Part(DIRECTION if on_side(c, reference) else NOT_REPRODUCED, text, info, p)
-    return Part(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit))
+    return Part(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit, noisy(c)))
+
+
+def noisy(c) -> bool:
+    """Whether the paper's own noise is in a comparison's interval."""
+    return not c.both if isinstance(c, eq.RateComparison) else c.paper_var > 0
 
 
 def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "") -> str:
@@ -516,9 +526,8 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
     if e.exact:
         c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
     else:
-        c = eq.Comparison(
-            value, (-math.inf, math.inf), sd=float(np.std(found, ddof=1)) if len(found) > 1 else None, units=len(found)
-        )
+        sd = float(np.std(found, ddof=1)) if len(set(found)) > 1 else None  # no spread known
+        c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=len(found))
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
     part = replace(part, text=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
@@ -533,7 +542,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
         )
     needs = [eq.units_to_decide(c, ABOVE), eq.units_to_decide(half, target)]
     needed = min((x for x in needs if x is not None), default=None)
-    return replace(part, decide=eq.to_decide(needed, c.unit))
+    return replace(part, decide=eq.to_decide(needed, c.unit, needed == needs[1]))
 
 
 def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -651,9 +660,9 @@ def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         else:
             pb = b_hits / b_total
             c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
-            target = (pb, 1.0) if alternative == "greater" else (0.0, pb)
+            target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
             needed = None if e.exact else eq.units_to_decide(c, target)
-            parts.append(Part(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes") if needed else None))
+            parts.append(Part(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False)))
     return combined(parts, "; ".join(p.text for p in parts), {n: p.detail for n, p in zip(ns, parts)})
 
 

@@ -267,12 +267,13 @@ def units_to_decide(c, target: tuple[float, float]) -> float | None:
     return hi
 
 
-def to_decide(needed: float | None, unit: str) -> str | None:
-    """What would decide a comparison, as the claims table says it."""
+def to_decide(needed: float | None, unit: str, paper_noise: bool = True) -> str | None:
+    """What would decide a comparison, as the claims table says it (``paper_noise``: whether the
+    paper's own noise is part of the interval, so that it can be what no count overcomes)."""
     if needed is None:
         return None
     if math.isinf(needed):
-        return LIMITED
+        return LIMITED if paper_noise else f"no number of {unit}: the observed value sits on the margin's edge"
     return f"about {int(needed)} {unit}"
 
 
