@@ -264,6 +264,7 @@ $defs:
         fractions: {$ref: "#/$defs/fraction_names"}
         ablation: {$ref: "#/$defs/ablation_names"}
         unmet_requirement: {$ref: "#/properties/claims/properties/unmet_requirement"}
+        timed: {const: true}  # the claims of wall time alone (rule claims_timed)
     plan:
       type: object
       additionalProperties: false
