@@ -1,4 +1,5 @@
-"""`claims-diff`: two builds' verdicts side by side, flips first, with what differs between them."""
+"""`claims-diff`: two builds' verdicts side by side, flips first, with what differs between them;
+a build of the earlier verdict policy read as it is, its verdicts marked."""
 
 from __future__ import annotations
 
@@ -6,6 +7,10 @@ import json
 import shutil
 
 from conftest import swm_cli
+
+from swm.reproduction import checks
+
+EARLIER_NAME = {new: old for old, new in checks.EARLIER.items()}  # a verdict as the earlier policy named it
 
 
 def copy_build(src, dest):
@@ -24,8 +29,8 @@ def test_a_build_against_itself_differs_in_nothing(smoke_project):
 def test_a_flip_comes_first_with_its_differing_inputs_and_the_versions_that_moved(smoke_project, tmp_path):
     other = copy_build(smoke_project, tmp_path / "other")
     found = json.loads((other / "results/claims.json").read_text())
-    flipped = next(c for c in found["claims"] if c["verdict"] == "holds")
-    flipped["verdict"] = "does not hold"
+    flipped = next(c for c in found["claims"] if c["verdict"] == checks.REPRODUCED)
+    flipped["verdict"] = checks.NOT_REPRODUCED
     (other / "results/claims.json").write_text(json.dumps(found))
     lineage = json.loads((other / "tables/claims.tex.lineage.json").read_text())["numbers"]
     read = next(r["file"] for name, e in lineage.items() if name.startswith(f"{flipped['id']} |") for r in e["reads"])
@@ -36,7 +41,7 @@ def test_a_flip_comes_first_with_its_differing_inputs_and_the_versions_that_move
 
     out = swm_cli(smoke_project, "claims-diff", "results/claims.json", str(other / "results/claims.json")).stdout
     flips = out.split("\n1 verdicts differ:\n")[1].split("\n\n")[0]
-    assert flips.startswith(f"  {flipped['id']} ") and "verdict: holds -> does not hold" in flips
+    assert flips.startswith(f"  {flipped['id']} ") and "verdict: reproduced -> not reproduced" in flips
     assert f"metric files differ, e.g. {read}" in flips
     assert "package versions: numpy " in out and " -> 0.0.1 (in 1 artifacts)" in out
     machine = json.loads(
@@ -45,3 +50,48 @@ def test_a_flip_comes_first_with_its_differing_inputs_and_the_versions_that_move
         ).stdout
     )
     assert [r["id"] for r in machine["claims"] if r["verdict"][0] != r["verdict"][1]] == [flipped["id"]]
+
+
+def hand_made(root, verdicts: dict[str, str], earlier: bool = False):
+    """A build's results/claims.json alone (no tables, nothing upstream): the claims of ``verdicts``,
+    named as the earlier policy named them where ``earlier``."""
+    claims = [
+        {"id": cid, "claim": f"claim {cid}", "ours": "1.0", "verdict": EARLIER_NAME.get(v, v) if earlier else v}
+        for cid, v in verdicts.items()
+    ]
+    path = root / "results/claims.json"
+    path.parent.mkdir(parents=True)
+    record = {"kind": "claims", "claims": claims, "provenance": {"inputs": {}, "config": {"seeds": [0, 1, 2]}}}
+    if not earlier:  # a build of this policy has the correction; one of the earlier has none
+        record["correction"] = {"method": "Benjamini-Hochberg", "alpha": 0.05, "decisive": 3}
+    path.write_text(json.dumps(record))
+    return path
+
+
+def test_a_build_of_the_earlier_policy_is_read_its_verdicts_marked_as_that_policys(tmp_path):
+    new = {"C01": checks.REPRODUCED, "C02": checks.DIRECTION, "C03": checks.NOT_REPRODUCED, "C04": checks.NOT_RUN}
+    old = {**new, "C02": checks.UNDECIDED}  # C02: inconclusive then, reproduced in direction only now
+    a = hand_made(tmp_path / "old", old, earlier=True)
+    b = hand_made(tmp_path / "new", new)
+    assert "holds" in a.read_text() and "inconclusive" in a.read_text()  # the earlier policy's names
+
+    out = swm_cli(tmp_path, "claims-diff", str(a), str(b)).stdout
+    assert (
+        "(1 does not hold (earlier policy), 1 holds (earlier policy), 1 inconclusive (earlier policy), 1 not run)"
+        in out
+    )
+    assert "A was judged under the earlier verdict policy, B under the current one" in out
+    flips = out.split("\n3 verdicts differ:\n")[1].split("\n\n")[0]
+    shown = [line.strip() for line in flips.splitlines() if line.strip().startswith("verdict:")]
+    assert shown == [
+        "verdict: holds (earlier policy) -> reproduced",
+        "verdict: inconclusive (earlier policy) -> reproduced in direction only",
+        "verdict: does not hold (earlier policy) -> not reproduced",
+    ]
+    assert "\n1 claims the same in both." in out  # not run: the one verdict both policies name alike
+
+    machine = json.loads(swm_cli(tmp_path, "claims-diff", str(a), str(b), "--json").stdout)
+    assert machine["policy"] == ["earlier", "current"]
+    assert {r["id"]: r["verdict"] for r in machine["claims"]}["C01"] == ["holds", "reproduced"]  # as each file has it
+    same = json.loads(swm_cli(tmp_path, "claims-diff", str(b), str(b), "--json").stdout)
+    assert same["policy"] == ["current", "current"]
