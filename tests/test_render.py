@@ -800,7 +800,7 @@ def test_planning_table_cells_seed_counts_and_caption(metrics):
         "scripted (hand controller) & 1 & $0.95$ & $0.045$ \\\\",
         # App. G's 0.25/0.15/0.30: sample std 0.08 (the paper's population std prints 0.06)
         "sparse (contact features) & 3 & $0.23 \\pm 0.08$ & $0.204 \\pm 0.024$ \\\\",
-        "random & 1 & $0.15$ & $0.281$ \\\\",
+        "random & 3 & $0.17 \\pm 0.08$ & $0.280 \\pm 0.017$ \\\\",  # a draw of actions per training seed
         "dense (diverse data) & 3 & $0.00 \\pm 0.00$ & $0.318 \\pm 0.018$ \\\\",
         "sparse (prediction-trained) & 3 & $0.02 \\pm 0.03$ & $0.410 \\pm 0.010$ \\\\",
         "dense (prediction-trained) & 3 & $0.00 \\pm 0.00$ & $0.360 \\pm 0.010$ \\\\",
@@ -833,13 +833,15 @@ def test_planning_tables_fail_naming_a_missing_condition(metrics):
 def test_planseed_has_a_column_per_training_seed(metrics):
     tex = render_table("planseed", metrics)
     head = tex.split("\\toprule")[1].split("\\midrule")[0]
-    assert "model & seed 0 & seed 1 & seed 2 & mean $\\pm$ std \\\\" in head
+    assert "condition & seed 0 & seed 1 & seed 2 & mean $\\pm$ std \\\\" in head
     rows = body_rows(tex)
     assert rows[0] == "sparse (contact features) & 0.25 & 0.15 & 0.30 & $0.23 \\pm 0.08$ \\\\"
-    assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & 0.00 & $0.00 \\pm 0.00$ \\\\"
-    assert rows[4] == "sparse (contact features) & 0.188 & 0.231 & 0.193 & $0.204 \\pm 0.024$ \\\\"
-    assert len(rows) == 8  # success and final distance of the four learned conditions; no oracle, scripted, random
-    assert not any(r.startswith(("oracle", "scripted", "random")) for r in rows)
+    assert rows[1] == "random & 0.15 & 0.10 & 0.25 & $0.17 \\pm 0.08$ \\\\"  # random is played per training seed
+    assert rows[2] == "dense (diverse data) & 0.00 & 0.00 & 0.00 & $0.00 \\pm 0.00$ \\\\"
+    assert rows[5] == "sparse (contact features) & 0.188 & 0.231 & 0.193 & $0.204 \\pm 0.024$ \\\\"
+    assert rows[6] == "random & 0.281 & 0.296 & 0.263 & $0.280 \\pm 0.017$ \\\\"
+    assert len(rows) == 10  # success and final distance of the four learned conditions and random; no oracle, scripted
+    assert not any(r.startswith(("oracle", "scripted")) for r in rows)
     assert "per training seed" in caption(tex) and "population std" in caption(tex)
 
 
@@ -849,8 +851,9 @@ def test_planseed_seeds_are_the_records_and_a_missing_one_shows_a_dash(tmp_path)
     tex = table_text("planseed", planning_paths(map(Path, kept)), {"verb": "table"})
     assert "seed 4 & seed 7 & seed 9" in tex
     rows = body_rows(tex)
-    assert rows[1] == "dense (diverse data) & 0.00 & 0.00 & -- & $0.00 \\pm 0.00$ \\\\"
-    assert rows[5] == "dense (diverse data) & 0.300 & 0.318 & -- & $0.309 \\pm 0.013$ \\\\"  # mean of the two it has
+    assert rows[1] == "random & 0.15 & 0.10 & 0.25 & $0.17 \\pm 0.08$ \\\\"  # random at each of the records' seeds
+    assert rows[2] == "dense (diverse data) & 0.00 & 0.00 & -- & $0.00 \\pm 0.00$ \\\\"
+    assert rows[7] == "dense (diverse data) & 0.300 & 0.318 & -- & $0.309 \\pm 0.013$ \\\\"  # mean of the two it has
 
 
 def test_planning_single_seed_cells_have_no_spread(tmp_path):
@@ -876,7 +879,7 @@ def test_a_condition_nobody_styled_gets_its_row_and_macros_by_its_name(tmp_path)
     assert rows[5] == "dense\\_more\\_data & 3 & $0.60 \\pm 0.10$ & $0.100 \\pm 0.000$ \\\\"  # after the registry's ...
     assert rows[6].startswith("sparse (prediction-trained) & ")  # ... before round 1
     seeds = body_rows(table_text("planseed", planning_paths(paths), {"verb": "table"}, None))
-    assert seeds[4] == "dense\\_more\\_data & 0.50 & 0.60 & 0.70 & $0.60 \\pm 0.10$ \\\\"
+    assert seeds[5] == "dense\\_more\\_data & 0.50 & 0.60 & 0.70 & $0.60 \\pm 0.10$ \\\\"
     got = macros(numbers_text(planning_paths(paths), {}, {"verb": "numbers"}))
     assert got["DenseMoreDataSuccessNThree"] == "0.60" and got["DenseMoreDataSuccessSeedMaxNThree"] == "0.70"
 
@@ -890,8 +893,9 @@ def test_planning_macros(metrics):
         "OracleFinalDistNThree": "0.001",
         "OracleStepsSuccessNThree": "11.0",
         "ScriptedSuccessNThree": "0.95",
-        "RandomSuccessNThree": "0.15",
-        "RandomFinalDistNThree": "0.281",
+        "RandomSuccessNThree": "0.17",  # mean of its three seeds' 0.15, 0.10, 0.25
+        "RandomFinalDistNThree": "0.280",
+        "RandomSuccessPmNThree": "\\ensuremath{0.17 \\pm 0.08}",
         "SparseContactSuccessNThree": "0.23",
         "SparseContactSuccessPmNThree": "\\ensuremath{0.23 \\pm 0.08}",
         "SparseContactFinalDistPmNThree": "\\ensuremath{0.204 \\pm 0.024}",
@@ -902,11 +906,12 @@ def test_planning_macros(metrics):
         "SparseRoundOneSuccessNThree": "0.02",
         "DenseRoundOneFinalDistPmNThree": "\\ensuremath{0.360 \\pm 0.010}",
         "SparseContactSparseRoundOneSuccessGainNThree": "0.22",  # 0.233 - 0.017
-        "SparseContactRandomSuccessGainNThree": "0.08",  # 0.233 - 0.15
+        "SparseContactRandomSuccessGainNThree": "0.07",  # 0.233 - 0.167
         "SparseContactSparseRoundOneFinalDistRatioNThree": "2.0\\ensuremath{\\times}",  # 0.410 / 0.204
     }
     assert {k: got.get(k) for k in expected} == expected
-    assert "OracleSuccessPmNThree" not in got and "RandomSuccessSeedMinNThree" not in got  # single runs
+    assert "OracleSuccessPmNThree" not in got and "ScriptedSuccessSeedMinNThree" not in got  # single runs
+    assert got["RandomSuccessSeedMinNThree"] == "0.10" and got["RandomSuccessSeedMaxNThree"] == "0.25"  # per seed
     assert re.search(r"^% skipped \\DensePlanningStepsSuccessNThree: no successful episode", text, flags=re.M)
     assert not any("SecondsPerStep" in name for name in got)  # plan time is timing.tex's, never numbers.tex's
     assert all(re.fullmatch("[A-Za-z]+", name) for name in got)
@@ -949,6 +954,7 @@ def test_comparison_planning_rows_from_the_papers_file(metrics):
     m = load_metrics(planning_paths(metrics), "compare")
     cells = {c.label: c for c in compare.comparisons(m, groups, {"seeds": [0, 1, 2], "objects": [3]})}
     assert cells["oracle success"].ours == [1.0]  # the row's seeds [0]: the group's "all" would find no seeds 1, 2
+    assert cells["random success"].ours == pytest.approx([0.15])  # played per seed; the paper's one run was seed 0
     assert cells["sparse (contact) success"].ours == pytest.approx([0.25, 0.15, 0.30])
     assert cells["sparse (contact) success, seed 1"].ours == pytest.approx([0.15])
     assert cells["sparse (contact) final distance, seed 2"].ours == pytest.approx([0.193])

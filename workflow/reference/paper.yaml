@@ -97,7 +97,7 @@
 - table: "Table IV and App. G (planning)"
   seeds: all
   kind: planning
-  note: "the paper's $\\pm$ (Table IV, App.~G) is the population std (ddof 0: 0.25/0.15/0.30 gives 0.06), ours the sample std (0.08 for the same values); the paper's oracle ran 10 episodes, ours the same 20 as every condition; oracle, scripted and random run once (seed 0); the text's \\emph{halves final distance} (round 1 to round 2) has no printed number behind it, taken as 2.0"
+  note: "the paper's $\\pm$ (Table IV, App.~G) is the population std (ddof 0: 0.25/0.15/0.30 gives 0.06), ours the sample std (0.08 for the same values); the paper's oracle ran 10 episodes, ours the same 20 as every condition; the paper ran oracle, scripted and random once (at seed 0); we now play random once per training seed (the oracle and scripted still once), and random's rows here read our seed 0, the seed of the paper's run; the text's \\emph{halves final distance} (round 1 to round 2) has no printed number behind it, taken as 2.0"
   rows:
     - {label: "oracle success", model: oracle, field: success, seeds: [0], digits: 2, episodes: 10, values: {3: 1.00}}
     - {label: "oracle final distance", model: oracle, field: final_distance, seeds: [0], values: {3: 0.001}}
