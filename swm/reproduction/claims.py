@@ -547,7 +547,7 @@ def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict, t
         "The paper's claims of wall time, judged on this build's timings, which no rerun reproduces. " if timed else ""
     ) + (
         f"The paper's claims, each judged on our metrics ({summary}; of the {fdr['decisive']} decided, at most "
-        f"{fdr['expected_false']:.1f} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
+        f"{fdr['expected_false']:g} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
         f"{fdr['survive_by']} survive Benjamini-Yekutieli's). Reproduced: our interval, which carries our spread "
         "over seeds and the paper's own noise, lies within the margin of the paper's number (80-125~\\% for a "
         "magnitude, 20~\\% of the compared level for an equality), or an ordering is significant; not reproduced: "
