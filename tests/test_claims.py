@@ -14,60 +14,14 @@ import yaml
 
 from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
+from fixtures.records import mean_of, metrics, onestep, planning
 from swm.reproduction import checks, claims
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics, Record
+from swm.render.load import Metrics
 
 ROOT = Path(__file__).resolve().parent.parent
 LEDGER = ROOT / "workflow" / "reference" / "claims.yaml"
 PAPER = ROOT / "workflow" / "reference" / "paper.yaml"
-
-
-def record(kind: str, model: str, n: int, seed: int, **fields) -> dict:
-    return {"kind": kind, "model": model, "n": n, "seed": seed, **fields}
-
-
-def onestep(model: str, n: int, seed: int, l2: float, f1: float = 0.5, **extra) -> dict:
-    fields = {
-        "l2": {"overall": l2, "changed": l2, "unchanged": l2 / 10},
-        "detection": {"f1": f1, "precision": f1, "recall": f1},
-        **extra,
-    }
-    return record("onestep", model, n, seed, split="test", subset="hard", **fields)
-
-
-def planning(model: str, seed: int, wins: int, episodes: int = 20) -> dict:
-    success = [True] * wins + [False] * (episodes - wins)
-    condition = (
-        {"type": "oracle"}
-        if model == "oracle"
-        else {"type": "policy", "policy": model}
-        if model in ("random", "scripted")
-        else {"type": "model", "model": model, "data": "planning"}
-    )
-    return record(
-        "planning",
-        model,
-        3,
-        seed,
-        condition=condition,
-        episodes=episodes,
-        success=wins / episodes,
-        per_episode={"success": success},
-    )
-
-
-def metrics(*data: dict) -> Metrics:
-    """An in-memory index of hand-made records, as ``load`` builds from files."""
-    lineage, records = Lineage(), {}
-    for i, d in enumerate(data):
-        records.setdefault((d["kind"], d["model"], d["n"]), []).append(Record(f"hand/{i}.json", d, lineage))
-    return Metrics(records, "test", lineage=lineage)
-
-
-def mean_of(model: str, field: str = "l2.overall", kind: str = "onestep") -> dict:
-    return {"of": "mean", "model": model, "field": field, "kind": kind}
 
 
 # a sparse and a dense model at N=3 and N=5, three seeds each: dense/sparse L2 = 3 and 4

@@ -9,46 +9,10 @@ import math
 import numpy as np
 import pytest
 
+from fixtures.records import mean_of, metrics, onestep, planning, record
 from swm.reproduction import checks, equivalence as eq
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics, Record
-
-
-def record(kind: str, model: str, n: int, seed: int, **fields) -> dict:
-    return {"kind": kind, "model": model, "n": n, "seed": seed, **fields}
-
-
-def onestep(model: str, n: int, seed: int, l2: float, f1: float = 0.5) -> dict:
-    fields = {"l2": {"overall": l2, "changed": l2}, "detection": {"f1": f1, "precision": f1, "recall": f1}}
-    return record("onestep", model, n, seed, split="test", subset="hard", **fields)
-
-
-def planning(model: str, seed: int, wins: int, episodes: int = 20, once: bool = False) -> dict:
-    condition = {"type": "oracle"} if once else {"type": "model", "model": model, "data": "planning"}
-    success = [True] * wins + [False] * (episodes - wins)
-    return record(
-        "planning",
-        model,
-        3,
-        seed,
-        condition=condition,
-        episodes=episodes,
-        success=wins / episodes,
-        per_episode={"success": success},
-        layout_seeds=list(range(1000, 1000 + episodes)),
-    )
-
-
-def metrics(*data: dict) -> Metrics:
-    lineage, records = Lineage(), {}
-    for i, d in enumerate(data):
-        records.setdefault((d["kind"], d["model"], d["n"]), []).append(Record(f"hand/{i}.json", d, lineage))
-    return Metrics(records, "test", lineage=lineage)
-
-
-def mean_of(model: str, field: str = "l2.overall", kind: str = "onestep") -> dict:
-    return {"of": "mean", "model": model, "field": field, "kind": kind}
+from swm.render.load import Metrics
 
 
 def seeds_of(model: str, values, n: int = 3, field: str = "l2") -> list[dict]:
