@@ -143,6 +143,7 @@ def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims",
     }
     (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
     (root / f"tables/{name}.tex").write_text(CLAIMS_TEX)
+    (root / "tables/claims_timed.tex").write_text(CLAIMS_TEX.replace("tab:claims", "tab:claims-timed"))
 
 
 def reproduce(
@@ -166,6 +167,8 @@ def reproduce(
         claims,
         "--claims-table",
         "tables/claims.tex",
+        "--claims-timed",
+        "tables/claims_timed.tex",
         "--comparison",
         "tables/comparison.tex",
         "--robustness",
@@ -289,6 +292,7 @@ def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
     assert re.findall(r"^\\input\{(.+)\}$", preamble, re.M) == ["tables/numbers.tex", "tables/timing.tex"]
     assert re.findall(r"^\\input\{(.+)\}$", body, re.M) == [
         "tables/claims.tex",
+        "tables/claims_timed.tex",
         "tables/robustness.tex",
         *TABLES,
         "tables/comparison.tex",
@@ -316,6 +320,7 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
     given = {
         "results/claims.json",
         "tables/claims.tex",
+        "tables/claims_timed.tex",
         "results/robustness.json",
         "tables/robustness.tex",
         "tables/comparison.tex",

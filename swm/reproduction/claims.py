@@ -560,7 +560,7 @@ def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict, t
     )
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",
-        f"\\caption{{{caption}}}\\label{{tab:claims}}\\\\",
+        f"\\caption{{{caption}}}\\label{{tab:claims{'-timed' if timed else ''}}}\\\\",
         "\\toprule",
         head,
         "\\midrule",

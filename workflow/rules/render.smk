@@ -417,6 +417,7 @@ rule reproduction:
         comparison="tables/comparison.tex",
         claims="results/claims.json",
         claims_table="tables/claims.tex",
+        claims_timed="tables/claims_timed.tex",
         robustness="results/robustness.json",
         robustness_table="tables/robustness.tex",
         macros=["tables/numbers.tex", "tables/timing.tex"],
@@ -450,7 +451,8 @@ rule reproduction:
         code=code_key("reproduction"),
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
-        " --claims {input.claims} --claims-table {input.claims_table} --comparison {input.comparison}"
+        " --claims {input.claims} --claims-table {input.claims_table} --claims-timed {input.claims_timed}"
+        " --comparison {input.comparison}"
         " --robustness {input.robustness} --robustness-table {input.robustness_table}"
         " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"
         " {input.documents} > {log.verb} 2>&1"
