@@ -139,9 +139,9 @@
   section: Abstract
   claim: Sparse's planning success is not significantly better than random's.
   paper: 0.23 vs 0.15, n.s.
-  cause: 'Our random solves nothing on our layouts (see the random claim), so sparse is significantly better; on the released code''s layout and action streams the paper''s verdict returns (the released-code claim below).'
+  cause: 'Our random solves nothing on our layouts (\RandomSuccessNThree, see the random claim), so sparse''s margin over it (\SparseContactSuccessNThree) is several times the paper''s; on the released code''s layout and action streams random solves \RandomAuthorsSuccessNThree and sparse \SparseContactAuthorsSuccessNThree, the paper''s pair (the released-code claim below).'
   requires:
-    - {claim: C70, verdict: reproduced}
+    - {order: ['\RandomSuccessNThree', '<', '\RandomAuthorsSuccessNThree']}
   at: planning
   check: {kind: close, a: {of: mean, model: sparse_contact, field: success, kind: planning},
           b: {of: mean, model: random, field: success, kind: planning}, paper: [0.23, 0.15]}
