@@ -292,3 +292,19 @@ def test_a_reproduction_off_by_twice_the_margin_is_refuted_more_often_as_seeds_g
         found = [simulated(rng, 1.0 / (1 - 2 * eq.MARGIN), 0.3, seeds, 1.0) for _ in range(200)]
         refuted.append(sum(v == NOT_REPRODUCED for v in found) / len(found))
     assert refuted[0] < refuted[1] < refuted[2], refuted
+
+
+def test_seeds_that_agree_exactly_are_exact_for_a_measure_and_no_spread_for_a_count():
+    recall_one = metrics(*(onestep("dense", 3, s, 0.3, f1=1.0) for s in range(3)))
+    spec = {"kind": "value", "quantity": mean_of("dense", "detection.recall"), "paper": "1.0"}
+    assert judge(spec, recall_one).verdict == REPRODUCED  # a degenerate recall of 1 at every seed is exact
+    same_count = metrics(
+        *(planning("dense_planning", s, 0) for s in range(3)), *(planning("sparse", s, 6) for s in range(3))
+    )
+    gap = {
+        "kind": "ordering",
+        "lower": mean_of("dense_planning", "success", "planning"),
+        "higher": mean_of("sparse", "success", "planning"),
+    }
+    found = checks.run_on(checks.Evidence(same_count, discrete=checks.discrete(gap)), gap, [3], {})
+    assert found.verdict == UNDECIDED and found.decide == "a spread: its 3 seeds give the same count"

@@ -86,6 +86,7 @@ class Evidence:
     exact: bool = False
     margin: float = MARGIN
     printed: str = ""  # the claim's paper text: a number in it is as printed, with its digits' precision
+    discrete: bool = False  # a count of episodes (planning): seeds that agree exactly may agree by chance
 
 
 @dataclass(frozen=True)
@@ -284,8 +285,10 @@ def measured(
         played = over_episodes(e.m, spec, n)
         if played and len(played) > 1:
             found, unit, k = played, "episodes", episodes or PAPER_EPISODES
-    if len(found) < 2 or len(set(found)) == 1:  # one value, or values that agree exactly: no spread known
+    if len(found) < 2 or (len(set(found)) == 1 and e.discrete):  # no spread known
         return eq.Comparison(value, bounds, sd=None, units=len(found), unit=unit)
+    if len(set(found)) == 1:  # a continuous quantity the seeds agree on exactly is deterministic
+        return eq.Comparison(value, bounds, sd=0.0, units=len(found), unit=unit)
     scale = (
         eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
         if unit == "seeds"
@@ -319,7 +322,7 @@ def judged(c, target: tuple[float, float], text: str, reference: dict | None = N
     only where the interval lies on the claimed side), neither undecided with what would decide."""
     info = {"ours": c.ours, "target": list(target), **detail}
     if not c.known:
-        why = f"a spread: its {c.units} {c.unit} agree exactly" if c.units > 1 else "a spread: at least two seeds"
+        why = f"a spread: its {c.units} {c.unit} give the same count" if c.units > 1 else "a spread: at least two seeds"
         return Part(UNDECIDED, text + ", no spread", info, None, why)
     lo, hi = c.interval()
     info |= {"interval": [lo, hi], "units": c.units, "unit": c.unit}
@@ -526,7 +529,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
     if e.exact:
         c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
     else:
-        sd = float(np.std(found, ddof=1)) if len(set(found)) > 1 else None  # no spread known
+        sd = float(np.std(found, ddof=1)) if len(set(found)) > 1 else None if e.discrete else 0.0
         c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=len(found))
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
@@ -696,6 +699,14 @@ CHECK_KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
 }
 
 
+def discrete(spec) -> bool:
+    """Whether a check compares counts of planning episodes, whose seeds can agree by chance
+    (a continuous quantity on which every seed agrees exactly is deterministic instead)."""
+    if isinstance(spec, dict):
+        return spec.get("kind") == "planning" or spec.get("of") == "episodes" or any(map(discrete, spec.values()))
+    return isinstance(spec, list) and any(map(discrete, spec))
+
+
 def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
     """The ledger's outcomes with their deciding p-values corrected for their number
     (``equivalence.corrected``): a decision that does not survive it is undecided."""
@@ -704,7 +715,7 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
     found = []
     for o, q in zip(outcomes, adjusted):
         if q is not None and q >= ALPHA:
-            why = f"decided at {p_text(o.p)}, not after the correction over {decided} decisions (adjusted {q:.2g})"
+            why = f"decided at {p_text(o.p)} over its parts, not after the correction over {decided} decisions (adjusted {q:.2g})"
             o = replace(o, verdict=UNDECIDED, decide=why)
         found.append(replace(o, detail={**o.detail, "p": o.p, "p_adjusted": q}))
     return found

@@ -206,7 +206,7 @@ def judge(
     if not ns:
         return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
     behind = len(claim["seeds"]) if "seeds" in claim else claim["check"].get("paper_seeds", len(PAPER_SEEDS))
-    evidence = checks.Evidence(m, paper, behind, exact, margin, str(claim["paper"]))
+    evidence = checks.Evidence(m, paper, behind, exact, margin, str(claim["paper"]), checks.discrete(claim["check"]))
     try:
         return checks.run_on(evidence, claim["check"], ns, cfg)
     except PipelineError as err:  # absent metrics (the ledger was checked when read)
