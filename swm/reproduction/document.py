@@ -129,7 +129,7 @@ def check_optional(path: str, claim: dict) -> None:
 
 
 def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
-    """claims.json's "correction", checked: its numbers of the right type, its decisions those
+    """The correction a claims file records, checked: its numbers of the right type, its decisions those
     the counts give; None where the file has none (an older build)."""
     if found is None:
         return None
