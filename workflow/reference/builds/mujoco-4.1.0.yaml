@@ -1,5 +1,5 @@
 build:
-  commit: b606dfe01780a6da8811c1c15e642be8095cb71b
+  commit: 928dd3e1d14670e74869773547cf1d2171d57a85
   dirty: false
   versions:
     matplotlib: 3.11.2
@@ -35,9 +35,8 @@ claims:
       0.953] against (0.736--1.21)'
     verdict: reproduced
   C07:
-    ours: 'N=3: 1 against 1 (0.8--1.25), no spread; N=5: 1 against 1 (0.8--1.25), no spread; N=8: 1 against 1 (0.8--1.25),
-      no spread'
-    verdict: undecided
+    ours: 'N=3: 1 against 1 (0.8--1.25); N=5: 1 against 1 (0.8--1.25); N=8: 1 against 1 (0.8--1.25)'
+    verdict: reproduced
   C08:
     ours: 99.7 [98.3, 101] against 99.4 (79.5--124)
     verdict: reproduced
@@ -83,9 +82,9 @@ claims:
     ours: 0.00201 [9.3e-05, 0.0433] against 0.001 (8.0e-04--0.00125)
     verdict: undecided
   C21:
-    ours: '3.82 → 1.09 over 3--8, one-sided no spread; N=3: 3.82× against 3.82 (1.05--3.85); N=5: 2.01× against 2.01 (1.05--3.85);
+    ours: '3.82 → 1.09 over 3--8, one-sided p = 0; N=3: 3.82× against 3.82 (1.05--3.85); N=5: 2.01× against 2.01 (1.05--3.85);
       N=8: 1.09× against 1.09 (1.05--3.85)'
-    verdict: undecided
+    verdict: reproduced
   C22:
     ours: 'N=3: 3.73 [2.12, 6.55]× against 3.13 (2.5--3.91); N=5: 5.63 [1.84, 17.3]× against 3.49 (2.79--4.36); N=8: 8.96
       [3.56, 22.5]× against 5.12 (4.1--6.4)'
@@ -121,9 +120,9 @@ claims:
       0.0285], one-sided p = 0.003; N=8: 0.0448 vs 0.0815, gap 0.0367 [0.0334, 0.04], one-sided p = 0.00047'
     verdict: reproduced
   C31:
-    ours: 'N=3: 0.54 vs 0.54, difference 0 against 0 (-0.108--0.108), no spread; N=5: 0.388 vs 0.388, difference 0 against
-      0 (-0.0776--0.0776), no spread; N=8: 0.31 vs 0.31, difference 0 against 0 (-0.0588--0.0588), no spread'
-    verdict: undecided
+    ours: 'N=3: 0.54 vs 0.54, difference 0 against 0 (-0.108--0.108); N=5: 0.388 vs 0.388, difference 0 against 0 (-0.0776--0.0776);
+      N=8: 0.31 vs 0.31, difference 0 against 0 (-0.0588--0.0588)'
+    verdict: reproduced
   C32:
     ours: 0.205 → 0.158 → 0.0329 → 0.00201 over 0--3
     verdict: undecided
@@ -177,8 +176,8 @@ claims:
   C45:
     ours: 0.54 vs 0.615, gap 0.0752 [0.018, 0.132], one-sided p = 0.031; 0.54 vs 0.747, gap 0.207 [0.119, 0.294], one-sided
       p = 0.01; 0.54 vs 0.799, gap 0.259 [0.191, 0.327], one-sided p = 0.004; 0.54 vs 0.852, gap 0.312 [0.199, 0.425], one-sided
-      p = 0.0075; 0.54 → 0.54 over 0.1--1, change 0 against 0 (-0.108--0.108), no spread
-    verdict: undecided
+      p = 0.0075; 0.54 → 0.54 over 0.1--1, change 0 against 0 (-0.108--0.108)
+    verdict: reproduced
   C46:
     ours: 0.54 vs 0.615, gap 0.0752 [0.018, 0.132], one-sided p = 0.031
     verdict: reproduced
@@ -283,9 +282,9 @@ claims:
     ours: 0.852 vs 0.812, difference 0.0404 [0.0178, 0.0629] against 0.058 (-0.105--0.221)
     verdict: reproduced
   C77:
-    ours: 'N=3: 0.54 vs 0.54, gap 2.8e-04 [-5.4e-04, 0.00111], one-sided p = 0.21; N=5: 0.388 vs 0.388, gap 0, one-sided no
-      spread; N=8: 0.31 vs 0.311, gap 1.7e-04 [1.8e-05, 3.3e-04], one-sided p = 0.041'
-    verdict: undecided
+    ours: 'N=3: 0.54 vs 0.54, gap 2.8e-04 [-5.4e-04, 0.00111], one-sided p = 0.21; N=5: 0.388 vs 0.388, gap 0, one-sided p
+      = 1; N=8: 0.31 vs 0.311, gap 1.7e-04 [1.8e-05, 3.3e-04], one-sided p = 0.041'
+    verdict: not reproduced
   C78:
     ours: --
     verdict: not run
