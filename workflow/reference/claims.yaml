@@ -139,7 +139,7 @@
   section: Abstract
   claim: Sparse's planning success is not significantly better than random's.
   paper: 0.23 vs 0.15, n.s.
-  cause: 'Our random solves nothing on our layouts (\RandomSuccessNThree, see the random claim), so sparse''s margin over it (\SparseContactSuccessNThree) is several times the paper''s; on the released code''s layout and action streams random solves \RandomAuthorsSuccessNThree and sparse \SparseContactAuthorsSuccessNThree, the paper''s pair (the released-code claim below).'
+  cause: 'Our random almost never solves a layout on ours (\RandomSuccessNThree, see the random claim), so sparse''s margin over it (\SparseContactSuccessNThree) is several times the paper''s; on the released code''s layout and action streams random solves \RandomAuthorsSuccessNThree and sparse \SparseContactAuthorsSuccessNThree, the paper''s pair (the released-code claim below).'
   requires:
     - {order: ['\RandomSuccessNThree', '<', '\RandomAuthorsSuccessNThree']}
   at: planning
@@ -461,7 +461,7 @@
   section: Sec. VIII (planning)
   claim: Round 1's learned models plan worse than random.
   paper: 0.00 vs 0.15
-  cause: 'Our random solves nothing on our layouts (see the random claim), so nothing can plan worse than it.'
+  cause: 'Our random almost never solves a layout on ours (\RandomSuccessNThree, see the random claim), so round one''s occasional successes (\SparseRoundOneSuccessNThree) put it above random.'
   at: planning
   check: {kind: ordering, lower: {of: mean, model: sparse_round1, field: success, kind: planning},
           higher: {of: mean, model: random, field: success, kind: planning}}
