@@ -306,7 +306,9 @@ use rule claims as claims_timed with:
     benchmark:
         bench_path("render", "claims_timed")
     params:
-        cfg=as_json({"seeds": config["seeds"], "objects": config["objects"], "timed": True}),
+        cfg=as_json(
+            {"seeds": config["seeds"], "objects": config["objects"], "timed": True}
+        ),
         code=code_key("claims"),
 
 
