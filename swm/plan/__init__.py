@@ -1,4 +1,4 @@
-"""Receding-horizon planning (SPEC §8): a CEM planner over any imagination of the world,
+"""Receding-horizon planning (docs/definitions.md#planning): a CEM planner over any imagination of the world,
 learned models or the true simulator, and the episodes it plays.
 
 A planning condition (config `planning.conditions`, `planning.beside`) names its type as a

@@ -1,5 +1,5 @@
 """The reference conditions that do not plan: the scripted controller that collected the
-data (SPEC §2) and uniform random actions.
+data (docs/definitions.md#policies) and uniform random actions.
 
 Random is played once per training seed: each seed's episode i draws its actions from
 (layout ``layout_seed + i``, N, that seed) (``swm.plan.episodes``) on the layouts every condition

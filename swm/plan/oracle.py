@@ -1,4 +1,4 @@
-"""The true simulator as the planner's imagination (SPEC §8), on MuJoCo's batched rollout.
+"""The true simulator as the planner's imagination (docs/definitions.md#planning), on MuJoCo's batched rollout.
 
 Every candidate starts from the exact current physics state. Each imagined env step is one
 `Rollout.rollout` call over the whole population: the controls of that step (the pusher's
