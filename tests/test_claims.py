@@ -14,7 +14,7 @@ import yaml
 
 from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
-from fixtures.records import mean_of, metrics, onestep, planning
+from fixtures.records import mean_of, metrics, onestep, planning, record
 from swm.reproduction import checks, claims
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.render.load import Metrics
@@ -133,6 +133,16 @@ def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     assert causes.text("at five objects \\SparseLtwoNFive") == "at five objects --"  # not a count studied here
     with pytest.raises(ArtifactError, match="NoSuchMacro"):  # a typo in the ledger
         causes.text("\\NoSuchMacro")
+
+
+def test_a_cause_quotes_every_seed_of_the_build_as_its_verdict_does():
+    """A claim of the paper's seed-0 protocol is judged on the mean over every seed (the
+    paper's noise at one seed), so its cause quotes that mean, not seed 0's value."""
+    quiet = ({"pred_xy_mean": 0.1 + 0.02 * s} for s in range(3))
+    motion = (record("nocontact", "dense_round1", 3, s, no_contact=q) for s, q in enumerate(quiet))
+    m = metrics(*motion, *(onestep("sparse", 3, s, 0.1) for s in range(3)))
+    causes = claims.Causes(m, {"seeds": [0], "objects": [3]})
+    assert causes.text("\\DenseRoundOneNoContactStepNThree m") == "0.120 m"
 
 
 def write_metrics(folder: Path) -> list[str]:

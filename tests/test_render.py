@@ -313,6 +313,8 @@ def test_numbers_macros_have_expected_values(metrics):
         "SparseDenseFlopsRatioNFive": "2.0" + times,
         "SparseDenseMatchedLtwoRatioRange": "2.7--4.0" + times,  # 0.363/0.136, 0.404/0.101
         "SparseOcResLtwoRatioRange": "1.7--1.7" + times,  # 0.225/0.136, 0.171/0.101
+        "OcAbsDenseLtwoRatioNThree": "1.5" + times,  # 0.367/0.239, featurisation's step
+        "OcResOcAbsLtwoRatioNThree": "1.1" + times,  # 0.239/0.221, the residual's
         "FeaturisationShareNThree": "51\\%",
         "FeaturisationShareRange": "51--57\\%",  # 0.108/0.211, 0.125/0.218
         "ResidualShareNThree": "7\\%",

@@ -122,6 +122,7 @@ MACROS = {
             ["efficiency", ["sparse", "dense", "oc_abs", "oc_res"]],  # not latency: no rerun reproduces it
             ["onestep", "fraction_names()"],
             ["planning", "beside_conditions()"],
+            ["nocontact", ["dense_round1", "sparse_round1", "dense_planning", "sparse_contact"]],
         ],
         "config": {"objects": "objects", "fractions": "fraction_names()", "ablation": "ablation_names()"},
         "builder": "PAPER_MACROS",
@@ -235,6 +236,18 @@ PAPER_MACROS = [
         "quantity": {"of": "ratio", "num": "oc_res", "den": "sparse", "field": "l2.overall"},
     },
     {
+        "name": "OcAbsDenseLtwoRatio",
+        "format": "ratio",
+        "ranged": True,  # the featurisation step
+        "quantity": {"of": "ratio", "num": "dense", "den": "oc_abs", "field": "l2.overall"},
+    },
+    {
+        "name": "OcResOcAbsLtwoRatio",
+        "format": "ratio",
+        "ranged": True,  # the residual step
+        "quantity": {"of": "ratio", "num": "oc_abs", "den": "oc_res", "field": "l2.overall"},
+    },
+    {
         "name": "FeaturisationShare",
         "format": "percent",
         "ranged": True,
@@ -290,6 +303,18 @@ PAPER_MACROS = [
                 "name": "{Model}Flops",
                 "format": "count",
                 "quantity": {"of": "mean", "field": "flops", "kind": "efficiency"},
+            },
+        ],
+    },
+    # planning: the box step a model predicts on the planner's no-contact states, where nothing
+    # moves: the prediction-trained models (round one) and Table IV's contact-trained pair
+    {
+        "each": ["dense_round1", "sparse_round1", "dense_planning", "sparse_contact"],
+        "macros": [
+            {
+                "name": "{Model}NoContactStep",
+                "format": "value",
+                "quantity": {"of": "mean", "field": "no_contact.pred_xy_mean", "kind": "nocontact"},
             },
         ],
     },

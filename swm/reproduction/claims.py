@@ -14,7 +14,7 @@ diagnosed" if the ledger has none; a cause states its numbers as macros of numbe
 (``\\SparseLtwoNThree``), replaced here by their values from the same metric files, so no
 number in it is typed. What a cause asserts beyond its numbers it states in ``requires``, a
 list of small checks run wherever the cause is shown: another claim's verdict
-(``{claim: C70, verdict: holds}``) or an order of two macros (``{order: [\\A, '<', \\B]}``);
+(``{claim: C34, verdict: not reproduced}``) or an order of two macros (``{order: [\\A, '<', \\B]}``);
 one that fails stops the verb with one line naming the claim (config ``unmet_requirement:
 withhold``, the smoke DAG's, shows what it requires in the cause's place instead), so a cause
 that stopped being true never reaches a reader. The table is a longtable of (id, claim, paper, ours, verdict) with
@@ -62,7 +62,6 @@ READS = [
     "figure:deadband",
     "figure:worldmodel",
     ["efficiency", ["sparse_invariant"]],
-    ["nocontact", ["dense_planning", "sparse_contact"]],
 ]
 # What the claims of wall time (tagged timed) read: judged apart (config "timed": true), into
 # tables/claims_timed.tex and results/claims_timed.json, which swm.timed counts as timed.
@@ -145,14 +144,14 @@ def read_ledger(path: str) -> list[dict]:
     return claims
 
 
-def unmet(need: dict, verdicts: dict[str, str], causes: "Causes", seeds: list[int] | None = None) -> str | None:
-    """How a cause's requirement fails on this build (its macros on the claim's ``seeds``), or
-    None when it holds."""
+def unmet(need: dict, verdicts: dict[str, str], causes: "Causes") -> str | None:
+    """How a cause's requirement fails on this build (its macros on every seed of the build),
+    or None when it holds."""
     if "claim" in need:
         found = verdicts[need["claim"]]
         return None if found == need["verdict"] else f"{need['claim']} {need['verdict']}, but it is {found}"
     a, op, b = need["order"]
-    values = causes.macros(seeds).values
+    values = causes.macros().values
     names = [x.lstrip("\\") for x in (a, b)]
     for name in names:
         if name not in values:
@@ -167,7 +166,7 @@ def unmet_requirements(claims: list[dict], rows: list[dict], causes: "Causes") -
     found = {}
     for claim, r in zip(claims, rows):
         whys = (
-            unmet(need, verdicts, causes, claim.get("seeds"))
+            unmet(need, verdicts, causes)
             for need in claim.get("requires", [])
             if r["cause"] is not None
         )
@@ -333,20 +332,20 @@ def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
 
 class Causes:
     """Cause sentences with their macros replaced by the values numbers.tex computes from the
-    same metric files (computed once, under a lineage of its own)."""
+    same metric files, on every seed of the build as the verdicts are (computed once, under a
+    lineage of its own)."""
 
     def __init__(self, m: Metrics, cfg: dict) -> None:
-        self.m, self.cfg, self._macros = m, cfg, {}
+        self.m, self.cfg, self._macros = m, cfg, None
 
-    def macros(self, seeds: list[int] | None = None) -> numbers.Macros:
-        """numbers.tex's macros on ``seeds`` (a claim's own; default the config's)."""
-        seeds = list(seeds or self.cfg["seeds"])
-        if tuple(seeds) not in self._macros:
-            self._macros[tuple(seeds)] = numbers.compute(
-                self.m.of_seeds(seeds, Lineage()),
+    def macros(self) -> numbers.Macros:
+        """numbers.tex's macros on every seed of the build."""
+        if self._macros is None:
+            self._macros = numbers.compute(
+                self.m.of_seeds(self.m.seeds(), Lineage()),
                 {k: self.cfg[k] for k in ("objects", "fractions", "ablation") if k in self.cfg},
             )
-        return self._macros[tuple(seeds)]
+        return self._macros
 
     def other_count(self, name: str) -> bool:
         """Whether a per-N macro name is of an object count outside the config's (\\...NFive
@@ -357,12 +356,12 @@ class Causes:
         n = int("".join(str(numbers.DIGITS.index(d)) for d in re.findall("|".join(numbers.DIGITS), found[1])))
         return n not in self.cfg.get("objects", [])
 
-    def text(self, cause: str, seeds: list[int] | None = None) -> str:
-        """The cause as LaTeX, each macro replaced by its value on ``seeds`` (the claim's own:
-        a cause quotes the selection its claim is judged on; '--' where numbers.tex skipped it)."""
+    def text(self, cause: str) -> str:
+        """The cause as LaTeX, each macro replaced by its value ('--' where numbers.tex skipped
+        it): a cause quotes the seeds its claim is judged on."""
         if not MACRO.search(cause):
             return cause
-        macros = self.macros(seeds)
+        macros = self.macros()
         found = macros.lineage.numbers
 
         skipped = [line.split()[2].lstrip("\\").rstrip(":") for line in macros.lines if line.startswith("% skipped")]
@@ -452,7 +451,7 @@ def render_rows(
                 why = MACRO.sub(r"\1", withheld[name])
                 cause = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
             with below(m, name, "cause") as line:  # macros replaced once, table and JSON
-                cause = causes.text(cause, claim.get("seeds"))
+                cause = causes.text(cause)
                 line.text = cause
             body.append(line.row)
         elif outcome.verdict == checks.NOT_RUN:
