@@ -15,7 +15,7 @@ import yaml
 from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
 from fixtures.records import mean_of, metrics, onestep, planning, record
-from swm.reproduction import checks, claims
+from swm.reproduction import checks, claims, counterfactual
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.render.load import Metrics
 
@@ -219,6 +219,7 @@ def test_the_verb_writes_every_verdict_its_cause_and_how_it_reads_on_the_paper(j
     assert first["ours"].startswith("N=3: 3 [2.77, 3.25] against 2.55 (2.04--3.19)")
     assert first["decide"] == "limited by the paper's precision"
     assert first["margins"] == {"10 %": NOT_REPRODUCED, "30 %": REPRODUCED}
+    assert first["counterfactual"] == NOT_REPRODUCED  # 3.0 against a moved range of 9.2-18.4
     assert [c["verdict"] for c in document["claims"]] == [UNDECIDED, NOT_REPRODUCED, NOT_RUN]
     assert document["correction"]["decisive"] == 1 and document["correction"]["expected_false"] == 0.05
     assert document["claims"][1]["cause"] == "sparse's error is 0.100 at N three"
@@ -389,43 +390,6 @@ def test_a_condition_that_runs_once_is_not_read_again_at_every_training_seed():
     assert run(rate, m, [3]).ours.startswith("3/20 against 3/20")  # its 20 episodes, not 3 copies of them
 
 
-def moved(check: dict) -> dict | None:
-    """The check with the paper's numbers moved past the margin, or its compared models (or its
-    direction) swapped: a counterfactual its verdict must follow; None where no such move exists."""
-    kind = check["kind"]
-    far = lambda x: str(2 * float(x)) if float(x) else "0.5"  # noqa: E731
-    if kind == "value":
-        paper = check["paper"]
-        return {**check, "paper": {n: far(x) for n, x in paper.items()} if isinstance(paper, dict) else far(paper)}
-    if kind in ("range", "ratio"):
-        hi = float(check["bounds"][1])
-        return {**check, "bounds": [2 * hi, 4 * hi]}
-    if kind == "close":
-
-        def shift(pair):
-            a, b = (float(x) for x in pair)
-            return [a + 2 * max(abs(a), abs(b), 0.01), b]
-
-        paper = check["paper"]
-        return {**check, "paper": {n: shift(p) for n, p in paper.items()} if isinstance(paper, dict) else shift(paper)}
-    if kind == "ordering":
-        return {**check, "lower": check["higher"], "higher": check["lower"]}
-    if kind == "monotone":
-        flipped = {"increasing": "decreasing", "decreasing": "increasing", "flat": "increasing"}
-        return {**check, "direction": flipped[check["direction"]]}
-    if kind == "significance":
-        return {**check, "alternative": {"greater": "less", "less": "greater"}[check.get("alternative", "greater")]}
-    if kind == "all":
-        parts = [moved({k: v for k, v in part.items() if k != "at"}) for part in check["checks"]]
-        if any(p is None for p in parts):
-            return None
-        return {
-            **check,
-            "checks": [{**p, **({"at": q["at"]} if "at" in q else {})} for p, q in zip(parts, check["checks"])],
-        }
-    return None  # constant (a count that does not change with N) and none
-
-
 def test_every_claim_checked_on_the_papers_numbers_can_fail():
     """Each claim's counterfactual: the paper's numbers moved past the margin, or the compared
     models swapped, turns its verdict on the paper's own numbers from reproduced to not; the
@@ -440,7 +404,7 @@ def test_every_claim_checked_on_the_papers_numbers_can_fail():
         if claims.on_paper(paper, claim, cfg)["reading"] != claims.ON_PAPER["reproduced"]:
             untested.append(claim["id"])  # no table, timed, or the paper contradicts itself
             continue
-        counter = moved(claim["check"])
+        counter = counterfactual.moved(claim["check"])
         if counter is None:
             cannot.append(claim["id"])
             continue
@@ -456,3 +420,17 @@ def test_every_claim_checked_on_the_papers_numbers_can_fail():
         if {"no table", "timed"} & set(c.get("tags", [])) or "disagrees" in c
     ]
     assert set(untested) <= set(tagged), sorted(set(untested) - set(tagged))
+
+
+def test_a_reproduced_verdict_that_holds_under_its_counterfactual_is_named():
+    rows = [
+        {"id": "C01", "verdict": REPRODUCED, "counterfactual": NOT_REPRODUCED},
+        {"id": "C02", "verdict": REPRODUCED, "counterfactual": REPRODUCED},  # a check that cannot fail
+        {"id": "C03", "verdict": REPRODUCED, "counterfactual": None},  # an architecture count
+        {"id": "C04", "verdict": UNDECIDED, "counterfactual": UNDECIDED},  # undecided: not counted
+    ]
+    failing = claims.can_fail(rows)
+    assert failing == {"reproduced": 3, "turned": 1, "held": ["C02"], "none": ["C03"]}
+    assert claims.failing_text(failing) == (
+        "1 of the 3 reproduced verdicts turn under their counterfactual (C02 holds, C03 has none)"
+    )

@@ -40,7 +40,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.io import write_json
 from swm.provenance import latex_header
 from swm.render import numbers, verb
-from swm.reproduction import checks, papers
+from swm.reproduction import checks, counterfactual, papers
 from swm.reproduction.compare import read_paper
 from swm.render.latex import ragged_columns, row
 from swm.render.lineage import Lineage, key as lineage_key
@@ -215,15 +215,16 @@ def judge(
 
 
 def judge_all(
-    m: Metrics, claims: list[dict], cfg: dict, papers_: "PaperNumbers", margin: float = MARGIN, checks_=None
+    m: Metrics, claims: list[dict], cfg: dict, papers_: "PaperNumbers | None", margin: float = MARGIN, checks_=None
 ) -> list[checks.Outcome]:
     """Every claim judged on ``m`` (``checks_``: a check per claim in place of its own, None
-    to keep it), the deciding p-values corrected over the ledger (``checks.settled``)."""
+    to keep it; ``papers_`` None: against the ledger's numbers alone, not the paper's tables),
+    the deciding p-values corrected over the ledger (``checks.settled``)."""
     found = []
     for i, claim in enumerate(claims):
         if checks_ is not None and checks_[i] is not None:
             claim = {**claim, "check": checks_[i]}
-        found.append(judge(m, claim, cfg, papers_.of(claim), margin=margin))
+        found.append(judge(m, claim, cfg, papers_.of(claim) if papers_ else None, margin=margin))
     return checks.settled(found)
 
 
@@ -420,6 +421,9 @@ def render_rows(
     margins = {
         f"{round(100 * x)} %": judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, x) for x in SENSITIVITY
     }
+    counters = [counterfactual.moved(c["check"]) for c in claims]
+    # against the moved numbers alone: a range is otherwise held against the paper's tables
+    countered = judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, None, checks_=counters)
     loo = leave_one_out(m, claims, cfg, papers_)
     axes = robustness(m, claims, cfg, papers_)
     body, rows, section = [], [], None
@@ -476,6 +480,7 @@ def render_rows(
                 "p_adjusted": outcome.detail.get("p_adjusted"),
                 "decide": outcome.decide,
                 "margins": {k: found[i].verdict for k, found in margins.items()},
+                "counterfactual": None if counters[i] is None else countered[i].verdict,
                 "cause": cause,
                 "detail": json_safe(outcome.detail),
                 "on_paper": json_safe(reading),
@@ -539,7 +544,27 @@ def correction(rows: list[dict]) -> dict:
     }
 
 
-def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict, timed: bool = False) -> str:
+def can_fail(rows: list[dict]) -> dict:
+    """How the reproduced verdicts follow their counterfactuals: each should then be reproduced
+    no longer; ``held``: those still reproduced, ``none``: those with no counterfactual."""
+    reproduced = [r for r in rows if r["verdict"] == checks.REPRODUCED]
+    return {
+        "reproduced": len(reproduced),
+        "turned": sum(r["counterfactual"] not in (None, checks.REPRODUCED) for r in reproduced),
+        "held": [r["id"] for r in reproduced if r["counterfactual"] == checks.REPRODUCED],
+        "none": [r["id"] for r in reproduced if r["counterfactual"] is None],
+    }
+
+
+def failing_text(failing: dict) -> str:
+    found = f"{failing['turned']} of the {failing['reproduced']} reproduced verdicts turn under their counterfactual"
+    others = [*(f"{c} holds" for c in failing["held"]), *(f"{c} has none" for c in failing["none"])]
+    return found + (f" ({', '.join(others)})" if others else "")
+
+
+def claims_text(
+    body: list[str], tally: dict[str, int], fdr: dict, failing: dict, prov: dict, timed: bool = False
+) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     caption = (
@@ -547,7 +572,8 @@ def claims_text(body: list[str], tally: dict[str, int], fdr: dict, prov: dict, t
     ) + (
         f"The paper's claims, each judged on our metrics ({summary}; of the {fdr['decisive']} decided, at most "
         f"{fdr['expected_false']:g} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
-        f"{fdr['survive_by']} survive Benjamini-Yekutieli's). Reproduced: our interval, which carries our spread "
+        f"{fdr['survive_by']} survive Benjamini-Yekutieli's; {failing_text(failing)}: the paper's numbers moved "
+        "past the margin, or the compared models swapped). Reproduced: our interval, which carries our spread "
         "over seeds and the paper's own noise, lies within the margin of the paper's number (80-125~\\% for a "
         "magnitude, 20~\\% of the compared level for an equality), or an ordering is significant; not reproduced: "
         "it lies wholly outside, or the reverse order is significant; undecided: neither, with the seeds or "
@@ -590,9 +616,16 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     if unmet_:  # withheld: the table again, those causes replaced (a fresh lineage)
         m = load(paths, context="claims")
         body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
-    tally, fdr, record = counts(rows), correction(rows), prov()
-    text = claims_text(body, tally, fdr, record, bool(cfg.get("timed")))
-    document = {"kind": "claims", "counts": tally, "correction": fdr, "claims": rows, "provenance": record}
+    tally, fdr, failing, record = counts(rows), correction(rows), can_fail(rows), prov()
+    text = claims_text(body, tally, fdr, failing, record, bool(cfg.get("timed")))
+    document = {
+        "kind": "claims",
+        "counts": tally,
+        "correction": fdr,
+        "can_fail": failing,
+        "claims": rows,
+        "provenance": record,
+    }
     return text, m.lineage, document
 
 
