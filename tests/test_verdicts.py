@@ -99,7 +99,7 @@ def test_the_correction_makes_a_marginal_decision_undecided():
     # a p of 0.04 among larger ones: Benjamini-Hochberg adjusts it to 0.04 * 11 / 1
     found = checks.settled(many)[0]
     assert found.verdict == UNDECIDED and "not after the correction over 11 decisions" in found.decide
-    assert checks.expected_false(settled) == pytest.approx(0.05 * 11)
+    assert checks.expected_false([o.verdict for o in settled]) == pytest.approx(0.05 * 11)
 
 
 # ---------------------------------------------------------------- each kind, each outcome

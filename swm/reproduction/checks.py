@@ -261,6 +261,15 @@ def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
     ]
 
 
+def seed_sd(found: list[float], discrete: bool) -> float | None:
+    """The spread of per-seed values: None where none is known (fewer than two seeds, or a
+    planning count that every seed gives alike, which seeds can do by chance), 0 where every
+    seed agrees exactly on a continuous quantity (it is deterministic)."""
+    if len(found) < 2 or (len(set(found)) == 1 and discrete):
+        return None
+    return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
+
+
 def measured(
     e: Evidence,
     spec: dict,
@@ -285,10 +294,9 @@ def measured(
         played = over_episodes(e.m, spec, n)
         if played and len(played) > 1:
             found, unit, k = played, "episodes", episodes or PAPER_EPISODES
-    if len(found) < 2 or (len(set(found)) == 1 and e.discrete):  # no spread known
-        return eq.Comparison(value, bounds, sd=None, units=len(found), unit=unit)
-    if len(set(found)) == 1:  # a continuous quantity the seeds agree on exactly is deterministic
-        return eq.Comparison(value, bounds, sd=0.0, units=len(found), unit=unit)
+    known = seed_sd(found, e.discrete)
+    if not known:  # no spread known, or none at all
+        return eq.Comparison(value, bounds, sd=known, units=len(found), unit=unit)
     scale = (
         eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
         if unit == "seeds"
@@ -529,8 +537,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part
     if e.exact:
         c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
     else:
-        sd = float(np.std(found, ddof=1)) if len(set(found)) > 1 else None if e.discrete else 0.0
-        c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=len(found))
+        c = eq.Comparison(value, (-math.inf, math.inf), sd=seed_sd(found, e.discrete), units=len(found))
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
     part = replace(part, text=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
@@ -721,10 +728,10 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
     return found
 
 
-def expected_false(outcomes: list[Outcome]) -> float:
+def expected_false(verdicts: list[str]) -> float:
     """At most how many decisive verdicts are expected false under the correction: the false
     discovery rate it controls (ALPHA) times the decisions."""
-    return ALPHA * sum(o.verdict in DECISIVE for o in outcomes)
+    return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
 
 
 # kind -> (required keys, optional keys); what the keys hold: ``schema``

@@ -539,7 +539,7 @@ def correction(rows: list[dict]) -> dict:
         "method": "Benjamini-Hochberg",
         "alpha": eq.ALPHA,
         "decisive": len(decided),
-        "expected_false": round(eq.ALPHA * len(decided), 2),
+        "expected_false": checks.expected_false([r["verdict"] for r in rows]),
         "survive_by": sum(q is not None and q < eq.ALPHA for q in by),
     }
 
