@@ -75,6 +75,7 @@ class Metrics:
     context: str = ""
     used: list[Record] = field(default_factory=list)
     lineage: Lineage = field(default_factory=Lineage)  # what each rendered number read
+    views: dict = field(default_factory=dict, repr=False, compare=False)  # per-seed views, built once (checks.at_seed)
 
     def of_seeds(self, seeds: list[int], lineage: Lineage | None = None) -> Metrics:
         """The same records, only those of ``seeds``; noting their reads in ``lineage`` if given."""

@@ -209,11 +209,16 @@ def is_exact(spec: dict) -> bool:
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
     """The records of one seed, and every record of a planning condition that runs once (its
-    value is the same whichever training seed it is compared with)."""
-    once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
-    kept = m.of_seeds([seed], m.lineage)
-    kept.records.update({key: m.records[key] for key in once})
-    return kept
+    value is the same whichever training seed it is compared with); built once per seed of
+    ``m`` (a ledger reads each seed thousands of times), its ``used`` records fresh each call."""
+    if seed not in m.views:
+        once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
+        kept = m.of_seeds([seed], m.lineage)
+        kept.records.update({key: m.records[key] for key in once})
+        m.views[seed] = kept
+    view = m.views[seed]
+    view.used = []
+    return view
 
 
 def per_seed(e: Evidence, q: Callable, n: int) -> tuple[float, list[float]]:
