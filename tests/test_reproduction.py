@@ -138,7 +138,7 @@ def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims",
         "kind": "claims",
         "provenance": {"verb": "hand-made", "config": {"seeds": [0, 1, 2]}},
         "counts": counts,
-        **({} if correction is None else {"correction": correction}),
+        **({} if correction is None else {"correction": correction, "margin": {"m": 0.2, "sensitivity": [0.1, 0.3]}}),
         "claims": claims,
     }
     (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
@@ -392,7 +392,10 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
     assert styled == {v.replace(" ", "-") for v in checks.VERDICTS}  # a colour for each verdict, and no other
     assert "<dt>cause</dt><dd>not yet diagnosed</dd>" in page
     counts = "".join(f"<span>{n} {v}</span>" for v, n in COUNTS.items())
-    assert f"<strong>6 claims:</strong> {counts}</p>\n<p><strong>Of the 4 decided, at most 0.2 expected false" in page
+    assert f"<strong>6 claims:</strong> {counts}</p>\n<p><strong>Reproduced: within the margin</strong>" in page
+    assert "80-125 % of a magnitude, 20 % of the compared level for an equality" in page
+    assert "verdict at 10 % and 30 % too" in page
+    assert "</p>\n<p><strong>Of the 4 decided, at most 0.2 expected false" in page
     assert "under Benjamini-Hochberg at 0.05; 3 survive Benjamini-Yekutieli" in page
     assert "<strong>4 of the 5 verdicts that ran are robust</strong>" in page  # C02 moves, C05 did not run
     assert '<span class="not-robust">not robust</span><span>Sparse needs about ten times' in page

@@ -621,6 +621,7 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     document = {
         "kind": "claims",
         "counts": tally,
+        "margin": {"m": MARGIN, "sensitivity": list(SENSITIVITY)},
         "correction": fdr,
         "can_fail": failing,
         "claims": rows,

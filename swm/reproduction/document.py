@@ -83,9 +83,10 @@ def add_arguments(parser) -> None:
 CORRECTION = ("method", "alpha", "decisive", "expected_false", "survive_by")  # claims.json's "correction"
 
 
-def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None]:
-    """The verdict counts (in VERDICTS order), the claims and the correction over the ledger of a
-    claims file, checked to agree; the correction is None in a file from before it."""
+def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dict | None]:
+    """The verdict counts (in VERDICTS order), the claims, the correction over the ledger and the
+    margin of a claims file, checked to agree; the correction and the margin are None in a file
+    from before them."""
     record = read_json(path, required=("kind", "counts", "claims"))
     if record["kind"] != "claims":
         raise ArtifactError(f"{path}: expected an swm 'claims' file, found kind '{record['kind']}'")
@@ -111,7 +112,10 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None]:
         tally = sum(c["verdict"] == v for c in claims)
         if counts[v] != tally:
             raise ArtifactError(f"{path}: counts say {counts[v]} claims '{v}', the claims have {tally}")
-    return {v: counts[v] for v in VERDICTS}, claims, read_correction(path, record.get("correction"), counts)
+    margin = record.get("margin")
+    if margin is not None and not (isinstance(margin, dict) and set(margin) == {"m", "sensitivity"}):
+        raise ArtifactError(f"{path}: margin must have exactly m and sensitivity")
+    return {v: counts[v] for v in VERDICTS}, claims, read_correction(path, record.get("correction"), counts), margin
 
 
 def check_optional(path: str, claim: dict) -> None:
@@ -421,6 +425,18 @@ def p_text(c: dict) -> str | None:
     return f"{p:.3g}" + (f" ({adjusted:.3g} after the correction)" if adjusted is not None else "")
 
 
+def margin_html(margin: dict | None) -> str:
+    if margin is None:
+        return ""
+    m, others = margin["m"], " and ".join(f"{round(100 * x)} %" for x in margin["sensitivity"])
+    return (
+        f"<p><strong>Reproduced: within the margin</strong> of the paper's number, with both sides' noise: "
+        f"{round(100 * (1 - m))}-{round(100 / (1 - m))} % of a magnitude, {round(100 * m)} % of the compared level "
+        f"for an equality, an ordering significant the claimed way (each claim gives its verdict at {others} "
+        "too; the policy: docs/claims.md).</p>\n"
+    )
+
+
 def correction_html(correction: dict | None) -> str:
     if correction is None:
         return "<p><strong>Correction over the ledger:</strong> not recorded (a claims file of a build from before it).</p>\n"
@@ -432,7 +448,9 @@ def correction_html(correction: dict | None) -> str:
     )
 
 
-def claims_html(prov: dict, counts: dict[str, int], correction: dict | None, claims: list[dict], robust: dict) -> str:
+def claims_html(
+    prov: dict, counts: dict[str, int], correction: dict | None, margin: dict | None, claims: list[dict], robust: dict
+) -> str:
     """The claims as HTML, ASCII only: the counts, the correction and how many verdicts are robust
     first, then one line per claim (id, verdict, robust or not, the claim), its numbers, what would
     decide it (undecided), its cause on demand."""
@@ -468,6 +486,7 @@ def claims_html(prov: dict, counts: dict[str, int], correction: dict | None, cla
     page = (
         f"{html_comment(prov)}{HTML_STYLE}"
         f'<div class="swm-claims">\n<p class="counts"><strong>{len(claims)} claims:</strong> {tally}</p>\n'
+        + margin_html(margin)
         + correction_html(correction)
         + f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
         "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; see the PDF's robustness table). "
@@ -497,14 +516,14 @@ def main(job: Job) -> None:
             *figures,
         ]
     )
-    counts, claims, correction = read_claims(args.claims)
+    counts, claims, correction, margin = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     study = job.config["study"]
     macros = front_macros(prov, study, counts, correction, robust, tables, figures)
     write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
     html_prov = job.provenance(inputs=[args.claims, args.robustness])
-    write_text(args.html, claims_html(html_prov, counts, correction, claims, robust))  # made from these alone
+    write_text(args.html, claims_html(html_prov, counts, correction, margin, claims, robust))  # made from these alone
     verb.report(
         job,
         f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",
