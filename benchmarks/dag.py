@@ -31,7 +31,8 @@ from swm.cli import WORK_MARK  # noqa: E402
 from swm.config import load_study, planning_conditions  # noqa: E402
 
 JOB = re.compile(r"^(?:local)?rule (\w+):$")
-FIELD = re.compile(r"^\s+(log|benchmark|threads|wildcards): (.+)$")
+FIELD = re.compile(r"^\s+(log|benchmark|threads|wildcards|jobid): (.+)$")
+FINISHED = re.compile(r"^Finished jobid: (\d+)")
 
 
 def newest_log(project: Path) -> Path:
@@ -43,11 +44,14 @@ def newest_log(project: Path) -> Path:
 
 
 def jobs_of(log: Path) -> tuple[list[dict], float, int]:
-    """The run's jobs (rule, log, benchmark), its wall time in seconds and its cores."""
-    jobs, current = [], None
+    """The run's finished jobs (rule, log, benchmark), its wall time in seconds and its cores: a
+    run stopped part-way counts the jobs it finished."""
+    jobs, current, finished = [], None, set()
     wall, cores = None, None
     for line in log.read_text().splitlines():
-        if m := JOB.match(line):
+        if m := FINISHED.match(line):
+            finished.add(m[1])
+        elif m := JOB.match(line):
             current = {"rule": m[1]}
             jobs.append(current)
         elif current is not None and (m := FIELD.match(line)):
@@ -58,7 +62,7 @@ def jobs_of(log: Path) -> tuple[list[dict], float, int]:
             cores = int(m[1])
     if wall is None:
         raise SystemExit(f"{log}: the run did not finish (no 'Elapsed time')")
-    return [j for j in jobs if "benchmark" in j], wall, cores or 1
+    return [j for j in jobs if "benchmark" in j and j.get("jobid") in finished], wall, cores or 1
 
 
 def job_seconds(project: Path, job: dict) -> tuple[float, float, float]:
