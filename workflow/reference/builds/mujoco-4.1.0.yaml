@@ -1,5 +1,5 @@
 build:
-  commit: 928dd3e1d14670e74869773547cf1d2171d57a85
+  commit: 070e76f5d054c5e23ff9b6dbbea03f41f09e2a83
   dirty: false
   versions:
     matplotlib: 3.11.2
@@ -289,7 +289,7 @@ claims:
     ours: --
     verdict: not run
   C79:
-    ours: 0.0254 [0.0196, 0.0328] against (0.04--0.125)
+    ours: 0.157 [0.14, 0.176] against (0.04--0.125)
     verdict: not reproduced
   C80:
     ours: --
