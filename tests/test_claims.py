@@ -440,7 +440,10 @@ def test_a_counterfactual_stays_within_what_its_quantity_can_take():
     rate = {"kind": "value", "quantity": mean_of("scripted", "success", "planning"), "paper": 0.95, "episodes": 20}
     assert counterfactual.moved(rate)["paper"] == "0.475"  # twice 0.95 is no rate: half of it
     m = metrics(planning("scripted", 0, 19))
-    assert run(rate, m, [3]).verdict != NOT_REPRODUCED and run(counterfactual.moved(rate), m, [3]).verdict == NOT_REPRODUCED
+    assert (
+        run(rate, m, [3]).verdict != NOT_REPRODUCED
+        and run(counterfactual.moved(rate), m, [3]).verdict == NOT_REPRODUCED
+    )
     f1 = {"kind": "range", "quantity": mean_of("sparse", "detection.f1"), "bounds": ["0.80", 0.87]}
     assert counterfactual.moved(f1)["bounds"] == [0.2, 0.4]  # below the range, as 1.74-3.48 is no F1
     share = {"of": "deadband_share", "model": "dense", "field": "recall", "taus": [1.0e-3, 1.0e-2]}

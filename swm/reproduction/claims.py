@@ -165,11 +165,7 @@ def unmet_requirements(claims: list[dict], rows: list[dict], causes: "Causes") -
     verdicts = {r["id"]: r["verdict"] for r in rows}
     found = {}
     for claim, r in zip(claims, rows):
-        whys = (
-            unmet(need, verdicts, causes)
-            for need in claim.get("requires", [])
-            if r["cause"] is not None
-        )
+        whys = (unmet(need, verdicts, causes) for need in claim.get("requires", []) if r["cause"] is not None)
         why = next((w for w in whys if w is not None), None)
         if why is not None:
             found[claim["id"]] = why

@@ -61,5 +61,8 @@ def moved(check: dict) -> dict | None:
         parts = [moved({k: v for k, v in part.items() if k != "at"}) for part in check["checks"]]
         if any(p is None for p in parts):
             return None
-        return {**check, "checks": [{**p, **({"at": q["at"]} if "at" in q else {})} for p, q in zip(parts, check["checks"])]}
+        return {
+            **check,
+            "checks": [{**p, **({"at": q["at"]} if "at" in q else {})} for p, q in zip(parts, check["checks"])],
+        }
     return None
