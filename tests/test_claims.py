@@ -434,6 +434,8 @@ def test_a_reproduced_verdict_that_holds_under_its_counterfactual_is_named():
     assert claims.failing_text(failing) == (
         "1 of the 3 reproduced verdicts turn under their counterfactual (C02 holds, C03 has none)"
     )
+    none = claims.can_fail(rows[3:])
+    assert claims.failing_text(none) == "no reproduced verdict to turn under its counterfactual"
 
 
 def test_a_counterfactual_stays_within_what_its_quantity_can_take():

@@ -553,6 +553,8 @@ def can_fail(rows: list[dict]) -> dict:
 
 
 def failing_text(failing: dict) -> str:
+    if not failing["reproduced"]:
+        return "no reproduced verdict to turn under its counterfactual"
     found = f"{failing['turned']} of the {failing['reproduced']} reproduced verdicts turn under their counterfactual"
     others = [*(f"{c} holds" for c in failing["held"]), *(f"{c} has none" for c in failing["none"])]
     return found + (f" ({', '.join(others)})" if others else "")
