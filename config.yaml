@@ -69,7 +69,7 @@ models:                     # #models architectures, #training epochs; `match` s
   oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
   sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
   sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # #metrics transfer
-  # not the paper's: variants of sparse that test a cause of the rollout's deviation (issue 18), trained only
+  # not the paper's: variants of sparse that test a cause of the rollout's deviation (docs/authors-definitions.md), trained only
   # where evaluation.diagnosis asks for them (N=3): to convergence, and on every transition (not the hard subset)
   sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300}
   sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all}
@@ -112,9 +112,9 @@ planning:                   # #planning: N = data.planning.n, box 0 to the goal
     sparse_contact_warm_best: {type: model, model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
   episodes: 20              # per condition and training seed ...
   layout_seed: 1000         # ... on layouts 1000 + i
-  # a job plays this many of a condition's episodes, by its type: the oracle's, physics-bound
-  # (~16 s an episode), over four jobs; a learned condition's side by side in one (lockstep:
-  # 0.0085 s an episode's step at 20 against 0.0105 at 5, sparse contact, benchmarks/plan.py)
+  # a job plays this many of a condition's episodes, by its type: the oracle's, physics-bound,
+  # over four jobs; a learned condition's side by side in one (in lockstep, an episode's step
+  # costs less the more episodes share it: benchmarks/plan.py)
   episodes_per_job: {oracle: 5, model: 20, policy: 20}
   max_steps: 60
   cem: {horizon: 15, samples: 256, iterations: 3, elite_fraction: 0.1, init_std: 0.6, min_std: 0.05}

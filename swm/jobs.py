@@ -21,7 +21,7 @@ def block_of(seed: int) -> int:
 def seed_blocks(seeds: list[int]) -> dict[int, list[int]]:
     """The study's seeds in blocks by value, {block: its seeds}: seeds 0-2 are block 0, 3-9
     block 1, 10-16 block 2, ... A training or evaluation job covers one block of one (model,
-    N): it pays for starting Python and torch (about 3.5 s a job here) once per block, while
+    N): it pays for starting Python and torch once per block (benchmarks/README.md: the start-up share), while
     adding a seed reruns only its own block's jobs (seeds 0-9 after seeds 0-2: block 1 only).
     A block's seeds run one after another, so a cluster gets fewer, longer jobs."""
     blocks: dict[int, list[int]] = {}

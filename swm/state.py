@@ -1,4 +1,4 @@
-"""The state vector and what every stage computes from it (SPEC §3), said once.
+"""The state vector and what every stage computes from it (docs/definitions.md#labels), said once.
 
 Layout, D = 4 + 9N: ``pusher_xy(2) | (x, y, yaw) x N | body velocity (6) x N | goal_xy(2)``.
 

@@ -1,4 +1,4 @@
-"""Train one model on one (N, seed) (SPEC §6): Adam, shuffled in-memory batches, keep the
+"""Train one model on one (N, seed) (docs/definitions.md#training): Adam, shuffled in-memory batches, keep the
 checkpoint with the best validation loss, and save the per-epoch curve beside it.
 
 Deterministic: initialisation and shuffling draw from (seed, N, role) streams, torch runs
@@ -52,9 +52,9 @@ def train_episodes(path: str, fraction: float, seed: int, n: int) -> list[int]:
 
 
 def deterministic(threads: int) -> None:
-    """A fixed thread count and deterministic kernels (DESIGN: determinism). The flag is set
+    """A fixed thread count and deterministic kernels (a rerun writes the same bytes, docs/architecture.md). The flag is set
     directly: ``torch.use_deterministic_algorithms`` first imports ``torch._inductor`` to
-    copy it into the compiler's config, 1-2 s per job, and nothing here is compiled."""
+    copy it into the compiler's config, a cost paid at every job's start, and nothing here is compiled."""
     torch.set_num_threads(threads)
     torch._C._set_deterministic_algorithms(True)
 
@@ -62,7 +62,7 @@ def deterministic(threads: int) -> None:
 class Adam:
     """``torch.optim.Adam`` at its defaults, step for step (its arithmetic is torch's functional
     ``adam``, with the state the class keeps), without ``torch.optim.Optimizer``, whose step
-    and zero_grad import ``torch._dynamo`` first: 1.2-1.6 s of every training job's start-up."""
+    and zero_grad import ``torch._dynamo`` first, a cost paid at every training job's start."""
 
     def __init__(self, params, lr: float):
         self.params, self.lr, self.state = list(params), lr, {}

@@ -1,4 +1,4 @@
-"""The dense deadband sweep (SPEC §7): its log-spaced taus as configured, and the sweep on a real model."""
+"""The dense deadband sweep (docs/definitions.md#metrics): its log-spaced taus as configured, and the sweep on a real model."""
 
 import math
 

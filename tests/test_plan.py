@@ -1,4 +1,4 @@
-"""The planner (SPEC §8): CEM, its warm start and bounds, the learned imagination and the
+"""The planner (docs/definitions.md#planning): CEM, its warm start and bounds, the learned imagination and the
 true-simulator oracle against the real environment."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Roll policies in the tabletop and write transitions to Parquet (SPEC §3).
+"""Roll policies in the tabletop and write transitions to Parquet (docs/definitions.md#data).
 
 A generation job is a list of streams, each a policy with its own episode count, step cap
 and seed; episode ids run on across streams. Every episode draws its layout (and, for the

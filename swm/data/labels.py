@@ -1,4 +1,4 @@
-"""What the data records per transition besides the states (SPEC §3): the hard filter and
+"""What the data records per transition besides the states (docs/definitions.md#labels): the hard filter and
 the configuration fingerprint. Deltas and change masks are `swm.state`'s."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Episode-level train/val/test splits with a leakage guard (SPEC §4).
+"""Episode-level train/val/test splits with a leakage guard (docs/definitions.md#splits).
 
 Episodes are shuffled and cut 80/10/10 *before* the hard filter; the hard subset is a
 flag inside each split. The guard reads the written files back and fails if any episode

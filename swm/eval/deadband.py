@@ -1,4 +1,4 @@
-"""Change detection of an ungated model over a deadband τ on its predicted ‖Δ̂xy‖ (SPEC §7).
+"""Change detection of an ungated model over a deadband τ on its predicted ‖Δ̂xy‖ (docs/definitions.md#metrics).
 
 The taus are log-spaced: ``per_decade`` of them a decade from ``tau_min`` (so every decade
 of tau_min is on the grid), then ``tau_max`` itself, which closes the sweep."""

@@ -1,4 +1,4 @@
-"""Capacity of a checkpoint (SPEC §7): parameters and forward FLOPs at batch 1 of
+"""Capacity of a checkpoint (docs/definitions.md#metrics): parameters and forward FLOPs at batch 1 of
 ``predict``. Latency, which differs run to run, is ``swm.eval.latency`` with files of its
 own, so these counts stay byte-reproducible.
 """
@@ -24,9 +24,9 @@ __all__ = ["add_arguments", "count_flops", "main"]
 
 def count_flops(model, state, action) -> int:
     """Forward FLOPs of ``predict``: 2 x the multiply-accumulates of every linear layer it
-    runs (SPEC §7). Hooks on the layers count them; the tests check that the count equals
+    runs (docs/definitions.md#metrics). Hooks on the layers count them; the tests check that the count equals
     ``torch.utils.flop_counter``'s, which is not used here because its first use imports
-    torch._dynamo, 1-2 s a process."""
+    torch._dynamo, a cost paid at every process's start."""
     total = 0
 
     def count(layer, inputs, output) -> None:

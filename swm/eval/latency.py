@@ -1,5 +1,5 @@
 """Batch-1, single-thread CPU latency of a checkpoint's ``predict``, feature construction
-included (SPEC §7): a measurement of this machine, so it differs run to run.
+included (docs/definitions.md#metrics): a measurement of this machine, so it differs run to run.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""One-step metrics (SPEC §7): pose error with wrapped yaw, L2 summaries, detection scores."""
+"""One-step metrics (docs/definitions.md#metrics): pose error with wrapped yaw, L2 summaries, detection scores."""
 
 from __future__ import annotations
 

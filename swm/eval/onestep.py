@@ -1,4 +1,4 @@
-"""One-step accuracy on a split's transitions (SPEC §7), with the oracle gate for gated models."""
+"""One-step accuracy on a split's transitions (docs/definitions.md#metrics), with the oracle gate for gated models."""
 
 from __future__ import annotations
 

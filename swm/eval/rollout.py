@@ -1,4 +1,4 @@
-"""Open-loop rollout on whole held-out trajectories (SPEC §7).
+"""Open-loop rollout on whole held-out trajectories (docs/definitions.md#metrics).
 
 From every start step of every episode, the model's predicted object poses are fed back
 for up to ``horizon`` steps while the pusher, velocities and goal come from the log. At

@@ -1,4 +1,4 @@
-"""Cross-count transfer (SPEC §7): one checkpoint's one-step metrics on the test split of
+"""Cross-count transfer (docs/definitions.md#metrics): one checkpoint's one-step metrics on the test split of
 every object count. A model that cannot take another count (dense: its input is as wide as
 the state) gets the reason recorded in place of numbers, never a crash."""
 

@@ -1,4 +1,4 @@
-"""The cross-entropy method over action sequences, and the cost it minimises (SPEC §8).
+"""The cross-entropy method over action sequences, and the cost it minimises (docs/definitions.md#planning).
 
 The planner sees the world only through an ``imagine`` function: action sequences
 [P, H, 2] -> the imagined states after each action [P, H, D]. Conditions differ only in

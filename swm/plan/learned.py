@@ -1,4 +1,4 @@
-"""A learned model's imagination (SPEC §8): the pusher advanced analytically as the env step
+"""A learned model's imagination (docs/definitions.md#planning): the pusher advanced analytically as the env step
 moves it, velocities held at their plan-time values, the goal copied; the model predicts the
 object poses (sparse: p + g·Δ; dense: absolute poses). One batched call per imagined step,
 through its family's fast path where swm.plan.fast has one (``predict``'s arithmetic in fewer

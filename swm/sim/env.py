@@ -1,4 +1,4 @@
-"""Tabletop pushing environment on MuJoCo (SPEC §1, state layout of SPEC §3)."""
+"""Tabletop pushing environment on MuJoCo (docs/definitions.md#environment, state layout: docs/definitions.md#labels)."""
 
 from __future__ import annotations
 

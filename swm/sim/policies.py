@@ -1,4 +1,4 @@
-"""Data-collection policies (SPEC §2): uniform random and a deterministic scripted push."""
+"""Data-collection policies (docs/definitions.md#policies): uniform random and a deterministic scripted push."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Procedural MJCF for the pushing table with N free boxes (SPEC §1)."""
+"""Procedural MJCF for the pushing table with N free boxes (docs/definitions.md#environment)."""
 
 from __future__ import annotations
 

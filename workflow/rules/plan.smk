@@ -1,4 +1,4 @@
-# Planning (SPEC §8): each condition plays the configured episodes, a slice of them per job,
+# Planning (docs/definitions.md#planning): each condition plays the configured episodes, a slice of them per job,
 # per training seed for the conditions that depend on it (once, at the first seed, for the
 # others: swm.plan.perseed); `planstats` gathers a condition and seed's slices into its metric
 # file and its (not reproducible) timing file. What a condition's jobs take follows from its

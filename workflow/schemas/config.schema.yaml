@@ -57,7 +57,7 @@ $defs:
     $ref: "#/$defs/stream_fields"
     required: [seed]
     unevaluatedProperties: false
-  # of a split: every transition, or the hard subset (SPEC §3); a split's files. Their enums
+  # of a split: every transition, or the hard subset (docs/definitions.md#labels); a split's files. Their enums
   # are the code's (swm/data/names.py), which swm.config.schema() adds.
   subset: {type: string}
   split: {type: string}
