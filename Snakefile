@@ -16,6 +16,7 @@ include: "workflow/rules/train.smk"
 include: "workflow/rules/evaluate.smk"
 include: "workflow/rules/plan.smk"
 include: "workflow/rules/render.smk"
+include: "workflow/rules/reproduction.smk"
 
 
 rule all:

@@ -53,7 +53,7 @@ TAGS = ("qualified", "retracted", "no table", "timed")
 CLAIM_KEYS = ("id", "section", "claim", "paper", "check")
 OPTIONAL = ("tags", "at", "seeds", "cause", "requires", "disagrees")
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
-# What the claims read (workflow/rules/render.smk resolves it, swm.render.outputs): the
+# What the claims read (workflow/rules/reproduction.smk resolves it, swm.render.outputs): the
 # macros' metrics, the figures' and sparse (invariant)'s parameters; no timed kind, so a claim
 # of wall time is a row marked timed, not checked here.
 READS = [

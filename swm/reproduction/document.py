@@ -7,7 +7,7 @@ paper's claims as HTML for the Snakemake report.
 --latex-log LOG --config '{"study": CONFIG}' TABLES... FIGURES...`
 
 The rule passes every table of ``TABLE_INPUTS`` and every figure of ``FIGURE_INPUTS``
-(`workflow/rules/render.smk`) in their order, so a table or figure added there appears here
+(`workflow/rules/render.smk`, the rule in `workflow/rules/reproduction.smk`) in their order, so a table or figure added there appears here
 with no edit. The document (``--tex``, generated prose only) has:
 - a front page: the git commit (this job's provenance), the config hash, the seeds and the
   object counts of the study config, the number of claims per verdict and the correction over

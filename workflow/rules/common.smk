@@ -109,15 +109,6 @@ def split_slice():
     return as_json({"fractions": config["split"]["fractions"]})
 
 
-def render_settings(module):
-    """What each table or figure of ``module`` takes that its records do not carry: the
-    settings its module declares in CONFIG (read from its source), as --config."""
-    return {
-        name: as_json(swm_config.settings(config, sources, f"{module}.CONFIG {name}"))
-        for name, sources in literal(module, "CONFIG").items()
-    }
-
-
 # Each rule's resources (mem_mb, runtime in minutes) are what `python benchmarks/resources.py`
 # derives from logs/benchmark/ of a from-scratch paper-config build (`snakemake -c2 all`):
 # twice the largest peak RSS, rounded up to 500 MB, and three times the longest job in
