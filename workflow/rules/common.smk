@@ -12,6 +12,8 @@ from snakemake.utils import validate
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
 import swm.jobs as swm_jobs
+import swm.plan as swm_plan
+import swm.plan.perseed as swm_perseed
 from swm import codegraph
 from swm.verbs import VERBS
 from swm.declared import DeclarationError, literal
@@ -53,6 +55,20 @@ validate(config, swm_config.schema_file(".snakemake/swm"))
 
 DATASETS = swm_config.datasets(config)
 SPLIT_DATASETS = [name for name, d in DATASETS.items() if d["split_seed"] is not None]
+
+# The planning study (plan.smk's rules; the evaluations and renders that read its episodes):
+# Table IV's conditions, then those beside them (config planning.beside), each played at the
+# training seeds it depends on (swm.plan.perseed), a slice of its episodes per job.
+PLANNING = config["planning"]
+CONDITIONS = swm_config.planning_conditions(config)
+PLANNING_N = DATASETS["planning"]["n"]
+PLANNING_SEEDS = {
+    name: swm_perseed.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
+}
+# the (first, stop) episodes of each of a condition's jobs
+SLICES = {name: swm_plan.slices(PLANNING, c) for name, c in CONDITIONS.items()}
+EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
+QUALITATIVE = config["evaluation"]["qualitative"]
 
 
 wildcard_constraints:

@@ -72,30 +72,6 @@ for _block, _seeds in SEED_BLOCKS.items():
                 "python -m swm {params.runs} > {log} 2>&1"
 
 
-# Every checkpoint the study evaluates (a table, figure or macro reads a metric of it) gets
-# the paper's kinds, so each has a complete set, and the kinds of their own jobs that nothing
-# reads yet (a kind just added); a kind of its own jobs that something reads is computed where
-# it is read (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints); and the
-# no-contact motion of every model condition of Table IV (below).
-rule all_evaluations:
-    input:
-        lambda wildcards: [
-            path
-            for model, n in checkpoints_of(
-                RENDERED_METRICS, [*BUNDLE_KINDS, *OWN_KINDS]
-            )
-            for kind in [
-                *BUNDLE_KINDS,
-                *(k for k in OWN_KINDS if not checkpoints_of(RENDERED_METRICS, [k])),
-            ]
-            for path in per_seed(metric_path(kind, model, n, "{seed}"))
-        ]
-        + nocontact_metrics(),
-
-
-QUALITATIVE = config["evaluation"]["qualitative"]
-
-
 rule evaluate_qualitative:
     input:
         models=[checkpoint_path(m, "{n}", "{seed}") for m in QUALITATIVE["models"]],
@@ -133,8 +109,6 @@ rule evaluate_qualitative:
 # touches a box (swm/eval/nocontact.py): one job per model condition and training seed, which
 # replays that condition's recorded episodes (plan.smk's files) in the simulator. Every model
 # condition can be built; the target (and all_evaluations) asks for Table IV's.
-import swm.plan as swm_plan
-
 NOCONTACT = "nocontact"
 NOCONTACT_CONDITIONS = {
     name: c

@@ -2,21 +2,10 @@
 # per training seed for the conditions that depend on it (once, at the first seed, for the
 # others: swm.plan.perseed); `planstats` gathers a condition and seed's slices into its metric
 # file and its (not reproducible) timing file. What a condition's jobs take follows from its
-# type (swm.plan.TYPES, declared by its module).
-import swm.plan as swm_plan
-import swm.plan.perseed as swm_perseed
-
-PLANNING = config["planning"]
-# Table IV's conditions, then those beside them (config planning.beside)
-CONDITIONS = swm_config.planning_conditions(config)
+# type (swm.plan.TYPES, declared by its module). The conditions, their seeds and slices:
+# common.smk.
 CONDITION_TYPES = {name: swm_plan.condition_type(c) for name, c in CONDITIONS.items()}
-PLANNING_N = DATASETS["planning"]["n"]
-PLANNING_SEEDS = {
-    name: swm_perseed.seeds(config["seeds"], c) for name, c in CONDITIONS.items()
-}
 PLAN_THREADS = {name: swm_plan.threads(PLANNING, c) for name, c in CONDITIONS.items()}
-# the (first, stop) episodes of each of a condition's jobs
-SLICES = {name: swm_plan.slices(PLANNING, c) for name, c in CONDITIONS.items()}
 PLAN_PRIORITY = {
     name: PRIORITY["plan"].get(c["type"], 0) for name, c in CONDITIONS.items()
 }
@@ -43,7 +32,6 @@ wildcard_constraints:
     stop=r"\d+",
 
 
-EPISODES = "results/planning/{condition}/seed{seed}/episodes{first}-{stop}.parquet"
 # the wall times of choosing each action: apart, under a folder of their own (no rerun reproduces them)
 EPISODE_TIMES = "results/plantime/{condition}/seed{seed}/episodes{first}-{stop}.json"
 

@@ -275,3 +275,24 @@ for _name in swm_reads.unread_models(config, _read):
         " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
         file=sys.stderr,
     )
+
+
+# Every checkpoint the study evaluates (a table, figure or macro reads a metric of it) gets
+# the paper's kinds, so each has a complete set, and the kinds of their own jobs that nothing
+# reads yet (a kind just added); a kind of its own jobs that something reads is computed where
+# it is read (the rollout diagnosis: sparse, noop and two variants of ~50 checkpoints); and the
+# no-contact motion of every model condition of Table IV (evaluate.smk, evaluate_nocontact).
+rule all_evaluations:
+    input:
+        lambda wildcards: [
+            path
+            for model, n in checkpoints_of(
+                RENDERED_METRICS, [*BUNDLE_KINDS, *OWN_KINDS]
+            )
+            for kind in [
+                *BUNDLE_KINDS,
+                *(k for k in OWN_KINDS if not checkpoints_of(RENDERED_METRICS, [k])),
+            ]
+            for path in per_seed(metric_path(kind, model, n, "{seed}"))
+        ]
+        + nocontact_metrics(),
