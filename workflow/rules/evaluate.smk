@@ -1,7 +1,7 @@
 # Evaluations of checkpoints, one metric kind per module of swm/eval/ (common.smk METRICS).
 #
 # Which checkpoints are evaluated: every (model, N) whose metrics a table, figure or macro
-# reads (reproduction.smk RENDERED_METRICS), by every metric kind with jobs per (model, N, block of
+# reads (reproduction.smk: RENDERED_METRICS, all_evaluations), by every metric kind with jobs per (model, N, block of
 # seeds: swm.jobs.seed_blocks). The
 # paper's kinds share one job per (model, N) (starting Python and torch costs more than
 # their work); any other kind gets one of its own, so adding it reruns no evaluation that was.

@@ -2,9 +2,6 @@
 # settings it takes are its module's declaration (swm.render.outputs); the planning metric
 # lists (PLANNING_METRICS, PLANTIME_METRICS, BESIDE_METRICS) come from plan.smk.
 
-from swm.declared import DeclarationError, literal
-from swm.errors import ArtifactError
-from swm.reproduction import compare as comparison
 from swm.render.lineage import SUFFIX as LINEAGE
 
 ABLATION = swm_config.ablation_names(

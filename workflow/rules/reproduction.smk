@@ -2,6 +2,8 @@
 # and the claims of wall time apart), how sure each verdict is (robustness), and the one document
 # of it all (reproduction). The tables, figures and macros they read are render.smk's.
 
+from swm.errors import ArtifactError
+from swm.reproduction import compare as comparison
 
 # the (metric kind, model) pairs the paper reports numbers for, as far as this config trains
 # them (planning rows: the planning metrics); rows naming a macro of numbers.tex read
