@@ -402,6 +402,7 @@ class Macros:
     def __init__(self, lineage: Lineage | None = None) -> None:
         self.lines: list[str] = []
         self.values: dict[str, tuple[str, float]] = {}
+        self.skipped: dict[str, str] = {}  # name (or fnmatch pattern, ``Ablation*``) -> why
         self.lineage = lineage or Lineage()
 
     def define(self, name: str, text: str) -> None:
@@ -423,6 +424,7 @@ class Macros:
         self.define(name, self.lineage.number(name, op, compute))
 
     def skip(self, name: str, why: str) -> None:
+        self.skipped[name] = why
         self.lines.append(f"% skipped \\{name}: {why}")
 
 

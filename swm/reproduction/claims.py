@@ -361,8 +361,6 @@ class Causes:
         macros = self.macros()
         found = macros.lineage.numbers
 
-        skipped = [line.split()[2].lstrip("\\").rstrip(":") for line in macros.lines if line.startswith("% skipped")]
-
         def value(match: re.Match) -> str:
             name = match[1]
             if name in found:
@@ -370,7 +368,7 @@ class Causes:
                 return found[name]["text"]
             if name[0].islower():  # a LaTeX command (\emph) stays
                 return match[0]
-            if any(fnmatch.fnmatchcase(name, pattern) for pattern in skipped) or self.other_count(name):
+            if any(fnmatch.fnmatchcase(name, pattern) for pattern in macros.skipped) or self.other_count(name):
                 return "--"  # numbers.tex skips it on these metrics, or it is of a count not studied here
             raise ArtifactError(f"claims: a cause names \\{name}, which numbers.tex neither defines nor skips")
 
