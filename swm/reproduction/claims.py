@@ -412,12 +412,11 @@ def render_rows(
         ours_cells.append(ours)
         raw.append(outcome)
     outcomes = checks.settled(raw)
-    margins = {
-        f"{round(100 * x)} %": judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, x) for x in SENSITIVITY
-    }
+    apart = m.of_seeds(m.seeds(), Lineage())  # every seed again, its reads kept out of the table's lineage
+    margins = {f"{round(100 * x)} %": judge_all(apart, claims, cfg, papers_, x) for x in SENSITIVITY}
     counters = [counterfactual.moved(c["check"]) for c in claims]
     # against the moved numbers alone: a range is otherwise held against the paper's tables
-    countered = judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, None, checks_=counters)
+    countered = judge_all(apart, claims, cfg, None, checks_=counters)
     loo = leave_one_out(m, claims, cfg, papers_)
     axes = robustness(m, claims, cfg, papers_)
     body, rows, section = [], [], None
@@ -562,6 +561,7 @@ def claims_text(
     body: list[str], tally: dict[str, int], fdr: dict, failing: dict, prov: dict, timed: bool = False
 ) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
+    lo, hi, about = eq.margin_percents()
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     caption = (
         "The paper's claims of wall time, judged on this build's timings, which no rerun reproduces. " if timed else ""
@@ -570,8 +570,9 @@ def claims_text(
         f"{fdr['expected_false']:g} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
         f"{fdr['survive_by']} survive Benjamini-Yekutieli's; {failing_text(failing)}: the paper's numbers moved "
         "past the margin, or the compared models swapped). Reproduced: our interval, which carries our spread "
-        "over seeds and the paper's own noise, lies within the margin of the paper's number (80-125~\\% for a "
-        "magnitude, 20~\\% of the compared level for an equality), or an ordering is significant; not reproduced: "
+        "over seeds and the paper's own noise, lies within the margin of the paper's number "
+        f"({lo}-{hi}~\\% for a magnitude, {about}~\\% of the compared level for an equality), or an ordering is "
+        "significant; not reproduced: "
         "it lies wholly outside, or the reverse order is significant; undecided: neither, with the seeds or "
         "episodes that would decide it below (the policy: docs/claims.md). Ours: the mean over every seed, its "
         "90~\\% interval, against the paper's number (the band that counts as it). A claim not reproduced gives "

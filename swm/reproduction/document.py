@@ -51,6 +51,7 @@ from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
 from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
+from swm.reproduction.equivalence import margin_percents
 from swm.render.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
@@ -428,12 +429,12 @@ def p_text(c: dict) -> str | None:
 def margin_html(margin: dict | None) -> str:
     if margin is None:
         return ""
-    m, others = margin["m"], " and ".join(f"{round(100 * x)} %" for x in margin["sensitivity"])
+    lo, hi, about = margin_percents(margin["m"])
+    others = " and ".join(f"{round(100 * x)} %" for x in margin["sensitivity"])
     return (
         f"<p><strong>Reproduced: within the margin</strong> of the paper's number, with both sides' noise: "
-        f"{round(100 * (1 - m))}-{round(100 / (1 - m))} % of a magnitude, {round(100 * m)} % of the compared level "
-        f"for an equality, an ordering significant the claimed way (each claim gives its verdict at {others} "
-        "too; the policy: docs/claims.md).</p>\n"
+        f"{lo}-{hi} % of a magnitude, {about} % of the compared level for an equality, an ordering significant the "
+        f"claimed way (each claim gives its verdict at {others} too; the policy: docs/claims.md).</p>\n"
     )
 
 

@@ -59,6 +59,13 @@ def band(rule: str, paper: float, margin: float = MARGIN, level: float | None = 
     raise ValueError(f"no margin rule '{rule}'")
 
 
+def margin_percents(margin: float = MARGIN) -> tuple[int, int, int]:
+    """The margin rules of a magnitude and an equality as percents, from ``band``: (80, 125, 20)
+    at m = 0.2, the magnitude's band and the equality's share of the compared level."""
+    lo, hi = band("magnitude", 100.0, margin)
+    return round(lo), round(hi), round(band("about", 0.0, margin, 100.0)[1])
+
+
 def widened(bounds: tuple[float, float], margin: float = MARGIN) -> tuple[float, float]:
     """A range the paper prints over N (2.5-4.6x), each end moved out by the magnitude margin."""
     return band("magnitude", bounds[0], margin)[0], band("magnitude", bounds[1], margin)[1]
