@@ -1,8 +1,8 @@
 """`python -m swm VERB ...`: one verb per rule kind.
 
 The CLI dispatches through ``swm.verbs.VERBS``, the one map from a verb to its module. Verb
-modules are imported only when their verb runs, so a job loads its own verb's import graph
-and nothing else.
+modules are imported only when their verb runs, so a job loads its own verb's modules and
+nothing else.
 """
 
 from __future__ import annotations

@@ -1,38 +1,54 @@
-"""Which swm source a job runs, and a key of that source that ignores what cannot change a result.
+"""Which swm code a job can run, and a key of that code that ignores what cannot change a result.
 
-Snakemake does not see the modules a `python -m swm VERB` command imports, so the workflow
-asks this module: the verb's module, every swm module reachable from it through static
-imports (function-level ones included), and their packages. Modules a verb loads by name
-at run time (a model family) are named by the caller, from the same function that loads
-them (``swm.models.family_module``).
+Snakemake does not see the code a `python -m swm VERB` command runs, so the workflow asks this
+module. The unit is a module's top-level definition, not its file: a body edit to a helper
+reruns exactly the jobs that can call it.
 
-A module's fingerprint hashes its syntax tree without docstrings, comments or layout, so
-a touch, a fresh clone, a comment or a docstring edit leaves every key as it was, and a
-code edit changes the keys of exactly the jobs that import that module. Provenance
-records the same fingerprints.
+A module's nodes are its top-level statements: a def or a class (its whole body) by its name,
+an assignment by each name it binds, and its import-time effects (every other statement: a
+call, an ``if``, a loop) as one node, ``EFFECTS``. A node's fingerprint hashes its syntax tree
+without docstrings, so a comment, a docstring or layout changes no key. Its edges:
 
-A job's key also names the versions of the numeric packages its modules import
-(``swm.environment.NUMERIC``: MuJoCo where it simulates, torch where it trains or evaluates,
-numpy and scipy where they compute), readably, so that after an upgrade Snakemake reruns
-exactly the jobs whose numbers can change and its reason shows both versions.
+- a top-level name of its own module it loads: that node;
+- a name bound by ``from swm.x import y``: node y of swm.x (the whole of module swm.x.y if y is
+  one); ``m.attr`` where m is an imported swm module: node attr of m;
+- an imported swm module used as an object (passed on, ``getattr`` on it): the whole module, as
+  is a module loaded by name at run time (``import_by_name``; the workflow names those, from
+  the same functions that load them);
+- an import statement it runs: the import-time effects of the imported modules.
+
+Reaching any node of a module reaches the import-time effects of it and of its packages. A
+local that shadows a top-level name costs an edge too many, never one too few.
+
+A job's code is, per module it reaches, the names of its nodes with one digest of their
+fingerprints (``job_code``): the rule's key hashes it and the job's provenance records it,
+so the audit recomputes the same digest from the code as it is now. The key also names the
+versions of the numeric packages imported at module level by the modules whose import-time
+effects the job runs (``swm.environment.NUMERIC``: MuJoCo where it simulates, torch where it
+trains or evaluates), readably, so that after an upgrade Snakemake reruns exactly the jobs whose
+numbers can change and its reason shows both versions.
 """
 
 from __future__ import annotations
 
 import ast
 import atexit
-import functools
 import hashlib
 import importlib
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterable
 
 from swm import environment
 
 ROOT = Path(__file__).resolve().parent.parent  # the tree that holds the swm package
 PACKAGE = "swm"
 ENTRY_POINTS = ("swm.cli", "swm.__main__", "swm.verbs")  # route to a verb; part of no job's code
+WHOLE = "*"  # every node of a module
+EFFECTS = "<import>"  # a module's import-time statements
+VERB_ENTRIES = ("add_arguments", "main", "rebuild")  # what the CLI and the audit call of a verb
 
 
 def module_path(name: str) -> Path | None:
@@ -43,65 +59,34 @@ def module_path(name: str) -> Path | None:
     return None
 
 
-def _is_ours(name: str) -> bool:
+def module_name(path: str) -> str:
+    """``swm/eval/__init__.py`` -> ``swm.eval``: the module of a path inside the tree."""
+    parts = Path(path).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def is_ours(name: str) -> bool:
     return name.split(".")[0] == PACKAGE and module_path(name) is not None
-
-
-def imports(name: str) -> frozenset[str]:
-    """The swm modules ``name`` imports anywhere in its source (``from a import b`` may name a module b)."""
-    path = module_path(name)
-    if path is None:
-        raise ValueError(f"codegraph: no module {name} under {ROOT}")
-    return _imports(name, path.read_text(), str(path), ROOT)
-
-
-@functools.lru_cache(maxsize=None)
-def _imports(name: str, source: str, filename: str, root: Path) -> frozenset[str]:
-    """Cached by content (and tree): the workflow asks for the closures of some twenty jobs'
-    modules at parse time, which share most of their modules."""
-    package = name if filename.endswith("__init__.py") else name.rpartition(".")[0]
-    found: set[str] = set()
-    for level, module, names, _ in _facts(source, filename)[0]:
-        base = package.rsplit(".", level - 1)[0] if level else ""
-        target = ".".join(p for p in (base, module) if p)
-        found.add(target)
-        found.update(f"{target}.{alias}" for alias in names)
-    return frozenset(m for m in found if _is_ours(m))
-
-
-def external_imports(name: str) -> frozenset[str]:
-    """The top-level names of the packages outside swm that ``name`` imports at module level.
-
-    A job's environment counts these only: the function-level imports of numeric packages in
-    swm are lazy ones that compute nothing unless the job loaded the package itself
-    (``swm.state`` takes the tensors of a job that imported torch; ``swm.provenance`` reads a
-    checkpoint's record), and counting them would key data generation and every table on torch.
-    """
-    path = module_path(name)
-    statements = _facts(path.read_text(), str(path))[0]
-    tops = (module.split(".")[0] for level, module, _, top in statements if level == 0 and top)
-    return frozenset(t for t in tops if t != PACKAGE)
-
-
-def closure(*modules: str) -> list[str]:
-    """``modules``, everything they import from swm, and the packages of all of them, sorted."""
-    seen: set[str] = set()
-    todo = list(modules)
-    while todo:
-        name = todo.pop()
-        if name in seen:
-            continue
-        if not _is_ours(name):
-            raise ValueError(f"codegraph: no module {name} under {ROOT}")
-        seen.add(name)
-        parts = name.split(".")
-        todo.extend(".".join(parts[:i]) for i in range(1, len(parts)))
-        todo.extend(imports(name))
-    return sorted(seen)
 
 
 def relative(name: str) -> str:
     return module_path(name).relative_to(ROOT).as_posix()
+
+
+def packages(module: str) -> list[str]:
+    parts = module.split(".")
+    return [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
+
+
+# ---------------------------------------------------------------- one module's nodes
+
+
+@dataclass(frozen=True)
+class Module:
+    # name -> [fingerprint, the names it loads, the imports it runs as [base, [names]], lines]
+    nodes: dict[str, list]
+    aliases: dict[str, list]  # local name -> [base, attribute or None], from its import statements
+    externals: list[str]  # top-level packages outside swm it imports at module level
 
 
 def _strip_docstrings(tree: ast.AST) -> ast.AST:
@@ -114,42 +99,109 @@ def _strip_docstrings(tree: ast.AST) -> ast.AST:
     return tree
 
 
-def fingerprint(path: Path) -> str:
-    """sha256 of the module's syntax tree with docstrings dropped (comments and layout never reach it)."""
-    return _facts(Path(path).read_text(), str(path))[1]
+def _digest(statements: list[ast.AST]) -> str:
+    trees = [_strip_docstrings(ast.Module(body=[s], type_ignores=[])) for s in statements]
+    return hashlib.sha256("".join(ast.dump(t, annotate_fields=False) for t in trees).encode()).hexdigest()
 
 
-# What parsing a source gives, by the source's sha256: its import statements as (level,
-# module, names, whether at module level) and its fingerprint. Parsing is most of what the
-# workflow spends on code keys (some sixty modules); with ``use_cache`` the facts outlive the process, so a run
-# parses only what changed since the last. A digest names exactly one source: no entry
-# can be stale.
-_FACTS: dict[str, list] = {}
+def _loads(statements: list[ast.AST]) -> list[str]:
+    """The names the statements load, ``base.attr`` where a name is an attribute's base."""
+    found = set()
+    for statement in statements:
+        bases = {id(a.value): a.attr for a in ast.walk(statement) if isinstance(a, ast.Attribute)}
+        for n in ast.walk(statement):
+            if isinstance(n, ast.Name):
+                found.add(f"{n.id}.{bases[id(n)]}" if id(n) in bases else n.id)
+    return sorted(found)
 
 
-def _facts(source: str, filename: str) -> list:
-    digest = hashlib.sha256(source.encode()).hexdigest()
-    if digest not in _FACTS:
-        tree = ast.parse(source, filename)
-        in_functions = {
-            id(inner)
-            for node in ast.walk(tree)
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda))
-            for inner in ast.walk(node)
-        }
-        statements = []
-        for node in ast.walk(tree):
-            top = id(node) not in in_functions
-            if isinstance(node, ast.Import):
-                statements += [[0, alias.name, [], top] for alias in node.names]
-            elif isinstance(node, ast.ImportFrom):
-                statements.append([node.level, node.module, [alias.name for alias in node.names], top])
-        tree = _strip_docstrings(tree)
-        _FACTS[digest] = [statements, hashlib.sha256(ast.dump(tree, annotate_fields=False).encode()).hexdigest()]
-    return _FACTS[digest]
+def _imports(statements: list[ast.AST], package: str) -> list[list]:
+    """[base, [names]] of every import the statements run, relative ones resolved."""
+    found = []
+    for statement in statements:
+        for n in ast.walk(statement):
+            if isinstance(n, ast.Import):
+                found += [[a.name, []] for a in n.names]
+            elif isinstance(n, ast.ImportFrom):
+                base = package.rsplit(".", n.level - 1)[0] if n.level else ""
+                found.append([".".join(p for p in (base, n.module) if p), [a.name for a in n.names]])
+    return found
 
 
-FACTS_FORMAT = 2  # of the cache file: a file of another format (or none) is ignored
+def _bound(statement: ast.AST) -> list[str] | None:
+    """The names an assignment binds, None where it stores into something (``a[k] = v``,
+    ``a.b = v``: an import-time effect)."""
+    targets = statement.targets if isinstance(statement, ast.Assign) else [statement.target]
+    names = []
+    for t in targets:
+        for n in [t] if isinstance(t, ast.Name) else t.elts if isinstance(t, (ast.Tuple, ast.List)) else [None]:
+            if not isinstance(n, ast.Name):
+                return None
+            names.append(n.id)
+    return names
+
+
+def _inert(statement: ast.AST) -> bool:
+    """A docstring, or ``if __name__ == "__main__":``, which runs only as a script, not on import."""
+    if isinstance(statement, ast.Expr):
+        return isinstance(statement.value, ast.Constant)
+    return isinstance(statement, ast.If) and ast.unparse(statement.test) in ("__name__ == '__main__'",)
+
+
+def _node(statements: list[ast.AST], package: str) -> list:
+    lines = sum(s.end_lineno - s.lineno + 1 for s in statements)
+    return [_digest(statements), _loads(statements), _imports(statements, package), lines]
+
+
+def _parsed(name: str, source: str, filename: str) -> dict:
+    tree = ast.parse(source, filename)
+    package = name if filename.endswith("__init__.py") else name.rpartition(".")[0]
+    aliases = {}
+    for n in ast.walk(tree):  # imports anywhere, function-level ones included
+        if isinstance(n, ast.Import):
+            for a in n.names:
+                top = a.name.split(".")[0]
+                aliases[a.asname or top] = [a.name if a.asname else top, None]
+        elif isinstance(n, ast.ImportFrom):
+            base = _imports([n], package)[0][0]
+            aliases.update({a.asname or a.name: [base, a.name] for a in n.names})
+    nodes, effects, imported = {}, [], []
+    for statement in tree.body:
+        if isinstance(statement, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            nodes[statement.name] = _node([statement], package)
+        elif isinstance(statement, (ast.Assign, ast.AnnAssign)) and _bound(statement) is not None:
+            for target in _bound(statement):
+                nodes[target] = _node([statement], package)
+        elif isinstance(statement, (ast.Import, ast.ImportFrom)):
+            imported.append(statement)  # its effects are the imported module's, not this one's code
+        elif not _inert(statement):
+            effects.append(statement)
+    externals = {base.split(".")[0] for base, _ in _imports(imported + effects, package)} - {PACKAGE, ""}
+    nodes[EFFECTS] = _node(effects, package)
+    nodes[EFFECTS][2] = _imports(imported + effects, package)  # the imports it runs, not its code
+    return {"nodes": nodes, "aliases": aliases, "externals": sorted(externals)}
+
+
+# What parsing gives, by module name and source sha256. Parsing is most of what the workflow
+# spends on code keys; with ``use_cache`` the facts outlive the process, so a run parses only
+# what changed since the last. A digest names exactly one source: no entry can be stale.
+_FACTS: dict[str, dict] = {}
+FACTS_FORMAT = 3  # of the cache file: a file of another format (or none) is ignored
+
+
+def _source_key(name: str, source: str) -> str:
+    return f"{name} {hashlib.sha256(source.encode()).hexdigest()}"
+
+
+def parse(name: str) -> Module:
+    path = module_path(name)
+    if path is None:
+        raise ValueError(f"codegraph: no module {name} under {ROOT}")
+    source = path.read_text()
+    key = _source_key(name, source)
+    if key not in _FACTS:
+        _FACTS[key] = _parsed(name, source, str(path))
+    return Module(**_FACTS[key])
 
 
 def use_cache(path: str | Path) -> None:
@@ -166,8 +218,10 @@ def use_cache(path: str | Path) -> None:
 
 
 def _write_cache(path: Path) -> None:
-    current = {hashlib.sha256(p.read_text().encode()).hexdigest() for p in (ROOT / PACKAGE).rglob("*.py")}
-    kept = {digest: facts for digest, facts in sorted(_FACTS.items()) if digest in current}
+    current = {
+        _source_key(module_name(p.relative_to(ROOT).as_posix()), p.read_text()) for p in (ROOT / PACKAGE).rglob("*.py")
+    }
+    kept = {key: facts for key, facts in sorted(_FACTS.items()) if key in current}
     text = json.dumps({"format": FACTS_FORMAT, "facts": kept}, separators=(",", ":"))
     if path.is_file() and path.read_text() == text:
         return
@@ -177,43 +231,126 @@ def _write_cache(path: Path) -> None:
     tmp.replace(path)  # atomic: a run that reads it meanwhile sees the old or the new file
 
 
-def fingerprints(modules: list[str]) -> dict[str, str]:
-    """{path inside the tree: fingerprint} of the closure of ``modules``."""
-    return {relative(m): fingerprint(module_path(m)) for m in closure(*modules)}
+# ---------------------------------------------------------------- what a job reaches
+
+
+def _target(base: str, name: str | None) -> tuple[str, str]:
+    """The node ``from base import name`` (or ``import base``, name None) binds."""
+    if name is None or is_ours(f"{base}.{name}"):
+        return (base if name is None else f"{base}.{name}"), WHOLE
+    return base, name
+
+
+def _edges(module: str, m: Module, node: list) -> list[tuple[str, str]]:
+    found = []
+    for ref in node[1]:
+        base, _, attr = ref.partition(".")
+        if base in m.nodes:
+            found.append((module, base))
+        elif base in m.aliases:
+            target, name = _target(*m.aliases[base])
+            found.append((target, attr) if name == WHOLE and attr else (target, name))
+    for base, names in node[2]:
+        found += [(p, EFFECTS) for p in packages(base)]
+        found += [(f"{base}.{n}", EFFECTS) for n in names]  # a submodule's, where n is one
+    return found
+
+
+def reach(roots: list[tuple[str, str]]) -> set[tuple[str, str]]:
+    """Every (module, name) the ``roots`` can run, import-time effects included."""
+    parsed: dict[str, Module | None] = {}  # each module read once in one walk
+
+    def module(name: str) -> Module | None:
+        if name not in parsed:
+            parsed[name] = parse(name) if is_ours(name) else None
+        return parsed[name]
+
+    seen: set[tuple[str, str]] = set()
+    todo = list(roots)
+    while todo:
+        name, node = todo.pop()
+        m = module(name)
+        if (name, node) in seen or m is None:
+            continue
+        seen.add((name, node))
+        todo += [(p, EFFECTS) for p in packages(name)]
+        if node == WHOLE:  # its definitions, and what it imported, which an attribute can read
+            todo += [(name, n) for n in m.nodes] + [_target(*alias) for alias in m.aliases.values()]
+        elif node in m.nodes:
+            todo += _edges(name, m, m.nodes[node])
+        elif node in m.aliases:  # a name the module imported, read through it
+            todo.append(_target(*m.aliases[node]))
+        elif is_ours(f"{name}.{node}"):  # a submodule read as an attribute
+            todo.append((f"{name}.{node}", WHOLE))
+    return {(m, n) for m, n in seen if n != WHOLE and n in parsed[m].nodes}
+
+
+def job_nodes(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -> set[tuple[str, str]]:
+    """The nodes a job of `python -m swm VERB` invocations can run: the CLI's parse and run,
+    each verb's entry points and the modules they load by name, whole; the entry points' own
+    nodes left out."""
+    roots = [("swm.cli", "parse"), ("swm.cli", "run")]
+    roots += [(m, e) for m in verb_modules for e in VERB_ENTRIES if e in parse(m).nodes]
+    roots += [(m, WHOLE) for m in loaded_by_name]
+    return {(m, n) for m, n in reach(roots) if m not in ENTRY_POINTS}
+
+
+def digest(module: str, names: list[str]) -> str:
+    """``DIGEST name name ...``: one digest of the nodes' fingerprints (a name the module no
+    longer defines counts as an empty one), then the names, as a job's code records them;
+    ``*`` alone, for a module taken whole, stands for every node it has."""
+    nodes = parse(module).nodes if is_ours(module) else {}
+    listed = sorted(nodes) if names == [WHOLE] else sorted(names)
+    text = "".join(f"{n} {nodes[n][0] if n in nodes else ''}\n" for n in listed)
+    return " ".join([hashlib.sha256(text.encode()).hexdigest(), *sorted(names)])
+
+
+def job_code(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -> dict[str, str]:
+    """{path inside the tree: ``digest`` of the nodes of that module the job can run}; a
+    module loaded by name counts whole, so that a definition added to it is a change too."""
+    loaded_by_name = list(loaded_by_name)
+    by_module: dict[str, list[str]] = {m: [WHOLE] for m in loaded_by_name}
+    for module, name in job_nodes(verb_modules, loaded_by_name):
+        if module not in loaded_by_name:
+            by_module.setdefault(module, []).append(name)
+    return {relative(m): digest(m, names) for m, names in sorted(by_module.items())}
+
+
+def recorded_now(path: str, recorded: str) -> str | None:
+    """What ``recorded`` (one entry of a job's code) is for the code as it is now; None if the
+    module is gone."""
+    module = module_name(path)
+    return digest(module, recorded.split()[1:]) if is_ours(module) else None
+
+
+def job_environment(code: dict[str, str]) -> dict[str, str]:
+    """{distribution: version} of the numeric packages that the modules of a job's ``code``
+    import at module level (swm.environment): it runs the import-time effects of each."""
+    modules = [module_name(p) for p in code]
+    return environment.of_imports(frozenset().union(*(parse(m).externals for m in modules)))
 
 
 def key(code: dict[str, str], env: dict[str, str]) -> str:
-    """What a rule carries as its code param: one digest of a {path: fingerprint} map, then
-    the versions of its numeric packages as words (``mujoco==4.0.1 numpy==2.4.6``), which
-    Snakemake's rerun reason quotes before and now."""
-    text = "".join(f"{path} {digest}\n" for path, digest in sorted(code.items()))
+    """What a rule carries as its code param: one digest of a job's code, then the versions of
+    its numeric packages as words (``mujoco==4.0.1 numpy==2.4.6``), which Snakemake's rerun
+    reason quotes before and now."""
+    text = "".join(f"{path} {entry}\n" for path, entry in sorted(code.items()))
     return " ".join([hashlib.sha256(text.encode()).hexdigest(), environment.describe(env)]).strip()
 
 
-def job_modules(verb_module: str, *loaded_by_name: str) -> list[str]:
-    """Every swm module a `python -m swm VERB` job runs: what the CLI itself imports (the
-    provenance writer), the verb's module and the modules it loads by name, with all they
-    import; the entry points left out."""
-    return [m for m in closure(ENTRY_POINTS[0], verb_module, *loaded_by_name) if m not in ENTRY_POINTS]
-
-
-def job_environment(modules: list[str]) -> dict[str, str]:
-    """{distribution: version} of the numeric packages ``modules`` import (swm.environment)."""
-    return environment.of_imports(frozenset().union(*(external_imports(m) for m in modules)))
-
-
-def job_key(verb_module: str, *loaded_by_name: str) -> str:
-    """The code key of a job: what its rule carries as a param and its provenance reproduces."""
-    modules = job_modules(verb_module, *loaded_by_name)
-    return key(fingerprints(modules), job_environment(modules))
+def job_key(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -> str:
+    """The code key of a job: what its rule carries as a param and, for one verb, what its
+    provenance reproduces."""
+    code = job_code(verb_modules, loaded_by_name)
+    return key(code, job_environment(code))
 
 
 LOADED_BY_NAME: set[str] = set()  # what import_by_name was asked for since the CLI started this run
 
 
 def import_by_name(name: str):
-    """Import an swm module named at run time, and note it: provenance records it with the
-    static graph of the verb, as the workflow's key includes it."""
+    """Import an swm module named at run time, and note it: provenance records it with what the
+    verb can run, as the workflow's key includes it."""
     module = importlib.import_module(name)
     LOADED_BY_NAME.add(name)
     return module

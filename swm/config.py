@@ -81,6 +81,18 @@ def planning_conditions(config: dict) -> dict[str, dict]:
     return config["planning"]["conditions"] | config["planning"].get("beside", {})
 
 
+def unread_models(config: dict, read: set[str]) -> list[str]:
+    """The models of ``models:`` no target needs: not among ``read`` (the models of the metric
+    files the tables, figures, macros and claims read), not a qualitative model, no planning
+    condition's. The workflow never trains them."""
+    needed = {
+        *read,
+        *config["evaluation"]["qualitative"]["models"],
+        *(c["model"] for c in planning_conditions(config).values() if "model" in c),
+    }
+    return [name for name in config["models"] if name not in needed]
+
+
 def plan_slice(config: dict, name: str) -> dict:
     """The `plan` verb's config of condition ``name``: what its type declares it takes."""
     condition = planning_conditions(config)[name]

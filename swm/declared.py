@@ -3,8 +3,7 @@
 A model family, a metric kind or a planning condition type is one module that says what it
 is in one top-level literal assignment (``FAMILY = {...}``, ``METRIC = {...}``,
 ``CONDITION_TYPE = {...}``). The CLI and the workflow find them by reading the package's
-source, so adding a module edits no list beside it: no other module's code, and so no
-other job's code key (``swm.codegraph``), changes. Reading is by syntax tree, not import,
+source, so adding a module edits no list beside it: no other module's code changes. Reading is by syntax tree, not import,
 so Snakemake can ask while it parses the DAG without loading torch.
 """
 

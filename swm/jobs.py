@@ -1,7 +1,7 @@
 """How the workflow's rules cut the study into jobs, where a rule needs more than a path.
 
 The Snakefile alone imports this module: no job's code imports it, so changing how jobs are
-cut reruns no job (``swm.codegraph`` keys each job on the modules its verb imports).
+cut reruns no job (``swm.codegraph`` keys each job on the code its verb can run).
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """What made an artifact, written by one writer and read back by one reader.
 
 The record: the verb and its arguments, the config slice, sha256 of every input, the
-fingerprint of every swm module the job ran (``swm.codegraph``: the same set and the same
-fingerprints the workflow keys the job on), the versions of the numeric packages those
-modules import (``environment``, also in the key), the git commit and whether ``swm/`` was
+code the job can run (``swm.codegraph``: per module, the definitions it reaches and their
+digest, as the workflow keys the job), the versions of the numeric packages that code
+imports (``environment``, also in the key), the git commit and whether ``swm/`` was
 dirty, and the versions of the main packages. Only facts a rerun reproduces go in: no times, hosts or durations.
 
 Where it lives: Parquet schema metadata, a ``provenance`` field in JSON and checkpoints,
@@ -83,20 +83,21 @@ class Job:
     args: argparse.Namespace
     config: dict
 
-    def modules(self) -> list[str]:
-        """The modules this run executes: its verb's import graph and what it loaded by name
-        (one process may run several verbs; each records only its own code)."""
-        return codegraph.job_modules(self.module, *sorted(codegraph.LOADED_BY_NAME))
+    def code(self) -> dict[str, str]:
+        """The code this run can execute: what its verb reaches and what it loaded by name (one
+        process may run several verbs; each records only its own code)."""
+        return codegraph.job_code([self.module], sorted(codegraph.LOADED_BY_NAME))
 
-    def provenance(self, inputs: list[str | Path]) -> dict:
-        """The record (its keys are ``FIELDS``)."""
+    def provenance(self, inputs: list[str | Path], digests: dict[str, str] | None = None) -> dict:
+        """The record (its keys are ``FIELDS``); ``digests``: the inputs' sha256, when they were
+        taken before the job read them."""
         return {
             "verb": self.verb,
             "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},
             "config": self.config,
-            "inputs": {str(p): sha256(p) for p in inputs},
-            "code": codegraph.fingerprints(modules := self.modules()),
-            "environment": codegraph.job_environment(modules),
+            "inputs": digests if digests is not None else {str(p): sha256(p) for p in inputs},
+            "code": (code := self.code()),
+            "environment": codegraph.job_environment(code),
             "git": dict(git_state()),
             "versions": dict(versions()),
         }

@@ -6,7 +6,6 @@ import yaml
 from conftest import copy_project, snakemake, swm_cli
 from swm import config as swm_config
 from swm.jobs import invocations
-from swm.render import reads
 
 
 def edit_config(project, edit):
@@ -222,9 +221,9 @@ def test_a_job_of_several_invocations_quotes_each_value_and_joins_them():
 
 def test_a_model_is_unread_when_no_metric_file_planner_or_qualitative_figure_needs_it(study):
     assert "sparse" in study["evaluation"]["qualitative"]["models"] and "dense_matched" in study["models"]
-    unread = reads.unread_models(study, set())
+    unread = swm_config.unread_models(study, set())
     assert "sparse" not in unread and "dense_matched" in unread and unread[0] == next(iter(study["models"]))
-    assert "dense_matched" not in reads.unread_models(study, {"dense_matched"})
+    assert "dense_matched" not in swm_config.unread_models(study, {"dense_matched"})
     planned = {**study, "planning": {**study["planning"], "beside": {"oc_abs_plan": {"model": "oc_abs"}}}}
-    assert "oc_abs" in unread and "oc_abs" not in reads.unread_models(planned, set())
-    assert reads.unread_models(study, set(study["models"])) == []
+    assert "oc_abs" in unread and "oc_abs" not in swm_config.unread_models(planned, set())
+    assert swm_config.unread_models(study, set(study["models"])) == []

@@ -50,7 +50,7 @@ def test_the_conda_environment_is_rendered_from_the_lock():
 
 
 def keyed(verb: str) -> set[str]:
-    return set(codegraph.job_environment(codegraph.job_modules(VERBS[verb].module)))
+    return set(codegraph.job_environment(codegraph.job_code([VERBS[verb].module])))
 
 
 def test_a_jobs_key_names_the_numeric_packages_its_code_imports():
@@ -58,7 +58,7 @@ def test_a_jobs_key_names_the_numeric_packages_its_code_imports():
     assert keyed("train") == keyed("onestep") == {"numpy", "torch"}
     assert keyed("split") == keyed("table") == keyed("planstats") == {"numpy"}
     assert keyed("claims") == {"numpy", "scipy"}
-    key = codegraph.job_key(VERBS["generate"].module)
+    key = codegraph.job_key([VERBS["generate"].module])
     assert key.split(" ", 1)[1] == f"mujoco=={environment.installed('mujoco')} " + (
         f"mujoco-core=={environment.installed('mujoco-core')} numpy=={environment.installed('numpy')}"
     )

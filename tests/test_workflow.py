@@ -293,7 +293,7 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
 
 
 def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
-    """Provenance records the fingerprints of exactly the modules whose key the rule carries."""
+    """Provenance records exactly the code whose key the rule carries."""
     from swm import codegraph, provenance
     from swm.verbs import VERBS
     from swm.config import model_spec
@@ -332,7 +332,7 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     for path, (verb, *loaded) in expected.items():
         record = provenance.read(smoke_project / path)
         assert record["verb"] == verb, path
-        assert codegraph.key(record["code"], record["environment"]) == codegraph.job_key(VERBS[verb].module, *loaded), (
+        assert codegraph.key(record["code"], record["environment"]) == codegraph.job_key([VERBS[verb].module], loaded), (
             path
         )
 

@@ -41,7 +41,7 @@ def test_every_group_a_rule_declares_shares_slurm_submissions():
     assert declared == set(bundled) and all(n > 1 for n in bundled.values()), (declared, bundled)
 
 
-MODULE = "import math\nfrom . import b\n\n\ndef f(r):\n    return math.pi * r\n"
+MODULE = "import math\nfrom . import b\n\n\ndef main(r):\n    return math.pi * r\n"
 
 
 def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path, monkeypatch):
@@ -53,12 +53,11 @@ def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path,
     module.write_text(MODULE)
     monkeypatch.setattr(codegraph, "ROOT", tmp_path)
     monkeypatch.setattr(codegraph, "_FACTS", {})
-    parsed = codegraph.fingerprint(module), codegraph.closure("swm.a")
+    parsed = codegraph.job_code(["swm.a"])
     cache = tmp_path / ".snakemake/swm/codegraph.json"
     codegraph._write_cache(cache)
 
     monkeypatch.setattr(codegraph, "_FACTS", {})  # a new run: what it knows comes from the file
-    codegraph._imports.cache_clear()
     written = []
     monkeypatch.setattr(codegraph.atexit, "register", lambda *call: written.append(call))
     codegraph.use_cache(cache)
@@ -69,12 +68,14 @@ def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path,
 
     with monkeypatch.context() as m:
         m.setattr(codegraph.ast, "parse", no_parsing)
-        assert (codegraph.fingerprint(module), codegraph.closure("swm.a")) == parsed
+        assert codegraph.job_code(["swm.a"]) == parsed
     module.write_text(MODULE.replace("math.pi", "math.tau"))  # one token: a miss, never the old entry
-    assert codegraph.fingerprint(module) != parsed[0]
+    assert codegraph.job_code(["swm.a"]) != parsed
     codegraph._write_cache(cache)  # keeps the facts of the tree's current sources only
     kept = json.loads(cache.read_text())["facts"]
-    assert set(kept) == {hashlib.sha256(p.read_text().encode()).hexdigest() for p in package.glob("*.py")}
+    assert set(kept) == {
+        codegraph._source_key(f"swm.{p.stem}".removesuffix(".__init__"), p.read_text()) for p in package.glob("*.py")
+    }
 
 
 def test_a_plan_job_plays_the_episodes_its_conditions_type_gives(tmp_path):

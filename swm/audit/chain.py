@@ -3,7 +3,7 @@
 Each artifact's record names its inputs with their sha256 and the fingerprints of the code
 that made it. ``Chain`` reads the records (through ``swm.provenance.read``, the one reader),
 hashes each file at most once per run, and compares: an input whose bytes differ from the
-recorded hash, a module whose fingerprint differs from the recorded one, a record that is
+recorded hash, a module whose definitions the job could run differ from the recorded ones, a record that is
 missing or unreadable, a table or figure whose lineage no longer matches it, or a job whose
 numeric packages (``swm.environment``) had other versions than this interpreter has is a
 named stale link; a tree whose artifacts were made under two versions of one package says
@@ -32,7 +32,7 @@ class Chain:
         self.nodes: dict[str, dict] = {}
         self.stale: list[str] = []
         self._sha: dict[str, str | None] = {}
-        self._code: dict[str, str | None] = {}
+        self._code: dict[tuple[str, str], str | None] = {}
 
     def flag(self, message: str) -> None:
         if message not in self.stale:
@@ -43,11 +43,11 @@ class Chain:
             self._sha[path] = provenance.sha256(path) if Path(path).is_file() else None
         return self._sha[path]
 
-    def fingerprint(self, file: str) -> str | None:
-        if file not in self._code:
-            path = codegraph.ROOT / file
-            self._code[file] = codegraph.fingerprint(path) if path.is_file() else None
-        return self._code[file]
+    def now(self, file: str, recorded: str) -> str | None:
+        """What a recorded entry of a job's code is for the code as it is now."""
+        if (file, recorded) not in self._code:
+            self._code[file, recorded] = codegraph.recorded_now(file, recorded)
+        return self._code[file, recorded]
 
     def walk(self, path: str, only: set[str] | None = None) -> dict:
         """The node of ``path`` and, recursively, of its inputs (``only`` those, if given)."""
@@ -76,7 +76,7 @@ class Chain:
     def code(self, path: str, record: dict) -> dict[str, dict]:
         out = {}
         for file, recorded in sorted(record.get("code", {}).items()):
-            now = self.fingerprint(file)
+            now = self.now(file, recorded)
             out[file] = {"recorded": recorded, "now": now}
             if now != recorded:
                 state = "is missing" if now is None else "differs from the version that"

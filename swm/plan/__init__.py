@@ -5,7 +5,8 @@ A planning condition (config `planning.conditions`, `planning.beside`) names its
 value (``type: oracle``). Each type is one module of this package that declares itself in
 a literal ``CONDITION_TYPE = {...}`` (``swm.declared``) and builds its chooser of actions
 in ``controller(env, condition, cfg, rng, checkpoint)``; the `plan` verb loads it by name,
-so a job's code is the module of its own condition's type (``swm.codegraph``). ``TYPES``,
+so a job's code holds the module of its own condition's type, not the others'
+(``swm.codegraph``). ``TYPES``,
 derived from those declarations, is what the workflow, the config check and the render
 stage ask about a type. This module imports nothing heavy: the workflow asks it at parse
 time.

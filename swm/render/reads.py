@@ -1,13 +1,12 @@
 """What a declared output reads and the settings it takes, under a study config.
 
 The workflow plans each table, figure and macro set from these (``swm.render.outputs`` has
-the declarations and their vocabulary); no render verb imports this module, so the config's
-code stays out of their code keys.
+the declarations and their vocabulary).
 """
 
 from __future__ import annotations
 
-from swm.config import planning_conditions, settings
+from swm.config import settings
 from swm.declared import DeclarationError
 from swm.render.outputs import DECLARED, entry
 
@@ -56,14 +55,3 @@ def config_of(kind: str, name: str, config: dict) -> dict:
     module, found = entry(kind, name)
     return settings(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")
 
-
-def unread_models(config: dict, read: set[str]) -> list[str]:
-    """The models of ``models:`` no target needs: not among ``read`` (the models of the metric
-    files the tables, figures, macros and claims read), not a qualitative model, no planning
-    condition's. The workflow never trains them."""
-    needed = {
-        *read,
-        *config["evaluation"]["qualitative"]["models"],
-        *(c["model"] for c in planning_conditions(config).values() if "model" in c),
-    }
-    return [name for name in config["models"] if name not in needed]

@@ -67,7 +67,7 @@ def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
     args = recorded(vars(job.args))
     files = [f for key in (*inputs, "metrics") if key in args for f in _listed(args[key])]
     digests = {str(f): sha256(f) for f in files}  # before they are read: a missing one fails naming it
-    return rendered(args, job.config, lambda: {**job.provenance(inputs=[]), "inputs": digests})
+    return rendered(args, job.config, lambda: job.provenance(inputs=files, digests=digests))
 
 
 def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:

@@ -1,5 +1,6 @@
 # Shared helpers: config validation, wildcard constraints, config slices and code keys.
 import json
+import os
 import re
 import sys
 import threading
@@ -96,15 +97,33 @@ PRIORITY = {"generate": 3, "split": 2, "train": 1, "plan": {"oracle": 4}}
 
 
 # --- code as a param -------------------------------------------------------------------
-# Snakemake cannot see what `python -m swm VERB` imports. Each rule carries, as a param,
-# a key of the swm modules its job runs (the verb's import graph and any module it loads
-# by name), fingerprinted without comments, docstrings or layout: a comment edit reruns
-# nothing, a code edit reruns exactly the jobs that run that module.
+# Snakemake cannot see what `python -m swm VERB` runs. Each rule carries, as a param, a key of
+# the swm code its job can run (swm.codegraph: the definitions its verb reaches, and the
+# modules it loads by name), fingerprinted without comments, docstrings or layout: a comment
+# edit reruns nothing, a body edit to a function reruns exactly the jobs that can call it.
+# With SWM_JOB_CODE set (`python -m swm.keytable`), every job's roots go to that file, a
+# JSON line a job: Snakemake evaluates each job's params once as it builds the DAG.
+JOB_CODE_LOG = os.environ.get("SWM_JOB_CODE")
+
+
 @lru_cache(maxsize=None)
+def _job_key(verb_modules, loaded_by_name):
+    return codegraph.job_key(verb_modules, loaded_by_name)
+
+
 def code_key(verbs, *loaded_by_name):
-    """The key of the code a job runs: ``verbs`` (one name or a tuple) and what they load by name."""
+    """The key of the code one job runs: ``verbs`` (one name or a tuple) and what they load by name."""
     verbs = (verbs,) if isinstance(verbs, str) else verbs
-    return codegraph.job_key(*(VERBS[v].module for v in verbs), *loaded_by_name)
+    verb_modules = tuple(VERBS[v].module for v in verbs)
+    if JOB_CODE_LOG:
+        with open(JOB_CODE_LOG, "a") as log:
+            log.write(json.dumps([verb_modules, loaded_by_name]) + "\n")
+    return _job_key(verb_modules, loaded_by_name)
+
+
+def code_param(verbs, *loaded_by_name):
+    """A rule's code param, where it is the same for all of its jobs."""
+    return lambda wildcards: code_key(verbs, *loaded_by_name)
 
 
 # several invocations in one job: swm.jobs.invocations

@@ -19,7 +19,7 @@ rule generate:
     params:
         n=lambda wildcards: DATASETS[wildcards.dataset]["n"],
         cfg=generation_slice,
-        code=code_key("generate"),
+        code=code_param("generate"),
     shell:
         "python -m swm generate --n {params.n} --config {params.cfg:q} --out {output} > {log} 2>&1"
 
@@ -48,7 +48,7 @@ rule split:
     params:
         seed=lambda wildcards: DATASETS[wildcards.dataset]["split_seed"],
         cfg=split_slice(),
-        code=code_key("split"),
+        code=code_param("split"),
     shell:
         "python -m swm split {input.episodes} --seed {params.seed} --config {params.cfg:q}"
         " --train {output.train} --val {output.val} --test {output.test} --meta {output.meta} > {log} 2>&1"

@@ -97,7 +97,7 @@ rule evaluate_qualitative:
         pairs=lambda wildcards, input: " ".join(
             f"{m}={path}" for m, path in zip(QUALITATIVE["models"], input.models)
         ),
-        code=code_key(
+        code=code_param(
             "qualitative", *sorted({family(m) for m in QUALITATIVE["models"]})
         ),
     shell:

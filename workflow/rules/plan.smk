@@ -17,7 +17,7 @@ PLAN_CHECKPOINTS = {
 }
 # the modules a `plan` job loads by name: its type's, and the family of the model it plans on
 PLAN_CODE = {
-    name: code_key(
+    name: (
         "plan",
         CONDITION_TYPES[name].module,
         *([family(c["model"])] if CONDITION_TYPES[name].checkpoint else []),
@@ -61,7 +61,7 @@ rule plan:
         cfg=lambda wildcards: as_json(
             swm_config.plan_slice(config, wildcards.condition)
         ),
-        code=lambda wildcards: PLAN_CODE[wildcards.condition],
+        code=lambda wildcards: code_key(*PLAN_CODE[wildcards.condition]),
         checkpoint=lambda wildcards, input: (
             f"--checkpoint {input[0]}" if len(input) else ""
         ),
@@ -97,7 +97,7 @@ rule planstats:
                 "threads": PLAN_THREADS[wildcards.condition],
             }
         ),
-        code=code_key("planstats"),
+        code=code_param("planstats"),
         n=PLANNING_N,
     shell:
         "python -m swm planstats --episodes {input.episodes} --timing {input.timing}"

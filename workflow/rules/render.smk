@@ -128,7 +128,7 @@ rule numbers:
         runtime=5,
     params:
         cfg=NUMBERS_CONFIG,
-        code=code_key("numbers", *MACRO_MODULES),
+        code=code_param("numbers", *MACRO_MODULES),
     shell:
         "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
@@ -154,7 +154,7 @@ rule timing:
         mem_mb=1000,
         runtime=5,
     params:
-        code=code_key("numbers"),  # plan-time files alone: no macro set's module is loaded
+        code=code_param("numbers"),  # plan-time files alone: no macro set's module is loaded
     shell:
         "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
 

@@ -65,7 +65,7 @@ rule compare:
                 "ablation": ABLATION,
             }
         ),
-        code=code_key("compare"),
+        code=code_param("compare"),
     shell:
         "python -m swm compare --paper {input.paper} --out {output.tex} --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
@@ -116,7 +116,7 @@ rule claims:
                 "unmet_requirement": config["claims"]["unmet_requirement"],
             }
         ),
-        code=code_key("claims"),
+        code=code_param("claims"),
     shell:
         "python -m swm claims --ledger {input.ledger} --paper {input.paper} --json {output.json} --out {output.tex}"
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
@@ -152,7 +152,7 @@ use rule claims as claims_timed with:
         cfg=as_json(
             {"seeds": config["seeds"], "objects": config["objects"], "timed": True}
         ),
-        code=code_key("claims"),
+        code=code_param("claims"),
 
 
 # How sure each verdict is: the claims' own axes (seeds, the upright-box yaw) and the verdicts
@@ -183,7 +183,7 @@ rule robustness:
         mem_mb=500,
         runtime=5,
     params:
-        code=code_key("robustness"),
+        code=code_param("robustness"),
     shell:
         "python -m swm robustness --claims {input.claims} --references {input.references}"
         " --out {output.tex} --json {output.json} --config '{{}}' > {log} 2>&1"
@@ -239,7 +239,7 @@ rule reproduction:
         runtime=5,
     params:
         cfg=as_json({"study": config}),
-        code=code_key("reproduction"),
+        code=code_param("reproduction"),
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
         " --claims {input.claims} --claims-table {input.claims_table} --claims-timed {input.claims_timed}"
@@ -271,7 +271,7 @@ RENDERED_METRICS = sorted(
 )
 # a model of `models:` nothing reads is never trained: say so
 _read = {metric_model(path) for path in RENDERED_METRICS}
-for _name in swm_reads.unread_models(config, _read):
+for _name in swm_config.unread_models(config, _read):
     print(
         f"warning: models.{_name} is trained by no target: no table or figure reads it"
         " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
