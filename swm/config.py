@@ -3,9 +3,8 @@ and the checks of the study config and of each verb's slice against the config s
 
 from __future__ import annotations
 
-import json
+import copy
 import math
-import os
 from functools import lru_cache
 from pathlib import Path
 
@@ -312,18 +311,6 @@ def _kind_rule(kind: str, family: dict, takers: dict[str, tuple[list[str], str]]
     return {"if": {"properties": {"kind": {"const": kind}}}, "then": {**rule, **({"allOf": [rest]} if rest else {})}}
 
 
-def schema_file(folder: str | Path) -> str:
-    """``schema()`` written as JSON into ``folder`` (for Snakemake's own validate); its path."""
-    path = Path(folder).resolve() / "config.schema.json"
-    text = json.dumps(schema(), indent=1, sort_keys=True)
-    if not path.is_file() or path.read_text() != text:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
-    return str(path)
-
-
 @lru_cache(maxsize=None)
 def _validator(pointer: str):
     """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
@@ -350,15 +337,37 @@ def validate(instance, pointer: str, what: str) -> None:
     raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
 
 
+def fill_defaults(config: dict) -> None:
+    """Fill in each key of ``config`` the schema gives a default for and the config leaves out
+    (what ``check`` then validates)."""
+    from jsonschema import Draft202012Validator, validators
+    from referencing import Registry, Resource
+
+    properties = Draft202012Validator.VALIDATORS["properties"]
+
+    def filled(validator, props, instance, part):
+        if isinstance(instance, dict):
+            for key, sub in props.items():
+                if "default" in sub:
+                    instance.setdefault(key, copy.deepcopy(sub["default"]))
+        yield from properties(validator, props, instance, part)
+
+    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
+    filling = validators.extend(Draft202012Validator, {"properties": filled})
+    for _ in filling({"$ref": f"{SCHEMA_ID}#"}, registry=registry).iter_errors(config):
+        pass  # check names the first error
+
+
 def check_slice(verb: str, cfg: dict) -> None:
     """A verb's --config against ``$defs/slices/<verb>``: what its rule passes."""
     validate(cfg, f"#/$defs/slices/{verb}", f"--config of {verb}")
 
 
 def check(config: dict) -> None:
-    """The whole study config: the schema, then what a schema cannot say (names that must
-    exist, fractions that must sum to 1, a layout for every object count, planning models of
-    the planning scenes' N)."""
+    """The whole study config: the schema, whose defaults it fills in, then what a schema cannot
+    say (names that must exist, fractions that must sum to 1, a layout for every object count,
+    planning models of the planning scenes' N)."""
+    fill_defaults(config)
     validate(config, "#", "config")
     models = config["models"]
 

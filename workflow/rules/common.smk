@@ -8,7 +8,6 @@ from pathlib import Path
 from functools import lru_cache
 
 from snakemake.io import regex_from_filepattern
-from snakemake.utils import validate
 
 sys.path.insert(0, workflow.basedir)  # this tree's swm, not another checkout's
 import swm.config as swm_config
@@ -45,13 +44,12 @@ onerror:
     cancel_rate_limiter_timers()
 
 
-# A bad config stops here, before any job, with one line naming the key.
+# A bad config stops here, before any job, with one line naming the key; the schema's
+# defaults are filled in as it is checked.
 try:
     swm_config.check(config)
 except PipelineError as err:
     sys.exit(f"error: {err}")
-# fills in the schema's defaults; the schema with the model families' declarations in it
-validate(config, swm_config.schema_file(".snakemake/swm"))
 
 
 DATASETS = swm_config.datasets(config)
