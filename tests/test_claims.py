@@ -16,6 +16,9 @@ from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
 from fixtures.records import mean_of, metrics, onestep, planning, record
 from swm.reproduction import checks, claims, counterfactual
+from swm.reproduction.causes import Causes
+from swm.reproduction.judging import ON_PAPER, PaperNumbers, can_fail, judge, on_paper
+from swm.reproduction.ledger import SYMBOLS, plain_tex, read_ledger
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.render.load import Metrics
 
@@ -53,15 +56,15 @@ def test_a_claim_whose_metrics_are_absent_is_not_run_never_an_error_nor_holds():
         "paper": "p",
         "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("oc_res")},
     }
-    found = claims.judge(TWO, claim, {"objects": [3, 5]})
+    found = judge(TWO, claim, {"objects": [3, 5]})
     assert found.verdict == NOT_RUN and found.ours == "--" and "oc_res" in found.detail["why"]
     at_eight = {
         **claim,
         "check": {"kind": "ordering", "lower": mean_of("sparse"), "higher": mean_of("dense")},
         "at": [8],
     }
-    assert claims.judge(TWO, at_eight, {}).verdict == NOT_RUN
-    assert claims.judge(TWO, {**at_eight, "at": "planning"}, {}).verdict == NOT_RUN  # no planning records at all
+    assert judge(TWO, at_eight, {}).verdict == NOT_RUN
+    assert judge(TWO, {**at_eight, "at": "planning"}, {}).verdict == NOT_RUN  # no planning records at all
 
 
 @pytest.mark.parametrize(
@@ -106,12 +109,12 @@ def test_a_malformed_claim_fails_naming_the_ledger_and_the_claim(tmp_path, chang
     path = tmp_path / "claims.yaml"
     path.write_text(yaml.safe_dump([claim]))
     with pytest.raises(ArtifactError, match=message) as err:
-        claims.read_ledger(str(path))
+        read_ledger(str(path))
     assert str(path) in str(err.value) and "C7" in str(err.value)
 
 
 def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
-    ledger = claims.read_ledger(str(LEDGER))  # validates every check and cause
+    ledger = read_ledger(str(LEDGER))  # validates every check and cause
     assert len(ledger) >= 50
     ids = [c["id"] for c in ledger]
     assert len(set(ids)) == len(ids) and all(re.fullmatch(r"C\d\d", i) for i in ids)
@@ -125,7 +128,7 @@ def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
 
 def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     m = metrics(*(onestep("sparse", 3, s, 0.1 + 0.01 * s) for s in range(3)))
-    causes = claims.Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
+    causes = Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
     assert (
         causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree")
         == "its error is 0.110, \\emph{not} --"
@@ -141,7 +144,7 @@ def test_a_cause_quotes_every_seed_of_the_build_as_its_verdict_does():
     quiet = ({"pred_xy_mean": 0.1 + 0.02 * s} for s in range(3))
     motion = (record("nocontact", "dense_round1", 3, s, no_contact=q) for s, q in enumerate(quiet))
     m = metrics(*motion, *(onestep("sparse", 3, s, 0.1) for s in range(3)))
-    causes = claims.Causes(m, {"seeds": [0], "objects": [3]})
+    causes = Causes(m, {"seeds": [0], "objects": [3]})
     assert causes.text("\\DenseRoundOneNoContactStepNThree m") == "0.120 m"
 
 
@@ -254,8 +257,8 @@ def test_the_audit_recomputes_a_verdict_from_its_lineage(judged):
 
 def test_every_symbol_of_the_ledger_has_a_latex_spelling():
     text = LEDGER.read_text()
-    assert {c for c in text if ord(c) > 127} <= set(claims.SYMBOLS)
-    assert claims.plain_tex("recall ≈ 1 → 0.2, 3× & $x$") == "recall $\\approx$ 1 $\\to$ 0.2, 3$\\times$ \\& $x$"
+    assert {c for c in text if ord(c) > 127} <= set(SYMBOLS)
+    assert plain_tex("recall ≈ 1 → 0.2, 3× & $x$") == "recall $\\approx$ 1 $\\to$ 0.2, 3$\\times$ \\& $x$"
 
 
 def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_claim(tmp_path):
@@ -355,13 +358,11 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
 
     cfg = {"ablation": ablation_names(yaml.safe_load((ROOT / "config.yaml").read_text()))}
     paper = read_paper(str(PAPER))
-    ledger = claims.read_ledger(str(LEDGER))
-    readings = {c["id"]: claims.on_paper(paper, c, cfg) for c in ledger}
-    misread = {
-        i: (r["reading"], r["ours"]) for i, r in readings.items() if r["reading"] not in claims.ON_PAPER.values()
-    }
+    ledger = read_ledger(str(LEDGER))
+    readings = {c["id"]: on_paper(paper, c, cfg) for c in ledger}
+    misread = {i: (r["reading"], r["ours"]) for i, r in readings.items() if r["reading"] not in ON_PAPER.values()}
     assert not misread, misread
-    stale = [c["id"] for c in ledger if ("disagrees" in c) != (readings[c["id"]]["reading"] == claims.ON_PAPER["self"])]
+    stale = [c["id"] for c in ledger if ("disagrees" in c) != (readings[c["id"]]["reading"] == ON_PAPER["self"])]
     assert not stale, f"claims tagged disagrees that hold on the paper's numbers: {stale}"
     assert readings["C27"]["verdict"] == NOT_REPRODUCED  # Table II's N=5 gate step, 0.171 / 0.104 = 1.64
     # the gap-share reading of featurisation's 35-47 % fails on the paper's own ladder (51, 58, 61 %)
@@ -373,7 +374,7 @@ def test_every_claim_reads_the_papers_own_numbers_as_the_paper_does():
             "bounds": [35, 47],
         },
     }
-    found = claims.on_paper(paper, gap, cfg)
+    found = on_paper(paper, gap, cfg)
     assert found["reading"] == "misread: not reproduced" and found["ours"].startswith(
         "N=3: 51 against 51 (34.5--47.5); N=5: 57.9"
     )
@@ -398,10 +399,10 @@ def test_every_claim_checked_on_the_papers_numbers_can_fail():
     from swm.reproduction.compare import read_paper
 
     cfg = {"ablation": ablation_names(yaml.safe_load((ROOT / "config.yaml").read_text()))}
-    paper = claims.PaperNumbers(read_paper(str(PAPER)), cfg)
+    paper = PaperNumbers(read_paper(str(PAPER)), cfg)
     held, cannot, untested = [], [], []
-    for claim in claims.read_ledger(str(LEDGER)):
-        if claims.on_paper(paper, claim, cfg)["reading"] != claims.ON_PAPER["reproduced"]:
+    for claim in read_ledger(str(LEDGER)):
+        if on_paper(paper, claim, cfg)["reading"] != ON_PAPER["reproduced"]:
             untested.append(claim["id"])  # no table, timed, or the paper contradicts itself
             continue
         counter = counterfactual.moved(claim["check"])
@@ -409,15 +410,13 @@ def test_every_claim_checked_on_the_papers_numbers_can_fail():
             cannot.append(claim["id"])
             continue
         checks.validate(counter, claim["id"])
-        found = claims.on_paper(paper, {**claim, "check": counter}, cfg)
+        found = on_paper(paper, {**claim, "check": counter}, cfg)
         if found["verdict"] not in (NOT_REPRODUCED, DIRECTION):
             held.append((claim["id"], found["verdict"], found["ours"]))
     assert not held, held
     assert cannot == [], cannot
     tagged = [
-        c["id"]
-        for c in claims.read_ledger(str(LEDGER))
-        if {"no table", "timed"} & set(c.get("tags", [])) or "disagrees" in c
+        c["id"] for c in read_ledger(str(LEDGER)) if {"no table", "timed"} & set(c.get("tags", [])) or "disagrees" in c
     ]
     assert set(untested) <= set(tagged), sorted(set(untested) - set(tagged))
 
@@ -429,12 +428,12 @@ def test_a_reproduced_verdict_that_holds_under_its_counterfactual_is_named():
         {"id": "C03", "verdict": REPRODUCED, "counterfactual": None},  # an architecture count
         {"id": "C04", "verdict": UNDECIDED, "counterfactual": UNDECIDED},  # undecided: not counted
     ]
-    failing = claims.can_fail(rows)
+    failing = can_fail(rows)
     assert failing == {"reproduced": 3, "turned": 1, "held": ["C02"], "none": ["C03"]}
     assert claims.failing_text(failing) == (
         "1 of the 3 reproduced verdicts turn under their counterfactual (C02 holds, C03 has none)"
     )
-    none = claims.can_fail(rows[3:])
+    none = can_fail(rows[3:])
     assert claims.failing_text(none) == "no reproduced verdict to turn under its counterfactual"
 
 

@@ -156,9 +156,10 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
 
 
 def test_smoke_dag_checks_every_claim_of_the_ledger(smoke_project):
-    from swm.reproduction import checks, claims
+    from swm.reproduction import checks
+    from swm.reproduction.ledger import read_ledger
 
-    ledger = claims.read_ledger(str(smoke_project / "workflow/reference/claims.yaml"))
+    ledger = read_ledger(str(smoke_project / "workflow/reference/claims.yaml"))
     document = json.loads((smoke_project / "results/claims.json").read_text())
     assert [c["id"] for c in document["claims"]] == [c["id"] for c in ledger]
     assert all(c["verdict"] in checks.VERDICTS for c in document["claims"])

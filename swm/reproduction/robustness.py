@@ -4,7 +4,7 @@
 tables/robustness.tex --json results/robustness.json --config '{}'`
 
 Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with one seed
-left out agree (``swm.reproduction.claims.leave_one_out``), its verdict at all the build's seeds (a ten-seed
+left out agree (``swm.reproduction.axes.leave_one_out``), its verdict at all the build's seeds (a ten-seed
 build), under each reference build (another MuJoCo version: a dated file of that build's
 verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
 (claims about pose error, one-step or rollout). A verdict is robust when every axis that applies agrees
@@ -37,8 +37,10 @@ from swm.provenance import latex_header
 from swm.render import verb
 from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
-from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
+from swm.reproduction.axes import agreement
+from swm.reproduction.judging import PAPER_SEEDS
+from swm.reproduction.ledger import plain_tex
 
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
 
