@@ -12,13 +12,13 @@ an undecided claim, and the detail. A check whose metrics are absent raises
 
 The kinds, by their margin rule (``equivalence.RULES``):
 - **value, range, ratio** (magnitudes): our value against the paper's number (a range over N
-  against its table's value at each N where it prints one), within 80-125 %; a
+  against its table's value at each N where it prints one), within the magnitude's margin; a
   number of zero is "near zero" against the claim's ``contrast``; an architecture count
   (``EXACT``) is compared exactly; a success rate with the paper's episode count
   (``episodes``) as the difference of two binomials (Newcombe).
-- **close** ("A is about B"): our a - b against the paper's a - b, within 20 % of the compared
-  level (the paper's b, or ``contrast``); a sweep that stays ``flat`` likewise, its last point
-  about its first.
+- **close** ("A is about B"): our a - b against the paper's a - b, within the margin's share
+  of the compared level (the paper's b, or ``contrast``); a sweep that stays ``flat``
+  likewise, its last point about its first.
 - **ordering, monotone** (A below B; a sweep rising or falling): the gap the claimed way round,
   one-sided over seeds (paired by seed); refuted by the reverse significant, or by a gap
   shown to be below half the paper's. ``every: seed`` also asks each seed's order.

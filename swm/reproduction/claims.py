@@ -28,8 +28,7 @@ from swm.render import verb
 from swm.render.latex import ragged_columns, row
 from swm.render.lineage import Lineage, key as lineage_key
 from swm.render.load import Metrics, load
-from swm.reproduction import checks, counterfactual
-from swm.reproduction import equivalence as eq
+from swm.reproduction import checks, counterfactual, policy
 from swm.reproduction.axes import agreeing, agreement, leave_one_out, paper_seeds_and_upright
 from swm.reproduction.causes import MACRO, UNDIAGNOSED, Causes
 from swm.reproduction.compare import read_paper
@@ -191,24 +190,16 @@ def claims_text(
     body: list[str], tally: dict[str, int], fdr: dict, failing: dict, prov: dict, timed: bool = False
 ) -> str:
     summary = "; ".join(f"{v}: {k}" for v, k in tally.items())
-    lo, hi, about = eq.margin_percents()
     head = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out"])
     caption = (
         "The paper's claims of wall time, judged on this build's timings, which no rerun reproduces. " if timed else ""
     ) + (
-        f"The paper's claims, each judged on our metrics ({summary}; of the {fdr['decisive']} decided, at most "
-        f"{fdr['expected_false']:g} are expected false under the Benjamini-Hochberg correction at {fdr['alpha']:g}, "
-        f"{fdr['survive_by']} survive Benjamini-Yekutieli's; {failing_text(failing)}: the paper's numbers moved "
-        "past the margin, or the compared models swapped). Reproduced: our interval, which carries our spread "
-        "over seeds and the paper's own noise, lies within the margin of the paper's number "
-        f"({lo}-{hi}~\\% for a magnitude, {about}~\\% of the compared level for an equality), or an ordering is "
-        "significant; not reproduced: "
-        "it lies wholly outside, or the reverse order is significant; undecided: neither, with the seeds or "
-        "episodes that would decide it below (the policy: docs/claims.md). Ours: the mean over every seed, its "
-        "90~\\% interval, against the paper's number (the band that counts as it). A claim not reproduced gives "
-        "its cause below it. On the paper: the same check on the paper's own numbers (no table: it prints none "
-        "behind the claim; contradicts itself: a table of the paper says otherwise than its text). One seed out: of "
-        "the verdicts on every seed but one, in turn, how many agree (at three seeds it judges two)."
+        f"The paper's claims, each judged on our metrics ({summary}; {policy.caption_correction(fdr)}; "
+        f"{failing_text(failing)}: the paper's numbers moved past the margin, or the compared models swapped). "
+        f"{policy.caption_verdicts()} A claim not reproduced gives its cause below it. On the paper: the same "
+        "check on the paper's own numbers (no table: it prints none behind the claim; contradicts itself: a table "
+        "of the paper says otherwise than its text). One seed out: of the verdicts on every seed but one, in turn, "
+        "how many agree (at three seeds it judges two)."
     )
     lines = [
         f"\\begin{{longtable}}{{{COLUMNS}}}",

@@ -51,7 +51,7 @@ from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
 from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
-from swm.reproduction.equivalence import margin_percents
+from swm.reproduction import policy
 from swm.render.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
@@ -250,15 +250,9 @@ def newcommand(name: str, value: str) -> str:
     return f"\\newcommand{{\\{name}}}{{{tex_escape(value)}}}"
 
 
-CORRECTION_LINE = (
-    r"correction & of the \ReproDecided{} decided, at most \ReproExpectedFalse{} expected false under "
-    r"\ReproCorrectionMethod{} at \ReproAlpha{}; \ReproSurviveBY{} survive Benjamini-Yekutieli \\"
-)
-
-
 def front_page(corrected: bool = True) -> str:
     counts = "\n".join(f"\\quad {v} & \\{verdict_macro(v)} \\\\" for v in VERDICTS)
-    correction = CORRECTION_LINE if corrected else r"correction & \ReproCorrection \\"
+    correction = policy.CORRECTION_ROW if corrected else r"correction & \ReproCorrection \\"
     return rf"""\thispagestyle{{empty}}
 \begin{{center}}
 {{\LARGE Reproduction report}}\\[6pt]
@@ -426,29 +420,6 @@ def p_text(c: dict) -> str | None:
     return f"{p:.3g}" + (f" ({adjusted:.3g} after the correction)" if adjusted is not None else "")
 
 
-def margin_html(margin: dict | None) -> str:
-    if margin is None:
-        return ""
-    lo, hi, about = margin_percents(margin["m"])
-    others = " and ".join(f"{round(100 * x)} %" for x in margin["sensitivity"])
-    return (
-        f"<p><strong>Reproduced: within the margin</strong> of the paper's number, with both sides' noise: "
-        f"{lo}-{hi} % of a magnitude, {about} % of the compared level for an equality, an ordering significant the "
-        f"claimed way (each claim gives its verdict at {others} too; the policy: docs/claims.md).</p>\n"
-    )
-
-
-def correction_html(correction: dict | None) -> str:
-    if correction is None:
-        return "<p><strong>Correction over the ledger:</strong> not recorded (a claims file of a build from before it).</p>\n"
-    c = correction
-    return (
-        f"<p><strong>Of the {c['decisive']} decided, at most {c['expected_false']:g} expected false</strong> under "
-        f"{html.escape(c['method'])} at {c['alpha']:g}; {c['survive_by']} survive Benjamini-Yekutieli "
-        "(valid however the claims' metrics depend on each other).</p>\n"
-    )
-
-
 def claims_html(
     prov: dict, counts: dict[str, int], correction: dict | None, margin: dict | None, claims: list[dict], robust: dict
 ) -> str:
@@ -487,8 +458,8 @@ def claims_html(
     page = (
         f"{html_comment(prov)}{HTML_STYLE}"
         f'<div class="swm-claims">\n<p class="counts"><strong>{len(claims)} claims:</strong> {tally}</p>\n'
-        + margin_html(margin)
-        + correction_html(correction)
+        + policy.margin_html(margin)
+        + policy.correction_html(correction)
         + f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
         "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; see the PDF's robustness table). "
         "Click a claim for its numbers, what would decide it and its cause.</p>\n"

@@ -1,6 +1,7 @@
 """How a number of ours is set against the paper's: equivalence within a stated margin, with
 both sides' noise, the three-way decision, what would decide an undecided comparison, and
-the false-discovery correction over the ledger. The policy in words is docs/claims.md.
+the false-discovery correction over the ledger. The policy is explained in docs/claims.md, and
+``swm.reproduction.policy`` states it in the artifacts' words.
 
 A ``Comparison`` is our value with an interval that carries our noise (the spread of its
 per-seed or per-episode values) and the paper's (its printed ± over its seeds, or our spread
@@ -285,6 +286,9 @@ def to_decide(needed: float | None, unit: str, paper_noise: bool = True) -> str 
 
 
 # ---------------------------------------------------------------- over the ledger
+
+
+METHODS = {"bh": "Benjamini-Hochberg", "by": "Benjamini-Yekutieli"}  # the corrections of ``corrected``, by name
 
 
 def corrected(ps: list[float | None], method: str = "bh") -> list[float | None]:

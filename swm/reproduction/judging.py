@@ -107,7 +107,7 @@ def correction(rows: list[dict]) -> dict:
     decided = [r for r in rows if r["verdict"] in checks.DECISIVE]
     by = eq.corrected([r["p"] if r["verdict"] in checks.DECISIVE else None for r in rows], "by")
     return {
-        "method": "Benjamini-Hochberg",
+        "method": eq.METHODS["bh"],
         "alpha": eq.ALPHA,
         "decisive": len(decided),
         "expected_false": checks.expected_false([r["verdict"] for r in rows]),

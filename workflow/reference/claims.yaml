@@ -15,13 +15,9 @@
 # another claim's verdict, {claim: C34, verdict: not reproduced}, or an order of two macros, {order:
 # ['\A', '<', '\B']}; one that fails stops the claims job with one line naming the claim).
 #
-# The statistical policy, one for every check (docs/claims.md says it in full; the check kinds
-# are swm/reproduction/checks.py, the statistics swm/reproduction/equivalence.py): ours is the
-# mean over every seed of the build, with an interval that carries our spread and the paper's
-# noise; a margin rule per kind of statement (a magnitude within 80-125 %, "A is about B" within
-# 20 % of the compared level, "near zero" within 20 % of the named contrast, an architecture
-# count exactly) decides reproduced, not reproduced or undecided; the deciding p-values are
-# corrected over the ledger. A number is written as the paper prints it (its digits are its
+# The statistical policy, one for every check, is docs/claims.md (the check kinds are
+# swm/reproduction/checks.py, the statistics swm/reproduction/equivalence.py, its margin rules
+# equivalence.RULES). A number is written as the paper prints it (its digits are its
 # precision); a number the paper states in words ("halves") is exact. No claim has a tolerance
 # of its own. Every check also runs on the paper's own numbers (workflow/reference/paper.yaml),
 # taken as exact; a claim must be reproduced there, unless the paper prints nothing behind it
