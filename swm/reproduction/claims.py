@@ -7,11 +7,11 @@ METRIC_FILES...`
 The ledger (``swm.reproduction.ledger``) is read, every claim judged
 (``swm.reproduction.judging``), and judged again at the other margins, under its
 counterfactual and along the robustness axes (``swm.reproduction.axes``); this module renders
-the verdicts. The table is a longtable of (id, claim,
-paper, ours, verdict) with a line below where a claim needs one: its cause
-(``swm.reproduction.causes``) when it does not hold or holds in direction only, why it was not
-run, or what would decide it. Every cell has lineage (`swm audit tables/claims.tex --row C12
---col ours`), and `rebuild` re-derives the verdicts for `--recompute`.
+the verdicts. The table is a longtable of (id, claim, paper, ours, verdict) with a line below
+where a claim needs one: its cause (``swm.reproduction.causes``) when it does not hold or
+holds in direction only, why it was not run, or what would decide it. Every cell has lineage
+(`swm audit tables/claims.tex --row C12 --col ours`), and `rebuild` re-derives the verdicts
+for `--recompute`.
 """
 
 from __future__ import annotations
