@@ -11,7 +11,7 @@ import sys
 from swm import config
 from swm.eval.kinds import metric_kinds
 from swm.render import outputs, reads
-from swm.render.lineage import SUFFIX as LINEAGE
+from swm.results.lineage import SUFFIX as LINEAGE
 
 
 def patterns() -> list[str]:

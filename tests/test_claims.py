@@ -20,7 +20,7 @@ from swm.reproduction.causes import Causes
 from swm.reproduction.judging import ON_PAPER, PaperNumbers, can_fail, judge, on_paper
 from swm.reproduction.ledger import SYMBOLS, plain_tex, read_ledger
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
-from swm.render.load import Metrics
+from swm.results.load import Metrics
 
 ROOT = Path(__file__).resolve().parent.parent
 LEDGER = ROOT / "workflow" / "reference" / "claims.yaml"

@@ -18,7 +18,7 @@ from swm.io import write_parquet
 from swm.models import build_model
 from swm.models.checkpoint import save
 from swm.models.features import OWN
-from swm.render.load import load
+from swm.results.load import load
 from swm.state import poses_of
 
 HORIZON, HALF, PUSH = 6, 0.34, 0.1

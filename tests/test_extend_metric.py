@@ -76,11 +76,11 @@ def test_the_toy_kind_runs_as_a_verb_and_as_a_job(extended):
     left = [(rule, w["model"]) for rule, w in planned(extended) if rule != "all"]
     assert ("evaluate_toykind", "sparse") not in left and len(left) == len(evaluated(extended)) - 1
     # the renderers' reader knows its fields, from its declaration
-    read = python_in(extended, f"from swm.render.load import load; print(load([{out!r}], 'toy').models('toykind'))")
+    read = python_in(extended, f"from swm.results.load import load; print(load([{out!r}], 'toy').models('toykind'))")
     assert read.stdout.strip() == "['sparse']", read.stderr
     partial = extended / "partial.json"
     partial.write_text(json.dumps({k: v for k, v in metric.items() if k != "mean_x"}))
-    read = python_in(extended, "from swm.render.load import load; load(['partial.json'], 'toy')")
+    read = python_in(extended, "from swm.results.load import load; load(['partial.json'], 'toy')")
     assert "partial.json: missing field(s) mean_x of a 'toykind' file" in read.stderr
     bad = swm_cli(
         extended,

@@ -12,9 +12,9 @@ from test_workflow import planned
 
 TOY = '''"""A toy table: the F1 of each model of config tables.toy per N."""
 
-from swm.render.latex import cell, row, tabular
-from swm.render.lineage import MEAN_STD
-from swm.render.quantities import values
+from swm.results.latex import cell, row, tabular
+from swm.results.lineage import MEAN_STD
+from swm.results.quantities import values
 from swm.render.tables import Built
 
 TABLES = {"toy": {"reads": [["onestep", "tables.toy"]], "config": {"models": "tables.toy"}}}

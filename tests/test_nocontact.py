@@ -24,8 +24,8 @@ from swm.models import build_model, family_module
 from swm.models.checkpoint import save
 from swm.plan import episodes as plan_episodes
 from swm.provenance import Job
-from swm.render.load import load
-from swm.render.quantities import parse
+from swm.results.load import load
+from swm.results.quantities import parse
 from swm.sim.env import Tabletop
 from swm.state import Layout
 from swm.train import model_options

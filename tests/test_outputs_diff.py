@@ -14,7 +14,7 @@ from PIL import Image, PngImagePlugin
 from conftest import swm_cli
 from swm import provenance
 from swm.audit import outputs_diff
-from swm.render.lineage import sidecar
+from swm.results.lineage import sidecar
 
 
 def copy_outputs(src, dest):

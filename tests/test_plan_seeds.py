@@ -16,7 +16,7 @@ from swm.plan import controller_module
 from swm.plan import perseed
 from swm.plan import episodes as plan_episodes
 from swm.plan.episodes import episodes, goal_gap, one_by_one, played
-from swm.render.load import Metrics, Record
+from swm.results.load import Metrics, Record
 
 SEEDS = [0, 1, 2]
 

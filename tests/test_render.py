@@ -38,8 +38,9 @@ from fixtures.metrics import (
 from swm.declared import DeclarationError
 from swm.errors import ArtifactError, PipelineError
 from swm import config as swm_config
-from swm.render import numbers, outputs, quantities, reads, tables
-from swm.render.latex import cell, integer, pm
+from swm.render import numbers, outputs, reads, tables
+from swm.results import quantities
+from swm.results.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -462,7 +463,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
 
 def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
     paper.write_text(
@@ -572,7 +573,7 @@ def worldmodel_figure(metrics, tmp_path):
     """The world-model figure of the hand-made metrics (with 25% fractions of sparse and dense), and
     the metrics it was drawn from."""
     from swm.render import figures
-    from swm.render.load import load
+    from swm.results.load import load
 
     extra = [
         write(
@@ -633,7 +634,7 @@ def test_worldmodel_figure_records_every_series_with_the_files_of_every_seed(met
 
 def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
     from swm.render import figures
-    from swm.render.load import load
+    from swm.results.load import load
 
     m = load(sorted(map(str, metrics)), "figure deadband")
     figures.deadband(m, json.loads(DEADBAND_CFG))
@@ -661,7 +662,7 @@ def test_deadband_and_qualitative_series_name_the_fields_they_plot(metrics):
 @pytest.mark.parametrize("name", ["deadband", "worldmodel"])
 def test_every_legend_sits_under_its_panels_axis_label_inside_the_page(metrics, tmp_path, name):
     from swm.render import figures, style
-    from swm.render.load import load
+    from swm.results.load import load
 
     if name == "deadband":
         fig = figures.deadband(load(sorted(map(str, metrics)), "figure deadband"), json.loads(DEADBAND_CFG))
@@ -683,7 +684,7 @@ def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics
     from matplotlib.patches import Rectangle
 
     from swm.render import figures, style
-    from swm.render.load import load
+    from swm.results.load import load
 
     fig = figures.deadband(load(sorted(map(str, metrics)), "figure deadband"), {"paper_range": [0.002, 0.02]})
     ax_a, ax_b = fig.axes[:2]
@@ -701,7 +702,7 @@ def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics
 
 def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
     paper.write_text(
@@ -721,7 +722,7 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
 
 def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
     paper.write_text(
@@ -949,7 +950,7 @@ def test_planning_and_plantime_missing_fields_name_the_file(metrics):
 
 def test_comparison_planning_rows_from_the_papers_file(metrics):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     groups = [g for g in compare.read_paper(str(ROOT / "workflow/reference/paper.yaml")) if g.get("kind") == "planning"]
     assert len(groups) == 1
@@ -971,7 +972,7 @@ def test_comparison_planning_rows_from_the_papers_file(metrics):
 
 def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfilled(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
     paper.write_text(
@@ -992,7 +993,7 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
 
 def test_comparison_shows_a_field_without_a_value_as_not_run(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.render.load import load as load_metrics
+    from swm.results.load import load as load_metrics
 
     paper = tmp_path / "paper.yaml"
     paper.write_text(

@@ -12,7 +12,7 @@ import pytest
 from fixtures.records import mean_of, metrics, onestep, planning, record
 from swm.reproduction import checks, equivalence as eq
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
-from swm.render.load import Metrics
+from swm.results.load import Metrics
 
 
 def seeds_of(model: str, values, n: int = 3, field: str = "l2") -> list[dict]:

@@ -333,9 +333,9 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     for path, (verb, *loaded) in expected.items():
         record = provenance.read(smoke_project / path)
         assert record["verb"] == verb, path
-        assert codegraph.key(record["code"], record["environment"]) == codegraph.job_key([VERBS[verb].module], loaded), (
-            path
-        )
+        assert codegraph.key(record["code"], record["environment"]) == codegraph.job_key(
+            [VERBS[verb].module], loaded
+        ), path
 
 
 def test_one_reader_gives_the_record_of_every_artifact_format(smoke_project, tmp_path):

@@ -1,6 +1,5 @@
 """How the DAG is run: priorities, Slurm groups, and the code-key cache of the dry run."""
 
-import hashlib
 import json
 import re
 

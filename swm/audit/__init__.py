@@ -5,7 +5,7 @@ TARGET is an artifact path (every input back to the episodes), a table and one o
 cells (`tables/headline.tex --row 'N=3' --col 'sparse F1'`), a figure and one of its plotted
 series (`figures/worldmodel.pdf --row '(a) rollout N=3' --col 'sparse'`), or a macro
 (`'\\SparseFoneNThree'`, backslash optional). A number's chain starts at the metric files and
-fields its lineage recorded (``swm.render.lineage``) and goes through each checkpoint, split
+fields its lineage recorded (``swm.results.lineage``) and goes through each checkpoint, split
 and episodes file (``chain``). Every recorded input hash and code fingerprint is compared
 with the file now, and every recorded version of a numeric package (MuJoCo, torch, numpy,
 scipy: ``swm.environment``) with this interpreter's; each difference is a stale link, printed

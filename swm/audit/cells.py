@@ -16,7 +16,7 @@ from swm import provenance
 from swm.verbs import VERBS
 from swm.errors import ArtifactError, PipelineError
 from swm.io import read_json
-from swm.render.lineage import SUFFIX, sidecar
+from swm.results.lineage import SUFFIX, sidecar
 
 TABLES = Path("tables")
 

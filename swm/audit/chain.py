@@ -18,7 +18,7 @@ from pathlib import Path
 from swm import codegraph, environment, provenance
 from swm.errors import ArtifactError
 from swm.io import read_json
-from swm.render.lineage import SUFFIX, sidecar
+from swm.results.lineage import SUFFIX, sidecar
 
 FORMATS = tuple(provenance.READERS)  # the suffixes of files that carry provenance
 LINEAGE_VERBS = ("table", "numbers", "compare", "claims", "figure")  # the verbs that write a lineage beside their --out

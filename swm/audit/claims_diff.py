@@ -28,7 +28,7 @@ from swm import environment, provenance
 from swm.audit import outputs_diff
 from swm.errors import ArtifactError, PipelineError
 from swm.reproduction.checks import EARLIER
-from swm.render.lineage import sidecar
+from swm.results.lineage import sidecar
 
 CLAIMS_TABLE = "tables/claims.tex"
 

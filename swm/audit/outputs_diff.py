@@ -37,7 +37,7 @@ from pathlib import Path
 from swm import provenance, timed
 from swm.audit.chain import ROOTS
 from swm.errors import PipelineError
-from swm.render.lineage import SUFFIX as LINEAGE
+from swm.results.lineage import SUFFIX as LINEAGE
 
 
 def add_arguments(parser) -> None:

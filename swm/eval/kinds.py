@@ -7,7 +7,7 @@ are derived from these declarations; adding a kind is its module, no list beside
 
 - ``kind``: the metric kind, its verb (`python -m swm KIND`) and its folder under results/metrics/;
 - ``help``: the verb's one-line help;
-- ``fields``: the top-level fields every file of the kind carries (``swm.render.load`` checks them);
+- ``fields``: the top-level fields every file of the kind carries (``swm.results.load`` checks them);
 - ``data``: the data it reads per (N, seed), one of the sources the rules name
   (workflow/rules/common.smk ``EVALUATION_DATA``); ``planning_episodes`` is per (planning
   condition, training seed) instead, and a kind of it is read as the planning metrics are

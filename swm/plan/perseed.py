@@ -1,6 +1,6 @@
 """Which training seeds a planning condition is played for. The workflow's `plan` jobs
 (``workflow/rules/plan.smk``) and the render stage's reading of its records
-(``swm.render.load``, ``Metrics.learned``) both ask here, so they never disagree.
+(``swm.results.load``, ``Metrics.learned``) both ask here, so they never disagree.
 
 A condition is played once per training seed (config ``seeds``) when its type declares
 ``seeds: training`` (``swm.plan``) and it is none of those its type's module declares the

@@ -17,9 +17,9 @@ import numpy as np
 from swm.errors import PipelineError
 from swm.render import style
 from swm.render.figures import Band, series
-from swm.render.latex import fixed, row, tabular
-from swm.render.lineage import plain
-from swm.render.load import Metrics, split_phrase
+from swm.results.latex import fixed, row, tabular
+from swm.results.lineage import plain
+from swm.results.load import Metrics, split_phrase
 from swm.render.registry import label, text
 from swm.render.tables import Built
 

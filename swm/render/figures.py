@@ -32,9 +32,9 @@ from matplotlib.patches import Polygon, Rectangle
 
 from swm.errors import ArtifactError, PipelineError
 from swm.render import outputs, style, verb
-from swm.render.latex import mean_std
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics, Record, load, split_names
+from swm.results.latex import mean_std
+from swm.results.lineage import Lineage
+from swm.results.load import Metrics, Record, load, split_names
 from swm.render.registry import COUNT_INVARIANT, text
 from swm.state import wrap_angle
 

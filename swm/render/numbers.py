@@ -40,10 +40,10 @@ import swm.schema
 from swm.errors import PipelineError
 from swm.provenance import latex_header
 from swm.render import outputs, verb
-from swm.render.latex import fixed, integer, pm
-from swm.render.lineage import MEAN_STD, Lineage
-from swm.render.load import Metrics, ablation_groups, load
-from swm.render.quantities import (
+from swm.results.latex import fixed, integer, pm
+from swm.results.lineage import MEAN_STD, Lineage
+from swm.results.load import Metrics, ablation_groups, load
+from swm.results.quantities import (
     EVERY,
     F1,
     MEAN,
@@ -131,7 +131,7 @@ MACROS = {
 }
 
 # The per-N macros of the paper's text, as data in the claims ledger's vocabulary (a
-# quantity of ``swm.render.quantities``): name, format (``FORMATS``), quantity, optional ranged
+# quantity of ``swm.results.quantities``): name, format (``FORMATS``), quantity, optional ranged
 # (also ...Min, ...Max, ...Range over N) and percent (the quantity times 100). A group
 # ``{each: MODELS, macros: [...]}`` is each of its entries per model, model-major: the model's
 # macro stem stands for ``{Model}`` in the name and the model is the quantity's ``model``.

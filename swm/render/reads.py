@@ -54,4 +54,3 @@ def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config."""
     module, found = entry(kind, name)
     return settings(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")
-

@@ -15,7 +15,7 @@ import re
 import zlib
 from typing import NamedTuple
 
-from swm.render.load import tex_escape
+from swm.results.load import tex_escape
 
 
 class Model(NamedTuple):

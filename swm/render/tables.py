@@ -17,9 +17,9 @@ from typing import Callable
 
 from swm.provenance import latex_header
 from swm.render import outputs, verb
-from swm.render.latex import cell, factor, fixed, integer_cell, row, table, tabular
-from swm.render.lineage import MEAN_STD, Cell, Lineage, operation, plain
-from swm.render.load import (
+from swm.results.latex import cell, factor, fixed, integer_cell, row, table, tabular
+from swm.results.lineage import MEAN_STD, Cell, Lineage, operation, plain
+from swm.results.load import (
     Metrics,
     ablation_groups,
     episodes_phrase,
@@ -29,7 +29,7 @@ from swm.render.load import (
     split_phrase,
     tex_escape,
 )
-from swm.render.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
+from swm.results.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
 from swm.render.registry import COUNT_INVARIANT, condition, label, table_conditions
 
 Render = Callable[[Metrics, int], str]

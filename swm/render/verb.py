@@ -18,7 +18,7 @@ from typing import Callable, Iterable
 from swm.errors import PipelineError
 from swm.io import write_text
 from swm.provenance import Job, sha256
-from swm.render.lineage import Lineage
+from swm.results.lineage import Lineage
 
 Provenance = Callable[[], dict]
 Rendered = Callable[[dict, dict, Provenance], tuple]

@@ -5,8 +5,8 @@ scored on upright boxes only. The claims verb records them per claim; the robust
 
 from __future__ import annotations
 
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics
+from swm.results.lineage import Lineage
+from swm.results.load import Metrics
 from swm.reproduction import checks
 from swm.reproduction.judging import PAPER_SEEDS, PaperNumbers, judge_all
 

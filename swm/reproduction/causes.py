@@ -10,8 +10,8 @@ import re
 
 from swm.errors import ArtifactError
 from swm.render import numbers
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics
+from swm.results.lineage import Lineage
+from swm.results.load import Metrics
 
 MACRO = re.compile(r"\\([A-Za-z]+)")
 UNDIAGNOSED = "not yet diagnosed"  # the cause of a claim the ledger gives none

@@ -2,7 +2,7 @@
 policy (docs/claims.md; the statistics in ``swm.reproduction.equivalence``).
 
 A check is a dict of the ledger (``workflow/reference/claims.yaml``) with a ``kind`` and the
-quantities it compares (``swm.render.quantities.parse``), evaluated at the object counts
+quantities it compares (``swm.results.quantities.parse``), evaluated at the object counts
 ``ns`` on ``Evidence``: every seed of the build (ours is the mean over them), the paper's own
 numbers under the claim's protocol, and the seeds behind the paper's number (one where the
 paper used seed 0). It returns an ``Outcome``: a verdict, the text of our numbers with their
@@ -42,9 +42,9 @@ from scipy import stats
 
 import swm.schema
 from swm.errors import PipelineError
-from swm.render.load import Metrics, ablation_groups
-from swm.render import quantities
-from swm.render.quantities import EVERY, parse
+from swm.results.load import Metrics, ablation_groups
+from swm.results import quantities
+from swm.results.quantities import EVERY, parse
 from swm.reproduction import equivalence as eq
 from swm.reproduction.equivalence import ALPHA, INSIDE, MARGIN, OUTSIDE
 
@@ -758,7 +758,7 @@ QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher", "contras
 @functools.cache
 def schema() -> dict:
     """A check's schema: its kind's keys (``CHECK_KEYS``), a quantity of
-    ``swm.render.quantities`` under each quantity key, and what the other keys may hold."""
+    ``swm.results.quantities`` under each quantity key, and what the other keys may hold."""
     rules = {
         kind: swm.schema.exactly(
             required,

@@ -25,9 +25,9 @@ from typing import Iterator
 from swm.io import write_json
 from swm.provenance import latex_header
 from swm.render import verb
-from swm.render.latex import ragged_columns, row
-from swm.render.lineage import Lineage, key as lineage_key
-from swm.render.load import Metrics, load
+from swm.results.latex import ragged_columns, row
+from swm.results.lineage import Lineage, key as lineage_key
+from swm.results.load import Metrics, load
 from swm.reproduction import checks, counterfactual, policy
 from swm.reproduction.axes import agreeing, agreement, leave_one_out, paper_seeds_and_upright
 from swm.reproduction.causes import MACRO, UNDIAGNOSED, Causes

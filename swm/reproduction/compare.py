@@ -25,9 +25,9 @@ import swm.schema
 from swm.errors import ArtifactError, PipelineError
 from swm.provenance import latex_header
 from swm.render import numbers, verb
-from swm.render.latex import fixed, mean_std, pm, row, table, tabular
-from swm.render.lineage import MEAN_STD, Lineage, plain
-from swm.render.load import Metrics, episodes_phrase, load, split_phrase
+from swm.results.latex import fixed, mean_std, pm, row, table, tabular
+from swm.results.lineage import MEAN_STD, Lineage, plain
+from swm.results.load import Metrics, episodes_phrase, load, split_phrase
 
 UNWRAPPED = {f"l2.{k}": f"l2_unwrapped_yaw.{k}" for k in ("overall", "changed", "mover")}
 YAW_KINDS = ("onestep", "rollout")  # the kinds whose records carry the unwrapped-yaw variant

@@ -52,7 +52,7 @@ from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
 from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
 from swm.reproduction import policy
-from swm.render.load import tex_escape
+from swm.results.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)

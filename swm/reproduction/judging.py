@@ -7,8 +7,8 @@ whose metrics (or object counts) are absent is "not run"."""
 from __future__ import annotations
 
 from swm.errors import PipelineError
-from swm.render.load import Metrics
-from swm.render.quantities import EVERY
+from swm.results.load import Metrics
+from swm.results.quantities import EVERY
 from swm.reproduction import checks, papers
 from swm.reproduction import equivalence as eq
 from swm.reproduction.equivalence import MARGIN

@@ -24,7 +24,7 @@ import yaml
 
 import swm.schema
 from swm.errors import ArtifactError, PipelineError
-from swm.render.load import tex_escape
+from swm.results.load import tex_escape
 from swm.reproduction import checks
 from swm.reproduction.causes import MACRO, Causes
 

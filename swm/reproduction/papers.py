@@ -17,8 +17,8 @@ layout and action streams (``_authors``).
 from __future__ import annotations
 
 from swm.reproduction.compare import kind as kind_of
-from swm.render.lineage import Lineage
-from swm.render.load import Metrics, Record
+from swm.results.lineage import Lineage
+from swm.results.load import Metrics, Record
 
 EPISODES = 20  # the paper's episodes per planning condition and seed (Table IV, App. G)
 AUTHORS = "_authors"  # a planning condition under the released code's layout and action streams

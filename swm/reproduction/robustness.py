@@ -37,7 +37,7 @@ from swm.provenance import latex_header
 from swm.render import verb
 from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
-from swm.render.latex import ragged_columns, row
+from swm.results.latex import ragged_columns, row
 from swm.reproduction.axes import agreement
 from swm.reproduction.judging import PAPER_SEEDS
 from swm.reproduction.ledger import plain_tex

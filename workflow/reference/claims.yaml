@@ -1,6 +1,6 @@
 # The paper's claims, each with a check over our metrics (python -m swm claims; the check
 # kinds and the quantities they compare are defined in swm/reproduction/checks.py and
-# swm/render/quantities.py). Paper: "Modeling What Changes: Sparse, Residual World Models for
+# swm/results/quantities.py). Paper: "Modeling What Changes: Sparse, Residual World Models for
 # Object-Centric Manipulation"; sections and tables by the paper's own numbering.
 #
 # Each entry: id; section; claim (our paraphrase); paper (its numbers, as text); optional tags

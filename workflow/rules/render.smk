@@ -2,7 +2,7 @@
 # settings it takes are its module's declaration (swm.render.outputs); the planning metric
 # lists (PLANNING_METRICS, PLANTIME_METRICS, BESIDE_METRICS) come from plan.smk.
 
-from swm.render.lineage import SUFFIX as LINEAGE
+from swm.results.lineage import SUFFIX as LINEAGE
 
 ABLATION = swm_config.ablation_names(
     config

@@ -18,8 +18,8 @@ import numpy as np
 
 from swm import schema
 from swm.errors import PipelineError
-from swm.render.lineage import MEAN_STD, operation
-from swm.render.load import Metrics
+from swm.results.lineage import MEAN_STD, operation
+from swm.results.load import Metrics
 
 Quantity = Callable[[Metrics, int], object]  # with .op
 

@@ -15,7 +15,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.eval.kinds import metric_kinds
 from swm.io import read_json
 from swm.plan.perseed import per_training_seed
-from swm.render.lineage import Lineage
+from swm.results.lineage import Lineage
 
 # Fields each kind must carry besides "kind": the metric kinds declare theirs (swm.eval.kinds).
 REQUIRED = {

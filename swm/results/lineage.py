@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Callable, Iterator
 
 from swm.io import dumps, write_text
-from swm.render import latex
+from swm.results import latex
 
 SUFFIX = ".lineage.json"
 MEAN_STD = "mean ± sample std over seeds"
