@@ -1,14 +1,14 @@
 """`python -m swm VERB ...`: one verb per rule kind.
 
-The CLI dispatches through ``swm.verbs.VERBS``, the one map from a verb to its module. Verb
-modules are imported only when their verb runs, so a job loads its own verb's import graph
-and nothing else.
+The CLI dispatches through ``swm.verbs.VERBS``, the one map from a verb to its module, and
+builds each verb's parser and runs it from the contract its module declares (``swm.verb``).
+Verb modules are imported only when their verb runs, so a job loads its own verb's import
+graph and nothing else.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import os
 import shlex
@@ -19,7 +19,7 @@ from swm import codegraph
 from swm.config import check_slice
 from swm.errors import PipelineError
 from swm.provenance import Job
-from swm.verbs import THEN, VERBS
+from swm.verbs import THEN, VERBS, contract
 
 
 WORK_MARK = "swm work:"
@@ -36,15 +36,18 @@ def top_parser() -> argparse.ArgumentParser:
     )
 
 
+def verb_parser(name: str) -> argparse.ArgumentParser:
+    """The parser of verb ``name``: the arguments its contract declares."""
+    parser = argparse.ArgumentParser(prog=f"python -m swm {name}", description=VERBS[name].help)
+    contract(name).add_arguments(parser)
+    return parser
+
+
 def parse(argv: list[str]) -> Job:
     """One ``VERB ARGS...`` invocation, parsed (argparse exits on bad arguments; a bad --config
     raises a PipelineError, one line like every other bad input)."""
     name, rest = argv[0], argv[1:]
-    verb = VERBS[name]
-    module = importlib.import_module(verb.module)
-    parser = argparse.ArgumentParser(prog=f"python -m swm {name}", description=verb.help)
-    module.add_arguments(parser)
-    args = parser.parse_args(rest)
+    args = verb_parser(name).parse_args(rest)
     cfg = {}
     if getattr(args, "config", None) is not None:
         try:
@@ -52,13 +55,13 @@ def parse(argv: list[str]) -> Job:
         except json.JSONDecodeError as err:
             raise PipelineError(f"--config of {name} is not valid JSON ({err}); pass one JSON object") from None
         check_slice(name, cfg)
-    return Job(name, verb.module, args, cfg)
+    return Job(name, VERBS[name].module, args, cfg)
 
 
 def run(job: Job) -> None:
     codegraph.LOADED_BY_NAME.clear()  # each run's provenance names what that run loaded by name
     start = time.perf_counter()
-    importlib.import_module(job.module).main(job)
+    contract(job.verb).main(job)
     if VERBS[job.verb].job:  # the job's own work, after start-up and imports
         print(f"{WORK_MARK} {time.perf_counter() - start:.3f} s", file=sys.stderr)
 

@@ -23,6 +23,7 @@ from swm.io import write_json
 from swm.models import BUDGET, build_model, family, load_module, model_from_config
 from swm.models.checkpoint import save
 from swm.seeding import rng, torch_seed
+from swm.verb import Argument, Contract
 
 NON_OPTIONS = ("kind", "epochs", "match", "fraction")
 
@@ -129,17 +130,16 @@ def fit(model, train: Batch, val: Batch, epochs: int, cfg: dict, seed: int, n: i
     return best_state, curve, best_epoch
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--n", type=int, required=True)
-    parser.add_argument("--seed", type=int, required=True, help="initialisation and shuffling seed")
-    parser.add_argument("--name", required=True, help="model name in config (recorded in the outputs)")
-    parser.add_argument(
-        "--config", required=True, help="JSON: model, match (or null), training, subset, labels[, geometry]"
-    )
-    parser.add_argument("--train", required=True, help="train split Parquet")
-    parser.add_argument("--val", required=True, help="validation split Parquet")
-    parser.add_argument("--out", required=True, help="checkpoint to write")
-    parser.add_argument("--curve", required=True, help="per-epoch loss curve JSON to write")
+ARGUMENTS = (
+    Argument("--n", type=int, required=True),
+    Argument("--seed", type=int, required=True, help="initialisation and shuffling seed"),
+    Argument("--name", required=True, help="model name in config (recorded in the outputs)"),
+    Argument("--config", required=True, help="JSON: model, match (or null), training, subset, labels[, geometry]"),
+    Argument("--train", required=True, help="train split Parquet"),
+    Argument("--val", required=True, help="validation split Parquet"),
+    Argument("--out", required=True, help="checkpoint to write"),
+    Argument("--curve", required=True, help="per-epoch loss curve JSON to write"),
+)
 
 
 def main(job) -> None:
@@ -189,3 +189,6 @@ def main(job) -> None:
         },
     )
     print(f"wrote {args.out} (best epoch {best_epoch}) and {args.curve}")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -1,11 +1,12 @@
 """The verbs of `python -m swm` and the module that runs each: the one map from a verb to its
 module. The CLI dispatches through it, the workflow derives each rule's code key from it
-(``swm.codegraph``) and the audit re-derives an artifact's numbers through its verb's module;
-none of them imports another's entry point for it.
+(``swm.codegraph``) and the audit re-derives an artifact's numbers through its verb's
+``contract``; none of them imports another's entry point for it.
 """
 
 from __future__ import annotations
 
+import importlib
 from typing import NamedTuple
 
 from swm.eval.kinds import metric_kinds
@@ -54,3 +55,10 @@ VERBS = {
         job=False,
     ),
 }
+
+
+def contract(name: str):
+    """The ``swm.verb.Contract`` the module of verb ``name`` declares."""
+    module = importlib.import_module(VERBS[name].module)
+    # swm.reproduction.claims still has the shape before contracts: add_arguments, main and rebuild
+    return getattr(module, "CONTRACT", module)

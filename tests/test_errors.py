@@ -315,17 +315,13 @@ def test_a_split_without_hard_transitions(smoke_project, tmp_path):
 
 
 def test_every_verb_with_a_config_has_a_slice_in_the_schema():
-    import argparse
-    import importlib
-
+    from swm.cli import verb_parser
     from swm.verbs import VERBS
     from swm.config import schema
 
     slices = schema()["$defs"]["slices"]  # the metric kinds' made from their declarations
-    for name, verb in VERBS.items():
-        parser = argparse.ArgumentParser()
-        importlib.import_module(verb.module).add_arguments(parser)
-        takes_config = any(a.dest == "config" for a in parser._actions)
+    for name in VERBS:
+        takes_config = any(a.dest == "config" for a in verb_parser(name)._actions)
         assert takes_config == (name in slices), name
 
 

@@ -16,7 +16,7 @@ TOY = '''"""A toy metric kind: the mean predicted x of a checkpoint's objects on
 
 import torch
 
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 
 METRIC = {
     "kind": "toykind",
@@ -26,8 +26,6 @@ METRIC = {
     "config": {"subset": "evaluation.subset"},
 }
 
-__all__ = ["add_arguments", "main"]
-
 
 def toykind(ev, cfg):
     with torch.no_grad():
@@ -35,8 +33,7 @@ def toykind(ev, cfg):
     return {"subset": cfg["subset"], "mean_x": float(pred[..., 0].double().mean())}
 
 
-def main(job):
-    print(f"mean x {run(job, toykind)['mean_x']:.4f}")
+CONTRACT = measuring(toykind, lambda metrics: f"mean x {metrics['mean_x']:.4f}")
 '''
 
 

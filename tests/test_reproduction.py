@@ -30,6 +30,7 @@ from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metric
 from test_workflow import planned
 
 from swm import provenance
+from swm.cli import verb_parser
 from swm.reproduction import checks, document
 
 CLAIMS = [
@@ -465,9 +466,7 @@ def reproduction_args(dry_run: str) -> argparse.Namespace:
         for line in dry_run.splitlines()
         if line.startswith("Shell command: python -m swm reproduction ")
     )
-    parser = argparse.ArgumentParser()
-    document.add_arguments(parser)
-    return parser.parse_args(shlex.split(command.split(" > ")[0])[4:])
+    return verb_parser("reproduction").parse_args(shlex.split(command.split(" > ")[0])[4:])
 
 
 def test_the_rule_sets_every_table_and_figure_of_the_rules_dicts(tmp_path):

@@ -23,16 +23,18 @@ from pathlib import Path
 from swm.audit import cells, show
 from swm.audit.chain import LINEAGE_VERBS, Chain, artifacts
 from swm.errors import PipelineError
+from swm.verb import Argument, Contract
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("target", nargs="?", help="artifact path, or a macro name of tables/numbers.tex")
-    parser.add_argument("--row", help="a table row or a figure's panel, e.g. 'N=3', '(a) rollout N=3'")
-    parser.add_argument("--col", help="a table column or a figure's series, e.g. 'sparse F1', 'sparse'")
-    parser.add_argument("--json", action="store_true", help="the audit as one JSON document")
-    parser.add_argument("--recompute", action="store_true", help="re-derive the numbers and compare the printed text")
-    parser.add_argument("--all", action="store_true", help="check every artifact of the tree")
-    parser.add_argument("--brief", action="store_true", help="list a step's code files only where they differ")
+ARGUMENTS = (
+    Argument("target", nargs="?", help="artifact path, or a macro name of tables/numbers.tex"),
+    Argument("--row", help="a table row or a figure's panel, e.g. 'N=3', '(a) rollout N=3'"),
+    Argument("--col", help="a table column or a figure's series, e.g. 'sparse F1', 'sparse'"),
+    Argument("--json", action="store_true", help="the audit as one JSON document"),
+    Argument("--recompute", action="store_true", help="re-derive the numbers and compare the printed text"),
+    Argument("--all", action="store_true", help="check every artifact of the tree"),
+    Argument("--brief", action="store_true", help="list a step's code files only where they differ"),
+)
 
 
 def resolve(args) -> tuple[str, list[str] | None]:
@@ -100,3 +102,6 @@ def main(job) -> None:
         print(show.tree(report, args.brief))
     if report["stale"]:
         raise PipelineError(f"audit: {len(report['stale'])} stale link(s), first: {report['stale'][0]}")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -9,11 +9,10 @@ recomputed."""
 from __future__ import annotations
 
 import difflib
-import importlib
 from pathlib import Path
 
 from swm import provenance
-from swm.verbs import VERBS
+from swm.verbs import contract
 from swm.errors import ArtifactError, PipelineError
 from swm.io import read_json
 from swm.render.lineage import SUFFIX, sidecar
@@ -102,11 +101,11 @@ def recompute(artifact: str, names: list[str], numbers: dict) -> list[dict]:
     """Each number as printed, as its lineage recorded it, and as the verb computes it from
     the metric files now; ``ok`` when all three agree."""
     record = provenance.read(artifact)
-    module = importlib.import_module(VERBS[record["verb"]].module)
-    if not hasattr(module, "rebuild"):
+    rebuild = getattr(contract(record["verb"]), "rebuild", None)
+    if rebuild is None:
         raise PipelineError(f"{artifact}: its verb '{record['verb']}' cannot recompute its numbers")
     try:
-        fresh = module.rebuild(record)[1].numbers
+        fresh = rebuild(record)[1].numbers
         why = None
     except PipelineError as err:
         fresh, why = {}, str(err)

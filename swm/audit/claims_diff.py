@@ -29,6 +29,7 @@ from swm.audit import outputs_diff
 from swm.errors import ArtifactError, PipelineError
 from swm.reproduction.checks import EARLIER
 from swm.render.lineage import sidecar
+from swm.verb import Argument, Contract
 
 CLAIMS_TABLE = "tables/claims.tex"
 
@@ -38,10 +39,11 @@ def named(verdict: str | None) -> str | None:
     return f"{verdict} (earlier policy)" if verdict in EARLIER else verdict
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("a", type=Path, help="the first build's results/claims.json")
-    parser.add_argument("b", type=Path, help="the second build's results/claims.json")
-    parser.add_argument("--json", action="store_true", help="the comparison as one JSON document")
+ARGUMENTS = (
+    Argument("a", type=Path, help="the first build's results/claims.json"),
+    Argument("b", type=Path, help="the second build's results/claims.json"),
+    Argument("--json", action="store_true", help="the comparison as one JSON document"),
+)
 
 
 class Build:
@@ -221,3 +223,6 @@ def main(job) -> None:
             raise PipelineError(f"{path}: file not found (give each build's results/claims.json)")
     report = compare(Build(args.a), Build(args.b))
     print(json.dumps(report, indent=1, sort_keys=True) if args.json else text(report))
+
+
+CONTRACT = Contract(ARGUMENTS, main)

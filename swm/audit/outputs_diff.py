@@ -38,13 +38,15 @@ from swm import provenance, timed
 from swm.audit.chain import ROOTS
 from swm.errors import PipelineError
 from swm.render.lineage import SUFFIX as LINEAGE
+from swm.verb import Argument, Contract
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("a", type=Path, help="the first build's project folder")
-    parser.add_argument("b", type=Path, help="the second build's project folder")
-    parser.add_argument("--json", action="store_true", help="the comparison as one JSON document")
-    parser.add_argument("--lines", type=int, default=6, help="changed lines shown of each differing text")
+ARGUMENTS = (
+    Argument("a", type=Path, help="the first build's project folder"),
+    Argument("b", type=Path, help="the second build's project folder"),
+    Argument("--json", action="store_true", help="the comparison as one JSON document"),
+    Argument("--lines", type=int, default=6, help="changed lines shown of each differing text"),
+)
 
 
 def latex(path: Path) -> str:
@@ -233,3 +235,6 @@ def main(job) -> None:
             f"outputs-diff: {len(report['differ'])} outputs differ, "
             f"{len(report['only_in_a']) + len(report['only_in_b'])} are in one build only"
         )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -20,6 +20,7 @@ from swm.io import write_parquet
 from swm.seeding import rng
 from swm.sim.env import Tabletop
 from swm.sim.policies import random_action, scripted_action
+from swm.verb import Argument, Contract
 
 
 def run_episode(env: Tabletop, episode: int, stream: dict, cfg: dict) -> dict:
@@ -118,10 +119,11 @@ def summary(table: pa.Table) -> str:
     )
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--n", type=int, required=True, help="number of boxes")
-    parser.add_argument("--config", required=True, help="JSON config slice: env, policies, labels, streams")
-    parser.add_argument("--out", required=True, help="transitions Parquet file to write")
+ARGUMENTS = (
+    Argument("--n", type=int, required=True, help="number of boxes"),
+    Argument("--config", required=True, help="JSON config slice: env, policies, labels, streams"),
+    Argument("--out", required=True, help="transitions Parquet file to write"),
+)
 
 
 def main(job) -> None:
@@ -129,3 +131,6 @@ def main(job) -> None:
     table = generate(args.n, job.config)
     write_parquet(args.out, table, transitions.KIND, job.provenance(inputs=[]))
     print(f"wrote {args.out}: {summary(table)}")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -4,11 +4,9 @@ from __future__ import annotations
 
 from swm.data.names import SPLITS
 from swm.data.split import guard
+from swm.verb import Argument, Contract
 
-
-def add_arguments(parser) -> None:
-    for name in SPLITS:
-        parser.add_argument(name, help=f"{name} split Parquet file")
+ARGUMENTS = tuple(Argument(name, help=f"{name} split Parquet file") for name in SPLITS)
 
 
 def main(job) -> None:
@@ -16,3 +14,6 @@ def main(job) -> None:
     for name, c in counts.items():
         print(f"{name}: {c['episodes']} episodes, {c['fingerprints']} fingerprints")
     print("guard passed: no episode or fingerprint in two splits")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

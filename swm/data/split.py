@@ -18,6 +18,7 @@ from swm.data import transitions
 from swm.data.names import SPLITS
 from swm.errors import PipelineError
 from swm.io import atomic_path, column, write_json, write_parquet_into
+from swm.verb import Argument, Contract
 from swm.seeding import rng
 
 
@@ -80,13 +81,13 @@ def split_counts(part: pa.Table) -> dict:
     }
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("episodes", help="transitions Parquet file from `generate`")
-    parser.add_argument("--seed", type=int, required=True, help="split seed")
-    parser.add_argument("--config", required=True, help="JSON config slice: fractions")
-    for name in SPLITS:
-        parser.add_argument(f"--{name}", required=True, help=f"{name} split Parquet file to write")
-    parser.add_argument("--meta", required=True, help="split metadata JSON to write")
+ARGUMENTS = (
+    Argument("episodes", help="transitions Parquet file from `generate`"),
+    Argument("--seed", type=int, required=True, help="split seed"),
+    Argument("--config", required=True, help="JSON config slice: fractions"),
+    *(Argument(f"--{name}", required=True, help=f"{name} split Parquet file to write") for name in SPLITS),
+    Argument("--meta", required=True, help="split metadata JSON to write"),
+)
 
 
 def main(job) -> None:
@@ -112,3 +113,6 @@ def main(job) -> None:
     for name, c in counts.items():
         print(f"{name}: {c['episodes']} episodes, {c['transitions']} transitions, {c['hard_transitions']} hard")
     print("guard passed: no episode or fingerprint in two splits")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

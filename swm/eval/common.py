@@ -1,5 +1,6 @@
 """What every checkpoint evaluation shares: its arguments, loading the checkpoint with the
-chosen subset of a split, and writing the metric file named after the verb."""
+chosen subset of a split, and writing the metric file named after the verb; ``measuring``
+makes the contract (``swm.verb``) of a kind that measures one checkpoint on one data file."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from swm.errors import ArtifactError
 from swm.io import write_json
 from swm.models import checkpoint
 from swm.models.base import WorldModel
+from swm.verb import Argument, Contract
 
 
 @dataclass
@@ -23,18 +25,29 @@ class Evaluation:
     data_path: str
 
 
-def add_arguments(parser, data_files: str | None = None) -> None:
+def arguments(data_files: str | None = None) -> tuple[Argument, ...]:
     """The arguments of every evaluation; ``data_files`` (a help text) makes --data take several."""
-    parser.add_argument("--checkpoint", required=True, help="model checkpoint from `train`")
     if data_files is None:
-        parser.add_argument(
-            "--data", required=True, help="split Parquet file (config `subset` chooses its transitions)"
-        )
+        data = Argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)")
     else:
-        parser.add_argument("--data", required=True, nargs="+", help=data_files)
-    parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--config", required=True, help="JSON config slice of this evaluation, with `subset`")
-    parser.add_argument("--out", required=True, help="metric JSON to write")
+        data = Argument("--data", required=True, nargs="+", help=data_files)
+    return (
+        Argument("--checkpoint", required=True, help="model checkpoint from `train`"),
+        data,
+        Argument("--seed", type=int, required=True),
+        Argument("--config", required=True, help="JSON config slice of this evaluation, with `subset`"),
+        Argument("--out", required=True, help="metric JSON to write"),
+    )
+
+
+def measuring(measure: Callable[[Evaluation, dict], dict], summary: Callable[[dict], str]) -> Contract:
+    """The contract of a metric kind that measures one checkpoint on one data file: ``run``
+    with ``measure``, then ``summary`` of the metrics as its log's line."""
+
+    def main(job) -> None:
+        print(summary(run(job, measure)))
+
+    return Contract(arguments(), main)
 
 
 def open_checkpoint(path: str) -> tuple[WorldModel, dict]:

@@ -11,7 +11,7 @@ import numpy as np
 import torch
 
 from swm.errors import PipelineError
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 from swm.eval.metrics import detection
 from swm.state import XY, norm
 
@@ -30,7 +30,7 @@ METRIC = {
     "job": "evaluate",
 }
 
-__all__ = ["add_arguments", "main", "sweep", "taus"]
+__all__ = ["CONTRACT", "sweep", "taus"]
 
 
 def taus(tau_min: float, tau_max: float, per_decade: int) -> list[float]:
@@ -58,7 +58,10 @@ def deadband(ev, cfg: dict) -> dict:
     return {"split": cfg["split"], "taus": grid, **sweep(ev, grid)}
 
 
-def main(job) -> None:
-    metrics = run(job, deadband)
-    print("tau " + " ".join(f"{t:.4f}" for t in metrics["taus"]))
-    print("F1  " + " ".join(f"{f:.3f}" for f in metrics["f1"]))
+def summary(metrics: dict) -> str:
+    taus = " ".join(f"{t:.4f}" for t in metrics["taus"])
+    f1 = " ".join(f"{f:.3f}" for f in metrics["f1"])
+    return f"tau {taus}\nF1  {f1}"
+
+
+CONTRACT = measuring(deadband, summary)

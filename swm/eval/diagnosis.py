@@ -45,6 +45,7 @@ from swm.eval.metrics import pose_error
 from swm.eval.rollout import Step, closed_loop
 from swm.models.features import OWN, object_features
 from swm.state import XY, Layout, changed_mask, pose_change, poses_of, wrap_angle
+from swm.verb import Argument, Contract
 
 METRIC = {
     "kind": "diagnosis",
@@ -75,7 +76,7 @@ METRIC = {
     },  # its own jobs (not the paper's): run where the rollout diagnosis reads it
 }
 
-__all__ = ["add_arguments", "diagnose", "main"]
+__all__ = ["CONTRACT", "diagnose", "main"]
 DATA = ("the evaluation split", "the train split", "the held-out episodes")
 FEATURES = (
     "x",
@@ -96,14 +97,13 @@ FEATURES = (
 )  # the object's own global features (swm.models.features), in order
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--checkpoint", required=True, help="model checkpoint from `train`")
-    parser.add_argument("--data", required=True, nargs=len(DATA), metavar="PARQUET", help=", ".join(DATA))
-    parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument(
-        "--config", required=True, help="JSON: horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset"
-    )
-    parser.add_argument("--out", required=True, help="metric JSON to write")
+ARGUMENTS = (
+    Argument("--checkpoint", required=True, help="model checkpoint from `train`"),
+    Argument("--data", required=True, nargs=len(DATA), metavar="PARQUET", help=", ".join(DATA)),
+    Argument("--seed", type=int, required=True),
+    Argument("--config", required=True, help="JSON: horizon, eps_xy, eps_yaw, table_half, split, subset, train_subset"),
+    Argument("--out", required=True, help="metric JSON to write"),
+)
 
 
 # ---------------------------------------------------------------- small measures
@@ -351,3 +351,6 @@ def main(job) -> None:
         f"H{h}: translation {cl['translation']['overall'][-1]:.4f} m, yaw {cl['yaw']['overall'][-1]:.4f} rad, "
         f"off table {100 * cl['off_table'][-1]:.1f}%; oracle gate L2 {metrics['oracle_gate']['l2']['overall'][-1]:.4f}"
     )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 
 METRIC = {
     "kind": "efficiency",
@@ -19,7 +19,7 @@ METRIC = {
     "job": "evaluate",
 }
 
-__all__ = ["add_arguments", "count_flops", "main"]
+__all__ = ["CONTRACT", "count_flops"]
 
 
 def count_flops(model, state, action) -> int:
@@ -51,6 +51,8 @@ def efficiency(ev, cfg: dict) -> dict:
     }
 
 
-def main(job) -> None:
-    metrics = run(job, efficiency)
-    print(f"{metrics['params']} parameters, {metrics['flops']} FLOPs at batch 1")
+def summary(metrics: dict) -> str:
+    return f"{metrics['params']} parameters, {metrics['flops']} FLOPs at batch 1"
+
+
+CONTRACT = measuring(efficiency, summary)

@@ -8,7 +8,7 @@ import time
 
 import torch
 
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 
 METRIC = {
     "kind": "latency",
@@ -25,7 +25,7 @@ METRIC = {
     "job": "evaluate",
 }
 
-__all__ = ["add_arguments", "latency_ms", "main"]
+__all__ = ["CONTRACT", "latency_ms"]
 SETTINGS = ("warmup", "calls", "threads")
 
 
@@ -50,6 +50,8 @@ def latency(ev, cfg: dict) -> dict:
     }
 
 
-def main(job) -> None:
-    metrics = run(job, latency)
-    print(f"latency {metrics['latency_ms']['median']:.4f} ms median over {metrics['calls']} calls")
+def summary(metrics: dict) -> str:
+    return f"latency {metrics['latency_ms']['median']:.4f} ms median over {metrics['calls']} calls"
+
+
+CONTRACT = measuring(latency, summary)

@@ -55,6 +55,7 @@ from swm.provenance import read as read_provenance
 from swm.provenance import sha256
 from swm.sim.env import Tabletop
 from swm.state import XY, changed_mask, norm, pose_delta, poses_of, pusher_target
+from swm.verb import Argument, Contract
 
 METRIC = {
     "kind": "nocontact",
@@ -65,7 +66,7 @@ METRIC = {
     "job": "evaluate_nocontact",  # one job per (model condition, training seed): evaluate.smk
 }
 
-__all__ = ["Trace", "add_arguments", "main", "measure", "replay", "touched_boxes"]
+__all__ = ["CONTRACT", "Trace", "main", "measure", "replay", "touched_boxes"]
 ROWS = ("episode", "layout_seed", "success", "steps", "initial_distance", "final_distance")  # replayed exactly
 
 
@@ -285,15 +286,14 @@ def measure(model, visits: list[dict], eps_xy: float, eps_yaw: float) -> dict:
 # ---------------------------------------------------------------- the verb
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--checkpoint", required=True, help="the checkpoint the condition plans on")
-    parser.add_argument(
-        "--episodes", nargs="+", required=True, help="the condition's episode Parquet files from `plan`"
-    )
-    parser.add_argument("--condition", required=True, help="a model planning condition (config planning.conditions)")
-    parser.add_argument("--seed", type=int, required=True, help="its training seed")
-    parser.add_argument("--config", required=True, help="JSON: eps_xy, eps_yaw (the labels' change thresholds)")
-    parser.add_argument("--out", required=True, help="metric JSON to write")
+ARGUMENTS = (
+    Argument("--checkpoint", required=True, help="the checkpoint the condition plans on"),
+    Argument("--episodes", nargs="+", required=True, help="the condition's episode Parquet files from `plan`"),
+    Argument("--condition", required=True, help="a model planning condition (config planning.conditions)"),
+    Argument("--seed", type=int, required=True, help="its training seed"),
+    Argument("--config", required=True, help="JSON: eps_xy, eps_yaw (the labels' change thresholds)"),
+    Argument("--out", required=True, help="metric JSON to write"),
+)
 
 
 def main(job) -> None:
@@ -339,3 +339,6 @@ def main(job) -> None:
         f"wrote {args.out}: {args.condition} seed {args.seed}, {quiet['states']} no-contact states of"
         f" {metrics['visited']['states']}; predicted |dxy| there {mean} mean"
     )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

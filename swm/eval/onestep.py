@@ -6,7 +6,7 @@ import math
 
 import torch
 
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 from swm.eval.metrics import detection, l2_summary, pose_error
 
 METRIC = {
@@ -22,7 +22,7 @@ METRIC = {
     "job": "evaluate",
 }
 
-__all__ = ["add_arguments", "main", "onestep"]
+__all__ = ["CONTRACT", "onestep"]
 
 
 def onestep(ev, cfg: dict) -> dict:
@@ -57,7 +57,9 @@ def upright_share(upright, changed) -> float | None:
     return float(upright[changed].double().mean()) if changed.any() else None
 
 
-def main(job) -> None:
-    metrics = run(job, onestep)
+def summary(metrics: dict) -> str:
     l2, det = metrics["l2"], metrics["detection"]
-    print(f"L2 overall {l2['overall']:.4f} changed {l2['changed']} unchanged {l2['unchanged']}; F1 {det['f1']:.3f}")
+    return f"L2 overall {l2['overall']:.4f} changed {l2['changed']} unchanged {l2['unchanged']}; F1 {det['f1']:.3f}"
+
+
+CONTRACT = measuring(onestep, summary)

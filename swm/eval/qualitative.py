@@ -17,6 +17,7 @@ from swm.data import transitions
 from swm.eval.common import open_checkpoint
 from swm.io import write_json
 from swm.state import XY, Layout, norm
+from swm.verb import Argument, Contract
 
 METRIC = {
     "kind": "qualitative",
@@ -40,16 +41,6 @@ def choose_scenes(arrays: transitions.Arrays, count: int) -> list[int]:
     return chosen
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)")
-    parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--config", required=True, help="JSON: split, subset, scenes")
-    parser.add_argument("--out", required=True, help="scene JSON to write")
-    parser.add_argument(
-        "checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show"
-    )
-
-
 def named_path(text: str) -> str:
     name, sep, path = text.partition("=")
     if not (name and sep and path):
@@ -57,6 +48,15 @@ def named_path(text: str) -> str:
             f"{text!r} is not NAME=PATH (e.g. sparse=results/models/sparse/N3/seed0/model.pt)"
         )
     return text
+
+
+ARGUMENTS = (
+    Argument("--data", required=True, help="split Parquet file (config `subset` chooses its transitions)"),
+    Argument("--seed", type=int, required=True),
+    Argument("--config", required=True, help="JSON: split, subset, scenes"),
+    Argument("--out", required=True, help="scene JSON to write"),
+    Argument("checkpoints", nargs="+", metavar="NAME=PATH", type=named_path, help="model checkpoints to show"),
+)
 
 
 def main(job) -> None:
@@ -102,3 +102,6 @@ def main(job) -> None:
         },
     )
     print(f"wrote {args.out}: scenes from episodes {[s['episode'] for s in scenes]}")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -27,7 +27,7 @@ import torch
 from torch import Tensor
 
 from swm.errors import ArtifactError
-from swm.eval.common import add_arguments, run
+from swm.eval.common import measuring
 from swm.eval.metrics import pooled, pose_error
 from swm.state import changed_mask, pose_change, poses_of, with_poses
 
@@ -46,7 +46,7 @@ METRIC = {
     "job": "evaluate",
 }
 
-__all__ = ["add_arguments", "closed_loop", "main", "rollout"]
+__all__ = ["CONTRACT", "closed_loop", "rollout"]
 SUBSETS = ("overall", "changed", "unchanged", "mover", "static")
 ERRORS = ("l2", "l2_unwrapped_yaw", "l2_upright")  # the paper's pose error and its two variants
 # (state, action, logged rows) -> (next poses, gate); the default is the model's own predict
@@ -128,8 +128,10 @@ def rollout(ev, cfg: dict) -> dict:
     return {"data": "heldout", "subset": cfg["subset"], "transitions": len(d), **curves}
 
 
-def main(job) -> None:
-    metrics = run(job, rollout)
+def summary(metrics: dict) -> str:
     last = metrics["horizon"][-1]
     l2 = {k: v[-1] for k, v in metrics["l2"].items()}
-    print(f"H{last}: L2 overall {l2['overall']:.4f}, mover {l2['mover']}, static {l2['static']}")
+    return f"H{last}: L2 overall {l2['overall']:.4f}, mover {l2['mover']}, static {l2['static']}"
+
+
+CONTRACT = measuring(rollout, summary)

@@ -5,9 +5,9 @@ the state) gets the reason recorded in place of numbers, never a crash."""
 from __future__ import annotations
 
 from swm.batch import Batch
-from swm.eval.common import Evaluation, open_checkpoint, write
-from swm.eval.common import add_arguments as eval_arguments
+from swm.eval.common import Evaluation, arguments, open_checkpoint, write
 from swm.eval.onestep import onestep
+from swm.verb import Contract
 
 METRIC = {
     "kind": "transfer",
@@ -23,8 +23,7 @@ METRIC = {
 }
 
 
-def add_arguments(parser) -> None:
-    eval_arguments(parser, data_files="split Parquet files, one per object count to run on")
+ARGUMENTS = arguments(data_files="split Parquet files, one per object count to run on")
 
 
 def on(model, facts: dict, path: str, cfg: dict) -> dict:
@@ -49,3 +48,6 @@ def main(job) -> None:
         "F1 by N: "
         + ", ".join(f"{t['n']}: {t['detection']['f1']:.3f}" if "detection" in t else f"{t['n']}: --" for t in targets)
     )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

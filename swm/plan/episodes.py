@@ -31,6 +31,7 @@ from swm.plan import authors, controller_module
 from swm.plan.rows import KIND, SCHEMA
 from swm.seeding import rng
 from swm.sim.env import Tabletop
+from swm.verb import Argument, Contract
 
 
 def goal_gap(env: Tabletop) -> float:
@@ -121,21 +122,22 @@ def episodes(args, cfg: dict) -> tuple[dict, list[list[float]]]:
     return rows, times
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--condition", required=True, help="condition name (config planning.conditions)")
-    parser.add_argument("--seed", type=int, required=True, help="training seed of the model (0 for the others)")
-    parser.add_argument(
+ARGUMENTS = (
+    Argument("--condition", required=True, help="condition name (config planning.conditions)"),
+    Argument("--seed", type=int, required=True, help="training seed of the model (0 for the others)"),
+    Argument(
         "--episodes",
         type=int,
         nargs=2,
         required=True,
         metavar=("FIRST", "STOP"),
         help="play episodes FIRST <= i < STOP",
-    )
-    parser.add_argument("--checkpoint", help="the model of a model condition")
-    parser.add_argument("--config", required=True, help="JSON: n, env, policies, planning, condition")
-    parser.add_argument("--out", required=True, help="episode Parquet to write")
-    parser.add_argument("--timing", required=True, help="JSON of each episode's seconds per action to write")
+    ),
+    Argument("--checkpoint", help="the model of a model condition"),
+    Argument("--config", required=True, help="JSON: n, env, policies, planning, condition"),
+    Argument("--out", required=True, help="episode Parquet to write"),
+    Argument("--timing", required=True, help="JSON of each episode's seconds per action to write"),
+)
 
 
 def main(job) -> None:
@@ -156,3 +158,6 @@ def main(job) -> None:
         },
     )
     print(f"wrote {args.out} and {args.timing}: {sum(rows['success'])}/{len(rows['success'])} successes")
+
+
+CONTRACT = Contract(ARGUMENTS, main)

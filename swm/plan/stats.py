@@ -20,6 +20,7 @@ import pyarrow as pa
 from swm.errors import ArtifactError
 from swm.io import read_json, read_parquet, write_json
 from swm.plan.rows import KIND, SCHEMA
+from swm.verb import Argument, Contract
 
 
 def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
@@ -64,15 +65,16 @@ def seconds_per_step(paths: list[str]) -> tuple[float, int]:
     return (float(np.mean(seconds)) if seconds else 0.0), len(seconds)
 
 
-def add_arguments(parser) -> None:
-    parser.add_argument("--episodes", nargs="+", required=True, help="episode Parquet files from `plan`")
-    parser.add_argument("--timing", nargs="+", required=True, help="their timing JSON files")
-    parser.add_argument("--condition", required=True)
-    parser.add_argument("--n", type=int, required=True)
-    parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--config", required=True, help="JSON: the condition's config entry and threads")
-    parser.add_argument("--out", required=True, help="planning metric JSON to write")
-    parser.add_argument("--out-timing", required=True, help="planning time metric JSON to write")
+ARGUMENTS = (
+    Argument("--episodes", nargs="+", required=True, help="episode Parquet files from `plan`"),
+    Argument("--timing", nargs="+", required=True, help="their timing JSON files"),
+    Argument("--condition", required=True),
+    Argument("--n", type=int, required=True),
+    Argument("--seed", type=int, required=True),
+    Argument("--config", required=True, help="JSON: the condition's config entry and threads"),
+    Argument("--out", required=True, help="planning metric JSON to write"),
+    Argument("--out-timing", required=True, help="planning time metric JSON to write"),
+)
 
 
 def main(job) -> None:
@@ -96,3 +98,6 @@ def main(job) -> None:
         f"{args.condition} seed {args.seed}: success {metrics['success']:.2f}, final distance "
         f"{metrics['final_distance']:.3f} m over {metrics['episodes']} episodes; {mean:.3f} s per step"
     )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

@@ -502,15 +502,6 @@ FIGURES = {
 }
 
 
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        name=("which figure", outputs.declared("figures")),
-        out="PDF to write; the PNG goes beside it",
-        config="JSON config slice: the keys a figure's FIGURES entry names",
-    )
-
-
 def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     """The figure, unsaved, the lineage of its series and the provenance it will carry."""
     name = args["name"]
@@ -528,8 +519,16 @@ def rebuild(prov: dict) -> tuple[None, Lineage]:
     return None, lineage
 
 
-def main(job) -> None:
-    fig, lineage, prov = verb.run(job, rendered)
+def save(job, fig, lineage: Lineage, prov: dict) -> str:
+    """The PDF and its PNG, and the lineage beside them."""
     png = style.save(fig, job.args.out, job.args.name, prov)
     lineage.write(job.args.out)
-    verb.report(job, f"{len(job.args.metrics)} metric files", f"{job.args.out}, {png}")
+    return f"{job.args.out}, {png}"
+
+
+ARGUMENTS = verb.arguments(
+    name=("which figure", outputs.Names("figures")),
+    out="PDF to write; the PNG goes beside it",
+    config="JSON config slice: the keys a figure's FIGURES entry names",
+)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, verb.metric_files, save=save, rebuild=rebuild)

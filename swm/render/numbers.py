@@ -671,21 +671,16 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     return latex_header(prov()) + "\n".join(macros.lines) + "\n", macros.lineage
 
 
-rebuild = verb.rebuilder(rendered)
-
-
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=("metrics", "metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)"),
-        out="LaTeX file of \\newcommand lines to write",
-        config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
-        "(both keys optional)",
-    )
-
-
-def main(job) -> None:
-    text, lineage = verb.run(job, rendered)
+def summary(args: dict, text: str, lineage: Lineage) -> str:
     defined = sum(line.startswith("\\newcommand") for line in text.splitlines())
     skipped = sum(line.startswith("% skipped") for line in text.splitlines())
-    verb.write(job, text, f"{defined} macros, {skipped} skipped", lineage)
+    return f"{defined} macros, {skipped} skipped"
+
+
+ARGUMENTS = verb.arguments(
+    files=("metrics", "metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)"),
+    out="LaTeX file of \\newcommand lines to write",
+    config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
+    "(both keys optional)",
+)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary)

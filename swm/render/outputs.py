@@ -47,6 +47,21 @@ def declared(kind: str) -> dict[str, tuple[str, dict]]:
     return found
 
 
+class Names:
+    """The names of every output of ``kind``, sorted, read each time they are asked for: a
+    verb's choices of output, which its module's arguments hold from import on, but which
+    only its parser reads."""
+
+    def __init__(self, kind: str) -> None:
+        self.kind = kind
+
+    def __iter__(self):
+        return iter(sorted(declared(self.kind)))
+
+    def __contains__(self, name) -> bool:
+        return name in declared(self.kind)
+
+
 def entry(kind: str, name: str) -> tuple[str, dict]:
     """The module and entry of one output, or a clear error naming what there is."""
     outputs = declared(kind)

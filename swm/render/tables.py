@@ -427,18 +427,9 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     return latex_header(prov()) + text, m.lineage
 
 
-rebuild = verb.rebuilder(rendered)
-
-
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        name=("which table", outputs.declared("tables")),
-        out="LaTeX file to write",
-        config="JSON config slice: '{}', or the settings a table's TABLES entry names",
-    )
-
-
-def main(job) -> None:
-    text, lineage = verb.run(job, rendered)
-    verb.write(job, text, f"{len(job.args.metrics)} metric files", lineage)
+ARGUMENTS = verb.arguments(
+    name=("which table", outputs.Names("tables")),
+    out="LaTeX file to write",
+    config="JSON config slice: '{}', or the settings a table's TABLES entry names",
+)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, verb.metric_files)

@@ -1,5 +1,5 @@
 """What every render verb shares: its arguments, the provenance of its inputs, its outputs
-and one line of log.
+and one line of log; ``rendering`` makes a render verb's contract (``swm.verb``) of them.
 
 A render verb's ``rendered(args, cfg, prov)`` makes its artifact from its arguments (a dict,
 as the job parsed them and as the artifact's provenance records them), its --config and its
@@ -19,33 +19,43 @@ from swm.errors import PipelineError
 from swm.io import write_text
 from swm.provenance import Job, sha256
 from swm.render.lineage import Lineage
+from swm.verb import Argument, Contract
 
 Provenance = Callable[[], dict]
 Rendered = Callable[[dict, dict, Provenance], tuple]
 
 
-def add_arguments(
-    parser,
+def arguments(
     *,
     out: str,
     config: str,
     files: tuple[str, str] | None = ("metrics", "metric JSON files"),
     name: tuple[str, Iterable[str]] | None = None,
     **required: str | tuple[str, str],
-) -> None:
-    """``name`` is (help, choices) of a verb that renders one of several things; ``files`` the
+) -> tuple[Argument, ...]:
+    """The arguments of a render verb. ``name`` is (help, choices) of a verb that renders one of
+    several things, its choices in their order (``outputs.Names``); ``files`` the
     positional input files (name, help), if it has any; each keyword of ``required`` becomes a
     required option placed before --out, its value the help (or (help, nargs), for several; nargs
     "*" may be left out, for none)."""
+    found = []
     if name is not None:
         text, choices = name
-        parser.add_argument("name", choices=sorted(choices), help=text)
+        found.append(Argument("name", choices=choices, help=text))
     if files is not None:
-        parser.add_argument(files[0], nargs="+", help=files[1])
+        found.append(Argument(files[0], nargs="+", help=files[1]))
     for option, text in {**required, "out": out, "config": config}.items():
         help_text, nargs = text if isinstance(text, tuple) else (text, None)
         optional = {"required": False, "default": []} if nargs == "*" else {"required": True}  # "*": none is a list
-        parser.add_argument(f"--{option.replace('_', '-')}", nargs=nargs, help=help_text, **optional)
+        found.append(Argument(f"--{option.replace('_', '-')}", nargs=nargs, help=help_text, **optional))
+    return tuple(found)
+
+
+def add_arguments(parser, **declared) -> None:
+    """``arguments`` added to ``parser``: the shape before contracts, which
+    swm.reproduction.claims keeps until it declares its own."""
+    for argument in arguments(**declared):
+        argument.add_to(parser)
 
 
 def settings(what: str, entry: dict, cfg: dict) -> dict:
@@ -84,15 +94,48 @@ def _listed(value) -> list[str]:
     return list(value) if isinstance(value, list) else [value]
 
 
-def write(job: Job, text: str, summary: str, lineage: Lineage | None = None) -> None:
-    """The artifact, and beside it the lineage of its numbers if it has one."""
+def write_out(job: Job, text: str, lineage: Lineage | None = None, *_) -> str:
+    """The artifact at --out, and beside it the lineage of its numbers if it has one."""
     write_text(job.args.out, text)
     if lineage is not None:
         lineage.write(job.args.out)
-    report(job, summary)
+    return job.args.out
+
+
+def write(job: Job, text: str, summary: str, lineage: Lineage | None = None) -> None:
+    """``write_out`` and its log line (swm.reproduction.claims's, until it declares its contract)."""
+    report(job, summary, write_out(job, text, lineage))
+
+
+def metric_files(args: dict, *_) -> str:
+    """The summary of a verb that renders one thing of its metric files."""
+    return f"{len(args['metrics'])} metric files"
 
 
 def report(job: Job, summary: str, written: str | None = None) -> None:
     """``table headline: 4 metric files -> tables/headline.tex``"""
     what = f"{job.verb} {job.args.name}" if "name" in vars(job.args) else job.verb
     print(f"{what}: {summary} -> {written or job.args.out}")
+
+
+def rendering(
+    declared: tuple[Argument, ...],
+    rendered: Rendered,
+    summary: Callable[..., str],
+    *inputs: str,
+    save: Callable[..., str] = write_out,
+    rebuild: Callable[[dict], tuple] | None = None,
+) -> Contract:
+    """The contract of a render verb: its ``declared`` arguments (``arguments``); its
+    ``rendered``; ``summary(args, *result)``, its log line's words on what ``rendered``
+    returned; ``inputs``, the arguments besides its metric files whose files' digests its
+    provenance records (``run``); ``save(job, *result)``, which writes the result and returns
+    what it wrote, for the log line; and its ``rebuild``, ``rebuilder(rendered)`` unless it
+    has its own."""
+
+    def main(job: Job) -> None:
+        result = run(job, rendered, *inputs)
+        written = save(job, *result)
+        report(job, summary(vars(job.args), *result), written)
+
+    return Contract(declared, main, rebuild or rebuilder(rendered))

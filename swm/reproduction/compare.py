@@ -283,21 +283,16 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     return comparison_text(compared, groups, cfg["seeds"], prov(), m), m.lineage
 
 
-rebuild = verb.rebuilder(rendered)
-
-
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=("metrics", "metric JSON files (those of the paper's cells and of numbers.tex)"),
-        paper="YAML of the paper's reported numbers",
-        out="LaTeX file to write",
-        config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
-        "numbers.tex's slice for macro rows",
-    )
-
-
-def main(job) -> None:
-    text, lineage = verb.run(job, rendered, "paper")
+def summary(args: dict, text: str, lineage: Lineage) -> str:
     ours = [e["text"] for e in lineage.numbers.values() if e.get("col") == "ours"]
-    verb.write(job, text, f"{len(ours)} cells, {ours.count('--')} not run", lineage)
+    return f"{len(ours)} cells, {ours.count('--')} not run"
+
+
+ARGUMENTS = verb.arguments(
+    files=("metrics", "metric JSON files (those of the paper's cells and of numbers.tex)"),
+    paper="YAML of the paper's reported numbers",
+    out="LaTeX file to write",
+    config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
+    "numbers.tex's slice for macro rows",
+)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "paper")

@@ -50,6 +50,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.render import verb
+from swm.verb import Contract
 from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
 from swm.reproduction.equivalence import margin_percents
 from swm.render.load import tex_escape
@@ -59,23 +60,21 @@ MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for
 SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
 
 
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=("documents", "the tables (.tex) and figures (.pdf) to set, in order"),
-        claims="results/claims.json (the verdict counts and the correction of the front page, the HTML's rows)",
-        claims_table="tables/claims.tex (the longtable of the claims)",
-        claims_timed="tables/claims_timed.tex (the claims of wall time, judged on this build's timings)",
-        comparison="tables/comparison.tex (the paper's numbers beside ours)",
-        robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
-        robustness_table="tables/robustness.tex (how sure each verdict is)",
-        macros=("macro files to input in the preamble", "+"),
-        tex="the generated LaTeX document to write",
-        html="the claims table as HTML to write",
-        latex_log="where to keep pdflatex's log",
-        out="the PDF to write",
-        config='JSON {"study": the whole study config}',
-    )
+ARGUMENTS = verb.arguments(
+    files=("documents", "the tables (.tex) and figures (.pdf) to set, in order"),
+    claims="results/claims.json (the verdict counts and the correction of the front page, the HTML's rows)",
+    claims_table="tables/claims.tex (the longtable of the claims)",
+    claims_timed="tables/claims_timed.tex (the claims of wall time, judged on this build's timings)",
+    comparison="tables/comparison.tex (the paper's numbers beside ours)",
+    robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
+    robustness_table="tables/robustness.tex (how sure each verdict is)",
+    macros=("macro files to input in the preamble", "+"),
+    tex="the generated LaTeX document to write",
+    html="the claims table as HTML to write",
+    latex_log="where to keep pdflatex's log",
+    out="the PDF to write",
+    config='JSON {"study": the whole study config}',
+)
 
 
 # ---------------------------------------------------------------- inputs
@@ -530,3 +529,6 @@ def main(job: Job) -> None:
         f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",
         written=f"{args.out}, {args.tex}, {args.html}",
     )
+
+
+CONTRACT = Contract(ARGUMENTS, main)

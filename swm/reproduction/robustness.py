@@ -35,6 +35,7 @@ from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
 from swm.render import verb
+from swm.verb import Contract
 from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
 from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
@@ -179,22 +180,23 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
     return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": record}
 
 
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=None,
-        claims="results/claims.json of this build",
-        references=("reference builds' verdicts (workflow/reference/builds/*.yaml)", "*"),
-        json="JSON of every claim's axes",
-        out="LaTeX file (a longtable) to write",
-        config="JSON: {}",
-    )
+ARGUMENTS = verb.arguments(
+    files=None,
+    claims="results/claims.json of this build",
+    references=("reference builds' verdicts (workflow/reference/builds/*.yaml)", "*"),
+    json="JSON of every claim's axes",
+    out="LaTeX file (a longtable) to write",
+    config="JSON: {}",
+)
 
 
 def main(job) -> None:
     text, document = verb.run(job, rendered, "claims", "references")
     write_json(job.args.json, document)
     verb.write(job, text, f"{document['robust']} of {document['ran']} verdicts robust")
+
+
+CONTRACT = Contract(ARGUMENTS, main)  # no rebuild: its table records no lineage of its numbers
 
 
 def reference(argv: list[str] | None = None) -> None:
