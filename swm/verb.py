@@ -1,4 +1,4 @@
-"""What one verb of `python -m swm` is: the ``CONTRACT`` its module declares (docs/extending.md, "A verb").
+"""What one verb of `python -m swm` is: the ``CONTRACT`` its module declares (docs/architecture.md, "Verbs").
 
 The CLI builds the verb's parser from the contract's arguments and runs its ``main`` on the
 parsed job; the audit re-derives an artifact's numbers with its ``rebuild``
