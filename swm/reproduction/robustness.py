@@ -35,11 +35,11 @@ from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
 from swm.render import verb
-from swm.verb import Contract
 from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
 from swm.reproduction.claims import PAPER_SEEDS, agreement, plain_tex
 from swm.render.latex import ragged_columns, row
+from swm.verb import Contract
 
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
 
