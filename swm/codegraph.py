@@ -48,7 +48,7 @@ PACKAGE = "swm"
 ENTRY_POINTS = ("swm.cli", "swm.__main__", "swm.verbs")  # route to a verb; part of no job's code
 WHOLE = "*"  # every node of a module
 EFFECTS = "<import>"  # a module's import-time statements
-VERB_ENTRIES = ("add_arguments", "main", "rebuild")  # what the CLI and the audit call of a verb
+VERB_ENTRIES = ("CONTRACT",)  # what the CLI and the audit take of a verb module (swm.verb)
 
 
 def module_path(name: str) -> Path | None:

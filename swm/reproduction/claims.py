@@ -248,23 +248,25 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     return text, m.lineage, document
 
 
-rebuild = verb.rebuilder(rendered)
+ARGUMENTS = verb.arguments(
+    files=("metrics", "metric JSON files (every kind a claim reads)"),
+    ledger="YAML claims ledger",
+    paper="YAML of the paper's own numbers (each check also runs on them)",
+    json="JSON file of every claim, its verdict and detail",
+    out="LaTeX file (a longtable) to write",
+    config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}',
+)
 
 
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=("metrics", "metric JSON files (every kind a claim reads)"),
-        ledger="YAML claims ledger",
-        paper="YAML of the paper's own numbers (each check also runs on them)",
-        json="JSON file of every claim, its verdict and detail",
-        out="LaTeX file (a longtable) to write",
-        config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}',
-    )
-
-
-def main(job) -> None:
-    text, lineage, document = verb.run(job, rendered, "ledger", "paper")
+def save(job, text: str, lineage: Lineage, document: dict) -> str:
+    """The claims as JSON, then the table and its lineage."""
     write_json(job.args.json, document)
+    return verb.write_out(job, text, lineage)
+
+
+def summary(args: dict, text: str, lineage: Lineage, document: dict) -> str:
     tally = ", ".join(f"{k} {v}" for v, k in document["counts"].items())
-    verb.write(job, text, f"{len(document['claims'])} claims ({tally})", lineage)
+    return f"{len(document['claims'])} claims ({tally})"
+
+
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "ledger", "paper", save=save)

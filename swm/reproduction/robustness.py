@@ -41,6 +41,7 @@ from swm.results.latex import ragged_columns, row
 from swm.reproduction.axes import agreement
 from swm.reproduction.judging import PAPER_SEEDS
 from swm.reproduction.ledger import plain_tex
+from swm.verb import Contract
 
 WIDTHS = {"id": 0.045, "verdict": 0.08, "axis": 0.085, "robust": 0.05}  # of the line; "moved by" takes the rest
 
@@ -181,22 +182,23 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
     return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": record}
 
 
-def add_arguments(parser) -> None:
-    verb.add_arguments(
-        parser,
-        files=None,
-        claims="results/claims.json of this build",
-        references=("reference builds' verdicts (workflow/reference/builds/*.yaml)", "*"),
-        json="JSON of every claim's axes",
-        out="LaTeX file (a longtable) to write",
-        config="JSON: {}",
-    )
+ARGUMENTS = verb.arguments(
+    files=None,
+    claims="results/claims.json of this build",
+    references=("reference builds' verdicts (workflow/reference/builds/*.yaml)", "*"),
+    json="JSON of every claim's axes",
+    out="LaTeX file (a longtable) to write",
+    config="JSON: {}",
+)
 
 
 def main(job) -> None:
     text, document = verb.run(job, rendered, "claims", "references")
     write_json(job.args.json, document)
-    verb.write(job, text, f"{document['robust']} of {document['ran']} verdicts robust")
+    verb.report(job, f"{document['robust']} of {document['ran']} verdicts robust", verb.write_out(job, text))
+
+
+CONTRACT = Contract(ARGUMENTS, main)  # no rebuild: its table records no lineage of its numbers
 
 
 def reference(argv: list[str] | None = None) -> None:
