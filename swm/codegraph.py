@@ -14,7 +14,8 @@ without docstrings, so a comment, a docstring or layout changes no key. Its edge
   one); ``m.attr`` where m is an imported swm module: node attr of m;
 - an imported swm module used as an object (passed on, ``getattr`` on it): the whole module, as
   is a module loaded by name at run time (``import_by_name``; the workflow names those, from
-  the same functions that load them);
+  the same functions that load them), unless it is loaded for one attribute (a table's
+  builder): then that attribute;
 - an import statement it runs: the import-time effects of the imported modules.
 
 Reaching any node of a module reaches the import-time effects of it and of its packages. A
@@ -291,8 +292,15 @@ def job_nodes(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -
     nodes left out."""
     roots = [("swm.cli", "parse"), ("swm.cli", "run")]
     roots += [(m, e) for m in verb_modules for e in VERB_ENTRIES if e in parse(m).nodes]
-    roots += [(m, WHOLE) for m in loaded_by_name]
+    roots += [_loaded(m) for m in loaded_by_name]
     return {(m, n) for m, n in reach(roots) if m not in ENTRY_POINTS}
+
+
+def _loaded(name: str) -> tuple[str, str]:
+    """The root of what a job loads by name: ``module:attribute`` (``import_by_name`` with an
+    attribute), or a module, whole."""
+    module, _, attribute = name.partition(":")
+    return module, attribute or WHOLE
 
 
 def digest(module: str, names: list[str]) -> str:
@@ -309,9 +317,10 @@ def job_code(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) ->
     """{path inside the tree: ``digest`` of the nodes of that module the job can run}; a
     module loaded by name counts whole, so that a definition added to it is a change too."""
     loaded_by_name = list(loaded_by_name)
-    by_module: dict[str, list[str]] = {m: [WHOLE] for m in loaded_by_name}
+    whole = [m for m in loaded_by_name if ":" not in m]
+    by_module: dict[str, list[str]] = {m: [WHOLE] for m in whole}
     for module, name in job_nodes(verb_modules, loaded_by_name):
-        if module not in loaded_by_name:
+        if module not in whole:
             by_module.setdefault(module, []).append(name)
     return {relative(m): digest(m, names) for m, names in sorted(by_module.items())}
 
@@ -348,9 +357,13 @@ def job_key(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -> 
 LOADED_BY_NAME: set[str] = set()  # what import_by_name was asked for since the CLI started this run
 
 
-def import_by_name(name: str):
-    """Import an swm module named at run time, and note it: provenance records it with what the
-    verb can run, as the workflow's key includes it."""
+def import_by_name(name: str, attribute: str | None = None):
+    """Import an swm module named at run time (and give its ``attribute``, if named), and note
+    it: provenance records it with what the verb can run, as the workflow's key includes it. A
+    module is noted whole; an attribute as ``module:attribute``, which holds only what it reaches."""
     module = importlib.import_module(name)
-    LOADED_BY_NAME.add(name)
-    return module
+    if attribute is None:
+        LOADED_BY_NAME.add(name)
+        return module
+    LOADED_BY_NAME.add(f"{name}:{attribute}")
+    return getattr(module, attribute)

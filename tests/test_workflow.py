@@ -1,5 +1,6 @@
 """The smoke DAG end to end in a scratch copy: outputs, reruns, determinism."""
 
+import ast
 import hashlib
 import json
 import re
@@ -102,8 +103,23 @@ def test_touching_a_source_file_reruns_nothing(smoke_project):
     assert planned_jobs(smoke_project) == {}
 
 
+@contextmanager
+def body_edit(path, function: str):
+    """A one-line edit to the body of top-level ``function`` (a def or a class) of ``path``, then
+    restore it: the kind of edit a job's key sees when the job can call it."""
+    original = path.read_text()
+    lines = original.splitlines(keepends=True)
+    first = next(n for n in ast.parse(original).body if getattr(n, "name", None) == function).body[0].lineno - 1
+    indent = lines[first][: len(lines[first]) - len(lines[first].lstrip())]
+    path.write_text("".join([*lines[:first], f"{indent}_edited = True\n", *lines[first:]]))
+    try:
+        yield
+    finally:
+        path.write_text(original)
+
+
 def test_editing_the_scripted_policy_reruns_the_data_jobs(smoke_project):
-    with edited(smoke_project / "swm/sim/policies.py"):
+    with body_edit(smoke_project / "swm/sim/policies.py", "scripted_action"):
         jobs = planned_jobs(smoke_project)
     assert jobs.get("generate") == 3 and jobs.get("split") == 2, jobs  # prediction, held-out, planning
     assert planned_jobs(smoke_project) == {}  # reverted: checksums match again
@@ -115,10 +131,17 @@ def test_editing_a_module_no_data_job_imports_reruns_nothing(smoke_project):
 
 
 def test_editing_the_split_module_reruns_splits_only(smoke_project):
-    with edited(smoke_project / "swm/data/split.py"):
+    with body_edit(smoke_project / "swm/data/split.py", "assign_episodes"):
         jobs = planned_jobs(smoke_project, "all_data")
     assert jobs.get("split") == 2  # prediction and planning data
     assert "generate" not in jobs, jobs
+
+
+def test_a_definition_no_job_can_call_reruns_nothing(smoke_project):
+    with edited(smoke_project / "swm/config.py"):  # a new top-level name: in no job's reach
+        assert planned_jobs(smoke_project) == {}
+    with body_edit(smoke_project / "swm/config.py", "ablation_names"):
+        assert planned_jobs(smoke_project) == {}  # ablation_names: the workflow's, no job's
 
 
 def deterministic_outputs(project) -> list[str]:
@@ -273,7 +296,7 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
         jobs = planned(smoke_project)
     assert conditions_planned(jobs) == conditions_planned(jobs, "planstats") == {"oracle"}
     assert not any(rule in ("generate", "split", "train", "evaluate") for rule, _ in jobs)
-    with edited(smoke_project / "swm/plan/cem.py"):
+    with body_edit(smoke_project / "swm/plan/cem.py", "CEM"):
         planners = conditions_planned(planned(smoke_project))
     assert planners == {
         "oracle",
@@ -284,7 +307,7 @@ def test_planner_edits_rerun_the_episodes_of_the_conditions_that_run_them(smoke_
         "sparse_contact_authors",
         "sparse_contact_warm_best",
     }
-    with edited(smoke_project / "swm/plan/baseline.py"):
+    with body_edit(smoke_project / "swm/plan/baseline.py", "Baseline"):
         assert conditions_planned(planned(smoke_project)) == {
             "scripted",
             "random",
@@ -299,12 +322,15 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     from swm.verbs import VERBS
     from swm.config import model_spec
     from swm.models import family_module, training_modules
+    from swm.render import outputs
 
     def family(name):
         return family_module(model_spec(study, name)["kind"])
 
     def trained(name):
         return training_modules(model_spec(study, name))
+
+    macro_builders = [outputs.loaded("macros", n) for n, (_, e) in outputs.declared("macros").items() if "builder" in e]
 
     expected = {
         "data/N3/seed0/episodes.parquet": ("generate",),
@@ -315,12 +341,12 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "results/metrics/efficiency/oc_abs/N3/seed0.json": ("efficiency", family("oc_abs")),
         "results/metrics/onestep/noop/N3/seed0.json": ("onestep", family("noop")),
         "results/metrics/qualitative/N3/seed0.json": ("qualitative", family("sparse"), family("dense")),
-        "tables/headline.tex": ("table",),
-        "tables/rollout_diagnosis.tex": ("table", "swm.render.diagnosis"),  # its module, loaded by name
-        "tables/numbers.tex": ("numbers", "swm.render.diagnosis"),  # every macro set's module
+        "tables/headline.tex": ("table", "swm.render.tables:headline"),  # its builder, loaded by name
+        "tables/rollout_diagnosis.tex": ("table", outputs.loaded("tables", "rollout_diagnosis")),
+        "tables/numbers.tex": ("numbers", *macro_builders),  # every macro set's builder
         "tables/timing.tex": ("numbers",),  # plan time alone: no macro set's
-        "figures/deadband.pdf": ("figure",),
-        "figures/qualitative.png": ("figure",),
+        "figures/deadband.pdf": ("figure", "swm.render.figures:deadband"),
+        "figures/qualitative.png": ("figure", "swm.render.figures:qualitative"),
         "results/planning/oracle/seed0/episodes0-1.parquet": ("plan", "swm.plan.oracle"),
         "results/plantime/scripted/seed0/episodes1-2.json": ("plan", "swm.plan.baseline"),
         "results/planning/sparse_contact/seed0/episodes0-1.parquet": (
@@ -355,7 +381,9 @@ def test_one_reader_gives_the_record_of_every_artifact_format(smoke_project, tmp
         record = provenance.read(smoke_project / path)
         assert record["verb"] == verb, path
         assert {"args", "config", "inputs", "code", "git", "versions"} <= set(record), path
-        assert all(len(digest) == 64 for digest in [*record["inputs"].values(), *record["code"].values()]), path
+        assert all(
+            len(d) == 64 for d in [*record["inputs"].values(), *(c.split()[0] for c in record["code"].values())]
+        ), path
     assert provenance.read(smoke_project / "tables/ladder.tex")["args"]["name"] == "ladder"
     foreign = tmp_path / "notes.json"
     foreign.write_text('{"a": 1}')
@@ -372,7 +400,7 @@ def test_one_reader_gives_the_record_of_every_artifact_format(smoke_project, tmp
 def test_an_evaluation_job_covers_every_kind_and_reruns_on_any_of_their_verbs(smoke_project, verb):
     """One job per (model, N) runs every metric kind of every seed; an edit to one kind's
     verb reruns those jobs and no training."""
-    with edited(smoke_project / f"swm/eval/{verb}.py"):
+    with body_edit(smoke_project / f"swm/eval/{verb}.py", verb):
         jobs = planned(smoke_project)
     evaluated = sorted(w["model"] for rule, w in jobs if rule == "evaluate")
     prediction_models = {

@@ -55,10 +55,15 @@ def entry(kind: str, name: str) -> tuple[str, dict]:
     return outputs[name]
 
 
+def loaded(kind: str, name: str) -> str:
+    """What building the output loads by name, ``module:builder``: the workflow keys its job on it."""
+    module, found = entry(kind, name)
+    return f"{module}:{found.get('builder', name)}"
+
+
 def builder(kind: str, name: str):
     """What builds the output: its module's function (or list) of that name."""
-    module, found = entry(kind, name)
-    return getattr(codegraph.import_by_name(module), found.get("builder", name))  # in its job's code key
+    return codegraph.import_by_name(*loaded(kind, name).split(":"))
 
 
 def roles(kind: str, name: str, metric: str) -> list[str]:

@@ -400,15 +400,16 @@ def declared_inputs(reads):
 
 
 def outputs_of(kind):
-    """{name: (its metric files, its --config as JSON, its module)} of every output of ``kind``."""
+    """{name: (its metric files, its --config as JSON, what building it loads by name)} of
+    every output of ``kind``."""
     try:
         return {
             name: (
                 declared_inputs(swm_reads.reads(kind, name, config)),
                 as_json(swm_reads.config_of(kind, name, config)),
-                declaring,
+                swm_outputs.loaded(kind, name),
             )
-            for name, (declaring, _) in swm_outputs.declared(kind).items()
+            for name in swm_outputs.declared(kind)
         }
     except (PipelineError, DeclarationError) as err:
         sys.exit(f"error: {err}")

@@ -44,7 +44,12 @@ TIMING_INPUTS = sorted(
     }
 )
 NUMBERS_CONFIG = MACRO_SETS["paper"][1]
-MACRO_MODULES = sorted({declaring for _, _, declaring in MACRO_SETS.values()})
+# what the numbers job loads by name: the builder of every macro set that has one
+MACRO_BUILDERS = sorted(
+    MACRO_SETS[name][2]
+    for name, (_, entry) in swm_outputs.declared("macros").items()
+    if "builder" in entry
+)
 
 
 rule table:
@@ -128,7 +133,7 @@ rule numbers:
         runtime=5,
     params:
         cfg=NUMBERS_CONFIG,
-        code=code_param("numbers", *MACRO_MODULES),
+        code=code_param("numbers", *MACRO_BUILDERS),
     shell:
         "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
