@@ -27,15 +27,19 @@ def splits(study, tmp_path_factory):
     return root
 
 
-def train(study, root, name, out_dir, seed=0, spec=None):
-    spec = spec or model_spec(study, name)
+def train_config(study, spec):
+    """The --config of `swm train` for ``spec``: the architecture it is sized against (None
+    unless it names a match) and, for a contact-feature model, the env's geometry."""
     match = model_spec(study, spec["match"]) if "match" in spec else None
     cfg = {"model": spec, "match": match, "training": study["training"], "subset": "hard", "labels": study["labels"]}
     if spec.get("mode") == "contact":
         cfg["geometry"] = contact_geometry(study)
-    out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
-    swm_cli(
-        root,
+    return cfg
+
+
+def train_args(cfg, name, out, curve, seed=0):
+    """`swm train` words: model ``name`` at N=3 on the splits' train and val files."""
+    return [
         "train",
         "--n",
         "3",
@@ -53,7 +57,12 @@ def train(study, root, name, out_dir, seed=0, spec=None):
         str(out),
         "--curve",
         str(curve),
-    )
+    ]
+
+
+def train(study, root, name, out_dir, seed=0, spec=None):
+    out, curve = out_dir / f"{name}.pt", out_dir / f"{name}.json"
+    swm_cli(root, *train_args(train_config(study, spec or model_spec(study, name)), name, out, curve, seed))
     return out, json.loads(curve.read_text())
 
 
@@ -113,29 +122,8 @@ def test_invocations_in_one_process_write_what_each_writes_alone(study, splits, 
     gives each checkpoint the bytes of a process of its own."""
     runs = []
     for name, seed in (("sparse", 0), ("sparse", 1), ("dense", 0)):
-        spec = model_spec(study, name)
-        cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard", "labels": study["labels"]}
-        runs.append(
-            [
-                "train",
-                "--n",
-                "3",
-                "--seed",
-                str(seed),
-                "--name",
-                name,
-                "--config",
-                json.dumps(cfg),
-                "--train",
-                "train.parquet",
-                "--val",
-                "val.parquet",
-                "--out",
-                str(tmp_path / f"{name}{seed}.pt"),
-                "--curve",
-                str(tmp_path / f"{name}{seed}.json"),
-            ]
-        )
+        cfg = train_config(study, model_spec(study, name))
+        runs.append(train_args(cfg, name, tmp_path / f"{name}{seed}.pt", tmp_path / f"{name}{seed}.json", seed))
     swm_cli(splits, *[word for run in runs for word in (*run, "::")][:-1])
     together = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
     for run in runs:
@@ -170,28 +158,8 @@ def test_a_sample_efficiency_model_trains_on_its_episodes_only(study, splits):
     from swm.train import train_episodes
 
     assert all(f < 1 for _, f in fraction_names(study).values())  # the 100% point is the model itself
-    spec = model_spec(study, "sparse_frac0.25")
-    cfg = {"model": spec, "match": None, "training": study["training"], "subset": "hard", "labels": study["labels"]}
-    done = swm_cli(
-        splits,
-        "train",
-        "--n",
-        "3",
-        "--seed",
-        "0",
-        "--name",
-        "sparse_frac0.25",
-        "--config",
-        json.dumps(cfg),
-        "--train",
-        "train.parquet",
-        "--val",
-        "val.parquet",
-        "--out",
-        "frac.pt",
-        "--curve",
-        "frac.json",
-    )
+    cfg = train_config(study, model_spec(study, "sparse_frac0.25"))
+    done = swm_cli(splits, *train_args(cfg, "sparse_frac0.25", "frac.pt", "frac.json"))
     kept = train_episodes(str(splits / "train.parquet"), 0.25, 0, 3)
     assert provenance.read(splits / "frac.pt")["train_episodes"] == kept
     table = transitions.read(splits / "train.parquet")
