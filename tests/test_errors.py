@@ -72,6 +72,11 @@ def train(project, data, out, n=3, cfg=None):
     )
 
 
+def table(name, out, *inputs):
+    """`swm table NAME` words: the table of the metric files ``inputs``, no settings, into ``out``."""
+    return ("table", name, "--out", str(out), "--config", "{}", *map(str, inputs))
+
+
 def rows_of(project, tmp_path, name, keep):
     """A copy of the test split (its swm metadata kept) with only the rows ``keep(table)`` selects."""
     table = pq.read_table(project / TEST)
@@ -119,18 +124,7 @@ def test_checkpoint_given_as_data(smoke_project, tmp_path):
 
 def test_checkpoint_given_as_metrics(smoke_project, tmp_path):
     out = tmp_path / "t.tex"
-    fails_naming(
-        smoke_project,
-        out,
-        f"{SPARSE}: not valid JSON",
-        "table",
-        "headline",
-        "--out",
-        str(out),
-        "--config",
-        "{}",
-        SPARSE,
-    )
+    fails_naming(smoke_project, out, f"{SPARSE}: not valid JSON", *table("headline", out, SPARSE))
 
 
 def test_json_of_another_kind_given_to_a_table(smoke_project, tmp_path):
@@ -141,27 +135,10 @@ def test_json_of_another_kind_given_to_a_table(smoke_project, tmp_path):
         out,
         f"no onestep metrics for model 'sparse' at any N among the inputs "
         f"(have onestep: none; the inputs are rollout files (e.g. {rollout}))",
-        "table",
-        "headline",
-        "--out",
-        str(out),
-        "--config",
-        "{}",
-        rollout,
+        *table("headline", out, rollout),
     )
     curve = "results/models/sparse/N3/seed0/curve.json"
-    fails_naming(
-        smoke_project,
-        out,
-        f"{curve}: unknown metric kind 'curve'",
-        "table",
-        "headline",
-        "--out",
-        str(out),
-        "--config",
-        "{}",
-        curve,
-    )
+    fails_naming(smoke_project, out, f"{curve}: unknown metric kind 'curve'", *table("headline", out, curve))
 
 
 def test_a_metric_file_missing_a_field_a_table_needs(smoke_project, tmp_path):
@@ -171,16 +148,7 @@ def test_a_metric_file_missing_a_field_a_table_needs(smoke_project, tmp_path):
     path.write_text(json.dumps(record))
     out = tmp_path / "t.tex"
     fails_naming(
-        smoke_project,
-        out,
-        f"{path}: missing field(s) l2 of a 'onestep' file",
-        "table",
-        "oraclegate",
-        "--out",
-        str(out),
-        "--config",
-        "{}",
-        str(path),
+        smoke_project, out, f"{path}: missing field(s) l2 of a 'onestep' file", *table("oraclegate", out, path)
     )
 
 
@@ -341,16 +309,7 @@ def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
         "results/metrics/onestep/sparse/N3/seed0.json",
     )
     fails_naming(
-        smoke_project,
-        out,
-        f"{tmp_path}/seed0.json: file not found",
-        "table",
-        "headline",
-        "--out",
-        str(out),
-        "--config",
-        "{}",
-        str(tmp_path / "seed0.json"),
+        smoke_project, out, f"{tmp_path}/seed0.json: file not found", *table("headline", out, tmp_path / "seed0.json")
     )
 
 
