@@ -14,7 +14,7 @@ import yaml
 
 from conftest import swm_cli
 from swm.errors import ArtifactError, PipelineError
-from fixtures.records import mean_of, metrics, onestep, planning, record
+from fixtures.records import mean_of, metrics, onestep, planning, record, success_significance
 from swm.reproduction import checks, claims, counterfactual
 from swm.reproduction.causes import Causes
 from swm.reproduction.judging import ON_PAPER, PaperNumbers, can_fail, judge, on_paper
@@ -337,13 +337,7 @@ def test_planning_significance_within_layouts_per_training_seed():
         *(played("sparse", s, w) for s, w in ((0, [True, True, False, False]), (1, [True, False, True, False]))),
         played("random", 0, [False] * 4),
     )
-    spec = {
-        "kind": "significance",
-        "test": "stratified",
-        "expect": "significant",
-        "a": {"of": "episodes", "model": "sparse", "field": "success"},
-        "b": {"of": "episodes", "model": "random", "field": "success"},
-    }
+    spec = success_significance("sparse", "random")
     outcome = run(spec, m, ns=(3,))
     assert outcome.ours == "4/8 vs 0/4, p = 0.15 within layouts (per seed 0.25, 0.25)"  # 4/27: layouts 1000-1002
     assert set(outcome.detail[3]["per seed"]) == {0, 1}

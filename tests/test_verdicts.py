@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fixtures.records import mean_of, metrics, onestep, planning, record
+from fixtures.records import mean_of, metrics, onestep, planning, record, success_significance
 from swm.reproduction import checks, equivalence as eq
 from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.results.load import Metrics
@@ -222,13 +222,7 @@ def test_a_rate_each_outcome_by_two_binomials():
 
 
 def test_significance_each_outcome():
-    spec = {
-        "kind": "significance",
-        "test": "stratified",
-        "expect": "significant",
-        "a": {"of": "episodes", "model": "good", "field": "success"},
-        "b": {"of": "episodes", "model": "bad", "field": "success"},
-    }
+    spec = success_significance("good", "bad")
     m = metrics(*(planning("good", s, 12) for s in range(3)), *(planning("bad", s, 1) for s in range(3)))
     assert judge(spec, m).verdict == REPRODUCED
     assert judge({**spec, "alternative": "less"}, m).verdict == NOT_REPRODUCED
