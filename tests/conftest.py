@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -65,6 +66,31 @@ def swm_cli(project: Path, *args, check: bool = True, env: dict | None = None) -
     if check and done.returncode != 0:
         raise AssertionError(f"swm {' '.join(args)} failed:\n{done.stdout}\n{done.stderr}")
     return done
+
+
+def eval_args(verb: str, checkpoint, data, cfg: dict, out) -> list[str]:
+    """The words of an evaluation verb (onestep, rollout, transfer, diagnosis, ...): ``checkpoint``
+    on the ``data`` file (or list of files) at seed 0, ``cfg`` its --config, written to ``out``."""
+    data = [data] if isinstance(data, (str, Path)) else data
+    return [
+        verb,
+        "--checkpoint",
+        str(checkpoint),
+        "--data",
+        *map(str, data),
+        "--seed",
+        "0",
+        "--config",
+        json.dumps(cfg),
+        "--out",
+        str(out),
+    ]
+
+
+def evaluated(project: Path, verb: str, checkpoint, data, cfg: dict, out) -> dict:
+    """The metric record the evaluation verb of ``eval_args`` writes to ``out`` in ``project``."""
+    swm_cli(project, *eval_args(verb, checkpoint, data, cfg, out))
+    return json.loads((project / out).read_text())
 
 
 def python_in(project: Path, code: str) -> subprocess.CompletedProcess:

@@ -1,11 +1,9 @@
 """Rollout on whole trajectories: horizon 1 is the one-step evaluation (upright boxes too), no-op is exact."""
 
-import json
-
 import numpy as np
 import pytest
 
-from conftest import swm_cli
+from conftest import eval_args, evaluated, swm_cli
 from swm.config import generation
 from swm.data import transitions
 from swm.data.generate import episode_columns, generate, to_table
@@ -30,37 +28,19 @@ def heldout(study, tmp_path_factory):
     return root
 
 
-def evaluate(root, verb, model, data, cfg, out):
-    swm_cli(
-        root,
-        verb,
-        "--checkpoint",
-        f"{model}.pt",
-        "--data",
-        data,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(cfg),
-        "--out",
-        out,
-    )
-    return json.loads((root / out).read_text())
-
-
 def rollout(study, root, model, data="episodes.parquet"):
     cfg = {"horizon": HORIZON, "subset": "all", "upright_tilt_deg": 10}
     cfg |= {k: study["labels"][k] for k in ("eps_xy", "eps_yaw")}
-    return evaluate(root, "rollout", model, data, cfg, f"rollout_{model}_{data}.json")
+    return evaluated(root, "rollout", f"{model}.pt", data, cfg, f"rollout_{model}_{data}.json")
 
 
 @pytest.mark.parametrize("model", ["noop", "dense"])
 def test_horizon_one_is_the_one_step_evaluation_of_the_same_transitions(study, heldout, model):
     # `split` only labels the metric file and must be one of config's splits; the data is held-out episodes
-    onestep = evaluate(
+    onestep = evaluated(
         heldout,
         "onestep",
-        model,
+        f"{model}.pt",
         "episodes.parquet",
         {"split": "test", "subset": "all", "upright_tilt_deg": 10},
         f"onestep_{model}.json",
@@ -122,20 +102,6 @@ def test_rows_that_are_not_whole_episodes_are_refused(study, heldout):
     shuffled = table.take(np.random.default_rng(1).permutation(table.num_rows))
     write_parquet(heldout / "shuffled.parquet", shuffled, transitions.KIND, {"verb": "test"})
     cfg = {"horizon": 2, "subset": "all", "eps_xy": 1e-3, "eps_yaw": 1e-2, "upright_tilt_deg": 10}
-    done = swm_cli(
-        heldout,
-        "rollout",
-        "--checkpoint",
-        "noop.pt",
-        "--data",
-        "shuffled.parquet",
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(cfg),
-        "--out",
-        "x.json",
-        check=False,
-    )
+    done = swm_cli(heldout, *eval_args("rollout", "noop.pt", "shuffled.parquet", cfg, "x.json"), check=False)
     assert done.returncode == 1 and "shuffled.parquet: rows are not whole episodes" in done.stderr
     assert not (heldout / "x.json").exists()

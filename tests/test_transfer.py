@@ -1,10 +1,8 @@
 """Cross-count transfer: a checkpoint on every object count's test split."""
 
-import json
-
 import pytest
 
-from conftest import swm_cli
+from conftest import evaluated
 from swm.config import generation
 from swm.data import transitions
 from swm.data.generate import generate
@@ -34,22 +32,7 @@ def counts(study, tmp_path_factory):
 
 
 def run(root, verb, model, *data):
-    out = f"{verb}_{model}.json"
-    swm_cli(
-        root,
-        verb,
-        "--checkpoint",
-        f"{model}.pt",
-        "--data",
-        *data,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(CFG),
-        "--out",
-        out,
-    )
-    return json.loads((root / out).read_text())
+    return evaluated(root, verb, f"{model}.pt", data, CFG, f"{verb}_{model}.json")
 
 
 def test_own_count_is_the_one_step_evaluation_bit_for_bit(counts):
