@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import swm_cli
+from conftest import eval_args, evaluated, swm_cli
 from swm.config import generation
 from swm.data import transitions
 from swm.data.generate import generate
@@ -67,24 +67,8 @@ def config(study):
 
 
 def diagnose(study, root, model):
-    out = f"diagnosis_{model}.json"
-    swm_cli(
-        root,
-        "diagnosis",
-        "--checkpoint",
-        f"{model}.pt",
-        "--data",
-        DATA,
-        DATA,
-        DATA,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(config(study)),
-        "--out",
-        out,
-    )
-    return json.loads((root / out).read_text())
+    """The diagnosis of ``model`` with DATA as its train, val and test files."""
+    return evaluated(root, "diagnosis", f"{model}.pt", [DATA] * 3, config(study), f"diagnosis_{model}.json")
 
 
 def logged(root):
@@ -122,21 +106,7 @@ def test_the_closed_loop_is_the_rollouts(study, project):
         "upright_tilt_deg": 10,
         **{k: study["labels"][k] for k in ("eps_xy", "eps_yaw")},
     }
-    swm_cli(
-        project,
-        "rollout",
-        "--checkpoint",
-        "dense.pt",
-        "--data",
-        DATA,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(cfg),
-        "--out",
-        "rollout_dense.json",
-    )
-    rollout = json.loads((project / "rollout_dense.json").read_text())
+    rollout = evaluated(project, "rollout", "dense.pt", DATA, cfg, "rollout_dense.json")
     for subset in ("overall", "mover", "static"):
         assert got["closed_loop"]["l2"][subset] == rollout["l2"][subset], subset
 
@@ -198,20 +168,8 @@ def test_the_figure_plots_the_diagnosis_curves(study, project):
 
 def test_the_macros_read_the_last_horizon(study, project):
     got = diagnose(study, project, "push")
-    swm_cli(
-        project,
-        "onestep",
-        "--checkpoint",
-        "push.pt",
-        "--data",
-        DATA,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps({"split": "test", "subset": "all", "upright_tilt_deg": 10}),
-        "--out",
-        "onestep_push.json",
-    )
+    onestep = {"split": "test", "subset": "all", "upright_tilt_deg": 10}
+    swm_cli(project, *eval_args("onestep", "push.pt", DATA, onestep, "onestep_push.json"))
     swm_cli(
         project,
         "numbers",
@@ -245,19 +203,5 @@ def test_a_null_measure_is_named_not_crashed_on(study, project):
 
 
 def test_three_data_files_or_a_clear_line(study, project):
-    done = swm_cli(
-        project,
-        "diagnosis",
-        "--checkpoint",
-        "noop.pt",
-        "--data",
-        DATA,
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(config(study)),
-        "--out",
-        "x.json",
-        check=False,
-    )
+    done = swm_cli(project, *eval_args("diagnosis", "noop.pt", DATA, config(study), "x.json"), check=False)
     assert done.returncode == 2 and "--data" in done.stderr and not (project / "x.json").exists()
