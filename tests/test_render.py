@@ -461,20 +461,29 @@ def test_generated_latex_compiles(metrics, tmp_path):
 # ---------------------------------------------------------------- paper comparison
 
 
-def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
+def compared(metrics: list[Path], tmp_path: Path, paper: str, cfg: dict | None = None):
+    """The paper comparison of ``metrics`` with a paper file of text ``paper``: its cells (at seeds
+    0-2 unless ``cfg`` says), the groups read from the file, and the metrics loaded."""
     from swm.reproduction import compare
     from swm.results.load import load as load_metrics
 
-    paper = tmp_path / "paper.yaml"
-    paper.write_text(
+    (tmp_path / "paper.yaml").write_text(paper)
+    groups = compare.read_paper(str(tmp_path / "paper.yaml"))
+    m = load_metrics(sorted(map(str, metrics)), "test")
+    return list(compare.comparisons(m, groups, cfg or {"seeds": [0, 1, 2]})), groups, m
+
+
+def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
+    from swm.reproduction import compare
+
+    cells, groups, m = compared(
+        metrics,
+        tmp_path,
         "- table: Table I\n  seeds: all\n  rows:\n"
         "    - {label: sparse L2, model: sparse, field: l2.overall, values: {5: 0.100, 8: 0.2}}\n"
         "- table: Table II\n  seeds: [0]\n  note: seed 0 only\n  rows:\n"
-        "    - {label: sparse F1, model: sparse, field: detection.f1, values: {3: 0.9}}\n"
+        "    - {label: sparse F1, model: sparse, field: detection.f1, values: {3: 0.9}}\n",
     )
-    groups = compare.read_paper(str(paper))
-    m = load_metrics(sorted(map(str, metrics)), "test")
-    cells = list(compare.comparisons(m, groups, {"seeds": [0, 1, 2]}))
     assert [(c.table, c.n) for c in cells] == [("Table I", 5), ("Table I", 8), ("Table II", 3)]
     n5, n8, n3 = cells
     assert n5.ours == pytest.approx([0.097, 0.101, 0.105]) and n5.unwrapped == pytest.approx([0.50, 0.51, 0.52])
@@ -702,17 +711,14 @@ def test_deadband_figure_has_a_log_tau_axis_with_the_papers_range_marked(metrics
 
 def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.results.load import load as load_metrics
 
-    paper = tmp_path / "paper.yaml"
-    paper.write_text(
+    cells, groups, m = compared(
+        metrics,
+        tmp_path,
         "- table: Table III\n  seeds: all\n  kind: rollout\n  horizon: 20\n  rows:\n"
         "    - {label: sparse L2, model: sparse, field: l2.overall, values: {3: 0.373}}\n"
-        "    - {label: sparse movers, model: sparse, field: l2.mover, values: {5: 0.71}}\n"
+        "    - {label: sparse movers, model: sparse, field: l2.mover, values: {5: 0.71}}\n",
     )
-    groups = compare.read_paper(str(paper))
-    m = load_metrics(sorted(map(str, metrics)), "test")
-    cells = list(compare.comparisons(m, groups, {"seeds": [0, 1, 2]}))
     assert cells[0].ours == pytest.approx([0.363, 0.373, 0.383]) and cells[1].ours == pytest.approx([0.70, 0.71, 0.72])
     assert cells[0].unwrapped == pytest.approx([0.463, 0.473, 0.483])  # yaw unwrapped, as the released code had it
     assert "held-out trajectories, horizon 20" in compare.comparison_text(
@@ -722,20 +728,17 @@ def test_comparison_reads_rollout_cells_at_the_groups_horizon(metrics, tmp_path)
 
 def test_comparison_macro_rows_are_numbers_tex_values_from_the_groups_seeds(metrics, tmp_path):
     from swm.reproduction import compare
-    from swm.results.load import load as load_metrics
 
-    paper = tmp_path / "paper.yaml"
-    paper.write_text(
+    (ratio3, ratio8, f1, retention), groups, m = compared(
+        metrics,
+        tmp_path,
         "- table: Rollout\n  seeds: all\n  kind: rollout\n  horizon: 20\n  rows:\n"
         "    - {label: ratio, macro: SparseDenseRolloutRatio, values: {3: 3.4, 8: 6.4}}\n"
         "- table: Seed 0\n  seeds: [0]\n  rows:\n"
         "    - {label: sparse F1, macro: SparseFone, values: {3: 0.9}}\n"
-        "    - {label: retention, macro: TransferRetention, value: 99.4}\n"
+        "    - {label: retention, macro: TransferRetention, value: 99.4}\n",
+        {"seeds": [0, 1, 2], "objects": [3, 5]},
     )
-    m = load_metrics(sorted(map(str, metrics)), "test")
-    cfg = {"seeds": [0, 1, 2], "objects": [3, 5]}
-    groups = compare.read_paper(str(paper))
-    ratio3, ratio8, f1, retention = compare.comparisons(m, groups, cfg)
     assert ratio3.ours == pytest.approx([1.241 / 0.373])  # a ratio of seed means
     assert ratio8.ours is None  # no N=8 in these metrics
     assert f1.ours == pytest.approx([0.846])  # seed 0's F1 alone, not the mean over seeds
@@ -992,17 +995,12 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
 
 
 def test_comparison_shows_a_field_without_a_value_as_not_run(metrics, tmp_path):
-    from swm.reproduction import compare
-    from swm.results.load import load as load_metrics
-
-    paper = tmp_path / "paper.yaml"
-    paper.write_text(
+    (dense, oracle), _, _ = compared(
+        metrics,
+        tmp_path,
         "- table: Table IV\n  seeds: all\n  kind: planning\n  rows:\n"
         "    - {label: solved steps, model: dense_planning, field: steps_success, values: {3: 11}}\n"
-        "    - {label: solved steps, model: oracle, field: steps_success, seeds: [0], values: {3: 11}}\n"
-    )
-    dense, oracle = compare.comparisons(
-        load_metrics(sorted(map(str, metrics)), "test"), compare.read_paper(str(paper)), {"seeds": [0, 1, 2]}
+        "    - {label: solved steps, model: oracle, field: steps_success, seeds: [0], values: {3: 11}}\n",
     )
     assert dense.ours is None  # dense solved no episode: no mean of solved steps, shown as "--"
     assert oracle.ours == pytest.approx([11.0])
