@@ -10,7 +10,7 @@ import pyarrow.parquet as pq
 import pytest
 import torch
 
-from conftest import swm_cli
+from conftest import eval_args, swm_cli
 
 SPARSE = "results/models/sparse/N3/seed0/model.pt"
 TEST = "data/N3/seed0/test.parquet"
@@ -29,19 +29,7 @@ def fails_naming(project, out, needle, *args):
 
 
 def onestep(ckpt, data, out, cfg=ONESTEP):
-    return (
-        "onestep",
-        "--checkpoint",
-        str(ckpt),
-        "--data",
-        str(data),
-        "--seed",
-        "0",
-        "--config",
-        json.dumps(cfg),
-        "--out",
-        str(out),
-    )
+    return eval_args("onestep", ckpt, data, cfg, out)
 
 
 def train_config(project) -> str:
@@ -159,10 +147,8 @@ def test_a_checkpoint_for_another_object_count(smoke_project, tmp_path, n5_data,
         "onestep": ONESTEP,
         "rollout": {"horizon": 3, "eps_xy": 1e-3, "eps_yaw": 1e-2, "subset": "all", "upright_tilt_deg": 10},
     }[verb]
-    args = onestep(SPARSE, n5_data, out, cfg)
-    fails_naming(
-        smoke_project, out, f"{n5_data}: has N=5 objects, but {SPARSE} is a sparse model for N=3 only", verb, *args[1:]
-    )
+    needle = f"{n5_data}: has N=5 objects, but {SPARSE} is a sparse model for N=3 only"
+    fails_naming(smoke_project, out, needle, *eval_args(verb, SPARSE, n5_data, cfg, out))
 
 
 def test_training_on_data_of_another_object_count(smoke_project, tmp_path):
@@ -268,17 +254,7 @@ def test_a_split_without_hard_transitions(smoke_project, tmp_path):
         smoke_project,
         out,
         f"{easy}: no transitions in subset 'hard'",
-        "efficiency",
-        "--checkpoint",
-        SPARSE,
-        "--data",
-        str(easy),
-        "--seed",
-        "0",
-        "--config",
-        '{"subset": "hard"}',
-        "--out",
-        str(out),
+        *eval_args("efficiency", SPARSE, easy, {"subset": "hard"}, out),
     )
 
 
