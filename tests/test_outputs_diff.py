@@ -135,3 +135,17 @@ def test_a_changed_number_a_changed_model_and_a_missing_file_are_each_found(smok
 def test_a_folder_that_is_not_a_build_is_named(smoke_project, tree):
     done = swm_cli(smoke_project, "outputs-diff", ".", tree, check=False)
     assert done.returncode == 1 and f"{tree}: not a build" in done.stderr
+
+
+def test_a_documents_provenance_in_its_pdf_subject_is_provenance_too(tmp_path):
+    def document(code: str) -> str:
+        record = {"code": {"swm/verb.py": code}}
+        hexed = provenance.one_line(record).encode().hex()
+        return f"\\newcommand{{\\ReproCommit}}{{abc}}\n\\pdfinfo{{/Title (\\pdfunescapehex{{6869}}) /Subject (\\pdfunescapehex{{{hexed}}})}}\n"
+
+    a, b = tmp_path / "a.tex", tmp_path / "b.tex"
+    a.write_text(document("1" * 64))
+    b.write_text(document("2" * 64))
+    assert outputs_diff.latex(a) == outputs_diff.latex(b)
+    b.write_text(document("2" * 64).replace("{abc}", "{abd}"))
+    assert outputs_diff.latex(a) != outputs_diff.latex(b)  # the document's own text still counts

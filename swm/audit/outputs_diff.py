@@ -49,13 +49,17 @@ ARGUMENTS = (
 )
 
 
+PDF_SUBJECT = re.compile(r"/Subject \(\\pdfunescapehex\{[0-9a-f]*\}\)")  # a document's provenance, for its PDF
+
+
 def latex(path: Path) -> str:
-    """The text after the provenance header: a JSON object, a line of it after each mark."""
+    """The text after the provenance header (a JSON object, a line of it after each mark), and
+    without the provenance a document passes on to its PDF's Subject."""
     lines = path.read_text().splitlines(keepends=True)
     mark = provenance.LATEX_MARK
-    if not lines or lines[0] != f"{mark}{{\n":
-        return "".join(lines)
-    return "".join(lines[lines.index(f"{mark}}}\n") + 1 :])
+    if lines and lines[0] == f"{mark}{{\n":
+        lines = lines[lines.index(f"{mark}}}\n") + 1 :]
+    return PDF_SUBJECT.sub("/Subject (provenance)", "".join(lines))
 
 
 def html(path: Path) -> str:
