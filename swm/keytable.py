@@ -31,7 +31,18 @@ def dag_jobs(project: Path, *snakemake_args: str) -> list[tuple[tuple[str, ...],
     """(verb modules, modules loaded by name) of every job of the project's DAG that runs code."""
     with tempfile.TemporaryDirectory() as scratch:
         log = Path(scratch) / "jobs.jsonl"
-        command = ["snakemake", "-n", "--forceall", "--nolock", "-c1", "--quiet", "all", *snakemake_args]
+        command = [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "-n",
+            "--forceall",
+            "--nolock",
+            "-c1",
+            "--quiet",
+            "all",
+            *snakemake_args,
+        ]
         done = subprocess.run(
             command, cwd=project, env={**os.environ, "SWM_JOB_CODE": str(log)}, capture_output=True, text=True
         )

@@ -46,11 +46,11 @@ def tree(tmp_path, monkeypatch):
     files = {
         "__init__.py": "",
         "sub/__init__.py": "",
-        "sub/a.py": "def main(job):\n    from . import b\n    return b\n",
+        "sub/a.py": "def main(job):\n    from . import b\n    return b\n\n\nCONTRACT = main\n",
         "sub/b.py": "from swm.c import thing\n",
         "c.py": "thing = 1\n",
         "helpers.py": "def used():\n    return 1\n\n\ndef unused():\n    return 2\n\n\nREGISTRY = {'a': used}\n",
-        "verb.py": "from swm.helpers import used\n\n\ndef main(job):\n    return used()\n",
+        "verb.py": "from swm.helpers import used\n\n\ndef main(job):\n    return used()\n\n\nCONTRACT = main\n",
         "byname.py": "from swm import helpers\n\n\ndef main(job):\n    return getattr(helpers, 'unused')()\n",
         "effects.py": "import swm.c\nfrom swm import helpers\n\nhelpers.REGISTRY['b'] = 2\n\n\ndef main(job):\n    return 0\n",
         "script.py": "def main(job):\n    return 0\n\n\nif __name__ == '__main__':\n    import swm.helpers\n",

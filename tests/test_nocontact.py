@@ -212,7 +212,7 @@ def test_the_verb_replays_a_plan_jobs_episodes_and_writes_a_quantity(planned):
     assert found["no_contact"]["pred_xy_mean"] > 0.01  # an untrained dense model moves boxes that are still
     assert found["provenance"]["config"] == EPS and len(found["provenance"]["inputs"]) == 2
     record = found["provenance"]  # the code it ran is the code its rule is keyed on (evaluate.smk)
-    rule_key = codegraph.job_key("swm.eval.nocontact", "swm.plan.learned", family_module("dense"))
+    rule_key = codegraph.job_key(["swm.eval.nocontact"], ["swm.plan.learned", family_module("dense")])
     assert codegraph.key(record["code"], record["environment"]) == rule_key
     # the render layer reads it as the claims ledger's quantity
     metrics = load([planned / "nocontact.json"], "test")

@@ -1,7 +1,7 @@
 """The verdict policy in the words the artifacts state it: the claims table's caption and the
 report's claims HTML, which name ``EXPLAINED`` (where the policy is explained), and the PDF's
 front page. Their numbers come from ``equivalence`` (the margin's percents, the interval's
-level, the corrections' names) and from claims.json (the margin and the correction of a build).
+level, the corrections' names) and from results/claims.json (the margin and the correction of a build).
 The HTML and the front page share their line on the correction; the caption words the
 correction and the margin its own way, as the tables of every build so far have it."""
 
@@ -19,7 +19,7 @@ CORRECTED = "under {method} at {alpha}; {survive_by} survive " + eq.METHODS["by"
 
 
 def caption_correction(fdr: dict) -> str:
-    """The claims caption's clause on the correction (claims.json's ``correction``)."""
+    """The claims caption's clause on the correction (results/claims.json's ``correction``)."""
     return (
         f"of the {fdr['decisive']} decided, at most {fdr['expected_false']:g} are expected false under the "
         f"{fdr['method']} correction at {fdr['alpha']:g}, {fdr['survive_by']} survive {eq.METHODS['by']}'s"
@@ -40,7 +40,7 @@ def caption_verdicts() -> str:
 
 
 def margin_html(margin: dict | None) -> str:
-    """The HTML's line on the margin (claims.json's ``margin``), or none for a file without one."""
+    """The HTML's line on the margin (results/claims.json's ``margin``), or none for a file without one."""
     if margin is None:
         return ""
     lo, hi, about = eq.margin_percents(margin["m"])
@@ -53,7 +53,7 @@ def margin_html(margin: dict | None) -> str:
 
 
 def correction_html(correction: dict | None) -> str:
-    """The HTML's line on the correction (claims.json's ``correction``)."""
+    """The HTML's line on the correction (results/claims.json's ``correction``)."""
     if correction is None:
         return "<p><strong>Correction over the ledger:</strong> not recorded (a claims file of a build from before it).</p>\n"
     c = correction
