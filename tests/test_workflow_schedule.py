@@ -40,7 +40,7 @@ def test_every_group_a_rule_declares_shares_slurm_submissions():
     assert declared == set(bundled) and all(n > 1 for n in bundled.values()), (declared, bundled)
 
 
-MODULE = "import math\nfrom . import b\n\n\ndef main(r):\n    return math.pi * r\n"
+MODULE = "import math\nfrom . import b\n\n\ndef main(r):\n    return math.pi * r\n\n\nCONTRACT = main\n"
 
 
 def test_the_code_cache_gives_what_parsing_gives_and_misses_on_an_edit(tmp_path, monkeypatch):
