@@ -14,6 +14,8 @@ share of the round's time: swm.plan.episodes).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 import pyarrow as pa
 
@@ -37,26 +39,34 @@ def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
     return table
 
 
+class Field(NamedTuple):
+    means: str  # what its value, a mean over one condition and seed's episodes, is the mean of
+    format: str  # how a value of it is shown (``swm.results.macros.FORMATS``)
+    episodes: str  # the per-episode list (``per_episode``) it is the mean of
+
+
+# the planning metric's fields of its episodes, besides ``episodes``, ``layout_seeds`` and ``successes``
+FIELDS = {
+    "success": Field("the episodes that end with box 0 at the goal (a rate)", "rate", "success"),
+    "final_distance": Field("box 0's final distance to the goal (m)", "value", "final_distance"),
+    "steps": Field("the steps an episode plays", "steps", "steps"),
+    "steps_success": Field("the steps of the successful episodes (None: none)", "steps", "steps"),
+    "initial_distance": Field(
+        "box 0's initial distance to the goal (m): how hard the layouts are", "value", "initial_distance"
+    ),
+}
+
+
 def summary(table: pa.Table) -> dict:
-    success = np.asarray(table.column("success").to_pylist(), dtype=bool)
-    steps = np.asarray(table.column("steps").to_pylist())
-    distance = np.asarray(table.column("final_distance").to_pylist())
-    initial = np.asarray(table.column("initial_distance").to_pylist())
+    per_episode = {f.episodes: np.asarray(table.column(f.episodes).to_pylist()) for f in FIELDS.values()}
+    success, steps = per_episode["success"].astype(bool), per_episode["steps"]
     return {
         "episodes": table.num_rows,
         "layout_seeds": table.column("layout_seed").to_pylist(),
-        "success": float(success.mean()),
+        **{name: float(per_episode[f.episodes].mean()) for name, f in FIELDS.items() if name != "steps_success"},
         "successes": int(success.sum()),
-        "final_distance": float(distance.mean()),
-        "initial_distance": float(initial.mean()),
-        "steps": float(steps.mean()),
         "steps_success": float(steps[success].mean()) if success.any() else None,
-        "per_episode": {
-            "success": success.tolist(),
-            "steps": steps.tolist(),
-            "final_distance": distance.tolist(),
-            "initial_distance": initial.tolist(),
-        },
+        "per_episode": {name: values.tolist() for name, values in per_episode.items()},
     }
 
 

@@ -31,7 +31,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle
 
 from swm.errors import ArtifactError, PipelineError
-from swm.render import outputs, style, verb
+from swm.render import outputs, style
+from swm.results import verb
 from swm.results.latex import mean_std
 from swm.results.lineage import Lineage
 from swm.results.load import Metrics, Record, load, split_names

@@ -16,7 +16,8 @@ from typing import Callable
 
 
 from swm.provenance import latex_header
-from swm.render import outputs, verb
+from swm.render import outputs
+from swm.results import verb
 from swm.results.latex import cell, factor, fixed, integer_cell, row, table, tabular
 from swm.results.lineage import MEAN_STD, Cell, Lineage, operation, plain
 from swm.results.load import (
@@ -30,7 +31,10 @@ from swm.results.load import (
     tex_escape,
 )
 from swm.results.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
-from swm.render.registry import COUNT_INVARIANT, condition, label, table_conditions
+from swm.render.registry import COUNT_INVARIANT, label
+from swm.results.conditions import condition, table_conditions
+from swm.results.macros import DECIMALS
+from swm.plan.stats import FIELDS as PLAN_FIELDS
 
 Render = Callable[[Metrics, int], str]
 
@@ -350,8 +354,11 @@ def transfer(m: Metrics, models: list[str]) -> Built:
 
 # ---------------------------------------------------------------- planning (Table IV, App. G)
 
-# metric field, row or column title, digits: success is a rate over 20 episodes, so two digits are exact
-PLAN_COLUMNS = (("success", "success", 2), ("final_distance", "final dist.\\ (m)", 3))
+# metric field, row or column title, digits (of its format, swm.plan.stats.FIELDS)
+PLAN_COLUMNS = tuple(
+    (f, title, DECIMALS[PLAN_FIELDS[f].format])
+    for f, title in (("success", "success"), ("final_distance", "final dist.\\ (m)"))
+)
 POPULATION_NOTE = "the paper's $\\pm$ is the population std"
 
 

@@ -9,7 +9,7 @@ import fnmatch
 import re
 
 from swm.errors import ArtifactError
-from swm.render import numbers
+from swm.results.macros import Macros, compute
 from swm.results.lineage import Lineage
 from swm.results.load import Metrics
 
@@ -25,23 +25,14 @@ class Causes:
     def __init__(self, m: Metrics, cfg: dict) -> None:
         self.m, self.cfg, self._macros = m, cfg, None
 
-    def macros(self) -> numbers.Macros:
+    def macros(self) -> Macros:
         """numbers.tex's macros on every seed of the build."""
         if self._macros is None:
-            self._macros = numbers.compute(
+            self._macros = compute(
                 self.m.of_seeds(self.m.seeds(), Lineage()),
                 {k: self.cfg[k] for k in ("objects", "fractions", "ablation") if k in self.cfg},
             )
         return self._macros
-
-    def other_count(self, name: str) -> bool:
-        """Whether a per-N macro name is of an object count outside the config's (\\...NFive
-        in a study of N=3 alone)."""
-        found = re.search(r"N((?:" + "|".join(numbers.DIGITS) + r")+)$", name)
-        if found is None:
-            return False
-        n = int("".join(str(numbers.DIGITS.index(d)) for d in re.findall("|".join(numbers.DIGITS), found[1])))
-        return n not in self.cfg.get("objects", [])
 
     def text(self, cause: str) -> str:
         """The cause as LaTeX, each macro replaced by its value ('--' where numbers.tex skipped
@@ -58,8 +49,8 @@ class Causes:
                 return found[name]["text"]
             if name[0].islower():  # a LaTeX command (\emph) stays
                 return match[0]
-            if any(fnmatch.fnmatchcase(name, pattern) for pattern in macros.skipped) or self.other_count(name):
-                return "--"  # numbers.tex skips it on these metrics, or it is of a count not studied here
+            if any(fnmatch.fnmatchcase(name, pattern) for pattern in macros.skipped) or name in macros.elsewhere:
+                return "--"  # numbers.tex skips it on these metrics, or gives it at a count not studied here
             raise ArtifactError(f"claims: a cause names \\{name}, which numbers.tex neither defines nor skips")
 
         return MACRO.sub(value, cause)

@@ -42,6 +42,7 @@ from scipy import stats
 
 import swm.schema
 from swm.errors import PipelineError
+from swm.plan.stats import FIELDS as PLAN_FIELDS
 from swm.results.load import Metrics, ablation_groups
 from swm.results import quantities
 from swm.results.quantities import EVERY, parse
@@ -248,7 +249,7 @@ def on_paper(e: Evidence, q: Callable, n: int) -> float | None:
     return found if math.isfinite(found) else None
 
 
-EPISODE_FIELDS = {"success": "success", "final_distance": "final_distance", "steps": "steps", "steps_success": "steps"}
+EPISODE_FIELDS = {name: planned.episodes for name, planned in PLAN_FIELDS.items()}  # field -> its per-episode list
 
 
 def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:

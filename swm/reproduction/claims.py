@@ -24,7 +24,7 @@ from typing import Iterator
 
 from swm.io import write_json
 from swm.provenance import latex_header
-from swm.render import verb
+from swm.results import verb
 from swm.results.latex import ragged_columns, row
 from swm.results.lineage import Lineage, key as lineage_key
 from swm.results.load import Metrics, load
@@ -36,7 +36,7 @@ from swm.reproduction.equivalence import MARGIN, SENSITIVITY
 from swm.reproduction.judging import PaperNumbers, can_fail, correction, counts, judge, judge_all, on_paper
 from swm.reproduction.ledger import plain_tex, read_ledger, requirement_error, unmet_requirements
 
-# What the claims read (workflow/rules/reproduction.smk resolves it, swm.render.outputs): the
+# What the claims read (workflow/rules/reproduction.smk resolves it, as the render outputs' reads): the
 # macros' metrics, the figures' and sparse (invariant)'s parameters; no timed kind, so a claim
 # of wall time is a row marked timed, not checked here.
 READS = [

@@ -24,7 +24,7 @@ import yaml
 import swm.schema
 from swm.errors import ArtifactError, PipelineError
 from swm.provenance import latex_header
-from swm.render import numbers, verb
+from swm.results import macros as numbers, verb  # numbers.tex's macros
 from swm.results.latex import fixed, mean_std, pm, row, table, tabular
 from swm.results.lineage import MEAN_STD, Lineage, plain
 from swm.results.load import Metrics, episodes_phrase, load, split_phrase

@@ -34,7 +34,7 @@ from scipy import stats
 from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
-from swm.render import verb
+from swm.results import verb
 from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
 from swm.results.latex import ragged_columns, row

@@ -2,6 +2,8 @@
 
 ``load`` reads the metric files into one store (``Metrics``), ``quantities`` names the
 numbers a table, a macro or a claim asks of it, ``lineage`` records which files and fields
-each number came from, and ``latex`` formats them. Render, reproduction and audit sit side by
-side on top of this package; it imports none of them.
+each number came from, ``latex`` formats them, ``macros`` computes numbers.tex's macros,
+``conditions`` orders and labels the planning conditions, and ``verb`` is what every verb
+that renders them shares. Render, reproduction and audit sit side by side on top of this
+package; it imports none of them.
 """

@@ -15,25 +15,14 @@ from swm.errors import ArtifactError, PipelineError
 from swm.eval.kinds import metric_kinds
 from swm.io import read_json
 from swm.plan.perseed import per_training_seed
+from swm.plan.stats import FIELDS as PLAN_FIELDS
 from swm.results.lineage import Lineage
 
 # Fields each kind must carry besides "kind": the metric kinds declare theirs (swm.eval.kinds).
 REQUIRED = {
     **{kind: tuple(metric["fields"]) for kind, metric in metric_kinds().items()},
     # "model" is the planning condition (oracle, scripted, random, or a model condition)
-    "planning": (
-        "model",
-        "n",
-        "seed",
-        "condition",
-        "episodes",
-        "layout_seeds",
-        "success",
-        "final_distance",
-        "steps",
-        "steps_success",
-        "per_episode",
-    ),
+    "planning": ("model", "n", "seed", "condition", "episodes", "layout_seeds", *PLAN_FIELDS, "per_episode"),
     "plantime": ("model", "n", "seed", "seconds_per_step", "threads", "steps"),
 }
 

@@ -2,6 +2,7 @@
 # settings it takes are its module's declaration (swm.render.outputs); the planning metric
 # lists (PLANNING_METRICS, PLANTIME_METRICS, BESIDE_METRICS) come from plan.smk.
 
+from swm.results import macros as swm_macros
 from swm.results.lineage import SUFFIX as LINEAGE
 
 ABLATION = swm_config.ablation_names(
@@ -44,12 +45,8 @@ TIMING_INPUTS = sorted(
     }
 )
 NUMBERS_CONFIG = MACRO_SETS["paper"][1]
-# what the numbers job loads by name: the builder of every macro set that has one
-MACRO_BUILDERS = sorted(
-    MACRO_SETS[name][2]
-    for name, (_, entry) in swm_outputs.declared("macros").items()
-    if "builder" in entry
-)
+# what the macros are (swm/results/macros.py): an input of every job that computes them
+MACRO_DECLARATIONS = swm_macros.FILE
 
 
 rule table:
@@ -115,6 +112,7 @@ rule figure:
 
 rule numbers:
     input:
+        declarations=MACRO_DECLARATIONS,
         metrics=NUMBERS_INPUTS,
     output:
         tex="tables/numbers.tex",
@@ -133,7 +131,7 @@ rule numbers:
         runtime=5,
     params:
         cfg=NUMBERS_CONFIG,
-        code=code_param("numbers", *MACRO_BUILDERS),
+        code=code_param("numbers"),
     shell:
         "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
@@ -159,7 +157,7 @@ rule timing:
         mem_mb=1000,
         runtime=5,
     params:
-        code=code_param("numbers"),  # plan-time files alone: no macro set's module is loaded
+        code=code_param("numbers"),  # plan-time files alone: the macros file is not read
     shell:
         "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
 

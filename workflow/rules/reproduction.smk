@@ -38,6 +38,7 @@ COMPARED = sorted(
 rule compare:
     input:
         paper=PAPER,
+        declarations=MACRO_DECLARATIONS,
         metrics=COMPARED,
     output:
         tex=report(
@@ -89,6 +90,7 @@ rule claims:
     input:
         ledger=CLAIMS,
         paper=PAPER,
+        declarations=MACRO_DECLARATIONS,
         metrics=CLAIMS_INPUTS,
     output:
         tex="tables/claims.tex",  # in the report as reports/claims.html and the PDF

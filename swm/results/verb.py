@@ -52,7 +52,7 @@ def arguments(
 
 
 def settings(what: str, entry: dict, cfg: dict) -> dict:
-    """The settings an output's declaration names (``swm.render.outputs``), from --config."""
+    """The settings an output's declaration names (the render outputs' ``config``), from --config."""
     missing = [key for key in entry.get("config", {}) if key not in cfg]
     if missing:
         raise PipelineError(f"{what}: --config needs {', '.join(missing)}")
