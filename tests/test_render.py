@@ -40,6 +40,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm import config as swm_config
 from swm.render import numbers, outputs, reads, tables
 from swm.results import quantities
+from swm.results.macros import expand
 from swm.results.latex import cell, integer, pm
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -131,11 +132,13 @@ def test_registry_styles_every_configured_model_or_gives_it_the_default():
     import yaml
 
     from swm.render.registry import DEFAULT_COLOURS, MODELS, style
+    from swm.results.macros import macro_stem
 
     study = yaml.safe_load((ROOT / "config.yaml").read_text())
     assert set(MODELS) <= set(study["models"])  # no style of a model the study lost
     assert study["tables"] == LISTED
-    assert style("linear_v2.x") == ("linear\\_v2.x", style("linear_v2.x").colour, "LinearVTwoX", "linear_v2.x")
+    assert style("linear_v2.x") == ("linear\\_v2.x", style("linear_v2.x").colour, "linear_v2.x")
+    assert macro_stem("linear_v2.x") == "LinearVTwoX"
     assert style("linear_v2.x").colour in DEFAULT_COLOURS
     assert not set(DEFAULT_COLOURS) & {model.colour for model in MODELS.values()}
 
@@ -336,7 +339,7 @@ def test_numbers_macros_have_expected_values(metrics):
 
 def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     paths = sorted(map(str, metrics))
-    text, lineage = numbers.rendered({"metrics": paths}, NUMBERS_CFG, lambda: {"verb": "numbers"})
+    text, lineage, _ = numbers.rendered({"metrics": paths}, NUMBERS_CFG, lambda: {"verb": "numbers"})
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
@@ -345,27 +348,71 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     }
     lam = lineage.numbers["AblationLambdaMaxNThree"]["reads"]
     assert {r["field"] for r in lam} == {"model_config.lambda_s"} and all("/sparse_ls1/N3/" in r["file"] for r in lam)
-    _, planning = numbers.rendered({"metrics": planning_paths(metrics)}, {}, lambda: {"verb": "numbers"})
+    _, planning, _ = numbers.rendered({"metrics": planning_paths(metrics)}, {}, lambda: {"verb": "numbers"})
     assert {r["field"] for r in planning.numbers["PlanEpisodesNThree"]["reads"]} == {"episodes"}
 
 
 def test_macros_are_data_checked_against_their_schema():
-    (ratio,) = numbers.expand(
+    (ratio,) = expand(
         [{"name": "SparseDenseLtwoRatio", "format": "ratio", "ranged": True, "quantity": RATIO_SPEC}], "set"
     )
     assert (ratio.name, ratio.fmt, ratio.ranged) == ("SparseDenseLtwoRatio", "ratio", True)
     group = {"each": ["sparse", "oc_res"], "macros": [{"name": "{Model}Fone", "format": "value", "quantity": F1_SPEC}]}
-    assert [q.name for q in numbers.expand([group], "set")] == ["SparseFone", "OcResFone"]
+    assert [q.name for q in expand([group], "set")] == ["SparseFone", "OcResFone"]
     with pytest.raises(PipelineError, match=r"^set, entry 0 key format: 'percent3' is not one of"):
-        numbers.expand([{"name": "A", "format": "percent3", "quantity": RATIO_SPEC}], "set")
+        expand([{"name": "A", "format": "percent3", "quantity": RATIO_SPEC}], "set")
     with pytest.raises(PipelineError, match=r"^set, entry 0: a macro takes name, format, quantity; 'name' is"):
-        numbers.expand([{"format": "value", "quantity": RATIO_SPEC}], "set")
+        expand([{"format": "value", "quantity": RATIO_SPEC}], "set")
     with pytest.raises(
         PipelineError, match=r"^set, entry 0 key macros.0: a macro takes name, format, quantity; 'format'"
     ):
-        numbers.expand([{**group, "macros": [{"name": "{Model}Fone", "quantity": F1_SPEC}]}], "set")
+        expand([{**group, "macros": [{"name": "{Model}Fone", "quantity": F1_SPEC}]}], "set")
     with pytest.raises(PipelineError, match=r"^set, macro A: quantity 'mean' takes model, field \(optional kind\)"):
-        numbers.expand([{"name": "A", "format": "value", "quantity": {"of": "mean", "model": "sparse"}}], "set")
+        expand([{"name": "A", "format": "value", "quantity": {"of": "mean", "model": "sparse"}}], "set")
+
+
+def macros_file_edited(tmp_path, monkeypatch, edit) -> None:
+    """The macros file, edited by ``edit``, as the one ``swm.results.macros`` reads."""
+    import yaml
+
+    from swm import codegraph
+    from swm.results import macros
+
+    declared = yaml.safe_load((ROOT / macros.FILE).read_text())
+    edit(declared)
+    (tmp_path / macros.FILE).parent.mkdir(parents=True)
+    (tmp_path / macros.FILE).write_text(yaml.safe_dump(declared))
+    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
+    macros.declared.cache_clear()
+
+
+def test_a_bad_entry_of_the_macros_file_fails_naming_the_file_and_the_entry(metrics, tmp_path, monkeypatch):
+    from swm.results import macros
+    from swm.results.load import load
+
+    m = load(sorted(map(str, metrics)), "numbers")
+    try:
+        macros_file_edited(tmp_path / "entry", monkeypatch, lambda d: d["per_n"]["paper"][3].update(format="percent3"))
+        with pytest.raises(
+            PipelineError, match=r"^workflow/reference/macros.yaml, macro set paper, entry 3 key format: 'percent3'"
+        ):
+            macros.compute(m, NUMBERS_CFG)
+        macros_file_edited(tmp_path / "section", monkeypatch, lambda d: d["planning"].pop("spread"))
+        with pytest.raises(
+            PipelineError, match=r"^workflow/reference/macros.yaml key planning: planning takes fields, spread, compared"
+        ):
+            macros.compute(m, NUMBERS_CFG)
+    finally:
+        macros.declared.cache_clear()  # the next reader reads the project's file
+
+
+def test_every_macro_set_of_the_macros_file_is_declared_and_every_count_of_a_study_is_named():
+    from swm.results import macros
+
+    per_n = [name for name, (_, entry) in outputs.declared("macros").items() if not entry.get("timed")]
+    assert list(macros.declared()["per_n"]) == per_n  # what each reads is its declaration's
+    objects = swm_config.schema()["properties"]["objects"]["items"]
+    assert macros.COUNTS == range(objects["minimum"], objects["maximum"] + 1)
 
 
 RATIO_SPEC = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}
@@ -781,7 +828,7 @@ def planning_paths(paths: list[Path], kind: str = "planning") -> list[str]:
 def test_conditions_registry_styles_the_planning_config():
     import yaml
 
-    from swm.render.registry import CONDITIONS
+    from swm.results.conditions import CONDITIONS
 
     conditions = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["conditions"]
     assert list(CONDITIONS)[:5] == ["oracle", "scripted", "sparse_contact", "random", "dense_planning"]  # Table IV
@@ -793,7 +840,7 @@ def test_conditions_registry_styles_the_planning_config():
         == {"sparse_round1", "dense_round1"}
     )
     assert list(CONDITIONS)[-2:] == ["sparse_round1", "dense_round1"]  # shown last
-    from swm.render.registry import BESIDE
+    from swm.results.conditions import BESIDE
 
     beside = yaml.safe_load((ROOT / "config.yaml").read_text())["planning"]["beside"]
     assert set(BESIDE) <= set(beside) and not set(BESIDE) & set(CONDITIONS)

@@ -330,8 +330,6 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     def trained(name):
         return training_modules(model_spec(study, name))
 
-    macro_builders = [outputs.loaded("macros", n) for n, (_, e) in outputs.declared("macros").items() if "builder" in e]
-
     expected = {
         "data/N3/seed0/episodes.parquet": ("generate",),
         "data/planning/test.parquet": ("split",),
@@ -343,7 +341,7 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
         "results/metrics/qualitative/N3/seed0.json": ("qualitative", family("sparse"), family("dense")),
         "tables/headline.tex": ("table", "swm.render.tables:headline"),  # its builder, loaded by name
         "tables/rollout_diagnosis.tex": ("table", outputs.loaded("tables", "rollout_diagnosis")),
-        "tables/numbers.tex": ("numbers", *macro_builders),  # every macro set's builder
+        "tables/numbers.tex": ("numbers",),  # its macros are data: an input, not code loaded by name
         "tables/timing.tex": ("numbers",),  # plan time alone: no macro set's
         "figures/deadband.pdf": ("figure", "swm.render.figures:deadband"),
         "figures/qualitative.png": ("figure", "swm.render.figures:qualitative"),
