@@ -399,7 +399,8 @@ def test_a_bad_entry_of_the_macros_file_fails_naming_the_file_and_the_entry(metr
             macros.compute(m, NUMBERS_CFG)
         macros_file_edited(tmp_path / "section", monkeypatch, lambda d: d["planning"].pop("spread"))
         with pytest.raises(
-            PipelineError, match=r"^workflow/reference/macros.yaml key planning: planning takes fields, spread, compared"
+            PipelineError,
+            match=r"^workflow/reference/macros.yaml key planning: planning takes fields, spread, compared",
         ):
             macros.compute(m, NUMBERS_CFG)
     finally:
