@@ -9,7 +9,7 @@ env:                        # #environment: MuJoCo tabletop
   timestep: 0.005
   integrator: implicitfast
   gravity: -9.81
-  substeps: 10              # physics steps per action (control period 0.05 s)
+  substeps: 10              # physics steps per action (control period substeps · timestep)
   geom: {condim: 4, friction: [0.8, 0.05, 0.01], solref: [0.01, 1]}
   joint: {damping: 1.0, armature: 0.01}   # defaults; boxes use <freejoint/>, which ignores them
   actuator_kp: 300
@@ -26,10 +26,10 @@ env:                        # #environment: MuJoCo tabletop
     z: 0.105
     range: 0.26             # slide-joint range and actuator ctrlrange, ±
     start: [0.0, -0.22]
-  action_scale: 0.04        # target = pusher + 0.04·clip(a)
+  action_scale: 0.04        # target = pusher + action_scale·clip(a)
   goal: [0.18, 0.18]
   goal_z: 0.081
-  success_radius: 0.05      # box 0 within 5 cm of the goal
+  success_radius: 0.05      # box 0 within this distance of the goal (m)
   layout:
     max_tries: 2000         # rejection-sampling budget per box
     clearance: 0.1          # from the pusher start and from the goal
@@ -44,7 +44,7 @@ policies:                   # #policies
 labels:                     # #labels
   eps_xy: 1.0e-3            # changed: |Δxy| > eps_xy or |Δyaw| > eps_yaw
   eps_yaw: 1.0e-2
-  hard_min_xy: 0.02         # hard subset: max_i |Δxy_i| >= 0.02 and some object changed
+  hard_min_xy: 0.02         # hard subset: max_i |Δxy_i| >= hard_min_xy and some object changed
 
 data:                       # #data
   prediction: {episodes: 250, max_steps: 100, subset: hard}   # scripted, per (N, seed); models train on the hard subset
@@ -58,7 +58,7 @@ data:                       # #data
 
 split:                      # #splits
   fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
-  fingerprint_decimals: 4      # initial box poses rounded to 1e-4 before hashing
+  fingerprint_decimals: 4      # initial box poses rounded to this many decimals before hashing
 
 models:                     # #models architectures, #training epochs; `match` sizes a model to another's parameters
   noop: {kind: noop}
@@ -111,35 +111,33 @@ planning:                   # #planning: N = data.planning.n, box 0 to the goal
     sparse_contact_authors: {type: model, model: sparse_contact, data: planning, streams: authors}
     sparse_contact_warm_best: {type: model, model: sparse_contact, data: planning, warm_start: best}  # their CEM warm start
   episodes: 20              # per condition and training seed ...
-  layout_seed: 1000         # ... on layouts 1000 + i
+  layout_seed: 1000         # ... on layouts layout_seed + i
   # a job plays this many of a condition's episodes, by its type: the oracle's, physics-bound,
-  # over four jobs; a learned condition's side by side in one (in lockstep, an episode's step
+  # over several jobs; a learned condition's side by side in one (in lockstep, an episode's step
   # costs less the more episodes share it: benchmarks/plan.py)
   episodes_per_job: {oracle: 5, model: 20, policy: 20}
   max_steps: 60
   cem: {horizon: 15, samples: 256, iterations: 3, elite_fraction: 0.1, init_std: 0.6, min_std: 0.05}
   cost: {terminal: 3.0, proximity: 0.3}   # mean_h d_h + terminal·d_H + proximity·mean_h |pusher_h - box0_h|
-  # MuJoCo rollout threads of the oracle (each candidate is independent: same result). One: on
-  # two, a slice kept its two cores 1.06-1.26 busy (mean load in its benchmark file; the CEM
-  # between rollouts is serial), so two one-thread jobs side by side do nearly twice the work.
+  # MuJoCo rollout threads of the oracle (each candidate is independent: same result). One: the
+  # CEM between rollouts is serial, so a slice on two threads keeps its second core mostly idle
+  # (mean_load in logs/benchmark/plan/), and two one-thread jobs side by side do nearly twice the work.
   oracle_threads: 1
 
 evaluation:                 # #metrics
   split: test               # evaluations use this split ...
   subset: hard              # ... and these of its transitions (hard: the hard subset of #labels)
   # A box tilted more than this at either end of a step is not upright: its ZYX yaw is not its
-  # heading there (docs/definitions.md #metrics). One-step error is also scored on upright slots only.
+  # heading there (docs/definitions.md#metrics). One-step error is also scored on upright slots only.
   upright_tilt_deg: 10
   latency: {warmup: 50, calls: 500, threads: 1}
   rollout: {horizon: 20}    # from every step of every held-out episode, all its transitions
-  # Dense's deadband sweep (paper App. B). The paper swept tau over 1-10 mm (paper_range, shaded on
-  # the figure), where our dense precision is flat: dense regresses absolute poses, and its
-  # predicted |Δxy| has a median of 0.11-0.18 m on unchanged objects. Measured on the paper
-  # build (3 seeds per N, taus 0.1 mm-0.34 m), its mean precision stays within 0.01 of its
-  # 1 mm value (N=3/5/8: 0.370/0.241/0.184) up to 30-70 mm, then falls, and rises above it
-  # only past 0.21 m (N=3) or 0.3 m (N=5, 8), where recall is below 0.1. So the sweep runs
-  # to the table's half-size, log-spaced: per_decade taus a decade from tau_min (1, 10,
-  # 100 mm on the grid), then tau_max itself.
+  # Dense's deadband sweep (paper App. B). The paper swept tau over paper_range (shaded on the
+  # figure), where our dense precision is flat: dense regresses absolute poses, so even on
+  # unchanged objects its predicted |Δxy| is mostly above those taus, and its precision moves
+  # only at taus of centimetres and more (figures/deadband.pdf; per tau: results/metrics/deadband/).
+  # So the sweep runs to the table's half-size, log-spaced: per_decade taus a decade from tau_min
+  # (tau_min times each power of ten on the grid), then tau_max itself.
   deadband: {models: [dense], tau_min: 1.0e-3, tau_max: *table_half, per_decade: 10, paper_range: [1.0e-3, 1.0e-2]}
   qualitative: {n: 3, seed: 0, scenes: 2, models: [sparse, dense]}
   diagnosis: {variants: [sparse_converged, sparse_all], objects: [3]}   # tables/rollout_diagnosis.tex: sparse, and these at these N

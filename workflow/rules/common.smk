@@ -88,8 +88,8 @@ CONDA_ENV = (
 # core-seconds / cores). By rule, `plan` by condition type; any other job 0.
 PRIORITY = {"generate": 3, "split": 2, "train": 1, "plan": {"oracle": 4}}
 
-# Training, evaluation and render jobs take seconds, not much more than a cluster spends on
-# starting one job: on a cluster they share submissions, bundled by group (`group: "train"`,
+# Training, evaluation and render jobs are short, not much longer than a cluster takes to
+# start one job (benchmarks/README.md): on a cluster they share submissions, bundled by group (`group: "train"`,
 # `group: "evaluate"`, `group: "render"`) as the slurm profile's group-components say.
 # Local runs ignore groups.
 
@@ -145,8 +145,8 @@ def split_slice():
 # Each rule's resources (mem_mb, runtime in minutes) are what `python benchmarks/resources.py`
 # derives from logs/benchmark/ of a from-scratch paper-config build (`snakemake -c2 all`):
 # twice the largest peak RSS, rounded up to 500 MB, and three times the longest job in
-# whole minutes, at least 5 (starting Python and torch from a cold shared filesystem can
-# take a minute). Measure again when the study grows.
+# whole minutes, at least 5 (starting Python and torch from a cold shared filesystem is
+# slow). Measure again when the study grows.
 def log_path(stage, name):
     return f"logs/{stage}/{name}.log"
 

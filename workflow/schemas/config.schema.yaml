@@ -524,8 +524,8 @@ properties:
         properties:
           models: {type: array, items: {type: string}}
           # log-spaced taus: per_decade a decade from tau_min, then tau_max (above tau_min,
-          # the verb checks); dense's precision is flat over the paper's 1-10 mm, so the sweep
-          # runs on to the table's half-size (config.yaml says what was measured)
+          # the verb checks); dense's precision is flat over the paper's paper_range, so the
+          # sweep runs on to the table's half-size (config.yaml says why)
           tau_min: {$ref: "#/$defs/positive"}
           tau_max: {$ref: "#/$defs/positive"}
           per_decade: {type: integer, minimum: 1}
