@@ -10,6 +10,9 @@ a ratio ×) stands in a section that says where it came from, in a line such as
 in the section itself or in one that encloses it (the text before a document's first
 heading encloses the whole document). Code (fenced blocks and `spans`) is not prose: it shows
 commands and outputs. Numbers that a build makes belong in its macros, not here.
+
+And every pointer into the definitions (`docs/definitions.md#SECTION`, in any tracked file)
+names one of its sections.
 """
 
 from __future__ import annotations
@@ -89,3 +92,40 @@ def test_the_check_finds_an_undated_number_and_accepts_a_dated_one():
     assert undated(doc) == ["# A: '16/60'"]
     assert undated("Splits are 80/10/10 (`--config '{\"eps\":0.001}'`), N = 3, 5, 8.\n") == []
     assert undated("Measured at abc1234 with MuJoCo 4.0.1 (2026-12-18).\n# A\ntook 93 s\n") == []
+
+
+def anchors(markdown: str) -> set[str]:
+    """The anchors of a document's headings, as GitHub spells them."""
+    headings = re.findall(r"^#+ (.+)$", markdown, flags=re.M)
+    return {re.sub(r"[^\w\- ]", "", h).strip().lower().replace(" ", "-") for h in headings}
+
+
+def dangling(texts: dict[str, str], sections: set[str]) -> list[str]:
+    """'file: #anchor' for each docs/definitions.md#anchor in ``texts`` that names no section."""
+    return [
+        f"{name}: #{anchor}"
+        for name, text in texts.items()
+        for anchor in re.findall(r"definitions\.md#([\w-]+)", text)
+        if anchor not in sections
+    ]
+
+
+def test_every_pointer_into_the_definitions_names_a_section():
+    listed = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True, text=True, check=True)
+    texts = {
+        name: (ROOT / name).read_text(errors="replace")
+        for name in listed.stdout.split()
+        if name.endswith((".py", ".md", ".yaml", ".smk", ".rst"))
+        and name != "tests/test_docs.py"  # its own examples
+        and (ROOT / name).is_file()
+    }
+    found = [text for name, text in texts.items() if "definitions.md#" in text]
+    assert len(found) > 5 and dangling(texts, anchors((ROOT / "docs/definitions.md").read_text())) == []
+
+
+def test_the_pointer_check_finds_a_section_that_is_not_there():
+    sections = anchors("# Definitions\n## Metrics\n## Planning: CEM\n")
+    assert sections == {"definitions", "metrics", "planning-cem"}
+    assert dangling({"a.py": "see docs/definitions.md#metrics and docs/definitions.md#rollouts"}, sections) == [
+        "a.py: #rollouts"
+    ]
