@@ -3,7 +3,7 @@
 The CLI builds the verb's parser from the contract's arguments and runs its ``main`` on the
 parsed job; the audit re-derives an artifact's numbers with its ``rebuild``
 (``swm audit --recompute``). A render verb's contract is derived from its ``rendered``
-(``swm.render.verb.rendering``), a metric kind's from its measure (``swm.eval.common.measuring``).
+(``swm.results.verb.rendering``), a metric kind's from its measure (``swm.eval.common.measuring``).
 """
 
 from __future__ import annotations

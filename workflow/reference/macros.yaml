@@ -21,8 +21,8 @@ per_n:
       macros:
         - {name: "{Model}Fone", format: value, quantity: {of: mean, field: detection.f1}}
         - {name: "{Model}Precision", format: value, quantity: {of: mean, field: detection.precision}}
-    # sparse vs no-op, overall and on the objects that move (not the models' display order: numbers.tex keeps its own)
         - {name: "{Model}Recall", format: value, quantity: {of: mean, field: detection.recall}}
+    # sparse vs no-op, overall and on the objects that move (not the models' display order: numbers.tex keeps its own)
     - each: [sparse, dense, dense_residual, dense_matched, oc_abs, oc_res, noop]
       macros:
         - {name: "{Model}Ltwo", format: value, quantity: {of: mean, field: l2.overall}}
