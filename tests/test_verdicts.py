@@ -44,7 +44,6 @@ def test_the_margin_rules():
     assert eq.band("magnitude", 4.0, 0.1) == pytest.approx((3.6, 4.0 / 0.9))
     assert eq.band("about", -0.003, level=0.107) == pytest.approx((-0.003 - 0.0214, -0.003 + 0.0214))
     assert eq.band("near zero", 0.0, level=0.5) == pytest.approx((-0.1, 0.1))
-    assert eq.band("count", 6916) == (6916, 6916)
     assert eq.widened((2.5, 4.6)) == pytest.approx((2.0, 5.75))
 
 

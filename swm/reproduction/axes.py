@@ -1,7 +1,6 @@
-"""The robustness axes of the claims: the ledger judged again with one thing moved, each seed
-of the build left out in turn, the paper's seeds alone (a build with more), and pose error
-scored on upright boxes only. The claims verb records them per claim; the robustness verb
-(``swm.reproduction.robustness``) sets them beside the verdict."""
+"""The robustness axes of the claims, the ledger judged again with one thing moved: each seed
+left out in turn, the paper's seeds alone, pose error on upright boxes only (shown beside the
+verdict by ``swm.reproduction.robustness``)."""
 
 from __future__ import annotations
 
@@ -12,9 +11,8 @@ from swm.reproduction.judging import PAPER_SEEDS, PaperNumbers, judge_all
 
 
 def leave_one_out(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers) -> dict[str, dict[int, str]]:
-    """{claim id: {seed left out: the verdict on the others}}: the ledger judged with each seed
-    of the build left out in turn (a claim of seed 0 keeps its protocol, so seed 0 is never left
-    out of it); a verdict that is not run there is not counted."""
+    """{claim id: {seed left out: the verdict on the others}}, leaving no claim of seed 0 without
+    seed 0, nor counting a verdict not run."""
     seeds, found = m.seeds(), {c["id"]: {} for c in claims}
     for out in seeds if len(seeds) > 2 else []:  # two seeds left: a spread of one difference
         kept = [s for s in seeds if s != out]
@@ -44,8 +42,8 @@ def fields_of(spec) -> list[str]:
 
 
 def upright_check(spec: dict) -> dict | None:
-    """The check with every pose-error field scored on upright boxes only, or None when it
-    reads none, or one with no upright variant (the oracle gate's, the unwrapped yaw's)."""
+    """The check with every pose-error field scored on upright boxes only; None when it reads
+    none, or one with no upright variant (the oracle gate's, the unwrapped yaw's)."""
     fields = [f for f in fields_of(spec) if "l2" in f]
     if not fields or not all(f.startswith(UPRIGHT[0]) for f in fields):
         return None
@@ -62,10 +60,8 @@ def upright_check(spec: dict) -> dict | None:
 
 
 def paper_seeds_and_upright(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers) -> list[dict]:
-    """Each claim's verdict on the paper's seeds alone (a build with more seeds), and with pose
-    error scored on upright boxes only (a claim about pose error, one-step or rollout), each
-    axis corrected over the ledger as the verdicts are; None where the axis does not apply or
-    its metrics are absent."""
+    """Each claim's verdict on the paper's seeds alone (a build with more) and with pose error on
+    upright boxes only, each axis corrected over the ledger; None where it does not apply or ran not."""
     found = [{"paper_seeds": None, "upright": None} for _ in claims]
     if set(m.seeds()) > set(PAPER_SEEDS):
         for axes, outcome in zip(found, judge_all(m.of_seeds(PAPER_SEEDS, Lineage()), claims, cfg, papers_)):

@@ -1,32 +1,11 @@
-"""The claims ledger's check kinds, each a comparison of ours against the paper's under one
-policy (docs/claims.md; the statistics in ``swm.reproduction.equivalence``).
+"""The claims ledger's check kinds: each sets ours against the paper's number under the policy
+of docs/claims.md ("The policy"), its statistics in ``swm.reproduction.equivalence``.
 
-A check is a dict of the ledger (``workflow/reference/claims.yaml``) with a ``kind`` and the
-quantities it compares (``swm.results.quantities.parse``), evaluated at the object counts
-``ns`` on ``Evidence``: every seed of the build (ours is the mean over them), the paper's own
-numbers under the claim's protocol, and the seeds behind the paper's number (one where the
-paper used seed 0). It returns an ``Outcome``: a verdict, the text of our numbers with their
-interval, the deciding p-value (corrected over the ledger by ``settled``), what would decide
-an undecided claim, and the detail. A check whose metrics are absent raises
-``PipelineError``; the claims verb turns that into "not run".
-
-The kinds, by their margin rule (``equivalence.RULES``):
-- **value, range, ratio** (magnitudes): our value against the paper's number (a range over N
-  against its table's value at each N where it prints one), within the magnitude's margin; a
-  number of zero is "near zero" against the claim's ``contrast``; an architecture count
-  (``EXACT``) is compared exactly; a success rate with the paper's episode count
-  (``episodes``) as the difference of two binomials (Newcombe).
-- **close** ("A is about B"): our a - b against the paper's a - b, within the margin's share
-  of the compared level (the paper's b, or ``contrast``); a sweep that stays ``flat``
-  likewise, its last point about its first.
-- **ordering, monotone** (A below B; a sweep rising or falling): the gap the claimed way round,
-  one-sided over seeds (paired by seed); refuted by the reverse significant, or by a gap
-  shown to be below half the paper's. ``every: seed`` also asks each seed's order.
-- **significance** (a difference the paper finds significant): planning success of two
-  conditions on the same layouts, by an exact test within layouts; refuted by the reverse.
-- **constant**: the same count at every N, exactly. **all**: parts, the worst verdict.
-  **none**: not run, with its reason.
-On the paper's own numbers (``Evidence.exact``) the same checks run with no noise at all.
+A check is a dict of the ledger (``workflow/reference/claims.yaml``) naming its ``kind`` and the
+quantities it compares (``swm.results.quantities``), judged at the object counts ``ns`` on
+``Evidence``; a check whose metrics are absent raises ``PipelineError``, which the claims verb
+reports as "not run". On the paper's own numbers (``Evidence.exact``) the same checks run with
+no noise at all.
 """
 
 from __future__ import annotations
@@ -62,10 +41,14 @@ EARLIER = {
     "inconclusive": UNDECIDED,
     "does not hold": NOT_REPRODUCED,
 }
+PAPER_EPISODES = 20  # the paper's episodes per planning condition and seed (Table IV, App. G)
+NOT_THERE = (PipelineError, ZeroDivisionError, KeyError, TypeError, ValueError, IndexError)
 
 
 @dataclass(frozen=True)
 class Outcome:
+    """The verdict of a check, or of one of its comparisons (at one N, one step, one part)."""
+
     verdict: str
     ours: str  # our numbers, as the claims table prints them
     detail: dict = field(default_factory=dict)
@@ -75,56 +58,55 @@ class Outcome:
 
 @dataclass(frozen=True)
 class Evidence:
-    """What a check reads: ``m``, every seed of the build; ``paper``, the paper's numbers under
-    the claim's protocol (None: none known); ``paper_seeds``, the seeds behind the paper's
-    number; ``exact``: ``m`` is the paper's own numbers, taken as printed; ``margin``: the
-    fraction of every margin rule."""
+    """What a check reads."""
 
-    m: Metrics
-    paper: Metrics | None = None
-    paper_seeds: int = 3
-    exact: bool = False
-    margin: float = MARGIN
+    m: Metrics  # every seed of the build
+    paper: Metrics | None = None  # the paper's numbers under the claim's protocol (None: none known)
+    paper_seeds: int = 3  # the seeds behind the paper's number
+    exact: bool = False  # m is the paper's own numbers, taken as printed
+    margin: float = MARGIN  # the fraction of every margin rule
     printed: str = ""  # the claim's paper text: a number in it is as printed, with its digits' precision
     discrete: bool = False  # a count of episodes (planning): seeds that agree exactly may agree by chance
 
 
-@dataclass(frozen=True)
-class Part:
-    """One comparison of a check (at one N, one step, one part): its verdict, p and needs."""
-
-    verdict: str
-    text: str
-    detail: dict
-    p: float | None = None
-    decide: str | None = None
-
-
-def worst(verdicts: list[str]) -> str:
-    return max(verdicts, key=WORST.index)
-
-
-def combined(parts: list[Part], texts: str, detail: dict) -> Outcome:
-    """A claim of several comparisons: the worst verdict; reproduced needs every one (the
-    largest p), a miss needs one (the smallest p, times their number)."""
-    verdict = worst([p.verdict for p in parts])
+def combined(parts: list[Outcome], ours: str, detail: dict) -> Outcome:
+    """The worst verdict of several comparisons: reproduced needs every one (the largest p), a
+    miss needs one (the smallest p, times their number)."""
+    verdict = max((p.verdict for p in parts), key=WORST.index)
     deciding = [p.p for p in parts if p.verdict == verdict and p.p is not None]
     p = None
     if verdict == REPRODUCED:
         p = max(p.p if p.p is not None else 0.0 for p in parts)
     elif verdict in (DIRECTION, NOT_REPRODUCED) and deciding:
         p = min(1.0, min(deciding) * len(parts))
-    decide = None
-    if verdict == UNDECIDED:
-        needs = [p.decide for p in parts if p.verdict == UNDECIDED and p.decide]
-        decide = max(needs, key=need_rank) if needs else None
-    return Outcome(verdict, texts, detail, p, decide)
+    needs = [p.decide for p in parts if p.verdict == UNDECIDED and p.decide]
+    decide = max(needs, key=need_rank) if verdict == UNDECIDED and needs else None
+    return Outcome(verdict, ours, detail, p, decide)
 
 
 def need_rank(text: str) -> float:
     """'about 12 seeds' -> 12; the paper's precision, or no spread, counts as most."""
     first = text.split()[1] if text.startswith("about ") else ""
     return float(first) if first.isdigit() else math.inf
+
+
+def at_each_n(ns: list[int], texts: list[str]) -> str:
+    return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
+
+
+def over_ns(ns: list[int], parts: list[Outcome], **detail) -> Outcome:
+    """The comparisons at each N as one outcome, each one's text and detail under its N."""
+    return combined(parts, at_each_n(ns, [p.ours for p in parts]), {n: p.detail for n, p in zip(ns, parts)} | detail)
+
+
+def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome]):
+    """A check kind judged at each N in turn (``over_ns``)."""
+
+    @functools.wraps(judge_at)
+    def check(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+        return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns])
+
+    return check
 
 
 def number(x: float) -> str:
@@ -136,12 +118,12 @@ def number(x: float) -> str:
     return f"{x:.3g}" if abs(x) >= 1e-3 or x == 0 else f"{x:.1e}"
 
 
-def span(lo: float, hi: float) -> str:
-    return f"[{number(lo)}, {number(hi)}]"
-
-
-def at_each_n(ns: list[int], texts: list[str]) -> str:
-    return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
+def p_text(p: float) -> str:
+    """'p = 0.031'; at two digits, a p that rounds to alpha shows a third (0.0496)."""
+    if p is None or not np.isfinite(p):
+        return "no spread"
+    text = f"{p:.2g}"
+    return f"p = {p:.3g}" if float(text) == ALPHA else f"p = {text}"
 
 
 def scalar(value) -> float:
@@ -149,21 +131,24 @@ def scalar(value) -> float:
     return float(np.mean(value)) if isinstance(value, (list, tuple, np.ndarray)) else float(value)
 
 
+# ---------------------------------------------------------------- the paper's numbers as printed
+
+
+def spelling(x) -> str:
+    """A ledger number as the paper prints it: a string keeps trailing zeros the YAML float would drop ('1.00')."""
+    return x if isinstance(x, str) else str(x) if isinstance(x, int) else repr(float(x))
+
+
 def printed(x) -> tuple[float, float]:
-    """The values a number printed in the paper rounds from: '0.23' (or 0.23) is 0.225--0.235,
-    6916 is 6915.5--6916.5. A string keeps trailing zeros the YAML float would drop ('1.00')."""
+    """The values a printed number rounds from: 0.23 is 0.225--0.235, 6916 is 6915.5--6916.5."""
     text = spelling(x)
     half = 0.5 * 10.0 ** Decimal(text).as_tuple().exponent
     return float(text) - half, float(text) + half
 
 
-def spelling(x) -> str:
-    return x if isinstance(x, str) else str(x) if isinstance(x, int) else repr(float(x))
-
-
 def precision(x, text: str) -> float:
-    """Half a unit of the last digit of a number the paper prints (it appears in the claim's
-    paper text, ``text``); 0 for a number the paper states in words ("halves": 2)."""
+    """Half a unit of the last digit of a number the claim's paper text ``text`` prints; 0 for
+    a number it states in words ("halves": 2)."""
     spelled = spelling(x)
     if spelled.lstrip("-") not in text.replace(",", ""):
         return 0.0
@@ -172,45 +157,41 @@ def precision(x, text: str) -> float:
 
 
 def of_paper(paper, n: int):
+    """The ledger's paper number at N: the one given, or the one given for N."""
     if isinstance(paper, dict) and n not in paper:
         raise PipelineError(f"the ledger gives the paper's number at N {', '.join(map(str, paper))}, not at N={n}")
     return paper[n] if isinstance(paper, dict) else paper
 
 
-# ---------------------------------------------------------------- our values and the paper's
-
-RATIOS = ("ratio", "ratio_at_end", "percent_of", "retention")  # positive by construction
-UNIT_FIELDS = ("f1", "precision", "recall", "success")  # a rate or a detection score, in [0, 1]
-POSITIVE_FIELDS = ("final_distance", "steps", "steps_success", "params", "flops")
-EXACT = ("oc_param_mismatch", "transfer_runs")  # numbers the architecture (or the code) fixes: no noise
-PAPER_EPISODES = 20  # the paper's episodes per planning condition and seed (Table IV, App. G)
-NOT_THERE = (PipelineError, ZeroDivisionError, KeyError, TypeError, ValueError, IndexError)
+# ---------------------------------------------------------------- our values and their noise
 
 
 def possible(spec: dict) -> tuple[float, float]:
     """The range a quantity can take, which sets the scale of its interval."""
     of, name = spec.get("of"), str(spec.get("field", ""))
     leaf = name.split(".")[-1]
-    if of in RATIOS:
+    if of in ("ratio", "ratio_at_end", "percent_of", "retention"):  # positive by construction
         return (0.0, math.inf)
-    if of in ("deadband_share", "transfer_mean", "best_deadband") or leaf in UNIT_FIELDS:
+    if of in ("deadband_share", "transfer_mean", "best_deadband") or leaf in ("f1", "precision", "recall", "success"):
         return (0.0, 1.0)
-    if "l2" in name or leaf in POSITIVE_FIELDS or name.startswith("no_contact"):
+    positive = ("final_distance", "steps", "steps_success", "params", "flops")
+    if "l2" in name or leaf in positive or name.startswith("no_contact"):
         return (0.0, math.inf)
     return (-math.inf, math.inf)
 
 
 def is_exact(spec: dict) -> bool:
-    """A count the architecture fixes (parameters, FLOPs, a parameter mismatch, how many runs)."""
+    """A count the architecture (or the code) fixes, with no noise: parameters, FLOPs, a
+    parameter mismatch, how many runs."""
     if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
         return is_exact(spec["num"]) and is_exact(spec["den"])
-    return spec.get("kind") == "efficiency" or spec.get("of") in EXACT
+    return spec.get("kind") == "efficiency" or spec.get("of") in ("oc_param_mismatch", "transfer_runs")
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
-    """The records of one seed, and every record of a planning condition that runs once (its
-    value is the same whichever training seed it is compared with); built once per seed of
-    ``m`` (a ledger reads each seed thousands of times), its ``used`` records fresh each call."""
+    """The records of one seed, and every record of a planning condition that runs once (the
+    same whichever training seed it is compared with); built once per seed, as a ledger reads
+    each seed thousands of times, its ``used`` records fresh each call."""
     if seed not in m.views:
         once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
         kept = m.of_seeds([seed], m.lineage)
@@ -267,9 +248,9 @@ def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
 
 
 def seed_sd(found: list[float], discrete: bool) -> float | None:
-    """The spread of per-seed values: None where none is known (fewer than two seeds, or a
-    planning count that every seed gives alike, which seeds can do by chance), 0 where every
-    seed agrees exactly on a continuous quantity (it is deterministic)."""
+    """The spread of per-seed values: None where none is known (fewer than two, or a planning
+    count every seed gives alike, as seeds can by chance), 0 where a continuous quantity's seeds
+    agree exactly (it is deterministic)."""
     if len(found) < 2 or (len(set(found)) == 1 and discrete):
         return None
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
@@ -284,12 +265,10 @@ def measured(
     sd: float | None = None,
     seeds: int | None = None,
     rounding: float = 0.0,
-    episodes: int | None = None,
 ) -> eq.Comparison:
-    """Our value of ``q`` at N with an interval that carries our spread over seeds and the
-    paper's noise: its printed ± (``sd``, the std over its ``seeds``), else our spread at the
-    paper's seed count; plus its rounding (``rounding``, half a unit of its last digit). A
-    condition that runs once is taken over its episodes, the paper's over its ``episodes``."""
+    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise
+    (its printed ``sd`` over its ``seeds``, else our spread at its seed count, plus its
+    ``rounding``); a condition that runs once is taken over its episodes."""
     value, found = per_seed(e, q, n)
     bounds = possible(spec)
     if e.exact or is_exact(spec):
@@ -298,7 +277,7 @@ def measured(
     if len(found) < 2:
         played = over_episodes(e.m, spec, n)
         if played and len(played) > 1:
-            found, unit, k = played, "episodes", episodes or PAPER_EPISODES
+            found, unit, k = played, "episodes", PAPER_EPISODES
     known = seed_sd(found, e.discrete)
     if not known:  # no spread known, or none at all
         return eq.Comparison(value, bounds, sd=known, units=len(found), unit=unit)
@@ -318,6 +297,9 @@ def measured(
     return eq.Comparison(value, bounds, scale, spread, len(found), paper_var, df, unit)
 
 
+# ---------------------------------------------------------------- one comparison's verdict
+
+
 def on_side(c, reference: dict | None) -> bool:
     """Whether the interval lies wholly on the side ``reference`` names (``{above: 1}``)."""
     if reference is None:
@@ -330,48 +312,37 @@ def on_side(c, reference: dict | None) -> bool:
     raise PipelineError(f"a direction is {{above: X}} or {{below: X}}, not {reference!r}")
 
 
-def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Part:
-    """One comparison's verdict: inside the band reproduced, wholly outside not (in direction
-    only where the interval lies on the claimed side), neither undecided with what would decide."""
+def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Outcome:
+    """Inside the band reproduced, wholly outside not (in direction only on the claimed side
+    ``reference``), neither undecided with what would decide it."""
     info = {"ours": c.ours, "target": list(target), **detail}
     if not c.known:
         why = f"a spread: its {c.units} {c.unit} give the same count" if c.units > 1 else "a spread: at least two seeds"
-        return Part(UNDECIDED, text + ", no spread", info, None, why)
+        return Outcome(UNDECIDED, text + ", no spread", info, None, why)
     lo, hi = c.interval()
     info |= {"interval": [lo, hi], "units": c.units, "unit": c.unit}
     where, p = eq.decide(c, target)
     if where == INSIDE:
-        return Part(REPRODUCED, text, info, p)
+        return Outcome(REPRODUCED, text, info, p)
     if where == OUTSIDE:
-        return Part(DIRECTION if on_side(c, reference) else NOT_REPRODUCED, text, info, p)
-    return Part(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit, noisy(c)))
-
-
-def noisy(c) -> bool:
-    """Whether the paper's own noise is in a comparison's interval."""
-    return not c.both if isinstance(c, eq.RateComparison) else c.paper_var > 0
+        return Outcome(DIRECTION if on_side(c, reference) else NOT_REPRODUCED, text, info, p)
+    noisy = not c.both if isinstance(c, eq.RateComparison) else c.paper_var > 0  # the paper's noise in the interval
+    return Outcome(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit, noisy))
 
 
 def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "") -> str:
     """'4.86 [3.1, 7.2]× against 4.63 (3.70--5.79)': ours with its interval, the paper's
     number and the band that counts as it."""
-    ours = number(c.ours) + (f" {span(*c.interval())}" if c.known and not c.exact else "")
+    lo, hi = c.interval() if c.known and not c.exact else (None, None)
+    ours = number(c.ours) + (f" [{number(lo)}, {number(hi)}]" if lo is not None else "")
     against = f"{number(paper)} " if paper is not None else ""
     return f"{ours}{suffix} against {against}({number(target[0])}--{number(target[1])})"
 
 
-def paper_number(given, n: int) -> tuple[float, str]:
-    """The ledger's number at N, as the paper prints it (its spelling's digits are its precision)."""
-    spelled = spelling(of_paper(given, n))
-    return float(spelled), spelled
-
-
 def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) -> tuple[float, float]:
-    """The band of a value: a count exactly (to its printed digits), zero within the
-    ``contrast``, else the magnitude margin."""
-    if e.exact:  # the paper's table against its own text
-        return printed(spelling(of_paper(spec["paper"], n)))
-    if is_exact(spec["quantity"]):
+    """The band of a value (or rate): the paper's own table, or a count, to its printed digits;
+    zero within the ``contrast``; else the magnitude margin."""
+    if e.exact or is_exact(spec["quantity"]):
         return printed(spelled)
     if paper == 0:
         return eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
@@ -390,45 +361,35 @@ def contrast_level(e: Evidence, spec: dict, n: int) -> float:
 # ---------------------------------------------------------------- the check kinds
 
 
-def value(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value against the paper's ``paper`` (one, or one per N): within the magnitude margin, a count exactly, zero against the ``contrast``; its noise its printed ±
+@each_n
+def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
+    """Our value against the paper's ``paper`` (one, or one per N), its noise its printed ±
     (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes``
-    episodes as two binomials."""
+    episodes as two binomials (``rate``)."""
     if "episodes" in spec:
-        return rate(e, spec, ns)
-    q, parts = parse(spec["quantity"], "value check"), []
-    for n in ns:
-        paper, spelled = paper_number(spec["paper"], n)
-        rounding = precision(spelled, e.printed)
-        c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
-        target = value_target(e, spec, n, paper, spelled)
-        parts.append(judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper))
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+        return rate(e, spec, n)
+    q = parse(spec["quantity"], "value check")
+    spelled = spelling(of_paper(spec["paper"], n))
+    paper = float(spelled)
+    rounding = precision(spelled, e.printed)
+    c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
+    target = value_target(e, spec, n, paper, spelled)
+    return judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper)
 
 
-def rate(e: Evidence, spec: dict, ns: list[int]) -> Outcome:
-    """A planning success rate (of one condition pooled over its seeds, or its weakest or
-    strongest seed) against the paper's rate of ``episodes`` episodes: the difference of the two
-    binomials (Newcombe's interval), set on the paper's rate, within the magnitude margin (zero:
-    within the ``contrast``)."""
-    q, parts = spec["quantity"], []
-    for n in ns:
-        hits, total = successes(e.m, q, n)
-        paper, _ = paper_number(spec["paper"], n)
-        theirs = round(paper * spec["episodes"])
-        if e.exact:  # the paper's table against its own text
-            c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
-            target = printed(spelling(of_paper(spec["paper"], n)))
-        else:
-            target = (
-                eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
-                if paper == 0
-                else eq.band("magnitude", paper, e.margin)
-            )
-            c = eq.RateComparison(hits, total, theirs, spec["episodes"], (0.0, 1.0))
-        text = f"{hits}/{total} against {theirs}/{spec['episodes']}: {shown(c, None, target)}"
-        parts.append(judged(c, target, text, ours_count=[hits, total], paper_count=[theirs, spec["episodes"]]))
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+def rate(e: Evidence, spec: dict, n: int) -> Outcome:
+    """A planning success rate against the paper's rate of ``episodes`` episodes: the
+    difference of the two binomials (Newcombe's interval), set on the paper's rate."""
+    hits, total = successes(e.m, spec["quantity"], n)
+    spelled = spelling(of_paper(spec["paper"], n))
+    theirs = round(float(spelled) * spec["episodes"])
+    target = value_target(e, spec, n, float(spelled), spelled)
+    if e.exact:  # the paper's table against its own text
+        c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
+    else:
+        c = eq.RateComparison(hits, total, theirs, spec["episodes"], (0.0, 1.0))
+    text = f"{hits}/{total} against {theirs}/{spec['episodes']}: {shown(c, None, target)}"
+    return judged(c, target, text, ours_count=[hits, total], paper_count=[theirs, spec["episodes"]])
 
 
 def is_rate(q: dict) -> bool:
@@ -437,8 +398,8 @@ def is_rate(q: dict) -> bool:
 
 
 def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
-    """(successes, episodes) of a rate quantity: every seed's episodes pooled (``of: mean``), or
-    the weakest or strongest seed's (``of: seed_min``, ``seed_max``)."""
+    """(successes, episodes) of a rate: every seed's pooled (``of: mean``), or the weakest or
+    strongest seed's (``seed_min``, ``seed_max``)."""
     if not is_rate(q):
         raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
     counts = [
@@ -466,6 +427,17 @@ def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return in_range(e, q, spec["quantity"], ns, spec, spec.get("direction"), spec.get("suffix", ""))
 
 
+def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    """num / den (of seed means) as a range check; in direction only when it misses on the
+    bounds' side of 1 (a factor above 1 claimed, one found)."""
+    num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
+    q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
+    lo, hi = (float(b) for b in spec["bounds"])
+    reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
+    quantity = {"of": "ratio", "num": spec["num"], "den": spec["den"]}
+    return in_range(e, q, quantity, ns, spec, reference, "\u00d7")
+
+
 def in_range(e: Evidence, q: Callable, quantity: dict, ns: list[int], spec: dict, reference, suffix: str) -> Outcome:
     parts = []
     lo, hi = (float(b) for b in spec["bounds"])
@@ -479,41 +451,27 @@ def in_range(e: Evidence, q: Callable, quantity: dict, ns: list[int], spec: dict
         else:
             target = eq.widened((lo, hi), e.margin)
         parts.append(judged(c, target, shown(c, paper, target, suffix), reference, paper=paper))
-    detail = {n: p.detail for n, p in zip(ns, parts)} | {"bounds": [lo, hi]}
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), detail)
+    return over_ns(ns, parts, bounds=[lo, hi])
 
 
-def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """num / den (of seed means) against the paper's, as a range check; in direction only when
-    the ratio misses but lies on the bounds' side of 1 (a factor above 1 claimed, one found)."""
-    num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
-    q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
-    lo, hi = (float(b) for b in spec["bounds"])
-    reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
-    quantity = {"of": "ratio", "num": spec["num"], "den": spec["den"]}
-    return in_range(e, q, quantity, ns, spec, reference, "\u00d7")
-
-
-def close(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+@each_n
+def close(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     """a - b against the paper's a - b (``paper``: [a, b], or one pair per N), within the
     "about" margin of the paper's level of b (or of the ``contrast``)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
     q = lambda m, n: scalar(a(m, n)) - scalar(b(m, n))  # noqa: E731
-    parts = []
-    for n in ns:
-        pair = of_paper(spec["paper"], n)
-        pa, pb = (float(x) for x in pair)
-        rounding = math.hypot(*(precision(x, e.printed) for x in pair))
-        level = contrast_level(e, spec, n) if "contrast" in spec else pb
-        target = eq.band("about", pa - pb, e.margin, level)
-        if e.exact:  # the paper's tables against its own text
-            (a_lo, a_hi), (b_lo, b_hi) = (printed(x) for x in of_paper(spec["paper"], n))
-            target = (a_lo - b_hi, a_hi - b_lo)
-        c = measured(e, {}, q, n, pa - pb, rounding=rounding)
-        x, y = scalar(a(e.m, n)), scalar(b(e.m, n))
-        text = f"{number(x)} vs {number(y)}, difference {shown(c, pa - pb, target)}"
-        parts.append(judged(c, target, text, spec.get("direction"), a=x, b=y, paper=[pa, pb]))
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+    pair = of_paper(spec["paper"], n)
+    pa, pb = (float(x) for x in pair)
+    rounding = math.hypot(*(precision(x, e.printed) for x in pair))
+    level = contrast_level(e, spec, n) if "contrast" in spec else pb
+    target = eq.band("about", pa - pb, e.margin, level)
+    if e.exact:  # the paper's tables against its own text
+        (a_lo, a_hi), (b_lo, b_hi) = (printed(x) for x in pair)
+        target = (a_lo - b_hi, a_hi - b_lo)
+    c = measured(e, {}, q, n, pa - pb, rounding=rounding)
+    x, y = scalar(a(e.m, n)), scalar(b(e.m, n))
+    text = f"{number(x)} vs {number(y)}, difference {shown(c, pa - pb, target)}"
+    return judged(c, target, text, spec.get("direction"), a=x, b=y, paper=[pa, pb])
 
 
 def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -526,85 +484,70 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return Outcome(REPRODUCED if max(xs) == min(xs) else NOT_REPRODUCED, text, {"ours": dict(zip(ns, xs))}, 0.0)
 
 
-def p_text(p: float) -> str:
-    """'p = 0.031'; at two digits, a p that rounds to alpha shows a third (0.0496)."""
-    if p is None or not np.isfinite(p):
-        return "no spread"
-    text = f"{p:.2g}"
-    return f"p = {p:.3g}" if float(text) == ALPHA else f"p = {text}"
-
-
-def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Part:
+def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outcome:
     """A gap claimed above 0, over seeds (paired by seed): reproduced when significant, not
     reproduced when the reverse is, or when it is shown to be below half the paper's gap (the
     paper's noise our spread at its seed count)."""
     value, found = per_seed(e, gap, n)
-    if e.exact:
-        c = eq.Comparison(value, (-math.inf, math.inf), sd=0.0)
-    else:
-        c = eq.Comparison(value, (-math.inf, math.inf), sd=seed_sd(found, e.discrete), units=len(found))
+    sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
+    c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=units)
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
-    part = replace(part, text=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
+    part = replace(part, ours=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
     if part.verdict != UNDECIDED or not c.known or e.exact or paper_gap is None or paper_gap <= 0:
         return part
     half = replace(c, paper_var=c.sd**2 / (4 * e.paper_seeds), paper_df="ours")
     target = (paper_gap / 2, math.inf)
     where, p = eq.decide(half, target)
     if where == OUTSIDE:
-        return replace(
-            part, verdict=NOT_REPRODUCED, p=p, text=part.text + f", below half the paper's gap ({number(paper_gap)})"
-        )
+        below = f", below half the paper's gap ({number(paper_gap)})"
+        return replace(part, verdict=NOT_REPRODUCED, p=p, ours=part.ours + below)
     needs = [eq.units_to_decide(c, ABOVE), eq.units_to_decide(half, target)]
     needed = min((x for x in needs if x is not None), default=None)
     return replace(part, decide=eq.to_decide(needed, c.unit, needed == needs[1]))
 
 
-def ordering(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """``lower`` below ``higher`` at every N (``ordered``); ``every: seed`` also at each seed."""
+@each_n
+def ordering(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
+    """``lower`` below ``higher`` (``ordered``); ``every: seed`` also at each seed, ``every:
+    horizon`` at each horizon of two rollout curves."""
     if spec.get("every") == "horizon":
-        return at_every_horizon(e, spec, ns, cfg)
+        return at_every_horizon(e, spec, n, cfg)
     lower, higher = (parse(spec[k], f"ordering check ({k})") for k in ("lower", "higher"))
     gap = lambda m, n: scalar(higher(m, n)) - scalar(lower(m, n))  # noqa: E731
-    parts = []
-    for n in ns:
-        part = ordered(e, gap, n, on_paper(e, gap, n))
-        lo, hi = scalar(lower(e.m, n)), scalar(higher(e.m, n))
-        text = f"{number(lo)} vs {number(hi)}, {part.text}"
-        if spec.get("every") == "seed":
-            pairs = list(zip(*np.broadcast_arrays(np.atleast_1d(lower(e.m, n)), np.atleast_1d(higher(e.m, n)))))
-            below = sum(float(a) < float(b) for a, b in pairs)
-            text += f", below at {below} of {len(pairs)} seeds"
-            if part.verdict == REPRODUCED and below < len(pairs):
-                part = replace(part, verdict=DIRECTION)
-        parts.append(replace(part, text=text, detail={**part.detail, "lower": lo, "higher": hi}))
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+    part = ordered(e, gap, n, on_paper(e, gap, n))
+    lo, hi = scalar(lower(e.m, n)), scalar(higher(e.m, n))
+    text = f"{number(lo)} vs {number(hi)}, {part.ours}"
+    if spec.get("every") == "seed":
+        pairs = list(zip(*np.broadcast_arrays(np.atleast_1d(lower(e.m, n)), np.atleast_1d(higher(e.m, n)))))
+        below = sum(float(a) < float(b) for a, b in pairs)
+        text += f", below at {below} of {len(pairs)} seeds"
+        if part.verdict == REPRODUCED and below < len(pairs):
+            part = replace(part, verdict=DIRECTION)
+    return replace(part, ours=text, detail={**part.detail, "lower": lo, "higher": hi})
 
 
-def at_every_horizon(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+def at_every_horizon(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     """An ordering of two rollout curves (``of: at_end`` quantities) at every horizon they have."""
-    parts = []
-    for n in ns:
-        horizons = e.m.take("rollout", spec["lower"]["model"], n)[0].get("horizon", note=False)
-        found = []
-        for h in horizons:
-            at = {k: {**spec[k], "of": "at_horizon", "horizon": h} for k in ("lower", "higher")}
-            found.append(ordering(e, {"kind": "ordering", **at}, [n], cfg))
-        held = sum(o.verdict == REPRODUCED for o in found)
-        inner = combined([Part(o.verdict, "", {}, o.p, o.decide) for o in found], "", {})
-        text = f"significant at {held} of {len(found)} horizons"
-        parts.append(
-            Part(inner.verdict, text, {int(h): o.detail for h, o in zip(horizons, found)}, inner.p, inner.decide)
-        )
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+    horizons = e.m.take("rollout", spec["lower"]["model"], n)[0].get("horizon", note=False)
+    found = []
+    for h in horizons:
+        at = {k: {**spec[k], "of": "at_horizon", "horizon": h} for k in ("lower", "higher")}
+        found.append(ordering(e, {"kind": "ordering", **at}, [n], cfg))
+    held = sum(o.verdict == REPRODUCED for o in found)
+    text = f"significant at {held} of {len(found)} horizons"
+    return combined(found, text, {int(h): o.detail for h, o in zip(horizons, found)})
 
 
-def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+SIGNS = {"increasing": 1, "decreasing": -1, "flat": 1}  # a monotone check's direction: the sign its change takes
+
+
+@each_n
+def monotone(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     """The sweep moves from its first point to its last the way ``direction`` says (increasing
     or decreasing; ``every: step``: each step of it), as an ordering; ``flat``: its last point
     about its first (the "about" margin of the first point's level)."""
-    sweep = SWEEPS[spec["sweep"]["of"]]
-    sign = {"increasing": 1, "decreasing": -1, "flat": 1}[spec["direction"]]
+    sweep, sign = SWEEPS[spec["sweep"]["of"]], SIGNS[spec["direction"]]
 
     def step(i: int, j: int):
         def moved(m: Metrics, n: int) -> float:
@@ -615,100 +558,78 @@ def monotone(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
         return moved
 
-    def first(m: Metrics, n: int) -> float:
-        return sweep(m, n, spec["sweep"], cfg)[1][0]
-
-    parts = []
-    for n in ns:
-        xs, ys = sweep(e.m, n, spec["sweep"], cfg)
-        steps = [(i, i + 1) for i in range(len(ys) - 1)] if spec.get("every") == "step" else [(0, -1)]
-        if spec["direction"] == "flat":
-            change, level = on_paper(e, step(0, -1), n), on_paper(e, first, n)
-            change, level = change or 0.0, level if level is not None else ys[0]
-            c = measured(e, {}, step(0, -1), n, change)
-            target = eq.band("about", change, e.margin, level)
-            part = judged(c, target, f"change {shown(c, change, target)}")
-        else:
-            inner = [ordered(e, step(i, j), n, on_paper(e, step(i, j), n)) for i, j in steps]
-            part = combined([*inner], "", {})
-            part = Part(part.verdict, inner[0].text.split(", ")[-1] if len(inner) == 1 else "", {}, part.p, part.decide)
-        points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
-        text = f"{points} over {number(xs[0])}--{number(xs[-1])}" + (f", {part.text}" if part.text else "")
-        parts.append(
-            replace(part, text=text, detail={**part.detail, "x": list(map(float, xs)), "y": list(map(float, ys))})
-        )
-    return combined(parts, at_each_n(ns, [p.text for p in parts]), {n: p.detail for n, p in zip(ns, parts)})
+    xs, ys = sweep(e.m, n, spec["sweep"], cfg)
+    steps = [(i, i + 1) for i in range(len(ys) - 1)] if spec.get("every") == "step" else [(0, -1)]
+    if spec["direction"] == "flat":
+        change = on_paper(e, step(0, -1), n) or 0.0
+        level = on_paper(e, lambda m, n: sweep(m, n, spec["sweep"], cfg)[1][0], n)
+        c = measured(e, {}, step(0, -1), n, change)
+        target = eq.band("about", change, e.margin, level if level is not None else ys[0])
+        part = judged(c, target, f"change {shown(c, change, target)}")
+    else:
+        inner = [ordered(e, step(i, j), n, on_paper(e, step(i, j), n)) for i, j in steps]
+        part = combined(inner, inner[0].ours.split(", ")[-1] if len(inner) == 1 else "", {})
+    points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
+    text = f"{points} over {number(xs[0])}--{number(xs[-1])}" + (f", {part.ours}" if part.ours else "")
+    return replace(part, ours=text, detail={**part.detail, "x": list(map(float, xs)), "y": list(map(float, ys))})
 
 
 TESTS = ("stratified", "fisher")
+OTHER_SIDE = {"greater": "less", "less": "greater"}  # a one-sided test's alternative, and its reverse
 
 
 def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """A one-sided (``alternative``, default greater: a above b) test the paper finds
     significant: reproduced when ours is, not reproduced when the reverse is; undecided with
     the episodes that would decide it (a's pooled over its seeds, b's grown alike)."""
+    parts = [significant_at(e, spec, n, cfg) for n in ns]
+    return combined(parts, "; ".join(p.ours for p in parts), {n: p.detail for n, p in zip(ns, parts)})
+
+
+def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
     if test == "stratified" and e.exact:
         test = "fisher"  # the paper prints counts, not layouts
-    reverse = {"greater": "less", "less": "greater"}[alternative]
-    parts = []
-    for n in ns:
-        detail: dict = {"test": test, "alternative": alternative}
-        if test == "stratified":
-            hits, total, b_hits, b_total, p, per_seed_p = stratified(m, n, spec["a"], spec["b"], alternative)
-            p_reverse = stratified(m, n, spec["a"], spec["b"], reverse)[4]
-            seeds = ", ".join(f"{x:.2g}" for x in per_seed_p.values())
-            text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)} within layouts (per seed {seeds})"
-            detail["per seed"] = per_seed_p
-        else:
-            a, b = (np.asarray(samples(m, n, spec[k], cfg), float) for k in ("a", "b"))
-            hits, total, b_hits, b_total = int(a.sum()), len(a), int(b.sum()), len(b)
-            table = [[hits, total - hits], [b_hits, b_total - b_hits]]
-            p = float(stats.fisher_exact(table, alternative=alternative).pvalue)
-            p_reverse = float(stats.fisher_exact(table, alternative=reverse).pvalue)
-            text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)}"
-        detail |= {"p": p, "p_reverse": p_reverse, "effect": hits / total - b_hits / b_total}
-        if p < ALPHA:
-            parts.append(Part(REPRODUCED, text, detail, p))
-        elif p_reverse < ALPHA:
-            parts.append(Part(NOT_REPRODUCED, text, detail, p_reverse))
-        else:
-            pb = b_hits / b_total
-            c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
-            target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
-            needed = None if e.exact else eq.units_to_decide(c, target)
-            parts.append(Part(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False)))
-    return combined(parts, "; ".join(p.text for p in parts), {n: p.detail for n, p in zip(ns, parts)})
+    reverse = OTHER_SIDE[alternative]
+    detail: dict = {"test": test, "alternative": alternative}
+    if test == "stratified":
+        hits, total, b_hits, b_total, p, per_seed_p = stratified(m, n, spec["a"], spec["b"], alternative)
+        p_reverse = stratified(m, n, spec["a"], spec["b"], reverse)[4]
+        seeds = ", ".join(f"{x:.2g}" for x in per_seed_p.values())
+        text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)} within layouts (per seed {seeds})"
+        detail["per seed"] = per_seed_p
+    else:
+        a, b = (np.asarray(samples(m, n, spec[k]), float) for k in ("a", "b"))
+        hits, total, b_hits, b_total = int(a.sum()), len(a), int(b.sum()), len(b)
+        table = [[hits, total - hits], [b_hits, b_total - b_hits]]
+        p = float(stats.fisher_exact(table, alternative=alternative).pvalue)
+        p_reverse = float(stats.fisher_exact(table, alternative=reverse).pvalue)
+        text = f"{hits}/{total} vs {b_hits}/{b_total}, {p_text(p)}"
+    detail |= {"p": p, "p_reverse": p_reverse, "effect": hits / total - b_hits / b_total}
+    if p < ALPHA:
+        return Outcome(REPRODUCED, text, detail, p)
+    if p_reverse < ALPHA:
+        return Outcome(NOT_REPRODUCED, text, detail, p_reverse)
+    pb = b_hits / b_total
+    c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
+    target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
+    needed = None if e.exact else eq.units_to_decide(c, target)
+    return Outcome(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False))
 
 
 def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Every one of ``checks`` (a claim with two parts: the worst verdict of them); a part with
-    ``at: all`` is one check over every object count (a sweep over N)."""
+    """Every one of ``checks``, the worst verdict of them; a part with ``at: all`` is one check
+    over every object count (a sweep over N)."""
     found = [
         run_on(e, {k: v for k, v in part.items() if k != "at"}, [EVERY] if part.get("at") == "all" else ns, cfg)
         for part in spec["checks"]
     ]
-    parts = [Part(o.verdict, o.ours, o.detail, o.p, o.decide) for o in found]
-    return combined(parts, "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)})
+    return combined(found, "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)})
 
 
 def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """A claim no metric of ours can check: not run, for the reason ``why``."""
     return Outcome(NOT_RUN, "--", {"why": spec["why"]})
-
-
-CHECK_KINDS: dict[str, Callable[[Evidence, dict, list[int], dict], Outcome]] = {
-    "value": value,
-    "range": range_,
-    "ratio": ratio,
-    "close": close,
-    "constant": constant,
-    "ordering": ordering,
-    "monotone": monotone,
-    "significance": significance,
-    "all": all_of,
-    "none": unchecked,
-}
 
 
 def discrete(spec) -> bool:
@@ -734,31 +655,35 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
 
 
 def expected_false(verdicts: list[str]) -> float:
-    """At most how many decisive verdicts are expected false under the correction: the false
-    discovery rate it controls (ALPHA) times the decisions."""
+    """At most how many decisive verdicts are expected false: the false discovery rate the
+    correction controls (ALPHA) times the decisions."""
     return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
 
 
-# kind -> (required keys, optional keys); what the keys hold: ``schema``
-CHECK_KEYS = {
-    "value": (("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
-    "range": (("quantity", "bounds"), ("direction", "suffix")),
-    "ratio": (("num", "den", "bounds"), ("direction",)),
-    "close": (("a", "b", "paper"), ("direction", "contrast")),
-    "constant": (("quantity",), ()),
-    "ordering": (("lower", "higher"), ("every",)),
-    "monotone": (("sweep", "direction"), ("every",)),
-    "significance": (("test", "a", "b", "expect"), ("alternative",)),
-    "all": (("checks",), ()),
-    "none": (("why",), ()),
+# kind -> (its check, required keys, optional keys); what the keys hold: ``schema``
+KINDS: dict[str, tuple[Callable[[Evidence, dict, list[int], dict], Outcome], tuple, tuple]] = {
+    "value": (value, ("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
+    "range": (range_, ("quantity", "bounds"), ("direction", "suffix")),
+    "ratio": (ratio, ("num", "den", "bounds"), ("direction",)),
+    "close": (close, ("a", "b", "paper"), ("direction", "contrast")),
+    "constant": (constant, ("quantity",), ()),
+    "ordering": (ordering, ("lower", "higher"), ("every",)),
+    "monotone": (monotone, ("sweep", "direction"), ("every",)),
+    "significance": (significance, ("test", "a", "b", "expect"), ("alternative",)),
+    "all": (all_of, ("checks",), ()),
+    "none": (unchecked, ("why",), ()),
 }
 QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher", "contrast")
 
 
+def one_of(values, message: str) -> dict:
+    return {"enum": list(values), "message": message}
+
+
 @functools.cache
 def schema() -> dict:
-    """A check's schema: its kind's keys (``CHECK_KEYS``), a quantity of
-    ``swm.results.quantities`` under each quantity key, and what the other keys may hold."""
+    """A check's schema: its kind's keys (``KINDS``), a quantity of ``swm.results.quantities``
+    under each quantity key, and what the other keys may hold."""
     rules = {
         kind: swm.schema.exactly(
             required,
@@ -766,7 +691,7 @@ def schema() -> dict:
             f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})",
             also=("kind",),
         )
-        for kind, (required, optional) in CHECK_KEYS.items()
+        for kind, (_, required, optional) in KINDS.items()
     }
     for rule in rules.values():
         rule["properties"] |= {k: quantities.SCHEMA for k in QUANTITY_KEYS if k in rule["properties"]}
@@ -789,32 +714,24 @@ def schema() -> dict:
             "properties": {"of": {"enum": list(SWEEPS)}},
             "message": f"a sweep is one of {', '.join(SWEEPS)}",
         },
-        "direction": {
-            "enum": ["increasing", "decreasing", "flat"],
-            "message": "a monotone check's direction is increasing, decreasing or flat",
-        },
+        "direction": one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
     }
     rules["significance"]["properties"] |= {
         "a": counted,
         "b": counted,
-        "test": {"enum": list(TESTS), "message": f"test {{value}} is not one of {', '.join(TESTS)}"},
+        "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
         "expect": {
             "const": "significant",
             "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
         },
     }
-    rules["all"]["properties"]["checks"] = {
-        "type": "array",
-        "items": {
-            "type": "object",
-            "properties": {"at": {"const": "all", "message": "a part's at is all (one check over every N) or absent"}},
-        },
-    }
-    kind_is = f"a check's kind is one of {', '.join(CHECK_KINDS)} (got {{value}})"
+    at = {"const": "all", "message": "a part's at is all (one check over every N) or absent"}
+    rules["all"]["properties"]["checks"] = {"type": "array", "items": {"type": "object", "properties": {"at": at}}}
+    kind_is = f"a check's kind is one of {', '.join(KINDS)} (got {{value}})"
     return {
         "type": "object",
         "required": ["kind"],
-        "properties": {"kind": {"enum": list(CHECK_KINDS), "message": kind_is}},
+        "properties": {"kind": one_of(KINDS, kind_is)},
         "message": kind_is,
         "allOf": swm.schema.by_kind("kind", rules),
     }
@@ -843,13 +760,20 @@ def validate(spec: dict, where: str) -> None:
                 )
 
 
+def numbers_of(value) -> list:
+    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
+    if isinstance(value, (dict, list)):
+        return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
+    return [] if value is None else [value]
+
+
 @functools.cache
 def _checker():
     return swm.schema.validator(schema())
 
 
 def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    return CHECK_KINDS[spec["kind"]](e, spec, ns, cfg)
+    return KINDS[spec["kind"]][0](e, spec, ns, cfg)
 
 
 def run(
@@ -871,17 +795,6 @@ def sweep_ablation(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[floa
     return lams, [m.mean("onestep", groups[lam], n, spec["field"]) for lam in lams]
 
 
-def sweep_deadband(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """A model's deadband sweep: (tau, seed mean of ``field`` at tau), optionally only taus
-    within ``taus: [lo, hi]``."""
-    records = m.take("deadband", spec["model"], n)
-    taus = np.asarray(records[0].get("taus"), float)
-    ys = np.mean([r.get(spec["field"]) for r in records], axis=0)
-    lo, hi = spec.get("taus", [-np.inf, np.inf])
-    keep = (taus >= lo) & (taus <= hi)
-    return list(taus[keep]), list(ys[keep])
-
-
 def sweep_fractions(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
     """F1 (or ``field``) of ``base`` trained on each configured fraction of the train
     episodes, then on all of them."""
@@ -895,11 +808,19 @@ def sweep_fractions(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[flo
     return xs, [m.mean("onestep", name, n, field_) for _, name in points] + [m.mean("onestep", spec["base"], n, field_)]
 
 
-def sweep_horizon(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """A rollout curve: (horizon, seed mean of ``field`` at it)."""
-    records = m.take("rollout", spec["model"], n)
-    horizons = records[0].get("horizon")
-    return list(map(float, horizons)), list(np.mean([r.get(spec["field"]) for r in records], axis=0))
+def curve(kind: str, axis: str):
+    """A sweep along a curve that ``kind`` records hold: (their ``axis``, the seed mean of
+    ``field`` at each point), optionally only the points within ``taus: [lo, hi]``."""
+
+    def sweep(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
+        records = m.take(kind, spec["model"], n)
+        xs = np.asarray(records[0].get(axis), float)
+        ys = np.mean([r.get(spec["field"]) for r in records], axis=0)
+        lo, hi = spec.get("taus", [-np.inf, np.inf])
+        keep = (xs >= lo) & (xs <= hi)
+        return list(xs[keep]), list(ys[keep])
+
+    return sweep
 
 
 def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
@@ -908,8 +829,7 @@ def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float]
 
 
 def sweep_counts(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """A quantity (``quantity``) at every object count its metric kind has, in order (a claim
-    over every N: ``at: all``)."""
+    """A quantity at every object count its metric kind has, in order (a claim at ``at: all``)."""
     q = parse(spec["quantity"], "counts sweep")
     ns = m.required_ns(spec["quantity"].get("kind", "onestep"))
     return list(map(float, ns)), [scalar(q(m, k)) for k in ns]
@@ -919,9 +839,9 @@ SWEEPS = {
     "counts": sweep_counts,
     "ablation": sweep_ablation,
     "ladder": sweep_ladder,
-    "deadband": sweep_deadband,
+    "deadband": curve("deadband", "taus"),
     "fractions": sweep_fractions,
-    "horizon": sweep_horizon,
+    "horizon": curve("rollout", "horizon"),
 }
 
 
@@ -969,19 +889,9 @@ def tally(found: dict[int, list[float]]) -> tuple[int, int]:
     return int(sum(sum(v) for v in found.values())), sum(len(v) for v in found.values())
 
 
-def samples(m: Metrics, n: int, spec: dict, cfg: dict) -> list[float]:
+def samples(m: Metrics, n: int, spec: dict) -> list[float]:
     """What a test compares: every episode of a planning condition pooled over its seeds
     (``{of: episodes, model: ..., field: success}``), or a quantity's per-seed values."""
     if spec.get("of") == "episodes":
         return [float(v) for r in m.take("planning", spec["model"], n) for v in r.get(f"per_episode.{spec['field']}")]
-    found = parse(spec, "significance check")(m, n)
-    return list(np.atleast_1d(found))
-
-
-def numbers_of(value) -> list:
-    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
-    if isinstance(value, dict):
-        return [x for v in value.values() for x in numbers_of(v)]
-    if isinstance(value, list):
-        return [x for v in value for x in numbers_of(v)]
-    return [] if value is None else [value]
+    return list(np.atleast_1d(parse(spec, "significance check")(m, n)))

@@ -1,17 +1,10 @@
-"""Each check's counterfactual: the check with the paper's numbers moved past the margin, or its
-compared models (or its direction) swapped. A check whose verdict does not follow its
-counterfactual cannot fail, and the claims job says so (docs/claims.md#every-check-can-fail).
-
-A number is moved to twice itself, or to half where twice is more than its quantity can take
-(a zero to 0.5); a range to [2, 4] times its upper bound, or below its lower one where that is
-more than the quantity can take; the first number of an "about" pair moved the same way. An
-ordering's two sides and a significance test's alternative are swapped, a monotone sweep's
-direction turned. A constant (an architecture count) and an unchecked claim have none.
-"""
+"""Each check's counterfactual (docs/claims.md, "Every check can fail"): the paper's numbers
+moved past the margin, or the compared models, the test's side or the sweep's direction turned;
+a check whose verdict does not follow it cannot fail."""
 
 from __future__ import annotations
 
-from swm.reproduction.checks import possible
+from swm.reproduction.checks import OTHER_SIDE, possible
 
 
 def spelled(x: float) -> str:
@@ -20,7 +13,7 @@ def spelled(x: float) -> str:
 
 
 def away(x, spec: dict) -> str:
-    """``x`` moved past any margin, within what the quantity ``spec`` can take."""
+    """``x`` doubled, or halved where the quantity ``spec`` cannot take twice it (a zero to 0.5)."""
     x, top = float(x), possible(spec)[1]
     return spelled(0.5 if not x else 2 * x if 2 * x <= top else x / 2)
 
@@ -30,6 +23,7 @@ def per_n(paper, move):
 
 
 def beyond(bounds, spec: dict) -> list[float]:
+    """A range of two to four times the upper bound, or below the lower one where the quantity cannot take that."""
     lo, hi = (float(b) for b in bounds)
     top = possible(spec)[1]
     if 4 * hi <= top:
@@ -38,7 +32,6 @@ def beyond(bounds, spec: dict) -> list[float]:
 
 
 FLIPPED = {"increasing": "decreasing", "decreasing": "increasing", "flat": "increasing"}
-OTHER_SIDE = {"greater": "less", "less": "greater"}
 
 
 def moved(check: dict) -> dict | None:

@@ -1,20 +1,7 @@
 """How a number of ours is set against the paper's: equivalence within a stated margin, with
-both sides' noise, the three-way decision, what would decide an undecided comparison, and
-the false-discovery correction over the ledger. The policy is explained in docs/claims.md, and
-``swm.reproduction.policy`` states it in the artifacts' words.
-
-A ``Comparison`` is our value with an interval that carries our noise (the spread of its
-per-seed or per-episode values) and the paper's (its printed ± over its seeds, or our spread
-taken at the paper's seed count, and the rounding of the digits it printed), on a scale that
-keeps the interval possible (log for a positive quantity, logit for one in (0, 1), Wilson
-scores for a success rate), set against a ``band``: the values that count as the paper's.
-
-The decision (two one-sided tests at ``ALPHA``, so the interval at ``LEVEL``): *inside* when
-the interval lies in the band, *outside* when it misses it wholly, otherwise neither; each
-decision has the p-value of its test (the largest alpha at which it would not be taken), and
-``units_to_decide`` says how many seeds (or episodes) of ours would decide it at the observed
-value and spread, or that none can: the paper's own noise is wider than the band.
-"""
+both sides' noise, the three-way decision, what would decide an undecided comparison, and the
+false-discovery correction over the ledger; the policy is docs/claims.md's ("The policy"), and
+``swm.reproduction.policy`` states it in the artifacts' words."""
 
 from __future__ import annotations
 
@@ -33,7 +20,7 @@ INSIDE, OUTSIDE, NEITHER = "inside", "outside", "neither"
 LIMITED = "limited by the paper's precision"
 MOST_UNITS = 10_000  # more seeds (or episodes) than this count as none
 
-# The margin rules, one per kind of statement (each with the fraction m = MARGIN):
+# The margin rules, one per kind of statement (each with the fraction m = MARGIN), as docs/claims.md tables them:
 RULES = {
     "magnitude": "our value within [1 - m, 1 / (1 - m)] of the paper's (80-125 %: the bioequivalence margin, "
     "symmetric on the log scale)",
@@ -47,22 +34,19 @@ RULES = {
 
 
 def band(rule: str, paper: float, margin: float = MARGIN, level: float | None = None) -> tuple[float, float]:
-    """The values that count as the paper's ``paper`` under ``rule`` (``level``: the compared
-    level of "about", the contrast of "near zero")."""
+    """The values that count as the paper's ``paper`` under a margin rule of docs/claims.md
+    (``level``: the compared level of "about", the contrast of "near zero")."""
     if rule == "magnitude":
         lo, hi = paper * (1 - margin), paper / (1 - margin)
         return (min(lo, hi), max(lo, hi))
     if rule in ("about", "near zero"):
         half = margin * abs(level if level is not None else paper)
         return (paper - half, paper + half)
-    if rule == "count":
-        return (paper, paper)
     raise ValueError(f"no margin rule '{rule}'")
 
 
 def margin_percents(margin: float = MARGIN) -> tuple[int, int, int]:
-    """The margin rules of a magnitude and an equality as percents, from ``band``: (80, 125, 20)
-    at m = 0.2, the magnitude's band and the equality's share of the compared level."""
+    """The magnitude's band and the equality's share of the compared level, as percents."""
     lo, hi = band("magnitude", 100.0, margin)
     return round(lo), round(hi), round(band("about", 0.0, margin, 100.0)[1])
 
@@ -104,8 +88,8 @@ IDENTITY = Scale("identity")
 
 
 def scale_for(bounds: tuple[float, float], values: list[float]) -> Scale:
-    """Log for a positive quantity, logit for one in (0, 1), identity for one with no bound; a
-    quantity with a value on its bound stays on the identity scale, its interval clipped."""
+    """Log for a positive quantity, logit for one in (0, 1), identity for one with no bound or
+    with a value on its bound (its interval clipped)."""
     lo, hi = bounds
     inner = all(lo < v < hi for v in values)
     if lo == 0 and hi == 1:
@@ -120,18 +104,15 @@ def scale_for(bounds: tuple[float, float], values: list[float]) -> Scale:
 
 @dataclass(frozen=True)
 class Comparison:
-    """Our value against a band, by a t interval on ``scale``: ``sd`` is the spread of one of
-    our ``units`` (seeds, or episodes), ``paper_var`` the paper's noise (fixed), ``paper_df``
-    its degrees of freedom (None: known, as rounding is; "ours": our spread at the paper's seed
-    count, so it shares our degrees of freedom)."""
+    """Our value against a band, by a t interval on ``scale``."""
 
     ours: float
     bounds: tuple[float, float]
     scale: Scale = IDENTITY
-    sd: float | None = 0.0
+    sd: float | None = 0.0  # the spread of one of our ``units`` (seeds, or episodes)
     units: float = 1
-    paper_var: float = 0.0
-    paper_df: float | str | None = None
+    paper_var: float = 0.0  # the paper's noise, fixed
+    paper_df: float | str | None = None  # its degrees of freedom (None: known; "ours": our spread's)
     unit: str = "seeds"
     detail: dict = field(default_factory=dict)
 
@@ -170,9 +151,8 @@ class Comparison:
 
 @dataclass(frozen=True)
 class RateComparison:
-    """A success rate of ``episodes`` of ours against the paper's ``paper_hits`` of
-    ``paper_episodes``: the difference of the two binomials by Newcombe's hybrid score
-    interval, set on the paper's rate (so the band is on the rate itself)."""
+    """A success rate of ours against the paper's: the difference of the two binomials by
+    Newcombe's hybrid score interval, set on the paper's rate (so the band is on the rate)."""
 
     hits: float
     episodes: float
@@ -234,9 +214,8 @@ def side(c, target: tuple[float, float], level: float = LEVEL, units: float | No
 
 
 def p_value(c, target: tuple[float, float], outcome: str) -> float:
-    """The p-value of a decision: half of one minus the widest level at which the interval still
-    lies ``outcome`` (inside or outside) the target, found by bisection; 1 when not even the
-    point estimate does, 0 for an exact comparison that does."""
+    """Half of one minus the widest level at which the interval still lies ``outcome`` (inside
+    or outside) the target, by bisection: 1 when not even the point estimate does."""
     if side(c, target, 1e-12) != outcome:
         return 1.0
     if c.exact or side(c, target, 1 - 1e-12) == outcome:
@@ -258,8 +237,7 @@ def decide(c, target: tuple[float, float]) -> tuple[str, float]:
 
 def units_to_decide(c, target: tuple[float, float]) -> float | None:
     """The fewest seeds (or episodes) of ours that would decide the comparison at the observed
-    value and spread; math.inf when no number can (the paper's noise is wider than the band,
-    or the value sits on its edge); None when it is decided already or has no spread."""
+    value and spread (math.inf: none can; None: decided already, or no spread)."""
     if not c.known or c.exact or side(c, target) != NEITHER:
         return None
     if side(c.at(1e9), target) == NEITHER:
@@ -277,7 +255,7 @@ def units_to_decide(c, target: tuple[float, float]) -> float | None:
 
 def to_decide(needed: float | None, unit: str, paper_noise: bool = True) -> str | None:
     """What would decide a comparison, as the claims table says it (``paper_noise``: whether the
-    paper's own noise is part of the interval, so that it can be what no count overcomes)."""
+    paper's own noise, which no count overcomes, is in the interval)."""
     if needed is None:
         return None
     if math.isinf(needed):
@@ -292,8 +270,7 @@ METHODS = {"bh": "Benjamini-Hochberg", "by": "Benjamini-Yekutieli"}  # the corre
 
 
 def corrected(ps: list[float | None], method: str = "bh") -> list[float | None]:
-    """The ledger's deciding p-values adjusted for their number (Benjamini-Hochberg; ``by``:
-    Benjamini-Yekutieli, valid however the claims' metrics depend on each other); None stays."""
+    """The ledger's deciding p-values adjusted for their number by ``METHODS[method]``; None stays."""
     given = [i for i, p in enumerate(ps) if p is not None]
     out: list[float | None] = [None] * len(ps)
     if given:

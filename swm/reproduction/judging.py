@@ -1,8 +1,5 @@
-"""Judging the claims: each claim's check run on our metrics against the paper's numbers under
-the claim's protocol (``swm.reproduction.checks``), the ledger's deciding p-values corrected
-over it, the same check on the paper's own numbers, and the summaries over the ledger (the
-counts, the correction, how the reproduced verdicts follow their counterfactuals). A claim
-whose metrics (or object counts) are absent is "not run"."""
+"""Judging the claims: each claim's check (``swm.reproduction.checks``) on our metrics and on the
+paper's own numbers, the deciding p-values corrected over the ledger, and the ledger's summaries."""
 
 from __future__ import annotations
 
@@ -18,8 +15,7 @@ TIMED = "a claim of wall time: judged apart in tables/claims_timed.tex, since no
 
 
 def object_counts(m: Metrics, claim: dict, cfg: dict) -> list[int]:
-    """``at``: a list of counts, ``planning`` (the planning records' N), ``all`` (one value
-    over every count); by default the config's objects."""
+    """The claim's ``at``: counts, ``planning`` (the planning records' N) or ``all`` (every count at once)."""
     at = claim.get("at", cfg.get("objects"))
     if at == "planning":
         return m.ns("planning")
@@ -31,9 +27,8 @@ def object_counts(m: Metrics, claim: dict, cfg: dict) -> list[int]:
 def judge(
     m: Metrics, claim: dict, cfg: dict, paper: Metrics | None = None, exact: bool = False, margin: float = MARGIN
 ) -> checks.Outcome:
-    """The claim's outcome on every seed of ``m`` against ``paper`` (the paper's numbers under
-    the claim's protocol), or "not run" when its metrics (or its object counts) are absent;
-    ``exact``: ``m`` is the paper's own numbers; ``margin``: of every margin rule."""
+    """The claim's outcome on every seed of ``m`` against ``paper`` (``checks.Evidence``), or
+    "not run" when its metrics (or its object counts) are absent."""
     if ("timed" in claim.get("tags", [])) != bool(cfg.get("timed")):
         return checks.Outcome(checks.NOT_RUN, "--", {"why": TIMED})
     ns = object_counts(m, claim, cfg)
@@ -65,9 +60,8 @@ class PaperNumbers:
 def judge_all(
     m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers | None, margin: float = MARGIN, checks_=None
 ) -> list[checks.Outcome]:
-    """Every claim judged on ``m`` (``checks_``: a check per claim in place of its own, None
-    to keep it; ``papers_`` None: against the ledger's numbers alone, not the paper's tables),
-    the deciding p-values corrected over the ledger (``checks.settled``)."""
+    """Every claim judged on ``m``, corrected over the ledger (``checks_``: a check per claim in
+    place of its own, None to keep it; ``papers_`` None: against the ledger's numbers alone)."""
     found = []
     for i, claim in enumerate(claims):
         if checks_ is not None and checks_[i] is not None:
@@ -80,8 +74,8 @@ ON_PAPER = {"reproduced": "reproduced", "self": "contradicts itself", "absent": 
 
 
 def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
-    """The claim's check on the paper's own numbers under its protocol: how it reads there
-    (``ON_PAPER``; any other verdict is a misreading, which the tests refuse) and the outcome."""
+    """The claim's check on the paper's own numbers: how it reads there (``ON_PAPER``; any other
+    verdict is a misreading, which the tests refuse) and the outcome."""
     m = groups.of(claim) if isinstance(groups, PaperNumbers) else PaperNumbers(groups, cfg).of(claim)
     outcome = judge(m, claim, {**cfg, "objects": None}, m, exact=True)
     if outcome.verdict == checks.REPRODUCED:
@@ -102,8 +96,8 @@ def counts(rows: list[dict]) -> dict[str, int]:
 
 
 def correction(rows: list[dict]) -> dict:
-    """The correction's summary: decisions, at most how many expected false, and how many
-    survive Benjamini-Yekutieli (the sensitivity: valid however the claims' metrics depend)."""
+    """The correction's summary: decisions, at most how many expected false, and how many survive
+    the stricter method (valid however the claims' metrics depend on each other)."""
     decided = [r for r in rows if r["verdict"] in checks.DECISIVE]
     by = eq.corrected([r["p"] if r["verdict"] in checks.DECISIVE else None for r in rows], "by")
     return {
@@ -116,8 +110,8 @@ def correction(rows: list[dict]) -> dict:
 
 
 def can_fail(rows: list[dict]) -> dict:
-    """How the reproduced verdicts follow their counterfactuals: each should then be reproduced
-    no longer; ``held``: those still reproduced, ``none``: those with no counterfactual."""
+    """How the reproduced verdicts turn under their counterfactuals (``held``: still reproduced,
+    ``none``: no counterfactual)."""
     reproduced = [r for r in rows if r["verdict"] == checks.REPRODUCED]
     return {
         "reproduced": len(reproduced),

@@ -1,18 +1,5 @@
-"""The claims ledger (``workflow/reference/claims.yaml``): what a claim is, reading it, the
-check of what its causes require, and its plain text as LaTeX.
-
-The ledger lists each claim: its id, section, our paraphrase, the paper's numbers (text),
-optional tags (``qualified``: the paper itself hedges it; ``retracted``: the paper takes it
-back; ``no table``: the paper prints no number behind it; ``timed``: a claim of wall time), the
-object counts it is about (``at``: a list, or ``planning`` for the planning study's N; default
-the config's objects), a check (``swm.reproduction.checks``) and a cause
-(``swm.reproduction.causes``). What a cause asserts beyond its numbers it states in
-``requires``, a list of small checks run wherever the cause is shown: another claim's verdict
-(``{claim: C34, verdict: not reproduced}``) or an order of two macros (``{order: [\\A, '<',
-\\B]}``); one that fails stops the claims verb with one line naming the claim (config
-``unmet_requirement: withhold``, the smoke DAG's, shows what it requires in the cause's place
-instead), so a cause that stopped being true never reaches a reader.
-"""
+"""The claims ledger (``workflow/reference/claims.yaml``, described in docs/claims.md): reading
+it, the check of what its causes require (``requires``, "Causes"), and its plain text as LaTeX."""
 
 from __future__ import annotations
 
@@ -37,8 +24,7 @@ NOT_A_REQUIREMENT = f"a requirement is {{claim: ID, verdict: V}} or {{order: [MA
 
 @functools.cache
 def claim_checker():
-    """A claim's schema: its keys, tags, requirements (``{claim: ID, verdict: V}`` or ``{order:
-    [MACRO, OP, MACRO]}``) and check (``checks.schema``)."""
+    """A claim's schema: its keys, tags, requirements and check (``checks.schema``)."""
     requirement = {
         "type": "object",
         "if": {"required": ["claim"]},
@@ -71,9 +57,8 @@ def claim_checker():
 
 
 def read_ledger(path: str) -> list[dict]:
-    """The ledger's claims, each checked against the claim schema and for what a schema cannot
-    say (ids used once, causes with no typed number and no unescaped LaTeX, requirements
-    naming claims of the ledger); fails naming the file and the claim."""
+    """The ledger's claims, checked against the claim schema and for what it cannot say (ids
+    used once, causes with no typed number nor unescaped LaTeX, requirements of known claims)."""
     try:
         claims = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
@@ -105,8 +90,7 @@ def read_ledger(path: str) -> list[dict]:
 
 
 def unmet(need: dict, verdicts: dict[str, str], causes: Causes) -> str | None:
-    """How a cause's requirement fails on this build (its macros on every seed of the build),
-    or None when it holds."""
+    """How a cause's requirement fails on this build's macros (every seed), or None when it holds."""
     if "claim" in need:
         found = verdicts[need["claim"]]
         return None if found == need["verdict"] else f"{need['claim']} {need['verdict']}, but it is {found}"

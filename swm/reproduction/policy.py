@@ -1,9 +1,6 @@
-"""The verdict policy in the words the artifacts state it: the claims table's caption and the
-report's claims HTML, which name ``EXPLAINED`` (where the policy is explained), and the PDF's
-front page. Their numbers come from ``equivalence`` (the margin's percents, the interval's
-level, the corrections' names) and from results/claims.json (the margin and the correction of a build).
-The HTML and the front page share their line on the correction; the caption words the
-correction and the margin its own way, as the tables of every build so far have it."""
+"""The verdict policy in the words of the claims table's caption, the report's claims HTML (both
+naming ``EXPLAINED``) and the PDF's front page, their numbers from ``equivalence`` and a build's
+results/claims.json; the caption words the correction its own way, as every build's tables have it."""
 
 from __future__ import annotations
 
