@@ -36,7 +36,7 @@ TWO = metrics(
 
 def run(spec: dict, m: Metrics = TWO, ns=(3, 5), cfg=None) -> checks.Outcome:
     checks.validate(spec, "test")
-    return checks.run(m, spec, list(ns), cfg or {})
+    return checks.run_on(checks.Evidence(m), spec, list(ns), cfg or {})
 
 
 RATIO = {"of": "ratio", "num": "dense", "den": "sparse", "field": "l2.overall"}

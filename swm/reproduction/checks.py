@@ -181,17 +181,15 @@ def possible(spec: dict) -> tuple[float, float]:
 
 
 def is_exact(spec: dict) -> bool:
-    """A count the architecture (or the code) fixes, with no noise: parameters, FLOPs, a
-    parameter mismatch, how many runs."""
+    """A count the architecture (or the code) fixes, with no noise: parameters, FLOPs, how many runs."""
     if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
         return is_exact(spec["num"]) and is_exact(spec["den"])
     return spec.get("kind") == "efficiency" or spec.get("of") in ("oc_param_mismatch", "transfer_runs")
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
-    """The records of one seed, and every record of a planning condition that runs once (the
-    same whichever training seed it is compared with); built once per seed, as a ledger reads
-    each seed thousands of times, its ``used`` records fresh each call."""
+    """The records of one seed and of every planning condition that runs once, built once per seed
+    (a ledger reads each seed thousands of times), its ``used`` records fresh each call."""
     if seed not in m.views:
         once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
         kept = m.of_seeds([seed], m.lineage)
@@ -248,9 +246,8 @@ def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
 
 
 def seed_sd(found: list[float], discrete: bool) -> float | None:
-    """The spread of per-seed values: None where none is known (fewer than two, or a planning
-    count every seed gives alike, as seeds can by chance), 0 where a continuous quantity's seeds
-    agree exactly (it is deterministic)."""
+    """The spread of per-seed values: None where none is known (fewer than two, or a count every
+    seed gives alike, as seeds can by chance), 0 where a continuous quantity is deterministic."""
     if len(found) < 2 or (len(set(found)) == 1 and discrete):
         return None
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
@@ -363,9 +360,8 @@ def contrast_level(e: Evidence, spec: dict, n: int) -> float:
 
 @each_n
 def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """Our value against the paper's ``paper`` (one, or one per N), its noise its printed ±
-    (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes``
-    episodes as two binomials (``rate``)."""
+    """Our value against the paper's ``paper`` (one, or one per N), with its printed ±
+    (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes`` by ``rate``."""
     if "episodes" in spec:
         return rate(e, spec, n)
     q = parse(spec["quantity"], "value check")
@@ -485,9 +481,8 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
 
 def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outcome:
-    """A gap claimed above 0, over seeds (paired by seed): reproduced when significant, not
-    reproduced when the reverse is, or when it is shown to be below half the paper's gap (the
-    paper's noise our spread at its seed count)."""
+    """A gap claimed above 0, over seeds (paired by seed): reproduced when significant, not when
+    the reverse is, or when it is shown below half the paper's gap (with the paper's noise)."""
     value, found = per_seed(e, gap, n)
     sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
     c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=units)
@@ -544,9 +539,8 @@ SIGNS = {"increasing": 1, "decreasing": -1, "flat": 1}  # a monotone check's dir
 
 @each_n
 def monotone(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """The sweep moves from its first point to its last the way ``direction`` says (increasing
-    or decreasing; ``every: step``: each step of it), as an ordering; ``flat``: its last point
-    about its first (the "about" margin of the first point's level)."""
+    """The sweep moves from its first point to its last (``every: step``: at each step) the way
+    ``direction`` says, as an ordering; ``flat``: its last point about its first."""
     sweep, sign = SWEEPS[spec["sweep"]["of"]], SIGNS[spec["direction"]]
 
     def step(i: int, j: int):
@@ -579,9 +573,8 @@ OTHER_SIDE = {"greater": "less", "less": "greater"}  # a one-sided test's altern
 
 
 def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """A one-sided (``alternative``, default greater: a above b) test the paper finds
-    significant: reproduced when ours is, not reproduced when the reverse is; undecided with
-    the episodes that would decide it (a's pooled over its seeds, b's grown alike)."""
+    """A one-sided test (``alternative``, default greater: a above b) the paper finds significant:
+    reproduced when ours is, not when the reverse is, else undecided with the episodes to decide."""
     parts = [significant_at(e, spec, n, cfg) for n in ns]
     return combined(parts, "; ".join(p.ours for p in parts), {n: p.detail for n, p in zip(ns, parts)})
 
@@ -776,13 +769,6 @@ def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return KINDS[spec["kind"]][0](e, spec, ns, cfg)
 
 
-def run(
-    m: Metrics, spec: dict, ns: list[int], cfg: dict, paper: Metrics | None = None, paper_seeds: int = 3
-) -> Outcome:
-    """The check on a build's metrics (every seed) against ``paper``, the paper's numbers."""
-    return run_on(Evidence(m, paper, paper_seeds), spec, ns, cfg)
-
-
 # ---------------------------------------------------------------- sweeps and samples
 
 
@@ -872,8 +858,8 @@ def within_layouts(a: dict[int, list[float]], b: dict[int, list[float]], alterna
 
 
 def stratified(m: Metrics, n: int, a: dict, b: dict, alternative: str):
-    """(a's successes, episodes, b's successes, episodes, the p-value within layouts, {seed: p}
-    of each training seed of a against b at that seed, or all of b where b runs once)."""
+    """(a's successes, episodes, b's, the p-value within layouts, {seed: p of a's seed against
+    b's, or all of b where b runs once})."""
     ra, rb = m.take("planning", a["model"], n), m.take("planning", b["model"], n)
     la, lb = by_layout(ra), by_layout(rb)
     b_at = {r.seed: r for r in rb} if m.learned(b["model"], n) else {}

@@ -1,5 +1,6 @@
-"""The claims ledger (``workflow/reference/claims.yaml``, described in docs/claims.md): reading
-it, the check of what its causes require (``requires``, "Causes"), and its plain text as LaTeX."""
+"""The claims ledger (``workflow/reference/claims.yaml``, whose header says what a claim holds):
+reading it, the check of what its causes require (docs/claims.md, "Causes"), and its plain text
+as LaTeX."""
 
 from __future__ import annotations
 
