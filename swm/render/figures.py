@@ -1,22 +1,11 @@
 """Verb `figure`: a figure (PDF, and a PNG beside it) from metric JSON files.
 
-`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`
-- qualitative: scenes (rows) x ground truth / sparse / dense; an object whose move exceeds
-  the change thresholds (`eps_xy` m, `eps_yaw` rad) gets its next pose outlined, and an arrow
-  when it moved more than `eps_xy`.
-- deadband: (a) dense precision/recall/F1 against the deadband tau (log axis), one colour
-  per N, the paper's swept span shaded; (b) dense precision-recall curve over tau (filled
-  where tau is in the paper's span) with sparse's operating point.
-- worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
-  per trained and evaluated N, (c) F1 against the train-episode fraction.
+`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`, NAME a figure
+of ``FIGURES`` (``swm.render.outputs``: what it reads, the settings its --config holds).
 
-The settings a figure takes from --config are those its FIGURES entry names; a figure of
-another module is declared there the same way (``swm.render.outputs``).
-
-Every plotted series is computed inside ``Lineage.series``, named by its panel and series
-(``(a) rollout N=3``, ``sparse``), and recorded as a line of the values it plots
-(``Plotted``); the verb writes that lineage beside the PDF, and ``rebuild`` re-derives it
-for ``swm audit --recompute``.
+Every plotted series is computed inside ``Lineage.series``, named by its panel and series, and
+recorded as the values it plots (``Plotted``), so that ``rebuild`` can re-derive it for
+``swm audit --recompute``.
 """
 
 from __future__ import annotations
@@ -80,8 +69,10 @@ class Band(Plotted):
 
 
 # ---------------------------------------------------------------- qualitative
+# scenes (rows) x the truth and each model (config evaluation.qualitative.models): an object
+# that moved past the change thresholds has its next pose outlined, an arrow when it moved in xy
 
-PANELS = (("truth", "ground truth"), ("sparse", "sparse"), ("dense", "dense"))
+TRUTH = ("truth", "ground truth")  # the first panel: its name for ``panel_data`` and its title
 
 
 def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
@@ -174,6 +165,7 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
 
 
 def qualitative(m: Metrics, cfg: dict):
+    panels = [TRUTH, *((model, text(model)) for model in cfg["models"])]
     scenes = [
         (r, i, scene)
         for n in m.required_ns("qualitative")
@@ -183,10 +175,10 @@ def qualitative(m: Metrics, cfg: dict):
     if not scenes:
         raise PipelineError(f"{m.context}: no qualitative scenes among the inputs")
     fig = style.figure(style.COLUMN_WIDTH * 1.3, 1.45 * len(scenes) + 0.45)
-    axes = fig.subplots(len(scenes), len(PANELS), squeeze=False)
+    axes = fig.subplots(len(scenes), len(panels), squeeze=False)
     for i, (record, index, scene) in enumerate(scenes):
         where = f"N={record.data['n']} seed {record.seed} episode {scene['episode']} step {scene['step']}"
-        for j, (model, title) in enumerate(PANELS):
+        for j, (model, title) in enumerate(panels):
             shown = series(m, where, title, "as stored (one scene)", partial(panel_data, record, index, model))
             scene_panel(axes[i, j], shown, style.colour(model), cfg)
             if i == 0:
@@ -195,9 +187,10 @@ def qualitative(m: Metrics, cfg: dict):
             f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
             fontsize=6,
         )
+    gated = ", ".join(text(model) for model in cfg["models"] if model in scenes[0][2].get("gates", {}))
     fig.supxlabel(
         "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
-        "thick outline: truly changed (ground truth), gate on (sparse)",
+        f"thick outline: truly changed (ground truth), gate on ({gated})",
         fontsize=6,
     )
     return fig
@@ -208,7 +201,7 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
     gate (a model without one outlines nothing)."""
     at = f"scenes.{index}"
     current = record.get(f"{at}.current")
-    if model == "truth":
+    if model == TRUTH[0]:
         nxt, lit = record.get(f"{at}.truth"), record.get(f"{at}.changed")
     else:
         nxt = record.get(f"{at}.predictions.{model}")
@@ -222,6 +215,9 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
 
 
 # ---------------------------------------------------------------- deadband
+# (a) the swept model's precision/recall/F1 against the deadband tau (log axis), a colour per N,
+# the paper's span shaded; (b) its precision-recall curve over tau, beside the operating point
+# of the model that gates
 
 CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
 MM = 1e3  # the sweep is drawn in millimetres
@@ -272,10 +268,8 @@ def swept_model(m: Metrics) -> str:
     return models[0]
 
 
-def operating_point(m: Metrics, n: int) -> Point:
-    (r, sr), (p, sp) = (
-        mean_std(m.values("onestep", "sparse", n, f"detection.{key}")) for key in ("recall", "precision")
-    )
+def operating_point(m: Metrics, model: str, n: int) -> Point:
+    (r, sr), (p, sp) = (mean_std(m.values("onestep", model, n, f"detection.{key}")) for key in ("recall", "precision"))
     return Point(r, p, sr, sp)
 
 
@@ -289,7 +283,7 @@ def paper_range(cfg: dict) -> tuple[float, float]:
 
 def deadband(m: Metrics, cfg: dict):
     low, high = paper_range(cfg)
-    model = swept_model(m)
+    model, (gating,) = swept_model(m), outputs.roles("figures", "deadband", "onestep")
     name = text(model)
     ns = m.required_ns("deadband", model)
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
@@ -339,9 +333,9 @@ def deadband(m: Metrics, cfg: dict):
         point = series(
             m,
             f"(b) precision-recall N={n}",
-            "sparse",
-            "sparse, mean ± sample std over seeds",
-            partial(operating_point, m, n),
+            text(gating),
+            f"{text(gating)}, mean ± sample std over seeds",
+            partial(operating_point, m, gating, n),
         )
         ax_b.errorbar(
             point.recall,
@@ -354,7 +348,7 @@ def deadband(m: Metrics, cfg: dict):
             markeredgecolor="black",
             markeredgewidth=0.5,
             linestyle="none",
-            label=f"sparse, N={n}",
+            label=f"{text(gating)}, N={n}",
         )
     ax_a.set_xscale("log")
     ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
@@ -378,6 +372,8 @@ def deadband(m: Metrics, cfg: dict):
 
 
 # ---------------------------------------------------------------- world model
+# (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1 per trained and
+# evaluated N, (c) F1 against the train-episode fraction
 
 
 def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
@@ -443,11 +439,12 @@ def efficiency_band(m: Metrics, points: list[tuple[float, str]], n: int) -> Band
     return Band.of([100 * f for f, _ in points], np.array(per_model, float).T)
 
 
-def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
+def efficiency_panel(ax, m: Metrics, fractions: dict[str, list], named: str) -> None:
+    """``named``: the model whose object counts and split the panel shows."""
     by_base: dict[str, list[tuple[float, str]]] = {}
     for name, (base, fraction) in fractions.items():
         by_base.setdefault(base, []).append((fraction, name))
-    ns, dashes = m.required_ns("onestep", "sparse"), dict(zip(sorted(by_base), ("-", "--", ":")))
+    ns, dashes = m.required_ns("onestep", named), dict(zip(sorted(by_base), ("-", "--", ":")))
     op = "mean ± sample std of F1 over seeds at each train-episode fraction (%)"
     for i, n in enumerate(ns):
         for base, dash in dashes.items():
@@ -455,7 +452,7 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
             band = series(m, f"(c) efficiency N={n}", text(base), op, partial(efficiency_band, m, points, n))
             band.draw(ax, style.n_colour(i), linestyle=dash, marker="o", markersize=2.5)
     ax.set_xlabel("train episodes (%)")
-    split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", "sparse", n)]))
+    split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", named, n)]))
     ax.set_ylabel(f"F1 ({split}, {subset} subset)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title("(c) sample efficiency", loc="left")
@@ -466,20 +463,22 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
 
 def worldmodel(m: Metrics, cfg: dict):
     """``cfg``: ``rollout`` and ``transfer``, the models of those tables (config ``tables``), and ``fractions``."""
+    (named,) = outputs.roles("figures", "worldmodel", "rollout")
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     ax_a, ax_b, ax_c = fig.subplots(1, 3)
-    rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")), cfg["rollout"])
+    rollout_panel(ax_a, m, min(m.required_ns("rollout", named)), cfg["rollout"])
     transfer_panel(ax_b, m, cfg["transfer"])
-    efficiency_panel(ax_c, m, cfg["fractions"])
+    efficiency_panel(ax_c, m, cfg["fractions"], named)
     return fig
 
 
-# The paper's figures, in its order (swm.render.outputs): what each reads and the settings
-# it takes; a figure's builder is the function of its name.
+# The paper's figures, in its order (swm.render.outputs); a figure's builder is the function of
+# its name. A read of listed models names the roles a builder takes by position (``outputs.roles``).
 FIGURES = {
     "qualitative": {
         "reads": [["qualitative", None]],
         "config": {
+            "models": "evaluation.qualitative.models",
             "box_half_size": "env.box.half_size",
             "table_half": "env.table.half_size.0",
             "eps_xy": "labels.eps_xy",
@@ -487,11 +486,12 @@ FIGURES = {
         },
     },
     "deadband": {
-        "reads": [["deadband", "evaluation.deadband.models"], ["onestep", ["sparse"]]],
+        "reads": [["deadband", "evaluation.deadband.models"], ["onestep", ["sparse"]]],  # the operating point
         "config": {"paper_range": "evaluation.deadband.paper_range"},
     },
     "worldmodel": {
         "reads": [
+            ["rollout", ["sparse"]],  # the model whose object counts and split the panels name
             "table:rollout",
             "table:transfer",
             ["onestep", "fraction_names()"],

@@ -1,28 +1,20 @@
 """The render stage's outputs: every table, figure and macro set, as its module declares it.
 
-A module of ``swm.render`` declares the tables it builds in a top-level literal ``TABLES =
-{NAME: {...}}`` (figures: ``FIGURES``, macro sets: ``MACROS``), read from source like a
-model family or a metric kind (``swm.declared``), so the workflow plans every output without
-importing render code. An output's entry holds
+A module of ``swm.render`` declares its tables in a top-level literal ``TABLES = {NAME: {...}}``
+(figures: ``FIGURES``, macro sets: ``MACROS``), read from source (``swm.declared``), so the
+workflow plans every output without importing render code. An entry holds
 
 - ``reads``: the metric files it reads, a list of ``[KIND, MODELS]`` or ``[KIND, MODELS,
-  OBJECTS]`` (MODELS a list of names or a config source, a dotted key or a name of
-  ``swm.config.DERIVED``, whose dict's keys are the models; OBJECTS a config source too,
-  every N by default; planning kinds name conditions, ``qualitative`` takes no models), or
-  a reference, ``"table:NAME"``, ``"figure:NAME"`` or ``"macros:NAME"``, to what that output
-  reads;
+  OBJECTS]`` (MODELS a list of names, or a config source: a dotted key or a name of
+  ``swm.config.DERIVED`` whose dict's keys are the models; OBJECTS a config source, every N by
+  default; planning kinds name conditions), or a reference to what another output reads,
+  ``"table:NAME"``, ``"figure:NAME"`` or ``"macros:NAME"``;
 - ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}``
   (``swm.config.settings``);
-- ``builder``: the module's function (a macro set's: its list of macros) that builds it,
-  when that is not named as the output.
+- ``builder``: the function (a macro set's: the list of macros) that builds it, when not named as the output.
 
-What an output reads and its settings under a study config are ``swm.render.reads``' (the
-workflow's and the tests', not the verbs': a verb only finds its output's builder here).
-
-A kind's outputs come in order: those of its verb's own module first (``tables.py`` for
-tables), as it lists them, then those of every other module, by module name. So adding a
-table is its module (or an entry and a function in one) and, if it takes settings, their
-config entry; its job and what reads every table (the reproduction) are all it plans.
+A kind's outputs come in order: those of its verb's own module first, then every other
+module's, by module name; ``swm.render.reads`` resolves what each reads under a study config.
 """
 
 from __future__ import annotations

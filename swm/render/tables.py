@@ -1,12 +1,9 @@
 """Verb `table`: one LaTeX table (booktabs, `\\input`-able) from metric JSON files.
 
-`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME a declared table.
-Each builder lists its rows from a `Metrics` index; the caption's seed count and split
-come from the records the builder actually used. Cells are mean ± sample std over seeds
-(the mean alone for one seed); ratios are ratios of those means. A table that needs a
-setting the records do not carry names it in its TABLES entry (the planning table: the
-success radius, `--config '{"success_radius": 0.05}'`); a table of another module is
-declared there the same way (``swm.render.outputs``).
+`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME a table of ``TABLES``
+or of another module (``swm.render.outputs``: what it reads, the settings its --config holds).
+Cells are mean ± sample std over seeds (the mean alone for one seed), ratios ratios of those
+means; a caption's seeds and split are those of the records its table used.
 """
 
 from __future__ import annotations
@@ -42,8 +39,7 @@ class Column:
     sub: str = ""  # second header line
 
     def cell(self, m: Metrics, n: int, row_name: str) -> Cell | str:
-        """The cell at N of the row ``row_name``, computed with its lineage (a column without an
-        operation is text)."""
+        """The cell at N of the row ``row_name``, with its lineage (a column without an operation is text)."""
         op = getattr(self.render, "op", None)
         if op is None:
             return self.render(m, n)
@@ -84,6 +80,13 @@ def times(quantity: Quantity) -> Render:
     return rendered_as(quantity, lambda x: f"${factor(x)}$")
 
 
+def means(models: list[str], quantity: Callable[[str], Quantity], op: str) -> Render:
+    """The seed means of ``models`` at N, two digits, as 'a / b'."""
+    return operation(f"{op}, {' / '.join(map(label, models))}")(
+        lambda m, n: " / ".join(fixed(quantity(model)(m, n), 2) for model in models)
+    )
+
+
 def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
     """A column of one model's ``field`` (``render`` is ``stat`` or ``count``), headed by its label."""
     return Column(label(model), render(model, field), sub)
@@ -91,37 +94,6 @@ def model_column(model: str, render: Callable[[str, str], Render], field: str, s
 
 def blank(m: Metrics, n: int) -> str:
     return "--"
-
-
-# The paper's tables, in its order (swm.render.outputs): what each reads and the settings it
-# takes; a table's builder is the function of its name.
-TABLES = {
-    "headline": {"reads": [["onestep", ["sparse", "dense"]], ["efficiency", ["sparse", "dense"]]]},
-    "ladder": {"reads": [["onestep", "tables.ladder"]], "config": {"models": "tables.ladder"}},
-    "efficiency": {"reads": [["efficiency", ["sparse", "dense"]], ["latency", ["sparse", "dense"]]]},
-    "ablation": {
-        "reads": [["onestep", "ablation_names()", "ablation.objects"]],
-        "config": {"sweep": "ablation_names()"},
-    },
-    "matched": {"reads": [["onestep", ["sparse", "dense_matched"]]]},
-    "oraclegate": {"reads": [["onestep", ["sparse", "noop"]]]},
-    "rollout": {"reads": [["rollout", "tables.rollout"]], "config": {"models": "tables.rollout"}},
-    "transfer": {"reads": [["transfer", "tables.transfer"]], "config": {"models": "tables.transfer"}},
-    "planning": {"reads": [["planning", "planning.conditions"]], "config": {"success_radius": "env.success_radius"}},
-    "planseed": {"reads": [["planning", "planning.conditions"]]},
-}
-
-
-def roles(table: str, kind: str) -> list[str]:
-    """The models a table of fixed roles reads of ``kind``, as TABLES lists them."""
-    return outputs.roles("tables", table, kind)
-
-
-@operation("seed means, sparse / dense")
-def latency(m: Metrics, n: int) -> str:
-    return " / ".join(
-        fixed(mean(model, "latency_ms.median", "latency")(m, n), 2) for model in roles("efficiency", "latency")
-    )
 
 
 def header(lead: str, columns: list[Column]) -> list[str]:
@@ -147,12 +119,48 @@ def per_n_table(m: Metrics, kind: str, primary: str, columns: list[Column]) -> s
     return tabular("@{}" + "c" * (len(columns) + 1) + "@{}", header("$N$", columns), body)
 
 
+def block_title(width: int, title: str) -> str:
+    """A row across the table opening a block of rows."""
+    return row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{{title}}}"])
+
+
 def describe(m: Metrics, spread: bool = True) -> str:
     where = split_phrase(m.used)
     return seeds_phrase(m.used, spread) + (f", {where}" if where else "")
 
 
 # ---------------------------------------------------------------- the tables
+
+# The paper's tables, in its order (swm.render.outputs); a table's builder is the function of
+# its name. A read of listed models names the roles a builder takes by position (``roles``).
+TABLES = {
+    "headline": {"reads": [["onestep", ["sparse", "dense"]], ["efficiency", ["sparse", "dense"]]]},
+    "ladder": {
+        # the rung it argues for (in bold), and one without change detection (no F1)
+        "reads": [["onestep", ["sparse", "noop"]], ["onestep", "tables.ladder"]],
+        "config": {"models": "tables.ladder"},
+    },
+    "efficiency": {"reads": [["efficiency", ["sparse", "dense"]], ["latency", ["sparse", "dense"]]]},
+    "ablation": {
+        "reads": [["onestep", "ablation_names()", "ablation.objects"]],
+        "config": {"sweep": "ablation_names()"},
+    },
+    "matched": {"reads": [["onestep", ["sparse", "dense_matched"]]]},
+    "oraclegate": {"reads": [["onestep", ["sparse", "noop"]]]},
+    "rollout": {
+        # the ratio's numerator over its denominator, and the movers' pair
+        "reads": [["rollout", ["sparse", "dense", "noop"]], ["rollout", "tables.rollout"]],
+        "config": {"models": "tables.rollout"},
+    },
+    "transfer": {"reads": [["transfer", "tables.transfer"]], "config": {"models": "tables.transfer"}},
+    "planning": {"reads": [["planning", "planning.conditions"]], "config": {"success_radius": "env.success_radius"}},
+    "planseed": {"reads": [["planning", "planning.conditions"]]},
+}
+
+
+def roles(table: str, kind: str) -> list[str]:
+    """The models a table reads of ``kind`` by role, as TABLES lists them."""
+    return outputs.roles("tables", table, kind)
 
 
 def headline(m: Metrics) -> Built:
@@ -161,7 +169,7 @@ def headline(m: Metrics) -> Built:
         model_column(sparse, stat, "detection.f1", "F1"),
         model_column(sparse, stat, "l2.overall", "$L_2$"),
         model_column(dense, stat, "l2.overall", "$L_2$"),
-        Column("params", times(ratio(dense, sparse, "params", "efficiency")), "dense/sparse"),
+        Column("params", times(ratio(dense, sparse, "params", "efficiency")), f"{label(dense)}/{label(sparse)}"),
     ]
     body = per_n_table(m, "onestep", sparse, columns)
     caption = (
@@ -171,32 +179,25 @@ def headline(m: Metrics) -> Built:
     return Built(caption, body, tabcolsep="3pt")
 
 
-LADDER_BLOCKS = [  # title, field, whether a rung shows it (no-op has no change detection)
-    ("overall $L_2$", "l2.overall", lambda model: True),
-    ("unchanged-object $L_2$", "l2.unchanged", lambda model: True),
-    ("F1", "detection.f1", lambda model: model != "noop"),
-]
-
-
-def rung_label(model: str) -> str:
-    """The ladder sets sparse, the rung it argues for, in bold."""
-    return f"\\textbf{{{label(model)}}}" if model == "sparse" else label(model)
+LADDER_BLOCKS = [("overall $L_2$", "l2.overall"), ("unchanged-object $L_2$", "l2.unchanged"), ("F1", "detection.f1")]
 
 
 def ladder(m: Metrics, models: list[str]) -> Built:
     """``models``: the rungs, in order (config ``tables.ladder``)."""
-    ns = m.required_ns("onestep", "sparse")
+    argued, undetecting = roles("ladder", "onestep")
+
+    def head(model: str) -> str:
+        return f"\\textbf{{{label(model)}}}" if model == argued else label(model)
+
+    def render(model: str, field: str) -> Render:
+        return blank if field.startswith("detection.") and model == undetecting else stat(model, field, model == argued)
+
+    ns = m.required_ns("onestep", argued)
     body = []
-    for title, field, shown in LADDER_BLOCKS:
-        if body:
-            body.append("\\midrule")
-        body.append(row([f"\\multicolumn{{{len(models) + 1}}}{{@{{}}l}}{{{title}}}"]))
-        columns = [
-            Column(rung_label(model), stat(model, field, bold=model == "sparse") if shown(model) else blank)
-            for model in models
-        ]
-        body += per_n_rows(m, ns, columns, block=title)
-    head = header("$N$", [Column(rung_label(model), blank) for model in models])
+    for title, field in LADDER_BLOCKS:
+        body += ["\\midrule"] if body else []
+        body.append(block_title(len(models) + 1, title))
+        body += per_n_rows(m, ns, [Column(head(model), render(model, field)) for model in models], block=title)
     caption = (
         "Capacity-matched ladder: each rung adds one ingredient (dense-residual: a dense MLP "
         "predicting residuals; \\textsc{oc-abs}: shared per-object MLP, absolute poses; "
@@ -204,31 +205,36 @@ def ladder(m: Metrics, models: list[str]) -> Built:
         "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
         f"thresholded at $\\epsilon_p$); {describe(m)}."
     )
-    return Built(caption, tabular("@{}c" + "c" * len(models) + "@{}", head, body), wide=True)
+    heads = header("$N$", [Column(head(model), blank) for model in models])
+    return Built(caption, tabular("@{}c" + "c" * len(models) + "@{}", heads, body), wide=True)
 
 
 def efficiency(m: Metrics) -> Built:
     sparse, dense = roles("efficiency", "efficiency")
+    pair = roles("efficiency", "latency")
     columns = [
         model_column(sparse, count, "params", "params"),
         model_column(dense, count, "params", "params"),
         Column("param", times(ratio(dense, sparse, "params", "efficiency")), "ratio"),
         model_column(sparse, count, "flops", "FLOPs"),
         model_column(dense, count, "flops", "FLOPs"),
-        Column("lat.\\ (ms)", latency, "sparse/dense"),
+        Column(
+            "lat.\\ (ms)",
+            means(pair, lambda model: mean(model, "latency_ms.median", "latency"), "seed means"),
+            "/".join(map(label, pair)),
+        ),
     ]
     body = per_n_table(m, "efficiency", sparse, columns)
+    setting = {
+        field: "/".join(str(v) for v in sorted({r.data[field] for r in m.used if r.data["kind"] == "latency"}))
+        for field in ("threads", "warmup", "calls")
+    }  # a setting over the records used, e.g. '1', or '1/4' if they differ
     caption = (
         "Efficiency: parameters, forward FLOPs at batch 1, and median CPU latency per call at batch 1 "
-        f"({latency_setting(m, 'threads')} thread(s), {latency_setting(m, 'warmup')} warm-up and {latency_setting(m, 'calls')} "
+        f"({setting['threads']} thread(s), {setting['warmup']} warm-up and {setting['calls']} "
         f"timed calls); {describe(m, spread=False)}."
     )
     return Built(caption, body, tabcolsep="3.5pt")
-
-
-def latency_setting(m: Metrics, field: str) -> str:
-    """The values of a setting over the records used, e.g. '1', or '1/4' if they differ."""
-    return "/".join(str(v) for v in sorted({r.data[field] for r in m.used if r.data["kind"] == "latency"}))
 
 
 ABLATION_COLUMNS = [
@@ -243,17 +249,13 @@ ABLATION_COLUMNS = [
 def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
     groups = ablation_groups(m, sweep)  # (N, lambda_s) -> model
     ns = sorted({n for n, _ in groups})
-    several = len(ns) > 1  # an N column only when the sweep spans several counts
+    lead = ["$N$"] if len(ns) > 1 else []  # an N column only when the sweep spans several counts
     body = []
     for (n, lam), model in groups.items():
         name = f"N={n}, lambda_s={lam:g}"
-        cells = [*([str(n)] if several else []), f"{lam:g}"]
-        for h, sub, field in ABLATION_COLUMNS:
-            with m.lineage.cell(name, plain(f"{h} {sub}"), MEAN_STD) as found:
-                found.text = cell(values(model, field)(m, n))
-            cells.append(found)
+        cells = [*([str(n)] if lead else []), f"{lam:g}"]
+        cells += [Column(h, stat(model, field), sub).cell(m, n, name) for h, sub, field in ABLATION_COLUMNS]
         body.append(row(m.lineage.row(name, cells)))
-    lead = ["$N$"] if several else []
     head = [
         row([*lead, "$\\lambda_s$", *(h for h, _, _ in ABLATION_COLUMNS)]),
         row([*("" for _ in lead), "", *(s for _, s, _ in ABLATION_COLUMNS)]),
@@ -267,10 +269,9 @@ def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
 def matched(m: Metrics) -> Built:
     sparse, matched_dense = roles("matched", "onestep")
     columns = [
-        model_column(sparse, stat, "l2.overall", "$L_2$"),
-        model_column(matched_dense, stat, "l2.overall", "$L_2$"),
-        model_column(sparse, stat, "detection.f1", "F1"),
-        model_column(matched_dense, stat, "detection.f1", "F1"),
+        model_column(model, stat, field, sub)
+        for field, sub in (("l2.overall", "$L_2$"), ("detection.f1", "F1"))
+        for model in (sparse, matched_dense)
     ]
     body = per_n_table(m, "onestep", sparse, columns)
     caption = (
@@ -289,8 +290,8 @@ def oraclegate(m: Metrics) -> Built:
     ]
     body = per_n_table(m, "onestep", sparse, columns)
     caption = (
-        "Changed-object $L_2$ of sparse with its predicted gate and with the ground-truth "
-        f"mask as gate, and of no-op ({describe(m)})."
+        f"Changed-object $L_2$ of {label(sparse)} with its predicted gate and with the ground-truth "
+        f"mask as gate, and of {label(noop)} ({describe(m)})."
     )
     return Built(caption, body)
 
@@ -298,22 +299,19 @@ def oraclegate(m: Metrics) -> Built:
 def rollout(m: Metrics, models: list[str]) -> Built:
     """``models``: its columns' models, in order (config ``tables.rollout``)."""
     h = m.last_horizon()
-
-    @operation(f"seed means at horizon {h}, sparse / no-op")
-    def movers(m: Metrics, n: int) -> str:
-        return " / ".join(fixed(mean_at_end(model, "l2.mover")(m, n), 2) for model in ("sparse", "noop"))
-
-    def overall(model: str) -> Render:
-        return rendered_as(at_end(model, L2), cell)
-
-    versus = times(ratio_at_end("dense", "sparse"))
-    columns = [Column(label(model), overall(model)) for model in models]
-    columns += [Column("sparse vs.", versus, "dense"), Column("movers $L_2$", movers, "sparse / no-op")]
-    body = per_n_table(m, "rollout", "sparse", columns)
+    sparse, dense, noop = roles("rollout", "rollout")
+    movers = means([sparse, noop], lambda model: mean_at_end(model, "l2.mover"), f"seed means at horizon {h}")
+    columns = [Column(label(model), rendered_as(at_end(model, L2), cell)) for model in models]
+    columns += [
+        Column(f"{label(sparse)} vs.", times(ratio_at_end(dense, sparse)), label(dense)),
+        Column("movers $L_2$", movers, f"{label(sparse)} / {label(noop)}"),
+    ]
+    body = per_n_table(m, "rollout", sparse, columns)
     caption = (
         f"Open-loop rollout on held-out trajectories from every start step: per-object pose $L_2$ at horizon {h} "
-        "(yaw wrapped), dense's mean over sparse's, and the mover-only $L_2$ (objects whose pose at the horizon "
-        f"differs from the start by more than the change thresholds), sparse / no-op; {seeds_phrase(m.used)}."
+        f"(yaw wrapped), {label(dense)}'s mean over {label(sparse)}'s, and the mover-only $L_2$ (objects whose pose "
+        "at the horizon differs from the start by more than the change thresholds), "
+        f"{label(sparse)} / {label(noop)}; {seeds_phrase(m.used)}."
     )
     return Built(caption, body, size="\\scriptsize", tabcolsep="2.5pt")
 
@@ -339,11 +337,12 @@ def transfer(m: Metrics, models: list[str]) -> Built:
     held = retention(m, COUNT_INVARIANT, ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     split, subset = (tex_escape("/".join(names)) for names in split_names(m.used))
+    fixed_count = " and ".join(label(model) for model in models if model != COUNT_INVARIANT)
     caption = (
         f"Cross-count transfer: change-detection F1 of models trained at one object count on the {split} split "
-        f"({subset} subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, dense cannot take another "
-        f"count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the diagonal F1 of "
-        f"its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
+        f"({subset} subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, {fixed_count} cannot "
+        f"take another count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the "
+        f"diagonal F1 of its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
     return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))
 
@@ -352,7 +351,6 @@ def transfer(m: Metrics, models: list[str]) -> Built:
 
 # metric field, row or column title, digits: success is a rate over 20 episodes, so two digits are exact
 PLAN_COLUMNS = (("success", "success", 2), ("final_distance", "final dist.\\ (m)", 3))
-POPULATION_NOTE = "the paper's $\\pm$ is the population std"
 
 
 def planning(m: Metrics, success_radius: float) -> Built:
@@ -361,24 +359,23 @@ def planning(m: Metrics, success_radius: float) -> Built:
     body = []
     for round1 in (False, True):  # the prediction-trained models in a block of their own
         if round1:
-            body += ["\\midrule", row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{\\emph{{round 1: prediction-trained}}}}"])]
+            body += ["\\midrule", block_title(width, "\\emph{round 1: prediction-trained}")]
         for name in (k for k in table_conditions(m.models("planning")) if condition(k).round1 == round1):
-            shown = condition(name).label
-            cells = [shown]
-            with m.lineage.cell(plain(shown), "seeds", "the number of seeds with records") as found:
-                found.text = str(len({r.get("seed") for r in m.take("planning", name, n)}))
-            cells.append(found)
+            shown = plain(condition(name).label)
+            with m.lineage.cell(shown, "seeds", "the number of seeds with records") as seeds:
+                seeds.text = str(len({r.get("seed") for r in m.take("planning", name, n)}))
+            cells = [condition(name).label, seeds]
             for field, title, digits in PLAN_COLUMNS:
-                with m.lineage.cell(plain(shown), plain(title), MEAN_STD) as found:
+                with m.lineage.cell(shown, plain(title), MEAN_STD) as found:
                     found.text = cell(values(name, field, "planning")(m, n), digits)
                 cells.append(found)
-            body.append(row(m.lineage.row(plain(shown), cells)))
+            body.append(row(m.lineage.row(shown, cells)))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_COLUMNS)])]
     caption = (
         f"Planning on the push-to-goal task ($N{{=}}{n}$ objects; success: box 0 within "
         f"{100 * success_radius:g}\\,cm of the goal): success rate and final box--goal distance, "
         f"{episodes_phrase(m.used)}; {seeds_phrase(m.used)} (seeds: how many a condition ran), where "
-        f"{POPULATION_NOTE}. Round 1: the models trained for prediction, under the same planner."
+        "the paper's $\\pm$ is the population std. Round 1: the models trained for prediction, under the same planner."
     )
     return Built(caption, tabular("@{}l" + "c" * (width - 1) + "@{}", head, body))
 
@@ -390,13 +387,11 @@ def planseed(m: Metrics) -> Built:
     seeds = sorted({seed for found in records.values() for seed in found})
     body = []
     for field, title, digits in PLAN_COLUMNS:
-        if body:
-            body.append("\\midrule")
-        body.append(row([f"\\multicolumn{{{len(seeds) + 2}}}{{@{{}}l}}{{{title}}}"]))
+        body += ["\\midrule"] if body else []
+        body.append(block_title(len(seeds) + 2, title))
         for name in learned:
-            shown = condition(name).label
-            row_name = f"{plain(title)}: {plain(shown)}"
-            cells = [shown]
+            row_name = f"{plain(title)}: {plain(condition(name).label)}"
+            cells = [condition(name).label]
             for s in seeds:
                 if s not in records[name]:
                     cells.append("--")

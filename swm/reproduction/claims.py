@@ -1,17 +1,10 @@
 """Verb `claims`: every claim of the paper with a verdict computed from our metrics.
 
-`python -m swm claims --ledger workflow/reference/claims.yaml --out tables/claims.tex
---json results/claims.json --config '{"seeds": [...], "objects": [...], "fractions": {...}}'
-METRIC_FILES...`
-
-The ledger (``swm.reproduction.ledger``) is read, every claim judged
-(``swm.reproduction.judging``), and judged again at the other margins, under its
-counterfactual and along the robustness axes (``swm.reproduction.axes``); this module renders
-the verdicts. The table is a longtable of (id, claim, paper, ours, verdict) with a line below
-where a claim needs one: its cause (``swm.reproduction.causes``) when it does not hold or
-holds in direction only, why it was not run, or what would decide it. Every cell has lineage
-(`swm audit tables/claims.tex --row C12 --col ours`), and `rebuild` re-derives the verdicts
-for `--recompute`.
+The ledger (``swm.reproduction.ledger``) is read, every claim judged (``swm.reproduction.judging``)
+and judged again at the other margins, under its counterfactual and along the robustness axes
+(``swm.reproduction.axes``); this module renders the verdicts as a longtable with a line below a
+claim that needs one (its cause, why it was not run, what would decide it), every cell with
+lineage, and as JSON.
 """
 
 from __future__ import annotations

@@ -1,14 +1,10 @@
-"""Verb `compare`: the paper's reported numbers beside ours, cell by cell.
+"""Verb `compare`: the paper's reported numbers beside ours, cell by cell, a table per paper table.
 
-`python -m swm compare --paper workflow/reference/paper.yaml --out tables/comparison.tex
---config '{"seeds": [...], ...}' METRIC_FILES...` writes one LaTeX table per paper table.
-A row names a metric field of a model (ours: mean ± sample std over the seeds the paper used
-for that table, "all" meaning the config's seeds; a row's own `seeds` override the group's,
-as for a per-seed value or a planning condition that runs once) or a macro of numbers.tex (a
-derived number such as a ratio or the transfer retention, computed by numbers.tex's own code
-from those seeds only). For L2 fields a second column repeats ours under the released code's
-unwrapped-yaw convention, the likeliest source of the gap (only in groups of kinds that have
-it). Cells we did not run (e.g. in the smoke DAG) show "--": the comparison never fills a gap.
+A row of the paper file names a metric field of a model (ours: mean ± sample std over the
+seeds the paper used, "all" the config's, a row's own `seeds` overriding its group's) or a
+macro of numbers.tex (a derived number, computed by numbers.tex's code from those seeds). L2
+fields are shown again with yaw unwrapped, the released code's convention. A cell we did not
+run shows "--": the comparison never fills a gap.
 """
 
 from __future__ import annotations

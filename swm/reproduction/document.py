@@ -1,37 +1,14 @@
 """Verb `reproduction`: one PDF of the whole reproduction, compiled with pdflatex, and the
 paper's claims as HTML for the Snakemake report.
 
-`python -m swm reproduction --out reports/reproduction.pdf --tex reports/reproduction.tex
---html reports/claims.html --claims results/claims.json --claims-table tables/claims.tex
---comparison tables/comparison.tex --macros tables/numbers.tex tables/timing.tex
---latex-log LOG --config '{"study": CONFIG}' TABLES... FIGURES...`
-
-The rule passes every table of ``TABLE_INPUTS`` and every figure of ``FIGURE_INPUTS``
-(`workflow/rules/render.smk`, the rule in `workflow/rules/reproduction.smk`) in their order, so a table or figure added there appears here
-with no edit. The document (``--tex``, generated prose only) has:
-- a front page: the git commit (this job's provenance), the config hash, the seeds and the
-  object counts of the study config, the number of claims per verdict and the correction over
-  the ledger (how many decided, at most how many of them expected false under
-  Benjamini-Hochberg, how many survive Benjamini-Yekutieli; "not recorded" for a claims file
-  from before the correction); each of them a ``\\newcommand`` of the preamble. The config hash is the sha-256 of the study config this
-  job's --config carries (config.yaml with any profile's overrides and the schema's defaults
-  filled in, as Snakemake parsed it), as JSON with sorted keys and no spaces;
-- the claims table, every table where it is input (tables are redefined not to float, so
-  each stands in the order given), the comparison with the paper, every figure.
-The macro files (numbers.tex, timing.tex) are input in the preamble, so the claims table and
-any table may use their macros.
-
-pdflatex runs in a scratch directory, twice and again while LaTeX asks for a rerun, with no
-dates, no trailer ID and no pdfTeX file names in the PDF (``\\pdfinfoomitdate``,
-``\\pdftrailerid{}``, ``\\pdfsuppressptexinfo``, and SOURCE_DATE_EPOCH with
-FORCE_SOURCE_DATE for anything that reads the date): the same inputs give the same bytes.
-The provenance is the PDF's Subject, as the figures carry it. A LaTeX error ends in one line
-naming the file and line where it happened and the LaTeX log, which --latex-log keeps.
-
-The HTML (``--html``) is the claims of results/claims.json, a line each (what would decide an
-undecided one, its p-values and its verdicts at the other margins on demand), after the counts
-and the correction, for the report's landing page and the caption of its result
-(`workflow/report/`).
+The rule (`workflow/rules/reproduction.smk`) passes every table and figure in order, so one
+added to the render stage appears here with no edit. The document (``--tex``) is a front page
+of the build's identifiers and verdict counts (each a ``\\newcommand`` of the preamble, which
+also inputs the macro files), the claims, the robustness table, every table (set where it is
+input, not floated), the comparison with the paper and every figure. pdflatex runs with no
+dates, trailer ID or file names in the PDF, so the same inputs give the same bytes; the
+provenance is the PDF's Subject. The HTML (``--html``) is a line per claim of --claims, its
+details on demand, for the report's landing page (`workflow/report/`).
 """
 
 from __future__ import annotations
@@ -57,7 +34,8 @@ from swm.results.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
-SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
+SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}  # for anything that reads the date
+PDFLATEX_OPTIONS = ("-interaction=nonstopmode", "-halt-on-error", "-file-line-error")  # one line per error
 
 
 ARGUMENTS = verb.arguments(
@@ -359,21 +337,9 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
     with tempfile.TemporaryDirectory(prefix="swm-reproduction.") as scratch:
         log_path = Path(scratch) / "reproduction.log"
         for passes in range(1, MAX_PASSES + 1):
+            command = [pdflatex, *PDFLATEX_OPTIONS, f"-output-directory={scratch}", "-jobname=reproduction", tex]
             done = subprocess.run(
-                [
-                    pdflatex,
-                    "-interaction=nonstopmode",
-                    "-halt-on-error",
-                    "-file-line-error",
-                    f"-output-directory={scratch}",
-                    "-jobname=reproduction",
-                    tex,
-                ],
-                env=env,
-                stdin=subprocess.DEVNULL,
-                capture_output=True,
-                text=True,
-                errors="replace",
+                command, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace"
             )
             log = log_path.read_text(errors="replace") if log_path.exists() else done.stdout
             write_text(latex_log, log)
@@ -474,19 +440,8 @@ def claims_html(
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    prov = job.provenance(
-        inputs=[
-            args.claims,
-            args.claims_table,
-            args.claims_timed,
-            args.robustness,
-            args.robustness_table,
-            args.comparison,
-            *args.macros,
-            *tables,
-            *figures,
-        ]
-    )
+    read = ("claims", "claims_table", "claims_timed", "robustness", "robustness_table", "comparison")
+    prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
     counts, claims, correction, margin = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     study = job.config["study"]

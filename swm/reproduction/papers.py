@@ -1,17 +1,12 @@
 """The paper's own numbers (``workflow/reference/paper.yaml``) as metric records, so that the
-claims ledger's checks run on the paper's tables exactly as on our metrics: a check that fails
-on the paper's own numbers reads the claim wrong, unless the ledger says the paper disagrees
-with itself there.
+claims' checks run on the paper's tables exactly as on our metrics: a check that fails on the
+paper's own numbers reads the claim wrong, unless the ledger says the paper disagrees with itself.
 
-A claim's protocol picks the paper's numbers it is judged on: a claim over every seed takes a
-table's per-seed values where the paper prints them (App. G's planning seeds) and otherwise
-its mean over seeds (one record); a claim of seed 0 takes the seed-0 tables. Where the paper
-prints a number under one protocol only, the other protocol takes it, as the paper's own text
-does (it sets its 3-seed sparse error beside the seed-0 no-op). A planning rate becomes that
-many successes of the condition's episodes (``episodes``, default 20). The paper's numbers
-were made under the released code's definitions, so they also stand for our variants that
-follow those: the one-step error with yaw unwrapped, the conditions on the released code's
-layout and action streams (``_authors``).
+A claim over every seed takes a table's per-seed values where the paper prints them and its
+mean over seeds otherwise; a claim of seed 0 the seed-0 tables; a number printed under one
+protocol only serves the other too, as the paper's text does. A planning rate becomes that many
+successes of its episodes. The paper's numbers stand for our variants that follow the released
+code's definitions too (yaw unwrapped, the ``_authors`` conditions).
 """
 
 from __future__ import annotations

@@ -1,25 +1,15 @@
 """Verb `robustness`: how sure each verdict is, claim by claim, along every axis we can move.
 
-`python -m swm robustness --claims results/claims.json --references REF... --out
-tables/robustness.tex --json results/robustness.json --config '{}'`
-
-Per claim: its verdict at the paper's seeds (0-2), how many of the verdicts with one seed
-left out agree (``swm.reproduction.axes.leave_one_out``), its verdict at all the build's seeds (a ten-seed
-build), under each reference build (another MuJoCo version: a dated file of that build's
-verdicts, ``workflow/reference/builds/``), and with pose error scored on upright boxes only
-(claims about pose error, one-step or rollout). A verdict is robust when every axis that applies agrees
-with it; what moves one that is not is named, axis by axis.
-
-One seed out judges n - 1 of the build's n seeds (at three seeds, two: one degree of freedom,
-where t(0.95, 1) = 6.31 and only a large effect decides), which the caption says beside it. A
-reference judged under the earlier policy (its verdicts named "holds", "inconclusive", ...:
-``checks.EARLIER``) is shown marked with an asterisk and compared with nothing: comparing two
-policies' verdicts would count a change of policy as a change of MuJoCo. Rebuild the reference
-under this policy to compare it.
+Per claim: its verdict at the paper's seeds, with one seed left out in turn
+(``swm.reproduction.axes``), at all the build's seeds, under each reference build (another
+MuJoCo version: ``workflow/reference/builds/``) and with pose error on upright boxes only. A
+verdict is robust when every axis that applies agrees; what moves one that is not is named. A
+reference judged under the earlier policy (``checks.EARLIER``) is shown marked and compared
+with nothing, lest a change of policy count as a change of MuJoCo.
 
 A reference is made from another build's results/claims.json by
 `python -m swm.reproduction.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
-(docs/environment.md gives the whole recipe for the MuJoCo version the lock did not choose).
+(docs/environment.md gives the whole recipe).
 """
 
 from __future__ import annotations
