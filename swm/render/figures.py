@@ -93,68 +93,34 @@ class Scene(Plotted):
     pusher: list
 
 
+SURFACE = {"facecolor": style.SCENE["table"], "edgecolor": style.SCENE["table_edge"]}  # the table, the paper's span
+# an arrow at true length in data units, and a dot at its tip that keeps a displacement far
+# shorter than a box visible without lengthening it
+ARROW = {"angles": "xy", "scale_units": "xy", "scale": 1, "width": 0.007, "headwidth": 3, "headlength": 3.5}
+TIP = {"marker": "o", "markersize": 2.2, "linestyle": "none", "zorder": 3}
+NEXT_POSE = {"closed": True, "fill": False, "linewidth": 0.6, "linestyle": (0, (2, 1.5)), "zorder": 2}
+
+
 def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
     half, table = cfg["box_half_size"], cfg["table_half"]
-    ax.add_patch(
-        Rectangle(
-            (-table, -table),
-            2 * table,
-            2 * table,
-            facecolor=style.SCENE["table"],
-            edgecolor=style.SCENE["table_edge"],
-            linewidth=0.8,
-            zorder=0,
-        )
-    )
+    ax.add_patch(Rectangle((-table, -table), 2 * table, 2 * table, **SURFACE, linewidth=0.8, zorder=0))
     ax.plot(*scene.goal, marker="*", markersize=8, color=style.SCENE["goal"], zorder=2, linestyle="none")
     ax.plot(*scene.pusher, marker="o", markersize=5, color=style.SCENE["pusher"], zorder=4, linestyle="none")
     arrows = []
     for cur, new, lit in zip(scene.current, scene.next, scene.outlined):
-        ax.add_patch(
-            Polygon(
-                corners(*cur, half),
-                closed=True,
-                facecolor=style.SCENE["box"],
-                edgecolor=colour if lit else style.SCENE["box_edge"],
-                linewidth=1.6 if lit else 0.6,
-                zorder=1,
-            )
+        edge = (
+            {"edgecolor": colour, "linewidth": 1.6} if lit else {"edgecolor": style.SCENE["box_edge"], "linewidth": 0.6}
         )
+        ax.add_patch(Polygon(corners(*cur, half), closed=True, facecolor=style.SCENE["box"], **edge, zorder=1))
         dx, dy = new[0] - cur[0], new[1] - cur[1]
         if math.hypot(dx, dy) > cfg["eps_xy"] or abs(wrap_angle(new[2] - cur[2])) > cfg["eps_yaw"]:
-            ax.add_patch(
-                Polygon(
-                    corners(*new, half),
-                    closed=True,
-                    fill=False,
-                    edgecolor=colour,
-                    linewidth=0.6,
-                    linestyle=(0, (2, 1.5)),
-                    zorder=2,
-                )
-            )
+            ax.add_patch(Polygon(corners(*new, half), edgecolor=colour, **NEXT_POSE))
         if math.hypot(dx, dy) > cfg["eps_xy"]:
             arrows.append((cur[0], cur[1], dx, dy))
     if arrows:
         x, y, u, v = np.array(arrows).T
-        # True length in data units. A dot of fixed size at every arrow's tip keeps displacements
-        # far shorter than a box visible without lengthening them.
-        ax.quiver(
-            x,
-            y,
-            u,
-            v,
-            angles="xy",
-            scale_units="xy",
-            scale=1,
-            color=colour,
-            width=0.007,
-            headwidth=3,
-            headlength=3.5,
-            headaxislength=3,
-            zorder=3,
-        )
-        ax.plot(x + u, y + v, marker="o", markersize=2.2, color=colour, linestyle="none", zorder=3)
+        ax.quiver(x, y, u, v, color=colour, **ARROW, headaxislength=3, zorder=3)
+        ax.plot(x + u, y + v, color=colour, **TIP)
     ax.set_xlim(-table * 1.04, table * 1.04)
     ax.set_ylim(-table * 1.04, table * 1.04)
     ax.set_aspect("equal")
@@ -221,6 +187,9 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
 
 CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
 MM = 1e3  # the sweep is drawn in millimetres
+DOT = {"marker": "o", "markersize": 2.5}  # a tau of the precision-recall curve: filled in the paper's span
+HOLLOW = {**DOT, "markerfacecolor": "white", "markeredgewidth": 0.6}
+STAR = {"marker": "*", "markersize": 9, "markeredgecolor": "black", "markeredgewidth": 0.5, "linestyle": "none"}
 PAPER_RANGE = "paper's range"
 
 
@@ -288,68 +257,26 @@ def deadband(m: Metrics, cfg: dict):
     ns = m.required_ns("deadband", model)
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
-    band = ax_a.axvspan(
-        low,
-        high,
-        facecolor=style.SCENE["table"],
-        edgecolor=style.SCENE["table_edge"],
-        linewidth=0.5,
-        zorder=0,
-        label=PAPER_RANGE,
-    )
+    band = ax_a.axvspan(low, high, **SURFACE, linewidth=0.5, zorder=0, label=PAPER_RANGE)
     ax_a.text(
         math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6, color=style.SCENE["table_edge"]
     )
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
         for key, _, dash in CURVES:
-            curve = series(
-                m,
-                f"(a) deadband N={n}",
-                key,
-                f"{name}, mean ± sample std over seeds at each tau (mm)",
-                partial(sweep, m, model, n, key, MM),
-            )
+            op = f"{name}, mean ± sample std over seeds at each tau (mm)"
+            curve = series(m, f"(a) deadband N={n}", key, op, partial(sweep, m, model, n, key, MM))
             curve.draw(ax_a, colour, linestyle=dash)
-        pr = series(
-            m,
-            f"(b) precision-recall N={n}",
-            name,
-            f"{name}, mean recall and precision over seeds at each tau (mm)",
-            partial(pr_curve, m, model, n),
-        )
+        panel = f"(b) precision-recall N={n}"
+        op = f"{name}, mean recall and precision over seeds at each tau (mm)"
+        pr = series(m, panel, name, op, partial(pr_curve, m, model, n))
         inside = (pr.tau >= low * (1 - 1e-9)) & (pr.tau <= high * (1 + 1e-9))
-        ax_b.plot(
-            pr.recall,
-            pr.precision,
-            color=colour,
-            marker="o",
-            markersize=2.5,
-            markerfacecolor="white",
-            markeredgewidth=0.6,
-            label=f"{name}, N={n}",
-        )
-        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5, linestyle="none")
-        point = series(
-            m,
-            f"(b) precision-recall N={n}",
-            text(gating),
-            f"{text(gating)}, mean ± sample std over seeds",
-            partial(operating_point, m, gating, n),
-        )
-        ax_b.errorbar(
-            point.recall,
-            point.precision,
-            xerr=point.recall_std,
-            yerr=point.precision_std,
-            color=colour,
-            marker="*",
-            markersize=9,
-            markeredgecolor="black",
-            markeredgewidth=0.5,
-            linestyle="none",
-            label=f"{text(gating)}, N={n}",
-        )
+        ax_b.plot(pr.recall, pr.precision, color=colour, **HOLLOW, label=f"{name}, N={n}")
+        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, **DOT, linestyle="none")
+        op = f"{text(gating)}, mean ± sample std over seeds"
+        point = series(m, panel, text(gating), op, partial(operating_point, m, gating, n))
+        errors = {"xerr": point.recall_std, "yerr": point.precision_std}
+        ax_b.errorbar(point.recall, point.precision, **errors, color=colour, **STAR, label=f"{text(gating)}, N={n}")
     ax_a.set_xscale("log")
     ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
     ax_a.set_ylabel(f"{name}, pooled over slots")
@@ -364,7 +291,7 @@ def deadband(m: Metrics, cfg: dict):
     ax_b.set_xlim(-0.02, 1.02)
     ax_b.set_ylim(-0.02, 1.02)
     marks = [
-        Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face, label=label)
+        Line2D([], [], color="black", **DOT, linestyle="none", markerfacecolor=face, label=label)
         for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))
     ]
     style.legend_below(ax_b, handles=[*ax_b.get_legend_handles_labels()[0], *marks], ncol=2, fontsize=6)

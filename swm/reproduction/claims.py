@@ -194,23 +194,21 @@ def claims_text(
         "of the paper says otherwise than its text). One seed out: of the verdicts on every seed but one, in turn, "
         "how many agree (at three seeds it judges two)."
     )
+    label = f"tab:claims{'-timed' if timed else ''}"
+    return latex_header(prov) + longtable(COLUMNS, caption, label, head, body, first_head=True)
+
+
+def longtable(columns: str, caption: str, label: str, head: str, body: list[str], first_head: bool = False) -> str:
+    """A footnotesize longtable, ``head`` atop every page (``first_head``: set apart on the first)."""
+    heads = ["\\toprule", head, "\\midrule"]
     lines = [
-        f"\\begin{{longtable}}{{{COLUMNS}}}",
-        f"\\caption{{{caption}}}\\label{{tab:claims{'-timed' if timed else ''}}}\\\\",
-        "\\toprule",
-        head,
-        "\\midrule",
-        "\\endfirsthead",
-        "\\toprule",
-        head,
-        "\\midrule",
-        "\\endhead",
-        "\\bottomrule",
-        "\\endfoot",
-        *body,
-        "\\end{longtable}",
+        f"\\begin{{longtable}}{{{columns}}}",
+        f"\\caption{{{caption}}}\\label{{{label}}}\\\\",
+        *heads,
+        *(["\\endfirsthead", *heads] if first_head else []),
+        *["\\endhead", "\\bottomrule", "\\endfoot", *body, "\\end{longtable}"],
     ]
-    return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    return "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, dict]:

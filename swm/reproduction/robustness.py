@@ -29,6 +29,7 @@ from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
 from swm.results.latex import ragged_columns, row
 from swm.reproduction.axes import agreement
+from swm.reproduction.claims import longtable
 from swm.reproduction.judging import PAPER_SEEDS
 from swm.reproduction.ledger import plain_tex
 from swm.verb import Contract
@@ -104,6 +105,20 @@ def assess(row: dict, references: list[dict], seeds: int) -> dict:
     return {"id": row["id"], "verdict": base, "axes": axes, "robust": base != NOT_RUN and not moves, "moves": moves}
 
 
+def table_row(found: dict) -> list[str]:
+    """A claim's row: its id, verdict, each axis's (one seed out as how many agree), whether it is robust, what moves it."""
+    one_out, *others = found["axes"].values()
+    robust = "--" if found["verdict"] == NOT_RUN else "yes" if found["robust"] else "no"
+    return [
+        found["id"],
+        SHORT[found["verdict"]],
+        agreement(one_out),
+        *map(short, others),
+        robust,
+        plain_tex("; ".join(found["moves"])),
+    ]
+
+
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
     """The robustness table and the JSON document of every claim's axes."""
     document = read_json(args["claims"], required=("kind", "claims", "provenance"))
@@ -112,27 +127,8 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
     found = [assess(r, references, seeds) for r in document["claims"]]
     ran = [f for f in found if f["verdict"] != NOT_RUN]
     robust = sum(f["robust"] for f in found)
-    heads = [
-        "id",
-        "verdict",
-        "one seed out",
-        *(a for a in found[0]["axes"] if a != "one seed out"),
-        "robust",
-        "moved by",
-    ]
-    body = [
-        row(
-            [
-                f["id"],
-                SHORT[f["verdict"]],
-                agreement(f["axes"]["one seed out"]),
-                *(short(v) for a, v in f["axes"].items() if a != "one seed out"),
-                "--" if f["verdict"] == NOT_RUN else "yes" if f["robust"] else "no",
-                plain_tex("; ".join(f["moves"])),
-            ]
-        )
-        for f in found
-    ]
+    heads = ["id", "verdict", *found[0]["axes"], "robust", "moved by"]  # one seed out is the first axis
+    body = [row(table_row(f)) for f in found]
     refs = "; ".join(
         f"{reference_label(r)}: built {r['made']} at {r['build']['commit'][:7]}"
         + (", judged under the earlier policy" if earlier(r) else "")
@@ -155,20 +151,10 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
         "on upright boxes only (a tilted box's yaw is not its heading: a verdict that moves there rests on tilted "
         "boxes); -- where the axis does not apply." + marked
     )
-    lines = [
-        f"\\begin{{longtable}}{{{columns(len(heads) - 4)}}}",
-        f"\\caption{{{plain_tex(caption)}}}\\label{{tab:robustness}}\\\\",
-        "\\toprule",
-        row(heads),
-        "\\midrule",
-        "\\endhead",
-        "\\bottomrule",
-        "\\endfoot",
-        *body,
-        "\\end{longtable}",
-    ]
     record = prov()
-    text = latex_header(record) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    text = latex_header(record) + longtable(
+        columns(len(heads) - 4), plain_tex(caption), "tab:robustness", row(heads), body
+    )
     return text, {"kind": "robustness", "robust": robust, "ran": len(ran), "claims": found, "provenance": record}
 
 
