@@ -69,7 +69,7 @@ class Band(Plotted):
 
 
 # ---------------------------------------------------------------- qualitative
-# scenes (rows) x the truth and each model (config evaluation.qualitative.models): an object
+# scenes (rows) x the truth and each model of the declaration: an object
 # that moved past the change thresholds has its next pose outlined, an arrow when it moved in xy
 
 TRUTH = ("truth", "ground truth")  # the first panel: its name for ``panel_data`` and its title
@@ -131,7 +131,8 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
 
 
 def qualitative(m: Metrics, cfg: dict):
-    panels = [TRUTH, *((model, text(model)) for model in cfg["models"])]
+    models = outputs.roles("figures", "qualitative", "qualitative")
+    panels = [TRUTH, *((model, text(model)) for model in models)]
     scenes = [
         (r, i, scene)
         for n in m.required_ns("qualitative")
@@ -153,7 +154,7 @@ def qualitative(m: Metrics, cfg: dict):
             f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
             fontsize=6,
         )
-    gated = ", ".join(text(model) for model in cfg["models"] if model in scenes[0][2].get("gates", {}))
+    gated = ", ".join(text(model) for model in models if model in scenes[0][2].get("gates", {}))
     fig.supxlabel(
         "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
         f"thick outline: truly changed (ground truth), gate on ({gated})",
@@ -403,9 +404,8 @@ def worldmodel(m: Metrics, cfg: dict):
 # its name. A read of listed models names the roles a builder takes by position (``outputs.roles``).
 FIGURES = {
     "qualitative": {
-        "reads": [["qualitative", None]],
+        "reads": [["qualitative", ["sparse", "dense"]]],  # the panels' models, of evaluation.qualitative.models
         "config": {
-            "models": "evaluation.qualitative.models",
             "box_half_size": "env.box.half_size",
             "table_half": "env.table.half_size.0",
             "eps_xy": "labels.eps_xy",
