@@ -313,18 +313,13 @@ def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
 def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
     inset = ax.inset_axes([0.1, 0.5, 0.38, 0.42])
     op = "mean ± sample std over seeds at each horizon"
+    movers_op = f"{op}, movers only (-- where none moved)"
     for model in models:
         colour = style.colour(model)
         overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
         overall.draw(ax, colour, label=text(model))
-        movers = series(
-            m,
-            f"(a) rollout movers N={n}",
-            text(model),
-            f"{op}, movers only (-- where none moved)",
-            partial(rollout_band, m, model, n, "l2.mover"),
-        )
-        movers.draw(inset, colour)
+        movers = partial(rollout_band, m, model, n, "l2.mover")
+        series(m, f"(a) rollout movers N={n}", text(model), movers_op, movers).draw(inset, colour)
     ax.set_xlabel("horizon (steps)")
     ax.set_ylabel("per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
@@ -342,14 +337,11 @@ def transfer_panel(ax, m: Metrics, models: list[str]) -> None:
     ns = m.required_ns("transfer", COUNT_INVARIANT)
     rows = [(model, trained) for model in models for trained in m.required_ns("transfer", model)]
     op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
-    grid = np.array(
-        [
-            series(
-                m, f"(b) transfer trained N={trained}", text(model), op, partial(transfer_row, m, model, trained, ns)
-            ).mean
-            for model, trained in rows
-        ]
-    )
+    grid = []
+    for model, trained in rows:
+        f1 = partial(transfer_row, m, model, trained, ns)
+        grid.append(series(m, f"(b) transfer trained N={trained}", text(model), op, f1).mean)
+    grid = np.array(grid)
     ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
     for i in range(len(rows)):
         for j in range(len(ns)):

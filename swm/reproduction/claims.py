@@ -48,11 +48,9 @@ COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, cla
 def render_rows(
     m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
-    """The table's body (a row per claim, a line below where it needs one), the JSON rows and
-    the causes' macros; ``paper``: the paper's numbers (``compare.read_paper``), each claim's
-    check run on them too and judged against them; a ``withheld`` claim's cause is replaced by
-    the requirement it fails. The verdicts are settled over the whole ledger (the correction),
-    so every claim is judged before any row is written."""
+    """The table's body, the JSON rows and the causes' macros, each claim also judged on ``paper``
+    (``compare.read_paper``); the verdicts are settled over the whole ledger (the correction)
+    before any row is written; a ``withheld`` claim's cause is the requirement it fails."""
     causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
     withheld = withheld or {}
     ours_cells, raw = [], []

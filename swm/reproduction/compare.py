@@ -182,16 +182,8 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
         alt = partial(ours, m, group, spec["model"], int(n), UNWRAPPED[field], seeds) if field in UNWRAPPED else None
-        yield Compared(
-            group["table"],
-            spec["label"],
-            int(n),
-            float(paper),
-            read,
-            alt,
-            op=f"{field}: {over(seeds)}",
-            digits=spec.get("digits", 3),
-        )
+        op, digits = f"{field}: {over(seeds)}", spec.get("digits", 3)
+        yield Compared(group["table"], spec["label"], int(n), float(paper), read, alt, op=op, digits=digits)
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
@@ -246,13 +238,11 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
         where = data_phrase(group, m)
         head = ["quantity", "$N$", "paper", "ours", *(["ours, yaw unwrapped"] if yaw else []), "ours $-$ paper"]
         own = any("seeds" in spec for spec in group["rows"])
+        spread = (
+            f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}"
+        )
         caption = (
-            f"{group['table']}: the paper's value beside ours ("
-            + (
-                f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}"
-                if len(seeds) > 1
-                else f"seed {seeds[0]}"
-            )
+            f"{group['table']}: the paper's value beside ours ({spread}"
             + (", or the seeds a row names" if own else "")
             + (f", {where}" if where else "")
             + (f"; yaw error wrapped, and for $L_2$ also unwrapped, {UNWRAPPED_NOTE[kind(group)]})" if yaw else ")")
@@ -263,11 +253,8 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
             row(shown(m, f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", c, yaw))
             for c in items
         ]
-        out.append(
-            table(
-                tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label, size="\\scriptsize"
-            )
-        )
+        columns = tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body)
+        out.append(table(columns, caption, label, size="\\scriptsize"))
     return "\n".join(out)
 
 

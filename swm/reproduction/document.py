@@ -62,9 +62,7 @@ CORRECTION = ("method", "alpha", "decisive", "expected_false", "survive_by")  # 
 
 
 def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dict | None]:
-    """The verdict counts (in VERDICTS order), the claims, the correction over the ledger and the
-    margin of a claims file, checked to agree; the correction and the margin are None in a file
-    from before them."""
+    """A claims file's verdict counts (in VERDICTS order), claims, correction and margin, checked to agree."""
     record = read_json(path, required=("kind", "counts", "claims"))
     if record["kind"] != "claims":
         raise ArtifactError(f"{path}: expected an swm 'claims' file, found kind '{record['kind']}'")
@@ -97,8 +95,7 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dic
 
 
 def check_optional(path: str, claim: dict) -> None:
-    """A claim's fields of the equivalence policy, where it has them: p-values numbers, what
-    would decide it text, its verdicts at the other margins verdicts."""
+    """A claim's optional fields of the equivalence policy, checked for their types."""
     for key in ("p", "p_adjusted"):
         value = claim.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
@@ -111,8 +108,7 @@ def check_optional(path: str, claim: dict) -> None:
 
 
 def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
-    """The correction a claims file records, checked: its numbers of the right type, its decisions those
-    the counts give; None where the file has none (an older build)."""
+    """A claims file's correction, checked against its counts; None in a file of an older build."""
     if found is None:
         return None
     if not isinstance(found, dict) or set(found) != set(CORRECTION):
@@ -167,15 +163,7 @@ def correction_macros(correction: dict | None) -> dict:
     }
 
 
-def front_macros(
-    prov: dict,
-    study: dict,
-    counts: dict[str, int],
-    correction: dict | None,
-    robust: dict,
-    tables: list[str],
-    figures: list[str],
-) -> dict:
+def front_macros(prov: dict, study: dict, counts: dict, correction: dict | None, robust: dict, tables, figures) -> dict:
     """Every number and identifier the front page states, by macro name."""
     commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
     return {
@@ -388,9 +376,7 @@ def p_text(c: dict) -> str | None:
 def claims_html(
     prov: dict, counts: dict[str, int], correction: dict | None, margin: dict | None, claims: list[dict], robust: dict
 ) -> str:
-    """The claims as HTML, ASCII only: the counts, the correction and how many verdicts are robust
-    first, then one line per claim (id, verdict, robust or not, the claim), its numbers, what would
-    decide it (undecided), its cause on demand."""
+    """The claims as HTML, ASCII only: the counts first, then a line per claim, its details on demand."""
     assessed = {c["id"]: c for c in robust["claims"]}
 
     def text(value) -> str:
