@@ -103,7 +103,10 @@ def test_outputs_read_what_they_declare_under_the_study_config():
         ("onestep", ["sparse", "dense"], every),
         ("efficiency", ["sparse", "dense"], every),
     ]
-    assert reads.reads("tables", "ladder", STUDY) == [("onestep", STUDY["tables"]["ladder"], every)]
+    assert reads.reads("tables", "ladder", STUDY) == [  # the roles it names, then its rungs
+        ("onestep", ["sparse", "noop"], every),
+        ("onestep", STUDY["tables"]["ladder"], every),
+    ]
     ((kind, sweep, objects),) = reads.reads("tables", "ablation", STUDY)
     assert sweep == list(swm_config.ablation_names(STUDY)) and objects == STUDY["ablation"]["objects"]
     paper = reads.reads("macros", "paper", STUDY)  # references followed
