@@ -1,22 +1,11 @@
 """Verb `figure`: a figure (PDF, and a PNG beside it) from metric JSON files.
 
-`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`
-- qualitative: scenes (rows) x ground truth / sparse / dense; an object whose move exceeds
-  the change thresholds (`eps_xy` m, `eps_yaw` rad) gets its next pose outlined, and an arrow
-  when it moved more than `eps_xy`.
-- deadband: (a) dense precision/recall/F1 against the deadband tau (log axis), one colour
-  per N, the paper's swept span shaded; (b) dense precision-recall curve over tau (filled
-  where tau is in the paper's span) with sparse's operating point.
-- worldmodel: (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1
-  per trained and evaluated N, (c) F1 against the train-episode fraction.
+`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`, NAME a figure
+of ``FIGURES`` (``swm.render.outputs``: what it reads, the settings its --config holds).
 
-The settings a figure takes from --config are those its FIGURES entry names; a figure of
-another module is declared there the same way (``swm.render.outputs``).
-
-Every plotted series is computed inside ``Lineage.series``, named by its panel and series
-(``(a) rollout N=3``, ``sparse``), and recorded as a line of the values it plots
-(``Plotted``); the verb writes that lineage beside the PDF, and ``rebuild`` re-derives it
-for ``swm audit --recompute``.
+Every plotted series is computed inside ``Lineage.series``, named by its panel and series, and
+recorded as the values it plots (``Plotted``), so that ``rebuild`` can re-derive it for
+``swm audit --recompute``.
 """
 
 from __future__ import annotations
@@ -81,8 +70,10 @@ class Band(Plotted):
 
 
 # ---------------------------------------------------------------- qualitative
+# scenes (rows) x the truth and each model of the declaration: an object
+# that moved past the change thresholds has its next pose outlined, an arrow when it moved in xy
 
-PANELS = (("truth", "ground truth"), ("sparse", "sparse"), ("dense", "dense"))
+TRUTH = ("truth", "ground truth")  # the first panel: its name for ``panel_data`` and its title
 
 
 def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
@@ -103,68 +94,34 @@ class Scene(Plotted):
     pusher: list
 
 
+SURFACE = {"facecolor": style.SCENE["table"], "edgecolor": style.SCENE["table_edge"]}  # the table, the paper's span
+# an arrow at true length in data units, and a dot at its tip that keeps a displacement far
+# shorter than a box visible without lengthening it
+ARROW = {"angles": "xy", "scale_units": "xy", "scale": 1, "width": 0.007, "headwidth": 3, "headlength": 3.5}
+TIP = {"marker": "o", "markersize": 2.2, "linestyle": "none", "zorder": 3}
+NEXT_POSE = {"closed": True, "fill": False, "linewidth": 0.6, "linestyle": (0, (2, 1.5)), "zorder": 2}
+
+
 def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
     half, table = cfg["box_half_size"], cfg["table_half"]
-    ax.add_patch(
-        Rectangle(
-            (-table, -table),
-            2 * table,
-            2 * table,
-            facecolor=style.SCENE["table"],
-            edgecolor=style.SCENE["table_edge"],
-            linewidth=0.8,
-            zorder=0,
-        )
-    )
+    ax.add_patch(Rectangle((-table, -table), 2 * table, 2 * table, **SURFACE, linewidth=0.8, zorder=0))
     ax.plot(*scene.goal, marker="*", markersize=8, color=style.SCENE["goal"], zorder=2, linestyle="none")
     ax.plot(*scene.pusher, marker="o", markersize=5, color=style.SCENE["pusher"], zorder=4, linestyle="none")
     arrows = []
     for cur, new, lit in zip(scene.current, scene.next, scene.outlined):
-        ax.add_patch(
-            Polygon(
-                corners(*cur, half),
-                closed=True,
-                facecolor=style.SCENE["box"],
-                edgecolor=colour if lit else style.SCENE["box_edge"],
-                linewidth=1.6 if lit else 0.6,
-                zorder=1,
-            )
+        edge = (
+            {"edgecolor": colour, "linewidth": 1.6} if lit else {"edgecolor": style.SCENE["box_edge"], "linewidth": 0.6}
         )
+        ax.add_patch(Polygon(corners(*cur, half), closed=True, facecolor=style.SCENE["box"], **edge, zorder=1))
         dx, dy = new[0] - cur[0], new[1] - cur[1]
         if math.hypot(dx, dy) > cfg["eps_xy"] or abs(wrap_angle(new[2] - cur[2])) > cfg["eps_yaw"]:
-            ax.add_patch(
-                Polygon(
-                    corners(*new, half),
-                    closed=True,
-                    fill=False,
-                    edgecolor=colour,
-                    linewidth=0.6,
-                    linestyle=(0, (2, 1.5)),
-                    zorder=2,
-                )
-            )
+            ax.add_patch(Polygon(corners(*new, half), edgecolor=colour, **NEXT_POSE))
         if math.hypot(dx, dy) > cfg["eps_xy"]:
             arrows.append((cur[0], cur[1], dx, dy))
     if arrows:
         x, y, u, v = np.array(arrows).T
-        # True length in data units. A dot of fixed size at every arrow's tip keeps displacements
-        # far shorter than a box visible without lengthening them.
-        ax.quiver(
-            x,
-            y,
-            u,
-            v,
-            angles="xy",
-            scale_units="xy",
-            scale=1,
-            color=colour,
-            width=0.007,
-            headwidth=3,
-            headlength=3.5,
-            headaxislength=3,
-            zorder=3,
-        )
-        ax.plot(x + u, y + v, marker="o", markersize=2.2, color=colour, linestyle="none", zorder=3)
+        ax.quiver(x, y, u, v, color=colour, **ARROW, headaxislength=3, zorder=3)
+        ax.plot(x + u, y + v, color=colour, **TIP)
     ax.set_xlim(-table * 1.04, table * 1.04)
     ax.set_ylim(-table * 1.04, table * 1.04)
     ax.set_aspect("equal")
@@ -175,6 +132,8 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
 
 
 def qualitative(m: Metrics, cfg: dict):
+    models = outputs.roles("figures", "qualitative", "qualitative")
+    panels = [TRUTH, *((model, text(model)) for model in models)]
     scenes = [
         (r, i, scene)
         for n in m.required_ns("qualitative")
@@ -184,10 +143,10 @@ def qualitative(m: Metrics, cfg: dict):
     if not scenes:
         raise PipelineError(f"{m.context}: no qualitative scenes among the inputs")
     fig = style.figure(style.COLUMN_WIDTH * 1.3, 1.45 * len(scenes) + 0.45)
-    axes = fig.subplots(len(scenes), len(PANELS), squeeze=False)
+    axes = fig.subplots(len(scenes), len(panels), squeeze=False)
     for i, (record, index, scene) in enumerate(scenes):
         where = f"N={record.data['n']} seed {record.seed} episode {scene['episode']} step {scene['step']}"
-        for j, (model, title) in enumerate(PANELS):
+        for j, (model, title) in enumerate(panels):
             shown = series(m, where, title, "as stored (one scene)", partial(panel_data, record, index, model))
             scene_panel(axes[i, j], shown, style.colour(model), cfg)
             if i == 0:
@@ -196,9 +155,10 @@ def qualitative(m: Metrics, cfg: dict):
             f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
             fontsize=6,
         )
+    gated = ", ".join(text(model) for model in models if model in scenes[0][2].get("gates", {}))
     fig.supxlabel(
         "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
-        "thick outline: truly changed (ground truth), gate on (sparse)",
+        f"thick outline: truly changed (ground truth), gate on ({gated})",
         fontsize=6,
     )
     return fig
@@ -209,7 +169,7 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
     gate (a model without one outlines nothing)."""
     at = f"scenes.{index}"
     current = record.get(f"{at}.current")
-    if model == "truth":
+    if model == TRUTH[0]:
         nxt, lit = record.get(f"{at}.truth"), record.get(f"{at}.changed")
     else:
         nxt = record.get(f"{at}.predictions.{model}")
@@ -223,9 +183,15 @@ def panel_data(record: Record, index: int, model: str) -> Scene:
 
 
 # ---------------------------------------------------------------- deadband
+# (a) the swept model's precision/recall/F1 against the deadband tau (log axis), a colour per N,
+# the paper's span shaded; (b) its precision-recall curve over tau, beside the operating point
+# of the model that gates
 
 CURVES = (("f1", "F1", "-"), ("precision", "precision", "--"), ("recall", "recall", ":"))
 MM = 1e3  # the sweep is drawn in millimetres
+DOT = {"marker": "o", "markersize": 2.5}  # a tau of the precision-recall curve: filled in the paper's span
+HOLLOW = {**DOT, "markerfacecolor": "white", "markeredgewidth": 0.6}
+STAR = {"marker": "*", "markersize": 9, "markeredgecolor": "black", "markeredgewidth": 0.5, "linestyle": "none"}
 PAPER_RANGE = "paper's range"
 
 
@@ -273,10 +239,8 @@ def swept_model(m: Metrics) -> str:
     return models[0]
 
 
-def operating_point(m: Metrics, n: int) -> Point:
-    (r, sr), (p, sp) = (
-        mean_std(m.values("onestep", "sparse", n, f"detection.{key}")) for key in ("recall", "precision")
-    )
+def operating_point(m: Metrics, model: str, n: int) -> Point:
+    (r, sr), (p, sp) = (mean_std(m.values("onestep", model, n, f"detection.{key}")) for key in ("recall", "precision"))
     return Point(r, p, sr, sp)
 
 
@@ -290,73 +254,31 @@ def paper_range(cfg: dict) -> tuple[float, float]:
 
 def deadband(m: Metrics, cfg: dict):
     low, high = paper_range(cfg)
-    model = swept_model(m)
+    model, (gating,) = swept_model(m), outputs.roles("figures", "deadband", "onestep")
     name = text(model)
     ns = m.required_ns("deadband", model)
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
-    band = ax_a.axvspan(
-        low,
-        high,
-        facecolor=style.SCENE["table"],
-        edgecolor=style.SCENE["table_edge"],
-        linewidth=0.5,
-        zorder=0,
-        label=PAPER_RANGE,
-    )
+    band = ax_a.axvspan(low, high, **SURFACE, linewidth=0.5, zorder=0, label=PAPER_RANGE)
     ax_a.text(
         math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6, color=style.SCENE["table_edge"]
     )
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
         for key, _, dash in CURVES:
-            curve = series(
-                m,
-                f"(a) deadband N={n}",
-                key,
-                f"{name}, mean ± sample std over seeds at each tau (mm)",
-                partial(sweep, m, model, n, key, MM),
-            )
+            op = f"{name}, mean ± sample std over seeds at each tau (mm)"
+            curve = series(m, f"(a) deadband N={n}", key, op, partial(sweep, m, model, n, key, MM))
             curve.draw(ax_a, colour, linestyle=dash)
-        pr = series(
-            m,
-            f"(b) precision-recall N={n}",
-            name,
-            f"{name}, mean recall and precision over seeds at each tau (mm)",
-            partial(pr_curve, m, model, n),
-        )
+        panel = f"(b) precision-recall N={n}"
+        op = f"{name}, mean recall and precision over seeds at each tau (mm)"
+        pr = series(m, panel, name, op, partial(pr_curve, m, model, n))
         inside = (pr.tau >= low * (1 - 1e-9)) & (pr.tau <= high * (1 + 1e-9))
-        ax_b.plot(
-            pr.recall,
-            pr.precision,
-            color=colour,
-            marker="o",
-            markersize=2.5,
-            markerfacecolor="white",
-            markeredgewidth=0.6,
-            label=f"{name}, N={n}",
-        )
-        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, marker="o", markersize=2.5, linestyle="none")
-        point = series(
-            m,
-            f"(b) precision-recall N={n}",
-            "sparse",
-            "sparse, mean ± sample std over seeds",
-            partial(operating_point, m, n),
-        )
-        ax_b.errorbar(
-            point.recall,
-            point.precision,
-            xerr=point.recall_std,
-            yerr=point.precision_std,
-            color=colour,
-            marker="*",
-            markersize=9,
-            markeredgecolor="black",
-            markeredgewidth=0.5,
-            linestyle="none",
-            label=f"sparse, N={n}",
-        )
+        ax_b.plot(pr.recall, pr.precision, color=colour, **HOLLOW, label=f"{name}, N={n}")
+        ax_b.plot(pr.recall[inside], pr.precision[inside], color=colour, **DOT, linestyle="none")
+        op = f"{text(gating)}, mean ± sample std over seeds"
+        point = series(m, panel, text(gating), op, partial(operating_point, m, gating, n))
+        errors = {"xerr": point.recall_std, "yerr": point.precision_std}
+        ax_b.errorbar(point.recall, point.precision, **errors, color=colour, **STAR, label=f"{text(gating)}, N={n}")
     ax_a.set_xscale("log")
     ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
     ax_a.set_ylabel(f"{name}, pooled over slots")
@@ -371,7 +293,7 @@ def deadband(m: Metrics, cfg: dict):
     ax_b.set_xlim(-0.02, 1.02)
     ax_b.set_ylim(-0.02, 1.02)
     marks = [
-        Line2D([], [], color="black", marker="o", markersize=2.5, linestyle="none", markerfacecolor=face, label=label)
+        Line2D([], [], color="black", **DOT, linestyle="none", markerfacecolor=face, label=label)
         for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))
     ]
     style.legend_below(ax_b, handles=[*ax_b.get_legend_handles_labels()[0], *marks], ncol=2, fontsize=6)
@@ -379,6 +301,8 @@ def deadband(m: Metrics, cfg: dict):
 
 
 # ---------------------------------------------------------------- world model
+# (a) open-loop rollout L2 per horizon (movers in an inset), (b) transfer F1 per trained and
+# evaluated N, (c) F1 against the train-episode fraction
 
 
 def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
@@ -390,18 +314,13 @@ def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
 def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
     inset = ax.inset_axes([0.1, 0.5, 0.38, 0.42])
     op = "mean ± sample std over seeds at each horizon"
+    movers_op = f"{op}, movers only (-- where none moved)"
     for model in models:
         colour = style.colour(model)
         overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
         overall.draw(ax, colour, label=text(model))
-        movers = series(
-            m,
-            f"(a) rollout movers N={n}",
-            text(model),
-            f"{op}, movers only (-- where none moved)",
-            partial(rollout_band, m, model, n, "l2.mover"),
-        )
-        movers.draw(inset, colour)
+        movers = partial(rollout_band, m, model, n, "l2.mover")
+        series(m, f"(a) rollout movers N={n}", text(model), movers_op, movers).draw(inset, colour)
     ax.set_xlabel("horizon (steps)")
     ax.set_ylabel("per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
@@ -419,14 +338,11 @@ def transfer_panel(ax, m: Metrics, models: list[str]) -> None:
     ns = m.required_ns("transfer", COUNT_INVARIANT)
     rows = [(model, trained) for model in models for trained in m.required_ns("transfer", model)]
     op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
-    grid = np.array(
-        [
-            series(
-                m, f"(b) transfer trained N={trained}", text(model), op, partial(transfer_row, m, model, trained, ns)
-            ).mean
-            for model, trained in rows
-        ]
-    )
+    grid = []
+    for model, trained in rows:
+        f1 = partial(transfer_row, m, model, trained, ns)
+        grid.append(series(m, f"(b) transfer trained N={trained}", text(model), op, f1).mean)
+    grid = np.array(grid)
     ax.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
     for i in range(len(rows)):
         for j in range(len(ns)):
@@ -444,11 +360,12 @@ def efficiency_band(m: Metrics, points: list[tuple[float, str]], n: int) -> Band
     return Band.of([100 * f for f, _ in points], np.array(per_model, float).T)
 
 
-def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
+def efficiency_panel(ax, m: Metrics, fractions: dict[str, list], named: str) -> None:
+    """``named``: the model whose object counts and split the panel shows."""
     by_base: dict[str, list[tuple[float, str]]] = {}
     for name, (base, fraction) in fractions.items():
         by_base.setdefault(base, []).append((fraction, name))
-    ns, dashes = m.required_ns("onestep", "sparse"), dict(zip(sorted(by_base), ("-", "--", ":")))
+    ns, dashes = m.required_ns("onestep", named), dict(zip(sorted(by_base), ("-", "--", ":")))
     op = "mean ± sample std of F1 over seeds at each train-episode fraction (%)"
     for i, n in enumerate(ns):
         for base, dash in dashes.items():
@@ -456,7 +373,7 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
             band = series(m, f"(c) efficiency N={n}", text(base), op, partial(efficiency_band, m, points, n))
             band.draw(ax, style.n_colour(i), linestyle=dash, marker="o", markersize=2.5)
     ax.set_xlabel("train episodes (%)")
-    split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", "sparse", n)]))
+    split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", named, n)]))
     ax.set_ylabel(f"F1 ({split}, {subset} subset)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title("(c) sample efficiency", loc="left")
@@ -467,19 +384,20 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list]) -> None:
 
 def worldmodel(m: Metrics, cfg: dict):
     """``cfg``: ``rollout`` and ``transfer``, the models of those tables (config ``tables``), and ``fractions``."""
+    (named,) = outputs.roles("figures", "worldmodel", "rollout")
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     ax_a, ax_b, ax_c = fig.subplots(1, 3)
-    rollout_panel(ax_a, m, min(m.required_ns("rollout", "sparse")), cfg["rollout"])
+    rollout_panel(ax_a, m, min(m.required_ns("rollout", named)), cfg["rollout"])
     transfer_panel(ax_b, m, cfg["transfer"])
-    efficiency_panel(ax_c, m, cfg["fractions"])
+    efficiency_panel(ax_c, m, cfg["fractions"], named)
     return fig
 
 
-# The paper's figures, in its order (swm.render.outputs): what each reads and the settings
-# it takes; a figure's builder is the function of its name.
+# The paper's figures, in its order (swm.render.outputs); a figure's builder is the function of
+# its name. A read of listed models names the roles a builder takes by position (``outputs.roles``).
 FIGURES = {
     "qualitative": {
-        "reads": [["qualitative", None]],
+        "reads": [["qualitative", ["sparse", "dense"]]],  # the panels' models, of evaluation.qualitative.models
         "config": {
             "box_half_size": "env.box.half_size",
             "table_half": "env.table.half_size.0",
@@ -488,11 +406,12 @@ FIGURES = {
         },
     },
     "deadband": {
-        "reads": [["deadband", "evaluation.deadband.models"], ["onestep", ["sparse"]]],
+        "reads": [["deadband", "evaluation.deadband.models"], ["onestep", ["sparse"]]],  # the operating point
         "config": {"paper_range": "evaluation.deadband.paper_range"},
     },
     "worldmodel": {
         "reads": [
+            ["rollout", ["sparse"]],  # the model whose object counts and split the panels name
             "table:rollout",
             "table:transfer",
             ["onestep", "fraction_names()"],

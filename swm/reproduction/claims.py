@@ -1,17 +1,10 @@
 """Verb `claims`: every claim of the paper with a verdict computed from our metrics.
 
-`python -m swm claims --ledger workflow/reference/claims.yaml --out tables/claims.tex
---json results/claims.json --config '{"seeds": [...], "objects": [...], "fractions": {...}}'
-METRIC_FILES...`
-
-The ledger (``swm.reproduction.ledger``) is read, every claim judged
-(``swm.reproduction.judging``), and judged again at the other margins, under its
-counterfactual and along the robustness axes (``swm.reproduction.axes``); this module renders
-the verdicts. The table is a longtable of (id, claim, paper, ours, verdict) with a line below
-where a claim needs one: its cause (``swm.reproduction.causes``) when it does not hold or
-holds in direction only, why it was not run, or what would decide it. Every cell has lineage
-(`swm audit tables/claims.tex --row C12 --col ours`), and `rebuild` re-derives the verdicts
-for `--recompute`.
+The ledger (``swm.reproduction.ledger``) is read, every claim judged (``swm.reproduction.judging``)
+and judged again at the other margins, under its counterfactual and along the robustness axes
+(``swm.reproduction.axes``); this module renders the verdicts as a longtable with a line below a
+claim that needs one (its cause, why it was not run, what would decide it), every cell with
+lineage, and as JSON.
 """
 
 from __future__ import annotations
@@ -55,11 +48,9 @@ COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, cla
 def render_rows(
     m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
-    """The table's body (a row per claim, a line below where it needs one), the JSON rows and
-    the causes' macros; ``paper``: the paper's numbers (``compare.read_paper``), each claim's
-    check run on them too and judged against them; a ``withheld`` claim's cause is replaced by
-    the requirement it fails. The verdicts are settled over the whole ledger (the correction),
-    so every claim is judged before any row is written."""
+    """The table's body, the JSON rows and the causes' macros, each claim also judged on ``paper``
+    (``compare.read_paper``); the verdicts are settled over the whole ledger (the correction)
+    before any row is written; a ``withheld`` claim's cause is the requirement it fails."""
     causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
     withheld = withheld or {}
     ours_cells, raw = [], []
@@ -201,23 +192,21 @@ def claims_text(
         "of the paper says otherwise than its text). One seed out: of the verdicts on every seed but one, in turn, "
         "how many agree (at three seeds it judges two)."
     )
+    label = f"tab:claims{'-timed' if timed else ''}"
+    return latex_header(prov) + longtable(COLUMNS, caption, label, head, body, first_head=True)
+
+
+def longtable(columns: str, caption: str, label: str, head: str, body: list[str], first_head: bool = False) -> str:
+    """A footnotesize longtable, ``head`` atop every page (``first_head``: set apart on the first)."""
+    heads = ["\\toprule", head, "\\midrule"]
     lines = [
-        f"\\begin{{longtable}}{{{COLUMNS}}}",
-        f"\\caption{{{caption}}}\\label{{tab:claims{'-timed' if timed else ''}}}\\\\",
-        "\\toprule",
-        head,
-        "\\midrule",
-        "\\endfirsthead",
-        "\\toprule",
-        head,
-        "\\midrule",
-        "\\endhead",
-        "\\bottomrule",
-        "\\endfoot",
-        *body,
-        "\\end{longtable}",
+        f"\\begin{{longtable}}{{{columns}}}",
+        f"\\caption{{{caption}}}\\label{{{label}}}\\\\",
+        *heads,
+        *(["\\endfirsthead", *heads] if first_head else []),
+        *["\\endhead", "\\bottomrule", "\\endfoot", *body, "\\end{longtable}"],
     ]
-    return latex_header(prov) + "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
+    return "{\\footnotesize\n" + "\n".join(lines) + "\n}\n"
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, dict]:

@@ -1,14 +1,10 @@
-"""Verb `compare`: the paper's reported numbers beside ours, cell by cell.
+"""Verb `compare`: the paper's reported numbers beside ours, cell by cell, a table per paper table.
 
-`python -m swm compare --paper workflow/reference/paper.yaml --out tables/comparison.tex
---config '{"seeds": [...], ...}' METRIC_FILES...` writes one LaTeX table per paper table.
-A row names a metric field of a model (ours: mean ± sample std over the seeds the paper used
-for that table, "all" meaning the config's seeds; a row's own `seeds` override the group's,
-as for a per-seed value or a planning condition that runs once) or a macro of numbers.tex (a
-derived number such as a ratio or the transfer retention, computed by numbers.tex's own code
-from those seeds only). For L2 fields a second column repeats ours under the released code's
-unwrapped-yaw convention, the likeliest source of the gap (only in groups of kinds that have
-it). Cells we did not run (e.g. in the smoke DAG) show "--": the comparison never fills a gap.
+A row of the paper file names a metric field of a model (ours: mean ± sample std over the
+seeds the paper used, "all" the config's, a row's own `seeds` overriding its group's) or a
+macro of numbers.tex (a derived number, computed by numbers.tex's code from those seeds). L2
+fields are shown again with yaw unwrapped, the released code's convention. A cell we did not
+run shows "--": the comparison never fills a gap.
 """
 
 from __future__ import annotations
@@ -186,16 +182,8 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
         alt = partial(ours, m, group, spec["model"], int(n), UNWRAPPED[field], seeds) if field in UNWRAPPED else None
-        yield Compared(
-            group["table"],
-            spec["label"],
-            int(n),
-            float(paper),
-            read,
-            alt,
-            op=f"{field}: {over(seeds)}",
-            digits=spec.get("digits", 3),
-        )
+        op, digits = f"{field}: {over(seeds)}", spec.get("digits", 3)
+        yield Compared(group["table"], spec["label"], int(n), float(paper), read, alt, op=op, digits=digits)
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
@@ -250,13 +238,11 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
         where = data_phrase(group, m)
         head = ["quantity", "$N$", "paper", "ours", *(["ours, yaw unwrapped"] if yaw else []), "ours $-$ paper"]
         own = any("seeds" in spec for spec in group["rows"])
+        spread = (
+            f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"seed {seeds[0]}"
+        )
         caption = (
-            f"{group['table']}: the paper's value beside ours ("
-            + (
-                f"mean $\\pm$ sample std over seeds {', '.join(map(str, seeds))}"
-                if len(seeds) > 1
-                else f"seed {seeds[0]}"
-            )
+            f"{group['table']}: the paper's value beside ours ({spread}"
             + (", or the seeds a row names" if own else "")
             + (f", {where}" if where else "")
             + (f"; yaw error wrapped, and for $L_2$ also unwrapped, {UNWRAPPED_NOTE[kind(group)]})" if yaw else ")")
@@ -267,11 +253,8 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
             row(shown(m, f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", c, yaw))
             for c in items
         ]
-        out.append(
-            table(
-                tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body), caption, label, size="\\scriptsize"
-            )
-        )
+        columns = tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body)
+        out.append(table(columns, caption, label, size="\\scriptsize"))
     return "\n".join(out)
 
 

@@ -1,37 +1,14 @@
 """Verb `reproduction`: one PDF of the whole reproduction, compiled with pdflatex, and the
 paper's claims as HTML for the Snakemake report.
 
-`python -m swm reproduction --out reports/reproduction.pdf --tex reports/reproduction.tex
---html reports/claims.html --claims results/claims.json --claims-table tables/claims.tex
---comparison tables/comparison.tex --macros tables/numbers.tex tables/timing.tex
---latex-log LOG --config '{"study": CONFIG}' TABLES... FIGURES...`
-
-The rule passes every table of ``TABLE_INPUTS`` and every figure of ``FIGURE_INPUTS``
-(`workflow/rules/render.smk`, the rule in `workflow/rules/reproduction.smk`) in their order, so a table or figure added there appears here
-with no edit. The document (``--tex``, generated prose only) has:
-- a front page: the git commit (this job's provenance), the config hash, the seeds and the
-  object counts of the study config, the number of claims per verdict and the correction over
-  the ledger (how many decided, at most how many of them expected false under
-  Benjamini-Hochberg, how many survive Benjamini-Yekutieli; "not recorded" for a claims file
-  from before the correction); each of them a ``\\newcommand`` of the preamble. The config hash is the sha-256 of the study config this
-  job's --config carries (config.yaml with any profile's overrides and the schema's defaults
-  filled in, as Snakemake parsed it), as JSON with sorted keys and no spaces;
-- the claims table, every table where it is input (tables are redefined not to float, so
-  each stands in the order given), the comparison with the paper, every figure.
-The macro files (numbers.tex, timing.tex) are input in the preamble, so the claims table and
-any table may use their macros.
-
-pdflatex runs in a scratch directory, twice and again while LaTeX asks for a rerun, with no
-dates, no trailer ID and no pdfTeX file names in the PDF (``\\pdfinfoomitdate``,
-``\\pdftrailerid{}``, ``\\pdfsuppressptexinfo``, and SOURCE_DATE_EPOCH with
-FORCE_SOURCE_DATE for anything that reads the date): the same inputs give the same bytes.
-The provenance is the PDF's Subject, as the figures carry it. A LaTeX error ends in one line
-naming the file and line where it happened and the LaTeX log, which --latex-log keeps.
-
-The HTML (``--html``) is the claims of results/claims.json, a line each (what would decide an
-undecided one, its p-values and its verdicts at the other margins on demand), after the counts
-and the correction, for the report's landing page and the caption of its result
-(`workflow/report/`).
+The rule (`workflow/rules/reproduction.smk`) passes every table and figure in order, so one
+added to the render stage appears here with no edit. The document (``--tex``) is a front page
+of the build's identifiers and verdict counts (each a ``\\newcommand`` of the preamble, which
+also inputs the macro files), the claims, the robustness table, every table (set where it is
+input, not floated), the comparison with the paper and every figure. pdflatex runs with no
+dates, trailer ID or file names in the PDF, so the same inputs give the same bytes; the
+provenance is the PDF's Subject. The HTML (``--html``) is a line per claim of --claims, its
+details on demand, for the report's landing page (`workflow/report/`).
 """
 
 from __future__ import annotations
@@ -57,7 +34,8 @@ from swm.results.load import tex_escape
 
 TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
-SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}
+SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}  # for anything that reads the date
+PDFLATEX_OPTIONS = ("-interaction=nonstopmode", "-halt-on-error", "-file-line-error")  # one line per error
 
 
 ARGUMENTS = verb.arguments(
@@ -84,9 +62,7 @@ CORRECTION = ("method", "alpha", "decisive", "expected_false", "survive_by")  # 
 
 
 def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dict | None]:
-    """The verdict counts (in VERDICTS order), the claims, the correction over the ledger and the
-    margin of a claims file, checked to agree; the correction and the margin are None in a file
-    from before them."""
+    """A claims file's verdict counts (in VERDICTS order), claims, correction and margin, checked to agree."""
     record = read_json(path, required=("kind", "counts", "claims"))
     if record["kind"] != "claims":
         raise ArtifactError(f"{path}: expected an swm 'claims' file, found kind '{record['kind']}'")
@@ -119,8 +95,7 @@ def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dic
 
 
 def check_optional(path: str, claim: dict) -> None:
-    """A claim's fields of the equivalence policy, where it has them: p-values numbers, what
-    would decide it text, its verdicts at the other margins verdicts."""
+    """A claim's optional fields of the equivalence policy, checked for their types."""
     for key in ("p", "p_adjusted"):
         value = claim.get(key)
         if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
@@ -133,8 +108,7 @@ def check_optional(path: str, claim: dict) -> None:
 
 
 def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
-    """The correction a claims file records, checked: its numbers of the right type, its decisions those
-    the counts give; None where the file has none (an older build)."""
+    """A claims file's correction, checked against its counts; None in a file of an older build."""
     if found is None:
         return None
     if not isinstance(found, dict) or set(found) != set(CORRECTION):
@@ -189,15 +163,7 @@ def correction_macros(correction: dict | None) -> dict:
     }
 
 
-def front_macros(
-    prov: dict,
-    study: dict,
-    counts: dict[str, int],
-    correction: dict | None,
-    robust: dict,
-    tables: list[str],
-    figures: list[str],
-) -> dict:
+def front_macros(prov: dict, study: dict, counts: dict, correction: dict | None, robust: dict, tables, figures) -> dict:
     """Every number and identifier the front page states, by macro name."""
     commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
     return {
@@ -359,21 +325,9 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
     with tempfile.TemporaryDirectory(prefix="swm-reproduction.") as scratch:
         log_path = Path(scratch) / "reproduction.log"
         for passes in range(1, MAX_PASSES + 1):
+            command = [pdflatex, *PDFLATEX_OPTIONS, f"-output-directory={scratch}", "-jobname=reproduction", tex]
             done = subprocess.run(
-                [
-                    pdflatex,
-                    "-interaction=nonstopmode",
-                    "-halt-on-error",
-                    "-file-line-error",
-                    f"-output-directory={scratch}",
-                    "-jobname=reproduction",
-                    tex,
-                ],
-                env=env,
-                stdin=subprocess.DEVNULL,
-                capture_output=True,
-                text=True,
-                errors="replace",
+                command, env=env, stdin=subprocess.DEVNULL, capture_output=True, text=True, errors="replace"
             )
             log = log_path.read_text(errors="replace") if log_path.exists() else done.stdout
             write_text(latex_log, log)
@@ -422,9 +376,7 @@ def p_text(c: dict) -> str | None:
 def claims_html(
     prov: dict, counts: dict[str, int], correction: dict | None, margin: dict | None, claims: list[dict], robust: dict
 ) -> str:
-    """The claims as HTML, ASCII only: the counts, the correction and how many verdicts are robust
-    first, then one line per claim (id, verdict, robust or not, the claim), its numbers, what would
-    decide it (undecided), its cause on demand."""
+    """The claims as HTML, ASCII only: the counts first, then a line per claim, its details on demand."""
     assessed = {c["id"]: c for c in robust["claims"]}
 
     def text(value) -> str:
@@ -474,19 +426,8 @@ def claims_html(
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    prov = job.provenance(
-        inputs=[
-            args.claims,
-            args.claims_table,
-            args.claims_timed,
-            args.robustness,
-            args.robustness_table,
-            args.comparison,
-            *args.macros,
-            *tables,
-            *figures,
-        ]
-    )
+    read = ("claims", "claims_table", "claims_timed", "robustness", "robustness_table", "comparison")
+    prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
     counts, claims, correction, margin = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     study = job.config["study"]
