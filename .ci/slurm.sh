@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI's Slurm stage, after the tests: the smoke DAG through workflow/profiles/slurm on a real
 # single-node cluster with accounting (.ci/slurm-cluster.sh), checked against a local run:
-#   - every artifact is byte-identical to the local run's (timed ones aside, swm/timed.py:
+#   - every artifact is byte-identical to the local run's (timed ones aside, swm/audit/timed.py:
 #     latency and plan time, the measurements that differ run to run);
 #   - sacct lists every submission with its rule, resources and exit code, all COMPLETED;
 #   - `swm audit --all --recompute` finds the Slurm-built tree's provenance and numbers clean;
@@ -53,8 +53,8 @@ run() {  # run DIR LOG SNAKEMAKE-ARGS...: Snakemake in DIR under the hard limit,
     return $rc
 }
 
-artifacts() {  # every artifact of a run but the timed ones (swm/timed.py: latency, plan time)
-    (cd "$1" && find data results tables figures -type f | python -m swm.timed)
+artifacts() {  # every artifact of a run but the timed ones (swm/audit/timed.py: latency, plan time)
+    (cd "$1" && find data results tables figures -type f | python -m swm.audit.timed)
 }
 
 same_bytes() {  # same_bytes LOCAL SLURM: the same artifacts with the same bytes

@@ -14,7 +14,7 @@ import yaml
 from snakemake.settings.types import MaxJobsPerTimespan
 
 from conftest import SMOKE, snakemake
-from swm import timed
+from swm.audit import timed
 from swm.render import outputs
 
 DATA_OUTPUTS = [

@@ -17,7 +17,7 @@ made it and so differs between builds of two commits even where the output does 
 
 It is the check of a change that should change no output (a refactor): what differs is
 listed, with the first changed lines of each text (a PDF's by pdftotext), and the exit
-status is 1. Timed outputs (``swm.timed``) differ from run to run: they are counted, not
+status is 1. Timed outputs (``swm.audit.timed``) differ from run to run: they are counted, not
 listed. The reproduction PDF prints its commit and sets the timed tables: it differs in those
 lines.
 """
@@ -34,7 +34,8 @@ import subprocess
 from collections import Counter
 from pathlib import Path
 
-from swm import provenance, timed
+from swm import provenance
+from swm.audit import timed
 from swm.audit.chain import ROOTS
 from swm.errors import PipelineError
 from swm.results.lineage import SUFFIX as LINEAGE

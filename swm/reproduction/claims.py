@@ -40,7 +40,7 @@ READS = [
     ["efficiency", ["sparse_invariant"]],
 ]
 # What the claims of wall time (tagged timed) read: judged apart (config "timed": true), into
-# tables/claims_timed.tex and results/claims_timed.json, which swm.timed counts as timed.
+# tables/claims_timed.tex and results/claims_timed.json, which swm.audit.timed counts as timed.
 TIMED_READS = [["latency", ["sparse", "dense"]]]
 COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, claim, paper, ours, verdict, ...
 

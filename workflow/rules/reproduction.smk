@@ -124,7 +124,7 @@ rule claims:
         " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
-# The claims of wall time, judged apart on the timed metrics (their outputs are timed, swm.timed).
+# The claims of wall time, judged apart on the timed metrics (their outputs are timed, swm.audit.timed).
 try:
     CLAIMS_TIMED_INPUTS = declared_inputs(
         swm_reads.resolve(

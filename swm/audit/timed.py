@@ -1,7 +1,7 @@
 """The artifacts that hold wall times: the only ones a rerun does not reproduce byte for
 byte. The byte-identity tests and CI's Slurm stage compare every other artifact.
 
-    find data results tables figures -type f | python -m swm.timed   # the reproducible ones
+    find data results tables figures -type f | python -m swm.audit.timed   # the reproducible ones
 
 No job imports this module, so editing it reruns nothing."""
 
