@@ -1,11 +1,6 @@
-"""The claims ledger's check kinds: each sets ours against the paper's number under the policy
-of docs/claims.md ("The policy"), its statistics in ``swm.reproduction.equivalence``.
-
-A check is a dict of the ledger (``workflow/reference/claims.yaml``) naming its ``kind`` and the
-quantities it compares (``swm.results.quantities``), judged at the object counts ``ns`` on
-``Evidence``; a check whose metrics are absent raises ``PipelineError``, which the claims verb
-reports as "not run". On the paper's own numbers (``Evidence.exact``) the same checks run with
-no noise at all.
+"""The claims ledger's check kinds (``KINDS``): each sets ours against the paper's number under
+the policy of docs/claims.md ("The policy"), its statistics in ``swm.reproduction.equivalence``.
+A check whose metrics are absent raises ``PipelineError``, which the claims verb reports as "not run".
 """
 
 from __future__ import annotations
@@ -91,21 +86,22 @@ def need_rank(text: str) -> float:
     return float(first) if first.isdigit() else math.inf
 
 
-def at_each_n(ns: list[int], texts: list[str]) -> str:
-    return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
+def at_each_n(ns: list[int], texts: list[str], labelled: bool = True) -> str:
+    return "; ".join(f"N={n}: {t}" if labelled and len(ns) > 1 else t for n, t in zip(ns, texts))
 
 
-def over_ns(ns: list[int], parts: list[Outcome], **detail) -> Outcome:
+def over_ns(ns: list[int], parts: list[Outcome], labelled: bool = True, **detail) -> Outcome:
     """The comparisons at each N as one outcome, each one's text and detail under its N."""
-    return combined(parts, at_each_n(ns, [p.ours for p in parts]), {n: p.detail for n, p in zip(ns, parts)} | detail)
+    text = at_each_n(ns, [p.ours for p in parts], labelled)
+    return combined(parts, text, {n: p.detail for n, p in zip(ns, parts)} | detail)
 
 
-def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome]):
+def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome], labelled: bool = True):
     """A check kind judged at each N in turn (``over_ns``)."""
 
     @functools.wraps(judge_at)
     def check(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-        return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns])
+        return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns], labelled)
 
     return check
 
@@ -254,19 +250,9 @@ def seed_sd(found: list[float], discrete: bool) -> float | None:
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
 
 
-def measured(
-    e: Evidence,
-    spec: dict,
-    q: Callable,
-    n: int,
-    paper: float | None,
-    sd: float | None = None,
-    seeds: int | None = None,
-    rounding: float = 0.0,
-) -> eq.Comparison:
-    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise
-    (its printed ``sd`` over its ``seeds``, else our spread at its seed count, plus its
-    ``rounding``); a condition that runs once is taken over its episodes."""
+def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, rounding=0.0, sd=None) -> eq.Comparison:
+    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise (its
+    printed ``sd``: (±, seeds), else our spread at its seed count; plus its ``rounding``)."""
     value, found = per_seed(e, q, n)
     bounds = possible(spec)
     if e.exact or is_exact(spec):
@@ -287,7 +273,7 @@ def measured(
     spread = float(np.std(scale.to(np.asarray(found)), ddof=1))
     slope = scale.slope(paper) if paper else 1.0
     if sd is not None and unit == "seeds":
-        k = seeds or 3
+        sd, k = sd
         paper_var, df = (sd * math.sqrt(k / (k - 1)) * slope) ** 2 / k, k - 1
     else:
         paper_var, df = spread**2 / k, "ours"
@@ -368,8 +354,8 @@ def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     q = parse(spec["quantity"], "value check")
     spelled = spelling(of_paper(spec["paper"], n))
     paper = float(spelled)
-    rounding = precision(spelled, e.printed)
-    c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
+    sd = (spec["paper_sd"], spec.get("paper_seeds") or 3) if "paper_sd" in spec else None
+    c = measured(e, spec["quantity"], q, n, paper, precision(spelled, e.printed), sd)
     target = value_target(e, spec, n, paper, spelled)
     return judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper)
 
@@ -573,14 +559,9 @@ TESTS = ("stratified", "fisher")
 OTHER_SIDE = {"greater": "less", "less": "greater"}  # a one-sided test's alternative, and its reverse
 
 
-def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     """A one-sided test (``alternative``, default greater: a above b) the paper finds significant:
     reproduced when ours is, not when the reverse is, else undecided with the episodes to decide."""
-    parts = [significant_at(e, spec, n, cfg) for n in ns]
-    return combined(parts, "; ".join(p.ours for p in parts), {n: p.detail for n, p in zip(ns, parts)})
-
-
-def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
     if test == "stratified" and e.exact:
         test = "fisher"  # the paper prints counts, not layouts
@@ -609,6 +590,9 @@ def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
     needed = None if e.exact else eq.units_to_decide(c, target)
     return Outcome(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False))
+
+
+significance = each_n(significant_at, labelled=False)  # its texts joined without their N, as the tables have them
 
 
 def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -652,122 +636,6 @@ def expected_false(verdicts: list[str]) -> float:
     """At most how many decisive verdicts are expected false: the false discovery rate the
     correction controls (ALPHA) times the decisions."""
     return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
-
-
-# kind -> (its check, required keys, optional keys); what the keys hold: ``schema``
-KINDS: dict[str, tuple[Callable[[Evidence, dict, list[int], dict], Outcome], tuple, tuple]] = {
-    "value": (value, ("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
-    "range": (range_, ("quantity", "bounds"), ("direction", "suffix")),
-    "ratio": (ratio, ("num", "den", "bounds"), ("direction",)),
-    "close": (close, ("a", "b", "paper"), ("direction", "contrast")),
-    "constant": (constant, ("quantity",), ()),
-    "ordering": (ordering, ("lower", "higher"), ("every",)),
-    "monotone": (monotone, ("sweep", "direction"), ("every",)),
-    "significance": (significance, ("test", "a", "b", "expect"), ("alternative",)),
-    "all": (all_of, ("checks",), ()),
-    "none": (unchecked, ("why",), ()),
-}
-QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher", "contrast")
-
-
-def one_of(values, message: str) -> dict:
-    return {"enum": list(values), "message": message}
-
-
-@functools.cache
-def schema() -> dict:
-    """A check's schema: its kind's keys (``KINDS``), a quantity of ``swm.results.quantities``
-    under each quantity key, and what the other keys may hold."""
-    rules = {
-        kind: swm.schema.exactly(
-            required,
-            optional,
-            f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})",
-            also=("kind",),
-        )
-        for kind, (_, required, optional) in KINDS.items()
-    }
-    for rule in rules.values():
-        rule["properties"] |= {k: quantities.SCHEMA for k in QUANTITY_KEYS if k in rule["properties"]}
-    counted = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or episodes
-    pair = {
-        "type": "array",
-        "minItems": 2,
-        "maxItems": 2,
-        "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
-    }
-    rules["close"]["properties"]["paper"] = {
-        "if": {"type": "object"},
-        "then": {"additionalProperties": pair},
-        "else": pair,
-    }
-    rules["monotone"]["properties"] |= {
-        "sweep": {
-            "type": "object",
-            "required": ["of"],
-            "properties": {"of": {"enum": list(SWEEPS)}},
-            "message": f"a sweep is one of {', '.join(SWEEPS)}",
-        },
-        "direction": one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
-    }
-    rules["significance"]["properties"] |= {
-        "a": counted,
-        "b": counted,
-        "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
-        "expect": {
-            "const": "significant",
-            "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
-        },
-    }
-    at = {"const": "all", "message": "a part's at is all (one check over every N) or absent"}
-    rules["all"]["properties"]["checks"] = {"type": "array", "items": {"type": "object", "properties": {"at": at}}}
-    kind_is = f"a check's kind is one of {', '.join(KINDS)} (got {{value}})"
-    return {
-        "type": "object",
-        "required": ["kind"],
-        "properties": {"kind": one_of(KINDS, kind_is)},
-        "message": kind_is,
-        "allOf": swm.schema.by_kind("kind", rules),
-    }
-
-
-def validate(spec: dict, where: str) -> None:
-    """A check's keys and the quantities it names, before any metric is read: a malformed
-    ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
-    swm.schema.check(spec, _checker(), where)
-    for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
-        validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
-    if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
-        )
-    zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
-    if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against"
-        )
-    for key in ("paper", "bounds"):
-        for x in numbers_of(spec.get(key)):
-            if "e" in spelling(x).lower() and not isinstance(x, float):
-                raise PipelineError(
-                    f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it"
-                )
-
-
-def numbers_of(value) -> list:
-    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
-    if isinstance(value, (dict, list)):
-        return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
-    return [] if value is None else [value]
-
-
-@functools.cache
-def _checker():
-    return swm.schema.validator(schema())
-
-
-def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    return KINDS[spec["kind"]][0](e, spec, ns, cfg)
 
 
 # ---------------------------------------------------------------- sweeps and samples
@@ -882,3 +750,114 @@ def samples(m: Metrics, n: int, spec: dict) -> list[float]:
     if spec.get("of") == "episodes":
         return [float(v) for r in m.take("planning", spec["model"], n) for v in r.get(f"per_episode.{spec['field']}")]
     return list(np.atleast_1d(parse(spec, "significance check")(m, n)))
+
+
+# kind -> (its check, required keys, optional keys); what each key holds: ``HOLDS``
+KINDS: dict[str, tuple[Callable[[Evidence, dict, list[int], dict], Outcome], tuple, tuple]] = {
+    "value": (value, ("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
+    "range": (range_, ("quantity", "bounds"), ("direction", "suffix")),
+    "ratio": (ratio, ("num", "den", "bounds"), ("direction",)),
+    "close": (close, ("a", "b", "paper"), ("direction", "contrast")),
+    "constant": (constant, ("quantity",), ()),
+    "ordering": (ordering, ("lower", "higher"), ("every",)),
+    "monotone": (monotone, ("sweep", "direction"), ("every",)),
+    "significance": (significance, ("test", "a", "b", "expect"), ("alternative",)),
+    "all": (all_of, ("checks",), ()),
+    "none": (unchecked, ("why",), ()),
+}
+
+
+def one_of(values, message: str) -> dict:
+    return {"enum": list(values), "message": message}
+
+
+PAIR = {
+    "type": "array",
+    "minItems": 2,
+    "maxItems": 2,
+    "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
+}
+COUNTED = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or a condition's episodes
+# what a check's key holds, by (kind, key) where kinds differ, else by key; a key not named holds anything
+HOLDS = {
+    **dict.fromkeys(("quantity", "num", "den", "a", "b", "lower", "higher", "contrast"), quantities.SCHEMA),
+    ("close", "paper"): {"if": {"type": "object"}, "then": {"additionalProperties": PAIR}, "else": PAIR},
+    "sweep": {
+        "type": "object",
+        "required": ["of"],
+        "properties": {"of": {"enum": list(SWEEPS)}},
+        "message": f"a sweep is one of {', '.join(SWEEPS)}",
+    },
+    ("monotone", "direction"): one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
+    ("significance", "a"): COUNTED,
+    ("significance", "b"): COUNTED,
+    "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
+    "expect": {
+        "const": "significant",
+        "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
+    },
+    "checks": {
+        "type": "array",
+        "items": {
+            "type": "object",
+            "properties": {"at": {"const": "all", "message": "a part's at is all (one check over every N) or absent"}},
+        },
+    },
+}
+
+
+@functools.cache
+def schema() -> dict:
+    """A check's schema: its kind's keys (``KINDS``), each holding what ``HOLDS`` says."""
+    rules = {}
+    for kind, (_, required, optional) in KINDS.items():
+        takes = f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})"
+        rules[kind] = swm.schema.exactly(required, optional, takes, also=("kind",))
+        rules[kind]["properties"] = {k: HOLDS.get((kind, k), HOLDS.get(k, {})) for k in rules[kind]["properties"]}
+    kind_is = f"a check's kind is one of {', '.join(KINDS)} (got {{value}})"
+    return {
+        "type": "object",
+        "required": ["kind"],
+        "properties": {"kind": one_of(KINDS, kind_is)},
+        "message": kind_is,
+        "allOf": swm.schema.by_kind("kind", rules),
+    }
+
+
+def validate(spec: dict, where: str) -> None:
+    """A check's keys and the quantities it names, before any metric is read: a malformed
+    ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
+    swm.schema.check(spec, _checker(), where)
+    for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
+        validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
+    if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
+        raise PipelineError(
+            f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
+        )
+    zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
+    if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
+        raise PipelineError(
+            f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against"
+        )
+    for key in ("paper", "bounds"):
+        for x in numbers_of(spec.get(key)):
+            if "e" in spelling(x).lower() and not isinstance(x, float):
+                raise PipelineError(
+                    f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it"
+                )
+
+
+def numbers_of(value) -> list:
+    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
+    if isinstance(value, (dict, list)):
+        return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
+    return [] if value is None else [value]
+
+
+@functools.cache
+def _checker():
+    return swm.schema.validator(schema())
+
+
+def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    return KINDS[spec["kind"]][0](e, spec, ns, cfg)
