@@ -49,21 +49,21 @@ def test_the_margin_rules():
 
 def test_an_interval_stays_possible_on_its_scale():
     # F1 near 1 over three seeds: on the logit scale the interval stays below 1
-    c = eq.Comparison(0.97, (0, 1), eq.scale_for((0, 1), [0.95, 0.97, 0.99]), sd=1.0, units=3)
+    c = eq.Comparison(0.97, eq.scale_for((0, 1), [0.95, 0.97, 0.99]), sd=1.0, units=3)
     lo, hi = c.interval()
     assert 0 < lo < 0.97 < hi < 1
     # an error with an exact 0 among its seeds stays on its own scale, clipped at 0
-    c = eq.Comparison(0.01, (0, math.inf), eq.scale_for((0, math.inf), [0.0, 0.01, 0.02]), sd=0.01, units=3)
+    c = eq.Comparison(0.01, eq.scale_for((0, math.inf), [0.0, 0.01, 0.02]), sd=0.01, units=3)
     assert c.scale.name == "identity" and c.interval()[0] == 0.0
     # a rate's interval (Newcombe) is a rate
-    r = eq.RateComparison(0, 60, 3, 20, (0, 1))
+    r = eq.RateComparison(0, 60, 3, 20)
     assert 0 <= r.interval()[0] < r.interval()[1] <= 1
 
 
 def test_the_decision_and_its_p_value_are_those_of_two_one_sided_tests():
     from scipy import stats
 
-    c = eq.Comparison(1.0, (-math.inf, math.inf), sd=0.1, units=10)
+    c = eq.Comparison(1.0, sd=0.1, units=10)
     target = (0.8, 1.2)
     where, p = eq.decide(c, target)
     se = 0.1 / math.sqrt(10)
@@ -74,14 +74,14 @@ def test_the_decision_and_its_p_value_are_those_of_two_one_sided_tests():
 
 
 def test_what_would_decide_it_grows_with_the_spread_and_stops_at_the_papers_precision():
-    narrow = eq.Comparison(1.0, (0, math.inf), sd=0.2, units=3, paper_var=0.0)
-    wide = eq.Comparison(1.0, (0, math.inf), sd=0.4, units=3, paper_var=0.0)
+    narrow = eq.Comparison(1.0, sd=0.2, units=3, paper_var=0.0)
+    wide = eq.Comparison(1.0, sd=0.4, units=3, paper_var=0.0)
     target = (0.8, 1.25)
     needed = eq.units_to_decide(narrow, target)
     assert 3 < needed < eq.units_to_decide(wide, target)
     assert eq.side(narrow.at(needed), target) == eq.INSIDE and eq.side(narrow.at(needed - 1), target) == eq.NEITHER
     # the paper's own noise (our spread at its three seeds) wider than the band: no seed count decides
-    limited = eq.Comparison(1.0, (0, math.inf), sd=0.4, units=3, paper_var=0.4**2 / 3, paper_df="ours")
+    limited = eq.Comparison(1.0, sd=0.4, units=3, paper_var=0.4**2 / 3, paper_df="ours")
     assert eq.units_to_decide(limited, target) == math.inf
     assert eq.to_decide(math.inf, "seeds") == eq.LIMITED and eq.to_decide(12, "seeds") == "about 12 seeds"
 

@@ -256,7 +256,7 @@ def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, 
     value, found = per_seed(e, q, n)
     bounds = possible(spec)
     if e.exact or is_exact(spec):
-        return eq.Comparison(value, bounds, sd=0.0)
+        return eq.Comparison(value, sd=0.0)
     unit, k = "seeds", e.paper_seeds
     if len(found) < 2:
         played = over_episodes(e.m, spec, n)
@@ -264,7 +264,7 @@ def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, 
             found, unit, k = played, "episodes", PAPER_EPISODES
     known = seed_sd(found, e.discrete)
     if not known:  # no spread known, or none at all
-        return eq.Comparison(value, bounds, sd=known, units=len(found), unit=unit)
+        return eq.Comparison(value, sd=known, units=len(found), unit=unit)
     scale = (
         eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
         if unit == "seeds"
@@ -278,7 +278,7 @@ def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, 
     else:
         paper_var, df = spread**2 / k, "ours"
     paper_var += (slope * rounding) ** 2 / 3
-    return eq.Comparison(value, bounds, scale, spread, len(found), paper_var, df, unit)
+    return eq.Comparison(value, scale, spread, len(found), paper_var, df, unit)
 
 
 # ---------------------------------------------------------------- one comparison's verdict
@@ -368,9 +368,9 @@ def rate(e: Evidence, spec: dict, n: int) -> Outcome:
     theirs = round(float(spelled) * spec["episodes"])
     target = value_target(e, spec, n, float(spelled), spelled)
     if e.exact:  # the paper's table against its own text
-        c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
+        c = eq.Comparison(hits / total, sd=0.0)
     else:
-        c = eq.RateComparison(hits, total, theirs, spec["episodes"], (0.0, 1.0))
+        c = eq.RateComparison(hits, total, theirs, spec["episodes"])
     text = f"{hits}/{total} against {theirs}/{spec['episodes']}: {shown(c, None, target)}"
     return judged(c, target, text, ours_count=[hits, total], paper_count=[theirs, spec["episodes"]])
 
@@ -472,7 +472,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outc
     the reverse is, or when it is shown below half the paper's gap (with the paper's noise)."""
     value, found = per_seed(e, gap, n)
     sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
-    c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=units)
+    c = eq.Comparison(value, sd=sd, units=units)
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
     part = replace(part, ours=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
@@ -586,7 +586,7 @@ def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     if p_reverse < ALPHA:
         return Outcome(NOT_REPRODUCED, text, detail, p_reverse)
     pb = b_hits / b_total
-    c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
+    c = eq.RateComparison(hits, total, b_hits, b_total, both=True)
     target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
     needed = None if e.exact else eq.units_to_decide(c, target)
     return Outcome(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False))

@@ -6,7 +6,7 @@ false-discovery correction over the ledger; the policy is docs/claims.md's ("The
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import stats
@@ -20,22 +20,10 @@ INSIDE, OUTSIDE, NEITHER = "inside", "outside", "neither"
 LIMITED = "limited by the paper's precision"
 MOST_UNITS = 10_000  # more seeds (or episodes) than this count as none
 
-# The margin rules, one per kind of statement (each with the fraction m = MARGIN), as docs/claims.md tables them:
-RULES = {
-    "magnitude": "our value within [1 - m, 1 / (1 - m)] of the paper's (80-125 %: the bioequivalence margin, "
-    "symmetric on the log scale)",
-    "about": "a - b within the paper's a - b plus or minus m times the compared level, the paper's |b| "
-    '("A is about B")',
-    "near zero": "within m times the named contrast of zero (the paper's value of the quantity it sets against)",
-    "count": "exactly the printed count: a number the architecture fixes has no noise, only its digits",
-    "ordering": "the gap the claimed way round, significant; refuted by the reverse, or by a gap shown to be "
-    "below half the paper's",
-}
-
 
 def band(rule: str, paper: float, margin: float = MARGIN, level: float | None = None) -> tuple[float, float]:
-    """The values that count as the paper's ``paper`` under a margin rule of docs/claims.md
-    (``level``: the compared level of "about", the contrast of "near zero")."""
+    """The values that count as the paper's ``paper`` under a margin rule (docs/claims.md tables
+    them; ``level``: the compared level of "about", the contrast of "near zero")."""
     if rule == "magnitude":
         lo, hi = paper * (1 - margin), paper / (1 - margin)
         return (min(lo, hi), max(lo, hi))
@@ -107,14 +95,12 @@ class Comparison:
     """Our value against a band, by a t interval on ``scale``."""
 
     ours: float
-    bounds: tuple[float, float]
     scale: Scale = IDENTITY
     sd: float | None = 0.0  # the spread of one of our ``units`` (seeds, or episodes)
     units: float = 1
     paper_var: float = 0.0  # the paper's noise, fixed
     paper_df: float | str | None = None  # its degrees of freedom (None: known; "ours": our spread's)
     unit: str = "seeds"
-    detail: dict = field(default_factory=dict)
 
     @property
     def known(self) -> bool:
@@ -146,7 +132,7 @@ class Comparison:
         return self.scale.clip(lo, hi)
 
     def at(self, units: float) -> Comparison:
-        return self if units == self.units else replace(self, units=units)
+        return replace(self, units=units)
 
 
 @dataclass(frozen=True)
@@ -158,10 +144,8 @@ class RateComparison:
     episodes: float
     paper_hits: float
     paper_episodes: float
-    bounds: tuple[float, float]
     unit: str = "episodes"
     both: bool = False  # two conditions of ours: more episodes means more of each
-    detail: dict = field(default_factory=dict)
 
     known = True
     exact = False

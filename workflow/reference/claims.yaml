@@ -17,7 +17,7 @@
 #
 # The statistical policy, one for every check, is docs/claims.md (the check kinds are
 # swm/reproduction/checks.py, the statistics swm/reproduction/equivalence.py, its margin rules
-# equivalence.RULES). A number is written as the paper prints it (its digits are its
+# equivalence.band). A number is written as the paper prints it (its digits are its
 # precision); a number the paper states in words ("halves") is exact. No claim has a tolerance
 # of its own. Every check also runs on the paper's own numbers (workflow/reference/paper.yaml),
 # taken as exact; a claim must be reproduced there, unless the paper prints nothing behind it
