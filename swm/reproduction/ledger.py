@@ -20,29 +20,29 @@ TAGS = ("qualified", "retracted", "no table", "timed")
 CLAIM_KEYS = ("id", "section", "claim", "paper", "check")
 OPTIONAL = ("tags", "at", "seeds", "cause", "requires", "disagrees")
 ORDERS = {"<": float.__lt__, "<=": float.__le__, ">": float.__gt__, ">=": float.__ge__}
-NOT_A_REQUIREMENT = f"a requirement is {{claim: ID, verdict: V}} or {{order: [MACRO, OP, MACRO]}} (OP one of {' '.join(ORDERS)}), not {{value}}"
+REQUIREMENT = (
+    "a requirement is {claim: ID, verdict: V} or {order: [MACRO, OP, MACRO]}"
+    f" (OP one of {' '.join(ORDERS)}), not {{value}}"
+)
 
 
 @functools.cache
 def claim_checker():
-    """A claim's schema: its keys, tags, requirements and check (``checks.schema``)."""
+    """A claim's schema: its keys, tags, requirements (each part failing with ``REQUIREMENT``)
+    and check (``checks.schema``)."""
+    op = {"enum": list(ORDERS)}
     requirement = {
         "type": "object",
         "if": {"required": ["claim"]},
-        "then": {**swm.schema.exactly(("claim", "verdict"), (), "a verdict requirement"), "message": NOT_A_REQUIREMENT},
-        "else": {**swm.schema.exactly(("order",), (), "an order requirement"), "message": NOT_A_REQUIREMENT},
+        "then": swm.schema.exactly(("claim", "verdict"), (), ""),
+        "else": swm.schema.exactly(("order",), (), ""),
         "properties": {
-            "verdict": {"enum": list(checks.VERDICTS), "message": NOT_A_REQUIREMENT},
-            "order": {
-                "type": "array",
-                "prefixItems": [{}, {"enum": list(ORDERS), "message": NOT_A_REQUIREMENT}, {}],
-                "minItems": 3,
-                "maxItems": 3,
-                "message": NOT_A_REQUIREMENT,
-            },
+            "verdict": {"enum": list(checks.VERDICTS)},
+            "order": {"type": "array", "prefixItems": [{}, op, {}], "minItems": 3, "maxItems": 3},
         },
-        "message": NOT_A_REQUIREMENT,
     }
+    for part in (requirement, requirement["then"], requirement["else"], *requirement["properties"].values(), op):
+        part["message"] = REQUIREMENT
     claim = swm.schema.exactly(
         CLAIM_KEYS, OPTIONAL, f"a claim needs keys {', '.join(CLAIM_KEYS)} (optional {', '.join(OPTIONAL)})"
     )
