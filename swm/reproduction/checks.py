@@ -289,11 +289,7 @@ def on_side(c, reference: dict | None) -> bool:
     if reference is None:
         return False
     lo, hi = c.interval()
-    if set(reference) == {"above"}:
-        return lo > reference["above"]
-    if set(reference) == {"below"}:
-        return hi < reference["below"]
-    raise PipelineError(f"a direction is {{above: X}} or {{below: X}}, not {reference!r}")
+    return lo > reference["above"] if "above" in reference else hi < reference["below"]
 
 
 def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Outcome:
@@ -335,8 +331,6 @@ def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) ->
 
 def contrast_level(e: Evidence, spec: dict, n: int) -> float:
     """The named contrast's level: the paper's value of it where its tables print one, else ours."""
-    if "contrast" not in spec:
-        raise PipelineError("a value of zero needs a contrast: the quantity its nearness to zero is measured against")
     q = parse(spec["contrast"], "contrast")
     found = on_paper(e, q, n)
     return found if found is not None else scalar(q(e.m, n))
@@ -383,8 +377,6 @@ def is_rate(q: dict) -> bool:
 def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     """(successes, episodes) of a rate: every seed's pooled (``of: mean``), or the weakest or
     strongest seed's (``seed_min``, ``seed_max``)."""
-    if not is_rate(q):
-        raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
     counts = [
         (int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success")))
         for r in m.take("planning", q["model"], n)
@@ -778,6 +770,7 @@ PAIR = {
     "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
 }
 COUNTED = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or a condition's episodes
+SIDE = one_of(("above", "below"), "a direction is {above: X} or {below: X}, not {value}")
 # what a check's key holds, by (kind, key) where kinds differ, else by key; a key not named holds anything
 HOLDS = {
     **dict.fromkeys(("quantity", "num", "den", "a", "b", "lower", "higher", "contrast"), quantities.SCHEMA),
@@ -791,6 +784,13 @@ HOLDS = {
     ("monotone", "direction"): one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
     ("significance", "a"): COUNTED,
     ("significance", "b"): COUNTED,
+    "direction": {
+        "type": "object",
+        "minProperties": 1,
+        "maxProperties": 1,
+        "propertyNames": SIDE,
+        "message": SIDE["message"],
+    },
     "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
     "expect": {
         "const": "significant",
@@ -831,20 +831,14 @@ def validate(spec: dict, where: str) -> None:
     for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
         validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
     if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
-        )
-    zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
+        raise PipelineError(f"{where}: a value with episodes is a planning success rate (of mean, seed_min, seed_max)")
+    zero = spec["kind"] == "value" and any(float(x) == 0 for x in numbers_of(spec["paper"]))
     if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against"
-        )
+        raise PipelineError(f"{where}: a value of zero needs a contrast, the quantity its nearness to 0 is set against")
     for key in ("paper", "bounds"):
         for x in numbers_of(spec.get(key)):
             if "e" in spelling(x).lower() and not isinstance(x, float):
-                raise PipelineError(
-                    f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it"
-                )
+                raise PipelineError(f"{where}: {key} {x!r} has an exponent; write the number as the paper prints it")
 
 
 def numbers_of(value) -> list:
