@@ -144,8 +144,7 @@ def printed(x) -> tuple[float, float]:
 
 
 def precision(x, text: str) -> float:
-    """Half a unit of the last digit of a number the claim's paper text ``text`` prints; 0 for
-    a number it states in words ("halves": 2)."""
+    """Half a unit of the last digit of a number ``text`` prints; 0 for one it states in words ("halves": 2)."""
     spelled = spelling(x)
     if spelled.lstrip("-") not in text.replace(",", ""):
         return 0.0
@@ -178,15 +177,15 @@ def possible(spec: dict) -> tuple[float, float]:
 
 
 def is_exact(spec: dict) -> bool:
-    """A count the architecture (or the code) fixes, with no noise: parameters, FLOPs, how many runs."""
+    """A count the architecture (or the code) fixes: parameters, FLOPs, how many runs."""
     if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
         return is_exact(spec["num"]) and is_exact(spec["den"])
     return spec.get("kind") == "efficiency" or spec.get("of") in ("oc_param_mismatch", "transfer_runs")
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
-    """The records of one seed and of every planning condition that runs once, built once per seed
-    (a ledger reads each seed thousands of times), its ``used`` records fresh each call."""
+    """One seed's records and those of every condition that runs once, built once (a ledger reads
+    each seed thousands of times), its ``used`` records fresh each call."""
     if seed not in m.views:
         once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
         kept = m.of_seeds([seed], m.lineage)
@@ -597,9 +596,13 @@ def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return combined(found, "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)})
 
 
+def not_run(why: str) -> Outcome:
+    return Outcome(NOT_RUN, "--", {"why": why})
+
+
 def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """A claim no metric of ours can check: not run, for the reason ``why``."""
-    return Outcome(NOT_RUN, "--", {"why": spec["why"]})
+    return not_run(spec["why"])
 
 
 def discrete(spec) -> bool:
@@ -671,7 +674,6 @@ def curve(kind: str, axis: str):
 
 
 def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """The capacity ladder's rungs in order (``models``), each rung's seed mean of ``field``."""
     return list(range(len(spec["models"]))), [m.mean("onestep", model, n, spec["field"]) for model in spec["models"]]
 
 
@@ -732,7 +734,6 @@ def stratified(m: Metrics, n: int, a: dict, b: dict, alternative: str):
 
 
 def tally(found: dict[int, list[float]]) -> tuple[int, int]:
-    """(successes, episodes) over every layout."""
     return int(sum(sum(v) for v in found.values())), sum(len(v) for v in found.values())
 
 

@@ -30,18 +30,18 @@ def judge(
     """The claim's outcome on every seed of ``m`` against ``paper`` (``checks.Evidence``), or
     "not run" when its metrics (or its object counts) are absent."""
     if ("timed" in claim.get("tags", [])) != bool(cfg.get("timed")):
-        return checks.Outcome(checks.NOT_RUN, "--", {"why": TIMED})
+        return checks.not_run(TIMED)
     ns = object_counts(m, claim, cfg)
     if not ns:
-        return checks.Outcome(checks.NOT_RUN, "--", {"why": "no object count to check it at"})
+        return checks.not_run("no object count to check it at")
     behind = len(claim["seeds"]) if "seeds" in claim else claim["check"].get("paper_seeds", len(PAPER_SEEDS))
     evidence = checks.Evidence(m, paper, behind, exact, margin, str(claim["paper"]), checks.discrete(claim["check"]))
     try:
         return checks.run_on(evidence, claim["check"], ns, cfg)
     except PipelineError as err:  # absent metrics (the ledger was checked when read)
-        return checks.Outcome(checks.NOT_RUN, "--", {"why": " ".join(str(err).split())})
+        return checks.not_run(" ".join(str(err).split()))
     except ZeroDivisionError:  # a quantity's own ratio over a zero mean
-        return checks.Outcome(checks.NOT_RUN, "--", {"why": "a quantity divides by a zero mean"})
+        return checks.not_run("a quantity divides by a zero mean")
 
 
 class PaperNumbers:
