@@ -1,11 +1,6 @@
-"""The claims ledger's check kinds: each sets ours against the paper's number under the policy
-of docs/claims.md ("The policy"), its statistics in ``swm.reproduction.equivalence``.
-
-A check is a dict of the ledger (``workflow/reference/claims.yaml``) naming its ``kind`` and the
-quantities it compares (``swm.results.quantities``), judged at the object counts ``ns`` on
-``Evidence``; a check whose metrics are absent raises ``PipelineError``, which the claims verb
-reports as "not run". On the paper's own numbers (``Evidence.exact``) the same checks run with
-no noise at all.
+"""The claims ledger's check kinds (``KINDS``): each sets ours against the paper's number under
+the policy of docs/claims.md ("The policy"), its statistics in ``swm.reproduction.equivalence``.
+A check whose metrics are absent raises ``PipelineError``, which the claims verb reports as "not run".
 """
 
 from __future__ import annotations
@@ -91,21 +86,22 @@ def need_rank(text: str) -> float:
     return float(first) if first.isdigit() else math.inf
 
 
-def at_each_n(ns: list[int], texts: list[str]) -> str:
-    return "; ".join(f"N={n}: {t}" for n, t in zip(ns, texts)) if len(ns) > 1 else texts[0]
+def at_each_n(ns: list[int], texts: list[str], labelled: bool = True) -> str:
+    return "; ".join(f"N={n}: {t}" if labelled and len(ns) > 1 else t for n, t in zip(ns, texts))
 
 
-def over_ns(ns: list[int], parts: list[Outcome], **detail) -> Outcome:
+def over_ns(ns: list[int], parts: list[Outcome], labelled: bool = True, **detail) -> Outcome:
     """The comparisons at each N as one outcome, each one's text and detail under its N."""
-    return combined(parts, at_each_n(ns, [p.ours for p in parts]), {n: p.detail for n, p in zip(ns, parts)} | detail)
+    text = at_each_n(ns, [p.ours for p in parts], labelled)
+    return combined(parts, text, {n: p.detail for n, p in zip(ns, parts)} | detail)
 
 
-def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome]):
+def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome], labelled: bool = True):
     """A check kind judged at each N in turn (``over_ns``)."""
 
     @functools.wraps(judge_at)
     def check(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-        return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns])
+        return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns], labelled)
 
     return check
 
@@ -148,8 +144,7 @@ def printed(x) -> tuple[float, float]:
 
 
 def precision(x, text: str) -> float:
-    """Half a unit of the last digit of a number the claim's paper text ``text`` prints; 0 for
-    a number it states in words ("halves": 2)."""
+    """Half a unit of the last digit of a number ``text`` prints; 0 for one it states in words ("halves": 2)."""
     spelled = spelling(x)
     if spelled.lstrip("-") not in text.replace(",", ""):
         return 0.0
@@ -182,15 +177,15 @@ def possible(spec: dict) -> tuple[float, float]:
 
 
 def is_exact(spec: dict) -> bool:
-    """A count the architecture (or the code) fixes, with no noise: parameters, FLOPs, how many runs."""
+    """A count the architecture (or the code) fixes: parameters, FLOPs, how many runs."""
     if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
         return is_exact(spec["num"]) and is_exact(spec["den"])
     return spec.get("kind") == "efficiency" or spec.get("of") in ("oc_param_mismatch", "transfer_runs")
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
-    """The records of one seed and of every planning condition that runs once, built once per seed
-    (a ledger reads each seed thousands of times), its ``used`` records fresh each call."""
+    """One seed's records and those of every condition that runs once, built once (a ledger reads
+    each seed thousands of times), its ``used`` records fresh each call."""
     if seed not in m.views:
         once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
         kept = m.of_seeds([seed], m.lineage)
@@ -254,23 +249,13 @@ def seed_sd(found: list[float], discrete: bool) -> float | None:
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
 
 
-def measured(
-    e: Evidence,
-    spec: dict,
-    q: Callable,
-    n: int,
-    paper: float | None,
-    sd: float | None = None,
-    seeds: int | None = None,
-    rounding: float = 0.0,
-) -> eq.Comparison:
-    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise
-    (its printed ``sd`` over its ``seeds``, else our spread at its seed count, plus its
-    ``rounding``); a condition that runs once is taken over its episodes."""
+def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, rounding=0.0, sd=None) -> eq.Comparison:
+    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise (its
+    printed ``sd``: (±, seeds), else our spread at its seed count; plus its ``rounding``)."""
     value, found = per_seed(e, q, n)
     bounds = possible(spec)
     if e.exact or is_exact(spec):
-        return eq.Comparison(value, bounds, sd=0.0)
+        return eq.Comparison(value, sd=0.0)
     unit, k = "seeds", e.paper_seeds
     if len(found) < 2:
         played = over_episodes(e.m, spec, n)
@@ -278,7 +263,7 @@ def measured(
             found, unit, k = played, "episodes", PAPER_EPISODES
     known = seed_sd(found, e.discrete)
     if not known:  # no spread known, or none at all
-        return eq.Comparison(value, bounds, sd=known, units=len(found), unit=unit)
+        return eq.Comparison(value, sd=known, units=len(found), unit=unit)
     scale = (
         eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
         if unit == "seeds"
@@ -287,12 +272,12 @@ def measured(
     spread = float(np.std(scale.to(np.asarray(found)), ddof=1))
     slope = scale.slope(paper) if paper else 1.0
     if sd is not None and unit == "seeds":
-        k = seeds or 3
+        sd, k = sd
         paper_var, df = (sd * math.sqrt(k / (k - 1)) * slope) ** 2 / k, k - 1
     else:
         paper_var, df = spread**2 / k, "ours"
     paper_var += (slope * rounding) ** 2 / 3
-    return eq.Comparison(value, bounds, scale, spread, len(found), paper_var, df, unit)
+    return eq.Comparison(value, scale, spread, len(found), paper_var, df, unit)
 
 
 # ---------------------------------------------------------------- one comparison's verdict
@@ -303,11 +288,7 @@ def on_side(c, reference: dict | None) -> bool:
     if reference is None:
         return False
     lo, hi = c.interval()
-    if set(reference) == {"above"}:
-        return lo > reference["above"]
-    if set(reference) == {"below"}:
-        return hi < reference["below"]
-    raise PipelineError(f"a direction is {{above: X}} or {{below: X}}, not {reference!r}")
+    return lo > reference["above"] if "above" in reference else hi < reference["below"]
 
 
 def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Outcome:
@@ -349,8 +330,6 @@ def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) ->
 
 def contrast_level(e: Evidence, spec: dict, n: int) -> float:
     """The named contrast's level: the paper's value of it where its tables print one, else ours."""
-    if "contrast" not in spec:
-        raise PipelineError("a value of zero needs a contrast: the quantity its nearness to zero is measured against")
     q = parse(spec["contrast"], "contrast")
     found = on_paper(e, q, n)
     return found if found is not None else scalar(q(e.m, n))
@@ -368,8 +347,8 @@ def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     q = parse(spec["quantity"], "value check")
     spelled = spelling(of_paper(spec["paper"], n))
     paper = float(spelled)
-    rounding = precision(spelled, e.printed)
-    c = measured(e, spec["quantity"], q, n, paper, spec.get("paper_sd"), spec.get("paper_seeds"), rounding)
+    sd = (spec["paper_sd"], spec.get("paper_seeds") or 3) if "paper_sd" in spec else None
+    c = measured(e, spec["quantity"], q, n, paper, precision(spelled, e.printed), sd)
     target = value_target(e, spec, n, paper, spelled)
     return judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper)
 
@@ -382,9 +361,9 @@ def rate(e: Evidence, spec: dict, n: int) -> Outcome:
     theirs = round(float(spelled) * spec["episodes"])
     target = value_target(e, spec, n, float(spelled), spelled)
     if e.exact:  # the paper's table against its own text
-        c = eq.Comparison(hits / total, (0.0, 1.0), sd=0.0)
+        c = eq.Comparison(hits / total, sd=0.0)
     else:
-        c = eq.RateComparison(hits, total, theirs, spec["episodes"], (0.0, 1.0))
+        c = eq.RateComparison(hits, total, theirs, spec["episodes"])
     text = f"{hits}/{total} against {theirs}/{spec['episodes']}: {shown(c, None, target)}"
     return judged(c, target, text, ours_count=[hits, total], paper_count=[theirs, spec["episodes"]])
 
@@ -397,8 +376,6 @@ def is_rate(q: dict) -> bool:
 def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     """(successes, episodes) of a rate: every seed's pooled (``of: mean``), or the weakest or
     strongest seed's (``seed_min``, ``seed_max``)."""
-    if not is_rate(q):
-        raise PipelineError(f"a rate is the planning success of a condition, not {q!r}")
     counts = [
         (int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success")))
         for r in m.take("planning", q["model"], n)
@@ -486,7 +463,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outc
     the reverse is, or when it is shown below half the paper's gap (with the paper's noise)."""
     value, found = per_seed(e, gap, n)
     sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
-    c = eq.Comparison(value, (-math.inf, math.inf), sd=sd, units=units)
+    c = eq.Comparison(value, sd=sd, units=units)
     part = judged(c, ABOVE, "", paper_gap=paper_gap)
     p_right = eq.p_value(c, ABOVE, INSIDE) if c.known else None
     part = replace(part, ours=f"gap {shown(c, paper_gap, ABOVE).split(' against')[0]}, one-sided {p_text(p_right)}")
@@ -573,14 +550,9 @@ TESTS = ("stratified", "fisher")
 OTHER_SIDE = {"greater": "less", "less": "greater"}  # a one-sided test's alternative, and its reverse
 
 
-def significance(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     """A one-sided test (``alternative``, default greater: a above b) the paper finds significant:
     reproduced when ours is, not when the reverse is, else undecided with the episodes to decide."""
-    parts = [significant_at(e, spec, n, cfg) for n in ns]
-    return combined(parts, "; ".join(p.ours for p in parts), {n: p.detail for n, p in zip(ns, parts)})
-
-
-def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
     if test == "stratified" and e.exact:
         test = "fisher"  # the paper prints counts, not layouts
@@ -605,10 +577,13 @@ def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     if p_reverse < ALPHA:
         return Outcome(NOT_REPRODUCED, text, detail, p_reverse)
     pb = b_hits / b_total
-    c = eq.RateComparison(hits, total, b_hits, b_total, (0.0, 1.0), both=True)
+    c = eq.RateComparison(hits, total, b_hits, b_total, both=True)
     target = (pb + ABOVE[0], 1.0) if alternative == "greater" else (0.0, pb - ABOVE[0])
     needed = None if e.exact else eq.units_to_decide(c, target)
     return Outcome(UNDECIDED, text, detail, None, eq.to_decide(needed, "episodes", False))
+
+
+significance = each_n(significant_at, labelled=False)  # its texts joined without their N, as the tables have them
 
 
 def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -621,9 +596,13 @@ def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return combined(found, "; ".join(o.ours for o in found), {str(i): o.detail for i, o in enumerate(found)})
 
 
+def not_run(why: str) -> Outcome:
+    return Outcome(NOT_RUN, "--", {"why": why})
+
+
 def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """A claim no metric of ours can check: not run, for the reason ``why``."""
-    return Outcome(NOT_RUN, "--", {"why": spec["why"]})
+    return not_run(spec["why"])
 
 
 def discrete(spec) -> bool:
@@ -652,122 +631,6 @@ def expected_false(verdicts: list[str]) -> float:
     """At most how many decisive verdicts are expected false: the false discovery rate the
     correction controls (ALPHA) times the decisions."""
     return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
-
-
-# kind -> (its check, required keys, optional keys); what the keys hold: ``schema``
-KINDS: dict[str, tuple[Callable[[Evidence, dict, list[int], dict], Outcome], tuple, tuple]] = {
-    "value": (value, ("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
-    "range": (range_, ("quantity", "bounds"), ("direction", "suffix")),
-    "ratio": (ratio, ("num", "den", "bounds"), ("direction",)),
-    "close": (close, ("a", "b", "paper"), ("direction", "contrast")),
-    "constant": (constant, ("quantity",), ()),
-    "ordering": (ordering, ("lower", "higher"), ("every",)),
-    "monotone": (monotone, ("sweep", "direction"), ("every",)),
-    "significance": (significance, ("test", "a", "b", "expect"), ("alternative",)),
-    "all": (all_of, ("checks",), ()),
-    "none": (unchecked, ("why",), ()),
-}
-QUANTITY_KEYS = ("quantity", "num", "den", "a", "b", "lower", "higher", "contrast")
-
-
-def one_of(values, message: str) -> dict:
-    return {"enum": list(values), "message": message}
-
-
-@functools.cache
-def schema() -> dict:
-    """A check's schema: its kind's keys (``KINDS``), a quantity of ``swm.results.quantities``
-    under each quantity key, and what the other keys may hold."""
-    rules = {
-        kind: swm.schema.exactly(
-            required,
-            optional,
-            f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})",
-            also=("kind",),
-        )
-        for kind, (_, required, optional) in KINDS.items()
-    }
-    for rule in rules.values():
-        rule["properties"] |= {k: quantities.SCHEMA for k in QUANTITY_KEYS if k in rule["properties"]}
-    counted = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or episodes
-    pair = {
-        "type": "array",
-        "minItems": 2,
-        "maxItems": 2,
-        "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
-    }
-    rules["close"]["properties"]["paper"] = {
-        "if": {"type": "object"},
-        "then": {"additionalProperties": pair},
-        "else": pair,
-    }
-    rules["monotone"]["properties"] |= {
-        "sweep": {
-            "type": "object",
-            "required": ["of"],
-            "properties": {"of": {"enum": list(SWEEPS)}},
-            "message": f"a sweep is one of {', '.join(SWEEPS)}",
-        },
-        "direction": one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
-    }
-    rules["significance"]["properties"] |= {
-        "a": counted,
-        "b": counted,
-        "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
-        "expect": {
-            "const": "significant",
-            "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
-        },
-    }
-    at = {"const": "all", "message": "a part's at is all (one check over every N) or absent"}
-    rules["all"]["properties"]["checks"] = {"type": "array", "items": {"type": "object", "properties": {"at": at}}}
-    kind_is = f"a check's kind is one of {', '.join(KINDS)} (got {{value}})"
-    return {
-        "type": "object",
-        "required": ["kind"],
-        "properties": {"kind": one_of(KINDS, kind_is)},
-        "message": kind_is,
-        "allOf": swm.schema.by_kind("kind", rules),
-    }
-
-
-def validate(spec: dict, where: str) -> None:
-    """A check's keys and the quantities it names, before any metric is read: a malformed
-    ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
-    swm.schema.check(spec, _checker(), where)
-    for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
-        validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
-    if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value with episodes is a planning success rate (of mean, seed_min or seed_max)"
-        )
-    zero = spec["kind"] == "value" and not isinstance(spec["paper"], dict) and float(spec["paper"]) == 0
-    if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
-        raise PipelineError(
-            f"{where}: a value of zero needs a contrast, the quantity its nearness to zero is set against"
-        )
-    for key in ("paper", "bounds"):
-        for x in numbers_of(spec.get(key)):
-            if "e" in spelling(x).lower() and not isinstance(x, float):
-                raise PipelineError(
-                    f"{where}: {key} {x!r} is spelled with an exponent; write the number as the paper prints it"
-                )
-
-
-def numbers_of(value) -> list:
-    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
-    if isinstance(value, (dict, list)):
-        return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
-    return [] if value is None else [value]
-
-
-@functools.cache
-def _checker():
-    return swm.schema.validator(schema())
-
-
-def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    return KINDS[spec["kind"]][0](e, spec, ns, cfg)
 
 
 # ---------------------------------------------------------------- sweeps and samples
@@ -811,7 +674,6 @@ def curve(kind: str, axis: str):
 
 
 def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """The capacity ladder's rungs in order (``models``), each rung's seed mean of ``field``."""
     return list(range(len(spec["models"]))), [m.mean("onestep", model, n, spec["field"]) for model in spec["models"]]
 
 
@@ -872,7 +734,6 @@ def stratified(m: Metrics, n: int, a: dict, b: dict, alternative: str):
 
 
 def tally(found: dict[int, list[float]]) -> tuple[int, int]:
-    """(successes, episodes) over every layout."""
     return int(sum(sum(v) for v in found.values())), sum(len(v) for v in found.values())
 
 
@@ -882,3 +743,116 @@ def samples(m: Metrics, n: int, spec: dict) -> list[float]:
     if spec.get("of") == "episodes":
         return [float(v) for r in m.take("planning", spec["model"], n) for v in r.get(f"per_episode.{spec['field']}")]
     return list(np.atleast_1d(parse(spec, "significance check")(m, n)))
+
+
+# kind -> (its check, required keys, optional keys); what each key holds: ``HOLDS``
+KINDS: dict[str, tuple[Callable[[Evidence, dict, list[int], dict], Outcome], tuple, tuple]] = {
+    "value": (value, ("quantity", "paper"), ("direction", "paper_sd", "paper_seeds", "episodes", "contrast")),
+    "range": (range_, ("quantity", "bounds"), ("direction", "suffix")),
+    "ratio": (ratio, ("num", "den", "bounds"), ("direction",)),
+    "close": (close, ("a", "b", "paper"), ("direction", "contrast")),
+    "constant": (constant, ("quantity",), ()),
+    "ordering": (ordering, ("lower", "higher"), ("every",)),
+    "monotone": (monotone, ("sweep", "direction"), ("every",)),
+    "significance": (significance, ("test", "a", "b", "expect"), ("alternative",)),
+    "all": (all_of, ("checks",), ()),
+    "none": (unchecked, ("why",), ()),
+}
+
+
+def one_of(values, message: str) -> dict:
+    return {"enum": list(values), "message": message}
+
+
+PAIR = {
+    "type": "array",
+    "minItems": 2,
+    "maxItems": 2,
+    "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
+}
+COUNTED = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or a condition's episodes
+SIDE = one_of(("above", "below"), "a direction is {above: X} or {below: X}, not {value}")
+# what a check's key holds, by (kind, key) where kinds differ, else by key; a key not named holds anything
+HOLDS = {
+    **dict.fromkeys(("quantity", "num", "den", "a", "b", "lower", "higher", "contrast"), quantities.SCHEMA),
+    ("close", "paper"): {"if": {"type": "object"}, "then": {"additionalProperties": PAIR}, "else": PAIR},
+    "sweep": {
+        "type": "object",
+        "required": ["of"],
+        "properties": {"of": {"enum": list(SWEEPS)}},
+        "message": f"a sweep is one of {', '.join(SWEEPS)}",
+    },
+    ("monotone", "direction"): one_of(SIGNS, "a monotone check's direction is increasing, decreasing or flat"),
+    ("significance", "a"): COUNTED,
+    ("significance", "b"): COUNTED,
+    "direction": {
+        "type": "object",
+        "minProperties": 1,
+        "maxProperties": 1,
+        "propertyNames": SIDE,
+        "message": SIDE["message"],
+    },
+    "test": one_of(TESTS, f"test {{value}} is not one of {', '.join(TESTS)}"),
+    "expect": {
+        "const": "significant",
+        "message": "expect is 'significant': a claim of no significant difference is a close check (equivalence)",
+    },
+    "checks": {
+        "type": "array",
+        "items": {
+            "type": "object",
+            "properties": {"at": {"const": "all", "message": "a part's at is all (one check over every N) or absent"}},
+        },
+    },
+}
+
+
+@functools.cache
+def schema() -> dict:
+    """A check's schema: its kind's keys (``KINDS``), each holding what ``HOLDS`` says."""
+    rules = {}
+    for kind, (_, required, optional) in KINDS.items():
+        takes = f"check '{kind}' takes {', '.join(required)} (optional {', '.join(optional) or 'none'})"
+        rules[kind] = swm.schema.exactly(required, optional, takes, also=("kind",))
+        rules[kind]["properties"] = {k: HOLDS.get((kind, k), HOLDS.get(k, {})) for k in rules[kind]["properties"]}
+    kind_is = f"a check's kind is one of {', '.join(KINDS)} (got {{value}})"
+    return {
+        "type": "object",
+        "required": ["kind"],
+        "properties": {"kind": one_of(KINDS, kind_is)},
+        "message": kind_is,
+        "allOf": swm.schema.by_kind("kind", rules),
+    }
+
+
+def validate(spec: dict, where: str) -> None:
+    """A check's keys and the quantities it names, before any metric is read: a malformed
+    ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
+    swm.schema.check(spec, _checker(), where)
+    for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
+        validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
+    if spec["kind"] == "value" and "episodes" in spec and not is_rate(spec["quantity"]):
+        raise PipelineError(f"{where}: a value with episodes is a planning success rate (of mean, seed_min, seed_max)")
+    zero = spec["kind"] == "value" and any(float(x) == 0 for x in numbers_of(spec["paper"]))
+    if zero and "contrast" not in spec and not is_exact(spec["quantity"]):
+        raise PipelineError(f"{where}: a value of zero needs a contrast, the quantity its nearness to 0 is set against")
+    for key in ("paper", "bounds"):
+        for x in numbers_of(spec.get(key)):
+            if "e" in spelling(x).lower() and not isinstance(x, float):
+                raise PipelineError(f"{where}: {key} {x!r} has an exponent; write the number as the paper prints it")
+
+
+def numbers_of(value) -> list:
+    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
+    if isinstance(value, (dict, list)):
+        return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
+    return [] if value is None else [value]
+
+
+@functools.cache
+def _checker():
+    return swm.schema.validator(schema())
+
+
+def run_on(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
+    return KINDS[spec["kind"]][0](e, spec, ns, cfg)
