@@ -19,7 +19,7 @@ from swm.reproduction import checks, claims, counterfactual
 from swm.reproduction.causes import Causes
 from swm.reproduction.judging import ON_PAPER, PaperNumbers, can_fail, judge, on_paper
 from swm.reproduction.ledger import SYMBOLS, plain_tex, read_ledger
-from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
+from swm.results.verdicts import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.results.load import Metrics
 
 ROOT = Path(__file__).resolve().parent.parent

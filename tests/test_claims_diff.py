@@ -8,9 +8,9 @@ import shutil
 
 from conftest import swm_cli
 
-from swm.reproduction import checks
+from swm.results import verdicts
 
-EARLIER_NAME = {new: old for old, new in checks.EARLIER.items()}  # a verdict as the earlier policy named it
+EARLIER_NAME = {new: old for old, new in verdicts.EARLIER.items()}  # a verdict as the earlier policy named it
 
 
 def copy_build(src, dest):
@@ -29,8 +29,8 @@ def test_a_build_against_itself_differs_in_nothing(smoke_project):
 def test_a_flip_comes_first_with_its_differing_inputs_and_the_versions_that_moved(smoke_project, tmp_path):
     other = copy_build(smoke_project, tmp_path / "other")
     found = json.loads((other / "results/claims.json").read_text())
-    flipped = next(c for c in found["claims"] if c["verdict"] == checks.REPRODUCED)
-    flipped["verdict"] = checks.NOT_REPRODUCED
+    flipped = next(c for c in found["claims"] if c["verdict"] == verdicts.REPRODUCED)
+    flipped["verdict"] = verdicts.NOT_REPRODUCED
     (other / "results/claims.json").write_text(json.dumps(found))
     lineage = json.loads((other / "tables/claims.tex.lineage.json").read_text())["numbers"]
     read = next(r["file"] for name, e in lineage.items() if name.startswith(f"{flipped['id']} |") for r in e["reads"])
@@ -69,8 +69,13 @@ def hand_made(root, verdicts: dict[str, str], earlier: bool = False):
 
 
 def test_a_build_of_the_earlier_policy_is_read_its_verdicts_marked_as_that_policys(tmp_path):
-    new = {"C01": checks.REPRODUCED, "C02": checks.DIRECTION, "C03": checks.NOT_REPRODUCED, "C04": checks.NOT_RUN}
-    old = {**new, "C02": checks.UNDECIDED}  # C02: inconclusive then, reproduced in direction only now
+    new = {
+        "C01": verdicts.REPRODUCED,
+        "C02": verdicts.DIRECTION,
+        "C03": verdicts.NOT_REPRODUCED,
+        "C04": verdicts.NOT_RUN,
+    }
+    old = {**new, "C02": verdicts.UNDECIDED}  # C02: inconclusive then, reproduced in direction only now
     a = hand_made(tmp_path / "old", old, earlier=True)
     b = hand_made(tmp_path / "new", new)
     assert "holds" in a.read_text() and "inconclusive" in a.read_text()  # the earlier policy's names

@@ -31,7 +31,8 @@ from test_workflow import planned
 
 from swm import provenance
 from swm.cli import verb_parser
-from swm.reproduction import checks, document
+from swm.reproduction import document
+from swm.results import verdicts
 
 CLAIMS = [
     {
@@ -103,7 +104,7 @@ STEADY = {"leave_one_out": {"agree": 3, "of": 3, "verdicts": {}}, "paper_seeds":
 CLAIMS = [{**c, **STEADY} for c in CLAIMS]
 CLAIMS[1]["upright"] = "not reproduced"  # C02 moves when pose error is scored on upright boxes only
 COUNTS = {"reproduced": 2, "reproduced in direction only": 1, "undecided": 1, "not reproduced": 1, "not run": 1}
-assert tuple(COUNTS) == checks.VERDICTS  # the fixture names every verdict of the policy, in its order
+assert tuple(COUNTS) == verdicts.VERDICTS  # the fixture names every verdict of the policy, in its order
 CORRECTION = {"method": "Benjamini-Hochberg", "alpha": 0.05, "decisive": 4, "expected_false": 0.2, "survive_by": 3}
 CLAIMS_TEX = r"""% {"verb": "hand-made"}
 \begin{longtable}{@{}lp{0.42\linewidth}p{0.12\linewidth}p{0.16\linewidth}l@{}}
@@ -357,7 +358,7 @@ def test_a_bad_claims_file_fails_naming_it_and_writes_nothing(project):
     write_claims(project, claims=[{**CLAIMS[0], "verdict": "mostly"}], name="unknown")
     done = reproduce(project, "unknown", claims="results/unknown.json", check=False)
     assert done.returncode == 1 and "claim C01 has verdict 'mostly'" in done.stderr
-    earlier = {new: old for old, new in checks.EARLIER.items()}
+    earlier = {new: old for old, new in verdicts.EARLIER.items()}
     old_names = [{**c, "verdict": earlier.get(c["verdict"], c["verdict"])} for c in CLAIMS]
     write_claims(project, claims=old_names, name="earlier", correction=None)
     done = reproduce(project, "earlier", claims="results/earlier.json", check=False)
@@ -390,7 +391,7 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
     lines = re.findall(r'<details class="verdict-([a-z-]+)"><summary><span>(C\d+)</span>', page)
     assert lines == [(c["verdict"].replace(" ", "-"), c["id"]) for c in CLAIMS]
     styled = set(re.findall(r"\.verdict-([a-z-]+) \.verdict \{", page))
-    assert styled == {v.replace(" ", "-") for v in checks.VERDICTS}  # a colour for each verdict, and no other
+    assert styled == {v.replace(" ", "-") for v in verdicts.VERDICTS}  # a colour for each verdict, and no other
     assert "<dt>cause</dt><dd>not yet diagnosed</dd>" in page
     counts = "".join(f"<span>{n} {v}</span>" for v, n in COUNTS.items())
     assert f"<strong>6 claims:</strong> {counts}</p>\n<p><strong>Reproduced: within the margin</strong>" in page
@@ -425,7 +426,7 @@ def test_the_robustness_table_names_what_moves_a_verdict(project):
 
 def test_a_reference_of_the_earlier_policy_is_shown_marked_and_moves_nothing(project):
     """A reference build judged under the earlier policy: its verdicts marked, compared with none."""
-    earlier = {new: old for old, new in checks.EARLIER.items()}
+    earlier = {new: old for old, new in verdicts.EARLIER.items()}
     reference = {
         "kind": "claims-reference",
         "made": "2026-01-01",

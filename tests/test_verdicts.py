@@ -11,7 +11,7 @@ import pytest
 
 from fixtures.records import mean_of, metrics, onestep, planning, record, success_significance
 from swm.reproduction import checks, equivalence as eq
-from swm.reproduction.checks import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
+from swm.results.verdicts import DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED
 from swm.results.load import Metrics
 
 

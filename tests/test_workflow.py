@@ -16,6 +16,7 @@ from snakemake.settings.types import MaxJobsPerTimespan
 from conftest import SMOKE, snakemake
 from swm.audit import timed
 from swm.render import outputs
+from swm.results import verdicts
 
 DATA_OUTPUTS = [
     "data/N3/seed0/episodes.parquet",
@@ -179,17 +180,16 @@ def test_smoke_dag_builds_every_table_and_figure(smoke_project):
 
 
 def test_smoke_dag_checks_every_claim_of_the_ledger(smoke_project):
-    from swm.reproduction import checks
     from swm.reproduction.ledger import read_ledger
 
     ledger = read_ledger(str(smoke_project / "workflow/reference/claims.yaml"))
     document = json.loads((smoke_project / "results/claims.json").read_text())
     assert [c["id"] for c in document["claims"]] == [c["id"] for c in ledger]
-    assert all(c["verdict"] in checks.VERDICTS for c in document["claims"])
+    assert all(c["verdict"] in verdicts.VERDICTS for c in document["claims"])
     assert sum(document["counts"].values()) == len(ledger)
-    ran = [c for c in document["claims"] if c["verdict"] != checks.NOT_RUN]
+    ran = [c for c in document["claims"] if c["verdict"] != verdicts.NOT_RUN]
     assert len(ran) >= 30, document["counts"]  # one N and one seed still check most claims
-    absent = {c["id"]: c["detail"]["why"] for c in document["claims"] if c["verdict"] == checks.NOT_RUN}
+    absent = {c["id"]: c["detail"]["why"] for c in document["claims"] if c["verdict"] == verdicts.NOT_RUN}
     assert "C03" in absent and "N=5" in absent["C03"]  # smoke has no N=5
     tex = (smoke_project / "tables/claims.tex").read_text()
     assert all(f"{c['id']} & " in tex for c in ledger)

@@ -12,7 +12,7 @@ older than that field, the numeric packages of ``versions``), config slices (by 
 one build has. It is what to run after any change: which verdicts did it move, and why.
 
 A build from before the equivalence policy names its verdicts as that policy did ("holds",
-"holds in direction only", "inconclusive", "does not hold": ``checks.EARLIER``). They are read
+"holds in direction only", "inconclusive", "does not hold": ``swm.results.verdicts.EARLIER``). They are read
 as they are, not renamed: the earlier policy judged otherwise, so "holds" and "reproduced" are
 different verdicts, and such a claim is a flip, shown as "holds (earlier policy) -> reproduced".
 The JSON keeps the names as each file has them, and says each build's policy.
@@ -27,7 +27,7 @@ from pathlib import Path
 from swm import environment, provenance
 from swm.audit import outputs_diff
 from swm.errors import ArtifactError, PipelineError
-from swm.reproduction.checks import EARLIER
+from swm.results.verdicts import EARLIER
 from swm.results.lineage import sidecar
 from swm.verb import Argument, Contract
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from swm.results.lineage import Lineage
 from swm.results.load import Metrics
-from swm.reproduction import checks
 from swm.reproduction.judging import PAPER_SEEDS, PaperNumbers, judge_all
+from swm.results import verdicts
 
 
 def leave_one_out(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbers) -> dict[str, dict[int, str]]:
@@ -18,7 +18,7 @@ def leave_one_out(m: Metrics, claims: list[dict], cfg: dict, papers_: PaperNumbe
         kept = [s for s in seeds if s != out]
         outcomes = judge_all(m.of_seeds(kept, Lineage()), claims, cfg, papers_)
         for claim, outcome in zip(claims, outcomes):
-            if outcome.verdict != checks.NOT_RUN and not (claim.get("seeds") == [0] and out == 0):
+            if outcome.verdict != verdicts.NOT_RUN and not (claim.get("seeds") == [0] and out == 0):
                 found[claim["id"]][out] = outcome.verdict
     return found
 
@@ -70,6 +70,6 @@ def paper_seeds_and_upright(m: Metrics, claims: list[dict], cfg: dict, papers_: 
     if any(u is not None for u in upright):
         outcomes = judge_all(m.of_seeds(m.seeds(), Lineage()), claims, cfg, papers_, checks_=upright)
         for axes, check, outcome in zip(found, upright, outcomes):
-            if check is not None and outcome.verdict != checks.NOT_RUN:
+            if check is not None and outcome.verdict != verdicts.NOT_RUN:
                 axes["upright"] = outcome.verdict
     return found

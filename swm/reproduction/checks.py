@@ -22,21 +22,9 @@ from swm.results import quantities
 from swm.results.quantities import EVERY, parse
 from swm.reproduction import equivalence as eq
 from swm.reproduction.equivalence import ALPHA, INSIDE, MARGIN, OUTSIDE
+from swm.results.verdicts import DECISIVE, DIRECTION, NOT_REPRODUCED, NOT_RUN, REPRODUCED, UNDECIDED, WORST
 
-REPRODUCED, DIRECTION, UNDECIDED = "reproduced", "reproduced in direction only", "undecided"
-NOT_REPRODUCED, NOT_RUN = "not reproduced", "not run"
-VERDICTS = (REPRODUCED, DIRECTION, UNDECIDED, NOT_REPRODUCED, NOT_RUN)  # the order the counts are given in
-# a claim over several N (or parts) takes the worst: one N's miss is the claim's, one N undecided leaves it so
-WORST = (REPRODUCED, UNDECIDED, DIRECTION, NOT_REPRODUCED, NOT_RUN)
-DECISIVE = (REPRODUCED, DIRECTION, NOT_REPRODUCED)
 ABOVE = (math.ulp(0.0), math.inf)  # a gap claimed above 0: a gap of 0 is not
-# an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
-EARLIER = {
-    "holds": REPRODUCED,
-    "holds in direction only": DIRECTION,
-    "inconclusive": UNDECIDED,
-    "does not hold": NOT_REPRODUCED,
-}
 PAPER_EPISODES = 20  # the paper's episodes per planning condition and seed (Table IV, App. G)
 NOT_THERE = (PipelineError, ZeroDivisionError, KeyError, TypeError, ValueError, IndexError)
 

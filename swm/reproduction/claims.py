@@ -28,6 +28,7 @@ from swm.reproduction.compare import read_paper
 from swm.reproduction.equivalence import MARGIN, SENSITIVITY
 from swm.reproduction.judging import PaperNumbers, can_fail, correction, counts, judge, judge_all, on_paper
 from swm.reproduction.ledger import plain_tex, read_ledger, requirement_error, unmet_requirements
+from swm.results import verdicts
 
 # What the claims read (workflow/rules/reproduction.smk resolves it, as the render outputs' reads): the
 # macros' metrics, the figures' and sparse (invariant)'s parameters; no timed kind, so a claim
@@ -92,7 +93,7 @@ def render_rows(
             kept.text = agreement(agreed)
         body.append(row(m.lineage.row(name, [*cells, ours, verdict, plain_tex(reading["reading"]), kept])))
         cause = None
-        if outcome.verdict in (checks.NOT_REPRODUCED, checks.DIRECTION):
+        if outcome.verdict in (verdicts.NOT_REPRODUCED, verdicts.DIRECTION):
             cause = claim.get("cause") or UNDIAGNOSED
             if name in withheld:  # its macros named, not computed; the order in math
                 why = MACRO.sub(r"\1", withheld[name])
@@ -101,11 +102,11 @@ def render_rows(
                 cause = causes.text(cause)
                 line.text = cause
             body.append(line.row)
-        elif outcome.verdict == checks.NOT_RUN:
+        elif outcome.verdict == verdicts.NOT_RUN:
             with below(m, name, "not run") as line:  # the table names what is absent; the JSON also what is there
                 line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
             body.append(line.row)
-        elif outcome.verdict == checks.UNDECIDED and outcome.decide:
+        elif outcome.verdict == verdicts.UNDECIDED and outcome.decide:
             with below(m, name, "to decide") as line:
                 line.text = plain_tex(outcome.decide)
             body.append(line.row)

@@ -28,7 +28,7 @@ from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.results import verb
 from swm.verb import Contract
-from swm.reproduction.checks import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
+from swm.results.verdicts import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
 from swm.reproduction import policy
 from swm.results.load import tex_escape
 

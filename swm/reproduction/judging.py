@@ -9,6 +9,7 @@ from swm.results.quantities import EVERY
 from swm.reproduction import checks, papers
 from swm.reproduction import equivalence as eq
 from swm.reproduction.equivalence import MARGIN
+from swm.results import verdicts
 
 PAPER_SEEDS = [0, 1, 2]  # the paper's seeds: a build with more also judges every claim on these
 TIMED = "a claim of wall time: judged apart in tables/claims_timed.tex, since no rerun reproduces its numbers"
@@ -78,13 +79,13 @@ def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
     verdict is a misreading, which the tests refuse) and the outcome."""
     m = groups.of(claim) if isinstance(groups, PaperNumbers) else PaperNumbers(groups, cfg).of(claim)
     outcome = judge(m, claim, {**cfg, "objects": None}, m, exact=True)
-    if outcome.verdict == checks.REPRODUCED:
+    if outcome.verdict == verdicts.REPRODUCED:
         reading = ON_PAPER["reproduced"]
     elif "disagrees" in claim:
         reading = ON_PAPER["self"]
-    elif outcome.verdict == checks.NOT_RUN and "no table" in claim.get("tags", []):
+    elif outcome.verdict == verdicts.NOT_RUN and "no table" in claim.get("tags", []):
         reading = ON_PAPER["absent"]
-    elif outcome.verdict == checks.NOT_RUN and "timed" in claim.get("tags", []):
+    elif outcome.verdict == verdicts.NOT_RUN and "timed" in claim.get("tags", []):
         reading = ON_PAPER["timed"]  # wall time: no check of ours runs on it
     else:
         reading = f"misread: {outcome.verdict}"
@@ -92,14 +93,14 @@ def on_paper(groups: list[dict], claim: dict, cfg: dict) -> dict:
 
 
 def counts(rows: list[dict]) -> dict[str, int]:
-    return {v: sum(r["verdict"] == v for r in rows) for v in checks.VERDICTS}
+    return {v: sum(r["verdict"] == v for r in rows) for v in verdicts.VERDICTS}
 
 
 def correction(rows: list[dict]) -> dict:
     """The correction's summary: decisions, at most how many expected false, and how many survive
     the stricter method (valid however the claims' metrics depend on each other)."""
-    decided = [r for r in rows if r["verdict"] in checks.DECISIVE]
-    by = eq.corrected([r["p"] if r["verdict"] in checks.DECISIVE else None for r in rows], "by")
+    decided = [r for r in rows if r["verdict"] in verdicts.DECISIVE]
+    by = eq.corrected([r["p"] if r["verdict"] in verdicts.DECISIVE else None for r in rows], "by")
     return {
         "method": eq.METHODS["bh"],
         "alpha": eq.ALPHA,
@@ -112,10 +113,10 @@ def correction(rows: list[dict]) -> dict:
 def can_fail(rows: list[dict]) -> dict:
     """How the reproduced verdicts turn under their counterfactuals (``held``: still reproduced,
     ``none``: no counterfactual)."""
-    reproduced = [r for r in rows if r["verdict"] == checks.REPRODUCED]
+    reproduced = [r for r in rows if r["verdict"] == verdicts.REPRODUCED]
     return {
         "reproduced": len(reproduced),
-        "turned": sum(r["counterfactual"] not in (None, checks.REPRODUCED) for r in reproduced),
-        "held": [r["id"] for r in reproduced if r["counterfactual"] == checks.REPRODUCED],
+        "turned": sum(r["counterfactual"] not in (None, verdicts.REPRODUCED) for r in reproduced),
+        "held": [r["id"] for r in reproduced if r["counterfactual"] == verdicts.REPRODUCED],
         "none": [r["id"] for r in reproduced if r["counterfactual"] is None],
     }

@@ -15,6 +15,7 @@ from swm.errors import ArtifactError, PipelineError
 from swm.results.load import tex_escape
 from swm.reproduction import checks
 from swm.reproduction.causes import MACRO, Causes
+from swm.results import verdicts
 
 TAGS = ("qualified", "retracted", "no table", "timed")
 CLAIM_KEYS = ("id", "section", "claim", "paper", "check")
@@ -37,7 +38,7 @@ def claim_checker():
         "then": swm.schema.exactly(("claim", "verdict"), (), ""),
         "else": swm.schema.exactly(("order",), (), ""),
         "properties": {
-            "verdict": {"enum": list(checks.VERDICTS)},
+            "verdict": {"enum": list(verdicts.VERDICTS)},
             "order": {"type": "array", "prefixItems": [{}, op, {}], "minItems": 3, "maxItems": 3},
         },
     }

@@ -4,7 +4,7 @@ Per claim: its verdict at the paper's seeds, with one seed left out in turn
 (``swm.reproduction.axes``), at all the build's seeds, under each reference build (another
 MuJoCo version: ``workflow/reference/builds/``) and with pose error on upright boxes only. A
 verdict is robust when every axis that applies agrees; what moves one that is not is named. A
-reference judged under the earlier policy (``checks.EARLIER``) is shown marked and compared
+reference judged under the earlier policy (``swm.results.verdicts.EARLIER``) is shown marked and compared
 with nothing, lest a change of policy count as a change of MuJoCo.
 
 A reference is made from another build's results/claims.json by
@@ -25,7 +25,7 @@ from swm.errors import ArtifactError
 from swm.io import read_json, write_json, write_text
 from swm.provenance import latex_header
 from swm.results import verb
-from swm.reproduction.checks import EARLIER, NOT_RUN, VERDICTS
+from swm.results.verdicts import EARLIER, NOT_RUN, VERDICTS
 from swm.reproduction.equivalence import ALPHA
 from swm.results.latex import ragged_columns, row
 from swm.reproduction.axes import agreement

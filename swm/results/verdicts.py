@@ -1,0 +1,16 @@
+"""The verdicts a claim can get (results/claims.json's vocabulary), and those of an earlier
+policy as old builds' claims files name them; docs/claims.md says what each means."""
+
+REPRODUCED, DIRECTION, UNDECIDED = "reproduced", "reproduced in direction only", "undecided"
+NOT_REPRODUCED, NOT_RUN = "not reproduced", "not run"
+VERDICTS = (REPRODUCED, DIRECTION, UNDECIDED, NOT_REPRODUCED, NOT_RUN)  # the order the counts are given in
+# a claim over several N (or parts) takes the worst: one N's miss is the claim's, one N undecided leaves it so
+WORST = (REPRODUCED, UNDECIDED, DIRECTION, NOT_REPRODUCED, NOT_RUN)
+DECISIVE = (REPRODUCED, DIRECTION, NOT_REPRODUCED)
+# an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
+EARLIER = {
+    "holds": REPRODUCED,
+    "holds in direction only": DIRECTION,
+    "inconclusive": UNDECIDED,
+    "does not hold": NOT_REPRODUCED,
+}
