@@ -2,30 +2,14 @@
 metrics in one store, as the ``numbers`` verb writes them and the comparison and the claims'
 causes look them up.
 
-What the macros are is data, ``workflow/reference/macros.yaml`` (``FILE``), in the claims
-ledger's vocabulary (a quantity of ``swm.results.quantities``); the macros whose names come
-from the study's settings (the sparsity sweep, the sample-efficiency fractions, the planning
-conditions) are spelt here. Per-N macros end in the count spelled digit by digit
-(``\\SparseLtwoNThree``, N=12 -> ``NOneTwo``); a model's or a condition's stem is spelt from
-its name (``macro_stem``: ``sparse_round1`` -> ``SparseRoundOne``). Ratios are named
-``\\<A><B><Metric>Ratio`` = B / A, i.e. how many times A beats B
-(``\\SparseDenseLtwoRatioNThree`` = dense L2 / sparse L2). A ranged quantity also gets
-``...Min``, ``...Max`` (bare numbers) and ``...Range`` (``2.5--4.6\\ensuremath{\\times}``),
-only when every expected N (config ``objects``, else every N present) has a value. A macro
-whose inputs are absent is not written; a ``% skipped`` line names it and what is missing.
-All values are means over seeds (and ratios or differences of those means). Config
-``fractions`` names the sample-efficiency models (name -> [base model, fraction]),
-``ablation`` the sparsity sweep's (name -> lambda_s, ``swm.config.ablation_names``).
-
-Planning macros, per condition with records (in ``swm.results.conditions``' order) at the
-planning N: the file's ``planning.fields`` (``...Success``, ``...FinalDist``, ...: the mean
-over episodes, then seeds, in its field's format, ``swm.plan.stats.FIELDS``),
-``...StepsSuccess`` (of the successful episodes, mean over the seeds that have any); for
-conditions played per training seed also ``...SuccessPm``, ``...FinalDistPm`` (the fields of
-``planning.spread``: mean ± sample std over training seeds) and
-``...SuccessSeedMin``/``...SuccessSeedMax`` (the weakest and strongest seed); then the file's
-``planning.compared``. Timing (of the ``plantime`` files alone): ``...SecondsPerStep`` (mean
-wall time per replanning step over seeds) and ``PlanTimeThreads``.
+The macros are data, ``FILE``, each a quantity of ``swm.results.quantities``; those named
+from the study's settings (the sparsity sweep, the sample-efficiency fractions) are spelt
+here. A per-N macro ends in its count spelt digit by digit (``\\SparseLtwoNThree``); a
+model's or a condition's stem is spelt from its name (``macro_stem``); ``\\<A><B><Metric>Ratio``
+is B / A, how many times A beats B. A ranged quantity also gets ``...Min``, ``...Max`` and
+``...Range``, only when every expected N (config ``objects``, else every N present) has a
+value. A macro whose inputs are absent is not written; a ``% skipped`` line names what is
+missing. Values are means over seeds, or ratios or differences of those means.
 """
 
 from __future__ import annotations
@@ -35,18 +19,16 @@ import re
 from dataclasses import dataclass
 from typing import Callable
 
-import numpy as np
 import yaml
 
 import swm.schema
 from swm import codegraph
 from swm.errors import PipelineError
-from swm.plan.stats import FIELDS as PLAN_FIELDS
 from swm.results.conditions import BESIDE, CONDITIONS, table_conditions, unstyled
 from swm.results.latex import fixed, integer, pm
-from swm.results.lineage import MEAN_STD, Lineage
+from swm.results.lineage import Lineage
 from swm.results.load import Metrics, ablation_groups
-from swm.results.quantities import EVERY, F1, MEAN, extreme, mean, parse, percent, percent_of, values
+from swm.results.quantities import EVERY, F1, MEAN, mean, parse, percent, percent_of
 
 FILE = "workflow/reference/macros.yaml"  # under the tree that holds the swm package
 DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")  # macro names are letters
@@ -54,15 +36,18 @@ COUNTS = range(1, 13)  # every object count a study may take (the config schema'
 
 
 def macro_stem(name: str) -> str:
-    """A macro stem spelt from a name (TeX macro names are letters): its words capitalised,
-    digits spelt, the rest dropped (``linear_v2`` -> ``LinearVTwo``)."""
+    """Its words capitalised, digits spelt, the rest dropped (``linear_v2`` -> ``LinearVTwo``)."""
     return "".join(
         DIGITS[int(part)] if part.isdigit() else part.capitalize() for part in re.findall(r"[A-Za-z]+|\d", name)
     )
 
 
+def spelt(n: int) -> str:
+    return "".join(DIGITS[int(d)] for d in str(n))
+
+
 def n_word(n: int) -> str:
-    return "N" + "".join(DIGITS[int(d)] for d in str(n))
+    return "N" + spelt(n)
 
 
 # format name -> (decimals of the bare number, None: an integer; suffix of a single value or a range)
@@ -78,10 +63,7 @@ STYLES = {
     "percent2": (2, "\\%"),
 }
 DECIMALS = {name: decimals for name, (decimals, _) in STYLES.items()}
-FORMATS: dict[str, tuple[Callable[[float], str], str]] = {
-    name: (integer if decimals is None else functools.partial(fixed, digits=decimals), suffix)
-    for name, (decimals, suffix) in STYLES.items()
-}
+FORMATS = {name: (integer if d is None else functools.partial(fixed, digits=d), s) for name, (d, s) in STYLES.items()}
 PM_DIGITS = {"pm": 3, "ratepm": 2}  # mean ± std formats (their value is every seed's)
 
 
@@ -94,25 +76,29 @@ def macro_text(fmt: str, value) -> str:
 
 @dataclass(frozen=True)
 class Macro:
-    """A quantity's macro at every N (``ranged``: and its range over N)."""
+    """A quantity's macro (``ranged``: and its range over N)."""
 
     name: str
     fmt: str
-    value: Callable[[Metrics, int], object]  # carries its operation (``operation``)
+    value: Callable[[Metrics, int], object]  # carries its operation (``.op``)
     ranged: bool = False
+    learned: bool = False  # a planning condition's, only of those played per training seed
 
 
 # ---------------------------------------------------------------- the declarations
 
 ONE_MACRO = {
     "type": "object",
-    **swm.schema.exactly(("name", "format", "quantity"), ("ranged", "percent"), "a macro takes name, format, quantity"),
+    **swm.schema.exactly(
+        ("name", "format", "quantity"), ("ranged", "percent", "learned"), "a macro takes name, format, quantity"
+    ),
     "properties": {
         "name": {"type": "string", "pattern": "^[A-Za-z{}]+$"},
         "format": {"enum": [*FORMATS, *PM_DIGITS]},
         "quantity": {"type": "object"},  # parsed by quantities.parse, naming the macro
         "ranged": {"type": "boolean"},
         "percent": {"type": "boolean"},
+        "learned": {"type": "boolean"},
     },
 }
 MACRO_SCHEMA = {  # a macro, or a group of macros repeated for each model
@@ -134,12 +120,8 @@ FILE_SCHEMA = {
         "per_n": {"type": "object", "additionalProperties": LIST},
         "transfer": LIST,
         "planning": {
-            **swm.schema.exactly(("fields", "spread", "compared"), (), "planning takes fields, spread, compared"),
-            "properties": {
-                "fields": {"type": "object", "additionalProperties": {"enum": list(PLAN_FIELDS)}},
-                "spread": {"type": "array", "items": {"type": "string"}},
-                "compared": LIST,
-            },
+            **swm.schema.exactly(("conditions", "compared"), (), "planning takes conditions, compared"),
+            "properties": {"conditions": LIST, "compared": LIST},
         },
     },
 }
@@ -154,10 +136,8 @@ def declared() -> dict:
 
 
 def expand(entries: list[dict], where: str) -> list[Macro]:
-    """The macros a list of the file's entries describes; one that does not fit
-    ``MACRO_SCHEMA`` fails naming ``where`` and the entry. A group ``{each: MODELS, macros:
-    [...]}`` is each of its entries per model, model-major: the model's macro stem stands for
-    ``{Model}`` in the name and the model is the quantity's ``model``."""
+    """The macros of the file's ``entries`` (a group's model-major); one that does not fit
+    ``MACRO_SCHEMA`` fails naming ``where`` and the entry."""
     found = []
     for i, entry in enumerate(entries):
         swm.schema.check(entry, _macro_checker(), f"{where}, entry {i}")
@@ -171,7 +151,9 @@ def expand(entries: list[dict], where: str) -> list[Macro]:
             continue
         value = parse(entry["quantity"], f"{where}, macro {entry['name']}")
         value = percent(value) if entry.get("percent") else value
-        found.append(Macro(entry["name"], entry["format"], value, entry.get("ranged", False)))
+        found.append(
+            Macro(entry["name"], entry["format"], value, entry.get("ranged", False), entry.get("learned", False))
+        )
     return found
 
 
@@ -206,15 +188,12 @@ class Macros:
         self.defined.append(name)
         self.lines.append(f"\\newcommand{{\\{name}}}{{{text}}}")
 
-    def number(self, name: str, fmt: str, value) -> None:
-        self.define(name, macro_text(fmt, value))
-        if fmt not in PM_DIGITS:
-            self.values[name] = (fmt, float(value))
-
     def compute(self, name: str, fmt: str, op: str, value: Callable[[], object]):
         """Compute a macro's value with its lineage, and define it; returns the value."""
         found = self.lineage.number(name, op, value, lambda v: macro_text(fmt, v))
-        self.number(name, fmt, found)
+        self.define(name, macro_text(fmt, found))
+        if fmt not in PM_DIGITS:
+            self.values[name] = (fmt, float(found))
         return found
 
     def text(self, name: str, op: str, compute: Callable[[], str]) -> None:
@@ -224,6 +203,9 @@ class Macros:
     def skip(self, name: str, why: str) -> None:
         self.skipped[name] = why
         self.lines.append(f"% skipped \\{name}: {why}")
+
+
+PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
 
 
 def compute(m: Metrics, cfg: dict) -> Macros:
@@ -239,9 +221,6 @@ def compute(m: Metrics, cfg: dict) -> Macros:
     return out
 
 
-PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
-
-
 def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int]) -> None:
     if m.ns("onestep"):
         out.text(
@@ -255,21 +234,24 @@ def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int]) -> None:
         for q in expand(entries, f"{FILE}, macro set {name}"):
             one(out, m, ns, q)
     ablation(out, m, cfg.get("ablation", {}))
-    transfer(out, m)
+    for q in expand(declared()["transfer"], f"{FILE}, transfer"):  # over every object count: no N in the name
+        attempt(out, q.name, q, m, EVERY)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
 
+def attempt(out: Macros, name: str, q: Macro, m: Metrics, n: int):
+    """Define the macro ``name`` of ``q`` at N and return its value, or skip it naming what is missing."""
+    try:
+        return out.compute(name, q.fmt, q.value.op, lambda: q.value(m, n))
+    except (PipelineError, ZeroDivisionError) as err:
+        out.skip(name, str(err) or "division by zero")
+
+
 def one(out: Macros, m: Metrics, ns: list[int], q: Macro) -> None:
-    """A quantity's macro per N (and its range), or a skipped line naming what is missing."""
-    found = {}
-    for n in ns:
-        try:
-            found[n] = out.compute(out.at(q.name, n), q.fmt, q.value.op, lambda n=n: q.value(m, n))
-        except (PipelineError, ZeroDivisionError) as err:
-            out.skip(q.name + n_word(n), str(err) or "division by zero")
-            continue
+    """A quantity's macro per N, and its range."""
+    found = {n: attempt(out, out.at(q.name, n), q, m, n) for n in ns}
     if q.ranged:
-        ranges(out, q, found, ns)
+        ranges(out, q, {n: v for n, v in found.items() if v is not None}, ns)
 
 
 def ranges(out: Macros, q: Macro, found: dict[int, float], ns: list[int]) -> None:
@@ -281,12 +263,10 @@ def ranges(out: Macros, q: Macro, found: dict[int, float], ns: list[int]) -> Non
             out.skip(name, why)
         return
     bare, suffix = FORMATS[q.fmt]
-    lo, hi = min(found.values()), max(found.values())
+    lo, hi = bare(min(found.values())), bare(max(found.values()))
     parts = [q.name + n_word(n) for n in ns]
     for name, text, op in zip(
-        names,
-        (bare(lo), bare(hi), f"{bare(lo)}--{bare(hi)}{suffix}"),
-        ("min over N", "max over N", "range (min--max) over N"),
+        names, (lo, hi, f"{lo}--{hi}{suffix}"), ("min over N", "max over N", "range (min--max) over N")
     ):
         out.define(name, text)
         out.lineage.derived(name, f"{op} of {q.name} ({q.value.op})", text, parts)
@@ -296,7 +276,8 @@ ABLATION_FIELDS = {"Fone": F1, "Precision": "detection.precision", "Recall": "de
 
 
 def ablation(out: Macros, m: Metrics, sweep: dict[str, float]) -> None:
-    """F1, precision and recall at the smallest and largest lambda_s, per N of the sweep."""
+    """F1, precision and recall at the smallest and largest lambda_s, per N of the sparsity
+    sweep (config ``ablation``: name -> lambda_s, ``swm.config.ablation_names``)."""
     try:
         groups = ablation_groups(m, sweep)
     except PipelineError as err:
@@ -304,92 +285,47 @@ def ablation(out: Macros, m: Metrics, sweep: dict[str, float]) -> None:
         return
     for n in sorted({n for n, _ in groups}):
         lams = sorted(lam for k, lam in groups if k == n)
-        for end, lam in (("LambdaMin", lams[0]), ("LambdaMax", lams[-1])):
+        for end, model in (("LambdaMin", groups[(n, lams[0])]), ("LambdaMax", groups[(n, lams[-1])])):
             out.text(
                 out.at(f"Ablation{end}", n),
                 "lambda_s of the model config (one value over seeds)",
-                lambda model=groups[(n, lam)], n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}",
+                lambda model=model, n=n: f"{m.mean('onestep', model, n, 'model_config.lambda_s'):g}",
             )
             for what, field in ABLATION_FIELDS.items():
-                out.compute(
-                    out.at(f"Ablation{what}{end}", n),
-                    "value",
-                    MEAN,
-                    lambda model=groups[(n, lam)], n=n, field=field: mean(model, field)(m, n),
-                )
-
-
-def transfer(out: Macros, m: Metrics) -> None:
-    """The macros over every object count the models have transfer metrics at (no N in the name)."""
-    for q in expand(declared()["transfer"], f"{FILE}, transfer"):
-        try:
-            out.compute(q.name, q.fmt, q.value.op, lambda q=q: q.value(m, EVERY))
-        except PipelineError as err:
-            out.skip(q.name, str(err))
+                q = mean(model, field)
+                out.compute(out.at(f"Ablation{what}{end}", n), "value", q.op, lambda q=q, n=n: q(m, n))
 
 
 def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[str, list]) -> None:
-    """Per model and fraction f of the train episodes: F1 with f as a percent of F1 with all
-    (\\SparseFoneSharePctTwoFiveNThree: 25 %, N=3), each a ratio of seed means."""
+    """Per model of config ``fractions`` (name -> [base model, fraction f of the train episodes]): its F1
+    as a percent of its base's (\\SparseFoneSharePctTwoFiveNThree: f = 25 %, N=3)."""
     for name, (base, fraction) in sorted(fractions.items()):
-        digits = "".join(DIGITS[int(d)] for d in f"{round(100 * fraction)}")
-        one(
-            out, m, ns, Macro(f"{macro_stem(base)}FoneSharePct{digits}", "percent", percent_of(name, base), ranged=True)
-        )
+        stem = f"{macro_stem(base)}FoneSharePct{spelt(round(100 * fraction))}"
+        one(out, m, ns, Macro(stem, "percent", percent_of(name, base), ranged=True))
 
 
 def planning(out: Macros, m: Metrics) -> None:
-    """Per condition at the planning N: its fields; spread and per-seed extremes of the
-    conditions played per training seed (the model conditions, random); then the conditions
-    compared (see the module doc)."""
+    """At the planning N: the episode counts; per condition with records, in
+    ``swm.results.conditions``' order, the file's ``planning.conditions`` (those marked
+    ``learned`` only of the conditions played per training seed); then ``planning.compared``."""
+    declaration = declared()["planning"]
     for n in m.ns("planning"):
-        declaration = declared()["planning"]
         out.text(
             out.at("PlanEpisodes", n),
             "the distinct episode counts of the planning records",
             lambda n=n: "/".join(map(str, distinct(m, "planning", "episodes", n))),
         )
         for name in [*CONDITIONS, *BESIDE, *unstyled(m.models("planning"))]:
-            condition_macros(out, m, n, name, declaration)
+            try:
+                learned = m.learned(name, n)
+            except PipelineError as err:
+                out.skip(f"{macro_stem(name)}*{n_word(n)}", str(err))
+                continue
+            for q in expand([{"each": [name], "macros": declaration["conditions"]}], f"{FILE}, planning"):
+                if learned or not q.learned:
+                    one(out, m, [n], q)
         for q in expand(declaration["compared"], f"{FILE}, planning compared"):
             one(out, m, [n], q)
-
-
-def condition_macros(out: Macros, m: Metrics, n: int, name: str, declaration: dict) -> None:
-    stem = macro_stem(name)
-    try:
-        learned = m.learned(name, n)
-    except PipelineError as err:
-        out.skip(f"{stem}*{n_word(n)}", str(err))
-        return
-    for what, field in declaration["fields"].items():
-        fmt = PLAN_FIELDS[field].format
-        out.compute(out.at(stem + what, n), fmt, MEAN, lambda field=field: mean(name, field, "planning")(m, n))
-        if learned and what in declaration["spread"]:
-            out.compute(
-                out.at(f"{stem}{what}Pm", n),
-                "ratepm" if fmt == "rate" else "pm",
-                MEAN_STD,
-                lambda field=field: values(name, field, "planning")(m, n),
-            )
-    if learned:
-        for end, pick in (("Min", min), ("Max", max)):
-            q = extreme(name, "success", pick, "planning")
-            out.compute(out.at(f"{stem}SuccessSeed{end}", n), "rate", q.op, lambda q=q: q(m, n))
-
-    def solved() -> list[float]:  # read inside the macro's computation: its lineage
-        found = (r.get("steps_success") for r in m.take("planning", name, n))
-        return [float(v) for v in found if v is not None]
-
-    if solved():
-        out.compute(
-            out.at(f"{stem}StepsSuccess", n),
-            PLAN_FIELDS["steps_success"].format,
-            "mean over the seeds with a solved episode",
-            lambda: np.mean(solved()),
-        )
-    else:
-        out.skip(out.at(f"{stem}StepsSuccess", n), "no successful episode")
 
 
 def distinct(m: Metrics, kind: str, field: str, n: int | None = None) -> list:
@@ -400,9 +336,9 @@ def distinct(m: Metrics, kind: str, field: str, n: int | None = None) -> list:
 
 
 def timing(out: Macros, m: Metrics) -> None:
-    """Mean wall time per replanning step of every condition with plantime records."""
+    """Mean wall time per replanning step of every condition with plantime records, and their thread counts."""
     for n in m.ns("plantime"):
-        for name in (k for k in table_conditions(m.models("plantime")) if k in m.models("plantime")):
+        for name in table_conditions(m.models("plantime")):
             if n in m.ns("plantime", name):
                 out.compute(
                     out.at(f"{macro_stem(name)}SecondsPerStep", n),

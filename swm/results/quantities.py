@@ -1,17 +1,13 @@
-"""Each paper quantity defined once: a seed mean, a ratio of seed means, a difference of
-seed means, a share of a gap, the transfer retention, a value at the last rollout horizon.
-
-A quantity is a function ``(Metrics, N) -> value`` carrying its operation (``.op``, the
-sentence the lineage records). Tables format it as a cell, numbers.tex as a macro, the
-comparison beside the paper's value and the claims ledger checks it; none of them
-re-derives it. Every read goes through ``Metrics``, so the lineage notes the files and
-fields each value came from. ``parse`` builds a quantity from its description in the claims
-ledger (``{of: ratio, num: dense, den: sparse, field: l2.overall}``).
+"""Each paper quantity defined once, so that tables, numbers.tex, the comparison and the
+claims ledger never re-derive it: a function ``(Metrics, N) -> value`` carrying its operation
+(``.op``, the sentence the lineage records). ``parse`` builds one from its description in the
+claims ledger (``{of: ratio, num: dense, den: sparse, field: l2.overall}``).
 """
 
 from __future__ import annotations
 
 import functools
+import inspect
 from typing import Callable
 
 import numpy as np
@@ -24,7 +20,7 @@ from swm.results.load import Metrics
 Quantity = Callable[[Metrics, int], object]  # with .op
 
 MEAN, RATIO = "mean over seeds", "ratio of seed means"
-L2, CH, UNCH, F1 = "l2.overall", "l2.changed", "l2.unchanged", "detection.f1"
+L2, F1 = "l2.overall", "detection.f1"
 
 
 def values(model: str, field: str, kind: str = "onestep") -> Quantity:
@@ -125,15 +121,27 @@ def oc_param_mismatch(m: Metrics, n: int) -> float:
     return max(100 * abs(m.mean("efficiency", oc, n, "params") - sparse) / sparse for oc in ("oc_abs", "oc_res"))
 
 
+def solved_mean(model: str) -> Quantity:
+    """A planning condition's steps of the successful episodes, mean over the seeds that have any."""
+
+    @operation("mean over the seeds with a solved episode")
+    def solved(m: Metrics, n: int) -> float:
+        found = [v for r in m.take("planning", model, n) if (v := r.get("steps_success")) is not None]
+        if not found:
+            raise PipelineError("no successful episode")
+        return float(np.mean(found))
+
+    return solved
+
+
 # ---------------------------------------------------------------- over every object count
 
 RETENTION = "mean off-diagonal F1 / mean diagonal F1 of the seed-mean matrix"
 
 
 def retention(m: Metrics, model: str, ns: list[int]) -> float | None:
-    """The mean off-diagonal F1 (trained at one count, run at another) over the mean diagonal
-    F1 of the seed-mean matrix, as the paper takes its retention (its transfer claim's two
-    means, the diagonal's and the off-diagonal's); None with fewer than two object counts."""
+    """The paper's retention (``RETENTION``; off-diagonal: trained at one count, run at another);
+    None with fewer than two object counts."""
     if len(ns) < 2:
         return None
     return mean_transfer_f1(m, model, ns, diagonal=False) / mean_transfer_f1(m, model, ns, diagonal=True)
@@ -147,36 +155,29 @@ def mean_transfer_f1(m: Metrics, model: str, ns: list[int], diagonal: bool) -> f
 EVERY = 0  # the "object count" a quantity over every count is evaluated at
 
 
-def over_counts(compute: Callable[[Metrics, list[int]], float | None], kind: str, model: str, op: str) -> Quantity:
-    """A quantity of every object count ``model`` has ``kind`` metrics at, evaluated at ``EVERY``;
+def over_counts(compute: Callable[[Metrics, list[int]], float], model: str, op: str) -> Quantity:
+    """A quantity of every object count ``model`` has transfer metrics at, evaluated at ``EVERY``;
     fails (as absent metrics) with fewer than two counts."""
 
     @operation(op)
     def over(m: Metrics, n: int) -> float:
-        ns = m.required_ns(kind, model)
-        found = compute(m, ns)
-        if found is None:
+        ns = m.required_ns("transfer", model)
+        if len(ns) < 2:
             raise PipelineError(
-                f"{m.context}: {kind} metrics of '{model}' at N {', '.join(map(str, ns))}, not at two object counts"
+                f"{m.context}: transfer metrics of '{model}' at N {', '.join(map(str, ns))}, not at two object counts"
             )
-        return found
+        return compute(m, ns)
 
     return over
 
 
 def transfer_retention(model: str) -> Quantity:
-    return over_counts(
-        lambda m, ns: None if (r := retention(m, model, ns)) is None else 100 * r,
-        "transfer",
-        model,
-        f"{RETENTION}, percent",
-    )
+    return over_counts(lambda m, ns: 100 * retention(m, model, ns), model, f"{RETENTION}, percent")
 
 
 def transfer_mean(model: str, diagonal: bool) -> Quantity:
     return over_counts(
-        lambda m, ns: mean_transfer_f1(m, model, ns, diagonal) if len(ns) > 1 else None,
-        "transfer",
+        lambda m, ns: mean_transfer_f1(m, model, ns, diagonal),
         model,
         f"mean over {'' if diagonal else 'off-'}diagonal cells of seed-mean F1",
     )
@@ -185,12 +186,9 @@ def transfer_mean(model: str, diagonal: bool) -> Quantity:
 def transfer_runs(model: str) -> Quantity:
     """The share of off-diagonal cells (trained at one count, run at another) where ``model`` runs."""
     return over_counts(
-        lambda m, ns: (
-            None
-            if len(ns) < 2
-            else float(np.mean([m.transfer_f1_by_seed(model, i, j) is not None for i in ns for j in ns if i != j]))
+        lambda m, ns: float(
+            np.mean([m.transfer_f1_by_seed(model, i, j) is not None for i in ns for j in ns if i != j])
         ),
-        "transfer",
         model,
         "share of off-diagonal transfer cells the model can run",
     )
@@ -225,35 +223,42 @@ def deadband_share(model: str, field: str, taus: list[float]) -> Quantity:
 
 # ---------------------------------------------------------------- from the claims ledger
 
-# "of" -> (the quantity's constructor, its required keys, its optional keys)
-QUANTITY_KINDS: dict[str, tuple[Callable[..., Quantity], tuple[str, ...], tuple[str, ...]]] = {
-    "values": (values, ("model", "field"), ("kind",)),
-    "mean": (mean, ("model", "field"), ("kind",)),
-    "ratio": (ratio, ("num", "den", "field"), ("kind",)),
-    "difference": (difference, ("a", "b", "field"), ("kind",)),
-    "percent_of": (percent_of, ("name", "base"), ("field",)),
-    "at_end": (at_end, ("model", "field"), ()),
-    "mean_at_end": (mean_at_end, ("model", "field"), ()),
-    "ratio_at_end": (ratio_at_end, ("num", "den"), ("field",)),
-    "gap_share": (gap_share, ("upper", "lower"), ()),
-    "reduction": (reduction, ("model", "base"), ("field",)),
-    "at_horizon": (at_horizon, ("model", "field", "horizon"), ()),
-    "deadband_share": (deadband_share, ("model", "field", "taus"), ()),
-    "seed_min": (lambda model, field, kind="onestep": extreme(model, field, min, kind), ("model", "field"), ("kind",)),
-    "seed_max": (lambda model, field, kind="onestep": extreme(model, field, max, kind), ("model", "field"), ("kind",)),
-    "oc_param_mismatch": (lambda: oc_param_mismatch, (), ()),
-    "retention": (transfer_retention, ("model",), ()),
-    "transfer_mean": (transfer_mean, ("model", "diagonal"), ()),
-    "transfer_runs": (transfer_runs, ("model",), ()),
-    "best_deadband": (best_deadband, ("model",), ("field", "taus")),
-    "last_mean": (last_mean, ("model", "field"), ("kind",)),
-    "field_ratio": (field_ratio, ("model", "num", "den"), ("kind",)),
-    "part_share": (part_share, ("model", "part", "rest"), ("kind",)),
+# "of" -> the quantity's constructor: its parameters are the keys a description takes (with a default: optional)
+QUANTITY_KINDS: dict[str, Callable[..., Quantity]] = {
+    "values": values,
+    "mean": mean,
+    "ratio": ratio,
+    "difference": difference,
+    "percent_of": percent_of,
+    "at_end": at_end,
+    "mean_at_end": mean_at_end,
+    "ratio_at_end": ratio_at_end,
+    "gap_share": gap_share,
+    "reduction": reduction,
+    "at_horizon": at_horizon,
+    "deadband_share": deadband_share,
+    "seed_min": lambda model, field, kind="onestep": extreme(model, field, min, kind),
+    "seed_max": lambda model, field, kind="onestep": extreme(model, field, max, kind),
+    "oc_param_mismatch": lambda: oc_param_mismatch,
+    "retention": transfer_retention,
+    "transfer_mean": transfer_mean,
+    "transfer_runs": transfer_runs,
+    "best_deadband": best_deadband,
+    "last_mean": last_mean,
+    "field_ratio": field_ratio,
+    "part_share": part_share,
+    "solved_mean": solved_mean,
 }
 
 
+def keys(of: str) -> tuple[list[str], list[str]]:
+    """The keys a description of kind ``of`` takes: (required, optional)."""
+    params = inspect.signature(QUANTITY_KINDS[of]).parameters.values()
+    return [p.name for p in params if p.default is p.empty], [p.name for p in params if p.default is not p.empty]
+
+
 def takes(of: str) -> str:
-    required, optional = QUANTITY_KINDS[of][1:]
+    required, optional = keys(of)
     return f"quantity '{of}' takes {', '.join(required) or 'nothing'}" + (
         f" (optional {', '.join(optional)})" if optional else ""
     )
@@ -267,10 +272,7 @@ SCHEMA = {
     "message": NEEDS_OF,
     "allOf": schema.by_kind(
         "of",
-        {
-            of: schema.exactly(required, optional, takes(of), also=("of",))
-            for of, (_, required, optional) in QUANTITY_KINDS.items()
-        },
+        {of: schema.exactly(*keys(of), takes(of), also=("of",)) for of in QUANTITY_KINDS},
     ),
 }
 
@@ -279,7 +281,7 @@ def parse(spec: dict, where: str) -> Quantity:
     """The quantity a description names, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
     one that does not fit ``SCHEMA`` fails naming ``where`` and what its kind takes."""
     schema.check(spec, _checker(), where)
-    return QUANTITY_KINDS[spec["of"]][0](**{k: v for k, v in spec.items() if k != "of"})
+    return QUANTITY_KINDS[spec["of"]](**{k: v for k, v in spec.items() if k != "of"})
 
 
 @functools.cache

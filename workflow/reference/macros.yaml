@@ -1,7 +1,8 @@
 # The macros of numbers.tex (swm/results/macros.py, which spells the macros of the study's sweeps),
 # as data in the claims ledger's vocabulary (a quantity of swm/results/quantities.py): each entry
 # {name, format, quantity, ranged (also ...Min, ...Max, ...Range over N), percent (the quantity
-# times 100)}, its format one of swm.results.macros.FORMATS (or pm, ratepm: mean ± std over seeds).
+# times 100)}, its format one of swm.results.macros.FORMATS (or pm, ratepm: mean ± std over seeds);
+# learned: a planning condition's macro only of the conditions played per training seed.
 # A group {each: MODELS, macros: [...]} is each of its entries per model, model-major: the model's
 # macro stem stands for {Model} in the name and the model is the quantity's model.
 
@@ -140,12 +141,21 @@ transfer:
   - {name: TransferFoneDiagonal, format: value, quantity: {of: transfer_mean, model: sparse_invariant, diagonal: true}}
   - {name: TransferFoneOffDiagonal, format: value, quantity: {of: transfer_mean, model: sparse_invariant, diagonal: false}}
 
-# at the planning N, per condition with records: macro name (after the condition's stem) ->
-# planning metric field, in that field's format (swm/plan/stats.py, FIELDS); spread: the names
-# that also get ...Pm over training seeds
+# at the planning N, per condition with records ({Model}: its stem), the fields of swm/plan/stats.py's FIELDS
+# in their formats; learned: only of the conditions played per training seed (mean ± std, the weakest and
+# strongest seed)
 planning:
-  fields: {Success: success, FinalDist: final_distance, Steps: steps, InitialDist: initial_distance}
-  spread: [Success, FinalDist]
+  conditions:
+    - {name: "{Model}Success", format: rate, quantity: {of: mean, field: success, kind: planning}}
+    - {name: "{Model}SuccessPm", format: ratepm, learned: true, quantity: {of: values, field: success, kind: planning}}
+    - {name: "{Model}FinalDist", format: value, quantity: {of: mean, field: final_distance, kind: planning}}
+    - {name: "{Model}FinalDistPm", format: pm, learned: true, quantity: {of: values, field: final_distance, kind: planning}}
+    - {name: "{Model}Steps", format: steps, quantity: {of: mean, field: steps, kind: planning}}
+    - {name: "{Model}InitialDist", format: value, quantity: {of: mean, field: initial_distance, kind: planning}}
+    - {name: "{Model}SuccessSeedMin", format: rate, learned: true, quantity: {of: seed_min, field: success, kind: planning}}
+    - {name: "{Model}SuccessSeedMax", format: rate, learned: true, quantity: {of: seed_max, field: success, kind: planning}}
+    # of the successful episodes, mean over the seeds that have any
+    - {name: "{Model}StepsSuccess", format: steps, quantity: {of: solved_mean}}
   # after the conditions: sparse's success, round 2 over round 1 and over random; round 1's final
   # distance over round 2's (the text's "halves final distance")
   compared:
