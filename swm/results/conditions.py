@@ -1,10 +1,7 @@
 """The planning conditions the results show, in order, each with its LaTeX label: Table IV's
-rows and numbers.tex's planning macros (whose stems are spelt from the names,
-``swm.results.macros.macro_stem``) take them in this order.
-
-``CONDITIONS`` is the planning study's (config ``planning.conditions``) in Table IV's order,
-round 1 (the prediction-trained models) last; a condition nobody styled yet follows them
-(before round 1), labelled by its name. ``BESIDE`` are the conditions beside Table IV's.
+rows and numbers.tex's planning macros take them in this order. ``CONDITIONS`` is the planning
+study's (config ``planning.conditions``), round 1 (the prediction-trained models) last; a
+condition nobody styled yet comes before round 1, labelled by its name.
 """
 
 from __future__ import annotations
@@ -41,8 +38,7 @@ BESIDE = {
 
 
 def condition(name: str) -> Condition:
-    """A condition's style: the registry's, or for one nobody styled yet its name as its
-    label (``my_cond2`` -> ``my\\_cond2``)."""
+    """A condition's style: the registry's, or its name as its label (``my_cond2`` -> ``my\\_cond2``)."""
     return CONDITIONS.get(name) or BESIDE.get(name) or Condition(tex_escape(name))
 
 

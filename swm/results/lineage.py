@@ -1,17 +1,10 @@
 """What each rendered number was computed from, recorded by the code that computes it.
 
-A render verb computes every cell, macro or plotted series inside ``Lineage.number``: while
-it runs, every field a metric record hands out (``Record.get``, through ``Metrics``) is noted
-with its file and seed, and the number is kept under its name with the operation that made
-it and the text it printed (for a series, a line of the values it plotted). The verb writes
-the result beside its artifact as ``ARTIFACT.lineage.json`` (``sidecar``), with the sha256
-of the artifact's bytes, which ``swm audit`` reads without re-running the render.
-
-Names: a table cell is (row, column) in plain text (``N=3``, ``sparse F1``), a figure's
-series (panel, series) the same way (``(a) rollout N=3``, ``sparse``; ``Lineage.series``),
-a macro its macro name. Table rows are recorded with their LaTeX line, so ``locate`` can
-place each cell at its line and column of the finished file, where the audit reads the
-printed text; a series has no place in its PDF, whose hash stands for what it plots.
+While ``Lineage.number`` (or ``cell``, ``series``) computes a number, every field a metric
+record hands out is noted with its file and seed; the number is kept under its name (a table
+cell and a figure's series as ``key(row, col)`` in plain text, a macro by its name) with its
+operation and printed text. ``write`` saves it beside the artifact as ``ARTIFACT.lineage.json``
+with the artifact's sha256 and each table cell's line, which ``swm audit`` reads.
 """
 
 from __future__ import annotations
@@ -93,35 +86,32 @@ class Lineage:
         if self._reads is not None:
             self._reads.extend(r for r in reads if r not in self._reads)
 
-    def number(self, name: str, op: str, compute: Callable[[], object], fmt: Callable[[object], str] = str, **where):
-        """Run ``compute`` noting its reads, keep ``name`` with the text ``fmt`` gives its value.
-        A failure (a missing input) keeps nothing and propagates."""
+    @contextmanager
+    def _reading(self) -> Iterator[list[dict]]:
+        """The reads of the block; a failure (a missing input) propagates and keeps nothing."""
         outer, self._reads = self._reads, []
+        reads = self._reads
         try:
-            value = compute()
-            reads = self._reads
+            yield reads
         finally:
             self._reads = outer
-        text = fmt(value)
         if outer is not None:  # a number computed inside another: its reads belong to both
             outer.extend(r for r in reads if r not in outer)
-        self.numbers[name] = {**where, "op": op, "text": text, "reads": reads}
+
+    def number(self, name: str, op: str, compute: Callable[[], object], fmt: Callable[[object], str] = str, **where):
+        """Run ``compute`` noting its reads, keep ``name`` with the text ``fmt`` gives its value."""
+        with self._reading() as reads:
+            value = compute()
+        self.numbers[name] = {**where, "op": op, "text": fmt(value), "reads": reads}
         return value
 
     @contextmanager
     def cell(self, row: str, col: str, op: str) -> Iterator[Cell]:
-        """Compute a table cell in the ``with`` block, noting its reads; it is kept as (``row``,
-        ``col``) with the text the block set, and placed in its row by ``row``. A failure (a
-        missing input) keeps nothing and propagates."""
+        """Compute a table cell in the ``with`` block, noting its reads; kept with the text the
+        block set, and placed in its row by ``row``."""
         found = Cell(row, col)
-        outer, self._reads = self._reads, []
-        try:
+        with self._reading() as reads:
             yield found
-            reads = self._reads
-        finally:
-            self._reads = outer
-        if outer is not None:
-            outer.extend(r for r in reads if r not in outer)
         self.numbers[key(row, col)] = {"row": row, "col": col, "op": op, "text": found.text, "reads": reads}
 
     def derived(self, name: str, op: str, text: str, parts: list[str]) -> None:
@@ -132,9 +122,7 @@ class Lineage:
         self.numbers[name] = {"op": op, "text": text, "of": parts, "reads": reads}
 
     def row(self, name: str, cells: list) -> list[str]:
-        """The texts of a table row: strings as they are, each ``Cell`` (computed under
-        ``cell`` with row ``name``) given its column; the row is placed in the finished file by
-        ``locate``."""
+        """The texts of a table row: strings as they are, each ``Cell`` of row ``name`` given its column."""
         out, kept = [], []
         for i, c in enumerate(cells):
             if isinstance(c, Cell):
@@ -162,8 +150,7 @@ class Lineage:
             at += 1
 
     def write(self, artifact: str) -> None:
-        """The sidecar of ``artifact`` as saved: the hash of its bytes and, for a table, the
-        line of each cell."""
+        """The sidecar of ``artifact`` as saved."""
         data = Path(artifact).read_bytes()
         if self.rows:
             self.locate(data.decode())

@@ -1,7 +1,5 @@
-"""Read metric JSON files once and index them by (kind, model, N, seed).
-
-Tables, figures and macros look records up here; `take` also remembers which records it
-handed out, so a caption can say how many seeds and which split the rendered numbers use.
+"""Read metric JSON files once and index them by (kind, model, N, seed); ``take`` remembers
+the records it handed out, so a caption can say which seeds and split its numbers use.
 """
 
 from __future__ import annotations
@@ -38,9 +36,8 @@ class Record:
         return self.data["seed"]
 
     def get(self, dotted: str, note: bool = True):
-        """A nested field such as ``l2.overall`` (a list's item by its index: ``scenes.0.truth``);
-        fail naming the file if it is absent. The lineage notes it unless the caller notes the
-        part it uses (``note``)."""
+        """A nested field such as ``l2.overall`` or ``scenes.0.truth``, noted in the lineage
+        unless the caller notes the part it uses; fail naming the file if it is absent."""
         value = self.data
         for part in dotted.split("."):
             if isinstance(value, list) and part.isdigit() and int(part) < len(value):
@@ -119,10 +116,8 @@ class Metrics:
         return float(np.mean(self.values(kind, model, n, dotted)))
 
     def learned(self, condition: str, n: int) -> bool:
-        """Whether a planning condition is played once per training seed, as a learned model
-        is (``swm.plan.perseed``: a model, and random on our streams; not the oracle, scripted
-        or the released code's streams), from the condition its records hold; not counted as
-        used."""
+        """Whether a planning condition is played once per training seed (``swm.plan.perseed``),
+        from the condition its records hold; not counted as used."""
         found = self.records.get(("planning", condition, n))
         if not found:
             self._missing("planning", condition, f"at N={n}")
@@ -174,24 +169,23 @@ class Metrics:
 
     def at_horizon(self, model: str, n: int, dotted: str, horizon: int) -> list[float]:
         """Every seed's rollout value of ``dotted`` (a per-horizon list, e.g. ``l2.mover``) at ``horizon``."""
-        out = []
-        for r in self.take("rollout", model, n):
-            curve, horizons = r.get(dotted, note=False), r.get("horizon", note=False)
-            if horizon not in horizons or curve[horizons.index(horizon)] is None:
-                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizon}")
-            out.append(float(curve[horizons.index(horizon)]))
-            r.note(f"{dotted}[horizon={horizon}]", out[-1])
-        return out
+        return self._on_curves("rollout", model, n, dotted, horizon)
 
     def last_of(self, kind: str, model: str, n: int, dotted: str) -> list[float]:
         """Every seed's value of the per-horizon curve ``dotted`` at the record's last horizon."""
+        return self._on_curves(kind, model, n, dotted, None)
+
+    def _on_curves(self, kind: str, model: str, n: int, dotted: str, horizon: int | None) -> list[float]:
         out = []
         for r in self.take(kind, model, n):
             curve, horizons = r.get(dotted, note=False), r.get("horizon", note=False)
-            if not isinstance(curve, list) or len(curve) != len(horizons) or curve[-1] is None:
-                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {horizons[-1] if horizons else '?'}")
-            out.append(float(curve[-1]))
-            r.note(f"{dotted}[horizon={horizons[-1]}]", out[-1])
+            at = horizons[-1] if horizon is None and horizons else horizon
+            if not (isinstance(curve, list) and len(curve) == len(horizons) and at in horizons) or (
+                curve[horizons.index(at)] is None
+            ):
+                raise ArtifactError(f"{r.path}: no '{dotted}' at horizon {'?' if at is None else at}")
+            out.append(float(curve[horizons.index(at)]))
+            r.note(f"{dotted}[horizon={at}]", out[-1])
         return out
 
 
@@ -224,8 +218,8 @@ def _check_fields(path, data: dict, required: tuple[str, ...]) -> None:
 
 
 def ablation_groups(m: Metrics, sweep: dict[str, float]) -> dict[tuple[int, float], str]:
-    """(N, lambda_s) -> model name of every one-step model of the sparsity sweep (``sweep``: its
-    model names, ``swm.config.ablation_names``); lambda_s read from the records' model config."""
+    """(N, lambda_s, from the records' model config) -> name, of the one-step models of the
+    sparsity sweep ``sweep`` (``swm.config.ablation_names``)."""
     models = [model for model in m.models("onestep") if model in sweep]
     if not models:
         raise PipelineError(
@@ -265,20 +259,16 @@ def seeds_phrase(records: list[Record], spread: bool = True) -> str:
 
 def split_names(records: list[Record]) -> tuple[list[str], list[str]]:
     """The splits and the subsets of the records that carry them (efficiency has none)."""
-    return (
-        sorted({r.data["split"] for r in records if "split" in r.data}),
-        sorted({r.data["subset"] for r in records if "subset" in r.data}),
-    )
+    return tuple(sorted({r.data[key] for r in records if key in r.data}) for key in ("split", "subset"))
 
 
 def split_phrase(records: list[Record]) -> str:
     """'test split, hard subset' from the records that carry a split."""
-    splits, subsets = split_names(records)
-    parts = []
-    if splits:
-        parts.append(f"{', '.join(splits)} split" + ("s" if len(splits) > 1 else ""))
-    if subsets:
-        parts.append(f"{', '.join(subsets)} subset" + ("s" if len(subsets) > 1 else ""))
+    parts = [
+        f"{', '.join(names)} {noun}" + ("s" if len(names) > 1 else "")
+        for names, noun in zip(split_names(records), ("split", "subset"))
+        if names
+    ]
     return tex_escape(", ".join(parts))
 
 
@@ -291,11 +281,7 @@ def episodes_phrase(records: list[Record], noun: str = "episodes") -> str:
     if len(layouts) == 1:
         seeds = layouts.pop()
         contiguous = len(seeds) > 1 and list(seeds) == list(range(seeds[0], seeds[0] + len(seeds)))
-        text += (
-            f" (layout seeds {seeds[0]}--{seeds[-1]})"
-            if contiguous
-            else f" (layout seeds {', '.join(map(str, seeds))})"
-        )
+        text += f" (layout seeds {f'{seeds[0]}--{seeds[-1]}' if contiguous else ', '.join(map(str, seeds))})"
     return text
 
 

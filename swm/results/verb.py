@@ -1,14 +1,10 @@
 """What every render verb shares: its arguments, the provenance of its inputs, its outputs
 and one line of log; ``rendering`` makes a render verb's contract (``swm.verb``) of them.
 
-A render verb's ``rendered(args, cfg, prov)`` makes its artifact from its arguments (a dict,
-as the job parsed them and as the artifact's provenance records them), its --config and its
-provenance; ``run`` calls it for the job, and ``rebuilder`` makes the verb's ``rebuild``, the
-same call on what an artifact's provenance records (``swm audit --recompute``).
-
-``prov`` is a function that returns the provenance: ``rendered`` calls it once its artifact is
-built, because a builder loads its module by name as it builds (``outputs.builder``), and the
-record lists the code the job ran.
+A render verb's ``rendered(args, cfg, prov)`` makes its artifact from its arguments (as the
+artifact's provenance records them), its --config and ``prov``, a function it calls once the
+artifact is built (a builder loads its module as it builds, and the record lists the code the
+job ran); ``run`` calls it for a job, ``rebuilder`` on what a provenance records (``swm audit``).
 """
 
 from __future__ import annotations
@@ -33,11 +29,9 @@ def arguments(
     name: tuple[str, Iterable[str]] | None = None,
     **required: str | tuple[str, str],
 ) -> tuple[Argument, ...]:
-    """The arguments of a render verb. ``name`` is (help, choices) of a verb that renders one of
-    several things, its choices in their order (``outputs.Names``); ``files`` the
-    positional input files (name, help), if it has any; each keyword of ``required`` becomes a
-    required option placed before --out, its value the help (or (help, nargs), for several; nargs
-    "*" may be left out, for none)."""
+    """The arguments of a render verb: ``name`` (help, choices in order) of a verb that renders one
+    of several things; ``files`` (name, help) of positional inputs; each keyword of ``required`` a
+    required option before --out, its value the help or (help, nargs) ("*": may be left out)."""
     found = []
     if name is not None:
         text, choices = name
@@ -74,8 +68,7 @@ def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
 
 
 def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
-    """A verb's ``rebuild``: its artifact (text or None, lineage) from what an artifact's
-    provenance records, from its input files as they are now."""
+    """A verb's ``rebuild``: its (text or None, lineage) from a provenance, on its inputs as they are now."""
 
     def rebuild(prov: dict) -> tuple:
         return rendered(recorded(prov["args"]), prov["config"], lambda: prov)[:2]
@@ -114,12 +107,9 @@ def rendering(
     save: Callable[..., str] = write_out,
     rebuild: Callable[[dict], tuple] | None = None,
 ) -> Contract:
-    """The contract of a render verb: its ``declared`` arguments (``arguments``); its
-    ``rendered``; ``summary(args, *result)``, its log line's words on what ``rendered``
-    returned; ``inputs``, the arguments besides its metric files whose files' digests its
-    provenance records (``run``); ``save(job, *result)``, which writes the result and returns
-    what it wrote, for the log line; and its ``rebuild``, ``rebuilder(rendered)`` unless it
-    has its own."""
+    """The contract of a render verb: ``summary(args, *result)`` words its log line; ``inputs`` are
+    the arguments besides its metric files whose digests its provenance records (``run``);
+    ``save(job, *result)`` writes the result and returns what it wrote."""
 
     def main(job: Job) -> None:
         result = run(job, rendered, *inputs)
