@@ -397,14 +397,21 @@ def test_a_bad_entry_of_the_macros_file_fails_naming_the_file_and_the_entry(metr
             PipelineError, match=r"^workflow/reference/macros.yaml, macro set paper, entry 3 key format: 'percent3'"
         ):
             macros.compute(m, NUMBERS_CFG)
-        macros_file_edited(tmp_path / "section", monkeypatch, lambda d: d["planning"].pop("spread"))
+        macros_file_edited(tmp_path / "section", monkeypatch, lambda d: d["planning"].pop("compared"))
         with pytest.raises(
-            PipelineError,
-            match=r"^workflow/reference/macros.yaml key planning: planning takes fields, spread, compared",
+            PipelineError, match=r"^workflow/reference/macros.yaml key planning: planning takes conditions, compared"
         ):
             macros.compute(m, NUMBERS_CFG)
     finally:
         macros.declared.cache_clear()  # the next reader reads the project's file
+
+
+def test_a_planning_macro_of_a_field_takes_the_fields_format():
+    from swm.plan.stats import FIELDS
+    from swm.results import macros
+
+    fields = [e for e in macros.declared()["planning"]["conditions"] if e["quantity"]["of"] == "mean"]
+    assert fields and all(e["format"] == FIELDS[e["quantity"]["field"]].format for e in fields)
 
 
 def test_every_macro_set_of_the_macros_file_is_declared_and_every_count_of_a_study_is_named():
