@@ -54,8 +54,7 @@ class Evidence:
 
 
 def combined(parts: list[Outcome], ours: str, detail: dict) -> Outcome:
-    """The worst verdict of several comparisons: reproduced needs every one (the largest p), a
-    miss needs one (the smallest p, times their number)."""
+    """The worst verdict: reproduced needs every part (the largest p), a miss one (the smallest, times their number)."""
     verdict = max((p.verdict for p in parts), key=WORST.index)
     deciding = [p.p for p in parts if p.verdict == verdict and p.p is not None]
     p = None
@@ -79,13 +78,11 @@ def at_each_n(ns: list[int], texts: list[str], labelled: bool = True) -> str:
 
 
 def over_ns(ns: list[int], parts: list[Outcome], labelled: bool = True, **detail) -> Outcome:
-    """The comparisons at each N as one outcome, each one's text and detail under its N."""
     text = at_each_n(ns, [p.ours for p in parts], labelled)
     return combined(parts, text, {n: p.detail for n, p in zip(ns, parts)} | detail)
 
 
 def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome], labelled: bool = True):
-    """A check kind judged at each N in turn (``over_ns``)."""
 
     @functools.wraps(judge_at)
     def check(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
@@ -112,7 +109,7 @@ def p_text(p: float) -> str:
 
 
 def scalar(value) -> float:
-    """A quantity's value as one number: a list of seeds' values gives their mean."""
+    """A list of seeds' values gives their mean."""
     return float(np.mean(value)) if isinstance(value, (list, tuple, np.ndarray)) else float(value)
 
 
@@ -165,15 +162,14 @@ def possible(spec: dict) -> tuple[float, float]:
 
 
 def is_exact(spec: dict) -> bool:
-    """A count the architecture (or the code) fixes: parameters, FLOPs, how many runs."""
+    """A count the architecture or the code fixes: parameters, FLOPs, how many runs."""
     if spec.get("of") == "ratio" and "num" in spec and isinstance(spec["num"], dict):
         return is_exact(spec["num"]) and is_exact(spec["den"])
     return spec.get("kind") == "efficiency" or spec.get("of") in ("oc_param_mismatch", "transfer_runs")
 
 
 def at_seed(m: Metrics, seed: int) -> Metrics:
-    """One seed's records and those of every condition that runs once, built once (a ledger reads
-    each seed thousands of times), its ``used`` records fresh each call."""
+    """One seed's records and those of every condition that runs once, cached: a ledger reads each seed many times."""
     if seed not in m.views:
         once = {key for key in m.records if key[0] == "planning" and not m.learned(key[1], key[2])}
         kept = m.of_seeds([seed], m.lineage)
@@ -185,8 +181,7 @@ def at_seed(m: Metrics, seed: int) -> Metrics:
 
 
 def per_seed(e: Evidence, q: Callable, n: int) -> tuple[float, list[float]]:
-    """The quantity over every seed of the build, and each seed's own value (none from a
-    condition that runs once, which every seed reads alike)."""
+    """The quantity over every seed, and each seed's own value (none from a condition that runs once)."""
     value = scalar(q(e.m, n))
     found = []
     for seed in [] if e.exact else e.m.seeds():
@@ -201,7 +196,6 @@ def per_seed(e: Evidence, q: Callable, n: int) -> tuple[float, list[float]]:
 
 
 def on_paper(e: Evidence, q: Callable, n: int) -> float | None:
-    """The quantity on the paper's own tables at N, None where they do not print it."""
     if e.paper is None:
         return None
     try:
@@ -215,8 +209,7 @@ EPISODE_FIELDS = {name: planned.episodes for name, planned in PLAN_FIELDS.items(
 
 
 def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
-    """The episodes of a planning condition that runs once (the steps of solved ones alone); None
-    for one played per training seed, whose spread is over seeds."""
+    """The episodes of a planning condition that runs once (steps_success: the solved ones); None for one per seed."""
     if q.get("of") != "mean" or q.get("kind") != "planning" or q.get("field") not in EPISODE_FIELDS:
         return None
     if m.learned(q["model"], n) or q["field"] == "success":  # per seed; a rate is two binomials
@@ -230,16 +223,14 @@ def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
 
 
 def seed_sd(found: list[float], discrete: bool) -> float | None:
-    """The spread of per-seed values: None where none is known (fewer than two, or a count every
-    seed gives alike, as seeds can by chance), 0 where a continuous quantity is deterministic."""
+    """None where no spread is known (under two values, or counts that agree, as seeds can by chance)."""
     if len(found) < 2 or (len(set(found)) == 1 and discrete):
         return None
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
 
 
 def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, rounding=0.0, sd=None) -> eq.Comparison:
-    """Our value of ``q`` at N with an interval that carries our spread and the paper's noise (its
-    printed ``sd``: (±, seeds), else our spread at its seed count; plus its ``rounding``)."""
+    """Our value at N; the paper's noise is its printed ``sd`` (±, seeds), else our spread, plus its ``rounding``."""
     value, found = per_seed(e, q, n)
     bounds = possible(spec)
     if e.exact or is_exact(spec):
@@ -271,17 +262,8 @@ def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, 
 # ---------------------------------------------------------------- one comparison's verdict
 
 
-def on_side(c, reference: dict | None) -> bool:
-    """Whether the interval lies wholly on the side ``reference`` names (``{above: 1}``)."""
-    if reference is None:
-        return False
-    lo, hi = c.interval()
-    return lo > reference["above"] if "above" in reference else hi < reference["below"]
-
-
 def judged(c, target: tuple[float, float], text: str, reference: dict | None = None, **detail) -> Outcome:
-    """Inside the band reproduced, wholly outside not (in direction only on the claimed side
-    ``reference``), neither undecided with what would decide it."""
+    """Inside the band reproduced; wholly outside not, or in direction on the claimed side (``{above: 1}``)."""
     info = {"ours": c.ours, "target": list(target), **detail}
     if not c.known:
         why = f"a spread: its {c.units} {c.unit} give the same count" if c.units > 1 else "a spread: at least two seeds"
@@ -292,14 +274,15 @@ def judged(c, target: tuple[float, float], text: str, reference: dict | None = N
     if where == INSIDE:
         return Outcome(REPRODUCED, text, info, p)
     if where == OUTSIDE:
-        return Outcome(DIRECTION if on_side(c, reference) else NOT_REPRODUCED, text, info, p)
+        side = reference or {}
+        on_side = lo > side.get("above", math.inf) or hi < side.get("below", -math.inf)
+        return Outcome(DIRECTION if on_side else NOT_REPRODUCED, text, info, p)
     noisy = not c.both if isinstance(c, eq.RateComparison) else c.paper_var > 0  # the paper's noise in the interval
     return Outcome(UNDECIDED, text, info, None, eq.to_decide(eq.units_to_decide(c, target), c.unit, noisy))
 
 
 def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "") -> str:
-    """'4.86 [3.1, 7.2]× against 4.63 (3.70--5.79)': ours with its interval, the paper's
-    number and the band that counts as it."""
+    """'4.86 [3.1, 7.2]× against 4.63 (3.70--5.79)': ours, its interval, the paper's number and its band."""
     lo, hi = c.interval() if c.known and not c.exact else (None, None)
     ours = number(c.ours) + (f" [{number(lo)}, {number(hi)}]" if lo is not None else "")
     against = f"{number(paper)} " if paper is not None else ""
@@ -307,8 +290,7 @@ def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "")
 
 
 def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) -> tuple[float, float]:
-    """The band of a value (or rate): the paper's own table, or a count, to its printed digits;
-    zero within the ``contrast``; else the magnitude margin."""
+    """A value's band: a count, or the paper's own table, to its digits; zero within the ``contrast``."""
     if e.exact or is_exact(spec["quantity"]):
         return printed(spelled)
     if paper == 0:
@@ -328,12 +310,10 @@ def contrast_level(e: Evidence, spec: dict, n: int) -> float:
 
 @each_n
 def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """Our value against the paper's ``paper`` (one, or one per N), with its printed ±
-    (``paper_sd`` over ``paper_seeds``) where it gives one; a success rate of ``episodes`` by ``rate``."""
-    if "episodes" in spec:
-        return rate(e, spec, n)
-    q = parse(spec["quantity"], "value check")
     spelled = spelling(of_paper(spec["paper"], n))
+    if "episodes" in spec:
+        return rate(e, spec, n, spelled)
+    q = parse(spec["quantity"], "value check")
     paper = float(spelled)
     sd = (spec["paper_sd"], spec.get("paper_seeds") or 3) if "paper_sd" in spec else None
     c = measured(e, spec["quantity"], q, n, paper, precision(spelled, e.printed), sd)
@@ -341,11 +321,9 @@ def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     return judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper)
 
 
-def rate(e: Evidence, spec: dict, n: int) -> Outcome:
-    """A planning success rate against the paper's rate of ``episodes`` episodes: the
-    difference of the two binomials (Newcombe's interval), set on the paper's rate."""
+def rate(e: Evidence, spec: dict, n: int, spelled: str) -> Outcome:
+    """A success rate against the paper's of ``episodes`` episodes: two binomials' difference (Newcombe's interval)."""
     hits, total = successes(e.m, spec["quantity"], n)
-    spelled = spelling(of_paper(spec["paper"], n))
     theirs = round(float(spelled) * spec["episodes"])
     target = value_target(e, spec, n, float(spelled), spelled)
     if e.exact:  # the paper's table against its own text
@@ -357,13 +335,11 @@ def rate(e: Evidence, spec: dict, n: int) -> Outcome:
 
 
 def is_rate(q: dict) -> bool:
-    """Whether a quantity is a planning success rate whose episodes can be counted."""
     return q.get("kind") == "planning" and q.get("field") == "success" and q["of"] in ("mean", "seed_min", "seed_max")
 
 
 def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
-    """(successes, episodes) of a rate: every seed's pooled (``of: mean``), or the weakest or
-    strongest seed's (``seed_min``, ``seed_max``)."""
+    """(successes, episodes): every seed's pooled (``of: mean``), or the weakest or strongest seed's."""
     counts = [
         (int(sum(r.get("per_episode.success"))), len(r.get("per_episode.success")))
         for r in m.take("planning", q["model"], n)
@@ -383,15 +359,13 @@ def divided(a: float, b: float) -> float:
 
 
 def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Our value at every N against the paper's at that N where its tables print it, else
-    within the paper's range ``bounds`` (each end widened by the magnitude margin)."""
+    """Ours at each N against the paper's where its tables print it, else within ``bounds`` widened by the margin."""
     q = parse(spec["quantity"], "range check")
     return in_range(e, q, spec["quantity"], ns, spec, spec.get("direction"), spec.get("suffix", ""))
 
 
 def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """num / den (of seed means) as a range check; in direction only when it misses on the
-    bounds' side of 1 (a factor above 1 claimed, one found)."""
+    """num / den of seed means as a range check, in direction when it misses on the bounds' side of 1."""
     num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
     q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
     lo, hi = (float(b) for b in spec["bounds"])
@@ -418,8 +392,7 @@ def in_range(e: Evidence, q: Callable, quantity: dict, ns: list[int], spec: dict
 
 @each_n
 def close(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """a - b against the paper's a - b (``paper``: [a, b], or one pair per N), within the
-    "about" margin of the paper's level of b (or of the ``contrast``)."""
+    """a - b against the paper's (``paper``: [a, b]), within the "about" margin of its b (or ``contrast``)."""
     a, b = (parse(spec[k], f"close check ({k})") for k in ("a", "b"))
     q = lambda m, n: scalar(a(m, n)) - scalar(b(m, n))  # noqa: E731
     pair = of_paper(spec["paper"], n)
@@ -447,8 +420,7 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 
 
 def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outcome:
-    """A gap claimed above 0, over seeds (paired by seed): reproduced when significant, not when
-    the reverse is, or when it is shown below half the paper's gap (with the paper's noise)."""
+    """A gap claimed above 0 (paired by seed): missed when the reverse is significant or below half the paper's gap."""
     value, found = per_seed(e, gap, n)
     sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
     c = eq.Comparison(value, sd=sd, units=units)
@@ -470,8 +442,7 @@ def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outc
 
 @each_n
 def ordering(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """``lower`` below ``higher`` (``ordered``); ``every: seed`` also at each seed, ``every:
-    horizon`` at each horizon of two rollout curves."""
+    """``lower`` below ``higher``, with ``every: seed`` at each seed too, ``every: horizon`` at each horizon."""
     if spec.get("every") == "horizon":
         return at_every_horizon(e, spec, n, cfg)
     lower, higher = (parse(spec[k], f"ordering check ({k})") for k in ("lower", "higher"))
@@ -489,7 +460,6 @@ def ordering(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
 
 
 def at_every_horizon(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """An ordering of two rollout curves (``of: at_end`` quantities) at every horizon they have."""
     horizons = e.m.take("rollout", spec["lower"]["model"], n)[0].get("horizon", note=False)
     found = []
     for h in horizons:
@@ -505,8 +475,7 @@ SIGNS = {"increasing": 1, "decreasing": -1, "flat": 1}  # a monotone check's dir
 
 @each_n
 def monotone(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """The sweep moves from its first point to its last (``every: step``: at each step) the way
-    ``direction`` says, as an ordering; ``flat``: its last point about its first."""
+    """The sweep's first to last point (``every: step``: each step) moves as ``direction`` says; flat: about equal."""
     sweep, sign = SWEEPS[spec["sweep"]["of"]], SIGNS[spec["direction"]]
 
     def step(i: int, j: int):
@@ -539,8 +508,7 @@ OTHER_SIDE = {"greater": "less", "less": "greater"}  # a one-sided test's altern
 
 
 def significant_at(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
-    """A one-sided test (``alternative``, default greater: a above b) the paper finds significant:
-    reproduced when ours is, not when the reverse is, else undecided with the episodes to decide."""
+    """A one-sided test the paper finds significant (a above b unless ``alternative``): missed when the reverse is."""
     m, test, alternative = e.m, spec["test"], spec.get("alternative", "greater")
     if test == "stratified" and e.exact:
         test = "fisher"  # the paper prints counts, not layouts
@@ -575,8 +543,7 @@ significance = each_n(significant_at, labelled=False)  # its texts joined withou
 
 
 def all_of(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """Every one of ``checks``, the worst verdict of them; a part with ``at: all`` is one check
-    over every object count (a sweep over N)."""
+    """The worst verdict of ``checks``; a part ``at: all`` is one check over every N (a sweep over N)."""
     found = [
         run_on(e, {k: v for k, v in part.items() if k != "at"}, [EVERY] if part.get("at") == "all" else ns, cfg)
         for part in spec["checks"]
@@ -589,21 +556,18 @@ def not_run(why: str) -> Outcome:
 
 
 def unchecked(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
-    """A claim no metric of ours can check: not run, for the reason ``why``."""
     return not_run(spec["why"])
 
 
 def discrete(spec) -> bool:
-    """Whether a check compares counts of planning episodes, whose seeds can agree by chance
-    (a continuous quantity on which every seed agrees exactly is deterministic instead)."""
+    """Whether a check counts planning episodes, on which seeds can agree by chance."""
     if isinstance(spec, dict):
         return spec.get("kind") == "planning" or spec.get("of") == "episodes" or any(map(discrete, spec.values()))
     return isinstance(spec, list) and any(map(discrete, spec))
 
 
 def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
-    """The ledger's outcomes with their deciding p-values corrected for their number
-    (``equivalence.corrected``): a decision that does not survive it is undecided."""
+    """The outcomes with p-values corrected for their number: a decision that does not survive it is undecided."""
     adjusted = eq.corrected([o.p if o.verdict in DECISIVE else None for o in outcomes], method)
     decided = sum(q is not None for q in adjusted)
     found = []
@@ -616,8 +580,7 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
 
 
 def expected_false(verdicts: list[str]) -> float:
-    """At most how many decisive verdicts are expected false: the false discovery rate the
-    correction controls (ALPHA) times the decisions."""
+    """How many decisive verdicts the correction's false discovery rate (ALPHA) allows to be false."""
     return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
 
 
@@ -625,7 +588,6 @@ def expected_false(verdicts: list[str]) -> float:
 
 
 def sweep_ablation(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """The lambda_s sweep at N: (lambda_s, seed mean of ``field``) in lambda order."""
     groups = {lam: model for (at, lam), model in ablation_groups(m, cfg.get("ablation", {})).items() if at == n}
     if not groups:
         raise PipelineError(f"no lambda_s sweep at N={n} among the inputs")
@@ -634,8 +596,7 @@ def sweep_ablation(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[floa
 
 
 def sweep_fractions(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """F1 (or ``field``) of ``base`` trained on each configured fraction of the train
-    episodes, then on all of them."""
+    """F1 (or ``field``) of ``base`` trained on each configured fraction of the train episodes, then on all."""
     field_ = spec.get("field", "detection.f1")
     points = sorted(
         (fraction, name) for name, (base, fraction) in cfg.get("fractions", {}).items() if base == spec["base"]
@@ -647,8 +608,7 @@ def sweep_fractions(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[flo
 
 
 def curve(kind: str, axis: str):
-    """A sweep along a curve that ``kind`` records hold: (their ``axis``, the seed mean of
-    ``field`` at each point), optionally only the points within ``taus: [lo, hi]``."""
+    """A sweep of ``field`` along the ``axis`` of ``kind`` records, optionally within ``taus: [lo, hi]``."""
 
     def sweep(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
         records = m.take(kind, spec["model"], n)
@@ -666,7 +626,6 @@ def sweep_ladder(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float]
 
 
 def sweep_counts(m: Metrics, n: int, spec: dict, cfg: dict) -> tuple[list[float], list[float]]:
-    """A quantity at every object count its metric kind has, in order (a claim at ``at: all``)."""
     q = parse(spec["quantity"], "counts sweep")
     ns = m.required_ns(spec["quantity"].get("kind", "onestep"))
     return list(map(float, ns)), [scalar(q(m, k)) for k in ns]
@@ -683,7 +642,6 @@ SWEEPS = {
 
 
 def by_layout(records) -> dict[int, list[float]]:
-    """{layout seed: the outcomes of every episode played on it} of planning records."""
     found: dict[int, list[float]] = {}
     for r in records:
         for layout, won in zip(r.get("layout_seeds"), r.get("per_episode.success")):
@@ -709,8 +667,7 @@ def within_layouts(a: dict[int, list[float]], b: dict[int, list[float]], alterna
 
 
 def stratified(m: Metrics, n: int, a: dict, b: dict, alternative: str):
-    """(a's successes, episodes, b's, the p-value within layouts, {seed: p of a's seed against
-    b's, or all of b where b runs once})."""
+    """(a's successes, episodes, b's, p within layouts, {seed: p of a's seed against b's, or all of b run once})."""
     ra, rb = m.take("planning", a["model"], n), m.take("planning", b["model"], n)
     la, lb = by_layout(ra), by_layout(rb)
     b_at = {r.seed: r for r in rb} if m.learned(b["model"], n) else {}
@@ -726,8 +683,7 @@ def tally(found: dict[int, list[float]]) -> tuple[int, int]:
 
 
 def samples(m: Metrics, n: int, spec: dict) -> list[float]:
-    """What a test compares: every episode of a planning condition pooled over its seeds
-    (``{of: episodes, model: ..., field: success}``), or a quantity's per-seed values."""
+    """What a test compares: a planning condition's episodes pooled over seeds, or a quantity's per-seed values."""
     if spec.get("of") == "episodes":
         return [float(v) for r in m.take("planning", spec["model"], n) for v in r.get(f"per_episode.{spec['field']}")]
     return list(np.atleast_1d(parse(spec, "significance check")(m, n)))
@@ -814,8 +770,7 @@ def schema() -> dict:
 
 
 def validate(spec: dict, where: str) -> None:
-    """A check's keys and the quantities it names, before any metric is read: a malformed
-    ledger entry fails naming ``where``, while absent metrics later only mean "not run"."""
+    """A check's keys, before any metric is read: a malformed entry fails naming ``where``, absent metrics do not."""
     swm.schema.check(spec, _checker(), where)
     for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
         validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
@@ -831,7 +786,6 @@ def validate(spec: dict, where: str) -> None:
 
 
 def numbers_of(value) -> list:
-    """Every number a check's ``paper`` or ``bounds`` holds (a number, a list, one per N)."""
     if isinstance(value, (dict, list)):
         return [x for v in (value.values() if isinstance(value, dict) else value) for x in numbers_of(v)]
     return [] if value is None else [value]
