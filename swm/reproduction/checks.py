@@ -83,7 +83,6 @@ def over_ns(ns: list[int], parts: list[Outcome], labelled: bool = True, **detail
 
 
 def each_n(judge_at: Callable[[Evidence, dict, int, dict], Outcome], labelled: bool = True):
-
     @functools.wraps(judge_at)
     def check(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
         return over_ns(ns, [judge_at(e, spec, n, cfg) for n in ns], labelled)
@@ -232,7 +231,6 @@ def seed_sd(found: list[float], discrete: bool) -> float | None:
 def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, rounding=0.0, sd=None) -> eq.Comparison:
     """Our value at N; the paper's noise is its printed ``sd`` (±, seeds), else our spread, plus its ``rounding``."""
     value, found = per_seed(e, q, n)
-    bounds = possible(spec)
     if e.exact or is_exact(spec):
         return eq.Comparison(value, sd=0.0)
     unit, k = "seeds", e.paper_seeds
@@ -243,11 +241,10 @@ def measured(e: Evidence, spec: dict, q: Callable, n: int, paper: float | None, 
     known = seed_sd(found, e.discrete)
     if not known:  # no spread known, or none at all
         return eq.Comparison(value, sd=known, units=len(found), unit=unit)
-    scale = (
-        eq.scale_for(bounds, [value, *found, *([paper] if paper else [])])
-        if unit == "seeds"
-        else eq.Scale("identity", *bounds)
-    )
+    if unit == "seeds":
+        scale = eq.scale_for(possible(spec), [value, *found, *([paper] if paper else [])])
+    else:
+        scale = eq.Scale("identity", *possible(spec))
     spread = float(np.std(scale.to(np.asarray(found)), ddof=1))
     slope = scale.slope(paper) if paper else 1.0
     if sd is not None and unit == "seeds":
@@ -289,13 +286,13 @@ def shown(c, paper: float | None, target: tuple[float, float], suffix: str = "")
     return f"{ours}{suffix} against {against}({number(target[0])}--{number(target[1])})"
 
 
-def value_target(e: Evidence, spec: dict, n: int, paper: float, spelled: str) -> tuple[float, float]:
+def value_target(e: Evidence, spec: dict, n: int, spelled: str) -> tuple[float, float]:
     """A value's band: a count, or the paper's own table, to its digits; zero within the ``contrast``."""
     if e.exact or is_exact(spec["quantity"]):
         return printed(spelled)
-    if paper == 0:
+    if float(spelled) == 0:
         return eq.band("near zero", 0.0, e.margin, contrast_level(e, spec, n))
-    return eq.band("magnitude", paper, e.margin)
+    return eq.band("magnitude", float(spelled), e.margin)
 
 
 def contrast_level(e: Evidence, spec: dict, n: int) -> float:
@@ -310,6 +307,7 @@ def contrast_level(e: Evidence, spec: dict, n: int) -> float:
 
 @each_n
 def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
+    """Ours against the paper's number (one, or one per N), with its noise where it prints a ± (``paper_sd``)."""
     spelled = spelling(of_paper(spec["paper"], n))
     if "episodes" in spec:
         return rate(e, spec, n, spelled)
@@ -317,7 +315,7 @@ def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
     paper = float(spelled)
     sd = (spec["paper_sd"], spec.get("paper_seeds") or 3) if "paper_sd" in spec else None
     c = measured(e, spec["quantity"], q, n, paper, precision(spelled, e.printed), sd)
-    target = value_target(e, spec, n, paper, spelled)
+    target = value_target(e, spec, n, spelled)
     return judged(c, target, shown(c, paper, target), spec.get("direction"), paper=paper)
 
 
@@ -325,7 +323,7 @@ def rate(e: Evidence, spec: dict, n: int, spelled: str) -> Outcome:
     """A success rate against the paper's of ``episodes`` episodes: two binomials' difference (Newcombe's interval)."""
     hits, total = successes(e.m, spec["quantity"], n)
     theirs = round(float(spelled) * spec["episodes"])
-    target = value_target(e, spec, n, float(spelled), spelled)
+    target = value_target(e, spec, n, spelled)
     if e.exact:  # the paper's table against its own text
         c = eq.Comparison(hits / total, sd=0.0)
     else:
@@ -573,7 +571,8 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
     found = []
     for o, q in zip(outcomes, adjusted):
         if q is not None and q >= ALPHA:
-            why = f"decided at {p_text(o.p)} over its parts, not after the correction over {decided} decisions (adjusted {q:.2g})"
+            why = f"decided at {p_text(o.p)} over its parts, not after the correction over {decided} decisions"
+            why += f" (adjusted {q:.2g})"
             o = replace(o, verdict=UNDECIDED, decide=why)
         found.append(replace(o, detail={**o.detail, "p": o.p, "p_adjusted": q}))
     return found
