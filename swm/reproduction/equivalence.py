@@ -1,7 +1,5 @@
-"""How a number of ours is set against the paper's: equivalence within a stated margin, with
-both sides' noise, the three-way decision, what would decide an undecided comparison, and the
-false-discovery correction over the ledger; the policy is docs/claims.md's ("The policy"), and
-``swm.reproduction.policy`` states it in the artifacts' words."""
+"""Equivalence within a margin, with both sides' noise: the three-way decision, what would decide an undecided
+comparison, and the ledger's false-discovery correction (docs/claims.md, "The policy"; ``policy`` words it)."""
 
 from __future__ import annotations
 
@@ -22,8 +20,7 @@ MOST_UNITS = 10_000  # more seeds (or episodes) than this count as none
 
 
 def band(rule: str, paper: float, margin: float = MARGIN, level: float | None = None) -> tuple[float, float]:
-    """The values that count as the paper's ``paper`` under a margin rule (docs/claims.md tables
-    them; ``level``: the compared level of "about", the contrast of "near zero")."""
+    """The values that count as ``paper`` under a rule; ``level``: the compared level of "about" or "near zero"."""
     if rule == "magnitude":
         lo, hi = paper * (1 - margin), paper / (1 - margin)
         return (min(lo, hi), max(lo, hi))
@@ -76,8 +73,7 @@ IDENTITY = Scale("identity")
 
 
 def scale_for(bounds: tuple[float, float], values: list[float]) -> Scale:
-    """Log for a positive quantity, logit for one in (0, 1), identity for one with no bound or
-    with a value on its bound (its interval clipped)."""
+    """Log for a positive quantity, logit for one in (0, 1), identity (clipped) with no bound or a value on one."""
     lo, hi = bounds
     inner = all(lo < v < hi for v in values)
     if lo == 0 and hi == 1:
@@ -137,8 +133,7 @@ class Comparison:
 
 @dataclass(frozen=True)
 class RateComparison:
-    """A success rate of ours against the paper's: the difference of the two binomials by
-    Newcombe's hybrid score interval, set on the paper's rate (so the band is on the rate)."""
+    """Our success rate against the paper's: Newcombe's interval of the two binomials' difference, on their rate."""
 
     hits: float
     episodes: float
@@ -198,8 +193,7 @@ def side(c, target: tuple[float, float], level: float = LEVEL, units: float | No
 
 
 def p_value(c, target: tuple[float, float], outcome: str) -> float:
-    """Half of one minus the widest level at which the interval still lies ``outcome`` (inside
-    or outside) the target, by bisection: 1 when not even the point estimate does."""
+    """Half of one minus the widest level whose interval lies ``outcome`` the target; 1 if not even the point does."""
     if side(c, target, 1e-12) != outcome:
         return 1.0
     if c.exact or side(c, target, 1 - 1e-12) == outcome:
@@ -220,8 +214,7 @@ def decide(c, target: tuple[float, float]) -> tuple[str, float]:
 
 
 def units_to_decide(c, target: tuple[float, float]) -> float | None:
-    """The fewest seeds (or episodes) of ours that would decide the comparison at the observed
-    value and spread (math.inf: none can; None: decided already, or no spread)."""
+    """The fewest units of ours that would decide at the observed spread (inf: none can; None: decided or no spread)."""
     if not c.known or c.exact or side(c, target) != NEITHER:
         return None
     if side(c.at(1e9), target) == NEITHER:
@@ -238,8 +231,7 @@ def units_to_decide(c, target: tuple[float, float]) -> float | None:
 
 
 def to_decide(needed: float | None, unit: str, paper_noise: bool = True) -> str | None:
-    """What would decide a comparison, as the claims table says it (``paper_noise``: whether the
-    paper's own noise, which no count overcomes, is in the interval)."""
+    """What would decide, as the claims table says it; ``paper_noise``: the interval holds noise no count overcomes."""
     if needed is None:
         return None
     if math.isinf(needed):
