@@ -417,8 +417,9 @@ def constant(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     return Outcome(REPRODUCED if max(xs) == min(xs) else NOT_REPRODUCED, text, {"ours": dict(zip(ns, xs))}, 0.0)
 
 
-def ordered(e: Evidence, gap: Callable, n: int, paper_gap: float | None) -> Outcome:
+def ordered(e: Evidence, gap: Callable, n: int) -> Outcome:
     """A gap claimed above 0 (paired by seed): missed when the reverse is significant or below half the paper's gap."""
+    paper_gap = on_paper(e, gap, n)
     value, found = per_seed(e, gap, n)
     sd, units = (0.0, 1) if e.exact else (seed_sd(found, e.discrete), len(found))
     c = eq.Comparison(value, sd=sd, units=units)
@@ -445,7 +446,7 @@ def ordering(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
         return at_every_horizon(e, spec, n, cfg)
     lower, higher = (parse(spec[k], f"ordering check ({k})") for k in ("lower", "higher"))
     gap = lambda m, n: scalar(higher(m, n)) - scalar(lower(m, n))  # noqa: E731
-    part = ordered(e, gap, n, on_paper(e, gap, n))
+    part = ordered(e, gap, n)
     lo, hi = scalar(lower(e.m, n)), scalar(higher(e.m, n))
     text = f"{number(lo)} vs {number(hi)}, {part.ours}"
     if spec.get("every") == "seed":
@@ -494,7 +495,7 @@ def monotone(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
         target = eq.band("about", change, e.margin, level if level is not None else ys[0])
         part = judged(c, target, f"change {shown(c, change, target)}")
     else:
-        inner = [ordered(e, step(i, j), n, on_paper(e, step(i, j), n)) for i, j in steps]
+        inner = [ordered(e, step(i, j), n) for i, j in steps]
         part = combined(inner, inner[0].ours.split(", ")[-1] if len(inner) == 1 else "", {})
     points = " \u2192 ".join(number(y) for y in (ys if len(steps) > 1 else (ys[0], ys[-1])))
     text = f"{points} over {number(xs[0])}--{number(xs[-1])}" + (f", {part.ours}" if part.ours else "")
