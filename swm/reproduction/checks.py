@@ -347,15 +347,6 @@ def successes(m: Metrics, q: dict, n: int) -> tuple[int, int]:
     return (min if q["of"] == "seed_min" else max)(counts, key=lambda c: c[0] / c[1])
 
 
-def divided(a: float, b: float) -> float:
-    """a / b, infinite for a positive a over zero (sparse's unchanged-object error can be exactly 0)."""
-    if b == 0:
-        if a == 0:
-            raise PipelineError("a ratio of zero over zero")
-        return float("inf") if a > 0 else float("-inf")
-    return a / b
-
-
 def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """Ours at each N against the paper's where its tables print it, else within ``bounds`` widened by the margin."""
     q = parse(spec["quantity"], "range check")
@@ -365,7 +356,13 @@ def range_(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
 def ratio(e: Evidence, spec: dict, ns: list[int], cfg: dict) -> Outcome:
     """num / den of seed means as a range check, in direction when it misses on the bounds' side of 1."""
     num, den = (parse(spec[k], f"ratio check ({k})") for k in ("num", "den"))
-    q = lambda m, n: divided(scalar(num(m, n)), scalar(den(m, n)))  # noqa: E731
+
+    def q(m: Metrics, n: int) -> float:  # infinite over zero: sparse's unchanged-object error can be exactly 0
+        a, b = scalar(num(m, n)), scalar(den(m, n))
+        if a == b == 0:
+            raise PipelineError("a ratio of zero over zero")
+        return a / b if b != 0 else math.copysign(math.inf, a)
+
     lo, hi = (float(b) for b in spec["bounds"])
     reference = spec.get("direction", {"above": 1.0} if lo >= 1 else {"below": 1.0} if hi <= 1 else None)
     quantity = {"of": "ratio", "num": spec["num"], "den": spec["den"]}
