@@ -54,7 +54,7 @@ class Evidence:
 
 
 def combined(parts: list[Outcome], ours: str, detail: dict) -> Outcome:
-    """The worst verdict: reproduced needs every part (the largest p), a miss one (the smallest, times their number)."""
+    """The worst verdict: reproduced needs every part (the largest p), a miss any (the smallest, times their number)."""
     verdict = max((p.verdict for p in parts), key=WORST.index)
     deciding = [p.p for p in parts if p.verdict == verdict and p.p is not None]
     p = None
@@ -222,7 +222,7 @@ def over_episodes(m: Metrics, q: dict, n: int) -> list[float] | None:
 
 
 def seed_sd(found: list[float], discrete: bool) -> float | None:
-    """None where no spread is known (under two values, or counts that agree, as seeds can by chance)."""
+    """None where no spread is known (under two values, or counts that agree by chance); 0 if deterministic."""
     if len(found) < 2 or (len(set(found)) == 1 and discrete):
         return None
     return 0.0 if len(set(found)) == 1 else float(np.std(found, ddof=1))
@@ -320,7 +320,7 @@ def value(e: Evidence, spec: dict, n: int, cfg: dict) -> Outcome:
 
 
 def rate(e: Evidence, spec: dict, n: int, spelled: str) -> Outcome:
-    """A success rate against the paper's of ``episodes`` episodes: two binomials' difference (Newcombe's interval)."""
+    """A success rate against the paper's over ``episodes`` episodes, by Newcombe's interval of the difference."""
     hits, total = successes(e.m, spec["quantity"], n)
     theirs = round(float(spelled) * spec["episodes"])
     target = value_target(e, spec, n, spelled)
@@ -577,7 +577,7 @@ def settled(outcomes: list[Outcome], method: str = "bh") -> list[Outcome]:
 
 
 def expected_false(verdicts: list[str]) -> float:
-    """How many decisive verdicts the correction's false discovery rate (ALPHA) allows to be false."""
+    """How many decisive verdicts may be false at the false discovery rate the correction controls (ALPHA)."""
     return round(ALPHA * sum(v in DECISIVE for v in verdicts), 2)
 
 
@@ -767,7 +767,7 @@ def schema() -> dict:
 
 
 def validate(spec: dict, where: str) -> None:
-    """A check's keys, before any metric is read: a malformed entry fails naming ``where``, absent metrics do not."""
+    """Before any metric is read: a malformed entry fails naming ``where``, absent metrics later do not."""
     swm.schema.check(spec, _checker(), where)
     for i, part in enumerate(spec["checks"] if spec["kind"] == "all" else ()):
         validate({k: v for k, v in part.items() if k != "at"}, f"{where}, part {i + 1}")
