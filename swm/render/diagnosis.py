@@ -1,10 +1,7 @@
-"""The rollout diagnosis, rendered: what the open-loop rollout error is made of.
+"""The rollout diagnosis, not the paper's: what the open-loop rollout error is made of.
 
-Its table (one row per model, N and seed), its figure (four panels over the horizon) and its
-macros (in ``numbers.tex``, declared in ``workflow/reference/macros.yaml``), all from the
-`diagnosis` metric kind (``swm.eval.diagnosis``), of sparse and no-op at every N and of the
-variants that test a cause (config ``evaluation.diagnosis``: sparse trained to convergence,
-sparse trained on every transition) where they are trained. None of it is the paper's.
+Its table, figure and macros (``workflow/reference/macros.yaml``) read the `diagnosis` metric kind of sparse and
+no-op at every N, and of the variants that test a cause (config ``evaluation.diagnosis``) where they are trained.
 """
 
 from __future__ import annotations
@@ -39,75 +36,52 @@ FIGURES = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder"
 MACROS = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"]}}
 
 
+# head, sub-head, the fields shown as the cell shows them ('a / b' for two; {h}: at the table's horizon), scale, digits
+COLUMNS = [
+    ("$L_2$", "", "closed_loop.l2.overall.{h}", 1, 3),
+    ("transl.", "(m)", "closed_loop.translation.overall.{h}", 1, 3),
+    ("yaw", "(rad)", "closed_loop.yaw.overall.{h}", 1, 3),
+    ("oracle-gate", "$L_2$", "oracle_gate.l2.overall.{h}", 1, 3),
+    ("off table \\%", "gate / oracle", "closed_loop.off_table.{h} / oracle_gate.off_table.{h}", 100, 1),
+    ("gate, changed", "1-step / closed", "closed_loop.onestep_gate.changed.{h} / closed_loop.gate.changed.{h}", 1, 2),
+    ("gate, unch.", "1-step / closed", "closed_loop.onestep_gate.unchanged.{h} / closed_loop.gate.unchanged.{h}", 1, 2),
+    (
+        "gated--pusher",
+        "1-step / closed (cm)",
+        "closed_loop.gated_pusher_distance.onestep.{h} / closed_loop.gated_pusher_distance.closed.{h}",
+        100,
+        1,
+    ),
+    ("movers, 1-step", "transl.\\ / no-op (cm)", "onestep.translation.model / onestep.translation.noop", 100, 2),
+    ("step ratio", "hard / other", "heldout_onestep.hard.step_ratio / heldout_onestep.other.step_ratio", 1, 1),
+]
+
+
+def number(r, field: str, scale: float, digits: int) -> str:
+    value = r.get(field)
+    return "--" if value is None else fixed(scale * float(value), digits)
+
+
+def first_off(r) -> str:
+    """The share of first steps off the table with an input outside the train range, and the feature most often so."""
+    if not r.get("first_off.events"):
+        return "--"
+    outside = fixed(100 * float(r.get("first_off.outside_any")), 0)
+    shares = r.get("first_off.outside_events")
+    if shares is None:
+        return f"{outside} (--)"
+    i = int(np.argmax(shares))
+    return f"{outside} ({plain(r.get('first_off.features')[i])} {fixed(100 * shares[i], 0)})"
+
+
 def columns_at(h: int) -> list[tuple[str, str, Callable]]:
-    """(head, sub-head, record -> text) of one seed's row, at horizon index ``h``; '--' for a
-    measure with nothing to measure (no-op gates nothing)."""
-    at = f".{h}"
+    """(head, sub-head, record -> text) of one seed's row at horizon index ``h``; '--' where no-op gates nothing."""
 
-    def number(r, field: str, scale: float, digits: int) -> str:
-        value = r.get(field)
-        return "--" if value is None else fixed(scale * float(value), digits)
+    def shown(fields: str, scale: float, digits: int) -> Callable:
+        return lambda r: " / ".join(number(r, field.format(h=h), scale, digits) for field in fields.split(" / "))
 
-    def pair(a: str, b: str, scale: float = 1.0, digits: int = 2) -> Callable:
-        return lambda r: f"{number(r, a, scale, digits)} / {number(r, b, scale, digits)}"
-
-    def one(a: str, scale: float = 1.0, digits: int = 3) -> Callable:
-        return lambda r: number(r, a, scale, digits)
-
-    def most_outside(r) -> str:
-        shares = r.get("first_off.outside_events")
-        if shares is None:
-            return "--"
-        names = r.get("first_off.features")
-        i = int(np.argmax(shares))
-        return f"{plain(names[i])} {fixed(100 * shares[i], 0)}"
-
-    return [
-        ("$L_2$", "", one("closed_loop.l2.overall" + at)),
-        ("transl.", "(m)", one("closed_loop.translation.overall" + at)),
-        ("yaw", "(rad)", one("closed_loop.yaw.overall" + at)),
-        ("oracle-gate", "$L_2$", one("oracle_gate.l2.overall" + at)),
-        ("off table \\%", "gate / oracle", pair("closed_loop.off_table" + at, "oracle_gate.off_table" + at, 100, 1)),
-        (
-            "gate, changed",
-            "1-step / closed",
-            pair("closed_loop.onestep_gate.changed" + at, "closed_loop.gate.changed" + at),
-        ),
-        (
-            "gate, unch.",
-            "1-step / closed",
-            pair("closed_loop.onestep_gate.unchanged" + at, "closed_loop.gate.unchanged" + at),
-        ),
-        (
-            "gated--pusher",
-            "1-step / closed (cm)",
-            pair(
-                "closed_loop.gated_pusher_distance.onestep" + at,
-                "closed_loop.gated_pusher_distance.closed" + at,
-                100,
-                1,
-            ),
-        ),
-        (
-            "movers, 1-step",
-            "transl.\\ / no-op (cm)",
-            pair("onestep.translation.model", "onestep.translation.noop", 100, 2),
-        ),
-        (
-            "step ratio",
-            "hard / other",
-            pair("heldout_onestep.hard.step_ratio", "heldout_onestep.other.step_ratio", 1, 1),
-        ),
-        (
-            "first off",
-            "OOD \\% (most)",
-            lambda r: (
-                f"{fixed(100 * float(r.get('first_off.outside_any')), 0)} ({most_outside(r)})"
-                if r.get("first_off.events")
-                else "--"
-            ),
-        ),
-    ]
+    columns = [(head, sub, shown(fields, scale, digits)) for head, sub, fields, scale, digits in COLUMNS]
+    return [*columns, ("first off", "OOD \\% (most)", first_off)]
 
 
 def table(m: Metrics) -> Built:
@@ -156,24 +130,17 @@ def table(m: Metrics) -> Built:
         "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
         "transition instead of the hard subset; no-op for reference."
     )
-    return Built(
-        caption,
-        tabular("@{}lcc" + "c" * len(columns) + "@{}", head, body),
-        wide=True,
-        size="\\scriptsize",
-        tabcolsep="2pt",
-    )
+    spec = "@{}lcc" + "c" * len(columns) + "@{}"
+    return Built(caption, tabular(spec, head, body), wide=True, size="\\scriptsize", tabcolsep="2pt")
 
 
 # ---------------------------------------------------------------- the figure
 
 
 def curve(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
-    """``model``'s diagnosis curve ``field`` (a value per horizon) at N, times ``scale``."""
     records = m.take("diagnosis", model, n)
-    return Band.of(
-        records[0].get("horizon"), [[None if v is None else scale * v for v in r.get(field)] for r in records]
-    )
+    scaled = [[None if v is None else scale * v for v in r.get(field)] for r in records]
+    return Band.of(records[0].get("horizon"), scaled)
 
 
 def figure(m: Metrics, cfg: dict):
@@ -182,17 +149,17 @@ def figure(m: Metrics, cfg: dict):
     op = "mean ± sample std over seeds at each horizon"
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     axes = fig.subplots(1, 4)
+
+    def every_model(field: str, oracle: str) -> list[tuple[str, str, str, str]]:
+        """(model, field, line style, name) of ``field`` of every model, and of ``oracle`` of sparse."""
+        lines = [(model, field, "-", text(model)) for model in models]
+        return [*lines, ("sparse", oracle, "--", "sparse, oracle gate")]
+
     panels = (
-        (
-            "(a) off the table (%)",
-            [(model, "closed_loop.off_table", "-", text(model)) for model in models]
-            + [("sparse", "oracle_gate.off_table", "--", "sparse, oracle gate")],
-            100,
-        ),
+        ("(a) off the table (%)", every_model("closed_loop.off_table", "oracle_gate.off_table"), 100),
         (
             "(b) translation error (m)",
-            [(model, "closed_loop.translation.overall", "-", text(model)) for model in models]
-            + [("sparse", "oracle_gate.translation.overall", "--", "sparse, oracle gate")],
+            every_model("closed_loop.translation.overall", "oracle_gate.translation.overall"),
             1,
         ),
         (
@@ -215,17 +182,11 @@ def figure(m: Metrics, cfg: dict):
         ),
     )
     for ax, (title, lines, scale) in zip(axes, panels):
+        panel = f"{title.split(' ', 1)[0]} diagnosis N={n}"
+        several = len({model for model, *_ in lines}) > 1  # colours tell models apart, else line styles fields
         for model, field, dash, name in lines:
-            band = series(
-                m,
-                f"{title.split(' ', 1)[0]} diagnosis N={n}",
-                name,
-                op,
-                partial(curve, m, model, n, field, scale),
-            )
-            band.draw(
-                ax, style.colour(model) if len({mo for mo, *_ in lines}) > 1 else "black", linestyle=dash, label=name
-            )
+            band = series(m, panel, name, op, partial(curve, m, model, n, field, scale))
+            band.draw(ax, style.colour(model) if several else "black", linestyle=dash, label=name)
         ax.set_title(title, loc="left", fontsize=7)
         ax.set_xlabel("horizon (steps)", fontsize=6)
         ax.tick_params(labelsize=6)

@@ -1,11 +1,7 @@
-"""Verb `figure`: a figure (PDF, and a PNG beside it) from metric JSON files.
+"""Verb `figure`: a figure of ``FIGURES`` or another module's (PDF, and a PNG beside it) from metric JSON files.
 
-`python -m swm figure NAME --out figures/NAME.pdf --config JSON METRIC_FILES...`, NAME a figure
-of ``FIGURES`` (``swm.render.outputs``: what it reads, the settings its --config holds).
-
-Every plotted series is computed inside ``Lineage.series``, named by its panel and series, and
-recorded as the values it plots (``Plotted``), so that ``rebuild`` can re-derive it for
-``swm audit --recompute``.
+Every plotted series is computed inside ``Lineage.series`` and recorded as the values it plots (``Plotted``),
+so that ``rebuild`` can re-derive it for ``swm audit --recompute``.
 """
 
 from __future__ import annotations
@@ -35,8 +31,7 @@ def numbers(values) -> str:
 
 
 class Plotted:
-    """A series as plotted. Its text, which the lineage records, is one 'FIELD v1 v2 ...' per
-    field (nested lists flattened, a field that is None left out): 'x 0 1 2; mean 0.1 0.2 0.3'."""
+    """A series as plotted; the lineage records its fields (flattened, None left out) as 'x 0 1 2; mean 0.1 0.2'."""
 
     def text(self) -> str:
         fields = [(name, np.ravel(v)) for name, v in vars(self).items() if v is not None]
@@ -44,7 +39,6 @@ class Plotted:
 
 
 def series(m: Metrics, panel: str, name: str, op: str, compute: Callable[[], Plotted]):
-    """A plotted series, computed with its lineage."""
     return m.lineage.series(panel, name, op, compute, Plotted.text)
 
 
@@ -63,7 +57,6 @@ class Band(Plotted):
         return cls(np.asarray(x), values.mean(axis=0), values.std(axis=0, ddof=1) if len(values) > 1 else None)
 
     def draw(self, ax, colour: str, **line) -> None:
-        """The mean as a line, ± the std as a shaded band when there are several seeds."""
         ax.plot(self.x, self.mean, color=colour, **line)
         if self.std is not None:
             ax.fill_between(self.x, self.mean - self.std, self.mean + self.std, color=colour, alpha=0.15, linewidth=0)
@@ -84,8 +77,7 @@ def corners(x: float, y: float, yaw: float, half: float) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Scene(Plotted):
-    """One panel of a scene as plotted: the objects' current and next poses, which objects are
-    outlined, the goal and the pusher."""
+    """One panel of a scene: the objects' current and next poses, which are outlined, the goal and the pusher."""
 
     current: list
     next: list
@@ -122,13 +114,8 @@ def scene_panel(ax, scene: Scene, colour: str, cfg: dict) -> None:
         x, y, u, v = np.array(arrows).T
         ax.quiver(x, y, u, v, color=colour, **ARROW, headaxislength=3, zorder=3)
         ax.plot(x + u, y + v, color=colour, **TIP)
-    ax.set_xlim(-table * 1.04, table * 1.04)
-    ax.set_ylim(-table * 1.04, table * 1.04)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    for spine in ax.spines.values():
-        spine.set_visible(False)
+    ax.set(xlim=(-table * 1.04, table * 1.04), ylim=(-table * 1.04, table * 1.04), aspect="equal", xticks=[], yticks=[])
+    ax.spines[:].set_visible(False)
 
 
 def qualitative(m: Metrics, cfg: dict):
@@ -151,10 +138,8 @@ def qualitative(m: Metrics, cfg: dict):
             scene_panel(axes[i, j], shown, style.colour(model), cfg)
             if i == 0:
                 axes[i, j].set_title(title)
-        axes[i, 0].set_ylabel(
-            f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}",
-            fontsize=6,
-        )
+        ylabel = f"N={record.data['n']}, seed {record.seed}\nepisode {scene['episode']}, step {scene['step']}"
+        axes[i, 0].set_ylabel(ylabel, fontsize=6)
     gated = ", ".join(text(model) for model in models if model in scenes[0][2].get("gates", {}))
     fig.supxlabel(
         "arrows: current to next xy at true scale, dot at the next xy; dashed: next pose;\n"
@@ -165,8 +150,7 @@ def qualitative(m: Metrics, cfg: dict):
 
 
 def panel_data(record: Record, index: int, model: str) -> Scene:
-    """Panel ``model`` of scene ``index``: the truth with its changed mask, a model with its
-    gate (a model without one outlines nothing)."""
+    """Panel ``model`` of scene ``index``: the truth with its changed mask, a model with its gate (or none)."""
     at = f"scenes.{index}"
     current = record.get(f"{at}.current")
     if model == TRUTH[0]:
@@ -260,9 +244,8 @@ def deadband(m: Metrics, cfg: dict):
     fig = style.figure(style.TEXT_WIDTH * 0.75, 2.9)
     ax_a, ax_b = fig.subplots(1, 2)
     band = ax_a.axvspan(low, high, **SURFACE, linewidth=0.5, zorder=0, label=PAPER_RANGE)
-    ax_a.text(
-        math.sqrt(low * high), 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6, color=style.SCENE["table_edge"]
-    )
+    middle = math.sqrt(low * high)  # of the span, on the log axis
+    ax_a.text(middle, 0.8, PAPER_RANGE, ha="center", va="center", fontsize=6, color=style.SCENE["table_edge"])
     for i, n in enumerate(ns):
         colour = style.n_colour(i)
         for key, _, dash in CURVES:
@@ -279,19 +262,14 @@ def deadband(m: Metrics, cfg: dict):
         point = series(m, panel, text(gating), op, partial(operating_point, m, gating, n))
         errors = {"xerr": point.recall_std, "yerr": point.precision_std}
         ax_b.errorbar(point.recall, point.precision, **errors, color=colour, **STAR, label=f"{text(gating)}, N={n}")
-    ax_a.set_xscale("log")
-    ax_a.set_xlabel(r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)")
+    ax_a.set(xscale="log", xlabel=r"deadband $\tau$ on $\|\hat\Delta_{xy}\|$ (mm, log)", ylim=(-0.02, 1.02))
     ax_a.set_ylabel(f"{name}, pooled over slots")
     ax_a.set_title(f"(a) {name} deadband sweep", loc="left")
-    ax_a.set_ylim(-0.02, 1.02)
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=label) for _, label, dash in CURVES]
     style.legend_below(ax_a, handles=[*handles, band], ncol=3, fontsize=6)
-    ax_b.set_xlabel("recall")
-    ax_b.set_ylabel("precision")
+    ax_b.set(xlabel="recall", ylabel="precision", xlim=(-0.02, 1.02), ylim=(-0.02, 1.02))
     ax_b.set_title(r"(b) precision-recall over $\tau$", loc="left")
-    ax_b.set_xlim(-0.02, 1.02)
-    ax_b.set_ylim(-0.02, 1.02)
     marks = [
         Line2D([], [], color="black", **DOT, linestyle="none", markerfacecolor=face, label=label)
         for face, label in (("black", f"τ in {PAPER_RANGE}"), ("white", "τ outside it"))
@@ -306,7 +284,6 @@ def deadband(m: Metrics, cfg: dict):
 
 
 def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
-    """``model``'s rollout ``field`` (a value per horizon) at N over the horizons."""
     records = m.take("rollout", model, n)
     return Band.of(records[0].get("horizon"), [r.get(field) for r in records])
 
@@ -321,8 +298,7 @@ def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
         overall.draw(ax, colour, label=text(model))
         movers = partial(rollout_band, m, model, n, "l2.mover")
         series(m, f"(a) rollout movers N={n}", text(model), movers_op, movers).draw(inset, colour)
-    ax.set_xlabel("horizon (steps)")
-    ax.set_ylabel("per-object $L_2$, all objects")
+    ax.set(xlabel="horizon (steps)", ylabel="per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
     style.legend_below(ax, ncol=3, fontsize=6)
     inset.set_title("movers only", fontsize=6)
@@ -330,7 +306,6 @@ def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
 
 
 def transfer_row(m: Metrics, model: str, trained: int, ns: list[int]) -> Band:
-    """``model`` trained at N=``trained``: its seed-mean F1 on each evaluated N."""
     return Band.of(ns, [[m.transfer_mean(model, trained, j) for j in ns]])
 
 
@@ -372,10 +347,8 @@ def efficiency_panel(ax, m: Metrics, fractions: dict[str, list], named: str) -> 
             points = sorted([*by_base[base], (1.0, base)])
             band = series(m, f"(c) efficiency N={n}", text(base), op, partial(efficiency_band, m, points, n))
             band.draw(ax, style.n_colour(i), linestyle=dash, marker="o", markersize=2.5)
-    ax.set_xlabel("train episodes (%)")
     split, subset = ("/".join(names) for names in split_names([r for n in ns for r in m.take("onestep", named, n)]))
-    ax.set_ylabel(f"F1 ({split}, {subset} subset)")
-    ax.set_ylim(-0.02, 1.02)
+    ax.set(xlabel="train episodes (%)", ylabel=f"F1 ({split}, {subset} subset)", ylim=(-0.02, 1.02))
     ax.set_title("(c) sample efficiency", loc="left")
     handles = [Line2D([], [], color=style.n_colour(i), label=f"N={n}") for i, n in enumerate(ns)]
     handles += [Line2D([], [], color="black", linestyle=dash, label=text(base)) for base, dash in dashes.items()]
@@ -432,15 +405,13 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
 
 
 def rebuild(prov: dict) -> tuple[None, Lineage]:
-    """The series of the figure an artifact's provenance describes, from its metric files as
-    they are now; nothing is saved (a figure prints no text of its numbers)."""
+    """The series of the figure ``prov`` describes, from its metric files as they are now; nothing is saved."""
     fig, lineage = verb.rebuilder(rendered)(prov)
     style.close(fig)
     return None, lineage
 
 
 def save(job, fig, lineage: Lineage, prov: dict) -> str:
-    """The PDF and its PNG, and the lineage beside them."""
     png = style.save(fig, job.args.out, job.args.name, prov)
     lineage.write(job.args.out)
     return f"{job.args.out}, {png}"

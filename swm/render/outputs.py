@@ -1,20 +1,17 @@
 """The render stage's outputs: every table, figure and macro set, as its module declares it.
 
-A module of ``swm.render`` declares its tables in a top-level literal ``TABLES = {NAME: {...}}``
-(figures: ``FIGURES``, macro sets: ``MACROS``), read from source (``swm.declared``), so the
-workflow plans every output without importing render code. An entry holds
+A module of ``swm.render`` declares them in top-level literals ``TABLES``, ``FIGURES`` and ``MACROS``
+(``{NAME: {...}}``), read from source (``swm.declared``) so the workflow plans every output without importing
+render code. An entry holds
 
-- ``reads``: the metric files it reads, a list of ``[KIND, MODELS]`` or ``[KIND, MODELS,
-  OBJECTS]`` (MODELS a list of names, or a config source: a dotted key or a name of
-  ``swm.config.DERIVED`` whose dict's keys are the models; OBJECTS a config source, every N by
-  default; planning kinds name conditions), or a reference to what another output reads,
-  ``"table:NAME"``, ``"figure:NAME"`` or ``"macros:NAME"``;
-- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}``
-  (``swm.config.settings``);
+- ``reads``: the metric files it reads, a list of ``[KIND, MODELS]`` or ``[KIND, MODELS, OBJECTS]`` (MODELS a
+  list of names or a config source: a dotted key, or a name of ``swm.config.DERIVED`` whose dict's keys are the
+  models; OBJECTS a config source, every N by default; planning kinds name conditions), or ``"table:NAME"``,
+  ``"figure:NAME"`` or ``"macros:NAME"``: what that output reads;
+- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}`` (``swm.config.settings``);
 - ``builder``: the function (a macro set's: the list of macros) that builds it, when not named as the output.
 
-A kind's outputs come in order: those of its verb's own module first, then every other
-module's, by module name; ``swm.render.reads`` resolves what each reads under a study config.
+A kind's outputs come in order: its verb's own module's first, then the others' by module name.
 """
 
 from __future__ import annotations
@@ -40,9 +37,7 @@ def declared(kind: str) -> dict[str, tuple[str, dict]]:
 
 
 class Names:
-    """The names of every output of ``kind``, sorted, read each time they are asked for: a
-    verb's choices of output, which its module's arguments hold from import on, but which
-    only its parser reads."""
+    """A verb's choices of output: read when its parser asks, not when its module's arguments are imported."""
 
     def __init__(self, kind: str) -> None:
         self.kind = kind
@@ -55,7 +50,6 @@ class Names:
 
 
 def entry(kind: str, name: str) -> tuple[str, dict]:
-    """The module and entry of one output, or a clear error naming what there is."""
     outputs = declared(kind)
     if name not in outputs:
         raise DeclarationError(f"no {kind[:-1]} {name!r} is declared (there are: {', '.join(outputs)})")
@@ -69,7 +63,6 @@ def loaded(kind: str, name: str) -> str:
 
 
 def builder(kind: str, name: str):
-    """What builds the output: its module's function (or list) of that name."""
     return codegraph.import_by_name(*loaded(kind, name).split(":"))
 
 

@@ -1,8 +1,4 @@
-"""What a declared output reads and the settings it takes, under a study config.
-
-The workflow plans each table, figure and macro set from these (``swm.render.outputs`` has
-the declarations and their vocabulary).
-"""
+"""What a declared output (``swm.render.outputs``) reads and the settings it takes, under a study config."""
 
 from __future__ import annotations
 
@@ -15,8 +11,7 @@ NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
 
 
 def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
-    """The (metric kind, models, object counts) an output reads under ``config``, references
-    followed; models are condition names for the planning kinds."""
+    """The (metric kind, models or planning conditions, object counts) an output reads, references followed."""
     module, found = entry(kind, name)
     return resolve(found.get("reads", []), config, f"{module}.{DECLARED[kind]}[{name!r}]")
 
@@ -32,18 +27,13 @@ def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, li
             out += reads(REFERENCES[scope], other, config)
             continue
         metric, models, *objects = read
-        out.append(
-            (
-                metric,
-                [] if metric in NO_MODELS else names(models, config, what),
-                sorted(source(objects[0], config, what)) if objects else list(config["objects"]),
-            )
-        )
+        if metric in NO_MODELS:
+            models = []
+        elif not isinstance(models, list):
+            models = source(models, config, what)
+        ns = sorted(source(objects[0], config, what)) if objects else list(config["objects"])
+        out.append((metric, list(models), ns))
     return out
-
-
-def names(models, config: dict, what: str) -> list[str]:
-    return list(models) if isinstance(models, list) else list(source(models, config, what))
 
 
 def source(key: str, config: dict, what: str):

@@ -1,10 +1,7 @@
-"""The models the render stage shows: each one's LaTeX label, plain text and colour, in
-order (the planning conditions': ``swm.results.conditions``; macro stems are spelt from the
-names, ``swm.results.macros.macro_stem``).
+"""The models the render stage shows, in display order: each one's LaTeX label, plain text and colour.
 
-``MODELS`` is in display order. Which models a table that lists models shows, and in
-which order, is config ``tables``; a model nobody styled here gets ``style``'s default (its
-name as label, a colour).
+Planning conditions are ``swm.results.conditions``'; which models a table shows, and in which order, is config
+``tables``; a model nobody styled here gets ``style``'s default (its name as label, a colour).
 """
 
 from __future__ import annotations
@@ -53,5 +50,4 @@ def label(name: str) -> str:
 
 
 def text(name: str) -> str:
-    """The model's name as a figure prints it."""
     return style(name).text or style(name).label

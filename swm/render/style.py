@@ -1,7 +1,5 @@
-"""The one figure style: Agg backend, DejaVu fonts, colours per model and per N, sizes, saving.
-
-Saving writes the PDF and a PNG beside it with the provenance in their metadata and no
-timestamps, so two renders from the same inputs give the same bytes.
+"""The one figure style: Agg backend, DejaVu fonts, colours per model and per N, sizes, and saving without
+timestamps (provenance in the metadata), so two renders from the same inputs give the same bytes.
 """
 
 from __future__ import annotations
@@ -63,8 +61,7 @@ def n_colour(index: int) -> str:
 
 
 def figure(width: float, height: float):
-    """A figure matplotlib lays out: its panels, their titles and the legends below them fit
-    the page width without hand-set margins."""
+    """A figure with constrained layout: panels, titles and legends below fit the width without hand-set margins."""
     plt.rcParams.update(RC)
     return plt.figure(figsize=(width, height), layout="constrained")
 
@@ -73,24 +70,19 @@ GAP = 3  # points between an axis label and the legend under it
 
 
 def legend_below(ax, **kwargs):
-    """``ax``'s legend centred under its tick labels and axis label (call it once they are set);
-    constrained layout makes room for it."""
+    """``ax``'s legend centred under its tick labels and axis label (call it once they are set)."""
     under = ax.bbox.y0 - ax.xaxis.get_tightbbox(ax.figure.canvas.get_renderer()).y0  # pixels
     offset = ScaledTranslation(0, -(under / ax.figure.dpi + GAP / 72), ax.figure.dpi_scale_trans)
     return ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0), bbox_transform=ax.transAxes + offset, **kwargs)
 
 
 def save(fig, pdf_path: str | Path, title: str, prov: dict) -> Path:
-    """Write ``pdf_path`` and its PNG sibling, provenance in the metadata, no dates."""
-    pdf_path = Path(pdf_path)
-    png_path = pdf_path.with_suffix(".png")
     metadata = figure_metadata(prov, title)
-    with atomic_path(pdf_path) as tmp:
-        fig.savefig(tmp, format="pdf", metadata=metadata["pdf"])
-    with atomic_path(png_path) as tmp:
-        fig.savefig(tmp, format="png", metadata=metadata["png"])
+    for fmt in ("pdf", "png"):
+        with atomic_path(Path(pdf_path).with_suffix(f".{fmt}")) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=metadata[fmt])
     close(fig)
-    return png_path
+    return Path(pdf_path).with_suffix(".png")
 
 
 def close(fig) -> None:

@@ -1,16 +1,13 @@
-"""Verb `table`: one LaTeX table (booktabs, `\\input`-able) from metric JSON files.
+"""Verb `table`: one LaTeX table (booktabs, `\\input`-able) of ``TABLES`` or another module's, from metric JSON files.
 
-`python -m swm table NAME --out PATH --config '{}' METRIC_FILES...`, NAME a table of ``TABLES``
-or of another module (``swm.render.outputs``: what it reads, the settings its --config holds).
-Cells are mean ± sample std over seeds (the mean alone for one seed), ratios ratios of those
-means; a caption's seeds and split are those of the records its table used.
+Cells are mean ± sample std over seeds (the mean alone for one seed), ratios ratios of those means; a caption's
+seeds and split are those of the records its table used.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Callable
-
 
 from swm.provenance import latex_header
 from swm.render import outputs
@@ -65,12 +62,11 @@ class Built:
 
 
 def rendered_as(quantity: Quantity, fmt: Callable[[object], str]) -> Render:
-    """A quantity's value at N as a cell text, keeping the quantity's operation."""
     return operation(quantity.op)(lambda m, n: fmt(quantity(m, n)))
 
 
-def stat(model: str, field: str, bold: bool = False) -> Render:
-    return rendered_as(values(model, field), lambda v: cell(v, bold=bold))
+def stat(model: str, field: str, bold: bool = False, kind: str = "onestep", digits: int = 3) -> Render:
+    return rendered_as(values(model, field, kind), lambda v: cell(v, digits, bold))
 
 
 def count(model: str, field: str) -> Render:
@@ -91,19 +87,15 @@ def means(models: list[str], quantity: Callable[[str], Quantity], op: str) -> Re
     )
 
 
-def model_column(model: str, render: Callable[[str, str], Render], field: str, sub: str = "") -> Column:
-    """A column of one model's ``field`` (``render`` is ``stat`` or ``count``), headed by its label."""
-    return Column(label(model), render(model, field), sub)
-
-
 def blank(m: Metrics, n: int) -> str:
     return "--"
 
 
-def header(lead: str, columns: list[Column]) -> list[str]:
-    rows = [row([lead, *(c.head for c in columns)])]
+def header(lead: list[str], columns: list[Column]) -> list[str]:
+    """The head row, and the sub-head row under it if a column has one."""
+    rows = [row([*lead, *(c.head for c in columns)])]
     if any(c.sub for c in columns):
-        rows.append(row(["", *(c.sub for c in columns)]))
+        rows.append(row([*("" for _ in lead), *(c.sub for c in columns)]))
     return rows
 
 
@@ -120,11 +112,10 @@ def per_n_rows(m: Metrics, ns: list[int], columns: list[Column], block: str = ""
 def per_n_table(m: Metrics, kind: str, primary: str, columns: list[Column]) -> str:
     """One row per N at which ``primary`` has ``kind`` metrics; every column must exist there."""
     body = per_n_rows(m, m.required_ns(kind, primary), columns)
-    return tabular("@{}" + "c" * (len(columns) + 1) + "@{}", header("$N$", columns), body)
+    return tabular("@{}" + "c" * (len(columns) + 1) + "@{}", header(["$N$"], columns), body)
 
 
 def block_title(width: int, title: str) -> str:
-    """A row across the table opening a block of rows."""
     return row([f"\\multicolumn{{{width}}}{{@{{}}l}}{{{title}}}"])
 
 
@@ -163,16 +154,15 @@ TABLES = {
 
 
 def roles(table: str, kind: str) -> list[str]:
-    """The models a table reads of ``kind`` by role, as TABLES lists them."""
     return outputs.roles("tables", table, kind)
 
 
 def headline(m: Metrics) -> Built:
     sparse, dense = roles("headline", "onestep")
     columns = [
-        model_column(sparse, stat, "detection.f1", "F1"),
-        model_column(sparse, stat, "l2.overall", "$L_2$"),
-        model_column(dense, stat, "l2.overall", "$L_2$"),
+        Column(label(sparse), stat(sparse, "detection.f1"), "F1"),
+        Column(label(sparse), stat(sparse, "l2.overall"), "$L_2$"),
+        Column(label(dense), stat(dense, "l2.overall"), "$L_2$"),
         Column("params", times(ratio(dense, sparse, "params", "efficiency")), f"{label(dense)}/{label(sparse)}"),
     ]
     body = per_n_table(m, "onestep", sparse, columns)
@@ -187,7 +177,6 @@ LADDER_BLOCKS = [("overall $L_2$", "l2.overall"), ("unchanged-object $L_2$", "l2
 
 
 def ladder(m: Metrics, models: list[str]) -> Built:
-    """``models``: the rungs, in order (config ``tables.ladder``)."""
     argued, undetecting = roles("ladder", "onestep")
 
     def head(model: str) -> str:
@@ -209,24 +198,21 @@ def ladder(m: Metrics, models: list[str]) -> Built:
         "and unchanged-object per-object pose $L_2$, and change-detection F1 (ungated masks "
         f"thresholded at $\\epsilon_p$); {describe(m)}."
     )
-    heads = header("$N$", [Column(head(model), blank) for model in models])
+    heads = header(["$N$"], [Column(head(model), blank) for model in models])
     return Built(caption, tabular("@{}c" + "c" * len(models) + "@{}", heads, body), wide=True)
 
 
 def efficiency(m: Metrics) -> Built:
     sparse, dense = roles("efficiency", "efficiency")
     pair = roles("efficiency", "latency")
+    latency = means(pair, lambda model: mean(model, "latency_ms.median", "latency"), "seed means")
     columns = [
-        model_column(sparse, count, "params", "params"),
-        model_column(dense, count, "params", "params"),
+        Column(label(sparse), count(sparse, "params"), "params"),
+        Column(label(dense), count(dense, "params"), "params"),
         Column("param", times(ratio(dense, sparse, "params", "efficiency")), "ratio"),
-        model_column(sparse, count, "flops", "FLOPs"),
-        model_column(dense, count, "flops", "FLOPs"),
-        Column(
-            "lat.\\ (ms)",
-            means(pair, lambda model: mean(model, "latency_ms.median", "latency"), "seed means"),
-            "/".join(map(label, pair)),
-        ),
+        Column(label(sparse), count(sparse, "flops"), "FLOPs"),
+        Column(label(dense), count(dense, "flops"), "FLOPs"),
+        Column("lat.\\ (ms)", latency, "/".join(map(label, pair))),
     ]
     body = per_n_table(m, "efficiency", sparse, columns)
     setting = {
@@ -260,10 +246,7 @@ def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
         cells = [*([str(n)] if lead else []), f"{lam:g}"]
         cells += [Column(h, stat(model, field), sub).cell(m, n, name) for h, sub, field in ABLATION_COLUMNS]
         body.append(row(m.lineage.row(name, cells)))
-    head = [
-        row([*lead, "$\\lambda_s$", *(h for h, _, _ in ABLATION_COLUMNS)]),
-        row([*("" for _ in lead), "", *(s for _, s, _ in ABLATION_COLUMNS)]),
-    ]
+    head = header([*lead, "$\\lambda_s$"], [Column(h, blank, sub) for h, sub, _ in ABLATION_COLUMNS])
     spec = "@{}" + "c" * (len(lead) + 1 + len(ABLATION_COLUMNS)) + "@{}"
     objects = " and ".join(f"$N{{=}}{n}$" for n in ns)
     caption = f"Effect of the sparsity weight $\\lambda_s$ on the gate ({objects} objects); {describe(m)}."
@@ -273,7 +256,7 @@ def ablation(m: Metrics, sweep: dict[str, float]) -> Built:
 def matched(m: Metrics) -> Built:
     sparse, matched_dense = roles("matched", "onestep")
     columns = [
-        model_column(model, stat, field, sub)
+        Column(label(model), stat(model, field), sub)
         for field, sub in (("l2.overall", "$L_2$"), ("detection.f1", "F1"))
         for model in (sparse, matched_dense)
     ]
@@ -290,7 +273,7 @@ def oraclegate(m: Metrics) -> Built:
     columns = [
         Column("predicted gate", stat(sparse, "l2.changed")),
         Column("oracle gate", stat(sparse, "oracle_gate.l2_changed")),
-        model_column(noop, stat, "l2.changed"),
+        Column(label(noop), stat(noop, "l2.changed")),
     ]
     body = per_n_table(m, "onestep", sparse, columns)
     caption = (
@@ -301,7 +284,6 @@ def oraclegate(m: Metrics) -> Built:
 
 
 def rollout(m: Metrics, models: list[str]) -> Built:
-    """``models``: its columns' models, in order (config ``tables.rollout``)."""
     h = m.last_horizon()
     sparse, dense, noop = roles("rollout", "rollout")
     movers = means([sparse, noop], lambda model: mean_at_end(model, "l2.mover"), f"seed means at horizon {h}")
@@ -321,7 +303,6 @@ def rollout(m: Metrics, models: list[str]) -> Built:
 
 
 def transfer(m: Metrics, models: list[str]) -> Built:
-    """``models``: its rows' models, in order (config ``tables.transfer``)."""
     ns = m.required_ns("transfer", COUNT_INVARIANT)
     body = []
     for model in models:
@@ -373,9 +354,7 @@ def planning(m: Metrics, success_radius: float) -> Built:
                 seeds.text = str(len({r.get("seed") for r in m.take("planning", name, n)}))
             cells = [condition(name).label, seeds]
             for field, title, digits in PLAN_COLUMNS:
-                with m.lineage.cell(shown, plain(title), MEAN_STD) as found:
-                    found.text = cell(values(name, field, "planning")(m, n), digits)
-                cells.append(found)
+                cells.append(Column(title, stat(name, field, kind="planning", digits=digits)).cell(m, n, shown))
             body.append(row(m.lineage.row(shown, cells)))
     head = [row(["condition", "seeds", *(title for _, title, _ in PLAN_COLUMNS)])]
     caption = (
@@ -406,9 +385,8 @@ def planseed(m: Metrics) -> Built:
                 with m.lineage.cell(row_name, f"seed {s}", "one seed's value") as found:
                     found.text = fixed(float(records[name][s].get(field)), digits)
                 cells.append(found)
-            with m.lineage.cell(row_name, "mean ± std", MEAN_STD) as found:
-                found.text = cell(values(name, field, "planning")(m, n), digits)
-            body.append(row(m.lineage.row(row_name, [*cells, found])))
+            mean_std = Column("mean ± std", stat(name, field, kind="planning", digits=digits)).cell(m, n, row_name)
+            body.append(row(m.lineage.row(row_name, [*cells, mean_std])))
     head = [row(["condition", *(f"seed {s}" for s in seeds), "mean $\\pm$ std"])]
     caption = (
         f"Planning per training seed ($N{{=}}{n}$): success rate and final box--goal distance (m) of each "
@@ -420,7 +398,6 @@ def planseed(m: Metrics) -> Built:
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
-    """The table's text and the lineage of its cells."""
     name = args["name"]
     settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg)
     m = load(args["metrics"], context=f"table {name}")
