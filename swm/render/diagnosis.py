@@ -139,8 +139,8 @@ def table(m: Metrics) -> Built:
 
 def curve(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
     records = m.take("diagnosis", model, n)
-    scaled = [[None if v is None else scale * v for v in r.get(field)] for r in records]
-    return Band.of(records[0].get("horizon"), scaled)
+    horizons = records[0].get("horizon")
+    return Band.of(horizons, [[None if v is None else scale * v for v in r.get(field)] for r in records])
 
 
 def figure(m: Metrics, cfg: dict):
