@@ -13,7 +13,7 @@ import numpy as np
 
 from swm.errors import PipelineError
 from swm.render import style
-from swm.render.figures import Band, series
+from swm.render.figures import horizon_band, series
 from swm.results.latex import fixed, row, tabular
 from swm.results.lineage import plain
 from swm.results.load import Metrics, split_phrase
@@ -137,12 +137,6 @@ def table(m: Metrics) -> Built:
 # ---------------------------------------------------------------- the figure
 
 
-def curve(m: Metrics, model: str, n: int, field: str, scale: float = 1.0) -> Band:
-    records = m.take("diagnosis", model, n)
-    horizons = records[0].get("horizon")
-    return Band.of(horizons, [[None if v is None else scale * v for v in r.get(field)] for r in records])
-
-
 def figure(m: Metrics, cfg: dict):
     n = min(m.required_ns("diagnosis", "sparse"))
     models = [model for model in MODELS if n in m.ns("diagnosis", model)]
@@ -185,7 +179,7 @@ def figure(m: Metrics, cfg: dict):
         panel = f"{title.split(' ', 1)[0]} diagnosis N={n}"
         several = len({model for model, *_ in lines}) > 1  # colours tell models apart, else line styles fields
         for model, field, dash, name in lines:
-            band = series(m, panel, name, op, partial(curve, m, model, n, field, scale))
+            band = series(m, panel, name, op, partial(horizon_band, m, "diagnosis", model, n, field, scale))
             band.draw(ax, style.colour(model) if several else "black", linestyle=dash, label=name)
         ax.set_title(title, loc="left", fontsize=7)
         ax.set_xlabel("horizon (steps)", fontsize=6)

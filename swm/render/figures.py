@@ -283,9 +283,11 @@ def deadband(m: Metrics, cfg: dict):
 # evaluated N, (c) F1 against the train-episode fraction
 
 
-def rollout_band(m: Metrics, model: str, n: int, field: str) -> Band:
-    records = m.take("rollout", model, n)
-    return Band.of(records[0].get("horizon"), [r.get(field) for r in records])
+def horizon_band(m: Metrics, kind: str, model: str, n: int, field: str, scale: float = 1.0) -> Band:
+    """``model``'s ``field`` of ``kind`` (a value per horizon) at N over the horizons, times ``scale``."""
+    records = m.take(kind, model, n)
+    horizons = records[0].get("horizon")
+    return Band.of(horizons, [[None if v is None else scale * v for v in r.get(field)] for r in records])
 
 
 def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
@@ -293,11 +295,11 @@ def rollout_panel(ax, m: Metrics, n: int, models: list[str]) -> None:
     op = "mean ± sample std over seeds at each horizon"
     movers_op = f"{op}, movers only (-- where none moved)"
     for model in models:
-        colour = style.colour(model)
-        overall = series(m, f"(a) rollout N={n}", text(model), op, partial(rollout_band, m, model, n, "l2.overall"))
-        overall.draw(ax, colour, label=text(model))
-        movers = partial(rollout_band, m, model, n, "l2.mover")
-        series(m, f"(a) rollout movers N={n}", text(model), movers_op, movers).draw(inset, colour)
+        colour, name = style.colour(model), text(model)
+        overall = partial(horizon_band, m, "rollout", model, n, "l2.overall")
+        series(m, f"(a) rollout N={n}", name, op, overall).draw(ax, colour, label=name)
+        movers = partial(horizon_band, m, "rollout", model, n, "l2.mover")
+        series(m, f"(a) rollout movers N={n}", name, movers_op, movers).draw(inset, colour)
     ax.set(xlabel="horizon (steps)", ylabel="per-object $L_2$, all objects")
     ax.set_title(f"(a) open-loop rollout, N={n}", loc="left")
     style.legend_below(ax, ncol=3, fontsize=6)
