@@ -498,7 +498,8 @@ def test_generated_latex_compiles(metrics, tmp_path):
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
         "mismatch within \\OcParamMismatchMax\\%; parameters \\SparseParamsNThree; planning "
-        "\\SparseContactSuccessPmNThree{} vs.\\ \\RandomSuccessNThree, weakest seed \\SparseContactSuccessSeedMinNThree.\n"
+        "\\SparseContactSuccessPmNThree{} vs.\\ \\RandomSuccessNThree, "
+        "weakest seed \\SparseContactSuccessSeedMinNThree.\n"
     )
     inputs = "\n".join(f"\\input{{{name}.tex}}" for name in FIXTURE_TABLES)
     doc = (

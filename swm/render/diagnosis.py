@@ -126,9 +126,9 @@ def table(m: Metrics) -> Built:
         f"{split_phrase(m.used)}, the one-step translation error against no-op's; the median ratio of predicted to "
         "true step on gated changed objects of the held-out transitions in the hard subset and of the others; "
         "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
-        "range of the train split's inputs (its hard subset), and the feature most often outside (its share). Sparse (converged) and sparse "
-        "(every transition) are not the paper's: the same model trained to convergence, and trained on every "
-        "transition instead of the hard subset; no-op for reference."
+        "range of the train split's inputs (its hard subset), and the feature most often outside (its share). "
+        "Sparse (converged) and sparse (every transition) are not the paper's: the same model trained to convergence, "
+        "and trained on every transition instead of the hard subset; no-op for reference."
     )
     spec = "@{}lcc" + "c" * len(columns) + "@{}"
     return Built(caption, tabular(spec, head, body), wide=True, size="\\scriptsize", tabcolsep="2pt")

@@ -17,7 +17,7 @@ def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list
 
 
 def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
-    """``reads`` entries (``swm.render.outputs`` says what they can be) under ``config``; ``what`` names them in an error."""
+    """``reads`` entries (``swm.render.outputs`` has their forms) under ``config``; ``what`` names them in errors."""
     out = []
     for read in declared_reads:
         if isinstance(read, str):
