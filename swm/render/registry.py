@@ -1,7 +1,7 @@
 """The models the render stage shows, in display order: each one's LaTeX label, plain text and colour.
 
-Planning conditions are ``swm.results.conditions``'; which models a table shows, and in which order, is config
-``tables``; a model nobody styled here gets ``style``'s default (its name as label, a colour).
+Planning conditions have theirs in ``swm.results.conditions``; macro stems are spelt from the names
+(``swm.results.macros.macro_stem``); which models a table shows, in which order, is config ``tables``.
 """
 
 from __future__ import annotations
