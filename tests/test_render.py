@@ -357,9 +357,9 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
 
 def test_macros_are_data_checked_against_their_schema():
     (ratio,) = expand(
-        [{"name": "SparseDenseLtwoRatio", "format": "ratio", "ranged": True, "quantity": RATIO_SPEC}], "set"
+        [{"name": "SparseDenseLtwoRatio", "format": "times", "ranged": True, "quantity": RATIO_SPEC}], "set"
     )
-    assert (ratio.name, ratio.fmt, ratio.ranged) == ("SparseDenseLtwoRatio", "ratio", True)
+    assert (ratio.name, ratio.fmt, ratio.ranged) == ("SparseDenseLtwoRatio", "times", True)
     group = {"each": ["sparse", "oc_res"], "macros": [{"name": "{Model}Fone", "format": "value", "quantity": F1_SPEC}]}
     assert [q.name for q in expand([group], "set")] == ["SparseFone", "OcResFone"]
     with pytest.raises(PipelineError, match=r"^set, entry 0 key format: 'percent3' is not one of"):

@@ -19,19 +19,19 @@ from __future__ import annotations
 from swm import codegraph
 from swm.declared import DeclarationError, literal
 
-DECLARED = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}
-OWN = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}
+DECLARATION = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}  # the literal a module declares them in
+VERB_MODULE = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}  # whose outputs come first
 
 
 def declared(kind: str) -> dict[str, tuple[str, dict]]:
     """``{name: (module, entry)}`` of every output of ``kind``, in order (see the module doc)."""
     folder = codegraph.module_path("swm.render").parent
-    modules = [OWN[kind], *sorted(f"swm.render.{p.stem}" for p in folder.glob("*.py") if p.stem != "__init__")]
+    modules = [VERB_MODULE[kind], *sorted(f"swm.render.{p.stem}" for p in folder.glob("*.py") if p.stem != "__init__")]
     found: dict[str, tuple[str, dict]] = {}
     for module in dict.fromkeys(modules):
-        for name, entry in (literal(module, DECLARED[kind]) or {}).items():
+        for name, entry in (literal(module, DECLARATION[kind]) or {}).items():
             if name in found:
-                raise DeclarationError(f"{module} and {found[name][0]} both declare {DECLARED[kind]} {name!r}")
+                raise DeclarationError(f"{module} and {found[name][0]} both declare {DECLARATION[kind]} {name!r}")
             found[name] = (module, entry)
     return found
 

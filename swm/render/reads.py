@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from swm.config import settings
 from swm.declared import DeclarationError
-from swm.render.outputs import DECLARED, entry
+from swm.render.outputs import DECLARATION, entry
 
 REFERENCES = {"table": "tables", "figure": "figures", "macros": "macros"}
 NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
@@ -13,7 +13,7 @@ NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
 def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
     """The (metric kind, models or planning conditions, object counts) an output reads, references followed."""
     module, found = entry(kind, name)
-    return resolve(found.get("reads", []), config, f"{module}.{DECLARED[kind]}[{name!r}]")
+    return resolve(found.get("reads", []), config, f"{module}.{DECLARATION[kind]}[{name!r}]")
 
 
 def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
@@ -43,4 +43,4 @@ def source(key: str, config: dict, what: str):
 def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config."""
     module, found = entry(kind, name)
-    return settings(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")
+    return settings(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")

@@ -711,11 +711,11 @@ PAIR = {
     "maxItems": 2,
     "message": "a close check's paper is the paper's two numbers [a, b] (or one pair per N)",
 }
-COUNTED = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.SCHEMA}  # or a condition's episodes
+COUNTED = {"if": {"properties": {"of": {"const": "episodes"}}}, "else": quantities.QUANTITY_SCHEMA}  # or a condition's episodes
 SIDE = one_of(("above", "below"), "a direction is {above: X} or {below: X}, not {value}")
 # what a check's key holds, by (kind, key) where kinds differ, else by key; a key not named holds anything
 HOLDS = {
-    **dict.fromkeys(("quantity", "num", "den", "a", "b", "lower", "higher", "contrast"), quantities.SCHEMA),
+    **dict.fromkeys(("quantity", "num", "den", "a", "b", "lower", "higher", "contrast"), quantities.QUANTITY_SCHEMA),
     ("close", "paper"): {"if": {"type": "object"}, "then": {"additionalProperties": PAIR}, "else": PAIR},
     "sweep": {
         "type": "object",

@@ -58,7 +58,7 @@ STYLES = {
     "seconds": (3, ""),
     "ms": (2, ""),
     "count": (None, ""),
-    "ratio": (1, "\\ensuremath{\\times}"),
+    "times": (1, "\\ensuremath{\\times}"),  # a ratio, shown as how many times
     "percent": (0, "\\%"),
     "percent2": (2, "\\%"),
 }

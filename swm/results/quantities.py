@@ -265,7 +265,7 @@ def takes(of: str) -> str:
 
 
 NEEDS_OF = f"a quantity needs 'of', one of {', '.join(QUANTITY_KINDS)} (got {{value}})"
-SCHEMA = {
+QUANTITY_SCHEMA = {
     "type": "object",
     "required": ["of"],
     "properties": {"of": {"enum": list(QUANTITY_KINDS), "message": NEEDS_OF}},
@@ -279,11 +279,11 @@ SCHEMA = {
 
 def parse(spec: dict, where: str) -> Quantity:
     """The quantity a description names, e.g. ``{of: mean, model: sparse, field: l2.overall}``;
-    one that does not fit ``SCHEMA`` fails naming ``where`` and what its kind takes."""
+    one that does not fit ``QUANTITY_SCHEMA`` fails naming ``where`` and what its kind takes."""
     schema.check(spec, _checker(), where)
     return QUANTITY_KINDS[spec["of"]](**{k: v for k, v in spec.items() if k != "of"})
 
 
 @functools.cache
 def _checker():
-    return schema.validator(SCHEMA)
+    return schema.validator(QUANTITY_SCHEMA)

@@ -11,9 +11,9 @@
 per_n:
   paper:
     # headline and abstract
-    - {name: SparseDenseLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: l2.overall}}
-    - {name: SparseDenseLtwoUnwrappedRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: l2_unwrapped_yaw.overall}}
-    - {name: SparseDenseParamsRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: params, kind: efficiency}}
+    - {name: SparseDenseLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: l2.overall}}
+    - {name: SparseDenseLtwoUnwrappedRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: l2_unwrapped_yaw.overall}}
+    - {name: SparseDenseParamsRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: params, kind: efficiency}}
     - {name: SparseFone, format: value, ranged: true, quantity: {of: mean, model: sparse, field: detection.f1}}
     - {name: SparseFonePm, format: pm, quantity: {of: values, model: sparse, field: detection.f1}}
     - {name: SparsePrecision, format: value, ranged: true, quantity: {of: mean, model: sparse, field: detection.precision}}
@@ -44,19 +44,19 @@ per_n:
       macros:
         - {name: "{Model}LtwoUnchanged", format: value, quantity: {of: mean, field: l2.unchanged}}
     # the ladder's steps: the gate, the featurisation, the residual
-    - {name: SparseOcResLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: oc_res, den: sparse, field: l2.overall}}
-    - {name: OcAbsDenseLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: oc_abs, field: l2.overall}}
-    - {name: OcResOcAbsLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: oc_abs, den: oc_res, field: l2.overall}}
+    - {name: SparseOcResLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: oc_res, den: sparse, field: l2.overall}}
+    - {name: OcAbsDenseLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: oc_abs, field: l2.overall}}
+    - {name: OcResOcAbsLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: oc_abs, den: oc_res, field: l2.overall}}
     - {name: FeaturisationShare, format: percent, ranged: true, quantity: {of: gap_share, upper: dense, lower: oc_abs}}
     - {name: ResidualShare, format: percent, ranged: true, quantity: {of: gap_share, upper: oc_abs, lower: oc_res}}
     - {name: GateShare, format: percent, ranged: true, quantity: {of: gap_share, upper: oc_res, lower: sparse}}
     - {name: OcParamMismatch, format: percent2, ranged: true, quantity: {of: oc_param_mismatch}}
-    - {name: DenseResidualDenseLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: dense_residual, field: l2.overall}}
+    - {name: DenseResidualDenseLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: dense_residual, field: l2.overall}}
     # parameter-matched dense
-    - {name: SparseDenseMatchedLtwoRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense_matched, den: sparse, field: l2.overall}}
+    - {name: SparseDenseMatchedLtwoRatio, format: times, ranged: true, quantity: {of: ratio, num: dense_matched, den: sparse, field: l2.overall}}
     - {name: DenseMatchedFone, format: value, quantity: {of: mean, model: dense_matched, field: detection.f1}}
     # efficiency
-    - {name: SparseDenseFlopsRatio, format: ratio, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: flops, kind: efficiency}}
+    - {name: SparseDenseFlopsRatio, format: times, ranged: true, quantity: {of: ratio, num: dense, den: sparse, field: flops, kind: efficiency}}
     - each: [sparse, dense]
       macros:
         - {name: "{Model}Params", format: count, quantity: {of: mean, field: params, kind: efficiency}}
@@ -67,7 +67,7 @@ per_n:
       macros:
         - {name: "{Model}NoContactStep", format: value, quantity: {of: mean, field: no_contact.pred_xy_mean, kind: nocontact}}
     # rollout at the last horizon: sparse against dense and against no-op, overall and on movers
-    - {name: SparseDenseRolloutRatio, format: ratio, ranged: true, quantity: {of: ratio_at_end, num: dense, den: sparse}}
+    - {name: SparseDenseRolloutRatio, format: times, ranged: true, quantity: {of: ratio_at_end, num: dense, den: sparse}}
     - each: [sparse, dense, noop]
       macros:
         - {name: "{Model}RolloutLtwo", format: value, quantity: {of: mean_at_end, field: l2.overall}}
@@ -112,9 +112,9 @@ per_n:
       macros:
         - {name: "{Model}OnestepMoverTranslation", format: value, quantity: {of: mean, field: onestep.translation.model, kind: diagnosis}}
         - {name: "{Model}OnestepMoverYaw", format: value, quantity: {of: mean, field: onestep.yaw.model, kind: diagnosis}}
-        - {name: "{Model}StepRatio", format: ratio, quantity: {of: mean, field: onestep.step_ratio, kind: diagnosis}}
-        - {name: "{Model}StepRatioHeldoutHard", format: ratio, quantity: {of: mean, field: heldout_onestep.hard.step_ratio, kind: diagnosis}}
-        - {name: "{Model}StepRatioHeldoutOther", format: ratio, quantity: {of: mean, field: heldout_onestep.other.step_ratio, kind: diagnosis}}
+        - {name: "{Model}StepRatio", format: times, quantity: {of: mean, field: onestep.step_ratio, kind: diagnosis}}
+        - {name: "{Model}StepRatioHeldoutHard", format: times, quantity: {of: mean, field: heldout_onestep.hard.step_ratio, kind: diagnosis}}
+        - {name: "{Model}StepRatioHeldoutOther", format: times, quantity: {of: mean, field: heldout_onestep.other.step_ratio, kind: diagnosis}}
         - {name: "{Model}HeldoutOtherTranslation", format: value, quantity: {of: mean, field: heldout_onestep.other.translation.model, kind: diagnosis}}
         - {name: "{Model}FirstOffOutside", format: percent, percent: true, quantity: {of: mean, field: first_off.outside_any, kind: diagnosis}}
         - {name: "{Model}FirstOffOutsideX", format: percent, percent: true, quantity: {of: mean, field: first_off.outside_events.0, kind: diagnosis}}
@@ -128,7 +128,7 @@ per_n:
     - {name: TiltedYawTargetShare, format: percent, percent: true, quantity: {of: mean, model: sparse, field: train_squares.target_yaw_tilted_share, kind: diagnosis}}
     - each: [sparse, sparse_converged, sparse_all]
       macros:
-        - {name: "{Model}TrainXYErrorOverZero", format: ratio, quantity: {of: field_ratio, num: train_squares.error_xy, den: train_squares.target_xy}}
+        - {name: "{Model}TrainXYErrorOverZero", format: times, quantity: {of: field_ratio, num: train_squares.error_xy, den: train_squares.target_xy}}
     - {name: NoopOnestepMoverTranslation, format: value, quantity: {of: mean, model: sparse, field: onestep.translation.noop, kind: diagnosis}}
     - {name: NoopOnestepMoverYaw, format: value, quantity: {of: mean, model: sparse, field: onestep.yaw.noop, kind: diagnosis}}
     - {name: NoopHeldoutOtherTranslation, format: value, quantity: {of: mean, model: sparse, field: heldout_onestep.other.translation.noop, kind: diagnosis}}
@@ -161,4 +161,4 @@ planning:
   compared:
     - {name: SparseContactSparseRoundOneSuccessGain, format: rate, quantity: {of: difference, a: sparse_contact, b: sparse_round1, field: success, kind: planning}}
     - {name: SparseContactRandomSuccessGain, format: rate, quantity: {of: difference, a: sparse_contact, b: random, field: success, kind: planning}}
-    - {name: SparseContactSparseRoundOneFinalDistRatio, format: ratio, quantity: {of: ratio, num: sparse_round1, den: sparse_contact, field: final_distance, kind: planning}}
+    - {name: SparseContactSparseRoundOneFinalDistRatio, format: times, quantity: {of: ratio, num: sparse_round1, den: sparse_contact, field: final_distance, kind: planning}}
