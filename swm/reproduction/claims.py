@@ -1,11 +1,5 @@
-"""Verb `claims`: every claim of the paper with a verdict computed from our metrics.
-
-The ledger (``swm.reproduction.ledger``) is read, every claim judged (``swm.reproduction.judging``)
-and judged again at the other margins, under its counterfactual and along the robustness axes
-(``swm.reproduction.axes``); this module renders the verdicts as a longtable with a line below a
-claim that needs one (its cause, why it was not run, what would decide it), every cell with
-lineage, and as JSON.
-"""
+"""Verb `claims`: every claim of the ledger judged on our metrics (and at the other margins, under its
+counterfactual, along the robustness axes), as a longtable with lineage and as JSON."""
 
 from __future__ import annotations
 
@@ -49,9 +43,8 @@ COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, cla
 def render_rows(
     m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
-    """The table's body, the JSON rows and the causes' macros, each claim also judged on ``paper``
-    (``compare.read_paper``); the verdicts are settled over the whole ledger (the correction)
-    before any row is written; a ``withheld`` claim's cause is the requirement it fails."""
+    """The table's body, the JSON rows and the causes, settled over the whole ledger before any row
+    is written; a ``withheld`` claim's cause is the requirement it fails."""
     causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
     withheld = withheld or {}
     ours_cells, raw = [], []
@@ -148,16 +141,13 @@ def json_safe(value):
 
 @dataclass
 class Line:
-    """The line under a claim's row: the ``with below(...)`` block sets its ``text``."""
-
-    text: str = ""
+    text: str = ""  # set by the ``with below(...)`` block
     row: str = ""  # the LaTeX row, once the block is done
 
 
 @contextmanager
 def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
-    """The line under a claim's row, its cause or why it was not run, computed in the block
-    with its lineage and set across the table."""
+    """The line under a claim's row (its cause, why it was not run), computed in the block."""
     op = {
         "cause": "the ledger's cause, its macros computed by numbers.tex",
         "not run": "the absent metrics, as the check found them",
@@ -211,7 +201,6 @@ def longtable(columns: str, caption: str, label: str, head: str, body: list[str]
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, dict]:
-    """The claims table, its lineage, and the JSON document of every claim."""
     ledger, paths = args["ledger"], args["metrics"]
     claims, paper = read_ledger(ledger), read_paper(args["paper"])
     if cfg.get("timed"):  # the claims of wall time alone
@@ -249,7 +238,6 @@ ARGUMENTS = verb.arguments(
 
 
 def save(job, text: str, lineage: Lineage, document: dict) -> str:
-    """The claims as JSON, then the table and its lineage."""
     write_json(job.args.json, document)
     return verb.write_out(job, text, lineage)
 

@@ -1,17 +1,11 @@
-"""Verb `compare`: the paper's reported numbers beside ours, cell by cell, a table per paper table.
-
-A row of the paper file names a metric field of a model (ours: mean ± sample std over the
-seeds the paper used, "all" the config's, a row's own `seeds` overriding its group's) or a
-macro of numbers.tex (a derived number, computed by numbers.tex's code from those seeds). L2
-fields are shown again with yaw unwrapped, the released code's convention. A cell we did not
-run shows "--": the comparison never fills a gap.
-"""
+"""Verb `compare`: the paper's reported numbers beside ours, a table per paper table. A row names a
+metric field of a model (ours: mean ± sample std over the paper's seeds) or a macro of numbers.tex;
+a cell we did not run shows "--": the comparison never fills a gap."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-import functools
-from functools import partial
+from functools import cache, partial
 from pathlib import Path
 from typing import Callable
 
@@ -71,7 +65,6 @@ PAPER_SCHEMA = {
 
 
 def read_paper(path: str) -> list[dict]:
-    """The paper's numbers, checked against ``PAPER_SCHEMA``; fails naming the file and key."""
     try:
         groups = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
@@ -83,14 +76,13 @@ def read_paper(path: str) -> list[dict]:
     return groups
 
 
-@functools.cache
+@cache
 def _paper_checker():
     return swm.schema.validator(PAPER_SCHEMA)
 
 
 def reads(groups: list[dict]) -> tuple[set[tuple[str, str]], bool]:
-    """What the comparison reads: the (metric kind, model) of every field row, and whether a
-    row names a macro of numbers.tex (then it reads numbers.tex's inputs too)."""
+    """The (metric kind, model) of every field row, and whether a row reads numbers.tex's macros."""
     fields = {(kind(group), spec["model"]) for group in groups for spec in group["rows"] if "macro" not in spec}
     return fields, any("macro" in spec for group in groups for spec in group["rows"])
 
@@ -117,9 +109,7 @@ class Compared:
 
 
 def ours(m: Metrics, group: dict, model: str, n: int, field: str, seeds: list[int]) -> list[float] | None:
-    """Our values over ``seeds`` (of the group's metric kind, at its horizon for rollout), or
-    None when any of them was not run or has no value (e.g. the steps of solved episodes
-    when none was solved)."""
+    """Our values over ``seeds``, or None when one was not run or has no value (no episode solved)."""
     records = {r.seed: r for r in m.records.get((kind(group), model, n), [])}
     if not all(s in records for s in seeds):
         return None
@@ -151,9 +141,7 @@ def over(seeds: list[int]) -> str:
 
 
 def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
-    """A macro row: the number numbers.tex derives (from the row's seeds only), per N or once.
-    ``derived`` holds numbers.tex's macros per seed set, computed once for all rows under a
-    lineage of their own; a cell hands on the reads of its macro."""
+    """A macro row's cells, per N or once; ``derived`` caches numbers.tex's macros per seed set."""
     seeds = tuple(seeds_of(group, cfg["seeds"], spec))
     if seeds not in derived:
         derived[seeds] = numbers.compute(m.of_seeds(list(seeds), Lineage()), cfg)
@@ -187,8 +175,6 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
 
 
 def comparisons(m: Metrics, groups: list[dict], cfg: dict):
-    """Every paper number as a Compared; ``cfg`` is the verb's config (seeds, and for macro rows
-    the objects and fractions numbers.tex uses)."""
     derived: dict[tuple, numbers.Macros] = {}
     for group in groups:
         for spec in group["rows"]:
@@ -201,8 +187,7 @@ def short(table: str) -> str:
 
 
 def shown(m: Metrics, name: str, cell: Compared, yaw: bool) -> list:
-    """The row ``name``: quantity, N, then paper, ours, ours unwrapped (groups with yaw) and
-    ours - paper, each kept with its lineage (the paper's value reads no metric file)."""
+    """The row ``name``: quantity, N, paper, ours, ours unwrapped (with yaw), ours - paper, with lineage."""
     bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
     cells = [cell.label, "all" if cell.n is None else str(cell.n)]
     with m.lineage.cell(name, "paper", "the paper's reported value, from the --paper file") as paper:
@@ -228,8 +213,7 @@ def shown(m: Metrics, name: str, cell: Compared, yaw: bool) -> list:
 
 
 def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
-    """The comparison tables; every computed cell goes into ``m``'s lineage under the row
-    'TABLE: QUANTITY, N=n' (``Table I: sparse F1, N=3``)."""
+    """The comparison tables, each cell in ``m``'s lineage as row ``Table I: sparse F1, N=3``."""
     out = [latex_header(prov)]
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
@@ -259,7 +243,6 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
-    """The comparison's text and the lineage of its cells."""
     groups = read_paper(args["paper"])
     m = load(args["metrics"], context="compare")
     compared = list(comparisons(m, groups, cfg))

@@ -1,15 +1,6 @@
-"""Verb `reproduction`: one PDF of the whole reproduction, compiled with pdflatex, and the
-paper's claims as HTML for the Snakemake report.
-
-The rule (`workflow/rules/reproduction.smk`) passes every table and figure in order, so one
-added to the render stage appears here with no edit. The document (``--tex``) is a front page
-of the build's identifiers and verdict counts (each a ``\\newcommand`` of the preamble, which
-also inputs the macro files), the claims, the robustness table, every table (set where it is
-input, not floated), the comparison with the paper and every figure. pdflatex runs with no
-dates, trailer ID or file names in the PDF, so the same inputs give the same bytes; the
-provenance is the PDF's Subject. The HTML (``--html``) is a line per claim of --claims, its
-details on demand, for the report's landing page (`workflow/report/`).
-"""
+"""Verb `reproduction`: the whole reproduction as one PDF (pdflatex, no dates, trailer ID or file
+names, so the same inputs give the same bytes; the provenance is its Subject), and the claims as HTML
+for the report's landing page (`workflow/report/`)."""
 
 from __future__ import annotations
 
@@ -55,10 +46,8 @@ ARGUMENTS = verb.arguments(
 )
 
 
-# ---------------------------------------------------------------- inputs
-
-
-CORRECTION = ("method", "alpha", "decisive", "expected_false", "survive_by")  # claims.json's "correction"
+NUMBER = (int, float)
+CORRECTION = {"method": (str,), "alpha": NUMBER, "decisive": (int,), "expected_false": NUMBER, "survive_by": (int,)}
 
 
 def read_claims(path: str) -> tuple[dict[str, int], list[dict], dict | None, dict | None]:
@@ -98,7 +87,7 @@ def check_optional(path: str, claim: dict) -> None:
     """A claim's optional fields of the equivalence policy, checked for their types."""
     for key in ("p", "p_adjusted"):
         value = claim.get(key)
-        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, NUMBER)):
             raise ArtifactError(f"{path}: claim {claim['id']}'s {key} is {value!r}, not a number")
     if claim.get("decide") is not None and not isinstance(claim["decide"], str):
         raise ArtifactError(f"{path}: claim {claim['id']}'s decide is {claim['decide']!r}, not text")
@@ -113,9 +102,7 @@ def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
         return None
     if not isinstance(found, dict) or set(found) != set(CORRECTION):
         raise ArtifactError(f"{path}: correction must have exactly {', '.join(CORRECTION)}")
-    number = (int, float)
-    kinds = {"method": (str,), "alpha": number, "decisive": (int,), "expected_false": number, "survive_by": (int,)}
-    for key, kind in kinds.items():
+    for key, kind in CORRECTION.items():
         if isinstance(found[key], bool) or not isinstance(found[key], kind):
             raise ArtifactError(f"{path}: correction's {key} is {found[key]!r}, not a {kind[0].__name__}")
     decided = sum(counts[v] for v in DECISIVE)
@@ -130,7 +117,6 @@ HASH = hashlib.sha256  # of the config, named on the front page
 
 
 def config_hash(study: dict) -> str:
-    """The digest of the study config as JSON with sorted keys and no spaces."""
     return HASH(json.dumps(study, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
@@ -140,9 +126,6 @@ def check_documents(paths: list[str]) -> tuple[list[str], list[str]]:
     if other:
         raise PipelineError(f"{other[0]}: neither a table (.tex) nor a figure (.pdf)")
     return [p for p in paths if p.endswith(".tex")], [p for p in paths if p.endswith(".pdf")]
-
-
-# ---------------------------------------------------------------- the document
 
 
 def verdict_macro(verdict: str) -> str:
@@ -185,8 +168,7 @@ def front_macros(prov: dict, study: dict, counts: dict, correction: dict | None,
 
 
 def pdf_string(text: str) -> str:
-    r"""``text`` as the body of a PDF literal string, hex-encoded for pdfTeX's \pdfunescapehex
-    (so no character of it is read as TeX)."""
+    r"""A PDF literal string, hex-encoded for \pdfunescapehex so that TeX reads none of it."""
     escaped = text.replace("\\", "\\\\").replace("(", "\\(").replace(")", "\\)")
     return f"\\pdfunescapehex{{{escaped.encode().hex()}}}"
 
@@ -297,12 +279,8 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
     return "".join(parts)
 
 
-# ---------------------------------------------------------------- compiling
-
-
 def latex_error(log: str, latex_log: str) -> str:
-    """The first error of a pdflatex log (``-file-line-error``) as one line: file, line, message,
-    the offending input, and where the whole log is."""
+    """The first error of a pdflatex log as one line: file, line, message, input, where the log is."""
     found = re.search(r"^(?:\./)?(?P<file>[^\s:][^:\n]*):(?P<line>\d+): (?P<msg>.*)$", log, re.M)
     if found is None:
         found = re.search(r"^! (?P<msg>.*)$", log, re.M)
@@ -339,8 +317,6 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
             shutil.copyfile(Path(scratch) / "reproduction.pdf", tmp)
     return passes
 
-
-# ---------------------------------------------------------------- the claims as HTML
 
 # The report's landing page sets its description in a narrow column (Tailwind's max-w-lg):
 # the column holding the claims is widened, and each verdict has a colour.
@@ -418,9 +394,6 @@ def claims_html(
         + "\n</div>\n"
     )
     return page.encode("ascii", "xmlcharrefreplace").decode()
-
-
-# ---------------------------------------------------------------- the verb
 
 
 def main(job: Job) -> None:

@@ -29,8 +29,7 @@ REQUIREMENT = (
 
 @functools.cache
 def claim_checker():
-    """A claim's schema: its keys, tags, requirements (each part failing with ``REQUIREMENT``)
-    and check (``checks.schema``)."""
+    """A claim's schema: its keys, tags, requirements (each part failing with ``REQUIREMENT``), check."""
     op = {"enum": list(ORDERS)}
     requirement = {
         "type": "object",
@@ -59,8 +58,7 @@ def claim_checker():
 
 
 def read_ledger(path: str) -> list[dict]:
-    """The ledger's claims, checked against the claim schema and for what it cannot say (ids
-    used once, causes with no typed number nor unescaped LaTeX, requirements of known claims)."""
+    """The ledger's claims, checked against the claim schema and for what it cannot say."""
     try:
         claims = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:

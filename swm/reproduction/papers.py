@@ -45,8 +45,7 @@ def rows(groups: list[dict]) -> list[dict]:
 
 
 def chosen(found: list[dict], seed_zero: bool) -> tuple[list[tuple[int, dict]], dict | None]:
-    """(per-seed (seed, row)s, the mean row) of one (kind, model, N, field) under the protocol
-    (see the module's doc); one of them is empty."""
+    """(per-seed (seed, row)s, the mean row) of one (kind, model, N, field); one of them is empty."""
     per_seed = [(r["seeds"][0], r) for r in found if r["seeds"] != "all" and len(r["seeds"]) == 1]
     mean = next((r for r in found if r["seeds"] == "all"), None)
     if seed_zero:
@@ -93,8 +92,7 @@ def paper_metrics(groups: list[dict], seed_zero: bool, ablation: dict[str, float
 
 
 def fill(record: dict, r: dict, ablation: dict[str, float]) -> None:
-    """One printed number into its record (a rollout value as a curve of one horizon; a
-    planning rate as that many successes of its episodes)."""
+    """One printed number into its record (a rollout value as a curve of one horizon)."""
     place(record, r["field"], [r["value"]] if r["horizon"] else r["value"])
     if r["horizon"]:
         record["horizon"] = [r["horizon"]]

@@ -1,16 +1,7 @@
-"""Verb `robustness`: how sure each verdict is, claim by claim, along every axis we can move.
-
-Per claim: its verdict at the paper's seeds, with one seed left out in turn
-(``swm.reproduction.axes``), at all the build's seeds, under each reference build (another
-MuJoCo version: ``workflow/reference/builds/``) and with pose error on upright boxes only. A
-verdict is robust when every axis that applies agrees; what moves one that is not is named. A
-reference judged under the earlier policy (``swm.results.verdicts.EARLIER``) is shown marked and compared
-with nothing, lest a change of policy count as a change of MuJoCo.
-
-A reference is made from another build's results/claims.json by
-`python -m swm.reproduction.robustness OTHER/results/claims.json --made YYYY-MM-DD --how TEXT --out FILE`
-(docs/environment.md gives the whole recipe).
-"""
+"""Verb `robustness`: each claim's verdict along every axis we can move (one seed out, all seeds, each
+reference build of ``workflow/reference/builds/``, upright boxes), robust when all agree. A reference
+is made by `python -m swm.reproduction.robustness OTHER/results/claims.json --made YYYY-MM-DD --how
+TEXT --out FILE` (docs/environment.md gives the whole recipe)."""
 
 from __future__ import annotations
 
@@ -45,7 +36,8 @@ def columns(axes: int) -> str:
 UPRIGHT = "upright yaw"  # the axis scoring pose error on upright boxes only
 # a verdict in a narrow column
 SHORT = dict(zip(VERDICTS, ("reproduced", "direction", "undecided", "not repr.", "not run")))
-# a reference's verdict of the earlier policy: shown, marked, compared with nothing
+# a reference's verdict of the earlier policy: shown, marked, compared with nothing (lest a change of
+# policy count as a change of MuJoCo)
 SHORT_EARLIER = {
     "holds": "holds*",
     "holds in direction only": "direction*",
@@ -67,8 +59,7 @@ def reference_label(document: dict) -> str:
 
 
 def read_reference(path: str) -> dict:
-    """A reference build's verdicts: YAML, like the other references (a source of this tree, not
-    an artifact of it: the audit walks no further)."""
+    """A reference build's verdicts: YAML, a source of this tree (the audit walks no further)."""
     try:
         document = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
@@ -120,7 +111,6 @@ def table_row(found: dict) -> list[str]:
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, dict]:
-    """The robustness table and the JSON document of every claim's axes."""
     document = read_json(args["claims"], required=("kind", "claims", "provenance"))
     references = [read_reference(p) for p in args["references"]]
     seeds = len(document["provenance"]["config"]["seeds"])
