@@ -91,18 +91,15 @@ def render_rows(
             if name in withheld:  # its macros named, not computed; the order in math
                 why = MACRO.sub(r"\1", withheld[name])
                 cause = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
-            with below(m, name, "cause") as line:  # macros replaced once, table and JSON
+            with below(m, name, "cause", body) as line:  # macros replaced once, table and JSON
                 cause = causes.text(cause)
                 line.text = cause
-            body.append(line.row)
         elif outcome.verdict == verdicts.NOT_RUN:
-            with below(m, name, "not run") as line:  # the table names what is absent; the JSON also what is there
+            with below(m, name, "not run", body) as line:  # the table names what is absent; the JSON also what is there
                 line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
-            body.append(line.row)
         elif outcome.verdict == verdicts.UNDECIDED and outcome.decide:
-            with below(m, name, "to decide") as line:
+            with below(m, name, "to decide", body) as line:
                 line.text = plain_tex(outcome.decide)
-            body.append(line.row)
         rows.append(
             {
                 "id": claim["id"],
@@ -142,12 +139,11 @@ def json_safe(value):
 @dataclass
 class Line:
     text: str = ""  # set by the ``with below(...)`` block
-    row: str = ""  # the LaTeX row, once the block is done
 
 
 @contextmanager
-def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
-    """The line under a claim's row (its cause, why it was not run), computed in the block."""
+def below(m: Metrics, claim: str, what: str, body: list[str]) -> Iterator[Line]:
+    """The line under a claim's row (its cause, why it was not run), computed in the block, added to ``body``."""
     op = {
         "cause": "the ledger's cause, its macros computed by numbers.tex",
         "not run": "the absent metrics, as the check found them",
@@ -157,7 +153,7 @@ def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
     with m.lineage.cell(claim, what, op) as found:
         yield line
         found.text = f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {line.text}}}"
-    line.row = row(m.lineage.row(claim, ["", found]))
+    body.append(row(m.lineage.row(claim, ["", found])))
 
 
 def failing_text(failing: dict) -> str:

@@ -38,12 +38,7 @@ UPRIGHT = "upright yaw"  # the axis scoring pose error on upright boxes only
 SHORT = dict(zip(VERDICTS, ("reproduced", "direction", "undecided", "not repr.", "not run")))
 # a reference's verdict of the earlier policy: shown, marked, compared with nothing (lest a change of
 # policy count as a change of MuJoCo)
-SHORT_EARLIER = {
-    "holds": "holds*",
-    "holds in direction only": "direction*",
-    "inconclusive": "inconcl.*",
-    "does not hold": "fails*",
-}
+SHORT_EARLIER = dict(zip(EARLIER, ("holds*", "direction*", "inconcl.*", "fails*")))
 
 
 def short(verdict: str | None) -> str:
