@@ -1,11 +1,5 @@
-"""Verb `claims`: every claim of the paper with a verdict computed from our metrics.
-
-The ledger (``swm.reproduction.ledger``) is read, every claim judged (``swm.reproduction.judging``)
-and judged again at the other margins, under its counterfactual and along the robustness axes
-(``swm.reproduction.axes``); this module renders the verdicts as a longtable with a line below a
-claim that needs one (its cause, why it was not run, what would decide it), every cell with
-lineage, and as JSON.
-"""
+"""Verb `claims`: every claim of the ledger judged on our metrics (and at the other margins, under its
+counterfactual, along the robustness axes), as a longtable with lineage and as JSON."""
 
 from __future__ import annotations
 
@@ -49,9 +43,8 @@ COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, cla
 def render_rows(
     m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
-    """The table's body, the JSON rows and the causes' macros, each claim also judged on ``paper``
-    (``compare.read_paper``); the verdicts are settled over the whole ledger (the correction)
-    before any row is written; a ``withheld`` claim's cause is the requirement it fails."""
+    """The table's body, the JSON rows and the causes, settled over the whole ledger before any row
+    is written; a ``withheld`` claim's cause is the requirement it fails."""
     causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
     withheld = withheld or {}
     ours_cells, raw = [], []
@@ -98,18 +91,15 @@ def render_rows(
             if name in withheld:  # its macros named, not computed; the order in math
                 why = MACRO.sub(r"\1", withheld[name])
                 cause = "withheld: it requires " + re.sub(r" ([<>]=?) ", r" $\1$ ", why)
-            with below(m, name, "cause") as line:  # macros replaced once, table and JSON
+            with below(m, name, "cause", body) as line:  # macros replaced once, table and JSON
                 cause = causes.text(cause)
                 line.text = cause
-            body.append(line.row)
         elif outcome.verdict == verdicts.NOT_RUN:
-            with below(m, name, "not run") as line:  # the table names what is absent; the JSON also what is there
+            with below(m, name, "not run", body) as line:  # the table names what is absent; the JSON also what is there
                 line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
-            body.append(line.row)
         elif outcome.verdict == verdicts.UNDECIDED and outcome.decide:
-            with below(m, name, "to decide") as line:
+            with below(m, name, "to decide", body) as line:
                 line.text = plain_tex(outcome.decide)
-            body.append(line.row)
         rows.append(
             {
                 "id": claim["id"],
@@ -148,16 +138,12 @@ def json_safe(value):
 
 @dataclass
 class Line:
-    """The line under a claim's row: the ``with below(...)`` block sets its ``text``."""
-
-    text: str = ""
-    row: str = ""  # the LaTeX row, once the block is done
+    text: str = ""  # set by the ``with below(...)`` block
 
 
 @contextmanager
-def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
-    """The line under a claim's row, its cause or why it was not run, computed in the block
-    with its lineage and set across the table."""
+def below(m: Metrics, claim: str, what: str, body: list[str]) -> Iterator[Line]:
+    """The line under a claim's row (its cause, why it was not run), computed in the block, added to ``body``."""
     op = {
         "cause": "the ledger's cause, its macros computed by numbers.tex",
         "not run": "the absent metrics, as the check found them",
@@ -167,7 +153,7 @@ def below(m: Metrics, claim: str, what: str) -> Iterator[Line]:
     with m.lineage.cell(claim, what, op) as found:
         yield line
         found.text = f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {line.text}}}"
-    line.row = row(m.lineage.row(claim, ["", found]))
+    body.append(row(m.lineage.row(claim, ["", found])))
 
 
 def failing_text(failing: dict) -> str:
@@ -211,7 +197,6 @@ def longtable(columns: str, caption: str, label: str, head: str, body: list[str]
 
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, dict]:
-    """The claims table, its lineage, and the JSON document of every claim."""
     ledger, paths = args["ledger"], args["metrics"]
     claims, paper = read_ledger(ledger), read_paper(args["paper"])
     if cfg.get("timed"):  # the claims of wall time alone
@@ -249,7 +234,6 @@ ARGUMENTS = verb.arguments(
 
 
 def save(job, text: str, lineage: Lineage, document: dict) -> str:
-    """The claims as JSON, then the table and its lineage."""
     write_json(job.args.json, document)
     return verb.write_out(job, text, lineage)
 
