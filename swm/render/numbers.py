@@ -1,7 +1,7 @@
 """Verb `numbers`: a LaTeX macro for every number the paper's text quotes (prediction,
 rollout, transfer, sample efficiency, planning), ``swm.results.macros``' of its metric files.
 
-`python -m swm numbers --out tables/numbers.tex --config '{"objects": [3, 5, 8]}' METRIC_FILES...`
+`python -m swm numbers --macros workflow/reference/macros.yaml --out tables/numbers.tex --config '{"objects": [3, 5, 8]}' METRIC_FILES...`
 
 Each section runs only on its own metric kinds, so one verb writes two files: numbers.tex
 from the reproducible metrics (prediction kinds and `planning`), and timing.tex from the
@@ -43,7 +43,7 @@ MACROS = {
 
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage, Macros]:
     """The macros' text, their lineage, and the macros."""
-    macros = compute(load(args["metrics"], context="numbers"), cfg)
+    macros = compute(load(args["metrics"], context="numbers"), cfg, args["macros"])
     return latex_header(prov()) + "\n".join(macros.lines) + "\n", macros.lineage, macros
 
 
@@ -53,8 +53,9 @@ def summary(args: dict, text: str, lineage: Lineage, macros: Macros) -> str:
 
 ARGUMENTS = verb.arguments(
     files=("metrics", "metric JSON files (prediction kinds and planning; or plantime alone, for timing.tex)"),
+    macros="the macros file (workflow/reference/macros.yaml): what each macro is",
     out="LaTeX file of \\newcommand lines to write",
     config='JSON config slice: {"objects": [3, 5, 8], "fractions": {"sparse_frac0.25": ["sparse", 0.25]}} '
     "(both keys optional)",
 )
-CONTRACT = verb.rendering(ARGUMENTS, rendered, summary)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "macros")

@@ -22,8 +22,8 @@ class Causes:
     same metric files, on every seed of the build as the verdicts are (computed once, under a
     lineage of its own)."""
 
-    def __init__(self, m: Metrics, cfg: dict) -> None:
-        self.m, self.cfg, self._macros = m, cfg, None
+    def __init__(self, m: Metrics, cfg: dict, macros_file: str) -> None:
+        self.m, self.cfg, self.macros_file, self._macros = m, cfg, macros_file, None
 
     def macros(self) -> Macros:
         """numbers.tex's macros on every seed of the build."""
@@ -31,6 +31,7 @@ class Causes:
             self._macros = compute(
                 self.m.of_seeds(self.m.seeds(), Lineage()),
                 {k: self.cfg[k] for k in ("objects", "fractions", "ablation") if k in self.cfg},
+                self.macros_file,
             )
         return self._macros
 

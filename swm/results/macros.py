@@ -17,6 +17,7 @@ from __future__ import annotations
 import functools
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable
 
 import yaml
@@ -128,10 +129,14 @@ FILE_SCHEMA = {
 
 
 @functools.cache
-def declared() -> dict:
-    """The macros file, checked against ``FILE_SCHEMA`` (its entries: as they are expanded)."""
-    found = yaml.safe_load((codegraph.ROOT / FILE).read_text())
-    swm.schema.check(found, swm.schema.validator(FILE_SCHEMA), FILE)
+def declared(path: str | Path = codegraph.ROOT / FILE) -> dict:
+    """A macros file (the project's, ``FILE``), checked against ``FILE_SCHEMA`` (its entries: as
+    they are expanded)."""
+    try:
+        found = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise PipelineError(f"{path}: not a readable macros file ({err})") from None
+    swm.schema.check(found, swm.schema.validator(FILE_SCHEMA), str(path))
     return found
 
 
@@ -208,20 +213,21 @@ class Macros:
 PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
 
 
-def compute(m: Metrics, cfg: dict) -> Macros:
-    """Every macro of the metrics in ``m``, for the config slice ``cfg`` (see the module doc)."""
-    out = Macros(m.lineage)
+def compute(m: Metrics, cfg: dict, path: str | Path = codegraph.ROOT / FILE) -> Macros:
+    """Every macro of the metrics in ``m``, for the config slice ``cfg``, as the macros file at
+    ``path`` declares them (see the module doc)."""
+    out, declarations = Macros(m.lineage), declared(path)
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
     if any(kind in PREDICTION_KINDS for kind, _, _ in m.records):
-        prediction(out, m, cfg, ns)
-    planning(out, m)
+        prediction(out, m, cfg, ns, declarations)
+    planning(out, m, declarations["planning"])
     timing(out, m)
     out.elsewhere = {stem + n_word(n) for stem in out.stems for n in COUNTS if n not in ns}
     return out
 
 
-def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int]) -> None:
+def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int], declarations: dict) -> None:
     if m.ns("onestep"):
         out.text(
             "SeedCount",
@@ -230,11 +236,11 @@ def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int]) -> None:
         )
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
-    for name, entries in declared()["per_n"].items():
+    for name, entries in declarations["per_n"].items():
         for q in expand(entries, f"{FILE}, macro set {name}"):
             one(out, m, ns, q)
     ablation(out, m, cfg.get("ablation", {}))
-    for q in expand(declared()["transfer"], f"{FILE}, transfer"):  # over every object count: no N in the name
+    for q in expand(declarations["transfer"], f"{FILE}, transfer"):  # over every object count: no N in the name
         attempt(out, q.name, q, m, EVERY)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
@@ -304,11 +310,10 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, Macro(stem, "percent", percent_of(name, base), ranged=True))
 
 
-def planning(out: Macros, m: Metrics) -> None:
+def planning(out: Macros, m: Metrics, declaration: dict) -> None:
     """At the planning N: the episode counts; per condition with records, in
     ``swm.results.conditions``' order, the file's ``planning.conditions`` (those marked
     ``learned`` only of the conditions played per training seed); then ``planning.compared``."""
-    declaration = declared()["planning"]
     for n in m.ns("planning"):
         out.text(
             out.at("PlanEpisodes", n),

@@ -133,13 +133,15 @@ rule numbers:
         cfg=NUMBERS_CONFIG,
         code=code_param("numbers"),
     shell:
-        "python -m swm numbers --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+        "python -m swm numbers --macros {input.declarations} --out {output.tex} --config {params.cfg:q}"
+        " {input.metrics} > {log} 2>&1"
 
 
 # Wall time per replanning step: the numbers verb on the plan-time files alone, so that
 # numbers.tex never depends on a measurement no rerun reproduces.
 rule timing:
     input:
+        declarations=MACRO_DECLARATIONS,
         metrics=TIMING_INPUTS,
     output:
         tex="tables/timing.tex",
@@ -157,9 +159,10 @@ rule timing:
         mem_mb=1000,
         runtime=5,
     params:
-        code=code_param("numbers"),  # plan-time files alone: the macros file is not read
+        code=code_param("numbers"),
     shell:
-        "python -m swm numbers --out {output.tex} --config '{{}}' {input.metrics} > {log} 2>&1"
+        "python -m swm numbers --macros {input.declarations} --out {output.tex} --config '{{}}'"
+        " {input.metrics} > {log} 2>&1"
 
 
 # each table's and figure's lineage file is named as a target of its own, so a lineage
