@@ -14,6 +14,7 @@ from swm import config as swm_config
 from swm.golden import copy_project  # noqa: F401  (the tests copy the project as bless does)
 
 ROOT = Path(__file__).resolve().parent.parent
+MACROS_FILE = str(ROOT / "workflow" / "reference" / "macros.yaml")  # what numbers.tex's macros are
 SMOKE = ["--profile", "workflow/profiles/smoke"]
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import swm_cli
+from conftest import MACROS_FILE, swm_cli
 from swm.errors import ArtifactError, PipelineError
 from fixtures.records import mean_of, metrics, onestep, planning, record, success_significance
 from swm.reproduction import checks, claims, counterfactual
@@ -128,7 +128,7 @@ def test_the_ledger_is_well_formed_and_its_causes_type_no_number():
 
 def test_causes_state_numbers_through_macros_computed_from_the_same_files():
     m = metrics(*(onestep("sparse", 3, s, 0.1 + 0.01 * s) for s in range(3)))
-    causes = Causes(m, {"seeds": [0, 1, 2], "objects": [3]})
+    causes = Causes(m, {"seeds": [0, 1, 2], "objects": [3]}, MACROS_FILE)
     assert (
         causes.text("its error is \\SparseLtwoNThree, \\emph{not} \\DenseLtwoNThree")
         == "its error is 0.110, \\emph{not} --"
@@ -144,7 +144,7 @@ def test_a_cause_quotes_every_seed_of_the_build_as_its_verdict_does():
     quiet = ({"pred_xy_mean": 0.1 + 0.02 * s} for s in range(3))
     motion = (record("nocontact", "dense_round1", 3, s, no_contact=q) for s, q in enumerate(quiet))
     m = metrics(*motion, *(onestep("sparse", 3, s, 0.1) for s in range(3)))
-    causes = Causes(m, {"seeds": [0], "objects": [3]})
+    causes = Causes(m, {"seeds": [0], "objects": [3]}, MACROS_FILE)
     assert causes.text("\\DenseRoundOneNoContactStepNThree m") == "0.120 m"
 
 
@@ -203,7 +203,17 @@ def judged(tmp_path_factory) -> tuple[Path, str]:
     cfg = json.dumps({"seeds": [0, 1, 2], "objects": [3, 5]})
     done = swm_cli(
         root,
-        *("claims", "--ledger", "claims.yaml", "--paper", PAPER, "--json", "results/claims.json"),
+        *(
+            "claims",
+            "--ledger",
+            "claims.yaml",
+            "--paper",
+            PAPER,
+            "--macros",
+            MACROS_FILE,
+            "--json",
+            "results/claims.json",
+        ),
         *("--out", "tables/claims.tex", "--config", cfg, *paths),
     )
     return root, done.stdout
@@ -285,7 +295,7 @@ def test_a_cause_whose_requirement_no_longer_holds_stops_the_verb_naming_the_cla
         ledger = tmp_path / "claims.yaml"
         second = {**other, "check": {**other["check"], "paper": dict(zip((3, 5), paper))}}
         ledger.write_text(yaml.safe_dump([{**shown, "requires": requires}, second]))
-        args = {"ledger": str(ledger), "paper": str(PAPER), "metrics": paths}
+        args = {"ledger": str(ledger), "paper": str(PAPER), "macros": MACROS_FILE, "metrics": paths}
         document = claims.rendered(args, {**cfg, "unmet_requirement": unmet}, lambda: {"verb": "claims"})[2]
         return {r["id"]: (r["verdict"], r["cause"]) for r in document["claims"]}
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import eval_args, evaluated, swm_cli
+from conftest import MACROS_FILE, eval_args, evaluated, swm_cli
 from swm.config import generation
 from swm.data import transitions
 from swm.data.generate import generate
@@ -173,6 +173,8 @@ def test_the_macros_read_the_last_horizon(study, project):
     swm_cli(
         project,
         "numbers",
+        "--macros",
+        MACROS_FILE,
         "--out",
         "numbers.tex",
         "--config",

@@ -10,7 +10,7 @@ import pyarrow.parquet as pq
 import pytest
 import torch
 
-from conftest import eval_args, swm_cli
+from conftest import MACROS_FILE, eval_args, swm_cli
 
 SPARSE = "results/models/sparse/N3/seed0/model.pt"
 TEST = "data/N3/seed0/test.parquet"
@@ -278,6 +278,8 @@ def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
         "compare",
         "--paper",
         str(tmp_path / "paper.yaml"),
+        "--macros",
+        MACROS_FILE,
         "--out",
         str(out),
         "--config",
@@ -286,6 +288,14 @@ def test_a_missing_input_of_a_render_verb(smoke_project, tmp_path):
     )
     fails_naming(
         smoke_project, out, f"{tmp_path}/seed0.json: file not found", *table("headline", out, tmp_path / "seed0.json")
+    )
+    numbers = ("numbers", "--macros", str(tmp_path / "macros.yaml"), "--out", str(out), "--config", "{}")
+    fails_naming(
+        smoke_project,
+        out,
+        f"{tmp_path}/macros.yaml: file not found",
+        *numbers,
+        "results/metrics/onestep/sparse/N3/seed0.json",
     )
 
 

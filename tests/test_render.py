@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import swm_cli
+from conftest import MACROS_FILE, swm_cli
 from fixtures.metrics import (
     DEADBAND_CFG,
     FIXTURE_TABLES,
@@ -56,7 +56,7 @@ def table_text(name: str, paths: list[str], prov: dict, cfg: dict | None = None)
 
 
 def numbers_text(paths: list[str], cfg: dict, prov: dict) -> str:
-    return numbers.rendered({"metrics": paths}, cfg, lambda: prov)[0]
+    return numbers.rendered({"metrics": paths, "macros": MACROS_FILE}, cfg, lambda: prov)[0]
 
 
 def render_table(name: str, paths: list[Path]) -> str:
@@ -342,7 +342,9 @@ def test_numbers_macros_have_expected_values(metrics):
 
 def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     paths = sorted(map(str, metrics))
-    text, lineage, _ = numbers.rendered({"metrics": paths}, NUMBERS_CFG, lambda: {"verb": "numbers"})
+    text, lineage, _ = numbers.rendered(
+        {"metrics": paths, "macros": MACROS_FILE}, NUMBERS_CFG, lambda: {"verb": "numbers"}
+    )
     found = macros(text)
     assert set(found) == set(lineage.numbers) and all(found[k] == e["text"] for k, e in lineage.numbers.items())
     seeds = lineage.numbers["SeedCount"]["reads"]
@@ -351,7 +353,9 @@ def test_every_macro_has_a_lineage_plain_text_ones_too(metrics):
     }
     lam = lineage.numbers["AblationLambdaMaxNThree"]["reads"]
     assert {r["field"] for r in lam} == {"model_config.lambda_s"} and all("/sparse_ls1/N3/" in r["file"] for r in lam)
-    _, planning, _ = numbers.rendered({"metrics": planning_paths(metrics)}, {}, lambda: {"verb": "numbers"})
+    _, planning, _ = numbers.rendered(
+        {"metrics": planning_paths(metrics), "macros": MACROS_FILE}, {}, lambda: {"verb": "numbers"}
+    )
     assert {r["field"] for r in planning.numbers["PlanEpisodesNThree"]["reads"]} == {"episodes"}
 
 
@@ -447,7 +451,7 @@ def test_numbers_skip_what_is_absent(tmp_path):
 
 def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
     jobs = [("table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name)) for name in FIXTURE_TABLES]
-    jobs.append(("numbers", "--out", "tables/numbers.tex", "--config", "{}"))
+    jobs.append(("numbers", "--macros", MACROS_FILE, "--out", "tables/numbers.tex", "--config", "{}"))
     for job in jobs:
         out = tmp_path / job[job.index("--out") + 1]
         swm_cli(tmp_path, *job, *metrics)
@@ -493,7 +497,17 @@ def test_generated_latex_compiles(metrics, tmp_path):
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in FIXTURE_TABLES:
         swm_cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
-    swm_cli(tmp_path, "numbers", "--out", "numbers.tex", "--config", json.dumps(NUMBERS_CFG), *metrics)
+    swm_cli(
+        tmp_path,
+        "numbers",
+        "--macros",
+        MACROS_FILE,
+        "--out",
+        "numbers.tex",
+        "--config",
+        json.dumps(NUMBERS_CFG),
+        *metrics,
+    )
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "
@@ -528,7 +542,7 @@ def compared(metrics: list[Path], tmp_path: Path, paper: str, cfg: dict | None =
     (tmp_path / "paper.yaml").write_text(paper)
     groups = compare.read_paper(str(tmp_path / "paper.yaml"))
     m = load_metrics(sorted(map(str, metrics)), "test")
-    return list(compare.comparisons(m, groups, cfg or {"seeds": [0, 1, 2]})), groups, m
+    return list(compare.comparisons(m, groups, cfg or {"seeds": [0, 1, 2]}, MACROS_FILE)), groups, m
 
 
 def test_comparison_puts_ours_beside_the_papers_numbers(metrics, tmp_path):
@@ -1016,7 +1030,7 @@ def test_comparison_planning_rows_from_the_papers_file(metrics):
     groups = [g for g in compare.read_paper(str(ROOT / "workflow/reference/paper.yaml")) if g.get("kind") == "planning"]
     assert len(groups) == 1
     m = load_metrics(planning_paths(metrics), "compare")
-    cells = {c.label: c for c in compare.comparisons(m, groups, {"seeds": [0, 1, 2], "objects": [3]})}
+    cells = {c.label: c for c in compare.comparisons(m, groups, {"seeds": [0, 1, 2], "objects": [3]}, MACROS_FILE)}
     assert cells["oracle success"].ours == [1.0]  # the row's seeds [0]: the group's "all" would find no seeds 1, 2
     assert cells["random success"].ours == pytest.approx([0.15])  # played per seed; the paper's one run was seed 0
     assert cells["sparse (contact) success"].ours == pytest.approx([0.25, 0.15, 0.30])
@@ -1041,7 +1055,7 @@ def test_comparison_group_seeds_without_a_row_override_leave_single_runs_unfille
         "    - {label: oracle, model: oracle, field: success, values: {3: 1.0}}\n"
     )
     m = load_metrics(planning_paths(metrics), "compare")
-    (cell,) = compare.comparisons(m, compare.read_paper(str(paper)), {"seeds": [0, 1, 2]})
+    (cell,) = compare.comparisons(m, compare.read_paper(str(paper)), {"seeds": [0, 1, 2]}, MACROS_FILE)
     assert cell.ours is None  # oracle ran seed 0 only: "--", never a partial mean
     bad = tmp_path / "bad.yaml"
     bad.write_text(

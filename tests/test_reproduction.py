@@ -25,7 +25,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SMOKE, copy_project, snakemake, swm_cli
+from conftest import MACROS_FILE, ROOT, SMOKE, copy_project, snakemake, swm_cli
 from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
@@ -201,12 +201,14 @@ def project(tmp_path_factory) -> Path:
         ["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics] for name in FIXTURE_TABLES
     ]
     runs += [
-        ["numbers", "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
-        ["numbers", "--out", "tables/timing.tex", "--config", "{}", *plantime],
+        ["numbers", "--macros", MACROS_FILE, "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
+        ["numbers", "--macros", MACROS_FILE, "--out", "tables/timing.tex", "--config", "{}", *plantime],
         [
             "compare",
             "--paper",
             ROOT / "workflow/reference/paper.yaml",
+            "--macros",
+            MACROS_FILE,
             "--out",
             "tables/comparison.tex",
             "--config",

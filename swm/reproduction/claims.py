@@ -47,12 +47,12 @@ COLUMNS = ragged_columns([0.04, 0.24, 0.1, 0.25, 0.075, 0.07, 0.055])  # id, cla
 
 
 def render_rows(
-    m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], withheld: dict[str, str] | None = None
+    m: Metrics, claims: list[dict], cfg: dict, paper: list[dict], causes: Causes, withheld: dict[str, str] | None = None
 ) -> tuple[list[str], list[dict], Causes]:
     """The table's body, the JSON rows and the causes' macros, each claim also judged on ``paper``
     (``compare.read_paper``); the verdicts are settled over the whole ledger (the correction)
     before any row is written; a ``withheld`` claim's cause is the requirement it fails."""
-    causes, papers_ = Causes(m, cfg), PaperNumbers(paper, cfg)
+    papers_ = PaperNumbers(paper, cfg)
     withheld = withheld or {}
     ours_cells, raw = [], []
     for claim in claims:
@@ -217,13 +217,13 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     if cfg.get("timed"):  # the claims of wall time alone
         claims = [c for c in claims if "timed" in c.get("tags", [])]
     m = load(paths, context="claims")
-    body, rows, causes = render_rows(m, claims, cfg, paper)
+    body, rows, causes = render_rows(m, claims, cfg, paper, Causes(m, cfg, args["macros"]))
     unmet_ = unmet_requirements(claims, rows, causes)
     if unmet_ and cfg.get("unmet_requirement", "fail") == "fail":
         raise requirement_error(ledger, *next(iter(unmet_.items())))
     if unmet_:  # withheld: the table again, those causes replaced (a fresh lineage)
         m = load(paths, context="claims")
-        body, rows, _ = render_rows(m, claims, cfg, paper, withheld=unmet_)
+        body, rows, _ = render_rows(m, claims, cfg, paper, Causes(m, cfg, args["macros"]), withheld=unmet_)
     tally, fdr, failing, record = counts(rows), correction(rows), can_fail(rows), prov()
     text = claims_text(body, tally, fdr, failing, record, bool(cfg.get("timed")))
     document = {
@@ -242,6 +242,7 @@ ARGUMENTS = verb.arguments(
     files=("metrics", "metric JSON files (every kind a claim reads)"),
     ledger="YAML claims ledger",
     paper="YAML of the paper's own numbers (each check also runs on them)",
+    macros="the macros file (workflow/reference/macros.yaml), for the causes' macros",
     json="JSON file of every claim, its verdict and detail",
     out="LaTeX file (a longtable) to write",
     config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}',
@@ -259,4 +260,4 @@ def summary(args: dict, text: str, lineage: Lineage, document: dict) -> str:
     return f"{len(document['claims'])} claims ({tally})"
 
 
-CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "ledger", "paper", save=save)
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "ledger", "paper", "macros", save=save)

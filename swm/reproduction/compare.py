@@ -150,13 +150,22 @@ def over(seeds: list[int]) -> str:
     return f"{MEAN_STD} {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"the value of seed {seeds[0]}"
 
 
-def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
-    """A macro row: the number numbers.tex derives (from the row's seeds only), per N or once.
-    ``derived`` holds numbers.tex's macros per seed set, computed once for all rows under a
-    lineage of their own; a cell hands on the reads of its macro."""
+class Derived(dict):
+    """numbers.tex's macros per seed set, computed once for all rows under a lineage of their own."""
+
+    def __init__(self, m: Metrics, cfg: dict, macros_file: str) -> None:
+        super().__init__()
+        self.m, self.cfg, self.macros_file = m, cfg, macros_file
+
+    def __missing__(self, seeds: tuple) -> numbers.Macros:
+        self[seeds] = numbers.compute(self.m.of_seeds(list(seeds), Lineage()), self.cfg, self.macros_file)
+        return self[seeds]
+
+
+def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: Derived):
+    """A macro row: the number numbers.tex derives (from the row's seeds only), per N or once; a
+    cell hands on the reads of its macro."""
     seeds = tuple(seeds_of(group, cfg["seeds"], spec))
-    if seeds not in derived:
-        derived[seeds] = numbers.compute(m.of_seeds(list(seeds), Lineage()), cfg)
     macros = derived[seeds]
     points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
     for n, paper in points:
@@ -177,7 +186,7 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         )
 
 
-def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
+def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: Derived):
     seeds, field = seeds_of(group, cfg["seeds"], spec), spec["field"]
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
@@ -186,10 +195,10 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         yield Compared(group["table"], spec["label"], int(n), float(paper), read, alt, op=op, digits=digits)
 
 
-def comparisons(m: Metrics, groups: list[dict], cfg: dict):
+def comparisons(m: Metrics, groups: list[dict], cfg: dict, macros_file: str):
     """Every paper number as a Compared; ``cfg`` is the verb's config (seeds, and for macro rows
-    the objects and fractions numbers.tex uses)."""
-    derived: dict[tuple, numbers.Macros] = {}
+    the objects and fractions numbers.tex uses), ``macros_file`` what numbers.tex's macros are."""
+    derived = Derived(m, cfg, macros_file)
     for group in groups:
         for spec in group["rows"]:
             yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg, derived)
@@ -262,7 +271,7 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage
     """The comparison's text and the lineage of its cells."""
     groups = read_paper(args["paper"])
     m = load(args["metrics"], context="compare")
-    compared = list(comparisons(m, groups, cfg))
+    compared = list(comparisons(m, groups, cfg, args["macros"]))
     return comparison_text(compared, groups, cfg["seeds"], prov(), m), m.lineage
 
 
@@ -274,8 +283,9 @@ def summary(args: dict, text: str, lineage: Lineage) -> str:
 ARGUMENTS = verb.arguments(
     files=("metrics", "metric JSON files (those of the paper's cells and of numbers.tex)"),
     paper="YAML of the paper's reported numbers",
+    macros="the macros file (workflow/reference/macros.yaml), for the macro rows",
     out="LaTeX file to write",
     config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
     "numbers.tex's slice for macro rows",
 )
-CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "paper")
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "paper", "macros")

@@ -68,7 +68,8 @@ rule compare:
         ),
         code=code_param("compare"),
     shell:
-        "python -m swm compare --paper {input.paper} --out {output.tex} --config {params.cfg:q}"
+        "python -m swm compare --paper {input.paper} --macros {input.declarations} --out {output.tex}"
+        " --config {params.cfg:q}"
         " {input.metrics} > {log} 2>&1"
 
 
@@ -120,8 +121,8 @@ rule claims:
         ),
         code=code_param("claims"),
     shell:
-        "python -m swm claims --ledger {input.ledger} --paper {input.paper} --json {output.json} --out {output.tex}"
-        " --config {params.cfg:q} {input.metrics} > {log} 2>&1"
+        "python -m swm claims --ledger {input.ledger} --paper {input.paper} --macros {input.declarations}"
+        " --json {output.json} --out {output.tex} --config {params.cfg:q} {input.metrics} > {log} 2>&1"
 
 
 # The claims of wall time, judged apart on the timed metrics (their outputs are timed, swm.audit.timed).
@@ -141,6 +142,7 @@ use rule claims as claims_timed with:
     input:
         ledger=CLAIMS,
         paper=PAPER,
+        declarations=MACRO_DECLARATIONS,
         metrics=CLAIMS_TIMED_INPUTS,
     output:
         tex="tables/claims_timed.tex",
