@@ -378,39 +378,29 @@ def test_macros_are_data_checked_against_their_schema():
         expand([{"name": "A", "format": "value", "quantity": {"of": "mean", "model": "sparse"}}], "set")
 
 
-def macros_file_edited(tmp_path, monkeypatch, edit) -> None:
-    """The macros file, edited by ``edit``, as the one ``swm.results.macros`` reads."""
+def macros_file_edited(path: Path, edit) -> str:
+    """The project's macros file, edited by ``edit``, written at ``path``."""
     import yaml
 
-    from swm import codegraph
     from swm.results import macros
 
     declared = yaml.safe_load((ROOT / macros.FILE).read_text())
     edit(declared)
-    (tmp_path / macros.FILE).parent.mkdir(parents=True)
-    (tmp_path / macros.FILE).write_text(yaml.safe_dump(declared))
-    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
-    macros.declared.cache_clear()
+    path.write_text(yaml.safe_dump(declared))
+    return str(path)
 
 
-def test_a_bad_entry_of_the_macros_file_fails_naming_the_file_and_the_entry(metrics, tmp_path, monkeypatch):
+def test_a_bad_entry_of_the_macros_file_fails_naming_the_file_and_the_entry(metrics, tmp_path):
     from swm.results import macros
     from swm.results.load import load
 
     m = load(sorted(map(str, metrics)), "numbers")
-    try:
-        macros_file_edited(tmp_path / "entry", monkeypatch, lambda d: d["per_n"]["paper"][3].update(format="percent3"))
-        with pytest.raises(
-            PipelineError, match=r"^workflow/reference/macros.yaml, macro set paper, entry 3 key format: 'percent3'"
-        ):
-            macros.compute(m, NUMBERS_CFG)
-        macros_file_edited(tmp_path / "section", monkeypatch, lambda d: d["planning"].pop("compared"))
-        with pytest.raises(
-            PipelineError, match=r"^workflow/reference/macros.yaml key planning: planning takes conditions, compared"
-        ):
-            macros.compute(m, NUMBERS_CFG)
-    finally:
-        macros.declared.cache_clear()  # the next reader reads the project's file
+    entry = macros_file_edited(tmp_path / "entry.yaml", lambda d: d["per_n"]["paper"][3].update(format="percent3"))
+    with pytest.raises(PipelineError, match=rf"^{entry}, macro set paper, entry 3 key format: 'percent3'"):
+        macros.compute(m, NUMBERS_CFG, entry)
+    section = macros_file_edited(tmp_path / "section.yaml", lambda d: d["planning"].pop("compared"))
+    with pytest.raises(PipelineError, match=rf"^{section} key planning: planning takes conditions, compared"):
+        macros.compute(m, NUMBERS_CFG, section)
 
 
 def test_a_planning_macro_of_a_field_takes_the_fields_format():

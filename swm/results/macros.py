@@ -129,9 +129,10 @@ FILE_SCHEMA = {
 
 
 @functools.cache
-def declared(path: str | Path = codegraph.ROOT / FILE) -> dict:
+def declared(path: str | Path | None = None) -> dict:
     """A macros file (the project's, ``FILE``), checked against ``FILE_SCHEMA`` (its entries: as
     they are expanded)."""
+    path = path or codegraph.ROOT / FILE
     try:
         found = yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as err:
@@ -213,21 +214,21 @@ class Macros:
 PREDICTION_KINDS = ("onestep", "efficiency", "rollout", "transfer")
 
 
-def compute(m: Metrics, cfg: dict, path: str | Path = codegraph.ROOT / FILE) -> Macros:
+def compute(m: Metrics, cfg: dict, path: str | Path | None = None) -> Macros:
     """Every macro of the metrics in ``m``, for the config slice ``cfg``, as the macros file at
     ``path`` declares them (see the module doc)."""
-    out, declarations = Macros(m.lineage), declared(path)
+    out, declarations, source = Macros(m.lineage), declared(path), str(path or FILE)
     present = sorted(set(m.ns("onestep")) | set(m.ns("efficiency")))
     ns = sorted(int(n) for n in cfg.get("objects", present))
     if any(kind in PREDICTION_KINDS for kind, _, _ in m.records):
-        prediction(out, m, cfg, ns, declarations)
-    planning(out, m, declarations["planning"])
+        prediction(out, m, cfg, ns, declarations, source)
+    planning(out, m, declarations["planning"], source)
     timing(out, m)
     out.elsewhere = {stem + n_word(n) for stem in out.stems for n in COUNTS if n not in ns}
     return out
 
 
-def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int], declarations: dict) -> None:
+def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int], declarations: dict, source: str) -> None:
     if m.ns("onestep"):
         out.text(
             "SeedCount",
@@ -237,10 +238,10 @@ def prediction(out: Macros, m: Metrics, cfg: dict, ns: list[int], declarations: 
     else:
         out.skip("SeedCount", "no onestep metrics among the inputs")
     for name, entries in declarations["per_n"].items():
-        for q in expand(entries, f"{FILE}, macro set {name}"):
+        for q in expand(entries, f"{source}, macro set {name}"):
             one(out, m, ns, q)
     ablation(out, m, cfg.get("ablation", {}))
-    for q in expand(declarations["transfer"], f"{FILE}, transfer"):  # over every object count: no N in the name
+    for q in expand(declarations["transfer"], f"{source}, transfer"):  # over every object count: no N in the name
         attempt(out, q.name, q, m, EVERY)
     sample_efficiency(out, m, ns, cfg.get("fractions", {}))
 
@@ -310,7 +311,7 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
         one(out, m, ns, Macro(stem, "percent", percent_of(name, base), ranged=True))
 
 
-def planning(out: Macros, m: Metrics, declaration: dict) -> None:
+def planning(out: Macros, m: Metrics, declaration: dict, source: str) -> None:
     """At the planning N: the episode counts; per condition with records, in
     ``swm.results.conditions``' order, the file's ``planning.conditions`` (those marked
     ``learned`` only of the conditions played per training seed); then ``planning.compared``."""
@@ -326,10 +327,10 @@ def planning(out: Macros, m: Metrics, declaration: dict) -> None:
             except PipelineError as err:
                 out.skip(f"{macro_stem(name)}*{n_word(n)}", str(err))
                 continue
-            for q in expand([{"each": [name], "macros": declaration["conditions"]}], f"{FILE}, planning"):
+            for q in expand([{"each": [name], "macros": declaration["conditions"]}], f"{source}, planning"):
                 if learned or not q.learned:
                     one(out, m, [n], q)
-        for q in expand(declaration["compared"], f"{FILE}, planning compared"):
+        for q in expand(declaration["compared"], f"{source}, planning compared"):
             one(out, m, [n], q)
 
 
