@@ -20,7 +20,11 @@ from swm import codegraph
 from swm.declared import DeclarationError, literal
 
 DECLARATION = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}  # the literal a module declares them in
-VERB_MODULE = {"tables": "swm.render.tables", "figures": "swm.render.figures", "macros": "swm.render.numbers"}  # whose outputs come first
+VERB_MODULE = {
+    "tables": "swm.render.tables",
+    "figures": "swm.render.figures",
+    "macros": "swm.render.numbers",
+}  # whose outputs come first
 
 
 def declared(kind: str) -> dict[str, tuple[str, dict]]:

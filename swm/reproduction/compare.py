@@ -140,11 +140,21 @@ def over(seeds: list[int]) -> str:
     return f"{MEAN_STD} {', '.join(map(str, seeds))}" if len(seeds) > 1 else f"the value of seed {seeds[0]}"
 
 
-def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
-    """A macro row's cells, per N or once; ``derived`` caches numbers.tex's macros per seed set."""
+class Derived(dict):
+    """numbers.tex's macros per seed set, computed once for all rows under a lineage of their own."""
+
+    def __init__(self, m: Metrics, cfg: dict, macros_file: str) -> None:
+        super().__init__()
+        self.m, self.cfg, self.macros_file = m, cfg, macros_file
+
+    def __missing__(self, seeds: tuple) -> numbers.Macros:
+        self[seeds] = numbers.compute(self.m.of_seeds(list(seeds), Lineage()), self.cfg, self.macros_file)
+        return self[seeds]
+
+
+def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: Derived):
+    """A macro row's cells, per N or once."""
     seeds = tuple(seeds_of(group, cfg["seeds"], spec))
-    if seeds not in derived:
-        derived[seeds] = numbers.compute(m.of_seeds(list(seeds), Lineage()), cfg)
     macros = derived[seeds]
     points = sorted(spec["values"].items()) if "values" in spec else [(None, spec["value"])]
     for n, paper in points:
@@ -165,7 +175,7 @@ def macro_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         )
 
 
-def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
+def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: Derived):
     seeds, field = seeds_of(group, cfg["seeds"], spec), spec["field"]
     for n, paper in sorted(spec["values"].items()):
         read = partial(ours, m, group, spec["model"], int(n), field, seeds)
@@ -174,8 +184,8 @@ def field_cells(m: Metrics, group: dict, spec: dict, cfg: dict, derived: dict):
         yield Compared(group["table"], spec["label"], int(n), float(paper), read, alt, op=op, digits=digits)
 
 
-def comparisons(m: Metrics, groups: list[dict], cfg: dict):
-    derived: dict[tuple, numbers.Macros] = {}
+def comparisons(m: Metrics, groups: list[dict], cfg: dict, macros_file: str):
+    derived = Derived(m, cfg, macros_file)
     for group in groups:
         for spec in group["rows"]:
             yield from (macro_cells if "macro" in spec else field_cells)(m, group, spec, cfg, derived)
@@ -245,7 +255,7 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
     groups = read_paper(args["paper"])
     m = load(args["metrics"], context="compare")
-    compared = list(comparisons(m, groups, cfg))
+    compared = list(comparisons(m, groups, cfg, args["macros"]))
     return comparison_text(compared, groups, cfg["seeds"], prov(), m), m.lineage
 
 
@@ -257,8 +267,9 @@ def summary(args: dict, text: str, lineage: Lineage) -> str:
 ARGUMENTS = verb.arguments(
     files=("metrics", "metric JSON files (those of the paper's cells and of numbers.tex)"),
     paper="YAML of the paper's reported numbers",
+    macros="the macros file (workflow/reference/macros.yaml), for the macro rows",
     out="LaTeX file to write",
     config='JSON: {"seeds": [...], "objects": [...], "fractions": {...}}: the seeds "all" means, and '
     "numbers.tex's slice for macro rows",
 )
-CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "paper")
+CONTRACT = verb.rendering(ARGUMENTS, rendered, summary, "paper", "macros")
