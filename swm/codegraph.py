@@ -177,9 +177,10 @@ def _parsed(name: str, source: str, filename: str) -> dict:
             imported.append(statement)  # its effects are the imported module's, not this one's code
         elif not _inert(statement):
             effects.append(statement)
-    externals = {base.split(".")[0] for base, _ in _imports(imported + effects, package)} - {PACKAGE, ""}
+    runs = _imports(imported + effects, package)
+    externals = {base.split(".")[0] for base, _ in runs} - {PACKAGE, ""}
     nodes[EFFECTS] = _node(effects, package)
-    nodes[EFFECTS][2] = _imports(imported + effects, package)  # the imports it runs, not its code
+    nodes[EFFECTS][2] = runs  # the imports it runs, not its code
     return {"nodes": nodes, "aliases": aliases, "externals": sorted(externals)}
 
 
@@ -203,6 +204,14 @@ def parse(name: str) -> Module:
     if key not in _FACTS:
         _FACTS[key] = _parsed(name, source, str(path))
     return Module(**_FACTS[key])
+
+
+class Modules(dict):
+    """Each module of one walk, read once: name -> ``Module`` (None outside swm)."""
+
+    def __missing__(self, name: str) -> Module | None:
+        self[name] = parse(name) if is_ours(name) else None
+        return self[name]
 
 
 def use_cache(path: str | Path) -> None:
@@ -257,20 +266,13 @@ def _edges(module: str, m: Module, node: list) -> list[tuple[str, str]]:
     return found
 
 
-def reach(roots: list[tuple[str, str]]) -> set[tuple[str, str]]:
+def reach(roots: list[tuple[str, str]], parsed: Modules) -> set[tuple[str, str]]:
     """Every (module, name) the ``roots`` can run, import-time effects included."""
-    parsed: dict[str, Module | None] = {}  # each module read once in one walk
-
-    def module(name: str) -> Module | None:
-        if name not in parsed:
-            parsed[name] = parse(name) if is_ours(name) else None
-        return parsed[name]
-
     seen: set[tuple[str, str]] = set()
     todo = list(roots)
     while todo:
         name, node = todo.pop()
-        m = module(name)
+        m = parsed[name]
         if (name, node) in seen or m is None:
             continue
         seen.add((name, node))
@@ -286,28 +288,32 @@ def reach(roots: list[tuple[str, str]]) -> set[tuple[str, str]]:
     return {(m, n) for m, n in seen if n != WHOLE and n in parsed[m].nodes}
 
 
-def job_nodes(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) -> set[tuple[str, str]]:
+def job_nodes(
+    verb_modules: Iterable[str], loaded_by_name: Iterable[str] = (), parsed: Modules | None = None
+) -> set[tuple[str, str]]:
     """The nodes a job of `python -m swm VERB` invocations can run: the CLI's parse and run,
     each verb's entry points and the modules they load by name, whole; the entry points' own
     nodes left out."""
+    parsed = Modules() if parsed is None else parsed
     roots = [("swm.cli", "parse"), ("swm.cli", "run")]
-    roots += [(m, e) for m in verb_modules for e in VERB_ENTRIES if e in parse(m).nodes]
-    roots += [_loaded(m) for m in loaded_by_name]
-    return {(m, n) for m, n in reach(roots) if m not in ENTRY_POINTS}
+    roots += [(m, e) for m in verb_modules for e in VERB_ENTRIES if e in parsed[m].nodes]
+    roots += [loaded_root(m) for m in loaded_by_name]
+    return {(m, n) for m, n in reach(roots, parsed) if m not in ENTRY_POINTS}
 
 
-def _loaded(name: str) -> tuple[str, str]:
-    """The root of what a job loads by name: ``module:attribute`` (``import_by_name`` with an
-    attribute), or a module, whole."""
+def loaded_root(name: str) -> tuple[str, str]:
+    """(module, attribute) of what a job loads by name: ``module:attribute`` (``import_by_name``
+    with an attribute), or a module, whole (``WHOLE``)."""
     module, _, attribute = name.partition(":")
     return module, attribute or WHOLE
 
 
-def digest(module: str, names: list[str]) -> str:
+def digest(module: str, names: list[str], parsed: Modules | None = None) -> str:
     """``DIGEST name name ...``: one digest of the nodes' fingerprints (a name the module no
     longer defines counts as an empty one), then the names, as a job's code records them;
     ``*`` alone, for a module taken whole, stands for every node it has."""
-    nodes = parse(module).nodes if is_ours(module) else {}
+    found = (Modules() if parsed is None else parsed)[module]
+    nodes = found.nodes if found else {}
     listed = sorted(nodes) if names == [WHOLE] else sorted(names)
     text = "".join(f"{n} {nodes[n][0] if n in nodes else ''}\n" for n in listed)
     return " ".join([hashlib.sha256(text.encode()).hexdigest(), *sorted(names)])
@@ -317,12 +323,13 @@ def job_code(verb_modules: Iterable[str], loaded_by_name: Iterable[str] = ()) ->
     """{path inside the tree: ``digest`` of the nodes of that module the job can run}; a
     module loaded by name counts whole, so that a definition added to it is a change too."""
     loaded_by_name = list(loaded_by_name)
-    whole = [m for m in loaded_by_name if ":" not in m]
+    whole = [module for module, attribute in map(loaded_root, loaded_by_name) if attribute == WHOLE]
     by_module: dict[str, list[str]] = {m: [WHOLE] for m in whole}
-    for module, name in job_nodes(verb_modules, loaded_by_name):
+    parsed = Modules()
+    for module, name in job_nodes(verb_modules, loaded_by_name, parsed):
         if module not in whole:
             by_module.setdefault(module, []).append(name)
-    return {relative(m): digest(m, names) for m, names in sorted(by_module.items())}
+    return {relative(m): digest(m, names, parsed) for m, names in sorted(by_module.items())}
 
 
 def recorded_now(path: str, recorded: str) -> str | None:

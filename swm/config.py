@@ -312,14 +312,19 @@ def _kind_rule(kind: str, family: dict, takers: dict[str, tuple[list[str], str]]
 
 
 @lru_cache(maxsize=None)
-def _validator(pointer: str):
-    """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
-    from jsonschema import Draft202012Validator
+def _registry():
+    """The whole schema as the one resource its references (``#/$defs/...``) resolve in."""
     from referencing import Registry, Resource
 
-    whole = schema()
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(whole))
-    return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
+    return Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
+
+
+@lru_cache(maxsize=None)
+def _validator(pointer: str):
+    """A validator of the schema part at ``pointer`` (``#/...``)."""
+    from jsonschema import Draft202012Validator
+
+    return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=_registry())
 
 
 def validate(instance, pointer: str, what: str) -> None:
@@ -341,7 +346,6 @@ def fill_defaults(config: dict) -> None:
     """Fill in each key of ``config`` the schema gives a default for and the config leaves out
     (what ``check`` then validates)."""
     from jsonschema import Draft202012Validator, validators
-    from referencing import Registry, Resource
 
     properties = Draft202012Validator.VALIDATORS["properties"]
 
@@ -352,9 +356,8 @@ def fill_defaults(config: dict) -> None:
                     instance.setdefault(key, copy.deepcopy(sub["default"]))
         yield from properties(validator, props, instance, part)
 
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
     filling = validators.extend(Draft202012Validator, {"properties": filled})
-    for _ in filling({"$ref": f"{SCHEMA_ID}#"}, registry=registry).iter_errors(config):
+    for _ in filling({"$ref": f"{SCHEMA_ID}#"}, registry=_registry()).iter_errors(config):
         pass  # check names the first error
 
 

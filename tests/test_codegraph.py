@@ -62,7 +62,7 @@ def tree(tmp_path, monkeypatch):
 
 
 def reached(module: str) -> set[tuple[str, str]]:
-    return codegraph.reach([(module, "main")])
+    return codegraph.reach([(module, "main")], codegraph.Modules())
 
 
 def test_a_body_edit_reruns_the_jobs_that_can_call_it_and_no_other(tree):
