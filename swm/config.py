@@ -10,6 +10,7 @@ from pathlib import Path
 
 import yaml
 
+import swm.schema
 from swm import declared, plan
 from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
@@ -322,24 +323,12 @@ def _registry():
 @lru_cache(maxsize=None)
 def _validator(pointer: str):
     """A validator of the schema part at ``pointer`` (``#/...``)."""
-    from jsonschema import Draft202012Validator
-
-    return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=_registry())
+    return swm.schema.validator({"$ref": f"{SCHEMA_ID}{pointer}"}, _registry())
 
 
 def validate(instance, pointer: str, what: str) -> None:
-    """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``.
-    A failing schema's ``message`` (this project's keyword) replaces the validator's wording;
-    ``{value}`` in it stands for the failing value."""
-    from jsonschema.exceptions import best_match
-
-    err = best_match(_validator(pointer).iter_errors(instance))
-    if err is None:
-        return
-    message = err.schema.get("message") if isinstance(err.schema, dict) else None
-    text = message.replace("{value}", repr(err.instance)) if message else err.message
-    where = ".".join(map(str, err.absolute_path))
-    raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
+    """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``."""
+    swm.schema.check(instance, _validator(pointer), what)
 
 
 def fill_defaults(config: dict) -> None:
