@@ -14,11 +14,11 @@ import swm.schema
 from swm import declared, plan
 from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
-from swm.eval.kinds import metric_kinds
+from swm.eval.kinds import lookup, metric_kinds
 from swm.models import families
 
 ROOT = Path(__file__).resolve().parent.parent
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA_FILE = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 SCHEMA_ID = "urn:swm:config-schema"
 
 
@@ -180,24 +180,19 @@ DERIVED = {  # settings made of several keys, or of an optional one
 }
 
 
-def settings(config: dict, sources: dict[str, str], what: str) -> dict:
+def slice_for(config: dict, sources: dict[str, str], what: str) -> dict:
     """A verb's --config from the study config: ``{key: source}`` names where each key's value
-    is, a dotted path (list items by index, ``env.table.half_size.0``) or a name in DERIVED;
-    ``what`` names the declaration in an error."""
+    is, a dotted path (``swm.eval.kinds.lookup``) or a name in DERIVED; ``what`` names the
+    declaration in an error."""
     found = {}
     for key, source in sources.items():
         if source in DERIVED:
             found[key] = DERIVED[source](config)
             continue
-        value = config
-        for part in source.split("."):
-            try:
-                value = value[int(part)] if isinstance(value, list) else value[part]
-            except (KeyError, IndexError, ValueError, TypeError):
-                raise PipelineError(
-                    f"{what}: {key} comes from config key {source}, which is not in the config"
-                ) from None
-        found[key] = value
+        try:
+            found[key] = lookup(config, source)
+        except (KeyError, IndexError, ValueError, TypeError):
+            raise PipelineError(f"{what}: {key} comes from config key {source}, which is not in the config") from None
     return found
 
 
@@ -230,13 +225,13 @@ def model_spec(config: dict, name: str) -> dict:
 
 @lru_cache(maxsize=None)
 def schema() -> dict:
-    """The config schema (``SCHEMA``) with what the modules declare filled in: the model
+    """The config schema (``SCHEMA_FILE``) with what the modules declare filled in: the model
     families' feature modes, kinds and each kind's options (``swm.models``), the condition
     types and a job's episodes of each (``swm.plan``), the split and subset names of the code
     (``swm.data.names``), and the --config slice of every metric kind (``swm.eval.kinds``):
     each entry's schema is that of the config key it comes from, a constant's is the constant.
     Not to be modified."""
-    whole = yaml.safe_load(SCHEMA.read_text())
+    whole = yaml.safe_load(SCHEMA_FILE.read_text())
     defs = whole["$defs"]
     defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))
     declared_families = families()
@@ -271,7 +266,7 @@ def part_of(whole: dict, dotted: str, who: str) -> dict:
     for part in dotted.split("."):
         while part not in node.get("properties", {}) and not (part.isdigit() and "items" in node):
             if "$ref" not in node:
-                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA.name})")
+                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA_FILE.name})")
             node = resolve(whole, node["$ref"])
         node = node["items"] if part.isdigit() else node["properties"][part]
     return node

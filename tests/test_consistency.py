@@ -10,7 +10,7 @@ import tomllib
 from importlib.metadata import packages_distributions
 
 from conftest import ROOT
-from swm.config import SCHEMA, schema
+from swm.config import SCHEMA_FILE, schema
 
 SCHEMA_TREE = schema()  # as validated: with what the model families, metric kinds and condition types declare
 
@@ -66,7 +66,7 @@ def test_every_config_key_a_message_names_is_in_the_schema():
     named = [(f"{path}:{line}", key) for path, line, text in strings("swm") for key in KEY.findall(text)]
     assert len(named) > 10  # the messages of swm/config.py alone name more
     wrong = [f"{where}: {key}" for where, key in named if not schema_has(key)]
-    assert not wrong, f"keys not in {SCHEMA.name}: {wrong}"
+    assert not wrong, f"keys not in {SCHEMA_FILE.name}: {wrong}"
 
 
 def test_the_key_check_tells_a_wrong_key_from_a_right_one():

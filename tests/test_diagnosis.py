@@ -17,7 +17,7 @@ from swm.eval.diagnosis import FEATURES
 from swm.io import write_parquet
 from swm.models import build_model
 from swm.models.checkpoint import save
-from swm.models.features import OWN
+from swm.models.features import OWN_WIDTH
 from swm.results.load import load
 from swm.state import poses_of
 
@@ -77,9 +77,9 @@ def logged(root):
 
 
 def test_the_features_named_are_the_models_own(study, project):
-    assert len(FEATURES) == OWN
+    assert len(FEATURES) == OWN_WIDTH
     got = diagnose(study, project, "noop")
-    assert got["first_off"]["features"] == list(FEATURES) and len(got["first_off"]["train_min"]) == OWN
+    assert got["first_off"]["features"] == list(FEATURES) and len(got["first_off"]["train_min"]) == OWN_WIDTH
 
 
 def test_no_op_never_gates_never_leaves_the_table_and_errs_by_the_true_motion(study, project):

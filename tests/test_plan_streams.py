@@ -11,7 +11,7 @@ import pytest
 
 from swm.config import env_for, plan_slice
 from swm.plan import authors
-from swm.plan.episodes import SCHEMA, episodes
+from swm.plan.episodes import ROW_SCHEMA, episodes
 from swm.plan.stats import summary
 from swm.seeding import rng
 from swm.sim.env import Tabletop
@@ -66,7 +66,7 @@ def test_every_episode_records_box0s_initial_distance_to_the_goal(study):
         table.reset(rng(layout, 3, "planning-layout"))
         assert initial == float(np.linalg.norm(table.box_xy(0) - table.goal))
     assert all(0.1 <= d for d in rows["initial_distance"])  # the layout keeps boxes clear of the goal
-    metrics = summary(pa.table(rows, schema=SCHEMA))
+    metrics = summary(pa.table(rows, schema=ROW_SCHEMA))
     assert metrics["initial_distance"] == pytest.approx(np.mean(rows["initial_distance"]))
     assert metrics["per_episode"]["initial_distance"] == rows["initial_distance"]
     assert metrics["successes"] == sum(rows["success"]) and metrics["success"] == metrics["successes"] / 2

@@ -123,8 +123,8 @@ def test_a_bad_read_is_named_with_its_declaration():
 
 def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():
     with pytest.raises(PipelineError, match=r"^figures.CONFIG x: floor comes from config key labels.nope, which"):
-        swm_config.settings(STUDY, {"floor": "labels.nope"}, "figures.CONFIG x")
-    assert swm_config.settings(STUDY, {"half": "env.table.half_size.1"}, "x") == {"half": 0.34}
+        swm_config.slice_for(STUDY, {"floor": "labels.nope"}, "figures.CONFIG x")
+    assert swm_config.slice_for(STUDY, {"half": "env.table.half_size.1"}, "x") == {"half": 0.34}
 
 
 def test_registry_styles_every_configured_model_or_gives_it_the_default():

@@ -43,7 +43,7 @@ from swm.errors import PipelineError
 from swm.eval.common import Evaluation, open_checkpoint, write
 from swm.eval.metrics import pose_error
 from swm.eval.rollout import Step, closed_loop
-from swm.models.features import OWN, object_features
+from swm.models.features import OWN_WIDTH, object_features
 from swm.state import XY, Layout, changed_mask, pose_change, poses_of, wrap_angle
 from swm.verb import Argument, Contract
 
@@ -152,7 +152,7 @@ def oracle(model, changed: Tensor):
 
 def own_features(state: Tensor, action: Tensor) -> Tensor:
     """[B, N, 15]: each object's own global features, whatever the model's inputs are."""
-    return object_features(state, action, "global")[..., :OWN]
+    return object_features(state, action, "global")[..., :OWN_WIDTH]
 
 
 # ---------------------------------------------------------------- the parts
@@ -233,7 +233,7 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
     start_poses, horizon = poses_of(d.state), cfg["horizon"]
     teacher_pred, teacher_gate = model.predict(d.state, d.action)
     pusher = Layout(d.n).split(d.state)[0]
-    tr_feat = own_features(train.state, train.action).reshape(-1, OWN).double()
+    tr_feat = own_features(train.state, train.action).reshape(-1, OWN_WIDTH).double()
     lo, hi = tr_feat.min(dim=0).values, tr_feat.max(dim=0).values
     centre, scale = tr_feat.mean(dim=0), tr_feat.std(dim=0).clamp_min(1e-12)
 
@@ -286,7 +286,7 @@ def diagnose(ev: Evaluation, split: Batch, train: Batch, cfg: dict) -> dict:
         moved = changed_mask(pose_change(start_poses[step.starts], truth), cfg["eps_xy"], cfg["eps_yaw"])
         errors(oracle_curves, step, truth, moved)
         oracle_curves.add("off_table", mean(off_table(step.predicted, half).double()))
-    teacher = own_features(d.state, d.action).reshape(-1, OWN).double()
+    teacher = own_features(d.state, d.action).reshape(-1, OWN_WIDTH).double()
     return {
         "data": "heldout",
         "split": cfg["split"],

@@ -34,7 +34,7 @@ NAME = "METRIC"
 REQUIRED = ("kind", "help", "fields", "data")
 DEFAULTS = {"config": {}, "constants": {}, "timed": False, "job": "own"}
 BUNDLE = "evaluate"  # the job of the paper's kinds
-OWN = "own"
+OWN_JOB = "own"
 
 
 def metric_kinds() -> dict[str, dict]:
@@ -63,10 +63,10 @@ def check_jobs(kinds: dict[str, dict], sources, rules) -> None:
                 f"{metric['module']}: METRIC data {metric['data']!r} is no data source;"
                 f" choose one of {', '.join(sources)} (workflow/rules/common.smk)"
             )
-        if metric["job"] not in (BUNDLE, OWN, *rules):
+        if metric["job"] not in (BUNDLE, OWN_JOB, *rules):
             raise DeclarationError(
                 f"{metric['module']}: METRIC job {metric['job']!r} is no rule of evaluate.smk;"
-                f" say {BUNDLE!r} or {OWN!r} (swm/eval/kinds.py)"
+                f" say {BUNDLE!r} or {OWN_JOB!r} (swm/eval/kinds.py)"
             )
 
 

@@ -34,7 +34,7 @@ class FamilyError(PipelineError):
     """A family module breaks the family contract (see this module's docstring)."""
 
 
-DECLARED = ("kind", "trainable", "gated", "thresholds", "options")  # what every FAMILY says
+FAMILY_KEYS = ("kind", "trainable", "gated", "thresholds", "options")  # what every FAMILY says
 
 
 def families() -> dict[str, dict]:
@@ -42,13 +42,13 @@ def families() -> dict[str, dict]:
     declaration fails naming its module."""
     found = declarations(__name__, "FAMILY", "kind")
     for module, declared in found.values():
-        missing = [key for key in DECLARED if key not in declared]
+        missing = [key for key in FAMILY_KEYS if key not in declared]
         if missing:
             raise FamilyError(f"{module}: its FAMILY lacks {', '.join(missing)} (see swm/models/__init__.py)")
     return {kind: declared for kind, (_, declared) in found.items()}
 
 
-def _declared(kind: str) -> tuple[str, dict]:
+def _declaration(kind: str) -> tuple[str, dict]:
     found = declarations(__name__, "FAMILY", "kind")
     if kind not in found:
         raise ValueError(f"unknown model kind {kind!r}; expected one of {sorted(found)}")
@@ -56,12 +56,12 @@ def _declared(kind: str) -> tuple[str, dict]:
 
 
 def family_module(kind: str) -> str:
-    return _declared(kind)[0]
+    return _declaration(kind)[0]
 
 
 def family(kind: str) -> dict:
     """The FAMILY declaration of ``kind``."""
-    return _declared(kind)[1]
+    return _declaration(kind)[1]
 
 
 def training_modules(spec: dict[str, Any]) -> list[str]:

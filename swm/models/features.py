@@ -18,13 +18,13 @@ from swm.state import ACTION, POSE, VELOCITY, XY, Layout, pusher_target
 
 MODES = ("global", "invariant", "contact")
 NEIGHBOURS = 2 * XY + 1  # mean relative xy, nearest relative xy, nearest distance
-OWN = POSE + VELOCITY + 2 * XY + ACTION  # pose, velocity, goal - xy_i, pusher - xy_i, action
+OWN_WIDTH = POSE + VELOCITY + 2 * XY + ACTION  # pose, velocity, goal - xy_i, pusher - xy_i, action
 CONTACT = POSE + 2 * XY + ACTION + XY + 1 + XY  # ..., pusher_next - xy_i, contact distance, direction
 
 
 def feature_width(mode: str, n: int) -> int:
     """Width F of the features of ``mode`` at N objects."""
-    widths = {"global": OWN + POSE * n, "invariant": OWN + NEIGHBOURS, "contact": CONTACT + NEIGHBOURS}
+    widths = {"global": OWN_WIDTH + POSE * n, "invariant": OWN_WIDTH + NEIGHBOURS, "contact": CONTACT + NEIGHBOURS}
     if mode not in widths:
         raise ValueError(f"unknown feature mode {mode!r}; expected one of {MODES}")
     return widths[mode]

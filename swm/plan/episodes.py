@@ -28,7 +28,7 @@ import pyarrow as pa
 from swm.codegraph import import_by_name
 from swm.io import write_json, write_parquet
 from swm.plan import authors, controller_module
-from swm.plan.rows import KIND, SCHEMA
+from swm.plan.rows import KIND, ROW_SCHEMA
 from swm.seeding import rng
 from swm.sim.env import Tabletop
 from swm.verb import Argument, Contract
@@ -145,7 +145,7 @@ def main(job) -> None:
     rows, times = episodes(args, job.config)
     inputs = [args.checkpoint] if args.checkpoint else []
     prov = job.provenance(inputs=inputs)
-    write_parquet(args.out, pa.table(rows, schema=SCHEMA), KIND, prov)
+    write_parquet(args.out, pa.table(rows, schema=ROW_SCHEMA), KIND, prov)
     write_json(
         args.timing,
         {

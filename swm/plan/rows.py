@@ -8,7 +8,7 @@ import pyarrow as pa
 
 KIND = "planning-episodes"
 
-SCHEMA = pa.schema(
+ROW_SCHEMA = pa.schema(
     [
         ("condition", pa.string()),
         ("seed", pa.int32()),

@@ -19,19 +19,19 @@ import pyarrow as pa
 
 from swm.errors import ArtifactError
 from swm.io import read_json, read_parquet, write_json
-from swm.plan.rows import KIND, SCHEMA
+from swm.plan.rows import KIND, ROW_SCHEMA
 from swm.verb import Argument, Contract
 
 
 def read_episodes(paths: list[str], condition: str, seed: int) -> pa.Table:
     tables = [read_parquet(path, KIND) for path in paths]
     for path, table in zip(paths, tables):
-        missing = sorted(set(SCHEMA.names) - set(table.column_names))
+        missing = sorted(set(ROW_SCHEMA.names) - set(table.column_names))
         if missing:
             raise ArtifactError(f"{path}: no column {', '.join(missing)} (written by an older `plan`: rerun it)")
         if set(table.column("condition").to_pylist()) - {condition} or set(table.column("seed").to_pylist()) - {seed}:
             raise ArtifactError(f"{path}: episodes of another condition or seed than {condition} seed {seed}")
-    table = pa.concat_tables([t.cast(SCHEMA) for t in tables]).sort_by("episode")
+    table = pa.concat_tables([t.cast(ROW_SCHEMA) for t in tables]).sort_by("episode")
     if len(set(table.column("episode").to_pylist())) != table.num_rows:
         raise ArtifactError(f"{', '.join(paths)}: an episode appears twice")
     return table

@@ -6,7 +6,7 @@ the declarations and their vocabulary).
 
 from __future__ import annotations
 
-from swm.config import settings
+from swm.config import slice_for
 from swm.declared import DeclarationError
 from swm.render.outputs import DECLARED, entry
 
@@ -47,10 +47,10 @@ def names(models, config: dict, what: str) -> list[str]:
 
 
 def source(key: str, config: dict, what: str):
-    return settings(config, {"reads": key}, what)["reads"]
+    return slice_for(config, {"reads": key}, what)["reads"]
 
 
 def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config."""
     module, found = entry(kind, name)
-    return settings(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")
+    return slice_for(config, found.get("config", {}), f"{module}.{DECLARED[kind]}[{name!r}]")

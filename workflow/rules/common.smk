@@ -18,7 +18,7 @@ from swm import codegraph
 from swm.verbs import VERBS
 from swm.declared import DeclarationError, literal
 from swm.errors import PipelineError
-from swm.eval.kinds import BUNDLE, OWN, check_jobs, config_slice, metric_kinds
+from swm.eval.kinds import BUNDLE, OWN_JOB, check_jobs, config_slice, metric_kinds
 from swm.models import family_module, training_modules
 from swm.render import outputs as swm_outputs
 from swm.render import reads as swm_reads

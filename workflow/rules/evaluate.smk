@@ -7,7 +7,7 @@
 # their work); any other kind gets one of its own, so adding it reruns no evaluation that was.
 
 BUNDLE_KINDS = [kind for kind, m in METRICS.items() if m["job"] == BUNDLE]
-OWN_KINDS = [kind for kind, m in METRICS.items() if m["job"] == OWN]
+OWN_KINDS = [kind for kind, m in METRICS.items() if m["job"] == OWN_JOB]
 
 
 for _block, _seeds in SEED_BLOCKS.items():
