@@ -10,14 +10,15 @@ from pathlib import Path
 
 import yaml
 
+import swm.schema
 from swm import declared, plan
 from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
-from swm.eval.kinds import metric_kinds
+from swm.eval.kinds import lookup, metric_kinds
 from swm.models import families
 
 ROOT = Path(__file__).resolve().parent.parent
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA_FILE = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 SCHEMA_ID = "urn:swm:config-schema"
 
 
@@ -179,24 +180,19 @@ DERIVED = {  # settings made of several keys, or of an optional one
 }
 
 
-def settings(config: dict, sources: dict[str, str], what: str) -> dict:
+def slice_for(config: dict, sources: dict[str, str], what: str) -> dict:
     """A verb's --config from the study config: ``{key: source}`` names where each key's value
-    is, a dotted path (list items by index, ``env.table.half_size.0``) or a name in DERIVED;
-    ``what`` names the declaration in an error."""
+    is, a dotted path (``swm.eval.kinds.lookup``) or a name in DERIVED; ``what`` names the
+    declaration in an error."""
     found = {}
     for key, source in sources.items():
         if source in DERIVED:
             found[key] = DERIVED[source](config)
             continue
-        value = config
-        for part in source.split("."):
-            try:
-                value = value[int(part)] if isinstance(value, list) else value[part]
-            except (KeyError, IndexError, ValueError, TypeError):
-                raise PipelineError(
-                    f"{what}: {key} comes from config key {source}, which is not in the config"
-                ) from None
-        found[key] = value
+        try:
+            found[key] = lookup(config, source)
+        except (KeyError, IndexError, ValueError, TypeError):
+            raise PipelineError(f"{what}: {key} comes from config key {source}, which is not in the config") from None
     return found
 
 
@@ -229,13 +225,13 @@ def model_spec(config: dict, name: str) -> dict:
 
 @lru_cache(maxsize=None)
 def schema() -> dict:
-    """The config schema (``SCHEMA``) with what the modules declare filled in: the model
+    """The config schema (``SCHEMA_FILE``) with what the modules declare filled in: the model
     families' feature modes, kinds and each kind's options (``swm.models``), the condition
     types and a job's episodes of each (``swm.plan``), the split and subset names of the code
     (``swm.data.names``), and the --config slice of every metric kind (``swm.eval.kinds``):
     each entry's schema is that of the config key it comes from, a constant's is the constant.
     Not to be modified."""
-    whole = yaml.safe_load(SCHEMA.read_text())
+    whole = yaml.safe_load(SCHEMA_FILE.read_text())
     defs = whole["$defs"]
     defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))
     declared_families = families()
@@ -270,7 +266,7 @@ def part_of(whole: dict, dotted: str, who: str) -> dict:
     for part in dotted.split("."):
         while part not in node.get("properties", {}) and not (part.isdigit() and "items" in node):
             if "$ref" not in node:
-                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA.name})")
+                raise PipelineError(f"{who}: config key {dotted} is not in the config schema ({SCHEMA_FILE.name})")
             node = resolve(whole, node["$ref"])
         node = node["items"] if part.isdigit() else node["properties"][part]
     return node
@@ -312,36 +308,28 @@ def _kind_rule(kind: str, family: dict, takers: dict[str, tuple[list[str], str]]
 
 
 @lru_cache(maxsize=None)
-def _validator(pointer: str):
-    """A validator of the schema part at ``pointer`` (``#/...``), its references resolved in the whole schema."""
-    from jsonschema import Draft202012Validator
+def _registry():
+    """The whole schema as the one resource its references (``#/$defs/...``) resolve in."""
     from referencing import Registry, Resource
 
-    whole = schema()
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(whole))
-    return Draft202012Validator({"$ref": f"{SCHEMA_ID}{pointer}"}, registry=registry)
+    return Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
+
+
+@lru_cache(maxsize=None)
+def _validator(pointer: str):
+    """A validator of the schema part at ``pointer`` (``#/...``)."""
+    return swm.schema.validator({"$ref": f"{SCHEMA_ID}{pointer}"}, _registry())
 
 
 def validate(instance, pointer: str, what: str) -> None:
-    """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``.
-    A failing schema's ``message`` (this project's keyword) replaces the validator's wording;
-    ``{value}`` in it stands for the failing value."""
-    from jsonschema.exceptions import best_match
-
-    err = best_match(_validator(pointer).iter_errors(instance))
-    if err is None:
-        return
-    message = err.schema.get("message") if isinstance(err.schema, dict) else None
-    text = message.replace("{value}", repr(err.instance)) if message else err.message
-    where = ".".join(map(str, err.absolute_path))
-    raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
+    """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``."""
+    swm.schema.check(instance, _validator(pointer), what)
 
 
 def fill_defaults(config: dict) -> None:
     """Fill in each key of ``config`` the schema gives a default for and the config leaves out
     (what ``check`` then validates)."""
     from jsonschema import Draft202012Validator, validators
-    from referencing import Registry, Resource
 
     properties = Draft202012Validator.VALIDATORS["properties"]
 
@@ -352,9 +340,8 @@ def fill_defaults(config: dict) -> None:
                     instance.setdefault(key, copy.deepcopy(sub["default"]))
         yield from properties(validator, props, instance, part)
 
-    registry = Registry().with_resource(SCHEMA_ID, Resource.from_contents(schema()))
     filling = validators.extend(Draft202012Validator, {"properties": filled})
-    for _ in filling({"$ref": f"{SCHEMA_ID}#"}, registry=registry).iter_errors(config):
+    for _ in filling({"$ref": f"{SCHEMA_ID}#"}, registry=_registry()).iter_errors(config):
         pass  # check names the first error
 
 

@@ -8,7 +8,7 @@ render code. An entry holds
   list of names or a config source: a dotted key, or a name of ``swm.config.DERIVED`` whose dict's keys are the
   models; OBJECTS a config source, every N by default; planning kinds name conditions), or ``"table:NAME"``,
   ``"figure:NAME"`` or ``"macros:NAME"``: what that output reads;
-- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}`` (``swm.config.settings``);
+- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}`` (``swm.config.slice_for``);
 - ``builder``: the function (a macro set's: the list of macros) that builds it, when not named as the output.
 
 A kind's outputs come in order: its verb's own module's first, then the others' by module name.

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from swm.config import settings
+from swm.config import slice_for
 from swm.declared import DeclarationError
 from swm.render.outputs import DECLARATION, entry
 
@@ -37,10 +37,10 @@ def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, li
 
 
 def source(key: str, config: dict, what: str):
-    return settings(config, {"reads": key}, what)["reads"]
+    return slice_for(config, {"reads": key}, what)["reads"]
 
 
 def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config."""
     module, found = entry(kind, name)
-    return settings(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")
+    return slice_for(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")
