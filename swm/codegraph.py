@@ -94,9 +94,8 @@ def _strip_docstrings(tree: ast.AST) -> ast.AST:
     for node in ast.walk(tree):
         if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
             body = node.body
-            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
-                if isinstance(body[0].value.value, str):
-                    node.body = body[1:]
+            if body and isinstance(body[0], ast.Expr) and isinstance(getattr(body[0].value, "value", None), str):
+                node.body = body[1:]
     return tree
 
 
@@ -291,9 +290,8 @@ def reach(roots: list[tuple[str, str]], parsed: Modules) -> set[tuple[str, str]]
 def job_nodes(
     verb_modules: Iterable[str], loaded_by_name: Iterable[str] = (), parsed: Modules | None = None
 ) -> set[tuple[str, str]]:
-    """The nodes a job of `python -m swm VERB` invocations can run: the CLI's parse and run,
-    each verb's entry points and the modules they load by name, whole; the entry points' own
-    nodes left out."""
+    """The nodes a job of `python -m swm VERB` invocations can run from the CLI's parse and run, each
+    verb's entry points and what they load by name; the entry points' own nodes left out."""
     parsed = Modules() if parsed is None else parsed
     roots = [("swm.cli", "parse"), ("swm.cli", "run")]
     roots += [(m, e) for m in verb_modules for e in VERB_ENTRIES if e in parsed[m].nodes]
@@ -309,9 +307,8 @@ def loaded_root(name: str) -> tuple[str, str]:
 
 
 def digest(module: str, names: list[str], parsed: Modules | None = None) -> str:
-    """``DIGEST name name ...``: one digest of the nodes' fingerprints (a name the module no
-    longer defines counts as an empty one), then the names, as a job's code records them;
-    ``*`` alone, for a module taken whole, stands for every node it has."""
+    """``DIGEST name name ...`` as a job's code records them: one digest of the nodes' fingerprints (a
+    name no longer defined counts as empty), then the names (``*`` alone: every node it has)."""
     found = (Modules() if parsed is None else parsed)[module]
     nodes = found.nodes if found else {}
     listed = sorted(nodes) if names == [WHOLE] else sorted(names)

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import yaml
 
-import swm.schema
 from swm import declared, plan
 from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
+from swm.schema import check as check_against, validator
 from swm.eval.kinds import lookup, metric_kinds
 from swm.models import families
 
@@ -225,12 +225,9 @@ def model_spec(config: dict, name: str) -> dict:
 
 @lru_cache(maxsize=None)
 def schema() -> dict:
-    """The config schema (``SCHEMA_FILE``) with what the modules declare filled in: the model
-    families' feature modes, kinds and each kind's options (``swm.models``), the condition
-    types and a job's episodes of each (``swm.plan``), the split and subset names of the code
-    (``swm.data.names``), and the --config slice of every metric kind (``swm.eval.kinds``):
-    each entry's schema is that of the config key it comes from, a constant's is the constant.
-    Not to be modified."""
+    """The config schema (``SCHEMA_FILE``) with what the modules declare: feature modes, model kinds
+    and options (``swm.models``), condition types (``swm.plan``), split and subset names
+    (``swm.data.names``), each metric kind's --config slice (``swm.eval.kinds``). Not to be modified."""
     whole = yaml.safe_load(SCHEMA_FILE.read_text())
     defs = whole["$defs"]
     defs["feature_mode"]["enum"] = list(declared.literal("swm.models.features", "MODES"))
@@ -318,12 +315,12 @@ def _registry():
 @lru_cache(maxsize=None)
 def _validator(pointer: str):
     """A validator of the schema part at ``pointer`` (``#/...``)."""
-    return swm.schema.validator({"$ref": f"{SCHEMA_ID}{pointer}"}, _registry())
+    return validator({"$ref": f"{SCHEMA_ID}{pointer}"}, _registry())
 
 
 def validate(instance, pointer: str, what: str) -> None:
     """Fail with one line naming the key if ``instance`` does not fit the schema part at ``pointer``."""
-    swm.schema.check(instance, _validator(pointer), what)
+    check_against(instance, _validator(pointer), what)
 
 
 def fill_defaults(config: dict) -> None:

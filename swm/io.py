@@ -75,9 +75,8 @@ class WriteError(PipelineError):
 
 @contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; rename it into place only on success, with the
-    permissions of an ordinary file (the temporary file is created private, 0600). Stale
-    temporaries of ``path`` go first; an OSError while writing is one WriteError naming ``path``."""
+    """Yield a temporary path beside ``path``, renamed into place only on success with an ordinary
+    file's permissions (it is created 0600); stale temporaries go first; an OSError is a WriteError."""
     path = Path(path)
     tmp = None
     try:

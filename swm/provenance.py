@@ -84,13 +84,11 @@ class Job:
     config: dict
 
     def code(self) -> dict[str, str]:
-        """The code this run can execute: what its verb reaches and what it loaded by name (one
-        process may run several verbs; each records only its own code)."""
+        """The code this run can execute: its verb's reach and what it loaded by name (its own only)."""
         return codegraph.job_code([self.module], sorted(codegraph.LOADED_BY_NAME))
 
     def provenance(self, inputs: list[str | Path], digests: dict[str, str] | None = None) -> dict:
-        """The record (its keys are ``FIELDS``); ``digests``: the inputs' sha256, when they were
-        taken before the job read them."""
+        """The record (keys: ``FIELDS``); ``digests``: the inputs' sha256, if taken before the job read them."""
         return {
             "verb": self.verb,
             "args": {k: v for k, v in sorted(vars(self.args).items()) if k != "config"},

@@ -24,10 +24,9 @@ class Argument:
 
 @dataclass(frozen=True)
 class Contract:
-    """A verb: its ``arguments``, in their command-line order; ``main(job)``, the work of one
-    parsed invocation (a ``swm.provenance.Job``); and, for a verb whose artifact records the
-    lineage of its numbers, ``rebuild(provenance)``: that artifact's text (or None) and its
-    lineage, made again from what the artifact's provenance records."""
+    """A verb: its ``arguments`` in command-line order; ``main(job)``, one parsed invocation's work
+    (a ``swm.provenance.Job``); for a verb whose artifact records its numbers' lineage,
+    ``rebuild(provenance)``: that artifact (text or None, lineage) made again from its provenance."""
 
     arguments: tuple[Argument, ...]
     main: Callable[..., None]
