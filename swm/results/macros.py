@@ -313,8 +313,8 @@ def sample_efficiency(out: Macros, m: Metrics, ns: list[int], fractions: dict[st
 
 def planning(out: Macros, m: Metrics, declaration: dict, source: str) -> None:
     """At the planning N: the episode counts; per condition with records, in
-    ``swm.results.conditions``' order, the file's ``planning.conditions`` (those marked
-    ``learned`` only of the conditions played per training seed); then ``planning.compared``."""
+    ``swm.results.conditions``' order, the macros file's per-condition macros (those marked
+    ``learned`` only of the conditions played per training seed); then its compared ones."""
     for n in m.ns("planning"):
         out.text(
             out.at("PlanEpisodes", n),
