@@ -88,6 +88,12 @@ def eval_args(verb: str, checkpoint, data, cfg: dict, out) -> list[str]:
     ]
 
 
+def numbers_args(out, cfg: dict, *metrics) -> list[str]:
+    """The words of the numbers verb: the project's macros of the ``metrics`` files, ``cfg`` its
+    --config, written to ``out``."""
+    return ["numbers", "--macros", MACROS_FILE, "--out", str(out), "--config", json.dumps(cfg), *map(str, metrics)]
+
+
 def evaluated(project: Path, verb: str, checkpoint, data, cfg: dict, out) -> dict:
     """The metric record the evaluation verb of ``eval_args`` writes to ``out`` in ``project``."""
     swm_cli(project, *eval_args(verb, checkpoint, data, cfg, out))

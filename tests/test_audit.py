@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from conftest import MACROS_FILE, run_env, swm_cli
+from conftest import numbers_args, run_env, swm_cli
 from fixtures.metrics import make_metrics
 
 CELL = ("tables/headline.tex", "--row", "N=3", "--col", "sparse F1")
@@ -121,17 +121,7 @@ def test_a_ratio_macro_names_every_metric_file_it_reads(smoke_project):
 
 def test_a_range_macro_names_every_metric_file_of_every_n(tmp_path):
     paths = sorted(str(p.relative_to(tmp_path)) for p in make_metrics(tmp_path / "metrics"))
-    swm_cli(
-        tmp_path,
-        "numbers",
-        "--macros",
-        MACROS_FILE,
-        "--out",
-        "tables/numbers.tex",
-        "--config",
-        '{"objects": [3, 5]}',
-        *paths,
-    )
+    swm_cli(tmp_path, *numbers_args("tables/numbers.tex", {"objects": [3, 5]}, *paths))
     report = json.loads(audit(tmp_path, "SparseDenseLtwoRatioRange", "--json").stdout)
     files = {r["file"] for r in report["numbers"][0]["entry"]["reads"]}
     expected = {p for p in paths if "/onestep/" in p and ("/sparse/" in p or "/dense/" in p)}

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from conftest import MACROS_FILE, eval_args, evaluated, swm_cli
+from conftest import eval_args, evaluated, numbers_args, swm_cli
 from swm.config import generation
 from swm.data import transitions
 from swm.data.generate import generate
@@ -170,18 +170,7 @@ def test_the_macros_read_the_last_horizon(study, project):
     got = diagnose(study, project, "push")
     onestep = {"split": "test", "subset": "all", "upright_tilt_deg": 10}
     swm_cli(project, *eval_args("onestep", "push.pt", DATA, onestep, "onestep_push.json"))
-    swm_cli(
-        project,
-        "numbers",
-        "--macros",
-        MACROS_FILE,
-        "--out",
-        "numbers.tex",
-        "--config",
-        json.dumps({"objects": [3]}),
-        "diagnosis_push.json",
-        "onestep_push.json",
-    )
+    swm_cli(project, *numbers_args("numbers.tex", {"objects": [3]}, "diagnosis_push.json", "onestep_push.json"))
     text = (project / "numbers.tex").read_text()
     assert f"\\newcommand{{\\SparseOffTableShareNThree}}{{{100 * got['closed_loop']['off_table'][-1]:.0f}\\%}}" in text
     assert (

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import MACROS_FILE, swm_cli
+from conftest import MACROS_FILE, numbers_args, swm_cli
 from fixtures.metrics import (
     DEADBAND_CFG,
     FIXTURE_TABLES,
@@ -441,7 +441,7 @@ def test_numbers_skip_what_is_absent(tmp_path):
 
 def test_tables_and_numbers_are_byte_identical_across_runs(metrics, tmp_path):
     jobs = [("table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name)) for name in FIXTURE_TABLES]
-    jobs.append(("numbers", "--macros", MACROS_FILE, "--out", "tables/numbers.tex", "--config", "{}"))
+    jobs.append(tuple(numbers_args("tables/numbers.tex", {})))
     for job in jobs:
         out = tmp_path / job[job.index("--out") + 1]
         swm_cli(tmp_path, *job, *metrics)
@@ -487,17 +487,7 @@ def test_generated_latex_compiles(metrics, tmp_path):
         pytest.fail("pdflatex not found: run ./install.sh (it installs TeX Live with booktabs)")
     for name in FIXTURE_TABLES:
         swm_cli(tmp_path, "table", name, "--out", f"{name}.tex", "--config", table_cfg(name), *metrics)
-    swm_cli(
-        tmp_path,
-        "numbers",
-        "--macros",
-        MACROS_FILE,
-        "--out",
-        "numbers.tex",
-        "--config",
-        json.dumps(NUMBERS_CFG),
-        *metrics,
-    )
+    swm_cli(tmp_path, *numbers_args("numbers.tex", NUMBERS_CFG, *metrics))
     text = (
         "Sparse is \\SparseDenseLtwoRatioRange{} more accurate at \\SparseDenseParamsRatioRange{} fewer "
         "parameters; $L_2$ \\SparseLtwoPmNThree{} vs.\\ \\NoopLtwoNThree; shares \\FeaturisationShareRange; "

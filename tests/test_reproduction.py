@@ -25,7 +25,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import MACROS_FILE, ROOT, SMOKE, copy_project, snakemake, swm_cli
+from conftest import MACROS_FILE, ROOT, SMOKE, copy_project, numbers_args, snakemake, swm_cli
 from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
@@ -201,8 +201,8 @@ def project(tmp_path_factory) -> Path:
         ["table", name, "--out", f"tables/{name}.tex", "--config", table_cfg(name), *metrics] for name in FIXTURE_TABLES
     ]
     runs += [
-        ["numbers", "--macros", MACROS_FILE, "--out", "tables/numbers.tex", "--config", '{"objects": [3, 5]}', *steady],
-        ["numbers", "--macros", MACROS_FILE, "--out", "tables/timing.tex", "--config", "{}", *plantime],
+        numbers_args("tables/numbers.tex", {"objects": [3, 5]}, *steady),
+        numbers_args("tables/timing.tex", {}, *plantime),
         [
             "compare",
             "--paper",
