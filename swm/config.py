@@ -14,8 +14,8 @@ from swm import declared, plan
 from swm.data.names import SPLITS, SUBSETS
 from swm.errors import PipelineError
 from swm.schema import check as check_against, validator
-from swm.eval.kinds import lookup, metric_kinds
-from swm.models import families
+from swm.eval.kinds import check_declarations as check_metric_kinds, lookup, metric_kinds
+from swm.models import check_declarations as check_families, families
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA_FILE = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -350,7 +350,10 @@ def check_slice(verb: str, cfg: dict) -> None:
 def check(config: dict) -> None:
     """The whole study config: the schema, whose defaults it fills in, then what a schema cannot
     say (names that must exist, fractions that must sum to 1, a layout for every object count,
-    planning models of the planning scenes' N)."""
+    planning models of the planning scenes' N). The modules' declarations are checked first, as
+    the schema is built from them."""
+    for check_declarations in (check_families, check_metric_kinds, plan.check_declarations):
+        check_declarations()
     fill_defaults(config)
     validate(config, "#", "config")
     models = config["models"]

@@ -4,7 +4,10 @@ A model family, a metric kind or a planning condition type is one module that sa
 is in one top-level literal assignment (``FAMILY = {...}``, ``METRIC = {...}``,
 ``CONDITION_TYPE = {...}``). The CLI and the workflow find them by reading the package's
 source, so adding a module edits no list beside it: no other module's code changes. Reading is by syntax tree, not import,
-so Snakemake can ask while it parses the DAG without loading torch.
+so Snakemake can ask while it parses the DAG without loading torch. Each registry has the JSON
+schema of its fields, whose ``description`` of each field is its documentation and whose
+``default`` is what a declaration that leaves the field out means; ``check`` holds the
+declarations to it.
 """
 
 from __future__ import annotations
@@ -13,10 +16,33 @@ import ast
 import functools
 
 from swm import codegraph
+from swm.errors import PipelineError
+from swm.schema import check as check_against, validator
 
 
-class DeclarationError(ValueError):
-    """A module's declaration is not a literal, or two modules declare the same name."""
+class DeclarationError(PipelineError, ValueError):
+    """A module's declaration is not a literal, does not fit its schema, or two modules
+    declare the same name."""
+
+
+def check(package: str, name: str, key: str, schema: dict, where: str) -> None:
+    """Each ``name`` declaration of ``package`` against ``schema`` (``check_each``)."""
+    found = declarations(package, name, key).values()
+    check_each(((f"{module}: {name}", declaration) for module, declaration in found), schema, where)
+
+
+def check_each(found, schema: dict, where: str) -> None:
+    """Fail naming what declares it, each key that does not fit and ``where`` (the schema's
+    name) if one of the ``(who, declaration)`` pairs does not fit ``schema`` with its defaults
+    filled in. The workflow checks every registry so before any job runs (``swm.config.check``);
+    jobs read them as they are."""
+    checker = validator(schema)
+    defaults = {field: part["default"] for field, part in schema["properties"].items() if "default" in part}
+    for who, declaration in found:
+        try:
+            check_against({**defaults, **declaration}, checker, who, every=True)
+        except PipelineError as err:
+            raise DeclarationError(f"{err} ({where} describes each field)") from None
 
 
 def declarations(package: str, name: str, key: str) -> dict[str, tuple[str, dict]]:

@@ -33,15 +33,22 @@ def exactly(required, optional, message: str, also=()) -> dict:
     }
 
 
-def check(instance, checker, what: str) -> None:
+def check(instance, checker, what: str, every: bool = False) -> None:
     """Fail with one line naming ``what`` and the key if ``instance`` does not fit (``checker``
-    from ``validator``)."""
+    from ``validator``); ``every``: naming each misfit, not only the most telling one."""
     from jsonschema.exceptions import best_match
 
-    err = best_match(checker.iter_errors(instance))
-    if err is None:
+    errors = list(checker.iter_errors(instance))
+    if not errors:
         return
+    said = [_said(err) for err in (errors if every else [best_match(errors)])]
+    (where, text), rest = said[0], said[1:]
+    first = f"{what}{' key ' + where if where else ''}: {text}"
+    raise PipelineError("; ".join([first, *(f"key {where}: {text}" if where else text for where, text in rest)]))
+
+
+def _said(err) -> tuple[str, str]:
+    """The dotted key of ``err`` and what is wrong there."""
     message = err.schema.get("message") if isinstance(err.schema, dict) else None
     text = message.replace("{value}", repr(err.instance)).replace("{error}", err.message) if message else err.message
-    where = ".".join(map(str, err.absolute_path))
-    raise PipelineError(f"{what}{' key ' + where if where else ''}: {text}")
+    return ".".join(map(str, err.absolute_path)), text

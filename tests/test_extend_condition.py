@@ -126,14 +126,26 @@ def test_the_types_are_what_the_controller_modules_declare(study):
     assert seeds([0, 1, 2], model) == [0, 1, 2] and seeds([0, 1, 2], oracle) == [0]
 
 
-def test_a_declaration_that_breaks_the_contract_fails_naming_its_module():
+def test_a_declaration_that_breaks_the_contract_fails_naming_its_module(tmp_path, monkeypatch):
+    from swm import codegraph
     from swm.declared import DeclarationError
-    from swm.plan import _declared_type
+    from swm.plan import check_declarations
 
+    folder = tmp_path / "swm" / "plan"
+    folder.mkdir(parents=True)
+    for path in (tmp_path / "swm" / "__init__.py", folder / "__init__.py"):
+        path.write_text("")
+    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
     declared = {"type": "still", "keys": {}, "required": [], "planning": [], "study": [], "threads": 1}
-    with pytest.raises(DeclarationError, match=r"^swm.plan.still: CONDITION_TYPE has no 'seeds', unknown 'gpus' "):
-        _declared_type("swm.plan.still", {**declared, "gpus": 1})
+    (folder / "still.py").write_text(f"CONDITION_TYPE = { ({**declared, 'gpus': 1})!r}\n")
     with pytest.raises(
-        DeclarationError, match="^swm.plan.still: CONDITION_TYPE seeds is one of training, once, not 'all'"
+        DeclarationError,
+        match=r"^swm.plan.still: CONDITION_TYPE: 'seeds' is a required property; Additional properties are not"
+        r" allowed \('gpus' was unexpected\) \(swm.plan.CONDITION_SCHEMA describes each field\)$",
     ):
-        _declared_type("swm.plan.still", {**declared, "seeds": "all"})
+        check_declarations()
+    (folder / "still.py").write_text(f"CONDITION_TYPE = { ({**declared, 'seeds': 'all'})!r}\n")
+    with pytest.raises(
+        DeclarationError, match=r"^swm.plan.still: CONDITION_TYPE key seeds: 'all' is not one of \['training', 'once'\]"
+    ):
+        check_declarations()

@@ -112,18 +112,22 @@ def package_with(tmp_path, monkeypatch, **modules: str):
 
 def test_a_declaration_that_lacks_a_key_fails_naming_its_module(tmp_path, monkeypatch):
     from swm.declared import DeclarationError
-    from swm.eval.kinds import metric_kinds
+    from swm.eval.kinds import check_declarations
 
     package_with(tmp_path, monkeypatch, bad='METRIC = {"kind": "bad", "help": "h", "data": "split", "timd": True}\n')
-    with pytest.raises(DeclarationError, match=r"^swm\.eval\.bad: METRIC lacks fields and has unknown timd \("):
-        metric_kinds()
+    with pytest.raises(
+        DeclarationError,
+        match=r"^swm\.eval\.bad: METRIC: 'fields' is a required property; Additional properties are not allowed"
+        r" \('timd' was unexpected\) \(swm\.eval\.kinds\.METRIC_SCHEMA describes each field\)$",
+    ):
+        check_declarations()
 
 
 def test_a_declared_config_key_the_schema_lacks_fails_naming_its_module(monkeypatch):
     from swm import config
-    from swm.eval.kinds import DEFAULTS
+    from swm.eval.kinds import metric_kinds
 
-    declared = {**DEFAULTS, "kind": "k", "module": "swm.eval.k", "config": {"x": "evaluation.nope"}}
+    declared = {**metric_kinds()["onestep"], "kind": "k", "module": "swm.eval.k", "config": {"x": "evaluation.nope"}}
     monkeypatch.setattr(config, "metric_kinds", lambda: {"k": declared})
     with pytest.raises(PipelineError, match=r"^swm\.eval\.k: config key evaluation\.nope is not in the config schema"):
         config.schema.__wrapped__()  # uncached: with the declaration above

@@ -148,7 +148,8 @@ def test_a_family_module_without_build_or_a_declaration_fails_naming_it(tmp_path
     done = snakemake(project, "-n", check=False)
     assert done.returncode == 1
     assert [line for line in done.stderr.splitlines() if line.startswith("error:")] == [
-        "error: swm.models.linear: its FAMILY lacks thresholds (see swm/models/__init__.py)"
+        "error: swm.models.linear: FAMILY: 'thresholds' is a required property"
+        " (swm.models.FAMILY_SCHEMA describes each field)"
     ]
 
 

@@ -125,6 +125,18 @@ def test_a_bad_read_is_named_with_its_declaration():
         reads.reads("tables", "nope", STUDY)
 
 
+def test_an_entry_that_does_not_fit_the_output_schema_is_named_with_its_module(monkeypatch):
+    outputs.check_declarations()  # the tree's own fit
+    bad = {"tables": {"x": ("swm.render.tables", {"reeds": [], "config": {"k": 1}})}}
+    monkeypatch.setattr(outputs, "declared", lambda kind: bad.get(kind, {}))
+    with pytest.raises(
+        DeclarationError,
+        match=r"^swm.render.tables: TABLES\['x'\] key config.k: 1 is not of type 'string'; Additional properties"
+        r" are not allowed \('reeds' was unexpected\) \(swm.render.outputs.OUTPUT_SCHEMA describes each field\)$",
+    ):
+        outputs.check_declarations()
+
+
 def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():
     with pytest.raises(PipelineError, match=r"^figures.CONFIG x: floor comes from config key labels.nope, which"):
         swm_config.slice_for(STUDY, {"floor": "labels.nope"}, "figures.CONFIG x")

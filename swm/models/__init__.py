@@ -1,17 +1,8 @@
 """World-model families, built by name.
 
 A family is one module of this package that declares itself in a literal ``FAMILY = {...}``
-(read from source by ``swm.declared``, without importing it):
-
-- ``kind``: the name config entries give in ``kind``;
-- ``trainable``: it has a loss (its config entry then needs ``epochs``);
-- ``gated``: it predicts a change gate (``predict`` takes an oracle ``gate``);
-- ``thresholds``: its constructor takes the change thresholds ``eps_xy``, ``eps_yaw``
-  (config ``labels``), which an ungated model's changed mask is thresholded with;
-- ``options``: a JSON-schema fragment of its config entry's keys (``properties``, and
-  ``required``, ``oneOf``, ...), which ``swm.config`` puts into the config schema.
-
-The module defines ``build(n, **options)``; the model records every option in its
+(read from source by ``swm.declared``, without importing it), whose fields ``FAMILY_SCHEMA``
+describes. The module defines ``build(n, **options)``; the model records every option in its
 ``config``, and ``build(n, **config)`` must rebuild it. Families are imported lazily, so a
 job imports (and depends on) only its own family module plus ``base``/``features``, and
 adding a family edits no other module. The functions that name these modules are the ones
@@ -24,7 +15,7 @@ from __future__ import annotations
 from typing import Any
 
 from swm.codegraph import import_by_name
-from swm.declared import declarations
+from swm import declared
 from swm.errors import PipelineError
 
 BUDGET = f"{__name__}.budget"  # sizes a model with `match` against another's parameter count
@@ -34,22 +25,40 @@ class FamilyError(PipelineError):
     """A family module breaks the family contract (see this module's docstring)."""
 
 
-FAMILY_KEYS = ("kind", "trainable", "gated", "thresholds", "options")  # what every FAMILY says
+FAMILY_SCHEMA = {
+    "type": "object",
+    "required": ["kind", "trainable", "gated", "thresholds", "options"],
+    "properties": {
+        "kind": {"type": "string", "description": "the name config entries give in `kind`"},
+        "trainable": {"type": "boolean", "description": "it has a loss (its config entry then needs `epochs`)"},
+        "gated": {"type": "boolean", "description": "it predicts a change gate (`predict` takes an oracle `gate`)"},
+        "thresholds": {
+            "type": "boolean",
+            "description": "its constructor takes the change thresholds `eps_xy`, `eps_yaw` (config `labels`),"
+            " which an ungated model's changed mask is thresholded with",
+        },
+        "options": {
+            "type": "object",
+            "description": "a JSON-schema fragment of its config entry's keys (`properties`, and `required`,"
+            " `oneOf`, ...), which `swm.config` puts into the config schema",
+        },
+    },
+    "additionalProperties": False,
+}
 
 
 def families() -> dict[str, dict]:
-    """``{kind: FAMILY}`` of every family module, in module order; one that lacks a
-    declaration fails naming its module."""
-    found = declarations(__name__, "FAMILY", "kind")
-    for module, declared in found.values():
-        missing = [key for key in FAMILY_KEYS if key not in declared]
-        if missing:
-            raise FamilyError(f"{module}: its FAMILY lacks {', '.join(missing)} (see swm/models/__init__.py)")
-    return {kind: declared for kind, (_, declared) in found.items()}
+    """``{kind: FAMILY}`` of every family module, in module order."""
+    return {kind: family for kind, (_, family) in declared.declarations(__name__, "FAMILY", "kind").items()}
+
+
+def check_declarations() -> None:
+    """Every FAMILY against ``FAMILY_SCHEMA`` (``swm.declared.check``)."""
+    declared.check(__name__, "FAMILY", "kind", FAMILY_SCHEMA, f"{__name__}.FAMILY_SCHEMA")
 
 
 def _declaration(kind: str) -> tuple[str, dict]:
-    found = declarations(__name__, "FAMILY", "kind")
+    found = declared.declarations(__name__, "FAMILY", "kind")
     if kind not in found:
         raise ValueError(f"unknown model kind {kind!r}; expected one of {sorted(found)}")
     return found[kind]

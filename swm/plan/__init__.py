@@ -9,64 +9,69 @@ so a job's code holds the module of its own condition's type, not the others'
 (``swm.codegraph``). ``TYPES``,
 derived from those declarations, is what the workflow, the config check and the render
 stage ask about a type. This module imports nothing heavy: the workflow asks it at parse
-time.
-
-A declaration holds, beside its ``type``:
-- ``keys``: the schema of the condition keys the type takes (besides ``type`` and
-  ``streams``, which every condition may give), ``required``: those it must give;
-- ``planning``: the keys of config ``planning`` its `plan` slice takes (besides
-  ``max_steps`` and ``layout_seed``, which every episode needs), ``study``: the top-level
-  config keys it takes;
-- ``threads``: its thread count, or the key of config ``planning`` that holds it;
-- ``seeds``: ``training`` (played once per training seed) or ``once`` (the first seed); a
-  module may also declare ``SEED_FREE``, the conditions of a ``training`` type that play the
-  same episodes at every seed and so run once (``swm.plan.perseed``, which the workflow and
-  the render stage ask);
-- ``checkpoint`` (default false): it plans on the checkpoint of its ``model`` trained on its
-  ``data``.
+time. A declaration's fields are described by ``CONDITION_SCHEMA``.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from types import SimpleNamespace
 
-from swm.declared import DeclarationError, declarations
+from swm import declared
 from swm.errors import PipelineError
 
-SEEDS = ("training", "once")
 EVERY_EPISODE = ("max_steps", "layout_seed")  # the planning keys every `plan` slice holds
-
-
-class ConditionType(NamedTuple):
-    module: str
-    keys: dict
-    required: list
-    planning: list
-    study: list
-    threads: int | str
-    seeds: str
-    checkpoint: bool = False
-
-
-def _declared_type(module: str, declared: dict) -> ConditionType:
-    fields = {k: v for k, v in declared.items() if k != "type"}
-    missing = [f for f in ConditionType._fields if f not in (*fields, "module", "checkpoint")]
-    unknown = [f for f in fields if f not in ConditionType._fields or f == "module"]
-    if missing or unknown:
-        wrong = ", ".join([*(f"no {f!r}" for f in missing), *(f"unknown {f!r}" for f in unknown)])
-        raise DeclarationError(f"{module}: CONDITION_TYPE has {wrong} (what it gives: swm/plan/__init__.py)")
-    if fields["seeds"] not in SEEDS:
-        raise DeclarationError(f"{module}: CONDITION_TYPE seeds is one of {', '.join(SEEDS)}, not {fields['seeds']!r}")
-    return ConditionType(module=module, **fields)
-
-
-TYPES = {  # by type name, sorted
-    name: _declared_type(module, declared)
-    for name, (module, declared) in sorted(declarations(__name__, "CONDITION_TYPE", "type").items())
+DEFAULTS = {"checkpoint": False}  # what a CONDITION_TYPE leaves out means
+NAMES = {"type": "array", "items": {"type": "string"}}
+CONDITION_SCHEMA = {
+    "type": "object",
+    "required": ["type", "keys", "required", "planning", "study", "threads", "seeds"],
+    "properties": {
+        "type": {"type": "string", "description": "the type's name, which a condition gives in `type`"},
+        "keys": {
+            "type": "object",
+            "description": "the schema of the condition keys the type takes (besides `type` and `streams`,"
+            " which every condition may give)",
+        },
+        "required": {**NAMES, "description": "the condition keys it must give"},
+        "planning": {
+            **NAMES,
+            "description": "the keys of config `planning` its `plan` slice takes (besides "
+            + " and ".join(f"`{key}`" for key in EVERY_EPISODE)
+            + ", which every episode needs)",
+        },
+        "study": {**NAMES, "description": "the top-level config keys its `plan` slice takes"},
+        "threads": {
+            "type": ["integer", "string"],
+            "description": "its thread count, or the key of config `planning` that holds it",
+        },
+        "seeds": {
+            "enum": ["training", "once"],
+            "description": "`training`: played once per training seed; `once`: at the first seed only. A module"
+            " may also declare `SEED_FREE`, the conditions of a `training` type that play the same episodes at"
+            " every seed and so run once (`swm.plan.perseed`, which the workflow and the render stage ask)",
+        },
+        "checkpoint": {
+            "type": "boolean",
+            "default": DEFAULTS["checkpoint"],
+            "description": "it plans on the checkpoint of its `model` trained on its `data`",
+        },
+    },
+    "additionalProperties": False,
 }
+def _declared_types() -> dict[str, SimpleNamespace]:
+    found = declared.declarations(__name__, "CONDITION_TYPE", "type")
+    return {name: SimpleNamespace(module=module, **{**DEFAULTS, **kind}) for name, (module, kind) in sorted(found.items())}
 
 
-def condition_type(condition: dict) -> ConditionType:
+def check_declarations() -> None:
+    """Every CONDITION_TYPE against ``CONDITION_SCHEMA`` (``swm.declared.check``)."""
+    declared.check(__name__, "CONDITION_TYPE", "type", CONDITION_SCHEMA, f"{__name__}.CONDITION_SCHEMA")
+
+
+TYPES = _declared_types()  # by type name, sorted
+
+
+def condition_type(condition: dict) -> SimpleNamespace:
     """The declared type of ``condition`` (a config entry, or one a metric file records)."""
     found = TYPES.get(condition.get("type"))
     if found is None:

@@ -21,7 +21,7 @@ from swm.results import verb
 from swm.results.latex import mean_std
 from swm.results.lineage import Lineage
 from swm.results.load import Metrics, Record, load, split_names
-from swm.render.registry import COUNT_INVARIANT, text
+from swm.render.registry import text
 from swm.state import wrap_angle
 
 
@@ -312,7 +312,8 @@ def transfer_row(m: Metrics, model: str, trained: int, ns: list[int]) -> Band:
 
 
 def transfer_panel(ax, m: Metrics, models: list[str]) -> None:
-    ns = m.required_ns("transfer", COUNT_INVARIANT)
+    (invariant,) = outputs.roles("tables", "transfer", "transfer")  # the figure reads table:transfer
+    ns = m.required_ns("transfer", invariant)
     rows = [(model, trained) for model in models for trained in m.required_ns("transfer", model)]
     op = "mean F1 over seeds per evaluated N (-- where it cannot run)"
     grid = []

@@ -2,14 +2,7 @@
 
 A module of ``swm.render`` declares them in top-level literals ``TABLES``, ``FIGURES`` and ``MACROS``
 (``{NAME: {...}}``), read from source (``swm.declared``) so the workflow plans every output without importing
-render code. An entry holds
-
-- ``reads``: the metric files it reads, a list of ``[KIND, MODELS]`` or ``[KIND, MODELS, OBJECTS]`` (MODELS a
-  list of names or a config source: a dotted key, or a name of ``swm.config.DERIVED`` whose dict's keys are the
-  models; OBJECTS a config source, every N by default; planning kinds name conditions), or ``"table:NAME"``,
-  ``"figure:NAME"`` or ``"macros:NAME"``: what that output reads;
-- ``config``: the settings it takes that its records do not carry, ``{KEY: SOURCE}`` (``swm.config.slice_for``);
-- ``builder``: the function (a macro set's: the list of macros) that builds it, when not named as the output.
+render code. ``OUTPUT_SCHEMA`` describes the fields of an entry.
 
 A kind's outputs come in order: its verb's own module's first, then the others' by module name.
 """
@@ -17,7 +10,7 @@ A kind's outputs come in order: its verb's own module's first, then the others' 
 from __future__ import annotations
 
 from swm import codegraph
-from swm.declared import DeclarationError, literal
+from swm.declared import DeclarationError, check_each, literal
 
 DECLARATION = {"tables": "TABLES", "figures": "FIGURES", "macros": "MACROS"}  # the literal a module declares them in
 VERB_MODULE = {
@@ -25,6 +18,43 @@ VERB_MODULE = {
     "figures": "swm.render.figures",
     "macros": "swm.render.numbers",
 }  # whose outputs come first
+
+
+OUTPUT_SCHEMA = {
+    "type": "object",
+    "properties": {
+        "reads": {
+            "type": "array",
+            "items": {
+                "oneOf": [
+                    {"type": "string"},
+                    {"type": "array", "minItems": 2, "maxItems": 3},
+                ]
+            },
+            "default": [],
+            "description": "the metric files it reads, a list of `[KIND, MODELS]` or `[KIND, MODELS, OBJECTS]` (MODELS a"
+            " list of names or a config source: a dotted key, or a name of `swm.config.DERIVED` whose dict's keys are"
+            " the models; OBJECTS a config source, every N by default; planning kinds name conditions), or"
+            " `table:NAME`, `figure:NAME` or `macros:NAME`: what that output reads",
+        },
+        "config": {
+            "type": "object",
+            "additionalProperties": {"type": "string"},
+            "default": {},
+            "description": "the settings it takes that its records do not carry, `{KEY: SOURCE}` (`swm.config.slice_for`)",
+        },
+        "builder": {
+            "type": "string",
+            "description": "the function that builds it (a macro set's: the list of its macros), when not named as the output",
+        },
+        "timed": {
+            "type": "boolean",
+            "default": False,
+            "description": "a macro set of wall times, which no rerun reproduces",
+        },
+    },
+    "additionalProperties": False,
+}
 
 
 def declared(kind: str) -> dict[str, tuple[str, dict]]:
@@ -74,3 +104,13 @@ def roles(kind: str, name: str, metric: str) -> list[str]:
     """The models a fixed-role output reads of ``metric``, as its entry lists them."""
     _, found = entry(kind, name)
     return next(list(models) for m, models, *_ in (r for r in found["reads"] if isinstance(r, list)) if m == metric)
+
+
+def check_declarations() -> None:
+    """Every output's entry against ``OUTPUT_SCHEMA`` (``swm.declared.check_each``)."""
+    found = (
+        (f"{module}: {DECLARATION[kind]}[{name!r}]", entry)
+        for kind in DECLARATION
+        for name, (module, entry) in declared(kind).items()
+    )
+    check_each(found, OUTPUT_SCHEMA, f"{__name__}.OUTPUT_SCHEMA")

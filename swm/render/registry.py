@@ -32,8 +32,6 @@ MODELS = {
     "sparse_all": Model("sparse (every transition)", "#bcbd22"),
 }
 
-COUNT_INVARIANT = "sparse_invariant"  # the transfer table's model whose retention the text quotes
-
 # colours of the models nobody styled, picked by their name (none is one of MODELS')
 DEFAULT_COLOURS = ("#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354")
 

@@ -25,7 +25,7 @@ from swm.results.load import (
     tex_escape,
 )
 from swm.results.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
-from swm.render.registry import COUNT_INVARIANT, label
+from swm.render.registry import label
 from swm.results.conditions import condition, table_conditions
 from swm.results.macros import DECIMALS
 from swm.plan.stats import FIELDS as PLAN_FIELDS
@@ -147,7 +147,11 @@ TABLES = {
         "reads": [["rollout", ["sparse", "dense", "noop"]], ["rollout", "tables.rollout"]],
         "config": {"models": "tables.rollout"},
     },
-    "transfer": {"reads": [["transfer", "tables.transfer"]], "config": {"models": "tables.transfer"}},
+    "transfer": {
+        # the count-invariant model, whose retention the caption quotes, and the table's models
+        "reads": [["transfer", ["sparse_invariant"]], ["transfer", "tables.transfer"]],
+        "config": {"models": "tables.transfer"},
+    },
     "planning": {"reads": [["planning", "planning.conditions"]], "config": {"success_radius": "env.success_radius"}},
     "planseed": {"reads": [["planning", "planning.conditions"]]},
 }
@@ -303,7 +307,8 @@ def rollout(m: Metrics, models: list[str]) -> Built:
 
 
 def transfer(m: Metrics, models: list[str]) -> Built:
-    ns = m.required_ns("transfer", COUNT_INVARIANT)
+    (invariant,) = outputs.roles("tables", "transfer", "transfer")
+    ns = m.required_ns("transfer", invariant)
     body = []
     for model in models:
         for trained in m.required_ns("transfer", model):
@@ -319,14 +324,14 @@ def transfer(m: Metrics, models: list[str]) -> Built:
         row(["", "trained on", f"\\multicolumn{{{len(ns)}}}{{c}}{{F1 on $N$ objects}}"]),
         row(["", "", *(f"$N{{=}}{n}$" for n in ns)]),
     ]
-    held = retention(m, COUNT_INVARIANT, ns)
+    held = retention(m, invariant, ns)
     held = "needs at least two object counts" if held is None else f"{fixed(100 * held, 1)}\\%"
     split, subset = (tex_escape("/".join(names)) for names in split_names(m.used))
-    fixed_count = " and ".join(label(model) for model in models if model != COUNT_INVARIANT)
+    fixed_count = " and ".join(label(model) for model in models if model != invariant)
     caption = (
         f"Cross-count transfer: change-detection F1 of models trained at one object count on the {split} split "
-        f"({subset} subset) of each; {label(COUNT_INVARIANT)} has count-invariant features, {fixed_count} cannot "
-        f"take another count. Retention of {label(COUNT_INVARIANT)} (mean over off-diagonal cells of F1 over the "
+        f"({subset} subset) of each; {label(invariant)} has count-invariant features, {fixed_count} cannot "
+        f"take another count. Retention of {label(invariant)} (mean over off-diagonal cells of F1 over the "
         f"diagonal F1 of its column, from the mean matrix): {held}; {seeds_phrase(m.used)}."
     )
     return Built(caption, tabular("@{}ll" + "c" * len(ns) + "@{}", head, body))

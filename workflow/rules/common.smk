@@ -44,10 +44,11 @@ onerror:
     cancel_rate_limiter_timers()
 
 
-# A bad config stops here, before any job, with one line naming the key; the schema's
-# defaults are filled in as it is checked.
+# A bad config or declaration stops here, before any job, with one line naming the key; the
+# schema's defaults are filled in as it is checked.
 try:
     swm_config.check(config)
+    swm_outputs.check_declarations()
 except PipelineError as err:
     sys.exit(f"error: {err}")
 
