@@ -60,19 +60,20 @@ split:                      # #splits
   fractions: [0.8, 0.1, 0.1]   # train / val / test, by episode, before the hard filter
   fingerprint_decimals: 4      # initial box poses rounded to this many decimals before hashing
 
-models:                     # #models architectures, #training epochs; `match` sizes a model to another's parameters
-  noop: {kind: noop}
-  dense: {kind: dense, hidden: 256, residual: false, epochs: 25}
-  dense_matched: {kind: dense, match: sparse, residual: false, epochs: 25}
-  dense_residual: {kind: dense, hidden: 256, residual: true, epochs: 25}   # the rung the paper names as missing
-  oc_abs: {kind: oc, match: sparse, residual: false, epochs: 15}
-  oc_res: {kind: oc, match: sparse, residual: true, epochs: 15}
-  sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15}
-  sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2}  # #metrics transfer
+models:                     # #models architectures, #training epochs; `match` sizes a model to another's parameters;
+                            # `style`: its label in tables (LaTeX), its colour and plain text in figures
+  noop: {kind: noop, style: {label: 'no-op', colour: '#7f7f7f'}}
+  dense: {kind: dense, hidden: 256, residual: false, epochs: 25, style: {label: dense, colour: '#d62728'}}
+  dense_matched: {kind: dense, match: sparse, residual: false, epochs: 25, style: {label: dense-matched, colour: '#ff7f0e'}}
+  dense_residual: {kind: dense, hidden: 256, residual: true, epochs: 25, style: {label: dense-residual, colour: '#9467bd'}}   # the rung the paper names as missing
+  oc_abs: {kind: oc, match: sparse, residual: false, epochs: 15, style: {label: '\textsc{oc-abs}', colour: '#8c564b', text: oc-abs}}
+  oc_res: {kind: oc, match: sparse, residual: true, epochs: 15, style: {label: '\textsc{oc-res}', colour: '#e377c2', text: oc-res}}
+  sparse: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 15, style: {label: sparse, colour: '#1f77b4'}}
+  sparse_invariant: {kind: sparse, mode: invariant, hidden: 128, temperature: 1.0, epochs: 15, lambda_s: 0.2, style: {label: 'sparse (invariant)', colour: '#17becf'}}  # #metrics transfer
   # not the paper's: variants of sparse that test a cause of the rollout's deviation (docs/authors-definitions.md), trained only
   # where evaluation.diagnosis asks for them (N=3): to convergence, and on every transition (not the hard subset)
-  sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300}
-  sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all}
+  sparse_converged: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 300, style: {label: 'sparse (converged)', colour: '#2ca02c'}}
+  sparse_all: {kind: sparse, mode: global, hidden: 128, temperature: 1.0, lambda_s: 0.2, epochs: 100, subset: all, style: {label: 'sparse (every transition)', colour: '#bcbd22'}}
 
 tables:                     # the models of the tables that list models, in their columns' or rows' order
   ladder: [dense, dense_residual, oc_abs, oc_res, sparse, noop]   # the capacity-matched ladder's rungs

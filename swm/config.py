@@ -203,8 +203,13 @@ def model_names(config: dict) -> list[str]:
 
 
 def model_spec(config: dict, name: str) -> dict:
-    """A model's config entry; sweep variants are the base entry with their lambda_s, the
-    sample-efficiency series the base entry with the fraction of train episodes it sees."""
+    """A model's config entry without its ``style`` (how render shows it, which no training
+    reads); sweep variants are the base entry with their lambda_s, the sample-efficiency series
+    the base entry with the fraction of train episodes it sees."""
+    return {key: value for key, value in _model_entry(config, name).items() if key != "style"}
+
+
+def _model_entry(config: dict, name: str) -> dict:
     if name in config["models"]:
         return config["models"][name]
     if name in config["planning"]["models"]:

@@ -202,12 +202,15 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
 
 def test_a_models_training_slice_is_its_entry_its_budget_its_subset_and_the_labels(study):
     sparse = swm_config.training_slice(study, "sparse", "N3")
-    assert sparse["model"] == study["models"]["sparse"] and sparse["match"] is None and "geometry" not in sparse
+    entry = {
+        key: value for key, value in study["models"]["sparse"].items() if key != "style"
+    }  # render's, not training's
+    assert sparse["model"] == entry and sparse["match"] is None and "geometry" not in sparse
     assert (
         sparse["subset"] == "hard" and sparse["labels"] == study["labels"] and sparse["training"] == study["training"]
     )
     matched = swm_config.training_slice(study, "dense_matched", "N5")
-    assert matched["match"] == swm_config.architecture(study["models"]["sparse"])
+    assert matched["match"] == swm_config.architecture(entry)
     everything = swm_config.training_slice(study, "sparse_all", "N3")  # an entry's own subset wins
     assert everything["subset"] == "all" and "subset" not in everything["model"]
     contact = swm_config.training_slice(study, "sparse_contact", "planning")

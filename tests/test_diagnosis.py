@@ -138,9 +138,12 @@ def test_a_model_that_pushes_every_box_leaves_the_table_when_arithmetic_says(stu
     assert got["oracle_gate"]["translation"]["overall"][0] == pytest.approx(err.mean(), rel=1e-5)
 
 
+NO_VARIANTS = json.dumps({"variants": []})  # sparse alone, of the diagnosed and their variants
+
+
 def test_the_table_and_the_macros_read_the_diagnosis(study, project):
     got = diagnose(study, project, "push")
-    swm_cli(project, "table", "rollout_diagnosis", "--out", "diag.tex", "--config", "{}", "diagnosis_push.json")
+    swm_cli(project, "table", "rollout_diagnosis", "--out", "diag.tex", "--config", NO_VARIANTS, "diagnosis_push.json")
     text = (project / "diag.tex").read_text()
     off = 100 * got["closed_loop"]["off_table"][-1]
     oracle = 100 * got["oracle_gate"]["off_table"][-1]
@@ -156,7 +159,7 @@ def test_the_table_and_the_macros_read_the_diagnosis(study, project):
 
 def test_the_figure_plots_the_diagnosis_curves(study, project):
     got = diagnose(study, project, "push")
-    swm_cli(project, "figure", "rollout_diagnosis", "--out", "diag.pdf", "--config", "{}", "diagnosis_push.json")
+    swm_cli(project, "figure", "rollout_diagnosis", "--out", "diag.pdf", "--config", NO_VARIANTS, "diagnosis_push.json")
     lineage = json.loads((project / "diag.pdf.lineage.json").read_text())
     off = lineage["numbers"]["(a) diagnosis N=3 | sparse"]
     assert off["text"].startswith("x 1 2 3 4 5 6; mean ")

@@ -182,11 +182,13 @@ def test_a_checkpoint_its_family_cannot_rebuild_says_so_not_retrain(tmp_path):
 
 def test_an_unstyled_model_gets_a_default_label_colour_and_macro_stem():
     from swm.render import style
-    from swm.render.registry import DEFAULT_COLOURS, MODELS, label, text
+    from swm.render.registry import DEFAULT_COLOURS, label, text, use
     from swm.results.macros import macro_stem
+
+    use({"dense": {"label": "dense", "colour": "#d62728"}})
 
     assert label("my_linear") == "my\\_linear" and text("my_linear") == "my_linear"
     assert macro_stem("my_linear2.5") == "MyLinearTwoFive" and re.fullmatch(r"[A-Za-z]+", macro_stem("a_b.c9"))
     assert style.colour("my_linear") in DEFAULT_COLOURS
     assert style.colour("my_linear") == style.colour("my_linear")  # picked by name, the same every run
-    assert label("dense") == MODELS["dense"].label and style.colour("dense") == MODELS["dense"].colour
+    assert label("dense") == "dense" and style.colour("dense") == "#d62728"  # a styled one as its style says

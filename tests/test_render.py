@@ -94,7 +94,7 @@ def test_cells_mean_sample_std_and_single_seed():
 def test_declared_settings_come_from_the_study_config_and_fit_the_verbs_slice(verb):
     for name, (_, entry) in outputs.declared(f"{verb}s").items():
         cfg = json.loads(json.dumps(reads.config_of(f"{verb}s", name, STUDY)))  # as the rule passes it
-        assert set(cfg) == set(entry.get("config", {})), name
+        assert set(cfg) == {*entry.get("config", {}), "styles"}, name
         swm_config.check_slice(verb, cfg)  # and as the verb checks it
 
 
@@ -143,19 +143,21 @@ def test_a_setting_from_a_key_the_config_lacks_fails_naming_both():
     assert swm_config.slice_for(STUDY, {"half": "env.table.half_size.1"}, "x") == {"half": 0.34}
 
 
-def test_registry_styles_every_configured_model_or_gives_it_the_default():
-    import yaml
-
-    from swm.render.registry import DEFAULT_COLOURS, MODELS, style
+def test_tables_and_figures_show_models_as_the_config_styles_them():
+    from swm.render.registry import DEFAULT_COLOURS, STYLES, style, use
     from swm.results.macros import macro_stem
 
-    study = yaml.safe_load((ROOT / "config.yaml").read_text())
-    assert set(MODELS) <= set(study["models"])  # no style of a model the study lost
-    assert study["tables"] == LISTED
+    styles = PLAN_CFG["ladder"]["styles"]
+    assert styles["oc_abs"] == STUDY["models"]["oc_abs"]["style"] and "sparse_ls0.05" not in styles
+    assert "styles" not in reads.config_of("macros", "paper", STUDY)  # macros show no model
+    assert "style" not in swm_config.model_spec(STUDY, "oc_abs")  # no training reads it
+    use(styles)
+    assert style("oc_abs") == ("\\textsc{oc-abs}", "#8c564b", "oc-abs")
+    assert STUDY["tables"] == LISTED
     assert style("linear_v2.x") == ("linear\\_v2.x", style("linear_v2.x").colour, "linear_v2.x")
     assert macro_stem("linear_v2.x") == "LinearVTwoX"
     assert style("linear_v2.x").colour in DEFAULT_COLOURS
-    assert not set(DEFAULT_COLOURS) & {model.colour for model in MODELS.values()}
+    assert not set(DEFAULT_COLOURS) & {model.colour for model in STYLES.values()}
 
 
 # ---------------------------------------------------------------- tables

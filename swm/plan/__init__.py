@@ -58,9 +58,13 @@ CONDITION_SCHEMA = {
     },
     "additionalProperties": False,
 }
+
+
 def _declared_types() -> dict[str, SimpleNamespace]:
     found = declared.declarations(__name__, "CONDITION_TYPE", "type")
-    return {name: SimpleNamespace(module=module, **{**DEFAULTS, **kind}) for name, (module, kind) in sorted(found.items())}
+    return {
+        name: SimpleNamespace(module=module, **{**DEFAULTS, **kind}) for name, (module, kind) in sorted(found.items())
+    }
 
 
 def check_declarations() -> None:

@@ -12,7 +12,7 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
-from swm.render import style
+from swm.render import outputs, style
 from swm.render.figures import horizon_band, series
 from swm.results.latex import fixed, row, tabular
 from swm.results.lineage import plain
@@ -20,18 +20,33 @@ from swm.results.load import Metrics, split_phrase
 from swm.render.registry import label, text
 from swm.render.tables import Built
 
-MODELS = ("sparse", "sparse_converged", "sparse_all", "noop")  # in order; a model without records is left out
-# sparse and no-op at every N, and the variants where config evaluation.diagnosis trains them
+# the model diagnosed and the reference, at every N, and the variants where config evaluation.diagnosis trains them
 TABLES = {
     "rollout_diagnosis": {
         "reads": [
             ["diagnosis", ["sparse", "noop"]],
             ["diagnosis", "evaluation.diagnosis.variants", "evaluation.diagnosis.objects"],
         ],
+        "config": {"variants": "evaluation.diagnosis.variants"},
         "builder": "table",
     }
 }
-FIGURES = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"], "builder": "figure"}}
+FIGURES = {
+    "rollout_diagnosis": {
+        "reads": ["table:rollout_diagnosis"],
+        "config": {"variants": "evaluation.diagnosis.variants"},
+        "builder": "figure",
+    }
+}
+
+
+def shown(variants: list[str]) -> tuple[str, list[str]]:
+    """The model diagnosed, and every model of the table in order: it, its variants, the reference
+    (a model without records is left out where they are read)."""
+    diagnosed, reference = outputs.roles("tables", "rollout_diagnosis", "diagnosis")
+    return diagnosed, [diagnosed, *variants, reference]
+
+
 # its macros: workflow/reference/macros.yaml, per_n.rollout_diagnosis
 MACROS = {"rollout_diagnosis": {"reads": ["table:rollout_diagnosis"]}}
 
@@ -84,22 +99,23 @@ def columns_at(h: int) -> list[tuple[str, str, Callable]]:
     return [*columns, ("first off", "OOD \\% (most)", first_off)]
 
 
-def table(m: Metrics) -> Built:
+def table(m: Metrics, variants: list[str]) -> Built:
+    diagnosed, models = shown(variants)
     ends = {
         r.get("horizon", note=False)[-1]
-        for model in MODELS
+        for model in models
         for n in m.ns("diagnosis", model)
         for r in m.take("diagnosis", model, n)
     }
     if len(ends) != 1:
         raise PipelineError(
             f"table rollout_diagnosis: diagnosis records end at horizons {sorted(ends) or 'none'}, "
-            "not one (is there a diagnosis file of sparse among the inputs?)"
+            f"not one (is there a diagnosis file of {diagnosed} among the inputs?)"
         )
     horizon = ends.pop()
     columns = columns_at(horizon - 1)
     body = []
-    for model in (name for name in MODELS if m.ns("diagnosis", name)):
+    for model in (name for name in models if m.ns("diagnosis", name)):
         if body:
             body.append("\\midrule")
         for n in m.ns("diagnosis", model):
@@ -114,6 +130,8 @@ def table(m: Metrics) -> Built:
     head = [row(["model", "$N$", "seed", *(h for h, _, _ in columns)]), row(["", "", "", *(s for _, s, _ in columns)])]
     half = {r.data["table_half"] for r in m.used}
     seeds = sorted({r.seed for r in m.used})
+    not_the_papers = " and ".join(label(variant) for variant in variants)
+    not_the_papers = not_the_papers[:1].upper() + not_the_papers[1:]
     caption = (
         f"What the open-loop rollout error is made of, one row per seed ({len(seeds)} seed{'s' * (len(seeds) > 1)}: "
         f"{', '.join(map(str, seeds))}), at horizon {horizon} on the held-out trajectories "
@@ -127,8 +145,8 @@ def table(m: Metrics) -> Built:
         "true step on gated changed objects of the held-out transitions in the hard subset and of the others; "
         "at each object's first predicted step off the table, the share of its inputs with a feature outside the "
         "range of the train split's inputs (its hard subset), and the feature most often outside (its share). "
-        "Sparse (converged) and sparse (every transition) are not the paper's: the same model trained to convergence, "
-        "and trained on every transition instead of the hard subset; no-op for reference."
+        f"{not_the_papers} are not the paper's: the same model trained to convergence, "
+        f"and trained on every transition instead of the hard subset; {label(models[-1])} for reference."
     )
     spec = "@{}lcc" + "c" * len(columns) + "@{}"
     return Built(caption, tabular(spec, head, body), wide=True, size="\\scriptsize", tabcolsep="2pt")
@@ -138,8 +156,9 @@ def table(m: Metrics) -> Built:
 
 
 def figure(m: Metrics, cfg: dict):
-    n = min(m.required_ns("diagnosis", "sparse"))
-    models = [model for model in MODELS if n in m.ns("diagnosis", model)]
+    diagnosed, models = shown(cfg["variants"])
+    n = min(m.required_ns("diagnosis", diagnosed))
+    models = [model for model in models if n in m.ns("diagnosis", model)]
     op = "mean ± sample std over seeds at each horizon"
     fig = style.figure(style.TEXT_WIDTH, 2.9)
     axes = fig.subplots(1, 4)
@@ -147,7 +166,7 @@ def figure(m: Metrics, cfg: dict):
     def every_model(field: str, oracle: str) -> list[tuple[str, str, str, str]]:
         """(model, field, line style, name) of ``field`` of every model, and of ``oracle`` of sparse."""
         lines = [(model, field, "-", text(model)) for model in models]
-        return [*lines, ("sparse", oracle, "--", "sparse, oracle gate")]
+        return [*lines, (diagnosed, oracle, "--", f"{text(diagnosed)}, oracle gate")]
 
     panels = (
         ("(a) off the table (%)", every_model("closed_loop.off_table", "oracle_gate.off_table"), 100),
@@ -157,20 +176,20 @@ def figure(m: Metrics, cfg: dict):
             1,
         ),
         (
-            "(c) sparse's gate firing rate",
+            f"(c) {text(diagnosed)}'s gate firing rate",
             [
-                ("sparse", "closed_loop.gate.changed", "-", "changed, closed loop"),
-                ("sparse", "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
-                ("sparse", "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
-                ("sparse", "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced"),
+                (diagnosed, "closed_loop.gate.changed", "-", "changed, closed loop"),
+                (diagnosed, "closed_loop.onestep_gate.changed", "--", "changed, teacher-forced"),
+                (diagnosed, "closed_loop.gate.unchanged", ":", "unchanged, closed loop"),
+                (diagnosed, "closed_loop.onestep_gate.unchanged", "-.", "unchanged, teacher-forced"),
             ],
             1,
         ),
         (
             "(d) gated object to pusher (m)",
             [
-                ("sparse", "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
-                ("sparse", "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)"),
+                (diagnosed, "closed_loop.gated_pusher_distance.closed", "-", "closed loop (fed-back pose)"),
+                (diagnosed, "closed_loop.gated_pusher_distance.onestep", "--", "teacher-forced (logged pose)"),
             ],
             1,
         ),

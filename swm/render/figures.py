@@ -21,6 +21,7 @@ from swm.results import verb
 from swm.results.latex import mean_std
 from swm.results.lineage import Lineage
 from swm.results.load import Metrics, Record, load, split_names
+from swm.render import registry
 from swm.render.registry import text
 from swm.state import wrap_angle
 
@@ -402,6 +403,7 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     """The figure, unsaved, the lineage of its series and the provenance it will carry."""
     name = args["name"]
     verb.settings(f"figure {name}", outputs.entry("figures", name)[1], cfg)
+    registry.use(cfg.get("styles", {}))
     m = load(args["metrics"], context=f"figure {name}")
     fig = outputs.builder("figures", name)(m, cfg)
     return fig, m.lineage, prov()

@@ -8,6 +8,7 @@ from swm.render.outputs import DECLARATION, entry
 
 REFERENCES = {"table": "tables", "figure": "figures", "macros": "macros"}
 NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
+STYLED = ("tables", "figures")  # the outputs that show models
 
 
 def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
@@ -41,6 +42,10 @@ def source(key: str, config: dict, what: str):
 
 
 def config_of(kind: str, name: str, config: dict) -> dict:
-    """The settings an output takes (its --config), from the study config."""
+    """The settings an output takes (its --config), from the study config; a table's or figure's
+    also the ``styles`` config ``models`` gives (``swm.render.registry``)."""
     module, found = entry(kind, name)
-    return slice_for(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")
+    settings = slice_for(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")
+    if kind not in STYLED:
+        return settings
+    return {**settings, "styles": {model: spec["style"] for model, spec in config["models"].items() if "style" in spec}}

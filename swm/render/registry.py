@@ -1,4 +1,4 @@
-"""The models the render stage shows, in display order: each one's LaTeX label, plain text and colour.
+"""How the render stage shows a model: its LaTeX label, plain text and colour, from config ``models.NAME.style``.
 
 Planning conditions have theirs in ``swm.results.conditions``; macro stems are spelt from the names
 (``swm.results.macros.macro_stem``); which models a table shows, in which order, is config ``tables``.
@@ -18,28 +18,24 @@ class Model(NamedTuple):
     text: str | None = None  # plain text for figures, where the label has LaTeX markup
 
 
-MODELS = {
-    "dense": Model("dense", "#d62728"),
-    "dense_residual": Model("dense-residual", "#9467bd"),
-    "oc_abs": Model("\\textsc{oc-abs}", "#8c564b", text="oc-abs"),
-    "oc_res": Model("\\textsc{oc-res}", "#e377c2", text="oc-res"),
-    "sparse": Model("sparse", "#1f77b4"),
-    "noop": Model("no-op", "#7f7f7f"),
-    "dense_matched": Model("dense-matched", "#ff7f0e"),
-    "sparse_invariant": Model("sparse (invariant)", "#17becf"),
-    # variants that test a cause of the rollout's deviation, not the paper's models
-    "sparse_converged": Model("sparse (converged)", "#2ca02c"),
-    "sparse_all": Model("sparse (every transition)", "#bcbd22"),
-}
+STYLES: dict[str, Model] = {}  # the models the running verb shows: its --config's ``styles`` (``use``)
 
-# colours of the models nobody styled, picked by their name (none is one of MODELS')
+
+def use(styles: dict[str, dict]) -> None:
+    """Show models as ``styles`` says (config ``models.NAME.style``, as a table's or figure's --config
+    carries it), every other model in the default style."""
+    STYLES.clear()
+    STYLES.update({name: Model(**fields) for name, fields in styles.items()})
+
+
+# colours of the models nobody styled, picked by their name (config.yaml's styles use none of them)
 DEFAULT_COLOURS = ("#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354")
 
 
 def style(name: str) -> Model:
-    """The model's style: its ``MODELS`` entry, or the default of a model nobody styled."""
-    if name in MODELS:
-        return MODELS[name]
+    """The model's style: its ``STYLES`` entry, or the default of a model nobody styled."""
+    if name in STYLES:
+        return STYLES[name]
     return Model(tex_escape(name), DEFAULT_COLOURS[zlib.crc32(name.encode()) % len(DEFAULT_COLOURS)], name)
 
 

@@ -25,6 +25,7 @@ from swm.results.load import (
     tex_escape,
 )
 from swm.results.quantities import L2, Quantity, at_end, mean, mean_at_end, ratio, ratio_at_end, retention, values
+from swm.render import registry
 from swm.render.registry import label
 from swm.results.conditions import condition, table_conditions
 from swm.results.macros import DECIMALS
@@ -405,6 +406,7 @@ def planseed(m: Metrics) -> Built:
 def rendered(args: dict, cfg: dict, prov: verb.Provenance) -> tuple[str, Lineage]:
     name = args["name"]
     settings = verb.settings(f"table {name}", outputs.entry("tables", name)[1], cfg)
+    registry.use(cfg.get("styles", {}))
     m = load(args["metrics"], context=f"table {name}")
     built = outputs.builder("tables", name)(m, **settings)
     text = table(built.body, built.caption, f"tab:{name}", built.wide, built.size, built.tabcolsep)

@@ -40,7 +40,18 @@ $defs:
     properties:
       kind: {enum: []}  # the declared kinds
       subset: {$ref: "#/$defs/subset"}  # the transitions it trains on, if not its data set's
+      style: {$ref: "#/$defs/style"}
     allOf: []  # per kind: its options' rules, and no option only other kinds take
+  # how tables and figures show a model (one without: its name, a colour picked by its name)
+  style:
+    type: object
+    required: [label, colour]
+    additionalProperties: false
+    properties:
+      label: {type: string}  # LaTeX, as a table head prints it
+      colour: {type: string, pattern: "^#[0-9a-f]{6}$"}  # in figures
+      text: {type: string}  # plain text for figures, where the label has LaTeX markup
+  styles: {type: object, additionalProperties: {$ref: "#/$defs/style"}}  # of the models an output reads
   feature_mode: {enum: []}  # swm.models.features.MODES
   model_list: {type: array, items: {type: string}, minItems: 1, uniqueItems: true}
   model:
@@ -226,6 +237,8 @@ $defs:
         success_radius: {$ref: "#/$defs/env_fields/properties/success_radius"}
         models: {$ref: "#/$defs/model_list"}
         sweep: {$ref: "#/$defs/ablation_names"}  # the ablation table's models
+        variants: {$ref: "#/properties/evaluation/properties/diagnosis/properties/variants"}
+        styles: {$ref: "#/$defs/styles"}
     figure:  # the settings figures.CONFIG names for each figure
       type: object
       additionalProperties: false
@@ -238,6 +251,8 @@ $defs:
         transfer: {$ref: "#/properties/tables/properties/transfer"}
         eps_xy: {$ref: "#/properties/labels/properties/eps_xy"}  # the qualitative figure marks changes
         eps_yaw: {$ref: "#/properties/labels/properties/eps_yaw"}
+        variants: {$ref: "#/properties/evaluation/properties/diagnosis/properties/variants"}
+        styles: {$ref: "#/$defs/styles"}
     numbers:  # without objects: every N present; without fractions or ablation: no macros of that sweep
       type: object
       additionalProperties: false
