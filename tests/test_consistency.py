@@ -126,7 +126,8 @@ def test_nothing_tracked_points_outside_the_repository():
 
 
 def test_every_section_mark_of_the_config_is_a_section_of_the_definitions():
-    marks = set(re.findall(r"#([a-z][\w-]*)", (ROOT / "config.yaml").read_text()))  # a comment's "#" has a space
+    text = (ROOT / "config.yaml").read_text()
+    marks = set(re.findall(r"(?<!')#([a-z][\w-]*)", text))  # a comment's "#" has a space, a colour's a quote
     headings = re.findall(r"^## (.+)$", (ROOT / "docs/definitions.md").read_text(), flags=re.M)
     anchors = {re.sub(r"[^\w\- ]", "", h).strip().lower().replace(" ", "-") for h in headings}
     assert len(marks) > 5 and marks <= anchors, sorted(marks - anchors)

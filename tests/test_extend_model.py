@@ -111,7 +111,7 @@ def test_a_model_no_target_reads_is_named_in_a_warning(extended):
     warnings = [line for line in done.stderr.splitlines() if line.startswith("warning:")]
     assert warnings == [
         "warning: models.linear is trained by no target: no table or figure reads it (add it to a list of "
-        "config tables, or to what a table reads: swm/render/outputs.py)"
+        "config tables, or to what a table reads: swm/results/outputs.py)"
     ]
     assert not any(w.get("model") == "linear" for _, w in jobs_of(done.stdout))
 

@@ -1,4 +1,4 @@
-"""A new table is its module in swm/render/ declaring it (swm.render.outputs) and, for its
+"""A new table is its module in swm/render/ declaring it (swm.results.outputs) and, for its
 settings, its config entry: added to a copy of the finished smoke build, it plans its own job
 and the reproduction, which shows every table, and nothing else."""
 

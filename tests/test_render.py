@@ -38,7 +38,8 @@ from fixtures.metrics import (
 from swm.declared import DeclarationError
 from swm.errors import ArtifactError, PipelineError
 from swm import config as swm_config
-from swm.render import numbers, outputs, reads, tables
+from swm.render import numbers, tables
+from swm.results import outputs, reads
 from swm.results import quantities
 from swm.results.macros import expand
 from swm.results.latex import cell, integer, pm
@@ -132,7 +133,7 @@ def test_an_entry_that_does_not_fit_the_output_schema_is_named_with_its_module(m
     with pytest.raises(
         DeclarationError,
         match=r"^swm.render.tables: TABLES\['x'\] key config.k: 1 is not of type 'string'; Additional properties"
-        r" are not allowed \('reeds' was unexpected\) \(swm.render.outputs.OUTPUT_SCHEMA describes each field\)$",
+        r" are not allowed \('reeds' was unexpected\) \(swm.results.outputs.OUTPUT_SCHEMA describes each field\)$",
     ):
         outputs.check_declarations()
 

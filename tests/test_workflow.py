@@ -15,7 +15,7 @@ from snakemake.settings.types import MaxJobsPerTimespan
 
 from conftest import SMOKE, snakemake
 from swm.audit import timed
-from swm.render import outputs
+from swm.results import outputs
 from swm.results import verdicts
 
 DATA_OUTPUTS = [
@@ -322,7 +322,7 @@ def test_recorded_code_is_the_code_the_rule_is_keyed_on(smoke_project, study):
     from swm.verbs import VERBS
     from swm.config import model_spec
     from swm.models import family_module, training_modules
-    from swm.render import outputs
+    from swm.results import outputs
 
     def family(name):
         return family_module(model_spec(study, name)["kind"])

@@ -10,14 +10,14 @@ import sys
 
 from swm import config
 from swm.eval.kinds import metric_kinds
-from swm.render import outputs, reads
+from swm.results import outputs, reads
 from swm.results.lineage import SUFFIX as LINEAGE
 
 
 def patterns() -> list[str]:
     """Shell patterns of the timed artifacts: the files of a timed metric kind (its METRIC
     says so) and of plan time, and each table or macro file made from them (what it reads,
-    swm.render.reads)."""
+    swm.results.reads)."""
     kinds = {kind for kind, metric in metric_kinds().items() if metric["timed"]} | {"plantime"}
     study = config.load_study()
     shown = [

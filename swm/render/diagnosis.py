@@ -12,7 +12,8 @@ from typing import Callable
 import numpy as np
 
 from swm.errors import PipelineError
-from swm.render import outputs, style
+from swm.render import style
+from swm.results import outputs
 from swm.render.figures import horizon_band, series
 from swm.results.latex import fixed, row, tabular
 from swm.results.lineage import plain

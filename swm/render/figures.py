@@ -16,7 +16,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle
 
 from swm.errors import ArtifactError, PipelineError
-from swm.render import outputs, style
+from swm.render import style
+from swm.results import outputs
 from swm.results import verb
 from swm.results.latex import mean_std
 from swm.results.lineage import Lineage
@@ -370,7 +371,7 @@ def worldmodel(m: Metrics, cfg: dict):
     return fig
 
 
-# The paper's figures, in its order (swm.render.outputs); a figure's builder is the function of
+# The paper's figures, in its order (swm.results.outputs); a figure's builder is the function of
 # its name. A read of listed models names the roles a builder takes by position (``outputs.roles``).
 FIGURES = {
     "qualitative": {

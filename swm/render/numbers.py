@@ -16,7 +16,7 @@ from swm.results.lineage import Lineage
 from swm.results.load import load
 from swm.results.macros import Macros, compute
 
-# What the macros read (swm.render.outputs): the paper's, of the reproducible metrics, into
+# What the macros read (swm.results.outputs): the paper's, of the reproducible metrics, into
 # numbers.tex; the wall time per replanning step, which no rerun reproduces, into timing.tex.
 # What each set's macros are: workflow/reference/macros.yaml
 MACROS = {

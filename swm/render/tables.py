@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from swm.provenance import latex_header
-from swm.render import outputs
+from swm.results import outputs
 from swm.results import verb
 from swm.results.latex import cell, factor, fixed, integer_cell, row, table, tabular
 from swm.results.lineage import MEAN_STD, Cell, Lineage, operation, plain
@@ -127,7 +127,7 @@ def describe(m: Metrics, spread: bool = True) -> str:
 
 # ---------------------------------------------------------------- the tables
 
-# The paper's tables, in its order (swm.render.outputs); a table's builder is the function of
+# The paper's tables, in its order (swm.results.outputs); a table's builder is the function of
 # its name. A read of listed models names the roles a builder takes by position (``roles``).
 TABLES = {
     "headline": {"reads": [["onestep", ["sparse", "dense"]], ["efficiency", ["sparse", "dense"]]]},

@@ -20,8 +20,8 @@ from swm.declared import DeclarationError, literal
 from swm.errors import PipelineError
 from swm.eval.kinds import BUNDLE, OWN_JOB, check_jobs, config_slice, metric_kinds
 from swm.models import family_module, training_modules
-from swm.render import outputs as swm_outputs
-from swm.render import reads as swm_reads
+from swm.results import outputs as swm_outputs
+from swm.results import reads as swm_reads
 
 # parse only the modules that changed since the last run (swm.codegraph)
 codegraph.use_cache(".snakemake/swm/codegraph.json")
@@ -381,7 +381,7 @@ def evaluation_runs(kinds, seeds):
 
 
 def declared_inputs(reads):
-    """The metric files of resolved reads (swm.render.reads), sorted."""
+    """The metric files of resolved reads (swm.results.reads), sorted."""
     found = set()
     for kind, models, objects in reads:
         if (

@@ -1,5 +1,5 @@
 # Tables, figures and text macros, formatted from metric files only. What each reads and the
-# settings it takes are its module's declaration (swm.render.outputs); the planning metric
+# settings it takes are its module's declaration (swm.results.outputs); the planning metric
 # lists (PLANNING_METRICS, PLANTIME_METRICS, BESIDE_METRICS) come from plan.smk.
 
 from swm.results import macros as swm_macros

@@ -278,7 +278,7 @@ _read = {metric_model(path) for path in RENDERED_METRICS}
 for _name in swm_config.unread_models(config, _read):
     print(
         f"warning: models.{_name} is trained by no target: no table or figure reads it"
-        " (add it to a list of config tables, or to what a table reads: swm/render/outputs.py)",
+        " (add it to a list of config tables, or to what a table reads: swm/results/outputs.py)",
         file=sys.stderr,
     )
 

@@ -1,10 +1,10 @@
-"""What a declared output (``swm.render.outputs``) reads and the settings it takes, under a study config."""
+"""What a declared output (``swm.results.outputs``) reads and the settings it takes, under a study config."""
 
 from __future__ import annotations
 
 from swm.config import slice_for
 from swm.declared import DeclarationError
-from swm.render.outputs import DECLARATION, entry
+from swm.results.outputs import DECLARATION, entry
 
 REFERENCES = {"table": "tables", "figure": "figures", "macros": "macros"}
 NO_MODELS = ("qualitative",)  # kinds of one file per study, not per model
@@ -18,7 +18,7 @@ def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list
 
 
 def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
-    """``reads`` entries (``swm.render.outputs`` has their forms) under ``config``; ``what`` names them in errors."""
+    """``reads`` entries (``swm.results.outputs`` has their forms) under ``config``; ``what`` names them in errors."""
     out = []
     for read in declared_reads:
         if isinstance(read, str):
