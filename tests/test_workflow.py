@@ -235,19 +235,22 @@ def test_editing_the_sparse_module_reruns_sparse_jobs_only(smoke_project):
     assert {w.get("table") for rule, w in jobs if rule == "table"} == set(TABLES)  # every table shows sparse
 
 
+SPARSE = "lambda_s: 0.2, epochs: 15, style: {label: sparse, colour: '#1f77b4'}}"  # config.yaml's sparse entry, its end
+
+
 def test_changing_lambda_s_reruns_only_the_jobs_that_use_it(smoke_project):
-    path = smoke_project / "config.yaml"
-    original = path.read_text()
-    assert "lambda_s: 0.2, epochs: 15}" in original
-    path.write_text(original.replace("lambda_s: 0.2, epochs: 15}", "lambda_s: 0.3, epochs: 15}"))
-    try:
+    with edited(smoke_project / "config.yaml", SPARSE, SPARSE.replace("lambda_s: 0.2", "lambda_s: 0.3")):
         jobs = planned(smoke_project)
-    finally:
-        path.write_text(original)
     uses_it = {"sparse", "sparse_frac0.1", "sparse_frac0.25", "sparse_frac0.5"}  # the series retrains sparse's entry
     assert {w["model"] for rule, w in jobs if rule == "train"} == uses_it
     assert {w["model"] for rule, w in jobs if rule.startswith("evaluate") and "model" in w} == uses_it
     assert not any(rule.startswith(("generate", "split")) for rule, _ in jobs)
+
+
+def test_a_models_style_reruns_the_tables_and_figures_alone(smoke_project):
+    with edited(smoke_project / "config.yaml", SPARSE, SPARSE.replace("#1f77b4", "#1f77b5")):
+        jobs = planned_jobs(smoke_project)
+    assert jobs.keys() - {"reproduction", "all"} <= {"table", "figure"} and jobs["table"] > 0, jobs
 
 
 ENV = "swm/sim/env.py"
