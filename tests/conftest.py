@@ -100,6 +100,20 @@ def evaluated(project: Path, verb: str, checkpoint, data, cfg: dict, out) -> dic
     return json.loads((project / out).read_text())
 
 
+def scratch_package(tmp_path: Path, monkeypatch, package: str, **modules: str) -> Path:
+    """A scratch swm/PACKAGE/ holding ``modules`` (name -> source), where the declarations are read."""
+    from swm import codegraph
+
+    folder = tmp_path / "swm" / package
+    folder.mkdir(parents=True)
+    for path in (tmp_path / "swm" / "__init__.py", folder / "__init__.py"):
+        path.write_text("")
+    for name, source in modules.items():
+        (folder / f"{name}.py").write_text(source)
+    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
+    return folder
+
+
 def python_in(project: Path, code: str) -> subprocess.CompletedProcess:
     """``python -c CODE`` in ``project``, whose swm it imports (the current directory comes
     first on sys.path)."""

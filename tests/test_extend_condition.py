@@ -10,7 +10,7 @@ import shutil
 
 import pytest
 
-from conftest import SMOKE, copy_project, snakemake
+from conftest import SMOKE, copy_project, scratch_package, snakemake
 from swm import provenance
 from test_workflow import planned, planned_jobs
 
@@ -127,15 +127,10 @@ def test_the_types_are_what_the_controller_modules_declare(study):
 
 
 def test_a_declaration_that_breaks_the_contract_fails_naming_its_module(tmp_path, monkeypatch):
-    from swm import codegraph
     from swm.declared import DeclarationError
     from swm.plan import check_declarations
 
-    folder = tmp_path / "swm" / "plan"
-    folder.mkdir(parents=True)
-    for path in (tmp_path / "swm" / "__init__.py", folder / "__init__.py"):
-        path.write_text("")
-    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
+    folder = scratch_package(tmp_path, monkeypatch, "plan")
     declared = {"type": "still", "keys": {}, "required": [], "planning": [], "study": [], "threads": 1}
     (folder / "still.py").write_text(f"CONDITION_TYPE = { ({**declared, 'gpus': 1})!r}\n")
     with pytest.raises(

@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from conftest import SMOKE, python_in, snakemake, swm_cli
+from conftest import SMOKE, python_in, scratch_package, snakemake, swm_cli
 from swm.errors import PipelineError
 from test_workflow import planned
 
@@ -97,24 +97,13 @@ def test_the_toy_kind_runs_as_a_verb_and_as_a_job(extended):
     assert bad.returncode == 1 and re.search(r"--config of toykind key subset: .*most", bad.stderr), bad.stderr
 
 
-def package_with(tmp_path, monkeypatch, **modules: str):
-    """A scratch swm/eval/ holding ``modules`` (name -> source), where the declarations are read."""
-    from swm import codegraph
-
-    folder = tmp_path / "swm" / "eval"
-    folder.mkdir(parents=True)
-    for path in (tmp_path / "swm" / "__init__.py", folder / "__init__.py"):
-        path.write_text("")
-    for name, source in modules.items():
-        (folder / f"{name}.py").write_text(source)
-    monkeypatch.setattr(codegraph, "ROOT", tmp_path)
-
-
 def test_a_declaration_that_lacks_a_key_fails_naming_its_module(tmp_path, monkeypatch):
     from swm.declared import DeclarationError
     from swm.eval.kinds import check_declarations
 
-    package_with(tmp_path, monkeypatch, bad='METRIC = {"kind": "bad", "help": "h", "data": "split", "timd": True}\n')
+    scratch_package(
+        tmp_path, monkeypatch, "eval", bad='METRIC = {"kind": "bad", "help": "h", "data": "split", "timd": True}\n'
+    )
     with pytest.raises(
         DeclarationError,
         match=r"^swm\.eval\.bad: METRIC: 'fields' is a required property; Additional properties are not allowed"
