@@ -18,6 +18,7 @@ VERB_MODULE = {
     "figures": "swm.render.figures",
     "macros": "swm.render.numbers",
 }  # whose outputs come first
+OUTPUT_DEFAULTS = {"reads": [], "config": {}, "timed": False}  # what an entry that leaves a field out means
 
 
 OUTPUT_SCHEMA = {
@@ -31,7 +32,7 @@ OUTPUT_SCHEMA = {
                     {"type": "array", "minItems": 2, "maxItems": 3},
                 ]
             },
-            "default": [],
+            "default": OUTPUT_DEFAULTS["reads"],
             "description": "the metric files it reads, a list of `[KIND, MODELS]` or `[KIND, MODELS, OBJECTS]` (MODELS a"
             " list of names or a config source: a dotted key, or a name of `swm.config.DERIVED` whose dict's keys are"
             " the models; OBJECTS a config source, every N by default; planning kinds name conditions), or"
@@ -40,7 +41,7 @@ OUTPUT_SCHEMA = {
         "config": {
             "type": "object",
             "additionalProperties": {"type": "string"},
-            "default": {},
+            "default": OUTPUT_DEFAULTS["config"],
             "description": "the settings it takes that its records do not carry, `{KEY: SOURCE}` (`swm.config.slice_for`)",
         },
         "builder": {
@@ -49,7 +50,7 @@ OUTPUT_SCHEMA = {
         },
         "timed": {
             "type": "boolean",
-            "default": False,
+            "default": OUTPUT_DEFAULTS["timed"],
             "description": "a macro set of wall times, which no rerun reproduces",
         },
     },
@@ -58,7 +59,8 @@ OUTPUT_SCHEMA = {
 
 
 def declared(kind: str) -> dict[str, tuple[str, dict]]:
-    """``{name: (module, entry)}`` of every output of ``kind``, in order (see the module doc)."""
+    """``{name: (module, entry)}`` of every output of ``kind``, in order (see the module doc), each
+    entry with ``OUTPUT_DEFAULTS`` filled in."""
     folder = codegraph.module_path("swm.render").parent
     modules = [VERB_MODULE[kind], *sorted(f"swm.render.{p.stem}" for p in folder.glob("*.py") if p.stem != "__init__")]
     found: dict[str, tuple[str, dict]] = {}
@@ -66,7 +68,7 @@ def declared(kind: str) -> dict[str, tuple[str, dict]]:
         for name, entry in (literal(module, DECLARATION[kind]) or {}).items():
             if name in found:
                 raise DeclarationError(f"{module} and {found[name][0]} both declare {DECLARATION[kind]} {name!r}")
-            found[name] = (module, entry)
+            found[name] = (module, {**OUTPUT_DEFAULTS, **entry})
     return found
 
 

@@ -14,7 +14,7 @@ STYLED = ("tables", "figures")  # the outputs that show models
 def reads(kind: str, name: str, config: dict) -> list[tuple[str, list[str], list[int]]]:
     """The (metric kind, models or planning conditions, object counts) an output reads, references followed."""
     module, found = entry(kind, name)
-    return resolve(found.get("reads", []), config, f"{module}.{DECLARATION[kind]}[{name!r}]")
+    return resolve(found["reads"], config, f"{module}.{DECLARATION[kind]}[{name!r}]")
 
 
 def resolve(declared_reads: list, config: dict, what: str) -> list[tuple[str, list[str], list[int]]]:
@@ -45,7 +45,7 @@ def config_of(kind: str, name: str, config: dict) -> dict:
     """The settings an output takes (its --config), from the study config; a table's or figure's
     also the ``styles`` config ``models`` gives (``swm.render.registry``)."""
     module, found = entry(kind, name)
-    settings = slice_for(config, found.get("config", {}), f"{module}.{DECLARATION[kind]}[{name!r}]")
+    settings = slice_for(config, found["config"], f"{module}.{DECLARATION[kind]}[{name!r}]")
     if kind not in STYLED:
         return settings
     return {**settings, "styles": {model: spec["style"] for model, spec in config["models"].items() if "style" in spec}}

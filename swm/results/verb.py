@@ -47,10 +47,10 @@ def arguments(
 
 def settings(what: str, entry: dict, cfg: dict) -> dict:
     """The settings an output's declaration names (the render outputs' ``config``), from --config."""
-    missing = [key for key in entry.get("config", {}) if key not in cfg]
+    missing = [key for key in entry["config"] if key not in cfg]
     if missing:
         raise PipelineError(f"{what}: --config needs {', '.join(missing)}")
-    return {key: cfg[key] for key in entry.get("config", {})}
+    return {key: cfg[key] for key in entry["config"]}
 
 
 def recorded(args: dict) -> dict:

@@ -25,9 +25,7 @@ PLANNING_TABLES = [
     if all(kind == "planning" for kind, _, _ in swm_reads.reads("tables", name, config))
 ]
 # numbers.tex reads the macro sets of reproducible metrics; timing.tex the timed ones
-TIMED_SETS = [
-    n for n, (_, e) in swm_outputs.declared("macros").items() if e.get("timed")
-]
+TIMED_SETS = [n for n, (_, e) in swm_outputs.declared("macros").items() if e["timed"]]
 NUMBERS_INPUTS = sorted(
     {
         p
