@@ -98,6 +98,11 @@ CLAIMS = [
         "decide": "about 12 seeds",
         "margins": {"10 %": "undecided", "30 %": "reproduced"},
         "cause": None,
+        "check": "value",  # one of a number, so the forest plot has a row of it at each N
+        "detail": {
+            "3": {"ours": 0.31, "interval": [0.18, 0.52], "paper": 0.4, "target": [0.32, 0.5]},
+            "5": {"ours": 0.45, "interval": [0.41, 0.49], "paper": 0.4, "target": [0.32, 0.5]},
+        },
     },
 ]
 STEADY = {"leave_one_out": {"agree": 3, "of": 3, "verdicts": {}}, "paper_seeds": None, "upright": None}
@@ -171,6 +176,8 @@ def reproduce(
         "tables/claims.tex",
         "--claims-timed",
         "tables/claims_timed.tex",
+        "--forest",
+        "figures/forest.pdf",
         "--comparison",
         "tables/comparison.tex",
         "--robustness",
@@ -229,6 +236,7 @@ def project(tmp_path_factory) -> Path:
         "results/robustness.json",
     ]
     swm_cli(root, "robustness", *robustness, "--config", "{}")
+    swm_cli(root, "forest", "--claims", "results/claims.json", "--out", "figures/forest.pdf", "--config", "{}")
     reproduce(root)
     return root
 
@@ -301,7 +309,7 @@ def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
         *TABLES,
         "tables/comparison.tex",
     ]
-    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == FIGURES
+    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == ["figures/forest.pdf", *FIGURES]
     text = pdftotext(project / "reports/reproduction.pdf")
     assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
     contents = pdftotext(project / "reports/reproduction.pdf", 2)
@@ -325,6 +333,7 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
         "results/claims.json",
         "tables/claims.tex",
         "tables/claims_timed.tex",
+        "figures/forest.pdf",
         "results/robustness.json",
         "tables/robustness.tex",
         "tables/comparison.tex",
@@ -598,3 +607,20 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     png = tmp_path / "report.png"
     shot = chromium(report.as_uri(), f"--screenshot={png}", "--window-size=1400,1000")
     assert shot.returncode == 0 and png.read_bytes().startswith(b"\x89PNG") and png.stat().st_size > 20_000
+
+
+def test_the_forest_plot_has_a_row_per_claim_of_a_number_and_count_by_section():
+    from swm.reproduction import forest
+
+    claims = [
+        {"id": "C1", "check": "value", "section": "App. C (efficiency)", "verdict": "reproduced", "detail": {}},
+        {"id": "C2", "check": "ordering", "section": "Abstract", "verdict": "undecided", "detail": {}},
+        *CLAIMS,
+        {**CLAIMS[-1], "id": "C9", "section": "Sec. IV (method)"},
+    ]
+    claims[0]["detail"] = {"3": {"ours": 2.0, "interval": [1.0, 4.0], "paper": 4.0, "target": [3.2, 5.0]}}
+    rows = forest.rows(claims)
+    assert list(rows) == ["Rollouts", "Sec. IV (method)", "App. C (efficiency)"]  # an unnumbered part leads
+    assert rows["App. C (efficiency)"] == [("C1", "reproduced", 0.5, [0.25, 1.0], [0.8, 1.25])]
+    assert [label for label, *_ in rows["Rollouts"]] == ["C06 N=3", "C06 N=5"]
+    assert forest.section_order("Sec. IX (limitations)") > forest.section_order("Sec. VIII (planning)")

@@ -19,7 +19,14 @@ from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
 from swm.results import verb
 from swm.verb import Contract
-from swm.results.verdicts import DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS  # VERDICTS: the front page's order
+from swm.results.verdicts import (
+    COLOURS,
+    DECISIVE,
+    EARLIER,
+    NOT_RUN,
+    UNDECIDED,
+    VERDICTS,
+)  # VERDICTS: the front page's order
 from swm.reproduction import policy
 from swm.results.load import tex_escape
 
@@ -34,6 +41,7 @@ ARGUMENTS = verb.arguments(
     claims="results/claims.json (the verdict counts and the correction of the front page, the HTML's rows)",
     claims_table="tables/claims.tex (the longtable of the claims)",
     claims_timed="tables/claims_timed.tex (the claims of wall time, judged on this build's timings)",
+    forest="figures/forest.pdf (the forest plot of the claims of a number)",
     comparison="tables/comparison.tex (the paper's numbers beside ours)",
     robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
     robustness_table="tables/robustness.tex (how sure each verdict is)",
@@ -240,6 +248,17 @@ figures & \ReproFigures \\
 """
 
 
+FOREST = r"""\begin{{figure}}[p]
+\centering
+\includegraphics[width=\linewidth,height=0.92\textheight,keepaspectratio]{{{path}}}
+\caption{{Every claim of a number (a value, a range or a ratio), per object count: our estimate (dot) and
+its interval (line), the paper's number (the line at 1) and the band the margin allows around it (grey), each as
+a fraction of the paper's number, one panel per section of the paper; the colour is the verdict.}}
+\end{{figure}}
+\clearpage
+"""
+
+
 def document(prov: dict, macros: dict, args, tables: list[str], figures: list[str]) -> str:
     def set_table(path: str) -> str:
         return f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\input{{{path}}}\n"
@@ -266,6 +285,7 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         "\\section{The paper's claims}\n",
         f"\\input{{{args.claims_table}}}\n",
         f"\\input{{{args.claims_timed}}}\n\\clearpage\n",
+        FOREST.format(path=args.forest),
         "\\section{How sure each verdict is}\n",
         f"\\input{{{args.robustness_table}}}\n\\clearpage\n",
         "\\section{Tables}\n",
@@ -320,23 +340,25 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
 
 # The report's landing page sets its description in a narrow column (Tailwind's max-w-lg):
 # the column holding the claims is widened, and each verdict has a colour.
-HTML_STYLE = """<style>
+HTML_STYLE = (
+    """<style>
 .prose:has(div.swm-claims) { max-width: 72rem; }
 div.swm-claims p.counts span { margin-right: 1.2em; white-space: nowrap; }
 div.swm-claims details { border-bottom: 1px solid #e5e7eb; padding: 0.25em 0; }
 div.swm-claims summary { display: grid; grid-template-columns: 3.2em 11em 5.5em 1fr; gap: 0.6em; cursor: pointer; }
 div.swm-claims .verdict { font-weight: 600; }
-div.swm-claims .verdict-reproduced .verdict { color: #15803d; }
-div.swm-claims .verdict-reproduced-in-direction-only .verdict { color: #a16207; }
-div.swm-claims .verdict-undecided .verdict { color: #1d4ed8; }
-div.swm-claims .verdict-not-reproduced .verdict { color: #b91c1c; }
-div.swm-claims .verdict-not-run .verdict { color: #6b7280; }
-div.swm-claims .not-robust { color: #b91c1c; }
+"""
+    + "".join(
+        f"div.swm-claims .verdict-{verdict.replace(' ', '-')} .verdict {{ color: {colour}; }}\n"
+        for verdict, colour in COLOURS.items()
+    )
+    + """div.swm-claims .not-robust { color: #b91c1c; }
 div.swm-claims dl { display: grid; grid-template-columns: 9em 1fr; gap: 0.2em 0.8em; margin: 0.4em 0 0.6em 3.8em; }
 div.swm-claims dt { color: #6b7280; }
 div.swm-claims dd { margin: 0; overflow-wrap: anywhere; }
 </style>
 """
+)
 # shown on demand, in this order ("to decide": an undecided claim's "decide"; "p": its p-values)
 DETAILS = ("section", "paper", "ours", "to decide", "p", "other margins", "on_paper", "cause", "moved by")
 
@@ -399,7 +421,7 @@ def claims_html(
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    read = ("claims", "claims_table", "claims_timed", "robustness", "robustness_table", "comparison")
+    read = ("claims", "claims_table", "claims_timed", "forest", "robustness", "robustness_table", "comparison")
     prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
     counts, claims, correction, margin = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))

@@ -7,6 +7,13 @@ VERDICTS = (REPRODUCED, DIRECTION, UNDECIDED, NOT_REPRODUCED, NOT_RUN)  # the or
 # a claim over several N (or parts) takes the worst: one N's miss is the claim's, one N undecided leaves it so
 WORST = (REPRODUCED, UNDECIDED, DIRECTION, NOT_REPRODUCED, NOT_RUN)
 DECISIVE = (REPRODUCED, DIRECTION, NOT_REPRODUCED)
+COLOURS = {  # of each verdict, in the HTML report and the forest plot
+    REPRODUCED: "#15803d",
+    DIRECTION: "#a16207",
+    UNDECIDED: "#1d4ed8",
+    NOT_REPRODUCED: "#b91c1c",
+    NOT_RUN: "#6b7280",
+}
 # an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
 EARLIER = {
     "holds": REPRODUCED,

@@ -193,6 +193,33 @@ rule robustness:
         " --out {output.tex} --json {output.json} --config '{{}}' > {log} 2>&1"
 
 
+# The forest plot of the claims of a number: ours, its interval, the paper's and the margin.
+rule forest:
+    input:
+        claims="results/claims.json",
+    output:
+        pdf=report(
+            "figures/forest.pdf", caption="../report/forest.rst", category="Claims and reproduction"
+        ),
+        png="figures/forest.png",
+    log:
+        log_path("render", "forest"),
+    benchmark:
+        bench_path("render", "forest")
+    group:
+        "render"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code_param("forest"),
+    shell:
+        "python -m swm forest --claims {input.claims} --out {output.pdf} --config '{{}}' > {log} 2>&1"
+
+
 # The reproduction document: every declared table and figure in their order (a table or
 # figure added to a module appears in it with no edit here), the comparison and the claims
 # behind a front page, compiled with pdflatex; and the claims
@@ -213,6 +240,7 @@ rule reproduction:
         claims="results/claims.json",
         claims_table="tables/claims.tex",
         claims_timed="tables/claims_timed.tex",
+        forest="figures/forest.pdf",
         robustness="results/robustness.json",
         robustness_table="tables/robustness.tex",
         macros=["tables/numbers.tex", "tables/timing.tex"],
@@ -247,6 +275,7 @@ rule reproduction:
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
         " --claims {input.claims} --claims-table {input.claims_table} --claims-timed {input.claims_timed}"
+        " --forest {input.forest}"
         " --comparison {input.comparison}"
         " --robustness {input.robustness} --robustness-table {input.robustness_table}"
         " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"

@@ -306,6 +306,9 @@ $defs:
       properties:
         condition: {$ref: "#/$defs/condition"}
         threads: {$ref: "#/$defs/count"}
+    forest:  # none: it plots results/claims.json as it is
+      type: object
+      additionalProperties: false
     robustness:  # nothing: the claims file and the reference builds say everything it needs
       type: object
       additionalProperties: false
