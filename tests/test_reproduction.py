@@ -178,6 +178,8 @@ def reproduce(
         "tables/claims_timed.tex",
         "--forest",
         "figures/forest.pdf",
+        "--heatmap",
+        "figures/robustness.pdf",
         "--comparison",
         "tables/comparison.tex",
         "--robustness",
@@ -237,6 +239,9 @@ def project(tmp_path_factory) -> Path:
     ]
     swm_cli(root, "robustness", *robustness, "--config", "{}")
     swm_cli(root, "forest", "--claims", "results/claims.json", "--out", "figures/forest.pdf", "--config", "{}")
+    swm_cli(
+        root, "heatmap", "--robustness", "results/robustness.json", "--out", "figures/robustness.pdf", "--config", "{}"
+    )
     reproduce(root)
     return root
 
@@ -309,7 +314,11 @@ def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
         *TABLES,
         "tables/comparison.tex",
     ]
-    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == ["figures/forest.pdf", *FIGURES]
+    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == [
+        "figures/forest.pdf",
+        "figures/robustness.pdf",
+        *FIGURES,
+    ]
     text = pdftotext(project / "reports/reproduction.pdf")
     assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
     contents = pdftotext(project / "reports/reproduction.pdf", 2)
@@ -334,6 +343,7 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
         "tables/claims.tex",
         "tables/claims_timed.tex",
         "figures/forest.pdf",
+        "figures/robustness.pdf",
         "results/robustness.json",
         "tables/robustness.tex",
         "tables/comparison.tex",
@@ -624,3 +634,24 @@ def test_the_forest_plot_has_a_row_per_claim_of_a_number_and_count_by_section():
     assert rows["App. C (efficiency)"] == [("C1", "reproduced", 0.5, [0.25, 1.0], [0.8, 1.25])]
     assert [label for label, *_ in rows["Rollouts"]] == ["C06 N=3", "C06 N=5"]
     assert forest.section_order("Sec. IX (limitations)") > forest.section_order("Sec. VIII (planning)")
+
+
+def test_the_heat_map_colours_each_axis_by_its_verdict_and_names_a_split_of_the_seeds():
+    from swm.reproduction import heatmap
+
+    claim = {
+        "id": "C1",
+        "verdict": "reproduced",
+        "axes": {"one seed out": {"agree": 2, "of": 3}, "upright yaw": "not reproduced", "MuJoCo 4.1.0": None},
+    }
+    row = heatmap.cells(claim, ["one seed out", "upright yaw", "MuJoCo 4.1.0", "ten seeds"])
+    colours = verdicts.COLOURS
+    assert row == [
+        (colours["reproduced"], ""),
+        (heatmap.SPLIT, "2/3"),
+        (colours["not reproduced"], ""),
+        (heatmap.ABSENT, ""),
+        (heatmap.ABSENT, ""),
+    ]
+    agreed = heatmap.cells({**claim, "axes": {"one seed out": {"agree": 3, "of": 3}}}, ["one seed out"])
+    assert agreed[1] == (colours["reproduced"], "")

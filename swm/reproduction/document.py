@@ -42,6 +42,7 @@ ARGUMENTS = verb.arguments(
     claims_table="tables/claims.tex (the longtable of the claims)",
     claims_timed="tables/claims_timed.tex (the claims of wall time, judged on this build's timings)",
     forest="figures/forest.pdf (the forest plot of the claims of a number)",
+    heatmap="figures/robustness.pdf (every claim's verdict along each robustness axis)",
     comparison="tables/comparison.tex (the paper's numbers beside ours)",
     robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
     robustness_table="tables/robustness.tex (how sure each verdict is)",
@@ -259,6 +260,17 @@ a fraction of the paper's number, one panel per section of the paper; the colour
 """
 
 
+HEATMAP = r"""\begin{{figure}}[p]
+\centering
+\includegraphics[width=\linewidth,height=0.92\textheight,keepaspectratio]{{{path}}}
+\caption{{Every claim's verdict as built and along each robustness axis (a seed left out, another build, upright
+boxes), coloured by the verdict; a cell of the seeds left out is grey, with the share that agrees, when they do not
+all agree with the verdict as built.}}
+\end{{figure}}
+\clearpage
+"""
+
+
 def document(prov: dict, macros: dict, args, tables: list[str], figures: list[str]) -> str:
     def set_table(path: str) -> str:
         return f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\input{{{path}}}\n"
@@ -288,6 +300,7 @@ def document(prov: dict, macros: dict, args, tables: list[str], figures: list[st
         FOREST.format(path=args.forest),
         "\\section{How sure each verdict is}\n",
         f"\\input{{{args.robustness_table}}}\n\\clearpage\n",
+        HEATMAP.format(path=args.heatmap),
         "\\section{Tables}\n",
         *map(set_table, tables),
         "\\clearpage\n\\section{The paper's numbers beside ours}\n",
@@ -421,7 +434,16 @@ def claims_html(
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    read = ("claims", "claims_table", "claims_timed", "forest", "robustness", "robustness_table", "comparison")
+    read = (
+        "claims",
+        "claims_table",
+        "claims_timed",
+        "forest",
+        "robustness",
+        "robustness_table",
+        "heatmap",
+        "comparison",
+    )
     prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
     counts, claims, correction, margin = read_claims(args.claims)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))

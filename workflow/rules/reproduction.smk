@@ -199,7 +199,9 @@ rule forest:
         claims="results/claims.json",
     output:
         pdf=report(
-            "figures/forest.pdf", caption="../report/forest.rst", category="Claims and reproduction"
+            "figures/forest.pdf",
+            caption="../report/forest.rst",
+            category="Claims and reproduction",
         ),
         png="figures/forest.png",
     log:
@@ -218,6 +220,35 @@ rule forest:
         code=code_param("forest"),
     shell:
         "python -m swm forest --claims {input.claims} --out {output.pdf} --config '{{}}' > {log} 2>&1"
+
+
+# The robustness axes as a picture: every claim's verdict on each axis.
+rule heatmap:
+    input:
+        robustness="results/robustness.json",
+    output:
+        pdf=report(
+            "figures/robustness.pdf",
+            caption="../report/heatmap.rst",
+            category="Claims and reproduction",
+        ),
+        png="figures/robustness.png",
+    log:
+        log_path("render", "heatmap"),
+    benchmark:
+        bench_path("render", "heatmap")
+    group:
+        "render"
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    params:
+        code=code_param("heatmap"),
+    shell:
+        "python -m swm heatmap --robustness {input.robustness} --out {output.pdf} --config '{{}}' > {log} 2>&1"
 
 
 # The reproduction document: every declared table and figure in their order (a table or
@@ -241,6 +272,7 @@ rule reproduction:
         claims_table="tables/claims.tex",
         claims_timed="tables/claims_timed.tex",
         forest="figures/forest.pdf",
+        heatmap="figures/robustness.pdf",
         robustness="results/robustness.json",
         robustness_table="tables/robustness.tex",
         macros=["tables/numbers.tex", "tables/timing.tex"],
@@ -275,7 +307,7 @@ rule reproduction:
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
         " --claims {input.claims} --claims-table {input.claims_table} --claims-timed {input.claims_timed}"
-        " --forest {input.forest}"
+        " --forest {input.forest} --heatmap {input.heatmap}"
         " --comparison {input.comparison}"
         " --robustness {input.robustness} --robustness-table {input.robustness_table}"
         " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"

@@ -309,6 +309,9 @@ $defs:
     forest:  # none: it plots results/claims.json as it is
       type: object
       additionalProperties: false
+    heatmap:  # none: it draws results/robustness.json as it is
+      type: object
+      additionalProperties: false
     robustness:  # nothing: the claims file and the reference builds say everything it needs
       type: object
       additionalProperties: false

@@ -1,0 +1,92 @@
+"""Verb `heatmap`: the robustness axes as a picture, every claim against every axis.
+
+A row is a claim, a column its verdict as built and then under each axis of
+results/robustness.json (a seed left out, another build, upright boxes), coloured by that
+verdict. A cell of the seeds left out is coloured when every such build agrees with the
+verdict as built, and grey with the share that agrees when they do not.
+"""
+
+from __future__ import annotations
+
+import math
+
+from matplotlib.colors import to_rgb
+from matplotlib.patches import Patch
+
+from swm.errors import PipelineError
+from swm.io import read_json
+from swm.results import figure, verb
+from swm.results.verdicts import COLOURS, VERDICTS
+from swm.verb import Contract
+
+AS_BUILT = "as built"
+SPLIT = "#d1d5db"  # the seeds left out do not agree
+ABSENT = "#ffffff"  # the axis did not judge the claim
+PANELS = 2  # side by side, so that the claims fit one page
+
+
+def cells(claim: dict, axes: list[str]) -> list[tuple[str, str]]:
+    """(colour, text) of a claim's row: its verdict as built, then under each axis."""
+    row = [(COLOURS[claim["verdict"]], "")]
+    for axis in axes:
+        found = claim["axes"].get(axis)
+        if isinstance(found, dict):  # the seeds left out: how many agree
+            agree = found["agree"] == found["of"]
+            row.append(
+                (COLOURS[claim["verdict"]] if agree else SPLIT, "" if agree else f"{found['agree']}/{found['of']}")
+            )
+        else:
+            row.append((COLOURS.get(found, ABSENT), ""))
+    return row
+
+
+def plot(claims: list[dict]):
+    axes = list(dict.fromkeys(axis for c in claims for axis in c["axes"]))
+    columns = [AS_BUILT, *axes]
+    per_panel = math.ceil(len(claims) / PANELS)
+    fig = figure.figure(figure.TEXT_WIDTH, 0.9 + 0.105 * per_panel)
+    panels = fig.subplots(1, PANELS)
+    for ax, first in zip(panels, range(0, len(claims), per_panel)):
+        shown = claims[first : first + per_panel]
+        rows = [cells(c, axes) for c in shown]
+        ax.imshow([[to_rgb(colour) for colour, _ in row] for row in rows], aspect="auto", interpolation="nearest")
+        for y, row in enumerate(rows):
+            for x, (_, text) in enumerate(row):
+                ax.text(x, y, text, ha="center", va="center", fontsize=5)
+        ax.set_yticks(range(len(shown)), [c["id"] for c in shown], fontsize=5.5)
+        ax.set_xticks(range(len(columns)), columns, fontsize=6, rotation=30, ha="left")
+        ax.xaxis.tick_top()
+        ax.set_xticks([x - 0.5 for x in range(1, len(columns))], minor=True)
+        ax.set_yticks([y - 0.5 for y in range(1, len(shown))], minor=True)
+        ax.grid(which="minor", color="white", linewidth=0.5)
+        ax.tick_params(which="both", length=0)
+        for side in ax.spines.values():
+            side.set_visible(False)
+    used = {c["verdict"] for c in claims} | {v for c in claims for v in c["axes"].values() if isinstance(v, str)}
+    handles = [Patch(color=COLOURS[v], label=v) for v in VERDICTS if v in used]
+    handles += [Patch(color=SPLIT, label="the seeds left out disagree (share agreeing)")]
+    handles += [Patch(facecolor=ABSENT, edgecolor="#9ca3af", label="not judged on this axis")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=6, frameon=False)
+    return fig
+
+
+def rendered(args: dict, cfg: dict, prov: verb.Provenance):
+    document = read_json(args["robustness"], required=("kind", "claims"))
+    if not document["claims"]:
+        raise PipelineError(f"{args['robustness']}: no claims to draw")
+    return plot(document["claims"]), len(document["claims"]), prov()
+
+
+def main(job) -> None:
+    fig, count, prov = verb.run(job, rendered, "robustness")
+    png = figure.save(fig, job.args.out, "The robustness axes of the claims", prov)
+    verb.report(job, f"{count} claims", f"{job.args.out}, {png}")
+
+
+ARGUMENTS = verb.arguments(
+    files=None,
+    robustness="each claim's verdict along the robustness axes, results/robustness.json",
+    out="PDF to write; the PNG goes beside it",
+    config="JSON: {}",
+)
+CONTRACT = Contract(ARGUMENTS, main)  # no rebuild: it records no lineage of its numbers
