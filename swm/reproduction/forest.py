@@ -43,14 +43,13 @@ def rows(claims: list[dict]) -> dict[str, list[tuple]]:
     for c in claims:
         if c.get("check") not in PLOTTED:
             continue
-        for n, at in sorted(
-            ((k, v) for k, v in (c.get("detail") or {}).items() if k.isdigit()), key=lambda kv: int(kv[0])
-        ):
+        per_n = sorted(((int(k), v) for k, v in (c.get("detail") or {}).items() if k.isdigit()))
+        for n, at in per_n:
             paper = at.get("paper")
             if not isinstance(paper, (int, float)) or paper <= 0 or "interval" not in at:
                 continue  # a claim of zero is judged against its contrast, not relative to the paper
             relative = [value / paper for value in (at["ours"], *at["interval"], *at["target"])]
-            label = f"{c['id']} N={n}" if len([k for k in c["detail"] if k.isdigit()]) > 1 else c["id"]
+            label = f"{c['id']} N={n}" if len(per_n) > 1 else c["id"]
             found.setdefault(c["section"], []).append((label, c["verdict"], relative[0], relative[1:3], relative[3:]))
     return dict(sorted(found.items(), key=lambda item: section_order(item[0])))
 
