@@ -194,6 +194,8 @@ def test_every_job_of_the_paper_dag_passes_a_config_its_verb_accepts(tmp_path):
         "compare",
         "claims",
         "robustness",
+        "forest",
+        "heatmap",
         "reproduction",
         "plan",
         "planstats",

@@ -64,7 +64,8 @@ def extended(smoke_project, tmp_path_factory):
 
 # what reads every planning metric, so gains the new condition: Table IV and the per-seed
 # table (its inputs, though it shows learned conditions only), the macros, plan time, and
-# what reads them (the paper comparison, the claims and how sure each verdict is, the report)
+# what reads them (the paper comparison, the claims and how sure each verdict is, their
+# pictures, the report)
 READERS = {
     ("table", (("table", "planning"),)),
     ("table", (("table", "planseed"),)),
@@ -73,6 +74,8 @@ READERS = {
     ("compare", ()),
     ("claims", ()),
     ("robustness", ()),
+    ("forest", ()),
+    ("heatmap", ()),
     ("reproduction", ()),
     ("all", ()),
 }

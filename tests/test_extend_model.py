@@ -82,11 +82,14 @@ def test_a_new_family_plans_its_jobs_and_the_tables_that_gain_it_only(extended):
         ("evaluate", "linear"),
     }
     assert [w["table"] for rule, w in jobs if rule == "table"] == ["ladder"]
-    # the macros, the comparison and the claims read the ladder's metrics; the report every table
+    # the macros, the comparison and the claims read the ladder's metrics; the report every table;
+    # the pictures of the verdicts follow the claims
     assert sorted(rule for rule, _ in jobs if rule not in ("train", "evaluate", "table")) == [
         "all",
         "claims",
         "compare",
+        "forest",
+        "heatmap",
         "numbers",
         "reproduction",
         "robustness",
