@@ -96,7 +96,7 @@ def render_rows(
                 line.text = cause
         elif outcome.verdict == verdicts.NOT_RUN:
             with below(m, name, "not run", body) as line:  # the table names what is absent; the JSON also what is there
-                line.text = plain_tex(outcome.detail["why"].split(" (have ")[0].removeprefix("claims: "))
+                line.text = plain_tex(absent(outcome.detail))
         elif outcome.verdict == verdicts.UNDECIDED and outcome.decide:
             with below(m, name, "to decide", body) as line:
                 line.text = plain_tex(outcome.decide)
@@ -136,6 +136,16 @@ def json_safe(value):
     return value
 
 
+def absent(detail: dict) -> str:
+    """What a claim not run lacks, as its table says it (the JSON's ``why`` also says what is there)."""
+    return detail["why"].split(" (have ")[0].removeprefix("claims: ")
+
+
+def under(what: str, text: str, span: int = 6, width: float = 0.86) -> str:
+    """The cell under a claim's row, across the ``span`` columns after its id: ``what:`` and the text."""
+    return f"\\multicolumn{{{span}}}{{p{{{width}\\linewidth}}}}{{\\emph{{{what}:}} {text}}}"
+
+
 @dataclass
 class Line:
     text: str = ""  # set by the ``with below(...)`` block
@@ -152,7 +162,7 @@ def below(m: Metrics, claim: str, what: str, body: list[str]) -> Iterator[Line]:
     line = Line()
     with m.lineage.cell(claim, what, op) as found:
         yield line
-        found.text = f"\\multicolumn{{6}}{{p{{0.86\\linewidth}}}}{{\\emph{{{what}:}} {line.text}}}"
+        found.text = under(what, line.text)
     body.append(row(m.lineage.row(claim, ["", found])))
 
 

@@ -196,6 +196,16 @@ def short(table: str) -> str:
     return table.split(" (")[0]
 
 
+def key(table: str) -> str:
+    """'Table I (headline)' -> 'tableiheadline': its label, and the name the document sets it by."""
+    return "".join(c for c in table.lower() if c.isalnum())
+
+
+# Each paper table is set as \swmcompared{key}{table}: as it is where the file is input alone;
+# the reproduction document defines it to keep each table for the part of the paper it belongs to.
+SET_AS = "\\providecommand{\\swmcompared}[2]{#2}"
+
+
 def shown(m: Metrics, name: str, cell: Compared, yaw: bool) -> list:
     """The row ``name``: quantity, N, paper, ours, ours unwrapped (with yaw), ours - paper, with lineage."""
     bare = numbers.FORMATS[cell.fmt][0] if cell.fmt else (lambda x: fixed(x, cell.digits))
@@ -224,7 +234,7 @@ def shown(m: Metrics, name: str, cell: Compared, yaw: bool) -> list:
 
 def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[int], prov: dict, m: Metrics) -> str:
     """The comparison tables, each cell in ``m``'s lineage as row ``Table I: sparse F1, N=3``."""
-    out = [latex_header(prov)]
+    out = [latex_header(prov), SET_AS]
     for group in groups:
         items = [c for c in cells if c.table == group["table"]]
         seeds, note = seeds_of(group, all_seeds), group.get("note")
@@ -242,13 +252,13 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
             + (f"; yaw error wrapped, and for $L_2$ also unwrapped, {UNWRAPPED_NOTE[kind(group)]})" if yaw else ")")
             + (f"; {note}." if note else ".")
         )
-        label = "tab:compare-" + "".join(c for c in short(group["table"]).lower() if c.isalnum())
+        label = f"tab:compare-{key(group['table'])}"
         body = [
             row(shown(m, f"{short(c.table)}: {plain(c.label)}, N={'all' if c.n is None else c.n}", c, yaw))
             for c in items
         ]
         columns = tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body)
-        out.append(table(columns, caption, label, size="\\scriptsize"))
+        out.append(f"\\swmcompared{{{key(group['table'])}}}{{%\n" + table(columns, caption, label, size="\\scriptsize") + "}")
     return "\n".join(out)
 
 

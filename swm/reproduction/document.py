@@ -4,9 +4,7 @@ for the report's landing page (`workflow/report/`)."""
 
 from __future__ import annotations
 
-import hashlib
 import html
-import json
 import os
 import re
 import shutil
@@ -17,38 +15,32 @@ from pathlib import Path
 from swm.errors import ArtifactError, PipelineError
 from swm.io import atomic_path, read_json, write_text
 from swm.provenance import Job, html_comment, latex_header, one_line
-from swm.results import verb
+from swm.results import parts as paper_parts, verb
 from swm.verb import Contract
-from swm.results.verdicts import (
-    COLOURS,
-    DECISIVE,
-    EARLIER,
-    NOT_RUN,
-    UNDECIDED,
-    VERDICTS,
-)  # VERDICTS: the front page's order
-from swm.reproduction import policy
+from swm.results.verdicts import COLOURS, DECISIVE, EARLIER, NOT_RUN, UNDECIDED, VERDICTS
+from swm.reproduction import front, policy, sections
+from swm.reproduction.compare import read_paper
 from swm.results.load import tex_escape
 
-TITLE = "Modeling What Changes: Sparse, Residual World Models for Object-Centric Manipulation"
 MAX_PASSES = 4  # pdflatex runs: twice (the contents), then while LaTeX asks for a rerun (longtable widths)
 SOURCE_DATE = {"SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1"}  # for anything that reads the date
 PDFLATEX_OPTIONS = ("-interaction=nonstopmode", "-halt-on-error", "-file-line-error")  # one line per error
 
 
 ARGUMENTS = verb.arguments(
-    files=("documents", "the tables (.tex) and figures (.pdf) to set, in order"),
-    claims="results/claims.json (the verdict counts and the correction of the front page, the HTML's rows)",
-    claims_table="tables/claims.tex (the longtable of the claims)",
-    claims_timed="tables/claims_timed.tex (the claims of wall time, judged on this build's timings)",
+    files=("documents", "the tables (.tex) and figures (.pdf) to set, each where its part shows it"),
+    parts="workflow/reference/parts.yaml (the report's sections in the paper's order, what each shows)",
+    paper="workflow/reference/paper.yaml (the names of the paper's tables the comparison sets)",
+    claims="results/claims.json (the verdicts, their counts and the correction)",
+    claims_timed="results/claims_timed.json (the claims of wall time, judged on this build's timings)",
     forest="figures/forest.pdf (the forest plot of the claims of a number)",
     heatmap="figures/robustness.pdf (every claim's verdict along each robustness axis)",
-    comparison="tables/comparison.tex (the paper's numbers beside ours)",
-    robustness="results/robustness.json (how many verdicts are robust, for the front page and the HTML)",
-    robustness_table="tables/robustness.tex (how sure each verdict is)",
+    comparison="tables/comparison.tex (the paper's numbers beside ours, a table per paper table)",
+    robustness="results/robustness.json (how sure each verdict is)",
+    lock="requirements.lock (the environment page 1 names)",
     macros=("macro files to input in the preamble", "+"),
     tex="the generated LaTeX document to write",
-    html="the claims table as HTML to write",
+    html="the claims as HTML to write",
     latex_log="where to keep pdflatex's log",
     out="the PDF to write",
     config='JSON {"study": the whole study config}',
@@ -122,58 +114,12 @@ def read_correction(path: str, found, counts: dict[str, int]) -> dict | None:
     return found
 
 
-HASH = hashlib.sha256  # of the config, named on the front page
-
-
-def config_hash(study: dict) -> str:
-    return HASH(json.dumps(study, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
-
-
 def check_documents(paths: list[str]) -> tuple[list[str], list[str]]:
     """The tables (.tex) and figures (.pdf) of the positional arguments, in their order."""
     other = [p for p in paths if Path(p).suffix not in (".tex", ".pdf")]
     if other:
         raise PipelineError(f"{other[0]}: neither a table (.tex) nor a figure (.pdf)")
     return [p for p in paths if p.endswith(".tex")], [p for p in paths if p.endswith(".pdf")]
-
-
-def verdict_macro(verdict: str) -> str:
-    """'reproduced in direction only' -> 'ReproClaimsReproducedInDirectionOnly'."""
-    return "ReproClaims" + "".join(word.capitalize() for word in verdict.split())
-
-
-def correction_macros(correction: dict | None) -> dict:
-    """The front page's line on the correction: its numbers, or that the claims file has none."""
-    if correction is None:
-        return {"ReproCorrection": "not recorded (a claims file of a build from before the correction)"}
-    return {
-        "ReproDecided": str(correction["decisive"]),
-        "ReproExpectedFalse": f"{correction['expected_false']:g}",
-        "ReproCorrectionMethod": correction["method"],
-        "ReproAlpha": f"{correction['alpha']:g}",
-        "ReproSurviveBY": str(correction["survive_by"]),
-    }
-
-
-def front_macros(prov: dict, study: dict, counts: dict, correction: dict | None, robust: dict, tables, figures) -> dict:
-    """Every number and identifier the front page states, by macro name."""
-    commit, dirty = prov["git"]["commit"], prov["git"]["dirty"]
-    return {
-        "ReproCommit": commit or "none (not a git checkout)",
-        "ReproDirty": {True: "uncommitted changes", False: "as committed", None: "unknown"}[dirty],
-        "ReproConfigHash": config_hash(study),
-        "ReproHashFunction": HASH().name,
-        "ReproSeeds": ", ".join(map(str, study["seeds"])),
-        "ReproSeedCount": str(len(study["seeds"])),
-        "ReproObjects": ", ".join(map(str, study["objects"])),
-        **{verdict_macro(v): str(counts[v]) for v in VERDICTS},
-        "ReproClaims": str(sum(counts.values())),
-        **correction_macros(correction),
-        "ReproRobust": str(robust["robust"]),
-        "ReproRobustOf": str(robust["ran"]),
-        "ReproTables": str(len(tables)),
-        "ReproFigures": str(len(figures)),
-    }
 
 
 def pdf_string(text: str) -> str:
@@ -183,8 +129,9 @@ def pdf_string(text: str) -> str:
 
 
 # Tables set where they are input, not floated: each `table`/`table*` of the generated files
-# becomes a minipage the width of the text, its caption numbered as a table; the first one of
-# a file carries the file's entry in the contents.
+# becomes a minipage the width of the text, its caption numbered as a table; the first one
+# after a title is set carries that title in the contents. The comparison's tables are kept by
+# name (\swmcompared) and set where a part shows them (\swmshowcompared).
 PREAMBLE = r"""\pdfinfoomitdate=1
 \pdftrailerid{}
 \pdfsuppressptexinfo=-1
@@ -192,121 +139,37 @@ PREAMBLE = r"""\pdfinfoomitdate=1
 \usepackage[margin=18mm]{geometry}
 \usepackage{amsmath,amssymb,booktabs,longtable,array,graphicx}
 \makeatletter
-\newcommand{\swmsource}{}
+\newcommand{\swmtitle}{}
 \newenvironment{swmset}[1]{\par\bigskip\noindent\begin{minipage}{\linewidth}\def\@captype{#1}%
-  \ifx\swmsource\@empty\else\addcontentsline{toc}{subsection}{\texttt{\swmsource}}\global\let\swmsource\@empty\fi
+  \ifx\swmtitle\@empty\else\addcontentsline{toc}{subsection}{\swmtitle}\global\let\swmtitle\@empty\fi
   \centering}{\end{minipage}\par\bigskip}
 \renewenvironment{table}[1][]{\begin{swmset}{table}}{\end{swmset}}
 \renewenvironment{table*}[1][]{\begin{swmset}{table}}{\end{swmset}}
+\newcommand{\swmcompared}[2]{\expandafter\gdef\csname swmcompared@#1\endcsname{#2}}
+\newcommand{\swmshowcompared}[1]{\csname swmcompared@#1\endcsname}
 \makeatother
 """
 
 
 def newcommand(name: str, value: str) -> str:
-    return f"\\newcommand{{\\{name}}}{{{tex_escape(value)}}}"
+    return f"\\newcommand{{\\{name}}}{{{value}}}"
 
 
-def front_page(corrected: bool = True) -> str:
-    counts = "\n".join(f"\\quad {v} & \\{verdict_macro(v)} \\\\" for v in VERDICTS)
-    correction = policy.CORRECTION_ROW if corrected else r"correction & \ReproCorrection \\"
-    return rf"""\thispagestyle{{empty}}
-\begin{{center}}
-{{\LARGE Reproduction report}}\\[6pt]
-{{\large ``{TITLE}''}}
-\end{{center}}
-\bigskip
-\noindent This document was generated by \texttt{{python -m swm reproduction}} from the artifacts of
-one build of the pipeline: the paper's claims, each with the verdict our metrics give it; every
-generated table, in the paper's layout; the paper's reported numbers beside ours; and every figure.
-Each number and identifier on this page is a macro of the document's preamble, read from this
-job's provenance, its config and \texttt{{results/claims.json}}; the numbers of the tables and
-figures are those of their own files, whose lineage is beside each.
-\begin{{center}}
-\begin{{tabular}}{{@{{}}lp{{0.74\linewidth}}@{{}}}}
-\toprule
-git commit & \texttt{{\ReproCommit}} \\
-\texttt{{swm/}} at the build & \ReproDirty \\
-config hash & \texttt{{\ReproConfigHash}} \\
- & {{\footnotesize \ReproHashFunction{{}} of the study config this job was given (its \texttt{{--config}}:
- config.yaml with any profile's overrides and the schema's defaults filled in, as Snakemake
- parsed it), as JSON with sorted keys and no spaces}} \\
-seeds & \ReproSeeds{{}} (\ReproSeedCount{{}} in all) \\
-object counts $N$ & \ReproObjects \\
-\midrule
-claims & \ReproClaims \\
-{counts}
-{correction}
-robust verdicts & \ReproRobust{{}} of the \ReproRobustOf{{}} that ran (the section on how sure each verdict is) \\
-\midrule
-tables & \ReproTables \\
-figures & \ReproFigures \\
-\bottomrule
-\end{{tabular}}
-\end{{center}}
-\clearpage
-\tableofcontents
-\clearpage
-"""
-
-
-FOREST = r"""\begin{{figure}}[p]
-\centering
-\includegraphics[width=\linewidth,height=0.92\textheight,keepaspectratio]{{{path}}}
-\caption{{Every claim of a number (a value, a range or a ratio), per object count: our estimate (dot) and
-its interval (line), the paper's number (the line at 1) and the band the margin allows around it (grey), each as
-a fraction of the paper's number, one panel per section of the paper; the colour is the verdict.}}
-\end{{figure}}
-\clearpage
-"""
-
-
-HEATMAP = r"""\begin{{figure}}[p]
-\centering
-\includegraphics[width=\linewidth,height=0.92\textheight,keepaspectratio]{{{path}}}
-\caption{{Every claim's verdict as built and along each robustness axis (a seed left out, another build, upright
-boxes), coloured by the verdict; a cell of the seeds left out is grey, with the share that agrees, when they do not
-all agree with the verdict as built.}}
-\end{{figure}}
-\clearpage
-"""
-
-
-def document(prov: dict, macros: dict, args, tables: list[str], figures: list[str]) -> str:
-    def set_table(path: str) -> str:
-        return f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\input{{{path}}}\n"
-
-    def set_figure(path: str) -> str:
-        name = tex_escape(Path(path).stem)
-        return (
-            f"\\renewcommand{{\\swmsource}}{{{tex_escape(path)}}}\n\\begin{{swmset}}{{figure}}\n"
-            f"\\includegraphics[width=\\linewidth,height=0.4\\textheight,keepaspectratio]{{{path}}}\n"
-            f"\\caption{{The figure \\texttt{{{name}}} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n"
-        )
-
+def document(prov: dict, values: dict, central: str, args, body: str) -> str:
     info = (
-        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + TITLE)}) /Subject ({pdf_string(one_line(prov))})}}"
+        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + front.TITLE)}) /Subject ({pdf_string(one_line(prov))})}}"
     )
     parts = [
         latex_header(prov),
         PREAMBLE,
         *(f"\\input{{{path}}}\n" for path in args.macros),
-        *(newcommand(name, value) + "\n" for name, value in macros.items()),
+        *(newcommand(name, tex_escape(value)) + "\n" for name, value in values.items()),
+        newcommand("ReproCentral", central) + "\n",
         info + "\n",
+        f"\\input{{{args.comparison}}}\n",
         "\\begin{document}\n",
-        front_page("ReproCorrection" not in macros),
-        "\\section{The paper's claims}\n",
-        f"\\input{{{args.claims_table}}}\n",
-        f"\\input{{{args.claims_timed}}}\n\\clearpage\n",
-        FOREST.format(path=args.forest),
-        "\\section{How sure each verdict is}\n",
-        f"\\input{{{args.robustness_table}}}\n\\clearpage\n",
-        HEATMAP.format(path=args.heatmap),
-        "\\section{Tables}\n",
-        *map(set_table, tables),
-        "\\clearpage\n\\section{The paper's numbers beside ours}\n",
-        set_table(args.comparison),
-        "\\clearpage\n\\section{Figures}\n",
-        *map(set_figure, figures),
+        front.page("ReproCorrection" not in values),
+        body,
         "\\end{document}\n",
     ]
     return "".join(parts)
@@ -385,9 +248,14 @@ def p_text(c: dict) -> str | None:
 
 
 def claims_html(
-    prov: dict, counts: dict[str, int], correction: dict | None, margin: dict | None, claims: list[dict], robust: dict
+    prov: dict,
+    claims_file: tuple,
+    robust: dict,
+    parts: list[dict],
 ) -> str:
-    """The claims as HTML, ASCII only: the counts first, then a line per claim, its details on demand."""
+    """The claims as HTML, ASCII only: the counts first, then a line per claim under its part of the
+    paper, its details on demand."""
+    counts, claims, correction, margin = claims_file
     assessed = {c["id"]: c for c in robust["claims"]}
 
     def text(value) -> str:
@@ -416,6 +284,12 @@ def claims_html(
             f"<dl>{details}</dl></details>"
         )
 
+    numbered = [*parts, paper_parts.BEYOND]
+    body = "".join(
+        f"<h3>{text(paper_parts.category(numbered, part))} <small>({text(part['paper'])})</small></h3>\n"
+        + "".join(line(c) + "\n" for c in these)
+        for part, these in paper_parts.grouped(parts, claims)
+    )
     tally = "".join(f"<span>{counts[v]} {text(v)}</span>" for v in VERDICTS)
     page = (
         f"{html_comment(prov)}{HTML_STYLE}"
@@ -423,36 +297,45 @@ def claims_html(
         + policy.margin_html(margin)
         + policy.correction_html(correction)
         + f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
-        "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; see the PDF's robustness table). "
-        "Click a claim for its numbers, what would decide it and its cause.</p>\n"
-        + "\n".join(map(line, claims))
-        + "\n</div>\n"
+        "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; the heat map below). "
+        "The claims follow the paper's parts; click one for its numbers, what would decide it and its cause.</p>\n"
+        + body
+        + "</div>\n"
     )
     return page.encode("ascii", "xmlcharrefreplace").decode()
+
+
+def with_timed(claims: list[dict], timed: list[dict]) -> list[dict]:
+    """The claims, each claim of wall time as judged apart on this build's timings."""
+    judged = {c["id"]: c for c in timed}
+    return [judged.get(c["id"], c) for c in claims]
 
 
 def main(job: Job) -> None:
     args = job.args
     tables, figures = check_documents(list(args.documents))
-    read = (
-        "claims",
-        "claims_table",
-        "claims_timed",
-        "forest",
-        "robustness",
-        "robustness_table",
-        "heatmap",
-        "comparison",
-    )
+    read = ("parts", "paper", "claims", "claims_timed", "forest", "heatmap", "comparison", "robustness", "lock")
     prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
-    counts, claims, correction, margin = read_claims(args.claims)
+    parts = paper_parts.read(args.parts)
+    paper = [group["table"] for group in read_paper(args.paper)]
+    claims_file = read_claims(args.claims)
+    timed = read_claims(args.claims_timed)[1]
+    claims = with_timed(claims_file[1], timed)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
+    sure = {c["id"]: c for c in robust["claims"]}
     study = job.config["study"]
-    macros = front_macros(prov, study, counts, correction, robust, tables, figures)
-    write_text(args.tex, document(prov, macros, args, tables, figures))  # kept on a LaTeX error: the line it names
+    values = {
+        **front.macros(prov, study, claims_file, robust, args.lock, tables, figures),
+        "ReproTimed": "; ".join(f"{c['id']} {c['verdict']}" for c in timed) or "none",
+    }
+    body = sections.glance(args.forest, args.heatmap, claims_file[2])
+    body += sections.Body(parts, claims, sure, [*tables, *figures], paper).text()
+    text = document(prov, values, front.central_rows(claims_file[1]), args, body)
+    write_text(args.tex, text)  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
-    html_prov = job.provenance(inputs=[args.claims, args.robustness])
-    write_text(args.html, claims_html(html_prov, counts, correction, margin, claims, robust))  # made from these alone
+    html_prov = job.provenance(inputs=[args.claims, args.robustness, args.parts])
+    page = claims_html(html_prov, (*claims_file[:1], claims, *claims_file[2:]), robust, parts)
+    write_text(args.html, page)  # made from these alone
     verb.report(
         job,
         f"{len(tables)} tables, {len(figures)} figures, {len(claims)} claims, {passes} pdflatex passes",

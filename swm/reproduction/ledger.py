@@ -129,6 +129,7 @@ SYMBOLS = {
     "\u00b1": "$\\pm$",
     "\u2264": "$\\leq$",
     "\u2265": "$\\geq$",
+    "\u00ac": "$\\neg$",
 }  # the ledger's and the checks' symbols, for pdflatex
 
 

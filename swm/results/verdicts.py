@@ -14,6 +14,15 @@ COLOURS = {  # of each verdict, in the HTML report and the forest plot
     NOT_REPRODUCED: "#b91c1c",
     NOT_RUN: "#6b7280",
 }
+# each verdict in the words of replication studies, as the report's page 1 maps them: ReScience C's
+# [Re] and [¬Re], and the sense of ACM's "Results Reproduced" badge
+KNOWN_AS = {
+    REPRODUCED: "[Re]: reproduced, in the sense of ACM's Results Reproduced",
+    DIRECTION: "short of [Re]: the direction reproduced, not the size",
+    UNDECIDED: "neither [Re] nor [¬Re]: this build's seeds or episodes cannot tell",
+    NOT_REPRODUCED: "[¬Re]: not reproduced",
+    NOT_RUN: "no verdict: the metrics it needs were not built",
+}
 # an earlier policy's verdicts, as old builds' claims files name them (claims-diff reads them)
 EARLIER = {
     "holds": REPRODUCED,

@@ -155,7 +155,7 @@
   claim: The sparse model's parameters do not depend on the object count.
   paper: independent of count
   tags: [qualified]
-  disagrees: 'Table IX: sparse has 6,916 / 8,452 / 10,756 parameters at N = 3 / 5 / 8'
+  disagrees: 'Table V: sparse has 6,916 / 8,452 / 10,756 parameters at N = 3 / 5 / 8'
   cause: 'The headline''s global features include every object''s pose, so the input layer grows with each object; only the count-invariant features keep the count fixed (the next claim).'
   check: {kind: constant, quantity: {of: mean, model: sparse, field: params, kind: efficiency}}
 - id: C17

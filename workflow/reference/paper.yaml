@@ -55,7 +55,7 @@
     - {label: "$\\lambda_s{=}1$ recall", model: sparse_ls1, field: detection.recall, values: {3: 0.705}}
     - {label: "$\\lambda_s{=}1$ overall $L_2$", model: sparse_ls1, field: l2.overall, values: {3: 0.143}}
 
-- table: "Table IX (efficiency)"
+- table: "Table V (efficiency)"
   seeds: all
   kind: efficiency
   rows:
@@ -85,13 +85,18 @@
     - {label: "no-op movers $L_2$", model: noop, field: l2.mover, values: {3: 0.58, 5: 0.68, 8: 0.73}}
     - {label: "sparse vs dense (dense / sparse)", macro: SparseDenseRolloutRatio, values: {3: 3.4, 5: 3.8, 8: 6.4}}
 
-- table: "Sec. 6 (transfer, sample efficiency)"
+- table: "Sec. VII text (transfer)"
   seeds: [0]
-  note: "transfer: count-invariant sparse, trained at each N and run on every N; sample efficiency: F1 trained on 25\\% of the train episodes as a share of F1 on all of them (the paper says about 90\\%)"
+  note: "count-invariant sparse, trained at each N and run on every N"
   rows:
     - {label: "transfer F1, diagonal", macro: TransferFoneDiagonal, value: 0.832}
     - {label: "transfer F1, off-diagonal", macro: TransferFoneOffDiagonal, value: 0.827}
     - {label: "transfer retention (\\%)", macro: TransferRetention, value: 99.4}
+
+- table: "Sec. VII text (sample efficiency)"
+  seeds: [0]
+  note: "F1 trained on 25\\% of the train episodes as a share of F1 on all of them (the paper says about 90\\%)"
+  rows:
     - {label: "sparse F1 share at 25\\% (\\%)", macro: SparseFoneSharePctTwoFive, values: {3: 90}}
 
 - table: "Table IV and App. G (planning)"

@@ -21,6 +21,7 @@ from swm.errors import PipelineError
 from swm.eval.kinds import BUNDLE, OWN_JOB, check_jobs, config_slice, metric_kinds
 from swm.models import family_module, training_modules
 from swm.results import outputs as swm_outputs
+from swm.results import parts as swm_parts
 from swm.results import reads as swm_reads
 
 # parse only the modules that changed since the last run (swm.codegraph)
@@ -49,8 +50,30 @@ onerror:
 try:
     swm_config.check(config)
     swm_outputs.check_declarations()
+    PAPER_PARTS = swm_parts.read(f"{workflow.basedir}/{swm_parts.FILE}")
 except PipelineError as err:
     sys.exit(f"error: {err}")
+
+# The Snakemake report's categories: the claims first, then the paper's parts in its order
+# (workflow/reference/parts.yaml), each table or figure under its part and its title there.
+# The report's menu sorts categories by name (Snakemake 9.27's menu.js, localeCompare), so
+# each is numbered.
+PARTS = swm_parts.FILE
+REPORT_CATEGORY = "0. Claims and reproduction"
+
+
+def report_place(kind):
+    """(category, subcategory) of the report for a table or figure rule: functions of its wildcard."""
+    numbered = [*PAPER_PARTS, swm_parts.BEYOND]
+    placed, titles = swm_parts.part_of(PAPER_PARTS), swm_parts.titles(PAPER_PARTS)
+
+    def category(wildcards):
+        return swm_parts.category(numbered, placed.get((kind, wildcards[kind]), swm_parts.BEYOND))
+
+    def title(wildcards):
+        return titles.get((kind, wildcards[kind]), wildcards[kind])
+
+    return {"category": category, "subcategory": title}
 
 
 DATASETS = swm_config.datasets(config)

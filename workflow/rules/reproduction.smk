@@ -42,7 +42,9 @@ rule compare:
         metrics=COMPARED,
     output:
         tex=report(
-            "tables/comparison.tex", caption="../report/table.rst", category="Tables"
+            "tables/comparison.tex",
+            caption="../report/table.rst",
+            category=REPORT_CATEGORY,
         ),
         lineage=f"tables/comparison.tex{LINEAGE}",
     log:
@@ -197,11 +199,12 @@ rule robustness:
 rule forest:
     input:
         claims="results/claims.json",
+        parts=PARTS,
     output:
         pdf=report(
             "figures/forest.pdf",
             caption="../report/forest.rst",
-            category="Claims and reproduction",
+            category=REPORT_CATEGORY,
         ),
         png="figures/forest.png",
     log:
@@ -219,7 +222,8 @@ rule forest:
     params:
         code=code_param("forest"),
     shell:
-        "python -m swm forest --claims {input.claims} --out {output.pdf} --config '{{}}' > {log} 2>&1"
+        "python -m swm forest --claims {input.claims} --parts {input.parts} --out {output.pdf} --config '{{}}'"
+        " > {log} 2>&1"
 
 
 # The robustness axes as a picture: every claim's verdict on each axis.
@@ -230,7 +234,7 @@ rule heatmap:
         pdf=report(
             "figures/robustness.pdf",
             caption="../report/heatmap.rst",
-            category="Claims and reproduction",
+            category=REPORT_CATEGORY,
         ),
         png="figures/robustness.png",
     log:
@@ -251,14 +255,12 @@ rule heatmap:
         "python -m swm heatmap --robustness {input.robustness} --out {output.pdf} --config '{{}}' > {log} 2>&1"
 
 
-# The reproduction document: every declared table and figure in their order (a table or
-# figure added to a module appears in it with no edit here), the comparison and the claims
-# behind a front page, compiled with pdflatex; and the claims
-# table as HTML, which the report's landing page shows (workflow/report/workflow.rst). The
-# job gets the whole study config: its front page states the config's hash, seeds and N.
-# The report's menu lists categories sorted by name (Snakemake 9.27's menu.js sorts them with
-# localeCompare), so this one comes before "Figures" and "Tables".
-REPORT_CATEGORY = "Claims and reproduction"
+# The reproduction document: page 1 (the central claims and the build), the verdicts at a
+# glance, then a section per part of the paper (workflow/reference/parts.yaml: its claims, our
+# tables beside the paper's numbers, its figures), compiled with pdflatex; a table or figure
+# no part shows is set in a closing section. And the claims as HTML by part, which the
+# report's landing page shows (workflow/report/workflow.rst). The job gets the whole study
+# config: page 1 states its hash, seeds, N and episodes.
 REPRODUCTION_DOCUMENTS = [f"tables/{t}.tex" for t in TABLE_INPUTS] + [
     f"figures/{f}.pdf" for f in FIGURE_INPUTS
 ]
@@ -267,14 +269,15 @@ REPRODUCTION_DOCUMENTS = [f"tables/{t}.tex" for t in TABLE_INPUTS] + [
 rule reproduction:
     input:
         documents=REPRODUCTION_DOCUMENTS,
+        parts=PARTS,
+        paper=PAPER,
         comparison="tables/comparison.tex",
         claims="results/claims.json",
-        claims_table="tables/claims.tex",
-        claims_timed="tables/claims_timed.tex",
+        claims_timed="results/claims_timed.json",
         forest="figures/forest.pdf",
         heatmap="figures/robustness.pdf",
         robustness="results/robustness.json",
-        robustness_table="tables/robustness.tex",
+        lock="requirements.lock",
         macros=["tables/numbers.tex", "tables/timing.tex"],
     output:
         pdf=report(
@@ -306,12 +309,10 @@ rule reproduction:
         code=code_param("reproduction"),
     shell:
         "python -m swm reproduction --out {output.pdf} --tex {output.tex} --html {output.html}"
-        " --claims {input.claims} --claims-table {input.claims_table} --claims-timed {input.claims_timed}"
-        " --forest {input.forest} --heatmap {input.heatmap}"
-        " --comparison {input.comparison}"
-        " --robustness {input.robustness} --robustness-table {input.robustness_table}"
-        " --macros {input.macros} --latex-log {log.latex} --config {params.cfg:q}"
-        " {input.documents} > {log.verb} 2>&1"
+        " --parts {input.parts} --paper {input.paper} --claims {input.claims} --claims-timed {input.claims_timed}"
+        " --forest {input.forest} --heatmap {input.heatmap} --comparison {input.comparison}"
+        " --robustness {input.robustness} --lock {input.lock} --macros {input.macros}"
+        " --latex-log {log.latex} --config {params.cfg:q} {input.documents} > {log.verb} 2>&1"
 
 
 rule all_reports:

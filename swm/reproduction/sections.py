@@ -1,0 +1,152 @@
+"""The reproduction report's body in the paper's order: the verdicts at a glance, then a section per
+part of the paper (workflow/reference/parts.yaml), each with its claims (the verdict, how sure it
+is, the cause of each not reproduced), our tables beside the paper's numbers and its figures;
+then whatever no part shows."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+
+from swm.errors import ArtifactError
+from swm.reproduction import policy
+from swm.reproduction.axes import agreement
+from swm.reproduction.claims import absent, longtable, under
+from swm.reproduction.compare import key
+from swm.reproduction.ledger import plain_tex
+from swm.results import parts as paper_parts
+from swm.results.latex import ragged_columns, row
+from swm.results.load import tex_escape
+from swm.results.verdicts import DIRECTION, NOT_REPRODUCED, NOT_RUN, UNDECIDED, VERDICTS
+
+COLUMNS = ragged_columns([0.04, 0.22, 0.09, 0.25, 0.075, 0.07, 0.05, 0.045])
+HEAD = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out", "robust"])
+
+
+def claim_rows(c: dict, sure: dict | None) -> list[str]:
+    """A claim's row and the lines under it: its cause, what it lacks or what would decide it, what moves it."""
+    sure = sure or {"robust": None, "moves": []}
+    tags = "".join(f" \\emph{{({t})}}" for t in c.get("tags", []))
+    reading = (c.get("on_paper") or {}).get("reading") or "--"
+    robust = "--" if c["verdict"] == NOT_RUN else {True: "yes", False: "no", None: "--"}[sure["robust"]]
+    claim = f"{plain_tex(c['claim'])}{tags} {{\\scriptsize ({plain_tex(c['section'])})}}"
+    loo = agreement(c["leave_one_out"]) if c.get("leave_one_out") else "--"
+    cells = [c["id"], claim, plain_tex(str(c["paper"])), plain_tex(str(c["ours"])), c["verdict"], plain_tex(reading)]
+    lines = [row([*cells, loo, robust])]
+    below = []
+    if c["verdict"] in (NOT_REPRODUCED, DIRECTION):
+        below.append(("cause", c.get("cause") or "not recorded"))
+    elif c["verdict"] == NOT_RUN and "why" in (c.get("detail") or {}):
+        below.append(("not run", plain_tex(absent(c["detail"]))))
+    elif c["verdict"] == UNDECIDED and c.get("decide"):
+        below.append(("to decide", plain_tex(c["decide"])))
+    if sure["robust"] is False:
+        below.append(("moved by", plain_tex("; ".join(sure["moves"]))))
+    return lines + [row(["", under(what, text, span=7, width=0.88)]) for what, text in below]
+
+
+def tally(claims: list[dict]) -> str:
+    found = Counter(c["verdict"] for c in claims)
+    return ", ".join(f"{found[v]} {v}" for v in VERDICTS if found[v])
+
+
+def claims_table(part: dict, claims: list[dict], sure: dict[str, dict]) -> str:
+    if not claims:
+        return "\\noindent No claim of the paper is judged here.\n"
+    body = [line for c in claims for line in claim_rows(c, sure.get(c["id"]))]
+    caption = (
+        f"{tex_escape(part['title'])}: the paper's claims, each judged on our metrics ({tally(claims)}), in the "
+        "words of Section~\\ref{sec:glance}. Robust: every axis agrees (one seed out, another build, upright boxes; "
+        "Fig.~\\ref{fig:heatmap})."
+    )
+    return longtable(COLUMNS, caption, f"tab:claims-{part['part']}", HEAD, body, first_head=True)
+
+
+def set_table(path: str, title: str) -> str:
+    return f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\input{{{path}}}\n"
+
+
+def set_figure(path: str, title: str) -> str:
+    return (
+        f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\begin{{swmset}}{{figure}}\n"
+        f"\\includegraphics[width=\\linewidth,height=0.42\\textheight,keepaspectratio]{{{path}}}\n"
+        f"\\caption{{{tex_escape(title)} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n"
+    )
+
+
+def set_compared(table: str) -> str:
+    title = f"The paper's numbers beside ours: {table}"
+    return f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\swmshowcompared{{{key(table)}}}\n"
+
+
+class Body:
+    """The sections, from the parts, the claims (with their robustness), the documents given and
+    the paper's tables (the names of paper.yaml)."""
+
+    def __init__(self, parts: list[dict], claims: list[dict], sure: dict[str, dict], documents: list[str], paper):
+        self.parts, self.claims, self.sure, self.paper = parts, claims, sure, list(paper)
+        self.documents = {(("table" if p.endswith(".tex") else "figure"), Path(p).stem): p for p in documents}
+        placed = paper_parts.part_of(parts)
+        unknown = [t for kind, t in placed if kind == "compared" and t not in self.paper]
+        if unknown:
+            raise ArtifactError(f"{paper_parts.FILE}: shows '{unknown[0]}', which is no table of the paper's numbers")
+        self.left = {
+            "claims": [c for c in claims if ("claim", c["id"]) not in placed],
+            "documents": [k for k in self.documents if k not in placed],
+            "compared": [t for t in self.paper if ("compared", t) not in placed],
+        }
+
+    def shown(self, item: dict) -> str:
+        kind, name = paper_parts.shown(item)
+        if kind == "compared":
+            return set_compared(name)
+        path = self.documents.get((kind, name))
+        if path is None:  # a table or figure this config does not build
+            return ""
+        return (set_table if kind == "table" else set_figure)(path, item["title"])
+
+    def section(self, part: dict, claims: list[dict], items: list[str]) -> str:
+        head = f"\\clearpage\n\\section{{{tex_escape(part['title'])}}}\\label{{sec:{part['part']}}}\n"
+        where = f"\\noindent The paper's {tex_escape(part['paper'])}.\n\n"
+        return head + where + claims_table(part, claims, self.sure) + "".join(items)
+
+    def text(self) -> str:
+        out = []
+        for part in self.parts:
+            claims = [c for c in self.claims if c["id"] in part["claims"]]
+            out.append(self.section(part, claims, [self.shown(item) for item in part["show"]]))
+        left = self.left
+        if any(left.values()):
+            items = [
+                *((set_table if kind == "table" else set_figure)(self.documents[kind, name], name) for kind, name in left["documents"]),
+                *map(set_compared, left["compared"]),
+            ]
+            out.append(self.section(paper_parts.BEYOND, left["claims"], items))
+        return "".join(out)
+
+
+GLANCE = r"""\section{{The verdicts at a glance}}\label{{sec:glance}}
+\renewcommand{{\swmtitle}}{{The forest plot: every claim of a number against the paper's}}
+\begin{{swmset}}{{figure}}
+\includegraphics[width=\linewidth,height=0.82\textheight,keepaspectratio]{{{forest}}}
+\caption{{Every claim of a number (a value, a range or a ratio), per object count: our estimate (dot) and
+its interval (line), the paper's number (the line at 1) and the band the margin allows around it (grey), each as
+a fraction of the paper's number, one panel per part of the paper; the colour is the verdict. A triangle at the
+axis's edge lies beyond it; a claim of zero, or of a range the paper prints no number for, is not drawn.}}\label{{fig:forest}}
+\end{{swmset}}
+\clearpage
+\noindent {verdicts} The correction over the ledger: {correction}.
+\renewcommand{{\swmtitle}}{{The heat map: every verdict along each robustness axis}}
+\begin{{swmset}}{{figure}}
+\includegraphics[width=\linewidth,height=0.78\textheight,keepaspectratio]{{{heatmap}}}
+\caption{{Every claim's verdict as built and along each robustness axis (a seed left out, another build, upright
+boxes), coloured by the verdict; a cell of the seeds left out is grey, with the share that agrees, when they do not
+all agree with the verdict as built.}}\label{{fig:heatmap}}
+\end{{swmset}}
+"""
+
+
+def glance(forest: str, heatmap: str, correction: dict | None) -> str:
+    """The section of the forest plot and the heat map, after the policy in a paragraph."""
+    said = policy.caption_correction(correction) if correction else "not recorded (a claims file of an older build)"
+    return GLANCE.format(verdicts=policy.caption_verdicts(), correction=said, forest=forest, heatmap=heatmap)
