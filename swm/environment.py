@@ -51,6 +51,20 @@ def of_imports(names: set[str] | frozenset[str]) -> dict[str, str]:
     return {dist: found[dist] for dist in sorted(found) if found[dist] is not None}
 
 
+def processor() -> str:
+    """The processor's model name (``/proc/cpuinfo``), or its architecture where the system names none."""
+    import platform
+
+    cpuinfo = Path("/proc/cpuinfo")
+    if cpuinfo.is_file():
+        names = [
+            line.split(":", 1)[1].strip() for line in cpuinfo.read_text().splitlines() if line.startswith("model name")
+        ]
+        if names:
+            return names[0]
+    return platform.processor() or platform.machine()
+
+
 def describe(environment: dict[str, str]) -> str:
     """``mujoco==4.0.1 numpy==2.4.6``: how a rerun key and the audit name an environment."""
     return " ".join(f"{dist}=={version}" for dist, version in sorted(environment.items()))

@@ -30,7 +30,7 @@ from swm import environment
 
 ROOT = environment.ROOT
 GOLDEN = ROOT / "tests" / "golden" / "smoke.json"
-PROJECT_FILES = ("Snakefile", "config.yaml", "profiles", "workflow", "swm")  # what a build of the DAG needs
+PROJECT_FILES = ("Snakefile", "config.yaml", "requirements.lock", "profiles", "workflow", "swm")  # what a build needs
 SMOKE = ("--profile", "workflow/profiles/smoke")
 # what is fingerprinted, upstream first, so the first difference is the one that caused the rest
 STAGES = (
@@ -52,18 +52,9 @@ def versions() -> dict[str, str]:
 def machine() -> dict[str, str]:
     """The processor, and the instruction set torch's kernels dispatch to: float results of
     the same packages can differ between processors (the fingerprint is made on one kind)."""
-    import platform
-
     import torch
 
-    model = platform.processor() or platform.machine()
-    cpuinfo = Path("/proc/cpuinfo")
-    if cpuinfo.is_file():
-        names = [
-            line.split(":", 1)[1].strip() for line in cpuinfo.read_text().splitlines() if line.startswith("model name")
-        ]
-        model = names[0] if names else model
-    return {"cpu": model, "torch_cpu_capability": torch.backends.cpu.get_cpu_capability()}
+    return {"cpu": environment.processor(), "torch_cpu_capability": torch.backends.cpu.get_cpu_capability()}
 
 
 def parquet_digest(path: Path) -> str:

@@ -29,10 +29,13 @@ from conftest import MACROS_FILE, ROOT, SMOKE, copy_project, numbers_args, snake
 from fixtures.metrics import DEADBAND_CFG, FIXTURE_TABLES, QUAL_CFG, make_metrics, table_cfg
 from test_workflow import planned
 
-from swm import provenance
+from swm import environment, provenance
 from swm.cli import verb_parser
-from swm.reproduction import document
-from swm.results import verdicts
+from swm.reproduction import compare, front
+from swm.results import parts as paper_parts, verdicts
+from swm.errors import ArtifactError
+from swm.results import outputs
+from swm.results.load import tex_escape
 
 CLAIMS = [
     {
@@ -135,6 +138,7 @@ C06 & Rollout error grows slower for sparse & 0.4 & 0.31 (0.18--0.52) & undecide
 TABLES = [f"tables/{name}.tex" for name in FIXTURE_TABLES]
 FIGURES = ["figures/qualitative.pdf", "figures/deadband.pdf"]
 STUDY = yaml.safe_load((ROOT / "config.yaml").read_text())
+PARTS, PAPER = "workflow/reference/parts.yaml", "workflow/reference/paper.yaml"  # the repository's own
 
 
 def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims", correction=CORRECTION) -> None:
@@ -150,7 +154,8 @@ def write_claims(root: Path, claims=CLAIMS, counts=COUNTS, name: str = "claims",
     }
     (root / f"results/{name}.json").write_text(json.dumps(record, indent=1))
     (root / f"tables/{name}.tex").write_text(CLAIMS_TEX)
-    (root / "tables/claims_timed.tex").write_text(CLAIMS_TEX.replace("tab:claims", "tab:claims-timed"))
+    timed = {"kind": "claims", "provenance": record["provenance"], "counts": dict.fromkeys(COUNTS, 0), "claims": []}
+    (root / "results/claims_timed.json").write_text(json.dumps(timed))
 
 
 def reproduce(
@@ -170,12 +175,14 @@ def reproduce(
         f"reports/{stem}.tex",
         "--html",
         f"reports/{stem}.html",
+        "--parts",
+        PARTS,
+        "--paper",
+        PAPER,
         "--claims",
         claims,
-        "--claims-table",
-        "tables/claims.tex",
         "--claims-timed",
-        "tables/claims_timed.tex",
+        "results/claims_timed.json",
         "--forest",
         "figures/forest.pdf",
         "--heatmap",
@@ -184,8 +191,8 @@ def reproduce(
         "tables/comparison.tex",
         "--robustness",
         "results/robustness.json",
-        "--robustness-table",
-        "tables/robustness.tex",
+        "--lock",
+        "requirements.lock",
         "--macros",
         "tables/numbers.tex",
         "tables/timing.tex",
@@ -203,6 +210,9 @@ def project(tmp_path_factory) -> Path:
     """Every table, the macros, the comparison and two figures, each rendered by its verb (all in
     one process), the hand-made claims, and the reproduction built from them."""
     root = tmp_path_factory.mktemp("reproduction")
+    for name in (PARTS, PAPER, "requirements.lock"):  # read at the paths the rule names
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(ROOT / name, root / name)
     metrics = [str(p) for p in make_metrics(root / "metrics")]
     plantime = [p for p in metrics if "/plantime/" in p]
     steady = [p for p in metrics if "/plantime/" not in p and "/latency/" not in p]
@@ -238,7 +248,8 @@ def project(tmp_path_factory) -> Path:
         "results/robustness.json",
     ]
     swm_cli(root, "robustness", *robustness, "--config", "{}")
-    swm_cli(root, "forest", "--claims", "results/claims.json", "--out", "figures/forest.pdf", "--config", "{}")
+    forest = ["--claims", "results/claims.json", "--parts", PARTS, "--out", "figures/forest.pdf"]
+    swm_cli(root, "forest", *forest, "--config", "{}")
     swm_cli(
         root, "heatmap", "--robustness", "results/robustness.json", "--out", "figures/robustness.pdf", "--config", "{}"
     )
@@ -261,17 +272,35 @@ def git_commit() -> str:
 # ---------------------------------------------------------------- the document
 
 
-def test_front_page_states_commit_config_hash_seeds_objects_and_verdict_counts(project):
+def test_front_page_states_the_central_claims_the_counts_and_the_build(project):
     page = pdftotext(project / "reports/reproduction.pdf", 1)
     study_json = json.dumps(STUDY, sort_keys=True, separators=(",", ":"))
     assert hashlib.sha256(study_json.encode()).hexdigest() in page
     assert git_commit() in page
-    assert re.search(r"seeds\s+0, 1, 2 \(3 in all\)", page) and re.search(r"object counts N\s+3, 5, 8", page)
-    assert re.search(r"^\s*claims\s+6$", page, re.M)
-    for verdict, count in COUNTS.items():  # "reproduced" alone on its line, not the "reproduced" of the next one
-        assert re.search(rf"^\s*{verdict}\s+{count}$", page, re.M), verdict
+    assert re.search(words("seeds 0, 1, 2 (3); object counts 3, 5, 8"), page)
+    assert re.search(r"250 per \(N, ?seed\) to train and test, 250 held out per N ?, 20 planning episodes", page)
+    assert re.search(r"^\s*all\s+6\s", page, re.M)
+    for verdict, count in COUNTS.items():  # "reproduced" alone at its line's start, not the next one's
+        assert re.search(rf"^\s*{verdict}\s+{count}\s+\S", page, re.M), verdict
+    assert re.search(words("[Re]: reproduced, in the sense of ACM's Results Reproduced".replace("'", "’")), page)
+    assert "[¬Re]: not reproduced" in page
     assert re.search(words(CORRECTION_LINE), page), page
-    assert re.search(r"tables\s+10$", page, re.M) and re.search(r"figures\s+2$", page, re.M)
+    assert re.search(words("10 tables, 2 figures"), page)
+    pins = environment.locked((ROOT / "requirements.lock").read_text())
+    assert f"mujoco {pins['mujoco']}" in page and f"torch {pins['torch']}" in page
+    central = [c for c in CLAIMS if c["section"] == "Abstract"]
+    reproduced = sum(c["verdict"] == "reproduced" for c in central)
+    assert re.search(words(f"{reproduced} of the {len(central)} claims of its abstract"), page)
+    for c in central:  # each abstract claim on page 1 with its verdict
+        assert re.search(rf"^{c['id']}\s+{re.escape(c['claim'][:20])}.*\s{c['verdict']}\s", page, re.M), c["id"]
+
+
+def test_the_first_three_pages_name_no_file(project):
+    pages = pdftotext(project / "reports/reproduction.pdf", 1, 3)
+    named = re.findall(
+        r"\b[\w./-]+\.(?:tex|pdf|json|yaml|lock|md|png|py)\b|\b(?:tables|figures|results|docs)/\S+", pages
+    )
+    assert named == []
 
 
 # the front page's line on the correction, from CORRECTION
@@ -293,40 +322,68 @@ def test_every_number_of_the_front_page_is_a_macro(project):
     assert {"ReproCommit", "ReproConfigHash", "ReproSeeds", "ReproObjects", "ReproClaims", "ReproRobust"} <= set(
         defined
     )
+    assert {"ReproEnvironment", "ReproProcessor", "ReproEpisodes", "ReproCentral", "ReproTimed"} <= set(defined)
     assert {"ReproDecided", "ReproExpectedFalse", "ReproAlpha", "ReproSurviveBY"} <= set(defined)
     assert (defined["ReproDecided"], defined["ReproExpectedFalse"], defined["ReproSurviveBY"]) == ("4", "0.2", "3")
-    assert {document.verdict_macro(v) for v in COUNTS} <= set(defined)
-    front = body.split("\\tableofcontents")[0]
-    used = set(re.findall(r"\\(Repro\w+)", front))
+    assert {front.verdict_macro(v) for v in COUNTS} <= set(defined)
+    assert defined["ReproCentral"].startswith("C01 & Sparse beats dense")
+    page = body.split("\\tableofcontents")[0]
+    used = set(re.findall(r"\\(Repro\w+)", page))
     assert used == set(defined)  # each macro defined is stated, and each stated is defined
-    layout = re.sub(r"\d*\.?\d+(pt|\\linewidth)", "", front)  # lengths are layout, not numbers stated
+    layout = re.sub(r"\d*\.?\d+(pt|\\linewidth)", "", page)  # lengths are layout, not numbers stated
     assert re.findall(r"[^\s]*\d[^\s]*", layout) == []  # no number typed into the page's text
 
 
-def test_document_inputs_every_table_and_figure_it_is_given_in_order(project):
+def sections_of(tex: str) -> dict[str, str]:
+    """{section label: its text up to the next section} of the generated document's body."""
+    body = tex.split("\\begin{document}")[1]
+    found = re.split(r"\\section\{[^}]*\}\\label\{sec:(\w+)\}", body)
+    return dict(zip(found[1::2], found[2::2]))
+
+
+ITEM = re.compile(
+    r"\\swmshowcompared\{(\w+)\}|\\input\{(tables/\w+\.tex)\}|\\includegraphics\[[^]]*\]\{(figures/\w+\.pdf)\}"
+)
+
+
+def items(text: str) -> list[str]:
+    """What a section sets, in order: 'compared:KEY', a table's or a figure's path."""
+    return [f"compared:{key}" if key else table or figure for key, table, figure in ITEM.findall(text)]
+
+
+def test_each_part_holds_its_claims_tables_and_figures_in_the_papers_order(project):
+    """Each section of the document holds its part's claims table, our tables, the paper's numbers
+    and the figures it shows, and starts a page of its own: so they are on consecutive pages."""
     tex = (project / "reports/reproduction.tex").read_text()
-    preamble, body = tex.split("\\begin{document}")
-    assert re.findall(r"^\\input\{(.+)\}$", preamble, re.M) == ["tables/numbers.tex", "tables/timing.tex"]
-    assert re.findall(r"^\\input\{(.+)\}$", body, re.M) == [
-        "tables/claims.tex",
-        "tables/claims_timed.tex",
-        "tables/robustness.tex",
-        *TABLES,
-        "tables/comparison.tex",
-    ]
-    assert re.findall(r"\\includegraphics\[[^]]*\]\{(.+?)\}", body) == [
-        "figures/forest.pdf",
-        "figures/robustness.pdf",
-        *FIGURES,
-    ]
-    text = pdftotext(project / "reports/reproduction.pdf")
-    assert "The paper’s claims and their verdicts" in text and "2.6–3.2×" in text  # claims, the cause's macro
+    found = sections_of(tex)
+    parts = paper_parts.read(ROOT / PARTS)
+    assert list(found) == ["glance", *(p["part"] for p in parts)]  # the paper's order, nothing beyond it
+    assert items(found["glance"]) == ["figures/forest.pdf", "figures/robustness.pdf"]
+    built = {("table", Path(p).stem) for p in TABLES} | {("figure", Path(p).stem) for p in FIGURES}
+    for part in parts:
+        text = found[part["part"]]
+        assert f"\\clearpage\n\\section{{{tex_escape(part['title'])}}}\\label{{sec:{part['part']}}}" in tex
+        assert re.findall(r"^(C\d+) & ", text, re.M) == [c["id"] for c in CLAIMS if c["id"] in part["claims"]]
+        expected = []
+        for item in part["show"]:
+            kind, name = paper_parts.shown(item)
+            if kind == "compared":
+                expected.append(f"compared:{compare.key(name)}")
+            elif (kind, name) in built:
+                expected.append(f"tables/{name}.tex" if kind == "table" else f"figures/{name}.pdf")
+        assert items(text) == expected, part["part"]
     contents = pdftotext(project / "reports/reproduction.pdf", 2)
-    assert [line.split()[0] for line in contents.splitlines() if line.strip().startswith(("tables/", "figures/"))] == [
-        *TABLES,
-        "tables/comparison.tex",
-        *FIGURES,
-    ]
+    assert "Table I: prediction accuracy and efficiency" in contents and "tables/" not in contents
+    assert "The paper’s numbers beside ours: Table III (rollout)" in contents
+    assert "C01 & Sparse beats dense" in found["prediction"]  # the fixture's claims are all of Sec. V
+
+
+def test_a_table_no_part_shows_is_set_in_a_closing_section(project):
+    (project / "tables/extra.tex").write_text((project / "tables/ladder.tex").read_text())
+    reproduce(project, "extra", documents=(*TABLES, "tables/extra.tex", *FIGURES))
+    found = sections_of((project / "reports/extra.tex").read_text())
+    assert list(found)[-1] == "beyond" and items(found["beyond"]) == ["tables/extra.tex"]
+    assert "Beyond the paper" in pdftotext(project / "reports/extra.pdf", 2)
 
 
 def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
@@ -339,13 +396,14 @@ def test_pdf_is_byte_identical_on_a_rerun_dateless_with_its_provenance(project):
     prov = provenance.read(pdf)
     assert prov == provenance.read(project / "reports/reproduction.tex") and prov["verb"] == "reproduction"
     given = {
+        PARTS,
+        PAPER,
+        "requirements.lock",
         "results/claims.json",
-        "tables/claims.tex",
-        "tables/claims_timed.tex",
+        "results/claims_timed.json",
         "figures/forest.pdf",
         "figures/robustness.pdf",
         "results/robustness.json",
-        "tables/robustness.tex",
         "tables/comparison.tex",
         "tables/numbers.tex",
         "tables/timing.tex",
@@ -430,7 +488,12 @@ def test_claims_html_leads_with_the_counts_then_a_line_per_claim_and_its_details
     assert page.count("<dt>to decide</dt>") == 1  # only an undecided claim says what would decide it
     found = re.match(r"<!-- swm.provenance\n(.*?)\n-->\n", page, re.S)
     prov = json.loads(found[1])  # the HTML is made from the claims and robustness files alone
-    assert prov["verb"] == "reproduction" and list(prov["inputs"]) == ["results/claims.json", "results/robustness.json"]
+    assert prov["verb"] == "reproduction" and list(prov["inputs"]) == [
+        "results/claims.json",
+        "results/robustness.json",
+        PARTS,
+    ]
+    assert "<h3>1. One-step prediction <small>(Sec. V and App. C)</small></h3>" in page  # the claims by part
 
 
 def test_the_robustness_table_names_what_moves_a_verdict(project):
@@ -595,8 +658,8 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     record = json.loads((smoke_project / "results/claims.json").read_text())
     page = pdftotext(smoke_project / "reports/reproduction.pdf", 1)
     for verdict, count in record["counts"].items():
-        assert re.search(rf"^\s*{verdict}\s+{count}$", page, re.M), verdict
-    assert re.search(r"seeds\s+0 \(1 in all\)", page) and re.search(r"object counts N\s+3$", page, re.M)
+        assert re.search(rf"^\s*{verdict}\s+{count}\s+\S", page, re.M), verdict
+    assert re.search(words("seeds 0 (1); object counts 3"), page)
 
     report = smoke_project / "report.html"
     done = snakemake(smoke_project, *SMOKE, "--report", str(report))
@@ -607,33 +670,74 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     shown = chromium(report.as_uri(), "--dump-dom")
     assert shown.returncode == 0, shown.stderr[-2000:]
     dom = rendered(shown.stdout)
-    ids = [(c["id"], c["verdict"]) for c in record["claims"]]
-    assert [(row[0], row[1]) for row in dom.rows] == ids and ids  # the landing page's claims, one line each
+    parts = paper_parts.read(ROOT / PARTS)
+    ids = [(c["id"], c["verdict"]) for _, these in paper_parts.grouped(parts, record["claims"]) for c in these]
+    assert len(ids) == len(record["claims"])
+    assert [(row[0], row[1]) for row in dom.rows] == ids and ids  # the landing page's claims by part, one line each
     assert {v for _, v in ids} <= set(record["counts"])
     menu = dom.text[dom.text.index("Results") + 1 :]
-    categories = [t for t in menu if t in ("Claims and reproduction", "Figures", "Tables")]
-    assert categories[0] == "Claims and reproduction", menu[:20]
+    numbered = [*parts, paper_parts.BEYOND]
+    titles = ["0. Claims and reproduction", *(paper_parts.category(numbered, p) for p in numbered)]
+    categories = [t for t in menu if t in titles]
+    assert categories == sorted(categories) and categories[0] == titles[0], menu[
+        :20
+    ]  # the claims, then the paper's order
+    assert "1. One-step prediction" in categories and "3. Rollouts" in categories
 
     png = tmp_path / "report.png"
     shot = chromium(report.as_uri(), f"--screenshot={png}", "--window-size=1400,1000")
     assert shot.returncode == 0 and png.read_bytes().startswith(b"\x89PNG") and png.stat().st_size > 20_000
 
 
-def test_the_forest_plot_has_a_row_per_claim_of_a_number_and_count_by_section():
+def test_the_forest_plot_has_a_row_per_claim_of_a_number_and_count_by_part():
     from swm.reproduction import forest
 
+    parts = paper_parts.read(ROOT / PARTS)
     claims = [
-        {"id": "C1", "check": "value", "section": "App. C (efficiency)", "verdict": "reproduced", "detail": {}},
-        {"id": "C2", "check": "ordering", "section": "Abstract", "verdict": "undecided", "detail": {}},
-        *CLAIMS,
-        {**CLAIMS[-1], "id": "C9", "section": "Sec. IV (method)"},
+        {"id": "C61", "check": "value", "verdict": "reproduced", "detail": {}},  # App. C: the first part
+        {"id": "C37", "check": "ordering", "verdict": "undecided", "detail": {}},  # no number: no row
+        {"id": "C12", "check": "value", "verdict": "not reproduced"},  # a success rate: solved of played
+        {**CLAIMS[-1], "id": "C44"},
+        {**CLAIMS[-1], "id": "C99"},  # in no part
     ]
     claims[0]["detail"] = {"3": {"ours": 2.0, "interval": [1.0, 4.0], "paper": 4.0, "target": [3.2, 5.0]}}
-    rows = forest.rows(claims)
-    assert list(rows) == ["Rollouts", "Sec. IV (method)", "App. C (efficiency)"]  # an unnumbered part leads
-    assert rows["App. C (efficiency)"] == [("C1", "reproduced", 0.5, [0.25, 1.0], [0.8, 1.25])]
-    assert [label for label, *_ in rows["Rollouts"]] == ["C06 N=3", "C06 N=5"]
-    assert forest.section_order("Sec. IX (limitations)") > forest.section_order("Sec. VIII (planning)")
+    claims[2]["detail"] = {"3": {"ours": 0.0, "interval": [0, 0.1], "paper_count": [3, 20], "target": [0.12, 0.19]}}
+    rows = forest.rows(claims, parts)
+    assert list(rows) == [
+        "1. One-step prediction",
+        "5. Sample efficiency",
+        "6. Planning",
+        "8. Beyond the paper's parts",
+    ]
+    assert rows["1. One-step prediction"] == [("C61", "reproduced", 0.5, [0.25, 1.0], [0.8, 1.25])]
+    assert [label for label, *_ in rows["5. Sample efficiency"]] == ["C44 N=3", "C44 N=5"]
+    assert rows["6. Planning"][0][2] == 0.0 and rows["6. Planning"][0][3][1] == pytest.approx(0.1 / 0.15)
+
+
+def test_every_claim_table_and_figure_of_the_repository_is_in_one_part():
+    parts = paper_parts.read(ROOT / PARTS)
+    placed = paper_parts.part_of(parts)
+    ledger = yaml.safe_load((ROOT / "workflow/reference/claims.yaml").read_text())
+    assert [c["id"] for c in ledger if ("claim", c["id"]) not in placed] == []
+    assert [k for k, _ in placed if k == "claim"].__len__() == len(ledger)  # and none the ledger lacks
+    declared = [("table", n) for n in outputs.declared("tables")] + [("figure", n) for n in outputs.declared("figures")]
+    assert [d for d in declared if d not in placed] == []
+    groups = [g["table"] for g in compare.read_paper(ROOT / PAPER)]
+    assert [g for g in groups if ("compared", g) not in placed] == []
+    assert {name for kind, name in placed if kind == "compared"} <= set(groups)
+
+
+def test_a_claim_in_two_parts_fails_naming_the_file_and_both(tmp_path):
+    bad = tmp_path / "parts.yaml"
+    parts = yaml.safe_load((ROOT / PARTS).read_text())
+    parts[1]["claims"].append(parts[0]["claims"][0])
+    bad.write_text(yaml.safe_dump(parts))
+    with pytest.raises(ArtifactError, match=rf"{bad}: claim C01 is in part prediction and in part ladder"):
+        paper_parts.read(bad)
+    parts[0]["show"].append({"table": "headline"})
+    bad.write_text(yaml.safe_dump(parts))
+    with pytest.raises(ArtifactError, match="a shown item is|each shown item is"):
+        paper_parts.read(bad)
 
 
 def test_the_heat_map_colours_each_axis_by_its_verdict_and_names_a_split_of_the_seeds():

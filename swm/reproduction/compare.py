@@ -258,7 +258,9 @@ def comparison_text(cells: list[Compared], groups: list[dict], all_seeds: list[i
             for c in items
         ]
         columns = tabular("@{}l" + "c" * (len(head) - 1) + "@{}", [row(head)], body)
-        out.append(f"\\swmcompared{{{key(group['table'])}}}{{%\n" + table(columns, caption, label, size="\\scriptsize") + "}")
+        out.append(
+            f"\\swmcompared{{{key(group['table'])}}}{{%\n" + table(columns, caption, label, size="\\scriptsize") + "}"
+        )
     return "\n".join(out)
 
 

@@ -156,9 +156,7 @@ def newcommand(name: str, value: str) -> str:
 
 
 def document(prov: dict, values: dict, central: str, args, body: str) -> str:
-    info = (
-        f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + front.TITLE)}) /Subject ({pdf_string(one_line(prov))})}}"
-    )
+    info = f"\\pdfinfo{{/Title ({pdf_string('Reproduction report: ' + front.TITLE)}) /Subject ({pdf_string(one_line(prov))})}}"
     parts = [
         latex_header(prov),
         PREAMBLE,
@@ -297,7 +295,8 @@ def claims_html(
         + policy.margin_html(margin)
         + policy.correction_html(correction)
         + f"<p><strong>{robust['robust']} of the {robust['ran']} verdicts that ran are robust</strong> (every axis "
-        "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; the heat map below). "
+        "agrees: one seed left out, all seeds, another MuJoCo, upright boxes; its heat map is robustness.pdf, "
+        "beside the PDF). "
         "The claims follow the paper's parts; click one for its numbers, what would decide it and its cause.</p>\n"
         + body
         + "</div>\n"

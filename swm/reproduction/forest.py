@@ -53,7 +53,9 @@ def plot(by_part: dict[str, list[tuple]], margin: float):
             ax.barh(y, t_high - t_low, left=t_low, height=0.7, color=BAND, zorder=0)
             ax.plot([max(low, 1 / SPAN), min(high, SPAN)], [y, y], color=COLOURS[verdict], lw=1.0, zorder=2)
             marker = "<" if ours < 1 / SPAN else ">" if ours > SPAN else "o"  # off the axis: at its edge
-            ax.plot([min(max(ours, 1 / SPAN), SPAN)], [y], marker, color=COLOURS[verdict], ms=3.5, zorder=3, clip_on=False)
+            ax.plot(
+                [min(max(ours, 1 / SPAN), SPAN)], [y], marker, color=COLOURS[verdict], ms=3.5, zorder=3, clip_on=False
+            )
         ax.axvline(1.0, color="#333333", lw=0.8, zorder=1)
         ax.set_yticks(range(len(found)), [label for label, *_ in found], fontsize=5.5)
         ax.set_ylim(len(found) - 0.5, -0.5)

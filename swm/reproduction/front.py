@@ -8,7 +8,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import platform
 from pathlib import Path
 
 from swm import environment
@@ -28,16 +27,6 @@ def config_hash(study: dict) -> str:
 def verdict_macro(verdict: str) -> str:
     """'reproduced in direction only' -> 'ReproClaimsReproducedInDirectionOnly'."""
     return "ReproClaims" + "".join(word.capitalize() for word in verdict.split())
-
-
-def processor() -> str:
-    """The machine the document was built on: its processor's model and how many cores it has."""
-    model = platform.machine() or "unknown"
-    cpuinfo = Path("/proc/cpuinfo")
-    if cpuinfo.exists():
-        names = [line.split(":", 1)[1].strip() for line in cpuinfo.read_text().splitlines() if line.startswith("model name")]
-        model = names[0] if names else model
-    return f"{model}, {os.cpu_count()} cores"
 
 
 def _g(x) -> str:
@@ -75,8 +64,8 @@ def numbers_line(claim: dict) -> str:
 
 
 def central_rows(claims: list[dict]) -> str:
-    """The central claims' rows: id, claim, verdict, ours vs the paper."""
-    return "\n".join(
+    """The central claims' rows (id, claim, verdict, ours and the paper's), on one line: a macro's body."""
+    return " ".join(
         f"{c['id']} & {plain_tex(c['claim'])} & {c['verdict']} & {plain_tex(numbers_line(c))} \\\\"
         for c in claims
         if c["section"] == CENTRAL
@@ -109,7 +98,7 @@ def macros(prov: dict, study: dict, claims_file: tuple, robust: dict, lock: str,
         "ReproConfigHash": config_hash(study),
         "ReproHashFunction": HASH().name,
         "ReproEnvironment": ", ".join(f"{d} {pins.get(d, 'not locked')}" for d in environment.DISTRIBUTIONS),
-        "ReproProcessor": processor(),
+        "ReproProcessor": f"{environment.processor()}, {os.cpu_count()} cores",
         "ReproSeeds": ", ".join(map(str, study["seeds"])),
         "ReproSeedCount": str(len(study["seeds"])),
         "ReproObjects": ", ".join(map(str, study["objects"])),

@@ -118,7 +118,10 @@ class Body:
         left = self.left
         if any(left.values()):
             items = [
-                *((set_table if kind == "table" else set_figure)(self.documents[kind, name], name) for kind, name in left["documents"]),
+                *(
+                    (set_table if kind == "table" else set_figure)(self.documents[kind, name], name)
+                    for kind, name in left["documents"]
+                ),
                 *map(set_compared, left["compared"]),
             ]
             out.append(self.section(paper_parts.BEYOND, left["claims"], items))

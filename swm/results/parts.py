@@ -21,7 +21,9 @@ SCHEMA = {
     "minItems": 1,
     "message": "the parts are a list of parts",
     "items": {
-        **swm.schema.exactly(("part", "title", "paper", "claims", "show"), (), "a part needs part, title, paper, claims, show"),
+        **swm.schema.exactly(
+            ("part", "title", "paper", "claims", "show"), (), "a part needs part, title, paper, claims, show"
+        ),
         "properties": {
             "part": {"type": "string", "pattern": "^[a-z_]+$", "message": "a part's name is lower case: {value}"},
             "title": NAME,
@@ -75,11 +77,7 @@ def shown(item: dict) -> tuple[str, str]:
 
 def part_of(parts: list[dict]) -> dict[tuple[str, str], dict]:
     """{('claim', 'C01') or ('table', 'headline') ...: its part}."""
-    return {
-        key: part
-        for part in parts
-        for key in [*(("claim", c) for c in part["claims"]), *map(shown, part["show"])]
-    }
+    return {key: part for part in parts for key in [*(("claim", c) for c in part["claims"]), *map(shown, part["show"])]}
 
 
 def titles(parts: list[dict]) -> dict[tuple[str, str], str]:

@@ -68,7 +68,9 @@ def report_place(kind):
     placed, titles = swm_parts.part_of(PAPER_PARTS), swm_parts.titles(PAPER_PARTS)
 
     def category(wildcards):
-        return swm_parts.category(numbered, placed.get((kind, wildcards[kind]), swm_parts.BEYOND))
+        return swm_parts.category(
+            numbered, placed.get((kind, wildcards[kind]), swm_parts.BEYOND)
+        )
 
     def title(wildcards):
         return titles.get((kind, wildcards[kind]), wildcards[kind])

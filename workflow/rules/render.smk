@@ -52,7 +52,9 @@ rule table:
         metrics=lambda wildcards: TABLE_INPUTS[wildcards.table],
     output:
         tex=report(
-            "tables/{table}.tex", caption="../report/table.rst", **report_place("table")
+            "tables/{table}.tex",
+            caption="../report/table.rst",
+            **report_place("table"),
         ),
         lineage=f"tables/{{table}}.tex{LINEAGE}",
     log:
@@ -83,7 +85,9 @@ rule figure:
     output:
         pdf="figures/{figure}.pdf",
         png=report(
-            "figures/{figure}.png", caption="../report/figure.rst", **report_place("figure")
+            "figures/{figure}.png",
+            caption="../report/figure.rst",
+            **report_place("figure"),
         ),
         lineage=f"figures/{{figure}}.pdf{LINEAGE}",
     log:
