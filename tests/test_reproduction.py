@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import itertools
 import json
 import re
 import shlex
@@ -671,14 +672,17 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     assert shown.returncode == 0, shown.stderr[-2000:]
     dom = rendered(shown.stdout)
     parts = paper_parts.read(ROOT / PARTS)
-    ids = [(c["id"], c["verdict"]) for _, these in paper_parts.grouped(parts, record["claims"]) for c in these]
+    timed = {c["id"]: c for c in json.loads((smoke_project / "results/claims_timed.json").read_text())["claims"]}
+    claims = [timed.get(c["id"], c) for c in record["claims"]]  # a claim of wall time as judged apart
+    ids = [(c["id"], c["verdict"]) for _, these in paper_parts.grouped(parts, claims) for c in these]
     assert len(ids) == len(record["claims"])
     assert [(row[0], row[1]) for row in dom.rows] == ids and ids  # the landing page's claims by part, one line each
     assert {v for _, v in ids} <= set(record["counts"])
     menu = dom.text[dom.text.index("Results") + 1 :]
     numbered = [*parts, paper_parts.BEYOND]
     titles = ["0. Claims and reproduction", *(paper_parts.category(numbered, p) for p in numbered)]
-    categories = [t for t in menu if t in titles]
+    first = next(i for i, t in enumerate(menu) if t in titles)
+    categories = list(itertools.takewhile(lambda t: t in titles, menu[first:]))  # the menu's run of them
     assert categories == sorted(categories) and categories[0] == titles[0], menu[
         :20
     ]  # the claims, then the paper's order
