@@ -57,7 +57,7 @@ def claims_table(part: dict, claims: list[dict], sure: dict[str, dict]) -> str:
     caption = (
         f"{tex_escape(part['title'])}: the paper's claims, each judged on our metrics ({tally(claims)}), in the "
         "words of Section~\\ref{sec:glance}. Robust: every axis agrees (one seed out, another build, upright boxes; "
-        "Fig.~\\ref{fig:heatmap})."
+        "the heat map of Section~\\ref{sec:glance})."
     )
     return longtable(COLUMNS, caption, f"tab:claims-{part['part']}", HEAD, body, first_head=True)
 
@@ -107,7 +107,7 @@ class Body:
 
     def section(self, part: dict, claims: list[dict], items: list[str]) -> str:
         head = f"\\clearpage\n\\section{{{tex_escape(part['title'])}}}\\label{{sec:{part['part']}}}\n"
-        where = f"\\noindent The paper's {tex_escape(part['paper'])}.\n\n"
+        where = f"\\noindent Of the paper: {tex_escape(part['paper'])}.\n\n"
         return head + where + claims_table(part, claims, self.sure) + "".join(items)
 
     def text(self) -> str:

@@ -13,7 +13,11 @@ from swm.errors import ArtifactError, PipelineError
 
 FILE = "workflow/reference/parts.yaml"
 # where whatever no part shows is set: the report's closing section
-BEYOND = {"part": "beyond", "title": "Beyond the paper's parts", "paper": f"no part of {FILE}"}
+BEYOND = {
+    "part": "beyond",
+    "title": "Beyond the paper's parts",
+    "paper": f"none of its parts ({FILE} names none of these)",
+}
 KINDS = ("table", "figure", "compared")  # what a part shows: ours, or a table of the paper's numbers
 NAME = {"type": "string", "minLength": 1}
 SCHEMA = {
