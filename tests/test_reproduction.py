@@ -688,6 +688,13 @@ def test_smoke_dag_builds_the_pdf_and_the_report_shows_the_claims_first(smoke_pr
     ]  # the claims, then the paper's order
     assert "1. One-step prediction" in categories and "3. Rollouts" in categories
 
+    # the landing page as the browser lays it out: its top (the counts) on screen, not centred above
+    # it where no scrolling reaches
+    printed = tmp_path / "report.pdf"
+    done = chromium(report.as_uri(), f"--print-to-pdf={printed}", "--no-pdf-header-footer", "--window-size=1400,1000")
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert f"{len(record['claims'])} claims:" in pdftotext(printed, 1)
+
     png = tmp_path / "report.png"
     shot = chromium(report.as_uri(), f"--screenshot={png}", "--window-size=1400,1000")
     assert shot.returncode == 0 and png.read_bytes().startswith(b"\x89PNG") and png.stat().st_size > 20_000

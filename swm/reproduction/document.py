@@ -212,11 +212,14 @@ def compile_pdf(tex: str, out: str, latex_log: str) -> int:
     return passes
 
 
-# The report's landing page sets its description in a narrow column (Tailwind's max-w-lg):
-# the column holding the claims is widened, and each verdict has a colour.
+# The report's landing page sets its description in a narrow column (Tailwind's max-w-lg),
+# centred in a screen-high box: the column holding the claims is widened, and it is centred
+# only while it fits ("safe"), since a centred column taller than the screen starts above the
+# top, where no scrolling reaches it. Each verdict has a colour.
 HTML_STYLE = (
     """<style>
 .prose:has(div.swm-claims) { max-width: 72rem; }
+.h-screen.overflow-auto:has(div.swm-claims) { align-items: safe center; justify-content: safe center; }
 div.swm-claims p.counts span { margin-right: 1.2em; white-space: nowrap; }
 div.swm-claims details { border-bottom: 1px solid #e5e7eb; padding: 0.25em 0; }
 div.swm-claims summary { display: grid; grid-template-columns: 3.2em 11em 5.5em 1fr; gap: 0.6em; cursor: pointer; }
