@@ -251,9 +251,8 @@ def project(tmp_path_factory) -> Path:
     swm_cli(root, "robustness", *robustness, "--config", "{}")
     forest = ["--claims", "results/claims.json", "--parts", PARTS, "--out", "figures/forest.pdf"]
     swm_cli(root, "forest", *forest, "--config", "{}")
-    swm_cli(
-        root, "heatmap", "--robustness", "results/robustness.json", "--out", "figures/robustness.pdf", "--config", "{}"
-    )
+    heatmap = ["--robustness", "results/robustness.json", "--parts", PARTS, "--out", "figures/robustness.pdf"]
+    swm_cli(root, "heatmap", *heatmap, "--config", "{}")
     reproduce(root)
     return root
 

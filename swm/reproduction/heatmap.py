@@ -1,6 +1,6 @@
 """Verb `heatmap`: the robustness axes as a picture, every claim against every axis.
 
-A row is a claim, a column its verdict as built and then under each axis of
+A row is a claim, in the order of the paper's parts, a column its verdict as built and then under each axis of
 results/robustness.json (a seed left out, another build, upright boxes), coloured by that
 verdict. A cell of the seeds left out is coloured when every such build agrees with the
 verdict as built, and grey with the share that agrees when they do not.
@@ -15,7 +15,7 @@ from matplotlib.patches import Patch
 
 from swm.errors import PipelineError
 from swm.io import read_json
-from swm.results import figure, verb
+from swm.results import figure, parts as paper_parts, verb
 from swm.results.verdicts import COLOURS, VERDICTS
 from swm.verb import Contract
 
@@ -74,11 +74,13 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     document = read_json(args["robustness"], required=("kind", "claims"))
     if not document["claims"]:
         raise PipelineError(f"{args['robustness']}: no claims to draw")
-    return plot(document["claims"]), len(document["claims"]), prov()
+    parts = paper_parts.read(args["parts"])
+    claims = [c for _, these in paper_parts.grouped(parts, document["claims"]) for c in these]  # the paper's order
+    return plot(claims), len(claims), prov()
 
 
 def main(job) -> None:
-    fig, count, prov = verb.run(job, rendered, "robustness")
+    fig, count, prov = verb.run(job, rendered, "robustness", "parts")
     png = figure.save(fig, job.args.out, "The robustness axes of the claims", prov)
     verb.report(job, f"{count} claims", f"{job.args.out}, {png}")
 
@@ -86,6 +88,7 @@ def main(job) -> None:
 ARGUMENTS = verb.arguments(
     files=None,
     robustness="each claim's verdict along the robustness axes, results/robustness.json",
+    parts="workflow/reference/parts.yaml (the rows' order: the paper's parts, in its order)",
     out="PDF to write; the PNG goes beside it",
     config="JSON: {}",
 )

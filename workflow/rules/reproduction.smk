@@ -230,6 +230,7 @@ rule forest:
 rule heatmap:
     input:
         robustness="results/robustness.json",
+        parts=PARTS,
     output:
         pdf=report(
             "figures/robustness.pdf",
@@ -252,7 +253,8 @@ rule heatmap:
     params:
         code=code_param("heatmap"),
     shell:
-        "python -m swm heatmap --robustness {input.robustness} --out {output.pdf} --config '{{}}' > {log} 2>&1"
+        "python -m swm heatmap --robustness {input.robustness} --parts {input.parts} --out {output.pdf}"
+        " --config '{{}}' > {log} 2>&1"
 
 
 # The reproduction document: page 1 (the central claims and the build), the verdicts at a
