@@ -35,9 +35,9 @@ teardown() {
     exit $rc
 }
 
-copy_project() {  # the files a run needs, as tests/conftest.py copies them
+copy_project() {  # the files a run needs, as the tests copy them (swm.golden.PROJECT_FILES)
     mkdir -p "$1"
-    cp -r Snakefile config.yaml profiles workflow swm "$1"/
+    cp -r $(python -c 'from swm.golden import PROJECT_FILES; print(*PROJECT_FILES)') "$1"/
     find "$1" -name __pycache__ -prune -exec rm -rf {} +
 }
 
