@@ -34,7 +34,7 @@ VERBS = {
     "numbers": Verb("swm.render.numbers", "render the LaTeX macros of every number the text quotes"),
     "compare": Verb("swm.reproduction.compare", "the paper's reported numbers beside ours, cell by cell"),
     "claims": Verb("swm.reproduction.claims", "the paper's claims, each with a verdict computed from our metrics"),
-    "forest": Verb("swm.reproduction.forest", "the forest plot of the claims: ours against the paper's, by section"),
+    "forest": Verb("swm.reproduction.forest", "the forest plot of the claims: ours against the paper's, by part"),
     "heatmap": Verb("swm.reproduction.heatmap", "the robustness axes as a picture: every claim's verdict on each"),
     "robustness": Verb(
         "swm.reproduction.robustness", "how sure each verdict is: the seeds, the simulator, the yaw metric"
