@@ -285,9 +285,8 @@ def claims_html(
             f"<dl>{details}</dl></details>"
         )
 
-    numbered = [*parts, paper_parts.BEYOND]
     body = "".join(
-        f"<h3>{text(paper_parts.category(numbered, part))} <small>({text(part['paper'])})</small></h3>\n"
+        f"<h3>{text(paper_parts.category(parts, part))} <small>({text(part['paper'])})</small></h3>\n"
         + "".join(line(c) + "\n" for c in these)
         for part, these in paper_parts.grouped(parts, claims)
     )
@@ -320,9 +319,10 @@ def main(job: Job) -> None:
     prov = job.provenance(inputs=[*(getattr(args, k) for k in read), *args.macros, *tables, *figures])
     parts = paper_parts.read(args.parts)
     paper = [group["table"] for group in read_paper(args.paper)]
-    claims_file = read_claims(args.claims)
+    counts, claims, correction, margin = read_claims(args.claims)
     timed = read_claims(args.claims_timed)[1]
-    claims = with_timed(claims_file[1], timed)
+    claims = with_timed(claims, timed)
+    claims_file = (counts, claims, correction, margin)
     robust = read_json(args.robustness, required=("kind", "robust", "ran", "claims"))
     sure = {c["id"]: c for c in robust["claims"]}
     study = job.config["study"]
@@ -330,13 +330,13 @@ def main(job: Job) -> None:
         **front.macros(prov, study, claims_file, robust, args.lock, tables, figures),
         "ReproTimed": "; ".join(f"{c['id']} {c['verdict']}" for c in timed) or "none",
     }
-    body = sections.glance(args.forest, args.heatmap, claims_file[2])
+    body = sections.glance(args.forest, args.heatmap, correction)
     body += sections.Body(parts, claims, sure, [*tables, *figures], paper).text()
-    text = document(prov, values, front.central_rows(claims_file[1]), args, body)
+    text = document(prov, values, front.central_rows(claims), args, body)
     write_text(args.tex, text)  # kept on a LaTeX error: the line it names
     passes = compile_pdf(args.tex, args.out, args.latex_log)
     html_prov = job.provenance(inputs=[args.claims, args.robustness, args.parts])
-    page = claims_html(html_prov, (*claims_file[:1], claims, *claims_file[2:]), robust, parts)
+    page = claims_html(html_prov, claims_file, robust, parts)
     write_text(args.html, page)  # made from these alone
     verb.report(
         job,

@@ -26,7 +26,6 @@ def rows(claims: list[dict], parts: list[dict]) -> dict[str, list[tuple]]:
     """{part's title: [(label, verdict, ours, (low, high), (target low, high))]}, each relative to
     the paper, the parts in the paper's order."""
     found: dict[str, list[tuple]] = {}
-    numbered = [*parts, paper_parts.BEYOND]
     for part, these in paper_parts.grouped(parts, [c for c in claims if c.get("check") in PLOTTED]):
         for c in these:
             per_n = sorted(((int(k), v) for k, v in (c.get("detail") or {}).items() if k.isdigit()))
@@ -38,7 +37,7 @@ def rows(claims: list[dict], parts: list[dict]) -> dict[str, list[tuple]]:
                     continue  # a claim of zero is judged against its contrast, a range without a number by its bounds
                 relative = [value / paper for value in (at["ours"], *at["interval"], *at["target"])]
                 label = f"{c['id']} N={n}" if len(per_n) > 1 else c["id"]
-                title = paper_parts.category(numbered, part)
+                title = paper_parts.category(parts, part)
                 found.setdefault(title, []).append((label, c["verdict"], relative[0], relative[1:3], relative[3:]))
     return found
 
@@ -78,12 +77,6 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     return plot(by_part, document["margin"]["m"]), sum(map(len, by_part.values())), prov()
 
 
-def main(job) -> None:
-    fig, count, prov = verb.run(job, rendered, "claims", "parts")
-    png = figure.save(fig, job.args.out, "Forest plot of the claims", prov)
-    verb.report(job, f"{count} rows", f"{job.args.out}, {png}")
-
-
 ARGUMENTS = verb.arguments(
     files=None,
     claims="the claims' verdicts, results/claims.json",
@@ -91,4 +84,6 @@ ARGUMENTS = verb.arguments(
     out="PDF to write; the PNG goes beside it",
     config="JSON: {}",
 )
-CONTRACT = Contract(ARGUMENTS, main)  # no rebuild: it records no lineage of its numbers
+CONTRACT = Contract(
+    ARGUMENTS, verb.drawing(rendered, "Forest plot of the claims", "rows", "claims", "parts")
+)  # no rebuild: it records no lineage of its numbers

@@ -79,12 +79,6 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     return plot(claims), len(claims), prov()
 
 
-def main(job) -> None:
-    fig, count, prov = verb.run(job, rendered, "robustness", "parts")
-    png = figure.save(fig, job.args.out, "The robustness axes of the claims", prov)
-    verb.report(job, f"{count} claims", f"{job.args.out}, {png}")
-
-
 ARGUMENTS = verb.arguments(
     files=None,
     robustness="each claim's verdict along the robustness axes, results/robustness.json",
@@ -92,4 +86,6 @@ ARGUMENTS = verb.arguments(
     out="PDF to write; the PNG goes beside it",
     config="JSON: {}",
 )
-CONTRACT = Contract(ARGUMENTS, main)  # no rebuild: it records no lineage of its numbers
+CONTRACT = Contract(
+    ARGUMENTS, verb.drawing(rendered, "The robustness axes of the claims", "claims", "robustness", "parts")
+)  # no rebuild: it records no lineage of its numbers

@@ -90,8 +90,9 @@ def titles(parts: list[dict]) -> dict[tuple[str, str], str]:
 
 
 def category(parts: list[dict], part: dict) -> str:
-    """A part's title numbered in the paper's order (the Snakemake report sorts its categories by name)."""
-    return f"{parts.index(part) + 1}. {part['title']}"
+    """A part's title numbered in the paper's order, ``BEYOND`` after them all (the Snakemake report
+    sorts its categories by name)."""
+    return f"{[*parts, BEYOND].index(part) + 1}. {part['title']}"
 
 
 def grouped(parts: list[dict], claims: list[dict]) -> list[tuple[dict, list[dict]]]:

@@ -67,6 +67,20 @@ def run(job: Job, rendered: Rendered, *inputs: str) -> tuple:
     return rendered(args, job.config, lambda: job.provenance(inputs=files, digests=digests))
 
 
+def drawing(rendered: Rendered, title: str, counted: str, *inputs: str) -> Callable[[Job], None]:
+    """The ``main`` of a verb that draws one figure from the files ``inputs`` names: ``rendered``
+    gives (figure, how many ``counted`` it draws, provenance); the PDF and its PNG are saved."""
+
+    def main(job: Job) -> None:
+        from swm.results import figure  # matplotlib, for the verbs that draw
+
+        fig, count, prov = run(job, rendered, *inputs)
+        png = figure.save(fig, job.args.out, title, prov)
+        report(job, f"{count} {counted}", f"{job.args.out}, {png}")
+
+    return main
+
+
 def rebuilder(rendered: Rendered) -> Callable[[dict], tuple]:
     """A verb's ``rebuild``: its (text or None, lineage) from a provenance, on its inputs as they are now."""
 

@@ -64,12 +64,11 @@ REPORT_CATEGORY = "0. Claims and reproduction"
 
 def report_place(kind):
     """(category, subcategory) of the report for a table or figure rule: functions of its wildcard."""
-    numbered = [*PAPER_PARTS, swm_parts.BEYOND]
     placed, titles = swm_parts.part_of(PAPER_PARTS), swm_parts.titles(PAPER_PARTS)
 
     def category(wildcards):
         return swm_parts.category(
-            numbered, placed.get((kind, wildcards[kind]), swm_parts.BEYOND)
+            PAPER_PARTS, placed.get((kind, wildcards[kind]), swm_parts.BEYOND)
         )
 
     def title(wildcards):
