@@ -378,6 +378,18 @@ def test_each_part_holds_its_claims_tables_and_figures_in_the_papers_order(proje
     assert "C01 & Sparse beats dense" in found["prediction"]  # the fixture's claims are all of Sec. V
 
 
+def test_a_table_the_paper_numbers_is_captioned_by_its_number_and_ours_count_on(project):
+    """Our Table I is 'Table I (ours)', the paper's numbers beside it bear only their own caption,
+    and our own tables (the claims', the transfer table) are numbered 1, 2, ... without gaps."""
+    text = pdftotext(project / "reports/reproduction.pdf")
+    captions = re.findall(r"^ *((?:Table|Figure|Fig\.) [0-9IVX]+(?: \(ours\))?): ", text, re.M)
+    assert "Table I (ours)" in captions and "Table III (ours)" in captions and "Fig. 2 (ours)" in captions
+    ours = [int(c.split()[1]) for c in captions if c.startswith("Table ") and c.split()[1].isdigit()]
+    assert ours == list(range(1, len(ours) + 1)) and len(ours) >= 2
+    assert re.search(r"^ *Table III \(rollout\): the paper’s value beside ours", text, re.M)
+    assert not re.search(r"^ *(Table|Figure) \d+: (Table|Fig\.) [IVX0-9]", text, re.M)  # no number of ours before its
+
+
 def test_a_table_no_part_shows_is_set_in_a_closing_section(project):
     (project / "tables/extra.tex").write_text((project / "tables/ladder.tex").read_text())
     reproduce(project, "extra", documents=(*TABLES, "tables/extra.tex", *FIGURES))
@@ -769,3 +781,27 @@ def test_the_heat_map_colours_each_axis_by_its_verdict_and_names_a_split_of_the_
     ]
     agreed = heatmap.cells({**claim, "axes": {"one seed out": {"agree": 3, "of": 3}}}, ["one seed out"])
     assert agreed[1] == (colours["reproduced"], "")
+
+
+def test_the_heat_map_heads_each_part_and_restates_one_a_panel_runs_into():
+    from swm.reproduction import heatmap
+
+    groups = [({"title": "One"}, [{"id": f"C{i}"} for i in range(4)]), ({"title": "Two"}, [{"id": "C9"}])]
+    panels = heatmap.panels_of(groups, 2)
+    heads = [[r for r in panel if isinstance(r, str)] for panel in panels]
+    ids = [[r["id"] for r in panel if isinstance(r, dict)] for panel in panels]
+    assert heads == [["One"], ["One (continued)", "Two"]]
+    assert ids == [["C0", "C1", "C2"], ["C3", "C9"]]
+
+
+def test_a_claim_the_axes_did_not_judge_shows_no_robustness_and_nothing_that_moves_it():
+    from swm.reproduction import sections
+
+    claim = {"id": "C9", "claim": "Timed.", "section": "Sec. V", "paper": "0.19/0.04", "ours": "0.3", "tags": []}
+    claim |= {"verdict": "not reproduced", "cause": "slower here"}
+    unjudged = {"verdict": "not run", "robust": False, "moves": []}  # a claim of wall time, judged apart
+    lines = sections.claim_rows(claim, unjudged)
+    assert lines[0].rstrip(" \\").endswith("& --") and "moved by" not in "".join(lines)
+    assert "0.19/\\allowbreak{}0.04" in lines[0]  # a run of numbers may break at its slashes
+    moved = sections.claim_rows(claim, {"verdict": "not reproduced", "robust": False, "moves": ["upright yaw"]})
+    assert moved[0].rstrip(" \\").endswith("& no") and "moved by" in moved[-1]

@@ -130,8 +130,10 @@ def pdf_string(text: str) -> str:
 
 # Tables set where they are input, not floated: each `table`/`table*` of the generated files
 # becomes a minipage the width of the text, its caption numbered as a table; the first one
-# after a title is set carries that title in the contents. The comparison's tables are kept by
-# name (\swmcompared) and set where a part shows them (\swmshowcompared).
+# after a title is set carries that title in the contents, and the paper's number as its label
+# where one is set (\swmlabel), without stepping ours. The comparison's tables are kept by
+# name (\swmcompared) and set where a part shows them (\swmshowcompared), their captions, which
+# open with the paper's table, bare of any label.
 PREAMBLE = r"""\pdfinfoomitdate=1
 \pdftrailerid{}
 \pdfsuppressptexinfo=-1
@@ -139,14 +141,22 @@ PREAMBLE = r"""\pdfinfoomitdate=1
 \usepackage[margin=18mm]{geometry}
 \usepackage{amsmath,amssymb,booktabs,longtable,array,graphicx}
 \makeatletter
-\newcommand{\swmtitle}{}
+\let\swmtitle\@empty
+\let\swmlabel\@empty
+\newif\ifswmbare
 \newenvironment{swmset}[1]{\par\bigskip\noindent\begin{minipage}{\linewidth}\def\@captype{#1}%
   \ifx\swmtitle\@empty\else\addcontentsline{toc}{subsection}{\swmtitle}\global\let\swmtitle\@empty\fi
+  \ifx\swmlabel\@empty\else\addtocounter{#1}{-1}%
+    \expandafter\let\csname fnum@#1\endcsname\swmlabel\global\let\swmlabel\@empty\fi
   \centering}{\end{minipage}\par\bigskip}
 \renewenvironment{table}[1][]{\begin{swmset}{table}}{\end{swmset}}
 \renewenvironment{table*}[1][]{\begin{swmset}{table}}{\end{swmset}}
+\def\swm@caption#1#2{\ifswmbare#2\else#1: #2\fi}
+\long\def\@makecaption#1#2{\vskip\abovecaptionskip\sbox\@tempboxa{\swm@caption{#1}{#2}}%
+  \ifdim\wd\@tempboxa>\hsize\swm@caption{#1}{#2}\par\else\global\@minipagefalse
+  \hb@xt@\hsize{\hfil\box\@tempboxa\hfil}\fi\vskip\belowcaptionskip}
 \newcommand{\swmcompared}[2]{\expandafter\gdef\csname swmcompared@#1\endcsname{#2}}
-\newcommand{\swmshowcompared}[1]{\csname swmcompared@#1\endcsname}
+\newcommand{\swmshowcompared}[1]{{\swmbaretrue\addtocounter{table}{-1}\csname swmcompared@#1\endcsname}}
 \makeatother
 """
 

@@ -1,6 +1,6 @@
 """Verb `heatmap`: the robustness axes as a picture, every claim against every axis.
 
-A row is a claim, in the order of the paper's parts, a column its verdict as built and then under each axis of
+A row is a claim, under a heading row for each part of the paper, in its order; a column its verdict as built and then under each axis of
 results/robustness.json (a seed left out, another build, upright boxes), coloured by that
 verdict. A cell of the seeds left out is coloured when every such build agrees with the
 verdict as built, and grey with the share that agrees when they do not.
@@ -40,20 +40,33 @@ def cells(claim: dict, axes: list[str]) -> list[tuple[str, str]]:
     return row
 
 
-def plot(claims: list[dict]):
+def panels_of(groups: list[tuple[dict, list[dict]]], panels: int) -> list[list]:
+    """The rows of each panel: a part's title above its claims, again (continued) atop a panel it runs into."""
+    rows = [row for part, claims in groups for row in [part["title"], *claims]]
+    per_panel = math.ceil(len(rows) / panels)
+    found, title = [], None
+    for first in range(0, len(rows), per_panel):
+        shown = rows[first : first + per_panel]
+        found.append(shown if isinstance(shown[0], str) else [f"{title} (continued)", *shown])
+        title = next((r for r in reversed(rows[: first + per_panel]) if isinstance(r, str)), title)
+    return found
+
+
+def plot(groups: list[tuple[dict, list[dict]]]):
+    claims = [c for _, these in groups for c in these]
     axes = list(dict.fromkeys(axis for c in claims for axis in c["axes"]))
     columns = [AS_BUILT, *axes]
-    per_panel = math.ceil(len(claims) / PANELS)
-    fig = figure.figure(figure.TEXT_WIDTH, 0.9 + 0.105 * per_panel)
-    panels = fig.subplots(1, PANELS)
-    for ax, first in zip(panels, range(0, len(claims), per_panel)):
-        shown = claims[first : first + per_panel]
-        rows = [cells(c, axes) for c in shown]
+    panels = panels_of(groups, PANELS)
+    fig = figure.figure(figure.TEXT_WIDTH, 0.9 + 0.105 * max(map(len, panels)))
+    for ax, shown in zip(fig.subplots(1, PANELS), panels):
+        rows = [[(ABSENT, "")] * len(columns) if isinstance(r, str) else cells(r, axes) for r in shown]
         ax.imshow([[to_rgb(colour) for colour, _ in row] for row in rows], aspect="auto", interpolation="nearest")
-        for y, row in enumerate(rows):
+        for y, (entry, row) in enumerate(zip(shown, rows)):
+            if isinstance(entry, str):  # a part's title, across its row
+                ax.text(-0.5, y, entry, ha="left", va="center", fontsize=6, fontweight="bold")
             for x, (_, text) in enumerate(row):
                 ax.text(x, y, text, ha="center", va="center", fontsize=5)
-        ax.set_yticks(range(len(shown)), [c["id"] for c in shown], fontsize=5.5)
+        ax.set_yticks(range(len(shown)), ["" if isinstance(r, str) else r["id"] for r in shown], fontsize=5.5)
         ax.set_xticks(range(len(columns)), columns, fontsize=6, rotation=30, ha="left")
         ax.xaxis.tick_top()
         ax.set_xticks([x - 0.5 for x in range(1, len(columns))], minor=True)
@@ -75,8 +88,8 @@ def rendered(args: dict, cfg: dict, prov: verb.Provenance):
     if not document["claims"]:
         raise PipelineError(f"{args['robustness']}: no claims to draw")
     parts = paper_parts.read(args["parts"])
-    claims = [c for _, these in paper_parts.grouped(parts, document["claims"]) for c in these]  # the paper's order
-    return plot(claims), len(claims), prov()
+    groups = paper_parts.grouped(parts, document["claims"])
+    return plot(groups), sum(len(these) for _, these in groups), prov()
 
 
 ARGUMENTS = verb.arguments(

@@ -23,15 +23,22 @@ COLUMNS = ragged_columns([0.04, 0.22, 0.09, 0.25, 0.075, 0.07, 0.05, 0.045])
 HEAD = row(["id", "claim", "paper", "ours", "verdict", "on paper", "one seed out", "robust"])
 
 
+def breakable(tex: str) -> str:
+    """A cell's text that may break after a slash, as in 6916/8452/10756, not run into the next cell."""
+    return tex.replace("/", "/\\allowbreak{}")
+
+
 def claim_rows(c: dict, sure: dict | None) -> list[str]:
     """A claim's row and the lines under it: its cause, what it lacks or what would decide it, what moves it."""
     sure = sure or {"robust": None, "moves": []}
     tags = "".join(f" \\emph{{({t})}}" for t in c.get("tags", []))
     reading = (c.get("on_paper") or {}).get("reading") or "--"
-    robust = "--" if c["verdict"] == NOT_RUN else {True: "yes", False: "no", None: "--"}[sure["robust"]]
+    judged = NOT_RUN not in (c["verdict"], sure.get("verdict"))  # a claim of wall time is not judged on the axes
+    robust = {True: "yes", False: "no", None: "--"}[sure["robust"]] if judged else "--"
     claim = f"{plain_tex(c['claim'])}{tags} {{\\scriptsize ({plain_tex(c['section'])})}}"
     loo = agreement(c["leave_one_out"]) if c.get("leave_one_out") else "--"
-    cells = [c["id"], claim, plain_tex(str(c["paper"])), plain_tex(str(c["ours"])), c["verdict"], plain_tex(reading)]
+    numbers = [breakable(plain_tex(str(c[k]))) for k in ("paper", "ours")]
+    cells = [c["id"], claim, *numbers, c["verdict"], plain_tex(reading)]
     lines = [row([*cells, loo, robust])]
     below = []
     if c["verdict"] in (NOT_REPRODUCED, DIRECTION):
@@ -40,7 +47,7 @@ def claim_rows(c: dict, sure: dict | None) -> list[str]:
         below.append(("not run", plain_tex(absent(c["detail"]))))
     elif c["verdict"] == UNDECIDED and c.get("decide"):
         below.append(("to decide", plain_tex(c["decide"])))
-    if sure["robust"] is False:
+    if sure["moves"]:
         below.append(("moved by", plain_tex("; ".join(sure["moves"]))))
     return lines + [row(["", under(what, text, span=7, width=0.88)]) for what, text in below]
 
@@ -62,21 +69,27 @@ def claims_table(part: dict, claims: list[dict], sure: dict[str, dict]) -> str:
     return longtable(COLUMNS, caption, f"tab:claims-{part['part']}", HEAD, body, first_head=True)
 
 
-def set_table(path: str, title: str) -> str:
-    return f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\input{{{path}}}\n"
+def titled(item: dict) -> str:
+    """The contents' entry of the next table or figure set and, if the paper numbers it, its caption's label."""
+    label = f"\\renewcommand{{\\swmlabel}}{{{tex_escape(item['number'])} (ours)}}\n" if "number" in item else ""
+    return f"\\renewcommand{{\\swmtitle}}{{{tex_escape(paper_parts.title(item))}}}\n{label}"
 
 
-def set_figure(path: str, title: str) -> str:
+def set_table(path: str, item: dict) -> str:
+    return f"{titled(item)}\\input{{{path}}}\n"
+
+
+def set_figure(path: str, item: dict) -> str:
     return (
-        f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\begin{{swmset}}{{figure}}\n"
+        f"{titled(item)}\\begin{{swmset}}{{figure}}\n"
         f"\\includegraphics[width=\\linewidth,height=0.42\\textheight,keepaspectratio]{{{path}}}\n"
-        f"\\caption{{{tex_escape(title)} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n"
+        f"\\caption{{{tex_escape(item['title'])} (\\texttt{{{tex_escape(path)}}}).}}\n\\end{{swmset}}\n"
     )
 
 
 def set_compared(table: str) -> str:
-    title = f"The paper's numbers beside ours: {table}"
-    return f"\\renewcommand{{\\swmtitle}}{{{tex_escape(title)}}}\n\\swmshowcompared{{{key(table)}}}\n"
+    """The paper's numbers beside ours, whose caption opens with the paper's table: no number of ours."""
+    return titled({"title": f"The paper's numbers beside ours: {table}"}) + f"\\swmshowcompared{{{key(table)}}}\n"
 
 
 class Body:
@@ -103,7 +116,7 @@ class Body:
         path = self.documents.get((kind, name))
         if path is None:  # a table or figure this config does not build
             return ""
-        return (set_table if kind == "table" else set_figure)(path, item["title"])
+        return (set_table if kind == "table" else set_figure)(path, item)
 
     def section(self, part: dict, claims: list[dict], items: list[str]) -> str:
         head = f"\\clearpage\n\\section{{{tex_escape(part['title'])}}}\\label{{sec:{part['part']}}}\n"
@@ -119,7 +132,7 @@ class Body:
         if any(left.values()):
             items = [
                 *(
-                    (set_table if kind == "table" else set_figure)(self.documents[kind, name], name)
+                    (set_table if kind == "table" else set_figure)(self.documents[kind, name], {"title": name})
                     for kind, name in left["documents"]
                 ),
                 *map(set_compared, left["compared"]),

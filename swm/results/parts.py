@@ -37,11 +37,12 @@ SCHEMA = {
                 "type": "array",
                 "items": {
                     "oneOf": [
-                        swm.schema.exactly(("table", "title"), (), "a shown table needs table, title"),
-                        swm.schema.exactly(("figure", "title"), (), "a shown figure needs figure, title"),
+                        swm.schema.exactly(("table", "title"), ("number",), "a shown table needs table, title"),
+                        swm.schema.exactly(("figure", "title"), ("number",), "a shown figure needs figure, title"),
                         swm.schema.exactly(("compared",), (), "a shown comparison names a table of paper.yaml"),
                     ],
-                    "message": "each shown item is {table, title}, {figure, title} or {compared}: {value}",
+                    "message": "each shown item is {table, title}, {figure, title} (each with the paper's number if "
+                    "it has one) or {compared}: {value}",
                 },
             },
         },
@@ -84,9 +85,14 @@ def part_of(parts: list[dict]) -> dict[tuple[str, str], dict]:
     return {key: part for part in parts for key in [*(("claim", c) for c in part["claims"]), *map(shown, part["show"])]}
 
 
+def title(item: dict) -> str:
+    """A shown table's or figure's title in the contents: 'Table I: prediction accuracy and efficiency'."""
+    return f"{item['number']}: {item['title']}" if "number" in item else item["title"]
+
+
 def titles(parts: list[dict]) -> dict[tuple[str, str], str]:
     """{('table', 'headline'): 'Table I: ...'} of every shown table and figure."""
-    return {shown(item): item["title"] for part in parts for item in part["show"] if "title" in item}
+    return {shown(item): title(item) for part in parts for item in part["show"] if "title" in item}
 
 
 def category(parts: list[dict], part: dict) -> str:
