@@ -390,6 +390,13 @@ def test_a_table_the_paper_numbers_is_captioned_by_its_number_and_ours_count_on(
     assert not re.search(r"^ *(Table|Figure) \d+: (Table|Fig\.) [IVX0-9]", text, re.M)  # no number of ours before its
 
 
+def test_the_heat_map_says_the_claims_of_wall_time_are_judged_apart(project):
+    timed = json.loads((project / "results/claims_timed.json").read_text())["claims"]
+    said = "; ".join(f"{c['id']} {c['verdict']}" for c in timed) or "none"
+    text = " ".join(pdftotext(project / "reports/reproduction.pdf", 4).split())
+    assert f"not run here, are judged apart on this build’s timings: {said}." in text
+
+
 def test_a_table_no_part_shows_is_set_in_a_closing_section(project):
     (project / "tables/extra.tex").write_text((project / "tables/ladder.tex").read_text())
     reproduce(project, "extra", documents=(*TABLES, "tables/extra.tex", *FIGURES))

@@ -157,7 +157,8 @@ axis's edge lies beyond it; a claim of zero, or of a range the paper prints no n
 \includegraphics[width=\linewidth,height=0.78\textheight,keepaspectratio]{{{heatmap}}}
 \caption{{Every claim's verdict as built and along each robustness axis (a seed left out, another build, upright
 boxes), coloured by the verdict; a cell of the seeds left out is grey, with the share that agrees, when they do not
-all agree with the verdict as built.}}\label{{fig:heatmap}}
+all agree with the verdict as built. The claims of wall time, not run here, are judged apart on this build's
+timings: \ReproTimed.}}\label{{fig:heatmap}}
 \end{{swmset}}
 """
 
