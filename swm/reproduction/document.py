@@ -148,6 +148,7 @@ PREAMBLE = r"""\pdfinfoomitdate=1
   \ifx\swmtitle\@empty\else\addcontentsline{toc}{subsection}{\swmtitle}\global\let\swmtitle\@empty\fi
   \ifx\swmlabel\@empty\else\addtocounter{#1}{-1}%
     \expandafter\let\csname fnum@#1\endcsname\swmlabel\global\let\swmlabel\@empty\fi
+  \ifswmbare\addtocounter{#1}{-1}\fi
   \centering}{\end{minipage}\par\bigskip}
 \renewenvironment{table}[1][]{\begin{swmset}{table}}{\end{swmset}}
 \renewenvironment{table*}[1][]{\begin{swmset}{table}}{\end{swmset}}
@@ -156,7 +157,7 @@ PREAMBLE = r"""\pdfinfoomitdate=1
   \ifdim\wd\@tempboxa>\hsize\swm@caption{#1}{#2}\par\else\global\@minipagefalse
   \hb@xt@\hsize{\hfil\box\@tempboxa\hfil}\fi\vskip\belowcaptionskip}
 \newcommand{\swmcompared}[2]{\expandafter\gdef\csname swmcompared@#1\endcsname{#2}}
-\newcommand{\swmshowcompared}[1]{{\swmbaretrue\addtocounter{table}{-1}\csname swmcompared@#1\endcsname}}
+\newcommand{\swmshowcompared}[1]{{\swmbaretrue\csname swmcompared@#1\endcsname}}
 \makeatother
 """
 

@@ -1,8 +1,8 @@
 """Verb `heatmap`: the robustness axes as a picture, every claim against every axis.
 
-A row is a claim, under a heading row for each part of the paper, in its order; a column its verdict as built and then under each axis of
-results/robustness.json (a seed left out, another build, upright boxes), coloured by that
-verdict. A cell of the seeds left out is coloured when every such build agrees with the
+A row is a claim, under a heading row for each part of the paper, in its order; a column its
+verdict as built and then under each axis of results/robustness.json (a seed left out, another
+build, upright boxes), coloured by that verdict. A cell of the seeds left out is coloured when every such build agrees with the
 verdict as built, and grey with the share that agrees when they do not.
 """
 
@@ -42,13 +42,13 @@ def cells(claim: dict, axes: list[str]) -> list[tuple[str, str]]:
 
 def panels_of(groups: list[tuple[dict, list[dict]]], panels: int) -> list[list]:
     """The rows of each panel: a part's title above its claims, again (continued) atop a panel it runs into."""
-    rows = [row for part, claims in groups for row in [part["title"], *claims]]
+    rows = [(part["title"], claim) for part, claims in groups for claim in [None, *claims]]  # None: the title's row
     per_panel = math.ceil(len(rows) / panels)
-    found, title = [], None
+    found = []
     for first in range(0, len(rows), per_panel):
         shown = rows[first : first + per_panel]
-        found.append(shown if isinstance(shown[0], str) else [f"{title} (continued)", *shown])
-        title = next((r for r in reversed(rows[: first + per_panel]) if isinstance(r, str)), title)
+        continued = [f"{shown[0][0]} (continued)"] if shown[0][1] is not None else []
+        found.append(continued + [title if claim is None else claim for title, claim in shown])
     return found
 
 

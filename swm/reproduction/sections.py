@@ -87,6 +87,9 @@ def set_figure(path: str, item: dict) -> str:
     )
 
 
+SET = {"table": set_table, "figure": set_figure}  # a shown item by its kind
+
+
 def set_compared(table: str) -> str:
     """The paper's numbers beside ours, whose caption opens with the paper's table: no number of ours."""
     return titled({"title": f"The paper's numbers beside ours: {table}"}) + f"\\swmshowcompared{{{key(table)}}}\n"
@@ -116,7 +119,7 @@ class Body:
         path = self.documents.get((kind, name))
         if path is None:  # a table or figure this config does not build
             return ""
-        return (set_table if kind == "table" else set_figure)(path, item)
+        return SET[kind](path, item)
 
     def section(self, part: dict, claims: list[dict], items: list[str]) -> str:
         head = f"\\clearpage\n\\section{{{tex_escape(part['title'])}}}\\label{{sec:{part['part']}}}\n"
@@ -131,10 +134,7 @@ class Body:
         left = self.left
         if any(left.values()):
             items = [
-                *(
-                    (set_table if kind == "table" else set_figure)(self.documents[kind, name], {"title": name})
-                    for kind, name in left["documents"]
-                ),
+                *(SET[kind](self.documents[kind, name], {"title": name}) for kind, name in left["documents"]),
                 *map(set_compared, left["compared"]),
             ]
             out.append(self.section(paper_parts.BEYOND, left["claims"], items))
